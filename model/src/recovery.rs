@@ -1,0 +1,179 @@
+//! The four ways to turn the fluxgate readings `F` back into the field `m` in Rb.
+//!
+//! Every method is linear, `m = P F`; they differ in the matrix `P` and in what they know
+//! about the layout. [`Recovery`] builds `P` once per layout, so a batch costs one 3×3
+//! product per row.
+
+use core::fmt;
+use core::str::FromStr;
+
+use crate::error::LayoutError;
+use crate::frame::{Body, Fluxgates, Transform, Vector};
+use crate::layout::{Layout, MIN_PIVOT};
+use crate::math;
+
+/// A method of recovering `m` from the fluxgate readings.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Method {
+    /// The classic orthogonal sensor: takes `F` as `m` (eq. 5 on raw readings), whatever
+    /// the layout. Right only when the fluxgates really are along the body axes.
+    Orthogonal,
+    /// Knows β1, β2 only, the layout as drawn (eq. 7):
+    /// `m_x = (M_x + M_z sin β1)/cos β1`, `m_y = (M_y − M_z sin β2)/cos β2`, `m_z = M_z`.
+    Nominal,
+    /// The paper's "refined" eq. (10), exactly as printed: one decoupling step using all
+    /// deviations. Not the solution of `F = K m`; its error grows with β.
+    Paper,
+    /// `m = K⁻¹ F`, the exact solution, using all deviations.
+    Exact,
+}
+
+impl Method {
+    /// All four, from the least to the most informed.
+    pub const ALL: [Self; 4] = [Self::Orthogonal, Self::Nominal, Self::Paper, Self::Exact];
+
+    /// The name used on the command line and in the app's state: `orthogonal`, `nominal`,
+    /// `paper`, `exact`.
+    #[must_use]
+    pub const fn name(self) -> &'static str {
+        match self {
+            Self::Orthogonal => "orthogonal",
+            Self::Nominal => "nominal",
+            Self::Paper => "paper",
+            Self::Exact => "exact",
+        }
+    }
+
+    /// One line on what the method assumes.
+    #[must_use]
+    pub const fn summary(self) -> &'static str {
+        match self {
+            Self::Orthogonal => "F taken as m, as if the fluxgates were orthogonal (eq. 5)",
+            Self::Nominal => "knows β1, β2 as drawn, not the deviations (eq. 7)",
+            Self::Paper => "the paper's refined eq. 10 as printed, with all deviations",
+            Self::Exact => "m = K⁻¹F, exact, with all deviations",
+        }
+    }
+}
+
+impl fmt::Display for Method {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
+/// A name that is not one of the four methods.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct UnknownMethod;
+
+impl fmt::Display for UnknownMethod {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str("unknown method: expected exact, paper, nominal or orthogonal")
+    }
+}
+
+impl FromStr for Method {
+    type Err = UnknownMethod;
+    fn from_str(s: &str) -> Result<Self, Self::Err> {
+        Self::ALL
+            .into_iter()
+            .find(|m| m.name() == s)
+            .ok_or(UnknownMethod)
+    }
+}
+
+/// A method prepared for one layout: the matrix `P` of `m = P F`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Recovery {
+    method: Method,
+    body_from_fluxgates: Transform<Body, Fluxgates>,
+}
+
+impl Recovery {
+    /// Prepares `method` for `layout`.
+    ///
+    /// # Errors
+    /// [`LayoutError`] when the method cannot invert this layout: `exact` when `K` is
+    /// degenerate ([`Layout::check`]); `nominal` when `cos β1` or `cos β2` is below
+    /// [`MIN_PIVOT`]; `paper` when `k_x`, `l_y` or `n_z` is. `orthogonal` never fails, but
+    /// every method refuses a layout with a non-finite angle.
+    pub fn new(method: Method, layout: &Layout) -> Result<Self, LayoutError> {
+        if let Err(e @ LayoutError::NonFinite { .. }) = layout.check() {
+            return Err(e);
+        }
+        let body_from_fluxgates = match method {
+            Method::Orthogonal => Transform::from_matrix(glam::DMat3::IDENTITY),
+            Method::Nominal => nominal_matrix(layout)?,
+            Method::Paper => paper_matrix(layout)?,
+            Method::Exact => {
+                layout.check()?;
+                layout.fluxgates_from_body().inverse()
+            }
+        };
+        Ok(Self {
+            method,
+            body_from_fluxgates,
+        })
+    }
+
+    /// The method this recovery applies.
+    #[must_use]
+    pub const fn method(&self) -> Method {
+        self.method
+    }
+
+    /// The matrix `P` of `m = P F`.
+    #[must_use]
+    pub const fn body_from_fluxgates(&self) -> Transform<Body, Fluxgates> {
+        self.body_from_fluxgates
+    }
+
+    /// The field in Rb as this method recovers it from the readings `fluxgates`.
+    #[must_use]
+    pub fn field_in_body(&self, fluxgates: Vector<Fluxgates>) -> Vector<Body> {
+        self.body_from_fluxgates * fluxgates
+    }
+}
+
+fn check_pivot(method: Method, divisor: &'static str, value: f64) -> Result<f64, LayoutError> {
+    if math::abs(value) < MIN_PIVOT {
+        Err(LayoutError::DivisionByZero {
+            method,
+            divisor,
+            value,
+        })
+    } else {
+        Ok(value)
+    }
+}
+
+/// Eq. (7) as a matrix: rows `(1/c1, 0, s1/c1)`, `(0, 1/c2, −s2/c2)`, `(0, 0, 1)`.
+fn nominal_matrix(layout: &Layout) -> Result<Transform<Body, Fluxgates>, LayoutError> {
+    let c1 = check_pivot(Method::Nominal, "cos β1", layout.beta1.cos())?;
+    let c2 = check_pivot(Method::Nominal, "cos β2", layout.beta2.cos())?;
+    let (s1, s2) = (layout.beta1.sin(), layout.beta2.sin());
+    Ok(Transform::from_rows([
+        [1.0 / c1, 0.0, s1 / c1],
+        [0.0, 1.0 / c2, -s2 / c2],
+        [0.0, 0.0, 1.0],
+    ]))
+}
+
+/// Eq. (10) as printed, as a matrix:
+///
+/// ```text
+/// m_x = [M_x − (l_x/l_y) M_y − (n_x/n_z) M_z] / k_x
+/// m_y = [M_y − (k_y/k_x) M_x − (n_y/n_z) M_z] / l_y
+/// m_z = [M_z − (l_z/l_y) M_y − (k_z/k_x) M_x] / n_z
+/// ```
+fn paper_matrix(layout: &Layout) -> Result<Transform<Body, Fluxgates>, LayoutError> {
+    let c = layout.coefficients();
+    let k_x = check_pivot(Method::Paper, "k_x = cos(β1+Δβ1)·cos δx", c.k_x)?;
+    let l_y = check_pivot(Method::Paper, "l_y = cos(β2+Δβ2)·cos δy", c.l_y)?;
+    let n_z = check_pivot(Method::Paper, "n_z = cos λ·cos ε", c.n_z)?;
+    Ok(Transform::from_rows([
+        [1.0 / k_x, -(c.l_x / l_y) / k_x, -(c.n_x / n_z) / k_x],
+        [-(c.k_y / k_x) / l_y, 1.0 / l_y, -(c.n_y / n_z) / l_y],
+        [-(c.k_z / k_x) / n_z, -(c.l_z / l_y) / n_z, 1.0 / n_z],
+    ]))
+}

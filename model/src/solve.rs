@@ -1,0 +1,202 @@
+//! The inverse model: from `g` and `m` in Rb to the angles (eqs. 4–5, corrected).
+
+use glam::DVec3;
+
+use crate::error::SolveError;
+use crate::forward::Readings;
+use crate::frame::{Body, Vector};
+use crate::recovery::Recovery;
+use crate::{Angle, math};
+
+/// Below this `sin θ` the tool counts as vertical and α, φ are not reported separately.
+///
+/// The rounding in φ = atan2(g_y, −g_x) is about 1e-16 / sin θ rad, and α inherits it; this
+/// limit keeps it near 1e-10 rad, inside the model's promise of 1e-9 rad. (θ < 0.2″.)
+pub const VERTICAL_SIN_ZENITH: f64 = 1e-6;
+
+/// Below this ratio `|H| / |M|` (= |cos ν|) there is no horizontal field to take α from.
+///
+/// α's rounding error is about 1e-16 / |cos ν| rad; as for [`VERTICAL_SIN_ZENITH`], the
+/// limit keeps it near 1e-10 rad. (|ν| > 89.99994°.)
+pub const MIN_HORIZONTAL_FIELD: f64 = 1e-6;
+
+/// Every angle the instrument reports, all defined.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Angles {
+    /// α in `[0, 2π)`.
+    pub azimuth: Angle,
+    /// θ in `[0, π]`.
+    pub zenith: Angle,
+    /// φ in `[0, 2π)`.
+    pub visir: Angle,
+    /// ν in `[−π/2, π/2]`.
+    pub dip: Angle,
+    /// The magnetic toolface α + φ, in `[0, 2π)`.
+    pub toolface_mag: Angle,
+}
+
+/// The angles that some readings determine; `None` where undefined.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct PartialAngles {
+    /// α, when defined.
+    pub azimuth: Option<Angle>,
+    /// θ, when defined.
+    pub zenith: Option<Angle>,
+    /// φ, when defined.
+    pub visir: Option<Angle>,
+    /// ν, when defined.
+    pub dip: Option<Angle>,
+    /// α + φ, when defined.
+    pub toolface_mag: Option<Angle>,
+}
+
+impl From<Angles> for PartialAngles {
+    fn from(a: Angles) -> Self {
+        Self {
+            azimuth: Some(a.azimuth),
+            zenith: Some(a.zenith),
+            visir: Some(a.visir),
+            dip: Some(a.dip),
+            toolface_mag: Some(a.toolface_mag),
+        }
+    }
+}
+
+impl PartialAngles {
+    /// What `result` determines: all of [`Angles`], or what its error still knows.
+    #[must_use]
+    pub fn of(result: &Result<Angles, SolveError>) -> Self {
+        match result {
+            Ok(angles) => (*angles).into(),
+            Err(e) => e.known_angles(),
+        }
+    }
+}
+
+/// `v` scaled so that its largest component is ±1, or `None` when it is zero. Makes every
+/// later square safe from overflow and underflow, and the model scale-free.
+fn unit_scaled(v: DVec3) -> Option<DVec3> {
+    let largest = v.abs().max_element();
+    (largest > 0.0).then(|| v / largest)
+}
+
+/// Recovers the angles from gravity and the field in Rb (any units; only directions count).
+///
+/// φ and θ by eq. (4) (with atan2); α and ν by eq. (5), corrected: with
+///
+/// ```text
+/// north = m_z sin θ + cos θ (m_x cos φ − m_y sin φ)   (= |M| cos ν cos α)
+/// east  = −(m_x sin φ + m_y cos φ)                    (= |M| cos ν sin α)
+/// down  = m_z cos θ + sin θ (m_y sin φ − m_x cos φ)    (= |M| sin ν)
+/// ```
+///
+/// `α = atan2(east, north)` and `ν = atan2(down, √(north² + east²))`. The paper prints
+/// `down` as α's denominator; see [`crate::printed::azimuth_as_printed`].
+///
+/// # Errors
+/// [`SolveError`] for non-finite or zero input, a vertical tool (θ or ν and toolface still
+/// given) or no horizontal field.
+pub fn solve(
+    gravity_in_body: Vector<Body>,
+    field_in_body: Vector<Body>,
+) -> Result<Angles, SolveError> {
+    if !gravity_in_body.is_finite() {
+        let g = gravity_in_body.components();
+        let reading = [(g.x, crate::Reading::Gx), (g.y, crate::Reading::Gy)]
+            .into_iter()
+            .find_map(|(v, r)| (!v.is_finite()).then_some(r))
+            .unwrap_or(crate::Reading::Gz);
+        return Err(SolveError::NonFiniteReading { reading });
+    }
+    if !field_in_body.is_finite() {
+        return Err(SolveError::NonFiniteField);
+    }
+    let g = unit_scaled(gravity_in_body.components()).ok_or(SolveError::ZeroGravity)?;
+    let m = unit_scaled(field_in_body.components()).ok_or(SolveError::ZeroField)?;
+    let (g_len, m_len) = (g.length(), m.length());
+
+    let across = math::hypot(g.x, g.y);
+    let zenith = Angle::from_radians(math::atan2(across, g.z));
+    if across / g_len < VERTICAL_SIN_ZENITH {
+        return Err(vertical(g / g_len, m / m_len, zenith));
+    }
+    // Eq. (4): φ = atan2(g_y, −g_x); its sine and cosine straight from g.
+    let visir = Angle::from_radians(math::atan2(g.y, -g.x)).wrapped_full_turn();
+    let (sf, cf) = (g.y / across, -g.x / across);
+    let (st, ct) = (across / g_len, g.z / g_len);
+
+    // Eq. (5), corrected.
+    let north = m.z * st + ct * (m.x * cf - m.y * sf);
+    let east = -(m.x * sf + m.y * cf);
+    let down = m.z * ct + st * (m.y * sf - m.x * cf);
+    let horizontal = math::hypot(north, east);
+    let dip = Angle::from_radians(math::atan2(down, horizontal));
+    if horizontal / m_len < MIN_HORIZONTAL_FIELD {
+        return Err(SolveError::NoHorizontalField {
+            zenith,
+            visir: Some(visir),
+            dip,
+        });
+    }
+    let azimuth = Angle::from_radians(math::atan2(east, north)).wrapped_full_turn();
+    Ok(Angles {
+        azimuth,
+        zenith,
+        visir,
+        dip,
+        toolface_mag: (azimuth + visir).wrapped_full_turn(),
+    })
+}
+
+/// The vertical case, from unit `g` and unit `m` in Rb, without φ.
+///
+/// The rotation `R = body_from_reference` has columns north, east, down in Rb:
+/// `down = ĝ`, `north = ĝ × (m × ĝ) / |m × ĝ|`, `east = (ĝ × m) / |m × ĝ|`. From the product
+/// `A(z, φ) A(y, θ) A(z, α)`, `R01 − R10 = (1 + cos θ) sin(α + φ)` and
+/// `R00 + R11 = (1 + cos θ) cos(α + φ)`, well defined at θ = 0; likewise
+/// `R01 + R10 = (1 − cos θ) sin(φ − α)`, `R11 − R00 = (1 − cos θ) cos(φ − α)` at θ = π.
+fn vertical(down: DVec3, m: DVec3, zenith: Angle) -> SolveError {
+    let m_cross_down = m.cross(down);
+    let horizontal = m_cross_down.length();
+    let dip = Angle::from_radians(math::atan2(m.dot(down), horizontal));
+    if horizontal < MIN_HORIZONTAL_FIELD {
+        return SolveError::NoHorizontalField {
+            zenith,
+            visir: None,
+            dip,
+        };
+    }
+    let north = down.cross(m_cross_down) / horizontal;
+    let east = down.cross(m) / horizontal;
+    if down.z > 0.0 {
+        SolveError::Vertical {
+            zenith,
+            dip,
+            toolface_mag: Angle::from_radians(math::atan2(east.x - north.y, north.x + east.y))
+                .wrapped_full_turn(),
+        }
+    } else {
+        SolveError::VerticalUp {
+            zenith,
+            dip,
+            visir_minus_azimuth: Angle::from_radians(math::atan2(
+                east.x + north.y,
+                east.y - north.x,
+            ))
+            .wrapped_full_turn(),
+        }
+    }
+}
+
+/// The whole inverse chain for one set of raw readings: `m = P F` by `recovery`, then
+/// [`solve`].
+///
+/// # Errors
+/// [`SolveError::NonFiniteReading`] names the first bad raw reading; otherwise as
+/// [`solve`].
+pub fn survey(readings: &Readings, recovery: &Recovery) -> Result<Angles, SolveError> {
+    if let Some(reading) = readings.first_non_finite() {
+        return Err(SolveError::NonFiniteReading { reading });
+    }
+    solve(readings.gravity, recovery.field_in_body(readings.fluxgates))
+}
