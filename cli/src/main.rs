@@ -1,0 +1,3 @@
+//! `fluxgate`: the fluxgate model on the command line (work in progress).
+
+fn main() {}
