@@ -1,3 +1,148 @@
-//! `fluxgate`: the fluxgate model on the command line (work in progress).
+//! `fluxgate`: the fluxgate azimuth sensor model on the command line.
+//!
+//! `fluxgate simulate` turns orientations into the six readings the instrument would give,
+//! `fluxgate solve` turns readings back into angles. Both stream CSV from stdin to stdout,
+//! one output row per input row, and both take the fluxgates' layout from a JSON file.
+//! `fluxgate --help` documents the formats, conventions and exit codes; see [`help`].
 
-fn main() {}
+mod args;
+mod help;
+mod layout_file;
+mod rows;
+mod simulate;
+mod solve;
+mod table;
+
+use std::io::{self, Write};
+use std::process::ExitCode;
+
+use args::Command;
+
+/// Why a run stopped before its end, and so which exit status it gets.
+#[derive(Debug)]
+pub enum Fatal {
+    /// Bad flags, an unreadable or invalid layout, input without the required columns:
+    /// exit status 2, nothing (or only the header) written.
+    Usage(String),
+    /// Reading stdin or writing stdout failed mid-stream: exit status 1.
+    Io(String),
+    /// Stdout was closed by its reader (`fluxgate solve | head`): stop quietly, status 1.
+    BrokenPipe,
+}
+
+impl Fatal {
+    /// An I/O error while `doing` something, sorted into a broken pipe or a real failure.
+    fn io(doing: &str, error: &io::Error) -> Self {
+        if error.kind() == io::ErrorKind::BrokenPipe {
+            Self::BrokenPipe
+        } else {
+            Self::Io(format!("{doing}: {error}"))
+        }
+    }
+
+    /// The same for the csv crate's errors (which wrap I/O errors).
+    fn csv(doing: &str, error: &csv::Error) -> Self {
+        match error.kind() {
+            csv::ErrorKind::Io(e) => Self::io(doing, e),
+            _ => Self::Io(format!("{doing}: {error}")),
+        }
+    }
+}
+
+/// How a stream that reached its end went.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct Summary {
+    /// Data rows read (and written).
+    pub rows: u64,
+    /// Rows written with an error instead of (some of) their values.
+    pub failed: u64,
+    /// Line number of the first failed row, if any.
+    pub first_failed_line: Option<u64>,
+}
+
+impl Summary {
+    /// Counts one more row; `failed_at` is its line number when it failed.
+    fn count(&mut self, failed_at: Option<u64>) {
+        self.rows += 1;
+        if let Some(line) = failed_at {
+            self.failed += 1;
+            self.first_failed_line.get_or_insert(line);
+        }
+    }
+}
+
+fn main() -> ExitCode {
+    let command = match args::parse(std::env::args_os().skip(1)) {
+        Ok(command) => command,
+        Err(message) => {
+            eprintln!("fluxgate: {message}\n\n{}", help::USAGE_HINT);
+            return ExitCode::from(2);
+        }
+    };
+    let (name, result) = match command {
+        Command::Help(text) => return print_stdout(text),
+        Command::Version => {
+            return print_stdout(&format!("fluxgate {}\n", env!("CARGO_PKG_VERSION")));
+        }
+        Command::Simulate { layout } => ("simulate", run_simulate(&layout)),
+        Command::Solve { layout, method } => ("solve", run_solve(&layout, method)),
+    };
+    match result {
+        Ok(summary) if summary.failed == 0 => ExitCode::SUCCESS,
+        Ok(summary) => {
+            let first = summary.first_failed_line.unwrap_or_default();
+            let what = if name == "solve" {
+                "have an error (see the `error` column)"
+            } else {
+                "could not be simulated (written as empty rows)"
+            };
+            eprintln!(
+                "fluxgate {name}: {} of {} rows {what}; the first is on line {first}",
+                summary.failed, summary.rows
+            );
+            ExitCode::from(1)
+        }
+        Err(Fatal::Usage(message)) => {
+            eprintln!("fluxgate {name}: {message}");
+            ExitCode::from(2)
+        }
+        Err(Fatal::Io(message)) => {
+            eprintln!("fluxgate {name}: {message}");
+            ExitCode::from(1)
+        }
+        Err(Fatal::BrokenPipe) => ExitCode::from(1),
+    }
+}
+
+fn run_simulate(layout_path: &std::path::Path) -> Result<Summary, Fatal> {
+    let layout = layout_file::read(layout_path).map_err(Fatal::Usage)?;
+    let stderr = io::stderr();
+    simulate::run(
+        io::stdin(),
+        io::stdout().lock(),
+        &layout,
+        &mut stderr.lock(),
+    )
+}
+
+fn run_solve(
+    layout_path: &std::path::Path,
+    method: fluxgate_model::Method,
+) -> Result<Summary, Fatal> {
+    let layout = layout_file::read(layout_path).map_err(Fatal::Usage)?;
+    let recovery = fluxgate_model::Recovery::new(method, &layout).map_err(|e| {
+        Fatal::Usage(format!(
+            "the {method} method cannot be used with the layout in {}: {e}",
+            layout_path.display()
+        ))
+    })?;
+    solve::run(io::stdin(), io::stdout().lock(), &recovery)
+}
+
+fn print_stdout(text: &str) -> ExitCode {
+    let mut out = io::stdout().lock();
+    match out.write_all(text.as_bytes()).and_then(|()| out.flush()) {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(_) => ExitCode::from(1),
+    }
+}

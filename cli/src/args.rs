@@ -1,0 +1,192 @@
+//! The command line: `fluxgate [--help|--version] COMMAND [OPTIONS]`.
+
+use std::ffi::OsString;
+use std::path::PathBuf;
+
+use fluxgate_model::Method;
+use lexopt::prelude::*;
+
+use crate::help;
+
+/// What the command line asks for.
+#[derive(Debug, PartialEq)]
+pub enum Command {
+    /// Print this text on stdout and exit 0.
+    Help(&'static str),
+    /// Print the version and exit 0.
+    Version,
+    /// `fluxgate simulate --layout FILE`.
+    Simulate {
+        /// The layout file.
+        layout: PathBuf,
+    },
+    /// `fluxgate solve --layout FILE --method METHOD`.
+    Solve {
+        /// The layout file.
+        layout: PathBuf,
+        /// The recovery method.
+        method: Method,
+    },
+}
+
+/// Which subcommand, once its name has been read.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Sub {
+    Simulate,
+    Solve,
+}
+
+impl Sub {
+    fn from_name(name: &str) -> Option<Self> {
+        match name {
+            "simulate" => Some(Self::Simulate),
+            "solve" => Some(Self::Solve),
+            _ => None,
+        }
+    }
+
+    const fn help(self) -> &'static str {
+        match self {
+            Self::Simulate => help::SIMULATE,
+            Self::Solve => help::SOLVE,
+        }
+    }
+}
+
+/// Parses the arguments after the program name.
+///
+/// # Errors
+/// A message for stderr (exit status 2): unknown command or option, a missing or repeated
+/// value, an unknown method.
+pub fn parse(args: impl IntoIterator<Item = OsString>) -> Result<Command, String> {
+    let mut parser = lexopt::Parser::from_args(args);
+    let sub = match parser.next().map_err(|e| e.to_string())? {
+        None => return Err("no command given".into()),
+        Some(Short('h') | Long("help")) => return Ok(Command::Help(help::TOP)),
+        Some(Short('V') | Long("version")) => return Ok(Command::Version),
+        Some(Value(name)) => {
+            let name = name.string().map_err(|e| e.to_string())?;
+            if name == "help" {
+                return help_for(&mut parser);
+            }
+            Sub::from_name(&name).ok_or_else(|| {
+                format!("unknown command `{name}` (expected `simulate`, `solve` or `help`)")
+            })?
+        }
+        Some(arg) => return Err(arg.unexpected().to_string()),
+    };
+
+    let mut layout: Option<PathBuf> = None;
+    let mut method: Option<Method> = None;
+    while let Some(arg) = parser.next().map_err(|e| e.to_string())? {
+        match arg {
+            Short('h') | Long("help") => return Ok(Command::Help(sub.help())),
+            Long("layout") => {
+                let value = parser.value().map_err(|e| e.to_string())?;
+                set_once(&mut layout, "--layout", PathBuf::from(value))?;
+            }
+            Long("method") if sub == Sub::Solve => {
+                let value = parser.value().map_err(|e| e.to_string())?;
+                let name = value.string().map_err(|e| e.to_string())?;
+                let parsed = name
+                    .parse::<Method>()
+                    .map_err(|e| format!("`{name}`: {e}"))?;
+                set_once(&mut method, "--method", parsed)?;
+            }
+            _ => return Err(arg.unexpected().to_string()),
+        }
+    }
+
+    let layout = layout.ok_or("missing required option --layout FILE")?;
+    Ok(match sub {
+        Sub::Simulate => Command::Simulate { layout },
+        Sub::Solve => Command::Solve {
+            layout,
+            method: method.ok_or(
+                "missing required option --method METHOD (exact, paper, nominal or orthogonal)",
+            )?,
+        },
+    })
+}
+
+/// `fluxgate help [COMMAND]`.
+fn help_for(parser: &mut lexopt::Parser) -> Result<Command, String> {
+    match parser.next().map_err(|e| e.to_string())? {
+        None => Ok(Command::Help(help::TOP)),
+        Some(Value(name)) => {
+            let name = name.string().map_err(|e| e.to_string())?;
+            let sub = Sub::from_name(&name).ok_or_else(|| {
+                format!("no help for `{name}`: the commands are `simulate` and `solve`")
+            })?;
+            Ok(Command::Help(sub.help()))
+        }
+        Some(arg) => Err(arg.unexpected().to_string()),
+    }
+}
+
+fn set_once<T>(slot: &mut Option<T>, flag: &str, value: T) -> Result<(), String> {
+    if slot.replace(value).is_some() {
+        Err(format!("{flag} given more than once"))
+    } else {
+        Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn parse_str(args: &[&str]) -> Result<Command, String> {
+        parse(args.iter().map(OsString::from))
+    }
+
+    #[test]
+    fn both_spellings_of_a_value() {
+        let expected = Command::Solve {
+            layout: "l.json".into(),
+            method: Method::Paper,
+        };
+        assert_eq!(
+            parse_str(&["solve", "--layout", "l.json", "--method", "paper"]),
+            Ok(expected)
+        );
+        let expected = Command::Solve {
+            layout: "l.json".into(),
+            method: Method::Paper,
+        };
+        assert_eq!(
+            parse_str(&["solve", "--method=paper", "--layout=l.json"]),
+            Ok(expected)
+        );
+    }
+
+    #[test]
+    fn errors_name_the_problem() {
+        let err = |args: &[&str]| parse_str(args).unwrap_err();
+        assert!(err(&[]).contains("no command"));
+        assert!(err(&["frobnicate"]).contains("unknown command `frobnicate`"));
+        assert!(err(&["solve", "--layout", "x"]).contains("--method"));
+        assert!(err(&["simulate"]).contains("--layout"));
+        assert!(err(&["simulate", "--layout"]).contains("--layout"));
+        assert!(err(&["simulate", "--method", "exact", "--layout", "x"]).contains("--method"));
+        assert!(err(&["solve", "--layout", "x", "--method", "best"]).contains("`best`"));
+        assert!(err(&["simulate", "--layout", "a", "--layout", "b"]).contains("more than once"));
+        assert!(err(&["simulate", "--layout", "a", "extra"]).contains("extra"));
+    }
+
+    #[test]
+    fn help_everywhere() {
+        for args in [
+            &["--help"][..],
+            &["-h"],
+            &["help"],
+            &["help", "solve"],
+            &["solve", "--help"],
+            &["simulate", "-h"],
+            &["solve", "--layout", "x", "--help"],
+        ] {
+            assert!(matches!(parse_str(args), Ok(Command::Help(_))), "{args:?}");
+        }
+        assert_eq!(parse_str(&["--version"]), Ok(Command::Version));
+    }
+}

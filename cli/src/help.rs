@@ -1,0 +1,223 @@
+//! The help texts. Sections shared by several texts are macros so that `concat!` can join
+//! them at compile time.
+
+/// Printed after a usage error, on stderr.
+pub const USAGE_HINT: &str = "usage: fluxgate simulate --layout FILE < angles.csv > readings.csv
+       fluxgate solve --layout FILE --method exact|paper|nominal|orthogonal < readings.csv
+       fluxgate --help   (formats, conventions, exit codes, examples)";
+
+macro_rules! layout_section {
+    () => {
+        r#"LAYOUT FILE (--layout FILE)
+    A JSON object saying where the three fluxgates' sensitivity axes point in the housing.
+    Every value is a number of DEGREES; a missing key is 0, so {} is the classic orthogonal
+    sensor. The keys (the paper's symbols):
+        beta1    β1   F_x's intended tilt from x_b towards -z_b, in the x_b z_b plane
+        beta2    β2   F_y's intended tilt from y_b towards +z_b, in the y_b z_b plane
+        dbeta1   Δβ1  error of β1 as built
+        dbeta2   Δβ2  error of β2 as built
+        delta_x  δx   F_x turned out of the x_b z_b plane, about z_b
+        delta_y  δy   F_y turned out of the y_b z_b plane, about z_b
+        lambda   λ    F_z tilted off z_b by a turn about x_b (in the y_b z_b plane)
+        epsilon  ε    F_z tilted off z_b by a turn about y_b (in the x_b z_b plane)
+    Example: {"beta1": 40, "beta2": -35, "dbeta1": 0.5, "delta_y": -0.2, "lambda": 0.1}
+    Errors (exit status 2, message on stderr): the file cannot be read, is not valid JSON or
+    not an object; an unknown key (named); a value that is not a number (its key named); a
+    degenerate layout, i.e. two sensitivity axes parallel or all three in one plane (e.g.
+    beta1 = 90 puts F_x along F_z): the model's message says which axes.
+"#
+    };
+}
+
+macro_rules! conventions_section {
+    () => {
+        r#"CONVENTIONS
+    R0, the reference frame: x0 horizontal to magnetic north, y0 horizontal east, z0 down
+    (north/east/down). Gravity G = (0, 0, 1), the geomagnetic field M = (cos ν, 0, sin ν).
+    Rb, the body frame: z_b along the tool's axis, x_b and y_b across it. The accelerometers
+    gx, gy, gz read G's components along x_b, y_b, z_b (gz = +1 for a tool hanging straight
+    down); Fx, Fy, Fz each read M's projection on that fluxgate's sensitivity axis (set by the
+    layout). R0 -> Rb is three turns: α about z0, then θ about the new y, then φ about the new
+    z (= z_b); so g = (-cos φ sin θ, sin φ sin θ, cos θ). All angles are in degrees:
+        alpha         α  magnetic azimuth of the tool axis, from magnetic north towards east;
+                         output in [0, 360)
+        theta         θ  zenith angle (inclination): 0 = vertical pointing down,
+                         90 = horizontal; output in [0, 180]
+        phi           φ  visir angle (gravity toolface): roll about the tool's own axis;
+                         output in [0, 360)
+        dip           ν  magnetic dip: 0 at the magnetic equator, +90 at the north magnetic
+                         pole (tan ν = vertical / horizontal field); output in [-90, 90]
+        toolface_mag     magnetic toolface α + φ; output in [0, 360)
+"#
+    };
+}
+
+macro_rules! csv_section {
+    () => {
+        r#"CSV
+    Comma-separated UTF-8 text on stdin and stdout, the first line a header. Input columns are
+    found by name (exact, case-sensitive; blanks around names and values are ignored), in any
+    order; other columns are ignored. Input numbers are decimal or scientific (12.5, -3e-4).
+    Output numbers have full precision, in the shortest form that reads back as the same
+    64-bit float (0.1, 359.99999999999994, 1e-7); negative zero is printed as 0.0. The data is
+    streamed row by row, so a file of any length needs little memory. Line numbers in messages
+    count the header as line 1.
+"#
+    };
+}
+
+macro_rules! exit_section {
+    () => {
+        r#"EXIT STATUS
+    0  every row was simulated or solved
+    1  some row has an error (its output row is still written; see above), or reading stdin
+       or writing stdout failed; stderr says how many rows and the first one's line
+    2  usage error, with a message on stderr and nothing on stdout: bad, missing or repeated
+       flags, unknown command or method, unreadable or invalid layout file, a method that
+       cannot be used with the layout, an input header without the required columns
+"#
+    };
+}
+
+macro_rules! examples_section {
+    () => {
+        r#"EXAMPLES
+    echo '{"beta1": 40, "beta2": -35, "dbeta1": 0.5, "lambda": 0.1}' > layout.json
+    printf 'alpha,theta,phi,dip\n123,37,250,70\n' > angles.csv
+    fluxgate simulate --layout layout.json < angles.csv > readings.csv
+    fluxgate solve --layout layout.json --method exact < readings.csv    # gives back 123,37,250,70
+    # how far off are the paper's eq. (10) and the orthogonal formulas for this layout?
+    fluxgate solve --layout layout.json --method paper < readings.csv
+    fluxgate solve --layout layout.json --method orthogonal < readings.csv
+"#
+    };
+}
+
+macro_rules! simulate_section {
+    () => {
+        r#"fluxgate simulate: the six readings a tool would give in a given orientation.
+
+USAGE
+    fluxgate simulate --layout FILE < angles.csv > readings.csv
+
+OPTIONS
+    --layout FILE   the fluxgates' layout, a JSON object in degrees (required; see LAYOUT FILE)
+    -h, --help      print this help
+
+INPUT (stdin)
+    A header with the columns alpha,theta,phi,dip: orientation and magnetic dip in degrees
+    (see CONVENTIONS).
+OUTPUT (stdout)
+    The header gx,gy,gz,Fx,Fy,Fz, then one row per input row, in order, for unit fields
+    (|G| = |M| = 1): gx, gy, gz gravity in Rb; Fx, Fy, Fz the three fluxgates' readings.
+BAD ROWS
+    A row with a value missing, empty, not a number or not finite is written as an empty row
+    (",,,,,") so that output rows stay aligned with input rows. stderr names its line and
+    column (`fluxgate simulate: line 7, column theta: "abc" is not a number`; the first 20
+    such rows one by one), and the exit status is 1.
+"#
+    };
+}
+
+macro_rules! solve_section {
+    () => {
+        r#"fluxgate solve: azimuth, inclination, toolface and dip from the six readings.
+
+USAGE
+    fluxgate solve --layout FILE --method METHOD < readings.csv > angles.csv
+
+OPTIONS
+    --layout FILE     the fluxgates' layout, a JSON object in degrees (required; see LAYOUT
+                      FILE)
+    --method METHOD   how to recover the field in Rb from Fx, Fy, Fz (required):
+        exact         m = K⁻¹F: exact, using every angle of the layout
+        paper         the paper's "refined" eq. (10) as printed, using every angle; an
+                      approximation whose error grows with the tilts β1, β2
+        nominal       eq. (7): knows beta1 and beta2 only, not the deviations
+        orthogonal    eq. (5) on the raw readings, as if the fluxgates were orthogonal
+    -h, --help        print this help
+
+INPUT (stdin)
+    A header with the columns gx,gy,gz,Fx,Fy,Fz, in any consistent units: only directions
+    count, so g and F may each be scaled freely.
+OUTPUT (stdout)
+    The header alpha,theta,phi,dip,toolface_mag,error, then exactly one row per input row, in
+    order: degrees (see CONVENTIONS), alpha, phi and toolface_mag in [0, 360), theta in
+    [0, 180], dip in [-90, 90]; `error` is empty for a solved row.
+ROWS THAT CANNOT BE SOLVED
+    keep their place: the angles the row does not determine are left empty and `error` says
+    why (CSV-quoted when it holds a comma or a quote):
+    - a value missing, empty or not a number: every angle empty; `error` names the line and
+      the column, e.g. `line 7, column gz: "abc" is not a number`
+    - a reading NaN or infinite, no gravity (all g zero), a zero field: every angle empty
+    - the tool vertical, pointing down (sin θ < 1e-6): alpha and phi are not separately
+      defined and are empty; theta, dip and toolface_mag (α + φ) are given
+    - the tool pointing straight up: only theta and dip are given
+    - no horizontal field (|cos ν| < 1e-6, as at a magnetic pole): alpha and toolface_mag
+      are empty
+    Any such row makes the exit status 1; stderr gives the count and the first one's line.
+"#
+    };
+}
+
+/// `fluxgate simulate --help`.
+pub const SIMULATE: &str = concat!(
+    simulate_section!(),
+    "\n",
+    layout_section!(),
+    "\n",
+    conventions_section!(),
+    "\n",
+    csv_section!(),
+    "\n",
+    exit_section!(),
+    "\n",
+    examples_section!()
+);
+
+/// `fluxgate solve --help`.
+pub const SOLVE: &str = concat!(
+    solve_section!(),
+    "\n",
+    layout_section!(),
+    "\n",
+    conventions_section!(),
+    "\n",
+    csv_section!(),
+    "\n",
+    exit_section!(),
+    "\n",
+    examples_section!()
+);
+
+/// `fluxgate --help` and `fluxgate help`: the overview, then both commands in full.
+pub const TOP: &str = concat!(
+    r"fluxgate: the model of a three-component fluxgate azimuth sensor with tilted fluxgates
+(Milovzorov & Yasoveev, Avtometriya 2018) on the command line. Simulate what the instrument
+reads in a given orientation, or solve the orientation from what it reads. CSV in on stdin,
+CSV out on stdout, one output row per input row.
+
+USAGE
+    fluxgate simulate --layout FILE < angles.csv > readings.csv
+    fluxgate solve --layout FILE --method METHOD < readings.csv > angles.csv
+    fluxgate help [COMMAND]  |  fluxgate [COMMAND] --help  |  fluxgate --version
+
+COMMANDS
+    simulate   alpha,theta,phi,dip (degrees)  ->  gx,gy,gz,Fx,Fy,Fz
+    solve      gx,gy,gz,Fx,Fy,Fz  ->  alpha,theta,phi,dip,toolface_mag,error (degrees)
+
+",
+    layout_section!(),
+    "\n",
+    conventions_section!(),
+    "\n",
+    csv_section!(),
+    "\n",
+    exit_section!(),
+    "\n",
+    examples_section!(),
+    "\n----------------------------------------------------------------------------------\n",
+    simulate_section!(),
+    "\n----------------------------------------------------------------------------------\n",
+    solve_section!()
+);

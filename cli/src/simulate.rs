@@ -1,0 +1,85 @@
+//! `fluxgate simulate`: orientations and dip in, the six readings out.
+
+use std::io::{Read, Write};
+
+use fluxgate_model::{Field, Layout, Orientation, Reading, forward};
+
+use crate::rows;
+use crate::table::{self, Columns};
+use crate::{Fatal, Summary};
+
+/// The input's required columns, in degrees.
+pub const INPUT: [&str; 4] = ["alpha", "theta", "phi", "dip"];
+
+/// At most this many bad rows are reported on stderr, one line each; the rest are counted.
+const MAX_MESSAGES: u64 = 20;
+
+/// Reads `alpha,theta,phi,dip` rows from `input` and writes `gx,gy,gz,Fx,Fy,Fz` rows to
+/// `output` (|G| = |M| = 1), one per input row. A row that cannot be read (or holds a
+/// non-finite angle) is written as an empty row and reported on `diagnostics` with its line.
+///
+/// # Errors
+/// [`Fatal::Usage`] when the header lacks a required column; [`Fatal::Io`] when reading or
+/// writing fails.
+pub fn run<R: Read + Send, W: Write, E: Write>(
+    input: R,
+    output: W,
+    layout: &Layout,
+    diagnostics: &mut E,
+) -> Result<Summary, Fatal> {
+    let mut reader = table::reader(input);
+    let header = reader
+        .byte_headers()
+        .map_err(|e| Fatal::csv("reading the input", &e))?;
+    let columns = Columns::find(header, INPUT).map_err(Fatal::Usage)?;
+
+    let write_failed = |e: std::io::Error| Fatal::io("writing the output", &e);
+    let mut out = table::RowWriter::new(output);
+    out.text_row(&Reading::ALL.map(Reading::name))
+        .map_err(write_failed)?;
+
+    let mut summary = Summary::default();
+    rows::for_each(reader, columns, |(line, values)| {
+        match values.and_then(|v| finite(v, line)) {
+            Ok([alpha, theta, phi, dip]) => {
+                let orientation = Orientation::from_degrees(alpha, theta, phi);
+                let readings =
+                    forward::simulate(&orientation, &Field::from_dip_degrees(dip), layout);
+                for x in readings.to_array() {
+                    out.number(x).map_err(write_failed)?;
+                }
+                summary.count(None);
+            }
+            Err(message) => {
+                if summary.failed < MAX_MESSAGES {
+                    report(diagnostics, &message)?;
+                } else if summary.failed == MAX_MESSAGES {
+                    report(diagnostics, "further bad rows are not reported one by one")?;
+                }
+                for _ in Reading::ALL {
+                    out.empty().map_err(write_failed)?;
+                }
+                summary.count(Some(line));
+            }
+        }
+        out.end_row().map_err(write_failed)
+    })?;
+    out.flush()
+        .map_err(|e| Fatal::io("writing the output", &e))?;
+    Ok(summary)
+}
+
+/// The angles, unless one is NaN or infinite (which would give NaN readings).
+fn finite(values: [f64; 4], line: u64) -> Result<[f64; 4], String> {
+    match INPUT.iter().zip(values).find(|(_, v)| !v.is_finite()) {
+        None => Ok(values),
+        Some((name, v)) => Err(format!(
+            "line {line}, column {name}: {v} is not a finite number of degrees"
+        )),
+    }
+}
+
+fn report<E: Write>(diagnostics: &mut E, message: &str) -> Result<(), Fatal> {
+    writeln!(diagnostics, "fluxgate simulate: {message}")
+        .map_err(|e| Fatal::io("writing to stderr", &e))
+}

@@ -1,0 +1,79 @@
+//! `fluxgate solve`: the six readings in, the angles out.
+
+use std::io::{Read, Write};
+
+use fluxgate_model::{Angle, PartialAngles, Reading, Readings, Recovery, survey};
+
+use crate::rows;
+use crate::table::{self, Columns};
+use crate::{Fatal, Summary};
+
+/// The output's columns: angles in degrees, then why some are missing.
+pub const OUTPUT: [&str; 6] = ["alpha", "theta", "phi", "dip", "toolface_mag", "error"];
+
+/// Reads `gx,gy,gz,Fx,Fy,Fz` rows from `input` and writes
+/// `alpha,theta,phi,dip,toolface_mag,error` rows to `output`, exactly one per input row and
+/// in order. A row that cannot be read or solved keeps its place: the angles it does not
+/// determine are left empty and `error` says why.
+///
+/// # Errors
+/// [`Fatal::Usage`] when the header lacks a required column; [`Fatal::Io`] when reading or
+/// writing fails.
+pub fn run<R: Read + Send, W: Write>(
+    input: R,
+    output: W,
+    recovery: &Recovery,
+) -> Result<Summary, Fatal> {
+    let mut reader = table::reader(input);
+    let header = reader
+        .byte_headers()
+        .map_err(|e| Fatal::csv("reading the input", &e))?;
+    let columns = Columns::find(header, Reading::ALL.map(Reading::name)).map_err(Fatal::Usage)?;
+
+    let write_failed = |e: std::io::Error| Fatal::io("writing the output", &e);
+    let mut out = table::RowWriter::new(output);
+    out.text_row(&OUTPUT).map_err(write_failed)?;
+
+    let mut summary = Summary::default();
+    rows::for_each(reader, columns, |(line, values)| {
+        let (angles, error) = match values {
+            Ok(values) => {
+                let result = survey(&Readings::from_array(values), recovery);
+                (
+                    PartialAngles::of(&result),
+                    result.err().map(|e| e.to_string()),
+                )
+            }
+            Err(message) => (PartialAngles::default(), Some(message)),
+        };
+        let PartialAngles {
+            azimuth,
+            zenith,
+            visir,
+            dip,
+            toolface_mag,
+        } = angles;
+        let fields = [
+            azimuth.map(Angle::full_turn_degrees),
+            zenith.map(Angle::degrees),
+            visir.map(Angle::full_turn_degrees),
+            dip.map(Angle::degrees),
+            toolface_mag.map(Angle::full_turn_degrees),
+        ];
+        for field in fields {
+            match field {
+                Some(x) => out.number(x),
+                None => out.empty(),
+            }
+            .map_err(write_failed)?;
+        }
+        out.text(error.as_deref().unwrap_or_default())
+            .map_err(write_failed)?;
+        out.end_row().map_err(write_failed)?;
+        summary.count(error.is_some().then_some(line));
+        Ok(())
+    })?;
+    out.flush()
+        .map_err(|e| Fatal::io("writing the output", &e))?;
+    Ok(summary)
+}

@@ -1,0 +1,331 @@
+//! CSV plumbing shared by both commands: finding columns by name, parsing numbers from
+//! bytes, and printing them in shortest round-trip form.
+
+use std::io::{self, BufWriter, Read, Write};
+
+use csv::ByteRecord;
+
+/// Input buffer size: large reads keep the per-record cost down.
+const READ_BUFFER: usize = 1 << 16;
+/// Output buffer size.
+const WRITE_BUFFER: usize = 1 << 16;
+
+/// A CSV reader over `input`: comma-separated, first row the header, rows of any length
+/// (a short row becomes an error for that row, not for the stream).
+pub fn reader<R: Read>(input: R) -> csv::Reader<R> {
+    csv::ReaderBuilder::new()
+        .flexible(true)
+        .buffer_capacity(READ_BUFFER)
+        .from_reader(input)
+}
+
+/// The positions of `N` required columns, found by name in a header.
+#[derive(Clone, Copy, Debug)]
+pub struct Columns<const N: usize> {
+    names: [&'static str; N],
+    indices: [usize; N],
+}
+
+impl<const N: usize> Columns<N> {
+    /// Finds `names` in `header` (exact, case-sensitive, surrounding blanks ignored). Other
+    /// columns are ignored; the order does not matter.
+    ///
+    /// # Errors
+    /// A message saying which required columns are missing (or repeated), and what the
+    /// header holds.
+    pub fn find(header: &ByteRecord, names: [&'static str; N]) -> Result<Self, String> {
+        let mut indices = [0; N];
+        let mut missing = Vec::new();
+        for (slot, name) in indices.iter_mut().zip(names) {
+            let mut found = header
+                .iter()
+                .enumerate()
+                .filter(|(_, h)| h.trim_ascii() == name.as_bytes())
+                .map(|(i, _)| i);
+            match (found.next(), found.next()) {
+                (Some(i), None) => *slot = i,
+                (Some(_), Some(_)) => {
+                    return Err(format!(
+                        "column `{name}` appears more than once in the input's header"
+                    ));
+                }
+                (None, _) => missing.push(format!("`{name}`")),
+            }
+        }
+        if missing.is_empty() {
+            return Ok(Self { names, indices });
+        }
+        let found = if header.is_empty() {
+            "the input is empty (no header line)".to_owned()
+        } else {
+            format!("its header is `{}`", header_line(header))
+        };
+        Err(format!(
+            "the input lacks the required column{} {}: its first line must be a header naming \
+             {} (in any order, other columns ignored); {found}",
+            if missing.len() == 1 { "" } else { "s" },
+            missing.join(", "),
+            names.join(","),
+        ))
+    }
+
+    /// The `N` values of `record`, whose first line is `line`.
+    ///
+    /// # Errors
+    /// A message naming the line and the column of the first value that is missing, empty
+    /// or not a number.
+    pub fn parse(&self, record: &ByteRecord, line: u64) -> Result<[f64; N], String> {
+        let mut values = [0.0; N];
+        for ((value, &index), name) in values.iter_mut().zip(&self.indices).zip(self.names) {
+            let Some(field) = record.get(index) else {
+                return Err(format!(
+                    "line {line}, column {name}: missing (the row has {} field{}, the header \
+                     more)",
+                    record.len(),
+                    if record.len() == 1 { "" } else { "s" }
+                ));
+            };
+            *value = number(field).ok_or_else(|| {
+                if field.trim_ascii().is_empty() {
+                    format!("line {line}, column {name}: empty, expected a number")
+                } else {
+                    format!(
+                        "line {line}, column {name}: {} is not a number",
+                        shown(field)
+                    )
+                }
+            })?;
+        }
+        Ok(values)
+    }
+}
+
+/// The header as one comma-joined line, for messages.
+fn header_line(header: &ByteRecord) -> String {
+    let fields: Vec<_> = header.iter().map(String::from_utf8_lossy).collect();
+    fields.join(",")
+}
+
+/// A number from a CSV field: optional blanks around a decimal or scientific literal; `NaN`
+/// and `inf` parse too (the model then reports them). Anything else is `None`.
+///
+/// Parsed from the bytes directly (no UTF-8 check first: a non-ASCII byte is simply not part
+/// of a number), correctly rounded like `str::parse`.
+#[must_use]
+pub fn number(field: &[u8]) -> Option<f64> {
+    fast_float2::parse(field.trim_ascii()).ok()
+}
+
+/// A field's text quoted for a message, cut short if long.
+fn shown(field: &[u8]) -> String {
+    const MAX: usize = 40;
+    let text = String::from_utf8_lossy(field);
+    if text.chars().count() <= MAX {
+        format!("\"{text}\"")
+    } else {
+        format!("\"{}…\"", text.chars().take(MAX).collect::<String>())
+    }
+}
+
+/// The line on which `record` starts (1 is the header).
+#[must_use]
+pub fn line_of(record: &ByteRecord) -> u64 {
+    record.position().map_or(0, csv::Position::line)
+}
+
+/// A buffered CSV writer for rows of numbers and the odd text field.
+///
+/// The csv crate's writer would do, but it inspects every field for characters that need
+/// quoting; numbers never do, and skipping that is a tenth of `fluxgate solve`'s time. Text
+/// fields are quoted exactly as the csv crate quotes them (`QuoteStyle::Necessary`, proven
+/// by a test below).
+pub struct RowWriter<W: Write> {
+    out: BufWriter<W>,
+    ryu: ryu::Buffer,
+    at_row_start: bool,
+}
+
+impl<W: Write> RowWriter<W> {
+    /// A writer over `output`, buffered.
+    pub fn new(output: W) -> Self {
+        Self {
+            out: BufWriter::with_capacity(WRITE_BUFFER, output),
+            ryu: ryu::Buffer::new(),
+            at_row_start: true,
+        }
+    }
+
+    fn separate(&mut self) -> io::Result<()> {
+        if self.at_row_start {
+            self.at_row_start = false;
+            Ok(())
+        } else {
+            self.out.write_all(b",")
+        }
+    }
+
+    /// A number in shortest round-trip decimal form (ryu), negative zero printed as `0.0`.
+    pub fn number(&mut self, x: f64) -> io::Result<()> {
+        self.separate()?;
+        // `-0.0 + 0.0` is `+0.0`; every other value is unchanged.
+        self.out.write_all(self.ryu.format(x + 0.0).as_bytes())
+    }
+
+    /// An empty field.
+    pub fn empty(&mut self) -> io::Result<()> {
+        self.separate()
+    }
+
+    /// A text field, in double quotes (doubled inside) when it holds a comma, a quote or a
+    /// line break.
+    pub fn text(&mut self, text: &str) -> io::Result<()> {
+        self.separate()?;
+        if !text
+            .bytes()
+            .any(|b| matches!(b, b',' | b'"' | b'\n' | b'\r'))
+        {
+            return self.out.write_all(text.as_bytes());
+        }
+        self.out.write_all(b"\"")?;
+        for (i, part) in text.split('"').enumerate() {
+            if i > 0 {
+                self.out.write_all(b"\"\"")?;
+            }
+            self.out.write_all(part.as_bytes())?;
+        }
+        self.out.write_all(b"\"")
+    }
+
+    /// A whole row of text fields.
+    pub fn text_row(&mut self, fields: &[&str]) -> io::Result<()> {
+        for field in fields {
+            self.text(field)?;
+        }
+        self.end_row()
+    }
+
+    /// Ends the current row.
+    pub fn end_row(&mut self) -> io::Result<()> {
+        self.at_row_start = true;
+        self.out.write_all(b"\n")
+    }
+
+    /// Writes out what is buffered.
+    pub fn flush(&mut self) -> io::Result<()> {
+        self.out.flush()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn record(fields: &[&str], line: u64) -> ByteRecord {
+        let mut r = ByteRecord::from(fields.to_vec());
+        let mut p = csv::Position::new();
+        p.set_line(line);
+        r.set_position(Some(p));
+        r
+    }
+
+    #[test]
+    fn columns_by_name_in_any_order() {
+        let header = record(&["x", " b ", "a"], 1);
+        let columns = Columns::find(&header, ["a", "b"]).unwrap();
+        assert_eq!(columns.indices, [2, 1]);
+        let row = record(&["junk", "2.5", " -1e3 "], 2);
+        assert_eq!(columns.parse(&row, 2), Ok([-1000.0, 2.5]));
+    }
+
+    #[test]
+    fn missing_and_repeated_columns() {
+        let err = Columns::find(&record(&["a", "c"], 1), ["a", "b", "d"]).unwrap_err();
+        assert!(
+            err.contains("columns `b`, `d`") && err.contains("`a,c`"),
+            "{err}"
+        );
+        let err = Columns::find(&record(&["a", "a"], 1), ["a"]).unwrap_err();
+        assert!(err.contains("more than once"), "{err}");
+        let err = Columns::find(&ByteRecord::new(), ["a"]).unwrap_err();
+        assert!(err.contains("empty"), "{err}");
+    }
+
+    #[test]
+    fn bad_fields_name_line_and_column() {
+        let columns = Columns::find(&record(&["a", "b"], 1), ["a", "b"]).unwrap();
+        let err = columns.parse(&record(&["1", "x1"], 7), 7).unwrap_err();
+        assert_eq!(err, "line 7, column b: \"x1\" is not a number");
+        let err = columns.parse(&record(&["", "1"], 3), 3).unwrap_err();
+        assert_eq!(err, "line 3, column a: empty, expected a number");
+        let err = columns.parse(&record(&["1"], 4), 4).unwrap_err();
+        assert!(err.starts_with("line 4, column b: missing"), "{err}");
+        assert!(number(b"NaN").unwrap().is_nan());
+        for (text, value) in [("+1.5", 1.5), (".5", 0.5), ("2.", 2.0), ("-1E-3", -1e-3)] {
+            assert_eq!(number(text.as_bytes()), Some(value), "{text}");
+        }
+        for text in ["", "1,5", "0x10", "1e", "--1", "1 2", "١"] {
+            assert_eq!(number(text.as_bytes()), None, "{text}");
+        }
+    }
+
+    fn written(write: impl FnOnce(&mut RowWriter<&mut Vec<u8>>) -> io::Result<()>) -> String {
+        let mut bytes = Vec::new();
+        let mut out = RowWriter::new(&mut bytes);
+        write(&mut out).unwrap();
+        out.flush().unwrap();
+        drop(out);
+        String::from_utf8(bytes).unwrap()
+    }
+
+    #[test]
+    fn numbers_round_trip_and_zero_has_no_sign() {
+        let text = written(|out| {
+            for x in [0.1 + 0.2, -0.0, 1e-300, 359.999_999_999_999_94, -2.5] {
+                out.number(x)?;
+            }
+            out.empty()?;
+            out.end_row()
+        });
+        assert_eq!(
+            text,
+            "0.30000000000000004,0.0,1e-300,359.99999999999994,-2.5,\n"
+        );
+    }
+
+    #[test]
+    fn text_is_quoted_as_the_csv_crate_quotes_it() {
+        let fields = [
+            "plain",
+            "",
+            "a, b",
+            "say \"hi\"",
+            "\"",
+            "two\nlines",
+            "cr\r",
+            " padded ",
+            "#hash",
+            "θ = 0.000000°, sin θ below 1e-6",
+            "line 3, column gz: \"1,5\" is not a number",
+        ];
+        let ours = written(|out| {
+            for field in fields {
+                out.text(field)?;
+                out.number(1.0)?;
+                out.end_row()?;
+            }
+            Ok(())
+        });
+        let mut theirs = csv::Writer::from_writer(Vec::new());
+        for field in fields {
+            theirs.write_record([field, "1.0"]).unwrap();
+        }
+        let theirs = String::from_utf8(theirs.into_inner().unwrap()).unwrap();
+        assert_eq!(ours, theirs);
+        // And it reads back.
+        let mut reader = csv::ReaderBuilder::new()
+            .has_headers(false)
+            .from_reader(ours.as_bytes());
+        let back: Vec<String> = reader.records().map(|r| r.unwrap()[0].to_owned()).collect();
+        assert_eq!(back, fields);
+    }
+}
