@@ -508,6 +508,23 @@ fn vertical_row_keeps_theta_dip_and_toolface() {
 }
 
 #[test]
+fn due_north_prints_zero_not_negative_zero() {
+    // Horizontal, pointing north, no roll, orthogonal sensor: east comes out as −0.0, and the
+    // model's α is then −0.0 (`full_turn_degrees` keeps the sign of zero). Printed "0.0".
+    let layout = layout_file("orthogonal", "{}").display().to_string();
+    let output = run(
+        &["solve", "--layout", &layout, "--method", "exact"],
+        "gx,gy,gz,Fx,Fy,Fz\n-1,0,0,-0.5,0,0.8660254037844386\n",
+    );
+    assert_eq!(code(&output), 0, "{}", stderr(&output));
+    let (_, rows) = table(&output);
+    assert_eq!(rows[0][0], "0.0");
+    assert_eq!(rows[0][1], "90.0");
+    assert_eq!(rows[0][2], "0.0");
+    assert!(!stdout(&output).contains("-0.0"));
+}
+
+#[test]
 fn nan_and_degenerate_rows_keep_their_place() {
     let layout = tilted_file();
     let good = readings_line(&tilted_layout(), 10.0, 20.0, 30.0, 40.0);
