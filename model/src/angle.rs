@@ -12,6 +12,9 @@ use crate::math;
 /// let a = Angle::from_degrees(90.0);
 /// assert!((a.radians() - core::f64::consts::FRAC_PI_2).abs() < 1e-15);
 /// assert_eq!(Angle::from_radians(-0.5 * core::f64::consts::PI).full_turn_degrees(), 270.0);
+/// // Wrapping never yields −0 (which would print as "-0"):
+/// assert!(Angle::from_radians(-0.0).full_turn_degrees().is_sign_positive());
+/// assert!(Angle::from_radians(-0.0).wrapped_full_turn().radians().is_sign_positive());
 /// ```
 #[derive(Clone, Copy, Debug, Default, PartialEq, PartialOrd)]
 pub struct Angle {

@@ -40,12 +40,13 @@ pub(crate) fn sqrt(x: f64) -> f64 {
 }
 
 /// `x` wrapped into `[0, period)`; never returns `period` itself (rounding near zero from
-/// below would otherwise give exactly `period`).
+/// below would otherwise give exactly `period`), nor `-0.0` (it prints as "-0").
 #[inline]
 pub(crate) fn wrap(x: f64, period: f64) -> f64 {
     let mut r = libm::fmod(x, period);
     if r < 0.0 {
         r += period;
     }
-    if r >= period { 0.0 } else { r }
+    // `+ 0.0` turns −0.0 into +0.0 and leaves every other value alone.
+    if r >= period { 0.0 } else { r + 0.0 }
 }
