@@ -8,9 +8,9 @@
 mod args;
 mod help;
 mod layout_file;
-mod rows;
 mod simulate;
 mod solve;
+mod stream;
 mod table;
 
 use std::io::{self, Write};
@@ -117,12 +117,7 @@ fn main() -> ExitCode {
 fn run_simulate(layout_path: &std::path::Path) -> Result<Summary, Fatal> {
     let layout = layout_file::read(layout_path).map_err(Fatal::Usage)?;
     let stderr = io::stderr();
-    simulate::run(
-        io::stdin(),
-        io::stdout().lock(),
-        &layout,
-        &mut stderr.lock(),
-    )
+    simulate::run(io::stdin(), io::stdout(), &layout, &mut stderr.lock())
 }
 
 fn run_solve(
@@ -136,11 +131,11 @@ fn run_solve(
             layout_path.display()
         ))
     })?;
-    solve::run(io::stdin(), io::stdout().lock(), &recovery)
+    solve::run(io::stdin(), io::stdout(), &recovery)
 }
 
 fn print_stdout(text: &str) -> ExitCode {
-    let mut out = io::stdout().lock();
+    let mut out = io::stdout();
     match out.write_all(text.as_bytes()).and_then(|()| out.flush()) {
         Ok(()) => ExitCode::SUCCESS,
         Err(_) => ExitCode::from(1),

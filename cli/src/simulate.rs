@@ -4,7 +4,7 @@ use std::io::{Read, Write};
 
 use fluxgate_model::{Field, Layout, Orientation, Reading, forward};
 
-use crate::rows;
+use crate::stream;
 use crate::table::{self, Columns};
 use crate::{Fatal, Summary};
 
@@ -21,7 +21,7 @@ const MAX_MESSAGES: u64 = 20;
 /// # Errors
 /// [`Fatal::Usage`] when the header lacks a required column; [`Fatal::Io`] when reading or
 /// writing fails.
-pub fn run<R: Read + Send, W: Write, E: Write>(
+pub fn run<R: Read + Send, W: Write + Send, E: Write>(
     input: R,
     output: W,
     layout: &Layout,
@@ -34,38 +34,39 @@ pub fn run<R: Read + Send, W: Write, E: Write>(
     let columns = Columns::find(header, INPUT).map_err(Fatal::Usage)?;
 
     let write_failed = |e: std::io::Error| Fatal::io("writing the output", &e);
-    let mut out = table::RowWriter::new(output);
-    out.text_row(&Reading::ALL.map(Reading::name))
-        .map_err(write_failed)?;
 
     let mut summary = Summary::default();
-    rows::for_each(reader, columns, |(line, values)| {
-        match values.and_then(|v| finite(v, line)) {
-            Ok([alpha, theta, phi, dip]) => {
-                let orientation = Orientation::from_degrees(alpha, theta, phi);
-                let readings =
-                    forward::simulate(&orientation, &Field::from_dip_degrees(dip), layout);
-                for x in readings.to_array() {
-                    out.number(x).map_err(write_failed)?;
+    stream::run(
+        reader,
+        columns,
+        output,
+        &Reading::ALL.map(Reading::name),
+        |(line, values), out| {
+            match values.and_then(|v| finite(v, line)) {
+                Ok([alpha, theta, phi, dip]) => {
+                    let orientation = Orientation::from_degrees(alpha, theta, phi);
+                    let readings =
+                        forward::simulate(&orientation, &Field::from_dip_degrees(dip), layout);
+                    for x in readings.to_array() {
+                        out.number(x).map_err(write_failed)?;
+                    }
+                    summary.count(None);
                 }
-                summary.count(None);
+                Err(message) => {
+                    if summary.failed < MAX_MESSAGES {
+                        report(diagnostics, &message)?;
+                    } else if summary.failed == MAX_MESSAGES {
+                        report(diagnostics, "further bad rows are not reported one by one")?;
+                    }
+                    for _ in Reading::ALL {
+                        out.empty().map_err(write_failed)?;
+                    }
+                    summary.count(Some(line));
+                }
             }
-            Err(message) => {
-                if summary.failed < MAX_MESSAGES {
-                    report(diagnostics, &message)?;
-                } else if summary.failed == MAX_MESSAGES {
-                    report(diagnostics, "further bad rows are not reported one by one")?;
-                }
-                for _ in Reading::ALL {
-                    out.empty().map_err(write_failed)?;
-                }
-                summary.count(Some(line));
-            }
-        }
-        out.end_row().map_err(write_failed)
-    })?;
-    out.flush()
-        .map_err(|e| Fatal::io("writing the output", &e))?;
+            out.end_row().map_err(write_failed)
+        },
+    )?;
     Ok(summary)
 }
 

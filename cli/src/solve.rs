@@ -4,7 +4,7 @@ use std::io::{Read, Write};
 
 use fluxgate_model::{Angle, PartialAngles, Reading, Readings, Recovery, survey};
 
-use crate::rows;
+use crate::stream;
 use crate::table::{self, Columns};
 use crate::{Fatal, Summary};
 
@@ -19,7 +19,7 @@ pub const OUTPUT: [&str; 6] = ["alpha", "theta", "phi", "dip", "toolface_mag", "
 /// # Errors
 /// [`Fatal::Usage`] when the header lacks a required column; [`Fatal::Io`] when reading or
 /// writing fails.
-pub fn run<R: Read + Send, W: Write>(
+pub fn run<R: Read + Send, W: Write + Send>(
     input: R,
     output: W,
     recovery: &Recovery,
@@ -31,11 +31,9 @@ pub fn run<R: Read + Send, W: Write>(
     let columns = Columns::find(header, Reading::ALL.map(Reading::name)).map_err(Fatal::Usage)?;
 
     let write_failed = |e: std::io::Error| Fatal::io("writing the output", &e);
-    let mut out = table::RowWriter::new(output);
-    out.text_row(&OUTPUT).map_err(write_failed)?;
 
     let mut summary = Summary::default();
-    rows::for_each(reader, columns, |(line, values)| {
+    stream::run(reader, columns, output, &OUTPUT, |(line, values), out| {
         let (angles, error) = match values {
             Ok(values) => {
                 let result = survey(&Readings::from_array(values), recovery);
@@ -73,7 +71,5 @@ pub fn run<R: Read + Send, W: Write>(
         summary.count(error.is_some().then_some(line));
         Ok(())
     })?;
-    out.flush()
-        .map_err(|e| Fatal::io("writing the output", &e))?;
     Ok(summary)
 }

@@ -1,14 +1,12 @@
 //! CSV plumbing shared by both commands: finding columns by name, parsing numbers from
 //! bytes, and printing them in shortest round-trip form.
 
-use std::io::{self, BufWriter, Read, Write};
+use std::io::{self, Read, Write};
 
 use csv::ByteRecord;
 
 /// Input buffer size: large reads keep the per-record cost down.
 const READ_BUFFER: usize = 1 << 16;
-/// Output buffer size.
-const WRITE_BUFFER: usize = 1 << 16;
 
 /// A CSV reader over `input`: comma-separated, first row the header, rows of any length
 /// (a short row becomes an error for that row, not for the stream).
@@ -133,23 +131,24 @@ pub fn line_of(record: &ByteRecord) -> u64 {
     record.position().map_or(0, csv::Position::line)
 }
 
-/// A buffered CSV writer for rows of numbers and the odd text field.
+/// A CSV writer for rows of numbers and the odd text field, over a buffered `W` (it
+/// writes a few bytes at a time: give it a `BufWriter` or [`crate::stream::Chunks`]).
 ///
 /// The csv crate's writer would do, but it inspects every field for characters that need
 /// quoting; numbers never do, and skipping that is a tenth of `fluxgate solve`'s time. Text
 /// fields are quoted exactly as the csv crate quotes them (`QuoteStyle::Necessary`, proven
 /// by a test below).
 pub struct RowWriter<W: Write> {
-    out: BufWriter<W>,
+    out: W,
     ryu: ryu::Buffer,
     at_row_start: bool,
 }
 
 impl<W: Write> RowWriter<W> {
-    /// A writer over `output`, buffered.
+    /// A writer over `output`, which should be buffered.
     pub fn new(output: W) -> Self {
         Self {
-            out: BufWriter::with_capacity(WRITE_BUFFER, output),
+            out: output,
             ryu: ryu::Buffer::new(),
             at_row_start: true,
         }
@@ -210,7 +209,7 @@ impl<W: Write> RowWriter<W> {
         self.out.write_all(b"\n")
     }
 
-    /// Writes out what is buffered.
+    /// Flushes `W`.
     pub fn flush(&mut self) -> io::Result<()> {
         self.out.flush()
     }
@@ -270,10 +269,11 @@ mod tests {
 
     fn written(write: impl FnOnce(&mut RowWriter<&mut Vec<u8>>) -> io::Result<()>) -> String {
         let mut bytes = Vec::new();
-        let mut out = RowWriter::new(&mut bytes);
-        write(&mut out).unwrap();
-        out.flush().unwrap();
-        drop(out);
+        {
+            let mut out = RowWriter::new(&mut bytes);
+            write(&mut out).unwrap();
+            out.flush().unwrap();
+        }
         String::from_utf8(bytes).unwrap()
     }
 
