@@ -60,8 +60,9 @@ macro_rules! csv_section {
     order; other columns are ignored. Input numbers are decimal or scientific (12.5, -3e-4).
     Output numbers have full precision, in the shortest form that reads back as the same
     64-bit float (0.1, 359.99999999999994, 1e-7); negative zero is printed as 0.0. The data is
-    streamed row by row, so a file of any length needs little memory. Line numbers in messages
-    count the header as line 1.
+    streamed row by row, so a file of any length needs little memory. Lines end with LF or
+    CRLF; blank lines are skipped. Line numbers in messages are lines of the file, the header
+    being line 1.
 "#
     };
 }

@@ -15,7 +15,7 @@ use std::sync::mpsc::{self, Receiver, Sender, SyncSender};
 use csv::ByteRecord;
 
 use crate::Fatal;
-use crate::table::{self, Columns, RowWriter};
+use crate::table::{self, Columns, RowWriter, Tally};
 
 /// Rows per batch sent from the reader thread: large enough that the channel costs nothing
 /// per row, small enough to stay in cache.
@@ -45,7 +45,7 @@ enum Batch<const N: usize> {
 /// [`Fatal::Io`] (or [`Fatal::BrokenPipe`]) when reading or writing fails, or what `each`
 /// returns.
 pub fn run<R, W, const N: usize>(
-    reader: csv::Reader<R>,
+    reader: csv::Reader<Tally<R>>,
     columns: Columns<N>,
     output: W,
     header: &[&str],
@@ -94,7 +94,7 @@ where
 }
 
 fn read_batches<R: Read, const N: usize>(
-    mut reader: csv::Reader<R>,
+    mut reader: csv::Reader<Tally<R>>,
     columns: Columns<N>,
     sender: &SyncSender<Batch<N>>,
 ) {
@@ -104,8 +104,9 @@ fn read_batches<R: Read, const N: usize>(
         let mut failure = None;
         while rows.len() < BATCH_ROWS {
             match reader.read_byte_record(&mut record) {
+                Ok(true) if table::is_blank(&record) => {}
                 Ok(true) => {
-                    let line = table::line_of(&record);
+                    let line = table::first_line(&record, &reader);
                     rows.push((line, columns.parse(&record, line)));
                 }
                 Ok(false) => break,

@@ -10,11 +10,62 @@ const READ_BUFFER: usize = 1 << 16;
 
 /// A CSV reader over `input`: comma-separated, first row the header, rows of any length
 /// (a short row becomes an error for that row, not for the stream).
-pub fn reader<R: Read>(input: R) -> csv::Reader<R> {
+///
+/// Records end at `\n` only, so that a `\r\n` line ending is consumed with its record and
+/// [`first_line`] can tell each record's line exactly; the `\r` stays at the end of the last
+/// field, where the blanks around every name and value are trimmed anyway.
+pub fn reader<R: Read>(input: R) -> csv::Reader<Tally<R>> {
     csv::ReaderBuilder::new()
         .flexible(true)
+        .terminator(csv::Terminator::Any(b'\n'))
         .buffer_capacity(READ_BUFFER)
-        .from_reader(input)
+        .from_reader(Tally {
+            inner: input,
+            bytes: 0,
+            last: None,
+        })
+}
+
+/// The input as the csv reader sees it, counting what it has read: enough to tell whether a
+/// record ended at a `\n` or at the end of the input.
+pub struct Tally<R> {
+    inner: R,
+    bytes: u64,
+    last: Option<u8>,
+}
+
+impl<R: Read> Read for Tally<R> {
+    fn read(&mut self, buf: &mut [u8]) -> io::Result<usize> {
+        let n = self.inner.read(buf)?;
+        if let Some(&last) = buf[..n].last() {
+            self.bytes += n as u64;
+            self.last = Some(last);
+        }
+        Ok(n)
+    }
+}
+
+/// Whether `record` is a blank line (nothing but blanks, or a lone `\r`): skipped, as the
+/// csv crate skips empty lines.
+#[must_use]
+pub fn is_blank(record: &ByteRecord) -> bool {
+    record.len() == 1 && record[0].trim_ascii().is_empty()
+}
+
+/// The line (1 = the header) on which `record`, just read by `reader`, starts.
+///
+/// The csv crate's own `record.position()` is where the *read* started, before any blank
+/// lines it skipped; so it is counted back from where the record ended instead: the lines
+/// it ended on, less the line breaks inside it (in quoted fields) and its own `\n`.
+#[must_use]
+pub fn first_line<R: Read>(record: &ByteRecord, reader: &csv::Reader<Tally<R>>) -> u64 {
+    let end = reader.position();
+    let tally = reader.get_ref();
+    let ended_at_eof = end.byte() == tally.bytes && tally.last != Some(b'\n');
+    // A record is about a hundred bytes: counting them plainly is not worth a dependency.
+    #[allow(clippy::naive_bytecount)]
+    let inside = record.as_slice().iter().filter(|&&b| b == b'\n').count() as u64;
+    end.line() - inside - u64::from(!ended_at_eof)
 }
 
 /// The positions of `N` required columns, found by name in a header.
@@ -117,18 +168,12 @@ pub fn number(field: &[u8]) -> Option<f64> {
 /// A field's text quoted for a message, cut short if long.
 fn shown(field: &[u8]) -> String {
     const MAX: usize = 40;
-    let text = String::from_utf8_lossy(field);
+    let text = String::from_utf8_lossy(field.trim_ascii());
     if text.chars().count() <= MAX {
         format!("\"{text}\"")
     } else {
         format!("\"{}…\"", text.chars().take(MAX).collect::<String>())
     }
-}
-
-/// The line on which `record` starts (1 is the header).
-#[must_use]
-pub fn line_of(record: &ByteRecord) -> u64 {
-    record.position().map_or(0, csv::Position::line)
 }
 
 /// A CSV writer for rows of numbers and the odd text field, over a buffered `W` (it

@@ -585,6 +585,46 @@ fn unparseable_rows_name_line_and_column() {
 }
 
 #[test]
+fn line_numbers_count_every_line_of_the_file() {
+    // CRLF endings, blank lines (skipped, still counted), a quoted note spanning lines, and
+    // no newline at the end: the line named is where the row starts in the file.
+    let layout = tilted_file();
+    let input = "gx,gy,gz,Fx,Fy,Fz,note\r\n\
+                 a,0,1,1,0,0,\r\n\
+                 \r\n\
+                 b,0,1,1,0,0,\"two\r\nlines\"\r\n\
+                 \n\
+                 \x20\x20\n\
+                 c,0,1,1,0,0,\"x\ny\"\n\
+                 d,0,1,1,0,0,";
+    let output = run(&["solve", "--layout", &layout, "--method", "exact"], input);
+    assert_eq!(code(&output), 1);
+    let (_, rows) = table(&output);
+    let errors: Vec<&str> = rows.iter().map(|r| r[5].as_str()).collect();
+    assert_eq!(
+        errors,
+        [
+            "line 2, column gx: \"a\" is not a number",
+            "line 4, column gx: \"b\" is not a number",
+            "line 8, column gx: \"c\" is not a number",
+            "line 10, column gx: \"d\" is not a number",
+        ]
+    );
+    // CRLF input solves like LF input.
+    let good = readings_line(&tilted_layout(), 10.0, 20.0, 30.0, 40.0);
+    let lf = run(
+        &["solve", "--layout", &layout, "--method", "exact"],
+        &format!("gx,gy,gz,Fx,Fy,Fz\n{good}\n"),
+    );
+    let crlf = run(
+        &["solve", "--layout", &layout, "--method", "exact"],
+        &format!("gx,gy,gz,Fx,Fy,Fz\r\n{good}\r\n"),
+    );
+    assert_eq!(code(&crlf), 0, "{}", stderr(&crlf));
+    assert_eq!(lf.stdout, crlf.stdout);
+}
+
+#[test]
 fn extra_columns_are_ignored_and_order_does_not_matter() {
     let layout = tilted_file();
     let model = tilted_layout();
