@@ -1,0 +1,30 @@
+//! # fluxgate-lab
+//!
+//! The visualizer of a three-component fluxgate azimuth sensor with tilted fluxgates: an
+//! eframe app (native and in the browser) with a 3D view drawn by wgpu, a slider for every
+//! angle and live readouts — every number from [`fluxgate_model`].
+//!
+//! ## Layers
+//! - [`params`]: the input angles (plain, serde) and their address encoding.
+//! - [`readout`]: every number shown, computed by the model from the parameters.
+//! - [`scene`]: *what* the 3D view shows (solids, lines, labels in R0), from the model.
+//! - [`render`]: *how* it is drawn (wgpu pipelines in egui_wgpu's callback resources).
+//! - [`camera`]: the orbit camera (plain state).
+//! - [`app`]: the eframe app tying them together; `web` (wasm32 only): the page glue and
+//!   `window.fluxgateLab`.
+//!
+//! ## Conventions
+//! World space of the 3D view is R0 (x0 north, y0 east, z0 down); angles are degrees in the
+//! UI and the address, radians inside the model.
+
+pub mod app;
+pub mod camera;
+pub mod params;
+pub mod readout;
+pub mod render;
+pub mod scene;
+#[cfg(target_arch = "wasm32")]
+pub mod web;
+
+pub use app::{FluxgateLab, UiState};
+pub use params::{Param, Params};

@@ -1,0 +1,23 @@
+//! Fluxgate Lab's entry point: a native window, or (on wasm32) the app on the page's canvas.
+
+#[cfg(not(target_arch = "wasm32"))]
+fn main() -> eframe::Result {
+    env_logger::init();
+    let options = eframe::NativeOptions {
+        renderer: eframe::Renderer::Wgpu,
+        viewport: eframe::egui::ViewportBuilder::default()
+            .with_title("Fluxgate Lab")
+            .with_inner_size([1440.0, 880.0]),
+        ..Default::default()
+    };
+    eframe::run_native(
+        "Fluxgate Lab",
+        options,
+        Box::new(|cc| Ok(Box::new(fluxgate_lab::FluxgateLab::new(cc)))),
+    )
+}
+
+#[cfg(target_arch = "wasm32")]
+fn main() {
+    fluxgate_lab::web::start();
+}

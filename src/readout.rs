@@ -1,0 +1,234 @@
+//! [`Readout`]: every number the lab shows, computed by the model crate from [`Params`] —
+//! what the side panel displays and what `window.fluxgateLab.state()` returns.
+
+use fluxgate_model::{
+    Angle, Body, LayoutError, Method, Orientation, PartialAngles, Readings, Recovery, Vector,
+    forward, survey,
+};
+
+use crate::params::Params;
+
+/// The five reported angles, named once for the readouts, the errors and the JS handle.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Reported {
+    /// α.
+    Azimuth,
+    /// θ.
+    Zenith,
+    /// φ.
+    Visir,
+    /// ν.
+    Dip,
+    /// α + φ.
+    ToolfaceMag,
+}
+
+impl Reported {
+    /// All five, in column order.
+    pub const ALL: [Self; 5] = [
+        Self::Azimuth,
+        Self::Zenith,
+        Self::Visir,
+        Self::Dip,
+        Self::ToolfaceMag,
+    ];
+
+    /// The key in `state().solutions.<method>`.
+    #[must_use]
+    pub const fn key(self) -> &'static str {
+        match self {
+            Self::Azimuth => "alpha",
+            Self::Zenith => "theta",
+            Self::Visir => "phi",
+            Self::Dip => "dip",
+            Self::ToolfaceMag => "toolface_mag",
+        }
+    }
+
+    /// The column heading.
+    #[must_use]
+    pub const fn symbol(self) -> &'static str {
+        match self {
+            Self::Azimuth => "α",
+            Self::Zenith => "θ",
+            Self::Visir => "φ",
+            Self::Dip => "ν",
+            Self::ToolfaceMag => "α+φ",
+        }
+    }
+
+    /// What the column is.
+    #[must_use]
+    pub const fn plain_name(self) -> &'static str {
+        match self {
+            Self::Azimuth => "azimuth",
+            Self::Zenith => "inclination",
+            Self::Visir => "visir (toolface)",
+            Self::Dip => "dip",
+            Self::ToolfaceMag => "magnetic toolface",
+        }
+    }
+
+    /// Whether the angle is a direction (its error is taken modulo a full turn).
+    const fn is_direction(self) -> bool {
+        matches!(self, Self::Azimuth | Self::Visir | Self::ToolfaceMag)
+    }
+
+    fn of(self, a: &PartialAngles) -> Option<Angle> {
+        match self {
+            Self::Azimuth => a.azimuth,
+            Self::Zenith => a.zenith,
+            Self::Visir => a.visir,
+            Self::Dip => a.dip,
+            Self::ToolfaceMag => a.toolface_mag,
+        }
+    }
+}
+
+/// One method's result.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Solution {
+    /// The method.
+    pub method: Method,
+    /// `m` as this method recovers it, or why it cannot.
+    pub field_in_body: Result<Vector<Body>, LayoutError>,
+    /// The recovered angles (`None` where undefined).
+    pub angles: PartialAngles,
+    /// Why some or all angles are undefined, in words; `None` when all are defined.
+    pub problem: Option<String>,
+}
+
+impl Solution {
+    /// The recovered angle, degrees, in the range the readouts use (directions in
+    /// `[0, 360)`).
+    #[must_use]
+    pub fn degrees(&self, which: Reported) -> Option<f64> {
+        which.of(&self.angles).map(|a| {
+            if which.is_direction() {
+                a.full_turn_degrees()
+            } else {
+                a.degrees()
+            }
+        })
+    }
+}
+
+/// Everything shown for one set of parameters.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Readout {
+    /// The true orientation.
+    pub orientation: Orientation,
+    /// The true dip.
+    pub dip: Angle,
+    /// The six simulated readings.
+    pub readings: Readings,
+    /// One per method, in [`Method::ALL`] order.
+    pub solutions: Vec<Solution>,
+}
+
+impl Readout {
+    /// Simulates the readings for `params` and recovers them with every method.
+    #[must_use]
+    pub fn compute(params: &Params) -> Self {
+        let orientation = params.orientation();
+        let field = params.field();
+        let layout = params.layout();
+        let readings = forward::simulate(&orientation, &field, &layout);
+        let solutions = Method::ALL
+            .into_iter()
+            .map(|method| match Recovery::new(method, &layout) {
+                Ok(recovery) => {
+                    let result = survey(&readings, &recovery);
+                    Solution {
+                        method,
+                        field_in_body: Ok(recovery.field_in_body(readings.fluxgates)),
+                        angles: PartialAngles::of(&result),
+                        problem: result.err().map(|e| e.to_string()),
+                    }
+                }
+                Err(e) => Solution {
+                    method,
+                    field_in_body: Err(e),
+                    angles: PartialAngles::default(),
+                    problem: Some(e.to_string()),
+                },
+            })
+            .collect();
+        Self {
+            orientation,
+            dip: field.dip,
+            readings,
+            solutions,
+        }
+    }
+
+    /// The true value of `which`.
+    #[must_use]
+    pub fn truth(&self, which: Reported) -> Angle {
+        let o = &self.orientation;
+        match which {
+            Reported::Azimuth => o.azimuth,
+            Reported::Zenith => o.zenith,
+            Reported::Visir => o.visir,
+            Reported::Dip => self.dip,
+            Reported::ToolfaceMag => (o.azimuth + o.visir).wrapped_full_turn(),
+        }
+    }
+
+    /// Recovered minus true, degrees (directions: the smallest signed turn), when defined.
+    #[must_use]
+    pub fn error_degrees(&self, solution: &Solution, which: Reported) -> Option<f64> {
+        let recovered = which.of(&solution.angles)?;
+        let truth = self.truth(which);
+        Some(if which.is_direction() {
+            recovered.difference(truth).degrees()
+        } else {
+            (recovered - truth).degrees()
+        })
+    }
+
+    /// The solution of `method`.
+    #[must_use]
+    pub fn solution(&self, method: Method) -> Option<&Solution> {
+        self.solutions.iter().find(|s| s.method == method)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn exact_recovers_the_truth() {
+        let readout = Readout::compute(&Params::default());
+        let exact = readout.solution(Method::Exact).expect("exact is computed");
+        for which in Reported::ALL {
+            let e = readout.error_degrees(exact, which).expect("defined");
+            assert!(e.abs() < 1e-9, "{which:?}: {e}");
+        }
+    }
+
+    #[test]
+    fn vertical_and_degenerate_are_explained_not_nan() {
+        let vertical = Readout::compute(&Params {
+            theta: 0.0,
+            ..Params::default()
+        });
+        let exact = vertical.solution(Method::Exact).expect("computed");
+        assert!(exact.degrees(Reported::Azimuth).is_none());
+        assert!(exact.degrees(Reported::ToolfaceMag).is_some());
+        assert!(exact.problem.as_deref().is_some_and(|p| p.contains("vertical")));
+
+        let degenerate = Readout::compute(&Params {
+            beta1: 90.0,
+            dbeta1: 0.0,
+            delta_x: 0.0,
+            epsilon: 0.0,
+            lambda: 0.0,
+            ..Params::default()
+        });
+        let exact = degenerate.solution(Method::Exact).expect("computed");
+        assert!(exact.field_in_body.is_err());
+        assert!(exact.problem.as_deref().is_some_and(|p| p.contains("degenerate")));
+    }
+}

@@ -1,0 +1,761 @@
+//! How the [`Scene`] is drawn: a wgpu pipeline (WGSL shaders, depth buffer, MSAA, simple
+//! lighting) behind an egui_wgpu paint callback.
+//!
+//! The GPU objects live in [`SceneRenderer`], stored in egui_wgpu's `callback_resources`
+//! (they must outlive egui's render pass). Each frame the app adds a [`SceneCallback`]
+//! carrying a plain snapshot ([`GpuFrame`]); its `prepare` renders the scene into an
+//! offscreen colour + depth target with our own render pass, and its `paint` copies that
+//! picture into egui's pass. Drawing offscreen keeps the depth buffer and multisampling ours,
+//! so the same code works whatever egui's own pass has (native, WebGPU, WebGL2, and the
+//! test renderer, which has no depth attachment).
+
+use core::mem::size_of;
+
+use bytemuck::{Pod, Zeroable};
+use eframe::egui;
+use eframe::egui_wgpu::{self, wgpu};
+use glam::{Mat3, Mat4, Vec3};
+use wgpu::util::DeviceExt as _;
+
+use crate::scene::{Scene, Shape, palette};
+
+const PICTURE_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8Unorm;
+const DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Depth24Plus;
+const SEGMENTS: u32 = 28;
+
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Pod, Zeroable)]
+struct MeshVertex {
+    position: [f32; 3],
+    normal: [f32; 3],
+}
+
+/// One solid as the GPU sees it: its model matrix, normal matrix and colour.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, PartialEq, Pod, Zeroable)]
+pub struct Instance {
+    world_from_model: [[f32; 4]; 4],
+    normal_matrix: [[f32; 3]; 3],
+    color: [f32; 4],
+}
+
+/// One end of a thin line.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, PartialEq, Pod, Zeroable)]
+pub struct LineVertex {
+    position: [f32; 3],
+    color: [f32; 4],
+}
+
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Pod, Zeroable)]
+struct Uniforms {
+    clip_from_world: [[f32; 4]; 4],
+    light: [f32; 4],
+    eye: [f32; 4],
+}
+
+/// A frame of the 3D view as plain data: the camera and every instance, grouped by mesh.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct GpuFrame {
+    clip_from_world: Mat4,
+    eye: Vec3,
+    cylinders: Vec<Instance>,
+    cones: Vec<Instance>,
+    translucent_cylinders: Vec<Instance>,
+    lines: Vec<LineVertex>,
+}
+
+impl GpuFrame {
+    /// The GPU's view of `scene` seen through `clip_from_world` from `eye`.
+    #[must_use]
+    pub fn new(scene: &Scene, clip_from_world: Mat4, eye: Vec3) -> Self {
+        let mut frame = Self {
+            clip_from_world,
+            eye,
+            ..Self::default()
+        };
+        for solid in &scene.solids {
+            let Some(instance) = instance(solid.from, solid.to, solid.radius, solid.color) else {
+                continue;
+            };
+            let list = match (solid.shape, solid.color[3] < 1.0) {
+                (Shape::Cylinder, false) => &mut frame.cylinders,
+                (Shape::Cylinder, true) => &mut frame.translucent_cylinders,
+                // Cones are always opaque in our scenes; a translucent one is drawn opaque.
+                (Shape::Cone, _) => &mut frame.cones,
+            };
+            list.push(instance);
+        }
+        for line in &scene.lines {
+            for p in [line.from, line.to] {
+                frame.lines.push(LineVertex {
+                    position: p.to_array(),
+                    color: line.color,
+                });
+            }
+        }
+        frame
+    }
+}
+
+/// The transform taking the unit mesh (along +z from 0 to 1, radius 1) to the segment
+/// `from → to` of radius `radius`; `None` for a degenerate segment.
+fn instance(from: Vec3, to: Vec3, radius: f32, color: [f32; 4]) -> Option<Instance> {
+    let axis = to - from;
+    let dir = axis.try_normalize()?;
+    if !(radius > 0.0 && from.is_finite() && to.is_finite()) {
+        return None;
+    }
+    let (u, v) = dir.any_orthonormal_pair();
+    let basis = Mat3::from_cols(u * radius, v * radius, axis);
+    let normal = basis.inverse().transpose();
+    if !normal.is_finite() {
+        return None;
+    }
+    let world_from_model = Mat4::from_cols(
+        basis.x_axis.extend(0.0),
+        basis.y_axis.extend(0.0),
+        basis.z_axis.extend(0.0),
+        from.extend(1.0),
+    );
+    Some(Instance {
+        world_from_model: world_from_model.to_cols_array_2d(),
+        normal_matrix: normal.to_cols_array_2d(),
+        color,
+    })
+}
+
+/// The paint callback: one frame's snapshot and the size of its picture.
+pub struct SceneCallback {
+    /// What to draw.
+    pub frame: GpuFrame,
+    /// The size of the view in physical pixels.
+    pub size_px: [u32; 2],
+}
+
+impl egui_wgpu::CallbackTrait for SceneCallback {
+    fn prepare(
+        &self,
+        device: &wgpu::Device,
+        queue: &wgpu::Queue,
+        _screen_descriptor: &egui_wgpu::ScreenDescriptor,
+        egui_encoder: &mut wgpu::CommandEncoder,
+        callback_resources: &mut egui_wgpu::CallbackResources,
+    ) -> Vec<wgpu::CommandBuffer> {
+        if let Some(renderer) = callback_resources.get_mut::<SceneRenderer>() {
+            renderer.prepare(device, queue, egui_encoder, &self.frame, self.size_px);
+        }
+        Vec::new()
+    }
+
+    fn paint(
+        &self,
+        _info: egui::PaintCallbackInfo,
+        render_pass: &mut wgpu::RenderPass<'static>,
+        callback_resources: &egui_wgpu::CallbackResources,
+    ) {
+        if let Some(renderer) = callback_resources.get::<SceneRenderer>() {
+            renderer.paint(render_pass);
+        }
+    }
+}
+
+struct Mesh {
+    vertices: wgpu::Buffer,
+    indices: wgpu::Buffer,
+    index_count: u32,
+}
+
+struct Target {
+    size: [u32; 2],
+    multisampled: Option<wgpu::TextureView>,
+    depth: wgpu::TextureView,
+    picture: wgpu::TextureView,
+    blit_bind_group: wgpu::BindGroup,
+}
+
+/// The GPU side of the 3D view: pipelines, meshes, buffers and the offscreen target.
+pub struct SceneRenderer {
+    solid_pipeline: wgpu::RenderPipeline,
+    translucent_pipeline: wgpu::RenderPipeline,
+    line_pipeline: wgpu::RenderPipeline,
+    blit_pipeline: wgpu::RenderPipeline,
+    blit_layout: wgpu::BindGroupLayout,
+    sampler: wgpu::Sampler,
+    uniforms: wgpu::Buffer,
+    uniform_bind_group: wgpu::BindGroup,
+    cylinder: Mesh,
+    cone: Mesh,
+    instances: wgpu::Buffer,
+    line_vertices: wgpu::Buffer,
+    sample_count: u32,
+    target: Option<Target>,
+    counts: [u32; 4],
+}
+
+impl SceneRenderer {
+    /// Creates the pipelines for drawing into a framebuffer of `target_format`.
+    #[must_use]
+    pub fn new(
+        adapter: &wgpu::Adapter,
+        device: &wgpu::Device,
+        target_format: wgpu::TextureFormat,
+    ) -> Self {
+        let sample_count = [4, 1]
+            .into_iter()
+            .find(|&n| {
+                let ok = |f| {
+                    adapter
+                        .get_texture_format_features(f)
+                        .flags
+                        .sample_count_supported(n)
+                };
+                ok(PICTURE_FORMAT) && ok(DEPTH_FORMAT)
+            })
+            .unwrap_or(1);
+
+        let scene_shader = device.create_shader_module(wgpu::ShaderModuleDescriptor {
+            label: Some("fluxgate scene"),
+            source: wgpu::ShaderSource::Wgsl(include_str!("shaders/scene.wgsl").into()),
+        });
+        let blit_shader = device.create_shader_module(wgpu::ShaderModuleDescriptor {
+            label: Some("fluxgate blit"),
+            source: wgpu::ShaderSource::Wgsl(include_str!("shaders/blit.wgsl").into()),
+        });
+
+        let uniform_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+            label: Some("fluxgate uniforms"),
+            entries: &[wgpu::BindGroupLayoutEntry {
+                binding: 0,
+                visibility: wgpu::ShaderStages::VERTEX_FRAGMENT,
+                ty: wgpu::BindingType::Buffer {
+                    ty: wgpu::BufferBindingType::Uniform,
+                    has_dynamic_offset: false,
+                    min_binding_size: None,
+                },
+                count: None,
+            }],
+        });
+        let uniforms = device.create_buffer(&wgpu::BufferDescriptor {
+            label: Some("fluxgate uniforms"),
+            size: size_of::<Uniforms>() as u64,
+            usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
+            mapped_at_creation: false,
+        });
+        let uniform_bind_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
+            label: Some("fluxgate uniforms"),
+            layout: &uniform_layout,
+            entries: &[wgpu::BindGroupEntry {
+                binding: 0,
+                resource: uniforms.as_entire_binding(),
+            }],
+        });
+        let scene_layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+            label: Some("fluxgate scene"),
+            bind_group_layouts: &[Some(&uniform_layout)],
+            immediate_size: 0,
+        });
+
+        let solid_buffers = [
+            Some(wgpu::VertexBufferLayout {
+                array_stride: size_of::<MeshVertex>() as u64,
+                step_mode: wgpu::VertexStepMode::Vertex,
+                attributes: &wgpu::vertex_attr_array![0 => Float32x3, 1 => Float32x3],
+            }),
+            Some(wgpu::VertexBufferLayout {
+                array_stride: size_of::<Instance>() as u64,
+                step_mode: wgpu::VertexStepMode::Instance,
+                attributes: &wgpu::vertex_attr_array![
+                    2 => Float32x4, 3 => Float32x4, 4 => Float32x4, 5 => Float32x4,
+                    6 => Float32x3, 7 => Float32x3, 8 => Float32x3, 9 => Float32x4,
+                ],
+            }),
+        ];
+        let line_buffers = [Some(wgpu::VertexBufferLayout {
+            array_stride: size_of::<LineVertex>() as u64,
+            step_mode: wgpu::VertexStepMode::Vertex,
+            attributes: &wgpu::vertex_attr_array![0 => Float32x3, 1 => Float32x4],
+        })];
+        let multisample = wgpu::MultisampleState {
+            count: sample_count,
+            ..Default::default()
+        };
+        let depth = |write: bool| wgpu::DepthStencilState {
+            format: DEPTH_FORMAT,
+            depth_write_enabled: Some(write),
+            depth_compare: Some(wgpu::CompareFunction::Less),
+            stencil: wgpu::StencilState::default(),
+            bias: wgpu::DepthBiasState::default(),
+        };
+        let pipeline = |label: &str,
+                        vs: &str,
+                        fs: &str,
+                        buffers: &[Option<wgpu::VertexBufferLayout<'_>>],
+                        topology: wgpu::PrimitiveTopology,
+                        cull_mode: Option<wgpu::Face>,
+                        depth_write: bool| {
+            device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+                label: Some(label),
+                layout: Some(&scene_layout),
+                vertex: wgpu::VertexState {
+                    module: &scene_shader,
+                    entry_point: Some(vs),
+                    compilation_options: wgpu::PipelineCompilationOptions::default(),
+                    buffers,
+                },
+                primitive: wgpu::PrimitiveState {
+                    topology,
+                    cull_mode,
+                    ..Default::default()
+                },
+                depth_stencil: Some(depth(depth_write)),
+                multisample,
+                fragment: Some(wgpu::FragmentState {
+                    module: &scene_shader,
+                    entry_point: Some(fs),
+                    compilation_options: wgpu::PipelineCompilationOptions::default(),
+                    targets: &[Some(wgpu::ColorTargetState {
+                        format: PICTURE_FORMAT,
+                        blend: Some(wgpu::BlendState::PREMULTIPLIED_ALPHA_BLENDING),
+                        write_mask: wgpu::ColorWrites::ALL,
+                    })],
+                }),
+                multiview_mask: None,
+                cache: None,
+            })
+        };
+        let solid_pipeline = pipeline(
+            "fluxgate solids",
+            "vs_solid",
+            "fs_solid",
+            &solid_buffers,
+            wgpu::PrimitiveTopology::TriangleList,
+            Some(wgpu::Face::Back),
+            true,
+        );
+        // The housing: both faces, no depth writes, drawn last.
+        let translucent_pipeline = pipeline(
+            "fluxgate translucent",
+            "vs_solid",
+            "fs_solid",
+            &solid_buffers,
+            wgpu::PrimitiveTopology::TriangleList,
+            None,
+            false,
+        );
+        let line_pipeline = pipeline(
+            "fluxgate lines",
+            "vs_line",
+            "fs_line",
+            &line_buffers,
+            wgpu::PrimitiveTopology::LineList,
+            None,
+            true,
+        );
+
+        let blit_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+            label: Some("fluxgate blit"),
+            entries: &[
+                wgpu::BindGroupLayoutEntry {
+                    binding: 0,
+                    visibility: wgpu::ShaderStages::FRAGMENT,
+                    ty: wgpu::BindingType::Texture {
+                        sample_type: wgpu::TextureSampleType::Float { filterable: true },
+                        view_dimension: wgpu::TextureViewDimension::D2,
+                        multisampled: false,
+                    },
+                    count: None,
+                },
+                wgpu::BindGroupLayoutEntry {
+                    binding: 1,
+                    visibility: wgpu::ShaderStages::FRAGMENT,
+                    ty: wgpu::BindingType::Sampler(wgpu::SamplerBindingType::Filtering),
+                    count: None,
+                },
+            ],
+        });
+        let blit_pipeline_layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+            label: Some("fluxgate blit"),
+            bind_group_layouts: &[Some(&blit_layout)],
+            immediate_size: 0,
+        });
+        let blit_pipeline = device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+            label: Some("fluxgate blit"),
+            layout: Some(&blit_pipeline_layout),
+            vertex: wgpu::VertexState {
+                module: &blit_shader,
+                entry_point: Some("vs_blit"),
+                compilation_options: wgpu::PipelineCompilationOptions::default(),
+                buffers: &[],
+            },
+            primitive: wgpu::PrimitiveState::default(),
+            depth_stencil: None,
+            multisample: wgpu::MultisampleState::default(),
+            fragment: Some(wgpu::FragmentState {
+                module: &blit_shader,
+                entry_point: Some(if target_format.is_srgb() {
+                    "fs_blit_decode"
+                } else {
+                    "fs_blit"
+                }),
+                compilation_options: wgpu::PipelineCompilationOptions::default(),
+                targets: &[Some(wgpu::ColorTargetState {
+                    format: target_format,
+                    blend: None,
+                    write_mask: wgpu::ColorWrites::ALL,
+                })],
+            }),
+            multiview_mask: None,
+            cache: None,
+        });
+        let sampler = device.create_sampler(&wgpu::SamplerDescriptor {
+            label: Some("fluxgate picture"),
+            mag_filter: wgpu::FilterMode::Linear,
+            min_filter: wgpu::FilterMode::Linear,
+            ..Default::default()
+        });
+
+        Self {
+            solid_pipeline,
+            translucent_pipeline,
+            line_pipeline,
+            blit_pipeline,
+            blit_layout,
+            sampler,
+            uniforms,
+            uniform_bind_group,
+            cylinder: upload_mesh(device, "cylinder", &cylinder_mesh()),
+            cone: upload_mesh(device, "cone", &cone_mesh()),
+            instances: vertex_buffer(device, "fluxgate instances", 64 * size_of::<Instance>()),
+            line_vertices: vertex_buffer(device, "fluxgate lines", 512 * size_of::<LineVertex>()),
+            sample_count,
+            target: None,
+            counts: [0; 4],
+        }
+    }
+
+    /// The MSAA sample count in use (4 where the formats allow it, else 1).
+    #[must_use]
+    pub fn sample_count(&self) -> u32 {
+        self.sample_count
+    }
+
+    fn ensure_target(&mut self, device: &wgpu::Device, size: [u32; 2]) {
+        if self.target.as_ref().is_some_and(|t| t.size == size) {
+            return;
+        }
+        let texture = |label, format, sample_count, usage| {
+            device
+                .create_texture(&wgpu::TextureDescriptor {
+                    label: Some(label),
+                    size: wgpu::Extent3d {
+                        width: size[0],
+                        height: size[1],
+                        depth_or_array_layers: 1,
+                    },
+                    mip_level_count: 1,
+                    sample_count,
+                    dimension: wgpu::TextureDimension::D2,
+                    format,
+                    usage,
+                    view_formats: &[],
+                })
+                .create_view(&wgpu::TextureViewDescriptor::default())
+        };
+        let attachment = wgpu::TextureUsages::RENDER_ATTACHMENT;
+        let picture = texture(
+            "fluxgate picture",
+            PICTURE_FORMAT,
+            1,
+            attachment | wgpu::TextureUsages::TEXTURE_BINDING,
+        );
+        let multisampled = (self.sample_count > 1).then(|| {
+            texture(
+                "fluxgate picture (multisampled)",
+                PICTURE_FORMAT,
+                self.sample_count,
+                attachment,
+            )
+        });
+        let depth = texture("fluxgate depth", DEPTH_FORMAT, self.sample_count, attachment);
+        let blit_bind_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
+            label: Some("fluxgate blit"),
+            layout: &self.blit_layout,
+            entries: &[
+                wgpu::BindGroupEntry {
+                    binding: 0,
+                    resource: wgpu::BindingResource::TextureView(&picture),
+                },
+                wgpu::BindGroupEntry {
+                    binding: 1,
+                    resource: wgpu::BindingResource::Sampler(&self.sampler),
+                },
+            ],
+        });
+        self.target = Some(Target {
+            size,
+            multisampled,
+            depth,
+            picture,
+            blit_bind_group,
+        });
+    }
+
+    /// Uploads `frame` and renders it into the offscreen picture of `size_px`.
+    pub fn prepare(
+        &mut self,
+        device: &wgpu::Device,
+        queue: &wgpu::Queue,
+        encoder: &mut wgpu::CommandEncoder,
+        frame: &GpuFrame,
+        size_px: [u32; 2],
+    ) {
+        let max_side = device.limits().max_texture_dimension_2d;
+        let size = size_px.map(|s| s.clamp(1, max_side));
+        self.ensure_target(device, size);
+
+        let light = (frame.eye.normalize_or_zero() + Vec3::new(0.3, -0.4, -0.8)).normalize_or_zero();
+        let uniforms = Uniforms {
+            clip_from_world: frame.clip_from_world.to_cols_array_2d(),
+            light: light.extend(0.0).to_array(),
+            eye: frame.eye.extend(1.0).to_array(),
+        };
+        queue.write_buffer(&self.uniforms, 0, bytemuck::bytes_of(&uniforms));
+
+        let all: Vec<Instance> = [&frame.cylinders, &frame.cones, &frame.translucent_cylinders]
+            .into_iter()
+            .flatten()
+            .copied()
+            .collect();
+        grow(device, &mut self.instances, "fluxgate instances", bytemuck::cast_slice(&all));
+        queue.write_buffer(&self.instances, 0, bytemuck::cast_slice(&all));
+        grow(
+            device,
+            &mut self.line_vertices,
+            "fluxgate lines",
+            bytemuck::cast_slice(&frame.lines),
+        );
+        queue.write_buffer(&self.line_vertices, 0, bytemuck::cast_slice(&frame.lines));
+        self.counts = [
+            frame.cylinders.len(),
+            frame.cones.len(),
+            frame.translucent_cylinders.len(),
+            frame.lines.len(),
+        ]
+        .map(|n| u32::try_from(n).unwrap_or(u32::MAX));
+
+        let Some(target) = &self.target else {
+            return;
+        };
+        let [r, g, b, a] = palette::BACKGROUND.map(f64::from);
+        let (view, resolve_target) = match &target.multisampled {
+            Some(ms) => (ms, Some(&target.picture)),
+            None => (&target.picture, None),
+        };
+        let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
+            label: Some("fluxgate scene"),
+            color_attachments: &[Some(wgpu::RenderPassColorAttachment {
+                view,
+                depth_slice: None,
+                resolve_target,
+                ops: wgpu::Operations {
+                    load: wgpu::LoadOp::Clear(wgpu::Color { r, g, b, a }),
+                    store: wgpu::StoreOp::Store,
+                },
+            })],
+            depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {
+                view: &target.depth,
+                depth_ops: Some(wgpu::Operations {
+                    load: wgpu::LoadOp::Clear(1.0),
+                    store: wgpu::StoreOp::Discard,
+                }),
+                stencil_ops: None,
+            }),
+            timestamp_writes: None,
+            occlusion_query_set: None,
+            multiview_mask: None,
+        });
+        let [cylinders, cones, translucent, lines] = self.counts;
+        pass.set_bind_group(0, &self.uniform_bind_group, &[]);
+        pass.set_vertex_buffer(1, self.instances.slice(..));
+
+        pass.set_pipeline(&self.solid_pipeline);
+        draw_mesh(&mut pass, &self.cylinder, 0..cylinders);
+        draw_mesh(&mut pass, &self.cone, cylinders..cylinders + cones);
+
+        if lines > 0 {
+            pass.set_pipeline(&self.line_pipeline);
+            pass.set_vertex_buffer(0, self.line_vertices.slice(..));
+            pass.draw(0..lines, 0..1);
+        }
+
+        pass.set_pipeline(&self.translucent_pipeline);
+        pass.set_vertex_buffer(1, self.instances.slice(..));
+        let start = cylinders + cones;
+        draw_mesh(&mut pass, &self.cylinder, start..start + translucent);
+    }
+
+    /// Copies the picture into egui's render pass (whose viewport egui has set to the view).
+    pub fn paint(&self, render_pass: &mut wgpu::RenderPass<'static>) {
+        let Some(target) = &self.target else {
+            return;
+        };
+        render_pass.set_pipeline(&self.blit_pipeline);
+        render_pass.set_bind_group(0, &target.blit_bind_group, &[]);
+        render_pass.draw(0..3, 0..1);
+    }
+}
+
+fn draw_mesh(pass: &mut wgpu::RenderPass<'_>, mesh: &Mesh, instances: core::ops::Range<u32>) {
+    if instances.is_empty() {
+        return;
+    }
+    pass.set_vertex_buffer(0, mesh.vertices.slice(..));
+    pass.set_index_buffer(mesh.indices.slice(..), wgpu::IndexFormat::Uint16);
+    pass.draw_indexed(0..mesh.index_count, 0, instances);
+}
+
+fn vertex_buffer(device: &wgpu::Device, label: &str, bytes: usize) -> wgpu::Buffer {
+    device.create_buffer(&wgpu::BufferDescriptor {
+        label: Some(label),
+        size: bytes.max(16) as u64,
+        usage: wgpu::BufferUsages::VERTEX | wgpu::BufferUsages::COPY_DST,
+        mapped_at_creation: false,
+    })
+}
+
+/// Replaces `buffer` by a larger one when `data` does not fit.
+fn grow(device: &wgpu::Device, buffer: &mut wgpu::Buffer, label: &str, data: &[u8]) {
+    if data.len() as u64 > buffer.size() {
+        *buffer = vertex_buffer(device, label, data.len().next_power_of_two());
+    }
+}
+
+fn upload_mesh(device: &wgpu::Device, label: &str, (vertices, indices): &(Vec<MeshVertex>, Vec<u16>)) -> Mesh {
+    Mesh {
+        vertices: device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+            label: Some(label),
+            contents: bytemuck::cast_slice(vertices),
+            usage: wgpu::BufferUsages::VERTEX,
+        }),
+        indices: device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+            label: Some(label),
+            contents: bytemuck::cast_slice(indices),
+            usage: wgpu::BufferUsages::INDEX,
+        }),
+        index_count: u32::try_from(indices.len()).unwrap_or(0),
+    }
+}
+
+/// The unit circle's points, `SEGMENTS` of them.
+fn ring() -> impl Iterator<Item = (f32, f32)> {
+    (0..SEGMENTS).map(|i| {
+        let a = i as f32 / SEGMENTS as f32 * core::f32::consts::TAU;
+        (a.cos(), a.sin())
+    })
+}
+
+/// Index of vertex `i` as the mesh's 16-bit index (meshes are a few hundred vertices).
+fn index(i: usize) -> u16 {
+    u16::try_from(i).unwrap_or(u16::MAX)
+}
+
+/// Adds a disc at height `z` facing `facing` (±1) to the mesh.
+fn disc(vertices: &mut Vec<MeshVertex>, indices: &mut Vec<u16>, z: f32, facing: f32) {
+    let centre = vertices.len();
+    vertices.push(MeshVertex {
+        position: [0.0, 0.0, z],
+        normal: [0.0, 0.0, facing],
+    });
+    for (c, s) in ring() {
+        vertices.push(MeshVertex {
+            position: [c, s, z],
+            normal: [0.0, 0.0, facing],
+        });
+    }
+    let n = SEGMENTS as usize;
+    for i in 0..n {
+        let (a, b) = (centre + 1 + i, centre + 1 + (i + 1) % n);
+        // Counter-clockwise seen from the side the disc faces.
+        if facing > 0.0 {
+            indices.extend([centre, a, b].map(index));
+        } else {
+            indices.extend([centre, b, a].map(index));
+        }
+    }
+}
+
+/// A closed cylinder along +z from 0 to 1, radius 1.
+fn cylinder_mesh() -> (Vec<MeshVertex>, Vec<u16>) {
+    let mut vertices = Vec::new();
+    let mut indices = Vec::new();
+    for (c, s) in ring() {
+        for z in [0.0, 1.0] {
+            vertices.push(MeshVertex {
+                position: [c, s, z],
+                normal: [c, s, 0.0],
+            });
+        }
+    }
+    let n = SEGMENTS as usize;
+    for i in 0..n {
+        let (a0, a1) = (2 * i, 2 * i + 1);
+        let (b0, b1) = (2 * ((i + 1) % n), 2 * ((i + 1) % n) + 1);
+        indices.extend([a0, b0, b1, a0, b1, a1].map(index));
+    }
+    disc(&mut vertices, &mut indices, 0.0, -1.0);
+    disc(&mut vertices, &mut indices, 1.0, 1.0);
+    (vertices, indices)
+}
+
+/// A closed cone, base radius 1 at z = 0, tip at z = 1.
+fn cone_mesh() -> (Vec<MeshVertex>, Vec<u16>) {
+    let mut vertices = Vec::new();
+    let mut indices = Vec::new();
+    let k = core::f32::consts::FRAC_1_SQRT_2; // slant normal of a 45° cone
+    for (c, s) in ring() {
+        let normal = [c * k, s * k, k];
+        vertices.push(MeshVertex {
+            position: [c, s, 0.0],
+            normal,
+        });
+        vertices.push(MeshVertex {
+            position: [0.0, 0.0, 1.0],
+            normal,
+        });
+    }
+    let n = SEGMENTS as usize;
+    for i in 0..n {
+        let (a, tip, b) = (2 * i, 2 * i + 1, 2 * ((i + 1) % n));
+        indices.extend([a, b, tip].map(index));
+    }
+    disc(&mut vertices, &mut indices, 0.0, -1.0);
+    (vertices, indices)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn instance_maps_the_unit_mesh_onto_the_segment() {
+        let from = Vec3::new(1.0, 2.0, 3.0);
+        let to = Vec3::new(1.0, 2.0, 5.0);
+        let i = instance(from, to, 0.5, [1.0; 4]).expect("non-degenerate");
+        let m = Mat4::from_cols_array_2d(&i.world_from_model);
+        assert!(m.transform_point3(Vec3::ZERO).abs_diff_eq(from, 1e-6));
+        assert!(m.transform_point3(Vec3::Z).abs_diff_eq(to, 1e-6));
+        let rim = m.transform_point3(Vec3::X);
+        assert!(((rim - from).length() - 0.5).abs() < 1e-6);
+        assert!(instance(from, from, 0.5, [1.0; 4]).is_none());
+    }
+
+    #[test]
+    fn meshes_index_within_their_vertices() {
+        for (v, i) in [cylinder_mesh(), cone_mesh()] {
+            assert!(i.iter().all(|&k| usize::from(k) < v.len()));
+            assert_eq!(i.len() % 3, 0);
+        }
+    }
+}

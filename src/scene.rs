@@ -1,0 +1,329 @@
+//! [`Scene`]: what the 3D view shows, built from the model — solids, lines and labels in
+//! world coordinates — with no knowledge of how it is drawn.
+//!
+//! World space is R0, the reference frame: x0 north, y0 east, z0 down (right-handed). One
+//! world unit is the length of the unit field vectors drawn at [`FIELD_SCALE`].
+
+use fluxgate_model::{Body, Field, Fluxgate, Layout, Orientation, Readings, Reference, Vector};
+use glam::{DVec3, Vec3};
+
+use crate::params::Params;
+
+/// Drawn length of the unit vectors G and M.
+pub const FIELD_SCALE: f32 = 1.6;
+/// Radius of the housing.
+pub const HOUSING_RADIUS: f32 = 0.75;
+/// Half the length of the housing.
+pub const HOUSING_HALF_LENGTH: f32 = 2.0;
+
+/// An sRGB colour with straight alpha, components in `[0, 1]`.
+pub type Rgba = [f32; 4];
+
+/// The colours of the scene, named once.
+pub mod palette {
+    use super::Rgba;
+    /// Body axis x_b.
+    pub const X_BODY: Rgba = [0.95, 0.33, 0.30, 1.0];
+    /// Body axis y_b.
+    pub const Y_BODY: Rgba = [0.40, 0.85, 0.35, 1.0];
+    /// Body axis z_b.
+    pub const Z_BODY: Rgba = [0.35, 0.55, 1.0, 1.0];
+    /// Reference axes, dimmer versions of the body colours.
+    pub const X_REF: Rgba = [0.62, 0.36, 0.34, 1.0];
+    /// Reference y0.
+    pub const Y_REF: Rgba = [0.38, 0.58, 0.36, 1.0];
+    /// Reference z0.
+    pub const Z_REF: Rgba = [0.36, 0.45, 0.66, 1.0];
+    /// Gravity.
+    pub const GRAVITY: Rgba = [0.93, 0.93, 0.93, 1.0];
+    /// The geomagnetic field.
+    pub const MAGNETIC: Rgba = [0.92, 0.30, 0.85, 1.0];
+    /// Its horizontal and vertical parts.
+    pub const MAGNETIC_PART: Rgba = [0.75, 0.45, 0.78, 1.0];
+    /// The fluxgate cores, F_x, F_y, F_z.
+    pub const FLUXGATE: [Rgba; 3] = [
+        [1.0, 0.62, 0.15, 1.0],
+        [0.20, 0.85, 0.80, 1.0],
+        [0.98, 0.90, 0.25, 1.0],
+    ];
+    /// Ghost lines: the nominal axes.
+    pub const GHOST: Rgba = [0.75, 0.75, 0.80, 0.9];
+    /// Dashed construction lines.
+    pub const CONSTRUCTION: Rgba = [0.60, 0.60, 0.65, 0.9];
+    /// The housing.
+    pub const HOUSING: Rgba = [0.55, 0.65, 0.80, 0.16];
+    /// Background of the view.
+    pub const BACKGROUND: Rgba = [0.075, 0.085, 0.105, 1.0];
+}
+
+/// A shaded solid: a cylinder or a cone between two points.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Solid {
+    /// Cylinder or cone.
+    pub shape: Shape,
+    /// Centre of the base.
+    pub from: Vec3,
+    /// Centre of the top (or the cone's tip).
+    pub to: Vec3,
+    /// Radius.
+    pub radius: f32,
+    /// Colour; alpha below 1 makes it translucent.
+    pub color: Rgba,
+}
+
+/// The meshes a [`Solid`] can be.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Shape {
+    /// A closed cylinder.
+    Cylinder,
+    /// A closed cone, tip at `to`.
+    Cone,
+}
+
+/// A thin line (one pixel wide), for ghosts and construction lines.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Line {
+    /// One end.
+    pub from: Vec3,
+    /// The other end.
+    pub to: Vec3,
+    /// Colour.
+    pub color: Rgba,
+}
+
+/// A text label anchored at a point of the scene.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Label {
+    /// The anchor.
+    pub at: Vec3,
+    /// The text.
+    pub text: String,
+    /// Colour.
+    pub color: Rgba,
+}
+
+/// Everything the 3D view draws.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Scene {
+    /// Shaded solids.
+    pub solids: Vec<Solid>,
+    /// Thin lines.
+    pub lines: Vec<Line>,
+    /// Labels.
+    pub labels: Vec<Label>,
+    /// The tool axis z_b in world space, for the camera's presets.
+    pub tool_axis: Vec3,
+}
+
+impl Scene {
+    /// The scene for `params`: the housing, the two triads, the three fluxgates (true and
+    /// nominal axes), G, M with its parts H and Z, and M's projection on every fluxgate.
+    #[must_use]
+    pub fn build(params: &Params, readings: &Readings) -> Self {
+        let orientation = params.orientation();
+        let field = params.field();
+        let layout = params.layout();
+        let mut scene = Self::default();
+        let reference_from_body = orientation.body_from_reference().transpose_as_inverse();
+        let to_world = |v: Vector<Body>| world(reference_from_body * v);
+        let [x_b, y_b, z_b] = [
+            to_world(Vector::from_xyz(1.0, 0.0, 0.0)),
+            to_world(Vector::from_xyz(0.0, 1.0, 0.0)),
+            to_world(Vector::from_xyz(0.0, 0.0, 1.0)),
+        ];
+        scene.tool_axis = z_b;
+
+        scene.reference_axes();
+        scene.body_axes(x_b, y_b, z_b);
+        scene.fluxgates(&orientation, &layout, readings, &field);
+        scene.fields(&field);
+
+        // The housing last: it is the only translucent solid.
+        scene.solids.push(Solid {
+            shape: Shape::Cylinder,
+            from: -HOUSING_HALF_LENGTH * z_b,
+            to: HOUSING_HALF_LENGTH * z_b,
+            radius: HOUSING_RADIUS,
+            color: palette::HOUSING,
+        });
+        scene
+    }
+
+    fn arrow(&mut self, from: Vec3, to: Vec3, radius: f32, color: Rgba) {
+        let d = to - from;
+        let length = d.length();
+        if length < 1e-4 {
+            return;
+        }
+        let head = (radius * 5.0).min(length * 0.5);
+        let neck = to - d / length * head;
+        self.solids.push(Solid {
+            shape: Shape::Cylinder,
+            from,
+            to: neck,
+            radius,
+            color,
+        });
+        self.solids.push(Solid {
+            shape: Shape::Cone,
+            from: neck,
+            to,
+            radius: radius * 2.4,
+            color,
+        });
+    }
+
+    fn label(&mut self, at: Vec3, text: &str, color: Rgba) {
+        self.labels.push(Label {
+            at,
+            text: text.to_owned(),
+            color,
+        });
+    }
+
+    fn dashed(&mut self, from: Vec3, to: Vec3, color: Rgba) {
+        const DASH: f32 = 0.08;
+        let length = (to - from).length();
+        let dashes = (length / (2.0 * DASH)).ceil().max(1.0);
+        let n = dashes as usize; // finite, small and positive by construction
+        for i in 0..n {
+            let a = i as f32 / dashes;
+            let b = ((i as f32 + 0.5) / dashes).min(1.0);
+            self.lines.push(Line {
+                from: from.lerp(to, a),
+                to: from.lerp(to, b),
+                color,
+            });
+        }
+    }
+
+    fn reference_axes(&mut self) {
+        let axes = [
+            (Vec3::X, "x0 north", palette::X_REF),
+            (Vec3::Y, "y0 east", palette::Y_REF),
+            (Vec3::Z, "z0 down", palette::Z_REF),
+        ];
+        for (axis, name, color) in axes {
+            self.arrow(Vec3::ZERO, 2.6 * axis, 0.012, color);
+            self.label(2.75 * axis, name, color);
+        }
+    }
+
+    fn body_axes(&mut self, x_b: Vec3, y_b: Vec3, z_b: Vec3) {
+        let axes = [
+            (x_b, 1.3, "x_b", palette::X_BODY),
+            (y_b, 1.3, "y_b", palette::Y_BODY),
+            (z_b, HOUSING_HALF_LENGTH + 0.5, "z_b", palette::Z_BODY),
+        ];
+        for (axis, length, name, color) in axes {
+            self.arrow(Vec3::ZERO, length * axis, 0.02, color);
+            self.label((length + 0.15) * axis, name, color);
+        }
+    }
+
+    fn fluxgates(
+        &mut self,
+        orientation: &Orientation,
+        layout: &Layout,
+        readings: &Readings,
+        field: &Field,
+    ) {
+        const CORE_HALF_LENGTH: f32 = 0.6;
+        let reference_from_body = orientation.body_from_reference().transpose_as_inverse();
+        let m_tip = FIELD_SCALE * world(field.magnetic_in_reference());
+        let f = readings.fluxgates.components();
+        let projections = [f.x, f.y, f.z];
+        let names = ["F_x", "F_y", "F_z"];
+        for (i, which) in Fluxgate::ALL.into_iter().enumerate() {
+            let axis = world(reference_from_body * layout.axis_in_body(which));
+            let nominal = world(reference_from_body * layout.drawn_axis_in_body(which));
+            let color = palette::FLUXGATE[i];
+            // The core, centred in the housing along its true sensitivity axis.
+            self.solids.push(Solid {
+                shape: Shape::Cylinder,
+                from: -CORE_HALF_LENGTH * axis,
+                to: CORE_HALF_LENGTH * axis,
+                radius: 0.055,
+                color: dim(color, 0.7),
+            });
+            // Its nominal axis as a ghost line, across the housing.
+            self.lines.push(Line {
+                from: -1.25 * nominal,
+                to: 1.25 * nominal,
+                color: palette::GHOST,
+            });
+            self.label((CORE_HALF_LENGTH + 0.12) * axis, names[i], color);
+            // M's projection on the axis: the reading, as an arrow along the axis, and the
+            // dropped perpendicular from M's tip.
+            #[allow(clippy::cast_possible_truncation)] // readings are of order 1
+            let foot = FIELD_SCALE * projections[i] as f32 * axis;
+            self.arrow(Vec3::ZERO, foot, 0.03, color);
+            self.dashed(m_tip, foot, palette::CONSTRUCTION);
+        }
+    }
+
+    fn fields(&mut self, field: &Field) {
+        let g = FIELD_SCALE * world(Field::gravity_in_reference());
+        self.arrow(Vec3::ZERO, g, 0.028, palette::GRAVITY);
+        self.label(g * 1.08 + Vec3::new(0.0, 0.12, 0.0), "G", palette::GRAVITY);
+
+        let m = FIELD_SCALE * world(field.magnetic_in_reference());
+        let h = FIELD_SCALE * world(field.horizontal_in_reference());
+        let z = FIELD_SCALE * world(field.vertical_in_reference());
+        self.arrow(Vec3::ZERO, m, 0.035, palette::MAGNETIC);
+        self.label(m * 1.1, "M", palette::MAGNETIC);
+        self.arrow(Vec3::ZERO, h, 0.018, palette::MAGNETIC_PART);
+        self.arrow(Vec3::ZERO, z, 0.018, palette::MAGNETIC_PART);
+        if h.length() > 0.05 {
+            self.label(h * 1.12, "H", palette::MAGNETIC_PART);
+        }
+        if z.length() > 0.05 {
+            self.label(z * 1.12 + Vec3::new(0.0, -0.12, 0.0), "Z", palette::MAGNETIC_PART);
+        }
+        self.dashed(h, m, palette::CONSTRUCTION);
+        self.dashed(z, m, palette::CONSTRUCTION);
+    }
+}
+
+/// A model vector in R0 as a world-space point.
+fn world(v: Vector<Reference>) -> Vec3 {
+    let c: DVec3 = v.components();
+    c.as_vec3()
+}
+
+fn dim(c: Rgba, k: f32) -> Rgba {
+    [c[0] * k, c[1] * k, c[2] * k, c[3]]
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::readout::Readout;
+
+    #[test]
+    fn the_housing_lies_along_the_tool_axis_and_is_last() {
+        let params = Params::default();
+        let readout = Readout::compute(&params);
+        let scene = Scene::build(&params, &readout.readings);
+        let housing = scene.solids.last().expect("the housing");
+        assert!(housing.color[3] < 1.0);
+        let axis = (housing.to - housing.from).normalize();
+        assert!(axis.abs_diff_eq(scene.tool_axis, 1e-6));
+        assert!(scene.solids.iter().rev().skip(1).all(|s| s.color[3] >= 1.0));
+        // θ = 60° from the vertical: z_b's down component is cos θ.
+        assert!((scene.tool_axis.z - 0.5).abs() < 1e-6);
+    }
+
+    #[test]
+    fn every_label_is_finite() {
+        let params = Params {
+            dip: 90.0,
+            theta: 0.0,
+            ..Params::default()
+        };
+        let readout = Readout::compute(&params);
+        let scene = Scene::build(&params, &readout.readings);
+        assert!(scene.labels.iter().all(|l| l.at.is_finite()));
+        assert!(scene.labels.iter().any(|l| l.text == "F_x"));
+    }
+}

@@ -1,0 +1,355 @@
+//! The browser side: starting the app on the page's canvas, the address bar (`#alpha=..&…`)
+//! both ways, and `window.fluxgateLab`, the handle for scripts and teachers.
+
+use eframe::wasm_bindgen::{JsCast as _, JsValue, closure::Closure};
+use eframe::web_sys;
+use fluxgate_model::Method;
+use js_sys::{Array, Object, Reflect};
+
+use crate::app::FluxgateLab;
+use crate::params::{Param, ParamError, Params};
+use crate::readout::Reported;
+
+/// The canvas the app draws on (see `index.html`).
+const CANVAS_ID: &str = "fluxgate_canvas";
+/// The element that says "Loading…" or why the app could not start.
+const STATUS_ID: &str = "fluxgate_status";
+
+/// The app's share of the web glue: the address it last wrote, and frame bookkeeping.
+pub struct AppBridge {
+    ctx: eframe::egui::Context,
+    /// An address that arrived by `hashchange`, to apply at the next frame.
+    pending_hash: Option<String>,
+    /// The parameters the address bar shows; `None` before the first frame.
+    synced: Option<Params>,
+    frames: u64,
+    first_frame_ms: Option<f64>,
+}
+
+impl AppBridge {
+    pub(crate) fn new(ctx: eframe::egui::Context) -> Self {
+        Self {
+            ctx,
+            pending_hash: None,
+            synced: None,
+            frames: 0,
+            first_frame_ms: None,
+        }
+    }
+}
+
+/// `performance.now()`: milliseconds since navigation started.
+pub fn now_ms() -> f64 {
+    web_sys::window()
+        .and_then(|w| w.performance())
+        .map_or(0.0, |p| p.now())
+}
+
+fn location_hash() -> String {
+    web_sys::window()
+        .and_then(|w| w.location().hash().ok())
+        .unwrap_or_default()
+}
+
+fn show_status(text: Option<&str>) {
+    let Some(element) = web_sys::window()
+        .and_then(|w| w.document())
+        .and_then(|d| d.get_element_by_id(STATUS_ID))
+    else {
+        return;
+    };
+    match text {
+        Some(text) => {
+            element.set_text_content(Some(text));
+            let _ = element.set_attribute("class", "error");
+            let _ = element.remove_attribute("hidden");
+        }
+        None => {
+            let _ = element.set_attribute("hidden", "");
+        }
+    }
+}
+
+/// Called at the start of every frame: the first reads the address, later ones apply any
+/// address that changed, and the second records when the first frame was on screen.
+pub(crate) fn before_frame(app: &mut FluxgateLab) {
+    let bridge = &mut app.web;
+    bridge.frames += 1;
+    match bridge.frames {
+        1 => {
+            show_status(None);
+            let hash = location_hash();
+            app.apply_query(&hash);
+            app.web.synced = Some(app.state.params);
+            // Make sure a second frame follows, to time the first.
+            app.web.ctx.request_repaint();
+            return;
+        }
+        2 => bridge.first_frame_ms = Some(now_ms()),
+        _ => {}
+    }
+    if let Some(hash) = bridge.pending_hash.take() {
+        app.apply_query(&hash);
+        app.web.synced = Some(app.state.params);
+    }
+}
+
+/// Called at the end of every frame: writes the parameters into the address when they
+/// changed (`replaceState`, so no `hashchange` and no history entry per slider step).
+pub(crate) fn after_frame(app: &mut FluxgateLab) {
+    if app.web.synced == Some(app.state.params) {
+        return;
+    }
+    app.web.synced = Some(app.state.params);
+    let url = format!("#{}", app.state.params.to_query());
+    if let Some(history) = web_sys::window().and_then(|w| w.history().ok()) {
+        let _ = history.replace_state_with_url(&JsValue::NULL, "", Some(&url));
+    }
+}
+
+/// Starts the app on the page's canvas; installs `window.fluxgateLab` once it runs.
+pub fn start() {
+    // Warnings and errors to the console; the end-to-end tests fail on console errors.
+    let _ = eframe::WebLogger::init(log::LevelFilter::Warn);
+    let runner = eframe::WebRunner::new();
+    wasm_bindgen_futures::spawn_local(async move {
+        let Some(canvas) = web_sys::window()
+            .and_then(|w| w.document())
+            .and_then(|d| d.get_element_by_id(CANVAS_ID))
+            .and_then(|e| e.dyn_into::<web_sys::HtmlCanvasElement>().ok())
+        else {
+            show_status(Some("Fluxgate Lab could not start: the page has no canvas."));
+            return;
+        };
+        let result = runner
+            .start(
+                canvas,
+                eframe::WebOptions::default(),
+                Box::new(|cc| Ok(Box::new(FluxgateLab::new(cc)))),
+            )
+            .await;
+        match result {
+            Ok(()) => {
+                if let Err(e) = install(&runner) {
+                    log::error!("window.fluxgateLab could not be installed: {e:?}");
+                }
+            }
+            Err(e) => {
+                let why = e
+                    .as_string()
+                    .or_else(|| {
+                        e.dyn_ref::<js_sys::Error>()
+                            .map(|e| String::from(e.message()))
+                    })
+                    .unwrap_or_else(|| format!("{e:?}"));
+                show_status(Some(&format!(
+                    "Fluxgate Lab could not start in this browser: {why}. It needs WebGPU or \
+                     WebGL2 — try a current Chrome, Edge, Firefox or Safari, with hardware \
+                     acceleration turned on."
+                )));
+            }
+        }
+    });
+}
+
+fn set(target: &Object, key: &str, value: &JsValue) {
+    let _ = Reflect::set(target, &JsValue::from_str(key), value);
+}
+
+fn number_or_null(v: Option<f64>) -> JsValue {
+    v.filter(|v| v.is_finite())
+        .map_or(JsValue::NULL, JsValue::from_f64)
+}
+
+/// `fluxgateLab.state()`: parameters, readings, and every method's recovered angles.
+fn state_object(app: &mut FluxgateLab) -> Object {
+    let out = Object::new();
+    let params = Object::new();
+    for p in Param::ALL {
+        set(&params, p.key(), &JsValue::from_f64(app.state.params.get(p)));
+    }
+    set(&out, "params", &params);
+
+    let readout = app.readout().clone();
+    let readings = Object::new();
+    let [gx, gy, gz, fx, fy, fz] = readout.readings.to_array();
+    for (k, v) in [
+        ("gx", gx),
+        ("gy", gy),
+        ("gz", gz),
+        ("Fx", fx),
+        ("Fy", fy),
+        ("Fz", fz),
+    ] {
+        set(&readings, k, &JsValue::from_f64(v));
+    }
+    set(&out, "readings", &readings);
+
+    let solutions = Object::new();
+    for method in Method::ALL {
+        let Some(s) = readout.solution(method) else {
+            continue;
+        };
+        let o = Object::new();
+        let errors = Object::new();
+        for which in Reported::ALL {
+            set(&o, which.key(), &number_or_null(s.degrees(which)));
+            set(
+                &errors,
+                which.key(),
+                &number_or_null(readout.error_degrees(s, which)),
+            );
+        }
+        set(
+            &o,
+            "error",
+            &s.problem
+                .as_deref()
+                .map_or(JsValue::NULL, JsValue::from_str),
+        );
+        set(&o, "error_deg", &errors);
+        set(&solutions, method.name(), &o);
+    }
+    set(&out, "solutions", &solutions);
+
+    let notices = Array::new();
+    for n in &app.notices {
+        for e in &n.errors {
+            notices.push(&JsValue::from_str(&format!("{}: {e}", n.source)));
+        }
+    }
+    set(&out, "messages", &notices);
+    set(&out, "backend", &JsValue::from_str(&app.backend));
+    out
+}
+
+/// `fluxgateLab.set({...})`: applies every good key exactly; returns the problems.
+fn set_params(app: &mut FluxgateLab, values: &JsValue) -> Array {
+    let mut errors = Vec::new();
+    let entries = Object::entries(&Object::from(values.clone()));
+    for entry in entries.iter() {
+        let pair = Array::from(&entry);
+        let key = pair.get(0).as_string().unwrap_or_default();
+        let value = pair.get(1);
+        let Some(param) = Param::from_key(&key) else {
+            errors.push(ParamError::UnknownKey(key));
+            continue;
+        };
+        let number = value
+            .as_f64()
+            .or_else(|| value.as_string().and_then(|s| s.trim().parse().ok()));
+        let result = match number {
+            Some(v) => app.state.params.set(param, v),
+            None => Err(ParamError::NotANumber {
+                param,
+                value: value.as_string().unwrap_or_else(|| format!("{value:?}")),
+            }),
+        };
+        if let Err(e) = result {
+            errors.push(e);
+        }
+    }
+    let out = errors
+        .iter()
+        .map(|e| JsValue::from_str(&e.to_string()))
+        .collect::<Array>();
+    app.set_notice("set() call", errors);
+    app.web.ctx.request_repaint();
+    out
+}
+
+fn frame_times(app: &FluxgateLab) -> Array {
+    app.frame_times()
+        .samples()
+        .iter()
+        .map(|&ms| JsValue::from_f64(ms))
+        .collect()
+}
+
+fn slider_rect(app: &FluxgateLab, key: &str) -> JsValue {
+    let Some((_, rect)) = app
+        .slider_rects
+        .iter()
+        .find(|(p, _)| p.key() == key)
+    else {
+        return JsValue::NULL;
+    };
+    let o = Object::new();
+    for (k, v) in [
+        ("x", rect.left()),
+        ("y", rect.top()),
+        ("width", rect.width()),
+        ("height", rect.height()),
+    ] {
+        set(&o, k, &JsValue::from_f64(f64::from(v)));
+    }
+    o.into()
+}
+
+/// Adds a function `name` to `target`, calling `f` with the app (or returning `null` when
+/// the app is unavailable, e.g. after a panic).
+fn method<F>(runner: &eframe::WebRunner, target: &Object, name: &str, f: F)
+where
+    F: Fn(&mut FluxgateLab, JsValue) -> JsValue + 'static,
+{
+    let runner = runner.clone();
+    let closure = Closure::<dyn Fn(JsValue) -> JsValue>::new(move |arg: JsValue| {
+        runner
+            .app_mut::<FluxgateLab>()
+            .map_or(JsValue::NULL, |mut app| f(&mut app, arg))
+    });
+    set(target, name, closure.as_ref());
+    closure.forget(); // lives as long as the page
+}
+
+fn install(runner: &eframe::WebRunner) -> Result<(), JsValue> {
+    let window = web_sys::window().ok_or("no window")?;
+    let handle = Object::new();
+    method(runner, &handle, "state", |app, _| state_object(app).into());
+    method(runner, &handle, "set", |app, values| {
+        set_params(app, &values).into()
+    });
+    method(runner, &handle, "firstFrameMs", |app, _| {
+        number_or_null(app.web.first_frame_ms)
+    });
+    method(runner, &handle, "frameTimes", |app, _| frame_times(app).into());
+    method(runner, &handle, "clearFrameTimes", |app, _| {
+        app.clear_frame_times();
+        JsValue::UNDEFINED
+    });
+    method(runner, &handle, "sliderRect", |app, key| {
+        slider_rect(app, &key.as_string().unwrap_or_default())
+    });
+    method(runner, &handle, "backend", |app, _| {
+        JsValue::from_str(&app.backend)
+    });
+    {
+        let runner = runner.clone();
+        let closure = Closure::<dyn Fn() -> bool>::new(move || runner.has_panicked());
+        set(&handle, "hasPanicked", closure.as_ref());
+        closure.forget();
+    }
+    {
+        let runner = runner.clone();
+        let closure = Closure::<dyn Fn() -> JsValue>::new(move || {
+            runner
+                .panic_summary()
+                .map_or(JsValue::NULL, |s| JsValue::from_str(&s.message()))
+        });
+        set(&handle, "panicMessage", closure.as_ref());
+        closure.forget();
+    }
+    set(&window, "fluxgateLab", &handle);
+
+    // The address bar: a changed hash is applied at the next frame.
+    let runner = runner.clone();
+    let on_hashchange = Closure::<dyn Fn()>::new(move || {
+        if let Some(mut app) = runner.app_mut::<FluxgateLab>() {
+            app.web.pending_hash = Some(location_hash());
+            app.web.ctx.request_repaint();
+        }
+    });
+    window.add_event_listener_with_callback("hashchange", on_hashchange.as_ref().unchecked_ref())?;
+    on_hashchange.forget();
+    Ok(())
+}
