@@ -44,6 +44,10 @@ pub struct FluxgateLab {
     readout_of: Params,
     has_renderer: bool,
     frame_times_ms: FrameTimes,
+    /// Per frame: controls, readouts and 3D view, milliseconds (the last [`FrameTimes::KEEP`]).
+    pub frame_parts_ms: Vec<[f64; 3]>,
+    /// `now_ms()` when the app was created (GPU set up, before the first frame).
+    pub created_ms: f64,
     #[cfg(target_arch = "wasm32")]
     pub(crate) web: crate::web::AppBridge,
 }
@@ -55,7 +59,8 @@ pub struct FrameTimes {
 }
 
 impl FrameTimes {
-    const KEEP: usize = 600;
+    /// How many samples are kept.
+    pub const KEEP: usize = 600;
 
     fn push(&mut self, ms: f64) {
         if self.samples.len() == Self::KEEP {
@@ -103,6 +108,8 @@ impl FluxgateLab {
         } else {
             false
         };
+        // Dark, whatever the system prefers: the panels then match the 3D view.
+        cc.egui_ctx.set_theme(egui::Theme::Dark);
         cc.egui_ctx.all_styles_mut(|style| {
             style.spacing.slider_width = 150.0;
         });
@@ -116,6 +123,8 @@ impl FluxgateLab {
             backend,
             has_renderer,
             frame_times_ms: FrameTimes::default(),
+            frame_parts_ms: Vec::new(),
+            created_ms: now_ms(),
             #[cfg(target_arch = "wasm32")]
             web: crate::web::AppBridge::new(cc.egui_ctx.clone()),
         }
@@ -139,6 +148,7 @@ impl FluxgateLab {
     /// Forgets the recorded frame times.
     pub fn clear_frame_times(&mut self) {
         self.frame_times_ms.clear();
+        self.frame_parts_ms.clear();
     }
 
     /// Applies an address (`#alpha=..&…`), recording any problems as a notice.
@@ -532,8 +542,9 @@ pub fn backend_name(backend: eframe::wgpu::Backend) -> &'static str {
     }
 }
 
-/// The current time in milliseconds, from an arbitrary origin.
-fn now_ms() -> f64 {
+/// The current time in milliseconds, from an arbitrary origin (on the web: since navigation).
+#[must_use]
+pub fn now_ms() -> f64 {
     #[cfg(target_arch = "wasm32")]
     {
         crate::web::now_ms()
@@ -556,23 +567,32 @@ impl eframe::App for FluxgateLab {
         #[cfg(target_arch = "wasm32")]
         crate::web::before_frame(self);
 
+        let t0 = now_ms();
         egui::Panel::left("controls")
             .resizable(true)
             .default_size(330.0)
             .show(ui, |ui| {
                 egui::ScrollArea::vertical().show(ui, |ui| self.controls(ui));
             });
+        let t1 = now_ms();
         egui::Panel::right("readouts")
             .resizable(true)
             .default_size(430.0)
             .show(ui, |ui| {
                 egui::ScrollArea::vertical().show(ui, |ui| self.readouts(ui));
             });
+        let t2 = now_ms();
         egui::CentralPanel::default().show(ui, |ui| self.view(ui));
+        let t3 = now_ms();
 
         #[cfg(target_arch = "wasm32")]
         crate::web::after_frame(self);
-        self.frame_times_ms.push(now_ms() - start);
+        let end = now_ms();
+        self.frame_times_ms.push(end - start);
+        if self.frame_parts_ms.len() == FrameTimes::KEEP {
+            self.frame_parts_ms.remove(0);
+        }
+        self.frame_parts_ms.push([t1 - t0, t2 - t1, t3 - t2]);
     }
 
     #[cfg(target_arch = "wasm32")]

@@ -23,12 +23,13 @@ pub struct OrbitCamera {
 }
 
 impl Default for OrbitCamera {
-    /// From the south-west, a little above: the three reference axes all visible.
+    /// From the north-west, a little above: the three reference axes all visible, and the
+    /// default tool (heading north-east, down) seen from its side.
     fn default() -> Self {
         Self {
-            yaw: 215.0_f32.to_radians(),
-            pitch: 28.0_f32.to_radians(),
-            distance: 9.0,
+            yaw: 300.0_f32.to_radians(),
+            pitch: 25.0_f32.to_radians(),
+            distance: 11.0,
         }
     }
 }

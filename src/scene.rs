@@ -50,6 +50,8 @@ pub mod palette {
     pub const GHOST: Rgba = [0.75, 0.75, 0.80, 0.9];
     /// Dashed construction lines.
     pub const CONSTRUCTION: Rgba = [0.60, 0.60, 0.65, 0.9];
+    /// The horizontal plane's ring.
+    pub const HORIZON: Rgba = [0.35, 0.38, 0.45, 1.0];
     /// The housing.
     pub const HOUSING: Rgba = [0.55, 0.65, 0.80, 0.16];
     /// Background of the view.
@@ -185,6 +187,7 @@ impl Scene {
         const DASH: f32 = 0.08;
         let length = (to - from).length();
         let dashes = (length / (2.0 * DASH)).ceil().max(1.0);
+        #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)]
         let n = dashes as usize; // finite, small and positive by construction
         for i in 0..n {
             let a = i as f32 / dashes;
@@ -206,6 +209,19 @@ impl Scene {
         for (axis, name, color) in axes {
             self.arrow(Vec3::ZERO, 2.6 * axis, 0.012, color);
             self.label(2.75 * axis, name, color);
+        }
+        // The horizontal plane, as a ring through the ends of x0 and y0.
+        const RING: usize = 72;
+        let point = |i: usize| {
+            let a = i as f32 / RING as f32 * core::f32::consts::TAU;
+            2.6 * Vec3::new(a.cos(), a.sin(), 0.0)
+        };
+        for i in 0..RING {
+            self.lines.push(Line {
+                from: point(i),
+                to: point(i + 1),
+                color: palette::HORIZON,
+            });
         }
     }
 

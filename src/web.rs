@@ -23,6 +23,7 @@ pub struct AppBridge {
     /// The parameters the address bar shows; `None` before the first frame.
     synced: Option<Params>,
     frames: u64,
+    first_ui_ms: Option<f64>,
     first_frame_ms: Option<f64>,
 }
 
@@ -33,6 +34,7 @@ impl AppBridge {
             pending_hash: None,
             synced: None,
             frames: 0,
+            first_ui_ms: None,
             first_frame_ms: None,
         }
     }
@@ -77,6 +79,7 @@ pub(crate) fn before_frame(app: &mut FluxgateLab) {
     bridge.frames += 1;
     match bridge.frames {
         1 => {
+            bridge.first_ui_ms = Some(now_ms());
             show_status(None);
             let hash = location_hash();
             app.apply_query(&hash);
@@ -313,6 +316,20 @@ fn install(runner: &eframe::WebRunner) -> Result<(), JsValue> {
         number_or_null(app.web.first_frame_ms)
     });
     method(runner, &handle, "frameTimes", |app, _| frame_times(app).into());
+    method(runner, &handle, "frameParts", |app, _| {
+        app.frame_parts_ms
+            .iter()
+            .map(|parts| parts.iter().map(|&ms| JsValue::from_f64(ms)).collect::<Array>())
+            .collect::<Array>()
+            .into()
+    });
+    method(runner, &handle, "timings", |app, _| {
+        let o = Object::new();
+        set(&o, "created", &JsValue::from_f64(app.created_ms));
+        set(&o, "firstUi", &number_or_null(app.web.first_ui_ms));
+        set(&o, "firstFrame", &number_or_null(app.web.first_frame_ms));
+        o.into()
+    });
     method(runner, &handle, "clearFrameTimes", |app, _| {
         app.clear_frame_times();
         JsValue::UNDEFINED

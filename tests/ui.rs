@@ -1,7 +1,8 @@
 //! Native UI tests: the whole app under egui_kittest, rendered by wgpu (Mesa lavapipe here),
 //! widgets found by their accessibility role and label.
 
-use egui_kittest::kittest::{NodeT as _, Queryable as _, Role};
+use eframe::egui::accesskit::Role;
+use egui_kittest::kittest::{NodeT as _, Queryable as _};
 use egui_kittest::{Harness, SnapshotOptions};
 use fluxgate_lab::{FluxgateLab, Param, Params};
 
@@ -18,7 +19,8 @@ fn harness() -> Harness<'static, FluxgateLab> {
 fn every_angle_has_a_slider() {
     let harness = harness();
     for param in Param::ALL {
-        let slider = harness.get_by_role_and_label(Role::Slider, &param.label());
+        let label = param.label();
+        let slider = harness.get_by_role_and_label(Role::Slider, &label);
         let shown: f64 = slider
             .accesskit_node()
             .numeric_value()
@@ -66,13 +68,9 @@ fn a_degenerate_layout_explains_itself() {
     }
     harness.run();
     let message = harness.get_by_label_contains("exact: degenerate layout");
-    assert!(
-        message
-            .accesskit_node()
-            .label()
-            .is_some_and(|l| l.contains("F_x and F_z")),
-        "names the parallel axes"
-    );
+    let node = message.accesskit_node();
+    let text = node.label().or_else(|| node.value()).unwrap_or_default();
+    assert!(text.contains("F_x and F_z"), "names the parallel axes: {text}");
     assert!(harness.query_by_label_contains("NaN").is_none());
 }
 
@@ -114,6 +112,6 @@ fn the_3d_view_renders() {
     assert!(colours.len() > 30, "only {} colours in the view", colours.len());
     harness.snapshot_options(
         "fluxgate_lab",
-        &SnapshotOptions::new().threshold(2.0).failed_pixel_count_threshold(2000),
+        &SnapshotOptions::new().threshold(2.0).max_failed_pixels(2000),
     );
 }

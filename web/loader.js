@@ -10,8 +10,11 @@ if (typeof WebAssembly !== 'object') {
 } else {
   try {
     // `./run.sh` writes fluxgate_lab.js and fluxgate_lab_bg.wasm next to this page.
+    performance.mark('fluxgate:loader');
     const glue = await import('./fluxgate_lab.js');
+    performance.mark('fluxgate:glue');
     await glue.default();
+    performance.mark('fluxgate:wasm-started');
   } catch (e) {
     fail('Fluxgate Lab could not be loaded: ' + e + '. Build it with ./run.sh and open the URL it prints.');
   }
