@@ -62,9 +62,15 @@ pub fn first_line<R: Read>(record: &ByteRecord, reader: &csv::Reader<Tally<R>>) 
     let end = reader.position();
     let tally = reader.get_ref();
     let ended_at_eof = end.byte() == tally.bytes && tally.last != Some(b'\n');
-    // A record is about a hundred bytes: counting them plainly is not worth a dependency.
+    let fields = record.as_slice();
+    // `contains` is a memchr: the usual record, without a line break, costs next to nothing.
+    // The rare one is a hundred bytes or so: counting them plainly is not worth a dependency.
     #[allow(clippy::naive_bytecount)]
-    let inside = record.as_slice().iter().filter(|&&b| b == b'\n').count() as u64;
+    let inside = if fields.contains(&b'\n') {
+        fields.iter().filter(|&&b| b == b'\n').count() as u64
+    } else {
+        0
+    };
     end.line() - inside - u64::from(!ended_at_eof)
 }
 
