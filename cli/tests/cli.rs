@@ -509,8 +509,9 @@ fn vertical_row_keeps_theta_dip_and_toolface() {
 
 #[test]
 fn due_north_prints_zero_not_negative_zero() {
-    // Horizontal, pointing north, no roll, orthogonal sensor: east comes out as −0.0, and the
-    // model's α is then −0.0 (`full_turn_degrees` keeps the sign of zero). Printed "0.0".
+    // Horizontal, pointing north, no roll, orthogonal sensor: east comes out as −0.0, so α is
+    // atan2(−0.0, north) = −0.0 before wrapping (the model's wrap now drops the sign; the CLI
+    // prints any −0.0, readings included, as "0.0" too).
     let layout = layout_file("orthogonal", "{}").display().to_string();
     let output = run(
         &["solve", "--layout", &layout, "--method", "exact"],
