@@ -91,7 +91,7 @@ impl FluxgateLab {
     /// The app showing `state`.
     #[must_use]
     pub fn with_state(cc: &eframe::CreationContext<'_>, state: UiState) -> Self {
-        let mut backend = String::from("none");
+        let mut backend = "none";
         let has_renderer = if let Some(render_state) = &cc.wgpu_render_state {
             let renderer = SceneRenderer::new(
                 &render_state.adapter,
@@ -103,7 +103,7 @@ impl FluxgateLab {
                 .write()
                 .callback_resources
                 .insert(renderer);
-            backend = backend_name(render_state.adapter.get_info().backend).to_owned();
+            backend = backend_name(render_state.adapter.get_info().backend);
             true
         } else {
             false
@@ -120,7 +120,7 @@ impl FluxgateLab {
             state,
             notices: Vec::new(),
             slider_rects: Vec::new(),
-            backend,
+            backend: backend.to_owned(),
             has_renderer,
             frame_times_ms: FrameTimes::default(),
             frame_parts_ms: Vec::new(),
@@ -186,8 +186,7 @@ impl FluxgateLab {
                         ui.label(RichText::new(format!("• {e}")).color(Color32::WHITE));
                     }
                     ui.label(
-                        RichText::new("Every other value was applied.")
-                            .color(Color32::LIGHT_GRAY),
+                        RichText::new("Every other value was applied.").color(Color32::LIGHT_GRAY),
                     );
                 });
         }
@@ -222,14 +221,17 @@ impl FluxgateLab {
         }
         self.state.params.wrap_directions();
         ui.add_space(8.0);
-        ui.collapsing("Misprints in the paper (the app uses the corrections)", |ui| {
-            for e in &printed::ERRATA {
-                ui.label(RichText::new(e.place).strong());
-                ui.label(format!("printed: {}", e.printed));
-                ui.label(format!("correct: {}", e.corrected));
-                ui.add_space(4.0);
-            }
-        });
+        ui.collapsing(
+            "Misprints in the paper (the app uses the corrections)",
+            |ui| {
+                for e in &printed::ERRATA {
+                    ui.label(RichText::new(e.place).strong());
+                    ui.label(format!("printed: {}", e.printed));
+                    ui.label(format!("correct: {}", e.corrected));
+                    ui.add_space(4.0);
+                }
+            },
+        );
         ui.add_space(4.0);
         ui.label(
             RichText::new(format!("Renderer: {}", self.backend))
@@ -266,8 +268,7 @@ impl FluxgateLab {
             }
             ui.end_row();
             for s in &readout.solutions {
-                ui.label(s.method.name())
-                    .on_hover_text(s.method.summary());
+                ui.label(s.method.name()).on_hover_text(s.method.summary());
                 match &s.field_in_body {
                     Ok(m) => {
                         let m = m.components();
@@ -284,35 +285,35 @@ impl FluxgateLab {
         });
         ui.add_space(6.0);
         ui.strong("Angles recovered, and their error against the truth");
-        egui::Grid::new("angles").striped(true).min_col_width(52.0).show(ui, |ui| {
-            ui.label("");
-            for which in Reported::ALL {
-                ui.label(RichText::new(which.symbol()).strong())
-                    .on_hover_text(which.plain_name());
-            }
-            ui.end_row();
-            ui.label(RichText::new("true").weak());
-            for which in Reported::ALL {
-                let t = readout.truth(which);
-                let deg = if matches!(which, Reported::Zenith | Reported::Dip) {
-                    t.degrees()
-                } else {
-                    t.full_turn_degrees()
-                };
-                ui.monospace(format!("{}°", fixed(deg, 3)));
-            }
-            ui.end_row();
-            for s in &readout.solutions {
-                solution_rows(ui, &readout, s);
-            }
-        });
+        egui::Grid::new("angles")
+            .striped(true)
+            .min_col_width(52.0)
+            .show(ui, |ui| {
+                ui.label("");
+                for which in Reported::ALL {
+                    ui.label(RichText::new(which.symbol()).strong())
+                        .on_hover_text(which.plain_name());
+                }
+                ui.end_row();
+                ui.label(RichText::new("true").weak());
+                for which in Reported::ALL {
+                    let t = readout.truth(which);
+                    let deg = if matches!(which, Reported::Zenith | Reported::Dip) {
+                        t.degrees()
+                    } else {
+                        t.full_turn_degrees()
+                    };
+                    ui.monospace(format!("{}°", fixed(deg, 3)));
+                }
+                ui.end_row();
+                for s in &readout.solutions {
+                    solution_rows(ui, &readout, s);
+                }
+            });
         ui.add_space(6.0);
         for s in &readout.solutions {
             if let Some(problem) = &s.problem {
-                ui.label(
-                    RichText::new(format!("{}: {problem}", s.method.name()))
-                        .color(WARN),
-                );
+                ui.label(RichText::new(format!("{}: {problem}", s.method.name())).color(WARN));
             }
         }
         ui.add_space(6.0);
@@ -333,42 +334,7 @@ impl FluxgateLab {
             Scene::build(&params, &readings)
         };
         let camera = &mut self.state.camera;
-        ui.horizontal(|ui| {
-            ui.label("View:");
-            if ui
-                .button("Along z_b")
-                .on_hover_text("Look down the tool's axis")
-                .clicked()
-            {
-                camera.view_along(scene.tool_axis);
-            }
-            if ui
-                .button("Side")
-                .on_hover_text("Look at the tool from the side, horizontally")
-                .clicked()
-            {
-                camera.view_side(scene.tool_axis);
-            }
-            if ui
-                .button("Above")
-                .on_hover_text("Look straight down")
-                .clicked()
-            {
-                camera.view_above();
-            }
-            if ui
-                .button("Reset")
-                .on_hover_text("The default view (or double-click the view)")
-                .clicked()
-            {
-                *camera = OrbitCamera::default();
-            }
-            ui.label(
-                RichText::new("drag: rotate · wheel/pinch: zoom · double-click: reset")
-                    .small()
-                    .weak(),
-            );
-        });
+        view_buttons(ui, camera, scene.tool_axis);
         let (rect, response) = ui.allocate_exact_size(ui.available_size(), Sense::click_and_drag());
         if response.dragged() {
             let d = response.drag_delta();
@@ -413,7 +379,10 @@ impl FluxgateLab {
                 rect.left() + (ndc.x + 1.0) * 0.5 * rect.width(),
                 rect.top() + (1.0 - ndc.y) * 0.5 * rect.height(),
             );
-            let [r, g, b, _] = label.color.map(|c| (c.clamp(0.0, 1.0) * 255.0).round() as u8);
+            #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)] // in [0, 255]
+            let [r, g, b, _] = label
+                .color
+                .map(|c| (c.clamp(0.0, 1.0) * 255.0).round() as u8);
             let font = egui::FontId::proportional(15.0);
             painter.text(
                 at + egui::vec2(1.0, 1.0),
@@ -431,6 +400,46 @@ impl FluxgateLab {
             );
         }
     }
+}
+
+/// The row of camera presets above the 3D view.
+fn view_buttons(ui: &mut egui::Ui, camera: &mut OrbitCamera, tool_axis: glam::Vec3) {
+    ui.horizontal(|ui| {
+        ui.label("View:");
+        if ui
+            .button("Along z_b")
+            .on_hover_text("Look down the tool's axis")
+            .clicked()
+        {
+            camera.view_along(tool_axis);
+        }
+        if ui
+            .button("Side")
+            .on_hover_text("Look at the tool from the side, horizontally")
+            .clicked()
+        {
+            camera.view_side(tool_axis);
+        }
+        if ui
+            .button("Above")
+            .on_hover_text("Look straight down")
+            .clicked()
+        {
+            camera.view_above();
+        }
+        if ui
+            .button("Reset")
+            .on_hover_text("The default view (or double-click the view)")
+            .clicked()
+        {
+            *camera = OrbitCamera::default();
+        }
+        ui.label(
+            RichText::new("drag: rotate · wheel/pinch: zoom · double-click: reset")
+                .small()
+                .weak(),
+        );
+    });
 }
 
 const GOOD: Color32 = Color32::from_rgb(110, 210, 110);
@@ -485,7 +494,10 @@ pub fn fixed(v: f64, decimals: usize) -> String {
     if v.is_finite() {
         // Avoid "-0.000".
         let s = format!("{v:.decimals$}");
-        if s.trim_start_matches('-').chars().all(|c| c == '0' || c == '.') {
+        if s.trim_start_matches('-')
+            .chars()
+            .all(|c| c == '0' || c == '.')
+        {
             s.trim_start_matches('-').to_owned()
         } else {
             s
@@ -497,7 +509,7 @@ pub fn fixed(v: f64, decimals: usize) -> String {
 
 fn number(v: f64) -> String {
     if v.is_finite() {
-        format!("{:>+.6}", v)
+        format!("{v:>+.6}")
     } else {
         "—".to_owned()
     }
@@ -538,7 +550,7 @@ pub fn backend_name(backend: eframe::wgpu::Backend) -> &'static str {
         Backend::Vulkan => "Vulkan",
         Backend::Metal => "Metal",
         Backend::Dx12 => "DirectX 12",
-        _ => "other",
+        Backend::Noop => "none",
     }
 }
 

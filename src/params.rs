@@ -498,6 +498,7 @@ impl Params {
 }
 
 #[cfg(test)]
+#[allow(clippy::float_cmp)] // values must come back exactly, not approximately
 mod tests {
     use super::*;
 

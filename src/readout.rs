@@ -195,6 +195,7 @@ impl Readout {
 }
 
 #[cfg(test)]
+#[allow(clippy::float_cmp)] // values must come back exactly, not approximately
 mod tests {
     use super::*;
 
@@ -217,7 +218,12 @@ mod tests {
         let exact = vertical.solution(Method::Exact).expect("computed");
         assert!(exact.degrees(Reported::Azimuth).is_none());
         assert!(exact.degrees(Reported::ToolfaceMag).is_some());
-        assert!(exact.problem.as_deref().is_some_and(|p| p.contains("vertical")));
+        assert!(
+            exact
+                .problem
+                .as_deref()
+                .is_some_and(|p| p.contains("vertical"))
+        );
 
         let degenerate = Readout::compute(&Params {
             beta1: 90.0,
@@ -229,6 +235,11 @@ mod tests {
         });
         let exact = degenerate.solution(Method::Exact).expect("computed");
         assert!(exact.field_in_body.is_err());
-        assert!(exact.problem.as_deref().is_some_and(|p| p.contains("degenerate")));
+        assert!(
+            exact
+                .problem
+                .as_deref()
+                .is_some_and(|p| p.contains("degenerate"))
+        );
     }
 }

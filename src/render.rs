@@ -197,6 +197,7 @@ pub struct SceneRenderer {
 impl SceneRenderer {
     /// Creates the pipelines for drawing into a framebuffer of `target_format`.
     #[must_use]
+    #[allow(clippy::too_many_lines)] // one wgpu descriptor after another; read top to bottom
     pub fn new(
         adapter: &wgpu::Adapter,
         device: &wgpu::Device,
@@ -478,7 +479,12 @@ impl SceneRenderer {
                 attachment,
             )
         });
-        let depth = texture("fluxgate depth", DEPTH_FORMAT, self.sample_count, attachment);
+        let depth = texture(
+            "fluxgate depth",
+            DEPTH_FORMAT,
+            self.sample_count,
+            attachment,
+        );
         let blit_bind_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
             label: Some("fluxgate blit"),
             layout: &self.blit_layout,
@@ -515,7 +521,8 @@ impl SceneRenderer {
         let size = size_px.map(|s| s.clamp(1, max_side));
         self.ensure_target(device, size);
 
-        let light = (frame.eye.normalize_or_zero() + Vec3::new(0.3, -0.4, -0.8)).normalize_or_zero();
+        let light =
+            (frame.eye.normalize_or_zero() + Vec3::new(0.3, -0.4, -0.8)).normalize_or_zero();
         let uniforms = Uniforms {
             clip_from_world: frame.clip_from_world.to_cols_array_2d(),
             light: light.extend(0.0).to_array(),
@@ -528,7 +535,12 @@ impl SceneRenderer {
             .flatten()
             .copied()
             .collect();
-        grow(device, &mut self.instances, "fluxgate instances", bytemuck::cast_slice(&all));
+        grow(
+            device,
+            &mut self.instances,
+            "fluxgate instances",
+            bytemuck::cast_slice(&all),
+        );
         queue.write_buffer(&self.instances, 0, bytemuck::cast_slice(&all));
         grow(
             device,
@@ -632,7 +644,11 @@ fn grow(device: &wgpu::Device, buffer: &mut wgpu::Buffer, label: &str, data: &[u
     }
 }
 
-fn upload_mesh(device: &wgpu::Device, label: &str, (vertices, indices): &(Vec<MeshVertex>, Vec<u16>)) -> Mesh {
+fn upload_mesh(
+    device: &wgpu::Device,
+    label: &str,
+    (vertices, indices): &(Vec<MeshVertex>, Vec<u16>),
+) -> Mesh {
     Mesh {
         vertices: device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
             label: Some(label),
@@ -735,6 +751,7 @@ fn cone_mesh() -> (Vec<MeshVertex>, Vec<u16>) {
 }
 
 #[cfg(test)]
+#[allow(clippy::float_cmp)] // values must come back exactly, not approximately
 mod tests {
     use super::*;
 

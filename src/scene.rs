@@ -201,6 +201,7 @@ impl Scene {
     }
 
     fn reference_axes(&mut self) {
+        const RING: usize = 72;
         let axes = [
             (Vec3::X, "x0 north", palette::X_REF),
             (Vec3::Y, "y0 east", palette::Y_REF),
@@ -211,7 +212,6 @@ impl Scene {
             self.label(2.75 * axis, name, color);
         }
         // The horizontal plane, as a ring through the ends of x0 and y0.
-        const RING: usize = 72;
         let point = |i: usize| {
             let a = i as f32 / RING as f32 * core::f32::consts::TAU;
             2.6 * Vec3::new(a.cos(), a.sin(), 0.0)
@@ -294,7 +294,11 @@ impl Scene {
             self.label(h * 1.12, "H", palette::MAGNETIC_PART);
         }
         if z.length() > 0.05 {
-            self.label(z * 1.12 + Vec3::new(0.0, -0.12, 0.0), "Z", palette::MAGNETIC_PART);
+            self.label(
+                z * 1.12 + Vec3::new(0.0, -0.12, 0.0),
+                "Z",
+                palette::MAGNETIC_PART,
+            );
         }
         self.dashed(h, m, palette::CONSTRUCTION);
         self.dashed(z, m, palette::CONSTRUCTION);
@@ -312,6 +316,7 @@ fn dim(c: Rgba, k: f32) -> Rgba {
 }
 
 #[cfg(test)]
+#[allow(clippy::float_cmp)] // values must come back exactly, not approximately
 mod tests {
     use super::*;
     use crate::readout::Readout;

@@ -41,6 +41,7 @@ impl AppBridge {
 }
 
 /// `performance.now()`: milliseconds since navigation started.
+#[must_use]
 pub fn now_ms() -> f64 {
     web_sys::window()
         .and_then(|w| w.performance())
@@ -121,7 +122,9 @@ pub fn start() {
             .and_then(|d| d.get_element_by_id(CANVAS_ID))
             .and_then(|e| e.dyn_into::<web_sys::HtmlCanvasElement>().ok())
         else {
-            show_status(Some("Fluxgate Lab could not start: the page has no canvas."));
+            show_status(Some(
+                "Fluxgate Lab could not start: the page has no canvas.",
+            ));
             return;
         };
         let result = runner
@@ -169,7 +172,11 @@ fn state_object(app: &mut FluxgateLab) -> Object {
     let out = Object::new();
     let params = Object::new();
     for p in Param::ALL {
-        set(&params, p.key(), &JsValue::from_f64(app.state.params.get(p)));
+        set(
+            &params,
+            p.key(),
+            &JsValue::from_f64(app.state.params.get(p)),
+        );
     }
     set(&out, "params", &params);
 
@@ -270,11 +277,7 @@ fn frame_times(app: &FluxgateLab) -> Array {
 }
 
 fn slider_rect(app: &FluxgateLab, key: &str) -> JsValue {
-    let Some((_, rect)) = app
-        .slider_rects
-        .iter()
-        .find(|(p, _)| p.key() == key)
-    else {
+    let Some((_, rect)) = app.slider_rects.iter().find(|(p, _)| p.key() == key) else {
         return JsValue::NULL;
     };
     let o = Object::new();
@@ -315,11 +318,18 @@ fn install(runner: &eframe::WebRunner) -> Result<(), JsValue> {
     method(runner, &handle, "firstFrameMs", |app, _| {
         number_or_null(app.web.first_frame_ms)
     });
-    method(runner, &handle, "frameTimes", |app, _| frame_times(app).into());
+    method(runner, &handle, "frameTimes", |app, _| {
+        frame_times(app).into()
+    });
     method(runner, &handle, "frameParts", |app, _| {
         app.frame_parts_ms
             .iter()
-            .map(|parts| parts.iter().map(|&ms| JsValue::from_f64(ms)).collect::<Array>())
+            .map(|parts| {
+                parts
+                    .iter()
+                    .map(|&ms| JsValue::from_f64(ms))
+                    .collect::<Array>()
+            })
             .collect::<Array>()
             .into()
     });
@@ -366,7 +376,8 @@ fn install(runner: &eframe::WebRunner) -> Result<(), JsValue> {
             app.web.ctx.request_repaint();
         }
     });
-    window.add_event_listener_with_callback("hashchange", on_hashchange.as_ref().unchecked_ref())?;
+    window
+        .add_event_listener_with_callback("hashchange", on_hashchange.as_ref().unchecked_ref())?;
     on_hashchange.forget();
     Ok(())
 }

@@ -1,5 +1,6 @@
 //! Native UI tests: the whole app under egui_kittest, rendered by wgpu (Mesa lavapipe here),
 //! widgets found by their accessibility role and label.
+#![allow(clippy::float_cmp)] // values set through the UI must arrive exactly
 
 use eframe::egui::accesskit::Role;
 use egui_kittest::kittest::{NodeT as _, Queryable as _};
@@ -70,7 +71,10 @@ fn a_degenerate_layout_explains_itself() {
     let message = harness.get_by_label_contains("exact: degenerate layout");
     let node = message.accesskit_node();
     let text = node.label().or_else(|| node.value()).unwrap_or_default();
-    assert!(text.contains("F_x and F_z"), "names the parallel axes: {text}");
+    assert!(
+        text.contains("F_x and F_z"),
+        "names the parallel axes: {text}"
+    );
     assert!(harness.query_by_label_contains("NaN").is_none());
 }
 
@@ -81,7 +85,11 @@ fn a_vertical_tool_explains_the_undefined_azimuth() {
         .get_by_role_and_label(Role::Slider, &Param::Theta.label())
         .set_value_accesskit(0.0);
     harness.run();
-    assert!(harness.query_by_label_contains("exact: the tool is vertical").is_some());
+    assert!(
+        harness
+            .query_by_label_contains("exact: the tool is vertical")
+            .is_some()
+    );
     assert!(harness.query_by_label_contains("NaN").is_none());
 }
 
@@ -93,8 +101,16 @@ fn a_bad_address_is_named_and_the_rest_applied() {
         .apply_query("#alpha=12.5&bogus=1&theta=oops");
     harness.run();
     assert_eq!(harness.state().state.params.alpha, 12.5);
-    assert!(harness.query_by_label_contains("unknown key `bogus`").is_some());
-    assert!(harness.query_by_label_contains("`theta`: `oops` is not a number").is_some());
+    assert!(
+        harness
+            .query_by_label_contains("unknown key `bogus`")
+            .is_some()
+    );
+    assert!(
+        harness
+            .query_by_label_contains("`theta`: `oops` is not a number")
+            .is_some()
+    );
 }
 
 #[test]
@@ -109,9 +125,15 @@ fn the_3d_view_renders() {
             colours.insert(image.get_pixel(x, y).0);
         }
     }
-    assert!(colours.len() > 30, "only {} colours in the view", colours.len());
+    assert!(
+        colours.len() > 30,
+        "only {} colours in the view",
+        colours.len()
+    );
     harness.snapshot_options(
         "fluxgate_lab",
-        &SnapshotOptions::new().threshold(2.0).max_failed_pixels(2000),
+        &SnapshotOptions::new()
+            .threshold(2.0)
+            .max_failed_pixels(2000),
     );
 }
