@@ -44,34 +44,66 @@ pub struct FluxgateLab {
     readout_of: Params,
     has_renderer: bool,
     frame_times_ms: FrameTimes,
-    /// Per frame: controls, readouts and 3D view, milliseconds (the last [`FrameTimes::KEEP`]).
-    pub frame_parts_ms: Vec<[f64; 3]>,
     /// `now_ms()` when the app was created (GPU set up, before the first frame).
     pub created_ms: f64,
+    /// How long creating the 3D view's pipelines took, milliseconds.
+    pub renderer_setup_ms: f64,
     #[cfg(target_arch = "wasm32")]
     pub(crate) web: crate::web::AppBridge,
 }
 
-/// The last few CPU times of [`eframe::App::ui`], for the budget measurement.
+/// One frame's CPU time in [`eframe::App::ui`] (all of egui's passes of that frame), split
+/// into its parts, for the budget measurement.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct FrameTime {
+    /// egui's frame number.
+    pub frame: u64,
+    /// Passes egui ran for this frame (2 when a layout change asked for a second pass).
+    pub passes: u32,
+    /// Total milliseconds: UI, model and scene update.
+    pub total_ms: f64,
+    /// Of which the side panel of sliders.
+    pub controls_ms: f64,
+    /// Of which the readouts (including the model's recomputation).
+    pub readouts_ms: f64,
+    /// Of which the 3D view (scene description, GPU snapshot, labels).
+    pub view_ms: f64,
+    /// Whether any parameter changed during the frame (e.g. a slider moved).
+    pub changed: bool,
+}
+
+/// The last [`FrameTimes::KEEP`] frames' [`FrameTime`]s.
 #[derive(Clone, Debug, Default)]
 pub struct FrameTimes {
-    samples: Vec<f64>,
+    samples: Vec<FrameTime>,
 }
 
 impl FrameTimes {
-    /// How many samples are kept.
+    /// How many frames are kept.
     pub const KEEP: usize = 600;
 
-    fn push(&mut self, ms: f64) {
+    /// Adds one pass's times, merging passes of the same frame.
+    fn push(&mut self, pass: FrameTime) {
+        if let Some(last) = self.samples.last_mut()
+            && last.frame == pass.frame
+        {
+            last.passes += 1;
+            last.total_ms += pass.total_ms;
+            last.controls_ms += pass.controls_ms;
+            last.readouts_ms += pass.readouts_ms;
+            last.view_ms += pass.view_ms;
+            last.changed |= pass.changed;
+            return;
+        }
         if self.samples.len() == Self::KEEP {
             self.samples.remove(0);
         }
-        self.samples.push(ms);
+        self.samples.push(pass);
     }
 
-    /// The samples, oldest first, milliseconds.
+    /// The frames, oldest first.
     #[must_use]
-    pub fn samples(&self) -> &[f64] {
+    pub fn samples(&self) -> &[FrameTime] {
         &self.samples
     }
 
@@ -92,6 +124,7 @@ impl FluxgateLab {
     #[must_use]
     pub fn with_state(cc: &eframe::CreationContext<'_>, state: UiState) -> Self {
         let mut backend = "none";
+        let setup_start = now_ms();
         let has_renderer = if let Some(render_state) = &cc.wgpu_render_state {
             let renderer = SceneRenderer::new(
                 &render_state.adapter,
@@ -123,8 +156,8 @@ impl FluxgateLab {
             backend: backend.to_owned(),
             has_renderer,
             frame_times_ms: FrameTimes::default(),
-            frame_parts_ms: Vec::new(),
             created_ms: now_ms(),
+            renderer_setup_ms: now_ms() - setup_start,
             #[cfg(target_arch = "wasm32")]
             web: crate::web::AppBridge::new(cc.egui_ctx.clone()),
         }
@@ -148,7 +181,6 @@ impl FluxgateLab {
     /// Forgets the recorded frame times.
     pub fn clear_frame_times(&mut self) {
         self.frame_times_ms.clear();
-        self.frame_parts_ms.clear();
     }
 
     /// Applies an address (`#alpha=..&…`), recording any problems as a notice.
@@ -576,6 +608,7 @@ pub fn now_ms() -> f64 {
 impl eframe::App for FluxgateLab {
     fn ui(&mut self, ui: &mut egui::Ui, _frame: &mut eframe::Frame) {
         let start = now_ms();
+        let params_before = self.state.params;
         #[cfg(target_arch = "wasm32")]
         crate::web::before_frame(self);
 
@@ -600,11 +633,15 @@ impl eframe::App for FluxgateLab {
         #[cfg(target_arch = "wasm32")]
         crate::web::after_frame(self);
         let end = now_ms();
-        self.frame_times_ms.push(end - start);
-        if self.frame_parts_ms.len() == FrameTimes::KEEP {
-            self.frame_parts_ms.remove(0);
-        }
-        self.frame_parts_ms.push([t1 - t0, t2 - t1, t3 - t2]);
+        self.frame_times_ms.push(FrameTime {
+            frame: ui.ctx().cumulative_frame_nr(),
+            passes: 1,
+            total_ms: end - start,
+            controls_ms: t1 - t0,
+            readouts_ms: t2 - t1,
+            view_ms: t3 - t2,
+            changed: self.state.params != params_before,
+        });
     }
 
     #[cfg(target_arch = "wasm32")]

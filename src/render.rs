@@ -22,6 +22,8 @@ use crate::scene::{Scene, Shape, palette};
 const PICTURE_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8Unorm;
 const DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Depth24Plus;
 const SEGMENTS: u32 = 28;
+/// Radius of a scene's thin lines, world units (about a pixel in the default view).
+const LINE_RADIUS: f32 = 0.0065;
 
 #[repr(C)]
 #[derive(Clone, Copy, Debug, Pod, Zeroable)]
@@ -36,14 +38,6 @@ struct MeshVertex {
 pub struct Instance {
     world_from_model: [[f32; 4]; 4],
     normal_matrix: [[f32; 3]; 3],
-    color: [f32; 4],
-}
-
-/// One end of a thin line.
-#[repr(C)]
-#[derive(Clone, Copy, Debug, PartialEq, Pod, Zeroable)]
-pub struct LineVertex {
-    position: [f32; 3],
     color: [f32; 4],
 }
 
@@ -63,7 +57,6 @@ pub struct GpuFrame {
     cylinders: Vec<Instance>,
     cones: Vec<Instance>,
     translucent_cylinders: Vec<Instance>,
-    lines: Vec<LineVertex>,
 }
 
 impl GpuFrame {
@@ -87,12 +80,12 @@ impl GpuFrame {
             };
             list.push(instance);
         }
+        // Thin lines as thin opaque cylinders: WebGPU and WebGL2 only draw 1-pixel lines,
+        // and one pipeline fewer starts faster.
         for line in &scene.lines {
-            for p in [line.from, line.to] {
-                frame.lines.push(LineVertex {
-                    position: p.to_array(),
-                    color: line.color,
-                });
+            let [r, g, b, _] = line.color;
+            if let Some(instance) = instance(line.from, line.to, LINE_RADIUS, [r, g, b, 1.0]) {
+                frame.cylinders.push(instance);
             }
         }
         frame
@@ -179,7 +172,6 @@ struct Target {
 pub struct SceneRenderer {
     solid_pipeline: wgpu::RenderPipeline,
     translucent_pipeline: wgpu::RenderPipeline,
-    line_pipeline: wgpu::RenderPipeline,
     blit_pipeline: wgpu::RenderPipeline,
     blit_layout: wgpu::BindGroupLayout,
     sampler: wgpu::Sampler,
@@ -188,10 +180,9 @@ pub struct SceneRenderer {
     cylinder: Mesh,
     cone: Mesh,
     instances: wgpu::Buffer,
-    line_vertices: wgpu::Buffer,
     sample_count: u32,
     target: Option<Target>,
-    counts: [u32; 4],
+    counts: [u32; 3],
 }
 
 impl SceneRenderer {
@@ -203,8 +194,13 @@ impl SceneRenderer {
         device: &wgpu::Device,
         target_format: wgpu::TextureFormat,
     ) -> Self {
-        let sample_count = [4, 1]
-            .into_iter()
+        // 4× MSAA on a GPU; none on a software rasterizer (SwiftShader, lavapipe), which
+        // pays for every sample on the CPU the UI also runs on.
+        let software = adapter.get_info().device_type == wgpu::DeviceType::Cpu;
+        let candidates: &[u32] = if software { &[1] } else { &[4, 1] };
+        let sample_count = candidates
+            .iter()
+            .copied()
             .find(|&n| {
                 let ok = |f| {
                     adapter
@@ -273,11 +269,6 @@ impl SceneRenderer {
                 ],
             }),
         ];
-        let line_buffers = [Some(wgpu::VertexBufferLayout {
-            array_stride: size_of::<LineVertex>() as u64,
-            step_mode: wgpu::VertexStepMode::Vertex,
-            attributes: &wgpu::vertex_attr_array![0 => Float32x3, 1 => Float32x4],
-        })];
         let multisample = wgpu::MultisampleState {
             count: sample_count,
             ..Default::default()
@@ -289,24 +280,18 @@ impl SceneRenderer {
             stencil: wgpu::StencilState::default(),
             bias: wgpu::DepthBiasState::default(),
         };
-        let pipeline = |label: &str,
-                        vs: &str,
-                        fs: &str,
-                        buffers: &[Option<wgpu::VertexBufferLayout<'_>>],
-                        topology: wgpu::PrimitiveTopology,
-                        cull_mode: Option<wgpu::Face>,
+        let pipeline = |label: &str, cull_mode: Option<wgpu::Face>,
                         depth_write: bool| {
             device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
                 label: Some(label),
                 layout: Some(&scene_layout),
                 vertex: wgpu::VertexState {
                     module: &scene_shader,
-                    entry_point: Some(vs),
+                    entry_point: Some("vs_solid"),
                     compilation_options: wgpu::PipelineCompilationOptions::default(),
-                    buffers,
+                    buffers: &solid_buffers,
                 },
                 primitive: wgpu::PrimitiveState {
-                    topology,
                     cull_mode,
                     ..Default::default()
                 },
@@ -314,7 +299,7 @@ impl SceneRenderer {
                 multisample,
                 fragment: Some(wgpu::FragmentState {
                     module: &scene_shader,
-                    entry_point: Some(fs),
+                    entry_point: Some("fs_solid"),
                     compilation_options: wgpu::PipelineCompilationOptions::default(),
                     targets: &[Some(wgpu::ColorTargetState {
                         format: PICTURE_FORMAT,
@@ -328,33 +313,15 @@ impl SceneRenderer {
         };
         let solid_pipeline = pipeline(
             "fluxgate solids",
-            "vs_solid",
-            "fs_solid",
-            &solid_buffers,
-            wgpu::PrimitiveTopology::TriangleList,
             Some(wgpu::Face::Back),
             true,
         );
         // The housing: both faces, no depth writes, drawn last.
         let translucent_pipeline = pipeline(
             "fluxgate translucent",
-            "vs_solid",
-            "fs_solid",
-            &solid_buffers,
-            wgpu::PrimitiveTopology::TriangleList,
             None,
             false,
         );
-        let line_pipeline = pipeline(
-            "fluxgate lines",
-            "vs_line",
-            "fs_line",
-            &line_buffers,
-            wgpu::PrimitiveTopology::LineList,
-            None,
-            true,
-        );
-
         let blit_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
             label: Some("fluxgate blit"),
             entries: &[
@@ -420,7 +387,6 @@ impl SceneRenderer {
         Self {
             solid_pipeline,
             translucent_pipeline,
-            line_pipeline,
             blit_pipeline,
             blit_layout,
             sampler,
@@ -429,10 +395,9 @@ impl SceneRenderer {
             cylinder: upload_mesh(device, "cylinder", &cylinder_mesh()),
             cone: upload_mesh(device, "cone", &cone_mesh()),
             instances: vertex_buffer(device, "fluxgate instances", 64 * size_of::<Instance>()),
-            line_vertices: vertex_buffer(device, "fluxgate lines", 512 * size_of::<LineVertex>()),
             sample_count,
             target: None,
-            counts: [0; 4],
+            counts: [0; 3],
         }
     }
 
@@ -542,18 +507,10 @@ impl SceneRenderer {
             bytemuck::cast_slice(&all),
         );
         queue.write_buffer(&self.instances, 0, bytemuck::cast_slice(&all));
-        grow(
-            device,
-            &mut self.line_vertices,
-            "fluxgate lines",
-            bytemuck::cast_slice(&frame.lines),
-        );
-        queue.write_buffer(&self.line_vertices, 0, bytemuck::cast_slice(&frame.lines));
         self.counts = [
             frame.cylinders.len(),
             frame.cones.len(),
             frame.translucent_cylinders.len(),
-            frame.lines.len(),
         ]
         .map(|n| u32::try_from(n).unwrap_or(u32::MAX));
 
@@ -588,7 +545,7 @@ impl SceneRenderer {
             occlusion_query_set: None,
             multiview_mask: None,
         });
-        let [cylinders, cones, translucent, lines] = self.counts;
+        let [cylinders, cones, translucent] = self.counts;
         pass.set_bind_group(0, &self.uniform_bind_group, &[]);
         pass.set_vertex_buffer(1, self.instances.slice(..));
 
@@ -596,14 +553,7 @@ impl SceneRenderer {
         draw_mesh(&mut pass, &self.cylinder, 0..cylinders);
         draw_mesh(&mut pass, &self.cone, cylinders..cylinders + cones);
 
-        if lines > 0 {
-            pass.set_pipeline(&self.line_pipeline);
-            pass.set_vertex_buffer(0, self.line_vertices.slice(..));
-            pass.draw(0..lines, 0..1);
-        }
-
         pass.set_pipeline(&self.translucent_pipeline);
-        pass.set_vertex_buffer(1, self.instances.slice(..));
         let start = cylinders + cones;
         draw_mesh(&mut pass, &self.cylinder, start..start + translucent);
     }

@@ -15,6 +15,10 @@ const CANVAS_ID: &str = "fluxgate_canvas";
 /// The element that says "Loading…" or why the app could not start.
 const STATUS_ID: &str = "fluxgate_status";
 
+/// How often the address is rewritten while a slider is dragged, milliseconds.
+const HASH_INTERVAL_MS_U64: u64 = 250;
+const HASH_INTERVAL_MS: f64 = HASH_INTERVAL_MS_U64 as f64;
+
 /// The app's share of the web glue: the address it last wrote, and frame bookkeeping.
 pub struct AppBridge {
     ctx: eframe::egui::Context,
@@ -22,6 +26,8 @@ pub struct AppBridge {
     pending_hash: Option<String>,
     /// The parameters the address bar shows; `None` before the first frame.
     synced: Option<Params>,
+    /// When the address was last written, `now_ms()`.
+    hash_written_ms: f64,
     frames: u64,
     first_ui_ms: Option<f64>,
     first_frame_ms: Option<f64>,
@@ -33,6 +39,7 @@ impl AppBridge {
             ctx,
             pending_hash: None,
             synced: None,
+            hash_written_ms: f64::NEG_INFINITY,
             frames: 0,
             first_ui_ms: None,
             first_frame_ms: None,
@@ -104,6 +111,17 @@ pub(crate) fn after_frame(app: &mut FluxgateLab) {
     if app.web.synced == Some(app.state.params) {
         return;
     }
+    // `replaceState` costs milliseconds (and browsers throttle it): while a slider is being
+    // dragged, write at most every HASH_INTERVAL_MS, and once more when the drag ends.
+    let now = now_ms();
+    let dragging = app.web.ctx.input(|i| i.pointer.any_down());
+    if dragging && now - app.web.hash_written_ms < HASH_INTERVAL_MS {
+        app.web
+            .ctx
+            .request_repaint_after(std::time::Duration::from_millis(HASH_INTERVAL_MS_U64));
+        return;
+    }
+    app.web.hash_written_ms = now;
     app.web.synced = Some(app.state.params);
     let url = format!("#{}", app.state.params.to_query());
     if let Some(history) = web_sys::window().and_then(|w| w.history().ok()) {
@@ -268,11 +286,22 @@ fn set_params(app: &mut FluxgateLab, values: &JsValue) -> Array {
     out
 }
 
+/// `fluxgateLab.frameTimes()`: one object per recent frame, milliseconds.
 fn frame_times(app: &FluxgateLab) -> Array {
     app.frame_times()
         .samples()
         .iter()
-        .map(|&ms| JsValue::from_f64(ms))
+        .map(|t| {
+            let o = Object::new();
+            set(&o, "frame", &JsValue::from_f64(t.frame as f64));
+            set(&o, "passes", &JsValue::from_f64(f64::from(t.passes)));
+            set(&o, "total", &JsValue::from_f64(t.total_ms));
+            set(&o, "controls", &JsValue::from_f64(t.controls_ms));
+            set(&o, "readouts", &JsValue::from_f64(t.readouts_ms));
+            set(&o, "view", &JsValue::from_f64(t.view_ms));
+            set(&o, "changed", &JsValue::from_bool(t.changed));
+            JsValue::from(o)
+        })
         .collect()
 }
 
@@ -321,21 +350,10 @@ fn install(runner: &eframe::WebRunner) -> Result<(), JsValue> {
     method(runner, &handle, "frameTimes", |app, _| {
         frame_times(app).into()
     });
-    method(runner, &handle, "frameParts", |app, _| {
-        app.frame_parts_ms
-            .iter()
-            .map(|parts| {
-                parts
-                    .iter()
-                    .map(|&ms| JsValue::from_f64(ms))
-                    .collect::<Array>()
-            })
-            .collect::<Array>()
-            .into()
-    });
     method(runner, &handle, "timings", |app, _| {
         let o = Object::new();
         set(&o, "created", &JsValue::from_f64(app.created_ms));
+        set(&o, "rendererSetup", &JsValue::from_f64(app.renderer_setup_ms));
         set(&o, "firstUi", &number_or_null(app.web.first_ui_ms));
         set(&o, "firstFrame", &number_or_null(app.web.first_frame_ms));
         o.into()

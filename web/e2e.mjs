@@ -254,15 +254,22 @@ async function runBackend(name) {
       if (i % 15 === 0) alphas.push(await page.evaluate(() => window.fluxgateLab.state().params.alpha));
     }
     await page.mouse.up();
-    const times = await page.evaluate(() => window.fluxgateLab.frameTimes());
-    const med = median(times);
+    // Only the frames in which α moved count: they do the work (model, readouts, scene).
+    const all = await page.evaluate(() => window.fluxgateLab.frameTimes());
+    const moved = all.filter((f) => f.changed);
+    const med = median(moved.map((f) => f.total));
     figures.frameCpuMedianMs = med;
-    figures.frameCpuP90Ms = [...times].sort((a, b) => a - b)[Math.floor(times.length * 0.9)];
-    figures.framesMeasured = times.length;
+    figures.frameCpuP90Ms = [...moved.map((f) => f.total)].sort((a, b) => a - b)[Math.floor(moved.length * 0.9)];
+    figures.framesMeasured = moved.length;
+    figures.framesIdleMedianMs = median(all.filter((f) => !f.changed).map((f) => f.total));
+    figures.partsMedianMs = Object.fromEntries(['controls', 'readouts', 'view'].map((k) => [k, median(moved.map((f) => f[k]))]));
+    figures.secondPasses = moved.filter((f) => f.passes > 1).length;
     check(`[${name}] dragging the α slider moves α`, new Set(alphas).size >= 4, alphas.map((a) => a.toFixed(2)).join(', '));
-    check(`[${name}] CPU per frame while dragging ≤ ${BUDGET.frameCpuMedianMs} ms (median)`,
-      times.length >= 60 && med <= BUDGET.frameCpuMedianMs,
-      `median ${med.toFixed(2)} ms, p90 ${figures.frameCpuP90Ms.toFixed(2)} ms over ${times.length} frames`);
+    check(`[${name}] CPU per frame while dragging ≤ ${BUDGET.frameCpuMedianMs} ms (median of frames where α moved)`,
+      moved.length >= 60 && med <= BUDGET.frameCpuMedianMs,
+      `median ${med.toFixed(2)} ms, p90 ${figures.frameCpuP90Ms?.toFixed(2)} ms over ${moved.length} frames `
+        + `(controls ${figures.partsMedianMs.controls.toFixed(2)}, readouts ${figures.partsMedianMs.readouts.toFixed(2)}, `
+        + `view ${figures.partsMedianMs.view.toFixed(2)}; ${figures.secondPasses} with a second pass)`);
     await page.screenshot({ path: join(artifacts, `${name}-after-drag.png`) });
 
     check(`[${name}] no console errors`, consoleErrors.length === 0, consoleErrors.slice(0, 5).join(' | '));

@@ -1,6 +1,6 @@
-// The 3D scene: lit instanced solids (cylinders, cones), thin lines, and the blit of the
-// finished picture into egui's render pass. Colours are sRGB-encoded throughout (the
-// offscreen target is Rgba8Unorm, like egui's own framebuffer on the web).
+// The 3D scene: lit instanced solids (cylinders, cones; thin lines are thin cylinders).
+// Colours are sRGB-encoded throughout (the offscreen target is Rgba8Unorm, like egui's own
+// framebuffer on the web).
 
 struct Uniforms {
     clip_from_world: mat4x4<f32>,
@@ -62,27 +62,4 @@ fn fs_solid(in: SolidOut, @builtin(front_facing) front: bool) -> @location(0) ve
     let rgb = in.color.rgb * (0.32 + 0.68 * diffuse) + vec3<f32>(specular + rim);
     // Premultiplied alpha.
     return vec4<f32>(min(rgb, vec3<f32>(1.0)) * in.color.a, in.color.a);
-}
-
-struct LineIn {
-    @location(0) position: vec3<f32>,
-    @location(1) color: vec4<f32>,
-};
-
-struct LineOut {
-    @builtin(position) clip: vec4<f32>,
-    @location(0) color: vec4<f32>,
-};
-
-@vertex
-fn vs_line(v: LineIn) -> LineOut {
-    var out: LineOut;
-    out.clip = u.clip_from_world * vec4<f32>(v.position, 1.0);
-    out.color = v.color;
-    return out;
-}
-
-@fragment
-fn fs_line(in: LineOut) -> @location(0) vec4<f32> {
-    return vec4<f32>(in.color.rgb * in.color.a, in.color.a);
 }
