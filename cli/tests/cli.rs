@@ -834,6 +834,34 @@ fn simulate_then_solve_recovers_the_angles_exactly() {
 }
 
 #[test]
+fn a_reader_that_stops_early_ends_the_stream_quietly() {
+    // `fluxgate simulate … | head -1`: once stdout is closed the command stops with status 1,
+    // without a panic or a message, and without reading the rest of its input.
+    let layout = tilted_file();
+    let input = angles_csv(&orientations(20_000));
+    let mut child = Command::new(BIN)
+        .args(["simulate", "--layout", &layout])
+        .stdin(Stdio::piped())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    let mut feed = child.stdin.take().unwrap();
+    // The feeder may see a broken pipe itself when the command stops early.
+    let feeder = std::thread::spawn(move || {
+        let _ = feed.write_all(input.as_bytes());
+    });
+    let mut first = [0_u8; 17];
+    child.stdout.take().unwrap().read_exact(&mut first).unwrap();
+    assert_eq!(&first, b"gx,gy,gz,Fx,Fy,Fz");
+    // stdout is dropped here: the pipe is closed.
+    let output = child.wait_with_output().unwrap();
+    feeder.join().unwrap();
+    assert_eq!(code(&output), 1);
+    assert!(output.stderr.is_empty(), "{}", stderr(&output));
+}
+
+#[test]
 fn a_hundred_thousand_rows_stream_through_simulate_and_solve() {
     const N: usize = 100_000;
     let layout = tilted_file();
