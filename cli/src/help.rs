@@ -75,7 +75,8 @@ macro_rules! exit_section {
        or writing stdout failed; stderr says how many rows and the first one's line
     2  usage error, with a message on stderr and nothing on stdout: bad, missing or repeated
        flags, unknown command or method, unreadable or invalid layout file, a method that
-       cannot be used with the layout, an input header without the required columns
+       cannot be used with the layout, an input header without the required columns (or
+       with one of them twice)
 "#
     };
 }
