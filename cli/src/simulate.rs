@@ -35,6 +35,7 @@ pub fn run<R: Read + Send, W: Write + Send, E: Write>(
 
     let write_failed = |e: std::io::Error| Fatal::io("writing the output", &e);
 
+    let fluxgates_from_body = layout.fluxgates_from_body();
     let mut summary = Summary::default();
     stream::run(
         reader,
@@ -45,8 +46,9 @@ pub fn run<R: Read + Send, W: Write + Send, E: Write>(
             match values.and_then(|v| finite(v, line)) {
                 Ok([alpha, theta, phi, dip]) => {
                     let orientation = Orientation::from_degrees(alpha, theta, phi);
+                    let field = Field::from_dip_degrees(dip);
                     let readings =
-                        forward::simulate(&orientation, &Field::from_dip_degrees(dip), layout);
+                        forward::simulate_with(&orientation, &field, fluxgates_from_body);
                     for x in readings.to_array() {
                         out.number(x).map_err(write_failed)?;
                     }

@@ -1,6 +1,6 @@
 //! The forward model: from orientation, field and layout to what each sensor reads.
 
-use crate::frame::{Body, Fluxgates, Vector};
+use crate::frame::{Body, Fluxgates, Transform, Vector};
 use crate::layout::Layout;
 use crate::orientation::{Field, Orientation};
 
@@ -136,11 +136,22 @@ impl Readings {
 
 /// Everything the instrument reads in `orientation`, in `field`, with `layout`
 /// (|G| = |M| = 1): `g` by eq. (1)–(2), `F = K m` by eqs. (8)–(9).
+///
+/// For many readings on one layout, build `K` once and call [`simulate_with`].
 #[must_use]
 pub fn simulate(orientation: &Orientation, field: &Field, layout: &Layout) -> Readings {
-    let m_in_body = field_in_body(orientation, field);
+    simulate_with(orientation, field, layout.fluxgates_from_body())
+}
+
+/// [`simulate`] with the layout's `K` ([`Layout::fluxgates_from_body`]) already built.
+#[must_use]
+pub fn simulate_with(
+    orientation: &Orientation,
+    field: &Field,
+    fluxgates_from_body: Transform<Fluxgates, Body>,
+) -> Readings {
     Readings {
         gravity: gravity_in_body(orientation),
-        fluxgates: layout.fluxgates_from_body() * m_in_body,
+        fluxgates: fluxgates_from_body * field_in_body(orientation, field),
     }
 }
