@@ -110,8 +110,10 @@ pub enum SolveError {
     /// The tool points straight up (θ ≈ 180°): only φ − α is defined, not α + φ.
     #[error(
         "the tool points straight up (θ = {:.6}°, sin θ below {VERTICAL_SIN_ZENITH:e}): \
-         azimuth α, visir φ and the magnetic toolface α + φ are undefined; only φ − α is",
-        zenith.degrees()
+         azimuth α, visir φ and the magnetic toolface α + φ are undefined; only φ − α is \
+         ({:.6}°)",
+        zenith.degrees(),
+        visir_minus_azimuth.full_turn_degrees()
     )]
     VerticalUp {
         /// θ, still defined.

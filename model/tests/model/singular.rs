@@ -59,7 +59,7 @@ model_test! {
                     assert!(angle_error(visir_minus_azimuth, Angle::from_degrees(50.0)) < ANGLE_TOLERANCE_RAD);
                     let known = e.known_angles();
                     assert!(known.toolface_mag.is_none() && known.azimuth.is_none() && known.visir.is_none());
-                    assert!(e.to_string().contains("φ − α"));
+                    assert!(e.to_string().contains("only φ − α is (50.000000°)"), "{e}");
                 }
                 other => panic!("θ = {zenith}: expected VerticalUp, got {other:?}"),
             }
