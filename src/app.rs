@@ -68,6 +68,8 @@ pub struct FrameTime {
     pub readouts_ms: f64,
     /// Of which the 3D view (scene description, GPU snapshot, labels).
     pub view_ms: f64,
+    /// Of which the page glue (address bar, bookkeeping) around the panels.
+    pub glue_ms: f64,
     /// Whether any parameter changed during the frame (e.g. a slider moved).
     pub changed: bool,
 }
@@ -92,6 +94,7 @@ impl FrameTimes {
             last.controls_ms += pass.controls_ms;
             last.readouts_ms += pass.readouts_ms;
             last.view_ms += pass.view_ms;
+            last.glue_ms += pass.glue_ms;
             last.changed |= pass.changed;
             return;
         }
@@ -640,6 +643,7 @@ impl eframe::App for FluxgateLab {
             controls_ms: t1 - t0,
             readouts_ms: t2 - t1,
             view_ms: t3 - t2,
+            glue_ms: (t0 - start) + (end - t3),
             changed: self.state.params != params_before,
         });
     }

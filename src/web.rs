@@ -111,17 +111,21 @@ pub(crate) fn after_frame(app: &mut FluxgateLab) {
     if app.web.synced == Some(app.state.params) {
         return;
     }
-    // `replaceState` costs milliseconds (and browsers throttle it): while a slider is being
-    // dragged, write at most every HASH_INTERVAL_MS, and once more when the drag ends.
-    let now = now_ms();
-    let dragging = app.web.ctx.input(|i| i.pointer.any_down());
-    if dragging && now - app.web.hash_written_ms < HASH_INTERVAL_MS {
+    // `replaceState` can cost several milliseconds while the browser is busy (and browsers
+    // throttle it): while a slider moves, write at most every HASH_INTERVAL_MS, and once
+    // more after the last move.
+    if now_ms() - app.web.hash_written_ms < HASH_INTERVAL_MS {
         app.web
             .ctx
             .request_repaint_after(std::time::Duration::from_millis(HASH_INTERVAL_MS_U64));
         return;
     }
-    app.web.hash_written_ms = now;
+    write_hash(app);
+}
+
+/// Writes the parameters into the address now.
+fn write_hash(app: &mut FluxgateLab) {
+    app.web.hash_written_ms = now_ms();
     app.web.synced = Some(app.state.params);
     let url = format!("#{}", app.state.params.to_query());
     if let Some(history) = web_sys::window().and_then(|w| w.history().ok()) {
@@ -282,6 +286,10 @@ fn set_params(app: &mut FluxgateLab, values: &JsValue) -> Array {
         .map(|e| JsValue::from_str(&e.to_string()))
         .collect::<Array>();
     app.set_notice("set() call", errors);
+    // A script's change is a deliberate one: the address follows at once.
+    if app.web.synced.is_some() && app.web.synced != Some(app.state.params) {
+        write_hash(app);
+    }
     app.web.ctx.request_repaint();
     out
 }
@@ -299,6 +307,7 @@ fn frame_times(app: &FluxgateLab) -> Array {
             set(&o, "controls", &JsValue::from_f64(t.controls_ms));
             set(&o, "readouts", &JsValue::from_f64(t.readouts_ms));
             set(&o, "view", &JsValue::from_f64(t.view_ms));
+            set(&o, "glue", &JsValue::from_f64(t.glue_ms));
             set(&o, "changed", &JsValue::from_bool(t.changed));
             JsValue::from(o)
         })
