@@ -463,7 +463,7 @@ fn view_buttons(ui: &mut egui::Ui, camera: &mut OrbitCamera, tool_axis: glam::Ve
             camera.view_above();
         }
         if ui
-            .button("Reset")
+            .button("Reset view")
             .on_hover_text("The default view (or double-click the view)")
             .clicked()
         {

@@ -29,7 +29,7 @@ impl Default for OrbitCamera {
         Self {
             yaw: 300.0_f32.to_radians(),
             pitch: 25.0_f32.to_radians(),
-            distance: 11.0,
+            distance: 12.5,
         }
     }
 }

@@ -280,8 +280,7 @@ impl SceneRenderer {
             stencil: wgpu::StencilState::default(),
             bias: wgpu::DepthBiasState::default(),
         };
-        let pipeline = |label: &str, cull_mode: Option<wgpu::Face>,
-                        depth_write: bool| {
+        let pipeline = |label: &str, cull_mode: Option<wgpu::Face>, depth_write: bool| {
             device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
                 label: Some(label),
                 layout: Some(&scene_layout),
@@ -311,17 +310,9 @@ impl SceneRenderer {
                 cache: None,
             })
         };
-        let solid_pipeline = pipeline(
-            "fluxgate solids",
-            Some(wgpu::Face::Back),
-            true,
-        );
+        let solid_pipeline = pipeline("fluxgate solids", Some(wgpu::Face::Back), true);
         // The housing: both faces, no depth writes, drawn last.
-        let translucent_pipeline = pipeline(
-            "fluxgate translucent",
-            None,
-            false,
-        );
+        let translucent_pipeline = pipeline("fluxgate translucent", None, false);
         let blit_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
             label: Some("fluxgate blit"),
             entries: &[

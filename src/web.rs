@@ -112,9 +112,14 @@ pub(crate) fn after_frame(app: &mut FluxgateLab) {
         return;
     }
     // `replaceState` can cost several milliseconds while the browser is busy (and browsers
-    // throttle it): while a slider moves, write at most every HASH_INTERVAL_MS, and once
-    // more after the last move.
-    if now_ms() - app.web.hash_written_ms < HASH_INTERVAL_MS {
+    // throttle it): not while a slider is being dragged (the address follows when it is let
+    // go), and otherwise at most every HASH_INTERVAL_MS (once more after the last change).
+    let dragging = app
+        .web
+        .ctx
+        .input(|i| i.pointer.any_down() || i.pointer.is_decidedly_dragging())
+        || app.web.ctx.dragged_id().is_some();
+    if dragging || now_ms() - app.web.hash_written_ms < HASH_INTERVAL_MS {
         app.web
             .ctx
             .request_repaint_after(std::time::Duration::from_millis(HASH_INTERVAL_MS_U64));
@@ -152,7 +157,7 @@ pub fn start() {
         let result = runner
             .start(
                 canvas,
-                eframe::WebOptions::default(),
+                web_options().await,
                 Box::new(|cc| Ok(Box::new(FluxgateLab::new(cc)))),
             )
             .await;
@@ -178,6 +183,29 @@ pub fn start() {
             }
         }
     });
+}
+
+/// The options for eframe: WebGPU where the browser has an adapter, else WebGL2. The loader
+/// asks for the adapter early (`window.fluxgateWebGpu`); without its answer, wgpu asks itself.
+async fn web_options() -> eframe::WebOptions {
+    let mut options = eframe::WebOptions::default();
+    let answer = web_sys::window()
+        .and_then(|w| Reflect::get(&w, &JsValue::from_str("fluxgateWebGpu")).ok())
+        .and_then(|v| v.dyn_into::<js_sys::Promise>().ok());
+    let Some(answer) = answer else {
+        return options;
+    };
+    let has_webgpu = wasm_bindgen_futures::JsFuture::from(answer)
+        .await
+        .ok()
+        .and_then(|v| v.as_bool());
+    if has_webgpu == Some(false)
+        && let eframe::egui_wgpu::WgpuSetup::CreateNew(create_new) =
+            &mut options.wgpu_options.wgpu_setup
+    {
+        create_new.instance_descriptor.backends = eframe::wgpu::Backends::GL;
+    }
+    options
 }
 
 fn set(target: &Object, key: &str, value: &JsValue) {
@@ -362,7 +390,11 @@ fn install(runner: &eframe::WebRunner) -> Result<(), JsValue> {
     method(runner, &handle, "timings", |app, _| {
         let o = Object::new();
         set(&o, "created", &JsValue::from_f64(app.created_ms));
-        set(&o, "rendererSetup", &JsValue::from_f64(app.renderer_setup_ms));
+        set(
+            &o,
+            "rendererSetup",
+            &JsValue::from_f64(app.renderer_setup_ms),
+        );
         set(&o, "firstUi", &number_or_null(app.web.first_ui_ms));
         set(&o, "firstFrame", &number_or_null(app.web.first_frame_ms));
         o.into()

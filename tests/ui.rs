@@ -137,3 +137,31 @@ fn the_3d_view_renders() {
             .max_failed_pixels(2000),
     );
 }
+
+#[test]
+fn the_view_buttons_move_the_camera() {
+    let mut harness = harness();
+    let default = harness.state().state.camera;
+    harness
+        .get_by_role_and_label(Role::Button, "Along z_b")
+        .click();
+    harness.run();
+    let along = harness.state().state.camera;
+    assert_ne!(along, default);
+    // Looking along z_b: the eye lies on the tool's axis, behind its top end.
+    let params = harness.state().state.params;
+    let readout = fluxgate_lab::readout::Readout::compute(&params);
+    let scene = fluxgate_lab::scene::Scene::build(&params, &readout.readings);
+    let eye = along.eye().normalize();
+    assert!(
+        eye.dot(-scene.tool_axis) > 0.999,
+        "eye {eye} axis {}",
+        scene.tool_axis
+    );
+
+    harness
+        .get_by_role_and_label(Role::Button, "Reset view")
+        .click();
+    harness.run();
+    assert_eq!(harness.state().state.camera, default);
+}

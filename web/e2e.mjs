@@ -241,19 +241,46 @@ async function runBackend(name) {
     const y = rect.y + rect.height / 2;
     const x0 = rect.x + 6;
     const x1 = rect.x + 150 - 6; // the slider's rail is the widget's left 150 points
+    // (a) A real mouse drag (through the browser's input pipeline) moves α …
     await page.mouse.move(x0, y);
     await page.mouse.down();
-    await page.evaluate(() => window.fluxgateLab.clearFrameTimes());
-    const steps = 120;
     const alphas = [];
-    for (let i = 1; i <= steps; i += 1) {
-      const t = i / steps;
-      const x = x0 + (x1 - x0) * (t < 0.5 ? 2 * t : 2 - 2 * t);
-      await page.mouse.move(x, y);
+    for (let i = 1; i <= 12; i += 1) {
+      await page.mouse.move(x0 + ((x1 - x0) * i) / 12, y);
       await frames(page, 1);
-      if (i % 15 === 0) alphas.push(await page.evaluate(() => window.fluxgateLab.state().params.alpha));
+      alphas.push(await page.evaluate(() => window.fluxgateLab.state().params.alpha));
     }
     await page.mouse.up();
+    // The address catches up after the drag (it is written at most every 250 ms).
+    await page.waitForTimeout(400);
+    await frames(page, 2);
+    const afterDrag = await page.evaluate(() => ({ alpha: window.fluxgateLab.state().params.alpha, hash: location.hash }));
+    check(`[${name}] after a drag the address holds the final α`, afterDrag.hash.includes(`alpha=${afterDrag.alpha}&`),
+      `α = ${afterDrag.alpha}, ${afterDrag.hash.slice(0, 40)}…`);
+
+    // (b) … and for the budget, a drag at display rate: one pointer move per animation frame,
+    // dispatched inside the page (a CDP round trip per move would space frames far apart).
+    await page.evaluate(() => window.fluxgateLab.clearFrameTimes());
+    const steps = 180;
+    await page.evaluate(({ x0, x1, y, steps }) => new Promise((resolve) => {
+      const canvas = document.getElementById('fluxgate_canvas');
+      const opts = (x) => ({ clientX: x, clientY: y, button: 0, buttons: 1, bubbles: true, pointerType: 'mouse', isPrimary: true, pointerId: 1 });
+      canvas.dispatchEvent(new PointerEvent('pointerdown', opts(x0)));
+      let i = 0;
+      const tick = () => {
+        i += 1;
+        const t = i / steps;
+        const x = x0 + (x1 - x0) * (t < 0.5 ? 2 * t : 2 - 2 * t);
+        document.dispatchEvent(new MouseEvent('mousemove', opts(x)));
+        if (i < steps) {
+          requestAnimationFrame(tick);
+        } else {
+          document.dispatchEvent(new PointerEvent('pointerup', { ...opts(x), buttons: 0 }));
+          resolve();
+        }
+      };
+      requestAnimationFrame(tick);
+    }), { x0, x1, y, steps });
     // Only the frames in which α moved count: they do the work (model, readouts, scene).
     const all = await page.evaluate(() => window.fluxgateLab.frameTimes());
     const moved = all.filter((f) => f.changed);
@@ -262,14 +289,15 @@ async function runBackend(name) {
     figures.frameCpuP90Ms = [...moved.map((f) => f.total)].sort((a, b) => a - b)[Math.floor(moved.length * 0.9)];
     figures.framesMeasured = moved.length;
     figures.framesIdleMedianMs = median(all.filter((f) => !f.changed).map((f) => f.total));
-    figures.partsMedianMs = Object.fromEntries(['controls', 'readouts', 'view'].map((k) => [k, median(moved.map((f) => f[k]))]));
+    figures.partsMedianMs = Object.fromEntries(['controls', 'readouts', 'view', 'glue'].map((k) => [k, median(moved.map((f) => f[k]))]));
     figures.secondPasses = moved.filter((f) => f.passes > 1).length;
     check(`[${name}] dragging the α slider moves α`, new Set(alphas).size >= 4, alphas.map((a) => a.toFixed(2)).join(', '));
     check(`[${name}] CPU per frame while dragging ≤ ${BUDGET.frameCpuMedianMs} ms (median of frames where α moved)`,
       moved.length >= 60 && med <= BUDGET.frameCpuMedianMs,
       `median ${med.toFixed(2)} ms, p90 ${figures.frameCpuP90Ms?.toFixed(2)} ms over ${moved.length} frames `
         + `(controls ${figures.partsMedianMs.controls.toFixed(2)}, readouts ${figures.partsMedianMs.readouts.toFixed(2)}, `
-        + `view ${figures.partsMedianMs.view.toFixed(2)}; ${figures.secondPasses} with a second pass)`);
+        + `view ${figures.partsMedianMs.view.toFixed(2)}, glue ${figures.partsMedianMs.glue.toFixed(2)}; `
+        + `${figures.secondPasses} with a second pass)`);
     await page.screenshot({ path: join(artifacts, `${name}-after-drag.png`) });
 
     check(`[${name}] no console errors`, consoleErrors.length === 0, consoleErrors.slice(0, 5).join(' | '));

@@ -1,4 +1,6 @@
 // Loads Fluxgate Lab's wasm and starts it; says so in words when it cannot.
+
+// window.fluxgateWebGpu, the early WebGPU question, is asked by index.html's first script.
 const status = document.getElementById('fluxgate_status');
 function fail(text) {
   status.textContent = text;
