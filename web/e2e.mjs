@@ -311,6 +311,29 @@ async function runBackend(name) {
   return figures;
 }
 
+// A browser with neither WebGPU nor WebGL2: the page says why, in words.
+async function runWithoutGpu() {
+  console.log('\n== no GPU: Chromium with --disable-3d-apis --disable-webgl --disable-gpu');
+  const browser = await chromium.launch({
+    executablePath,
+    headless: true,
+    args: [...COMMON_FLAGS, '--disable-3d-apis', '--disable-webgl', '--disable-gpu'],
+  });
+  try {
+    const page = await browser.newPage({ viewport: { width: 1000, height: 600 } });
+    await page.goto(`${base}/`, { waitUntil: 'load' });
+    await page.waitForFunction(() => document.getElementById('fluxgate_status').className === 'error', null, { timeout: 20000 });
+    const text = await page.evaluate(() => document.getElementById('fluxgate_status').textContent);
+    await page.screenshot({ path: join(artifacts, 'no-gpu.png') });
+    check('[no GPU] the page explains that the browser cannot start the app',
+      text.includes('could not start') && text.includes('WebGL2'), text.slice(0, 120));
+  } catch (e) {
+    check('[no GPU] the page explains that the browser cannot start the app', false, String(e?.stack ?? e));
+  } finally {
+    await browser.close();
+  }
+}
+
 const chosen = args.backend && args.backend !== 'both' ? [args.backend] : ['webgl2', 'webgpu'];
 const budgets = { measured: new Date().toISOString(), budget: BUDGET, backends: [] };
 
@@ -324,6 +347,7 @@ try {
   check('the wasm is in dist/', false, String(e));
 }
 for (const name of chosen) budgets.backends.push(await runBackend(name));
+if (!args.backend || args.backend === 'both') await runWithoutGpu();
 
 writeFileSync(join(artifacts, 'budgets.json'), `${JSON.stringify(budgets, null, 2)}\n`);
 writeFileSync(join(artifacts, 'results.json'), `${JSON.stringify(results, null, 2)}\n`);
