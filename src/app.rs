@@ -72,6 +72,9 @@ pub struct FrameTime {
     pub glue_ms: f64,
     /// Whether any parameter changed during the frame (e.g. a slider moved).
     pub changed: bool,
+    /// eframe's own figure for the *previous* frame: all of its CPU time, including egui's
+    /// tessellation and the submission of the paint (`None` on the first frame).
+    pub eframe_previous_ms: Option<f64>,
 }
 
 /// The last [`FrameTimes::KEEP`] frames' [`FrameTime`]s.
@@ -609,7 +612,7 @@ pub fn now_ms() -> f64 {
 }
 
 impl eframe::App for FluxgateLab {
-    fn ui(&mut self, ui: &mut egui::Ui, _frame: &mut eframe::Frame) {
+    fn ui(&mut self, ui: &mut egui::Ui, frame: &mut eframe::Frame) {
         let start = now_ms();
         let params_before = self.state.params;
         #[cfg(target_arch = "wasm32")]
@@ -645,6 +648,7 @@ impl eframe::App for FluxgateLab {
             view_ms: t3 - t2,
             glue_ms: (t0 - start) + (end - t3),
             changed: self.state.params != params_before,
+            eframe_previous_ms: frame.info().cpu_usage.map(|s| f64::from(s) * 1e3),
         });
     }
 

@@ -337,6 +337,7 @@ fn frame_times(app: &FluxgateLab) -> Array {
             set(&o, "view", &JsValue::from_f64(t.view_ms));
             set(&o, "glue", &JsValue::from_f64(t.glue_ms));
             set(&o, "changed", &JsValue::from_bool(t.changed));
+            set(&o, "eframePrevious", &number_or_null(t.eframe_previous_ms));
             JsValue::from(o)
         })
         .collect()

@@ -291,13 +291,18 @@ async function runBackend(name) {
     figures.framesIdleMedianMs = median(all.filter((f) => !f.changed).map((f) => f.total));
     figures.partsMedianMs = Object.fromEntries(['controls', 'readouts', 'view', 'glue'].map((k) => [k, median(moved.map((f) => f[k]))]));
     figures.secondPasses = moved.filter((f) => f.passes > 1).length;
+    // For context: eframe's figure for a whole frame (with tessellation and paint submission),
+    // reported one frame late, over the frames following a move.
+    const wholeFrames = all.map((f, i) => (i > 0 && all[i - 1].changed ? f.eframePrevious : null)).filter((v) => v !== null);
+    figures.wholeFrameCpuMedianMs = median(wholeFrames);
     check(`[${name}] dragging the α slider moves α`, new Set(alphas).size >= 4, alphas.map((a) => a.toFixed(2)).join(', '));
     check(`[${name}] CPU per frame while dragging ≤ ${BUDGET.frameCpuMedianMs} ms (median of frames where α moved)`,
       moved.length >= 60 && med <= BUDGET.frameCpuMedianMs,
       `median ${med.toFixed(2)} ms, p90 ${figures.frameCpuP90Ms?.toFixed(2)} ms over ${moved.length} frames `
         + `(controls ${figures.partsMedianMs.controls.toFixed(2)}, readouts ${figures.partsMedianMs.readouts.toFixed(2)}, `
         + `view ${figures.partsMedianMs.view.toFixed(2)}, glue ${figures.partsMedianMs.glue.toFixed(2)}; `
-        + `${figures.secondPasses} with a second pass)`);
+        + `${figures.secondPasses} with a second pass; whole frame incl. tessellation and paint `
+        + `submission per eframe: median ${figures.wholeFrameCpuMedianMs?.toFixed(2)} ms)`);
     await page.screenshot({ path: join(artifacts, `${name}-after-drag.png`) });
 
     check(`[${name}] no console errors`, consoleErrors.length === 0, consoleErrors.slice(0, 5).join(' | '));
@@ -355,7 +360,8 @@ console.log('\n== Budgets');
 console.log(`wasm gzip -9: ${budgets.wasmGzipBytes ?? '?'} bytes (budget ${BUDGET.wasmGzipBytes})`);
 for (const f of budgets.backends) {
   console.log(`${f.backend}: renderer ${f.rendererReported}, first frame ${f.firstFrameMs?.toFixed(0)} ms (budget ${BUDGET.firstFrameMs}), `
-    + `CPU/frame while dragging median ${f.frameCpuMedianMs?.toFixed(2)} ms (budget ${BUDGET.frameCpuMedianMs})`);
+    + `CPU/frame while dragging median ${f.frameCpuMedianMs?.toFixed(2)} ms (budget ${BUDGET.frameCpuMedianMs}; `
+    + `whole frame per eframe ${f.wholeFrameCpuMedianMs?.toFixed(2)} ms)`);
 }
 console.log(`\n${results.length - failures} passed, ${failures} failed; artifacts in ${artifacts}`);
 process.exit(failures ? 1 : 0);
