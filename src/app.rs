@@ -336,12 +336,12 @@ impl FluxgateLab {
                 ui.label(RichText::new("true").weak());
                 for which in Reported::ALL {
                     let t = readout.truth(which);
-                    let deg = if matches!(which, Reported::Zenith | Reported::Dip) {
-                        t.degrees()
+                    let text = if which.is_direction() {
+                        direction(t.full_turn_degrees(), 3)
                     } else {
-                        t.full_turn_degrees()
+                        fixed(t.degrees(), 3)
                     };
-                    ui.monospace(format!("{}°", fixed(deg, 3)));
+                    ui.monospace(format!("{text}°"));
                 }
                 ui.end_row();
                 for s in &readout.solutions {
@@ -500,7 +500,14 @@ fn solution_rows(ui: &mut egui::Ui, readout: &Readout, s: &Solution) {
     ui.label(s.method.name()).on_hover_text(s.method.summary());
     for which in Reported::ALL {
         let cell = match s.degrees(which) {
-            Some(v) => RichText::new(format!("{}°", fixed(v, 3))).monospace(),
+            Some(v) => {
+                let text = if which.is_direction() {
+                    direction(v, 3)
+                } else {
+                    fixed(v, 3)
+                };
+                RichText::new(format!("{text}°")).monospace()
+            }
             None => RichText::new("—").color(WARN),
         };
         ui.label(cell).on_hover_text(format!(
@@ -543,6 +550,22 @@ pub fn fixed(v: f64, decimals: usize) -> String {
     } else {
         "—".to_owned()
     }
+}
+
+/// A direction in `[0, 360)` with `decimals` decimals, as shown: a value that rounds up to
+/// 360 (e.g. 359.99999999999994) is shown as 0, the same direction.
+#[must_use]
+pub fn direction(deg: f64, decimals: usize) -> String {
+    let scale = 10f64.powi(i32::try_from(decimals).unwrap_or(6));
+    let rounded = (deg * scale).round() / scale;
+    fixed(
+        if rounded >= 360.0 {
+            rounded - 360.0
+        } else {
+            rounded
+        },
+        decimals,
+    )
 }
 
 fn number(v: f64) -> String {
@@ -655,5 +678,19 @@ impl eframe::App for FluxgateLab {
     #[cfg(target_arch = "wasm32")]
     fn as_any_mut(&mut self) -> Option<&mut dyn core::any::Any> {
         Some(&mut *self)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn directions_never_show_a_full_turn() {
+        assert_eq!(direction(359.999_999_999_999_94, 3), "0.000");
+        assert_eq!(direction(359.9994, 3), "359.999");
+        assert_eq!(direction(12.5, 3), "12.500");
+        assert_eq!(fixed(-0.000_1, 3), "0.000");
+        assert_eq!(fixed(f64::NAN, 3), "—");
     }
 }

@@ -69,8 +69,10 @@ impl Reported {
         }
     }
 
-    /// Whether the angle is a direction (its error is taken modulo a full turn).
-    const fn is_direction(self) -> bool {
+    /// Whether the angle is a direction (shown in `[0, 360)`, its error taken modulo a
+    /// full turn).
+    #[must_use]
+    pub const fn is_direction(self) -> bool {
         matches!(self, Self::Azimuth | Self::Visir | Self::ToolfaceMag)
     }
 
