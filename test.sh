@@ -32,7 +32,10 @@ step "no_std build (thumbv7em)" \
 step "model tests in headless Chromium" \
   env CHROMEDRIVER=/usr/bin/chromedriver wasm-pack test --headless --chrome model
 if [ -x web/e2e.sh ]; then
-  step "app end-to-end (headless Chromium, WebGL2 and WebGPU)" web/e2e.sh
+  # Timing budgets are reported here, not failed on (a loaded machine would fail them);
+  # web/budgets.sh enforces them.
+  step "app end-to-end (headless Chromium, WebGL2 and WebGPU)" \
+    env FLUXGATE_TIMING_BUDGETS=report web/e2e.sh
 fi
 
 echo

@@ -3,4 +3,5 @@
 # first frame, CPU time per frame while dragging a slider, on WebGL2 and WebGPU). It is the
 # end-to-end suite, whose last lines are the figures; they are also in web/artifacts/budgets.json.
 set -euo pipefail
+unset FLUXGATE_TIMING_BUDGETS   # enforce the timing budgets here
 exec "$(dirname "$0")/e2e.sh" "$@"

@@ -77,6 +77,18 @@ function check(name, ok, detail = '') {
   console.log(`${ok ? '  ok  ' : '  FAIL'} ${name}${detail ? ` — ${detail}` : ''}`);
 }
 
+// Timing budgets depend on how loaded the machine is. With FLUXGATE_TIMING_BUDGETS=report
+// (as ./test.sh sets it, so that a busy machine cannot fail the suite) a miss is printed as
+// OVER and recorded, not failed; web/budgets.sh leaves it unset and so enforces them.
+const REPORT_TIMING_ONLY = process.env.FLUXGATE_TIMING_BUDGETS === 'report';
+let overBudget = 0;
+function checkTiming(name, ok, detail = '') {
+  if (ok || !REPORT_TIMING_ONLY) return check(name, ok, detail);
+  results.push({ name, ok, overBudget: true, detail });
+  overBudget += 1;
+  console.log(`  OVER ${name}${detail ? ` — ${detail}` : ''} (timing budget: reported, not failed)`);
+}
+
 async function waitForApp(page, timeout = 30000) {
   await page.waitForFunction(
     () => window.fluxgateLab && window.fluxgateLab.firstFrameMs() !== null,
@@ -160,7 +172,7 @@ async function runBackend(name) {
     await waitForApp(page);
     const firstFrameMs = await page.evaluate(() => window.fluxgateLab.firstFrameMs());
     figures.firstFrameMs = firstFrameMs;
-    check(`[${name}] first frame within ${BUDGET.firstFrameMs} ms of navigation`, firstFrameMs <= BUDGET.firstFrameMs, `${firstFrameMs.toFixed(0)} ms`);
+    checkTiming(`[${name}] first frame within ${BUDGET.firstFrameMs} ms of navigation`, firstFrameMs <= BUDGET.firstFrameMs, `${firstFrameMs.toFixed(0)} ms`);
     const got = await page.evaluate(() => window.fluxgateLab.backend());
     figures.rendererReported = got;
     check(`[${name}] the app runs on ${backend.expect}`, got === backend.expect, `reported ${got}`);
@@ -296,7 +308,8 @@ async function runBackend(name) {
     const wholeFrames = all.map((f, i) => (i > 0 && all[i - 1].changed ? f.eframePrevious : null)).filter((v) => v !== null);
     figures.wholeFrameCpuMedianMs = median(wholeFrames);
     check(`[${name}] dragging the α slider moves α`, new Set(alphas).size >= 4, alphas.map((a) => a.toFixed(2)).join(', '));
-    check(`[${name}] CPU per frame while dragging ≤ ${BUDGET.frameCpuMedianMs} ms (median of frames where α moved)`,
+    check(`[${name}] at least 60 frames measured while dragging`, moved.length >= 60, `${moved.length} frames`);
+    checkTiming(`[${name}] CPU per frame while dragging ≤ ${BUDGET.frameCpuMedianMs} ms (median of frames where α moved)`,
       moved.length >= 60 && med <= BUDGET.frameCpuMedianMs,
       `median ${med.toFixed(2)} ms, p90 ${figures.frameCpuP90Ms?.toFixed(2)} ms over ${moved.length} frames `
         + `(controls ${figures.partsMedianMs.controls.toFixed(2)}, readouts ${figures.partsMedianMs.readouts.toFixed(2)}, `
@@ -363,5 +376,6 @@ for (const f of budgets.backends) {
     + `CPU/frame while dragging median ${f.frameCpuMedianMs?.toFixed(2)} ms (budget ${BUDGET.frameCpuMedianMs}; `
     + `whole frame per eframe ${f.wholeFrameCpuMedianMs?.toFixed(2)} ms)`);
 }
+if (overBudget) console.log(`\n${overBudget} timing budget(s) missed (reported only: FLUXGATE_TIMING_BUDGETS=report)`);
 console.log(`\n${results.length - failures} passed, ${failures} failed; artifacts in ${artifacts}`);
 process.exit(failures ? 1 : 0);
