@@ -98,7 +98,8 @@ impl Recovery {
     /// [`MIN_PIVOT`]; `paper` when `k_x`, `l_y` or `n_z` is. `orthogonal` never fails, but
     /// every method refuses a layout with a non-finite angle.
     pub fn new(method: Method, layout: &Layout) -> Result<Self, LayoutError> {
-        if let Err(e @ LayoutError::NonFinite { .. }) = layout.check() {
+        let checked = layout.check();
+        if let Err(e @ LayoutError::NonFinite { .. }) = checked {
             return Err(e);
         }
         let body_from_fluxgates = match method {
@@ -106,7 +107,7 @@ impl Recovery {
             Method::Nominal => nominal_matrix(layout)?,
             Method::Paper => paper_matrix(layout)?,
             Method::Exact => {
-                layout.check()?;
+                checked?;
                 layout.fluxgates_from_body().inverse()
             }
         };
