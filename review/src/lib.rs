@@ -1,0 +1,46 @@
+//! # fluxgate-review
+//!
+//! The analyses a design review of a fluxgate azimuth sensor needs, on top of
+//! [`fluxgate_model`]:
+//!
+//! - **As built vs as believed** ([`Instrument`]): readings come from the sensor as built,
+//!   the recovery uses the layout the instrument's algorithm believes in (the drawing, or a
+//!   calibration). The residual error is what the mismatch costs.
+//! - **Sweeps and maps** ([`sweep`] over a [`Grid`] of [`Span`]s): the errors at every
+//!   point of an (α, θ, φ, ν) grid.
+//! - **Tolerance budgets** ([`budget`], [`contributions`]): Monte Carlo over random builds,
+//!   noise and orientations, beside the first-order (linearised) prediction.
+//! - **Housing size against tilt** ([`Core::fit`]): the bore a tilted core needs and what
+//!   the tilt costs in noise.
+//!
+//! ## Conventions
+//! - **Errors** are `recovered − true`, in degrees, wrapped into `(−180, 180]`
+//!   ([`wrap_half_turn_degrees`]), for α, θ, φ, ν and the magnetic toolface α + φ
+//!   ([`Quantity`]); `None` where the readings do not determine that angle.
+//! - **Angles in and out** are degrees, as in the layout files and the CLI.
+//! - **Determinism**: every random number comes from a seeded PCG stream through `libm`
+//!   ([`Draws`]), so a spec gives the same bits natively and on wasm32.
+//!
+//! No I/O and no UI here: the `fluxgate` CLI and the lab both call this crate.
+
+mod budget;
+mod draws;
+mod housing;
+mod instrument;
+pub mod linear;
+mod span;
+mod stats;
+mod sweep;
+mod tolerance;
+
+pub use budget::{
+    Accumulator, BudgetError, BudgetSpec, BudgetSummary, Contribution, QuantitySummary, Trial,
+    Trials, budget, contributions,
+};
+pub use draws::Draws;
+pub use housing::{Core, HousingError, HousingFit};
+pub use instrument::{AngleErrors, Instrument, Outcome, Quantity, wrap_half_turn_degrees};
+pub use span::{MAX_POINTS, Span, SpanError};
+pub use stats::Stats;
+pub use sweep::{Grid, GridPoint, GridTooLarge, sweep};
+pub use tolerance::{MWD_GRADE_JSON, Term, Tolerance, ToleranceError};

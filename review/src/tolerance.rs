@@ -1,0 +1,249 @@
+//! A tolerance budget's inputs: the 1σ of each build deviation and of the reading noise.
+
+use core::fmt;
+
+use fluxgate_model::LayoutKey;
+use serde_json::{Map, Value};
+use thiserror::Error;
+
+/// One independent source of error in a tolerance budget.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Term {
+    /// A layout angle as built differs from the believed one (1σ in degrees).
+    Layout(LayoutKey),
+    /// Independent noise on each accelerometer channel (1σ as a fraction of |G|).
+    NoiseG,
+    /// Independent noise on each fluxgate channel (1σ as a fraction of |M|).
+    NoiseM,
+}
+
+impl Term {
+    /// All ten, in file order: the eight layout keys, `noise_g`, `noise_m`.
+    pub const ALL: [Self; 10] = [
+        Self::Layout(LayoutKey::Beta1),
+        Self::Layout(LayoutKey::Beta2),
+        Self::Layout(LayoutKey::Dbeta1),
+        Self::Layout(LayoutKey::Dbeta2),
+        Self::Layout(LayoutKey::DeltaX),
+        Self::Layout(LayoutKey::DeltaY),
+        Self::Layout(LayoutKey::Lambda),
+        Self::Layout(LayoutKey::Epsilon),
+        Self::NoiseG,
+        Self::NoiseM,
+    ];
+
+    /// The key in a tolerance file: a layout key's name, `noise_g` or `noise_m`.
+    #[must_use]
+    pub const fn name(self) -> &'static str {
+        match self {
+            Self::Layout(key) => key.name(),
+            Self::NoiseG => "noise_g",
+            Self::NoiseM => "noise_m",
+        }
+    }
+
+    /// What the 1σ is measured in.
+    #[must_use]
+    pub const fn unit(self) -> &'static str {
+        match self {
+            Self::Layout(_) => "degrees",
+            Self::NoiseG => "fraction of |G| per channel",
+            Self::NoiseM => "fraction of |M| per channel",
+        }
+    }
+
+    const fn index(self) -> usize {
+        match self {
+            Self::Layout(key) => layout_index(key),
+            Self::NoiseG => 8,
+            Self::NoiseM => 9,
+        }
+    }
+}
+
+/// Position of `key` in [`LayoutKey::ALL`].
+pub(crate) const fn layout_index(key: LayoutKey) -> usize {
+    key as usize
+}
+
+impl fmt::Display for Term {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
+/// Why a tolerance file cannot be used.
+#[derive(Clone, Debug, PartialEq, Eq, Error)]
+pub enum ToleranceError {
+    /// Not JSON.
+    #[error("not valid JSON: {0}")]
+    Json(String),
+    /// JSON, but not an object.
+    #[error("expected a JSON object such as {{\"dbeta1\": 0.2, \"noise_m\": 0.001}}, found {0}")]
+    NotAnObject(String),
+    /// A key that is not a term.
+    #[error("unknown key `{key}`; the keys are {}", key_list())]
+    UnknownKey {
+        /// The key as written.
+        key: String,
+    },
+    /// A value that is not a number.
+    #[error(
+        "the value of `{key}` must be a number ({}), found {found}",
+        unit_of(key)
+    )]
+    NotANumber {
+        /// The term's key.
+        key: String,
+        /// What was there instead.
+        found: String,
+    },
+    /// A negative or non-finite 1σ.
+    #[error("the value of `{key}` must be a finite 1σ ≥ 0, found {value}")]
+    Negative {
+        /// The term's key.
+        key: String,
+        /// The value.
+        value: String,
+    },
+}
+
+fn key_list() -> String {
+    Term::ALL.map(Term::name).join(", ")
+}
+
+fn unit_of(key: &str) -> &'static str {
+    Term::ALL
+        .into_iter()
+        .find(|t| t.name() == key)
+        .map_or("", Term::unit)
+}
+
+/// The 1σ of every term; zero where a term is left out.
+///
+/// ```
+/// use fluxgate_model::LayoutKey;
+/// use fluxgate_review::{Term, Tolerance};
+/// let tolerance = Tolerance::from_json(r#"{"dbeta1": 0.2, "delta_x": 0.1, "noise_m": 1e-3}"#)?;
+/// assert_eq!(tolerance.sigma(Term::Layout(LayoutKey::Dbeta1)), 0.2);
+/// assert_eq!(tolerance.sigma(Term::NoiseG), 0.0);
+/// assert_eq!(tolerance.terms().count(), 3);
+/// assert!(Tolerance::from_json(r#"{"dbeta": 0.2}"#).is_err());
+/// # Ok::<(), fluxgate_review::ToleranceError>(())
+/// ```
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Tolerance {
+    sigma: [f64; 10],
+}
+
+/// The preset shipped for a realistic MWD-grade build (see `review/presets/README.md` for
+/// where each number comes from).
+pub const MWD_GRADE_JSON: &str = include_str!("../presets/mwd-grade.json");
+
+impl Tolerance {
+    /// No tolerance at all: every term zero.
+    pub const ZERO: Self = Self { sigma: [0.0; 10] };
+
+    /// The 1σ of `term`.
+    #[must_use]
+    pub const fn sigma(&self, term: Term) -> f64 {
+        self.sigma[term.index()]
+    }
+
+    /// Sets the 1σ of `term`.
+    ///
+    /// # Errors
+    /// [`ToleranceError::Negative`] for a negative or non-finite value (nothing changes).
+    pub fn set(&mut self, term: Term, sigma: f64) -> Result<(), ToleranceError> {
+        if !(sigma.is_finite() && sigma >= 0.0) {
+            return Err(ToleranceError::Negative {
+                key: term.name().to_owned(),
+                value: sigma.to_string(),
+            });
+        }
+        self.sigma[term.index()] = sigma + 0.0;
+        Ok(())
+    }
+
+    /// This tolerance with every term but `term` set to zero.
+    #[must_use]
+    pub fn only(&self, term: Term) -> Self {
+        let mut alone = Self::ZERO;
+        alone.sigma[term.index()] = self.sigma(term);
+        alone
+    }
+
+    /// The terms with a non-zero 1σ, in file order.
+    pub fn terms(&self) -> impl Iterator<Item = Term> + '_ {
+        Term::ALL.into_iter().filter(|&t| self.sigma(t) > 0.0)
+    }
+
+    /// Whether any layout term is non-zero (so the as-built layout varies from trial to
+    /// trial).
+    #[must_use]
+    pub fn varies_layout(&self) -> bool {
+        self.sigma[..8].iter().any(|&s| s > 0.0)
+    }
+
+    /// The MWD-grade preset ([`MWD_GRADE_JSON`]; a test proves that it parses).
+    #[must_use]
+    pub fn mwd_grade() -> Self {
+        Self::from_json(MWD_GRADE_JSON).unwrap_or(Self::ZERO)
+    }
+
+    /// Parses a tolerance file: a JSON object of 1σ values, the eight layout keys in
+    /// degrees, `noise_g` and `noise_m` as fractions of |G| and |M| per channel. Missing
+    /// keys are zero.
+    ///
+    /// # Errors
+    /// [`ToleranceError`] naming the problem (and the key).
+    pub fn from_json(text: &str) -> Result<Self, ToleranceError> {
+        let value: Value =
+            serde_json::from_str(text).map_err(|e| ToleranceError::Json(e.to_string()))?;
+        let Value::Object(map) = value else {
+            return Err(ToleranceError::NotAnObject(describe(&value)));
+        };
+        let mut tolerance = Self::ZERO;
+        for (key, value) in &map {
+            let term = Term::ALL
+                .into_iter()
+                .find(|t| t.name() == key)
+                .ok_or_else(|| ToleranceError::UnknownKey { key: key.clone() })?;
+            let sigma = value.as_f64().ok_or_else(|| ToleranceError::NotANumber {
+                key: key.clone(),
+                found: describe(value),
+            })?;
+            tolerance.set(term, sigma)?;
+        }
+        Ok(tolerance)
+    }
+
+    /// The tolerance as a JSON object with every key (that [`Tolerance::from_json`] reads
+    /// back to the same value).
+    #[must_use]
+    pub fn to_json(&self) -> String {
+        let map: Map<String, Value> = Term::ALL
+            .into_iter()
+            .map(|t| (t.name().to_owned(), Value::from(self.sigma(t))))
+            .collect();
+        serde_json::to_string_pretty(&Value::Object(map)).unwrap_or_default()
+    }
+}
+
+/// What a JSON value is, for a message (the value itself when short).
+fn describe(value: &Value) -> String {
+    let what = match value {
+        Value::Null => return "null".into(),
+        Value::Bool(_) => "a boolean",
+        Value::Number(_) => "a number",
+        Value::String(_) => "a string",
+        Value::Array(_) => "an array",
+        Value::Object(_) => "an object",
+    };
+    let shown = value.to_string();
+    if shown.chars().count() <= 40 {
+        format!("{what}, {shown}")
+    } else {
+        what.into()
+    }
+}
