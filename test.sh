@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
-# Runs every check: formatting, clippy (native and wasm32), all native tests (model, CLI,
-# app UI), the model's no_std build for a microcontroller, the model's tests in headless
-# Chromium, and the app's end-to-end suite. Installs what it needs first.
+# Runs every check: formatting, clippy (native and wasm32), all native tests (model, review
+# engine, CLI, app UI), the model's no_std build for a microcontroller, the model's and the
+# review engine's tests in headless Chromium, and the app's end-to-end suite.
+# Installs what it needs first.
 # Every step runs even after a failure; the exit status is non-zero if any failed.
 set -uo pipefail
 cd "$(dirname "$0")"
@@ -31,6 +32,8 @@ step "no_std build (thumbv7em)" \
   cargo build -p fluxgate-model --no-default-features --target thumbv7em-none-eabihf
 step "model tests in headless Chromium" \
   env CHROMEDRIVER=/usr/bin/chromedriver wasm-pack test --headless --chrome model
+step "review engine tests in headless Chromium (same bits as native)" \
+  env CHROMEDRIVER=/usr/bin/chromedriver wasm-pack test --headless --chrome review
 if [ -x web/e2e.sh ]; then
   # Timing budgets are reported here, not failed on (a loaded machine would fail them);
   # web/budgets.sh enforces them.

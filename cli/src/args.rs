@@ -7,6 +7,7 @@ use fluxgate_model::Method;
 use lexopt::prelude::*;
 
 use crate::help;
+use crate::review_args::{self, BudgetArgs, HousingArgs, SweepArgs};
 
 /// What the command line asks for.
 #[derive(Debug, PartialEq)]
@@ -27,6 +28,12 @@ pub enum Command {
         /// The recovery method.
         method: Method,
     },
+    /// `fluxgate sweep …`.
+    Sweep(SweepArgs),
+    /// `fluxgate budget …`.
+    Budget(BudgetArgs),
+    /// `fluxgate housing …`.
+    Housing(HousingArgs),
 }
 
 /// Which subcommand, once its name has been read.
@@ -34,6 +41,9 @@ pub enum Command {
 enum Sub {
     Simulate,
     Solve,
+    Sweep,
+    Budget,
+    Housing,
 }
 
 impl Sub {
@@ -41,6 +51,9 @@ impl Sub {
         match name {
             "simulate" => Some(Self::Simulate),
             "solve" => Some(Self::Solve),
+            "sweep" => Some(Self::Sweep),
+            "budget" => Some(Self::Budget),
+            "housing" => Some(Self::Housing),
             _ => None,
         }
     }
@@ -49,6 +62,9 @@ impl Sub {
         match self {
             Self::Simulate => help::SIMULATE,
             Self::Solve => help::SOLVE,
+            Self::Sweep => help::SWEEP,
+            Self::Budget => help::BUDGET,
+            Self::Housing => help::HOUSING,
         }
     }
 }
@@ -70,11 +86,23 @@ pub fn parse(args: impl IntoIterator<Item = OsString>) -> Result<Command, String
                 return help_for(&mut parser);
             }
             Sub::from_name(&name).ok_or_else(|| {
-                format!("unknown command `{name}` (expected `simulate`, `solve` or `help`)")
+                format!(
+                    "unknown command `{name}` (expected `simulate`, `solve`, `sweep`, `budget`, \
+                     `housing` or `help`)"
+                )
             })?
         }
         Some(arg) => return Err(arg.unexpected().to_string()),
     };
+    let help = Command::Help(sub.help());
+    match sub {
+        Sub::Sweep => return Ok(review_args::sweep(&mut parser)?.map_or(help, Command::Sweep)),
+        Sub::Budget => return Ok(review_args::budget(&mut parser)?.map_or(help, Command::Budget)),
+        Sub::Housing => {
+            return Ok(review_args::housing(&mut parser)?.map_or(help, Command::Housing));
+        }
+        Sub::Simulate | Sub::Solve => {}
+    }
 
     let mut layout: Option<PathBuf> = None;
     let mut method: Option<Method> = None;
@@ -99,13 +127,13 @@ pub fn parse(args: impl IntoIterator<Item = OsString>) -> Result<Command, String
 
     let layout = layout.ok_or("missing required option --layout FILE")?;
     Ok(match sub {
-        Sub::Simulate => Command::Simulate { layout },
         Sub::Solve => Command::Solve {
             layout,
             method: method.ok_or(
                 "missing required option --method METHOD (exact, paper, nominal or orthogonal)",
             )?,
         },
+        _ => Command::Simulate { layout },
     })
 }
 
@@ -116,7 +144,10 @@ fn help_for(parser: &mut lexopt::Parser) -> Result<Command, String> {
         Some(Value(name)) => {
             let name = name.string().map_err(|e| e.to_string())?;
             let sub = Sub::from_name(&name).ok_or_else(|| {
-                format!("no help for `{name}`: the commands are `simulate` and `solve`")
+                format!(
+                    "no help for `{name}`: the commands are `simulate`, `solve`, `sweep`, \
+                     `budget` and `housing`"
+                )
             })?;
             Ok(Command::Help(sub.help()))
         }

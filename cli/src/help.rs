@@ -4,7 +4,11 @@
 /// Printed after a usage error, on stderr.
 pub const USAGE_HINT: &str = "usage: fluxgate simulate --layout FILE < angles.csv > readings.csv
        fluxgate solve --layout FILE --method exact|paper|nominal|orthogonal < readings.csv
-       fluxgate --help   (formats, conventions, exit codes, examples)";
+       fluxgate sweep --layout FILE [--built FILE] --method M --alpha R --theta R --phi R --dip R
+       fluxgate budget --layout FILE --tolerance FILE --method M [--samples N] [--seed S] ...
+       fluxgate housing --length L --diameter d --beta R
+       fluxgate --help   (formats, conventions, exit codes, examples)
+       fluxgate COMMAND --help";
 
 macro_rules! layout_section {
     () => {
@@ -162,6 +166,172 @@ ROWS THAT CANNOT BE SOLVED
     };
 }
 
+macro_rules! review_conventions_section {
+    () => {
+        r#"ERRORS AND RANGES
+    Every error is recovered − true, in degrees, wrapped into (-180, 180], for alpha, theta,
+    phi, dip and the magnetic toolface alpha + phi. Where the readings do not determine an
+    angle (vertical, pointing up, no horizontal field) its cell is empty and `error` says why.
+    R, a value or a range of degrees: `45`, or `start:stop:step` meaning start, start+step,
+    ... up to and including stop where the grid lands on it (within 1e-9 of a step). A step
+    <= 0, a stop before the start, a non-number, or more than 10 000 000 points in all is a
+    usage error (exit status 2).
+"#
+    };
+}
+
+macro_rules! sweep_section {
+    () => {
+        r#"fluxgate sweep: the instrument's errors over a grid of orientations and dips.
+
+USAGE
+    fluxgate sweep --layout FILE [--built FILE] --method METHOD
+                   --alpha R --theta R --phi R --dip R > errors.csv
+
+    The readings come from the sensor AS BUILT (--built; default: the --layout file), the
+    method recovers with the layout it BELIEVES (--layout): `orthogonal` ignores it,
+    `nominal` uses its beta1 and beta2, `paper` and `exact` all of it. With both the same,
+    `exact` has no error; otherwise the errors are what the mismatch costs.
+
+OPTIONS
+    --layout FILE    the layout the instrument's algorithm uses (required)
+    --built FILE     the layout the readings come from (default: the --layout file)
+    --method METHOD  exact, paper, nominal or orthogonal (required; see `fluxgate solve`)
+    --alpha R  --theta R  --phi R  --dip R
+                     the grid, degrees (all four required): a value or start:stop:step
+OUTPUT (stdout)
+    alpha,theta,phi,dip,err_alpha,err_theta,err_phi,err_dip,err_toolface_mag,error
+    one row per grid point, nested: alpha outermost, then theta, phi, dip innermost.
+EXIT STATUS
+    0 every point solved; 1 some point does not determine every angle (its row is written,
+    stderr counts them), or writing failed; 2 usage error, nothing on stdout.
+EXAMPLE
+    echo '{"beta1": 45, "beta2": 45}' > drawing.json
+    echo '{"beta1": 45, "beta2": 45, "dbeta1": 0.2, "delta_x": 0.1}' > built.json
+    fluxgate sweep --layout drawing.json --built built.json --method exact \
+        --alpha 0:90:90 --theta 30 --phi 0 --dip 70
+    alpha,theta,phi,dip,err_alpha,err_theta,err_phi,err_dip,err_toolface_mag,error
+    0.0,30.0,0.0,70.0,0.0,-3.552713678800501e-15,0.0,0.15927529788487504,0.0,
+    90.0,30.0,0.0,70.0,0.259242610561472,-3.552713678800501e-15,0.0,0.01730558066604715,0.259242610561472,
+    (at alpha 0, F_x's tilt error moves only the dip; at 90 it turns the azimuth by 0.26°;
+    theta and phi come from the accelerometers, which are exact here: rounding only)
+"#
+    };
+}
+
+macro_rules! budget_section {
+    () => {
+        r#"fluxgate budget: what error a tolerance leaves, over random builds, noise and orientations.
+
+USAGE
+    fluxgate budget --layout FILE --tolerance FILE --method METHOD [--samples N] [--seed S]
+                    [--theta A:B] [--dip D] [--output summary|samples|contributions]
+
+    Each trial draws an as-built layout (the --layout file plus independent normal
+    deviations with each key's 1σ), a random orientation (alpha and phi uniform in [0, 360),
+    theta with cos(theta) uniform over A:B), simulates the readings at dip D, adds
+    independent normal noise to each reading channel, and solves with the method, which
+    believes the --layout file. Same inputs and seed: the same bytes, on every machine.
+
+OPTIONS
+    --layout FILE     the believed layout (required)
+    --tolerance FILE  JSON, 1σ per term (required): the eight layout keys in degrees,
+                      noise_g and noise_m as fractions of |G| and |M| per channel; a missing
+                      key is 0; an unknown key, a non-number, a negative or non-finite value
+                      is a usage error. e.g. {"dbeta1": 0.2, "delta_x": 0.1, "noise_m": 1e-3}
+    --method METHOD   exact, paper, nominal or orthogonal (required)
+    --samples N       trials, 1 to 10 000 000 (default 100000)
+    --seed S          seed of the random stream, 0 to 2^64-1 (default 1)
+    --theta A:B       inclination range, 0 <= A <= B <= 180 degrees (default 5:175)
+    --dip D           magnetic dip, within ±90 degrees (default 70)
+    --output summary  (default) one row per quantity (alpha, theta, phi, dip, toolface_mag):
+                      quantity,samples,mean,std,rms,p50_abs,p95_abs,p99_abs,max_abs,linear_rms
+                      samples counts the trials that determined that quantity (stderr says
+                      how many did not); std is the population deviation (rms² = mean² +
+                      std²); pNN_abs are percentiles of |error|, linearly interpolated;
+                      linear_rms is the first-order prediction: at each sampled orientation
+                      e0² + Σ (∂e/∂t · σ_t)² over the 14 terms (8 layout keys, 6 channels),
+                      e0 the error with no deviation and no noise (0 unless the method is
+                      approximate for the layout), averaged over the orientations, rooted.
+    --output samples  one row per trial, columns as `fluxgate sweep`, for histograms
+    --output contributions
+                      each non-zero term of the tolerance file alone (noise_g and noise_m
+                      each stand for their three channels), same seed, sorted by rms_alpha:
+                      term,rms_alpha,p95_abs_alpha,rms_theta,p95_abs_theta,linear_rms_alpha,
+                      linear_rms_theta
+EXIT STATUS
+    0 done; 1 writing failed; 2 usage error (bad option, layout or tolerance file, a method
+    that cannot use the layout), nothing on stdout.
+EXAMPLE
+    echo '{"dbeta1": 0.2, "dbeta2": 0.2, "delta_x": 0.1, "delta_y": 0.1}' > fixture.json
+    fluxgate budget --layout drawing.json --tolerance fixture.json --method exact
+    quantity,samples,mean,std,rms,p50_abs,p95_abs,p99_abs,max_abs,linear_rms
+    alpha,100000,-0.0025411073207830784,0.3987629713384727,0.39877106782852656,0.20382647711032575,0.8495002029489748,1.2585694144355835,2.5756828105312337,0.39867089908593256
+    ... (theta, phi: rounding only; dip; toolface_mag)
+    A fixture that knows beta to 0.2° and delta to 0.1° leaves 0.40° rms of azimuth error
+    (0.85° at p95); the first-order figure (0.399°) agrees. `--output contributions` says
+    which term dominates.
+"#
+    };
+}
+
+macro_rules! housing_section {
+    () => {
+        r"fluxgate housing: the bore a tilted fluxgate core needs, and what the tilt costs.
+
+USAGE
+    fluxgate housing --length L --diameter d --beta R > housing.csv
+
+    A core is a cylinder of length L and diameter d (mm), centred on the housing axis, its
+    axis tilted by beta out of the cross-section plane.
+        inner_diameter = sqrt(L² + d²)             when L·tan|beta| <= d
+                       = L·cos|beta| + d·sin|beta|  otherwise
+        axial_extent   = L·sin|beta| + d·cos|beta|
+        noise_gain     = sqrt(1 + sin²beta) / cos beta   (eq. 7: equal independent noise on
+                         F_x and F_z, amplified into m_x)
+OPTIONS
+    --length L     core length, mm (> 0)
+    --diameter d   core diameter, mm (> 0, at most L)
+    --beta R       tilt, degrees: a value or start:stop:step, every |beta| < 90
+OUTPUT (stdout)
+    beta,inner_diameter,axial_extent,noise_gain
+EXIT STATUS
+    0 done; 1 writing failed; 2 usage error, nothing on stdout.
+EXAMPLE
+    fluxgate housing --length 30 --diameter 3 --beta 0:60:30
+    beta,inner_diameter,axial_extent,noise_gain
+    0.0,30.14962686336267,3.0,1.0
+    30.0,27.48076211353316,17.598076211353316,1.2909944487358056
+    60.0,17.59807621135332,27.480762113533157,2.6457513110645903
+"
+    };
+}
+
+/// `fluxgate sweep --help`.
+pub const SWEEP: &str = concat!(
+    sweep_section!(),
+    "\n",
+    review_conventions_section!(),
+    "\n",
+    layout_section!(),
+    "\n",
+    conventions_section!()
+);
+
+/// `fluxgate budget --help`.
+pub const BUDGET: &str = concat!(
+    budget_section!(),
+    "\n",
+    review_conventions_section!(),
+    "\n",
+    layout_section!(),
+    "\n",
+    conventions_section!()
+);
+
+/// `fluxgate housing --help`.
+pub const HOUSING: &str = housing_section!();
+
 /// `fluxgate simulate --help`.
 pub const SIMULATE: &str = concat!(
     simulate_section!(),
@@ -202,11 +372,18 @@ CSV out on stdout, one output row per input row.
 USAGE
     fluxgate simulate --layout FILE < angles.csv > readings.csv
     fluxgate solve --layout FILE --method METHOD < readings.csv > angles.csv
+    fluxgate sweep --layout FILE [--built FILE] --method M --alpha R --theta R --phi R --dip R
+    fluxgate budget --layout FILE --tolerance FILE --method M [--samples N] [--seed S] ...
+    fluxgate housing --length L --diameter d --beta R
     fluxgate help [COMMAND]  |  fluxgate [COMMAND] --help  |  fluxgate --version
 
 COMMANDS
     simulate   alpha,theta,phi,dip (degrees)  ->  gx,gy,gz,Fx,Fy,Fz
     solve      gx,gy,gz,Fx,Fy,Fz  ->  alpha,theta,phi,dip,toolface_mag,error (degrees)
+  design review (no input on stdin; see each command's --help):
+    sweep      errors over a grid of orientations, as built vs as believed
+    budget     a tolerance budget: Monte Carlo beside the linearised figure
+    housing    the bore a tilted core needs, against the tilt
 
 ",
     layout_section!(),
@@ -221,5 +398,13 @@ COMMANDS
     "\n----------------------------------------------------------------------------------\n",
     simulate_section!(),
     "\n----------------------------------------------------------------------------------\n",
-    solve_section!()
+    solve_section!(),
+    "\n----------------------------------------------------------------------------------\n",
+    sweep_section!(),
+    "\n",
+    review_conventions_section!(),
+    "\n----------------------------------------------------------------------------------\n",
+    budget_section!(),
+    "\n----------------------------------------------------------------------------------\n",
+    housing_section!()
 );

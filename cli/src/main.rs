@@ -8,6 +8,8 @@
 mod args;
 mod help;
 mod layout_file;
+mod review;
+mod review_args;
 mod simulate;
 mod solve;
 mod stream;
@@ -86,18 +88,27 @@ fn main() -> ExitCode {
         }
         Command::Simulate { layout } => ("simulate", run_simulate(&layout)),
         Command::Solve { layout, method } => ("solve", run_solve(&layout, method)),
+        Command::Sweep(args) => ("sweep", run_sweep(&args)),
+        Command::Budget(args) => ("budget", run_budget(&args).map(|()| Summary::default())),
+        Command::Housing(args) => ("housing", run_housing(&args).map(|()| Summary::default())),
     };
     match result {
         Ok(summary) if summary.failed == 0 => ExitCode::SUCCESS,
         Ok(summary) => {
             let first = summary.first_failed_line.unwrap_or_default();
-            let what = if name == "solve" {
-                "have an error (see the `error` column)"
-            } else {
-                "could not be simulated (written as empty rows)"
+            let (what, place) = match name {
+                "solve" => ("rows have an error (see the `error` column)", "line"),
+                "sweep" => (
+                    "grid points do not determine every angle (see the `error` column)",
+                    "output line",
+                ),
+                _ => (
+                    "rows could not be simulated (written as empty rows)",
+                    "line",
+                ),
             };
             eprintln!(
-                "fluxgate {name}: {} of {} rows {what}; the first is on line {first}",
+                "fluxgate {name}: {} of {} {what}; the first is on {place} {first}",
                 summary.failed, summary.rows
             );
             ExitCode::from(1)
@@ -132,6 +143,53 @@ fn run_solve(
         ))
     })?;
     solve::run(io::stdin(), io::stdout(), &recovery)
+}
+
+fn run_sweep(args: &review_args::SweepArgs) -> Result<Summary, Fatal> {
+    let believed = layout_file::read(&args.believed).map_err(Fatal::Usage)?;
+    let built = match &args.built {
+        Some(path) => layout_file::read(path).map_err(Fatal::Usage)?,
+        None => believed,
+    };
+    let instrument =
+        fluxgate_review::Instrument::new(args.method, &built, &believed).map_err(|e| {
+            Fatal::Usage(format!(
+                "the {} method cannot be used with the layout in {}: {e}",
+                args.method,
+                args.believed.display()
+            ))
+        })?;
+    let grid = fluxgate_review::Grid::new(args.alpha, args.theta, args.phi, args.dip)
+        .map_err(|e| Fatal::Usage(e.to_string()))?;
+    review::run_sweep(io::stdout().lock(), &instrument, &grid)
+}
+
+fn run_budget(args: &review_args::BudgetArgs) -> Result<(), Fatal> {
+    let believed = layout_file::read(&args.layout).map_err(Fatal::Usage)?;
+    let text = std::fs::read_to_string(&args.tolerance).map_err(|e| {
+        Fatal::Usage(format!(
+            "cannot read the tolerance file {}: {e}",
+            args.tolerance.display()
+        ))
+    })?;
+    let tolerance = fluxgate_review::Tolerance::from_json(&text)
+        .map_err(|e| Fatal::Usage(format!("tolerance file {}: {e}", args.tolerance.display())))?;
+    let spec = fluxgate_review::BudgetSpec {
+        believed,
+        tolerance,
+        method: args.method,
+        samples: args.samples,
+        seed: args.seed,
+        theta_deg: args.theta,
+        dip_deg: args.dip,
+    };
+    review::run_budget(io::stdout().lock(), &spec, args.output, &mut io::stderr())
+}
+
+fn run_housing(args: &review_args::HousingArgs) -> Result<(), Fatal> {
+    let core = fluxgate_review::Core::new(args.length, args.diameter)
+        .map_err(|e| Fatal::Usage(e.to_string()))?;
+    review::run_housing(io::stdout().lock(), &core, &args.beta)
 }
 
 fn print_stdout(text: &str) -> ExitCode {

@@ -221,6 +221,12 @@ impl<W: Write> RowWriter<W> {
         self.out.write_all(self.ryu.format(x + 0.0).as_bytes())
     }
 
+    /// A whole number, in decimal.
+    pub fn integer(&mut self, n: u64) -> io::Result<()> {
+        self.separate()?;
+        write!(self.out, "{n}")
+    }
+
     /// An empty field.
     pub fn empty(&mut self) -> io::Result<()> {
         self.separate()

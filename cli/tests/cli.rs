@@ -4,14 +4,18 @@
 //! Plain `std::process` rather than `assert_cmd`: spawning a binary, feeding stdin and
 //! reading the output takes a dozen lines here, and the assertions read better as plain Rust.
 
+mod common;
+
 use std::fmt::Write as _;
 use std::io::{Read, Write};
 use std::path::PathBuf;
-use std::process::{Command, Output, Stdio};
+use std::process::{Command, Stdio};
+
+use common::{
+    BIN, angular_gap_deg, assert_usage_error, code, layout_file, number, run, stderr, stdout, table,
+};
 
 use fluxgate_model::{Angle, Field, Layout, Method, Orientation, Recovery, forward, survey};
-
-const BIN: &str = env!("CARGO_BIN_EXE_fluxgate");
 
 /// A tilted layout with every deviation non-zero: the case the paper is about.
 const TILTED: &str = r#"{"beta1": 40, "beta2": -35, "dbeta1": 0.5, "dbeta2": -0.3,
@@ -30,86 +34,8 @@ fn tilted_layout() -> Layout {
     }
 }
 
-/// Writes `contents` to a file of its own under cargo's temporary directory.
-fn layout_file(name: &str, contents: &str) -> PathBuf {
-    let path = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join(format!("cli-test-{name}.json"));
-    std::fs::write(&path, contents).unwrap();
-    path
-}
-
 fn tilted_file() -> String {
     layout_file("tilted", TILTED).display().to_string()
-}
-
-/// Runs the binary with `args`, feeding `stdin` (from another thread, so large inputs
-/// cannot deadlock against a full stdout pipe).
-fn run(args: &[&str], stdin: &str) -> Output {
-    let mut child = Command::new(BIN)
-        .args(args)
-        .stdin(Stdio::piped())
-        .stdout(Stdio::piped())
-        .stderr(Stdio::piped())
-        .spawn()
-        .expect("the fluxgate binary runs");
-    let mut input = child.stdin.take().unwrap();
-    let stdin = stdin.to_owned();
-    let feeder = std::thread::spawn(move || {
-        // A command that exits early (usage error) closes its stdin: not a test failure.
-        let _ = input.write_all(stdin.as_bytes());
-    });
-    let output = child.wait_with_output().unwrap();
-    feeder.join().unwrap();
-    output
-}
-
-fn stdout(output: &Output) -> String {
-    String::from_utf8(output.stdout.clone()).unwrap()
-}
-
-fn stderr(output: &Output) -> String {
-    String::from_utf8(output.stderr.clone()).unwrap()
-}
-
-fn code(output: &Output) -> i32 {
-    output.status.code().expect("exited, not killed")
-}
-
-/// The output as CSV: the header, then every row (fields unquoted by the csv crate).
-fn table(output: &Output) -> (Vec<String>, Vec<Vec<String>>) {
-    let text = stdout(output);
-    let mut reader = csv::ReaderBuilder::new()
-        .has_headers(false)
-        .from_reader(text.as_bytes());
-    let mut rows: Vec<Vec<String>> = reader
-        .records()
-        .map(|r| r.unwrap().iter().map(str::to_owned).collect())
-        .collect();
-    assert!(!rows.is_empty(), "no header in {text:?}");
-    let header = rows.remove(0);
-    (header, rows)
-}
-
-fn number(field: &str) -> f64 {
-    field
-        .parse()
-        .unwrap_or_else(|_| panic!("not a number: {field:?}"))
-}
-
-/// `|a − b|` as directions, in degrees (so 359.9999… and 0 are close).
-fn angular_gap_deg(a: f64, b: f64) -> f64 {
-    let d = (a - b).rem_euclid(360.0);
-    d.min(360.0 - d)
-}
-
-/// Usage errors: exit status 2, a message on stderr, nothing on stdout.
-fn assert_usage_error(output: &Output, needle: &str) {
-    assert_eq!(code(output), 2, "stderr: {}", stderr(output));
-    assert!(output.stdout.is_empty(), "stdout: {}", stdout(output));
-    let message = stderr(output);
-    assert!(
-        message.contains(needle),
-        "stderr lacks {needle:?}: {message}"
-    );
 }
 
 const SOLVE_HEADER: [&str; 6] = ["alpha", "theta", "phi", "dip", "toolface_mag", "error"];

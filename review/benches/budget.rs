@@ -3,7 +3,7 @@
 //!
 //! `cargo bench -p fluxgate-review --bench budget`
 
-use criterion::{Criterion, criterion_group, criterion_main};
+use criterion::{Criterion, criterion_main};
 use fluxgate_model::{Angle, Layout, Method};
 use fluxgate_review::{BudgetSpec, Grid, Instrument, Span, Tolerance, budget, sweep};
 
@@ -53,5 +53,9 @@ fn map_1deg(c: &mut Criterion) {
     group.finish();
 }
 
-criterion_group!(benches, budget_100k, map_1deg);
-criterion_main!(benches);
+/// Criterion's registration; `criterion_group!` defines an undocumented `pub fn`.
+#[allow(missing_docs)]
+mod registration {
+    criterion::criterion_group!(benches, super::budget_100k, super::map_1deg);
+}
+criterion_main!(registration::benches);

@@ -100,7 +100,9 @@ pub struct Trial {
     /// The first-order prediction of each squared error at this orientation, degrees²:
     /// `e₀² + Σ_t (∂e/∂t · σ_t)²`, with `e₀` the error at zero deviation and noise (zero for
     /// a method that is exact for the believed layout). `None` where that quantity is
-    /// undefined at this orientation, or when the run does not linearise.
+    /// undefined or not differentiable at this orientation (at a singular place — vertical,
+    /// pointing up, a magnetic pole — every quantity is left out, since even θ and ν sit at
+    /// an extreme there), or when the run does not linearise.
     pub linear_square: [Option<f64>; 5],
 }
 
@@ -132,7 +134,7 @@ impl Trials {
         if !(lo >= 0.0 && lo <= hi && hi <= 180.0) {
             return Err(BudgetError::Theta { lo, hi });
         }
-        if !(spec.dip_deg.abs() <= 90.0) {
+        if spec.dip_deg.is_nan() || spec.dip_deg.abs() > 90.0 {
             return Err(BudgetError::Dip(spec.dip_deg));
         }
         let recovery =
@@ -230,6 +232,11 @@ impl Trials {
         let nominal =
             forward::simulate_with(orientation, &self.field, self.believed_fluxgates_from_body);
         let result = survey(&nominal, &self.recovery);
+        // At a singular place even the angles that stay defined sit at an extreme (θ = 0 or
+        // 180° when vertical, ν = ±90° at a pole) where they have no derivative.
+        if result.is_err() {
+            return [None; 5];
+        }
         let bias = AngleErrors::of(orientation, &self.field, &result).to_array();
         let m_true = forward::field_in_body(orientation, &self.field).components();
         let g = nominal.gravity.components();
@@ -271,7 +278,12 @@ impl Trials {
                 );
             }
         }
-        core::array::from_fn(|i| bias[i].map(|e0| e0 * e0 + variance[i]))
+        // Belt and braces: a gradient that overflowed gives no figure rather than NaN.
+        core::array::from_fn(|i| {
+            bias[i]
+                .map(|e0| e0 * e0 + variance[i])
+                .filter(|square| square.is_finite())
+        })
     }
 }
 

@@ -131,19 +131,16 @@ impl Span {
                 stop,
             });
         }
-        let steps = libm::floor((stop - start) / step + LANDING);
-        if !(steps < MAX_POINTS as f64) {
+        // 0 ≤ steps; `as` saturates at u64::MAX for a huge or infinite quotient.
+        #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)]
+        let steps = libm::floor((stop - start) / step + LANDING) as u64;
+        if steps >= MAX_POINTS {
             return Err(SpanError::TooMany {
                 text: text(),
-                count: if steps.is_finite() {
-                    steps as u64 + 1
-                } else {
-                    u64::MAX
-                },
+                count: steps.saturating_add(1),
             });
         }
-        #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)] // checked above
-        let len = steps as u64 + 1;
+        let len = steps + 1;
         Ok(Self {
             start,
             step,
@@ -182,6 +179,7 @@ impl Span {
     }
 
     /// Every value, in order.
+    #[must_use]
     pub fn values(&self) -> impl ExactSizeIterator<Item = f64> + '_ {
         #[allow(clippy::cast_possible_truncation)] // len ≤ MAX_POINTS
         (0..self.len as usize).map(|i| self.value(i as u64))

@@ -3,6 +3,9 @@
 //! independent computation: the model called directly, finite differences, a closed form,
 //! brute force.
 
+// Exact comparisons are the point where a value is set or read back unchanged.
+#![allow(clippy::float_cmp)]
+
 #[cfg(target_arch = "wasm32")]
 wasm_bindgen_test::wasm_bindgen_test_configure!(run_in_browser);
 
