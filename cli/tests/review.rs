@@ -363,8 +363,14 @@ fn budget_samples_are_one_row_per_trial() {
         ..BudgetSpec::default()
     };
     for (row, trial) in rows.iter().zip(Trials::new(&spec, false).unwrap()) {
-        assert_eq!(number(&row[0]).to_bits(), trial.orientation.azimuth.degrees().to_bits());
-        assert_eq!(number(&row[1]).to_bits(), trial.orientation.zenith.degrees().to_bits());
+        assert_eq!(
+            number(&row[0]).to_bits(),
+            trial.orientation.azimuth.degrees().to_bits()
+        );
+        assert_eq!(
+            number(&row[1]).to_bits(),
+            trial.orientation.zenith.degrees().to_bits()
+        );
         assert!((5.0..=175.0).contains(&number(&row[1])));
         assert_eq!(row[3], "60.0");
         assert_eq!(optional(&row[4]), trial.errors.azimuth);
