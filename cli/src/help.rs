@@ -209,12 +209,12 @@ EXAMPLE
     echo '{"beta1": 45, "beta2": 45}' > drawing.json
     echo '{"beta1": 45, "beta2": 45, "dbeta1": 0.2, "delta_x": 0.1}' > built.json
     fluxgate sweep --layout drawing.json --built built.json --method exact \
-        --alpha 0:90:90 --theta 30 --phi 0 --dip 70
-    alpha,theta,phi,dip,err_alpha,err_theta,err_phi,err_dip,err_toolface_mag,error
-    0.0,30.0,0.0,70.0,0.0,-3.552713678800501e-15,0.0,0.15927529788487504,0.0,
-    90.0,30.0,0.0,70.0,0.259242610561472,-3.552713678800501e-15,0.0,0.01730558066604715,0.259242610561472,
-    (at alpha 0, F_x's tilt error moves only the dip; at 90 it turns the azimuth by 0.26°;
-    theta and phi come from the accelerometers, which are exact here: rounding only)
+        --alpha 0:90:90 --theta 30 --phi 0 --dip 70 | cut -d, -f1,5,8,9
+    alpha,err_alpha,err_dip,err_toolface_mag
+    0.0,0.0,0.15927529788487504,0.0
+    90.0,0.259242610561472,0.01730558066604715,0.259242610561472
+    (pointing north, F_x's tilt error moves only the dip; east, it turns the azimuth by
+    0.26°; err_theta and err_phi are rounding only: the accelerometers are exact here)
 "#
     };
 }
@@ -263,14 +263,19 @@ EXIT STATUS
     0 done; 1 writing failed; 2 usage error (bad option, layout or tolerance file, a method
     that cannot use the layout), nothing on stdout.
 EXAMPLE
+    echo '{"beta1": 45, "beta2": 45}' > drawing.json
     echo '{"dbeta1": 0.2, "dbeta2": 0.2, "delta_x": 0.1, "delta_y": 0.1}' > fixture.json
-    fluxgate budget --layout drawing.json --tolerance fixture.json --method exact
-    quantity,samples,mean,std,rms,p50_abs,p95_abs,p99_abs,max_abs,linear_rms
-    alpha,100000,-0.0025411073207830784,0.3987629713384727,0.39877106782852656,0.20382647711032575,0.8495002029489748,1.2585694144355835,2.5756828105312337,0.39867089908593256
-    ... (theta, phi: rounding only; dip; toolface_mag)
+    fluxgate budget --layout drawing.json --tolerance fixture.json --method exact \
+        | cut -d, -f1,2,5,7,10
+    quantity,samples,rms,p95_abs,linear_rms
+    alpha,100000,0.39877106782852656,0.8495002029489748,0.39867089908593256
+    theta,100000,4.86287864258421e-15,1.4210854715202004e-14,4.86287864258421e-15
+    phi,100000,1.2250941850757885e-14,2.842170943040401e-14,1.2250941850757885e-14
+    dip,100000,0.136246386041956,0.28948036674805466,0.13612609829365674
+    toolface_mag,100000,0.398771067828527,0.8495002029489733,0.39867089908593256
     A fixture that knows beta to 0.2° and delta to 0.1° leaves 0.40° rms of azimuth error
-    (0.85° at p95); the first-order figure (0.399°) agrees. `--output contributions` says
-    which term dominates.
+    (0.85° at p95) on this 45° layout; the first-order figure (0.399°) agrees. theta and
+    phi: rounding only. `--output contributions` says which term dominates.
 "#
     };
 }

@@ -654,3 +654,63 @@ fn each_review_command_documents_itself_with_an_example() {
         );
     }
 }
+
+/// The examples in the help texts are real: their commands print exactly the rows shown.
+#[test]
+fn the_help_examples_print_what_they_show() {
+    let (drawing, built) = (
+        path("help-drawing", DRAWING),
+        path(
+            "help-built",
+            r#"{"beta1": 45, "beta2": 45, "dbeta1": 0.2, "delta_x": 0.1}"#,
+        ),
+    );
+    let fixture = path("help-fixture", FIXTURE);
+    let cut = |output: &std::process::Output, columns: &[usize]| -> Vec<String> {
+        stdout(output)
+            .lines()
+            .map(|line| {
+                let fields: Vec<&str> = line.split(',').collect();
+                columns
+                    .iter()
+                    .map(|&c| fields[c - 1])
+                    .collect::<Vec<_>>()
+                    .join(",")
+            })
+            .collect()
+    };
+    let sweep = run(
+        &[
+            "sweep", "--layout", &drawing, "--built", &built, "--method", "exact", "--alpha",
+            "0:90:90", "--theta", "30", "--phi", "0", "--dip", "70",
+        ],
+        "",
+    );
+    let budget = run(&budget_args(&drawing, &fixture, &[]), "");
+    let housing = run(
+        &[
+            "housing",
+            "--length",
+            "30",
+            "--diameter",
+            "3",
+            "--beta",
+            "0:60:30",
+        ],
+        "",
+    );
+    for (command, lines) in [
+        ("sweep", cut(&sweep, &[1, 5, 8, 9])),
+        ("budget", cut(&budget, &[1, 2, 5, 7, 10])),
+        ("housing", cut(&housing, &[1, 2, 3, 4])),
+    ] {
+        let help = stdout(&run(&[command, "--help"], ""));
+        assert!(lines.len() >= 3, "{command}: {lines:?}");
+        for line in lines {
+            assert!(
+                help.contains(&format!("    {line}\n")),
+                "{command} --help lacks {line}"
+            );
+        }
+    }
+}
