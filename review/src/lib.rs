@@ -21,12 +21,15 @@
 //! - **Determinism**: every random number comes from a seeded PCG stream through `libm`
 //!   ([`Draws`]), so a spec gives the same bits natively and on wasm32.
 //!
-//! No I/O and no UI here: the `fluxgate` CLI and the lab both call this crate.
+//! No I/O and no UI here: the `fluxgate` CLI and the lab both call this crate (files are
+//! parsed from and written to strings: [`layout_file`], [`Tolerance::from_json`]).
 
 mod budget;
 mod draws;
 mod housing;
 mod instrument;
+mod json;
+pub mod layout_file;
 pub mod linear;
 mod span;
 mod stats;

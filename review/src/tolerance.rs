@@ -6,6 +6,8 @@ use fluxgate_model::LayoutKey;
 use serde_json::{Map, Value};
 use thiserror::Error;
 
+use crate::json::describe;
+
 /// One independent source of error in a tolerance budget.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Term {
@@ -227,23 +229,5 @@ impl Tolerance {
             .map(|t| (t.name().to_owned(), Value::from(self.sigma(t))))
             .collect();
         serde_json::to_string_pretty(&Value::Object(map)).unwrap_or_default()
-    }
-}
-
-/// What a JSON value is, for a message (the value itself when short).
-fn describe(value: &Value) -> String {
-    let what = match value {
-        Value::Null => return "null".into(),
-        Value::Bool(_) => "a boolean",
-        Value::Number(_) => "a number",
-        Value::String(_) => "a string",
-        Value::Array(_) => "an array",
-        Value::Object(_) => "an object",
-    };
-    let shown = value.to_string();
-    if shown.chars().count() <= 40 {
-        format!("{what}, {shown}")
-    } else {
-        what.into()
     }
 }
