@@ -63,6 +63,13 @@ review_test! {
         let at_switch = core.fit(switch).unwrap().inner_diameter;
         assert!((at_switch - 909.0_f64.sqrt()).abs() < 1e-9);
         assert!((brute_force_bore(30.0, 3.0, 0.0) - 909.0_f64.sqrt()).abs() < 1e-6);
+        // Just past the switch (tan β = d/L, not sin β = d/L): the rim's end decides.
+        let past = 5.739_f64;
+        assert!(past.to_radians().tan() * 30.0 > 3.0 && past.to_radians().sin() * 30.0 < 3.0);
+        let b = past.to_radians();
+        let bore = core.fit(past).unwrap().inner_diameter;
+        assert!((bore - (30.0 * b.cos() + 3.0 * b.sin())).abs() < 1e-12, "{bore}");
+        assert!(bore < 909.0_f64.sqrt());
     }
 }
 
