@@ -1,15 +1,16 @@
-//! [`FluxgateLab`]: the eframe app — side panel of sliders, readouts, and the 3D view.
+//! [`FluxgateLab`]: the eframe app — its state, the shell that places the panels
+//! ([`crate::layout`]), the keyboard shortcuts, and the frame-time bookkeeping.
 
-use eframe::egui::{self, Color32, RichText, Sense};
-use eframe::egui_wgpu;
-use fluxgate_model::printed;
+use eframe::egui;
 use serde::{Deserialize, Serialize};
 
+use crate::appearance::{Appearance, Theme};
 use crate::camera::OrbitCamera;
-use crate::params::{Group, Param, ParamError, Params};
-use crate::readout::{Readout, Reported, Solution};
-use crate::render::{GpuFrame, SceneCallback, SceneRenderer};
-use crate::scene::Scene;
+use crate::layout::{Arrangement, LayoutRects, PanelState, Tab, narrow_view_height};
+use crate::panels;
+use crate::params::{Param, ParamError, Params};
+use crate::readout::Readout;
+use crate::render::SceneRenderer;
 
 /// The UI's plain state: what a link or a saved session would restore.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
@@ -19,6 +20,10 @@ pub struct UiState {
     pub params: Params,
     /// The 3D view's camera.
     pub camera: OrbitCamera,
+    /// Which panels are open.
+    pub panels: PanelState,
+    /// Theme and lecture mode.
+    pub appearance: Appearance,
 }
 
 /// A problem to show at the top of the side panel.
@@ -40,9 +45,13 @@ pub struct FluxgateLab {
     pub slider_rects: Vec<(Param, egui::Rect)>,
     /// The graphics backend, as the user should hear of it (`WebGPU`, `WebGL2`, `Vulkan`…).
     pub backend: String,
+    /// Whether the help overlay is open.
+    pub help_open: bool,
+    /// Where the last frame put every panel (points).
+    pub layout: LayoutRects,
     readout: Readout,
     readout_of: Params,
-    has_renderer: bool,
+    pub(crate) has_renderer: bool,
     frame_times_ms: FrameTimes,
     /// `now_ms()` when the app was created (GPU set up, before the first frame).
     pub created_ms: f64,
@@ -147,11 +156,10 @@ impl FluxgateLab {
         } else {
             false
         };
-        // Dark, whatever the system prefers: the panels then match the 3D view.
-        cc.egui_ctx.set_theme(egui::Theme::Dark);
         cc.egui_ctx.all_styles_mut(|style| {
             style.spacing.slider_width = 150.0;
         });
+        state.appearance.apply(&cc.egui_ctx);
         let readout = Readout::compute(&state.params);
         Self {
             readout_of: state.params,
@@ -159,6 +167,8 @@ impl FluxgateLab {
             state,
             notices: Vec::new(),
             slider_rects: Vec::new(),
+            help_open: false,
+            layout: LayoutRects::default(),
             backend: backend.to_owned(),
             has_renderer,
             frame_times_ms: FrameTimes::default(),
@@ -189,10 +199,197 @@ impl FluxgateLab {
         self.frame_times_ms.clear();
     }
 
-    /// Applies an address (`#alpha=..&…`), recording any problems as a notice.
+    /// Applies an address (`#alpha=..&…&theme=light&lecture=1`), recording any problems
+    /// as a notice. The angles go to [`Params::apply_query`]; `theme` and `lecture` set the
+    /// appearance.
     pub fn apply_query(&mut self, query: &str) {
-        let errors = self.state.params.apply_query(query);
+        let query = query.strip_prefix('#').unwrap_or(query);
+        let mut angles = Vec::new();
+        let mut errors = Vec::new();
+        for pair in query.split('&').filter(|p| !p.is_empty()) {
+            let (key, value) = pair.split_once('=').unwrap_or((pair, ""));
+            match key {
+                "theme" => match Theme::from_name(value.trim()) {
+                    Some(theme) => self.state.appearance.theme = Some(theme),
+                    None => errors.push(ParamError::BadSetting {
+                        key: "theme",
+                        value: value.to_owned(),
+                        expected: "light or dark",
+                    }),
+                },
+                "lecture" => match value.trim() {
+                    "1" | "true" | "on" => self.state.appearance.lecture = true,
+                    "0" | "false" | "off" => self.state.appearance.lecture = false,
+                    _ => errors.push(ParamError::BadSetting {
+                        key: "lecture",
+                        value: value.to_owned(),
+                        expected: "1 or 0",
+                    }),
+                },
+                _ => angles.push(pair),
+            }
+        }
+        errors.extend(self.state.params.apply_query(&angles.join("&")));
         self.set_notice("address", errors);
+    }
+
+    /// The address's keys for the appearance, `&theme=…&lecture=1`, where they differ from
+    /// the defaults.
+    #[must_use]
+    pub fn appearance_query(&self) -> String {
+        let mut query = String::new();
+        if let Some(theme) = self.state.appearance.theme {
+            query.push_str("&theme=");
+            query.push_str(theme.name());
+        }
+        if self.state.appearance.lecture {
+            query.push_str("&lecture=1");
+        }
+        query
+    }
+
+    /// The keyboard shortcuts (none while a text field has the keyboard).
+    fn shortcuts(&mut self, ctx: &egui::Context, arrangement: Arrangement, tool_axis: glam::Vec3) {
+        use egui::{Key, Modifiers};
+        if ctx.egui_wants_keyboard_input() {
+            return;
+        }
+        let pressed = |key| ctx.input_mut(|i| i.consume_key(Modifiers::NONE, key));
+        if pressed(Key::Questionmark) {
+            self.help_open = !self.help_open;
+        }
+        if self.help_open {
+            return;
+        }
+        let panels = &mut self.state.panels;
+        if pressed(Key::OpenBracket) {
+            if arrangement == Arrangement::Narrow {
+                panels.tab = Tab::Angles;
+            } else {
+                panels.controls_open = !panels.controls_open;
+            }
+        }
+        if pressed(Key::CloseBracket) {
+            if arrangement == Arrangement::Narrow {
+                panels.tab = Tab::Readouts;
+            } else {
+                panels.readouts_open = !panels.readouts_open;
+            }
+        }
+        let camera = &mut self.state.camera;
+        if pressed(Key::Z) {
+            camera.view_along(tool_axis);
+        }
+        if pressed(Key::S) {
+            camera.view_side(tool_axis);
+        }
+        if pressed(Key::A) {
+            camera.view_above();
+        }
+        if pressed(Key::R) {
+            *camera = OrbitCamera::default();
+        }
+        if pressed(Key::L) {
+            self.state.appearance.lecture = !self.state.appearance.lecture;
+        }
+        if pressed(Key::T) {
+            let next = match self.state.appearance.theme(ctx) {
+                Theme::Dark => Theme::Light,
+                Theme::Light => Theme::Dark,
+            };
+            self.state.appearance.theme = Some(next);
+        }
+    }
+
+    /// Places every panel for `arrangement` and records where they went. Returns the
+    /// milliseconds spent in the angles panel, the readouts panel and the view.
+    fn panels(&mut self, ui: &mut egui::Ui, arrangement: Arrangement) -> [f64; 3] {
+        let window = ui.max_rect();
+        let mut times = [0.0; 3];
+        let mut rects = LayoutRects {
+            arrangement,
+            window,
+            ..LayoutRects::default()
+        };
+        rects.toolbar = egui::Panel::top("toolbar")
+            .show(ui, |ui| panels::toolbar::ui(self, ui, arrangement))
+            .response
+            .rect;
+        let side_max = (window.width() * arrangement.side_panel_max_fraction()).max(200.0);
+        let scrolled =
+            |id: &'static str| egui::ScrollArea::vertical().id_salt(id).auto_shrink(false);
+        match arrangement {
+            Arrangement::Wide | Arrangement::Medium => {
+                let t = now_ms();
+                let mut open = self.state.panels.controls_open;
+                rects.controls = egui::Panel::left("controls")
+                    .resizable(true)
+                    .default_size(if arrangement == Arrangement::Wide {
+                        330.0
+                    } else {
+                        300.0
+                    })
+                    .size_range(220.0..=side_max)
+                    .show_collapsible(ui, &mut open, |ui| {
+                        scrolled("controls").show(ui, |ui| panels::controls::ui(self, ui));
+                    })
+                    .map(|r| r.response.rect);
+                self.state.panels.controls_open = open;
+                times[0] = now_ms() - t;
+                let t = now_ms();
+                let mut open = self.state.panels.readouts_open;
+                let readouts = if arrangement == Arrangement::Wide {
+                    egui::Panel::right("readouts")
+                        .resizable(true)
+                        .default_size(430.0)
+                        .size_range(260.0..=side_max)
+                } else {
+                    let height = window.height();
+                    egui::Panel::bottom("readouts below")
+                        .resizable(true)
+                        .default_size(height * 0.38)
+                        .size_range(120.0..=height * 0.55)
+                };
+                rects.readouts = readouts
+                    .show_collapsible(ui, &mut open, |ui| {
+                        scrolled("readouts").show(ui, |ui| panels::readouts::ui(self, ui));
+                    })
+                    .map(|r| r.response.rect);
+                self.state.panels.readouts_open = open;
+                times[1] = now_ms() - t;
+                let t = now_ms();
+                egui::CentralPanel::default().show(ui, |ui| {
+                    rects.view = panels::view::ui(self, ui);
+                });
+                times[2] = now_ms() - t;
+            }
+            Arrangement::Narrow => {
+                let t = now_ms();
+                egui::Panel::top("view on top")
+                    .resizable(false)
+                    .exact_size(narrow_view_height(window.height()))
+                    .show(ui, |ui| rects.view = panels::view::ui(self, ui));
+                times[2] = now_ms() - t;
+                let t = now_ms();
+                let tab = self.state.panels.tab;
+                let below = egui::CentralPanel::default()
+                    .show(ui, |ui| {
+                        scrolled("tab").show(ui, |ui| match tab {
+                            Tab::Angles => panels::controls::ui(self, ui),
+                            Tab::Readouts => panels::readouts::ui(self, ui),
+                        });
+                    })
+                    .response
+                    .rect;
+                match tab {
+                    Tab::Angles => rects.controls = Some(below),
+                    Tab::Readouts => rects.readouts = Some(below),
+                }
+                times[usize::from(tab == Tab::Readouts)] = now_ms() - t;
+            }
+        }
+        self.layout = rects;
+        times
     }
 
     /// Replaces the notice from `source` by `errors` (none: removes it).
@@ -202,397 +399,6 @@ impl FluxgateLab {
             self.notices.push(Notice { source, errors });
         }
     }
-
-    fn controls(&mut self, ui: &mut egui::Ui) {
-        ui.heading("Fluxgate Lab");
-        ui.label(
-            "A three-component fluxgate azimuth sensor with tilted fluxgates \
-             (Milovzorov & Yasoveev, 2018). Move an angle; every number is recomputed.",
-        );
-        for notice in &self.notices {
-            egui::Frame::new()
-                .fill(Color32::from_rgb(90, 30, 30))
-                .inner_margin(6.0)
-                .corner_radius(4.0)
-                .show(ui, |ui| {
-                    ui.label(
-                        RichText::new(format!("Problems in the {}:", notice.source))
-                            .strong()
-                            .color(Color32::WHITE),
-                    );
-                    for e in &notice.errors {
-                        ui.label(RichText::new(format!("• {e}")).color(Color32::WHITE));
-                    }
-                    ui.label(
-                        RichText::new("Every other value was applied.").color(Color32::LIGHT_GRAY),
-                    );
-                });
-        }
-        self.slider_rects.clear();
-        for group in Group::ALL {
-            ui.add_space(6.0);
-            ui.horizontal(|ui| {
-                ui.strong(group.title());
-                if ui
-                    .small_button("Reset")
-                    .on_hover_text(format!("Set {} back to the defaults", group.title()))
-                    .clicked()
-                {
-                    self.state.params.reset_group(group);
-                }
-            });
-            for param in group.params() {
-                let range = param.range();
-                let value = self.state.params.get_mut(param);
-                let response = ui
-                    .add(
-                        egui::Slider::new(value, range.lo..=range.hi)
-                            .text(param.label())
-                            .suffix("°")
-                            .step_by(param.step())
-                            .fixed_decimals(2)
-                            .clamping(egui::SliderClamping::Edits),
-                    )
-                    .on_hover_text(param.explanation());
-                self.slider_rects.push((param, response.rect));
-            }
-        }
-        self.state.params.wrap_directions();
-        ui.add_space(8.0);
-        ui.collapsing(
-            "Misprints in the paper (the app uses the corrections)",
-            |ui| {
-                for e in &printed::ERRATA {
-                    ui.label(RichText::new(e.place).strong());
-                    ui.label(format!("printed: {}", e.printed));
-                    ui.label(format!("correct: {}", e.corrected));
-                    ui.add_space(4.0);
-                }
-            },
-        );
-        ui.add_space(4.0);
-        ui.label(
-            RichText::new(format!("Renderer: {}", self.backend))
-                .small()
-                .weak(),
-        );
-    }
-
-    fn readouts(&mut self, ui: &mut egui::Ui) {
-        let readout = self.readout().clone();
-        ui.heading("Readouts");
-        ui.label("Unit fields |G| = |M| = 1; all numbers from the model crate.");
-        ui.add_space(4.0);
-        ui.strong("Sensor readings");
-        let [gx, gy, gz, fx, fy, fz] = readout.readings.to_array();
-        egui::Grid::new("readings").striped(true).show(ui, |ui| {
-            for (name, v) in [("g_x", gx), ("g_y", gy), ("g_z", gz)] {
-                ui.label(name);
-                ui.monospace(number(v));
-            }
-            ui.end_row();
-            for (name, v) in [("F_x", fx), ("F_y", fy), ("F_z", fz)] {
-                ui.label(name);
-                ui.monospace(number(v));
-            }
-            ui.end_row();
-        });
-        ui.add_space(6.0);
-        ui.strong("Field in the body frame, m, as each method recovers it");
-        egui::Grid::new("fields").striped(true).show(ui, |ui| {
-            ui.label("method");
-            for name in ["m_x", "m_y", "m_z"] {
-                ui.label(name);
-            }
-            ui.end_row();
-            for s in &readout.solutions {
-                ui.label(s.method.name()).on_hover_text(s.method.summary());
-                match &s.field_in_body {
-                    Ok(m) => {
-                        let m = m.components();
-                        for v in [m.x, m.y, m.z] {
-                            ui.monospace(number(v));
-                        }
-                    }
-                    Err(_) => {
-                        ui.label(RichText::new("cannot").color(BAD));
-                    }
-                }
-                ui.end_row();
-            }
-        });
-        ui.add_space(6.0);
-        ui.strong("Angles recovered, and their error against the truth");
-        egui::Grid::new("angles")
-            .striped(true)
-            .min_col_width(52.0)
-            .show(ui, |ui| {
-                ui.label("");
-                for which in Reported::ALL {
-                    ui.label(RichText::new(which.symbol()).strong())
-                        .on_hover_text(which.plain_name());
-                }
-                ui.end_row();
-                ui.label(RichText::new("true").weak());
-                for which in Reported::ALL {
-                    let t = readout.truth(which);
-                    let text = if which.is_direction() {
-                        direction(t.full_turn_degrees(), 3)
-                    } else {
-                        fixed(t.degrees(), 3)
-                    };
-                    ui.monospace(format!("{text}°"));
-                }
-                ui.end_row();
-                for s in &readout.solutions {
-                    solution_rows(ui, &readout, s);
-                }
-            });
-        ui.add_space(6.0);
-        for s in &readout.solutions {
-            if let Some(problem) = &s.problem {
-                ui.label(RichText::new(format!("{}: {problem}", s.method.name())).color(WARN));
-            }
-        }
-        ui.add_space(6.0);
-        ui.label(
-            RichText::new(
-                "Error colours: green < 0.01°, yellow < 0.1°, orange < 1°, red ≥ 1°. \
-                 α+φ is the magnetic toolface, defined even when the tool is vertical.",
-            )
-            .small()
-            .weak(),
-        );
-    }
-
-    fn view(&mut self, ui: &mut egui::Ui) {
-        let scene = {
-            let params = self.state.params;
-            let readings = self.readout().readings;
-            Scene::build(&params, &readings)
-        };
-        let camera = &mut self.state.camera;
-        view_buttons(ui, camera, scene.tool_axis);
-        let (rect, response) = ui.allocate_exact_size(ui.available_size(), Sense::click_and_drag());
-        if response.dragged() {
-            let d = response.drag_delta();
-            camera.drag(d.x, d.y);
-        }
-        if response.double_clicked() {
-            *camera = OrbitCamera::default();
-        }
-        if response.hovered() {
-            let (scroll, zoom) = ui.input(|i| (i.smooth_scroll_delta.y, i.zoom_delta()));
-            camera.zoom(zoom * (scroll * 0.002).exp());
-        }
-        let clip_from_world = camera.clip_from_world(rect.aspect_ratio());
-        let painter = ui.painter_at(rect);
-        if self.has_renderer {
-            let ppp = ui.ctx().pixels_per_point();
-            let size_px = [rect.width(), rect.height()].map(|s| px(s * ppp));
-            painter.add(egui_wgpu::Callback::new_paint_callback(
-                rect,
-                SceneCallback {
-                    frame: GpuFrame::new(&scene, clip_from_world, camera.eye()),
-                    size_px,
-                },
-            ));
-        } else {
-            painter.rect_filled(rect, 0.0, Color32::from_gray(20));
-            painter.text(
-                rect.center(),
-                egui::Align2::CENTER_CENTER,
-                "No GPU renderer: the 3D view needs wgpu (WebGPU, WebGL2, Vulkan, Metal or DX12).",
-                egui::FontId::proportional(14.0),
-                Color32::LIGHT_GRAY,
-            );
-        }
-        for label in &scene.labels {
-            let clip = clip_from_world * label.at.extend(1.0);
-            if clip.w <= 1e-3 {
-                continue;
-            }
-            let ndc = clip.truncate() / clip.w;
-            let at = egui::pos2(
-                rect.left() + (ndc.x + 1.0) * 0.5 * rect.width(),
-                rect.top() + (1.0 - ndc.y) * 0.5 * rect.height(),
-            );
-            #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)] // in [0, 255]
-            let [r, g, b, _] = label
-                .color
-                .map(|c| (c.clamp(0.0, 1.0) * 255.0).round() as u8);
-            let font = egui::FontId::proportional(15.0);
-            painter.text(
-                at + egui::vec2(1.0, 1.0),
-                egui::Align2::CENTER_CENTER,
-                &label.text,
-                font.clone(),
-                Color32::BLACK,
-            );
-            painter.text(
-                at,
-                egui::Align2::CENTER_CENTER,
-                &label.text,
-                font,
-                Color32::from_rgb(r, g, b),
-            );
-        }
-    }
-}
-
-/// The row of camera presets above the 3D view.
-fn view_buttons(ui: &mut egui::Ui, camera: &mut OrbitCamera, tool_axis: glam::Vec3) {
-    ui.horizontal(|ui| {
-        ui.label("View:");
-        if ui
-            .button("Along z_b")
-            .on_hover_text("Look down the tool's axis")
-            .clicked()
-        {
-            camera.view_along(tool_axis);
-        }
-        if ui
-            .button("Side")
-            .on_hover_text("Look at the tool from the side, horizontally")
-            .clicked()
-        {
-            camera.view_side(tool_axis);
-        }
-        if ui
-            .button("Above")
-            .on_hover_text("Look straight down")
-            .clicked()
-        {
-            camera.view_above();
-        }
-        if ui
-            .button("Reset view")
-            .on_hover_text("The default view (or double-click the view)")
-            .clicked()
-        {
-            *camera = OrbitCamera::default();
-        }
-        ui.label(
-            RichText::new("drag: rotate · wheel/pinch: zoom · double-click: reset")
-                .small()
-                .weak(),
-        );
-    });
-}
-
-const GOOD: Color32 = Color32::from_rgb(110, 210, 110);
-const FAIR: Color32 = Color32::from_rgb(225, 215, 90);
-const WARN: Color32 = Color32::from_rgb(240, 160, 70);
-const BAD: Color32 = Color32::from_rgb(240, 90, 80);
-
-/// The colour of an error of `deg` degrees.
-#[must_use]
-pub fn error_color(deg: f64) -> Color32 {
-    match deg.abs() {
-        e if e < 0.01 => GOOD,
-        e if e < 0.1 => FAIR,
-        e if e < 1.0 => WARN,
-        _ => BAD,
-    }
-}
-
-fn solution_rows(ui: &mut egui::Ui, readout: &Readout, s: &Solution) {
-    ui.label(s.method.name()).on_hover_text(s.method.summary());
-    for which in Reported::ALL {
-        let cell = match s.degrees(which) {
-            Some(v) => {
-                let text = if which.is_direction() {
-                    direction(v, 3)
-                } else {
-                    fixed(v, 3)
-                };
-                RichText::new(format!("{text}°")).monospace()
-            }
-            None => RichText::new("—").color(WARN),
-        };
-        ui.label(cell).on_hover_text(format!(
-            "{} {} by the {} method",
-            which.symbol(),
-            which.plain_name(),
-            s.method.name()
-        ));
-    }
-    ui.end_row();
-    ui.label(RichText::new("  error").weak());
-    for which in Reported::ALL {
-        match readout.error_degrees(s, which) {
-            Some(e) => ui.label(
-                RichText::new(error_text(e))
-                    .monospace()
-                    .small()
-                    .color(error_color(e)),
-            ),
-            None => ui.label(RichText::new("undefined").small().color(WARN)),
-        };
-    }
-    ui.end_row();
-}
-
-/// `v` with `decimals` decimals, never `NaN` (a non-finite value shows as a dash).
-#[must_use]
-pub fn fixed(v: f64, decimals: usize) -> String {
-    if v.is_finite() {
-        // Avoid "-0.000".
-        let s = format!("{v:.decimals$}");
-        if s.trim_start_matches('-')
-            .chars()
-            .all(|c| c == '0' || c == '.')
-        {
-            s.trim_start_matches('-').to_owned()
-        } else {
-            s
-        }
-    } else {
-        "—".to_owned()
-    }
-}
-
-/// A direction in `[0, 360)` with `decimals` decimals, as shown: a value that rounds up to
-/// 360 (e.g. 359.99999999999994) is shown as 0, the same direction.
-#[must_use]
-pub fn direction(deg: f64, decimals: usize) -> String {
-    let scale = 10f64.powi(i32::try_from(decimals).unwrap_or(6));
-    let rounded = (deg * scale).round() / scale;
-    fixed(
-        if rounded >= 360.0 {
-            rounded - 360.0
-        } else {
-            rounded
-        },
-        decimals,
-    )
-}
-
-fn number(v: f64) -> String {
-    if v.is_finite() {
-        format!("{v:>+.6}")
-    } else {
-        "—".to_owned()
-    }
-}
-
-/// An error in degrees as shown: `0` within rounding, scientific when tiny.
-#[must_use]
-pub fn error_text(deg: f64) -> String {
-    if !deg.is_finite() {
-        "—".to_owned()
-    } else if deg.abs() < 1e-9 {
-        "0°".to_owned()
-    } else if deg.abs() < 1e-3 {
-        format!("{deg:+.1e}°")
-    } else {
-        format!("{deg:+.3}°")
-    }
-}
-
-#[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)] // clamped to [1, 16384]
-fn px(points: f32) -> u32 {
-    points.round().clamp(1.0, 16384.0) as u32
 }
 
 /// A graphics backend as a user would name it.
@@ -641,22 +447,15 @@ impl eframe::App for FluxgateLab {
         #[cfg(target_arch = "wasm32")]
         crate::web::before_frame(self);
 
+        let ctx = ui.ctx().clone();
+        self.state.appearance.apply(&ctx);
+        let arrangement = Arrangement::for_width(ui.max_rect().width());
+        let tool_axis = self.state.params.orientation();
+        let tool_axis = crate::scene::tool_axis_in_world(&tool_axis);
+        self.shortcuts(&ctx, arrangement, tool_axis);
         let t0 = now_ms();
-        egui::Panel::left("controls")
-            .resizable(true)
-            .default_size(330.0)
-            .show(ui, |ui| {
-                egui::ScrollArea::vertical().show(ui, |ui| self.controls(ui));
-            });
-        let t1 = now_ms();
-        egui::Panel::right("readouts")
-            .resizable(true)
-            .default_size(430.0)
-            .show(ui, |ui| {
-                egui::ScrollArea::vertical().show(ui, |ui| self.readouts(ui));
-            });
-        let t2 = now_ms();
-        egui::CentralPanel::default().show(ui, |ui| self.view(ui));
+        let [controls_ms, readouts_ms, view_ms] = self.panels(ui, arrangement);
+        panels::help::ui(self, &ctx);
         let t3 = now_ms();
 
         #[cfg(target_arch = "wasm32")]
@@ -666,10 +465,10 @@ impl eframe::App for FluxgateLab {
             frame: ui.ctx().cumulative_frame_nr(),
             passes: 1,
             total_ms: end - start,
-            controls_ms: t1 - t0,
-            readouts_ms: t2 - t1,
-            view_ms: t3 - t2,
-            glue_ms: (t0 - start) + (end - t3),
+            controls_ms,
+            readouts_ms,
+            view_ms,
+            glue_ms: (t0 - start) + (end - t3) + (t3 - t0 - controls_ms - readouts_ms - view_ms),
             changed: self.state.params != params_before,
             eframe_previous_ms: frame.info().cpu_usage.map(|s| f64::from(s) * 1e3),
         });
@@ -678,19 +477,5 @@ impl eframe::App for FluxgateLab {
     #[cfg(target_arch = "wasm32")]
     fn as_any_mut(&mut self) -> Option<&mut dyn core::any::Any> {
         Some(&mut *self)
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn directions_never_show_a_full_turn() {
-        assert_eq!(direction(359.999_999_999_999_94, 3), "0.000");
-        assert_eq!(direction(359.9994, 3), "359.999");
-        assert_eq!(direction(12.5, 3), "12.500");
-        assert_eq!(fixed(-0.000_1, 3), "0.000");
-        assert_eq!(fixed(f64::NAN, 3), "—");
     }
 }

@@ -10,6 +10,10 @@
 //! - [`scene`]: *what* the 3D view shows (solids, lines, labels in R0), from the model.
 //! - [`render`]: *how* it is drawn (wgpu pipelines in egui_wgpu's callback resources).
 //! - [`camera`]: the orbit camera (plain state).
+//! - [`panels`]: one module per panel (angles, readouts, 3D view, toolbar, help), each a
+//!   `ui` function over the app's plain state.
+//! - [`layout`]: where each panel goes for the window's size; [`appearance`]: theme and
+//!   lecture mode; [`format`]: how numbers are shown.
 //! - [`app`]: the eframe app tying them together; `web` (wasm32 only): the page glue and
 //!   `window.fluxgateLab`.
 //!
@@ -18,7 +22,11 @@
 //! UI and the address, radians inside the model.
 
 pub mod app;
+pub mod appearance;
 pub mod camera;
+pub mod format;
+pub mod layout;
+pub mod panels;
 pub mod params;
 pub mod readout;
 pub mod render;

@@ -331,6 +331,15 @@ pub enum ParamError {
         /// What was given.
         value: f64,
     },
+    /// A setting of the lab (not an angle) with a value it does not take.
+    BadSetting {
+        /// The key (`theme`, `lecture`).
+        key: &'static str,
+        /// What was given.
+        value: String,
+        /// What it takes.
+        expected: &'static str,
+    },
 }
 
 impl fmt::Display for ParamError {
@@ -338,9 +347,14 @@ impl fmt::Display for ParamError {
         match self {
             Self::UnknownKey(key) => write!(
                 f,
-                "unknown key `{key}` (expected one of {})",
+                "unknown key `{key}` (expected one of {}, theme, lecture)",
                 Param::ALL.map(Param::key).join(", ")
             ),
+            Self::BadSetting {
+                key,
+                value,
+                expected,
+            } => write!(f, "`{key}`: `{value}` is not {expected}"),
             Self::NotANumber { param, value } => {
                 write!(f, "`{param}`: `{value}` is not a number of degrees")
             }

@@ -17,7 +17,7 @@ use eframe::egui_wgpu::{self, wgpu};
 use glam::{Mat3, Mat4, Vec3};
 use wgpu::util::DeviceExt as _;
 
-use crate::scene::{Scene, Shape, palette};
+use crate::scene::{Rgba, Scene, Shape};
 
 const PICTURE_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8Unorm;
 const DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Depth24Plus;
@@ -57,6 +57,7 @@ pub struct GpuFrame {
     cylinders: Vec<Instance>,
     cones: Vec<Instance>,
     translucent_cylinders: Vec<Instance>,
+    background: Rgba,
 }
 
 impl GpuFrame {
@@ -66,6 +67,7 @@ impl GpuFrame {
         let mut frame = Self {
             clip_from_world,
             eye,
+            background: scene.style.palette.background,
             ..Self::default()
         };
         for solid in &scene.solids {
@@ -508,7 +510,7 @@ impl SceneRenderer {
         let Some(target) = &self.target else {
             return;
         };
-        let [r, g, b, a] = palette::BACKGROUND.map(f64::from);
+        let [r, g, b, a] = frame.background.map(f64::from);
         let (view, resolve_target) = match &target.multisampled {
             Some(ms) => (ms, Some(&target.picture)),
             None => (&target.picture, None),

@@ -19,43 +19,111 @@ pub const HOUSING_HALF_LENGTH: f32 = 2.0;
 /// An sRGB colour with straight alpha, components in `[0, 1]`.
 pub type Rgba = [f32; 4];
 
-/// The colours of the scene, named once.
-pub mod palette {
-    use super::Rgba;
+/// The colours of the scene, named once, for each theme ([`Palette::DARK`],
+/// [`Palette::LIGHT`]). The vectors' hues are chosen to stay apart for the common
+/// colour-vision deficiencies (every vector is labelled too).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Palette {
     /// Body axis x_b.
-    pub const X_BODY: Rgba = [0.95, 0.33, 0.30, 1.0];
+    pub x_body: Rgba,
     /// Body axis y_b.
-    pub const Y_BODY: Rgba = [0.40, 0.85, 0.35, 1.0];
+    pub y_body: Rgba,
     /// Body axis z_b.
-    pub const Z_BODY: Rgba = [0.35, 0.55, 1.0, 1.0];
-    /// Reference axes, dimmer versions of the body colours.
-    pub const X_REF: Rgba = [0.62, 0.36, 0.34, 1.0];
+    pub z_body: Rgba,
+    /// Reference x0, a dimmer version of the body colour.
+    pub x_ref: Rgba,
     /// Reference y0.
-    pub const Y_REF: Rgba = [0.38, 0.58, 0.36, 1.0];
+    pub y_ref: Rgba,
     /// Reference z0.
-    pub const Z_REF: Rgba = [0.36, 0.45, 0.66, 1.0];
+    pub z_ref: Rgba,
     /// Gravity.
-    pub const GRAVITY: Rgba = [0.93, 0.93, 0.93, 1.0];
+    pub gravity: Rgba,
     /// The geomagnetic field.
-    pub const MAGNETIC: Rgba = [0.92, 0.30, 0.85, 1.0];
+    pub magnetic: Rgba,
     /// Its horizontal and vertical parts.
-    pub const MAGNETIC_PART: Rgba = [0.75, 0.45, 0.78, 1.0];
+    pub magnetic_part: Rgba,
     /// The fluxgate cores, F_x, F_y, F_z.
-    pub const FLUXGATE: [Rgba; 3] = [
-        [1.0, 0.62, 0.15, 1.0],
-        [0.20, 0.85, 0.80, 1.0],
-        [0.98, 0.90, 0.25, 1.0],
-    ];
+    pub fluxgate: [Rgba; 3],
     /// Ghost lines: the nominal axes.
-    pub const GHOST: Rgba = [0.75, 0.75, 0.80, 0.9];
+    pub ghost: Rgba,
     /// Dashed construction lines.
-    pub const CONSTRUCTION: Rgba = [0.60, 0.60, 0.65, 0.9];
+    pub construction: Rgba,
     /// The horizontal plane's ring.
-    pub const HORIZON: Rgba = [0.35, 0.38, 0.45, 1.0];
+    pub horizon: Rgba,
     /// The housing.
-    pub const HOUSING: Rgba = [0.55, 0.65, 0.80, 0.16];
+    pub housing: Rgba,
     /// Background of the view.
-    pub const BACKGROUND: Rgba = [0.075, 0.085, 0.105, 1.0];
+    pub background: Rgba,
+    /// The shadow behind label text.
+    pub label_shadow: Rgba,
+}
+
+impl Palette {
+    /// For the dark theme.
+    pub const DARK: Self = Self {
+        x_body: [0.95, 0.33, 0.30, 1.0],
+        y_body: [0.40, 0.85, 0.35, 1.0],
+        z_body: [0.35, 0.55, 1.0, 1.0],
+        x_ref: [0.62, 0.36, 0.34, 1.0],
+        y_ref: [0.38, 0.58, 0.36, 1.0],
+        z_ref: [0.36, 0.45, 0.66, 1.0],
+        gravity: [0.93, 0.93, 0.93, 1.0],
+        magnetic: [0.92, 0.30, 0.85, 1.0],
+        magnetic_part: [0.75, 0.45, 0.78, 1.0],
+        fluxgate: [
+            [1.0, 0.62, 0.15, 1.0],
+            [0.20, 0.85, 0.80, 1.0],
+            [0.98, 0.90, 0.25, 1.0],
+        ],
+        ghost: [0.75, 0.75, 0.80, 0.9],
+        construction: [0.60, 0.60, 0.65, 0.9],
+        horizon: [0.35, 0.38, 0.45, 1.0],
+        housing: [0.55, 0.65, 0.80, 0.16],
+        background: [0.075, 0.085, 0.105, 1.0],
+        label_shadow: [0.0, 0.0, 0.0, 1.0],
+    };
+
+    /// For the light theme: the same hues, darker, on a pale background.
+    pub const LIGHT: Self = Self {
+        x_body: [0.80, 0.16, 0.12, 1.0],
+        y_body: [0.10, 0.52, 0.12, 1.0],
+        z_body: [0.10, 0.30, 0.85, 1.0],
+        x_ref: [0.66, 0.42, 0.40, 1.0],
+        y_ref: [0.40, 0.58, 0.40, 1.0],
+        z_ref: [0.40, 0.47, 0.68, 1.0],
+        gravity: [0.12, 0.12, 0.15, 1.0],
+        magnetic: [0.68, 0.08, 0.58, 1.0],
+        magnetic_part: [0.55, 0.32, 0.60, 1.0],
+        fluxgate: [
+            [0.88, 0.42, 0.0, 1.0],
+            [0.0, 0.52, 0.55, 1.0],
+            [0.66, 0.52, 0.0, 1.0],
+        ],
+        ghost: [0.35, 0.35, 0.42, 0.9],
+        construction: [0.45, 0.45, 0.52, 0.9],
+        horizon: [0.68, 0.71, 0.78, 1.0],
+        housing: [0.30, 0.42, 0.62, 0.18],
+        background: [0.955, 0.96, 0.97, 1.0],
+        label_shadow: [1.0, 1.0, 1.0, 1.0],
+    };
+}
+
+/// How the scene is drawn: its colours and how thick its vectors are.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SceneStyle {
+    /// The colours.
+    pub palette: Palette,
+    /// Radius factor for every vector and core (1 normally; more in lecture mode).
+    pub thickness: f32,
+}
+
+impl Default for SceneStyle {
+    fn default() -> Self {
+        Self {
+            palette: Palette::DARK,
+            thickness: 1.0,
+        }
+    }
 }
 
 /// A shaded solid: a cylinder or a cone between two points.
@@ -115,6 +183,8 @@ pub struct Scene {
     pub labels: Vec<Label>,
     /// The tool axis z_b in world space, for the camera's presets.
     pub tool_axis: Vec3,
+    /// How it is drawn: colours (the background among them) and thickness.
+    pub style: SceneStyle,
 }
 
 impl Scene {
@@ -122,10 +192,19 @@ impl Scene {
     /// nominal axes), G, M with its parts H and Z, and M's projection on every fluxgate.
     #[must_use]
     pub fn build(params: &Params, readings: &Readings) -> Self {
+        Self::build_styled(params, readings, SceneStyle::default())
+    }
+
+    /// [`Scene::build`] in the colours and thickness of `style`.
+    #[must_use]
+    pub fn build_styled(params: &Params, readings: &Readings, style: SceneStyle) -> Self {
         let orientation = params.orientation();
         let field = params.field();
         let layout = params.layout();
-        let mut scene = Self::default();
+        let mut scene = Self {
+            style,
+            ..Self::default()
+        };
         let reference_from_body = orientation.body_from_reference().transpose_as_inverse();
         let to_world = |v: Vector<Body>| world(reference_from_body * v);
         let [x_b, y_b, z_b] = [
@@ -146,12 +225,13 @@ impl Scene {
             from: -HOUSING_HALF_LENGTH * z_b,
             to: HOUSING_HALF_LENGTH * z_b,
             radius: HOUSING_RADIUS,
-            color: palette::HOUSING,
+            color: scene.style.palette.housing,
         });
         scene
     }
 
     fn arrow(&mut self, from: Vec3, to: Vec3, radius: f32, color: Rgba) {
+        let radius = radius * self.style.thickness;
         let d = to - from;
         let length = d.length();
         if length < 1e-4 {
@@ -203,9 +283,9 @@ impl Scene {
     fn reference_axes(&mut self) {
         const RING: usize = 72;
         let axes = [
-            (Vec3::X, "x0 north", palette::X_REF),
-            (Vec3::Y, "y0 east", palette::Y_REF),
-            (Vec3::Z, "z0 down", palette::Z_REF),
+            (Vec3::X, "x0 north", self.style.palette.x_ref),
+            (Vec3::Y, "y0 east", self.style.palette.y_ref),
+            (Vec3::Z, "z0 down", self.style.palette.z_ref),
         ];
         for (axis, name, color) in axes {
             self.arrow(Vec3::ZERO, 2.6 * axis, 0.012, color);
@@ -220,16 +300,21 @@ impl Scene {
             self.lines.push(Line {
                 from: point(i),
                 to: point(i + 1),
-                color: palette::HORIZON,
+                color: self.style.palette.horizon,
             });
         }
     }
 
     fn body_axes(&mut self, x_b: Vec3, y_b: Vec3, z_b: Vec3) {
         let axes = [
-            (x_b, 1.3, "x_b", palette::X_BODY),
-            (y_b, 1.3, "y_b", palette::Y_BODY),
-            (z_b, HOUSING_HALF_LENGTH + 0.5, "z_b", palette::Z_BODY),
+            (x_b, 1.3, "x_b", self.style.palette.x_body),
+            (y_b, 1.3, "y_b", self.style.palette.y_body),
+            (
+                z_b,
+                HOUSING_HALF_LENGTH + 0.5,
+                "z_b",
+                self.style.palette.z_body,
+            ),
         ];
         for (axis, length, name, color) in axes {
             self.arrow(Vec3::ZERO, length * axis, 0.02, color);
@@ -253,20 +338,20 @@ impl Scene {
         for (i, which) in Fluxgate::ALL.into_iter().enumerate() {
             let axis = world(reference_from_body * layout.axis_in_body(which));
             let nominal = world(reference_from_body * layout.drawn_axis_in_body(which));
-            let color = palette::FLUXGATE[i];
+            let color = self.style.palette.fluxgate[i];
             // The core, centred in the housing along its true sensitivity axis.
             self.solids.push(Solid {
                 shape: Shape::Cylinder,
                 from: -CORE_HALF_LENGTH * axis,
                 to: CORE_HALF_LENGTH * axis,
-                radius: 0.055,
+                radius: 0.055 * self.style.thickness,
                 color: dim(color, 0.7),
             });
             // Its nominal axis as a ghost line, across the housing.
             self.lines.push(Line {
                 from: -1.25 * nominal,
                 to: 1.25 * nominal,
-                color: palette::GHOST,
+                color: self.style.palette.ghost,
             });
             self.label((CORE_HALF_LENGTH + 0.12) * axis, names[i], color);
             // M's projection on the axis: the reading, as an arrow along the axis, and the
@@ -274,35 +359,47 @@ impl Scene {
             #[allow(clippy::cast_possible_truncation)] // readings are of order 1
             let foot = FIELD_SCALE * projections[i] as f32 * axis;
             self.arrow(Vec3::ZERO, foot, 0.03, color);
-            self.dashed(m_tip, foot, palette::CONSTRUCTION);
+            self.dashed(m_tip, foot, self.style.palette.construction);
         }
     }
 
     fn fields(&mut self, field: &Field) {
         let g = FIELD_SCALE * world(Field::gravity_in_reference());
-        self.arrow(Vec3::ZERO, g, 0.028, palette::GRAVITY);
-        self.label(g * 1.08 + Vec3::new(0.0, 0.12, 0.0), "G", palette::GRAVITY);
+        self.arrow(Vec3::ZERO, g, 0.028, self.style.palette.gravity);
+        self.label(
+            g * 1.08 + Vec3::new(0.0, 0.12, 0.0),
+            "G",
+            self.style.palette.gravity,
+        );
 
         let m = FIELD_SCALE * world(field.magnetic_in_reference());
         let h = FIELD_SCALE * world(field.horizontal_in_reference());
         let z = FIELD_SCALE * world(field.vertical_in_reference());
-        self.arrow(Vec3::ZERO, m, 0.035, palette::MAGNETIC);
-        self.label(m * 1.1, "M", palette::MAGNETIC);
-        self.arrow(Vec3::ZERO, h, 0.018, palette::MAGNETIC_PART);
-        self.arrow(Vec3::ZERO, z, 0.018, palette::MAGNETIC_PART);
+        self.arrow(Vec3::ZERO, m, 0.035, self.style.palette.magnetic);
+        self.label(m * 1.1, "M", self.style.palette.magnetic);
+        self.arrow(Vec3::ZERO, h, 0.018, self.style.palette.magnetic_part);
+        self.arrow(Vec3::ZERO, z, 0.018, self.style.palette.magnetic_part);
         if h.length() > 0.05 {
-            self.label(h * 1.12, "H", palette::MAGNETIC_PART);
+            self.label(h * 1.12, "H", self.style.palette.magnetic_part);
         }
         if z.length() > 0.05 {
             self.label(
                 z * 1.12 + Vec3::new(0.0, -0.12, 0.0),
                 "Z",
-                palette::MAGNETIC_PART,
+                self.style.palette.magnetic_part,
             );
         }
-        self.dashed(h, m, palette::CONSTRUCTION);
-        self.dashed(z, m, palette::CONSTRUCTION);
+        self.dashed(h, m, self.style.palette.construction);
+        self.dashed(z, m, self.style.palette.construction);
     }
+}
+
+/// The tool axis z_b in world space for `orientation` (what [`Scene::tool_axis`] holds),
+/// without building the scene.
+#[must_use]
+pub fn tool_axis_in_world(orientation: &Orientation) -> Vec3 {
+    let reference_from_body = orientation.body_from_reference().transpose_as_inverse();
+    world(reference_from_body * Vector::<Body>::from_xyz(0.0, 0.0, 1.0))
 }
 
 /// A model vector in R0 as a world-space point.

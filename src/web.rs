@@ -25,7 +25,8 @@ pub struct AppBridge {
     /// An address that arrived by `hashchange`, to apply at the next frame.
     pending_hash: Option<String>,
     /// The parameters the address bar shows; `None` before the first frame.
-    synced: Option<Params>,
+    /// The parameters and appearance last written to (or read from) the address.
+    synced: Option<(Params, crate::appearance::Appearance)>,
     /// When the address was last written, `now_ms()`.
     hash_written_ms: f64,
     frames: u64,
@@ -91,7 +92,7 @@ pub(crate) fn before_frame(app: &mut FluxgateLab) {
             show_status(None);
             let hash = location_hash();
             app.apply_query(&hash);
-            app.web.synced = Some(app.state.params);
+            app.web.synced = Some(synced_state(app));
             // Make sure a second frame follows, to time the first.
             app.web.ctx.request_repaint();
             return;
@@ -101,14 +102,14 @@ pub(crate) fn before_frame(app: &mut FluxgateLab) {
     }
     if let Some(hash) = bridge.pending_hash.take() {
         app.apply_query(&hash);
-        app.web.synced = Some(app.state.params);
+        app.web.synced = Some(synced_state(app));
     }
 }
 
 /// Called at the end of every frame: writes the parameters into the address when they
 /// changed (`replaceState`, so no `hashchange` and no history entry per slider step).
 pub(crate) fn after_frame(app: &mut FluxgateLab) {
-    if app.web.synced == Some(app.state.params) {
+    if app.web.synced == Some(synced_state(app)) {
         return;
     }
     // `replaceState` can cost several milliseconds while the browser is busy (and browsers
@@ -128,11 +129,16 @@ pub(crate) fn after_frame(app: &mut FluxgateLab) {
     write_hash(app);
 }
 
+/// What the address holds: the angles and the appearance.
+fn synced_state(app: &FluxgateLab) -> (Params, crate::appearance::Appearance) {
+    (app.state.params, app.state.appearance)
+}
+
 /// Writes the parameters into the address now.
 fn write_hash(app: &mut FluxgateLab) {
     app.web.hash_written_ms = now_ms();
-    app.web.synced = Some(app.state.params);
-    let url = format!("#{}", app.state.params.to_query());
+    app.web.synced = Some(synced_state(app));
+    let url = format!("#{}{}", app.state.params.to_query(), app.appearance_query());
     if let Some(history) = web_sys::window().and_then(|w| w.history().ok()) {
         let _ = history.replace_state_with_url(&JsValue::NULL, "", Some(&url));
     }
@@ -315,7 +321,7 @@ fn set_params(app: &mut FluxgateLab, values: &JsValue) -> Array {
         .collect::<Array>();
     app.set_notice("set() call", errors);
     // A script's change is a deliberate one: the address follows at once.
-    if app.web.synced.is_some() && app.web.synced != Some(app.state.params) {
+    if app.web.synced.is_some() && app.web.synced != Some(synced_state(app)) {
         write_hash(app);
     }
     app.web.ctx.request_repaint();
@@ -347,6 +353,46 @@ fn slider_rect(app: &FluxgateLab, key: &str) -> JsValue {
     let Some((_, rect)) = app.slider_rects.iter().find(|(p, _)| p.key() == key) else {
         return JsValue::NULL;
     };
+    rect_object(*rect * app.web.ctx.zoom_factor())
+}
+
+/// `{arrangement, window, toolbar, controls, readouts, view, sliders, pixelsPerPoint,
+/// zoom, theme, lecture, helpOpen}`: where the last frame put everything, in CSS pixels
+/// (egui points × zoom); `controls`/`readouts` are `null` when hidden.
+fn layout_object(app: &FluxgateLab) -> Object {
+    let l = &app.layout;
+    let zoom = app.web.ctx.zoom_factor();
+    let css = |r: eframe::egui::Rect| rect_object(r * zoom);
+    let o = Object::new();
+    set(&o, "arrangement", &JsValue::from_str(l.arrangement.name()));
+    set(&o, "window", &css(l.window));
+    set(&o, "toolbar", &css(l.toolbar));
+    set(&o, "controls", &l.controls.map_or(JsValue::NULL, css));
+    set(&o, "readouts", &l.readouts.map_or(JsValue::NULL, css));
+    set(&o, "view", &css(l.view));
+    let sliders = Object::new();
+    for (param, rect) in &app.slider_rects {
+        set(&sliders, param.key(), &css(*rect));
+    }
+    set(&o, "sliders", &sliders);
+    set(
+        &o,
+        "pixelsPerPoint",
+        &JsValue::from_f64(f64::from(app.web.ctx.pixels_per_point())),
+    );
+    set(&o, "zoom", &JsValue::from_f64(f64::from(zoom)));
+    let theme = app.state.appearance.theme(&app.web.ctx);
+    set(&o, "theme", &JsValue::from_str(theme.name()));
+    set(
+        &o,
+        "lecture",
+        &JsValue::from_bool(app.state.appearance.lecture),
+    );
+    set(&o, "helpOpen", &JsValue::from_bool(app.help_open));
+    o
+}
+
+fn rect_object(rect: eframe::egui::Rect) -> JsValue {
     let o = Object::new();
     for (k, v) in [
         ("x", rect.left()),
@@ -406,6 +452,9 @@ fn install(runner: &eframe::WebRunner) -> Result<(), JsValue> {
     });
     method(runner, &handle, "sliderRect", |app, key| {
         slider_rect(app, &key.as_string().unwrap_or_default())
+    });
+    method(runner, &handle, "layout", |app, _| {
+        layout_object(app).into()
     });
     method(runner, &handle, "backend", |app, _| {
         JsValue::from_str(&app.backend)

@@ -1,0 +1,110 @@
+//! How numbers are shown: never NaN, never −0, directions never 360, errors coloured.
+
+use eframe::egui::Color32;
+
+/// An error below 0.01°.
+pub const GOOD: Color32 = Color32::from_rgb(110, 210, 110);
+/// An error below 0.1°.
+pub const FAIR: Color32 = Color32::from_rgb(225, 215, 90);
+/// An error below 1°, or a warning.
+pub const WARN: Color32 = Color32::from_rgb(240, 160, 70);
+/// An error of 1° or more, or a failure.
+pub const BAD: Color32 = Color32::from_rgb(240, 90, 80);
+
+/// `color` made readable on the current theme's background: as is on dark panels, darker on
+/// light ones (the status colours are bright for a dark theme).
+#[must_use]
+pub fn on_theme(color: Color32, ui: &eframe::egui::Ui) -> Color32 {
+    if ui.visuals().dark_mode {
+        color
+    } else {
+        let [r, g, b, a] = color.to_array();
+        #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)] // within [0, 255]
+        let darker = |c: u8| (f32::from(c) * 0.6) as u8;
+        Color32::from_rgba_premultiplied(darker(r), darker(g), darker(b), a)
+    }
+}
+
+/// The colour of an error of `deg` degrees.
+#[must_use]
+pub fn error_color(deg: f64) -> Color32 {
+    match deg.abs() {
+        e if e < 0.01 => GOOD,
+        e if e < 0.1 => FAIR,
+        e if e < 1.0 => WARN,
+        _ => BAD,
+    }
+}
+
+/// `v` with `decimals` decimals, never `NaN` (a non-finite value shows as a dash).
+#[must_use]
+pub fn fixed(v: f64, decimals: usize) -> String {
+    if v.is_finite() {
+        // Avoid "-0.000".
+        let s = format!("{v:.decimals$}");
+        if s.trim_start_matches('-')
+            .chars()
+            .all(|c| c == '0' || c == '.')
+        {
+            s.trim_start_matches('-').to_owned()
+        } else {
+            s
+        }
+    } else {
+        "—".to_owned()
+    }
+}
+
+/// A direction in `[0, 360)` with `decimals` decimals, as shown: a value that rounds up to
+/// 360 (e.g. 359.99999999999994) is shown as 0, the same direction.
+#[must_use]
+pub fn direction(deg: f64, decimals: usize) -> String {
+    let scale = 10f64.powi(i32::try_from(decimals).unwrap_or(6));
+    let rounded = (deg * scale).round() / scale;
+    fixed(
+        if rounded >= 360.0 {
+            rounded - 360.0
+        } else {
+            rounded
+        },
+        decimals,
+    )
+}
+
+/// A reading with a sign and six decimals, never `NaN`.
+#[must_use]
+pub fn number(v: f64) -> String {
+    if v.is_finite() {
+        format!("{v:>+.6}")
+    } else {
+        "—".to_owned()
+    }
+}
+
+/// An error in degrees as shown: `0` within rounding, scientific when tiny.
+#[must_use]
+pub fn error_text(deg: f64) -> String {
+    if !deg.is_finite() {
+        "—".to_owned()
+    } else if deg.abs() < 1e-9 {
+        "0°".to_owned()
+    } else if deg.abs() < 1e-3 {
+        format!("{deg:+.1e}°")
+    } else {
+        format!("{deg:+.3}°")
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn directions_never_show_a_full_turn() {
+        assert_eq!(direction(359.999_999_999_999_94, 3), "0.000");
+        assert_eq!(direction(359.9994, 3), "359.999");
+        assert_eq!(direction(12.5, 3), "12.500");
+        assert_eq!(fixed(-0.000_1, 3), "0.000");
+        assert_eq!(fixed(f64::NAN, 3), "—");
+    }
+}

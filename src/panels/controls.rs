@@ -1,0 +1,108 @@
+//! The angles panel: a slider for every input angle, the address's problems, the paper's
+//! misprints.
+
+use eframe::egui::{self, Color32, RichText};
+use fluxgate_model::printed;
+
+use crate::app::FluxgateLab;
+use crate::params::Group;
+
+/// The angles panel: a slider for every input angle, grouped, with the notices on top.
+pub fn ui(app: &mut FluxgateLab, ui: &mut egui::Ui) {
+    ui.heading("Angles");
+    ui.label(
+        "A three-component fluxgate azimuth sensor with tilted fluxgates \
+         (Milovzorov & Yasoveev, 2018). Move an angle; every number is recomputed.",
+    );
+    for notice in &app.notices {
+        egui::Frame::new()
+            .fill(Color32::from_rgb(90, 30, 30))
+            .inner_margin(6.0)
+            .corner_radius(4.0)
+            .show(ui, |ui| {
+                ui.label(
+                    RichText::new(format!("Problems in the {}:", notice.source))
+                        .strong()
+                        .color(Color32::WHITE),
+                );
+                for e in &notice.errors {
+                    ui.label(RichText::new(format!("• {e}")).color(Color32::WHITE));
+                }
+                ui.label(
+                    RichText::new("Every other value was applied.").color(Color32::LIGHT_GRAY),
+                );
+            });
+    }
+    app.slider_rects.clear();
+    for group in Group::ALL {
+        ui.add_space(6.0);
+        ui.horizontal(|ui| {
+            ui.strong(group.title());
+            if ui
+                .small_button("Reset")
+                .on_hover_text(format!("Set {} back to the defaults", group.title()))
+                .clicked()
+            {
+                app.state.params.reset_group(group);
+            }
+        });
+        for param in group.params() {
+            let range = param.range();
+            let value = app.state.params.get_mut(param);
+            let response = ui
+                .add(
+                    egui::Slider::new(value, range.lo..=range.hi)
+                        .text(param.label())
+                        .suffix("°")
+                        .step_by(param.step())
+                        .fixed_decimals(2)
+                        .clamping(egui::SliderClamping::Edits),
+                )
+                .on_hover_text(param.explanation());
+            if response.has_focus() {
+                shift_nudge(ui, value, param.step(), range.lo..=range.hi);
+            }
+            app.slider_rects.push((param, response.rect));
+        }
+    }
+    app.state.params.wrap_directions();
+    ui.add_space(8.0);
+    ui.collapsing(
+        "Misprints in the paper (the app uses the corrections)",
+        |ui| {
+            for e in &printed::ERRATA {
+                ui.label(RichText::new(e.place).strong());
+                ui.label(format!("printed: {}", e.printed));
+                ui.label(format!("correct: {}", e.corrected));
+                ui.add_space(4.0);
+            }
+        },
+    );
+    if !app.state.appearance.lecture {
+        // What a lecture does not need.
+        ui.add_space(4.0);
+        ui.label(
+            RichText::new(format!("Renderer: {}", app.backend))
+                .small()
+                .weak(),
+        );
+    }
+}
+
+/// With Shift held, an arrow key moves a focused slider by ten steps: the slider itself has
+/// just moved it by one, this adds the other nine (clamped to the slider's range).
+fn shift_nudge(ui: &egui::Ui, value: &mut f64, step: f64, range: std::ops::RangeInclusive<f64>) {
+    let (shift, left, right) = ui.input(|i| {
+        (
+            i.modifiers.shift,
+            i.num_presses(egui::Key::ArrowLeft),
+            i.num_presses(egui::Key::ArrowRight),
+        )
+    });
+    if !shift || left == right {
+        return;
+    }
+    let presses =
+        f64::from(u32::try_from(right).unwrap_or(0)) - f64::from(u32::try_from(left).unwrap_or(0));
+    *value = (*value + 9.0 * step * presses).clamp(*range.start(), *range.end());
+}

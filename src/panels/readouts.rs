@@ -1,0 +1,134 @@
+//! The readouts panel: what the sensors read, what each method recovers, and the errors.
+
+use eframe::egui::{self, RichText};
+
+use crate::app::FluxgateLab;
+use crate::format::{BAD, WARN, direction, error_color, error_text, fixed, number, on_theme};
+use crate::readout::{Readout, Reported, Solution};
+
+/// The readouts panel: the readings, the recovered field and angles with their errors.
+pub fn ui(app: &mut FluxgateLab, ui: &mut egui::Ui) {
+    let readout = app.readout().clone();
+    ui.heading("Readouts");
+    ui.label("Unit fields |G| = |M| = 1; all numbers from the model crate.");
+    ui.add_space(4.0);
+    ui.strong("Sensor readings");
+    let [gx, gy, gz, fx, fy, fz] = readout.readings.to_array();
+    egui::Grid::new("readings").striped(true).show(ui, |ui| {
+        for (name, v) in [("g_x", gx), ("g_y", gy), ("g_z", gz)] {
+            ui.label(name);
+            ui.monospace(number(v));
+        }
+        ui.end_row();
+        for (name, v) in [("F_x", fx), ("F_y", fy), ("F_z", fz)] {
+            ui.label(name);
+            ui.monospace(number(v));
+        }
+        ui.end_row();
+    });
+    ui.add_space(6.0);
+    ui.strong("Field in the body frame, m, as each method recovers it");
+    egui::Grid::new("fields").striped(true).show(ui, |ui| {
+        ui.label("method");
+        for name in ["m_x", "m_y", "m_z"] {
+            ui.label(name);
+        }
+        ui.end_row();
+        for s in &readout.solutions {
+            ui.label(s.method.name()).on_hover_text(s.method.summary());
+            match &s.field_in_body {
+                Ok(m) => {
+                    let m = m.components();
+                    for v in [m.x, m.y, m.z] {
+                        ui.monospace(number(v));
+                    }
+                }
+                Err(_) => {
+                    ui.label(RichText::new("cannot").color(on_theme(BAD, ui)));
+                }
+            }
+            ui.end_row();
+        }
+    });
+    ui.add_space(6.0);
+    ui.strong("Angles recovered, and their error against the truth");
+    egui::Grid::new("angles")
+        .striped(true)
+        .min_col_width(52.0)
+        .show(ui, |ui| {
+            ui.label("");
+            for which in Reported::ALL {
+                ui.label(RichText::new(which.symbol()).strong())
+                    .on_hover_text(which.plain_name());
+            }
+            ui.end_row();
+            ui.label(RichText::new("true").weak());
+            for which in Reported::ALL {
+                let t = readout.truth(which);
+                let text = if which.is_direction() {
+                    direction(t.full_turn_degrees(), 3)
+                } else {
+                    fixed(t.degrees(), 3)
+                };
+                ui.monospace(format!("{text}°"));
+            }
+            ui.end_row();
+            for s in &readout.solutions {
+                solution_rows(ui, &readout, s);
+            }
+        });
+    ui.add_space(6.0);
+    for s in &readout.solutions {
+        if let Some(problem) = &s.problem {
+            ui.label(
+                RichText::new(format!("{}: {problem}", s.method.name())).color(on_theme(WARN, ui)),
+            );
+        }
+    }
+    ui.add_space(6.0);
+    ui.label(
+        RichText::new(
+            "Error colours: green < 0.01°, yellow < 0.1°, orange < 1°, red ≥ 1°. \
+             α+φ is the magnetic toolface, defined even when the tool is vertical.",
+        )
+        .small()
+        .weak(),
+    );
+}
+
+fn solution_rows(ui: &mut egui::Ui, readout: &Readout, s: &Solution) {
+    ui.label(s.method.name()).on_hover_text(s.method.summary());
+    for which in Reported::ALL {
+        let cell = match s.degrees(which) {
+            Some(v) => {
+                let text = if which.is_direction() {
+                    direction(v, 3)
+                } else {
+                    fixed(v, 3)
+                };
+                RichText::new(format!("{text}°")).monospace()
+            }
+            None => RichText::new("—").color(on_theme(WARN, ui)),
+        };
+        ui.label(cell).on_hover_text(format!(
+            "{} {} by the {} method",
+            which.symbol(),
+            which.plain_name(),
+            s.method.name()
+        ));
+    }
+    ui.end_row();
+    ui.label(RichText::new("  error").weak());
+    for which in Reported::ALL {
+        match readout.error_degrees(s, which) {
+            Some(e) => ui.label(
+                RichText::new(error_text(e))
+                    .monospace()
+                    .small()
+                    .color(on_theme(error_color(e), ui)),
+            ),
+            None => ui.label(RichText::new("undefined").small().color(on_theme(WARN, ui))),
+        };
+    }
+    ui.end_row();
+}

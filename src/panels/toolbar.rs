@@ -1,0 +1,50 @@
+//! The toolbar along the top: the panels' switches, lecture mode, theme and help. It wraps
+//! onto a second line rather than cut a button off.
+
+use eframe::egui::{self, RichText};
+
+use crate::app::FluxgateLab;
+use crate::appearance::Theme;
+use crate::layout::{Arrangement, Tab};
+
+/// The toolbar, for `arrangement`.
+pub fn ui(app: &mut FluxgateLab, ui: &mut egui::Ui, arrangement: Arrangement) {
+    let theme_now = app.state.appearance.theme(ui.ctx());
+    ui.horizontal_wrapped(|ui| {
+        ui.strong("Fluxgate Lab");
+        ui.separator();
+        let panels = &mut app.state.panels;
+        if arrangement == Arrangement::Narrow {
+            ui.selectable_value(&mut panels.tab, Tab::Angles, "Angles")
+                .on_hover_text("Show the angles under the view ([)");
+            ui.selectable_value(&mut panels.tab, Tab::Readouts, "Readouts")
+                .on_hover_text("Show the readouts under the view (])");
+        } else {
+            ui.toggle_value(&mut panels.controls_open, "Angles")
+                .on_hover_text("Show or hide the angles panel ([)");
+            ui.toggle_value(&mut panels.readouts_open, "Readouts")
+                .on_hover_text("Show or hide the readouts panel (])");
+        }
+        ui.separator();
+        ui.toggle_value(&mut app.state.appearance.lecture, "Lecture")
+            .on_hover_text("Lecture mode: larger text, thicker lines, less on screen (L)");
+        let (label, next) = match theme_now {
+            Theme::Dark => ("Light theme", Theme::Light),
+            Theme::Light => ("Dark theme", Theme::Dark),
+        };
+        if ui
+            .button(label)
+            .on_hover_text("Switch between the dark and the light theme (T)")
+            .clicked()
+        {
+            app.state.appearance.theme = Some(next);
+        }
+        if ui
+            .button(RichText::new("?").strong())
+            .on_hover_text("Keyboard shortcuts and help (?)")
+            .clicked()
+        {
+            app.help_open = !app.help_open;
+        }
+    });
+}

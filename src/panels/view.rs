@@ -1,0 +1,143 @@
+//! The 3D view and its toolbar of camera presets.
+
+use eframe::egui::{self, Color32, RichText, Sense};
+use eframe::egui_wgpu;
+
+use crate::app::FluxgateLab;
+use crate::camera::OrbitCamera;
+use crate::render::{GpuFrame, SceneCallback};
+use crate::scene::{Scene, SceneStyle};
+
+/// The 3D view: the scene drawn by wgpu into the space `ui` has left, with the camera's
+/// presets above it and the labels painted over it. Returns the drawing area.
+pub fn ui(app: &mut FluxgateLab, ui: &mut egui::Ui) -> egui::Rect {
+    let appearance = app.state.appearance;
+    let style = SceneStyle {
+        palette: *appearance.theme(ui.ctx()).palette(),
+        thickness: appearance.thickness(),
+    };
+    let scene = {
+        let params = app.state.params;
+        let readings = app.readout().readings;
+        Scene::build_styled(&params, &readings, style)
+    };
+    let camera = &mut app.state.camera;
+    view_buttons(ui, camera, scene.tool_axis);
+    let size = ui.available_size().max(egui::vec2(1.0, 1.0));
+    let (rect, response) = ui.allocate_exact_size(size, Sense::click_and_drag());
+    if response.dragged() {
+        let d = response.drag_delta();
+        camera.drag(d.x, d.y);
+    }
+    if response.double_clicked() {
+        *camera = OrbitCamera::default();
+    }
+    if response.hovered() {
+        let (scroll, zoom) = ui.input(|i| (i.smooth_scroll_delta.y, i.zoom_delta()));
+        camera.zoom(zoom * (scroll * 0.002).exp());
+    }
+    let clip_from_world = camera.clip_from_world(rect.aspect_ratio());
+    let painter = ui.painter_at(rect);
+    if app.has_renderer {
+        let ppp = ui.ctx().pixels_per_point();
+        let size_px = [rect.width(), rect.height()].map(|s| px(s * ppp));
+        painter.add(egui_wgpu::Callback::new_paint_callback(
+            rect,
+            SceneCallback {
+                frame: GpuFrame::new(&scene, clip_from_world, camera.eye()),
+                size_px,
+            },
+        ));
+    } else {
+        painter.rect_filled(rect, 0.0, Color32::from_gray(20));
+        painter.text(
+            rect.center(),
+            egui::Align2::CENTER_CENTER,
+            "No GPU renderer: the 3D view needs wgpu (WebGPU, WebGL2, Vulkan, Metal or DX12).",
+            egui::FontId::proportional(14.0),
+            Color32::LIGHT_GRAY,
+        );
+    }
+    for label in &scene.labels {
+        let clip = clip_from_world * label.at.extend(1.0);
+        if clip.w <= 1e-3 {
+            continue;
+        }
+        let ndc = clip.truncate() / clip.w;
+        let at = egui::pos2(
+            rect.left() + (ndc.x + 1.0) * 0.5 * rect.width(),
+            rect.top() + (1.0 - ndc.y) * 0.5 * rect.height(),
+        );
+        #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)] // in [0, 255]
+        let [r, g, b, _] = label.color.map(channel);
+        let font = egui::FontId::proportional(15.0);
+        let [sr, sg, sb, _] = scene.style.palette.label_shadow.map(channel);
+        let shadow = Color32::from_rgb(sr, sg, sb);
+        painter.text(
+            at + egui::vec2(1.0, 1.0),
+            egui::Align2::CENTER_CENTER,
+            &label.text,
+            font.clone(),
+            shadow,
+        );
+        painter.text(
+            at,
+            egui::Align2::CENTER_CENTER,
+            &label.text,
+            font,
+            Color32::from_rgb(r, g, b),
+        );
+    }
+    rect
+}
+
+/// A colour channel in `[0, 1]` as a byte.
+#[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)] // clamped to [0, 255]
+fn channel(c: f32) -> u8 {
+    (c.clamp(0.0, 1.0) * 255.0).round() as u8
+}
+
+/// The row of camera presets above the 3D view.
+fn view_buttons(ui: &mut egui::Ui, camera: &mut OrbitCamera, tool_axis: glam::Vec3) {
+    ui.horizontal_wrapped(|ui| {
+        ui.label("View:");
+        if ui
+            .button("Along z_b")
+            .on_hover_text("Look down the tool's axis")
+            .clicked()
+        {
+            camera.view_along(tool_axis);
+        }
+        if ui
+            .button("Side")
+            .on_hover_text("Look at the tool from the side, horizontally")
+            .clicked()
+        {
+            camera.view_side(tool_axis);
+        }
+        if ui
+            .button("Above")
+            .on_hover_text("Look straight down")
+            .clicked()
+        {
+            camera.view_above();
+        }
+        if ui
+            .button("Reset view")
+            .on_hover_text("The default view (or double-click the view)")
+            .clicked()
+        {
+            *camera = OrbitCamera::default();
+        }
+        ui.label(
+            RichText::new("drag: rotate · wheel/pinch: zoom · double-click: reset")
+                .small()
+                .weak(),
+        );
+    });
+}
+
+#[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)] // clamped to [1, 16384]
+fn px(points: f32) -> u32 {
+    points.round().clamp(1.0, 16384.0) as u32
+}

@@ -1,0 +1,278 @@
+//! The layout system under egui_kittest (rendered by wgpu on lavapipe): the arrangement at
+//! narrow, medium and wide sizes (snapshots), the collapse buttons, the keyboard (slider
+//! nudges, shortcuts, the help overlay), lecture mode and the light theme.
+#![allow(clippy::float_cmp)] // values stepped through the UI must arrive exactly
+
+use eframe::egui::{self, Key, Modifiers, accesskit::Role};
+use egui_kittest::kittest::Queryable as _;
+use egui_kittest::{Harness, SnapshotOptions};
+use fluxgate_lab::layout::{Arrangement, LayoutRects, Tab};
+use fluxgate_lab::{FluxgateLab, Param};
+
+fn harness(width: f32, height: f32) -> Harness<'static, FluxgateLab> {
+    let mut harness = Harness::builder()
+        .with_size(egui::vec2(width, height))
+        .wgpu()
+        .build_eframe(|cc| FluxgateLab::new(cc));
+    harness.run();
+    harness
+}
+
+/// The view is inside the window, of useful size, and no panel covers it.
+fn assert_view_uncovered(rects: &LayoutRects, min_fraction: f32) {
+    let window = rects.window;
+    let view = rects.view;
+    assert!(
+        window.contains_rect(view),
+        "view {view:?} outside the window {window:?}"
+    );
+    assert!(
+        view.area() >= min_fraction * window.area(),
+        "view {view:?} is under {min_fraction} of the window {window:?}"
+    );
+    for panel in [Some(rects.toolbar), rects.controls, rects.readouts]
+        .into_iter()
+        .flatten()
+    {
+        assert!(
+            window.contains_rect(panel.shrink(0.5)),
+            "panel {panel:?} leaves the window"
+        );
+        let overlap = panel.intersect(view);
+        assert!(
+            overlap.width() <= 1.0 || overlap.height() <= 1.0,
+            "panel {panel:?} covers the view {view:?}"
+        );
+    }
+}
+
+fn snapshot(harness: &mut Harness<'_, FluxgateLab>, name: &str) {
+    harness.snapshot_options(
+        name,
+        &SnapshotOptions::new()
+            .threshold(2.0)
+            .max_failed_pixels(2000),
+    );
+}
+
+#[test]
+fn a_wide_window_puts_the_view_between_the_panels() {
+    check_arrangement(1440.0, 900.0, Arrangement::Wide, "layout_wide");
+}
+
+#[test]
+fn a_small_laptop_puts_the_readouts_under_the_view() {
+    check_arrangement(1024.0, 768.0, Arrangement::Medium, "layout_medium");
+}
+
+#[test]
+fn a_phone_gets_one_column_with_the_view_on_top() {
+    check_arrangement(412.0, 860.0, Arrangement::Narrow, "layout_narrow");
+}
+
+/// The arrangement at `width × height`, its geometry, and a snapshot.
+fn check_arrangement(width: f32, height: f32, arrangement: Arrangement, name: &str) {
+    {
+        let mut harness = harness(width, height);
+        let rects = harness.state().layout;
+        assert_eq!(rects.arrangement, arrangement, "{width}×{height}");
+        assert_view_uncovered(&rects, 0.2);
+        // Every slider fits across the window (the narrow layout scrolls down, not across).
+        for (param, rect) in &harness.state().slider_rects {
+            assert!(
+                rect.left() >= 0.0 && rect.right() <= width,
+                "{width}×{height}: the {param} slider {rect:?} is cut off"
+            );
+        }
+        match arrangement {
+            Arrangement::Wide => {
+                let (c, r) = (rects.controls.unwrap(), rects.readouts.unwrap());
+                assert!(
+                    c.right() <= rects.view.left() + 1.0 && rects.view.right() <= r.left() + 1.0
+                );
+            }
+            Arrangement::Medium => {
+                let r = rects.readouts.unwrap();
+                assert!(
+                    r.top() >= rects.view.bottom() - 1.0,
+                    "readouts below the view"
+                );
+            }
+            Arrangement::Narrow => {
+                assert!(
+                    rects.view.width() >= width - 20.0,
+                    "the view spans the phone"
+                );
+                let below = rects.controls.unwrap();
+                assert!(below.top() >= rects.view.bottom() - 1.0);
+                assert!(rects.readouts.is_none());
+            }
+        }
+        snapshot(&mut harness, name);
+    }
+}
+
+#[test]
+fn the_narrow_tabs_switch_between_angles_and_readouts() {
+    let mut harness = harness(412.0, 860.0);
+    harness
+        .get_by_role_and_label(Role::Button, "Readouts")
+        .click();
+    harness.run();
+    assert_eq!(harness.state().state.panels.tab, Tab::Readouts);
+    let rects = harness.state().layout;
+    assert!(rects.readouts.is_some() && rects.controls.is_none());
+    assert!(harness.query_by_label("Sensor readings").is_some());
+    harness.key_press(Key::OpenBracket);
+    harness.run();
+    assert_eq!(harness.state().state.panels.tab, Tab::Angles);
+}
+
+#[test]
+fn side_panels_collapse_by_button_and_by_key_and_the_view_grows() {
+    let mut harness = harness(1440.0, 900.0);
+    let before = harness.state().layout.view;
+    harness
+        .get_by_role_and_label(Role::Button, "Angles")
+        .click();
+    harness.run();
+    let rects = harness.state().layout;
+    assert!(!harness.state().state.panels.controls_open);
+    assert!(rects.controls.is_none());
+    assert!(
+        rects.view.width() > before.width() + 200.0,
+        "{:?} → {:?}",
+        before,
+        rects.view
+    );
+    harness.key_press(Key::CloseBracket);
+    harness.run();
+    assert!(harness.state().layout.readouts.is_none());
+    assert_view_uncovered(&harness.state().layout, 0.6);
+    // And back.
+    harness.key_press(Key::OpenBracket);
+    harness.key_press(Key::CloseBracket);
+    harness.run();
+    let rects = harness.state().layout;
+    assert!(rects.controls.is_some() && rects.readouts.is_some());
+}
+
+#[test]
+fn arrow_keys_nudge_a_focused_slider_by_its_step_and_shift_by_ten() {
+    let mut harness = harness(1440.0, 900.0);
+    let alpha = harness.state().state.params.alpha;
+    let step = Param::Alpha.step();
+    harness
+        .get_by_role_and_label(Role::Slider, &Param::Alpha.label())
+        .focus();
+    harness.run();
+    harness.key_press(Key::ArrowRight);
+    harness.run();
+    let once = harness.state().state.params.alpha;
+    assert!((once - (alpha + step)).abs() < 1e-9, "{alpha} → {once}");
+    harness.key_press_modifiers(Modifiers::SHIFT, Key::ArrowRight);
+    harness.run();
+    let ten = harness.state().state.params.alpha;
+    assert!((ten - (once + 10.0 * step)).abs() < 1e-9, "{once} → {ten}");
+    harness.key_press_modifiers(Modifiers::SHIFT, Key::ArrowLeft);
+    harness.run();
+    assert!((harness.state().state.params.alpha - once).abs() < 1e-9);
+}
+
+#[test]
+fn the_help_overlay_lists_the_shortcuts_and_closes() {
+    let mut harness = harness(1440.0, 900.0);
+    harness.key_press(Key::Questionmark);
+    harness.run();
+    assert!(harness.state().help_open);
+    assert!(harness.query_by_label("Keyboard and help").is_some());
+    for (keys, _) in fluxgate_lab::panels::help::SHORTCUTS {
+        assert!(
+            harness.query_by_label(keys).is_some(),
+            "the help lacks {keys}"
+        );
+    }
+    snapshot(&mut harness, "help_overlay");
+    harness.key_press(Key::Escape);
+    harness.run();
+    assert!(!harness.state().help_open);
+    assert!(harness.query_by_label("Keyboard and help").is_none());
+}
+
+#[test]
+fn view_shortcuts_move_the_camera() {
+    let mut harness = harness(1440.0, 900.0);
+    let default = harness.state().state.camera;
+    harness.key_press(Key::A);
+    harness.run();
+    let above = harness.state().state.camera;
+    assert_ne!(above, default);
+    harness.key_press(Key::Z);
+    harness.run();
+    assert_ne!(harness.state().state.camera, above);
+    harness.key_press(Key::R);
+    harness.run();
+    assert_eq!(harness.state().state.camera, default);
+}
+
+#[test]
+fn lecture_mode_enlarges_everything_and_hides_the_renderer_line() {
+    let mut harness = harness(1440.0, 900.0);
+    let slider = |h: &Harness<'_, FluxgateLab>| {
+        h.state()
+            .slider_rects
+            .iter()
+            .find(|(p, _)| *p == Param::Alpha)
+            .map(|(_, r)| *r)
+            .unwrap()
+    };
+    let normal = slider(&harness);
+    assert!(harness.query_by_label_contains("Renderer:").is_some());
+    harness.state_mut().apply_query("#lecture=1");
+    harness.run();
+    assert!(harness.state().state.appearance.lecture);
+    assert_eq!(harness.ctx.zoom_factor(), 1.5);
+    let big = slider(&harness);
+    // Rectangles are in points; on screen a point is now 1.5 pixels.
+    assert!(
+        big.height() * 1.5 > normal.height() * 1.4,
+        "{normal:?} → {big:?}"
+    );
+    assert!(harness.query_by_label_contains("Renderer:").is_none());
+    assert_view_uncovered(&harness.state().layout, 0.15);
+    harness.state_mut().apply_query("#lecture=0");
+    harness.run();
+    assert_eq!(harness.ctx.zoom_factor(), 1.0);
+}
+
+#[test]
+fn the_light_theme_is_light_and_a_bad_setting_is_named() {
+    let mut harness = harness(1440.0, 900.0);
+    harness.state_mut().apply_query("#theme=light&alpha=40");
+    harness.run();
+    assert_eq!(harness.ctx.theme(), egui::Theme::Light);
+    assert_eq!(harness.state().state.params.alpha, 40.0);
+    snapshot(&mut harness, "layout_wide_light");
+    harness.key_press(Key::T);
+    harness.run();
+    assert_eq!(harness.ctx.theme(), egui::Theme::Dark);
+    harness
+        .state_mut()
+        .apply_query("#theme=sepia&lecture=maybe&alpha=41");
+    harness.run();
+    assert_eq!(
+        harness.state().state.params.alpha,
+        41.0,
+        "the rest is applied"
+    );
+    assert!(
+        harness
+            .query_by_label_contains("`theme`: `sepia` is not light or dark")
+            .is_some()
+    );
+    assert!(
+        harness
+            .query_by_label_contains("`lecture`: `maybe` is not 1 or 0")
+            .is_some()
+    );
+}
