@@ -20,8 +20,10 @@ pub const HOUSING_HALF_LENGTH: f32 = 2.0;
 pub type Rgba = [f32; 4];
 
 /// The colours of the scene, named once, for each theme ([`Palette::DARK`],
-/// [`Palette::LIGHT`]). The vectors' hues are chosen to stay apart for the common
-/// colour-vision deficiencies (every vector is labelled too).
+/// [`Palette::LIGHT`]). The vectors G, M, F_x, F_y, F_z take Okabe–Ito hues, chosen to stay
+/// apart for the common colour-vision deficiencies: a test simulates deuteranopia and
+/// protanopia (Machado et al. 2009) and requires every pair to differ by ΔE ≥ 15 (CIELAB),
+/// and each from the background. Every vector is labelled too.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Palette {
     /// Body axis x_b.
@@ -68,12 +70,13 @@ impl Palette {
         y_ref: [0.38, 0.58, 0.36, 1.0],
         z_ref: [0.36, 0.45, 0.66, 1.0],
         gravity: [0.93, 0.93, 0.93, 1.0],
-        magnetic: [0.92, 0.30, 0.85, 1.0],
-        magnetic_part: [0.75, 0.45, 0.78, 1.0],
+        // Okabe–Ito reddish purple; vermillion, sky blue, yellow.
+        magnetic: [0.800, 0.475, 0.655, 1.0],
+        magnetic_part: [0.66, 0.50, 0.60, 1.0],
         fluxgate: [
-            [1.0, 0.62, 0.15, 1.0],
-            [0.20, 0.85, 0.80, 1.0],
-            [0.98, 0.90, 0.25, 1.0],
+            [0.835, 0.369, 0.000, 1.0],
+            [0.337, 0.706, 0.914, 1.0],
+            [0.941, 0.894, 0.259, 1.0],
         ],
         ghost: [0.75, 0.75, 0.80, 0.9],
         construction: [0.60, 0.60, 0.65, 0.9],
@@ -92,12 +95,13 @@ impl Palette {
         y_ref: [0.40, 0.58, 0.40, 1.0],
         z_ref: [0.40, 0.47, 0.68, 1.0],
         gravity: [0.12, 0.12, 0.15, 1.0],
-        magnetic: [0.68, 0.08, 0.58, 1.0],
-        magnetic_part: [0.55, 0.32, 0.60, 1.0],
+        // Tol's purple; Okabe–Ito vermillion, blue, bluish green.
+        magnetic: [0.667, 0.200, 0.467, 1.0],
+        magnetic_part: [0.62, 0.42, 0.55, 1.0],
         fluxgate: [
-            [0.88, 0.42, 0.0, 1.0],
-            [0.0, 0.52, 0.55, 1.0],
-            [0.66, 0.52, 0.0, 1.0],
+            [0.835, 0.369, 0.000, 1.0],
+            [0.000, 0.447, 0.698, 1.0],
+            [0.000, 0.620, 0.451, 1.0],
         ],
         ghost: [0.35, 0.35, 0.42, 0.9],
         construction: [0.45, 0.45, 0.52, 0.9],
@@ -417,6 +421,89 @@ fn dim(c: Rgba, k: f32) -> Rgba {
 mod tests {
     use super::*;
     use crate::readout::Readout;
+
+    /// sRGB (0..1) to linear light.
+    fn linear(c: f32) -> f64 {
+        let c = f64::from(c);
+        if c <= 0.04045 {
+            c / 12.92
+        } else {
+            ((c + 0.055) / 1.055).powf(2.4)
+        }
+    }
+
+    /// Linear RGB to CIELAB (D65).
+    fn lab(rgb: [f64; 3]) -> [f64; 3] {
+        let [r, g, b] = rgb.map(|c| c.clamp(0.0, 1.0));
+        let xyz = [
+            (0.4124 * r + 0.3576 * g + 0.1805 * b) / 0.950_47,
+            0.2126 * r + 0.7152 * g + 0.0722 * b,
+            (0.0193 * r + 0.1192 * g + 0.9505 * b) / 1.088_83,
+        ];
+        let f = xyz.map(|t| {
+            if t > 0.008_856 {
+                t.cbrt()
+            } else {
+                7.787 * t + 16.0 / 116.0
+            }
+        });
+        [
+            116.0 * f[1] - 16.0,
+            500.0 * (f[0] - f[1]),
+            200.0 * (f[1] - f[2]),
+        ]
+    }
+
+    /// How `colour` looks with a colour-vision deficiency given by its linear-RGB matrix.
+    fn seen(colour: Rgba, deficiency: &[[f64; 3]; 3]) -> [f64; 3] {
+        let rgb = [colour[0], colour[1], colour[2]].map(linear);
+        lab(deficiency.map(|row| row[0] * rgb[0] + row[1] * rgb[1] + row[2] * rgb[2]))
+    }
+
+    fn delta_e(l: [f64; 3], r: [f64; 3]) -> f64 {
+        ((l[0] - r[0]).powi(2) + (l[1] - r[1]).powi(2) + (l[2] - r[2]).powi(2)).sqrt()
+    }
+
+    #[test]
+    fn vector_colours_stay_apart_for_common_colour_vision_deficiencies() {
+        // Machado, Oliveira & Fernandes (2009), severity 1, on linear RGB.
+        let normal = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]];
+        let deuteranopia = [
+            [0.367_322, 0.860_646, -0.227_968],
+            [0.280_085, 0.672_501, 0.047_413],
+            [-0.011_820, 0.042_940, 0.968_881],
+        ];
+        let protanopia = [
+            [0.152_286, 1.052_583, -0.204_868],
+            [0.114_503, 0.786_281, 0.099_216],
+            [-0.003_882, -0.048_116, 1.051_998],
+        ];
+        for (theme, p) in [("dark", Palette::DARK), ("light", Palette::LIGHT)] {
+            let vectors = [
+                ("G", p.gravity),
+                ("M", p.magnetic),
+                ("F_x", p.fluxgate[0]),
+                ("F_y", p.fluxgate[1]),
+                ("F_z", p.fluxgate[2]),
+            ];
+            for (vision, m) in [
+                ("normal", normal),
+                ("deuteranopia", deuteranopia),
+                ("protanopia", protanopia),
+            ] {
+                let background = seen(p.background, &m);
+                for (i, (a, ca)) in vectors.iter().enumerate() {
+                    let la = seen(*ca, &m);
+                    let d = delta_e(la, background);
+                    assert!(d >= 15.0, "{theme}, {vision}: {a} vs background: ΔE {d:.1}");
+                    for (b, cb) in &vectors[i + 1..] {
+                        let d = delta_e(la, seen(*cb, &m));
+                        assert!(d >= 15.0, "{theme}, {vision}: {a} vs {b}: ΔE {d:.1}");
+                    }
+                }
+            }
+        }
+    }
 
     #[test]
     fn the_housing_lies_along_the_tool_axis_and_is_last() {
