@@ -49,6 +49,11 @@ pub struct FluxgateLab {
     pub help_open: bool,
     /// Where the last frame put every panel (points).
     pub layout: LayoutRects,
+    /// The 3D view's render target in the last frame, device pixels.
+    pub view_target_px: [u32; 2],
+    /// A factor on egui's zoom that makes points CSS pixels where the browser's pixel
+    /// ratio and the canvas disagree (set by the page glue; 1 natively).
+    pub zoom_correction: f32,
     readout: Readout,
     readout_of: Params,
     pub(crate) has_renderer: bool,
@@ -159,7 +164,7 @@ impl FluxgateLab {
         cc.egui_ctx.all_styles_mut(|style| {
             style.spacing.slider_width = 150.0;
         });
-        state.appearance.apply(&cc.egui_ctx);
+        state.appearance.apply(&cc.egui_ctx, 1.0);
         let readout = Readout::compute(&state.params);
         Self {
             readout_of: state.params,
@@ -169,6 +174,8 @@ impl FluxgateLab {
             slider_rects: Vec::new(),
             help_open: false,
             layout: LayoutRects::default(),
+            view_target_px: [0, 0],
+            zoom_correction: 1.0,
             backend: backend.to_owned(),
             has_renderer,
             frame_times_ms: FrameTimes::default(),
@@ -200,8 +207,8 @@ impl FluxgateLab {
     }
 
     /// Applies an address (`#alpha=..&…&theme=light&lecture=1`), recording any problems
-    /// as a notice. The angles go to [`Params::apply_query`]; `theme` and `lecture` set the
-    /// appearance.
+    /// as a notice. The angles go to [`Params::apply_query`]; `theme`, `lecture` and `speak`
+    /// set the appearance.
     pub fn apply_query(&mut self, query: &str) {
         let query = query.strip_prefix('#').unwrap_or(query);
         let mut angles = Vec::new();
@@ -217,15 +224,26 @@ impl FluxgateLab {
                         expected: "light or dark",
                     }),
                 },
-                "lecture" => match value.trim() {
-                    "1" | "true" | "on" => self.state.appearance.lecture = true,
-                    "0" | "false" | "off" => self.state.appearance.lecture = false,
-                    _ => errors.push(ParamError::BadSetting {
-                        key: "lecture",
-                        value: value.to_owned(),
-                        expected: "1 or 0",
-                    }),
-                },
+                "lecture" | "speak" => {
+                    let on = match value.trim() {
+                        "1" | "true" | "on" => true,
+                        "0" | "false" | "off" => false,
+                        _ => {
+                            errors.push(ParamError::BadSetting {
+                                key: if key == "lecture" { "lecture" } else { "speak" },
+                                value: value.to_owned(),
+                                expected: "1 or 0",
+                            });
+                            continue;
+                        }
+                    };
+                    let appearance = &mut self.state.appearance;
+                    *(if key == "lecture" {
+                        &mut appearance.lecture
+                    } else {
+                        &mut appearance.speak
+                    }) = on;
+                }
                 _ => angles.push(pair),
             }
         }
@@ -244,6 +262,9 @@ impl FluxgateLab {
         }
         if self.state.appearance.lecture {
             query.push_str("&lecture=1");
+        }
+        if self.state.appearance.speak {
+            query.push_str("&speak=1");
         }
         query
     }
@@ -448,7 +469,7 @@ impl eframe::App for FluxgateLab {
         crate::web::before_frame(self);
 
         let ctx = ui.ctx().clone();
-        self.state.appearance.apply(&ctx);
+        self.state.appearance.apply(&ctx, self.zoom_correction);
         let arrangement = Arrangement::for_width(ui.max_rect().width());
         let tool_axis = self.state.params.orientation();
         let tool_axis = crate::scene::tool_axis_in_world(&tool_axis);

@@ -52,8 +52,8 @@ impl Theme {
     }
 }
 
-/// How the lab looks. Part of the UI state; the address keys are `theme=light|dark` and
-/// `lecture=1|0`.
+/// How the lab looks (and sounds). Part of the UI state; the address keys are
+/// `theme=light|dark`, `lecture=1|0` and `speak=1|0`.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(default)]
 pub struct Appearance {
@@ -61,6 +61,9 @@ pub struct Appearance {
     pub theme: Option<Theme>,
     /// Lecture mode: larger text and thicker lines for the back row, less on screen.
     pub lecture: bool,
+    /// Read the focused control aloud (egui's screen-reader output; in the browser through
+    /// its speech synthesis, since eframe's web backend has no AccessKit yet).
+    pub speak: bool,
 }
 
 impl Appearance {
@@ -98,14 +101,20 @@ impl Appearance {
         }
     }
 
-    /// Makes egui look like this (theme, zoom, interaction sizes); cheap when nothing changed.
-    pub fn apply(&self, ctx: &egui::Context) {
+    /// Makes egui look like this (theme, zoom, screen-reader output); cheap when nothing
+    /// changed. `zoom_correction` multiplies the zoom (the page glue's fix for a browser whose
+    /// pixel ratio disagrees with its canvas; 1 otherwise).
+    pub fn apply(&self, ctx: &egui::Context, zoom_correction: f32) {
         let theme = self.theme(ctx).egui();
         if ctx.theme() != theme {
             ctx.set_theme(theme);
         }
-        if (ctx.zoom_factor() - self.zoom()).abs() > f32::EPSILON {
-            ctx.set_zoom_factor(self.zoom());
+        let zoom = self.zoom() * zoom_correction;
+        if (ctx.zoom_factor() - zoom).abs() > f32::EPSILON {
+            ctx.set_zoom_factor(zoom);
+        }
+        if ctx.options(|o| o.screen_reader) != self.speak {
+            ctx.options_mut(|o| o.screen_reader = self.speak);
         }
     }
 }

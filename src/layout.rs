@@ -28,7 +28,7 @@ impl Arrangement {
     /// Below this width (points) the layout is one column.
     pub const NARROW_BELOW: f32 = 700.0;
     /// From this width (points) both side panels fit beside a view of useful size.
-    pub const WIDE_FROM: f32 = 1180.0;
+    pub const WIDE_FROM: f32 = 1200.0;
 
     /// The arrangement for a window `width` points wide.
     ///
@@ -63,7 +63,7 @@ impl Arrangement {
     #[must_use]
     pub const fn side_panel_max_fraction(self) -> f32 {
         match self {
-            Self::Wide => 0.3,
+            Self::Wide => 0.34,
             Self::Medium | Self::Narrow => 0.42,
         }
     }
@@ -148,8 +148,8 @@ mod tests {
         assert_eq!(Arrangement::for_width(360.0), Arrangement::Narrow);
         assert_eq!(Arrangement::for_width(699.9), Arrangement::Narrow);
         assert_eq!(Arrangement::for_width(700.0), Arrangement::Medium);
-        assert_eq!(Arrangement::for_width(1179.0), Arrangement::Medium);
-        assert_eq!(Arrangement::for_width(1180.0), Arrangement::Wide);
+        assert_eq!(Arrangement::for_width(1199.0), Arrangement::Medium);
+        assert_eq!(Arrangement::for_width(1200.0), Arrangement::Wide);
         assert_eq!(Arrangement::for_width(2560.0), Arrangement::Wide);
         assert_eq!(narrow_view_height(640.0), 288.0);
         assert_eq!(narrow_view_height(300.0), 200.0);

@@ -347,7 +347,7 @@ impl fmt::Display for ParamError {
         match self {
             Self::UnknownKey(key) => write!(
                 f,
-                "unknown key `{key}` (expected one of {}, theme, lecture)",
+                "unknown key `{key}` (expected one of {}, theme, lecture, speak)",
                 Param::ALL.map(Param::key).join(", ")
             ),
             Self::BadSetting {

@@ -24,7 +24,6 @@ pub struct AppBridge {
     ctx: eframe::egui::Context,
     /// An address that arrived by `hashchange`, to apply at the next frame.
     pending_hash: Option<String>,
-    /// The parameters the address bar shows; `None` before the first frame.
     /// The parameters and appearance last written to (or read from) the address.
     synced: Option<(Params, crate::appearance::Appearance)>,
     /// When the address was last written, `now_ms()`.
@@ -32,6 +31,8 @@ pub struct AppBridge {
     frames: u64,
     first_ui_ms: Option<f64>,
     first_frame_ms: Option<f64>,
+    /// Canvas pixels per CSS pixel, as measured on the canvas itself.
+    pub(crate) canvas_ratio: f64,
 }
 
 impl AppBridge {
@@ -44,6 +45,7 @@ impl AppBridge {
             frames: 0,
             first_ui_ms: None,
             first_frame_ms: None,
+            canvas_ratio: 1.0,
         }
     }
 }
@@ -84,6 +86,7 @@ fn show_status(text: Option<&str>) {
 /// Called at the start of every frame: the first reads the address, later ones apply any
 /// address that changed, and the second records when the first frame was on screen.
 pub(crate) fn before_frame(app: &mut FluxgateLab) {
+    measure_canvas(app);
     let bridge = &mut app.web;
     bridge.frames += 1;
     match bridge.frames {
@@ -104,6 +107,41 @@ pub(crate) fn before_frame(app: &mut FluxgateLab) {
         app.apply_query(&hash);
         app.web.synced = Some(synced_state(app));
     }
+}
+
+/// Keeps egui's points equal to CSS pixels (times the lecture zoom) even where the browser's
+/// `devicePixelRatio` disagrees with the canvas's real device-pixel size, as headless
+/// Chromium's emulations do (Playwright's `deviceScaleFactor` gives a 1× canvas with a ratio of
+/// 2; `--force-device-scale-factor` a 2× canvas with a ratio of 1). eframe sizes the canvas from
+/// `devicePixelContentBoxSize` but scales egui by `devicePixelRatio`; where the two agree, as on
+/// a real display, nothing changes.
+fn measure_canvas(app: &mut FluxgateLab) {
+    let Some(window) = web_sys::window() else {
+        return;
+    };
+    let Some(canvas) = window
+        .document()
+        .and_then(|d| d.get_element_by_id(CANVAS_ID))
+        .and_then(|e| e.dyn_into::<web_sys::HtmlCanvasElement>().ok())
+    else {
+        return;
+    };
+    let css_width = canvas.get_bounding_client_rect().width();
+    if css_width < 1.0 {
+        return;
+    }
+    let ratio = f64::from(canvas.width()) / css_width;
+    let dpr = window.device_pixel_ratio();
+    app.web.canvas_ratio = ratio;
+    let correction = ratio / dpr;
+    // Rounding of the canvas size makes the two differ by a pixel or so: not a mismatch.
+    #[allow(clippy::cast_possible_truncation)] // a ratio of two display scales, near 1
+    let correction = if (correction - 1.0).abs() < 0.05 {
+        1.0
+    } else {
+        correction as f32
+    };
+    app.zoom_correction = correction;
 }
 
 /// Called at the end of every frame: writes the parameters into the address when they
@@ -353,16 +391,23 @@ fn slider_rect(app: &FluxgateLab, key: &str) -> JsValue {
     let Some((_, rect)) = app.slider_rects.iter().find(|(p, _)| p.key() == key) else {
         return JsValue::NULL;
     };
-    rect_object(*rect * app.web.ctx.zoom_factor())
+    #[allow(clippy::cast_possible_truncation)] // a display scale
+    let css_per_point = (f64::from(app.web.ctx.pixels_per_point()) / app.web.canvas_ratio) as f32;
+    rect_object(*rect * css_per_point)
 }
 
 /// `{arrangement, window, toolbar, controls, readouts, view, sliders, pixelsPerPoint,
-/// zoom, theme, lecture, helpOpen}`: where the last frame put everything, in CSS pixels
-/// (egui points × zoom); `controls`/`readouts` are `null` when hidden.
+/// zoom, canvasRatio, viewTargetPx, theme, lecture, helpOpen}`: where the last frame put
+/// everything, in CSS pixels; `controls`/`readouts` are `null` when hidden; `viewTargetPx` is
+/// the 3D view's render target in device pixels.
 fn layout_object(app: &FluxgateLab) -> Object {
     let l = &app.layout;
-    let zoom = app.web.ctx.zoom_factor();
-    let css = |r: eframe::egui::Rect| rect_object(r * zoom);
+    // The zoom the user chose (lecture mode), without the page glue's pixel-ratio correction.
+    let zoom = app.web.ctx.zoom_factor() / app.zoom_correction;
+    // CSS pixels per point: egui's pixels per point over the canvas's pixels per CSS pixel.
+    #[allow(clippy::cast_possible_truncation)] // a display scale
+    let css_per_point = (f64::from(app.web.ctx.pixels_per_point()) / app.web.canvas_ratio) as f32;
+    let css = |r: eframe::egui::Rect| rect_object(r * css_per_point);
     let o = Object::new();
     set(&o, "arrangement", &JsValue::from_str(l.arrangement.name()));
     set(&o, "window", &css(l.window));
@@ -381,6 +426,19 @@ fn layout_object(app: &FluxgateLab) -> Object {
         &JsValue::from_f64(f64::from(app.web.ctx.pixels_per_point())),
     );
     set(&o, "zoom", &JsValue::from_f64(f64::from(zoom)));
+    set(&o, "canvasRatio", &JsValue::from_f64(app.web.canvas_ratio));
+    let target = Object::new();
+    set(
+        &target,
+        "width",
+        &JsValue::from_f64(f64::from(app.view_target_px[0])),
+    );
+    set(
+        &target,
+        "height",
+        &JsValue::from_f64(f64::from(app.view_target_px[1])),
+    );
+    set(&o, "viewTargetPx", &target);
     let theme = app.state.appearance.theme(&app.web.ctx);
     set(&o, "theme", &JsValue::from_str(theme.name()));
     set(

@@ -276,3 +276,16 @@ fn the_light_theme_is_light_and_a_bad_setting_is_named() {
             .is_some()
     );
 }
+
+#[test]
+fn speak_turns_on_the_screen_reader_output() {
+    let mut harness = harness(1440.0, 900.0);
+    assert!(!harness.ctx.options(|o| o.screen_reader));
+    harness.state_mut().apply_query("#speak=1");
+    harness.run();
+    assert!(harness.ctx.options(|o| o.screen_reader));
+    assert!(harness.state().appearance_query().contains("speak=1"));
+    harness.get_by_role_and_label(Role::Button, "Speak").click();
+    harness.run();
+    assert!(!harness.ctx.options(|o| o.screen_reader));
+}

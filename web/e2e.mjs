@@ -13,6 +13,7 @@ import { mkdirSync, writeFileSync, statSync, readFileSync } from 'node:fs';
 import { gzipSync } from 'node:zlib';
 import { join, dirname } from 'node:path';
 import { fileURLToPath } from 'node:url';
+import { runLayouts } from './layout-suite.mjs';
 
 const here = dirname(fileURLToPath(import.meta.url));
 const args = Object.fromEntries(
@@ -151,7 +152,7 @@ async function runBackend(name) {
   });
   const figures = { backend: name };
   try {
-    const context = await browser.newContext({ viewport: { width: 1440, height: 900 } });
+    const context = await browser.newContext({ viewport: { width: 1440, height: 900 }, colorScheme: 'dark' });
     const page = await context.newPage();
     const consoleErrors = [];
     const foreign = [];
@@ -338,7 +339,7 @@ async function runWithoutGpu() {
     args: [...COMMON_FLAGS, '--disable-3d-apis', '--disable-webgl', '--disable-gpu'],
   });
   try {
-    const page = await browser.newPage({ viewport: { width: 1000, height: 600 } });
+    const page = await browser.newPage({ viewport: { width: 1000, height: 600 }, colorScheme: 'dark' });
     await page.goto(`${base}/`, { waitUntil: 'load' });
     await page.waitForFunction(() => document.getElementById('fluxgate_status').className === 'error', null, { timeout: 20000 });
     const text = await page.evaluate(() => document.getElementById('fluxgate_status').textContent);
@@ -365,6 +366,17 @@ try {
   check('the wasm is in dist/', false, String(e));
 }
 for (const name of chosen) budgets.backends.push(await runBackend(name));
+if (!args.backend || args.backend === 'both' || args.backend === 'webgl2') {
+  budgets.layouts = await runLayouts({
+    chromium,
+    executablePath,
+    flags: [...COMMON_FLAGS, ...BACKENDS.webgl2.flags],
+    base,
+    artifacts,
+    join,
+    helpers: { check, checkTiming, waitForApp, frames, pixelStats },
+  });
+}
 if (!args.backend || args.backend === 'both') await runWithoutGpu();
 
 writeFileSync(join(artifacts, 'budgets.json'), `${JSON.stringify(budgets, null, 2)}\n`);

@@ -39,6 +39,10 @@ pub fn ui(app: &mut FluxgateLab, ui: &mut egui::Ui, arrangement: Arrangement) {
         {
             app.state.appearance.theme = Some(next);
         }
+        ui.toggle_value(&mut app.state.appearance.speak, "Speak")
+            .on_hover_text(
+                "Read the focused control aloud as you move with Tab (the browser's speech)",
+            );
         if ui
             .button(RichText::new("?").strong())
             .on_hover_text("Keyboard shortcuts and help (?)")
