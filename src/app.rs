@@ -51,6 +51,8 @@ pub struct FluxgateLab {
     pub layout: LayoutRects,
     /// The 3D view's render target in the last frame, device pixels.
     pub view_target_px: [u32; 2],
+    /// Whether a touch has been seen: from then on, controls are sized for fingers.
+    pub touch_seen: bool,
     /// A factor on egui's zoom that makes points CSS pixels where the browser's pixel
     /// ratio and the canvas disagree (set by the page glue; 1 natively).
     pub zoom_correction: f32,
@@ -175,6 +177,7 @@ impl FluxgateLab {
             help_open: false,
             layout: LayoutRects::default(),
             view_target_px: [0, 0],
+            touch_seen: false,
             zoom_correction: 1.0,
             backend: backend.to_owned(),
             has_renderer,
@@ -422,6 +425,21 @@ impl FluxgateLab {
     }
 }
 
+/// Height of a control, points: egui's default, and for fingers (a phone's layout, or once a
+/// touch has been seen) — about 7 mm, the size touch guidelines ask for.
+const CONTROL_HEIGHT: [f32; 2] = [20.0, 36.0];
+
+/// Sizes the controls for a mouse or for fingers; only touches the style when that changes.
+fn set_touch_sizes(ctx: &egui::Context, for_fingers: bool) {
+    let height = CONTROL_HEIGHT[usize::from(for_fingers)];
+    if (ctx.global_style().spacing.interact_size.y - height).abs() > f32::EPSILON {
+        ctx.all_styles_mut(|style| {
+            style.spacing.interact_size.y = height;
+            style.spacing.slider_rail_height = if for_fingers { 12.0 } else { 8.0 };
+        });
+    }
+}
+
 /// A graphics backend as a user would name it.
 #[must_use]
 pub fn backend_name(backend: eframe::wgpu::Backend) -> &'static str {
@@ -471,6 +489,8 @@ impl eframe::App for FluxgateLab {
         let ctx = ui.ctx().clone();
         self.state.appearance.apply(&ctx, self.zoom_correction);
         let arrangement = Arrangement::for_width(ui.max_rect().width());
+        self.touch_seen |= ctx.input(egui::InputState::any_touches);
+        set_touch_sizes(&ctx, arrangement == Arrangement::Narrow || self.touch_seen);
         let tool_axis = self.state.params.orientation();
         let tool_axis = crate::scene::tool_axis_in_world(&tool_axis);
         self.shortcuts(&ctx, arrangement, tool_axis);
