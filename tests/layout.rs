@@ -289,3 +289,21 @@ fn speak_turns_on_the_screen_reader_output() {
     harness.run();
     assert!(!harness.ctx.options(|o| o.screen_reader));
 }
+
+#[test]
+fn at_two_pixels_per_point_the_view_renders_at_device_pixels() {
+    let mut harness = Harness::builder()
+        .with_size(egui::vec2(1440.0, 900.0))
+        .with_pixels_per_point(2.0)
+        .wgpu()
+        .build_eframe(|cc| FluxgateLab::new(cc));
+    harness.run();
+    let view = harness.state().layout.view;
+    let [w, h] = harness.state().view_target_px;
+    assert!(
+        (w as f32 - 2.0 * view.width()).abs() <= 1.0
+            && (h as f32 - 2.0 * view.height()).abs() <= 1.0,
+        "{w}×{h} texels for a {view:?} view"
+    );
+    assert_eq!(harness.state().layout.arrangement, Arrangement::Wide);
+}

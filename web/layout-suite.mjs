@@ -148,6 +148,32 @@ async function runHighDpi({ chromium, executablePath, flags, base, artifacts, jo
     check('[2× display] the 3D view renders two texels per CSS pixel (not upscaled)', Math.abs(texels - 2) < 0.02,
       `${layout.viewTargetPx.width}×${layout.viewTargetPx.height} texels for ${layout.view.width.toFixed(0)} CSS px`);
     checkTiming('[2× display] first frame within 1500 ms', first <= 1500, `${first.toFixed(0)} ms`);
+    // CPU per frame while the α slider is dragged at display rate (as the main suite does).
+    const rail = layout.sliders.alpha;
+    const y = rail.y + rail.height / 2;
+    const [x0, x1] = [rail.x + 6, rail.x + 150 - 6];
+    await page.evaluate(() => window.fluxgateLab.clearFrameTimes());
+    await page.evaluate(({ x0, x1, y, steps }) => new Promise((resolve) => {
+      const canvas = document.getElementById('fluxgate_canvas');
+      const opts = (x) => ({ clientX: x, clientY: y, button: 0, buttons: 1, bubbles: true, pointerType: 'mouse', isPrimary: true, pointerId: 1 });
+      canvas.dispatchEvent(new PointerEvent('pointerdown', opts(x0)));
+      let i = 0;
+      const tick = () => {
+        i += 1;
+        const t = i / steps;
+        const x = x0 + (x1 - x0) * (t < 0.5 ? 2 * t : 2 - 2 * t);
+        document.dispatchEvent(new MouseEvent('mousemove', opts(x)));
+        if (i < steps) requestAnimationFrame(tick);
+        else { document.dispatchEvent(new PointerEvent('pointerup', { ...opts(x), buttons: 0 })); resolve(); }
+      };
+      requestAnimationFrame(tick);
+    }), { x0, x1, y, steps: 120 });
+    const moved = (await page.evaluate(() => window.fluxgateLab.frameTimes())).filter((f) => f.changed);
+    const median = (xs) => { const v = [...xs].sort((a, b) => a - b); return v.length ? v[Math.floor((v.length - 1) / 2)] : NaN; };
+    const cpu = median(moved.map((f) => f.total));
+    const whole = median(moved.map((f) => f.eframePrevious).filter((x) => x !== null));
+    checkTiming('[2× display] CPU per frame while dragging ≤ 4 ms (median)', moved.length >= 40 && cpu <= 4,
+      `median ${cpu.toFixed(2)} ms over ${moved.length} frames; whole frame per eframe ${whole.toFixed(2)} ms`);
     check('[2× display] no console errors', errors.length === 0, errors.slice(0, 3).join(' | '));
     await context.close();
   } catch (e) {
@@ -157,3 +183,4 @@ async function runHighDpi({ chromium, executablePath, flags, base, artifacts, jo
   }
   return first;
 }
+

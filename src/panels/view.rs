@@ -41,6 +41,7 @@ pub fn ui(app: &mut FluxgateLab, ui: &mut egui::Ui) -> egui::Rect {
     if app.has_renderer {
         let ppp = ui.ctx().pixels_per_point();
         let size_px = [rect.width(), rect.height()].map(|s| px(s * ppp));
+        app.view_target_px = size_px;
         painter.add(egui_wgpu::Callback::new_paint_callback(
             rect,
             SceneCallback {
