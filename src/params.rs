@@ -17,8 +17,10 @@ pub enum Param {
     Phi,
     /// ν, magnetic dip.
     Dip,
-    /// One of the layout's eight angles.
+    /// One of the layout's eight angles, as built (what the readings come from).
     Layout(LayoutKey),
+    /// One of the eight angles the instrument's algorithm believes (address `cal_…`).
+    Believed(LayoutKey),
 }
 
 /// The groups of the side panel, each with its own reset button.
@@ -32,10 +34,13 @@ pub enum Group {
     Tilt,
     /// Δβ1, Δβ2, δx, δy, λ, ε.
     Deviations,
+    /// The eight angles the instrument believes, when they differ from the build.
+    Believed,
 }
 
 impl Group {
-    /// All four, top to bottom.
+    /// The four groups of the sensor as it is, top to bottom ([`Group::Believed`] has a
+    /// section of its own).
     pub const ALL: [Self; 4] = [Self::Orientation, Self::Field, Self::Tilt, Self::Deviations];
 
     /// The heading shown above the group.
@@ -46,12 +51,16 @@ impl Group {
             Self::Field => "Geomagnetic field",
             Self::Tilt => "Fluxgate tilts (as drawn)",
             Self::Deviations => "Build deviations",
+            Self::Believed => "The instrument believes…",
         }
     }
 
     /// The parameters in this group, in display order.
     pub fn params(self) -> impl Iterator<Item = Param> {
-        Param::ALL.into_iter().filter(move |p| p.group() == self)
+        Param::ALL
+            .into_iter()
+            .chain(Param::BELIEVED)
+            .filter(move |p| p.group() == self)
     }
 }
 
@@ -129,6 +138,18 @@ impl Param {
         Self::Layout(LayoutKey::Epsilon),
     ];
 
+    /// The eight believed angles, in the address's order (after [`Param::ALL`]).
+    pub const BELIEVED: [Self; 8] = [
+        Self::Believed(LayoutKey::Beta1),
+        Self::Believed(LayoutKey::Beta2),
+        Self::Believed(LayoutKey::Dbeta1),
+        Self::Believed(LayoutKey::Dbeta2),
+        Self::Believed(LayoutKey::DeltaX),
+        Self::Believed(LayoutKey::DeltaY),
+        Self::Believed(LayoutKey::Lambda),
+        Self::Believed(LayoutKey::Epsilon),
+    ];
+
     /// The key in the address and in the CLI's files: `alpha`, `theta`, `phi`, `dip`,
     /// `beta1`, … `epsilon`.
     #[must_use]
@@ -139,6 +160,16 @@ impl Param {
             Self::Phi => "phi",
             Self::Dip => "dip",
             Self::Layout(k) => k.name(),
+            Self::Believed(k) => match k {
+                LayoutKey::Beta1 => "cal_beta1",
+                LayoutKey::Beta2 => "cal_beta2",
+                LayoutKey::Dbeta1 => "cal_dbeta1",
+                LayoutKey::Dbeta2 => "cal_dbeta2",
+                LayoutKey::DeltaX => "cal_delta_x",
+                LayoutKey::DeltaY => "cal_delta_y",
+                LayoutKey::Lambda => "cal_lambda",
+                LayoutKey::Epsilon => "cal_epsilon",
+            },
         }
     }
 
@@ -150,7 +181,7 @@ impl Param {
             Self::Theta => "θ",
             Self::Phi => "φ",
             Self::Dip => "ν",
-            Self::Layout(k) => k.symbol(),
+            Self::Layout(k) | Self::Believed(k) => k.symbol(),
         }
     }
 
@@ -158,6 +189,16 @@ impl Param {
     #[must_use]
     pub const fn plain_name(self) -> &'static str {
         match self {
+            Self::Believed(k) => match k {
+                LayoutKey::Beta1 => "believed tilt of F_x",
+                LayoutKey::Beta2 => "believed tilt of F_y",
+                LayoutKey::Dbeta1 => "believed error of β1",
+                LayoutKey::Dbeta2 => "believed error of β2",
+                LayoutKey::DeltaX => "believed δx",
+                LayoutKey::DeltaY => "believed δy",
+                LayoutKey::Lambda => "believed λ",
+                LayoutKey::Epsilon => "believed ε",
+            },
             Self::Alpha => "azimuth",
             Self::Theta => "inclination",
             Self::Phi => "toolface (visir)",
@@ -185,6 +226,12 @@ impl Param {
     #[must_use]
     pub const fn explanation(self) -> &'static str {
         match self {
+            Self::Believed(_) => {
+                "The value of this layout angle that the instrument's algorithm uses (from the \
+                 drawing or a calibration). The readings come from the sensor as built; every \
+                 method recovers with the believed layout, so the errors show what the \
+                 mismatch costs."
+            }
             Self::Alpha => {
                 "Magnetic azimuth α: the direction of the tool's axis projected on the \
                  horizontal, measured from magnetic north (x0) towards east (y0)."
@@ -236,8 +283,9 @@ impl Param {
             Self::Alpha | Self::Phi => Range::turn(),
             Self::Theta => Range::closed(0.0, 180.0),
             Self::Dip => Range::closed(-90.0, 90.0),
-            Self::Layout(LayoutKey::Beta1 | LayoutKey::Beta2) => Range::closed(-75.0, 75.0),
-            Self::Layout(_) => Range::closed(-10.0, 10.0),
+            Self::Layout(LayoutKey::Beta1 | LayoutKey::Beta2)
+            | Self::Believed(LayoutKey::Beta1 | LayoutKey::Beta2) => Range::closed(-75.0, 75.0),
+            Self::Layout(_) | Self::Believed(_) => Range::closed(-10.0, 10.0),
         }
     }
 
@@ -256,13 +304,17 @@ impl Param {
             Self::Dip => Group::Field,
             Self::Layout(LayoutKey::Beta1 | LayoutKey::Beta2) => Group::Tilt,
             Self::Layout(_) => Group::Deviations,
+            Self::Believed(_) => Group::Believed,
         }
     }
 
-    /// The parameter whose key is `key`.
+    /// The parameter whose key is `key` (the twelve and the eight `cal_…`).
     #[must_use]
     pub fn from_key(key: &str) -> Option<Self> {
-        Self::ALL.into_iter().find(|p| p.key() == key)
+        Self::ALL
+            .into_iter()
+            .chain(Self::BELIEVED)
+            .find(|p| p.key() == key)
     }
 }
 
@@ -272,23 +324,56 @@ impl fmt::Display for Param {
     }
 }
 
+/// A layout's eight angles in degrees, indexed by [`LayoutKey`] in [`LayoutKey::ALL`]'s
+/// order: the one table that serves the built and the believed layout alike.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct LayoutDegrees(pub [f64; 8]);
+
+impl LayoutDegrees {
+    /// The angle of `key`, degrees.
+    #[must_use]
+    pub const fn get(&self, key: LayoutKey) -> f64 {
+        self.0[key as usize]
+    }
+
+    /// The angle of `key`, degrees, for writing.
+    pub const fn get_mut(&mut self, key: LayoutKey) -> &mut f64 {
+        &mut self.0[key as usize]
+    }
+
+    /// The model's layout.
+    #[must_use]
+    pub fn layout(&self) -> Layout {
+        let mut layout = Layout::ORTHOGONAL;
+        for key in LayoutKey::ALL {
+            *layout.get_mut(key) = Angle::from_degrees(self.get(key));
+        }
+        layout
+    }
+
+    /// The angles of the model's `layout`.
+    #[must_use]
+    pub fn of(layout: &Layout) -> Self {
+        Self(LayoutKey::ALL.map(|key| layout.get(key).degrees()))
+    }
+}
+
 /// Every input angle, in degrees, as shown on the sliders.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(default)]
-#[allow(missing_docs)] // each field is named by its key; see `Param::explanation`
 pub struct Params {
+    /// α, degrees.
     pub alpha: f64,
+    /// θ, degrees.
     pub theta: f64,
+    /// φ, degrees.
     pub phi: f64,
+    /// ν, degrees.
     pub dip: f64,
-    pub beta1: f64,
-    pub beta2: f64,
-    pub dbeta1: f64,
-    pub dbeta2: f64,
-    pub delta_x: f64,
-    pub delta_y: f64,
-    pub lambda: f64,
-    pub epsilon: f64,
+    /// The layout as built: what the readings come from.
+    pub built: LayoutDegrees,
+    /// The layout the instrument's algorithm uses; `None`: the same as built.
+    pub believed: Option<LayoutDegrees>,
 }
 
 impl Default for Params {
@@ -300,14 +385,9 @@ impl Default for Params {
             theta: 60.0,
             phi: 45.0,
             dip: 70.0,
-            beta1: 35.0,
-            beta2: 35.0,
-            dbeta1: 1.0,
-            dbeta2: -0.5,
-            delta_x: 0.5,
-            delta_y: -0.3,
-            lambda: 0.2,
-            epsilon: 0.4,
+            // β1, β2, Δβ1, Δβ2, δx, δy, λ, ε.
+            built: LayoutDegrees([35.0, 35.0, 1.0, -0.5, 0.5, -0.3, 0.2, 0.4]),
+            believed: None,
         }
     }
 }
@@ -380,41 +460,31 @@ impl Params {
             Param::Theta => &self.theta,
             Param::Phi => &self.phi,
             Param::Dip => &self.dip,
-            Param::Layout(k) => match k {
-                LayoutKey::Beta1 => &self.beta1,
-                LayoutKey::Beta2 => &self.beta2,
-                LayoutKey::Dbeta1 => &self.dbeta1,
-                LayoutKey::Dbeta2 => &self.dbeta2,
-                LayoutKey::DeltaX => &self.delta_x,
-                LayoutKey::DeltaY => &self.delta_y,
-                LayoutKey::Lambda => &self.lambda,
-                LayoutKey::Epsilon => &self.epsilon,
-            },
+            Param::Layout(k) => &self.built.0[k as usize],
+            Param::Believed(k) => &self.believed.as_ref().unwrap_or(&self.built).0[k as usize],
         }
     }
 
-    /// The value of `param`, degrees, for writing.
+    /// The value of `param`, degrees, for writing. Writing a believed angle while the
+    /// instrument believes the build starts its own layout from the built one.
     pub fn get_mut(&mut self, param: Param) -> &mut f64 {
         match param {
             Param::Alpha => &mut self.alpha,
             Param::Theta => &mut self.theta,
             Param::Phi => &mut self.phi,
             Param::Dip => &mut self.dip,
-            Param::Layout(k) => match k {
-                LayoutKey::Beta1 => &mut self.beta1,
-                LayoutKey::Beta2 => &mut self.beta2,
-                LayoutKey::Dbeta1 => &mut self.dbeta1,
-                LayoutKey::Dbeta2 => &mut self.dbeta2,
-                LayoutKey::DeltaX => &mut self.delta_x,
-                LayoutKey::DeltaY => &mut self.delta_y,
-                LayoutKey::Lambda => &mut self.lambda,
-                LayoutKey::Epsilon => &mut self.epsilon,
-            },
+            Param::Layout(k) => self.built.get_mut(k),
+            Param::Believed(k) => self.believed.get_or_insert(self.built).get_mut(k),
         }
     }
 
-    /// Sets every parameter of `group` back to its default.
+    /// Sets every parameter of `group` back to its default (for [`Group::Believed`]: back
+    /// to believing the build).
     pub fn reset_group(&mut self, group: Group) {
+        if group == Group::Believed {
+            self.believed = None;
+            return;
+        }
         let defaults = Self::default();
         for p in group.params() {
             *self.get_mut(p) = defaults.get(p);
@@ -481,8 +551,14 @@ impl Params {
     /// shortest form that reads back exactly.
     #[must_use]
     pub fn to_query(&self) -> String {
+        let believed: &[Param] = if self.believed.is_some() {
+            &Param::BELIEVED
+        } else {
+            &[]
+        };
         Param::ALL
             .iter()
+            .chain(believed)
             .map(|&p| format!("{}={}", p.key(), self.get(p)))
             .collect::<Vec<_>>()
             .join("&")
@@ -500,14 +576,16 @@ impl Params {
         Field::from_dip_degrees(self.dip)
     }
 
-    /// The fluxgates' layout.
+    /// The fluxgates' layout as built (what the readings come from).
     #[must_use]
     pub fn layout(&self) -> Layout {
-        let mut layout = Layout::ORTHOGONAL;
-        for key in LayoutKey::ALL {
-            *layout.get_mut(key) = Angle::from_degrees(self.get(Param::Layout(key)));
-        }
-        layout
+        self.built.layout()
+    }
+
+    /// The layout the instrument believes (the built one unless set apart).
+    #[must_use]
+    pub fn believed_layout(&self) -> Layout {
+        self.believed.unwrap_or(self.built).layout()
     }
 }
 
@@ -520,10 +598,10 @@ mod tests {
     fn query_round_trips_exactly() {
         let mut p = Params {
             alpha: 123.456_789_012_345,
-            dbeta1: -0.1 - 0.2,
             ..Params::default()
         };
-        p.epsilon = 1.0 / 3.0;
+        *p.built.get_mut(LayoutKey::Dbeta1) = -0.1 - 0.2;
+        *p.built.get_mut(LayoutKey::Epsilon) = 1.0 / 3.0;
         let mut q = Params {
             alpha: 0.0,
             ..Params::default()
@@ -562,6 +640,43 @@ mod tests {
         let layout = p.layout();
         for key in LayoutKey::ALL {
             assert!((layout.get(key).degrees() - p.get(Param::Layout(key))).abs() < 1e-12);
+            assert_eq!(
+                LayoutKey::ALL[key as usize],
+                key,
+                "the table's order is the model's"
+            );
         }
+        assert_eq!(LayoutDegrees::of(&layout), p.built);
+    }
+
+    #[test]
+    fn the_believed_layout_is_the_build_until_set_apart() {
+        let mut p = Params::default();
+        assert_eq!(p.believed_layout(), p.layout());
+        assert_eq!(p.get(Param::Believed(LayoutKey::Dbeta1)), 1.0);
+        assert!(!p.to_query().contains("cal_"));
+        // Setting one believed angle starts the believed layout from the build.
+        p.set(Param::Believed(LayoutKey::Dbeta1), 0.0).unwrap();
+        assert_eq!(p.believed.unwrap().get(LayoutKey::Beta1), 35.0);
+        assert_eq!(p.believed_layout().dbeta1, Angle::ZERO);
+        assert_eq!(
+            p.layout().dbeta1,
+            Angle::from_degrees(1.0),
+            "the build is untouched"
+        );
+        let query = p.to_query();
+        assert!(
+            query.contains("&cal_dbeta1=0&") && query.ends_with("cal_epsilon=0.4"),
+            "{query}"
+        );
+        // The address round-trips it, and an old link (no cal_ keys) believes the build.
+        let mut q = Params::default();
+        assert!(q.apply_query(&query).is_empty());
+        assert_eq!(p, q);
+        let mut old = Params::default();
+        assert!(old.apply_query("alpha=10&beta1=20").is_empty());
+        assert!(old.believed.is_none());
+        p.reset_group(Group::Believed);
+        assert!(p.believed.is_none());
     }
 }

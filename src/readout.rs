@@ -134,11 +134,12 @@ impl Readout {
     pub fn compute(params: &Params) -> Self {
         let orientation = params.orientation();
         let field = params.field();
-        let layout = params.layout();
-        let readings = forward::simulate(&orientation, &field, &layout);
+        let built = params.layout();
+        let believed = params.believed_layout();
+        let readings = forward::simulate(&orientation, &field, &built);
         let solutions = Method::ALL
             .into_iter()
-            .map(|method| match Recovery::new(method, &layout) {
+            .map(|method| match Recovery::new(method, &believed) {
                 Ok(recovery) => {
                     let result = survey(&readings, &recovery);
                     Solution {
@@ -200,6 +201,7 @@ impl Readout {
 #[allow(clippy::float_cmp)] // values must come back exactly, not approximately
 mod tests {
     use super::*;
+    use crate::params::LayoutDegrees;
 
     #[test]
     fn exact_recovers_the_truth() {
@@ -228,11 +230,8 @@ mod tests {
         );
 
         let degenerate = Readout::compute(&Params {
-            beta1: 90.0,
-            dbeta1: 0.0,
-            delta_x: 0.0,
-            epsilon: 0.0,
-            lambda: 0.0,
+            // β1 = 90°, every deviation of F_x and F_z zero: F_x along −z_b, parallel to F_z.
+            built: LayoutDegrees([90.0, 35.0, 0.0, -0.5, 0.0, -0.3, 0.0, 0.0]),
             ..Params::default()
         });
         let exact = degenerate.solution(Method::Exact).expect("computed");

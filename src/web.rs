@@ -273,6 +273,21 @@ fn state_object(app: &mut FluxgateLab) -> Object {
         );
     }
     set(&out, "params", &params);
+    let believed = Object::new();
+    for p in Param::BELIEVED {
+        let Param::Believed(key) = p else { continue };
+        set(
+            &believed,
+            key.name(),
+            &JsValue::from_f64(app.state.params.get(p)),
+        );
+    }
+    set(&out, "believed", &believed);
+    set(
+        &out,
+        "believedSameAsBuilt",
+        &JsValue::from_bool(app.state.params.believed.is_none()),
+    );
 
     let readout = app.readout().clone();
     let readings = Object::new();

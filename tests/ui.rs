@@ -5,6 +5,7 @@
 use eframe::egui::accesskit::Role;
 use egui_kittest::kittest::{NodeT as _, Queryable as _};
 use egui_kittest::{Harness, SnapshotOptions};
+use fluxgate_lab::params::LayoutDegrees;
 use fluxgate_lab::{FluxgateLab, Param, Params};
 
 fn harness() -> Harness<'static, FluxgateLab> {
@@ -59,11 +60,7 @@ fn a_degenerate_layout_explains_itself() {
         // Past the sliders' range on purpose: F_x turned onto −z_b, parallel to F_z.
         let params = &mut harness.state_mut().state.params;
         *params = Params {
-            beta1: 90.0,
-            dbeta1: 0.0,
-            delta_x: 0.0,
-            lambda: 0.0,
-            epsilon: 0.0,
+            built: LayoutDegrees([90.0, 35.0, 0.0, -0.5, 0.0, -0.3, 0.0, 0.0]),
             ..Params::default()
         };
     }

@@ -14,6 +14,7 @@ import { gzipSync } from 'node:zlib';
 import { join, dirname } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { runLayouts } from './layout-suite.mjs';
+import { dragAtDisplayRate } from './drag.mjs';
 
 const here = dirname(fileURLToPath(import.meta.url));
 const args = Object.fromEntries(
@@ -275,25 +276,7 @@ async function runBackend(name) {
     // dispatched inside the page (a CDP round trip per move would space frames far apart).
     await page.evaluate(() => window.fluxgateLab.clearFrameTimes());
     const steps = 180;
-    await page.evaluate(({ x0, x1, y, steps }) => new Promise((resolve) => {
-      const canvas = document.getElementById('fluxgate_canvas');
-      const opts = (x) => ({ clientX: x, clientY: y, button: 0, buttons: 1, bubbles: true, pointerType: 'mouse', isPrimary: true, pointerId: 1 });
-      canvas.dispatchEvent(new PointerEvent('pointerdown', opts(x0)));
-      let i = 0;
-      const tick = () => {
-        i += 1;
-        const t = i / steps;
-        const x = x0 + (x1 - x0) * (t < 0.5 ? 2 * t : 2 - 2 * t);
-        document.dispatchEvent(new MouseEvent('mousemove', opts(x)));
-        if (i < steps) {
-          requestAnimationFrame(tick);
-        } else {
-          document.dispatchEvent(new PointerEvent('pointerup', { ...opts(x), buttons: 0 }));
-          resolve();
-        }
-      };
-      requestAnimationFrame(tick);
-    }), { x0, x1, y, steps });
+    await dragAtDisplayRate(page, { x0, x1, y, steps });
     // Only the frames in which α moved count: they do the work (model, readouts, scene).
     const all = await page.evaluate(() => window.fluxgateLab.frameTimes());
     const moved = all.filter((f) => f.changed);

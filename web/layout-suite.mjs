@@ -4,6 +4,8 @@
 // window.fluxgateLab.layout() (CSS pixels) and the pixels of the 3D view, and keeps a
 // screenshot of each case in the artifacts directory.
 
+import { dragAtDisplayRate } from './drag.mjs';
+
 export const SIZES = [
   [360, 640], [412, 860], [800, 1280], [1024, 768], [1280, 720], [1366, 768], [1440, 900], [2560, 1440],
 ];
@@ -153,21 +155,7 @@ async function runHighDpi({ chromium, executablePath, flags, base, artifacts, jo
     const y = rail.y + rail.height / 2;
     const [x0, x1] = [rail.x + 6, rail.x + 150 - 6];
     await page.evaluate(() => window.fluxgateLab.clearFrameTimes());
-    await page.evaluate(({ x0, x1, y, steps }) => new Promise((resolve) => {
-      const canvas = document.getElementById('fluxgate_canvas');
-      const opts = (x) => ({ clientX: x, clientY: y, button: 0, buttons: 1, bubbles: true, pointerType: 'mouse', isPrimary: true, pointerId: 1 });
-      canvas.dispatchEvent(new PointerEvent('pointerdown', opts(x0)));
-      let i = 0;
-      const tick = () => {
-        i += 1;
-        const t = i / steps;
-        const x = x0 + (x1 - x0) * (t < 0.5 ? 2 * t : 2 - 2 * t);
-        document.dispatchEvent(new MouseEvent('mousemove', opts(x)));
-        if (i < steps) requestAnimationFrame(tick);
-        else { document.dispatchEvent(new PointerEvent('pointerup', { ...opts(x), buttons: 0 })); resolve(); }
-      };
-      requestAnimationFrame(tick);
-    }), { x0, x1, y, steps: 120 });
+    await dragAtDisplayRate(page, { x0, x1, y, steps: 120 });
     const moved = (await page.evaluate(() => window.fluxgateLab.frameTimes())).filter((f) => f.changed);
     const median = (xs) => { const v = [...xs].sort((a, b) => a - b); return v.length ? v[Math.floor((v.length - 1) / 2)] : NaN; };
     const cpu = median(moved.map((f) => f.total));

@@ -5,7 +5,7 @@ use eframe::egui::{self, Color32, RichText};
 use fluxgate_model::printed;
 
 use crate::app::FluxgateLab;
-use crate::params::Group;
+use crate::params::{Group, LayoutDegrees, Param};
 
 /// The angles panel: a slider for every input angle, grouped, with the notices on top.
 pub fn ui(app: &mut FluxgateLab, ui: &mut egui::Ui) {
@@ -47,24 +47,10 @@ pub fn ui(app: &mut FluxgateLab, ui: &mut egui::Ui) {
             }
         });
         for param in group.params() {
-            let range = param.range();
-            let value = app.state.params.get_mut(param);
-            let response = ui
-                .add(
-                    egui::Slider::new(value, range.lo..=range.hi)
-                        .text(param.label())
-                        .suffix("°")
-                        .step_by(param.step())
-                        .fixed_decimals(2)
-                        .clamping(egui::SliderClamping::Edits),
-                )
-                .on_hover_text(param.explanation());
-            if response.has_focus() {
-                shift_nudge(ui, value, param.step(), range.lo..=range.hi);
-            }
-            app.slider_rects.push((param, response.rect));
+            slider(app, ui, param);
         }
     }
+    believed(app, ui);
     app.state.params.wrap_directions();
     ui.add_space(8.0);
     ui.collapsing(
@@ -105,4 +91,68 @@ fn shift_nudge(ui: &egui::Ui, value: &mut f64, step: f64, range: std::ops::Range
     let presses =
         f64::from(u32::try_from(right).unwrap_or(0)) - f64::from(u32::try_from(left).unwrap_or(0));
     *value = (*value + 9.0 * step * presses).clamp(*range.start(), *range.end());
+}
+
+/// One angle's slider, with its hover text and keyboard nudges; its rectangle is recorded.
+fn slider(app: &mut FluxgateLab, ui: &mut egui::Ui, param: Param) {
+    let range = param.range();
+    let value = app.state.params.get_mut(param);
+    let response = ui
+        .add(
+            egui::Slider::new(value, range.lo..=range.hi)
+                .text(param.label())
+                .suffix("°")
+                .step_by(param.step())
+                .fixed_decimals(2)
+                .clamping(egui::SliderClamping::Edits),
+        )
+        .on_hover_text(param.explanation());
+    if response.has_focus() {
+        shift_nudge(ui, value, param.step(), range.lo..=range.hi);
+    }
+    app.slider_rects.push((param, response.rect));
+}
+
+/// "The instrument believes…": by default the same layout as built; switched off, eight
+/// sliders of its own (the drawing, or a calibration) and a one-click copy of the build.
+fn believed(app: &mut FluxgateLab, ui: &mut egui::Ui) {
+    ui.add_space(6.0);
+    let params = &mut app.state.params;
+    ui.horizontal(|ui| {
+        ui.strong(Group::Believed.title());
+        let mut same = params.believed.is_none();
+        if ui
+            .checkbox(&mut same, "the same as built")
+            .on_hover_text(
+                "Whether the algorithm knows the layout exactly as built. Switch off to give \
+                 it a layout of its own: the drawing, or what a calibration found.",
+            )
+            .changed()
+        {
+            params.believed = if same { None } else { Some(params.built) };
+        }
+    });
+    if params.believed.is_none() {
+        return;
+    }
+    ui.horizontal(|ui| {
+        if ui
+            .small_button("Copy from as built")
+            .on_hover_text("Set every believed angle to the built one")
+            .clicked()
+        {
+            params.believed = Some(params.built);
+        }
+        if ui
+            .small_button("The drawing")
+            .on_hover_text("Believe β1, β2 only: every deviation zero")
+            .clicked()
+        {
+            let drawing = LayoutDegrees::of(&params.layout().as_drawn());
+            params.believed = Some(drawing);
+        }
+    });
+    for param in Param::BELIEVED {
+        slider(app, ui, param);
+    }
 }
