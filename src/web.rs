@@ -442,6 +442,14 @@ fn layout_object(app: &FluxgateLab) -> Object {
     );
     set(&o, "zoom", &JsValue::from_f64(f64::from(zoom)));
     set(&o, "canvasRatio", &JsValue::from_f64(app.web.canvas_ratio));
+    // eframe maps a pointer's client position to points by dividing by egui's zoom, which
+    // assumes the browser's devicePixelRatio is the canvas's: where they disagree (headless
+    // emulations) pointer events must be scaled by this to land where things are drawn.
+    set(
+        &o,
+        "inputScale",
+        &JsValue::from_f64(f64::from(app.web.ctx.zoom_factor() / css_per_point)),
+    );
     let target = Object::new();
     set(
         &target,

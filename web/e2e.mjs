@@ -220,6 +220,18 @@ async function runBackend(name) {
         && state.params.phi === HASH_STATE.phi && href.includes('alpha=10.125') && href.includes(`theta=${0.1 + 0.2}`),
       href);
 
+    // As built vs as believed: a cal_ key sets the believed layout apart from the build, and
+    // the exact method (recovering with it) then shows what the mismatch costs.
+    const calProblems = await page.evaluate(() => window.fluxgateLab.set({ cal_dbeta1: 0 }));
+    await frames(page, 3);
+    state = await page.evaluate(() => window.fluxgateLab.state());
+    const calHref = await page.evaluate(() => location.hash);
+    check(`[${name}] cal_ keys set the believed layout; exact then shows the mismatch`,
+      calProblems.length === 0 && state.believed.dbeta1 === 0 && state.believed.beta1 === HASH_STATE.beta1
+        && state.believedSameAsBuilt === false && state.params.dbeta1 === HASH_STATE.dbeta1
+        && Math.abs(state.solutions.exact.error_deg.alpha) > 1e-6 && calHref.includes('cal_dbeta1=0'),
+      `believed ${JSON.stringify(state.believed)}, exact α error ${state.solutions.exact.error_deg.alpha}°`);
+
     // A vertical tool: α undefined (null), explained; the magnetic toolface still given.
     await page.evaluate(() => window.fluxgateLab.set({ theta: 0 }));
     state = await page.evaluate(() => window.fluxgateLab.state());

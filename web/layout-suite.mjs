@@ -151,9 +151,12 @@ async function runHighDpi({ chromium, executablePath, flags, base, artifacts, jo
       `${layout.viewTargetPx.width}×${layout.viewTargetPx.height} texels for ${layout.view.width.toFixed(0)} CSS px`);
     checkTiming('[2× display] first frame within 1500 ms', first <= 1500, `${first.toFixed(0)} ms`);
     // CPU per frame while the α slider is dragged at display rate (as the main suite does).
+    // Here Chromium's devicePixelRatio (1) disagrees with the canvas (2): eframe's pointer
+    // mapping then expects client positions scaled by inputScale (see fluxgateLab.layout()).
     const rail = layout.sliders.alpha;
-    const y = rail.y + rail.height / 2;
-    const [x0, x1] = [rail.x + 6, rail.x + 150 - 6];
+    const k = layout.inputScale;
+    const y = (rail.y + rail.height / 2) * k;
+    const [x0, x1] = [(rail.x + 6) * k, (rail.x + 150 - 6) * k];
     await page.evaluate(() => window.fluxgateLab.clearFrameTimes());
     await dragAtDisplayRate(page, { x0, x1, y, steps: 120 });
     const moved = (await page.evaluate(() => window.fluxgateLab.frameTimes())).filter((f) => f.changed);
