@@ -4,6 +4,7 @@
 use eframe::egui;
 use serde::{Deserialize, Serialize};
 
+use crate::analysis::{AnalysisSettings, ErrorMap, SweepAxis, SweepCurve};
 use crate::appearance::{Appearance, Theme};
 use crate::camera::OrbitCamera;
 use crate::layout::{Arrangement, LayoutRects, PanelState, Tab, narrow_view_height};
@@ -24,6 +25,8 @@ pub struct UiState {
     pub panels: PanelState,
     /// Theme and lecture mode.
     pub appearance: Appearance,
+    /// What the analysis panel shows and how.
+    pub analysis: AnalysisSettings,
 }
 
 /// A problem to show at the top of the side panel.
@@ -51,6 +54,15 @@ pub struct FluxgateLab {
     pub layout: LayoutRects,
     /// The 3D view's render target in the last frame, device pixels.
     pub view_target_px: [u32; 2],
+    /// The last sweep and what it was computed for.
+    pub sweep: Option<(
+        (Params, SweepAxis, fluxgate_review::Quantity),
+        Vec<SweepCurve>,
+    )>,
+    /// The (α, θ) error map, refined over frames.
+    pub map: ErrorMap,
+    /// The map's picture on the GPU, and the version and scale it shows.
+    pub(crate) map_texture: Option<((u64, bool), egui::TextureHandle)>,
     /// Whether a touch has been seen: from then on, controls are sized for fingers.
     pub touch_seen: bool,
     /// A factor on egui's zoom that makes points CSS pixels where the browser's pixel
@@ -178,6 +190,9 @@ impl FluxgateLab {
             layout: LayoutRects::default(),
             view_target_px: [0, 0],
             touch_seen: false,
+            sweep: None,
+            map: ErrorMap::default(),
+            map_texture: None,
             zoom_correction: 1.0,
             backend: backend.to_owned(),
             has_renderer,
@@ -247,7 +262,18 @@ impl FluxgateLab {
                         &mut appearance.speak
                     }) = on;
                 }
-                _ => angles.push(pair),
+                _ => match self.state.analysis.apply(key, value) {
+                    Some(Ok(())) => {}
+                    Some(Err(expected)) => errors.push(ParamError::BadSetting {
+                        key: ANALYSIS_KEYS
+                            .into_iter()
+                            .find(|k| *k == key)
+                            .unwrap_or("analysis"),
+                        value: value.to_owned(),
+                        expected,
+                    }),
+                    None => angles.push(pair),
+                },
             }
         }
         errors.extend(self.state.params.apply_query(&angles.join("&")));
@@ -269,6 +295,7 @@ impl FluxgateLab {
         if self.state.appearance.speak {
             query.push_str("&speak=1");
         }
+        query.push_str(&self.state.analysis.to_query());
         query
     }
 
@@ -376,7 +403,7 @@ impl FluxgateLab {
                 };
                 rects.readouts = readouts
                     .show_collapsible(ui, &mut open, |ui| {
-                        scrolled("readouts").show(ui, |ui| panels::readouts::ui(self, ui));
+                        scrolled("readouts").show(ui, |ui| panels::analysis(self, ui));
                     })
                     .map(|r| r.response.rect);
                 self.state.panels.readouts_open = open;
@@ -400,7 +427,7 @@ impl FluxgateLab {
                     .show(ui, |ui| {
                         scrolled("tab").show(ui, |ui| match tab {
                             Tab::Angles => panels::controls::ui(self, ui),
-                            Tab::Readouts => panels::readouts::ui(self, ui),
+                            Tab::Readouts => panels::analysis(self, ui),
                         });
                     })
                     .response
@@ -424,6 +451,15 @@ impl FluxgateLab {
         }
     }
 }
+
+/// The analysis panel's address keys.
+const ANALYSIS_KEYS: [&str; 5] = [
+    "analysis",
+    "map_method",
+    "map_log",
+    "sweep_axis",
+    "sweep_quantity",
+];
 
 /// Height of a control, points: egui's default, and for fingers (a phone's layout, or once a
 /// touch has been seen) — about 7 mm, the size touch guidelines ask for.

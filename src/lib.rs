@@ -21,6 +21,7 @@
 //! World space of the 3D view is R0 (x0 north, y0 east, z0 down); angles are degrees in the
 //! UI and the address, radians inside the model.
 
+pub mod analysis;
 pub mod app;
 pub mod appearance;
 pub mod camera;

@@ -427,7 +427,7 @@ impl fmt::Display for ParamError {
         match self {
             Self::UnknownKey(key) => write!(
                 f,
-                "unknown key `{key}` (expected one of {}, theme, lecture, speak)",
+                "unknown key `{key}` (expected one of {}, cal_…, theme, lecture, speak, analysis, map_method, map_log, sweep_axis, sweep_quantity)",
                 Param::ALL.map(Param::key).join(", ")
             ),
             Self::BadSetting {

@@ -25,7 +25,7 @@ pub struct AppBridge {
     /// An address that arrived by `hashchange`, to apply at the next frame.
     pending_hash: Option<String>,
     /// The parameters and appearance last written to (or read from) the address.
-    synced: Option<(Params, crate::appearance::Appearance)>,
+    synced: Option<Synced>,
     /// When the address was last written, `now_ms()`.
     hash_written_ms: f64,
     frames: u64,
@@ -168,9 +168,16 @@ pub(crate) fn after_frame(app: &mut FluxgateLab) {
 }
 
 /// What the address holds: the angles and the appearance.
-fn synced_state(app: &FluxgateLab) -> (Params, crate::appearance::Appearance) {
-    (app.state.params, app.state.appearance)
+fn synced_state(app: &FluxgateLab) -> Synced {
+    (app.state.params, app.state.appearance, app.state.analysis)
 }
+
+/// What the address holds.
+type Synced = (
+    Params,
+    crate::appearance::Appearance,
+    crate::analysis::AnalysisSettings,
+);
 
 /// Writes the parameters into the address now.
 fn write_hash(app: &mut FluxgateLab) {
@@ -288,6 +295,30 @@ fn state_object(app: &mut FluxgateLab) -> Object {
         "believedSameAsBuilt",
         &JsValue::from_bool(app.state.params.believed.is_none()),
     );
+    // The map's summary once it is at full resolution for the current state; null while it
+    // is refining, or when the map is not shown.
+    let map = app
+        .map
+        .summary()
+        .filter(|s| {
+            s.method == app.state.analysis.map_method()
+                && app.state.analysis.shown == crate::analysis::Analysis::Map
+                && app.map.is_for(&app.state.params)
+        })
+        .map_or(JsValue::NULL, |s| {
+            let o = Object::new();
+            set(&o, "method", &JsValue::from_str(s.method.name()));
+            set(&o, "worst_abs_alpha", &number_or_null(s.worst_abs_alpha));
+            set(&o, "rms_alpha", &number_or_null(s.rms_alpha));
+            #[allow(clippy::cast_precision_loss)] // 64 800 cells at most
+            set(
+                &o,
+                "undefined_cells",
+                &JsValue::from_f64(s.undefined_cells as f64),
+            );
+            o.into()
+        });
+    set(&out, "map", &map);
 
     let readout = app.readout().clone();
     let readings = Object::new();

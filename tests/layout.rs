@@ -116,7 +116,7 @@ fn check_arrangement(width: f32, height: f32, arrangement: Arrangement, name: &s
 fn the_narrow_tabs_switch_between_angles_and_readouts() {
     let mut harness = harness(412.0, 860.0);
     harness
-        .get_by_role_and_label(Role::Button, "Readouts")
+        .get_by_role_and_label(Role::Button, "Analysis")
         .click();
     harness.run();
     assert_eq!(harness.state().state.panels.tab, Tab::Readouts);

@@ -10,7 +10,7 @@ pub const SHORTCUTS: [(&str, &str); 12] = [
     ("← →", "nudge the focused slider by its step"),
     ("Shift + ← →", "nudge it by ten steps"),
     ("[", "show or hide the angles panel"),
-    ("]", "show or hide the readouts panel"),
+    ("]", "show or hide the analysis panel"),
     ("Z", "view along the tool axis z_b"),
     ("S", "view the tool from the side"),
     ("A", "view from above"),

@@ -17,13 +17,13 @@ pub fn ui(app: &mut FluxgateLab, ui: &mut egui::Ui, arrangement: Arrangement) {
         if arrangement == Arrangement::Narrow {
             ui.selectable_value(&mut panels.tab, Tab::Angles, "Angles")
                 .on_hover_text("Show the angles under the view ([)");
-            ui.selectable_value(&mut panels.tab, Tab::Readouts, "Readouts")
-                .on_hover_text("Show the readouts under the view (])");
+            ui.selectable_value(&mut panels.tab, Tab::Readouts, "Analysis")
+                .on_hover_text("Show the readouts, the sweep or the map under the view (])");
         } else {
             ui.toggle_value(&mut panels.controls_open, "Angles")
                 .on_hover_text("Show or hide the angles panel ([)");
-            ui.toggle_value(&mut panels.readouts_open, "Readouts")
-                .on_hover_text("Show or hide the readouts panel (])");
+            ui.toggle_value(&mut panels.readouts_open, "Analysis")
+                .on_hover_text("Show or hide the analysis panel: readouts, sweep, map (])");
         }
         ui.separator();
         ui.toggle_value(&mut app.state.appearance.lecture, "Lecture")

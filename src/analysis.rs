@@ -1,0 +1,421 @@
+//! The lab's analyses, computed by `fluxgate-review` from the parameters and kept between
+//! frames: the error sweep (live, a few thousand model evaluations) and the (α, θ) error map
+//! (coarse at once, refined to 1° cells over the next frames). No UI here: the panels in
+//! [`crate::panels`] draw what these hold.
+
+use fluxgate_model::Method;
+use fluxgate_review::{Grid, Instrument, Quantity, Span, sweep};
+use serde::{Deserialize, Serialize};
+
+use crate::params::Params;
+
+/// What the readouts panel shows.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+pub enum Analysis {
+    /// The numbers of the current orientation.
+    #[default]
+    Readouts,
+    /// Error against one angle, every method.
+    Sweep,
+    /// |α error| over (α, θ) for one method.
+    Map,
+}
+
+impl Analysis {
+    /// All three, in tab order.
+    pub const ALL: [Self; 3] = [Self::Readouts, Self::Sweep, Self::Map];
+
+    /// The name in the address (`analysis=…`).
+    #[must_use]
+    pub const fn name(self) -> &'static str {
+        match self {
+            Self::Readouts => "readouts",
+            Self::Sweep => "sweep",
+            Self::Map => "map",
+        }
+    }
+
+    /// The tab's title.
+    #[must_use]
+    pub const fn title(self) -> &'static str {
+        match self {
+            Self::Readouts => "Readouts",
+            Self::Sweep => "Sweep",
+            Self::Map => "Map",
+        }
+    }
+}
+
+/// The angle a sweep runs along.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+pub enum SweepAxis {
+    /// α over 0–360°.
+    #[default]
+    Alpha,
+    /// θ over 0–180°.
+    Theta,
+    /// φ over 0–360°.
+    Phi,
+}
+
+impl SweepAxis {
+    /// All three.
+    pub const ALL: [Self; 3] = [Self::Alpha, Self::Theta, Self::Phi];
+
+    /// The axis's label.
+    #[must_use]
+    pub const fn label(self) -> &'static str {
+        match self {
+            Self::Alpha => "true α (°)",
+            Self::Theta => "true θ (°)",
+            Self::Phi => "true φ (°)",
+        }
+    }
+
+    /// The span swept, 1° apart.
+    fn span(self) -> Span {
+        let stop = if self == Self::Theta { 180.0 } else { 360.0 };
+        Span::range(0.0, stop, 1.0).unwrap_or_else(|_| single(0.0))
+    }
+}
+
+/// What the analyses show, as the UI state keeps it (serde: part of the saved state).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(default)]
+pub struct AnalysisSettings {
+    /// The readouts panel's tab.
+    pub shown: Analysis,
+    /// The sweep's axis.
+    pub axis: SweepAxis,
+    /// The swept quantity, as an index into [`Quantity::ALL`].
+    pub quantity: u8,
+    /// The map's method, as an index into [`Method::ALL`].
+    pub map_method: u8,
+    /// Whether the map's colours follow log10 |error|.
+    pub map_log: bool,
+}
+
+impl Default for AnalysisSettings {
+    fn default() -> Self {
+        Self {
+            shown: Analysis::Readouts,
+            axis: SweepAxis::Alpha,
+            quantity: 0,
+            map_method: 1, // nominal: the method whose errors a designer reviews first
+            map_log: false,
+        }
+    }
+}
+
+impl AnalysisSettings {
+    /// The swept quantity.
+    #[must_use]
+    pub fn quantity(&self) -> Quantity {
+        Quantity::ALL[usize::from(self.quantity).min(Quantity::ALL.len() - 1)]
+    }
+
+    /// The map's method.
+    #[must_use]
+    pub fn map_method(&self) -> Method {
+        Method::ALL[usize::from(self.map_method).min(Method::ALL.len() - 1)]
+    }
+
+    /// Applies one address pair, if it is one of the analysis keys (`analysis`,
+    /// `map_method`, `map_log`, `sweep_axis`, `sweep_quantity`). `None`: not an analysis
+    /// key; `Some(Err(expected))`: a bad value.
+    pub fn apply(&mut self, key: &str, value: &str) -> Option<Result<(), &'static str>> {
+        let value = value.trim();
+        let position = |names: &[&str]| names.iter().position(|n| *n == value);
+        let result = match key {
+            "analysis" => Analysis::ALL
+                .into_iter()
+                .find(|a| a.name() == value)
+                .map(|a| self.shown = a)
+                .ok_or("readouts, sweep or map"),
+            "map_method" => position(&Method::ALL.map(Method::name))
+                .map(|i| self.map_method = u8::try_from(i).unwrap_or(0))
+                .ok_or("exact, paper, nominal or orthogonal"),
+            "map_log" => match value {
+                "1" | "0" => {
+                    self.map_log = value == "1";
+                    Ok(())
+                }
+                _ => Err("1 or 0"),
+            },
+            "sweep_axis" => position(&["alpha", "theta", "phi"])
+                .map(|i| self.axis = SweepAxis::ALL[i])
+                .ok_or("alpha, theta or phi"),
+            "sweep_quantity" => position(&Quantity::ALL.map(Quantity::name))
+                .map(|i| self.quantity = u8::try_from(i).unwrap_or(0))
+                .ok_or("alpha, theta, phi, dip or toolface_mag"),
+            _ => return None,
+        };
+        Some(result)
+    }
+
+    /// The address pairs for what differs from the defaults, each starting with `&`.
+    #[must_use]
+    pub fn to_query(&self) -> String {
+        let d = Self::default();
+        let mut pairs: Vec<(&str, &str)> = Vec::new();
+        if self.shown != d.shown {
+            pairs.push(("analysis", self.shown.name()));
+        }
+        if self.map_method != d.map_method {
+            pairs.push(("map_method", self.map_method().name()));
+        }
+        if self.map_log {
+            pairs.push(("map_log", "1"));
+        }
+        if self.axis != d.axis {
+            let names = ["alpha", "theta", "phi"];
+            let i = SweepAxis::ALL
+                .iter()
+                .position(|a| *a == self.axis)
+                .unwrap_or(0);
+            pairs.push(("sweep_axis", names[i]));
+        }
+        if self.quantity != d.quantity {
+            pairs.push(("sweep_quantity", self.quantity().name()));
+        }
+        let mut query = String::new();
+        for (k, v) in pairs {
+            query.push('&');
+            query.push_str(k);
+            query.push('=');
+            query.push_str(v);
+        }
+        query
+    }
+}
+
+fn single(value: f64) -> Span {
+    Span::single(if value.is_finite() { value } else { 0.0 }).unwrap_or_else(|_| single(0.0))
+}
+
+/// One method's curve of a sweep: runs of defined points (a gap where undefined), its worst
+/// |error| and rms over the defined points.
+#[derive(Clone, Debug, PartialEq)]
+pub struct SweepCurve {
+    /// The method.
+    pub method: Method,
+    /// `[x, error]` runs, degrees.
+    pub runs: Vec<Vec<[f64; 2]>>,
+    /// Largest |error|, degrees (`None` when nowhere defined).
+    pub worst: Option<f64>,
+    /// Root mean square error, degrees.
+    pub rms: Option<f64>,
+    /// Why the method cannot be used with the believed layout, if it cannot.
+    pub unusable: Option<String>,
+}
+
+/// The sweep of `quantity`'s error along `axis` at the other current angles, per method.
+#[must_use]
+pub fn sweep_curves(params: &Params, axis: SweepAxis, quantity: Quantity) -> Vec<SweepCurve> {
+    let (built, believed) = (params.layout(), params.believed_layout());
+    let span = axis.span();
+    let grid = match axis {
+        SweepAxis::Alpha => Grid::new(
+            span,
+            single(params.theta),
+            single(params.phi),
+            single(params.dip),
+        ),
+        SweepAxis::Theta => Grid::new(
+            single(params.alpha),
+            span,
+            single(params.phi),
+            single(params.dip),
+        ),
+        SweepAxis::Phi => Grid::new(
+            single(params.alpha),
+            single(params.theta),
+            span,
+            single(params.dip),
+        ),
+    };
+    let Ok(grid) = grid else {
+        return Vec::new();
+    };
+    Method::ALL
+        .into_iter()
+        .map(|method| match Instrument::new(method, &built, &believed) {
+            Err(e) => SweepCurve {
+                method,
+                runs: Vec::new(),
+                worst: None,
+                rms: None,
+                unusable: Some(e.to_string()),
+            },
+            Ok(instrument) => {
+                let mut runs: Vec<Vec<[f64; 2]>> = vec![Vec::new()];
+                let (mut worst, mut sum, mut n) = (0.0_f64, 0.0, 0_u32);
+                for (point, outcome) in sweep(&instrument, &grid) {
+                    let x = match axis {
+                        SweepAxis::Alpha => point.alpha,
+                        SweepAxis::Theta => point.theta,
+                        SweepAxis::Phi => point.phi,
+                    };
+                    match outcome.errors.get(quantity) {
+                        Some(e) => {
+                            if let Some(run) = runs.last_mut() {
+                                run.push([x, e]);
+                            }
+                            worst = worst.max(e.abs());
+                            sum += e * e;
+                            n += 1;
+                        }
+                        None if runs.last().is_some_and(|r| !r.is_empty()) => runs.push(Vec::new()),
+                        None => {}
+                    }
+                }
+                runs.retain(|r| !r.is_empty());
+                SweepCurve {
+                    method,
+                    runs,
+                    worst: (n > 0).then_some(worst),
+                    rms: (n > 0).then(|| (sum / f64::from(n)).sqrt()),
+                    unusable: None,
+                }
+            }
+        })
+        .collect()
+}
+
+/// Columns and rows of the full-resolution map: 1° cells over α 0–360°, θ 0–180°.
+pub const MAP_SIZE: [usize; 2] = [360, 180];
+/// The coarse map's cell, degrees: drawn at once, and while a slider is dragged.
+pub const COARSE_CELL: usize = 4;
+/// θ rows of the fine map computed per frame while refining (360 cells each).
+pub const FINE_ROWS_PER_FRAME: usize = 20;
+
+/// The map at full resolution, summarised as `state().map` reports it.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct MapSummary {
+    /// The method mapped.
+    pub method: Method,
+    /// Largest |α error| over the defined cells, degrees.
+    pub worst_abs_alpha: Option<f64>,
+    /// Root mean square α error over the defined cells, degrees.
+    pub rms_alpha: Option<f64>,
+    /// Cells where α is undefined (vertical, pole, an unusable layout).
+    pub undefined_cells: usize,
+}
+
+/// The (α, θ) map of |α error| for one method at the current φ and ν: a coarse version at
+/// once, then 1° cells a few rows per frame. Cell centres are α = 0.5, 1.5, …, 359.5 and
+/// θ = 0.5, …, 179.5 — the grid of `fluxgate sweep --alpha 0.5:359.5:1 --theta 0.5:179.5:1`.
+#[derive(Clone, Debug, Default)]
+pub struct ErrorMap {
+    key: Option<(Params, Method)>,
+    /// Coarse cells, row-major from θ = 0 (`COARSE_CELL`° each); signed α error.
+    coarse: Vec<Option<f64>>,
+    /// Fine cells, row-major from θ = 0.5°; signed α error. Complete when `fine_rows` = 180.
+    fine: Vec<Option<f64>>,
+    fine_rows: usize,
+    /// Bumped whenever what [`ErrorMap::cells`] returns changes (to re-upload a texture).
+    pub version: u64,
+    /// Why the method cannot be used, if it cannot.
+    pub unusable: Option<String>,
+}
+
+impl ErrorMap {
+    /// Brings the map up to date with `params` and `method`: a change restarts it from the
+    /// coarse map; otherwise, when `refine`, computes the next rows of the fine one.
+    pub fn update(&mut self, params: &Params, method: Method, refine: bool) {
+        if self.key != Some((*params, method)) {
+            self.key = Some((*params, method));
+            self.fine.clear();
+            self.fine_rows = 0;
+            self.unusable = None;
+            let [cols, rows] = MAP_SIZE.map(|n| n / COARSE_CELL);
+            self.coarse = self.compute_rows(params, method, COARSE_CELL, 0..rows, cols);
+            self.version += 1;
+            return;
+        }
+        if refine && !self.is_complete() && self.unusable.is_none() {
+            let end = (self.fine_rows + FINE_ROWS_PER_FRAME).min(MAP_SIZE[1]);
+            let rows = self.compute_rows(params, method, 1, self.fine_rows..end, MAP_SIZE[0]);
+            self.fine.extend(rows);
+            self.fine_rows = end;
+            if self.is_complete() {
+                self.version += 1;
+            }
+        }
+    }
+
+    fn compute_rows(
+        &mut self,
+        params: &Params,
+        method: Method,
+        cell: usize,
+        rows: core::ops::Range<usize>,
+        cols: usize,
+    ) -> Vec<Option<f64>> {
+        let instrument = match Instrument::new(method, &params.layout(), &params.believed_layout())
+        {
+            Ok(i) => i,
+            Err(e) => {
+                self.unusable = Some(e.to_string());
+                return vec![None; rows.len() * cols];
+            }
+        };
+        #[allow(clippy::cast_precision_loss)] // small counts
+        let (cell, cols_f) = (cell as f64, cols as f64);
+        let alpha =
+            Span::range(cell / 2.0, cell * (cols_f - 0.5), cell).unwrap_or_else(|_| single(0.0));
+        let (phi, dip) = (single(params.phi), single(params.dip));
+        let mut out = Vec::with_capacity(rows.len() * cols);
+        for row in rows {
+            #[allow(clippy::cast_precision_loss)]
+            let theta = single(cell * (row as f64 + 0.5));
+            match Grid::new(alpha, theta, phi, dip) {
+                Ok(grid) => out.extend(sweep(&instrument, &grid).map(|(_, o)| o.errors.azimuth)),
+                Err(_) => out.extend(core::iter::repeat_n(None, cols)),
+            }
+        }
+        out
+    }
+
+    /// Whether the map was made for `params` (as opposed to an earlier state).
+    #[must_use]
+    pub fn is_for(&self, params: &Params) -> bool {
+        self.key.is_some_and(|(p, _)| p == *params)
+    }
+
+    /// Whether the 1° map is complete.
+    #[must_use]
+    pub fn is_complete(&self) -> bool {
+        self.fine_rows == MAP_SIZE[1]
+    }
+
+    /// The best cells available: `(signed α errors, columns, rows, cell size in degrees)`.
+    #[must_use]
+    pub fn cells(&self) -> (&[Option<f64>], usize, usize, usize) {
+        if self.is_complete() {
+            (&self.fine, MAP_SIZE[0], MAP_SIZE[1], 1)
+        } else {
+            let [cols, rows] = MAP_SIZE.map(|n| n / COARSE_CELL);
+            (&self.coarse, cols, rows, COARSE_CELL)
+        }
+    }
+
+    /// The summary of the 1° map; `None` while it is being refined.
+    #[must_use]
+    pub fn summary(&self) -> Option<MapSummary> {
+        let (_, method) = self.key?;
+        if !self.is_complete() {
+            return None;
+        }
+        let defined: Vec<f64> = self.fine.iter().flatten().copied().collect();
+        #[allow(clippy::cast_precision_loss)]
+        let n = defined.len() as f64;
+        Some(MapSummary {
+            method,
+            worst_abs_alpha: defined.iter().map(|e| e.abs()).reduce(f64::max),
+            rms_alpha: (!defined.is_empty())
+                .then(|| (defined.iter().map(|e| e * e).sum::<f64>() / n).sqrt()),
+            undefined_cells: self.fine.len() - defined.len(),
+        })
+    }
+}

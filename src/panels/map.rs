@@ -1,0 +1,207 @@
+//! The map: |α error| of one method over (α, θ) at the current φ and ν, as a heat map with a
+//! colour bar, a cross-hair at the current orientation and the hovered cell's value.
+//! Undefined cells are hatched, not drawn as zero. Coarse while a slider is dragged, 1° cells
+//! within a few frames of letting go ([`crate::analysis::ErrorMap`]).
+
+use eframe::egui::{self, Color32, ColorImage, RichText, TextureOptions};
+use egui_plot::{HLine, Plot, PlotImage, PlotPoint, VLine};
+use fluxgate_model::Method;
+
+use crate::analysis::{MAP_SIZE, MapSummary};
+use crate::app::FluxgateLab;
+use crate::format::{WARN, on_theme};
+
+/// The colour scale, low to high (viridis' stops).
+const STOPS: [[f32; 3]; 6] = [
+    [0.267, 0.005, 0.329],
+    [0.255, 0.267, 0.529],
+    [0.165, 0.471, 0.557],
+    [0.134, 0.659, 0.518],
+    [0.478, 0.821, 0.319],
+    [0.993, 0.906, 0.144],
+];
+
+/// The scale's colour at `t` in `[0, 1]`.
+#[must_use]
+pub fn colour_at(t: f64) -> Color32 {
+    #[allow(clippy::cast_possible_truncation)]
+    let t = (t.clamp(0.0, 1.0) as f32) * (STOPS.len() - 1) as f32;
+    #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)]
+    let i = (t.floor() as usize).min(STOPS.len() - 2);
+    let f = t - i as f32;
+    let [r, g, b] = core::array::from_fn(|k| STOPS[i][k] + f * (STOPS[i + 1][k] - STOPS[i][k]));
+    Color32::from_rgb(channel(r), channel(g), channel(b))
+}
+
+#[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)] // clamped to [0, 255]
+fn channel(c: f32) -> u8 {
+    (c.clamp(0.0, 1.0) * 255.0).round() as u8
+}
+
+/// The colour scale's ends, degrees: 0 to the largest |error| (linear), or four decades
+/// below it (log).
+fn scale(cells: &[Option<f64>], log: bool) -> (f64, f64) {
+    let top = cells
+        .iter()
+        .flatten()
+        .map(|e| e.abs())
+        .fold(0.0, f64::max)
+        .max(1e-12);
+    if log { (top * 1e-4, top) } else { (0.0, top) }
+}
+
+fn position(e: f64, (lo, hi): (f64, f64), log: bool) -> f64 {
+    if log {
+        (e.abs().max(lo).log10() - lo.log10()) / (hi.log10() - lo.log10())
+    } else {
+        e.abs() / hi
+    }
+}
+
+/// The map as an image: row 0 is θ = 180° (the top of the plot); undefined cells hatched.
+fn image(cells: &[Option<f64>], cols: usize, rows: usize, log: bool) -> ColorImage {
+    let range = scale(cells, log);
+    let mut pixels = Vec::with_capacity(cols * rows);
+    for y in 0..rows {
+        let row = rows - 1 - y;
+        for x in 0..cols {
+            pixels.push(match cells.get(row * cols + x).copied().flatten() {
+                Some(e) => colour_at(position(e, range, log)),
+                None if (x + y) % 2 == 0 => Color32::from_gray(200),
+                None => Color32::from_gray(90),
+            });
+        }
+    }
+    ColorImage::new([cols, rows], pixels)
+}
+
+/// The map panel.
+pub fn ui(app: &mut FluxgateLab, ui: &mut egui::Ui) {
+    let settings = &mut app.state.analysis;
+    ui.horizontal_wrapped(|ui| {
+        ui.label("|α error| of");
+        for (i, m) in Method::ALL.into_iter().enumerate() {
+            #[allow(clippy::cast_possible_truncation)] // four methods
+            ui.selectable_value(&mut settings.map_method, i as u8, m.name());
+        }
+        ui.checkbox(&mut settings.map_log, "log scale");
+    });
+    let (method, log) = (settings.map_method(), settings.map_log);
+    // Refine only when no slider is held: dragging stays at the coarse map's cost.
+    let refine = !ui.input(|i| i.pointer.any_down());
+    app.map.update(&app.state.params, method, refine);
+    if !app.map.is_complete() && app.map.unusable.is_none() {
+        ui.ctx().request_repaint();
+    }
+    let (cells, cols, rows, cell) = app.map.cells();
+    let range = scale(cells, log);
+    let stamp = (app.map.version, log);
+    if app.map_texture.as_ref().is_none_or(|(s, _)| *s != stamp) {
+        let picture = image(cells, cols, rows, log);
+        let texture = ui
+            .ctx()
+            .load_texture("error map", picture, TextureOptions::NEAREST);
+        app.map_texture = Some((stamp, texture));
+    }
+    let Some((_, texture)) = &app.map_texture else {
+        return;
+    };
+    let [w, h] = MAP_SIZE.map(|n| {
+        #[allow(clippy::cast_precision_loss)]
+        let n = n as f64;
+        n
+    });
+    let (alpha, theta) = (app.state.params.alpha, app.state.params.theta);
+    let response = Plot::new("error map")
+        .view_aspect(2.0)
+        .data_aspect(1.0)
+        .x_axis_label("true α (°)")
+        .y_axis_label("true θ (°)")
+        .include_x(0.0)
+        .include_x(w)
+        .include_y(0.0)
+        .include_y(h)
+        .allow_drag(false)
+        .allow_zoom(false)
+        .allow_scroll(false)
+        .show(ui, |plot| {
+            #[allow(clippy::cast_possible_truncation)]
+            let size = egui::vec2(w as f32, h as f32);
+            plot.image(PlotImage::new(
+                "map",
+                texture.id(),
+                PlotPoint::new(w / 2.0, h / 2.0),
+                size,
+            ));
+            plot.vline(VLine::new("", alpha).color(Color32::WHITE).width(1.0));
+            plot.hline(HLine::new("", theta).color(Color32::WHITE).width(1.0));
+            plot.pointer_coordinate()
+        });
+    colour_bar(ui, range, log);
+    let hovered = response.inner.filter(|_| response.response.hovered());
+    let text = match hovered {
+        Some(p) if (0.0..w).contains(&p.x) && (0.0..h).contains(&p.y) => {
+            #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)] // in range
+            let (x, y) = ((p.x as usize) / cell, (p.y as usize) / cell);
+            #[allow(clippy::cast_precision_loss)]
+            let centre = |i: usize| (i * cell) as f64 + cell as f64 / 2.0;
+            match cells.get(y * cols + x).copied().flatten() {
+                Some(e) => format!("α {:.1}°, θ {:.1}°: α error {e:+.4}°", centre(x), centre(y)),
+                None => format!("α {:.1}°, θ {:.1}°: α undefined here", centre(x), centre(y)),
+            }
+        }
+        _ => "Hover the map for a cell's value.".to_owned(),
+    };
+    ui.label(RichText::new(text).monospace());
+    ui.label(summary_text(app.map.summary(), cell));
+    if let Some(why) = &app.map.unusable {
+        ui.label(RichText::new(format!("{method}: {why}")).color(on_theme(WARN, ui)));
+    }
+}
+
+fn summary_text(summary: Option<MapSummary>, cell: usize) -> String {
+    match summary {
+        Some(s) => format!(
+            "1° cells at the current φ and ν: worst |α error| {}, rms {}, {} undefined cells \
+             (hatched)",
+            s.worst_abs_alpha
+                .map_or("—".to_owned(), |w| format!("{w:.4}°")),
+            s.rms_alpha.map_or("—".to_owned(), |r| format!("{r:.4}°")),
+            s.undefined_cells
+        ),
+        None => format!("Refining… ({cell}° cells shown)"),
+    }
+}
+
+/// A horizontal colour bar under the map, with its ends in degrees.
+fn colour_bar(ui: &mut egui::Ui, (lo, hi): (f64, f64), log: bool) {
+    ui.horizontal(|ui| {
+        ui.label(
+            RichText::new(if log {
+                format!("{lo:.1e}°")
+            } else {
+                "0°".to_owned()
+            })
+            .small(),
+        );
+        let (rect, _) = ui.allocate_exact_size(egui::vec2(180.0, 12.0), egui::Sense::hover());
+        let painter = ui.painter_at(rect);
+        let steps = 60;
+        for i in 0..steps {
+            #[allow(clippy::cast_precision_loss)]
+            let (a, b) = (i as f32 / steps as f32, (i + 1) as f32 / steps as f32);
+            let r = egui::Rect::from_x_y_ranges(
+                rect.lerp_inside(egui::vec2(a, 0.0)).x..=rect.lerp_inside(egui::vec2(b, 0.0)).x,
+                rect.y_range(),
+            );
+            painter.rect_filled(r, 0.0, colour_at(f64::from(a)));
+        }
+        ui.label(
+            RichText::new(format!(
+                "{hi:.3}° |α error|{}",
+                if log { " (log)" } else { "" }
+            ))
+            .small(),
+        );
+    });
+}

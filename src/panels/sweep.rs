@@ -1,0 +1,115 @@
+//! The sweep: the error of one quantity against one true angle (α, θ or φ) at the other
+//! current angles, one curve per method, worst case and rms in the legend. Computed by
+//! [`crate::analysis::sweep_curves`] (the review engine) whenever an input changes.
+
+use eframe::egui::{self, Color32, RichText};
+use egui_plot::{Legend, Line, Plot, PlotPoints, VLine};
+use fluxgate_review::Quantity;
+
+use crate::analysis::{SweepAxis, sweep_curves};
+use crate::app::FluxgateLab;
+use crate::format::{WARN, on_theme};
+
+/// The four methods' colours (Okabe–Ito: told apart with common colour-vision deficiencies).
+pub const METHOD_COLOURS: [Color32; 4] = [
+    Color32::from_rgb(0xCC, 0x79, 0xA7),
+    Color32::from_rgb(0xE6, 0x9F, 0x00),
+    Color32::from_rgb(0x56, 0xB4, 0xE9),
+    Color32::from_rgb(0x00, 0x9E, 0x73),
+];
+
+/// The sweep panel.
+pub fn ui(app: &mut FluxgateLab, ui: &mut egui::Ui) {
+    let settings = &mut app.state.analysis;
+    ui.horizontal_wrapped(|ui| {
+        ui.label("Error of");
+        for (i, q) in Quantity::ALL.into_iter().enumerate() {
+            #[allow(clippy::cast_possible_truncation)] // five quantities
+            ui.selectable_value(&mut settings.quantity, i as u8, symbol(q));
+        }
+        ui.label("against");
+        for axis in SweepAxis::ALL {
+            ui.selectable_value(&mut settings.axis, axis, axis.label());
+        }
+    });
+    let (axis, quantity) = (settings.axis, settings.quantity());
+    let key = (app.state.params, axis, quantity);
+    if app.sweep.as_ref().is_none_or(|(k, _)| *k != key) {
+        app.sweep = Some((key, sweep_curves(&app.state.params, axis, quantity)));
+    }
+    let Some((_, curves)) = &app.sweep else {
+        return;
+    };
+    let at = match axis {
+        SweepAxis::Alpha => app.state.params.alpha,
+        SweepAxis::Theta => app.state.params.theta,
+        SweepAxis::Phi => app.state.params.phi,
+    };
+    let height = (ui.available_height() - 60.0).clamp(160.0, 520.0);
+    Plot::new("sweep plot")
+        .legend(Legend::default())
+        .height(height)
+        .x_axis_label(axis.label())
+        .y_axis_label(format!("{} error (°)", symbol(quantity)))
+        .include_x(0.0)
+        .include_x(if axis == SweepAxis::Theta {
+            180.0
+        } else {
+            360.0
+        })
+        .include_y(0.0)
+        .show(ui, |plot| {
+            for (curve, colour) in curves.iter().zip(METHOD_COLOURS) {
+                let name = match (curve.worst, curve.rms) {
+                    (Some(w), Some(r)) => {
+                        format!("{}: worst {}, rms {}", curve.method, short(w), short(r))
+                    }
+                    _ => format!("{}: undefined", curve.method),
+                };
+                for run in &curve.runs {
+                    plot.line(
+                        Line::new(name.clone(), PlotPoints::from(run.clone()))
+                            .color(colour)
+                            .width(2.0),
+                    );
+                }
+            }
+            plot.vline(VLine::new("", at).color(Color32::GRAY));
+        });
+    for curve in curves {
+        if let Some(why) = &curve.unusable {
+            ui.label(RichText::new(format!("{}: {why}", curve.method)).color(on_theme(WARN, ui)));
+        }
+    }
+    ui.label(
+        RichText::new(
+            "Error = recovered − true. Gaps: the angle is undefined there (vertical, pole). \
+             Readings from the layout as built; each method recovers with the believed one.",
+        )
+        .small()
+        .weak(),
+    );
+}
+
+/// The column symbol of a quantity.
+#[must_use]
+pub const fn symbol(q: Quantity) -> &'static str {
+    match q {
+        Quantity::Azimuth => "α",
+        Quantity::Zenith => "θ",
+        Quantity::Visir => "φ",
+        Quantity::Dip => "ν",
+        Quantity::ToolfaceMag => "α+φ",
+    }
+}
+
+/// An error in degrees, short: three significant figures.
+fn short(deg: f64) -> String {
+    if deg < 1e-9 {
+        "0°".to_owned()
+    } else if deg < 1e-3 {
+        format!("{deg:.1e}°")
+    } else {
+        format!("{deg:.3}°")
+    }
+}

@@ -1,0 +1,169 @@
+//! The analysis panel under egui_kittest: the sweep's curves and the (α, θ) map, each held
+//! against the review engine called directly over the same grid, with snapshots.
+#![allow(clippy::float_cmp)] // the panel's numbers must be the engine's, bit for bit
+
+use eframe::egui::{self, accesskit::Role};
+use egui_kittest::kittest::Queryable as _;
+use egui_kittest::{Harness, SnapshotOptions};
+use fluxgate_lab::FluxgateLab;
+use fluxgate_lab::analysis::Analysis;
+use fluxgate_model::{LayoutKey, Method};
+use fluxgate_review::{Grid, Instrument, Span, sweep};
+
+fn new_harness() -> Harness<'static, FluxgateLab> {
+    let mut harness = Harness::builder()
+        .with_size(egui::vec2(1440.0, 900.0))
+        .wgpu()
+        .build_eframe(|cc| FluxgateLab::new(cc));
+    harness.run();
+    harness
+}
+
+fn span(text: &str) -> Span {
+    text.parse().unwrap()
+}
+
+#[test]
+fn the_sweep_shows_every_method_and_knows_the_exact_one_is_exact() {
+    let mut harness = new_harness();
+    harness.get_by_role_and_label(Role::Button, "Sweep").click();
+    harness.run();
+    assert_eq!(harness.state().state.analysis.shown, Analysis::Sweep);
+    let (_, curves) = harness.state().sweep.clone().expect("computed");
+    assert_eq!(curves.len(), 4);
+    let exact = curves.iter().find(|c| c.method == Method::Exact).unwrap();
+    assert!(
+        exact.worst.unwrap() < 1e-9,
+        "built = believed: {:?}",
+        exact.worst
+    );
+    let nominal = curves.iter().find(|c| c.method == Method::Nominal).unwrap();
+    assert!(nominal.worst.unwrap() > 0.1);
+    // 361 points along α, none undefined at θ = 60°.
+    assert_eq!(nominal.runs.iter().map(Vec::len).sum::<usize>(), 361);
+    assert!(harness.query_by_label_contains("nominal: worst").is_some());
+    harness.snapshot_options(
+        "sweep",
+        &SnapshotOptions::new()
+            .threshold(2.0)
+            .max_failed_pixels(2000),
+    );
+}
+
+#[test]
+fn the_sweep_follows_the_believed_layout_and_the_axis() {
+    let mut harness = new_harness();
+    harness.get_by_role_and_label(Role::Button, "Sweep").click();
+    harness.run();
+    harness.state_mut().apply_query("#cal_dbeta1=0");
+    harness
+        .get_by_role_and_label(Role::Button, "true θ (°)")
+        .click();
+    harness.run();
+    let (key, curves) = harness.state().sweep.clone().expect("computed");
+    assert_eq!(key.0.believed.unwrap().get(LayoutKey::Dbeta1), 0.0);
+    let exact = curves.iter().find(|c| c.method == Method::Exact).unwrap();
+    assert!(
+        exact.worst.unwrap() > 0.01,
+        "believing Δβ1 = 0 costs accuracy"
+    );
+    // Along θ the tool passes vertical (θ = 0 and 180): α is undefined there, a gap.
+    let points: usize = exact.runs.iter().map(Vec::len).sum();
+    assert_eq!(points, 179, "181 points less the two vertical ones");
+}
+
+#[test]
+fn the_map_refines_to_the_engines_grid_and_numbers() {
+    let mut harness = new_harness();
+    harness.get_by_role_and_label(Role::Button, "Map").click();
+    harness.run_steps(20);
+    let summary = harness
+        .state()
+        .map
+        .summary()
+        .expect("refined within 20 frames");
+    assert_eq!(summary.method, Method::Nominal);
+    // The same grid, straight from the review engine.
+    let params = harness.state().state.params;
+    let instrument =
+        Instrument::new(Method::Nominal, &params.layout(), &params.believed_layout()).unwrap();
+    let grid = Grid::new(
+        span("0.5:359.5:1"),
+        span("0.5:179.5:1"),
+        Span::single(params.phi).unwrap(),
+        Span::single(params.dip).unwrap(),
+    )
+    .unwrap();
+    let errors: Vec<Option<f64>> = sweep(&instrument, &grid)
+        .map(|(_, o)| o.errors.azimuth)
+        .collect();
+    let defined: Vec<f64> = errors.iter().flatten().copied().collect();
+    let worst = defined.iter().map(|e| e.abs()).fold(0.0, f64::max);
+    assert_eq!(summary.worst_abs_alpha, Some(worst));
+    assert_eq!(summary.undefined_cells, errors.len() - defined.len());
+    let rms = (defined.iter().map(|e| e * e).sum::<f64>() / defined.len() as f64).sqrt();
+    assert!((summary.rms_alpha.unwrap() - rms).abs() <= 1e-12 * rms);
+    assert!(
+        harness
+            .query_by_label_contains("1° cells at the current φ and ν")
+            .is_some()
+    );
+    harness.snapshot_options(
+        "map",
+        &SnapshotOptions::new()
+            .threshold(2.0)
+            .max_failed_pixels(2000),
+    );
+    // A change starts over from the coarse map.
+    harness.state_mut().apply_query("#phi=100");
+    harness.step();
+    assert!(harness.state().map.summary().is_none());
+}
+
+#[test]
+fn the_address_opens_a_panel_and_names_bad_values() {
+    let mut harness = new_harness();
+    harness
+        .state_mut()
+        .apply_query("#analysis=map&map_method=exact&map_log=1&sweep_axis=phi&sweep_quantity=dip");
+    harness.run_steps(20);
+    let settings = harness.state().state.analysis;
+    assert_eq!(settings.shown, Analysis::Map);
+    assert_eq!(settings.map_method(), Method::Exact);
+    assert!(settings.map_log);
+    assert_eq!(settings.quantity(), fluxgate_review::Quantity::Dip);
+    let query = harness.state().appearance_query();
+    for pair in [
+        "analysis=map",
+        "map_method=exact",
+        "map_log=1",
+        "sweep_axis=phi",
+        "sweep_quantity=dip",
+    ] {
+        assert!(query.contains(pair), "{query} lacks {pair}");
+    }
+    harness
+        .state_mut()
+        .apply_query("#analysis=plots&map_method=best&alpha=12");
+    harness.run_steps(20);
+    assert_eq!(
+        harness.state().state.params.alpha,
+        12.0,
+        "the rest is applied"
+    );
+    assert!(
+        harness
+            .query_by_label_contains("`analysis`: `plots` is not readouts, sweep or map")
+            .is_some()
+    );
+    assert!(
+        harness
+            .query_by_label_contains("`map_method`: `best` is not exact")
+            .is_some()
+    );
+    assert_eq!(
+        harness.state().state.analysis.shown,
+        Analysis::Map,
+        "state intact"
+    );
+}
