@@ -15,6 +15,7 @@ import { join, dirname } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { runLayouts } from './layout-suite.mjs';
 import { dragAtDisplayRate } from './drag.mjs';
+import { runAnalysis } from './analysis-suite.mjs';
 
 const here = dirname(fileURLToPath(import.meta.url));
 const args = Object.fromEntries(
@@ -369,6 +370,16 @@ if (!args.backend || args.backend === 'both' || args.backend === 'webgl2') {
     base,
     artifacts,
     join,
+    helpers: { check, checkTiming, waitForApp, frames, pixelStats },
+  });
+  budgets.analysis = await runAnalysis({
+    chromium,
+    executablePath,
+    flags: [...COMMON_FLAGS, ...BACKENDS.webgl2.flags],
+    base,
+    artifacts,
+    join,
+    fluxgate: args.fluxgate ?? join(here, '..', 'target', 'release', 'fluxgate'),
     helpers: { check, checkTiming, waitForApp, frames, pixelStats },
   });
 }

@@ -48,5 +48,11 @@ for _ in $(seq 50); do
   sleep 0.1
 done
 
+# The CLI, to hold the lab's map against `fluxgate sweep` over the same grid.
+echo "==> cargo build --release -p fluxgate-cli"
+(cd .. && cargo build --release -p fluxgate-cli)
+TARGET_DIR="$(cd .. && cargo metadata --format-version 1 --no-deps | python3 -c 'import json,sys; print(json.load(sys.stdin)["target_directory"])')"
+
 mkdir -p artifacts
-node e2e.mjs --base "http://127.0.0.1:$PORT" --backend "$BACKEND" --artifacts artifacts --dist ../dist
+node e2e.mjs --base "http://127.0.0.1:$PORT" --backend "$BACKEND" --artifacts artifacts --dist ../dist \
+  --fluxgate "$TARGET_DIR/release/fluxgate"
