@@ -307,3 +307,44 @@ fn at_two_pixels_per_point_the_view_renders_at_device_pixels() {
     );
     assert_eq!(harness.state().layout.arrangement, Arrangement::Wide);
 }
+
+/// Two fingers on the 3D view, `gap` points apart horizontally about its centre; like the
+/// platform integrations, the first finger also moves the pointer.
+fn two_fingers(harness: &Harness<'_, FluxgateLab>, phase: egui::TouchPhase, gap: f32) {
+    let centre = harness.state().layout.view.center();
+    harness.event(egui::Event::PointerMoved(
+        centre - egui::vec2(gap / 2.0, 0.0),
+    ));
+    for (id, dx) in [(1_u64, -gap / 2.0), (2, gap / 2.0)] {
+        harness.event(egui::Event::Touch {
+            device_id: egui::TouchDeviceId(7),
+            id: egui::TouchId(id),
+            phase,
+            pos: centre + egui::vec2(dx, 0.0),
+            force: None,
+        });
+    }
+}
+
+#[test]
+fn a_two_finger_pinch_zooms_the_view_and_touch_sizes_the_controls() {
+    let mut harness = harness(1440.0, 900.0);
+    let before = harness.state().state.camera.distance;
+    two_fingers(&harness, egui::TouchPhase::Start, 100.0);
+    harness.run();
+    for gap in [140.0, 180.0, 220.0] {
+        two_fingers(&harness, egui::TouchPhase::Move, gap);
+        harness.run();
+    }
+    two_fingers(&harness, egui::TouchPhase::End, 220.0);
+    harness.run();
+    let after = harness.state().state.camera.distance;
+    assert!(
+        after < before * 0.8,
+        "spreading two fingers zooms in: {before} → {after}"
+    );
+    // Once a touch is seen, the controls are sized for fingers.
+    assert!(harness.state().touch_seen);
+    let (_, alpha) = harness.state().slider_rects[0];
+    assert!(alpha.height() >= 36.0, "{alpha:?}");
+}

@@ -32,8 +32,16 @@ pub fn ui(app: &mut FluxgateLab, ui: &mut egui::Ui) -> egui::Rect {
     if response.double_clicked() {
         *camera = OrbitCamera::default();
     }
-    if response.hovered() {
-        let (scroll, zoom) = ui.input(|i| (i.smooth_scroll_delta.y, i.zoom_delta()));
+    // Wheel or trackpad pinch over the view, or two fingers pinching on it (a touch screen
+    // need not report a hovering pointer).
+    let (scroll, zoom, pinch_at) = ui.input(|i| {
+        (
+            i.smooth_scroll_delta.y,
+            i.zoom_delta(),
+            i.multi_touch().map(|t| t.center_pos),
+        )
+    });
+    if response.hovered() || pinch_at.is_some_and(|at| rect.contains(at)) {
         camera.zoom(zoom * (scroll * 0.002).exp());
     }
     let clip_from_world = camera.clip_from_world(rect.aspect_ratio());
