@@ -286,8 +286,9 @@ pub fn sweep_curves(params: &Params, axis: SweepAxis, quantity: Quantity) -> Vec
 pub const MAP_SIZE: [usize; 2] = [360, 180];
 /// The coarse map's cell, degrees: drawn at once, and while a slider is dragged.
 pub const COARSE_CELL: usize = 4;
-/// θ rows of the fine map computed per frame while refining (360 cells each).
-pub const FINE_ROWS_PER_FRAME: usize = 20;
+/// Rows of the fine map computed at a time while refining (360 cells each); as many such
+/// batches as the frame's time budget allows follow.
+pub const FINE_ROWS_PER_BATCH: usize = 4;
 
 /// The map at full resolution, summarised as `state().map` reports it.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -303,7 +304,7 @@ pub struct MapSummary {
 }
 
 /// The (α, θ) map of |α error| for one method at the current φ and ν: a coarse version at
-/// once, then 1° cells a few rows per frame. Cell centres are α = 0.5, 1.5, …, 359.5 and
+/// once, then 1° cells over the next frames, within a time budget per frame. Cell centres are α = 0.5, 1.5, …, 359.5 and
 /// θ = 0.5, …, 179.5 — the grid of `fluxgate sweep --alpha 0.5:359.5:1 --theta 0.5:179.5:1`.
 #[derive(Clone, Debug, Default)]
 pub struct ErrorMap {
@@ -321,8 +322,14 @@ pub struct ErrorMap {
 
 impl ErrorMap {
     /// Brings the map up to date with `params` and `method`: a change restarts it from the
-    /// coarse map; otherwise, when `refine`, computes the next rows of the fine one.
-    pub fn update(&mut self, params: &Params, method: Method, refine: bool) {
+    /// coarse map; otherwise, with `Some(budget)`, computes rows of the fine one for about
+    /// `budget` milliseconds of `clock` (at least one batch), and with `None` waits.
+    pub fn update(
+        &mut self,
+        params: &Params,
+        method: Method,
+        refine: Option<(f64, &dyn Fn() -> f64)>,
+    ) {
         if self.key != Some((*params, method)) {
             self.key = Some((*params, method));
             self.fine.clear();
@@ -333,13 +340,20 @@ impl ErrorMap {
             self.version += 1;
             return;
         }
-        if refine && !self.is_complete() && self.unusable.is_none() {
-            let end = (self.fine_rows + FINE_ROWS_PER_FRAME).min(MAP_SIZE[1]);
+        let Some((budget_ms, clock)) = refine else {
+            return;
+        };
+        let start = clock();
+        while !self.is_complete() && self.unusable.is_none() {
+            let end = (self.fine_rows + FINE_ROWS_PER_BATCH).min(MAP_SIZE[1]);
             let rows = self.compute_rows(params, method, 1, self.fine_rows..end, MAP_SIZE[0]);
             self.fine.extend(rows);
             self.fine_rows = end;
             if self.is_complete() {
                 self.version += 1;
+            }
+            if clock() - start >= budget_ms {
+                break;
             }
         }
     }

@@ -87,9 +87,17 @@ pub fn ui(app: &mut FluxgateLab, ui: &mut egui::Ui) {
         ui.checkbox(&mut settings.map_log, "log scale");
     });
     let (method, log) = (settings.map_method(), settings.map_log);
-    // Refine only when no slider is held: dragging stays at the coarse map's cost.
-    let refine = !ui.input(|i| i.pointer.any_down());
-    app.map.update(&app.state.params, method, refine);
+    // Refine only when no slider is held (dragging stays at the coarse map's cost), for
+    // 8 ms a frame or 15 % of the last frame's time, whichever is more: a fast display gets
+    // the 1° map in a few frames without a dropped one, a slow (software-rendered) one in two.
+    let (held, dt) = ui.input(|i| (i.pointer.any_down(), f64::from(i.unstable_dt)));
+    let budget_ms = (0.15 * dt * 1e3).clamp(8.0, 40.0);
+    let clock: &dyn Fn() -> f64 = &crate::app::now_ms;
+    app.map.update(
+        &app.state.params,
+        method,
+        (!held).then_some((budget_ms, clock)),
+    );
     if !app.map.is_complete() && app.map.unusable.is_none() {
         ui.ctx().request_repaint();
     }
