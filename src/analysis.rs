@@ -19,11 +19,13 @@ pub enum Analysis {
     Sweep,
     /// |α error| over (α, θ) for one method.
     Map,
+    /// The tolerance budget.
+    Budget,
 }
 
 impl Analysis {
     /// All three, in tab order.
-    pub const ALL: [Self; 3] = [Self::Readouts, Self::Sweep, Self::Map];
+    pub const ALL: [Self; 4] = [Self::Readouts, Self::Sweep, Self::Map, Self::Budget];
 
     /// The name in the address (`analysis=…`).
     #[must_use]
@@ -32,6 +34,7 @@ impl Analysis {
             Self::Readouts => "readouts",
             Self::Sweep => "sweep",
             Self::Map => "map",
+            Self::Budget => "budget",
         }
     }
 
@@ -42,6 +45,7 @@ impl Analysis {
             Self::Readouts => "Readouts",
             Self::Sweep => "Sweep",
             Self::Map => "Map",
+            Self::Budget => "Budget",
         }
     }
 }
@@ -131,7 +135,7 @@ impl AnalysisSettings {
                 .into_iter()
                 .find(|a| a.name() == value)
                 .map(|a| self.shown = a)
-                .ok_or("readouts, sweep or map"),
+                .ok_or("readouts, sweep, map or budget"),
             "map_method" => position(&Method::ALL.map(Method::name))
                 .map(|i| self.map_method = u8::try_from(i).unwrap_or(0))
                 .ok_or("exact, paper, nominal or orthogonal"),

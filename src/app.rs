@@ -27,6 +27,8 @@ pub struct UiState {
     pub appearance: Appearance,
     /// What the analysis panel shows and how.
     pub analysis: AnalysisSettings,
+    /// The tolerance budget's inputs.
+    pub budget: crate::budget_job::BudgetSettings,
 }
 
 /// A problem to show at the top of the side panel.
@@ -61,6 +63,10 @@ pub struct FluxgateLab {
     )>,
     /// The (α, θ) error map, refined over frames.
     pub map: ErrorMap,
+    /// The last tolerance budget run (or the one running).
+    pub budget: Option<crate::budget_job::BudgetJob>,
+    /// Why the last budget could not start.
+    pub budget_problem: Option<String>,
     /// The map's picture on the GPU, and the version and scale it shows.
     pub(crate) map_texture: Option<((u64, bool), egui::TextureHandle)>,
     /// Whether a touch has been seen: from then on, controls are sized for fingers.
@@ -192,6 +198,8 @@ impl FluxgateLab {
             touch_seen: false,
             sweep: None,
             map: ErrorMap::default(),
+            budget: None,
+            budget_problem: None,
             map_texture: None,
             zoom_correction: 1.0,
             backend: backend.to_owned(),

@@ -24,6 +24,7 @@
 pub mod analysis;
 pub mod app;
 pub mod appearance;
+pub mod budget_job;
 pub mod camera;
 pub mod format;
 pub mod layout;

@@ -153,7 +153,7 @@ fn the_address_opens_a_panel_and_names_bad_values() {
     );
     assert!(
         harness
-            .query_by_label_contains("`analysis`: `plots` is not readouts, sweep or map")
+            .query_by_label_contains("`analysis`: `plots` is not readouts, sweep, map or budget")
             .is_some()
     );
     assert!(
@@ -165,5 +165,67 @@ fn the_address_opens_a_panel_and_names_bad_values() {
         harness.state().state.analysis.shown,
         Analysis::Map,
         "state intact"
+    );
+}
+
+#[test]
+fn the_budget_runs_in_the_background_and_gives_the_engines_numbers() {
+    let mut harness = new_harness();
+    harness
+        .get_by_role_and_label(Role::Button, "Budget")
+        .click();
+    harness.run();
+    harness.state_mut().state.budget.samples = 20_000;
+    harness.get_by_role_and_label(Role::Button, "Run").click();
+    harness.step();
+    let job = harness.state().budget.as_ref().expect("started");
+    assert!(!job.is_done() || job.progress() >= 1.0);
+    let spec = *job.spec();
+    for _ in 0..400 {
+        if harness
+            .state()
+            .budget
+            .as_ref()
+            .is_some_and(fluxgate_lab::budget_job::BudgetJob::is_done)
+        {
+            break;
+        }
+        harness.step();
+    }
+    let job = harness.state().budget.as_ref().unwrap();
+    assert!(
+        job.is_done(),
+        "a 20 000-trial budget with 9 terms finishes in 400 frames"
+    );
+    // Bit for bit the engine's figures (what `fluxgate budget` prints).
+    assert_eq!(
+        job.summary(),
+        Some(&fluxgate_review::budget(&spec).unwrap())
+    );
+    assert_eq!(
+        job.contributions(),
+        fluxgate_review::contributions(&spec).unwrap().as_slice()
+    );
+    assert_eq!(spec.method, Method::Exact);
+    assert_eq!(
+        spec.believed,
+        harness.state().state.params.believed_layout()
+    );
+    harness.run_steps(2);
+    assert!(
+        harness
+            .query_by_label_contains("Summary of 20000 trials")
+            .is_some()
+    );
+    assert!(
+        harness
+            .query_by_label_contains("Which term dominates")
+            .is_some()
+    );
+    harness.snapshot_options(
+        "budget",
+        &SnapshotOptions::new()
+            .threshold(2.0)
+            .max_failed_pixels(2000),
     );
 }

@@ -72,6 +72,27 @@ export async function runAnalysis({ chromium, executablePath, flags, base, artif
       check('[analysis] … and its rms agrees to 1e-12',
         Math.abs(cli.rms - map.rms_alpha) <= 1e-12 * cli.rms, `lab ${map.rms_alpha}, CLI ${cli.rms}`);
     }
+    // budget(): the same numbers as `fluxgate budget`, bit for bit.
+    const tolerance = { dbeta1: 0.2, delta_x: 0.1, lambda: 0.05, noise_m: 0.001, noise_g: 0.0005 };
+    writeFileSync(join(dir, 'tolerance.json'), JSON.stringify(tolerance));
+    const fromPage = await page.evaluate((t) => window.fluxgateLab.budget({ tolerance: t, method: 'exact', samples: 20000, seed: 7, theta: [5, 175], dip: 65 }), tolerance);
+    const cliCsv = execFileSync(fluxgate, ['budget', '--layout', join(dir, 'believed.json'), '--tolerance', join(dir, 'tolerance.json'),
+      '--method', 'exact', '--samples', '20000', '--seed', '7', '--theta', '5:175', '--dip', '65'], { encoding: 'utf8' });
+    const [head, ...rows] = cliCsv.trim().split('\n').map((l) => l.split(','));
+    const mismatches = [];
+    for (const row of rows) {
+      const q = row[0];
+      head.slice(1).forEach((col, i) => {
+        const cli = row[i + 1] === '' ? null : Number(row[i + 1]);
+        const lab = fromPage[q]?.[col] ?? null;
+        if (cli !== lab) mismatches.push(`${q}.${col}: lab ${lab}, CLI ${cli}`);
+      });
+    }
+    check('[analysis] budget() equals fluxgate budget\'s summary, every number', rows.length === 5 && mismatches.length === 0,
+      mismatches.slice(0, 4).join('; ') || `alpha rms ${fromPage.alpha.rms}`);
+    const rejected = await page.evaluate(() => window.fluxgateLab.budget({ tolerance: { dbeta: 1 } }).then(() => 'resolved', (e) => String(e)));
+    check('[analysis] budget() rejects a bad tolerance with the file\'s message', rejected.includes('unknown key `dbeta`'), rejected);
+
     const mapShot = await page.screenshot({ path: join(artifacts, 'analysis-map.png') });
     const layout = await page.evaluate(() => window.fluxgateLab.layout());
     const r = layout.readouts;

@@ -350,6 +350,19 @@ impl Accumulator {
         }
     }
 
+    /// The errors of `quantity` added so far (degrees, in trial order; only the trials
+    /// that defined it), e.g. for a histogram.
+    #[must_use]
+    pub fn errors(&self, quantity: Quantity) -> &[f64] {
+        &self.errors[quantity.index()]
+    }
+
+    /// Trials added so far.
+    #[must_use]
+    pub const fn trials(&self) -> u64 {
+        self.trials
+    }
+
     /// The summary of the trials added so far.
     #[must_use]
     pub fn summary(&self) -> BudgetSummary {
@@ -431,7 +444,13 @@ pub fn contributions(spec: &BudgetSpec) -> Result<Vec<Contribution>, BudgetError
             zenith: *summary.get(Quantity::Zenith),
         });
     }
+    sort_contributions(&mut rows);
+    Ok(rows)
+}
+
+/// Sorts contributions by the Monte Carlo rms of α, largest first (stable; undefined last):
+/// the order of [`contributions`], for callers that run the terms themselves (in chunks).
+pub fn sort_contributions(rows: &mut [Contribution]) {
     let rms = |c: &Contribution| c.azimuth.stats.map_or(f64::NEG_INFINITY, |s| s.rms);
     rows.sort_by(|a, b| rms(b).total_cmp(&rms(a)));
-    Ok(rows)
 }

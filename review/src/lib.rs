@@ -38,7 +38,7 @@ mod tolerance;
 
 pub use budget::{
     Accumulator, BudgetError, BudgetSpec, BudgetSummary, Contribution, QuantitySummary, Trial,
-    Trials, budget, contributions,
+    Trials, budget, contributions, sort_contributions,
 };
 pub use draws::Draws;
 pub use housing::{Core, HousingError, HousingFit};

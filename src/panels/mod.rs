@@ -1,6 +1,7 @@
 //! One module per panel, each a `ui` function over the app's plain state. Where a panel is
 //! placed is [`crate::layout`]'s business, not theirs.
 
+pub mod budget;
 pub mod controls;
 pub mod help;
 pub mod map;
@@ -14,7 +15,7 @@ use eframe::egui;
 use crate::analysis::Analysis;
 use crate::app::FluxgateLab;
 
-/// The readouts panel's place: a row of tabs (readouts, sweep, map) and the chosen one.
+/// The analysis panel: a row of tabs (readouts, sweep, map, budget) and the chosen one.
 pub fn analysis(app: &mut FluxgateLab, ui: &mut egui::Ui) {
     ui.horizontal(|ui| {
         for tab in Analysis::ALL {
@@ -26,5 +27,6 @@ pub fn analysis(app: &mut FluxgateLab, ui: &mut egui::Ui) {
         Analysis::Readouts => readouts::ui(app, ui),
         Analysis::Sweep => sweep::ui(app, ui),
         Analysis::Map => map::ui(app, ui),
+        Analysis::Budget => budget::ui(app, ui),
     }
 }

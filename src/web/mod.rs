@@ -3,12 +3,17 @@
 
 use eframe::wasm_bindgen::{JsCast as _, JsValue, closure::Closure};
 use eframe::web_sys;
-use fluxgate_model::Method;
-use js_sys::{Array, Object, Reflect};
+use js_sys::{Object, Reflect};
 
 use crate::app::FluxgateLab;
-use crate::params::{Param, ParamError, Params};
-use crate::readout::Reported;
+
+mod budget;
+mod handle;
+
+use crate::params::Params;
+use handle::{
+    frame_times, layout_object, number_or_null, set, set_params, slider_rect, state_object,
+};
 
 /// The canvas the app draws on (see `index.html`).
 const CANVAS_ID: &str = "fluxgate_canvas";
@@ -168,7 +173,7 @@ pub(crate) fn after_frame(app: &mut FluxgateLab) {
 }
 
 /// What the address holds: the angles and the appearance.
-fn synced_state(app: &FluxgateLab) -> Synced {
+pub(super) fn synced_state(app: &FluxgateLab) -> Synced {
     (app.state.params, app.state.appearance, app.state.analysis)
 }
 
@@ -180,7 +185,7 @@ type Synced = (
 );
 
 /// Writes the parameters into the address now.
-fn write_hash(app: &mut FluxgateLab) {
+pub(super) fn write_hash(app: &mut FluxgateLab) {
     app.web.hash_written_ms = now_ms();
     app.web.synced = Some(synced_state(app));
     let url = format!("#{}{}", app.state.params.to_query(), app.appearance_query());
@@ -259,264 +264,6 @@ async fn web_options() -> eframe::WebOptions {
     options
 }
 
-fn set(target: &Object, key: &str, value: &JsValue) {
-    let _ = Reflect::set(target, &JsValue::from_str(key), value);
-}
-
-fn number_or_null(v: Option<f64>) -> JsValue {
-    v.filter(|v| v.is_finite())
-        .map_or(JsValue::NULL, JsValue::from_f64)
-}
-
-/// `fluxgateLab.state()`: parameters, readings, and every method's recovered angles.
-fn state_object(app: &mut FluxgateLab) -> Object {
-    let out = Object::new();
-    let params = Object::new();
-    for p in Param::ALL {
-        set(
-            &params,
-            p.key(),
-            &JsValue::from_f64(app.state.params.get(p)),
-        );
-    }
-    set(&out, "params", &params);
-    let believed = Object::new();
-    for p in Param::BELIEVED {
-        let Param::Believed(key) = p else { continue };
-        set(
-            &believed,
-            key.name(),
-            &JsValue::from_f64(app.state.params.get(p)),
-        );
-    }
-    set(&out, "believed", &believed);
-    set(
-        &out,
-        "believedSameAsBuilt",
-        &JsValue::from_bool(app.state.params.believed.is_none()),
-    );
-    // The map's summary once it is at full resolution for the current state; null while it
-    // is refining, or when the map is not shown.
-    let map = app
-        .map
-        .summary()
-        .filter(|s| {
-            s.method == app.state.analysis.map_method()
-                && app.state.analysis.shown == crate::analysis::Analysis::Map
-                && app.map.is_for(&app.state.params)
-        })
-        .map_or(JsValue::NULL, |s| {
-            let o = Object::new();
-            set(&o, "method", &JsValue::from_str(s.method.name()));
-            set(&o, "worst_abs_alpha", &number_or_null(s.worst_abs_alpha));
-            set(&o, "rms_alpha", &number_or_null(s.rms_alpha));
-            #[allow(clippy::cast_precision_loss)] // 64 800 cells at most
-            set(
-                &o,
-                "undefined_cells",
-                &JsValue::from_f64(s.undefined_cells as f64),
-            );
-            o.into()
-        });
-    set(&out, "map", &map);
-
-    let readout = app.readout().clone();
-    let readings = Object::new();
-    let [gx, gy, gz, fx, fy, fz] = readout.readings.to_array();
-    for (k, v) in [
-        ("gx", gx),
-        ("gy", gy),
-        ("gz", gz),
-        ("Fx", fx),
-        ("Fy", fy),
-        ("Fz", fz),
-    ] {
-        set(&readings, k, &JsValue::from_f64(v));
-    }
-    set(&out, "readings", &readings);
-
-    let solutions = Object::new();
-    for method in Method::ALL {
-        let Some(s) = readout.solution(method) else {
-            continue;
-        };
-        let o = Object::new();
-        let errors = Object::new();
-        for which in Reported::ALL {
-            set(&o, which.key(), &number_or_null(s.degrees(which)));
-            set(
-                &errors,
-                which.key(),
-                &number_or_null(readout.error_degrees(s, which)),
-            );
-        }
-        set(
-            &o,
-            "error",
-            &s.problem
-                .as_deref()
-                .map_or(JsValue::NULL, JsValue::from_str),
-        );
-        set(&o, "error_deg", &errors);
-        set(&solutions, method.name(), &o);
-    }
-    set(&out, "solutions", &solutions);
-
-    let notices = Array::new();
-    for n in &app.notices {
-        for e in &n.errors {
-            notices.push(&JsValue::from_str(&format!("{}: {e}", n.source)));
-        }
-    }
-    set(&out, "messages", &notices);
-    set(&out, "backend", &JsValue::from_str(&app.backend));
-    out
-}
-
-/// `fluxgateLab.set({...})`: applies every good key exactly; returns the problems.
-fn set_params(app: &mut FluxgateLab, values: &JsValue) -> Array {
-    let mut errors = Vec::new();
-    let entries = Object::entries(&Object::from(values.clone()));
-    for entry in entries.iter() {
-        let pair = Array::from(&entry);
-        let key = pair.get(0).as_string().unwrap_or_default();
-        let value = pair.get(1);
-        let Some(param) = Param::from_key(&key) else {
-            errors.push(ParamError::UnknownKey(key));
-            continue;
-        };
-        let number = value
-            .as_f64()
-            .or_else(|| value.as_string().and_then(|s| s.trim().parse().ok()));
-        let result = match number {
-            Some(v) => app.state.params.set(param, v),
-            None => Err(ParamError::NotANumber {
-                param,
-                value: value.as_string().unwrap_or_else(|| format!("{value:?}")),
-            }),
-        };
-        if let Err(e) = result {
-            errors.push(e);
-        }
-    }
-    let out = errors
-        .iter()
-        .map(|e| JsValue::from_str(&e.to_string()))
-        .collect::<Array>();
-    app.set_notice("set() call", errors);
-    // A script's change is a deliberate one: the address follows at once.
-    if app.web.synced.is_some() && app.web.synced != Some(synced_state(app)) {
-        write_hash(app);
-    }
-    app.web.ctx.request_repaint();
-    out
-}
-
-/// `fluxgateLab.frameTimes()`: one object per recent frame, milliseconds.
-fn frame_times(app: &FluxgateLab) -> Array {
-    app.frame_times()
-        .samples()
-        .iter()
-        .map(|t| {
-            let o = Object::new();
-            set(&o, "frame", &JsValue::from_f64(t.frame as f64));
-            set(&o, "passes", &JsValue::from_f64(f64::from(t.passes)));
-            set(&o, "total", &JsValue::from_f64(t.total_ms));
-            set(&o, "controls", &JsValue::from_f64(t.controls_ms));
-            set(&o, "readouts", &JsValue::from_f64(t.readouts_ms));
-            set(&o, "view", &JsValue::from_f64(t.view_ms));
-            set(&o, "glue", &JsValue::from_f64(t.glue_ms));
-            set(&o, "changed", &JsValue::from_bool(t.changed));
-            set(&o, "eframePrevious", &number_or_null(t.eframe_previous_ms));
-            JsValue::from(o)
-        })
-        .collect()
-}
-
-fn slider_rect(app: &FluxgateLab, key: &str) -> JsValue {
-    let Some((_, rect)) = app.slider_rects.iter().find(|(p, _)| p.key() == key) else {
-        return JsValue::NULL;
-    };
-    #[allow(clippy::cast_possible_truncation)] // a display scale
-    let css_per_point = (f64::from(app.web.ctx.pixels_per_point()) / app.web.canvas_ratio) as f32;
-    rect_object(*rect * css_per_point)
-}
-
-/// `{arrangement, window, toolbar, controls, readouts, view, sliders, pixelsPerPoint,
-/// zoom, canvasRatio, viewTargetPx, theme, lecture, helpOpen}`: where the last frame put
-/// everything, in CSS pixels; `controls`/`readouts` are `null` when hidden; `viewTargetPx` is
-/// the 3D view's render target in device pixels.
-fn layout_object(app: &FluxgateLab) -> Object {
-    let l = &app.layout;
-    // The zoom the user chose (lecture mode), without the page glue's pixel-ratio correction.
-    let zoom = app.web.ctx.zoom_factor() / app.zoom_correction;
-    // CSS pixels per point: egui's pixels per point over the canvas's pixels per CSS pixel.
-    #[allow(clippy::cast_possible_truncation)] // a display scale
-    let css_per_point = (f64::from(app.web.ctx.pixels_per_point()) / app.web.canvas_ratio) as f32;
-    let css = |r: eframe::egui::Rect| rect_object(r * css_per_point);
-    let o = Object::new();
-    set(&o, "arrangement", &JsValue::from_str(l.arrangement.name()));
-    set(&o, "window", &css(l.window));
-    set(&o, "toolbar", &css(l.toolbar));
-    set(&o, "controls", &l.controls.map_or(JsValue::NULL, css));
-    set(&o, "readouts", &l.readouts.map_or(JsValue::NULL, css));
-    set(&o, "view", &css(l.view));
-    let sliders = Object::new();
-    for (param, rect) in &app.slider_rects {
-        set(&sliders, param.key(), &css(*rect));
-    }
-    set(&o, "sliders", &sliders);
-    set(
-        &o,
-        "pixelsPerPoint",
-        &JsValue::from_f64(f64::from(app.web.ctx.pixels_per_point())),
-    );
-    set(&o, "zoom", &JsValue::from_f64(f64::from(zoom)));
-    set(&o, "canvasRatio", &JsValue::from_f64(app.web.canvas_ratio));
-    // eframe maps a pointer's client position to points by dividing by egui's zoom, which
-    // assumes the browser's devicePixelRatio is the canvas's: where they disagree (headless
-    // emulations) pointer events must be scaled by this to land where things are drawn.
-    set(
-        &o,
-        "inputScale",
-        &JsValue::from_f64(f64::from(app.web.ctx.zoom_factor() / css_per_point)),
-    );
-    let target = Object::new();
-    set(
-        &target,
-        "width",
-        &JsValue::from_f64(f64::from(app.view_target_px[0])),
-    );
-    set(
-        &target,
-        "height",
-        &JsValue::from_f64(f64::from(app.view_target_px[1])),
-    );
-    set(&o, "viewTargetPx", &target);
-    let theme = app.state.appearance.theme(&app.web.ctx);
-    set(&o, "theme", &JsValue::from_str(theme.name()));
-    set(
-        &o,
-        "lecture",
-        &JsValue::from_bool(app.state.appearance.lecture),
-    );
-    set(&o, "helpOpen", &JsValue::from_bool(app.help_open));
-    o
-}
-
-fn rect_object(rect: eframe::egui::Rect) -> JsValue {
-    let o = Object::new();
-    for (k, v) in [
-        ("x", rect.left()),
-        ("y", rect.top()),
-        ("width", rect.width()),
-        ("height", rect.height()),
-    ] {
-        set(&o, k, &JsValue::from_f64(f64::from(v)));
-    }
-    o.into()
-}
-
 /// Adds a function `name` to `target`, calling `f` with the app (or returning `null` when
 /// the app is unavailable, e.g. after a panic).
 fn method<F>(runner: &eframe::WebRunner, target: &Object, name: &str, f: F)
@@ -567,6 +314,9 @@ fn install(runner: &eframe::WebRunner) -> Result<(), JsValue> {
     });
     method(runner, &handle, "layout", |app, _| {
         layout_object(app).into()
+    });
+    method(runner, &handle, "budget", |app, spec| {
+        budget::promise(app, &spec)
     });
     method(runner, &handle, "backend", |app, _| {
         JsValue::from_str(&app.backend)

@@ -1,0 +1,259 @@
+//! The tolerance budget panel: 1σ per term (or the MWD-grade preset), method, samples, seed,
+//! θ range and dip; a run in the background of the frames, with progress; histograms of the
+//! azimuth and inclination errors with p95 and max marked; the summary (Monte Carlo beside
+//! the linearised figure) and the contributions (which term dominates).
+
+use eframe::egui::{self, RichText};
+use egui_plot::{Bar, BarChart, Plot, VLine};
+use fluxgate_model::Method;
+use fluxgate_review::{Quantity, QuantitySummary, Term, Tolerance};
+
+use crate::app::FluxgateLab;
+use crate::budget_job::{BudgetJob, BudgetSettings};
+use crate::format::{WARN, on_theme};
+use crate::panels::sweep::symbol;
+
+/// The budget panel.
+pub fn ui(app: &mut FluxgateLab, ui: &mut egui::Ui) {
+    inputs(app, ui);
+    let Some(job) = &mut app.budget else {
+        ui.label(RichText::new("Set the tolerance and press Run.").weak());
+        return;
+    };
+    if !job.is_done() {
+        let dt = ui.input(|i| f64::from(i.unstable_dt));
+        let clock: &dyn Fn() -> f64 = &crate::app::now_ms;
+        job.advance((0.15 * dt * 1e3).clamp(8.0, 40.0), clock);
+        ui.add(egui::ProgressBar::new(job.progress()).show_percentage());
+        ui.ctx().request_repaint();
+    }
+    let Some(summary) = job.summary().cloned() else {
+        return;
+    };
+    let width = (ui.available_width() / 2.0 - 10.0).clamp(140.0, 320.0);
+    ui.horizontal(|ui| {
+        for q in [Quantity::Azimuth, Quantity::Zenith] {
+            histogram(ui, job, summary.get(q), width);
+        }
+    });
+    ui.strong(format!("Summary of {} trials, degrees", summary.trials));
+    egui::Grid::new("budget summary")
+        .striped(true)
+        .show(ui, |ui| {
+            for h in [
+                "",
+                "samples",
+                "mean",
+                "std",
+                "rms",
+                "p95 |e|",
+                "max |e|",
+                "linear rms",
+            ] {
+                ui.label(RichText::new(h).strong());
+            }
+            ui.end_row();
+            for line in &summary.quantities {
+                ui.label(symbol(line.quantity));
+                ui.monospace(line.samples.to_string());
+                let s = line.stats;
+                for v in [
+                    s.map(|s| s.mean),
+                    s.map(|s| s.std),
+                    s.map(|s| s.rms),
+                    s.map(|s| s.p95_abs),
+                    s.map(|s| s.max_abs),
+                    line.linear_rms,
+                ] {
+                    ui.monospace(v.map_or("—".to_owned(), figure));
+                }
+                ui.end_row();
+            }
+        });
+    let contributions = job.contributions();
+    if contributions.is_empty() {
+        return;
+    }
+    ui.strong("Which term dominates (each alone, same seed), degrees");
+    egui::Grid::new("budget contributions")
+        .striped(true)
+        .show(ui, |ui| {
+            for h in ["term", "rms α", "p95 |α|", "rms θ", "linear rms α"] {
+                ui.label(RichText::new(h).strong());
+            }
+            ui.end_row();
+            for c in contributions {
+                ui.label(c.term.name());
+                for v in [
+                    c.azimuth.stats.map(|s| s.rms),
+                    c.azimuth.stats.map(|s| s.p95_abs),
+                    c.zenith.stats.map(|s| s.rms),
+                    c.azimuth.linear_rms,
+                ] {
+                    ui.monospace(v.map_or("—".to_owned(), figure));
+                }
+                ui.end_row();
+            }
+        });
+}
+
+fn inputs(app: &mut FluxgateLab, ui: &mut egui::Ui) {
+    let settings: &mut BudgetSettings = &mut app.state.budget;
+    ui.horizontal_wrapped(|ui| {
+        ui.label("1σ of each term:");
+        if ui
+            .small_button("MWD-grade")
+            .on_hover_text("ISCWSA MWD magnitudes (see the README)")
+            .clicked()
+        {
+            let preset = Tolerance::mwd_grade();
+            settings.sigma = Term::ALL.map(|t| preset.sigma(t));
+        }
+        if ui.small_button("Zero").clicked() {
+            settings.sigma = [0.0; 10];
+        }
+    });
+    egui::Grid::new("budget tolerance")
+        .num_columns(4)
+        .show(ui, |ui| {
+            for (i, term) in Term::ALL.into_iter().enumerate() {
+                let (speed, max, suffix) = match term {
+                    Term::Layout(_) => (0.01, 10.0, "°"),
+                    _ => (1e-5, 0.1, ""),
+                };
+                let label = ui.label(term.name()).on_hover_text(term.unit());
+                ui.add(
+                    egui::DragValue::new(&mut settings.sigma[i])
+                        .speed(speed)
+                        .range(0.0..=max)
+                        .max_decimals(5)
+                        .suffix(suffix),
+                )
+                .labelled_by(label.id);
+                if i % 2 == 1 {
+                    ui.end_row();
+                }
+            }
+        });
+    ui.horizontal_wrapped(|ui| {
+        for (i, m) in Method::ALL.into_iter().enumerate() {
+            #[allow(clippy::cast_possible_truncation)] // four methods
+            ui.selectable_value(&mut settings.method, i as u8, m.name());
+        }
+    });
+    ui.horizontal_wrapped(|ui| {
+        let samples = egui::DragValue::new(&mut settings.samples)
+            .range(100..=1_000_000)
+            .speed(1000);
+        labelled(ui, "samples", samples);
+        labelled(ui, "seed", egui::DragValue::new(&mut settings.seed));
+        let [lo, hi] = &mut settings.theta;
+        labelled(
+            ui,
+            "θ from",
+            egui::DragValue::new(lo).range(0.0..=180.0).suffix("°"),
+        );
+        labelled(
+            ui,
+            "to",
+            egui::DragValue::new(hi).range(0.0..=180.0).suffix("°"),
+        );
+        ui.checkbox(&mut settings.dip_from_field, "dip ν of the field");
+        if !settings.dip_from_field {
+            let dip = egui::DragValue::new(&mut settings.dip)
+                .range(-90.0..=90.0)
+                .suffix("°");
+            labelled(ui, "dip", dip);
+        }
+    });
+    let spec = settings.spec(&app.state.params);
+    let running = app.budget.as_ref().is_some_and(|j| !j.is_done());
+    let stale = app.budget.as_ref().is_some_and(|j| *j.spec() != spec);
+    ui.horizontal(|ui| {
+        if ui.add_enabled(!running, egui::Button::new("Run")).clicked() {
+            match BudgetJob::start(spec) {
+                Ok(job) => {
+                    app.budget = Some(job);
+                    app.budget_problem = None;
+                }
+                Err(e) => app.budget_problem = Some(e.to_string()),
+            }
+        }
+        if stale && !running {
+            ui.label(RichText::new("inputs changed since this run").weak());
+        }
+    });
+    if let Some(problem) = &app.budget_problem {
+        ui.label(RichText::new(problem).color(on_theme(WARN, ui)));
+    }
+}
+
+/// A histogram of one quantity's errors, with ±p95 and ±max marked.
+fn histogram(ui: &mut egui::Ui, job: &BudgetJob, line: &QuantitySummary, width: f32) {
+    let errors = job.errors(line.quantity);
+    let Some(stats) = line.stats else {
+        ui.label(format!(
+            "{}: undefined in every trial",
+            symbol(line.quantity)
+        ));
+        return;
+    };
+    let bins: u32 = 41;
+    let half = stats.max_abs.max(1e-12);
+    let bin = 2.0 * half / f64::from(bins);
+    let mut counts = [0_u32; 41];
+    for e in errors {
+        #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)] // clamped
+        let i = (((e + half) / bin).floor().max(0.0) as usize).min(counts.len() - 1);
+        counts[i] += 1;
+    }
+    let bars: Vec<Bar> = counts
+        .iter()
+        .enumerate()
+        .map(|(i, &n)| {
+            #[allow(clippy::cast_precision_loss)]
+            let centre = -half + (i as f64 + 0.5) * bin;
+            Bar::new(centre, f64::from(n)).width(bin)
+        })
+        .collect();
+    let name = format!("{} error (°)", symbol(line.quantity));
+    ui.vertical(|ui| {
+        ui.label(format!(
+            "{name}: p95 {}, max {}",
+            figure(stats.p95_abs),
+            figure(stats.max_abs)
+        ));
+        Plot::new(format!("histogram {}", line.quantity.name()))
+            .width(width)
+            .height(150.0)
+            .allow_drag(false)
+            .allow_zoom(false)
+            .allow_scroll(false)
+            .show(ui, |plot| {
+                plot.bar_chart(BarChart::new(name.clone(), bars));
+                for x in [stats.p95_abs, -stats.p95_abs] {
+                    plot.vline(VLine::new("", x).color(egui::Color32::from_rgb(0xE6, 0x9F, 0x00)));
+                }
+                for x in [stats.max_abs, -stats.max_abs] {
+                    plot.vline(VLine::new("", x).color(egui::Color32::from_rgb(0xD5, 0x5E, 0x00)));
+                }
+            });
+    });
+}
+
+/// A figure in degrees, short.
+fn figure(v: f64) -> String {
+    if v.abs() < 1e-9 {
+        "0".to_owned()
+    } else if v.abs() < 1e-3 {
+        format!("{v:.2e}")
+    } else {
+        format!("{v:.3}")
+    }
+}
+
+/// A label and the widget it names (for screen readers and the UI tests).
+fn labelled(ui: &mut egui::Ui, text: &str, widget: impl egui::Widget) {
+    let label = ui.label(text);
+    ui.add(widget).labelled_by(label.id);
+}
