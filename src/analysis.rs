@@ -21,11 +21,19 @@ pub enum Analysis {
     Map,
     /// The tolerance budget.
     Budget,
+    /// Housing size against tilt.
+    Housing,
 }
 
 impl Analysis {
     /// All three, in tab order.
-    pub const ALL: [Self; 4] = [Self::Readouts, Self::Sweep, Self::Map, Self::Budget];
+    pub const ALL: [Self; 5] = [
+        Self::Readouts,
+        Self::Sweep,
+        Self::Map,
+        Self::Budget,
+        Self::Housing,
+    ];
 
     /// The name in the address (`analysis=…`).
     #[must_use]
@@ -35,6 +43,7 @@ impl Analysis {
             Self::Sweep => "sweep",
             Self::Map => "map",
             Self::Budget => "budget",
+            Self::Housing => "housing",
         }
     }
 
@@ -46,6 +55,7 @@ impl Analysis {
             Self::Sweep => "Sweep",
             Self::Map => "Map",
             Self::Budget => "Budget",
+            Self::Housing => "Housing",
         }
     }
 }
@@ -135,7 +145,7 @@ impl AnalysisSettings {
                 .into_iter()
                 .find(|a| a.name() == value)
                 .map(|a| self.shown = a)
-                .ok_or("readouts, sweep, map or budget"),
+                .ok_or("readouts, sweep, map, budget or housing"),
             "map_method" => position(&Method::ALL.map(Method::name))
                 .map(|i| self.map_method = u8::try_from(i).unwrap_or(0))
                 .ok_or("exact, paper, nominal or orthogonal"),

@@ -29,6 +29,8 @@ pub struct UiState {
     pub analysis: AnalysisSettings,
     /// The tolerance budget's inputs.
     pub budget: crate::budget_job::BudgetSettings,
+    /// The housing panel's core.
+    pub housing: crate::panels::housing::HousingSettings,
 }
 
 /// A problem to show at the top of the side panel.
@@ -67,6 +69,8 @@ pub struct FluxgateLab {
     pub budget: Option<crate::budget_job::BudgetJob>,
     /// Why the last budget could not start.
     pub budget_problem: Option<String>,
+    /// The housing panel's error-against-tilt curve.
+    pub tilt_errors: crate::panels::housing::TiltErrors,
     /// The map's picture on the GPU, and the version and scale it shows.
     pub(crate) map_texture: Option<((u64, bool), egui::TextureHandle)>,
     /// Whether a touch has been seen: from then on, controls are sized for fingers.
@@ -200,6 +204,7 @@ impl FluxgateLab {
             map: ErrorMap::default(),
             budget: None,
             budget_problem: None,
+            tilt_errors: crate::panels::housing::TiltErrors::default(),
             map_texture: None,
             zoom_correction: 1.0,
             backend: backend.to_owned(),

@@ -153,7 +153,9 @@ fn the_address_opens_a_panel_and_names_bad_values() {
     );
     assert!(
         harness
-            .query_by_label_contains("`analysis`: `plots` is not readouts, sweep, map or budget")
+            .query_by_label_contains(
+                "`analysis`: `plots` is not readouts, sweep, map, budget or housing"
+            )
             .is_some()
     );
     assert!(
@@ -227,5 +229,38 @@ fn the_budget_runs_in_the_background_and_gives_the_engines_numbers() {
         &SnapshotOptions::new()
             .threshold(2.0)
             .max_failed_pixels(2000),
+    );
+}
+
+#[test]
+fn the_housing_tab_shows_the_trade_off_and_refuses_a_squat_core() {
+    let mut harness = new_harness();
+    harness.state_mut().apply_query("#analysis=housing");
+    harness.run_steps(40);
+    let points = harness.state().tilt_errors.points.clone();
+    assert_eq!(points.len(), 16, "every tilt's budget ran");
+    assert!(
+        points[15][1] > 2.0 * points[0][1],
+        "75° costs more than 0°: {points:?}"
+    );
+    let core = fluxgate_review::Core::new(25.0, 3.0).unwrap();
+    let bore = core.fit(35.0).unwrap().inner_diameter;
+    let text = format!("bore {bore:.2} mm");
+    assert!(
+        harness.query_by_label_contains(&text).is_some(),
+        "the cross-section names {text}"
+    );
+    harness.snapshot_options(
+        "housing",
+        &SnapshotOptions::new()
+            .threshold(2.0)
+            .max_failed_pixels(2000),
+    );
+    harness.state_mut().state.housing.diameter = 40.0;
+    harness.run_steps(2);
+    assert!(
+        harness
+            .query_by_label_contains("is larger than its length")
+            .is_some()
     );
 }

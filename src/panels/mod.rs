@@ -4,6 +4,7 @@
 pub mod budget;
 pub mod controls;
 pub mod help;
+pub mod housing;
 pub mod map;
 pub mod readouts;
 pub mod sweep;
@@ -15,7 +16,7 @@ use eframe::egui;
 use crate::analysis::Analysis;
 use crate::app::FluxgateLab;
 
-/// The analysis panel: a row of tabs (readouts, sweep, map, budget) and the chosen one.
+/// The analysis panel: a row of tabs (readouts, sweep, map, budget, housing) and the chosen one.
 pub fn analysis(app: &mut FluxgateLab, ui: &mut egui::Ui) {
     ui.horizontal(|ui| {
         for tab in Analysis::ALL {
@@ -28,5 +29,6 @@ pub fn analysis(app: &mut FluxgateLab, ui: &mut egui::Ui) {
         Analysis::Sweep => sweep::ui(app, ui),
         Analysis::Map => map::ui(app, ui),
         Analysis::Budget => budget::ui(app, ui),
+        Analysis::Housing => housing::ui(app, ui),
     }
 }

@@ -1,0 +1,219 @@
+//! The housing trade-off: the bore a tilted core needs and the azimuth error the tilt costs,
+//! against β (the paper's reason to tilt, quantified), and a cross-section of the bore with
+//! the cores to scale at the current β1, β2. The bore comes from `fluxgate_review::Core`, the
+//! error from a small tolerance budget per β (the Budget tab's tolerance and method), run a
+//! few tilts per frame.
+
+use eframe::egui::{self, Color32, RichText, Stroke};
+use egui_plot::{Line, Plot, PlotPoints, VLine};
+use fluxgate_model::{Angle, Layout};
+use fluxgate_review::{BudgetSpec, Core, Quantity, budget};
+use serde::{Deserialize, Serialize};
+
+use crate::app::FluxgateLab;
+use crate::format::{WARN, on_theme};
+
+/// The housing panel's inputs (serde: part of the saved state).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default)]
+pub struct HousingSettings {
+    /// Core length, mm.
+    pub length: f64,
+    /// Core diameter, mm.
+    pub diameter: f64,
+}
+
+impl Default for HousingSettings {
+    fn default() -> Self {
+        Self {
+            length: 25.0,
+            diameter: 3.0,
+        }
+    }
+}
+
+/// Tilts on the curve, degrees.
+const BETAS: [f64; 16] = [
+    0.0, 5.0, 10.0, 15.0, 20.0, 25.0, 30.0, 35.0, 40.0, 45.0, 50.0, 55.0, 60.0, 65.0, 70.0, 75.0,
+];
+/// Trials of each tilt's budget: enough for a p95 to a few per cent.
+const TRIALS_PER_TILT: u64 = 4000;
+
+/// The p95 |α error| against β for one tolerance and method, filled in a few tilts a frame.
+#[derive(Clone, Debug, Default)]
+pub struct TiltErrors {
+    key: Option<BudgetSpec>,
+    /// `[β, p95 |α error|]`, in [`BETAS`] order, as far as computed.
+    pub points: Vec<[f64; 2]>,
+}
+
+impl TiltErrors {
+    /// Computes the next tilts (for about `budget_ms`) of the curve for `base` (its believed
+    /// layout's β1 = β2 = β with the deviations it has).
+    fn update(&mut self, base: &BudgetSpec, budget_ms: f64) {
+        let base = BudgetSpec {
+            samples: TRIALS_PER_TILT,
+            ..*base
+        };
+        if self.key != Some(base) {
+            self.key = Some(base);
+            self.points.clear();
+        }
+        let start = crate::app::now_ms();
+        while self.points.len() < BETAS.len() && crate::app::now_ms() - start < budget_ms {
+            let beta = BETAS[self.points.len()];
+            let believed = Layout {
+                beta1: Angle::from_degrees(beta),
+                beta2: Angle::from_degrees(beta),
+                ..base.believed
+            };
+            let spec = BudgetSpec { believed, ..base };
+            let p95 = budget(&spec)
+                .ok()
+                .and_then(|s| s.get(Quantity::Azimuth).stats.map(|s| s.p95_abs));
+            self.points.push([beta, p95.unwrap_or(f64::NAN)]);
+        }
+    }
+}
+
+/// The housing panel.
+pub fn ui(app: &mut FluxgateLab, ui: &mut egui::Ui) {
+    let settings = &mut app.state.housing;
+    ui.horizontal_wrapped(|ui| {
+        let label = ui.label("core length L");
+        ui.add(
+            egui::DragValue::new(&mut settings.length)
+                .range(1.0..=200.0)
+                .suffix(" mm"),
+        )
+        .labelled_by(label.id);
+        let label = ui.label("diameter d");
+        ui.add(
+            egui::DragValue::new(&mut settings.diameter)
+                .range(0.1..=50.0)
+                .suffix(" mm"),
+        )
+        .labelled_by(label.id);
+    });
+    let core = match Core::new(settings.length, settings.diameter) {
+        Ok(core) => core,
+        Err(e) => {
+            ui.label(RichText::new(e.to_string()).color(on_theme(WARN, ui)));
+            return;
+        }
+    };
+    let params = app.state.params;
+    let spec = app.state.budget.spec(&params);
+    let dt = ui.input(|i| f64::from(i.unstable_dt));
+    app.tilt_errors
+        .update(&spec, (0.15 * dt * 1e3).clamp(8.0, 40.0));
+    if app.tilt_errors.points.len() < BETAS.len() {
+        ui.ctx().request_repaint();
+    }
+    let bore: Vec<[f64; 2]> = (0..=80)
+        .filter_map(|b| {
+            core.fit(f64::from(b))
+                .ok()
+                .map(|f| [f64::from(b), f.inner_diameter])
+        })
+        .collect();
+    let beta_now = params.built.get(fluxgate_model::LayoutKey::Beta1);
+    let width = ui.available_width();
+    let link = egui::Id::unique("housing plots");
+    Plot::new("housing bore")
+        .height(130.0)
+        .width(width)
+        .link_axis(link, [true, false])
+        .y_axis_label("bore (mm)")
+        .include_y(0.0)
+        .show(ui, |plot| {
+            plot.line(
+                Line::new("bore diameter", PlotPoints::from(bore))
+                    .color(Color32::from_rgb(0x00, 0x72, 0xB2))
+                    .width(2.0),
+            );
+            plot.vline(VLine::new("", beta_now).color(Color32::GRAY));
+        });
+    let errors: Vec<[f64; 2]> = app
+        .tilt_errors
+        .points
+        .iter()
+        .copied()
+        .filter(|p| p[1].is_finite())
+        .collect();
+    Plot::new("housing error")
+        .height(130.0)
+        .width(width)
+        .link_axis(link, [true, false])
+        .x_axis_label("tilt β1 = β2 (°)")
+        .y_axis_label("p95 |α error| (°)")
+        .include_x(0.0)
+        .include_x(80.0)
+        .include_y(0.0)
+        .show(ui, |plot| {
+            plot.line(
+                Line::new("p95 azimuth error", PlotPoints::from(errors))
+                    .color(Color32::from_rgb(0xD5, 0x5E, 0x00))
+                    .width(2.0),
+            );
+            plot.vline(VLine::new("", beta_now).color(Color32::GRAY));
+        });
+    ui.label(
+        RichText::new(format!(
+            "Error: the Budget tab's tolerance and method, {TRIALS_PER_TILT} trials per tilt, \
+             deviations as believed. Line: the current β1."
+        ))
+        .small()
+        .weak(),
+    );
+    cross_section(
+        ui,
+        &core,
+        params.built.get(fluxgate_model::LayoutKey::Beta1),
+        params.built.get(fluxgate_model::LayoutKey::Beta2),
+    );
+}
+
+/// The bore (for the larger of the two tilts) with F_x's and F_y's cores projected on the
+/// cross-section and F_z end-on at the centre, to scale.
+fn cross_section(ui: &mut egui::Ui, core: &Core, beta1: f64, beta2: f64) {
+    let fits = [beta1, beta2].map(|b| core.fit(b.clamp(-89.0, 89.0)));
+    let (Ok(f1), Ok(f2)) = (fits[0], fits[1]) else {
+        return;
+    };
+    let bore = f1.inner_diameter.max(f2.inner_diameter);
+    ui.label(format!(
+        "Cross-section at β1 = {beta1:.1}°, β2 = {beta2:.1}°: bore {bore:.2} mm (flat cores need {:.2} mm)",
+        core.fit(0.0).map_or(f64::NAN, |f| f.inner_diameter)
+    ));
+    let side = 170.0_f32;
+    let (rect, _) = ui.allocate_exact_size(egui::vec2(side, side), egui::Sense::hover());
+    let painter = ui.painter_at(rect);
+    let c = rect.center();
+    #[allow(clippy::cast_possible_truncation)]
+    let scale = (f64::from(side) * 0.45 / (bore / 2.0)) as f32;
+    let mm = |v: f64| {
+        #[allow(clippy::cast_possible_truncation)]
+        let v = v as f32;
+        v * scale
+    };
+    let ink = ui.visuals().text_color();
+    painter.circle_stroke(c, mm(bore / 2.0), Stroke::new(1.5, ink));
+    // A core tilted by β out of the section projects to a rectangle L cos β long, d wide.
+    let (l, d) = (core.length(), core.diameter());
+    for (beta, along_x, colour) in [
+        (beta1, true, Color32::from_rgb(0xD5, 0x5E, 0x00)),
+        (beta2, false, Color32::from_rgb(0x56, 0xB4, 0xE9)),
+    ] {
+        let half_long =
+            mm(l * beta.to_radians().cos() / 2.0 + d * beta.to_radians().sin().abs() / 2.0);
+        let half_wide = mm(d / 2.0);
+        let r = if along_x {
+            egui::Rect::from_center_size(c, egui::vec2(2.0 * half_long, 2.0 * half_wide))
+        } else {
+            egui::Rect::from_center_size(c, egui::vec2(2.0 * half_wide, 2.0 * half_long))
+        };
+        painter.rect_filled(r, 1.0, colour.gamma_multiply(0.6));
+    }
+    painter.circle_filled(c, mm(d / 2.0), Color32::from_rgb(0xF0, 0xE4, 0x42));
+}
