@@ -30,6 +30,7 @@ pub mod format;
 pub mod layout;
 pub mod panels;
 pub mod params;
+pub mod presets;
 pub mod readout;
 pub mod render;
 pub mod scene;

@@ -4,7 +4,7 @@
 
 use eframe::egui::{self, accesskit::Role};
 use egui_kittest::Harness;
-use egui_kittest::kittest::Queryable as _;
+use egui_kittest::kittest::{NodeT as _, Queryable as _};
 use fluxgate_lab::readout::Reported;
 use fluxgate_lab::{FluxgateLab, Param};
 use fluxgate_model::{LayoutKey, Method};
@@ -149,4 +149,57 @@ fn the_address_carries_the_believed_layout_and_old_links_believe_the_build() {
             .query_by_label_contains("`cal_beta1` = 80° is outside its range")
             .is_some()
     );
+}
+
+#[test]
+fn presets_set_the_sliders_and_the_belief() {
+    let mut harness = new_harness();
+    harness
+        .get_by_role_and_label(Role::Button, "Presets")
+        .click();
+    harness.run();
+    harness
+        .get_by_role_and_label(Role::Button, "Believed = drawing")
+        .click();
+    harness.run();
+    let params = harness.state().state.params;
+    let believed = params.believed.expect("the drawing is believed");
+    assert_eq!(believed.get(LayoutKey::Dbeta1), 0.0);
+    assert_eq!(params.built.get(LayoutKey::Dbeta1), 0.3);
+    assert!(
+        exact_alpha_error(&mut harness).abs() > 0.01,
+        "the build's deviations now cost"
+    );
+    // The slider shows the preset's value.
+    let label = Param::Layout(LayoutKey::Dbeta1).label();
+    let shown = harness
+        .get_by_role_and_label(Role::Slider, &label)
+        .accesskit_node()
+        .numeric_value();
+    assert_eq!(shown, Some(0.3));
+    harness
+        .get_by_role_and_label(Role::Button, "Presets")
+        .click();
+    harness.run();
+    harness
+        .get_by_role_and_label(Role::Button, "Classic orthogonal")
+        .click();
+    harness.run();
+    let readout = harness.state_mut().readout().clone();
+    let orthogonal = readout.solution(Method::Orthogonal).unwrap();
+    let e = readout
+        .error_degrees(orthogonal, Reported::Azimuth)
+        .unwrap();
+    assert!(
+        e.abs() < 1e-9,
+        "the classic sensor needs no correction: {e}"
+    );
+    for preset in fluxgate_lab::presets::PRESETS {
+        let mut p = preset.params;
+        assert!(
+            p.apply_query(&p.to_query()).is_empty(),
+            "{}: every value in range",
+            preset.name
+        );
+    }
 }

@@ -25,6 +25,14 @@ pub fn ui(app: &mut FluxgateLab, ui: &mut egui::Ui, arrangement: Arrangement) {
             ui.toggle_value(&mut panels.readouts_open, "Analysis")
                 .on_hover_text("Show or hide the analysis panel: readouts, sweep, map (])");
         }
+        ui.menu_button("Presets", |ui| {
+            for preset in crate::presets::PRESETS {
+                if ui.button(preset.name).on_hover_text(preset.about).clicked() {
+                    app.state.params = preset.params;
+                    ui.close();
+                }
+            }
+        });
         ui.separator();
         ui.toggle_value(&mut app.state.appearance.lecture, "Lecture")
             .on_hover_text("Lecture mode: larger text, thicker lines, less on screen (L)");
