@@ -8,47 +8,31 @@ use fluxgate_model::{
 
 use crate::params::Params;
 
-/// The five reported angles, named once for the readouts, the errors and the JS handle.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Reported {
-    /// α.
-    Azimuth,
-    /// θ.
-    Zenith,
-    /// φ.
-    Visir,
-    /// ν.
-    Dip,
-    /// α + φ.
-    ToolfaceMag,
+/// The five reported angles: the review engine's [`fluxgate_review::Quantity`] (one naming
+/// for the CLI, the engine and the lab), with how the lab shows them ([`Shown`]).
+pub use fluxgate_review::Quantity as Reported;
+
+/// How the lab shows a reported angle.
+pub trait Shown {
+    /// The key in `state().solutions.<method>`: `alpha`, `theta`, `phi`, `dip`,
+    /// `toolface_mag` (the engine's and the CLI's names).
+    fn key(&self) -> &'static str;
+    /// The column heading: α, θ, φ, ν, α+φ.
+    fn symbol(&self) -> &'static str;
+    /// What the column is.
+    fn plain_name(&self) -> &'static str;
+    /// Whether the angle is a direction (shown in `[0, 360)`, its error taken modulo a
+    /// full turn).
+    fn is_direction(&self) -> bool;
 }
 
-impl Reported {
-    /// All five, in column order.
-    pub const ALL: [Self; 5] = [
-        Self::Azimuth,
-        Self::Zenith,
-        Self::Visir,
-        Self::Dip,
-        Self::ToolfaceMag,
-    ];
-
-    /// The key in `state().solutions.<method>`.
-    #[must_use]
-    pub const fn key(self) -> &'static str {
-        match self {
-            Self::Azimuth => "alpha",
-            Self::Zenith => "theta",
-            Self::Visir => "phi",
-            Self::Dip => "dip",
-            Self::ToolfaceMag => "toolface_mag",
-        }
+impl Shown for Reported {
+    fn key(&self) -> &'static str {
+        self.name()
     }
 
-    /// The column heading.
-    #[must_use]
-    pub const fn symbol(self) -> &'static str {
-        match self {
+    fn symbol(&self) -> &'static str {
+        match *self {
             Self::Azimuth => "α",
             Self::Zenith => "θ",
             Self::Visir => "φ",
@@ -57,10 +41,8 @@ impl Reported {
         }
     }
 
-    /// What the column is.
-    #[must_use]
-    pub const fn plain_name(self) -> &'static str {
-        match self {
+    fn plain_name(&self) -> &'static str {
+        match *self {
             Self::Azimuth => "azimuth",
             Self::Zenith => "inclination",
             Self::Visir => "visir (toolface)",
@@ -69,21 +51,19 @@ impl Reported {
         }
     }
 
-    /// Whether the angle is a direction (shown in `[0, 360)`, its error taken modulo a
-    /// full turn).
-    #[must_use]
-    pub const fn is_direction(self) -> bool {
-        matches!(self, Self::Azimuth | Self::Visir | Self::ToolfaceMag)
+    fn is_direction(&self) -> bool {
+        matches!(*self, Self::Azimuth | Self::Visir | Self::ToolfaceMag)
     }
+}
 
-    fn of(self, a: &PartialAngles) -> Option<Angle> {
-        match self {
-            Self::Azimuth => a.azimuth,
-            Self::Zenith => a.zenith,
-            Self::Visir => a.visir,
-            Self::Dip => a.dip,
-            Self::ToolfaceMag => a.toolface_mag,
-        }
+/// The recovered value of `which` in `a`.
+fn angle_of(which: Reported, a: &PartialAngles) -> Option<Angle> {
+    match which {
+        Reported::Azimuth => a.azimuth,
+        Reported::Zenith => a.zenith,
+        Reported::Visir => a.visir,
+        Reported::Dip => a.dip,
+        Reported::ToolfaceMag => a.toolface_mag,
     }
 }
 
@@ -105,7 +85,7 @@ impl Solution {
     /// `[0, 360)`).
     #[must_use]
     pub fn degrees(&self, which: Reported) -> Option<f64> {
-        which.of(&self.angles).map(|a| {
+        angle_of(which, &self.angles).map(|a| {
             if which.is_direction() {
                 a.full_turn_degrees()
             } else {
@@ -181,7 +161,7 @@ impl Readout {
     /// Recovered minus true, degrees (directions: the smallest signed turn), when defined.
     #[must_use]
     pub fn error_degrees(&self, solution: &Solution, which: Reported) -> Option<f64> {
-        let recovered = which.of(&solution.angles)?;
+        let recovered = angle_of(which, &solution.angles)?;
         let truth = self.truth(which);
         Some(if which.is_direction() {
             recovered.difference(truth).degrees()

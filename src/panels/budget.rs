@@ -11,7 +11,7 @@ use fluxgate_review::{Quantity, QuantitySummary, Term, Tolerance};
 use crate::app::FluxgateLab;
 use crate::budget_job::{BudgetJob, BudgetSettings};
 use crate::format::{WARN, on_theme};
-use crate::panels::sweep::symbol;
+use crate::readout::Shown as _;
 
 /// The budget panel.
 pub fn ui(app: &mut FluxgateLab, ui: &mut egui::Ui) {
@@ -54,7 +54,7 @@ pub fn ui(app: &mut FluxgateLab, ui: &mut egui::Ui) {
             }
             ui.end_row();
             for line in &summary.quantities {
-                ui.label(symbol(line.quantity));
+                ui.label(line.quantity.symbol());
                 ui.monospace(line.samples.to_string());
                 let s = line.stats;
                 for v in [
@@ -194,7 +194,7 @@ fn histogram(ui: &mut egui::Ui, job: &BudgetJob, line: &QuantitySummary, width: 
     let Some(stats) = line.stats else {
         ui.label(format!(
             "{}: undefined in every trial",
-            symbol(line.quantity)
+            line.quantity.symbol()
         ));
         return;
     };
@@ -216,7 +216,7 @@ fn histogram(ui: &mut egui::Ui, job: &BudgetJob, line: &QuantitySummary, width: 
             Bar::new(centre, f64::from(n)).width(bin)
         })
         .collect();
-    let name = format!("{} error (°)", symbol(line.quantity));
+    let name = format!("{} error (°)", line.quantity.symbol());
     ui.vertical(|ui| {
         ui.label(format!(
             "{name}: p95 {}, max {}",

@@ -4,7 +4,7 @@ use eframe::egui::{self, RichText};
 
 use crate::app::FluxgateLab;
 use crate::format::{BAD, WARN, direction, error_color, error_text, fixed, number, on_theme};
-use crate::readout::{Readout, Reported, Solution};
+use crate::readout::{Readout, Reported, Shown as _, Solution};
 
 /// The readouts panel: the readings, the recovered field and angles with their errors.
 pub fn ui(app: &mut FluxgateLab, ui: &mut egui::Ui) {

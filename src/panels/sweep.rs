@@ -9,6 +9,7 @@ use fluxgate_review::Quantity;
 use crate::analysis::{SweepAxis, sweep_curves};
 use crate::app::FluxgateLab;
 use crate::format::{WARN, on_theme};
+use crate::readout::Shown as _;
 
 /// The four methods' colours (Okabe–Ito: told apart with common colour-vision deficiencies).
 pub const METHOD_COLOURS: [Color32; 4] = [
@@ -25,7 +26,7 @@ pub fn ui(app: &mut FluxgateLab, ui: &mut egui::Ui) {
         ui.label("Error of");
         for (i, q) in Quantity::ALL.into_iter().enumerate() {
             #[allow(clippy::cast_possible_truncation)] // five quantities
-            ui.selectable_value(&mut settings.quantity, i as u8, symbol(q));
+            ui.selectable_value(&mut settings.quantity, i as u8, q.symbol());
         }
         ui.label("against");
         for axis in SweepAxis::ALL {
@@ -50,7 +51,7 @@ pub fn ui(app: &mut FluxgateLab, ui: &mut egui::Ui) {
         .legend(Legend::default())
         .height(height)
         .x_axis_label(axis.label())
-        .y_axis_label(format!("{} error (°)", symbol(quantity)))
+        .y_axis_label(format!("{} error (°)", quantity.symbol()))
         .include_x(0.0)
         .include_x(if axis == SweepAxis::Theta {
             180.0
@@ -89,18 +90,6 @@ pub fn ui(app: &mut FluxgateLab, ui: &mut egui::Ui) {
         .small()
         .weak(),
     );
-}
-
-/// The column symbol of a quantity.
-#[must_use]
-pub const fn symbol(q: Quantity) -> &'static str {
-    match q {
-        Quantity::Azimuth => "α",
-        Quantity::Zenith => "θ",
-        Quantity::Visir => "φ",
-        Quantity::Dip => "ν",
-        Quantity::ToolfaceMag => "α+φ",
-    }
 }
 
 /// An error in degrees, short: three significant figures.

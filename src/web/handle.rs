@@ -7,7 +7,7 @@ use js_sys::{Array, Object, Reflect};
 
 use crate::app::FluxgateLab;
 use crate::params::{Param, ParamError};
-use crate::readout::Reported;
+use crate::readout::{Reported, Shown as _};
 
 pub(super) fn set(target: &Object, key: &str, value: &JsValue) {
     let _ = Reflect::set(target, &JsValue::from_str(key), value);
