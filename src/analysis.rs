@@ -4,7 +4,7 @@
 //! [`crate::panels`] draw what these hold.
 
 use fluxgate_model::Method;
-use fluxgate_review::{Grid, Instrument, Quantity, Span, sweep};
+use fluxgate_review::{Grid, Instrument, Quantity, Span, Stats, sweep};
 use serde::{Deserialize, Serialize};
 
 use crate::params::Params;
@@ -263,7 +263,7 @@ pub fn sweep_curves(params: &Params, axis: SweepAxis, quantity: Quantity) -> Vec
             },
             Ok(instrument) => {
                 let mut runs: Vec<Vec<[f64; 2]>> = vec![Vec::new()];
-                let (mut worst, mut sum, mut n) = (0.0_f64, 0.0, 0_u32);
+                let mut errors = Vec::new();
                 for (point, outcome) in sweep(&instrument, &grid) {
                     let x = match axis {
                         SweepAxis::Alpha => point.alpha,
@@ -275,20 +275,19 @@ pub fn sweep_curves(params: &Params, axis: SweepAxis, quantity: Quantity) -> Vec
                             if let Some(run) = runs.last_mut() {
                                 run.push([x, e]);
                             }
-                            worst = worst.max(e.abs());
-                            sum += e * e;
-                            n += 1;
+                            errors.push(e);
                         }
                         None if runs.last().is_some_and(|r| !r.is_empty()) => runs.push(Vec::new()),
                         None => {}
                     }
                 }
                 runs.retain(|r| !r.is_empty());
+                let stats = Stats::of(&errors);
                 SweepCurve {
                     method,
                     runs,
-                    worst: (n > 0).then_some(worst),
-                    rms: (n > 0).then(|| (sum / f64::from(n)).sqrt()),
+                    worst: stats.map(|s| s.max_abs),
+                    rms: stats.map(|s| s.rms),
                     unusable: None,
                 }
             }
@@ -328,6 +327,8 @@ pub struct ErrorMap {
     /// Fine cells, row-major from θ = 0.5°; signed α error. Complete when `fine_rows` = 180.
     fine: Vec<Option<f64>>,
     fine_rows: usize,
+    /// The 1° map's summary, taken once when it completes.
+    summary: Option<MapSummary>,
     /// Bumped whenever what [`ErrorMap::cells`] returns changes (to re-upload a texture).
     pub version: u64,
     /// Why the method cannot be used, if it cannot.
@@ -348,6 +349,7 @@ impl ErrorMap {
             self.key = Some((*params, method));
             self.fine.clear();
             self.fine_rows = 0;
+            self.summary = None;
             self.unusable = None;
             let [cols, rows] = MAP_SIZE.map(|n| n / COARSE_CELL);
             self.coarse = self.compute_rows(params, method, COARSE_CELL, 0..rows, cols);
@@ -365,6 +367,7 @@ impl ErrorMap {
             self.fine_rows = end;
             if self.is_complete() {
                 self.version += 1;
+                self.summary = Some(summarise(method, &self.fine));
             }
             if clock() - start >= budget_ms {
                 break;
@@ -430,20 +433,19 @@ impl ErrorMap {
 
     /// The summary of the 1° map; `None` while it is being refined.
     #[must_use]
-    pub fn summary(&self) -> Option<MapSummary> {
-        let (_, method) = self.key?;
-        if !self.is_complete() {
-            return None;
-        }
-        let defined: Vec<f64> = self.fine.iter().flatten().copied().collect();
-        #[allow(clippy::cast_precision_loss)]
-        let n = defined.len() as f64;
-        Some(MapSummary {
-            method,
-            worst_abs_alpha: defined.iter().map(|e| e.abs()).reduce(f64::max),
-            rms_alpha: (!defined.is_empty())
-                .then(|| (defined.iter().map(|e| e * e).sum::<f64>() / n).sqrt()),
-            undefined_cells: self.fine.len() - defined.len(),
-        })
+    pub const fn summary(&self) -> Option<MapSummary> {
+        self.summary
+    }
+}
+
+/// The worst |error|, rms and undefined count of `cells`, by the engine's statistics.
+fn summarise(method: Method, cells: &[Option<f64>]) -> MapSummary {
+    let defined: Vec<f64> = cells.iter().flatten().copied().collect();
+    let stats = Stats::of(&defined);
+    MapSummary {
+        method,
+        worst_abs_alpha: stats.map(|s| s.max_abs),
+        rms_alpha: stats.map(|s| s.rms),
+        undefined_cells: cells.len() - defined.len(),
     }
 }
