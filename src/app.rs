@@ -509,6 +509,14 @@ pub fn backend_name(backend: eframe::wgpu::Backend) -> &'static str {
     }
 }
 
+/// Milliseconds of background work (map refinement, budgets) a frame may take: 8 ms, or 15 %
+/// of the last frame's time when frames are slow (a software-rendered display), at most 40.
+#[must_use]
+pub fn frame_work_budget_ms(ui: &egui::Ui) -> f64 {
+    let dt = ui.input(|i| f64::from(i.unstable_dt));
+    (0.15 * dt * 1e3).clamp(8.0, 40.0)
+}
+
 /// The current time in milliseconds, from an arbitrary origin (on the web: since navigation).
 #[must_use]
 pub fn now_ms() -> f64 {

@@ -21,9 +21,8 @@ pub fn ui(app: &mut FluxgateLab, ui: &mut egui::Ui) {
         return;
     };
     if !job.is_done() {
-        let dt = ui.input(|i| f64::from(i.unstable_dt));
         let clock: &dyn Fn() -> f64 = &crate::app::now_ms;
-        job.advance((0.15 * dt * 1e3).clamp(8.0, 40.0), clock);
+        job.advance(crate::app::frame_work_budget_ms(ui), clock);
         ui.add(egui::ProgressBar::new(job.progress()).show_percentage());
         ui.ctx().request_repaint();
     }

@@ -104,9 +104,8 @@ pub fn ui(app: &mut FluxgateLab, ui: &mut egui::Ui) {
     };
     let params = app.state.params;
     let spec = app.state.budget.spec(&params);
-    let dt = ui.input(|i| f64::from(i.unstable_dt));
     app.tilt_errors
-        .update(&spec, (0.15 * dt * 1e3).clamp(8.0, 40.0));
+        .update(&spec, crate::app::frame_work_budget_ms(ui));
     if app.tilt_errors.points.len() < BETAS.len() {
         ui.ctx().request_repaint();
     }

@@ -9,6 +9,7 @@ use fluxgate_model::Method;
 
 use crate::analysis::{MAP_SIZE, MapSummary};
 use crate::app::FluxgateLab;
+use crate::app::frame_work_budget_ms;
 use crate::format::{WARN, on_theme};
 
 /// The colour scale, low to high (viridis' stops).
@@ -90,8 +91,8 @@ pub fn ui(app: &mut FluxgateLab, ui: &mut egui::Ui) {
     // Refine only when no slider is held (dragging stays at the coarse map's cost), for
     // 8 ms a frame or 15 % of the last frame's time, whichever is more: a fast display gets
     // the 1° map in a few frames without a dropped one, a slow (software-rendered) one in two.
-    let (held, dt) = ui.input(|i| (i.pointer.any_down(), f64::from(i.unstable_dt)));
-    let budget_ms = (0.15 * dt * 1e3).clamp(8.0, 40.0);
+    let held = ui.input(|i| i.pointer.any_down());
+    let budget_ms = frame_work_budget_ms(ui);
     let clock: &dyn Fn() -> f64 = &crate::app::now_ms;
     app.map.update(
         &app.state.params,

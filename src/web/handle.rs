@@ -187,9 +187,7 @@ pub(super) fn slider_rect(app: &FluxgateLab, key: &str) -> JsValue {
     let Some((_, rect)) = app.slider_rects.iter().find(|(p, _)| p.key() == key) else {
         return JsValue::NULL;
     };
-    #[allow(clippy::cast_possible_truncation)] // a display scale
-    let css_per_point = (f64::from(app.web.ctx.pixels_per_point()) / app.web.canvas_ratio) as f32;
-    rect_object(*rect * css_per_point)
+    rect_object(*rect * css_per_point(app))
 }
 
 /// `{arrangement, window, toolbar, controls, readouts, view, sliders, pixelsPerPoint,
@@ -201,8 +199,7 @@ pub(super) fn layout_object(app: &FluxgateLab) -> Object {
     // The zoom the user chose (lecture mode), without the page glue's pixel-ratio correction.
     let zoom = app.web.ctx.zoom_factor() / app.zoom_correction;
     // CSS pixels per point: egui's pixels per point over the canvas's pixels per CSS pixel.
-    #[allow(clippy::cast_possible_truncation)] // a display scale
-    let css_per_point = (f64::from(app.web.ctx.pixels_per_point()) / app.web.canvas_ratio) as f32;
+    let css_per_point = css_per_point(app);
     let css = |r: eframe::egui::Rect| rect_object(r * css_per_point);
     let o = Object::new();
     set(&o, "arrangement", &JsValue::from_str(l.arrangement.name()));
@@ -265,4 +262,11 @@ pub(super) fn rect_object(rect: eframe::egui::Rect) -> JsValue {
         set(&o, k, &JsValue::from_f64(f64::from(v)));
     }
     o.into()
+}
+
+/// CSS pixels per egui point: egui's pixels per point over the canvas's pixels per CSS pixel.
+fn css_per_point(app: &FluxgateLab) -> f32 {
+    #[allow(clippy::cast_possible_truncation)] // a display scale
+    let css = (f64::from(app.web.ctx.pixels_per_point()) / app.web.canvas_ratio) as f32;
+    css
 }
