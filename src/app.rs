@@ -246,45 +246,33 @@ impl FluxgateLab {
         let mut errors = Vec::new();
         for pair in query.split('&').filter(|p| !p.is_empty()) {
             let (key, value) = pair.split_once('=').unwrap_or((pair, ""));
+            let bad = |expected: &'static str| ParamError::BadSetting {
+                key: key.to_owned(),
+                value: value.to_owned(),
+                expected,
+            };
+            let switch = match value.trim() {
+                "1" | "true" | "on" => Some(true),
+                "0" | "false" | "off" => Some(false),
+                _ => None,
+            };
+            let appearance = &mut self.state.appearance;
             match key {
                 "theme" => match Theme::from_name(value.trim()) {
-                    Some(theme) => self.state.appearance.theme = Some(theme),
-                    None => errors.push(ParamError::BadSetting {
-                        key: "theme",
-                        value: value.to_owned(),
-                        expected: "light or dark",
-                    }),
+                    Some(theme) => appearance.theme = Some(theme),
+                    None => errors.push(bad("light or dark")),
                 },
-                "lecture" | "speak" => {
-                    let on = match value.trim() {
-                        "1" | "true" | "on" => true,
-                        "0" | "false" | "off" => false,
-                        _ => {
-                            errors.push(ParamError::BadSetting {
-                                key: if key == "lecture" { "lecture" } else { "speak" },
-                                value: value.to_owned(),
-                                expected: "1 or 0",
-                            });
-                            continue;
-                        }
-                    };
-                    let appearance = &mut self.state.appearance;
-                    *(if key == "lecture" {
-                        &mut appearance.lecture
-                    } else {
-                        &mut appearance.speak
-                    }) = on;
-                }
+                "lecture" => match switch {
+                    Some(on) => appearance.lecture = on,
+                    None => errors.push(bad("1 or 0")),
+                },
+                "speak" => match switch {
+                    Some(on) => appearance.speak = on,
+                    None => errors.push(bad("1 or 0")),
+                },
                 _ => match self.state.analysis.apply(key, value) {
                     Some(Ok(())) => {}
-                    Some(Err(expected)) => errors.push(ParamError::BadSetting {
-                        key: ANALYSIS_KEYS
-                            .into_iter()
-                            .find(|k| *k == key)
-                            .unwrap_or("analysis"),
-                        value: value.to_owned(),
-                        expected,
-                    }),
+                    Some(Err(expected)) => errors.push(bad(expected)),
                     None => angles.push(pair),
                 },
             }
@@ -464,15 +452,6 @@ impl FluxgateLab {
         }
     }
 }
-
-/// The analysis panel's address keys.
-const ANALYSIS_KEYS: [&str; 5] = [
-    "analysis",
-    "map_method",
-    "map_log",
-    "sweep_axis",
-    "sweep_quantity",
-];
 
 /// Height of a control, points: egui's default, and for fingers (a phone's layout, or once a
 /// touch has been seen) — about 7 mm, the size touch guidelines ask for.

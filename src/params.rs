@@ -413,8 +413,8 @@ pub enum ParamError {
     },
     /// A setting of the lab (not an angle) with a value it does not take.
     BadSetting {
-        /// The key (`theme`, `lecture`).
-        key: &'static str,
+        /// The key (`theme`, `lecture`, `analysis`, …).
+        key: String,
         /// What was given.
         value: String,
         /// What it takes.
