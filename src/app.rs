@@ -237,67 +237,18 @@ impl FluxgateLab {
         self.frame_times_ms.clear();
     }
 
-    /// Applies an address (`#alpha=..&…&theme=light&lecture=1`), recording any problems
-    /// as a notice. The angles go to [`Params::apply_query`]; `theme`, `lecture` and `speak`
-    /// set the appearance.
+    /// Applies an address (`#alpha=..&…&theme=light&lecture=1`, see [`crate::address`]),
+    /// recording any problems as a notice.
     pub fn apply_query(&mut self, query: &str) {
-        let query = query.strip_prefix('#').unwrap_or(query);
-        let mut angles = Vec::new();
-        let mut errors = Vec::new();
-        for pair in query.split('&').filter(|p| !p.is_empty()) {
-            let (key, value) = pair.split_once('=').unwrap_or((pair, ""));
-            let bad = |expected: &'static str| ParamError::BadSetting {
-                key: key.to_owned(),
-                value: value.to_owned(),
-                expected,
-            };
-            let switch = match value.trim() {
-                "1" | "true" | "on" => Some(true),
-                "0" | "false" | "off" => Some(false),
-                _ => None,
-            };
-            let appearance = &mut self.state.appearance;
-            match key {
-                "theme" => match Theme::from_name(value.trim()) {
-                    Some(theme) => appearance.theme = Some(theme),
-                    None => errors.push(bad("light or dark")),
-                },
-                "lecture" => match switch {
-                    Some(on) => appearance.lecture = on,
-                    None => errors.push(bad("1 or 0")),
-                },
-                "speak" => match switch {
-                    Some(on) => appearance.speak = on,
-                    None => errors.push(bad("1 or 0")),
-                },
-                _ => match self.state.analysis.apply(key, value) {
-                    Some(Ok(())) => {}
-                    Some(Err(expected)) => errors.push(bad(expected)),
-                    None => angles.push(pair),
-                },
-            }
-        }
-        errors.extend(self.state.params.apply_query(&angles.join("&")));
+        let errors = crate::address::apply(&mut self.state, query);
         self.set_notice("address", errors);
     }
 
-    /// The address's keys for the appearance, `&theme=…&lecture=1`, where they differ from
-    /// the defaults.
+    /// The address's settings keys (`&theme=…&lecture=1&analysis=map…`), where they differ
+    /// from the defaults.
     #[must_use]
-    pub fn appearance_query(&self) -> String {
-        let mut query = String::new();
-        if let Some(theme) = self.state.appearance.theme {
-            query.push_str("&theme=");
-            query.push_str(theme.name());
-        }
-        if self.state.appearance.lecture {
-            query.push_str("&lecture=1");
-        }
-        if self.state.appearance.speak {
-            query.push_str("&speak=1");
-        }
-        query.push_str(&self.state.analysis.to_query());
-        query
+    pub fn settings_query(&self) -> String {
+        crate::address::settings_query(&self.state)
     }
 
     /// The keyboard shortcuts (none while a text field has the keyboard).

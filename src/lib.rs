@@ -5,7 +5,8 @@
 //! angle and live readouts — every number from [`fluxgate_model`].
 //!
 //! ## Layers
-//! - [`params`]: the input angles (plain, serde) and their address encoding.
+//! - [`params`]: the input angles (plain, serde) and their address encoding; [`address`]:
+//!   the whole state's address (angles and settings), for links, reloads and scripts.
 //! - [`readout`]: every number shown, computed by the model from the parameters.
 //! - [`scene`]: *what* the 3D view shows (solids, lines, labels in R0), from the model.
 //! - [`render`]: *how* it is drawn (wgpu pipelines in egui_wgpu's callback resources).
@@ -21,6 +22,7 @@
 //! World space of the 3D view is R0 (x0 north, y0 east, z0 down); angles are degrees in the
 //! UI and the address, radians inside the model.
 
+pub mod address;
 pub mod analysis;
 pub mod app;
 pub mod appearance;

@@ -392,6 +392,12 @@ impl Default for Params {
     }
 }
 
+/// Every key of the address that is not an angle (see [`crate::address`]), for the message
+/// about an unknown key.
+pub const SETTING_KEYS: &str = "theme, lecture, speak, analysis, map_method, map_log, \
+     sweep_axis, sweep_quantity, tol_<term>, budget_method, budget_samples, budget_seed, \
+     budget_theta, budget_dip, core_length, core_diameter";
+
 /// A problem with one `key=value` pair of an address or a `set()` call.
 #[derive(Clone, Debug, PartialEq)]
 pub enum ParamError {
@@ -427,7 +433,7 @@ impl fmt::Display for ParamError {
         match self {
             Self::UnknownKey(key) => write!(
                 f,
-                "unknown key `{key}` (expected one of {}, cal_…, theme, lecture, speak, analysis, map_method, map_log, sweep_axis, sweep_quantity)",
+                "unknown key `{key}` (expected one of {}, cal_…, {SETTING_KEYS})",
                 Param::ALL.map(Param::key).join(", ")
             ),
             Self::BadSetting {

@@ -132,7 +132,7 @@ fn the_address_opens_a_panel_and_names_bad_values() {
     assert_eq!(settings.map_method(), Method::Exact);
     assert!(settings.map_log);
     assert_eq!(settings.quantity(), fluxgate_review::Quantity::Dip);
-    let query = harness.state().appearance_query();
+    let query = harness.state().settings_query();
     for pair in [
         "analysis=map",
         "map_method=exact",

@@ -284,7 +284,7 @@ fn speak_turns_on_the_screen_reader_output() {
     harness.state_mut().apply_query("#speak=1");
     harness.run();
     assert!(harness.ctx.options(|o| o.screen_reader));
-    assert!(harness.state().appearance_query().contains("speak=1"));
+    assert!(harness.state().settings_query().contains("speak=1"));
     harness.get_by_role_and_label(Role::Button, "Speak").click();
     harness.run();
     assert!(!harness.ctx.options(|o| o.screen_reader));

@@ -116,10 +116,11 @@ fn inputs(app: &mut FluxgateLab, ui: &mut egui::Ui) {
         .num_columns(4)
         .show(ui, |ui| {
             for (i, term) in Term::ALL.into_iter().enumerate() {
-                let (speed, max, suffix) = match term {
-                    Term::Layout(_) => (0.01, 10.0, "°"),
-                    _ => (1e-5, 0.1, ""),
+                let (speed, suffix) = match term {
+                    Term::Layout(_) => (0.01, "°"),
+                    _ => (1e-5, ""),
                 };
+                let max = crate::address::max_sigma(term);
                 let label = ui.label(term.name()).on_hover_text(term.unit());
                 ui.add(
                     egui::DragValue::new(&mut settings.sigma[i])
@@ -142,7 +143,7 @@ fn inputs(app: &mut FluxgateLab, ui: &mut egui::Ui) {
     });
     ui.horizontal_wrapped(|ui| {
         let samples = egui::DragValue::new(&mut settings.samples)
-            .range(100..=1_000_000)
+            .range(crate::address::SAMPLES)
             .speed(1000);
         labelled(ui, "samples", samples);
         labelled(ui, "seed", egui::DragValue::new(&mut settings.seed));

@@ -83,14 +83,14 @@ pub fn ui(app: &mut FluxgateLab, ui: &mut egui::Ui) {
         let label = ui.label("core length L");
         ui.add(
             egui::DragValue::new(&mut settings.length)
-                .range(1.0..=200.0)
+                .range(crate::address::CORE_LENGTH)
                 .suffix(" mm"),
         )
         .labelled_by(label.id);
         let label = ui.label("diameter d");
         ui.add(
             egui::DragValue::new(&mut settings.diameter)
-                .range(0.1..=50.0)
+                .range(crate::address::CORE_DIAMETER)
                 .suffix(" mm"),
         )
         .labelled_by(label.id);

@@ -132,7 +132,19 @@ pub(super) fn set_params(app: &mut FluxgateLab, values: &JsValue) -> Array {
         let key = pair.get(0).as_string().unwrap_or_default();
         let value = pair.get(1);
         let Some(param) = Param::from_key(&key) else {
-            errors.push(ParamError::UnknownKey(key));
+            // A setting (`analysis`, `tol_beta1`, `budget_theta`, …): as in the address.
+            let text = value
+                .as_string()
+                .or_else(|| value.as_f64().map(|x| x.to_string()))
+                .or_else(|| {
+                    value
+                        .as_bool()
+                        .map(|b| if b { "1" } else { "0" }.to_owned())
+                })
+                .unwrap_or_else(|| format!("{value:?}"));
+            if let Err(e) = crate::address::apply_pair(&mut app.state, &key, &text) {
+                errors.push(e);
+            }
             continue;
         };
         let number = value

@@ -172,9 +172,10 @@ pub(crate) fn after_frame(app: &mut FluxgateLab) {
     write_hash(app);
 }
 
-/// What the address holds: the angles and the appearance.
+/// What the address holds: the angles and the settings.
 pub(super) fn synced_state(app: &FluxgateLab) -> Synced {
-    (app.state.params, app.state.appearance, app.state.analysis)
+    let s = &app.state;
+    (s.params, s.appearance, s.analysis, s.budget, s.housing)
 }
 
 /// What the address holds.
@@ -182,13 +183,15 @@ type Synced = (
     Params,
     crate::appearance::Appearance,
     crate::analysis::AnalysisSettings,
+    crate::budget_job::BudgetSettings,
+    crate::panels::housing::HousingSettings,
 );
 
 /// Writes the parameters into the address now.
 pub(super) fn write_hash(app: &mut FluxgateLab) {
     app.web.hash_written_ms = now_ms();
     app.web.synced = Some(synced_state(app));
-    let url = format!("#{}{}", app.state.params.to_query(), app.appearance_query());
+    let url = format!("#{}", crate::address::to_query(&app.state));
     if let Some(history) = web_sys::window().and_then(|w| w.history().ok()) {
         let _ = history.replace_state_with_url(&JsValue::NULL, "", Some(&url));
     }
