@@ -33,16 +33,30 @@ pub struct UiState {
     pub housing: crate::panels::housing::HousingSettings,
 }
 
-/// A problem to show at the top of the side panel.
+/// What a notice reports.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum NoticeKind {
+    /// Some values were bad; every other one was applied (an address, a `set()` call).
+    Partial,
+    /// Nothing was changed (a file that does not parse).
+    Refused,
+    /// Done as asked (a file opened or saved).
+    Done,
+}
+
+/// A message to show at the top of the angles panel until it is dismissed or replaced.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Notice {
-    /// Where it came from (`address`, `set()`).
-    pub source: &'static str,
-    /// The problems, one per bad key.
-    pub errors: Vec<ParamError>,
+    /// Where it came from (`address`, `set() call`, ``file `x.json` ``).
+    pub source: String,
+    /// What it reports.
+    pub kind: NoticeKind,
+    /// One line per problem (or the one line of news).
+    pub lines: Vec<String>,
 }
 
 /// The app.
+#[allow(clippy::struct_excessive_bools)] // independent flags, not a state machine
 pub struct FluxgateLab {
     /// The plain UI state.
     pub state: UiState,
@@ -82,6 +96,11 @@ pub struct FluxgateLab {
     readout_of: Params,
     pub(crate) has_renderer: bool,
     frame_times_ms: FrameTimes,
+    /// Files dropped or picked, waiting to be opened at the next frame.
+    pub inbox: crate::files::Inbox,
+    /// Whether the state is stored for the next visit ([`crate::persist`]): on for the app a
+    /// person runs, off for tests.
+    pub remember: bool,
     /// `now_ms()` when the app was created (GPU set up, before the first frame).
     pub created_ms: f64,
     /// How long creating the 3D view's pipelines took, milliseconds.
@@ -210,6 +229,8 @@ impl FluxgateLab {
             backend: backend.to_owned(),
             has_renderer,
             frame_times_ms: FrameTimes::default(),
+            inbox: crate::files::Inbox::default(),
+            remember: false,
             created_ms: now_ms(),
             renderer_setup_ms: now_ms() - setup_start,
             #[cfg(target_arch = "wasm32")]
@@ -241,7 +262,14 @@ impl FluxgateLab {
     /// recording any problems as a notice.
     pub fn apply_query(&mut self, query: &str) {
         let errors = crate::address::apply(&mut self.state, query);
-        self.set_notice("address", errors);
+        self.set_notice("address", &errors);
+    }
+
+    /// Brings back the state stored at the last visit ([`crate::persist`]), recording any
+    /// problems (a stored value a newer lab no longer takes) as a notice.
+    pub fn restore(&mut self, stored: &str) {
+        let errors = crate::address::apply(&mut self.state, stored);
+        self.set_notice("saved state", &errors);
     }
 
     /// The address's settings keys (`&theme=…&lecture=1&analysis=map…`), where they differ
@@ -395,11 +423,33 @@ impl FluxgateLab {
         times
     }
 
+    /// Puts everything back as on a first visit: the angles, both layouts, every setting, the
+    /// camera; forgets the stored state and the analyses' results.
+    pub fn reset_everything(&mut self) {
+        self.state = UiState::default();
+        self.notices.clear();
+        self.budget = None;
+        self.budget_problem = None;
+        if self.remember {
+            crate::persist::clear();
+        }
+    }
+
     /// Replaces the notice from `source` by `errors` (none: removes it).
-    pub fn set_notice(&mut self, source: &'static str, errors: Vec<ParamError>) {
+    pub fn set_notice(&mut self, source: &str, errors: &[ParamError]) {
+        let lines = errors.iter().map(ToString::to_string).collect();
+        self.notify(source.to_owned(), NoticeKind::Partial, lines);
+    }
+
+    /// Replaces the notice from `source` by `lines` of `kind` (no lines: removes it).
+    pub fn notify(&mut self, source: String, kind: NoticeKind, lines: Vec<String>) {
         self.notices.retain(|n| n.source != source);
-        if !errors.is_empty() {
-            self.notices.push(Notice { source, errors });
+        if !lines.is_empty() {
+            self.notices.push(Notice {
+                source,
+                kind,
+                lines,
+            });
         }
     }
 }
@@ -482,8 +532,14 @@ impl eframe::App for FluxgateLab {
         let tool_axis = crate::scene::tool_axis_in_world(&tool_axis);
         self.shortcuts(&ctx, arrangement, tool_axis);
         let t0 = now_ms();
+        crate::files::collect_dropped(&ctx, &self.inbox);
+        let incoming = self.inbox.take();
+        if !incoming.is_empty() {
+            crate::files::open_incoming(self, incoming);
+        }
         let [controls_ms, readouts_ms, view_ms] = self.panels(ui, arrangement);
         panels::help::ui(self, &ctx);
+        panels::drop_hint(&ctx);
         let t3 = now_ms();
 
         #[cfg(target_arch = "wasm32")]
@@ -500,6 +556,12 @@ impl eframe::App for FluxgateLab {
             changed: self.state.params != params_before,
             eframe_previous_ms: frame.info().cpu_usage.map(|s| f64::from(s) * 1e3),
         });
+    }
+
+    fn on_exit(&mut self) {
+        if self.remember {
+            crate::persist::save(&crate::address::to_query(&self.state));
+        }
     }
 
     #[cfg(target_arch = "wasm32")]

@@ -13,7 +13,14 @@ fn main() -> eframe::Result {
     eframe::run_native(
         "Fluxgate Lab",
         options,
-        Box::new(|cc| Ok(Box::new(fluxgate_lab::FluxgateLab::new(cc)))),
+        Box::new(|cc| {
+            let mut app = fluxgate_lab::FluxgateLab::new(cc);
+            app.remember = true;
+            if let Some(stored) = fluxgate_lab::persist::load() {
+                app.restore(&stored);
+            }
+            Ok(Box::new(app))
+        }),
     )
 }
 

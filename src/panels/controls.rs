@@ -4,8 +4,57 @@
 use eframe::egui::{self, Color32, RichText};
 use fluxgate_model::printed;
 
-use crate::app::FluxgateLab;
+use crate::app::{FluxgateLab, NoticeKind};
 use crate::params::{Group, LayoutDegrees, Param};
+
+/// The notices, each with a button that dismisses it.
+fn notices(app: &mut FluxgateLab, ui: &mut egui::Ui) {
+    let mut dismissed = None;
+    for (i, notice) in app.notices.iter().enumerate() {
+        let (fill, heading, footer) = match notice.kind {
+            NoticeKind::Partial => (
+                Color32::from_rgb(90, 30, 30),
+                format!("Problems in the {}:", notice.source),
+                Some("Every other value was applied."),
+            ),
+            NoticeKind::Refused => (
+                Color32::from_rgb(90, 30, 30),
+                format!("Could not use the {}:", notice.source),
+                Some("Nothing was changed."),
+            ),
+            NoticeKind::Done => (
+                Color32::from_rgb(25, 70, 45),
+                format!("The {}:", notice.source),
+                None,
+            ),
+        };
+        egui::Frame::new()
+            .fill(fill)
+            .inner_margin(6.0)
+            .corner_radius(4.0)
+            .show(ui, |ui| {
+                ui.horizontal(|ui| {
+                    ui.label(RichText::new(heading).strong().color(Color32::WHITE));
+                    if ui
+                        .small_button(RichText::new("×").color(Color32::WHITE))
+                        .on_hover_text("Dismiss")
+                        .clicked()
+                    {
+                        dismissed = Some(i);
+                    }
+                });
+                for line in &notice.lines {
+                    ui.label(RichText::new(format!("• {line}")).color(Color32::WHITE));
+                }
+                if let Some(footer) = footer {
+                    ui.label(RichText::new(footer).color(Color32::LIGHT_GRAY));
+                }
+            });
+    }
+    if let Some(i) = dismissed {
+        app.notices.remove(i);
+    }
+}
 
 /// The angles panel: a slider for every input angle, grouped, with the notices on top.
 pub fn ui(app: &mut FluxgateLab, ui: &mut egui::Ui) {
@@ -14,25 +63,7 @@ pub fn ui(app: &mut FluxgateLab, ui: &mut egui::Ui) {
         "A three-component fluxgate azimuth sensor with tilted fluxgates \
          (Milovzorov & Yasoveev, 2018). Move an angle; every number is recomputed.",
     );
-    for notice in &app.notices {
-        egui::Frame::new()
-            .fill(Color32::from_rgb(90, 30, 30))
-            .inner_margin(6.0)
-            .corner_radius(4.0)
-            .show(ui, |ui| {
-                ui.label(
-                    RichText::new(format!("Problems in the {}:", notice.source))
-                        .strong()
-                        .color(Color32::WHITE),
-                );
-                for e in &notice.errors {
-                    ui.label(RichText::new(format!("• {e}")).color(Color32::WHITE));
-                }
-                ui.label(
-                    RichText::new("Every other value was applied.").color(Color32::LIGHT_GRAY),
-                );
-            });
-    }
+    notices(app, ui);
     app.slider_rects.clear();
     for group in Group::ALL {
         ui.add_space(6.0);

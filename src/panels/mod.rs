@@ -3,6 +3,7 @@
 
 pub mod budget;
 pub mod controls;
+pub mod file_menu;
 pub mod help;
 pub mod housing;
 pub mod map;
@@ -31,4 +32,25 @@ pub fn analysis(app: &mut FluxgateLab, ui: &mut egui::Ui) {
         Analysis::Budget => budget::ui(app, ui),
         Analysis::Housing => housing::ui(app, ui),
     }
+}
+
+/// While files are dragged over the window: what dropping them does.
+pub fn drop_hint(ctx: &egui::Context) {
+    if ctx.input(|i| i.raw.hovered_files.is_empty()) {
+        return;
+    }
+    let screen = ctx.content_rect();
+    let painter = ctx.layer_painter(egui::LayerId::new(
+        egui::Order::Foreground,
+        egui::Id::unique("drop hint"),
+    ));
+    painter.rect_filled(screen, 0.0, egui::Color32::from_black_alpha(180));
+    painter.text(
+        screen.center(),
+        egui::Align2::CENTER_CENTER,
+        "Drop a layout file (JSON, as `fluxgate` reads):\nit becomes the layout as built —\n\
+         or, if its name says \"believed\", the layout as believed.",
+        egui::FontId::proportional(20.0),
+        egui::Color32::WHITE,
+    );
 }

@@ -25,6 +25,7 @@ pub fn ui(app: &mut FluxgateLab, ui: &mut egui::Ui, arrangement: Arrangement) {
             ui.toggle_value(&mut panels.readouts_open, "Analysis")
                 .on_hover_text("Show or hide the analysis panel: readouts, sweep, map (])");
         }
+        crate::panels::file_menu::ui(app, ui);
         ui.menu_button("Presets", |ui| {
             for preset in crate::presets::PRESETS {
                 if ui.button(preset.name).on_hover_text(preset.about).clicked() {

@@ -114,7 +114,7 @@ pub(super) fn state_object(app: &mut FluxgateLab) -> Object {
 
     let notices = Array::new();
     for n in &app.notices {
-        for e in &n.errors {
+        for e in &n.lines {
             notices.push(&JsValue::from_str(&format!("{}: {e}", n.source)));
         }
     }
@@ -165,7 +165,7 @@ pub(super) fn set_params(app: &mut FluxgateLab, values: &JsValue) -> Array {
         .iter()
         .map(|e| JsValue::from_str(&e.to_string()))
         .collect::<Array>();
-    app.set_notice("set() call", errors);
+    app.set_notice("set() call", &errors);
     // A script's change is a deliberate one: the address follows at once.
     if app.web.synced.is_some() && app.web.synced != Some(super::synced_state(app)) {
         super::write_hash(app);

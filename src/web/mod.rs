@@ -8,6 +8,7 @@ use js_sys::{Object, Reflect};
 use crate::app::FluxgateLab;
 
 mod budget;
+pub(crate) mod files;
 mod handle;
 
 use crate::params::Params;
@@ -99,8 +100,17 @@ pub(crate) fn before_frame(app: &mut FluxgateLab) {
             bridge.first_ui_ms = Some(now_ms());
             show_status(None);
             let hash = location_hash();
-            app.apply_query(&hash);
-            app.web.synced = Some(synced_state(app));
+            // The address wins when it holds anything; else the last visit's state.
+            match crate::persist::load() {
+                Some(stored) if hash.trim_start_matches('#').is_empty() => {
+                    app.restore(&stored);
+                    write_hash(app);
+                }
+                _ => {
+                    app.apply_query(&hash);
+                    app.web.synced = Some(synced_state(app));
+                }
+            }
             // Make sure a second frame follows, to time the first.
             app.web.ctx.request_repaint();
             return;
@@ -191,7 +201,11 @@ type Synced = (
 pub(super) fn write_hash(app: &mut FluxgateLab) {
     app.web.hash_written_ms = now_ms();
     app.web.synced = Some(synced_state(app));
-    let url = format!("#{}", crate::address::to_query(&app.state));
+    let query = crate::address::to_query(&app.state);
+    if app.remember {
+        crate::persist::save(&query);
+    }
+    let url = format!("#{query}");
     if let Some(history) = web_sys::window().and_then(|w| w.history().ok()) {
         let _ = history.replace_state_with_url(&JsValue::NULL, "", Some(&url));
     }
@@ -217,7 +231,11 @@ pub fn start() {
             .start(
                 canvas,
                 web_options().await,
-                Box::new(|cc| Ok(Box::new(FluxgateLab::new(cc)))),
+                Box::new(|cc| {
+                    let mut app = FluxgateLab::new(cc);
+                    app.remember = true;
+                    Ok(Box::new(app))
+                }),
             )
             .await;
         match result {

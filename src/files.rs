@@ -1,0 +1,214 @@
+//! Layout files in and out of the lab: the CLI's JSON layout file
+//! ([`fluxgate_review::layout_file`]), opened from a file picker or dropped onto the window,
+//! saved as a download (natively: into the working directory). A file that does not parse,
+//! or holds an angle outside its slider's range, changes nothing and says why.
+//!
+//! Which layout a file becomes: the one the menu item names; for a dropped file, the layout
+//! as believed when its name says `believed` (as the lab's own `layout-believed.json`), else
+//! the layout as built. So dropping the two files the lab saved restores both.
+
+use std::cell::RefCell;
+use std::rc::Rc;
+
+use eframe::egui;
+use fluxgate_model::LayoutKey;
+use fluxgate_review::layout_file;
+
+use crate::app::{FluxgateLab, NoticeKind};
+use crate::params::{LayoutDegrees, Param};
+
+/// Which of the two layouts a file describes.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum LayoutTarget {
+    /// The sensor as built: what the readings come from (`fluxgate sweep --built`).
+    Built,
+    /// The layout the instrument's algorithm uses (`fluxgate … --layout`).
+    Believed,
+}
+
+impl LayoutTarget {
+    /// The name the lab saves it under.
+    #[must_use]
+    pub const fn file_name(self) -> &'static str {
+        match self {
+            Self::Built => "layout-built.json",
+            Self::Believed => "layout-believed.json",
+        }
+    }
+
+    /// How a message names it.
+    #[must_use]
+    pub const fn description(self) -> &'static str {
+        match self {
+            Self::Built => "the layout as built",
+            Self::Believed => "the layout as believed",
+        }
+    }
+
+    /// The layout a dropped file of this name becomes.
+    #[must_use]
+    pub fn for_dropped(name: &str) -> Self {
+        if name.to_ascii_lowercase().contains("believed") {
+            Self::Believed
+        } else {
+            Self::Built
+        }
+    }
+}
+
+/// A file that arrived (dropped, or picked), with its contents or why they could not be read.
+#[derive(Clone, Debug)]
+pub struct IncomingFile {
+    /// Its name, as the browser or the system gives it.
+    pub name: String,
+    /// Its bytes.
+    pub bytes: Result<Vec<u8>, String>,
+    /// The layout it is for; `None`: decide by its name ([`LayoutTarget::for_dropped`]).
+    pub target: Option<LayoutTarget>,
+}
+
+/// Files waiting to be opened at the next frame. Browsers read files asynchronously, so the
+/// reader puts them here and asks for a repaint.
+#[derive(Clone, Debug, Default)]
+pub struct Inbox(Rc<RefCell<Vec<IncomingFile>>>);
+
+impl Inbox {
+    /// Adds a file.
+    pub fn push(&self, file: IncomingFile) {
+        self.0.borrow_mut().push(file);
+    }
+
+    /// Takes every waiting file.
+    #[must_use]
+    pub fn take(&self) -> Vec<IncomingFile> {
+        std::mem::take(&mut *self.0.borrow_mut())
+    }
+}
+
+/// The layout file's text for `target` of the current parameters: the sliders' degrees
+/// exactly, so that opening it again gives the same sliders.
+#[must_use]
+pub fn layout_text(app: &FluxgateLab, target: LayoutTarget) -> String {
+    let params = &app.state.params;
+    let degrees = match target {
+        LayoutTarget::Built => params.built,
+        LayoutTarget::Believed => params.believed.unwrap_or(params.built),
+    };
+    layout_file::degrees_to_json(&degrees.0) + "\n"
+}
+
+/// Reads `text` as a layout file for `target` and, if every angle is good, applies it.
+///
+/// # Errors
+/// Why not: the layout file's own message ([`layout_file::parse_degrees`]), or an angle outside its
+/// slider's range; nothing is changed then.
+pub fn apply_layout_text(
+    app: &mut FluxgateLab,
+    text: &str,
+    target: LayoutTarget,
+) -> Result<(), String> {
+    let degrees = LayoutDegrees(layout_file::parse_degrees(text)?);
+    let mut params = app.state.params;
+    for key in LayoutKey::ALL {
+        let param = match target {
+            LayoutTarget::Built => Param::Layout(key),
+            LayoutTarget::Believed => Param::Believed(key),
+        };
+        params
+            .set(param, degrees.get(key))
+            .map_err(|e| e.to_string())?;
+    }
+    app.state.params = params;
+    Ok(())
+}
+
+/// Opens the files that arrived: each becomes its layout, or a notice says why not.
+pub fn open_incoming(app: &mut FluxgateLab, files: Vec<IncomingFile>) {
+    for file in files {
+        let target = file
+            .target
+            .unwrap_or_else(|| LayoutTarget::for_dropped(&file.name));
+        let result = file.bytes.and_then(|bytes| {
+            String::from_utf8(bytes).map_err(|_| "not a text file (not UTF-8)".to_owned())
+        });
+        let result = result.and_then(|text| apply_layout_text(app, &text, target));
+        let source = format!("file `{}`", file.name);
+        forget_file_notices(app);
+        match result {
+            Ok(()) => app.notify(
+                source,
+                NoticeKind::Done,
+                vec![format!("opened as {}", target.description())],
+            ),
+            Err(why) => app.notify(source, NoticeKind::Refused, vec![why]),
+        }
+    }
+}
+
+/// Moves the files dropped onto the window this frame into `inbox` (natively at once; in the
+/// browser when it has read them).
+pub fn collect_dropped(ctx: &egui::Context, inbox: &Inbox) {
+    let dropped = ctx.input(|i| i.raw.dropped_files.clone());
+    for file in dropped {
+        let name = file.path().file_name().map_or_else(
+            || "dropped file".to_owned(),
+            |n| n.to_string_lossy().into_owned(),
+        );
+        #[cfg(not(target_arch = "wasm32"))]
+        inbox.push(IncomingFile {
+            name,
+            bytes: file.bytes(),
+            target: None,
+        });
+        #[cfg(target_arch = "wasm32")]
+        {
+            let (inbox, ctx) = (inbox.clone(), ctx.clone());
+            wasm_bindgen_futures::spawn_local(async move {
+                let bytes = file.bytes_async().await;
+                inbox.push(IncomingFile {
+                    name,
+                    bytes,
+                    target: None,
+                });
+                ctx.request_repaint();
+            });
+        }
+    }
+}
+
+/// Hands `bytes` to the user as a file called `name`: a download in the browser, a file in
+/// the working directory natively. Returns where it went.
+///
+/// # Errors
+/// Why it could not be saved.
+pub fn save(name: &str, mime: &str, bytes: &[u8]) -> Result<String, String> {
+    #[cfg(target_arch = "wasm32")]
+    {
+        crate::web::files::download(name, mime, bytes)?;
+        Ok(format!("downloaded as {name}"))
+    }
+    #[cfg(not(target_arch = "wasm32"))]
+    {
+        let _ = mime;
+        let path = std::env::current_dir()
+            .map_err(|e| format!("no working directory: {e}"))?
+            .join(name);
+        std::fs::write(&path, bytes).map_err(|e| format!("{}: {e}", path.display()))?;
+        Ok(format!("saved to {}", path.display()))
+    }
+}
+
+/// Saves, and says how it went in a notice.
+pub fn save_and_tell(app: &mut FluxgateLab, name: &str, mime: &str, bytes: &[u8]) {
+    let source = format!("file `{name}`");
+    forget_file_notices(app);
+    match save(name, mime, bytes) {
+        Ok(place) => app.notify(source, NoticeKind::Done, vec![place]),
+        Err(why) => app.notify(source, NoticeKind::Refused, vec![why]),
+    }
+}
+
+/// Only the latest file's news is worth showing.
+fn forget_file_notices(app: &mut FluxgateLab) {
+    app.notices.retain(|n| !n.source.starts_with("file `"));
+}

@@ -1,0 +1,95 @@
+//! Files in the browser: downloads (a `Blob` behind a temporary link) and the file picker
+//! (a hidden `<input type=file>`), whose file is read asynchronously into the app's
+//! [`Inbox`].
+
+use eframe::wasm_bindgen::{JsCast as _, JsValue, closure::Closure};
+use eframe::web_sys;
+
+use crate::files::{Inbox, IncomingFile, LayoutTarget};
+
+fn js_message(e: &JsValue) -> String {
+    e.as_string()
+        .or_else(|| {
+            e.dyn_ref::<js_sys::Error>()
+                .map(|e| String::from(e.message()))
+        })
+        .unwrap_or_else(|| format!("{e:?}"))
+}
+
+/// Downloads `bytes` as a file called `name` of type `mime`.
+///
+/// # Errors
+/// The browser's message when it refuses.
+pub fn download(name: &str, mime: &str, bytes: &[u8]) -> Result<(), String> {
+    let document = web_sys::window()
+        .and_then(|w| w.document())
+        .ok_or("no document")?;
+    let parts = js_sys::Array::of1(&js_sys::Uint8Array::from(bytes));
+    let options = web_sys::BlobPropertyBag::new();
+    options.set_type(mime);
+    let blob = web_sys::Blob::new_with_u8_array_sequence_and_options(&parts, &options)
+        .map_err(|e| js_message(&e))?;
+    let url = web_sys::Url::create_object_url_with_blob(&blob).map_err(|e| js_message(&e))?;
+    let link: web_sys::HtmlAnchorElement = document
+        .create_element("a")
+        .map_err(|e| js_message(&e))?
+        .dyn_into()
+        .map_err(|_| "not a link")?;
+    link.set_href(&url);
+    link.set_download(name);
+    link.click();
+    // The download has started from the URL; the object can go once the click is handled.
+    let revoke = Closure::once_into_js(move || {
+        let _ = web_sys::Url::revoke_object_url(&url);
+    });
+    if let Some(window) = web_sys::window() {
+        let _ = window
+            .set_timeout_with_callback_and_timeout_and_arguments_0(revoke.unchecked_ref(), 10_000);
+    }
+    Ok(())
+}
+
+/// Opens the browser's file picker for a layout file; the chosen file arrives in `inbox` for
+/// `target`, and `ctx` is asked to repaint.
+///
+/// # Errors
+/// The browser's message when the picker cannot be made.
+pub fn pick(
+    inbox: &Inbox,
+    target: LayoutTarget,
+    ctx: &eframe::egui::Context,
+) -> Result<(), String> {
+    let document = web_sys::window()
+        .and_then(|w| w.document())
+        .ok_or("no document")?;
+    let input: web_sys::HtmlInputElement = document
+        .create_element("input")
+        .map_err(|e| js_message(&e))?
+        .dyn_into()
+        .map_err(|_| "not an input")?;
+    input.set_type("file");
+    input.set_accept(".json,application/json");
+    let (inbox, ctx, picked) = (inbox.clone(), ctx.clone(), input.clone());
+    let on_change = Closure::once_into_js(move || {
+        let Some(file) = picked.files().and_then(|f| f.get(0)) else {
+            return;
+        };
+        wasm_bindgen_futures::spawn_local(async move {
+            let bytes = wasm_bindgen_futures::JsFuture::from(file.array_buffer())
+                .await
+                .map(|buffer| js_sys::Uint8Array::new(&buffer).to_vec())
+                .map_err(|e| js_message(&e));
+            inbox.push(IncomingFile {
+                name: file.name(),
+                bytes,
+                target: Some(target),
+            });
+            ctx.request_repaint();
+        });
+    });
+    input
+        .add_event_listener_with_callback("change", on_change.unchecked_ref())
+        .map_err(|e| js_message(&e))?;
+    input.click();
+    Ok(())
+}

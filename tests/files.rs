@@ -1,0 +1,248 @@
+//! Layout files, the saved state and "reset everything": a dropped file shows up in the
+//! sliders, a file named *believed* becomes the believed layout, a broken or foreign file
+//! changes nothing and says why, what the lab saves is what `fluxgate` reads, and the whole
+//! plain state survives the trip through the address.
+#![allow(clippy::float_cmp)] // values from a file must arrive exactly
+// A dropped file's bytes are read natively here; the browser's drop is `web/e2e.mjs`'s.
+#![cfg(not(target_arch = "wasm32"))]
+
+use std::path::{Path, PathBuf};
+use std::sync::Arc;
+
+use eframe::egui::{self, accesskit::Role};
+use egui_kittest::Harness;
+use egui_kittest::kittest::{NodeT as _, Queryable as _};
+use fluxgate_lab::app::NoticeKind;
+use fluxgate_lab::files::{self, LayoutTarget};
+use fluxgate_lab::{FluxgateLab, Param, UiState};
+use fluxgate_model::LayoutKey;
+use fluxgate_review::layout_file;
+
+/// A file as a window system hands it over when dropped.
+#[derive(Debug)]
+struct Dropped {
+    path: PathBuf,
+    bytes: Vec<u8>,
+}
+
+impl egui::DroppedFile for Dropped {
+    fn path(&self) -> &Path {
+        &self.path
+    }
+    fn bytes(&self) -> Result<Vec<u8>, String> {
+        Ok(self.bytes.clone())
+    }
+}
+
+fn new_harness() -> Harness<'static, FluxgateLab> {
+    let mut harness = Harness::builder()
+        .with_size(egui::vec2(1440.0, 1400.0))
+        .wgpu()
+        .build_eframe(|cc| FluxgateLab::new(cc));
+    harness.run_steps(2);
+    harness
+}
+
+fn drop_file(harness: &mut Harness<'_, FluxgateLab>, name: &str, text: &str) {
+    harness.input_mut().dropped_files.push(Arc::new(Dropped {
+        path: PathBuf::from("/tmp").join(name),
+        bytes: text.as_bytes().to_vec(),
+    }));
+    harness.run_steps(3);
+}
+
+fn slider_value(harness: &Harness<'_, FluxgateLab>, param: Param) -> f64 {
+    harness
+        .get_by_role_and_label(Role::Slider, &param.label())
+        .accesskit_node()
+        .numeric_value()
+        .expect("a slider has a value")
+}
+
+fn notice(harness: &Harness<'_, FluxgateLab>) -> (NoticeKind, String) {
+    let app = harness.state();
+    let n = app.notices.last().expect("a notice");
+    (n.kind, format!("{}: {}", n.source, n.lines.join("; ")))
+}
+
+#[test]
+fn a_dropped_layout_file_shows_up_in_the_sliders() {
+    let mut harness = new_harness();
+    drop_file(
+        &mut harness,
+        "sensor-7.json",
+        r#"{"beta1": 42.5, "beta2": -30, "dbeta1": 0.25, "epsilon": -1.5}"#,
+    );
+    let params = harness.state().state.params;
+    assert_eq!(params.built.get(LayoutKey::Beta1), 42.5);
+    assert_eq!(params.built.get(LayoutKey::Beta2), -30.0);
+    assert_eq!(
+        params.built.get(LayoutKey::Dbeta2),
+        0.0,
+        "a missing key is 0"
+    );
+    assert!(
+        params.believed.is_none(),
+        "the instrument still believes the build"
+    );
+    assert_eq!(
+        slider_value(&harness, Param::Layout(LayoutKey::Beta1)),
+        42.5
+    );
+    assert_eq!(
+        slider_value(&harness, Param::Layout(LayoutKey::Epsilon)),
+        -1.5
+    );
+    let (kind, text) = notice(&harness);
+    assert_eq!(kind, NoticeKind::Done);
+    assert!(
+        text.contains("sensor-7.json") && text.contains("as built"),
+        "{text}"
+    );
+    harness.get_by_label_contains("opened as the layout as built");
+}
+
+#[test]
+fn a_file_named_believed_becomes_the_believed_layout() {
+    let mut harness = new_harness();
+    let built = harness.state().state.params.built;
+    drop_file(
+        &mut harness,
+        "layout-believed.json",
+        r#"{"beta1": 35, "beta2": 35}"#,
+    );
+    let params = harness.state().state.params;
+    assert_eq!(params.built, built, "the build is untouched");
+    let believed = params.believed.expect("believes otherwise now");
+    assert_eq!(believed.get(LayoutKey::Beta1), 35.0);
+    assert_eq!(believed.get(LayoutKey::Dbeta1), 0.0);
+    assert_eq!(
+        slider_value(&harness, Param::Believed(LayoutKey::Beta2)),
+        35.0
+    );
+}
+
+#[test]
+fn a_broken_or_foreign_file_changes_nothing_and_says_why() {
+    let mut harness = new_harness();
+    for (name, text, why) in [
+        ("cut.json", r#"{"beta1": 30,"#, "not valid JSON"),
+        (
+            "angles.csv",
+            "alpha,theta,phi,dip\n30,60,45,70\n",
+            "not valid JSON",
+        ),
+        ("list.json", "[30, 30]", "expected a JSON object"),
+        (
+            "other.json",
+            r#"{"beta1": 30, "gain": 2}"#,
+            "unknown key `gain`",
+        ),
+        (
+            "text.json",
+            r#"{"beta2": "thirty"}"#,
+            "`beta2` must be a number",
+        ),
+        ("flat.json", r#"{"beta1": 90}"#, "degenerate"),
+        ("steep.json", r#"{"beta1": 80}"#, "outside its range"),
+        ("big.json", r#"{"dbeta1": 12}"#, "outside its range"),
+    ] {
+        let before = harness.state().state;
+        drop_file(&mut harness, name, text);
+        assert_eq!(harness.state().state, before, "{name} changed the state");
+        let (kind, message) = notice(&harness);
+        assert_eq!(kind, NoticeKind::Refused, "{name}");
+        assert!(
+            message.contains(name) && message.contains(why),
+            "{name}: {message}"
+        );
+    }
+    harness.get_by_label_contains("Nothing was changed.");
+    // Not text at all.
+    let before = harness.state().state;
+    harness.input_mut().dropped_files.push(Arc::new(Dropped {
+        path: "/tmp/picture.png".into(),
+        bytes: vec![0x89, b'P', b'N', b'G', 0xff, 0xfe],
+    }));
+    harness.run_steps(3);
+    assert_eq!(harness.state().state, before);
+    assert!(notice(&harness).1.contains("not a text file"));
+    // The notice goes when dismissed.
+    let count = harness.state().notices.len();
+    harness.get_by_label("×").click();
+    harness.run_steps(2);
+    assert_eq!(harness.state().notices.len(), count - 1);
+}
+
+#[test]
+fn what_the_lab_saves_is_a_layout_file_that_reads_back() {
+    let mut harness = new_harness();
+    harness
+        .state_mut()
+        .apply_query("cal_beta1=20&cal_lambda=-0.75");
+    harness.run_steps(2);
+    let app = harness.state();
+    let params = app.state.params;
+    for (target, degrees) in [
+        (LayoutTarget::Built, params.built),
+        (LayoutTarget::Believed, params.believed.expect("set")),
+    ] {
+        let text = files::layout_text(app, target);
+        assert_eq!(
+            layout_file::parse_degrees(&text),
+            Ok(degrees.0),
+            "{target:?}"
+        );
+        // `fluxgate` reads the same text as the same layout.
+        assert_eq!(
+            layout_file::parse(&text),
+            Ok(degrees.layout()),
+            "{target:?}"
+        );
+    }
+    // And opening the two saved files in a fresh lab restores both layouts.
+    let (built, believed) = (
+        files::layout_text(app, LayoutTarget::Built),
+        files::layout_text(app, LayoutTarget::Believed),
+    );
+    let expected = app.state.params;
+    let mut fresh = new_harness();
+    drop_file(&mut fresh, LayoutTarget::Built.file_name(), &built);
+    drop_file(&mut fresh, LayoutTarget::Believed.file_name(), &believed);
+    let params = fresh.state().state.params;
+    assert_eq!(
+        (params.built, params.believed),
+        (expected.built, expected.believed)
+    );
+}
+
+#[test]
+fn the_whole_plain_state_survives_the_address_and_reset_forgets_it() {
+    let mut harness = new_harness();
+    harness.state_mut().apply_query(
+        "alpha=12&cal_dbeta2=0.5&theme=light&analysis=budget&tol_beta2=0.3&budget_seed=7\
+         &budget_theta=20:70&core_length=31&map_method=paper",
+    );
+    harness.run_steps(2);
+    assert!(harness.state().notices.is_empty());
+    let state = harness.state().state;
+    let stored = fluxgate_lab::address::to_query(&state);
+    let mut restored = new_harness();
+    restored.state_mut().restore(&stored);
+    restored.run_steps(2);
+    let mut expected = state;
+    expected.camera = restored.state().state.camera;
+    expected.panels = restored.state().state.panels;
+    assert_eq!(restored.state().state, expected);
+
+    // Reset everything: through the File menu, with its confirmation.
+    harness.get_by_label("File").click();
+    harness.run_steps(2);
+    harness.get_by_label("Reset everything…").hover();
+    harness.run_steps(2);
+    harness
+        .get_by_role_and_label(Role::Button, "Reset everything")
+        .click();
+    harness.run_steps(2);
+    assert_eq!(harness.state().state, UiState::default());
+}
