@@ -2,7 +2,8 @@
 //! sliders, a file named *believed* becomes the believed layout, a broken or foreign file
 //! changes nothing and says why, what the lab saves is what `fluxgate` reads, and the whole
 //! plain state survives the trip through the address.
-#![allow(clippy::float_cmp)] // values from a file must arrive exactly
+#![allow(clippy::float_cmp)]
+// values from a file must arrive exactly
 // A dropped file's bytes are read natively here; the browser's drop is `web/e2e.mjs`'s.
 #![cfg(not(target_arch = "wasm32"))]
 

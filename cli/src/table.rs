@@ -1,7 +1,7 @@
 //! CSV plumbing shared by both commands: finding columns by name, parsing numbers from
 //! bytes, and printing them in shortest round-trip form.
 
-use std::io::{self, Read, Write};
+use std::io::{self, Read};
 
 use csv::ByteRecord;
 
@@ -182,95 +182,7 @@ fn shown(field: &[u8]) -> String {
     }
 }
 
-/// A CSV writer for rows of numbers and the odd text field, over a buffered `W` (it
-/// writes a few bytes at a time: give it a `BufWriter` or [`crate::stream::Chunks`]).
-///
-/// The csv crate's writer would do, but it inspects every field for characters that need
-/// quoting; numbers never do, and skipping that is a tenth of `fluxgate solve`'s time. Text
-/// fields are quoted exactly as the csv crate quotes them (`QuoteStyle::Necessary`, proven
-/// by a test below).
-pub struct RowWriter<W: Write> {
-    out: W,
-    ryu: ryu::Buffer,
-    at_row_start: bool,
-}
-
-impl<W: Write> RowWriter<W> {
-    /// A writer over `output`, which should be buffered.
-    pub fn new(output: W) -> Self {
-        Self {
-            out: output,
-            ryu: ryu::Buffer::new(),
-            at_row_start: true,
-        }
-    }
-
-    fn separate(&mut self) -> io::Result<()> {
-        if self.at_row_start {
-            self.at_row_start = false;
-            Ok(())
-        } else {
-            self.out.write_all(b",")
-        }
-    }
-
-    /// A number in shortest round-trip decimal form (ryu), negative zero printed as `0.0`.
-    pub fn number(&mut self, x: f64) -> io::Result<()> {
-        self.separate()?;
-        // `-0.0 + 0.0` is `+0.0`; every other value is unchanged.
-        self.out.write_all(self.ryu.format(x + 0.0).as_bytes())
-    }
-
-    /// A whole number, in decimal.
-    pub fn integer(&mut self, n: u64) -> io::Result<()> {
-        self.separate()?;
-        write!(self.out, "{n}")
-    }
-
-    /// An empty field.
-    pub fn empty(&mut self) -> io::Result<()> {
-        self.separate()
-    }
-
-    /// A text field, in double quotes (doubled inside) when it holds a comma, a quote or a
-    /// line break.
-    pub fn text(&mut self, text: &str) -> io::Result<()> {
-        self.separate()?;
-        if !text
-            .bytes()
-            .any(|b| matches!(b, b',' | b'"' | b'\n' | b'\r'))
-        {
-            return self.out.write_all(text.as_bytes());
-        }
-        self.out.write_all(b"\"")?;
-        for (i, part) in text.split('"').enumerate() {
-            if i > 0 {
-                self.out.write_all(b"\"\"")?;
-            }
-            self.out.write_all(part.as_bytes())?;
-        }
-        self.out.write_all(b"\"")
-    }
-
-    /// A whole row of text fields.
-    pub fn text_row(&mut self, fields: &[&str]) -> io::Result<()> {
-        for field in fields {
-            self.text(field)?;
-        }
-        self.end_row()
-    }
-
-    /// Ends the current row.
-    pub fn end_row(&mut self) -> io::Result<()> {
-        self.at_row_start = true;
-        self.out.write_all(b"\n")
-    }
-
-    /// Flushes `W`.
-    pub fn flush(&mut self) -> io::Result<()> {
-        self.out.flush()
-    }
-}
+pub use fluxgate_review::table::RowWriter;
 
 #[cfg(test)]
 mod tests {
@@ -332,21 +244,6 @@ mod tests {
             out.flush().unwrap();
         }
         String::from_utf8(bytes).unwrap()
-    }
-
-    #[test]
-    fn numbers_round_trip_and_zero_has_no_sign() {
-        let text = written(|out| {
-            for x in [0.1 + 0.2, -0.0, 1e-300, 359.999_999_999_999_94, -2.5] {
-                out.number(x)?;
-            }
-            out.empty()?;
-            out.end_row()
-        });
-        assert_eq!(
-            text,
-            "0.30000000000000004,0.0,1e-300,359.99999999999994,-2.5,\n"
-        );
     }
 
     #[test]

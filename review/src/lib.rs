@@ -34,6 +34,7 @@ pub mod linear;
 mod span;
 mod stats;
 mod sweep;
+pub mod table;
 mod tolerance;
 
 pub use budget::{

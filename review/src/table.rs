@@ -1,0 +1,279 @@
+//! The review's tables as CSV, written the same way wherever they are written: `fluxgate
+//! sweep | budget | housing` on stdout, and the lab's exports. Numbers in shortest round-trip
+//! form (ryu), so a number read back is the number computed; an undefined value is an empty
+//! cell; text quoted only where it must be.
+
+use std::io::{self, Write};
+
+use crate::{AngleErrors, Contribution, GridPoint, HousingFit, Outcome, QuantitySummary, Trial};
+
+/// `fluxgate sweep`'s columns (and `fluxgate budget --output samples`'s): the point, then
+/// `recovered − true` per quantity, then why some are missing.
+pub const SWEEP_COLUMNS: [&str; 10] = [
+    "alpha",
+    "theta",
+    "phi",
+    "dip",
+    "err_alpha",
+    "err_theta",
+    "err_phi",
+    "err_dip",
+    "err_toolface_mag",
+    "error",
+];
+
+/// `fluxgate budget --output summary`'s columns.
+pub const SUMMARY_COLUMNS: [&str; 10] = [
+    "quantity",
+    "samples",
+    "mean",
+    "std",
+    "rms",
+    "p50_abs",
+    "p95_abs",
+    "p99_abs",
+    "max_abs",
+    "linear_rms",
+];
+
+/// `fluxgate budget --output contributions`'s columns.
+pub const CONTRIBUTION_COLUMNS: [&str; 7] = [
+    "term",
+    "rms_alpha",
+    "p95_abs_alpha",
+    "rms_theta",
+    "p95_abs_theta",
+    "linear_rms_alpha",
+    "linear_rms_theta",
+];
+
+/// `fluxgate housing`'s columns.
+pub const HOUSING_COLUMNS: [&str; 4] = ["beta", "inner_diameter", "axial_extent", "noise_gain"];
+
+/// A CSV writer for rows of numbers and the odd text field, over a buffered `W` (it
+/// writes a few bytes at a time: give it a `BufWriter`, or a `Vec<u8>`).
+///
+/// The csv crate's writer would do, but it inspects every field for characters that need
+/// quoting; numbers never do, and skipping that is a tenth of `fluxgate solve`'s time. Text
+/// fields are quoted exactly as the csv crate quotes them (`QuoteStyle::Necessary`, proven
+/// by a test in `fluxgate-cli`, which has the csv crate).
+///
+/// Every method fails only when writing to `W` fails, with `W`'s error.
+pub struct RowWriter<W: Write> {
+    out: W,
+    ryu: ryu::Buffer,
+    at_row_start: bool,
+}
+
+// Every method fails only when `W` does, with `W`'s error: said once, here.
+#[allow(clippy::missing_errors_doc)]
+impl<W: Write> RowWriter<W> {
+    /// A writer over `output`, which should be buffered.
+    pub fn new(output: W) -> Self {
+        Self {
+            out: output,
+            ryu: ryu::Buffer::new(),
+            at_row_start: true,
+        }
+    }
+
+    fn separate(&mut self) -> io::Result<()> {
+        if self.at_row_start {
+            self.at_row_start = false;
+            Ok(())
+        } else {
+            self.out.write_all(b",")
+        }
+    }
+
+    /// A number in shortest round-trip decimal form (ryu), negative zero printed as `0.0`.
+    pub fn number(&mut self, x: f64) -> io::Result<()> {
+        self.separate()?;
+        // `-0.0 + 0.0` is `+0.0`; every other value is unchanged.
+        self.out.write_all(self.ryu.format(x + 0.0).as_bytes())
+    }
+
+    /// A whole number, in decimal.
+    pub fn integer(&mut self, n: u64) -> io::Result<()> {
+        self.separate()?;
+        write!(self.out, "{n}")
+    }
+
+    /// An empty field.
+    pub fn empty(&mut self) -> io::Result<()> {
+        self.separate()
+    }
+
+    /// A text field, in double quotes (doubled inside) when it holds a comma, a quote or a
+    /// line break.
+    pub fn text(&mut self, text: &str) -> io::Result<()> {
+        self.separate()?;
+        if !text
+            .bytes()
+            .any(|b| matches!(b, b',' | b'"' | b'\n' | b'\r'))
+        {
+            return self.out.write_all(text.as_bytes());
+        }
+        self.out.write_all(b"\"")?;
+        for (i, part) in text.split('"').enumerate() {
+            if i > 0 {
+                self.out.write_all(b"\"\"")?;
+            }
+            self.out.write_all(part.as_bytes())?;
+        }
+        self.out.write_all(b"\"")
+    }
+
+    /// A whole row of text fields.
+    pub fn text_row(&mut self, fields: &[&str]) -> io::Result<()> {
+        for field in fields {
+            self.text(field)?;
+        }
+        self.end_row()
+    }
+
+    /// Ends the current row.
+    pub fn end_row(&mut self) -> io::Result<()> {
+        self.at_row_start = true;
+        self.out.write_all(b"\n")
+    }
+
+    /// Flushes `W`.
+    pub fn flush(&mut self) -> io::Result<()> {
+        self.out.flush()
+    }
+}
+
+// Every method fails only when `W` does, with `W`'s error: said once, here.
+#[allow(clippy::missing_errors_doc)]
+impl<W: Write> RowWriter<W> {
+    /// A number, or an empty cell for `None`.
+    pub fn maybe(&mut self, value: Option<f64>) -> io::Result<()> {
+        match value {
+            Some(x) => self.number(x),
+            None => self.empty(),
+        }
+    }
+
+    /// One row of [`SWEEP_COLUMNS`]: a grid point and its outcome.
+    pub fn sweep_row(&mut self, point: &GridPoint, outcome: &Outcome) -> io::Result<()> {
+        for x in [point.alpha, point.theta, point.phi, point.dip] {
+            self.number(x)?;
+        }
+        self.error_cells(&outcome.errors, outcome.error.as_ref())
+    }
+
+    /// One row of [`SWEEP_COLUMNS`] for a budget's trial, at the dip `dip`.
+    pub fn sample_row(&mut self, trial: &Trial, dip: f64) -> io::Result<()> {
+        let o = trial.orientation;
+        for x in [
+            o.azimuth.degrees(),
+            o.zenith.degrees(),
+            o.visir.degrees(),
+            dip,
+        ] {
+            self.number(x)?;
+        }
+        self.error_cells(&trial.errors, trial.error.as_ref())
+    }
+
+    fn error_cells(
+        &mut self,
+        errors: &AngleErrors,
+        error: Option<&fluxgate_model::SolveError>,
+    ) -> io::Result<()> {
+        for e in errors.to_array() {
+            self.maybe(e)?;
+        }
+        self.text(&error.map(ToString::to_string).unwrap_or_default())?;
+        self.end_row()
+    }
+
+    /// The header and one row per quantity of [`SUMMARY_COLUMNS`].
+    pub fn summary_table(&mut self, lines: &[QuantitySummary]) -> io::Result<()> {
+        self.text_row(&SUMMARY_COLUMNS)?;
+        for line in lines {
+            self.text(line.quantity.name())?;
+            self.integer(line.samples)?;
+            let stats = line.stats;
+            for value in [
+                stats.map(|s| s.mean),
+                stats.map(|s| s.std),
+                stats.map(|s| s.rms),
+                stats.map(|s| s.p50_abs),
+                stats.map(|s| s.p95_abs),
+                stats.map(|s| s.p99_abs),
+                stats.map(|s| s.max_abs),
+                line.linear_rms,
+            ] {
+                self.maybe(value)?;
+            }
+            self.end_row()?;
+        }
+        Ok(())
+    }
+
+    /// The header and one row per term of [`CONTRIBUTION_COLUMNS`].
+    pub fn contributions_table(&mut self, rows: &[Contribution]) -> io::Result<()> {
+        self.text_row(&CONTRIBUTION_COLUMNS)?;
+        for row in rows {
+            self.text(row.term.name())?;
+            let (a, t) = (row.azimuth, row.zenith);
+            for value in [
+                a.stats.map(|s| s.rms),
+                a.stats.map(|s| s.p95_abs),
+                t.stats.map(|s| s.rms),
+                t.stats.map(|s| s.p95_abs),
+                a.linear_rms,
+                t.linear_rms,
+            ] {
+                self.maybe(value)?;
+            }
+            self.end_row()?;
+        }
+        Ok(())
+    }
+
+    /// One row of [`HOUSING_COLUMNS`].
+    pub fn housing_row(&mut self, fit: &HousingFit) -> io::Result<()> {
+        for x in [
+            fit.beta_deg,
+            fit.inner_diameter,
+            fit.axial_extent,
+            fit.noise_gain,
+        ] {
+            self.number(x)?;
+        }
+        self.end_row()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn written(write: impl FnOnce(&mut RowWriter<&mut Vec<u8>>) -> io::Result<()>) -> String {
+        let mut bytes = Vec::new();
+        {
+            let mut out = RowWriter::new(&mut bytes);
+            write(&mut out).unwrap();
+            out.flush().unwrap();
+        }
+        String::from_utf8(bytes).unwrap()
+    }
+
+    #[test]
+    fn numbers_round_trip_and_zero_has_no_sign() {
+        let text = written(|out| {
+            for x in [0.1 + 0.2, -0.0, 1e-300, 359.999_999_999_999_94, -2.5] {
+                out.number(x)?;
+            }
+            out.maybe(None)?;
+            out.end_row()
+        });
+        assert_eq!(
+            text,
+            "0.30000000000000004,0.0,1e-300,359.99999999999994,-2.5,\n"
+        );
+    }
+}
