@@ -86,6 +86,25 @@ impl SweepAxis {
         }
     }
 
+    /// The name in the address (`sweep_axis=…`) and in file names.
+    #[must_use]
+    pub const fn name(self) -> &'static str {
+        match self {
+            Self::Alpha => "alpha",
+            Self::Theta => "theta",
+            Self::Phi => "phi",
+        }
+    }
+
+    /// The span swept, as `fluxgate sweep` takes it: `0:360:1`, for θ `0:180:1`.
+    #[must_use]
+    pub const fn span_text(self) -> &'static str {
+        match self {
+            Self::Theta => "0:180:1",
+            Self::Alpha | Self::Phi => "0:360:1",
+        }
+    }
+
     /// The span swept, 1° apart.
     fn span(self) -> Span {
         let stop = if self == Self::Theta { 180.0 } else { 360.0 };
@@ -156,7 +175,7 @@ impl AnalysisSettings {
                 }
                 _ => Err("1 or 0"),
             },
-            "sweep_axis" => position(&["alpha", "theta", "phi"])
+            "sweep_axis" => position(&SweepAxis::ALL.map(SweepAxis::name))
                 .map(|i| self.axis = SweepAxis::ALL[i])
                 .ok_or("alpha, theta or phi"),
             "sweep_quantity" => position(&Quantity::ALL.map(Quantity::name))
@@ -182,12 +201,7 @@ impl AnalysisSettings {
             pairs.push(("map_log", "1"));
         }
         if self.axis != d.axis {
-            let names = ["alpha", "theta", "phi"];
-            let i = SweepAxis::ALL
-                .iter()
-                .position(|a| *a == self.axis)
-                .unwrap_or(0);
-            pairs.push(("sweep_axis", names[i]));
+            pairs.push(("sweep_axis", self.axis.name()));
         }
         if self.quantity != d.quantity {
             pairs.push(("sweep_quantity", self.quantity().name()));
@@ -223,32 +237,38 @@ pub struct SweepCurve {
     pub unusable: Option<String>,
 }
 
+/// The sweep panel's grid: `axis` over its span, 1° apart, the other angles as they are.
+#[must_use]
+pub fn sweep_grid(params: &Params, axis: SweepAxis) -> Option<Grid> {
+    let span = axis.span();
+    let at = |a: SweepAxis, value: f64| if a == axis { span } else { single(value) };
+    Grid::new(
+        at(SweepAxis::Alpha, params.alpha),
+        at(SweepAxis::Theta, params.theta),
+        at(SweepAxis::Phi, params.phi),
+        single(params.dip),
+    )
+    .ok()
+}
+
+/// The 1° map's grid: the cell centres α = 0.5, …, 359.5 and θ = 0.5, …, 179.5 at the current
+/// φ and ν (`fluxgate sweep --alpha 0.5:359.5:1 --theta 0.5:179.5:1`).
+#[must_use]
+pub fn map_grid(params: &Params) -> Option<Grid> {
+    Grid::new(
+        Span::range(0.5, 359.5, 1.0).ok()?,
+        Span::range(0.5, 179.5, 1.0).ok()?,
+        single(params.phi),
+        single(params.dip),
+    )
+    .ok()
+}
+
 /// The sweep of `quantity`'s error along `axis` at the other current angles, per method.
 #[must_use]
 pub fn sweep_curves(params: &Params, axis: SweepAxis, quantity: Quantity) -> Vec<SweepCurve> {
     let (built, believed) = (params.layout(), params.believed_layout());
-    let span = axis.span();
-    let grid = match axis {
-        SweepAxis::Alpha => Grid::new(
-            span,
-            single(params.theta),
-            single(params.phi),
-            single(params.dip),
-        ),
-        SweepAxis::Theta => Grid::new(
-            single(params.alpha),
-            span,
-            single(params.phi),
-            single(params.dip),
-        ),
-        SweepAxis::Phi => Grid::new(
-            single(params.alpha),
-            single(params.theta),
-            span,
-            single(params.dip),
-        ),
-    };
-    let Ok(grid) = grid else {
+    let Some(grid) = sweep_grid(params, axis) else {
         return Vec::new();
     };
     Method::ALL

@@ -28,6 +28,7 @@ pub mod app;
 pub mod appearance;
 pub mod budget_job;
 pub mod camera;
+pub mod export;
 pub mod files;
 pub mod format;
 pub mod layout;

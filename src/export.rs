@@ -1,0 +1,204 @@
+//! The analyses' data as CSV files, written by the same code as `fluxgate`'s output
+//! ([`fluxgate_review::table`]) over the same grids, so each file is, byte for byte, what the
+//! command it names prints — the command comes with it, to reproduce or extend the run with
+//! the layout files the File menu saves.
+
+use std::io;
+
+use fluxgate_model::Method;
+use fluxgate_review::table::{HOUSING_COLUMNS, RowWriter, SWEEP_COLUMNS};
+use fluxgate_review::{BudgetSpec, Core, Grid, Instrument, Span, Trials, sweep};
+
+use crate::analysis::{SweepAxis, map_grid, sweep_grid};
+use crate::budget_job::BudgetJob;
+use crate::files::LayoutTarget;
+use crate::params::Params;
+
+/// A file to hand to the user, and the `fluxgate` command that prints the same.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Export {
+    /// The file's name.
+    pub name: String,
+    /// Its contents.
+    pub bytes: Vec<u8>,
+    /// The command line whose output it is (`layout-built.json` etc. as the File menu saves
+    /// them; `tolerance.json` as the budget panel saves it).
+    pub command: String,
+}
+
+fn csv(write: impl FnOnce(&mut RowWriter<&mut Vec<u8>>) -> io::Result<()>) -> Vec<u8> {
+    let mut bytes = Vec::new();
+    let mut out = RowWriter::new(&mut bytes);
+    // Writing into memory cannot fail.
+    let _ = write(&mut out);
+    bytes
+}
+
+fn layouts() -> String {
+    format!(
+        "--layout {} --built {}",
+        LayoutTarget::Believed.file_name(),
+        LayoutTarget::Built.file_name()
+    )
+}
+
+fn sweep_file(
+    params: &Params,
+    method: Method,
+    grid: &Grid,
+    name: String,
+    spans: String,
+) -> Result<Export, String> {
+    let instrument = Instrument::new(method, &params.layout(), &params.believed_layout())
+        .map_err(|e| format!("the {} method: {e}", method.name()))?;
+    let bytes = csv(|out| {
+        out.text_row(&SWEEP_COLUMNS)?;
+        for (point, outcome) in sweep(&instrument, grid) {
+            out.sweep_row(&point, &outcome)?;
+        }
+        Ok(())
+    });
+    Ok(Export {
+        name,
+        bytes,
+        command: format!(
+            "fluxgate sweep {} --method {} {spans}",
+            layouts(),
+            method.name()
+        ),
+    })
+}
+
+/// The sweep panel's data for `method`: every quantity's error along `axis`.
+///
+/// # Errors
+/// Why the method cannot be used with the believed layout.
+pub fn sweep_csv(params: &Params, axis: SweepAxis, method: Method) -> Result<Export, String> {
+    let grid = sweep_grid(params, axis).ok_or("the sweep's grid is empty")?;
+    let at = |a: SweepAxis, value: f64| {
+        if a == axis {
+            axis.span_text().to_owned()
+        } else {
+            value.to_string()
+        }
+    };
+    let spans = format!(
+        "--alpha {} --theta {} --phi {} --dip {}",
+        at(SweepAxis::Alpha, params.alpha),
+        at(SweepAxis::Theta, params.theta),
+        at(SweepAxis::Phi, params.phi),
+        params.dip
+    );
+    let name = format!("fluxgate-sweep-{}-{}.csv", axis.name(), method.name());
+    sweep_file(params, method, &grid, name, spans)
+}
+
+/// The map's data for `method`: every quantity's error at each 1° cell's centre.
+///
+/// # Errors
+/// Why the method cannot be used with the believed layout.
+pub fn map_csv(params: &Params, method: Method) -> Result<Export, String> {
+    let grid = map_grid(params).ok_or("the map's grid is empty")?;
+    let spans = format!(
+        "--alpha 0.5:359.5:1 --theta 0.5:179.5:1 --phi {} --dip {}",
+        params.phi, params.dip
+    );
+    let name = format!("fluxgate-map-{}.csv", method.name());
+    sweep_file(params, method, &grid, name, spans)
+}
+
+fn budget_command(spec: &BudgetSpec, output: &str) -> String {
+    let (lo, hi) = spec.theta_deg;
+    format!(
+        "fluxgate budget --layout {} --tolerance tolerance.json --method {} --samples {} \
+         --seed {} --theta {lo}:{hi} --dip {} --output {output}",
+        LayoutTarget::Believed.file_name(),
+        spec.method.name(),
+        spec.samples,
+        spec.seed,
+        spec.dip_deg
+    )
+}
+
+/// The budget's summary, once its whole run has finished.
+#[must_use]
+pub fn budget_summary_csv(job: &BudgetJob) -> Option<Export> {
+    let summary = job.summary()?;
+    Some(Export {
+        name: "fluxgate-budget-summary.csv".to_owned(),
+        bytes: csv(|out| out.summary_table(&summary.quantities)),
+        command: budget_command(job.spec(), "summary"),
+    })
+}
+
+/// The budget's contributions, once every term has run alone.
+#[must_use]
+pub fn budget_contributions_csv(job: &BudgetJob) -> Option<Export> {
+    if !job.is_done() {
+        return None;
+    }
+    Some(Export {
+        name: "fluxgate-budget-contributions.csv".to_owned(),
+        bytes: csv(|out| out.contributions_table(job.contributions())),
+        command: budget_command(job.spec(), "contributions"),
+    })
+}
+
+/// Every trial of the budget of `spec`, drawn again (the same seed draws the same trials).
+///
+/// # Errors
+/// The engine's reason for refusing `spec`.
+pub fn budget_samples_csv(spec: &BudgetSpec) -> Result<Export, String> {
+    let trials = Trials::new(spec, false).map_err(|e| e.to_string())?;
+    Ok(Export {
+        name: "fluxgate-budget-samples.csv".to_owned(),
+        bytes: csv(|out| {
+            out.text_row(&SWEEP_COLUMNS)?;
+            for trial in trials {
+                out.sample_row(&trial, spec.dip_deg)?;
+            }
+            Ok(())
+        }),
+        command: budget_command(spec, "samples"),
+    })
+}
+
+/// The budget's tolerance as `fluxgate budget --tolerance` reads it.
+#[must_use]
+pub fn tolerance_file(spec: &BudgetSpec) -> Export {
+    Export {
+        name: "tolerance.json".to_owned(),
+        bytes: (spec.tolerance.to_json() + "\n").into_bytes(),
+        command: budget_command(spec, "summary"),
+    }
+}
+
+/// The tilts of the housing table: the bore plot's, 0° to 80° by 1°.
+pub const HOUSING_BETA: &str = "0:80:1";
+
+/// The housing table of `core` over [`HOUSING_BETA`].
+///
+/// # Errors
+/// The engine's reason for refusing a tilt.
+pub fn housing_csv(core: &Core) -> Result<Export, String> {
+    let beta = Span::range(0.0, 80.0, 1.0).map_err(|e| e.to_string())?;
+    let fits = beta
+        .values()
+        .map(|b| core.fit(b).map_err(|e| e.to_string()))
+        .collect::<Result<Vec<_>, _>>()?;
+    Ok(Export {
+        name: "fluxgate-housing.csv".to_owned(),
+        bytes: csv(|out| {
+            out.text_row(&HOUSING_COLUMNS)?;
+            for fit in &fits {
+                out.housing_row(fit)?;
+            }
+            Ok(())
+        }),
+        command: format!(
+            "fluxgate housing --length {} --diameter {} --beta {HOUSING_BETA}",
+            core.length(),
+            core.diameter()
+        ),
+    })
+}
