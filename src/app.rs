@@ -96,6 +96,8 @@ pub struct FluxgateLab {
     readout_of: Params,
     pub(crate) has_renderer: bool,
     frame_times_ms: FrameTimes,
+    /// Where the figures were drawn, and a PNG on its way.
+    pub figures: crate::figures::Figures,
     /// Files dropped or picked, waiting to be opened at the next frame.
     pub inbox: crate::files::Inbox,
     /// Whether the state is stored for the next visit ([`crate::persist`]): on for the app a
@@ -230,6 +232,7 @@ impl FluxgateLab {
             has_renderer,
             frame_times_ms: FrameTimes::default(),
             inbox: crate::files::Inbox::default(),
+            figures: crate::figures::Figures::default(),
             remember: false,
             created_ms: now_ms(),
             renderer_setup_ms: now_ms() - setup_start,
@@ -540,6 +543,7 @@ impl eframe::App for FluxgateLab {
         let [controls_ms, readouts_ms, view_ms] = self.panels(ui, arrangement);
         panels::help::ui(self, &ctx);
         panels::drop_hint(&ctx);
+        panels::export_menu::deliver_figure(self);
         let t3 = now_ms();
 
         #[cfg(target_arch = "wasm32")]

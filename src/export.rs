@@ -47,7 +47,7 @@ fn sweep_file(
     method: Method,
     grid: &Grid,
     name: String,
-    spans: String,
+    spans: &str,
 ) -> Result<Export, String> {
     let instrument = Instrument::new(method, &params.layout(), &params.believed_layout())
         .map_err(|e| format!("the {} method: {e}", method.name()))?;
@@ -90,7 +90,7 @@ pub fn sweep_csv(params: &Params, axis: SweepAxis, method: Method) -> Result<Exp
         params.dip
     );
     let name = format!("fluxgate-sweep-{}-{}.csv", axis.name(), method.name());
-    sweep_file(params, method, &grid, name, spans)
+    sweep_file(params, method, &grid, name, &spans)
 }
 
 /// The map's data for `method`: every quantity's error at each 1° cell's centre.
@@ -104,7 +104,7 @@ pub fn map_csv(params: &Params, method: Method) -> Result<Export, String> {
         params.phi, params.dip
     );
     let name = format!("fluxgate-map-{}.csv", method.name());
-    sweep_file(params, method, &grid, name, spans)
+    sweep_file(params, method, &grid, name, &spans)
 }
 
 fn budget_command(spec: &BudgetSpec, output: &str) -> String {

@@ -198,17 +198,7 @@ pub fn save(name: &str, mime: &str, bytes: &[u8]) -> Result<String, String> {
     }
 }
 
-/// Saves, and says how it went in a notice.
-pub fn save_and_tell(app: &mut FluxgateLab, name: &str, mime: &str, bytes: &[u8]) {
-    let source = format!("file `{name}`");
-    forget_file_notices(app);
-    match save(name, mime, bytes) {
-        Ok(place) => app.notify(source, NoticeKind::Done, vec![place]),
-        Err(why) => app.notify(source, NoticeKind::Refused, vec![why]),
-    }
-}
-
 /// Only the latest file's news is worth showing.
-fn forget_file_notices(app: &mut FluxgateLab) {
+pub fn forget_file_notices(app: &mut FluxgateLab) {
     app.notices.retain(|n| !n.source.starts_with("file `"));
 }

@@ -29,6 +29,7 @@ pub mod appearance;
 pub mod budget_job;
 pub mod camera;
 pub mod export;
+pub mod figures;
 pub mod files;
 pub mod format;
 pub mod layout;

@@ -16,6 +16,7 @@ import { fileURLToPath } from 'node:url';
 import { runLayouts } from './layout-suite.mjs';
 import { dragAtDisplayRate } from './drag.mjs';
 import { runAnalysis } from './analysis-suite.mjs';
+import { runFiles } from './files-suite.mjs';
 
 const here = dirname(fileURLToPath(import.meta.url));
 const args = Object.fromEntries(
@@ -376,6 +377,19 @@ if (!args.backend || args.backend === 'both' || args.backend === 'webgl2') {
     chromium,
     executablePath,
     flags: [...COMMON_FLAGS, ...BACKENDS.webgl2.flags],
+    base,
+    artifacts,
+    join,
+    fluxgate: args.fluxgate ?? join(here, '..', 'target', 'release', 'fluxgate'),
+    helpers: { check, checkTiming, waitForApp, frames, pixelStats },
+  });
+}
+for (const name of chosen) {
+  await runFiles({
+    chromium,
+    executablePath,
+    flags: [...COMMON_FLAGS, ...BACKENDS[name].flags],
+    backend: name,
     base,
     artifacts,
     join,

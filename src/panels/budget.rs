@@ -10,7 +10,9 @@ use fluxgate_review::{Quantity, QuantitySummary, Term, Tolerance};
 
 use crate::app::FluxgateLab;
 use crate::budget_job::{BudgetJob, BudgetSettings};
+use crate::figures::Figure;
 use crate::format::{WARN, on_theme};
+use crate::panels::export_menu::{self, Action};
 use crate::readout::Shown as _;
 
 /// The budget panel.
@@ -30,11 +32,12 @@ pub fn ui(app: &mut FluxgateLab, ui: &mut egui::Ui) {
         return;
     };
     let width = (ui.available_width() / 2.0 - 10.0).clamp(140.0, 320.0);
-    ui.horizontal(|ui| {
+    let histograms = ui.horizontal(|ui| {
         for q in [Quantity::Azimuth, Quantity::Zenith] {
             histogram(ui, job, summary.get(q), width);
         }
     });
+    app.figures.record(Figure::Budget, histograms.response.rect);
     ui.strong(format!("Summary of {} trials, degrees", summary.trials));
     egui::Grid::new("budget summary")
         .striped(true)
@@ -69,6 +72,27 @@ pub fn ui(app: &mut FluxgateLab, ui: &mut egui::Ui) {
                 ui.end_row();
             }
         });
+    contributions_table(ui, job);
+    let items = [
+        (
+            "CSV: the summary (fluxgate budget)".to_owned(),
+            Action::BudgetSummary,
+        ),
+        (
+            "CSV: the contributions".to_owned(),
+            Action::BudgetContributions,
+        ),
+        (
+            "CSV: every trial's errors".to_owned(),
+            Action::BudgetSamples,
+        ),
+        ("The tolerance file (JSON)".to_owned(), Action::Tolerance),
+    ];
+    export_menu::ui(app, ui, Figure::Budget, &items);
+}
+
+/// Which term dominates, once every term has run alone.
+fn contributions_table(ui: &mut egui::Ui, job: &BudgetJob) {
     let contributions = job.contributions();
     if contributions.is_empty() {
         return;

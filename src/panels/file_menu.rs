@@ -4,7 +4,8 @@
 use eframe::egui;
 
 use crate::app::FluxgateLab;
-use crate::files::{self, LayoutTarget};
+use crate::files::LayoutTarget;
+use crate::panels::export_menu::{self, Action};
 
 /// The File menu.
 pub fn ui(app: &mut FluxgateLab, ui: &mut egui::Ui) {
@@ -32,8 +33,7 @@ pub fn ui(app: &mut FluxgateLab, ui: &mut egui::Ui) {
                 .on_hover_text(hint)
                 .clicked()
             {
-                let text = files::layout_text(app, target);
-                files::save_and_tell(app, name, "application/json", text.as_bytes());
+                let _ = export_menu::perform(app, &ui.ctx().clone(), Action::Layout(target));
                 ui.close();
             }
         }

@@ -11,7 +11,9 @@ use fluxgate_review::{BudgetSpec, Core, Quantity, budget};
 use serde::{Deserialize, Serialize};
 
 use crate::app::FluxgateLab;
+use crate::figures::Figure;
 use crate::format::{WARN, on_theme};
+use crate::panels::export_menu::{self, Action};
 
 /// The housing panel's inputs (serde: part of the saved state).
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
@@ -79,22 +81,7 @@ impl TiltErrors {
 /// The housing panel.
 pub fn ui(app: &mut FluxgateLab, ui: &mut egui::Ui) {
     let settings = &mut app.state.housing;
-    ui.horizontal_wrapped(|ui| {
-        let label = ui.label("core length L");
-        ui.add(
-            egui::DragValue::new(&mut settings.length)
-                .range(crate::address::CORE_LENGTH)
-                .suffix(" mm"),
-        )
-        .labelled_by(label.id);
-        let label = ui.label("diameter d");
-        ui.add(
-            egui::DragValue::new(&mut settings.diameter)
-                .range(crate::address::CORE_DIAMETER)
-                .suffix(" mm"),
-        )
-        .labelled_by(label.id);
-    });
+    inputs(settings, ui);
     let core = match Core::new(settings.length, settings.diameter) {
         Ok(core) => core,
         Err(e) => {
@@ -118,6 +105,7 @@ pub fn ui(app: &mut FluxgateLab, ui: &mut egui::Ui) {
         .collect();
     let beta_now = params.built.get(fluxgate_model::LayoutKey::Beta1);
     let width = ui.available_width();
+    let top = ui.cursor().min;
     let link = egui::Id::unique("housing plots");
     Plot::new("housing bore")
         .height(130.0)
@@ -171,6 +159,33 @@ pub fn ui(app: &mut FluxgateLab, ui: &mut egui::Ui) {
         params.built.get(fluxgate_model::LayoutKey::Beta1),
         params.built.get(fluxgate_model::LayoutKey::Beta2),
     );
+    let drawn = egui::Rect::from_min_max(top, egui::pos2(top.x + width, ui.cursor().min.y));
+    app.figures.record(Figure::Housing, drawn);
+    let items = [(
+        "CSV: bore, axial extent and noise gain against β (fluxgate housing)".to_owned(),
+        Action::Housing,
+    )];
+    export_menu::ui(app, ui, Figure::Housing, &items);
+}
+
+/// The core's length and diameter.
+fn inputs(settings: &mut HousingSettings, ui: &mut egui::Ui) {
+    ui.horizontal_wrapped(|ui| {
+        let label = ui.label("core length L");
+        ui.add(
+            egui::DragValue::new(&mut settings.length)
+                .range(crate::address::CORE_LENGTH)
+                .suffix(" mm"),
+        )
+        .labelled_by(label.id);
+        let label = ui.label("diameter d");
+        ui.add(
+            egui::DragValue::new(&mut settings.diameter)
+                .range(crate::address::CORE_DIAMETER)
+                .suffix(" mm"),
+        )
+        .labelled_by(label.id);
+    });
 }
 
 /// The bore (for the larger of the two tilts) with F_x's and F_y's cores projected on the

@@ -10,7 +10,9 @@ use fluxgate_model::Method;
 use crate::analysis::{MAP_SIZE, MapSummary};
 use crate::app::FluxgateLab;
 use crate::app::frame_work_budget_ms;
+use crate::figures::Figure;
 use crate::format::{WARN, on_theme};
+use crate::panels::export_menu::{self, Action};
 
 /// The colour scale, low to high (viridis' stops).
 const STOPS: [[f32; 3]; 6] = [
@@ -121,6 +123,7 @@ pub fn ui(app: &mut FluxgateLab, ui: &mut egui::Ui) {
         n
     });
     let (alpha, theta) = (app.state.params.alpha, app.state.params.theta);
+    let top = ui.cursor().min;
     let response = Plot::new("error map")
         .view_aspect(2.0)
         .data_aspect(1.0)
@@ -147,6 +150,11 @@ pub fn ui(app: &mut FluxgateLab, ui: &mut egui::Ui) {
             plot.pointer_coordinate()
         });
     colour_bar(ui, range, log);
+    let drawn = egui::Rect::from_min_max(
+        top,
+        egui::pos2(response.response.rect.right(), ui.cursor().min.y),
+    );
+    app.figures.record(Figure::Map, drawn);
     let hovered = response.inner.filter(|_| response.response.hovered());
     let text = match hovered {
         Some(p) if (0.0..w).contains(&p.x) && (0.0..h).contains(&p.y) => {
@@ -166,6 +174,11 @@ pub fn ui(app: &mut FluxgateLab, ui: &mut egui::Ui) {
     if let Some(why) = &app.map.unusable {
         ui.label(RichText::new(format!("{method}: {why}")).color(on_theme(WARN, ui)));
     }
+    let items = [(
+        format!("CSV: every angle's error on the 1° grid, {method} method"),
+        Action::Map,
+    )];
+    export_menu::ui(app, ui, Figure::Map, &items);
 }
 
 fn summary_text(summary: Option<MapSummary>, cell: usize) -> String {

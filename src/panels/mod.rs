@@ -3,6 +3,7 @@
 
 pub mod budget;
 pub mod controls;
+pub mod export_menu;
 pub mod file_menu;
 pub mod help;
 pub mod housing;

@@ -4,11 +4,14 @@
 
 use eframe::egui::{self, Color32, RichText};
 use egui_plot::{Legend, Line, Plot, PlotPoints, VLine};
+use fluxgate_model::Method;
 use fluxgate_review::Quantity;
 
 use crate::analysis::{SweepAxis, sweep_curves};
 use crate::app::FluxgateLab;
+use crate::figures::Figure;
 use crate::format::{WARN, on_theme};
+use crate::panels::export_menu::{self, Action};
 use crate::readout::Shown as _;
 
 /// The four methods' colours (Okabe–Ito: told apart with common colour-vision deficiencies).
@@ -46,8 +49,17 @@ pub fn ui(app: &mut FluxgateLab, ui: &mut egui::Ui) {
         SweepAxis::Theta => app.state.params.theta,
         SweepAxis::Phi => app.state.params.phi,
     };
+    let items: Vec<(String, Action)> = Method::ALL
+        .into_iter()
+        .map(|m| {
+            (
+                format!("CSV: every angle's error, {m} method"),
+                Action::Sweep(m),
+            )
+        })
+        .collect();
     let height = (ui.available_height() - 60.0).clamp(160.0, 520.0);
-    Plot::new("sweep plot")
+    let plot = Plot::new("sweep plot")
         .legend(Legend::default())
         .height(height)
         .x_axis_label(axis.label())
@@ -77,6 +89,7 @@ pub fn ui(app: &mut FluxgateLab, ui: &mut egui::Ui) {
             }
             plot.vline(VLine::new("", at).color(Color32::GRAY));
         });
+    app.figures.record(Figure::Sweep, plot.response.rect);
     for curve in curves {
         if let Some(why) = &curve.unusable {
             ui.label(RichText::new(format!("{}: {why}", curve.method)).color(on_theme(WARN, ui)));
@@ -90,6 +103,7 @@ pub fn ui(app: &mut FluxgateLab, ui: &mut egui::Ui) {
         .small()
         .weak(),
     );
+    export_menu::ui(app, ui, Figure::Sweep, &items);
 }
 
 /// An error in degrees, short: three significant figures.

@@ -5,6 +5,8 @@ use eframe::egui_wgpu;
 
 use crate::app::FluxgateLab;
 use crate::camera::OrbitCamera;
+use crate::figures::Figure;
+use crate::panels::export_menu::{self, Action};
 use crate::render::{GpuFrame, SceneCallback};
 use crate::scene::{Scene, SceneStyle};
 
@@ -22,9 +24,14 @@ pub fn ui(app: &mut FluxgateLab, ui: &mut egui::Ui) -> egui::Rect {
         Scene::build_styled(&params, &readings, style)
     };
     let camera = &mut app.state.camera;
-    view_buttons(ui, camera, scene.tool_axis);
+    let picture = view_buttons(ui, camera, scene.tool_axis);
     let size = ui.available_size().max(egui::vec2(1.0, 1.0));
     let (rect, response) = ui.allocate_exact_size(size, Sense::click_and_drag());
+    app.figures.record(Figure::View, rect);
+    if picture {
+        let _ = export_menu::perform(app, &ui.ctx().clone(), Action::Png(Figure::View));
+    }
+    let camera = &mut app.state.camera;
     if response.dragged() {
         let d = response.drag_delta();
         camera.drag(d.x, d.y);
@@ -107,7 +114,8 @@ fn channel(c: f32) -> u8 {
 }
 
 /// The row of camera presets above the 3D view.
-fn view_buttons(ui: &mut egui::Ui, camera: &mut OrbitCamera, tool_axis: glam::Vec3) {
+fn view_buttons(ui: &mut egui::Ui, camera: &mut OrbitCamera, tool_axis: glam::Vec3) -> bool {
+    let mut picture = false;
     ui.horizontal_wrapped(|ui| {
         ui.label("View:");
         if ui
@@ -138,12 +146,17 @@ fn view_buttons(ui: &mut egui::Ui, camera: &mut OrbitCamera, tool_axis: glam::Ve
         {
             *camera = OrbitCamera::default();
         }
+        picture = ui
+            .button("PNG")
+            .on_hover_text("Save the 3D view as a PNG picture")
+            .clicked();
         ui.label(
             RichText::new("drag: rotate · wheel/pinch: zoom · double-click: reset")
                 .small()
                 .weak(),
         );
     });
+    picture
 }
 
 #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)] // clamped to [1, 16384]

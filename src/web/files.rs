@@ -1,4 +1,5 @@
-//! Files in the browser: downloads (a `Blob` behind a temporary link) and the file picker
+//! Files in the browser: downloads (a `Blob` behind a temporary link; a PNG drawn on a 2D
+//! canvas and downloaded as its data URL) and the file picker
 //! (a hidden `<input type=file>`), whose file is read asynchronously into the app's
 //! [`Inbox`].
 
@@ -30,14 +31,7 @@ pub fn download(name: &str, mime: &str, bytes: &[u8]) -> Result<(), String> {
     let blob = web_sys::Blob::new_with_u8_array_sequence_and_options(&parts, &options)
         .map_err(|e| js_message(&e))?;
     let url = web_sys::Url::create_object_url_with_blob(&blob).map_err(|e| js_message(&e))?;
-    let link: web_sys::HtmlAnchorElement = document
-        .create_element("a")
-        .map_err(|e| js_message(&e))?
-        .dyn_into()
-        .map_err(|_| "not a link")?;
-    link.set_href(&url);
-    link.set_download(name);
-    link.click();
+    click_link(&document, &url, name)?;
     // The download has started from the URL; the object can go once the click is handled.
     let revoke = Closure::once_into_js(move || {
         let _ = web_sys::Url::revoke_object_url(&url);
@@ -47,6 +41,58 @@ pub fn download(name: &str, mime: &str, bytes: &[u8]) -> Result<(), String> {
             .set_timeout_with_callback_and_timeout_and_arguments_0(revoke.unchecked_ref(), 10_000);
     }
     Ok(())
+}
+
+fn click_link(document: &web_sys::Document, href: &str, name: &str) -> Result<(), String> {
+    let link: web_sys::HtmlAnchorElement = document
+        .create_element("a")
+        .map_err(|e| js_message(&e))?
+        .dyn_into()
+        .map_err(|_| "not a link")?;
+    link.set_href(href);
+    link.set_download(name);
+    link.click();
+    Ok(())
+}
+
+/// Downloads `image` as a PNG file called `name`, encoded by the browser (a 2D canvas).
+///
+/// # Errors
+/// The browser's message when it refuses.
+pub fn download_png(name: &str, image: &eframe::egui::ColorImage) -> Result<(), String> {
+    let document = web_sys::window()
+        .and_then(|w| w.document())
+        .ok_or("no document")?;
+    let [w, h] = image.size.map(|n| u32::try_from(n).unwrap_or(u32::MAX));
+    let canvas: web_sys::HtmlCanvasElement = document
+        .create_element("canvas")
+        .map_err(|e| js_message(&e))?
+        .dyn_into()
+        .map_err(|_| "not a canvas")?;
+    canvas.set_width(w);
+    canvas.set_height(h);
+    let context: web_sys::CanvasRenderingContext2d = canvas
+        .get_context("2d")
+        .map_err(|e| js_message(&e))?
+        .ok_or("no 2D canvas")?
+        .dyn_into()
+        .map_err(|_| "not a 2D context")?;
+    let rgba: Vec<u8> = image
+        .pixels
+        .iter()
+        .flat_map(eframe::egui::Color32::to_srgba_unmultiplied)
+        .collect();
+    let data = web_sys::ImageData::new_with_u8_clamped_array_and_sh(
+        eframe::wasm_bindgen::Clamped(&rgba),
+        w,
+        h,
+    )
+    .map_err(|e| js_message(&e))?;
+    context
+        .put_image_data(&data, 0.0, 0.0)
+        .map_err(|e| js_message(&e))?;
+    let url = canvas.to_data_url().map_err(|e| js_message(&e))?;
+    click_link(&document, &url, name)
 }
 
 /// Opens the browser's file picker for a layout file; the chosen file arrives in `inbox` for

@@ -109,6 +109,10 @@ pub(crate) fn before_frame(app: &mut FluxgateLab) {
                 _ => {
                     app.apply_query(&hash);
                     app.web.synced = Some(synced_state(app));
+                    // What a link opened is what the next visit finds.
+                    if app.remember && !hash.trim_start_matches('#').is_empty() {
+                        crate::persist::save(&crate::address::to_query(&app.state));
+                    }
                 }
             }
             // Make sure a second frame follows, to time the first.
@@ -338,6 +342,19 @@ fn install(runner: &eframe::WebRunner) -> Result<(), JsValue> {
     });
     method(runner, &handle, "budget", |app, spec| {
         budget::promise(app, &spec)
+    });
+    method(runner, &handle, "export", |app, what| {
+        let ctx = app.web.ctx.clone();
+        let result =
+            crate::panels::export_menu::Action::parse(&what.as_string().unwrap_or_default())
+                .and_then(|action| crate::panels::export_menu::perform(app, &ctx, action));
+        ctx.request_repaint();
+        result.map_or_else(|why| JsValue::from_str(&why), |()| JsValue::NULL)
+    });
+    method(runner, &handle, "reset", |app, _| {
+        app.reset_everything();
+        app.web.ctx.request_repaint();
+        JsValue::UNDEFINED
     });
     method(runner, &handle, "backend", |app, _| {
         JsValue::from_str(&app.backend)

@@ -1,0 +1,160 @@
+//! The figures a user can save as PNG (the 3D view and each analysis's plot): where each was
+//! drawn in the last frame, and a screenshot of the next frame cut to that rectangle. The
+//! browser encodes the PNG itself (a 2D canvas); natively the `png` crate does.
+
+use std::sync::{Arc, Mutex};
+
+use eframe::egui;
+
+/// A figure that can be saved.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Figure {
+    /// The 3D view.
+    View,
+    /// The sweep's plot.
+    Sweep,
+    /// The error map with its colour bar.
+    Map,
+    /// The budget's histograms.
+    Budget,
+    /// The housing's plots and cross-section.
+    Housing,
+}
+
+impl Figure {
+    /// Every figure.
+    pub const ALL: [Self; 5] = [
+        Self::View,
+        Self::Sweep,
+        Self::Map,
+        Self::Budget,
+        Self::Housing,
+    ];
+
+    /// Its name (`fluxgateLab.export('png:map')`, the file's name).
+    #[must_use]
+    pub const fn name(self) -> &'static str {
+        match self {
+            Self::View => "view",
+            Self::Sweep => "sweep",
+            Self::Map => "map",
+            Self::Budget => "budget",
+            Self::Housing => "housing",
+        }
+    }
+
+    /// The file it is saved as.
+    #[must_use]
+    pub fn file_name(self) -> String {
+        format!("fluxgate-{}.png", self.name())
+    }
+}
+
+/// A screenshot on its way: which figure, where it was, and the slot the integration fills.
+struct Pending {
+    figure: Figure,
+    rect: egui::Rect,
+    pixels_per_point: f32,
+    image: Arc<Mutex<Option<Arc<egui::ColorImage>>>>,
+}
+
+/// Where the figures were drawn, and the screenshot asked for, if one is.
+#[derive(Default)]
+pub struct Figures {
+    rects: [Option<egui::Rect>; 5],
+    pending: Option<Pending>,
+}
+
+impl Figures {
+    /// Notes where `figure` was drawn this frame (points).
+    pub fn record(&mut self, figure: Figure, rect: egui::Rect) {
+        self.rects[figure as usize] = Some(rect);
+    }
+
+    /// Asks for a screenshot of the next frame, to cut `figure` out of.
+    ///
+    /// # Errors
+    /// When `figure` has not been drawn (its panel is closed), or a screenshot is on its way.
+    pub fn request(&mut self, ctx: &egui::Context, figure: Figure) -> Result<(), String> {
+        if self.pending.is_some() {
+            return Err("a picture is already being taken".to_owned());
+        }
+        let rect = self.rects[figure as usize]
+            .filter(|r| r.width() >= 1.0 && r.height() >= 1.0)
+            .ok_or_else(|| {
+                format!(
+                    "the {} is not on screen: open its panel first",
+                    figure.name()
+                )
+            })?;
+        let image = Arc::new(Mutex::new(None));
+        let slot = Arc::clone(&image);
+        let repaint = ctx.clone();
+        ctx.request_screenshot(move |shot| {
+            if let Ok(mut slot) = slot.lock() {
+                *slot = Some(shot);
+            }
+            repaint.request_repaint();
+        });
+        self.pending = Some(Pending {
+            figure,
+            rect,
+            pixels_per_point: ctx.pixels_per_point(),
+            image,
+        });
+        Ok(())
+    }
+
+    /// The figure asked for, cut out of its screenshot, once the screenshot has arrived.
+    pub fn take_finished(&mut self) -> Option<(Figure, egui::ColorImage)> {
+        let pending = self.pending.as_ref()?;
+        let shot = pending.image.lock().ok()?.take()?;
+        let pending = self.pending.take()?;
+        let cut = shot.region(&pending.rect, Some(pending.pixels_per_point));
+        Some((pending.figure, cut))
+    }
+}
+
+/// `image` as a PNG file (8-bit RGBA).
+///
+/// # Errors
+/// The encoder's message.
+#[cfg(not(target_arch = "wasm32"))]
+pub fn encode_png(image: &egui::ColorImage) -> Result<Vec<u8>, String> {
+    let [w, h] = image.size.map(|n| u32::try_from(n).unwrap_or(u32::MAX));
+    let mut bytes = Vec::new();
+    let mut encoder = png::Encoder::new(&mut bytes, w, h);
+    encoder.set_color(png::ColorType::Rgba);
+    encoder.set_depth(png::BitDepth::Eight);
+    let mut writer = encoder.write_header().map_err(|e| e.to_string())?;
+    let rgba: Vec<u8> = image
+        .pixels
+        .iter()
+        .flat_map(egui::Color32::to_srgba_unmultiplied)
+        .collect();
+    writer.write_image_data(&rgba).map_err(|e| e.to_string())?;
+    writer.finish().map_err(|e| e.to_string())?;
+    Ok(bytes)
+}
+
+#[cfg(all(test, not(target_arch = "wasm32")))]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_png_decodes_to_the_same_pixels() {
+        let pixels: Vec<egui::Color32> = (0..12u8)
+            .map(|i| egui::Color32::from_rgb(i * 20, 255 - i * 20, i))
+            .collect();
+        let image = egui::ColorImage::new([4, 3], pixels.clone());
+        let bytes = encode_png(&image).unwrap();
+        let mut reader = png::Decoder::new(std::io::Cursor::new(bytes))
+            .read_info()
+            .unwrap();
+        let mut buffer = vec![0; reader.output_buffer_size().unwrap()];
+        let info = reader.next_frame(&mut buffer).unwrap();
+        assert_eq!((info.width, info.height), (4, 3));
+        let expected: Vec<u8> = pixels.iter().flat_map(egui::Color32::to_array).collect();
+        assert_eq!(&buffer[..info.buffer_size()], &expected[..]);
+    }
+}

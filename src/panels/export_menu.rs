@@ -1,0 +1,205 @@
+//! Each analysis's Export menu: its data as CSV (what `fluxgate` prints, the command named in
+//! the notice), its figure as PNG. The same [`Action`]s serve scripts
+//! (`fluxgateLab.export('csv:map')`).
+
+use eframe::egui;
+use fluxgate_model::Method;
+use fluxgate_review::Core;
+
+use crate::app::{FluxgateLab, NoticeKind};
+use crate::export::{self, Export};
+use crate::figures::Figure;
+use crate::files::{self, LayoutTarget};
+
+/// Something to export.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Action {
+    /// The sweep's data for one method (`csv:sweep:<method>`).
+    Sweep(Method),
+    /// The map's data for its method (`csv:map`).
+    Map,
+    /// The budget's summary (`csv:budget-summary`).
+    BudgetSummary,
+    /// The budget's contributions (`csv:budget-contributions`).
+    BudgetContributions,
+    /// The budget's trials (`csv:budget-samples`).
+    BudgetSamples,
+    /// The budget's tolerance file (`tolerance`).
+    Tolerance,
+    /// The housing table (`csv:housing`).
+    Housing,
+    /// A layout file (`layout:built`, `layout:believed`).
+    Layout(LayoutTarget),
+    /// A figure as PNG (`png:view`, `png:sweep`, …).
+    Png(Figure),
+}
+
+impl Action {
+    /// Reads a script's name for an action.
+    ///
+    /// # Errors
+    /// A message listing the names.
+    pub fn parse(name: &str) -> Result<Self, String> {
+        let name = name.trim();
+        if let Some(method) = name.strip_prefix("csv:sweep:") {
+            return Method::ALL
+                .into_iter()
+                .find(|m| m.name() == method)
+                .map(Self::Sweep)
+                .ok_or_else(|| format!("`{method}` is not exact, paper, nominal or orthogonal"));
+        }
+        if let Some(figure) = name.strip_prefix("png:") {
+            return Figure::ALL
+                .into_iter()
+                .find(|f| f.name() == figure)
+                .map(Self::Png)
+                .ok_or_else(|| {
+                    format!("`{figure}` is not a figure (view, sweep, map, budget, housing)")
+                });
+        }
+        Ok(match name {
+            "csv:map" => Self::Map,
+            "csv:budget-summary" => Self::BudgetSummary,
+            "csv:budget-contributions" => Self::BudgetContributions,
+            "csv:budget-samples" => Self::BudgetSamples,
+            "tolerance" => Self::Tolerance,
+            "csv:housing" => Self::Housing,
+            "layout:built" => Self::Layout(LayoutTarget::Built),
+            "layout:believed" => Self::Layout(LayoutTarget::Believed),
+            _ => {
+                return Err(format!(
+                    "`{name}` is not an export: csv:sweep:<method>, csv:map, \
+                     csv:budget-summary, csv:budget-contributions, csv:budget-samples, \
+                     tolerance, csv:housing, layout:built, layout:believed, png:<figure>"
+                ));
+            }
+        })
+    }
+}
+
+/// Does `action`; its outcome also goes to a notice.
+///
+/// # Errors
+/// Why it could not be done (a method the believed layout does not allow, a budget still
+/// running, a figure not on screen).
+pub fn perform(app: &mut FluxgateLab, ctx: &egui::Context, action: Action) -> Result<(), String> {
+    let result = file_for(app, ctx, action).and_then(|file| {
+        let Some((export, mime)) = file else {
+            return Ok(()); // a picture: delivered when the screenshot arrives
+        };
+        let place = files::save(&export.name, mime, &export.bytes)?;
+        files::forget_file_notices(app);
+        let same = if export.command.is_empty() {
+            String::new()
+        } else {
+            format!(" — what `{}` prints", export.command)
+        };
+        app.notify(
+            format!("file `{}`", export.name),
+            NoticeKind::Done,
+            vec![format!("{place}{same}")],
+        );
+        Ok(())
+    });
+    if let Err(why) = &result {
+        app.notify("export".to_owned(), NoticeKind::Refused, vec![why.clone()]);
+    }
+    result
+}
+
+fn file_for(
+    app: &mut FluxgateLab,
+    ctx: &egui::Context,
+    action: Action,
+) -> Result<Option<(Export, &'static str)>, String> {
+    const CSV: &str = "text/csv";
+    let params = app.state.params;
+    let running = "the budget is still running";
+    let export = match action {
+        Action::Sweep(method) => export::sweep_csv(&params, app.state.analysis.axis, method)?,
+        Action::Map => export::map_csv(&params, app.state.analysis.map_method())?,
+        Action::BudgetSummary => app
+            .budget
+            .as_ref()
+            .and_then(export::budget_summary_csv)
+            .ok_or(running)?,
+        Action::BudgetContributions => app
+            .budget
+            .as_ref()
+            .and_then(export::budget_contributions_csv)
+            .ok_or(running)?,
+        Action::BudgetSamples => {
+            let spec = app
+                .budget
+                .as_ref()
+                .map(|j| *j.spec())
+                .ok_or("run the budget first")?;
+            export::budget_samples_csv(&spec)?
+        }
+        Action::Tolerance => {
+            let mut file = export::tolerance_file(&app.state.budget.spec(&params));
+            file.command = String::new();
+            return Ok(Some((file, "application/json")));
+        }
+        Action::Housing => {
+            let h = app.state.housing;
+            export::housing_csv(&Core::new(h.length, h.diameter).map_err(|e| e.to_string())?)?
+        }
+        Action::Layout(target) => {
+            let file = Export {
+                name: target.file_name().to_owned(),
+                bytes: files::layout_text(app, target).into_bytes(),
+                command: String::new(),
+            };
+            return Ok(Some((file, "application/json")));
+        }
+        Action::Png(figure) => {
+            app.figures.request(ctx, figure)?;
+            return Ok(None);
+        }
+    };
+    Ok(Some((export, CSV)))
+}
+
+/// Saves the figure whose screenshot has arrived, if one has.
+pub fn deliver_figure(app: &mut FluxgateLab) {
+    let Some((figure, image)) = app.figures.take_finished() else {
+        return;
+    };
+    let name = figure.file_name();
+    #[cfg(target_arch = "wasm32")]
+    let result =
+        crate::web::files::download_png(&name, &image).map(|()| format!("downloaded as {name}"));
+    #[cfg(not(target_arch = "wasm32"))]
+    let result = crate::figures::encode_png(&image)
+        .and_then(|bytes| files::save(&name, "image/png", &bytes));
+    let source = format!("file `{name}`");
+    files::forget_file_notices(app);
+    match result {
+        Ok(place) => app.notify(source, NoticeKind::Done, vec![place]),
+        Err(why) => app.notify(source, NoticeKind::Refused, vec![why]),
+    }
+}
+
+/// An Export menu offering `items` (label, what it does) and the PNG of `figure`.
+pub fn ui(app: &mut FluxgateLab, ui: &mut egui::Ui, figure: Figure, items: &[(String, Action)]) {
+    let mut chosen = None;
+    ui.menu_button("Export", |ui| {
+        for (label, action) in items {
+            if ui.button(label).clicked() {
+                chosen = Some(*action);
+                ui.close();
+            }
+        }
+        if !items.is_empty() {
+            ui.separator();
+        }
+        if ui.button(format!("PNG of the {}", figure.name())).clicked() {
+            chosen = Some(Action::Png(figure));
+            ui.close();
+        }
+    });
+    if let Some(action) = chosen {
+        let _ = perform(app, &ui.ctx().clone(), action);
+    }
+}

@@ -1,0 +1,184 @@
+// Files, links and the saved state in the browser: an old link opens as before; the last
+// state comes back on a visit without an address; a layout file dropped onto the canvas
+// shows up in the state (a broken one changes nothing and says why); the layout files and
+// the CSV exports download, and each CSV is byte for byte what the `fluxgate` command its
+// notice names prints, run on the downloaded layout files; a figure downloads as a PNG with
+// pixels; "reset everything" forgets it all.
+
+import { execFileSync } from 'node:child_process';
+import { mkdtempSync, writeFileSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+
+const LAYOUT_KEYS = ['beta1', 'beta2', 'dbeta1', 'dbeta2', 'delta_x', 'delta_y', 'lambda', 'epsilon'];
+
+// Downloads are links the app clicks: record them instead of letting the browser save.
+function recordDownloads() {
+  window.__downloads = [];
+  const click = HTMLAnchorElement.prototype.click;
+  HTMLAnchorElement.prototype.click = function recorded() {
+    if (this.download) {
+      window.__downloads.push({ name: this.download, href: this.href });
+      return undefined;
+    }
+    return click.call(this);
+  };
+}
+
+async function download(page, what) {
+  const before = await page.evaluate(() => window.__downloads.length);
+  const refused = await page.evaluate((w) => window.fluxgateLab.export(w), what);
+  if (refused !== null) return { refused };
+  await page.waitForFunction((n) => window.__downloads.length > n, before, { timeout: 10000, polling: 20 });
+  return page.evaluate(async (n) => {
+    const d = window.__downloads[n];
+    if (d.href.startsWith('data:')) return d;
+    const text = await (await fetch(d.href)).text();
+    return { ...d, text };
+  }, before);
+}
+
+async function dropFile(page, name, text) {
+  await page.evaluate(({ name, text }) => {
+    const transfer = new DataTransfer();
+    transfer.items.add(new File([text], name, { type: 'application/json' }));
+    const canvas = document.getElementById('fluxgate_canvas');
+    for (const type of ['dragenter', 'dragover', 'drop']) {
+      canvas.dispatchEvent(new DragEvent(type, { dataTransfer: transfer, bubbles: true, cancelable: true }));
+    }
+  }, { name, text });
+}
+
+export async function runFiles({ chromium, executablePath, flags, backend, base, artifacts, join, fluxgate, helpers }) {
+  const { check, waitForApp, frames } = helpers;
+  const tag = `[files ${backend}]`;
+  console.log(`\n== files, links and the saved state (${backend})`);
+  const browser = await chromium.launch({ executablePath, headless: true, args: flags });
+  try {
+    const context = await browser.newContext({ viewport: { width: 1440, height: 900 }, colorScheme: 'dark' });
+    await context.addInitScript(recordDownloads);
+    const page = await context.newPage();
+    const errors = [];
+    page.on('console', (m) => { if (m.type() === 'error') errors.push(m.text()); });
+
+    // A link from before the review panels: twelve angles, nothing else.
+    const old = { alpha: 12.5, theta: 34, phi: 56, dip: -40, beta1: 20, beta2: -25, dbeta1: 0.5, dbeta2: 0, delta_x: 0.1, delta_y: 0, lambda: 0, epsilon: 0.3 };
+    const oldHash = Object.entries(old).map(([k, v]) => `${k}=${v}`).join('&');
+    await page.goto(`${base}/#${oldHash}`, { waitUntil: 'load' });
+    await waitForApp(page);
+    let state = await page.evaluate(() => window.fluxgateLab.state());
+    const wrong = Object.entries(old).filter(([k, v]) => state.params[k] !== v);
+    check(`${tag} an old link opens exactly as before`,
+      wrong.length === 0 && state.messages.length === 0 && LAYOUT_KEYS.every((k) => state.believed[k] === old[k]),
+      wrong.map(([k, v]) => `${k}: ${state.params[k]} ≠ ${v}`).join(', ') || 'twelve angles; the instrument believes the build');
+
+    // The saved state: a visit without an address finds the last one.
+    await page.evaluate(() => window.fluxgateLab.set({ alpha: 77, analysis: 'budget', tol_beta1: 0.3, budget_seed: 9, core_length: 40 }));
+    await frames(page, 20);
+    await page.goto(`${base}/`, { waitUntil: 'load' });
+    await page.reload({ waitUntil: 'load' });
+    await waitForApp(page);
+    await frames(page, 4);
+    state = await page.evaluate(() => window.fluxgateLab.state());
+    const hash = await page.evaluate(() => location.hash);
+    check(`${tag} a visit without an address brings the last state back`,
+      state.params.alpha === 77 && state.params.beta1 === 20 && ['analysis=budget', 'tol_beta1=0.3', 'budget_seed=9', 'core_length=40'].every((k) => hash.includes(k)),
+      `α ${state.params.alpha}, address ${hash.slice(0, 60)}… ${hash.includes('tol_beta1=0.3') ? '' : '(tol_beta1 missing)'}`);
+
+    // Drop a layout file onto the canvas.
+    const dropped = { beta1: 41.5, beta2: -33, dbeta1: 0.25, epsilon: -1.5 };
+    await dropFile(page, 'sensor-7.json', JSON.stringify(dropped));
+    await page.waitForFunction(() => window.fluxgateLab.state().params.beta1 === 41.5, null, { timeout: 5000, polling: 20 }).catch(() => {});
+    state = await page.evaluate(() => window.fluxgateLab.state());
+    check(`${tag} a dropped layout file becomes the layout as built`,
+      LAYOUT_KEYS.every((k) => state.params[k] === (dropped[k] ?? 0)) && state.messages.some((m) => m.includes('sensor-7.json') && m.includes('as built')),
+      `${LAYOUT_KEYS.map((k) => `${k} ${state.params[k]}`).join(', ')}; ${state.messages.join(' | ')}`);
+    await dropFile(page, 'layout-believed.json', JSON.stringify({ beta1: 35, beta2: -35 }));
+    await page.waitForFunction(() => window.fluxgateLab.state().believed.beta1 === 35, null, { timeout: 5000, polling: 20 }).catch(() => {});
+    state = await page.evaluate(() => window.fluxgateLab.state());
+    check(`${tag} a dropped file named *believed* becomes the believed layout`,
+      state.believed.beta1 === 35 && state.believed.dbeta1 === 0 && state.params.beta1 === 41.5, JSON.stringify(state.believed));
+    const before = JSON.stringify([state.params, state.believed]);
+    await dropFile(page, 'broken.json', '{"beta1": 30, "gain": 2}');
+    await page.waitForFunction(() => window.fluxgateLab.state().messages.some((m) => m.includes('broken.json')), null, { timeout: 5000, polling: 20 }).catch(() => {});
+    state = await page.evaluate(() => window.fluxgateLab.state());
+    check(`${tag} a foreign file changes nothing and says why`,
+      JSON.stringify([state.params, state.believed]) === before && state.messages.some((m) => m.includes('broken.json') && m.includes('unknown key `gain`')),
+      state.messages.join(' | '));
+
+    // Layout files and CSVs: downloaded, and what `fluxgate` prints for the named command.
+    const dir = mkdtempSync(join(tmpdir(), 'fluxgate-files-'));
+    for (const target of ['built', 'believed']) {
+      const file = await download(page, `layout:${target}`);
+      if (file.refused) { check(`${tag} layout:${target} downloads`, false, file.refused); continue; }
+      writeFileSync(join(dir, file.name), file.text);
+      const parsed = JSON.parse(file.text);
+      const expected = target === 'built' ? state.params : state.believed;
+      check(`${tag} the ${target} layout downloads as ${file.name}, every key exact`,
+        LAYOUT_KEYS.every((k) => parsed[k] === expected[k]), file.text.replace(/\s+/g, ' '));
+    }
+    await page.evaluate(() => window.fluxgateLab.set({ analysis: 'map', map_method: 'nominal', budget_samples: 2000 }));
+    await page.waitForFunction(() => window.fluxgateLab.state().map !== null, null, { timeout: 15000, polling: 20 });
+    for (const what of ['csv:map', 'csv:sweep:paper', 'csv:housing']) {
+      const file = await download(page, what);
+      if (file.refused) { check(`${tag} ${what} downloads`, false, file.refused); continue; }
+      const messages = await page.evaluate(() => window.fluxgateLab.state().messages);
+      const note = messages.find((m) => m.includes(file.name)) ?? '';
+      const command = /what `([^`]+)` prints/.exec(note)?.[1];
+      if (!command) { check(`${tag} ${what}'s notice names its command`, false, note); continue; }
+      let cli;
+      try {
+        cli = execFileSync(fluxgate, command.split(' ').slice(1), { cwd: dir, encoding: 'utf8', maxBuffer: 64 << 20 });
+      } catch (e) {
+        cli = e.stdout ?? String(e); // exit 1: some rows undefined, the CSV is still on stdout
+      }
+      check(`${tag} ${file.name} is byte for byte what \`${command.split(' --')[0]} …\` prints`,
+        cli === file.text && file.text.split('\n').length > 10,
+        `${file.text.split('\n').length - 1} lines; ${command}`);
+    }
+
+    // A figure as PNG: the map, with pixels.
+    const png = await download(page, 'png:map');
+    if (png.refused) {
+      check(`${tag} the map downloads as PNG`, false, png.refused);
+    } else {
+      const picture = await page.evaluate(async (href) => {
+        const img = new Image();
+        img.src = href;
+        await img.decode();
+        const c = document.createElement('canvas');
+        c.width = img.width;
+        c.height = img.height;
+        const g = c.getContext('2d');
+        g.drawImage(img, 0, 0);
+        const data = g.getImageData(0, 0, img.width, img.height).data;
+        const colours = new Set();
+        for (let i = 0; i < data.length; i += 4) colours.add((data[i] << 16) | (data[i + 1] << 8) | data[i + 2]);
+        return { width: img.width, height: img.height, colours: colours.size };
+      }, png.href);
+      check(`${tag} the map downloads as ${png.name}, a picture of it`,
+        png.href.startsWith('data:image/png') && picture.width > 300 && picture.height > 150 && picture.colours > 100,
+        `${picture.width}×${picture.height} px, ${picture.colours} colours`);
+    }
+    const refused = await page.evaluate(() => window.fluxgateLab.export('csv:everything'));
+    check(`${tag} an unknown export is refused by name`, typeof refused === 'string' && refused.includes('`csv:everything`'), String(refused));
+
+    // Reset everything: the defaults, and nothing saved for the next visit.
+    await page.evaluate(() => window.fluxgateLab.reset());
+    await frames(page, 20);
+    state = await page.evaluate(() => window.fluxgateLab.state());
+    await page.goto(`${base}/`, { waitUntil: 'load' });
+    await page.reload({ waitUntil: 'load' });
+    await waitForApp(page);
+    const after = await page.evaluate(() => window.fluxgateLab.state());
+    check(`${tag} reset everything brings back a first visit's state, now and on the next visit`,
+      state.params.alpha === 30 && state.params.beta1 === 35 && after.params.alpha === 30 && after.params.beta1 === 35,
+      `α ${state.params.alpha} then ${after.params.alpha}`);
+    await page.screenshot({ path: join(artifacts, `files-${backend}.png`) });
+    check(`${tag} no console errors`, errors.length === 0, errors.slice(0, 3).join(' | '));
+    await context.close();
+  } catch (e) {
+    check(`${tag} suite ran to the end`, false, String(e?.stack ?? e));
+  } finally {
+    await browser.close();
+  }
+}
