@@ -543,6 +543,14 @@ impl eframe::App for FluxgateLab {
         let [controls_ms, readouts_ms, view_ms] = self.panels(ui, arrangement);
         panels::help::ui(self, &ctx);
         panels::drop_hint(&ctx);
+        if self.figures.is_pending() {
+            // The screenshot is read back through a mapped buffer, whose callback wgpu's GL
+            // backend (WebGL2) only runs when the device is polled; WebGPU needs nothing.
+            if let Some(render_state) = frame.wgpu_render_state() {
+                let _ = render_state.device.poll(eframe::wgpu::PollType::Poll);
+            }
+            ctx.request_repaint();
+        }
         panels::export_menu::deliver_figure(self);
         let t3 = now_ms();
 

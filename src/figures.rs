@@ -66,9 +66,10 @@ pub struct Figures {
 }
 
 impl Figures {
-    /// Notes where `figure` was drawn this frame (points).
+    /// Notes where `figure` was drawn this frame (points); the picture takes a margin of
+    /// four points around it, so that nothing at its edge (an axis label) is cut.
     pub fn record(&mut self, figure: Figure, rect: egui::Rect) {
-        self.rects[figure as usize] = Some(rect);
+        self.rects[figure as usize] = Some(rect.expand(4.0));
     }
 
     /// Asks for a screenshot of the next frame, to cut `figure` out of.
@@ -103,6 +104,12 @@ impl Figures {
             image,
         });
         Ok(())
+    }
+
+    /// Whether a screenshot is on its way.
+    #[must_use]
+    pub const fn is_pending(&self) -> bool {
+        self.pending.is_some()
     }
 
     /// The figure asked for, cut out of its screenshot, once the screenshot has arrived.

@@ -362,8 +362,10 @@ try {
 } catch (e) {
   check('the wasm is in dist/', false, String(e));
 }
-for (const name of chosen) budgets.backends.push(await runBackend(name));
-if (!args.backend || args.backend === 'both' || args.backend === 'webgl2') {
+// `--suite files` runs only the files suite (while working on it); by default, everything.
+const every = !args.suite;
+if (every) for (const name of chosen) budgets.backends.push(await runBackend(name));
+if (every && (!args.backend || args.backend === 'both' || args.backend === 'webgl2')) {
   budgets.layouts = await runLayouts({
     chromium,
     executablePath,
@@ -397,7 +399,7 @@ for (const name of chosen) {
     helpers: { check, checkTiming, waitForApp, frames, pixelStats },
   });
 }
-if (!args.backend || args.backend === 'both') await runWithoutGpu();
+if (every && (!args.backend || args.backend === 'both')) await runWithoutGpu();
 
 writeFileSync(join(artifacts, 'budgets.json'), `${JSON.stringify(budgets, null, 2)}\n`);
 writeFileSync(join(artifacts, 'results.json'), `${JSON.stringify(results, null, 2)}\n`);

@@ -8,12 +8,21 @@
 import { execFileSync } from 'node:child_process';
 import { mkdtempSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
+import { resolve } from 'node:path';
 
 const LAYOUT_KEYS = ['beta1', 'beta2', 'dbeta1', 'dbeta2', 'delta_x', 'delta_y', 'lambda', 'epsilon'];
 
-// Downloads are links the app clicks: record them instead of letting the browser save.
+// Downloads are links the app clicks: record them instead of letting the browser save, and
+// keep each Blob behind its URL (the page's CSP rightly lets no script fetch a blob: URL).
 function recordDownloads() {
   window.__downloads = [];
+  window.__blobs = {};
+  const create = URL.createObjectURL;
+  URL.createObjectURL = function kept(blob) {
+    const url = create.call(URL, blob);
+    window.__blobs[url] = blob;
+    return url;
+  };
   const click = HTMLAnchorElement.prototype.click;
   HTMLAnchorElement.prototype.click = function recorded() {
     if (this.download) {
@@ -32,7 +41,7 @@ async function download(page, what) {
   return page.evaluate(async (n) => {
     const d = window.__downloads[n];
     if (d.href.startsWith('data:')) return d;
-    const text = await (await fetch(d.href)).text();
+    const text = await window.__blobs[d.href].text();
     return { ...d, text };
   }, before);
 }
@@ -127,13 +136,16 @@ export async function runFiles({ chromium, executablePath, flags, backend, base,
       if (!command) { check(`${tag} ${what}'s notice names its command`, false, note); continue; }
       let cli;
       try {
-        cli = execFileSync(fluxgate, command.split(' ').slice(1), { cwd: dir, encoding: 'utf8', maxBuffer: 64 << 20 });
+        cli = execFileSync(resolve(fluxgate), command.split(' ').slice(1), { cwd: dir, encoding: 'utf8', maxBuffer: 64 << 20 });
       } catch (e) {
         cli = e.stdout ?? String(e); // exit 1: some rows undefined, the CSV is still on stdout
       }
+      const ours = file.text.split('\n');
+      const theirs = cli.split('\n');
+      const at = ours.findIndex((line, i) => line !== theirs[i]);
       check(`${tag} ${file.name} is byte for byte what \`${command.split(' --')[0]} …\` prints`,
-        cli === file.text && file.text.split('\n').length > 10,
-        `${file.text.split('\n').length - 1} lines; ${command}`);
+        cli === file.text && ours.length > 10,
+        `${ours.length - 1} lines; ${command}${at < 0 ? '' : `; line ${at + 1}: lab ${JSON.stringify(ours[at])}, CLI ${JSON.stringify(theirs[at])}`}`);
     }
 
     // A figure as PNG: the map, with pixels.
@@ -155,6 +167,7 @@ export async function runFiles({ chromium, executablePath, flags, backend, base,
         for (let i = 0; i < data.length; i += 4) colours.add((data[i] << 16) | (data[i + 1] << 8) | data[i + 2]);
         return { width: img.width, height: img.height, colours: colours.size };
       }, png.href);
+      writeFileSync(join(artifacts, `files-${backend}-${png.name}`), Buffer.from(png.href.split(',')[1], 'base64'));
       check(`${tag} the map downloads as ${png.name}, a picture of it`,
         png.href.startsWith('data:image/png') && picture.width > 300 && picture.height > 150 && picture.colours > 100,
         `${picture.width}×${picture.height} px, ${picture.colours} colours`);

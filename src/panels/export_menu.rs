@@ -203,3 +203,44 @@ pub fn ui(app: &mut FluxgateLab, ui: &mut egui::Ui, figure: Figure, items: &[(St
         let _ = perform(app, &ui.ctx().clone(), action);
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn every_action_has_a_name_scripts_can_use() {
+        let names = [
+            "csv:sweep:exact",
+            "csv:sweep:paper",
+            "csv:sweep:nominal",
+            "csv:sweep:orthogonal",
+            "csv:map",
+            "csv:budget-summary",
+            "csv:budget-contributions",
+            "csv:budget-samples",
+            "tolerance",
+            "csv:housing",
+            "layout:built",
+            "layout:believed",
+            "png:view",
+            "png:sweep",
+            "png:map",
+            "png:budget",
+            "png:housing",
+        ];
+        let actions: Vec<Action> = names.iter().map(|n| Action::parse(n).unwrap()).collect();
+        for (i, a) in actions.iter().enumerate() {
+            assert!(!actions[..i].contains(a), "{} repeats an action", names[i]);
+        }
+        assert_eq!(
+            Action::parse("png:map"),
+            Ok(Action::Png(Figure::Map)),
+            "figures by name"
+        );
+        for bad in ["csv:sweep:best", "png:scene", "csv", ""] {
+            let why = Action::parse(bad).unwrap_err();
+            assert!(why.contains('`'), "{bad}: {why}");
+        }
+    }
+}
