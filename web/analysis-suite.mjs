@@ -114,14 +114,24 @@ export async function runAnalysis({ chromium, executablePath, flags, base, artif
     const sorted = moved.map((f) => f.total).sort((a, b) => a - b);
     const median = sorted.length ? sorted[Math.floor((sorted.length - 1) / 2)] : NaN;
     figures.mapDrag = { fps, medianCpuMs: median, refineMs: refined - released, frames: moved.length };
+    // The same drag with the readouts tab instead of the map: what the display itself allows.
+    await page.evaluate(() => { location.hash = 'analysis=readouts'; });
+    await frames(page, 8);
+    const b0 = await page.evaluate(() => performance.now());
+    await dragAtDisplayRate(page, { x0: rail.x + 6, x1: rail.x + 150 - 6, y, steps: 120 });
+    const b1 = await page.evaluate(() => performance.now());
+    const baselineFps = 120 / ((b1 - b0) / 1000);
+    figures.readoutsDrag = { fps: baselineFps };
+    console.log(`  info [analysis] the same drag with the readouts tab instead: ${baselineFps.toFixed(1)} frames/s (the display's own rate)`);
     checkTiming('[analysis] dragging with the map visible stays at ≥ 30 frames/s',
       fps >= 30 && moved.length >= 40,
-      `${fps.toFixed(1)} frames/s over the drag; app CPU per moved frame median ${median.toFixed(2)} ms over ${moved.length} frames`);
+      `${fps.toFixed(1)} frames/s over the drag (${baselineFps.toFixed(1)} with the readouts tab); app CPU per moved frame median ${median.toFixed(2)} ms over ${moved.length} frames`);
     checkTiming('[analysis] the 1° map is back within 0.5 s of letting go', refined - released <= 500,
       `${(refined - released).toFixed(0)} ms`);
 
     // The sweep: curves drawn.
     await page.evaluate(() => { location.hash = 'analysis=sweep'; });
+    await frames(page, 8);
     await frames(page, 8);
     const sweepShot = await page.screenshot({ path: join(artifacts, 'analysis-sweep.png') });
     const sweepStats = await pixelStats(page, sweepShot, { x: r.x / 1440, y: r.y / 900, w: r.width / 1440, h: r.height / 900 });

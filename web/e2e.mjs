@@ -362,10 +362,12 @@ try {
 } catch (e) {
   check('the wasm is in dist/', false, String(e));
 }
-// `--suite files` runs only the files suite (while working on it); by default, everything.
-const every = !args.suite;
-if (every) for (const name of chosen) budgets.backends.push(await runBackend(name));
-if (every && (!args.backend || args.backend === 'both' || args.backend === 'webgl2')) {
+// `--suite analysis,files` runs only those suites (while working on one); by default, all of
+// backends, layouts, analysis, files and nogpu.
+const suites = new Set((args.suite ?? 'backends,layouts,analysis,files,nogpu').split(','));
+if (suites.has('backends')) for (const name of chosen) budgets.backends.push(await runBackend(name));
+const webgl2 = !args.backend || args.backend === 'both' || args.backend === 'webgl2';
+if (suites.has('layouts') && webgl2) {
   budgets.layouts = await runLayouts({
     chromium,
     executablePath,
@@ -375,6 +377,8 @@ if (every && (!args.backend || args.backend === 'both' || args.backend === 'webg
     join,
     helpers: { check, checkTiming, waitForApp, frames, pixelStats },
   });
+}
+if (suites.has('analysis') && webgl2) {
   budgets.analysis = await runAnalysis({
     chromium,
     executablePath,
@@ -386,7 +390,7 @@ if (every && (!args.backend || args.backend === 'both' || args.backend === 'webg
     helpers: { check, checkTiming, waitForApp, frames, pixelStats },
   });
 }
-for (const name of chosen) {
+for (const name of suites.has('files') ? chosen : []) {
   await runFiles({
     chromium,
     executablePath,
@@ -399,7 +403,7 @@ for (const name of chosen) {
     helpers: { check, checkTiming, waitForApp, frames, pixelStats },
   });
 }
-if (every && (!args.backend || args.backend === 'both')) await runWithoutGpu();
+if (suites.has('nogpu') && (!args.backend || args.backend === 'both')) await runWithoutGpu();
 
 writeFileSync(join(artifacts, 'budgets.json'), `${JSON.stringify(budgets, null, 2)}\n`);
 writeFileSync(join(artifacts, 'results.json'), `${JSON.stringify(results, null, 2)}\n`);

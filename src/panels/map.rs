@@ -78,6 +78,9 @@ fn image(cells: &[Option<f64>], cols: usize, rows: usize, log: bool) -> ColorIma
     ColorImage::new([cols, rows], pixels)
 }
 
+/// Milliseconds a frame spends refining the map, at least.
+const REFINE_MS: f64 = 25.0;
+
 /// The map panel.
 pub fn ui(app: &mut FluxgateLab, ui: &mut egui::Ui) {
     let settings = &mut app.state.analysis;
@@ -91,10 +94,12 @@ pub fn ui(app: &mut FluxgateLab, ui: &mut egui::Ui) {
     });
     let (method, log) = (settings.map_method(), settings.map_log);
     // Refine only when no slider is held (dragging stays at the coarse map's cost), for
-    // 8 ms a frame or 15 % of the last frame's time, whichever is more: a fast display gets
-    // the 1° map in a few frames without a dropped one, a slow (software-rendered) one in two.
+    // REFINE_MS a frame or the frame's usual background budget, whichever is more: the whole
+    // 1° map (64 800 evaluations, ~19 ms in wasm) in one or two frames even where frames are
+    // slow (a software-rendered display, where a frame is ~200 ms and every extra frame costs
+    // that much), while a frame that refines still stays above 30 frames/s.
     let held = ui.input(|i| i.pointer.any_down());
-    let budget_ms = frame_work_budget_ms(ui);
+    let budget_ms = frame_work_budget_ms(ui).max(REFINE_MS);
     let clock: &dyn Fn() -> f64 = &crate::app::now_ms;
     app.map.update(
         &app.state.params,
