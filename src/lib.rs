@@ -32,6 +32,7 @@ pub mod export;
 pub mod figures;
 pub mod files;
 pub mod format;
+pub mod frame_times;
 pub mod layout;
 pub mod panels;
 pub mod params;
