@@ -8,7 +8,8 @@
 //!   (`theme`, `lecture`, `speak`), the analysis panel ([`AnalysisSettings::apply`]), the
 //!   budget (`tol_<term>`, `budget_method`, `budget_samples`, `budget_seed`,
 //!   `budget_theta=lo:hi`, `budget_dip=field|ν`) and the housing (`core_length`,
-//!   `core_diameter`, millimetres).
+//!   `core_diameter`, millimetres), and the walk through the rotations (`walk=0..3`, absent or
+//!   `off`: not walking).
 //!
 //! Every good pair is applied and every bad one reported by its key, leaving that setting as
 //! it was; old links (angles only) open as they always did.
@@ -82,6 +83,16 @@ pub fn apply_pair(state: &mut UiState, key: &str, value: &str) -> Result<(), Par
             .ok_or("light or dark"),
         "lecture" => switch(value).map(|on| state.appearance.lecture = on),
         "speak" => switch(value).map(|on| state.appearance.speak = on),
+        "walk" if value == "off" => {
+            state.walk = None;
+            Ok(())
+        }
+        "walk" => number_in(
+            value,
+            &(0.0..=3.0),
+            "off, or a position from 0 (R0) to 3 (Rb)",
+        )
+        .map(|p| state.walk = Some(p)),
         "core_length" => number_in(value, &CORE_LENGTH, "a length from 1 to 200 (mm)")
             .map(|x| state.housing.length = x),
         "core_diameter" => number_in(value, &CORE_DIAMETER, "a diameter from 0.1 to 50 (mm)")
@@ -215,6 +226,9 @@ pub fn settings_query(state: &UiState) -> String {
     }
     if !budget.dip_from_field {
         push(&mut query, "budget_dip", budget.dip);
+    }
+    if let Some(position) = state.walk {
+        push(&mut query, "walk", position);
     }
     let (housing, d) = (&state.housing, HousingSettings::default());
     if housing.length.to_bits() != d.length.to_bits() {

@@ -15,6 +15,8 @@ pub enum Analysis {
     /// The numbers of the current orientation.
     #[default]
     Readouts,
+    /// R0 → Rb one turn at a time.
+    Rotations,
     /// Error against one angle, every method.
     Sweep,
     /// |α error| over (α, θ) for one method.
@@ -26,9 +28,10 @@ pub enum Analysis {
 }
 
 impl Analysis {
-    /// All three, in tab order.
-    pub const ALL: [Self; 5] = [
+    /// Every tab, in order.
+    pub const ALL: [Self; 6] = [
         Self::Readouts,
+        Self::Rotations,
         Self::Sweep,
         Self::Map,
         Self::Budget,
@@ -40,6 +43,7 @@ impl Analysis {
     pub const fn name(self) -> &'static str {
         match self {
             Self::Readouts => "readouts",
+            Self::Rotations => "rotations",
             Self::Sweep => "sweep",
             Self::Map => "map",
             Self::Budget => "budget",
@@ -52,6 +56,7 @@ impl Analysis {
     pub const fn title(self) -> &'static str {
         match self {
             Self::Readouts => "Readouts",
+            Self::Rotations => "Rotations",
             Self::Sweep => "Sweep",
             Self::Map => "Map",
             Self::Budget => "Budget",
@@ -164,7 +169,7 @@ impl AnalysisSettings {
                 .into_iter()
                 .find(|a| a.name() == value)
                 .map(|a| self.shown = a)
-                .ok_or("readouts, sweep, map, budget or housing"),
+                .ok_or("readouts, rotations, sweep, map, budget or housing"),
             "map_method" => position(&Method::ALL.map(Method::name))
                 .map(|i| self.map_method = u8::try_from(i).unwrap_or(0))
                 .ok_or("exact, paper, nominal or orthogonal"),

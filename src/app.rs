@@ -32,6 +32,8 @@ pub struct UiState {
     pub budget: crate::budget_job::BudgetSettings,
     /// The housing panel's core.
     pub housing: crate::panels::housing::HousingSettings,
+    /// Where the walk from R0 to Rb is (0 to 3), when stepping through the rotations.
+    pub walk: Option<f64>,
 }
 
 /// What a notice reports.
@@ -97,6 +99,8 @@ pub struct FluxgateLab {
     readout_of: Params,
     pub(crate) has_renderer: bool,
     frame_times_ms: FrameTimes,
+    /// Playing the walk through the rotations.
+    pub walk_player: crate::panels::rotations::Player,
     /// Where the figures were drawn, and a PNG on its way.
     pub figures: crate::figures::Figures,
     /// Files dropped or picked, waiting to be opened at the next frame.
@@ -167,6 +171,7 @@ impl FluxgateLab {
             frame_times_ms: FrameTimes::default(),
             inbox: crate::files::Inbox::default(),
             figures: crate::figures::Figures::default(),
+            walk_player: crate::panels::rotations::Player::default(),
             remember: false,
             created_ms: now_ms(),
             renderer_setup_ms: now_ms() - setup_start,
@@ -469,6 +474,8 @@ impl eframe::App for FluxgateLab {
         let tool_axis = crate::scene::tool_axis_in_world(&tool_axis);
         self.shortcuts(&ctx, arrangement, tool_axis);
         let t0 = now_ms();
+        let dt = ctx.input(|i| f64::from(i.stable_dt));
+        panels::rotations::advance(self, dt);
         crate::files::collect_dropped(&ctx, &self.inbox);
         let incoming = self.inbox.take();
         if !incoming.is_empty() {

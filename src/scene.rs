@@ -259,7 +259,7 @@ impl Scene {
         });
     }
 
-    fn label(&mut self, at: Vec3, text: &str, color: Rgba) {
+    pub(crate) fn label(&mut self, at: Vec3, text: &str, color: Rgba) {
         self.labels.push(Label {
             at,
             text: text.to_owned(),
@@ -267,7 +267,7 @@ impl Scene {
         });
     }
 
-    fn dashed(&mut self, from: Vec3, to: Vec3, color: Rgba) {
+    pub(crate) fn dashed(&mut self, from: Vec3, to: Vec3, color: Rgba) {
         const DASH: f32 = 0.08;
         let length = (to - from).length();
         let dashes = (length / (2.0 * DASH)).ceil().max(1.0);
@@ -284,7 +284,7 @@ impl Scene {
         }
     }
 
-    fn reference_axes(&mut self) {
+    pub(crate) fn reference_axes(&mut self) {
         const RING: usize = 72;
         let axes = [
             (Vec3::X, "x0 north", self.style.palette.x_ref),
@@ -310,13 +310,18 @@ impl Scene {
     }
 
     fn body_axes(&mut self, x_b: Vec3, y_b: Vec3, z_b: Vec3) {
+        self.axes_named(x_b, y_b, z_b, ["x_b", "y_b", "z_b"]);
+    }
+
+    /// A frame's axes as the body's are drawn (arrows in the body colours), named `names`.
+    pub(crate) fn axes_named(&mut self, x: Vec3, y: Vec3, z: Vec3, names: [&str; 3]) {
         let axes = [
-            (x_b, 1.3, "x_b", self.style.palette.x_body),
-            (y_b, 1.3, "y_b", self.style.palette.y_body),
+            (x, 1.3, names[0], self.style.palette.x_body),
+            (y, 1.3, names[1], self.style.palette.y_body),
             (
-                z_b,
+                z,
                 HOUSING_HALF_LENGTH + 0.5,
-                "z_b",
+                names[2],
                 self.style.palette.z_body,
             ),
         ];
@@ -367,7 +372,7 @@ impl Scene {
         }
     }
 
-    fn fields(&mut self, field: &Field) {
+    pub(crate) fn fields(&mut self, field: &Field) {
         let g = FIELD_SCALE * world(Field::gravity_in_reference());
         self.arrow(Vec3::ZERO, g, 0.028, self.style.palette.gravity);
         self.label(

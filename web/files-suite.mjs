@@ -80,6 +80,21 @@ export async function runFiles({ chromium, executablePath, flags, backend, base,
       wrong.length === 0 && state.messages.length === 0 && LAYOUT_KEYS.every((k) => state.believed[k] === old[k]),
       wrong.map(([k, v]) => `${k}: ${state.params[k]} ≠ ${v}`).join(', ') || 'twelve angles; the instrument believes the build');
 
+    // A walk-through link opens at that moment; a bad one is named and changes nothing.
+    await page.evaluate(() => { location.hash = 'analysis=rotations&walk=2'; });
+    await frames(page, 6);
+    state = await page.evaluate(() => window.fluxgateLab.state());
+    check(`${tag} a walk-through link opens at that step`, state.walk === 2 && state.messages.length === 0,
+      `walk ${state.walk}; ${state.messages.join(' | ')}`);
+    await page.evaluate(() => { location.hash = 'analysis=rotations&walk=9'; });
+    await frames(page, 6);
+    state = await page.evaluate(() => window.fluxgateLab.state());
+    check(`${tag} a bad walk step is named and changes nothing`,
+      state.walk === 2 && state.messages.some((m) => m.includes('`walk`') && m.includes('from 0 (R0) to 3 (Rb)')),
+      state.messages.join(' | '));
+    await page.screenshot({ path: join(artifacts, `walk-${backend}.png`) });
+    await page.evaluate(() => window.fluxgateLab.set({ walk: 'off', analysis: 'readouts' }));
+
     // The saved state: a visit without an address finds the last one.
     await page.evaluate(() => window.fluxgateLab.set({ alpha: 77, analysis: 'budget', tol_beta1: 0.3, budget_seed: 9, core_length: 40 }));
     await frames(page, 20);

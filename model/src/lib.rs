@@ -68,6 +68,7 @@ pub mod printed;
 mod recovery;
 mod rotation;
 mod solve;
+mod walk;
 
 pub use angle::Angle;
 pub use error::{LayoutError, SolveError};
@@ -81,3 +82,4 @@ pub use orientation::{Field, Orientation};
 pub use recovery::{Method, Recovery, UnknownMethod};
 pub use rotation::{Axis, plane_rotation};
 pub use solve::{Angles, MIN_HORIZONTAL_FIELD, PartialAngles, VERTICAL_SIN_ZENITH, solve, survey};
+pub use walk::{Intermediate, Turn, WalkFrame};

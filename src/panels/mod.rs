@@ -9,6 +9,7 @@ pub mod help;
 pub mod housing;
 pub mod map;
 pub mod readouts;
+pub mod rotations;
 pub mod sweep;
 pub mod toolbar;
 pub mod view;
@@ -28,6 +29,7 @@ pub fn analysis(app: &mut FluxgateLab, ui: &mut egui::Ui) {
     ui.separator();
     match app.state.analysis.shown {
         Analysis::Readouts => readouts::ui(app, ui),
+        Analysis::Rotations => rotations::ui(app, ui),
         Analysis::Sweep => sweep::ui(app, ui),
         Analysis::Map => map::ui(app, ui),
         Analysis::Budget => budget::ui(app, ui),

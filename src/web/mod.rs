@@ -189,7 +189,14 @@ pub(crate) fn after_frame(app: &mut FluxgateLab) {
 /// What the address holds: the angles and the settings.
 pub(super) fn synced_state(app: &FluxgateLab) -> Synced {
     let s = &app.state;
-    (s.params, s.appearance, s.analysis, s.budget, s.housing)
+    (
+        s.params,
+        s.appearance,
+        s.analysis,
+        s.budget,
+        s.housing,
+        s.walk,
+    )
 }
 
 /// What the address holds.
@@ -199,6 +206,7 @@ type Synced = (
     crate::analysis::AnalysisSettings,
     crate::budget_job::BudgetSettings,
     crate::panels::housing::HousingSettings,
+    Option<f64>,
 );
 
 /// Writes the parameters into the address now.

@@ -10,8 +10,16 @@ use std::process::{Command, Output, Stdio};
 pub const BIN: &str = env!("CARGO_BIN_EXE_fluxgate");
 
 /// Writes `contents` to a file of its own under cargo's temporary directory.
+///
+/// Each call writes a file of its own: tests run in parallel, and rewriting a shared file
+/// truncates it under a `fluxgate` another test has just started on it.
 pub fn layout_file(name: &str, contents: &str) -> PathBuf {
-    let path = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join(format!("cli-test-{name}.json"));
+    static CALLS: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
+    let call = CALLS.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+    let path = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join(format!(
+        "cli-test-{name}-{}-{call}.json",
+        std::process::id()
+    ));
     std::fs::write(&path, contents).unwrap();
     path
 }

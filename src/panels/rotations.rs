@@ -1,0 +1,219 @@
+//! The Rotations tab: R0 to Rb one turn at a time (eq. 1), forwards, backwards or played, with
+//! the plane rotation being applied and the running product in numbers, and G and M in the
+//! frame reached — so `g` (eq. 2) and `m` (eq. 3) are seen to emerge. The 3D view follows
+//! ([`crate::scene_walk`]). The position is part of the address (`walk=0..3`).
+
+use eframe::egui::{self, RichText};
+use fluxgate_model::{Axis, Turn};
+use glam::DMat3;
+
+use crate::app::FluxgateLab;
+use crate::scene_walk::FRAME_AXES;
+
+/// Playing the walk: on or paused, and how fast.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Player {
+    /// Whether the walk is moving.
+    pub playing: bool,
+    /// Turns per second.
+    pub speed: f64,
+}
+
+impl Default for Player {
+    fn default() -> Self {
+        Self {
+            playing: false,
+            speed: 0.25,
+        }
+    }
+}
+
+/// Moves a playing walk on by `dt` seconds; it stops at Rb.
+pub fn advance(app: &mut FluxgateLab, dt: f64) {
+    let player = &mut app.walk_player;
+    let Some(position) = &mut app.state.walk else {
+        player.playing = false;
+        return;
+    };
+    if !player.playing {
+        return;
+    }
+    *position = (*position + player.speed * dt.clamp(0.0, 0.25)).min(3.0);
+    if *position >= 3.0 {
+        player.playing = false;
+    }
+}
+
+const fn symbol(turn: Turn) -> &'static str {
+    match turn {
+        Turn::Azimuth => "α",
+        Turn::Zenith => "θ",
+        Turn::Visir => "φ",
+    }
+}
+
+const fn axis_name(axis: Axis) -> &'static str {
+    match axis {
+        Axis::X => "x",
+        Axis::Y => "y",
+        Axis::Z => "z",
+    }
+}
+
+/// The rotations tab.
+pub fn ui(app: &mut FluxgateLab, ui: &mut egui::Ui) {
+    let mut on = app.state.walk.is_some();
+    if ui
+        .checkbox(&mut on, "Step through the rotations, R0 to Rb (eq. 1)")
+        .changed()
+    {
+        app.state.walk = on.then_some(0.0);
+        app.walk_player.playing = false;
+    }
+    let Some(mut position) = app.state.walk else {
+        ui.label(
+            RichText::new(
+                "R0 becomes Rb in three turns: α about z0, then θ about the new y, then φ about \
+                 the new z, which is z_b. Switch this on to make them one at a time; the 3D view \
+                 follows, with G and M fixed in R0.",
+            )
+            .weak(),
+        );
+        return;
+    };
+    buttons(app, ui, &mut position);
+    // No step: a stepped slider rounds the value it is shown, which would stop a walk in
+    // flight (and snap it) on the first frame.
+    let slider = egui::Slider::new(&mut position, 0.0..=3.0)
+        .text("position: 0 = R0, 1 after α, 2 after θ, 3 = Rb");
+    if ui.add(slider).changed() {
+        app.walk_player.playing = false;
+    }
+    app.state.walk = Some(position);
+    let params = app.state.params;
+    let orientation = params.orientation();
+    let Some(walk) = orientation.walk(position) else {
+        return;
+    };
+    let stage = match walk.turn {
+        None => "R0: nothing turned yet.".to_owned(),
+        Some(turn) => {
+            let full = turn.angle(&orientation).degrees();
+            let from = FRAME_AXES[Turn::ALL.iter().position(|t| *t == turn).unwrap_or(0)];
+            let axis = from[match turn.axis() {
+                Axis::X => 0,
+                Axis::Y => 1,
+                Axis::Z => 2,
+            }];
+            if walk.position.fract() == 0.0 {
+                format!("{} = {full:.2}° turned about {axis}.", symbol(turn))
+            } else {
+                format!(
+                    "Turning {} about {axis}: {:.2}° of {full:.2}°.",
+                    symbol(turn),
+                    walk.angle_in_flight.degrees()
+                )
+            }
+        }
+    };
+    ui.label(RichText::new(stage).strong());
+    ui.horizontal_wrapped(|ui| {
+        let (axis, angle) = walk.turn.map_or(("·", 0.0), |t| {
+            (axis_name(t.axis()), walk.angle_in_flight.degrees())
+        });
+        matrix(ui, &format!("A({axis}, {angle:.2}°)"), walk.rotation);
+        matrix(
+            ui,
+            "running product: R' from R0",
+            walk.frame_from_reference.matrix(),
+        );
+    });
+    let g = walk.gravity().components();
+    let m = walk.magnetic(&params.field()).components();
+    egui::Grid::new("walk vectors")
+        .striped(true)
+        .show(ui, |ui| {
+            for h in ["in the frame reached", "x", "y", "z"] {
+                ui.label(RichText::new(h).strong());
+            }
+            ui.end_row();
+            for (name, v) in [("G", g), ("M", m)] {
+                ui.label(name);
+                for c in v.to_array() {
+                    ui.monospace(format!("{c:+.6}"));
+                }
+                ui.end_row();
+            }
+        });
+    let note = if position >= 3.0 {
+        "At Rb these are g (eq. 2) and m (eq. 3): the accelerometers' readings, and the field \
+         the fluxgates sample (see the Readouts tab)."
+    } else {
+        "G and M stay fixed in R0; their components change because the frame turns."
+    };
+    ui.label(RichText::new(note).small().weak());
+}
+
+/// Back, play or pause, forward.
+fn buttons(app: &mut FluxgateLab, ui: &mut egui::Ui, position: &mut f64) {
+    let player = &mut app.walk_player;
+    ui.horizontal_wrapped(|ui| {
+        if ui.button("|< R0").on_hover_text("Back to R0").clicked() {
+            *position = 0.0;
+            player.playing = false;
+        }
+        if ui
+            .button("< turn")
+            .on_hover_text("Back to the previous whole turn")
+            .clicked()
+        {
+            *position = (position.ceil() - 1.0).max(0.0);
+            player.playing = false;
+        }
+        let label = if player.playing { "Pause" } else { "Play" };
+        if ui.button(label).clicked() {
+            if !player.playing && *position >= 3.0 {
+                *position = 0.0;
+            }
+            player.playing = !player.playing;
+        }
+        if ui
+            .button("turn >")
+            .on_hover_text("On to the next whole turn")
+            .clicked()
+        {
+            *position = (position.floor() + 1.0).min(3.0);
+            player.playing = false;
+        }
+        if ui.button("Rb >|").on_hover_text("On to Rb").clicked() {
+            *position = 3.0;
+            player.playing = false;
+        }
+        let label = ui.label("speed");
+        ui.add(
+            egui::DragValue::new(&mut player.speed)
+                .range(0.05..=2.0)
+                .speed(0.01)
+                .suffix(" turns/s"),
+        )
+        .labelled_by(label.id);
+    });
+    if player.playing {
+        ui.ctx().request_repaint();
+    }
+}
+
+/// A 3×3 matrix with its title, to six decimals.
+fn matrix(ui: &mut egui::Ui, title: &str, m: DMat3) {
+    ui.vertical(|ui| {
+        ui.label(RichText::new(title).strong());
+        egui::Grid::new(title).show(ui, |ui| {
+            for i in 0..3 {
+                for c in m.row(i).to_array() {
+                    ui.monospace(format!("{c:+.6}"));
+                }
+                ui.end_row();
+            }
+        });
+    });
+}
