@@ -131,6 +131,10 @@ pub struct AnalysisSettings {
     pub map_method: u8,
     /// Whether the map's colours follow log10 |error|.
     pub map_log: bool,
+    /// The equations' recovery method, as an index into [`Method::ALL`].
+    pub equations_method: u8,
+    /// Whether the equations also show the paper's printed eq. 3 m_y and eq. 5 α.
+    pub printed: bool,
 }
 
 impl Default for AnalysisSettings {
@@ -141,6 +145,8 @@ impl Default for AnalysisSettings {
             quantity: 0,
             map_method: 1, // nominal: the method whose errors a designer reviews first
             map_log: false,
+            equations_method: 3, // exact
+            printed: false,
         }
     }
 }
@@ -156,6 +162,12 @@ impl AnalysisSettings {
     #[must_use]
     pub fn map_method(&self) -> Method {
         Method::ALL[usize::from(self.map_method).min(Method::ALL.len() - 1)]
+    }
+
+    /// The equations' recovery method.
+    #[must_use]
+    pub fn equations_method(&self) -> Method {
+        Method::ALL[usize::from(self.equations_method).min(Method::ALL.len() - 1)]
     }
 
     /// Applies one address pair, if it is one of the analysis keys (`analysis`,
@@ -176,6 +188,16 @@ impl AnalysisSettings {
             "map_log" => match value {
                 "1" | "0" => {
                     self.map_log = value == "1";
+                    Ok(())
+                }
+                _ => Err("1 or 0"),
+            },
+            "eq_method" => position(&Method::ALL.map(Method::name))
+                .map(|i| self.equations_method = u8::try_from(i).unwrap_or(3))
+                .ok_or("exact, paper, nominal or orthogonal"),
+            "printed" => match value {
+                "1" | "0" => {
+                    self.printed = value == "1";
                     Ok(())
                 }
                 _ => Err("1 or 0"),
@@ -204,6 +226,12 @@ impl AnalysisSettings {
         }
         if self.map_log {
             pairs.push(("map_log", "1"));
+        }
+        if self.equations_method != d.equations_method {
+            pairs.push(("eq_method", self.equations_method().name()));
+        }
+        if self.printed {
+            pairs.push(("printed", "1"));
         }
         if self.axis != d.axis {
             pairs.push(("sweep_axis", self.axis.name()));

@@ -99,6 +99,8 @@ pub struct FluxgateLab {
     readout_of: Params,
     pub(crate) has_renderer: bool,
     frame_times_ms: FrameTimes,
+    /// The equation the readout under the pointer came from, if one is.
+    pub lit_equation: Option<crate::panels::equations::Equation>,
     /// Playing the walk through the rotations.
     pub walk_player: crate::panels::rotations::Player,
     /// Where the figures were drawn, and a PNG on its way.
@@ -172,6 +174,7 @@ impl FluxgateLab {
             inbox: crate::files::Inbox::default(),
             figures: crate::figures::Figures::default(),
             walk_player: crate::panels::rotations::Player::default(),
+            lit_equation: None,
             remember: false,
             created_ms: now_ms(),
             renderer_setup_ms: now_ms() - setup_start,

@@ -41,6 +41,7 @@ pub mod presets;
 pub mod readout;
 pub mod render;
 pub mod scene;
+pub mod scene_printed;
 pub mod scene_walk;
 #[cfg(target_arch = "wasm32")]
 pub mod web;

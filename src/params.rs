@@ -395,7 +395,7 @@ impl Default for Params {
 /// Every key of the address that is not an angle (see [`crate::address`]), for the message
 /// about an unknown key.
 pub const SETTING_KEYS: &str = "theme, lecture, speak, analysis, map_method, map_log, \
-     sweep_axis, sweep_quantity, tol_<term>, budget_method, budget_samples, budget_seed, \
+     sweep_axis, sweep_quantity, eq_method, printed, tol_<term>, budget_method, budget_samples, budget_seed, \
      budget_theta, budget_dip, core_length, core_diameter, walk";
 
 /// A problem with one `key=value` pair of an address or a `set()` call.

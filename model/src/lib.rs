@@ -81,5 +81,7 @@ pub use layout::{
 pub use orientation::{Field, Orientation};
 pub use recovery::{Method, Recovery, UnknownMethod};
 pub use rotation::{Axis, plane_rotation};
-pub use solve::{Angles, MIN_HORIZONTAL_FIELD, PartialAngles, VERTICAL_SIN_ZENITH, solve, survey};
+pub use solve::{
+    Angles, MIN_HORIZONTAL_FIELD, PartialAngles, VERTICAL_SIN_ZENITH, eq5_sums, solve, survey,
+};
 pub use walk::{Intermediate, Turn, WalkFrame};

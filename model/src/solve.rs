@@ -148,6 +148,35 @@ pub fn solve(
     })
 }
 
+/// Eq. (5)'s three sums, corrected, for the field `m` in Rb seen at zenith angle θ and visir
+/// angle φ: `[north, east, down]`, which are `|M| (cos ν cos α, cos ν sin α, sin ν)` — the
+/// field in the level frame turned to the tool's azimuth. [`solve`] takes α and ν from the
+/// same sums (with θ's and φ's sines and cosines straight from `g`); this form is for showing
+/// them.
+///
+/// ```
+/// use fluxgate_model::{forward, eq5_sums, Field, Orientation};
+/// let truth = Orientation::from_degrees(30.0, 60.0, 45.0);
+/// let field = Field::from_dip_degrees(70.0);
+/// let m = forward::field_in_body(&truth, &field);
+/// let [north, east, down] = eq5_sums(m, truth.zenith, truth.visir);
+/// let (a, n) = (30f64.to_radians(), 70f64.to_radians());
+/// assert!((north - n.cos() * a.cos()).abs() < 1e-15);
+/// assert!((east - n.cos() * a.sin()).abs() < 1e-15);
+/// assert!((down - n.sin()).abs() < 1e-15);
+/// ```
+#[must_use]
+pub fn eq5_sums(field_in_body: Vector<Body>, zenith: Angle, visir: Angle) -> [f64; 3] {
+    let m = field_in_body.components();
+    let (sf, cf) = (visir.sin(), visir.cos());
+    let (st, ct) = (zenith.sin(), zenith.cos());
+    [
+        m.z * st + ct * (m.x * cf - m.y * sf),
+        -(m.x * sf + m.y * cf),
+        m.z * ct + st * (m.y * sf - m.x * cf),
+    ]
+}
+
 /// The vertical case, from unit `g` and unit `m` in Rb, without φ.
 ///
 /// The rotation `R = body_from_reference` has columns north, east, down in Rb:

@@ -3,6 +3,7 @@
 
 pub mod budget;
 pub mod controls;
+pub mod equations;
 pub mod export_menu;
 pub mod file_menu;
 pub mod help;

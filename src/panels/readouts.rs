@@ -4,6 +4,7 @@ use eframe::egui::{self, RichText};
 
 use crate::app::FluxgateLab;
 use crate::format::{BAD, WARN, direction, error_color, error_text, fixed, number, on_theme};
+use crate::panels::equations::{self, Equation};
 use crate::readout::{Readout, Reported, Shown as _, Solution};
 
 /// The readouts panel: the readings, the recovered field and angles with their errors.
@@ -14,15 +15,22 @@ pub fn ui(app: &mut FluxgateLab, ui: &mut egui::Ui) {
     ui.add_space(4.0);
     ui.strong("Sensor readings");
     let [gx, gy, gz, fx, fy, fz] = readout.readings.to_array();
+    // Which equation a hovered number came from, for the equations below.
+    let mut lit = None;
+    let mut from = |r: &egui::Response, equation| {
+        if r.hovered() {
+            lit = Some(equation);
+        }
+    };
     egui::Grid::new("readings").striped(true).show(ui, |ui| {
         for (name, v) in [("g_x", gx), ("g_y", gy), ("g_z", gz)] {
             ui.label(name);
-            ui.monospace(number(v));
+            from(&ui.monospace(number(v)), Equation::Gravity);
         }
         ui.end_row();
         for (name, v) in [("F_x", fx), ("F_y", fy), ("F_z", fz)] {
             ui.label(name);
-            ui.monospace(number(v));
+            from(&ui.monospace(number(v)), Equation::Readings);
         }
         ui.end_row();
     });
@@ -40,7 +48,7 @@ pub fn ui(app: &mut FluxgateLab, ui: &mut egui::Ui) {
                 Ok(m) => {
                     let m = m.components();
                     for v in [m.x, m.y, m.z] {
-                        ui.monospace(number(v));
+                        from(&ui.monospace(number(v)), Equation::Recovery);
                     }
                 }
                 Err(_) => {
@@ -74,7 +82,7 @@ pub fn ui(app: &mut FluxgateLab, ui: &mut egui::Ui) {
             }
             ui.end_row();
             for s in &readout.solutions {
-                solution_rows(ui, &readout, s);
+                solution_rows(ui, &readout, s, &mut from);
             }
         });
     ui.add_space(6.0);
@@ -94,9 +102,19 @@ pub fn ui(app: &mut FluxgateLab, ui: &mut egui::Ui) {
         .small()
         .weak(),
     );
+    app.lit_equation = lit;
+    ui.add_space(6.0);
+    egui::CollapsingHeader::new("The equations, with today's numbers")
+        .id_salt("equations")
+        .show(ui, |ui| equations::ui(app, ui, lit));
 }
 
-fn solution_rows(ui: &mut egui::Ui, readout: &Readout, s: &Solution) {
+fn solution_rows(
+    ui: &mut egui::Ui,
+    readout: &Readout,
+    s: &Solution,
+    from: &mut impl FnMut(&egui::Response, Equation),
+) {
     ui.label(s.method.name()).on_hover_text(s.method.summary());
     for which in Reported::ALL {
         let cell = match s.degrees(which) {
@@ -110,12 +128,17 @@ fn solution_rows(ui: &mut egui::Ui, readout: &Readout, s: &Solution) {
             }
             None => RichText::new("—").color(on_theme(WARN, ui)),
         };
-        ui.label(cell).on_hover_text(format!(
+        let r = ui.label(cell).on_hover_text(format!(
             "{} {} by the {} method",
             which.symbol(),
             which.plain_name(),
             s.method.name()
         ));
+        let equation = match which {
+            Reported::Zenith | Reported::Visir => Equation::Inclination,
+            _ => Equation::Azimuth,
+        };
+        from(&r, equation);
     }
     ui.end_row();
     ui.label(RichText::new("  error").weak());

@@ -21,10 +21,14 @@ pub fn ui(app: &mut FluxgateLab, ui: &mut egui::Ui) -> egui::Rect {
     let scene = {
         let params = app.state.params;
         let readings = app.readout().readings;
-        match app.state.walk.and_then(|p| params.orientation().walk(p)) {
+        let mut scene = match app.state.walk.and_then(|p| params.orientation().walk(p)) {
             Some(walk) => Scene::build_walk(&params, &readings, style, &walk),
             None => Scene::build_styled(&params, &readings, style),
+        };
+        if app.state.analysis.printed {
+            scene.add_printed_field(&params);
         }
+        scene
     };
     let camera = &mut app.state.camera;
     let picture = view_buttons(ui, camera, scene.tool_axis);

@@ -1,0 +1,296 @@
+//! The equations the readouts come from, with today's numbers: eq. 2 (g), eq. 3 (m,
+//! corrected), eqs. 8–9 (the rows of K, and the readings M = K m), the recovery of m by the
+//! chosen method (eq. 7, eq. 10 or K⁻¹, its matrix in numbers), eq. 4 (φ, θ) and eq. 5 (α, ν,
+//! corrected). *As printed* adds the paper's printed eq. 3 m_y and eq. 5 α beside the
+//! corrections, with their errors. Every result is the model's; this module only writes
+//! them out. Hovering a readout highlights the equation it came from.
+
+use eframe::egui::{self, Color32, RichText};
+use fluxgate_model::{Method, Recovery, eq5_sums, forward, printed};
+
+use crate::app::FluxgateLab;
+use crate::format::{WARN, on_theme};
+
+/// An equation block, as a readout points to it.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Equation {
+    /// Eq. 2: gravity in Rb.
+    Gravity,
+    /// Eq. 3: the field in Rb.
+    Field,
+    /// Eqs. 8–9: the readings M = K m.
+    Readings,
+    /// The recovery of m by a method.
+    Recovery,
+    /// Eq. 4: φ and θ.
+    Inclination,
+    /// Eq. 5: α and ν.
+    Azimuth,
+}
+
+fn n(x: f64) -> String {
+    format!("{x:+.6}")
+}
+
+fn deg(x: f64) -> String {
+    format!("{x:.3}°")
+}
+
+/// One equation: its title, the formula, the numbers; framed when highlighted.
+fn block(ui: &mut egui::Ui, lit: bool, title: &str, lines: &[String]) {
+    let fill = if lit {
+        ui.visuals().selection.bg_fill.gamma_multiply(0.35)
+    } else {
+        Color32::TRANSPARENT
+    };
+    egui::Frame::new()
+        .fill(fill)
+        .inner_margin(4.0)
+        .corner_radius(3.0)
+        .show(ui, |ui| {
+            ui.label(RichText::new(title).strong());
+            for line in lines {
+                ui.monospace(line);
+            }
+        });
+}
+
+/// The equations section, `lit` the equation a hovered readout came from.
+pub fn ui(app: &mut FluxgateLab, ui: &mut egui::Ui, lit: Option<Equation>) {
+    let settings = &mut app.state.analysis;
+    ui.horizontal_wrapped(|ui| {
+        ui.label("Recover m by");
+        for (i, m) in Method::ALL.into_iter().enumerate() {
+            #[allow(clippy::cast_possible_truncation)] // four methods
+            ui.selectable_value(&mut settings.equations_method, i as u8, m.name());
+        }
+        ui.checkbox(&mut settings.printed, "as printed")
+            .on_hover_text("Also compute the paper's printed eq. 3 m_y and eq. 5 α");
+    });
+    let (method, as_printed) = (settings.equations_method(), settings.printed);
+    let params = app.state.params;
+    let readout = app.readout().clone();
+    forward_blocks(ui, &params, &readout, lit, as_printed);
+    recovery(
+        ui,
+        &readout,
+        &params,
+        method,
+        lit == Some(Equation::Recovery),
+    );
+    inverse_blocks(ui, &readout, method, lit, as_printed);
+}
+
+/// Eqs. 2, 3 and 8–9: from the orientation to the readings.
+fn forward_blocks(
+    ui: &mut egui::Ui,
+    params: &crate::params::Params,
+    readout: &crate::readout::Readout,
+    lit: Option<Equation>,
+    as_printed: bool,
+) {
+    let (o, field) = (params.orientation(), params.field());
+    let (a, t, f, nu) = (params.alpha, params.theta, params.phi, params.dip);
+    let g = readout.readings.gravity.components();
+    block(
+        ui,
+        lit == Some(Equation::Gravity),
+        "eq. 2  g = (−cos φ sin θ, sin φ sin θ, cos θ)",
+        &[
+            format!("φ = {}, θ = {}", deg(f), deg(t)),
+            format!("g = ({}, {}, {})", n(g.x), n(g.y), n(g.z)),
+        ],
+    );
+    let m = forward::field_in_body(&o, &field).components();
+    let mut lines = vec![
+        "m_x = −sin ν cos φ sin θ + cos ν (cos α cos θ cos φ − sin φ sin α)".to_owned(),
+        "m_y =  sin ν sin φ sin θ − cos ν (cos α cos θ sin φ + cos φ sin α)   (corrected)"
+            .to_owned(),
+        "m_z =  sin ν cos θ + cos ν cos α sin θ".to_owned(),
+        format!(
+            "α = {}, θ = {}, φ = {}, ν = {}",
+            deg(a),
+            deg(t),
+            deg(f),
+            deg(nu)
+        ),
+        format!("m = ({}, {}, {})", n(m.x), n(m.y), n(m.z)),
+    ];
+    if as_printed {
+        let printed_y = printed::field_y_in_body_as_printed(&o, &field);
+        lines.push(format!(
+            "as printed (… − sin φ sin α): m_y = {}, off by {}",
+            n(printed_y),
+            n(printed_y - m.y)
+        ));
+    }
+    block(ui, lit == Some(Equation::Field), "eq. 3  m in Rb", &lines);
+    let k = params.layout().coefficients().rows();
+    let fl = readout.readings.fluxgates.components();
+    let mut lines = Vec::new();
+    for (row, name) in k
+        .iter()
+        .zip(["(k_x, l_x, n_x)", "(k_y, l_y, n_y)", "(k_z, l_z, n_z)"])
+    {
+        lines.push(format!(
+            "{name} = ({}, {}, {})",
+            n(row.x),
+            n(row.y),
+            n(row.z)
+        ));
+    }
+    lines.push(format!("M = K m = ({}, {}, {})", n(fl.x), n(fl.y), n(fl.z)));
+    block(
+        ui,
+        lit == Some(Equation::Readings),
+        "eqs. 8–9  the readings M = K m, K of the layout as built",
+        &lines,
+    );
+}
+
+/// Eqs. 4 and 5: from g and the recovered m to the angles.
+fn inverse_blocks(
+    ui: &mut egui::Ui,
+    readout: &crate::readout::Readout,
+    method: Method,
+    lit: Option<Equation>,
+    as_printed: bool,
+) {
+    let g = readout.readings.gravity.components();
+    let solution = readout.solution(method);
+    let angles = solution.map(|s| s.angles).unwrap_or_default();
+    let shown = |x: Option<fluxgate_model::Angle>| {
+        x.map_or("undefined".to_owned(), |x| deg(x.full_turn_degrees()))
+    };
+    block(
+        ui,
+        lit == Some(Equation::Inclination),
+        "eq. 4  φ = atan2(g_y, −g_x),  θ = atan2(√(g_x² + g_y²), g_z)",
+        &[
+            format!(
+                "φ = atan2({}, {}) = {}",
+                n(g.y),
+                n(-g.x),
+                shown(angles.visir)
+            ),
+            format!(
+                "θ = atan2({}, {}) = {}",
+                n(g.x.hypot(g.y)),
+                n(g.z),
+                angles
+                    .zenith
+                    .map_or("undefined".to_owned(), |x| deg(x.degrees()))
+            ),
+        ],
+    );
+    let mut lines = vec![
+        "north = m_z sin θ + cos θ (m_x cos φ − m_y sin φ)".to_owned(),
+        "east  = −(m_x sin φ + m_y cos φ)".to_owned(),
+        "down  = m_z cos θ + sin θ (m_y sin φ − m_x cos φ)".to_owned(),
+    ];
+    match (
+        solution.and_then(|s| s.field_in_body.ok()),
+        angles.zenith,
+        angles.visir,
+    ) {
+        (Some(m_hat), Some(zenith), Some(visir)) => {
+            let [north, east, down] = eq5_sums(m_hat, zenith, visir);
+            lines.push(format!(
+                "north = {}, east = {}, down = {}",
+                n(north),
+                n(east),
+                n(down)
+            ));
+            lines.push(format!(
+                "α = atan2(east, north) = {}",
+                shown(angles.azimuth)
+            ));
+            lines.push(format!(
+                "ν = atan2(down, √(north² + east²)) = {}",
+                angles
+                    .dip
+                    .map_or("undefined".to_owned(), |x| deg(x.degrees()))
+            ));
+            if as_printed {
+                let alpha = printed::azimuth_as_printed(m_hat, zenith, visir);
+                let off = angles
+                    .azimuth
+                    .map(|good| alpha.difference(good).wrapped_half_turn().degrees());
+                lines.push(format!(
+                    "as printed, α = atan2(east, down) = {}{}: it moves with ν",
+                    deg(alpha.full_turn_degrees()),
+                    off.map_or(String::new(), |e| format!(", off by {e:+.3}°"))
+                ));
+            }
+        }
+        _ => lines.push("undefined here (vertical, or no horizontal field)".to_owned()),
+    }
+    block(
+        ui,
+        lit == Some(Equation::Azimuth),
+        "eq. 5 (corrected)  α = atan2(east, north),  ν = atan2(down, √(north² + east²))",
+        &lines,
+    );
+}
+
+/// The recovery of m from M by `method`, with its matrix P of m = P M in numbers.
+fn recovery(
+    ui: &mut egui::Ui,
+    readout: &crate::readout::Readout,
+    params: &crate::params::Params,
+    method: Method,
+    lit: bool,
+) {
+    let (title, formula): (&str, &[&str]) = match method {
+        Method::Orthogonal => ("recovery: orthogonal  m = M", &["(the tilts ignored)"]),
+        Method::Nominal => (
+            "eq. 7  recovery with the tilts known",
+            &[
+                "m_x = (M_x + M_z sin β1) / cos β1",
+                "m_y = (M_y − M_z sin β2) / cos β2",
+                "m_z = M_z",
+            ],
+        ),
+        Method::Paper => (
+            "eq. 10  the paper's refined recovery",
+            &[
+                "m_x = [M_x − (l_x/l_y) M_y − (n_x/n_z) M_z] / k_x",
+                "m_y = [M_y − (k_y/k_x) M_x − (n_y/n_z) M_z] / l_y",
+                "m_z = [M_z − (l_z/l_y) M_y − (k_z/k_x) M_x] / n_z",
+            ],
+        ),
+        Method::Exact => (
+            "exact  m = K^-1 M",
+            &["K of the layout as believed, inverted"],
+        ),
+    };
+    let mut lines: Vec<String> = formula.iter().map(|s| (*s).to_owned()).collect();
+    match Recovery::new(method, &params.believed_layout()) {
+        Ok(recovery) => {
+            let p = recovery.body_from_fluxgates().matrix();
+            for i in 0..3 {
+                let r = p.row(i);
+                lines.push(format!(
+                    "P row {}: ({}, {}, {})",
+                    i + 1,
+                    n(r.x),
+                    n(r.y),
+                    n(r.z)
+                ));
+            }
+            if let Some(Ok(m)) = readout.solution(method).map(|s| s.field_in_body) {
+                let m = m.components();
+                lines.push(format!("m = P M = ({}, {}, {})", n(m.x), n(m.y), n(m.z)));
+            }
+        }
+        Err(e) => lines.push(format!("cannot: {e}")),
+    }
+    block(ui, lit, title, &lines);
+    if method == Method::Paper || method == Method::Nominal {
+        ui.label(
+            RichText::new("With the layout as believed; exact only when it has no deviations.")
+                .small()
+                .color(on_theme(WARN, ui)),
+        );
+    }
+}
