@@ -93,6 +93,16 @@ pub fn apply_pair(state: &mut UiState, key: &str, value: &str) -> Result<(), Par
             "off, or a position from 0 (R0) to 3 (Rb)",
         )
         .map(|p| state.walk = Some(p)),
+        "tour" if value == "off" => {
+            state.tour_step = None;
+            Ok(())
+        }
+        "tour" => value
+            .parse::<usize>()
+            .ok()
+            .filter(|&n| n >= 1)
+            .map(|n| state.tour_step = Some(n - 1))
+            .ok_or("off, or a step of the tour from 1"),
         "core_length" => number_in(value, &CORE_LENGTH, "a length from 1 to 200 (mm)")
             .map(|x| state.housing.length = x),
         "core_diameter" => number_in(value, &CORE_DIAMETER, "a diameter from 0.1 to 50 (mm)")
@@ -229,6 +239,9 @@ pub fn settings_query(state: &UiState) -> String {
     }
     if let Some(position) = state.walk {
         push(&mut query, "walk", position);
+    }
+    if let Some(step) = state.tour_step {
+        push(&mut query, "tour", step + 1);
     }
     let (housing, d) = (&state.housing, HousingSettings::default());
     if housing.length.to_bits() != d.length.to_bits() {

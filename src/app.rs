@@ -34,6 +34,8 @@ pub struct UiState {
     pub housing: crate::panels::housing::HousingSettings,
     /// Where the walk from R0 to Rb is (0 to 3), when stepping through the rotations.
     pub walk: Option<f64>,
+    /// The step of the tour being shown (0-based), while the tour is open.
+    pub tour_step: Option<usize>,
 }
 
 /// What a notice reports.
@@ -99,6 +101,10 @@ pub struct FluxgateLab {
     readout_of: Params,
     pub(crate) has_renderer: bool,
     frame_times_ms: FrameTimes,
+    /// The tour (the lab's own, or one dropped onto it).
+    pub tour: crate::tour::Tour,
+    /// The step the lab was last set to, to notice a link or a button asking for another.
+    pub tour_shown: Option<usize>,
     /// The equation the readout under the pointer came from, if one is.
     pub lit_equation: Option<crate::panels::equations::Equation>,
     /// Playing the walk through the rotations.
@@ -175,6 +181,8 @@ impl FluxgateLab {
             figures: crate::figures::Figures::default(),
             walk_player: crate::panels::rotations::Player::default(),
             lit_equation: None,
+            tour: crate::tour::Tour::default_tour(),
+            tour_shown: None,
             remember: false,
             created_ms: now_ms(),
             renderer_setup_ms: now_ms() - setup_start,
@@ -485,6 +493,8 @@ impl eframe::App for FluxgateLab {
             crate::files::open_incoming(self, incoming);
         }
         let [controls_ms, readouts_ms, view_ms] = self.panels(ui, arrangement);
+        panels::tour::follow(self);
+        panels::tour::ui(self, &ctx);
         panels::help::ui(self, &ctx);
         panels::drop_hint(&ctx);
         if self.figures.is_pending() {

@@ -5,7 +5,8 @@
 //!
 //! Which layout a file becomes: the one the menu item names; for a dropped file, the layout
 //! as believed when its name says `believed` (as the lab's own `layout-believed.json`), else
-//! the layout as built. So dropping the two files the lab saved restores both.
+//! the layout as built. So dropping the two files the lab saved restores both. A file with
+//! `steps` is a tour ([`crate::tour`]) and opens as one.
 
 use std::cell::RefCell;
 use std::rc::Rc;
@@ -131,15 +132,26 @@ pub fn open_incoming(app: &mut FluxgateLab, files: Vec<IncomingFile>) {
         let result = file.bytes.and_then(|bytes| {
             String::from_utf8(bytes).map_err(|_| "not a text file (not UTF-8)".to_owned())
         });
-        let result = result.and_then(|text| apply_layout_text(app, &text, target));
         let source = format!("file `{}`", file.name);
+        let result = result.and_then(|text| {
+            if crate::tour::Tour::is_tour_file(&text) {
+                let tour = crate::tour::Tour::parse(&text)?;
+                let news = format!(
+                    "opened as a tour: {} ({} steps)",
+                    tour.title,
+                    tour.steps.len()
+                );
+                app.tour = tour;
+                app.state.tour_step = Some(0);
+                app.tour_shown = None;
+                return Ok(news);
+            }
+            apply_layout_text(app, &text, target)?;
+            Ok(format!("opened as {}", target.description()))
+        });
         forget_file_notices(app);
         match result {
-            Ok(()) => app.notify(
-                source,
-                NoticeKind::Done,
-                vec![format!("opened as {}", target.description())],
-            ),
+            Ok(news) => app.notify(source, NoticeKind::Done, vec![news]),
             Err(why) => app.notify(source, NoticeKind::Refused, vec![why]),
         }
     }

@@ -43,6 +43,7 @@ pub mod render;
 pub mod scene;
 pub mod scene_printed;
 pub mod scene_walk;
+pub mod tour;
 #[cfg(target_arch = "wasm32")]
 pub mod web;
 

@@ -13,6 +13,7 @@ pub mod readouts;
 pub mod rotations;
 pub mod sweep;
 pub mod toolbar;
+pub mod tour;
 pub mod view;
 
 use eframe::egui;

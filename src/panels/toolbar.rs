@@ -34,6 +34,14 @@ pub fn ui(app: &mut FluxgateLab, ui: &mut egui::Ui, arrangement: Arrangement) {
                 }
             }
         });
+        let touring = app.state.tour_step.is_some();
+        if ui
+            .selectable_label(touring, "Tour")
+            .on_hover_text("A guided tour of the sensor and the lab, step by step")
+            .clicked()
+        {
+            app.state.tour_step = if touring { None } else { Some(0) };
+        }
         ui.separator();
         ui.toggle_value(&mut app.state.appearance.lecture, "Lecture")
             .on_hover_text("Lecture mode: larger text, thicker lines, less on screen (L)");

@@ -1,0 +1,116 @@
+//! The guided tour under egui_kittest: the toolbar opens it at step 1 in that step's state,
+//! Next and Back move through the steps, a link opens a step, a teacher's tour file dropped
+//! onto the lab replaces it, and a broken one changes nothing.
+#![allow(clippy::float_cmp)] // values set from addresses arrive exactly
+#![cfg(not(target_arch = "wasm32"))] // the drop reads the file natively
+
+use std::path::{Path, PathBuf};
+use std::sync::Arc;
+
+use eframe::egui::{self, accesskit::Role};
+use egui_kittest::Harness;
+use egui_kittest::kittest::Queryable as _;
+use fluxgate_lab::FluxgateLab;
+use fluxgate_lab::analysis::Analysis;
+use fluxgate_lab::tour::Tour;
+use fluxgate_model::LayoutKey;
+
+#[derive(Debug)]
+struct Dropped(PathBuf, String);
+
+impl egui::DroppedFile for Dropped {
+    fn path(&self) -> &Path {
+        &self.0
+    }
+    fn bytes(&self) -> Result<Vec<u8>, String> {
+        Ok(self.1.clone().into_bytes())
+    }
+}
+
+fn new_harness() -> Harness<'static, FluxgateLab> {
+    let mut harness = Harness::builder()
+        .with_size(egui::vec2(1440.0, 900.0))
+        .wgpu()
+        .build_eframe(|cc| FluxgateLab::new(cc));
+    harness.run_steps(2);
+    harness
+}
+
+#[test]
+fn the_tour_steps_through_its_states() {
+    let mut harness = new_harness();
+    let tour = Tour::default_tour();
+    harness.get_by_role_and_label(Role::Button, "Tour").click();
+    harness.run_steps(3);
+    assert_eq!(harness.state().state.tour_step, Some(0));
+    harness.get_by_label(&tour.steps[0].title);
+    assert_eq!(
+        harness.state().state.params.built.get(LayoutKey::Beta1),
+        0.0,
+        "orthogonal"
+    );
+    harness.get_by_label("Next").click();
+    harness.run_steps(3);
+    assert_eq!(harness.state().state.tour_step, Some(1));
+    harness.get_by_label(&tour.steps[1].title);
+    assert_eq!(harness.state().state.analysis.shown, Analysis::Rotations);
+    assert_eq!(harness.state().state.walk, Some(1.5));
+    harness.get_by_label("Back").click();
+    harness.run_steps(3);
+    assert_eq!(harness.state().state.walk, None, "step 1's state again");
+    harness.get_by_label("step 1 of 10");
+    // A link to step 4.
+    harness.state_mut().apply_query("#tour=4");
+    harness.run_steps(3);
+    harness.get_by_label(&tour.steps[3].title);
+    let params = harness.state().state.params;
+    assert_eq!(
+        (
+            params.built.get(LayoutKey::Beta1),
+            params.built.get(LayoutKey::Dbeta1)
+        ),
+        (35.0, 0.0)
+    );
+    harness.state_mut().apply_query("#tour=off");
+    harness.run_steps(3);
+    assert!(
+        harness.query_by_label(&tour.steps[3].title).is_none(),
+        "closed"
+    );
+    harness.state_mut().apply_query("#tour=0");
+    harness.run_steps(2);
+    assert!(harness.state().notices[0].lines[0].contains("a step of the tour from 1"));
+}
+
+#[test]
+fn a_teachers_tour_file_replaces_the_tour_and_a_broken_one_changes_nothing() {
+    let mut harness = new_harness();
+    let file = r#"{"title": "Poles", "steps": [
+        {"title": "At the pole", "address": "dip=90&analysis=readouts", "text": "No horizontal field: no azimuth."},
+        {"title": "Nearly there", "address": "dip=89", "text": "A degree from the pole."}]}"#;
+    harness
+        .input_mut()
+        .dropped_files
+        .push(Arc::new(Dropped("/tmp/poles.json".into(), file.to_owned())));
+    harness.run_steps(4);
+    assert_eq!(harness.state().tour.title, "Poles");
+    harness.get_by_label("At the pole");
+    assert_eq!(harness.state().state.params.dip, 90.0);
+    let before = (harness.state().state, harness.state().tour.clone());
+    let broken = r#"{"steps": [{"title": "x", "address": "dip=100", "text": "y"}]}"#;
+    harness
+        .input_mut()
+        .dropped_files
+        .push(Arc::new(Dropped("/tmp/bad.json".into(), broken.to_owned())));
+    harness.run_steps(4);
+    assert_eq!(
+        (harness.state().state, harness.state().tour.clone()),
+        before
+    );
+    let notice = &harness.state().notices[0];
+    assert!(
+        notice.lines[0].contains("step 1's address"),
+        "{:?}",
+        notice.lines
+    );
+}
