@@ -35,6 +35,7 @@ pub mod format;
 pub mod frame_times;
 pub mod layout;
 pub mod panels;
+pub mod param_table;
 pub mod params;
 pub mod persist;
 pub mod presets;

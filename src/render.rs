@@ -19,18 +19,13 @@ use wgpu::util::DeviceExt as _;
 
 use crate::scene::{Rgba, Scene, Shape};
 
+mod mesh;
+use mesh::{MeshVertex, cone_mesh, cylinder_mesh};
+
 const PICTURE_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8Unorm;
 const DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Depth24Plus;
-const SEGMENTS: u32 = 28;
 /// Radius of a scene's thin lines, world units (about a pixel in the default view).
 const LINE_RADIUS: f32 = 0.0065;
-
-#[repr(C)]
-#[derive(Clone, Copy, Debug, Pod, Zeroable)]
-struct MeshVertex {
-    position: [f32; 3],
-    normal: [f32; 3],
-}
 
 /// One solid as the GPU sees it: its model matrix, normal matrix and colour.
 #[repr(C)]
@@ -608,91 +603,6 @@ fn upload_mesh(
 }
 
 /// The unit circle's points, `SEGMENTS` of them.
-fn ring() -> impl Iterator<Item = (f32, f32)> {
-    (0..SEGMENTS).map(|i| {
-        let a = i as f32 / SEGMENTS as f32 * core::f32::consts::TAU;
-        (a.cos(), a.sin())
-    })
-}
-
-/// Index of vertex `i` as the mesh's 16-bit index (meshes are a few hundred vertices).
-fn index(i: usize) -> u16 {
-    u16::try_from(i).unwrap_or(u16::MAX)
-}
-
-/// Adds a disc at height `z` facing `facing` (±1) to the mesh.
-fn disc(vertices: &mut Vec<MeshVertex>, indices: &mut Vec<u16>, z: f32, facing: f32) {
-    let centre = vertices.len();
-    vertices.push(MeshVertex {
-        position: [0.0, 0.0, z],
-        normal: [0.0, 0.0, facing],
-    });
-    for (c, s) in ring() {
-        vertices.push(MeshVertex {
-            position: [c, s, z],
-            normal: [0.0, 0.0, facing],
-        });
-    }
-    let n = SEGMENTS as usize;
-    for i in 0..n {
-        let (a, b) = (centre + 1 + i, centre + 1 + (i + 1) % n);
-        // Counter-clockwise seen from the side the disc faces.
-        if facing > 0.0 {
-            indices.extend([centre, a, b].map(index));
-        } else {
-            indices.extend([centre, b, a].map(index));
-        }
-    }
-}
-
-/// A closed cylinder along +z from 0 to 1, radius 1.
-fn cylinder_mesh() -> (Vec<MeshVertex>, Vec<u16>) {
-    let mut vertices = Vec::new();
-    let mut indices = Vec::new();
-    for (c, s) in ring() {
-        for z in [0.0, 1.0] {
-            vertices.push(MeshVertex {
-                position: [c, s, z],
-                normal: [c, s, 0.0],
-            });
-        }
-    }
-    let n = SEGMENTS as usize;
-    for i in 0..n {
-        let (a0, a1) = (2 * i, 2 * i + 1);
-        let (b0, b1) = (2 * ((i + 1) % n), 2 * ((i + 1) % n) + 1);
-        indices.extend([a0, b0, b1, a0, b1, a1].map(index));
-    }
-    disc(&mut vertices, &mut indices, 0.0, -1.0);
-    disc(&mut vertices, &mut indices, 1.0, 1.0);
-    (vertices, indices)
-}
-
-/// A closed cone, base radius 1 at z = 0, tip at z = 1.
-fn cone_mesh() -> (Vec<MeshVertex>, Vec<u16>) {
-    let mut vertices = Vec::new();
-    let mut indices = Vec::new();
-    let k = core::f32::consts::FRAC_1_SQRT_2; // slant normal of a 45° cone
-    for (c, s) in ring() {
-        let normal = [c * k, s * k, k];
-        vertices.push(MeshVertex {
-            position: [c, s, 0.0],
-            normal,
-        });
-        vertices.push(MeshVertex {
-            position: [0.0, 0.0, 1.0],
-            normal,
-        });
-    }
-    let n = SEGMENTS as usize;
-    for i in 0..n {
-        let (a, tip, b) = (2 * i, 2 * i + 1, 2 * ((i + 1) % n));
-        indices.extend([a, b, tip].map(index));
-    }
-    disc(&mut vertices, &mut indices, 0.0, -1.0);
-    (vertices, indices)
-}
-
 #[cfg(test)]
 #[allow(clippy::float_cmp)] // values must come back exactly, not approximately
 mod tests {
@@ -709,13 +619,5 @@ mod tests {
         let rim = m.transform_point3(Vec3::X);
         assert!(((rim - from).length() - 0.5).abs() < 1e-6);
         assert!(instance(from, from, 0.5, [1.0; 4]).is_none());
-    }
-
-    #[test]
-    fn meshes_index_within_their_vertices() {
-        for (v, i) in [cylinder_mesh(), cone_mesh()] {
-            assert!(i.iter().all(|&k| usize::from(k) < v.len()));
-            assert_eq!(i.len() % 3, 0);
-        }
     }
 }
