@@ -58,7 +58,7 @@ async function dropFile(page, name, text) {
 }
 
 export async function runFiles({ chromium, executablePath, flags, backend, base, artifacts, join, fluxgate, helpers }) {
-  const { check, waitForApp, frames } = helpers;
+  const { check, waitForApp, frames, pixelStats } = helpers;
   const tag = `[files ${backend}]`;
   console.log(`\n== files, links and the saved state (${backend})`);
   const browser = await chromium.launch({ executablePath, headless: true, args: flags });
@@ -79,6 +79,17 @@ export async function runFiles({ chromium, executablePath, flags, backend, base,
     check(`${tag} an old link opens exactly as before`,
       wrong.length === 0 && state.messages.length === 0 && LAYOUT_KEYS.every((k) => state.believed[k] === old[k]),
       wrong.map(([k, v]) => `${k}: ${state.params[k]} ≠ ${v}`).join(', ') || 'twelve angles; the instrument believes the build');
+
+    // Every analysis tab draws, on this backend too.
+    for (const tab of ['rotations', 'sweep', 'map', 'budget', 'housing']) {
+      await page.evaluate((t) => window.fluxgateLab.set({ analysis: t, walk: t === 'rotations' ? 1.5 : 'off' }), tab);
+      await frames(page, 10);
+      const r = (await page.evaluate(() => window.fluxgateLab.layout())).readouts;
+      const shot = await page.screenshot();
+      const stats = await pixelStats(page, shot, { x: r.x / 1440, y: r.y / 900, w: r.width / 1440, h: r.height / 900 });
+      check(`${tag} the ${tab} tab has pixels`, stats.colours > 40, `${stats.colours} colours in the panel`);
+    }
+    await page.evaluate(() => window.fluxgateLab.set({ analysis: 'readouts', walk: 'off' }));
 
     // A walk-through link opens at that moment; a bad one is named and changes nothing.
     await page.evaluate(() => { location.hash = 'analysis=rotations&walk=2'; });
