@@ -34,6 +34,8 @@ pub enum Command {
     Budget(BudgetArgs),
     /// `fluxgate housing …`.
     Housing(HousingArgs),
+    /// `fluxgate field`: places on stdin, the geomagnetic field on stdout.
+    Field,
 }
 
 /// Which subcommand, once its name has been read.
@@ -44,6 +46,7 @@ enum Sub {
     Sweep,
     Budget,
     Housing,
+    Field,
 }
 
 impl Sub {
@@ -54,6 +57,7 @@ impl Sub {
             "sweep" => Some(Self::Sweep),
             "budget" => Some(Self::Budget),
             "housing" => Some(Self::Housing),
+            "field" => Some(Self::Field),
             _ => None,
         }
     }
@@ -65,6 +69,7 @@ impl Sub {
             Self::Sweep => help::SWEEP,
             Self::Budget => help::BUDGET,
             Self::Housing => help::HOUSING,
+            Self::Field => help::FIELD,
         }
     }
 }
@@ -88,7 +93,7 @@ pub fn parse(args: impl IntoIterator<Item = OsString>) -> Result<Command, String
             Sub::from_name(&name).ok_or_else(|| {
                 format!(
                     "unknown command `{name}` (expected `simulate`, `solve`, `sweep`, `budget`, \
-                     `housing` or `help`)"
+                     `housing`, `field` or `help`)"
                 )
             })?
         }
@@ -100,6 +105,16 @@ pub fn parse(args: impl IntoIterator<Item = OsString>) -> Result<Command, String
         Sub::Budget => return Ok(review_args::budget(&mut parser)?.map_or(help, Command::Budget)),
         Sub::Housing => {
             return Ok(review_args::housing(&mut parser)?.map_or(help, Command::Housing));
+        }
+        Sub::Field => {
+            return match parser.next().map_err(|e| e.to_string())? {
+                None => Ok(Command::Field),
+                Some(Short('h') | Long("help")) => Ok(help),
+                Some(arg) => Err(format!(
+                    "{} (`fluxgate field` takes no options: places come on stdin)",
+                    arg.unexpected()
+                )),
+            };
         }
         Sub::Simulate | Sub::Solve => {}
     }
@@ -146,7 +161,7 @@ fn help_for(parser: &mut lexopt::Parser) -> Result<Command, String> {
             let sub = Sub::from_name(&name).ok_or_else(|| {
                 format!(
                     "no help for `{name}`: the commands are `simulate`, `solve`, `sweep`, \
-                     `budget` and `housing`"
+                     `budget`, `housing` and `field`"
                 )
             })?;
             Ok(Command::Help(sub.help()))

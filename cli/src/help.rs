@@ -380,6 +380,7 @@ USAGE
     fluxgate sweep --layout FILE [--built FILE] --method M --alpha R --theta R --phi R --dip R
     fluxgate budget --layout FILE --tolerance FILE --method M [--samples N] [--seed S] ...
     fluxgate housing --length L --diameter d --beta R
+    fluxgate field < places.csv > field.csv
     fluxgate help [COMMAND]  |  fluxgate [COMMAND] --help  |  fluxgate --version
 
 COMMANDS
@@ -389,6 +390,7 @@ COMMANDS
     sweep      errors over a grid of orientations, as built vs as believed
     budget     a tolerance budget: Monte Carlo beside the linearised figure
     housing    the bore a tilted core needs, against the tilt
+    field      lat,lon,alt_km,date  ->  the dip and declination there (WMM2025)
 
 ",
     layout_section!(),
@@ -413,3 +415,36 @@ COMMANDS
     "\n----------------------------------------------------------------------------------\n",
     housing_section!()
 );
+
+/// `fluxgate field --help`.
+pub const FIELD: &str = r"fluxgate field: the geomagnetic field at places on Earth, from the World Magnetic Model 2025
+(NOAA/BGS): the dip ν the sensor model needs, and the declination D that makes a magnetic
+azimuth true (α_true = α + D).
+
+USAGE
+    fluxgate field < places.csv > field.csv
+
+INPUT
+    A header with the columns lat,lon,alt_km,date (any order, other columns ignored):
+    geodetic latitude and longitude in degrees on WGS 84 (north and east positive; longitude
+    -180 to 360), altitude in km above the WGS 84 ellipsoid (-1 to 850), and the day as an ISO
+    date YYYY-MM-DD. WMM's decimal year is year + (day of year - 1) / days in that year. Only
+    WMM2025's span is taken: 2025-01-01 to 2029-12-31.
+
+OUTPUT
+    lat,lon,alt_km,date,declination,dip,total_nT,horizontal_nT,vertical_nT,zone,error, one row
+    per input row, in order: D (degrees, positive east), the dip (WMM's inclination I, degrees,
+    positive down), F, H and Z (nT), WMM's zone (`ok`; `caution` where H < 6000 nT; `blackout`
+    where H < 2000 nT, around a magnetic pole, where the declination is not reliable). A row
+    that cannot be read, or a place or date outside the model, keeps its place with the field
+    empty and `error` saying why.
+
+EXIT STATUS
+    0 every row has its field; 1 some rows have an error (named on stderr, first line first);
+    2 a usage error (a missing column, an option), nothing but the header written.
+
+EXAMPLE
+    $ printf 'lat,lon,alt_km,date\n70.26,-148.6,0,2026-01-01\n61.0,73.4,0,2026-06-01\n' | fluxgate field
+    lat,lon,alt_km,date,declination,dip,total_nT,horizontal_nT,vertical_nT,zone,error
+    70.26,-148.6,0.0,2026-01-01,14.243644,80.61691,57094.28,9308.349,56330.375,ok,
+    61.0,73.4,0.0,2026-06-01,16.777948,78.122795,59685.71,12284.206,58407.89,ok,";

@@ -6,6 +6,7 @@
 //! `fluxgate --help` documents the formats, conventions and exit codes; see [`help`].
 
 mod args;
+mod field;
 mod help;
 mod layout_file;
 mod review;
@@ -91,13 +92,14 @@ fn main() -> ExitCode {
         Command::Sweep(args) => ("sweep", run_sweep(&args)),
         Command::Budget(args) => ("budget", run_budget(&args).map(|()| Summary::default())),
         Command::Housing(args) => ("housing", run_housing(&args).map(|()| Summary::default())),
+        Command::Field => ("field", field::run(io::stdin().lock(), io::stdout().lock())),
     };
     match result {
         Ok(summary) if summary.failed == 0 => ExitCode::SUCCESS,
         Ok(summary) => {
             let first = summary.first_failed_line.unwrap_or_default();
             let (what, place) = match name {
-                "solve" => ("rows have an error (see the `error` column)", "line"),
+                "solve" | "field" => ("rows have an error (see the `error` column)", "line"),
                 "sweep" => (
                     "grid points do not determine every angle (see the `error` column)",
                     "output line",

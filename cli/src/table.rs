@@ -124,6 +124,12 @@ impl<const N: usize> Columns<N> {
         ))
     }
 
+    /// The raw field of the `k`-th required column in `record`, if the row has it.
+    #[must_use]
+    pub fn raw<'r>(&self, record: &'r ByteRecord, k: usize) -> Option<&'r [u8]> {
+        record.get(*self.indices.get(k)?)
+    }
+
     /// The `N` values of `record`, whose first line is `line`.
     ///
     /// # Errors

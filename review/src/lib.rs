@@ -31,6 +31,7 @@ mod instrument;
 mod json;
 pub mod layout_file;
 pub mod linear;
+pub mod place;
 mod span;
 mod stats;
 mod sweep;
