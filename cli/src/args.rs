@@ -21,12 +21,14 @@ pub enum Command {
         /// The layout file.
         layout: PathBuf,
     },
-    /// `fluxgate solve --layout FILE --method METHOD`.
+    /// `fluxgate solve --layout FILE --method METHOD [--declination D]`.
     Solve {
         /// The layout file.
         layout: PathBuf,
         /// The recovery method.
         method: Method,
+        /// The declination, degrees east: adds the `alpha_true` column.
+        declination: Option<f64>,
     },
     /// `fluxgate sweep …`.
     Sweep(SweepArgs),
@@ -121,6 +123,7 @@ pub fn parse(args: impl IntoIterator<Item = OsString>) -> Result<Command, String
 
     let mut layout: Option<PathBuf> = None;
     let mut method: Option<Method> = None;
+    let mut declination: Option<f64> = None;
     while let Some(arg) = parser.next().map_err(|e| e.to_string())? {
         match arg {
             Short('h') | Long("help") => return Ok(Command::Help(sub.help())),
@@ -136,6 +139,21 @@ pub fn parse(args: impl IntoIterator<Item = OsString>) -> Result<Command, String
                     .map_err(|e| format!("`{name}`: {e}"))?;
                 set_once(&mut method, "--method", parsed)?;
             }
+            Long("declination") if sub == Sub::Solve => {
+                let value = parser.value().map_err(|e| e.to_string())?;
+                let text = value.string().map_err(|e| e.to_string())?;
+                let d = text
+                    .trim()
+                    .parse::<f64>()
+                    .ok()
+                    .filter(|d| (-180.0..=180.0).contains(d))
+                    .ok_or_else(|| {
+                        format!(
+                            "--declination: `{text}` is not a number of degrees from -180 to 180"
+                        )
+                    })?;
+                set_once(&mut declination, "--declination", d)?;
+            }
             _ => return Err(arg.unexpected().to_string()),
         }
     }
@@ -147,6 +165,7 @@ pub fn parse(args: impl IntoIterator<Item = OsString>) -> Result<Command, String
             method: method.ok_or(
                 "missing required option --method METHOD (exact, paper, nominal or orthogonal)",
             )?,
+            declination,
         },
         _ => Command::Simulate { layout },
     })
@@ -191,6 +210,7 @@ mod tests {
         let expected = Command::Solve {
             layout: "l.json".into(),
             method: Method::Paper,
+            declination: None,
         };
         assert_eq!(
             parse_str(&["solve", "--layout", "l.json", "--method", "paper"]),
@@ -199,6 +219,7 @@ mod tests {
         let expected = Command::Solve {
             layout: "l.json".into(),
             method: Method::Paper,
+            declination: None,
         };
         assert_eq!(
             parse_str(&["solve", "--method=paper", "--layout=l.json"]),

@@ -141,6 +141,8 @@ OPTIONS
                       approximation whose error grows with the tilts β1, β2
         nominal       eq. (7): knows beta1 and beta2 only, not the deviations
         orthogonal    eq. (5) on the raw readings, as if the fluxgates were orthogonal
+    --declination D   the local declination, degrees east (-180 to 180; `fluxgate field`
+                      gives it): adds a last column alpha_true = alpha + D, in [0, 360)
     -h, --help        print this help
 
 INPUT (stdin)

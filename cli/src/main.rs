@@ -88,7 +88,11 @@ fn main() -> ExitCode {
             return print_stdout(&format!("fluxgate {}\n", env!("CARGO_PKG_VERSION")));
         }
         Command::Simulate { layout } => ("simulate", run_simulate(&layout)),
-        Command::Solve { layout, method } => ("solve", run_solve(&layout, method)),
+        Command::Solve {
+            layout,
+            method,
+            declination,
+        } => ("solve", run_solve(&layout, method, declination)),
         Command::Sweep(args) => ("sweep", run_sweep(&args)),
         Command::Budget(args) => ("budget", run_budget(&args).map(|()| Summary::default())),
         Command::Housing(args) => ("housing", run_housing(&args).map(|()| Summary::default())),
@@ -136,6 +140,7 @@ fn run_simulate(layout_path: &std::path::Path) -> Result<Summary, Fatal> {
 fn run_solve(
     layout_path: &std::path::Path,
     method: fluxgate_model::Method,
+    declination: Option<f64>,
 ) -> Result<Summary, Fatal> {
     let layout = layout_file::read(layout_path).map_err(Fatal::Usage)?;
     let recovery = fluxgate_model::Recovery::new(method, &layout).map_err(|e| {
@@ -144,7 +149,7 @@ fn run_solve(
             layout_path.display()
         ))
     })?;
-    solve::run(io::stdin(), io::stdout(), &recovery)
+    solve::run(io::stdin(), io::stdout(), &recovery, declination)
 }
 
 fn run_sweep(args: &review_args::SweepArgs) -> Result<Summary, Fatal> {

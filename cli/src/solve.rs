@@ -11,10 +11,22 @@ use crate::{Fatal, Summary};
 /// The output's columns: angles in degrees, then why some are missing.
 pub const OUTPUT: [&str; 6] = ["alpha", "theta", "phi", "dip", "toolface_mag", "error"];
 
+/// The same with `--declination`: the true azimuth α + D after them.
+pub const OUTPUT_TRUE: [&str; 7] = [
+    "alpha",
+    "theta",
+    "phi",
+    "dip",
+    "toolface_mag",
+    "error",
+    "alpha_true",
+];
+
 /// Reads `gx,gy,gz,Fx,Fy,Fz` rows from `input` and writes
 /// `alpha,theta,phi,dip,toolface_mag,error` rows to `output`, exactly one per input row and
 /// in order. A row that cannot be read or solved keeps its place: the angles it does not
-/// determine are left empty and `error` says why.
+/// determine are left empty and `error` says why. With a `declination` (degrees east), a last
+/// column `alpha_true` holds the true azimuth α + D in `[0, 360)`.
 ///
 /// # Errors
 /// [`Fatal::Usage`] when the header lacks a required column; [`Fatal::Io`] when reading or
@@ -23,6 +35,7 @@ pub fn run<R: Read + Send, W: Write + Send>(
     input: R,
     output: W,
     recovery: &Recovery,
+    declination: Option<f64>,
 ) -> Result<Summary, Fatal> {
     let mut reader = table::reader(input);
     let header = reader
@@ -33,7 +46,12 @@ pub fn run<R: Read + Send, W: Write + Send>(
     let write_failed = |e: std::io::Error| Fatal::io("writing the output", &e);
 
     let mut summary = Summary::default();
-    stream::run(reader, columns, output, &OUTPUT, |(line, values), out| {
+    let header: &[&str] = if declination.is_some() {
+        &OUTPUT_TRUE
+    } else {
+        &OUTPUT
+    };
+    stream::run(reader, columns, output, header, |(line, values), out| {
         let (angles, error) = match values {
             Ok(values) => {
                 let result = survey(&Readings::from_array(values), recovery);
@@ -67,6 +85,11 @@ pub fn run<R: Read + Send, W: Write + Send>(
         }
         out.text(error.as_deref().unwrap_or_default())
             .map_err(write_failed)?;
+        if let Some(d) = declination {
+            // α_true = α + D, into [0, 360).
+            let true_azimuth = azimuth.map(|a| (a + Angle::from_degrees(d)).full_turn_degrees());
+            out.maybe(true_azimuth).map_err(write_failed)?;
+        }
         out.end_row().map_err(write_failed)?;
         summary.count(error.is_some().then_some(line));
         Ok(())

@@ -115,3 +115,62 @@ fn usage_errors_exit_2_with_nothing_on_stdout() {
     assert_eq!(out.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&out.stderr).contains("takes no options"));
 }
+
+#[test]
+fn solve_with_a_declination_adds_the_true_azimuth() {
+    let layout = common::layout_file("field-orthogonal", "{}");
+    let layout = layout.to_str().unwrap();
+    let angles = "alpha,theta,phi,dip\n350,60,20,80.6\n10,45,0,70\n30,0,0,70\n";
+    let readings = run(&["simulate", "--layout", layout], angles);
+    assert!(readings.status.success());
+    let readings = String::from_utf8(readings.stdout).unwrap();
+    let out = run(
+        &[
+            "solve",
+            "--layout",
+            layout,
+            "--method",
+            "exact",
+            "--declination",
+            "14.25",
+        ],
+        &readings,
+    );
+    assert_eq!(out.status.code(), Some(1), "the vertical row has no α");
+    let mut reader = csv::Reader::from_reader(out.stdout.as_slice());
+    assert_eq!(reader.headers().unwrap().iter().last(), Some("alpha_true"));
+    let rows: Vec<csv::StringRecord> = reader.records().map(Result::unwrap).collect();
+    let true_of = |i: usize| rows[i][6].parse::<f64>().unwrap();
+    assert!(
+        (true_of(0) - 4.25).abs() < 1e-9,
+        "350 + 14.25 wraps to 4.25: {:?}",
+        rows[0]
+    );
+    assert!((true_of(1) - 24.25).abs() < 1e-9, "{:?}", rows[1]);
+    assert_eq!(&rows[2][6], "", "vertical: no azimuth, no true azimuth");
+    // Without it, the columns are as before.
+    let plain = run(
+        &["solve", "--layout", layout, "--method", "exact"],
+        &readings,
+    );
+    assert!(!String::from_utf8_lossy(&plain.stdout).contains("alpha_true"));
+    for bad in ["east", "200", "NaN"] {
+        let out = run(
+            &[
+                "solve",
+                "--layout",
+                layout,
+                "--method",
+                "exact",
+                "--declination",
+                bad,
+            ],
+            "",
+        );
+        assert_eq!(out.status.code(), Some(2), "{bad}");
+        assert!(
+            String::from_utf8_lossy(&out.stderr).contains("--declination"),
+            "{bad}"
+        );
+    }
+}
