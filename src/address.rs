@@ -9,7 +9,8 @@
 //!   budget (`tol_<term>`, `budget_method`, `budget_samples`, `budget_seed`,
 //!   `budget_theta=lo:hi`, `budget_dip=field|ν`) and the housing (`core_length`,
 //!   `core_diameter`, millimetres), and the walk through the rotations (`walk=0..3`, absent or
-//!   `off`: not walking).
+//!   `off`: not walking), the tour's step (`tour=N`) and the place on Earth (`lat`, `lon`,
+//!   `alt_km`, `date=YYYY-MM-DD`, `dip_from_place=1`).
 //!
 //! Every good pair is applied and every bad one reported by its key, leaving that setting as
 //! it was; old links (angles only) open as they always did.
@@ -103,6 +104,16 @@ pub fn apply_pair(state: &mut UiState, key: &str, value: &str) -> Result<(), Par
             .filter(|&n| n >= 1)
             .map(|n| state.tour_step = Some(n - 1))
             .ok_or("off, or a step of the tour from 1"),
+        "lat" => number_in(value, &(-90.0..=90.0), "a latitude from -90 to 90 (°)")
+            .map(|x| state.place.latitude = x),
+        "lon" => number_in(value, &(-180.0..=360.0), "a longitude from -180 to 360 (°)")
+            .map(|x| state.place.longitude = x),
+        "alt_km" => number_in(value, &(-1.0..=850.0), "an altitude from -1 to 850 (km)")
+            .map(|x| state.place.altitude_km = x),
+        "date" => fluxgate_review::place::parse_date(value)
+            .map(|d| state.place.date = d)
+            .map_err(|_| "a date YYYY-MM-DD"),
+        "dip_from_place" => switch(value).map(|on| state.place.dip_from_place = on),
         "core_length" => number_in(value, &CORE_LENGTH, "a length from 1 to 200 (mm)")
             .map(|x| state.housing.length = x),
         "core_diameter" => number_in(value, &CORE_DIAMETER, "a diameter from 0.1 to 50 (mm)")
@@ -239,6 +250,22 @@ pub fn settings_query(state: &UiState) -> String {
     }
     if let Some(position) = state.walk {
         push(&mut query, "walk", position);
+    }
+    let (place, d) = (&state.place, crate::panels::place::PlaceSettings::default());
+    if place.latitude.to_bits() != d.latitude.to_bits() {
+        push(&mut query, "lat", place.latitude);
+    }
+    if place.longitude.to_bits() != d.longitude.to_bits() {
+        push(&mut query, "lon", place.longitude);
+    }
+    if place.altitude_km.to_bits() != d.altitude_km.to_bits() {
+        push(&mut query, "alt_km", place.altitude_km);
+    }
+    if place.date != d.date {
+        push(&mut query, "date", place.date_text());
+    }
+    if place.dip_from_place {
+        push(&mut query, "dip_from_place", "1");
     }
     if let Some(step) = state.tour_step {
         push(&mut query, "tour", step + 1);

@@ -36,6 +36,8 @@ pub struct UiState {
     pub walk: Option<f64>,
     /// The step of the tour being shown (0-based), while the tour is open.
     pub tour_step: Option<usize>,
+    /// The place on Earth (WMM2025), and whether the dip follows it.
+    pub place: crate::panels::place::PlaceSettings,
 }
 
 /// What a notice reports.
@@ -487,6 +489,7 @@ impl eframe::App for FluxgateLab {
         let t0 = now_ms();
         let dt = ctx.input(|i| f64::from(i.stable_dt));
         panels::rotations::advance(self, dt);
+        panels::place::follow(self);
         crate::files::collect_dropped(&ctx, &self.inbox);
         let incoming = self.inbox.take();
         if !incoming.is_empty() {

@@ -138,7 +138,10 @@ fn solve_with_a_declination_adds_the_true_azimuth() {
     );
     assert_eq!(out.status.code(), Some(1), "the vertical row has no α");
     let mut reader = csv::Reader::from_reader(out.stdout.as_slice());
-    assert_eq!(reader.headers().unwrap().iter().next_back(), Some("alpha_true"));
+    assert_eq!(
+        reader.headers().unwrap().iter().next_back(),
+        Some("alpha_true")
+    );
     let rows: Vec<csv::StringRecord> = reader.records().map(Result::unwrap).collect();
     let true_of = |i: usize| rows[i][6].parse::<f64>().unwrap();
     assert!(

@@ -80,6 +80,9 @@ pub fn ui(app: &mut FluxgateLab, ui: &mut egui::Ui) {
         for param in group.params() {
             slider(app, ui, param);
         }
+        if group == Group::Field {
+            crate::panels::place::ui(app, ui);
+        }
     }
     believed(app, ui);
     app.state.params.wrap_directions();
@@ -127,9 +130,12 @@ fn shift_nudge(ui: &egui::Ui, value: &mut f64, step: f64, range: std::ops::Range
 /// One angle's slider, with its hover text and keyboard nudges; its rectangle is recorded.
 fn slider(app: &mut FluxgateLab, ui: &mut egui::Ui, param: Param) {
     let range = param.range();
+    // The dip follows the place when it is switched to.
+    let enabled = !(param == Param::Dip && app.state.place.dip_from_place);
     let value = app.state.params.get_mut(param);
     let response = ui
-        .add(
+        .add_enabled(
+            enabled,
             egui::Slider::new(value, range.lo..=range.hi)
                 .text(param.label())
                 .suffix("°")

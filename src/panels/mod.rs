@@ -9,6 +9,7 @@ pub mod file_menu;
 pub mod help;
 pub mod housing;
 pub mod map;
+pub mod place;
 pub mod readouts;
 pub mod rotations;
 pub mod sweep;

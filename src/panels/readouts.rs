@@ -1,5 +1,7 @@
 //! The readouts panel: what the sensors read, what each method recovers, and the errors.
 
+use std::fmt::Write as _;
+
 use eframe::egui::{self, RichText};
 
 use crate::app::FluxgateLab;
@@ -102,11 +104,31 @@ pub fn ui(app: &mut FluxgateLab, ui: &mut egui::Ui) {
         .small()
         .weak(),
     );
+    true_azimuth(app, ui, &readout);
     app.lit_equation = lit;
     ui.add_space(6.0);
     egui::CollapsingHeader::new("The equations, with today's numbers")
         .id_salt("equations")
         .show(ui, |ui| equations::ui(app, ui, lit));
+}
+
+/// The azimuth from true north, α + D, with D from the place on Earth.
+fn true_azimuth(app: &FluxgateLab, ui: &mut egui::Ui, readout: &Readout) {
+    let Ok(field) = app.state.place.field() else {
+        return;
+    };
+    let d = field.declination_deg;
+    let of = |alpha: f64| direction((alpha + d).rem_euclid(360.0), 3);
+    let mut text = format!(
+        "True azimuth α + D (D = {d:+.2}° at the place): true {}°",
+        of(readout.orientation.azimuth.full_turn_degrees())
+    );
+    for s in &readout.solutions {
+        if let Some(alpha) = s.degrees(Reported::Azimuth) {
+            let _ = write!(text, ", {} {}°", s.method.name(), of(alpha));
+        }
+    }
+    ui.label(RichText::new(text).small());
 }
 
 fn solution_rows(

@@ -195,7 +195,7 @@ pub(super) fn synced_state(app: &FluxgateLab) -> Synced {
         s.analysis,
         s.budget,
         s.housing,
-        (s.walk, s.tour_step),
+        (s.walk, s.tour_step, s.place),
     )
 }
 
@@ -206,7 +206,11 @@ type Synced = (
     crate::analysis::AnalysisSettings,
     crate::budget_job::BudgetSettings,
     crate::panels::housing::HousingSettings,
-    (Option<f64>, Option<usize>),
+    (
+        Option<f64>,
+        Option<usize>,
+        crate::panels::place::PlaceSettings,
+    ),
 );
 
 /// Writes the parameters into the address now.

@@ -1,0 +1,175 @@
+//! The place on Earth, under the dip slider: latitude, longitude, altitude and date → WMM2025's
+//! dip, declination and field ([`fluxgate_review::place`]); named places; a switch that makes
+//! the dip follow the place (or leaves it to the slider). The true azimuth α + D is shown
+//! with the readouts.
+
+use eframe::egui::{self, RichText};
+use fluxgate_review::place::{self, Place, PlaceError, PlaceField, Zone};
+use serde::{Deserialize, Serialize};
+
+use crate::app::FluxgateLab;
+use crate::format::{BAD, WARN, on_theme};
+
+/// Where the instrument is (serde and the address: `lat`, `lon`, `alt_km`, `date`,
+/// `dip_from_place`).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default)]
+pub struct PlaceSettings {
+    /// Latitude, degrees north.
+    pub latitude: f64,
+    /// Longitude, degrees east.
+    pub longitude: f64,
+    /// Altitude above the WGS 84 ellipsoid, km.
+    pub altitude_km: f64,
+    /// The day, `(year, month, day)`.
+    pub date: (i32, u8, u8),
+    /// Whether the dip follows the place (else the slider sets it).
+    pub dip_from_place: bool,
+}
+
+impl Default for PlaceSettings {
+    /// Surgut, in the West Siberian fields, at the start of 2026; the dip left to the slider.
+    fn default() -> Self {
+        Self {
+            latitude: 61.25,
+            longitude: 73.4,
+            altitude_km: 0.0,
+            date: (2026, 1, 1),
+            dip_from_place: false,
+        }
+    }
+}
+
+impl PlaceSettings {
+    /// The place for the model.
+    #[must_use]
+    pub const fn place(&self) -> Place {
+        Place {
+            latitude_deg: self.latitude,
+            longitude_deg: self.longitude,
+            altitude_km: self.altitude_km,
+            date: self.date,
+        }
+    }
+
+    /// The field there, or why there is none.
+    ///
+    /// # Errors
+    /// The place's or the date's problem.
+    pub fn field(&self) -> Result<PlaceField, PlaceError> {
+        place::field_at(&self.place())
+    }
+
+    /// The date as `YYYY-MM-DD`.
+    #[must_use]
+    pub fn date_text(&self) -> String {
+        let (y, m, d) = self.date;
+        format!("{y:04}-{m:02}-{d:02}")
+    }
+}
+
+/// Named places: a high-latitude field where the horizontal field is weak, the West Siberian
+/// fields, the North Sea, the equator, and two near the north magnetic pole.
+pub const NAMED: [(&str, f64, f64); 6] = [
+    ("Prudhoe Bay, Alaska", 70.26, -148.6),
+    ("Surgut, West Siberia", 61.25, 73.4),
+    ("Aberdeen, North Sea", 57.15, -2.1),
+    ("Singapore, near the equator", 1.35, 103.8),
+    ("Resolute Bay, Canada (caution zone)", 74.7, -94.9),
+    ("By the north magnetic pole (blackout)", 85.8, 139.0),
+];
+
+/// Sets the dip from the place when it follows it (a place without a field leaves it).
+pub fn follow(app: &mut FluxgateLab) {
+    let settings = app.state.place;
+    if settings.dip_from_place
+        && let Ok(field) = settings.field()
+        && field.dip_deg.to_bits() != app.state.params.dip.to_bits()
+    {
+        app.state.params.dip = field.dip_deg.clamp(-90.0, 90.0);
+    }
+}
+
+/// The place section.
+pub fn ui(app: &mut FluxgateLab, ui: &mut egui::Ui) {
+    let id = ui.make_persistent_id("place date text");
+    egui::CollapsingHeader::new("Place on Earth (WMM2025)")
+        .id_salt("place")
+        .show(ui, |ui| {
+            let settings = &mut app.state.place;
+            ui.checkbox(&mut settings.dip_from_place, "ν from the place")
+                .on_hover_text("The dip follows the place and date (WMM2025); off: the slider sets it");
+            ui.horizontal_wrapped(|ui| {
+                for (label, value, range) in [
+                    ("lat", &mut settings.latitude, -90.0..=90.0),
+                    ("lon", &mut settings.longitude, -180.0..=360.0),
+                ] {
+                    let l = ui.label(label);
+                    ui.add(egui::DragValue::new(value).range(range).speed(0.05).suffix("°").max_decimals(4))
+                        .labelled_by(l.id);
+                }
+                let l = ui.label("alt");
+                ui.add(
+                    egui::DragValue::new(&mut settings.altitude_km)
+                        .range(-1.0..=850.0)
+                        .speed(0.1)
+                        .suffix(" km"),
+                )
+                .labelled_by(l.id);
+            });
+            date_field(ui, id, settings);
+            ui.menu_button("Named places", |ui| {
+                for (name, lat, lon) in NAMED {
+                    if ui.button(name).clicked() {
+                        settings.latitude = lat;
+                        settings.longitude = lon;
+                        ui.close();
+                    }
+                }
+            });
+            match settings.field() {
+                Ok(f) => {
+                    ui.monospace(format!(
+                        "D {:+.2}°  ν {:.2}°  F {:.0} nT  H {:.0} nT  Z {:.0} nT",
+                        f.declination_deg, f.dip_deg, f.total_nt, f.horizontal_nt, f.vertical_nt
+                    ));
+                    match f.zone {
+                        Zone::Ok => {}
+                        Zone::Caution => {
+                            ui.label(RichText::new("Caution zone: H under 6000 nT; the compass is to be used with caution.").color(on_theme(WARN, ui)));
+                        }
+                        Zone::Blackout => {
+                            ui.label(RichText::new("Blackout zone: H under 2000 nT; the declination (and the azimuth) are not reliable here.").color(on_theme(BAD, ui)));
+                        }
+                    }
+                }
+                Err(e) => {
+                    ui.label(RichText::new(e.to_string()).color(on_theme(BAD, ui)));
+                }
+            }
+        });
+}
+
+/// The date as text, applied when it reads as a day; a bad one is named and keeps the last.
+fn date_field(ui: &mut egui::Ui, id: egui::Id, settings: &mut PlaceSettings) {
+    let mut text: String = ui
+        .data_mut(|d| d.get_temp(id))
+        .unwrap_or_else(|| settings.date_text());
+    ui.horizontal(|ui| {
+        let l = ui.label("date");
+        let response = ui
+            .add(egui::TextEdit::singleline(&mut text).desired_width(90.0))
+            .labelled_by(l.id);
+        if response.changed() {
+            if let Ok(date) = place::parse_date(&text) {
+                settings.date = date;
+            }
+        } else if !response.has_focus() {
+            text = settings.date_text();
+        }
+        if let Err(e) = place::parse_date(&text) {
+            ui.label(RichText::new(e.to_string()).color(on_theme(WARN, ui)));
+        }
+    });
+    ui.data_mut(|d| d.insert_temp(id, text));
+}
