@@ -201,7 +201,12 @@ pub fn field_at(place: &Place) -> Result<PlaceField, PlaceError> {
         Angle::new::<degree>(lon as f32),
         day,
     )
-    .map_err(|e| PlaceError::Date(e.to_string()))?;
+    // Every input was checked above, so the model's own refusal (whose message would pull a
+    // date formatter into the browser bundle) cannot come; were it to, it is the date's.
+    .map_err(|_| {
+        let (y, m, d) = date;
+        PlaceError::OutsideModel(format!("{y:04}-{m:02}-{d:02}"))
+    })?;
     let h = widen(field.h().get::<nanotesla>());
     Ok(PlaceField {
         declination_deg: widen(field.declination().get::<degree>()),
