@@ -106,6 +106,29 @@ export async function runFiles({ chromium, executablePath, flags, backend, base,
     await page.screenshot({ path: join(artifacts, `walk-${backend}.png`) });
     await page.evaluate(() => window.fluxgateLab.set({ walk: 'off', analysis: 'readouts' }));
 
+    // A tour link opens that step's state.
+    await page.evaluate(() => { location.hash = 'tour=5'; });
+    await frames(page, 6);
+    state = await page.evaluate(() => window.fluxgateLab.state());
+    check(`${tag} a tour link opens that step's state`,
+      state.params.beta1 === 35 && state.params.dbeta1 === 1 && state.params.epsilon === 0.4,
+      `beta1 ${state.params.beta1}, dbeta1 ${state.params.dbeta1}`);
+    await page.evaluate(() => { location.hash = 'tour=off'; });
+    await frames(page, 4);
+
+    // The place on Earth: the dip that follows Prudhoe Bay is the one `fluxgate field` gives.
+    await page.evaluate(() => window.fluxgateLab.set({ lat: 70.26, lon: -148.6, alt_km: 0, date: '2026-01-01', dip_from_place: 1 }));
+    await frames(page, 6);
+    state = await page.evaluate(() => window.fluxgateLab.state());
+    const fieldCsv = execFileSync(resolve(fluxgate), ['field'], { input: 'lat,lon,alt_km,date\n70.26,-148.6,0,2026-01-01\n', encoding: 'utf8' });
+    const cliDip = Number(fieldCsv.trim().split('\n')[1].split(',')[5]);
+    check(`${tag} the dip at a named place is WMM2025's, as fluxgate field gives it`,
+      state.params.dip === cliDip, `lab ${state.params.dip}, CLI ${cliDip}`);
+    await page.evaluate(() => window.fluxgateLab.set({ dip_from_place: 0, dip: 70 }));
+    // Back to the old link's state for what follows.
+    await page.evaluate((h) => { location.hash = h; }, oldHash);
+    await frames(page, 6);
+
     // The saved state: a visit without an address finds the last one.
     await page.evaluate(() => window.fluxgateLab.set({ alpha: 77, analysis: 'budget', tol_beta1: 0.3, budget_seed: 9, core_length: 40 }));
     await frames(page, 20);
