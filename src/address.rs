@@ -157,13 +157,11 @@ fn budget_pair(
 ) -> Option<Result<(), &'static str>> {
     if let Some(name) = key.strip_prefix("tol_") {
         let i = Term::ALL.iter().position(|t| t.name() == name)?;
-        let (max, expected) = match Term::ALL[i] {
-            Term::Layout(_) => (max_sigma(Term::ALL[i]), "a 1σ from 0 to 10 (degrees)"),
-            _ => (
-                max_sigma(Term::ALL[i]),
-                "a 1σ from 0 to 0.1 (a fraction of the field)",
-            ),
+        let expected = match Term::ALL[i] {
+            Term::Layout(_) => "a 1σ from 0 to 10 (degrees)",
+            _ => "a 1σ from 0 to 0.1 (a fraction of the field)",
         };
+        let max = max_sigma(Term::ALL[i]);
         return Some(number_in(value, &(0.0..=max), expected).map(|x| budget.sigma[i] = x));
     }
     let result = match key {

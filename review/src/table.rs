@@ -56,7 +56,7 @@ pub const HOUSING_COLUMNS: [&str; 4] = ["beta", "inner_diameter", "axial_extent"
 /// The csv crate's writer would do, but it inspects every field for characters that need
 /// quoting; numbers never do, and skipping that is a tenth of `fluxgate solve`'s time. Text
 /// fields are quoted exactly as the csv crate quotes them (`QuoteStyle::Necessary`, proven
-/// by a test in `fluxgate-cli`, which has the csv crate).
+/// by a test below against the csv crate's own writer).
 ///
 /// Every method fails only when writing to `W` fails, with `W`'s error.
 pub struct RowWriter<W: Write> {
@@ -275,5 +275,42 @@ mod tests {
             text,
             "0.30000000000000004,0.0,1e-300,359.99999999999994,-2.5,\n"
         );
+    }
+
+    #[test]
+    fn text_is_quoted_as_the_csv_crate_quotes_it() {
+        let fields = [
+            "plain",
+            "",
+            "a, b",
+            "say \"hi\"",
+            "\"",
+            "two\nlines",
+            "cr\r",
+            " padded ",
+            "#hash",
+            "θ = 0.000000°, sin θ below 1e-6",
+            "line 3, column gz: \"1,5\" is not a number",
+        ];
+        let ours = written(|out| {
+            for field in fields {
+                out.text(field)?;
+                out.number(1.0)?;
+                out.end_row()?;
+            }
+            Ok(())
+        });
+        let mut theirs = csv::Writer::from_writer(Vec::new());
+        for field in fields {
+            theirs.write_record([field, "1.0"]).unwrap();
+        }
+        let theirs = String::from_utf8(theirs.into_inner().unwrap()).unwrap();
+        assert_eq!(ours, theirs);
+        // And it reads back.
+        let mut reader = csv::ReaderBuilder::new()
+            .has_headers(false)
+            .from_reader(ours.as_bytes());
+        let back: Vec<String> = reader.records().map(|r| r.unwrap()[0].to_owned()).collect();
+        assert_eq!(back, fields);
     }
 }
