@@ -8,6 +8,8 @@ set -uo pipefail
 cd "$(dirname "$0")"
 export PATH="$HOME/.cargo/bin:$PATH"
 export CARGO_TERM_COLOR="${CARGO_TERM_COLOR:-never}"
+# One pass over a clean clone gains nothing from incremental state, which is gigabytes on disk.
+export CARGO_INCREMENTAL="${CARGO_INCREMENTAL:-0}"
 
 scripts/ensure-tools.sh --browser || { echo "test.sh: could not install the tools"; exit 2; }
 
