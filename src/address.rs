@@ -23,6 +23,7 @@ use fluxgate_review::Term;
 use crate::app::UiState;
 use crate::appearance::Theme;
 use crate::budget_job::BudgetSettings;
+use crate::i18n::tx;
 use crate::panels::housing::HousingSettings;
 use crate::params::{Param, ParamError};
 
@@ -81,9 +82,12 @@ pub fn apply_pair(state: &mut UiState, key: &str, value: &str) -> Result<(), Par
     let result = match key {
         "theme" => Theme::from_name(value)
             .map(|t| state.appearance.theme = Some(t))
-            .ok_or("light or dark"),
+            .ok_or(tx("light or dark")),
         "lecture" => switch(value).map(|on| state.appearance.lecture = on),
         "speak" => switch(value).map(|on| state.appearance.speak = on),
+        "lang" => crate::i18n::Lang::from_name(value)
+            .map(|l| state.appearance.lang = Some(l))
+            .ok_or(tx("en or ru")),
         "walk" if value == "off" => {
             state.walk = None;
             Ok(())
@@ -91,7 +95,7 @@ pub fn apply_pair(state: &mut UiState, key: &str, value: &str) -> Result<(), Par
         "walk" => number_in(
             value,
             &(0.0..=3.0),
-            "off, or a position from 0 (R0) to 3 (Rb)",
+            tx("off, or a position from 0 (R0) to 3 (Rb)"),
         )
         .map(|p| state.walk = Some(p)),
         "tour" if value == "off" => {
@@ -103,20 +107,28 @@ pub fn apply_pair(state: &mut UiState, key: &str, value: &str) -> Result<(), Par
             .ok()
             .filter(|&n| n >= 1)
             .map(|n| state.tour_step = Some(n - 1))
-            .ok_or("off, or a step of the tour from 1"),
-        "lat" => number_in(value, &(-90.0..=90.0), "a latitude from -90 to 90 (°)")
+            .ok_or(tx("off, or a step of the tour from 1")),
+        "lat" => number_in(value, &(-90.0..=90.0), tx("a latitude from -90 to 90 (°)"))
             .map(|x| state.place.latitude = x),
-        "lon" => number_in(value, &(-180.0..=360.0), "a longitude from -180 to 360 (°)")
-            .map(|x| state.place.longitude = x),
-        "alt_km" => number_in(value, &(-1.0..=850.0), "an altitude from -1 to 850 (km)")
-            .map(|x| state.place.altitude_km = x),
+        "lon" => number_in(
+            value,
+            &(-180.0..=360.0),
+            tx("a longitude from -180 to 360 (°)"),
+        )
+        .map(|x| state.place.longitude = x),
+        "alt_km" => number_in(
+            value,
+            &(-1.0..=850.0),
+            tx("an altitude from -1 to 850 (km)"),
+        )
+        .map(|x| state.place.altitude_km = x),
         "date" => fluxgate_review::place::parse_date(value)
             .map(|d| state.place.date = d)
-            .map_err(|_| "a date YYYY-MM-DD"),
+            .map_err(|_| tx("a date YYYY-MM-DD")),
         "dip_from_place" => switch(value).map(|on| state.place.dip_from_place = on),
-        "core_length" => number_in(value, &CORE_LENGTH, "a length from 1 to 200 (mm)")
+        "core_length" => number_in(value, &CORE_LENGTH, tx("a length from 1 to 200 (mm)"))
             .map(|x| state.housing.length = x),
-        "core_diameter" => number_in(value, &CORE_DIAMETER, "a diameter from 0.1 to 50 (mm)")
+        "core_diameter" => number_in(value, &CORE_DIAMETER, tx("a diameter from 0.1 to 50 (mm)"))
             .map(|x| state.housing.diameter = x),
         _ => match budget_pair(&mut state.budget, key, value) {
             Some(result) => result,
@@ -133,7 +145,7 @@ fn switch(value: &str) -> Result<bool, &'static str> {
     match value {
         "1" | "true" | "on" => Ok(true),
         "0" | "false" | "off" => Ok(false),
-        _ => Err("1 or 0"),
+        _ => Err(tx("1 or 0")),
     }
 }
 
@@ -158,8 +170,8 @@ fn budget_pair(
     if let Some(name) = key.strip_prefix("tol_") {
         let i = Term::ALL.iter().position(|t| t.name() == name)?;
         let expected = match Term::ALL[i] {
-            Term::Layout(_) => "a 1σ from 0 to 10 (degrees)",
-            _ => "a 1σ from 0 to 0.1 (a fraction of the field)",
+            Term::Layout(_) => tx("a 1σ from 0 to 10 (degrees)"),
+            _ => tx("a 1σ from 0 to 0.1 (a fraction of the field)"),
         };
         let max = max_sigma(Term::ALL[i]);
         return Some(number_in(value, &(0.0..=max), expected).map(|x| budget.sigma[i] = x));
@@ -169,32 +181,36 @@ fn budget_pair(
             .iter()
             .position(|m| m.name() == value)
             .map(|i| budget.method = u8::try_from(i).unwrap_or(3))
-            .ok_or("exact, paper, nominal or orthogonal"),
+            .ok_or(tx("exact, paper, nominal or orthogonal")),
         "budget_samples" => value
             .parse::<u32>()
             .ok()
             .filter(|n| SAMPLES.contains(n))
             .map(|n| budget.samples = n)
-            .ok_or("a whole number of trials from 100 to 1000000"),
+            .ok_or(tx("a whole number of trials from 100 to 1000000")),
         "budget_seed" => value
             .parse::<u64>()
             .map(|s| budget.seed = s)
-            .map_err(|_| "a whole number from 0 to 18446744073709551615"),
+            .map_err(|_| tx("a whole number from 0 to 18446744073709551615")),
         "budget_theta" => value
             .split_once(':')
             .and_then(|(lo, hi)| Some((lo.trim().parse::<f64>().ok()?, hi.trim().parse().ok()?)))
             .filter(|&(lo, hi)| (0.0..=hi).contains(&lo) && hi <= 180.0)
             .map(|(lo, hi)| budget.theta = [lo, hi])
-            .ok_or("lo:hi, inclinations in degrees with 0 ≤ lo ≤ hi ≤ 180"),
+            .ok_or(tx("lo:hi, inclinations in degrees with 0 ≤ lo ≤ hi ≤ 180")),
         "budget_dip" if value == "field" => {
             budget.dip_from_field = true;
             Ok(())
         }
-        "budget_dip" => number_in(value, &(-90.0..=90.0), "field, or a dip from -90 to 90 (°)")
-            .map(|dip| {
-                budget.dip_from_field = false;
-                budget.dip = dip;
-            }),
+        "budget_dip" => number_in(
+            value,
+            &(-90.0..=90.0),
+            tx("field, or a dip from -90 to 90 (°)"),
+        )
+        .map(|dip| {
+            budget.dip_from_field = false;
+            budget.dip = dip;
+        }),
         _ => return None,
     };
     Some(result)
@@ -222,6 +238,9 @@ pub fn settings_query(state: &UiState) -> String {
     }
     if appearance.speak {
         push(&mut query, "speak", "1");
+    }
+    if let Some(lang) = appearance.lang {
+        push(&mut query, "lang", lang.name());
     }
     query.push_str(&state.analysis.to_query());
     let (budget, d) = (&state.budget, BudgetSettings::default());

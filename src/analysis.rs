@@ -3,10 +3,11 @@
 //! (coarse at once, refined to 1° cells over the next frames). No UI here: the panels in
 //! [`crate::panels`] draw what these hold.
 
-use fluxgate_model::Method;
+use fluxgate_model::{LayoutError, Method};
 use fluxgate_review::{Grid, Instrument, Quantity, Span, Stats, sweep};
 use serde::{Deserialize, Serialize};
 
+use crate::i18n::tx;
 use crate::params::Params;
 
 /// What the readouts panel shows.
@@ -51,16 +52,16 @@ impl Analysis {
         }
     }
 
-    /// The tab's title.
+    /// The tab's title, in English (shown through `Lang::tr`).
     #[must_use]
     pub const fn title(self) -> &'static str {
         match self {
-            Self::Readouts => "Readouts",
-            Self::Rotations => "Rotations",
-            Self::Sweep => "Sweep",
-            Self::Map => "Map",
-            Self::Budget => "Budget",
-            Self::Housing => "Housing",
+            Self::Readouts => tx("Readouts"),
+            Self::Rotations => tx("Rotations"),
+            Self::Sweep => tx("Sweep"),
+            Self::Map => tx("Map"),
+            Self::Budget => tx("Budget"),
+            Self::Housing => tx("Housing"),
         }
     }
 }
@@ -81,13 +82,13 @@ impl SweepAxis {
     /// All three.
     pub const ALL: [Self; 3] = [Self::Alpha, Self::Theta, Self::Phi];
 
-    /// The axis's label.
+    /// The axis's label, in English (shown through `Lang::tr`).
     #[must_use]
     pub const fn label(self) -> &'static str {
         match self {
-            Self::Alpha => "true α (°)",
-            Self::Theta => "true θ (°)",
-            Self::Phi => "true φ (°)",
+            Self::Alpha => tx("true α (°)"),
+            Self::Theta => tx("true θ (°)"),
+            Self::Phi => tx("true φ (°)"),
         }
     }
 
@@ -181,33 +182,33 @@ impl AnalysisSettings {
                 .into_iter()
                 .find(|a| a.name() == value)
                 .map(|a| self.shown = a)
-                .ok_or("readouts, rotations, sweep, map, budget or housing"),
+                .ok_or(tx("readouts, rotations, sweep, map, budget or housing")),
             "map_method" => position(&Method::ALL.map(Method::name))
                 .map(|i| self.map_method = u8::try_from(i).unwrap_or(0))
-                .ok_or("exact, paper, nominal or orthogonal"),
+                .ok_or(tx("exact, paper, nominal or orthogonal")),
             "map_log" => match value {
                 "1" | "0" => {
                     self.map_log = value == "1";
                     Ok(())
                 }
-                _ => Err("1 or 0"),
+                _ => Err(tx("1 or 0")),
             },
             "eq_method" => position(&Method::ALL.map(Method::name))
                 .map(|i| self.equations_method = u8::try_from(i).unwrap_or(3))
-                .ok_or("exact, paper, nominal or orthogonal"),
+                .ok_or(tx("exact, paper, nominal or orthogonal")),
             "printed" => match value {
                 "1" | "0" => {
                     self.printed = value == "1";
                     Ok(())
                 }
-                _ => Err("1 or 0"),
+                _ => Err(tx("1 or 0")),
             },
             "sweep_axis" => position(&SweepAxis::ALL.map(SweepAxis::name))
                 .map(|i| self.axis = SweepAxis::ALL[i])
-                .ok_or("alpha, theta or phi"),
+                .ok_or(tx("alpha, theta or phi")),
             "sweep_quantity" => position(&Quantity::ALL.map(Quantity::name))
                 .map(|i| self.quantity = u8::try_from(i).unwrap_or(0))
-                .ok_or("alpha, theta, phi, dip or toolface_mag"),
+                .ok_or(tx("alpha, theta, phi, dip or toolface_mag")),
             _ => return None,
         };
         Some(result)
@@ -267,7 +268,7 @@ pub struct SweepCurve {
     /// Root mean square error, degrees.
     pub rms: Option<f64>,
     /// Why the method cannot be used with the believed layout, if it cannot.
-    pub unusable: Option<String>,
+    pub unusable: Option<LayoutError>,
 }
 
 /// The sweep panel's grid: `axis` over its span, 1° apart, the other angles as they are.
@@ -312,7 +313,7 @@ pub fn sweep_curves(params: &Params, axis: SweepAxis, quantity: Quantity) -> Vec
                 runs: Vec::new(),
                 worst: None,
                 rms: None,
-                unusable: Some(e.to_string()),
+                unusable: Some(e),
             },
             Ok(instrument) => {
                 let mut runs: Vec<Vec<[f64; 2]>> = vec![Vec::new()];
@@ -385,7 +386,7 @@ pub struct ErrorMap {
     /// Bumped whenever what [`ErrorMap::cells`] returns changes (to re-upload a texture).
     pub version: u64,
     /// Why the method cannot be used, if it cannot.
-    pub unusable: Option<String>,
+    pub unusable: Option<LayoutError>,
 }
 
 impl ErrorMap {
@@ -440,7 +441,7 @@ impl ErrorMap {
         {
             Ok(i) => i,
             Err(e) => {
-                self.unusable = Some(e.to_string());
+                self.unusable = Some(e);
                 return vec![None; rows.len() * cols];
             }
         };

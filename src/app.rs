@@ -99,6 +99,9 @@ pub struct FluxgateLab {
     /// A factor on egui's zoom that makes points CSS pixels where the browser's pixel
     /// ratio and the canvas disagree (set by the page glue; 1 natively).
     pub zoom_correction: f32,
+    /// The system's language (the browser's, or `LANG` natively), used when the state does
+    /// not choose one.
+    pub system_lang: crate::i18n::Lang,
     readout: Readout,
     readout_of: Params,
     pub(crate) has_renderer: bool,
@@ -176,6 +179,7 @@ impl FluxgateLab {
             tilt_errors: crate::panels::housing::TiltErrors::default(),
             map_texture: None,
             zoom_correction: 1.0,
+            system_lang: crate::i18n::Lang::En,
             backend: backend.to_owned(),
             has_renderer,
             frame_times_ms: FrameTimes::default(),
@@ -390,9 +394,19 @@ impl FluxgateLab {
         }
     }
 
+    /// The UI's language: the state's choice, else the system's.
+    #[must_use]
+    pub fn lang(&self) -> crate::i18n::Lang {
+        self.state.appearance.lang.unwrap_or(self.system_lang)
+    }
+
     /// Replaces the notice from `source` by `errors` (none: removes it).
     pub fn set_notice(&mut self, source: &str, errors: &[ParamError]) {
-        let lines = errors.iter().map(ToString::to_string).collect();
+        let lang = self.lang();
+        let lines = errors
+            .iter()
+            .map(|e| crate::i18n::param_error(lang, e))
+            .collect();
         self.notify(source.to_owned(), NoticeKind::Partial, lines);
     }
 
@@ -499,7 +513,7 @@ impl eframe::App for FluxgateLab {
         panels::tour::follow(self);
         panels::tour::ui(self, &ctx);
         panels::help::ui(self, &ctx);
-        panels::drop_hint(&ctx);
+        panels::drop_hint(&ctx, self.lang());
         if self.figures.is_pending() {
             // The screenshot is read back through a mapped buffer, whose callback wgpu's GL
             // backend (WebGL2) only runs when the device is polled; WebGPU needs nothing.

@@ -52,8 +52,8 @@ impl Theme {
     }
 }
 
-/// How the lab looks (and sounds). Part of the UI state; the address keys are
-/// `theme=light|dark`, `lecture=1|0` and `speak=1|0`.
+/// How the lab looks (and sounds, and which language it speaks). Part of the UI state; the
+/// address keys are `theme=light|dark`, `lecture=1|0`, `speak=1|0` and `lang=en|ru`.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(default)]
 pub struct Appearance {
@@ -64,6 +64,8 @@ pub struct Appearance {
     /// Read the focused control aloud (egui's screen-reader output; in the browser through
     /// its speech synthesis, since eframe's web backend has no AccessKit yet).
     pub speak: bool,
+    /// The UI's language; `None` follows the system's (the browser's) language.
+    pub lang: Option<crate::i18n::Lang>,
 }
 
 impl Appearance {

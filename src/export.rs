@@ -11,7 +11,8 @@ use fluxgate_review::{BudgetSpec, Core, Grid, Instrument, Span, Trials, sweep};
 
 use crate::analysis::{SweepAxis, map_grid, sweep_grid};
 use crate::budget_job::BudgetJob;
-use crate::files::LayoutTarget;
+use crate::files::{LayoutTarget, Said};
+use crate::i18n::{Lang, layout_error, tx};
 use crate::params::Params;
 
 /// A file to hand to the user, and the `fluxgate` command that prints the same.
@@ -48,9 +49,17 @@ fn sweep_file(
     grid: &Grid,
     name: String,
     spans: &str,
-) -> Result<Export, String> {
-    let instrument = Instrument::new(method, &params.layout(), &params.believed_layout())
-        .map_err(|e| format!("the {} method: {e}", method.name()))?;
+    lang: Lang,
+) -> Result<Export, Said> {
+    let instrument =
+        Instrument::new(method, &params.layout(), &params.believed_layout()).map_err(|e| {
+            Said::new(lang, |l| {
+                l.fill(
+                    "the {} method: {}",
+                    &[&l.tr(method.name()), &layout_error(l, &e)],
+                )
+            })
+        })?;
     let bytes = csv(|out| {
         out.text_row(&SWEEP_COLUMNS)?;
         for (point, outcome) in sweep(&instrument, grid) {
@@ -74,7 +83,21 @@ fn sweep_file(
 /// # Errors
 /// Why the method cannot be used with the believed layout.
 pub fn sweep_csv(params: &Params, axis: SweepAxis, method: Method) -> Result<Export, String> {
-    let grid = sweep_grid(params, axis).ok_or("the sweep's grid is empty")?;
+    sweep_csv_in(Lang::En, params, axis, method).map_err(|why| why.english)
+}
+
+/// [`sweep_csv`], saying why not in English and in `lang`.
+///
+/// # Errors
+/// As [`sweep_csv`].
+pub fn sweep_csv_in(
+    lang: Lang,
+    params: &Params,
+    axis: SweepAxis,
+    method: Method,
+) -> Result<Export, Said> {
+    let grid =
+        sweep_grid(params, axis).ok_or_else(|| Said::tr(lang, tx("the sweep's grid is empty")))?;
     let at = |a: SweepAxis, value: f64| {
         if a == axis {
             axis.span_text().to_owned()
@@ -90,7 +113,7 @@ pub fn sweep_csv(params: &Params, axis: SweepAxis, method: Method) -> Result<Exp
         params.dip
     );
     let name = format!("fluxgate-sweep-{}-{}.csv", axis.name(), method.name());
-    sweep_file(params, method, &grid, name, &spans)
+    sweep_file(params, method, &grid, name, &spans, lang)
 }
 
 /// The map's data for `method`: every quantity's error at each 1° cell's centre.
@@ -98,13 +121,21 @@ pub fn sweep_csv(params: &Params, axis: SweepAxis, method: Method) -> Result<Exp
 /// # Errors
 /// Why the method cannot be used with the believed layout.
 pub fn map_csv(params: &Params, method: Method) -> Result<Export, String> {
-    let grid = map_grid(params).ok_or("the map's grid is empty")?;
+    map_csv_in(Lang::En, params, method).map_err(|why| why.english)
+}
+
+/// [`map_csv`], saying why not in English and in `lang`.
+///
+/// # Errors
+/// As [`map_csv`].
+pub fn map_csv_in(lang: Lang, params: &Params, method: Method) -> Result<Export, Said> {
+    let grid = map_grid(params).ok_or_else(|| Said::tr(lang, tx("the map's grid is empty")))?;
     let spans = format!(
         "--alpha 0.5:359.5:1 --theta 0.5:179.5:1 --phi {} --dip {}",
         params.phi, params.dip
     );
     let name = format!("fluxgate-map-{}.csv", method.name());
-    sweep_file(params, method, &grid, name, &spans)
+    sweep_file(params, method, &grid, name, &spans, lang)
 }
 
 fn budget_command(spec: &BudgetSpec, output: &str) -> String {
@@ -149,7 +180,16 @@ pub fn budget_contributions_csv(job: &BudgetJob) -> Option<Export> {
 /// # Errors
 /// The engine's reason for refusing `spec`.
 pub fn budget_samples_csv(spec: &BudgetSpec) -> Result<Export, String> {
-    let trials = Trials::new(spec, false).map_err(|e| e.to_string())?;
+    budget_samples_csv_in(Lang::En, spec).map_err(|why| why.english)
+}
+
+/// [`budget_samples_csv`], saying why not in English and in `lang`.
+///
+/// # Errors
+/// As [`budget_samples_csv`].
+pub fn budget_samples_csv_in(lang: Lang, spec: &BudgetSpec) -> Result<Export, Said> {
+    let trials = Trials::new(spec, false)
+        .map_err(|e| Said::new(lang, |l| crate::budget_job::budget_error(l, &e)))?;
     Ok(Export {
         name: "fluxgate-budget-samples.csv".to_owned(),
         bytes: csv(|out| {

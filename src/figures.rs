@@ -6,6 +6,9 @@ use std::sync::{Arc, Mutex};
 
 use eframe::egui;
 
+use crate::files::Said;
+use crate::i18n::{Lang, tx};
+
 /// A figure that can be saved.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Figure {
@@ -43,6 +46,29 @@ impl Figure {
         }
     }
 
+    /// The Export menu's item that saves it (English; translated where it is shown).
+    #[must_use]
+    pub const fn menu_item(self) -> &'static str {
+        match self {
+            Self::View => tx("PNG of the view"),
+            Self::Sweep => tx("PNG of the sweep"),
+            Self::Map => tx("PNG of the map"),
+            Self::Budget => tx("PNG of the budget"),
+            Self::Housing => tx("PNG of the housing"),
+        }
+    }
+
+    /// Why it cannot be taken while its panel is closed (English; translated where shown).
+    const fn not_on_screen(self) -> &'static str {
+        match self {
+            Self::View => tx("the view is not on screen: open its panel first"),
+            Self::Sweep => tx("the sweep is not on screen: open its panel first"),
+            Self::Map => tx("the map is not on screen: open its panel first"),
+            Self::Budget => tx("the budget is not on screen: open its panel first"),
+            Self::Housing => tx("the housing is not on screen: open its panel first"),
+        }
+    }
+
     /// The file it is saved as.
     #[must_use]
     pub fn file_name(self) -> String {
@@ -75,19 +101,15 @@ impl Figures {
     /// Asks for a screenshot of the next frame, to cut `figure` out of.
     ///
     /// # Errors
-    /// When `figure` has not been drawn (its panel is closed), or a screenshot is on its way.
-    pub fn request(&mut self, ctx: &egui::Context, figure: Figure) -> Result<(), String> {
+    /// When `figure` has not been drawn (its panel is closed), or a screenshot is on its way
+    /// (in English and in `lang`).
+    pub fn request(&mut self, ctx: &egui::Context, figure: Figure, lang: Lang) -> Result<(), Said> {
         if self.pending.is_some() {
-            return Err("a picture is already being taken".to_owned());
+            return Err(Said::tr(lang, tx("a picture is already being taken")));
         }
         let rect = self.rects[figure as usize]
             .filter(|r| r.width() >= 1.0 && r.height() >= 1.0)
-            .ok_or_else(|| {
-                format!(
-                    "the {} is not on screen: open its panel first",
-                    figure.name()
-                )
-            })?;
+            .ok_or_else(|| Said::tr(lang, figure.not_on_screen()))?;
         let image = Arc::new(Mutex::new(None));
         let slot = Arc::clone(&image);
         let repaint = ctx.clone();

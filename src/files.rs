@@ -16,7 +16,53 @@ use fluxgate_model::LayoutKey;
 use fluxgate_review::layout_file;
 
 use crate::app::{FluxgateLab, NoticeKind};
+use crate::i18n::{Lang, tx};
 use crate::params::{LayoutDegrees, Param};
+
+/// A message for both its readers: in English for scripts (what `fluxgateLab.export()`
+/// returns, the same words as ever), in the UI's language for the notice.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Said {
+    /// In English.
+    pub english: String,
+    /// In the UI's language.
+    pub shown: String,
+}
+
+impl Said {
+    /// The message `say` writes, in English and in `lang`.
+    pub fn new(lang: Lang, say: impl Fn(Lang) -> String) -> Self {
+        Self {
+            english: say(Lang::En),
+            shown: say(lang),
+        }
+    }
+
+    /// The English text `english`, and its entry in `lang`.
+    #[must_use]
+    pub fn tr(lang: Lang, english: &'static str) -> Self {
+        Self {
+            english: english.to_owned(),
+            shown: lang.tr(english).to_owned(),
+        }
+    }
+
+    /// Text that is not the lab's (the system's or the browser's words, a path), the same for
+    /// both.
+    #[must_use]
+    pub fn same(text: String) -> Self {
+        Self {
+            shown: text.clone(),
+            english: text,
+        }
+    }
+}
+
+/// The notices' name for the file `name`.
+#[must_use]
+pub fn file_source(lang: Lang, name: &str) -> String {
+    lang.fill("file `{}`", &[&name])
+}
 
 /// Which of the two layouts a file describes.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -37,12 +83,12 @@ impl LayoutTarget {
         }
     }
 
-    /// How a message names it.
+    /// How a message names it (English; translate it where it is shown: `lang.tr(…)`).
     #[must_use]
     pub const fn description(self) -> &'static str {
         match self {
-            Self::Built => "the layout as built",
-            Self::Believed => "the layout as believed",
+            Self::Built => tx("the layout as built"),
+            Self::Believed => tx("the layout as believed"),
         }
     }
 
@@ -117,7 +163,7 @@ pub fn apply_layout_text(
         };
         params
             .set(param, degrees.get(key))
-            .map_err(|e| e.to_string())?;
+            .map_err(|e| crate::i18n::param_error(app.lang(), &e))?;
     }
     app.state.params = params;
     Ok(())
@@ -125,21 +171,26 @@ pub fn apply_layout_text(
 
 /// Opens the files that arrived: each becomes its layout, or a notice says why not.
 pub fn open_incoming(app: &mut FluxgateLab, files: Vec<IncomingFile>) {
+    let lang = app.lang();
     for file in files {
         let target = file
             .target
             .unwrap_or_else(|| LayoutTarget::for_dropped(&file.name));
         let result = file.bytes.and_then(|bytes| {
-            String::from_utf8(bytes).map_err(|_| "not a text file (not UTF-8)".to_owned())
+            String::from_utf8(bytes).map_err(|_| lang.tr("not a text file (not UTF-8)").to_owned())
         });
-        let source = format!("file `{}`", file.name);
+        let name = if file.name.is_empty() {
+            lang.tr("dropped file")
+        } else {
+            file.name.as_str()
+        };
+        let source = file_source(lang, name);
         let result = result.and_then(|text| {
             if crate::tour::Tour::is_tour_file(&text) {
                 let tour = crate::tour::Tour::parse(&text)?;
-                let news = format!(
+                let news = lang.fill(
                     "opened as a tour: {} ({} steps)",
-                    tour.title,
-                    tour.steps.len()
+                    &[&tour.title.get(lang), &tour.steps.len()],
                 );
                 app.tour = tour;
                 app.state.tour_step = Some(0);
@@ -147,7 +198,12 @@ pub fn open_incoming(app: &mut FluxgateLab, files: Vec<IncomingFile>) {
                 return Ok(news);
             }
             apply_layout_text(app, &text, target)?;
-            Ok(format!("opened as {}", target.description()))
+            Ok(lang
+                .tr(match target {
+                    LayoutTarget::Built => tx("opened as the layout as built"),
+                    LayoutTarget::Believed => tx("opened as the layout as believed"),
+                })
+                .to_owned())
         });
         forget_file_notices(app);
         match result {
@@ -162,10 +218,11 @@ pub fn open_incoming(app: &mut FluxgateLab, files: Vec<IncomingFile>) {
 pub fn collect_dropped(ctx: &egui::Context, inbox: &Inbox) {
     let dropped = ctx.input(|i| i.raw.dropped_files.clone());
     for file in dropped {
-        let name = file.path().file_name().map_or_else(
-            || "dropped file".to_owned(),
-            |n| n.to_string_lossy().into_owned(),
-        );
+        // No name: the notice calls it a dropped file, in the UI's language.
+        let name = file
+            .path()
+            .file_name()
+            .map_or_else(String::new, |n| n.to_string_lossy().into_owned());
         #[cfg(not(target_arch = "wasm32"))]
         inbox.push(IncomingFile {
             name,
@@ -189,28 +246,56 @@ pub fn collect_dropped(ctx: &egui::Context, inbox: &Inbox) {
 }
 
 /// Hands `bytes` to the user as a file called `name`: a download in the browser, a file in
-/// the working directory natively. Returns where it went.
+/// the working directory natively. Returns where it went, in `lang`.
 ///
 /// # Errors
 /// Why it could not be saved.
-pub fn save(name: &str, mime: &str, bytes: &[u8]) -> Result<String, String> {
+pub fn save(lang: Lang, name: &str, mime: &str, bytes: &[u8]) -> Result<String, Said> {
     #[cfg(target_arch = "wasm32")]
     {
-        crate::web::files::download(name, mime, bytes)?;
-        Ok(format!("downloaded as {name}"))
+        crate::web::files::download(lang, name, mime, bytes)?;
+        Ok(lang.fill("downloaded as {}", &[&name]))
     }
     #[cfg(not(target_arch = "wasm32"))]
     {
         let _ = mime;
         let path = std::env::current_dir()
-            .map_err(|e| format!("no working directory: {e}"))?
+            .map_err(|e| Said::new(lang, |l| l.fill("no working directory: {}", &[&e])))?
             .join(name);
-        std::fs::write(&path, bytes).map_err(|e| format!("{}: {e}", path.display()))?;
-        Ok(format!("saved to {}", path.display()))
+        std::fs::write(&path, bytes).map_err(|e| Said::same(format!("{}: {e}", path.display())))?;
+        Ok(lang.fill("saved to {}", &[&path.display()]))
     }
 }
 
-/// Only the latest file's news is worth showing.
+/// Only the latest file's news is worth showing (in either language: the notices of a file
+/// opened before the language changed go too).
 pub fn forget_file_notices(app: &mut FluxgateLab) {
-    app.notices.retain(|n| !n.source.starts_with("file `"));
+    app.notices.retain(|n| !is_file_source(&n.source));
+}
+
+/// Whether a notice's `source` is a file's ([`file_source`], in either language).
+#[must_use]
+pub fn is_file_source(source: &str) -> bool {
+    Lang::ALL.into_iter().any(|lang| {
+        let template = lang.tr("file `{}`");
+        source.starts_with(template.split("{}").next().unwrap_or(template))
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn i18n_file_notices_are_known_in_either_language() {
+        assert_eq!(file_source(Lang::En, "a.json"), "file `a.json`");
+        for lang in Lang::ALL {
+            assert!(is_file_source(&file_source(lang, "a.json")), "{lang:?}");
+        }
+        assert!(file_source(Lang::Ru, "a.json").contains("a.json"));
+        assert!(!is_file_source("export") && !is_file_source(Lang::Ru.tr("export")));
+        let said = Said::tr(Lang::Ru, "the budget is still running");
+        assert_eq!(said.english, "the budget is still running");
+        assert_ne!(said.shown, said.english);
+    }
 }

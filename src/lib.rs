@@ -33,6 +33,7 @@ pub mod figures;
 pub mod files;
 pub mod format;
 pub mod frame_times;
+pub mod i18n;
 pub mod layout;
 pub mod panels;
 pub mod param_table;

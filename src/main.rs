@@ -16,6 +16,12 @@ fn main() -> eframe::Result {
         Box::new(|cc| {
             let mut app = fluxgate_lab::FluxgateLab::new(cc);
             app.remember = true;
+            app.system_lang = ["LC_ALL", "LC_MESSAGES", "LANG"]
+                .into_iter()
+                .find_map(|key| std::env::var(key).ok().filter(|v| !v.is_empty()))
+                .map_or(fluxgate_lab::i18n::Lang::En, |tag| {
+                    fluxgate_lab::i18n::Lang::from_locale(&tag)
+                });
             if let Some(stored) = fluxgate_lab::persist::load() {
                 app.restore(&stored);
             }

@@ -78,7 +78,7 @@ impl Default for Params {
 
 /// Every key of the address that is not an angle (see [`crate::address`]), for the message
 /// about an unknown key.
-pub const SETTING_KEYS: &str = "theme, lecture, speak, analysis, map_method, map_log, \
+pub const SETTING_KEYS: &str = "theme, lecture, speak, lang, analysis, map_method, map_log, \
      sweep_axis, sweep_quantity, eq_method, printed, tol_<term>, budget_method, budget_samples, budget_seed, \
      budget_theta, budget_dip, core_length, core_diameter, walk, tour, lat, lon, alt_km, date, dip_from_place";
 

@@ -1,14 +1,15 @@
 //! Named scenarios a reviewer or a teacher starts from: each sets the angles (and what the
 //! instrument believes).
 
+use crate::i18n::tx;
 use crate::params::{LayoutDegrees, Params};
 
 /// One scenario.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Preset {
-    /// Its name in the menu.
+    /// Its name in the menu (English; the menu shows it in the UI's language).
     pub name: &'static str,
-    /// What it shows, for the hover text.
+    /// What it shows, for the hover text (English, as [`Preset::name`]).
     pub about: &'static str,
     /// The parameters it sets.
     pub params: Params,
@@ -43,38 +44,44 @@ const fn scenario(
 /// Every preset, in menu order.
 pub const PRESETS: [Preset; 7] = [
     Preset {
-        name: "Classic orthogonal",
-        about: "Fluxgates along the body axes, no deviations: every method is exact.",
+        name: tx("Classic orthogonal"),
+        about: tx("Fluxgates along the body axes, no deviations: every method is exact."),
         params: scenario(drawn(0.0), None, 60.0, 70.0),
     },
     Preset {
-        name: "Tilted 30°",
-        about: "β1 = β2 = 30° as drawn: the orthogonal formulas fail, eq. 7 is exact.",
+        name: tx("Tilted 30°"),
+        about: tx("β1 = β2 = 30° as drawn: the orthogonal formulas fail, eq. 7 is exact."),
         params: scenario(drawn(30.0), None, 60.0, 70.0),
     },
     Preset {
-        name: "Compact 45°",
-        about: "β1 = β2 = 45°: a smaller housing, noise amplified √1.5/cos 45° = 1.73 times.",
+        name: tx("Compact 45°"),
+        about: tx("β1 = β2 = 45°: a smaller housing, noise amplified √1.5/cos 45° = 1.73 times."),
         params: scenario(drawn(45.0), None, 60.0, 70.0),
     },
     Preset {
-        name: "Near vertical (θ = 1°)",
-        about: "Azimuth and visir dissolve; only the magnetic toolface α + φ stays well defined.",
+        name: tx("Near vertical (θ = 1°)"),
+        about: tx(
+            "Azimuth and visir dissolve; only the magnetic toolface α + φ stays well defined.",
+        ),
         params: scenario(as_built(35.0), None, 1.0, 70.0),
     },
     Preset {
-        name: "Near the magnetic pole (ν = 89°)",
-        about: "Almost no horizontal field: tiny errors in m become large azimuth errors.",
+        name: tx("Near the magnetic pole (ν = 89°)"),
+        about: tx("Almost no horizontal field: tiny errors in m become large azimuth errors."),
         params: scenario(as_built(35.0), None, 60.0, 89.0),
     },
     Preset {
-        name: "As built (realistic deviations)",
-        about: "Tenths of a degree of build error on a 35° layout, known exactly to the instrument.",
+        name: tx("As built (realistic deviations)"),
+        about: tx(
+            "Tenths of a degree of build error on a 35° layout, known exactly to the instrument.",
+        ),
         params: scenario(as_built(35.0), None, 60.0, 70.0),
     },
     Preset {
-        name: "Believed = drawing",
-        about: "Built with those deviations, but the instrument knows only β: what the build costs.",
+        name: tx("Believed = drawing"),
+        about: tx(
+            "Built with those deviations, but the instrument knows only β: what the build costs.",
+        ),
         params: scenario(as_built(35.0), Some(drawn(35.0)), 60.0, 70.0),
     },
 ];

@@ -76,11 +76,32 @@ pub struct Solution {
     pub field_in_body: Result<Vector<Body>, LayoutError>,
     /// The recovered angles (`None` where undefined).
     pub angles: PartialAngles,
-    /// Why some or all angles are undefined, in words; `None` when all are defined.
+    /// Why some or all angles are undefined, in words (English, the model's own message, as
+    /// `fluxgate` prints it); `None` when all are defined.
     pub problem: Option<String>,
+    /// The same, as the model's error (to say it in another language: [`Solution::problem_in`]).
+    pub error: Option<Problem>,
+}
+
+/// Why a method's angles are (partly) undefined: its layout, or the readings.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Problem {
+    /// The method cannot use the believed layout.
+    Layout(LayoutError),
+    /// Some or all angles are not defined by these readings.
+    Solve(fluxgate_model::SolveError),
 }
 
 impl Solution {
+    /// [`Solution::problem`] in `lang`.
+    #[must_use]
+    pub fn problem_in(&self, lang: crate::i18n::Lang) -> Option<String> {
+        self.error.map(|e| match e {
+            Problem::Layout(e) => crate::i18n::layout_error(lang, &e),
+            Problem::Solve(e) => crate::i18n::solve_error(lang, &e),
+        })
+    }
+
     /// The recovered angle, degrees, in the range the readouts use (directions in
     /// `[0, 360)`).
     #[must_use]
@@ -126,7 +147,8 @@ impl Readout {
                         method,
                         field_in_body: Ok(recovery.field_in_body(readings.fluxgates)),
                         angles: PartialAngles::of(&result),
-                        problem: result.err().map(|e| e.to_string()),
+                        problem: result.as_ref().err().map(ToString::to_string),
+                        error: result.err().map(Problem::Solve),
                     }
                 }
                 Err(e) => Solution {
@@ -134,6 +156,7 @@ impl Readout {
                     field_in_body: Err(e),
                     angles: PartialAngles::default(),
                     problem: Some(e.to_string()),
+                    error: Some(Problem::Layout(e)),
                 },
             })
             .collect();

@@ -7,6 +7,7 @@
 use fluxgate_model::{Body, Field, Fluxgate, Layout, Orientation, Readings, Reference, Vector};
 use glam::{DVec3, Vec3};
 
+use crate::i18n::{Lang, tx};
 use crate::params::Params;
 
 /// Drawn length of the unit vectors G and M.
@@ -170,10 +171,19 @@ pub struct Line {
 pub struct Label {
     /// The anchor.
     pub at: Vec3,
-    /// The text.
+    /// The text, in English (words in it are marked with [`tx`]; symbols are the same in
+    /// every language): paint [`Label::text_in`].
     pub text: String,
     /// Colour.
     pub color: Rgba,
+}
+
+impl Label {
+    /// The text to paint in `lang`: the words translated, the symbols as they are.
+    #[must_use]
+    pub fn text_in(&self, lang: Lang) -> &str {
+        lang.tr_str(&self.text)
+    }
 }
 
 /// Everything the 3D view draws.
@@ -287,9 +297,9 @@ impl Scene {
     pub(crate) fn reference_axes(&mut self) {
         const RING: usize = 72;
         let axes = [
-            (Vec3::X, "x0 north", self.style.palette.x_ref),
-            (Vec3::Y, "y0 east", self.style.palette.y_ref),
-            (Vec3::Z, "z0 down", self.style.palette.z_ref),
+            (Vec3::X, tx("x0 north"), self.style.palette.x_ref),
+            (Vec3::Y, tx("y0 east"), self.style.palette.y_ref),
+            (Vec3::Z, tx("z0 down"), self.style.palette.z_ref),
         ];
         for (axis, name, color) in axes {
             self.arrow(Vec3::ZERO, 2.6 * axis, 0.012, color);
@@ -344,17 +354,24 @@ impl Scene {
         let f = readings.fluxgates.components();
         let projections = [f.x, f.y, f.z];
         let names = ["F_x", "F_y", "F_z"];
+        let degenerate = degenerate_axes(layout);
         for (i, which) in Fluxgate::ALL.into_iter().enumerate() {
             let axis = world(reference_from_body * layout.axis_in_body(which));
             let nominal = world(reference_from_body * layout.drawn_axis_in_body(which));
             let color = self.style.palette.fluxgate[i];
-            // The core, centred in the housing along its true sensitivity axis.
+            // The core, centred in the housing along its true sensitivity axis; in red and
+            // thicker when it is one of the axes that make the layout degenerate.
+            let (core_color, radius) = if degenerate[i] {
+                (DEGENERATE, 0.085)
+            } else {
+                (dim(color, 0.7), 0.055)
+            };
             self.solids.push(Solid {
                 shape: Shape::Cylinder,
                 from: -CORE_HALF_LENGTH * axis,
                 to: CORE_HALF_LENGTH * axis,
-                radius: 0.055 * self.style.thickness,
-                color: dim(color, 0.7),
+                radius: radius * self.style.thickness,
+                color: core_color,
             });
             // Its nominal axis as a ghost line, across the housing.
             self.lines.push(Line {
@@ -417,123 +434,27 @@ fn world(v: Vector<Reference>) -> Vec3 {
     c.as_vec3()
 }
 
+/// The colour of the cores whose axes make the layout degenerate.
+pub const DEGENERATE: Rgba = [0.95, 0.10, 0.10, 1.0];
+
+/// Which fluxgates make `layout` degenerate (no recovery at all): the two parallel ones, or
+/// all three when they lie in one plane; none when `K` inverts.
+#[must_use]
+pub fn degenerate_axes(layout: &Layout) -> [bool; 3] {
+    use fluxgate_model::{LayoutError, Method, Recovery};
+    match Recovery::new(Method::Exact, layout) {
+        Err(LayoutError::ParallelAxes { first, second, .. }) => {
+            core::array::from_fn(|i| [first, second].contains(&Fluxgate::ALL[i]))
+        }
+        Err(LayoutError::CoplanarAxes { .. }) => [true; 3],
+        _ => [false; 3],
+    }
+}
+
 fn dim(c: Rgba, k: f32) -> Rgba {
     [c[0] * k, c[1] * k, c[2] * k, c[3]]
 }
 
 #[cfg(test)]
-#[allow(clippy::float_cmp)] // values must come back exactly, not approximately
-mod tests {
-    use super::*;
-    use crate::readout::Readout;
-
-    /// sRGB (0..1) to linear light.
-    fn linear(c: f32) -> f64 {
-        let c = f64::from(c);
-        if c <= 0.04045 {
-            c / 12.92
-        } else {
-            ((c + 0.055) / 1.055).powf(2.4)
-        }
-    }
-
-    /// Linear RGB to CIELAB (D65).
-    fn lab(rgb: [f64; 3]) -> [f64; 3] {
-        let [r, g, b] = rgb.map(|c| c.clamp(0.0, 1.0));
-        let xyz = [
-            (0.4124 * r + 0.3576 * g + 0.1805 * b) / 0.950_47,
-            0.2126 * r + 0.7152 * g + 0.0722 * b,
-            (0.0193 * r + 0.1192 * g + 0.9505 * b) / 1.088_83,
-        ];
-        let f = xyz.map(|t| {
-            if t > 0.008_856 {
-                t.cbrt()
-            } else {
-                7.787 * t + 16.0 / 116.0
-            }
-        });
-        [
-            116.0 * f[1] - 16.0,
-            500.0 * (f[0] - f[1]),
-            200.0 * (f[1] - f[2]),
-        ]
-    }
-
-    /// How `colour` looks with a colour-vision deficiency given by its linear-RGB matrix.
-    fn seen(colour: Rgba, deficiency: &[[f64; 3]; 3]) -> [f64; 3] {
-        let rgb = [colour[0], colour[1], colour[2]].map(linear);
-        lab(deficiency.map(|row| row[0] * rgb[0] + row[1] * rgb[1] + row[2] * rgb[2]))
-    }
-
-    fn delta_e(l: [f64; 3], r: [f64; 3]) -> f64 {
-        ((l[0] - r[0]).powi(2) + (l[1] - r[1]).powi(2) + (l[2] - r[2]).powi(2)).sqrt()
-    }
-
-    #[test]
-    fn vector_colours_stay_apart_for_common_colour_vision_deficiencies() {
-        // Machado, Oliveira & Fernandes (2009), severity 1, on linear RGB.
-        let normal = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]];
-        let deuteranopia = [
-            [0.367_322, 0.860_646, -0.227_968],
-            [0.280_085, 0.672_501, 0.047_413],
-            [-0.011_820, 0.042_940, 0.968_881],
-        ];
-        let protanopia = [
-            [0.152_286, 1.052_583, -0.204_868],
-            [0.114_503, 0.786_281, 0.099_216],
-            [-0.003_882, -0.048_116, 1.051_998],
-        ];
-        for (theme, p) in [("dark", Palette::DARK), ("light", Palette::LIGHT)] {
-            let vectors = [
-                ("G", p.gravity),
-                ("M", p.magnetic),
-                ("F_x", p.fluxgate[0]),
-                ("F_y", p.fluxgate[1]),
-                ("F_z", p.fluxgate[2]),
-            ];
-            for (vision, m) in [
-                ("normal", normal),
-                ("deuteranopia", deuteranopia),
-                ("protanopia", protanopia),
-            ] {
-                let background = seen(p.background, &m);
-                for (i, (a, ca)) in vectors.iter().enumerate() {
-                    let la = seen(*ca, &m);
-                    let d = delta_e(la, background);
-                    assert!(d >= 15.0, "{theme}, {vision}: {a} vs background: ΔE {d:.1}");
-                    for (b, cb) in &vectors[i + 1..] {
-                        let d = delta_e(la, seen(*cb, &m));
-                        assert!(d >= 15.0, "{theme}, {vision}: {a} vs {b}: ΔE {d:.1}");
-                    }
-                }
-            }
-        }
-    }
-
-    #[test]
-    fn the_housing_lies_along_the_tool_axis_and_is_last() {
-        let params = Params::default();
-        let readout = Readout::compute(&params);
-        let scene = Scene::build(&params, &readout.readings);
-        let housing = scene.solids.last().expect("the housing");
-        assert!(housing.color[3] < 1.0);
-        let axis = (housing.to - housing.from).normalize();
-        assert!(axis.abs_diff_eq(scene.tool_axis, 1e-6));
-        assert!(scene.solids.iter().rev().skip(1).all(|s| s.color[3] >= 1.0));
-        // θ = 60° from the vertical: z_b's down component is cos θ.
-        assert!((scene.tool_axis.z - 0.5).abs() < 1e-6);
-    }
-
-    #[test]
-    fn every_label_is_finite() {
-        let params = Params {
-            dip: 90.0,
-            theta: 0.0,
-            ..Params::default()
-        };
-        let readout = Readout::compute(&params);
-        let scene = Scene::build(&params, &readout.readings);
-        assert!(scene.labels.iter().all(|l| l.at.is_finite()));
-        assert!(scene.labels.iter().any(|l| l.text == "F_x"));
-    }
-}
+#[path = "scene_tests.rs"]
+mod tests;

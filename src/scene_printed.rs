@@ -5,6 +5,7 @@
 use fluxgate_model::{Body, Vector, forward, printed};
 use glam::Vec3;
 
+use crate::i18n::tx;
 use crate::params::Params;
 use crate::scene::{FIELD_SCALE, Line, Scene};
 
@@ -27,7 +28,7 @@ impl Scene {
             to: tip,
             color: ghost,
         });
-        self.label(tip * 1.08, "M as printed", ghost);
+        self.label(tip * 1.08, tx("M as printed"), ghost);
     }
 }
 

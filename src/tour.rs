@@ -5,27 +5,70 @@
 //! ```json
 //! {"title": "…", "steps": [{"title": "…", "address": "analysis=map&beta1=45", "text": "…"}]}
 //! ```
+//!
+//! Every title and text is either a string (one language) or `{"en": "…", "ru": "…"}`; the
+//! lab shows the UI's language where the file has it, else English.
 
 use serde_json::Value;
 
 use crate::app::UiState;
+use crate::i18n::Lang;
+
+/// A tour's text, in English and, where the file gives it, Russian.
+#[derive(Clone, Debug, Default, PartialEq, Eq)]
+pub struct Localized {
+    /// The English (or the only) text.
+    pub en: String,
+    /// The Russian, if the file has it.
+    pub ru: Option<String>,
+}
+
+impl Localized {
+    /// The text in `lang`, or the English where the file has no Russian.
+    #[must_use]
+    pub fn get(&self, lang: Lang) -> &str {
+        match lang {
+            Lang::Ru => self.ru.as_deref().unwrap_or(&self.en),
+            Lang::En => &self.en,
+        }
+    }
+
+    /// A string, or an object with a string `en` and optionally `ru`.
+    fn from_json(value: &Value) -> Option<Self> {
+        match value {
+            Value::String(en) => Some(Self {
+                en: en.clone(),
+                ru: None,
+            }),
+            Value::Object(map) => {
+                let en = map.get("en")?.as_str()?.to_owned();
+                let ru = match map.get("ru") {
+                    None => None,
+                    Some(v) => Some(v.as_str()?.to_owned()),
+                };
+                Some(Self { en, ru })
+            }
+            _ => None,
+        }
+    }
+}
 
 /// One step of a tour.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct Step {
     /// Its heading.
-    pub title: String,
+    pub title: Localized,
     /// The lab's state at this step, as an address (applied to the defaults).
     pub address: String,
     /// What to look at.
-    pub text: String,
+    pub text: Localized,
 }
 
 /// A tour: a title and its steps.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct Tour {
     /// Its title.
-    pub title: String,
+    pub title: Localized,
     /// The steps, in order (at least one).
     pub steps: Vec<Step>,
 }
@@ -41,7 +84,7 @@ impl Tour {
     #[must_use]
     pub fn default_tour() -> Self {
         Self::parse(DEFAULT_TOUR).unwrap_or_else(|_| Self {
-            title: String::new(),
+            title: Localized::default(),
             steps: Vec::new(),
         })
     }
@@ -62,10 +105,18 @@ impl Tour {
             return Err("the tour has no steps".to_owned());
         }
         let text_of = |v: &Value, key: &str, i: usize| {
-            v.get(key)
+            v.get(key).and_then(Localized::from_json).ok_or_else(|| {
+                format!(
+                    "step {} has no \"{key}\" (a string, or {{\"en\": …, \"ru\": …}})",
+                    i + 1
+                )
+            })
+        };
+        let address_of = |v: &Value, i: usize| {
+            v.get("address")
                 .and_then(Value::as_str)
                 .map(str::to_owned)
-                .ok_or_else(|| format!("step {} has no \"{key}\" (a string)", i + 1))
+                .ok_or_else(|| format!("step {} has no \"address\" (a string)", i + 1))
         };
         let steps = steps
             .iter()
@@ -73,7 +124,7 @@ impl Tour {
             .map(|(i, s)| {
                 let step = Step {
                     title: text_of(s, "title", i)?,
-                    address: text_of(s, "address", i)?,
+                    address: address_of(s, i)?,
                     text: text_of(s, "text", i)?,
                 };
                 let mut state = UiState::default();
@@ -86,9 +137,11 @@ impl Tour {
         Ok(Self {
             title: value
                 .get("title")
-                .and_then(Value::as_str)
-                .unwrap_or("A tour")
-                .to_owned(),
+                .and_then(Localized::from_json)
+                .unwrap_or_else(|| Localized {
+                    en: "A tour".to_owned(),
+                    ru: Some("Экскурсия".to_owned()),
+                }),
             steps,
         })
     }
@@ -118,12 +171,38 @@ mod tests {
                 crate::address::apply(&mut state, &step.address),
                 vec![],
                 "{}",
-                step.title
+                step.title.en
             );
-            assert!(step.text.len() > 80, "{}: a few sentences", step.title);
+            for text in [&step.title, &step.text] {
+                let ru = text.ru.as_deref().unwrap_or_default();
+                assert!(
+                    ru.chars().any(|c| matches!(c, 'а'..='я')),
+                    "{}: no Russian",
+                    text.en
+                );
+            }
+            assert!(
+                step.text.en.len() > 80,
+                "{}: a few sentences",
+                step.title.en
+            );
+            assert!(step.text.get(Lang::Ru).len() > 80, "{}", step.title.en);
         }
+        assert!(tour.title.ru.is_some());
         assert!(Tour::is_tour_file(DEFAULT_TOUR));
         assert!(!Tour::is_tour_file(r#"{"beta1": 30}"#));
+    }
+
+    #[test]
+    fn a_tour_in_one_language_is_shown_in_it() {
+        let tour = Tour::parse(
+            r#"{"title": "Poles", "steps": [{"title": "One", "address": "dip=89",
+                "text": {"en": "English", "ru": "Русский"}}]}"#,
+        )
+        .expect("parses");
+        assert_eq!(tour.title.get(Lang::Ru), "Poles", "no Russian: the English");
+        assert_eq!(tour.steps[0].text.get(Lang::Ru), "Русский");
+        assert_eq!(tour.steps[0].text.get(Lang::En), "English");
     }
 
     #[test]
@@ -135,6 +214,10 @@ mod tests {
             (
                 r#"{"steps": [{"title": "a", "text": "b"}]}"#,
                 "step 1 has no \"address\"",
+            ),
+            (
+                r#"{"steps": [{"title": {"ru": "а"}, "address": "alpha=1", "text": "b"}]}"#,
+                "step 1 has no \"title\" (a string, or {\"en\"",
             ),
             (
                 r#"{"steps": [{"title": "a", "address": "alpha=1", "text": "b"}, {"title": "c", "address": "theta=500", "text": "d"}]}"#,

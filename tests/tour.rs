@@ -43,7 +43,7 @@ fn the_tour_steps_through_its_states() {
     harness.get_by_role_and_label(Role::Button, "Tour").click();
     harness.run_steps(3);
     assert_eq!(harness.state().state.tour_step, Some(0));
-    harness.get_by_label(&tour.steps[0].title);
+    harness.get_by_label(&tour.steps[0].title.en);
     assert_eq!(
         harness.state().state.params.built.get(LayoutKey::Beta1),
         0.0,
@@ -52,7 +52,7 @@ fn the_tour_steps_through_its_states() {
     harness.get_by_label("Next").click();
     harness.run_steps(3);
     assert_eq!(harness.state().state.tour_step, Some(1));
-    harness.get_by_label(&tour.steps[1].title);
+    harness.get_by_label(&tour.steps[1].title.en);
     assert_eq!(harness.state().state.analysis.shown, Analysis::Rotations);
     assert_eq!(harness.state().state.walk, Some(1.5));
     harness.get_by_label("Back").click();
@@ -62,7 +62,7 @@ fn the_tour_steps_through_its_states() {
     // A link to step 4.
     harness.state_mut().apply_query("#tour=4");
     harness.run_steps(3);
-    harness.get_by_label(&tour.steps[3].title);
+    harness.get_by_label(&tour.steps[3].title.en);
     let params = harness.state().state.params;
     assert_eq!(
         (
@@ -74,7 +74,7 @@ fn the_tour_steps_through_its_states() {
     harness.state_mut().apply_query("#tour=off");
     harness.run_steps(3);
     assert!(
-        harness.query_by_label(&tour.steps[3].title).is_none(),
+        harness.query_by_label(&tour.steps[3].title.en).is_none(),
         "closed"
     );
     harness.state_mut().apply_query("#tour=0");
@@ -93,7 +93,7 @@ fn a_teachers_tour_file_replaces_the_tour_and_a_broken_one_changes_nothing() {
         .dropped_files
         .push(Arc::new(Dropped("/tmp/poles.json".into(), file.to_owned())));
     harness.run_steps(4);
-    assert_eq!(harness.state().tour.title, "Poles");
+    assert_eq!(harness.state().tour.title.en, "Poles");
     harness.get_by_label("At the pole");
     assert_eq!(harness.state().state.params.dip, 90.0);
     let before = (harness.state().state, harness.state().tour.clone());

@@ -12,6 +12,9 @@
 //!   noise and orientations, beside the first-order (linearised) prediction.
 //! - **Housing size against tilt** ([`Core::fit`]): the bore a tilted core needs and what
 //!   the tilt costs in noise.
+//! - **Conventions and singular places** ([`conventions`]): the driller's gravity and
+//!   magnetic toolfaces beside φ and α + φ, and how ill-determined α and φ become near
+//!   vertical and near a magnetic pole.
 //!
 //! ## Conventions
 //! - **Errors** are `recovered − true`, in degrees, wrapped into `(−180, 180]`
@@ -25,6 +28,7 @@
 //! parsed from and written to strings: [`layout_file`], [`Tolerance::from_json`]).
 
 mod budget;
+pub mod conventions;
 mod draws;
 mod housing;
 mod instrument;

@@ -9,17 +9,19 @@ use fluxgate_model::Method;
 use fluxgate_review::{Quantity, QuantitySummary, Term, Tolerance};
 
 use crate::app::FluxgateLab;
-use crate::budget_job::{BudgetJob, BudgetSettings};
+use crate::budget_job::{BudgetJob, BudgetSettings, budget_error};
 use crate::figures::Figure;
 use crate::format::{WARN, on_theme};
+use crate::i18n::Lang;
 use crate::panels::export_menu::{self, Action};
 use crate::readout::Shown as _;
 
 /// The budget panel.
 pub fn ui(app: &mut FluxgateLab, ui: &mut egui::Ui) {
+    let lang = app.lang();
     inputs(app, ui);
     let Some(job) = &mut app.budget else {
-        ui.label(RichText::new("Set the tolerance and press Run.").weak());
+        ui.label(RichText::new(lang.tr("Set the tolerance and press Run.")).weak());
         return;
     };
     if !job.is_done() {
@@ -34,23 +36,23 @@ pub fn ui(app: &mut FluxgateLab, ui: &mut egui::Ui) {
     let width = (ui.available_width() / 2.0 - 10.0).clamp(140.0, 320.0);
     let histograms = ui.horizontal(|ui| {
         for q in [Quantity::Azimuth, Quantity::Zenith] {
-            histogram(ui, job, summary.get(q), width);
+            histogram(ui, job, summary.get(q), width, lang);
         }
     });
     app.figures.record(Figure::Budget, histograms.response.rect);
-    ui.strong(format!("Summary of {} trials, degrees", summary.trials));
+    ui.strong(lang.fill("Summary of {} trials, degrees", &[&summary.trials]));
     egui::Grid::new("budget summary")
         .striped(true)
         .show(ui, |ui| {
             for h in [
                 "",
-                "samples",
-                "mean",
-                "std",
-                "rms",
+                lang.tr("samples"),
+                lang.tr("mean"),
+                lang.tr("std"),
+                lang.tr("rms"),
                 "p95 |e|",
-                "max |e|",
-                "linear rms",
+                lang.tr("max |e|"),
+                lang.tr("linear rms"),
             ] {
                 ui.label(RichText::new(h).strong());
             }
@@ -72,41 +74,50 @@ pub fn ui(app: &mut FluxgateLab, ui: &mut egui::Ui) {
                 ui.end_row();
             }
         });
-    contributions_table(ui, job);
+    contributions_table(ui, job, lang);
     let items = [
         (
-            "CSV: the summary (fluxgate budget)".to_owned(),
+            lang.tr("CSV: the summary (fluxgate budget)").to_owned(),
             Action::BudgetSummary,
         ),
         (
-            "CSV: the contributions".to_owned(),
+            lang.tr("CSV: the contributions").to_owned(),
             Action::BudgetContributions,
         ),
         (
-            "CSV: every trial's errors".to_owned(),
+            lang.tr("CSV: every trial's errors").to_owned(),
             Action::BudgetSamples,
         ),
-        ("The tolerance file (JSON)".to_owned(), Action::Tolerance),
+        (
+            lang.tr("The tolerance file (JSON)").to_owned(),
+            Action::Tolerance,
+        ),
     ];
     export_menu::ui(app, ui, Figure::Budget, &items);
 }
 
 /// Which term dominates, once every term has run alone.
-fn contributions_table(ui: &mut egui::Ui, job: &BudgetJob) {
+fn contributions_table(ui: &mut egui::Ui, job: &BudgetJob, lang: Lang) {
     let contributions = job.contributions();
     if contributions.is_empty() {
         return;
     }
-    ui.strong("Which term dominates (each alone, same seed), degrees");
+    ui.strong(lang.tr("Which term dominates (each alone, same seed), degrees"));
     egui::Grid::new("budget contributions")
         .striped(true)
         .show(ui, |ui| {
-            for h in ["term", "rms α", "p95 |α|", "rms θ", "linear rms α"] {
+            for h in [
+                lang.tr("term"),
+                lang.tr("rms α"),
+                "p95 |α|",
+                lang.tr("rms θ"),
+                lang.tr("linear rms α"),
+            ] {
                 ui.label(RichText::new(h).strong());
             }
             ui.end_row();
             for c in contributions {
-                ui.label(c.term.name());
+                ui.label(term_label(c.term, lang));
                 for v in [
                     c.azimuth.stats.map(|s| s.rms),
                     c.azimuth.stats.map(|s| s.p95_abs),
@@ -121,18 +132,19 @@ fn contributions_table(ui: &mut egui::Ui, job: &BudgetJob) {
 }
 
 fn inputs(app: &mut FluxgateLab, ui: &mut egui::Ui) {
+    let lang = app.lang();
     let settings: &mut BudgetSettings = &mut app.state.budget;
     ui.horizontal_wrapped(|ui| {
-        ui.label("1σ of each term:");
+        ui.label(lang.tr("1σ of each term:"));
         if ui
-            .small_button("MWD-grade")
-            .on_hover_text("ISCWSA MWD magnitudes (see the README)")
+            .small_button(lang.tr("MWD-grade"))
+            .on_hover_text(lang.tr("ISCWSA MWD magnitudes (see the README)"))
             .clicked()
         {
             let preset = Tolerance::mwd_grade();
             settings.sigma = Term::ALL.map(|t| preset.sigma(t));
         }
-        if ui.small_button("Zero").clicked() {
+        if ui.small_button(lang.tr("Zero")).clicked() {
             settings.sigma = [0.0; 10];
         }
     });
@@ -145,7 +157,10 @@ fn inputs(app: &mut FluxgateLab, ui: &mut egui::Ui) {
                     _ => (1e-5, ""),
                 };
                 let max = crate::address::max_sigma(term);
-                let label = ui.label(term.name()).on_hover_text(term.unit());
+                let label = ui.label(term_label(term, lang)).on_hover_text(lang.fill(
+                    "1σ in {}; the address key tol_{}",
+                    &[&lang.tr(term.unit()), &term.name()],
+                ));
                 ui.add(
                     egui::DragValue::new(&mut settings.sigma[i])
                         .speed(speed)
@@ -162,49 +177,56 @@ fn inputs(app: &mut FluxgateLab, ui: &mut egui::Ui) {
     ui.horizontal_wrapped(|ui| {
         for (i, m) in Method::ALL.into_iter().enumerate() {
             #[allow(clippy::cast_possible_truncation)] // four methods
-            ui.selectable_value(&mut settings.method, i as u8, m.name());
+            ui.selectable_value(&mut settings.method, i as u8, lang.tr(m.name()));
         }
     });
     ui.horizontal_wrapped(|ui| {
         let samples = egui::DragValue::new(&mut settings.samples)
             .range(crate::address::SAMPLES)
             .speed(1000);
-        labelled(ui, "samples", samples);
-        labelled(ui, "seed", egui::DragValue::new(&mut settings.seed));
+        labelled(ui, lang.tr("samples"), samples);
+        labelled(
+            ui,
+            lang.tr("seed"),
+            egui::DragValue::new(&mut settings.seed),
+        );
         let [lo, hi] = &mut settings.theta;
         labelled(
             ui,
-            "θ from",
+            lang.tr("θ from"),
             egui::DragValue::new(lo).range(0.0..=180.0).suffix("°"),
         );
         labelled(
             ui,
-            "to",
+            lang.tr("to"),
             egui::DragValue::new(hi).range(0.0..=180.0).suffix("°"),
         );
-        ui.checkbox(&mut settings.dip_from_field, "dip ν of the field");
+        ui.checkbox(&mut settings.dip_from_field, lang.tr("dip ν of the field"));
         if !settings.dip_from_field {
             let dip = egui::DragValue::new(&mut settings.dip)
                 .range(-90.0..=90.0)
                 .suffix("°");
-            labelled(ui, "dip", dip);
+            labelled(ui, lang.tr("dip"), dip);
         }
     });
     let spec = settings.spec(&app.state.params);
     let running = app.budget.as_ref().is_some_and(|j| !j.is_done());
     let stale = app.budget.as_ref().is_some_and(|j| *j.spec() != spec);
     ui.horizontal(|ui| {
-        if ui.add_enabled(!running, egui::Button::new("Run")).clicked() {
+        if ui
+            .add_enabled(!running, egui::Button::new(lang.tr("Run")))
+            .clicked()
+        {
             match BudgetJob::start(spec) {
                 Ok(job) => {
                     app.budget = Some(job);
                     app.budget_problem = None;
                 }
-                Err(e) => app.budget_problem = Some(e.to_string()),
+                Err(e) => app.budget_problem = Some(budget_error(lang, &e)),
             }
         }
         if stale && !running {
-            ui.label(RichText::new("inputs changed since this run").weak());
+            ui.label(RichText::new(lang.tr("inputs changed since this run")).weak());
         }
     });
     if let Some(problem) = &app.budget_problem {
@@ -213,13 +235,10 @@ fn inputs(app: &mut FluxgateLab, ui: &mut egui::Ui) {
 }
 
 /// A histogram of one quantity's errors, with ±p95 and ±max marked.
-fn histogram(ui: &mut egui::Ui, job: &BudgetJob, line: &QuantitySummary, width: f32) {
+fn histogram(ui: &mut egui::Ui, job: &BudgetJob, line: &QuantitySummary, width: f32, lang: Lang) {
     let errors = job.errors(line.quantity);
     let Some(stats) = line.stats else {
-        ui.label(format!(
-            "{}: undefined in every trial",
-            line.quantity.symbol()
-        ));
+        ui.label(lang.fill("{}: undefined in every trial", &[&line.quantity.symbol()]));
         return;
     };
     let bins: u32 = 41;
@@ -240,12 +259,11 @@ fn histogram(ui: &mut egui::Ui, job: &BudgetJob, line: &QuantitySummary, width: 
             Bar::new(centre, f64::from(n)).width(bin)
         })
         .collect();
-    let name = format!("{} error (°)", line.quantity.symbol());
+    let name = lang.fill("{} error (°)", &[&line.quantity.symbol()]);
     ui.vertical(|ui| {
-        ui.label(format!(
-            "{name}: p95 {}, max {}",
-            figure(stats.p95_abs),
-            figure(stats.max_abs)
+        ui.label(lang.fill(
+            "{}: p95 {}, max {}",
+            &[&name, &figure(stats.p95_abs), &figure(stats.max_abs)],
         ));
         Plot::new(format!("histogram {}", line.quantity.name()))
             .width(width)
@@ -280,4 +298,14 @@ fn figure(v: f64) -> String {
 fn labelled(ui: &mut egui::Ui, text: &str, widget: impl egui::Widget) {
     let label = ui.label(text);
     ui.add(widget).labelled_by(label.id);
+}
+
+/// A tolerance term as the panel names it: the layout angle's symbol (Δβ1, δx, …), or the
+/// sensor whose noise it is. (Files, addresses and CSV columns keep the term's key.)
+fn term_label(term: Term, lang: Lang) -> String {
+    match term {
+        Term::Layout(key) => key.symbol().to_owned(),
+        Term::NoiseG => lang.tr("noise of g").to_owned(),
+        Term::NoiseM => lang.tr("noise of m").to_owned(),
+    }
 }

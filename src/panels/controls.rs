@@ -9,22 +9,23 @@ use crate::params::{Group, LayoutDegrees, Param};
 
 /// The notices, each with a button that dismisses it.
 fn notices(app: &mut FluxgateLab, ui: &mut egui::Ui) {
+    let lang = app.lang();
     let mut dismissed = None;
     for (i, notice) in app.notices.iter().enumerate() {
         let (fill, heading, footer) = match notice.kind {
             NoticeKind::Partial => (
                 Color32::from_rgb(90, 30, 30),
-                format!("Problems in the {}:", notice.source),
-                Some("Every other value was applied."),
+                lang.fill("Problems in the {}:", &[&lang.tr_str(&notice.source)]),
+                Some(lang.tr("Every other value was applied.")),
             ),
             NoticeKind::Refused => (
                 Color32::from_rgb(90, 30, 30),
-                format!("Could not use the {}:", notice.source),
-                Some("Nothing was changed."),
+                lang.fill("Could not use the {}:", &[&lang.tr_str(&notice.source)]),
+                Some(lang.tr("Nothing was changed.")),
             ),
             NoticeKind::Done => (
                 Color32::from_rgb(25, 70, 45),
-                format!("The {}:", notice.source),
+                lang.fill("The {}:", &[&lang.tr_str(&notice.source)]),
                 None,
             ),
         };
@@ -37,7 +38,7 @@ fn notices(app: &mut FluxgateLab, ui: &mut egui::Ui) {
                     ui.label(RichText::new(heading).strong().color(Color32::WHITE));
                     if ui
                         .small_button(RichText::new("×").color(Color32::WHITE))
-                        .on_hover_text("Dismiss")
+                        .on_hover_text(lang.tr("Dismiss"))
                         .clicked()
                     {
                         dismissed = Some(i);
@@ -58,20 +59,21 @@ fn notices(app: &mut FluxgateLab, ui: &mut egui::Ui) {
 
 /// The angles panel: a slider for every input angle, grouped, with the notices on top.
 pub fn ui(app: &mut FluxgateLab, ui: &mut egui::Ui) {
-    ui.heading("Angles");
-    ui.label(
+    let lang = app.lang();
+    ui.heading(lang.tr("Angles"));
+    ui.label(lang.tr(
         "A three-component fluxgate azimuth sensor with tilted fluxgates \
          (Milovzorov & Yasoveev, 2018). Move an angle; every number is recomputed.",
-    );
+    ));
     notices(app, ui);
     app.slider_rects.clear();
     for group in Group::ALL {
         ui.add_space(6.0);
         ui.horizontal(|ui| {
-            ui.strong(group.title());
+            ui.strong(lang.tr(group.title()));
             if ui
-                .small_button("Reset")
-                .on_hover_text(format!("Set {} back to the defaults", group.title()))
+                .small_button(lang.tr("Reset"))
+                .on_hover_text(lang.fill("Set {} back to the defaults", &[&lang.tr(group.title())]))
                 .clicked()
             {
                 app.state.params.reset_group(group);
@@ -88,12 +90,12 @@ pub fn ui(app: &mut FluxgateLab, ui: &mut egui::Ui) {
     app.state.params.wrap_directions();
     ui.add_space(8.0);
     ui.collapsing(
-        "Misprints in the paper (the app uses the corrections)",
+        lang.tr("Misprints in the paper (the app uses the corrections)"),
         |ui| {
             for e in &printed::ERRATA {
-                ui.label(RichText::new(e.place).strong());
-                ui.label(format!("printed: {}", e.printed));
-                ui.label(format!("correct: {}", e.corrected));
+                ui.label(RichText::new(lang.tr(e.place)).strong());
+                ui.label(lang.fill("printed: {}", &[&lang.tr_str(e.printed)]));
+                ui.label(lang.fill("correct: {}", &[&lang.tr_str(e.corrected)]));
                 ui.add_space(4.0);
             }
         },
@@ -102,7 +104,7 @@ pub fn ui(app: &mut FluxgateLab, ui: &mut egui::Ui) {
         // What a lecture does not need.
         ui.add_space(4.0);
         ui.label(
-            RichText::new(format!("Renderer: {}", app.backend))
+            RichText::new(lang.fill("Renderer: {}", &[&app.backend]))
                 .small()
                 .weak(),
         );
@@ -129,6 +131,7 @@ fn shift_nudge(ui: &egui::Ui, value: &mut f64, step: f64, range: std::ops::Range
 
 /// One angle's slider, with its hover text and keyboard nudges; its rectangle is recorded.
 fn slider(app: &mut FluxgateLab, ui: &mut egui::Ui, param: Param) {
+    let lang = app.lang();
     let range = param.range();
     // The dip follows the place when it is switched to.
     let enabled = !(param == Param::Dip && app.state.place.dip_from_place);
@@ -137,13 +140,13 @@ fn slider(app: &mut FluxgateLab, ui: &mut egui::Ui, param: Param) {
         .add_enabled(
             enabled,
             egui::Slider::new(value, range.lo..=range.hi)
-                .text(param.label())
+                .text(param.label_in(lang))
                 .suffix("°")
                 .step_by(param.step())
                 .fixed_decimals(2)
                 .clamping(egui::SliderClamping::Edits),
         )
-        .on_hover_text(param.explanation());
+        .on_hover_text(lang.tr(param.explanation()));
     if response.has_focus() {
         shift_nudge(ui, value, param.step(), range.lo..=range.hi);
     }
@@ -153,17 +156,18 @@ fn slider(app: &mut FluxgateLab, ui: &mut egui::Ui, param: Param) {
 /// "The instrument believes…": by default the same layout as built; switched off, eight
 /// sliders of its own (the drawing, or a calibration) and a one-click copy of the build.
 fn believed(app: &mut FluxgateLab, ui: &mut egui::Ui) {
+    let lang = app.lang();
     ui.add_space(6.0);
     let params = &mut app.state.params;
     ui.horizontal(|ui| {
-        ui.strong(Group::Believed.title());
+        ui.strong(lang.tr(Group::Believed.title()));
         let mut same = params.believed.is_none();
         if ui
-            .checkbox(&mut same, "the same as built")
-            .on_hover_text(
+            .checkbox(&mut same, lang.tr("the same as built"))
+            .on_hover_text(lang.tr(
                 "Whether the algorithm knows the layout exactly as built. Switch off to give \
                  it a layout of its own: the drawing, or what a calibration found.",
-            )
+            ))
             .changed()
         {
             params.believed = if same { None } else { Some(params.built) };
@@ -174,15 +178,15 @@ fn believed(app: &mut FluxgateLab, ui: &mut egui::Ui) {
     }
     ui.horizontal(|ui| {
         if ui
-            .small_button("Copy from as built")
-            .on_hover_text("Set every believed angle to the built one")
+            .small_button(lang.tr("Copy from as built"))
+            .on_hover_text(lang.tr("Set every believed angle to the built one"))
             .clicked()
         {
             params.believed = Some(params.built);
         }
         if ui
-            .small_button("The drawing")
-            .on_hover_text("Believe β1, β2 only: every deviation zero")
+            .small_button(lang.tr("The drawing"))
+            .on_hover_text(lang.tr("Believe β1, β2 only: every deviation zero"))
             .clicked()
         {
             let drawing = LayoutDegrees::of(&params.layout().as_drawn());

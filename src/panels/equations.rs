@@ -10,6 +10,7 @@ use fluxgate_model::{Method, Recovery, eq5_sums, forward, printed};
 
 use crate::app::FluxgateLab;
 use crate::format::{WARN, on_theme};
+use crate::i18n::Lang;
 
 /// An equation block, as a readout points to it.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -57,33 +58,36 @@ fn block(ui: &mut egui::Ui, lit: bool, title: &str, lines: &[String]) {
 
 /// The equations section, `lit` the equation a hovered readout came from.
 pub fn ui(app: &mut FluxgateLab, ui: &mut egui::Ui, lit: Option<Equation>) {
+    let lang = app.lang();
     let settings = &mut app.state.analysis;
     ui.horizontal_wrapped(|ui| {
-        ui.label("Recover m by");
+        ui.label(lang.tr("Recover m by"));
         for (i, m) in Method::ALL.into_iter().enumerate() {
             #[allow(clippy::cast_possible_truncation)] // four methods
-            ui.selectable_value(&mut settings.equations_method, i as u8, m.name());
+            ui.selectable_value(&mut settings.equations_method, i as u8, lang.tr(m.name()));
         }
-        ui.checkbox(&mut settings.printed, "as printed")
-            .on_hover_text("Also compute the paper's printed eq. 3 m_y and eq. 5 α");
+        ui.checkbox(&mut settings.printed, lang.tr("as printed"))
+            .on_hover_text(lang.tr("Also compute the paper's printed eq. 3 m_y and eq. 5 α"));
     });
     let (method, as_printed) = (settings.equations_method(), settings.printed);
     let params = app.state.params;
     let readout = app.readout().clone();
-    forward_blocks(ui, &params, &readout, lit, as_printed);
+    forward_blocks(ui, lang, &params, &readout, lit, as_printed);
     recovery(
         ui,
+        lang,
         &readout,
         &params,
         method,
         lit == Some(Equation::Recovery),
     );
-    inverse_blocks(ui, &readout, method, lit, as_printed);
+    inverse_blocks(ui, lang, &readout, method, lit, as_printed);
 }
 
 /// Eqs. 2, 3 and 8–9: from the orientation to the readings.
 fn forward_blocks(
     ui: &mut egui::Ui,
+    lang: Lang,
     params: &crate::params::Params,
     readout: &crate::readout::Readout,
     lit: Option<Equation>,
@@ -95,7 +99,7 @@ fn forward_blocks(
     block(
         ui,
         lit == Some(Equation::Gravity),
-        "eq. 2  g = (−cos φ sin θ, sin φ sin θ, cos θ)",
+        lang.tr("eq. 2  g = (−cos φ sin θ, sin φ sin θ, cos θ)"),
         &[
             format!("φ = {}, θ = {}", deg(f), deg(t)),
             format!("g = ({}, {}, {})", n(g.x), n(g.y), n(g.z)),
@@ -104,8 +108,10 @@ fn forward_blocks(
     let m = forward::field_in_body(&o, &field).components();
     let mut lines = vec![
         "m_x = −sin ν cos φ sin θ + cos ν (cos α cos θ cos φ − sin φ sin α)".to_owned(),
-        "m_y =  sin ν sin φ sin θ − cos ν (cos α cos θ sin φ + cos φ sin α)   (corrected)"
-            .to_owned(),
+        format!(
+            "m_y =  sin ν sin φ sin θ − cos ν (cos α cos θ sin φ + cos φ sin α)   {}",
+            lang.tr("(corrected)")
+        ),
         "m_z =  sin ν cos θ + cos ν cos α sin θ".to_owned(),
         format!(
             "α = {}, θ = {}, φ = {}, ν = {}",
@@ -118,13 +124,17 @@ fn forward_blocks(
     ];
     if as_printed {
         let printed_y = printed::field_y_in_body_as_printed(&o, &field);
-        lines.push(format!(
+        lines.push(lang.fill(
             "as printed (… − sin φ sin α): m_y = {}, off by {}",
-            n(printed_y),
-            n(printed_y - m.y)
+            &[&n(printed_y), &n(printed_y - m.y)],
         ));
     }
-    block(ui, lit == Some(Equation::Field), "eq. 3  m in Rb", &lines);
+    block(
+        ui,
+        lit == Some(Equation::Field),
+        lang.tr("eq. 3  m in Rb"),
+        &lines,
+    );
     let k = params.layout().coefficients().rows();
     let fl = readout.readings.fluxgates.components();
     let mut lines = Vec::new();
@@ -143,7 +153,7 @@ fn forward_blocks(
     block(
         ui,
         lit == Some(Equation::Readings),
-        "eqs. 8–9  the readings M = K m, K of the layout as built",
+        lang.tr("eqs. 8–9  the readings M = K m, K of the layout as built"),
         &lines,
     );
 }
@@ -151,6 +161,7 @@ fn forward_blocks(
 /// Eqs. 4 and 5: from g and the recovered m to the angles.
 fn inverse_blocks(
     ui: &mut egui::Ui,
+    lang: Lang,
     readout: &crate::readout::Readout,
     method: Method,
     lit: Option<Equation>,
@@ -159,13 +170,14 @@ fn inverse_blocks(
     let g = readout.readings.gravity.components();
     let solution = readout.solution(method);
     let angles = solution.map(|s| s.angles).unwrap_or_default();
+    let undefined = lang.tr("undefined");
     let shown = |x: Option<fluxgate_model::Angle>| {
-        x.map_or("undefined".to_owned(), |x| deg(x.full_turn_degrees()))
+        x.map_or(undefined.to_owned(), |x| deg(x.full_turn_degrees()))
     };
     block(
         ui,
         lit == Some(Equation::Inclination),
-        "eq. 4  φ = atan2(g_y, −g_x),  θ = atan2(√(g_x² + g_y²), g_z)",
+        lang.tr("eq. 4  φ = atan2(g_y, −g_x),  θ = atan2(√(g_x² + g_y²), g_z)"),
         &[
             format!(
                 "φ = atan2({}, {}) = {}",
@@ -179,14 +191,16 @@ fn inverse_blocks(
                 n(g.z),
                 angles
                     .zenith
-                    .map_or("undefined".to_owned(), |x| deg(x.degrees()))
+                    .map_or(undefined.to_owned(), |x| deg(x.degrees()))
             ),
         ],
     );
     let mut lines = vec![
-        "north = m_z sin θ + cos θ (m_x cos φ − m_y sin φ)".to_owned(),
-        "east  = −(m_x sin φ + m_y cos φ)".to_owned(),
-        "down  = m_z cos θ + sin θ (m_y sin φ − m_x cos φ)".to_owned(),
+        lang.tr("north = m_z sin θ + cos θ (m_x cos φ − m_y sin φ)")
+            .to_owned(),
+        lang.tr("east  = −(m_x sin φ + m_y cos φ)").to_owned(),
+        lang.tr("down  = m_z cos θ + sin θ (m_y sin φ − m_x cos φ)")
+            .to_owned(),
     ];
     match (
         solution.and_then(|s| s.field_in_body.ok()),
@@ -195,40 +209,44 @@ fn inverse_blocks(
     ) {
         (Some(m_hat), Some(zenith), Some(visir)) => {
             let [north, east, down] = eq5_sums(m_hat, zenith, visir);
-            lines.push(format!(
+            lines.push(lang.fill(
                 "north = {}, east = {}, down = {}",
-                n(north),
-                n(east),
-                n(down)
+                &[&n(north), &n(east), &n(down)],
             ));
-            lines.push(format!(
-                "α = atan2(east, north) = {}",
-                shown(angles.azimuth)
-            ));
-            lines.push(format!(
-                "ν = atan2(down, √(north² + east²)) = {}",
-                angles
-                    .dip
-                    .map_or("undefined".to_owned(), |x| deg(x.degrees()))
-            ));
+            lines.push(lang.fill("α = atan2(east, north) = {}", &[&shown(angles.azimuth)]));
+            lines.push(
+                lang.fill(
+                    "ν = atan2(down, √(north² + east²)) = {}",
+                    &[&angles
+                        .dip
+                        .map_or(undefined.to_owned(), |x| deg(x.degrees()))],
+                ),
+            );
             if as_printed {
                 let alpha = printed::azimuth_as_printed(m_hat, zenith, visir);
                 let off = angles
                     .azimuth
                     .map(|good| alpha.difference(good).wrapped_half_turn().degrees());
-                lines.push(format!(
+                lines.push(lang.fill(
                     "as printed, α = atan2(east, down) = {}{}: it moves with ν",
-                    deg(alpha.full_turn_degrees()),
-                    off.map_or(String::new(), |e| format!(", off by {e:+.3}°"))
+                    &[
+                        &deg(alpha.full_turn_degrees()),
+                        &off.map_or(String::new(), |e| {
+                            lang.fill(", off by {}°", &[&format!("{e:+.3}")])
+                        }),
+                    ],
                 ));
             }
         }
-        _ => lines.push("undefined here (vertical, or no horizontal field)".to_owned()),
+        _ => lines.push(
+            lang.tr("undefined here (vertical, or no horizontal field)")
+                .to_owned(),
+        ),
     }
     block(
         ui,
         lit == Some(Equation::Azimuth),
-        "eq. 5 (corrected)  α = atan2(east, north),  ν = atan2(down, √(north² + east²))",
+        lang.tr("eq. 5 (corrected)  α = atan2(east, north),  ν = atan2(down, √(north² + east²))"),
         &lines,
     );
 }
@@ -236,46 +254,46 @@ fn inverse_blocks(
 /// The recovery of m from M by `method`, with its matrix P of m = P M in numbers.
 fn recovery(
     ui: &mut egui::Ui,
+    lang: Lang,
     readout: &crate::readout::Readout,
     params: &crate::params::Params,
     method: Method,
     lit: bool,
 ) {
-    let (title, formula): (&str, &[&str]) = match method {
-        Method::Orthogonal => ("recovery: orthogonal  m = M", &["(the tilts ignored)"]),
+    let (title, mut lines): (&str, Vec<String>) = match method {
+        Method::Orthogonal => (
+            lang.tr("recovery: orthogonal  m = M"),
+            vec![lang.tr("(the tilts ignored)").to_owned()],
+        ),
         Method::Nominal => (
-            "eq. 7  recovery with the tilts known",
-            &[
-                "m_x = (M_x + M_z sin β1) / cos β1",
-                "m_y = (M_y − M_z sin β2) / cos β2",
-                "m_z = M_z",
+            lang.tr("eq. 7  recovery with the tilts known"),
+            vec![
+                "m_x = (M_x + M_z sin β1) / cos β1".to_owned(),
+                "m_y = (M_y − M_z sin β2) / cos β2".to_owned(),
+                "m_z = M_z".to_owned(),
             ],
         ),
         Method::Paper => (
-            "eq. 10  the paper's refined recovery",
-            &[
-                "m_x = [M_x − (l_x/l_y) M_y − (n_x/n_z) M_z] / k_x",
-                "m_y = [M_y − (k_y/k_x) M_x − (n_y/n_z) M_z] / l_y",
-                "m_z = [M_z − (l_z/l_y) M_y − (k_z/k_x) M_x] / n_z",
+            lang.tr("eq. 10  the paper's refined recovery"),
+            vec![
+                "m_x = [M_x − (l_x/l_y) M_y − (n_x/n_z) M_z] / k_x".to_owned(),
+                "m_y = [M_y − (k_y/k_x) M_x − (n_y/n_z) M_z] / l_y".to_owned(),
+                "m_z = [M_z − (l_z/l_y) M_y − (k_z/k_x) M_x] / n_z".to_owned(),
             ],
         ),
         Method::Exact => (
-            "exact  m = K^-1 M",
-            &["K of the layout as believed, inverted"],
+            lang.tr("exact  m = K^-1 M"),
+            vec![lang.tr("K of the layout as believed, inverted").to_owned()],
         ),
     };
-    let mut lines: Vec<String> = formula.iter().map(|s| (*s).to_owned()).collect();
     match Recovery::new(method, &params.believed_layout()) {
         Ok(recovery) => {
             let p = recovery.body_from_fluxgates().matrix();
             for i in 0..3 {
                 let r = p.row(i);
-                lines.push(format!(
+                lines.push(lang.fill(
                     "P row {}: ({}, {}, {})",
-                    i + 1,
-                    n(r.x),
-                    n(r.y),
-                    n(r.z)
+                    &[&(i + 1), &n(r.x), &n(r.y), &n(r.z)],
                 ));
             }
             if let Some(Ok(m)) = readout.solution(method).map(|s| s.field_in_body) {
@@ -283,14 +301,16 @@ fn recovery(
                 lines.push(format!("m = P M = ({}, {}, {})", n(m.x), n(m.y), n(m.z)));
             }
         }
-        Err(e) => lines.push(format!("cannot: {e}")),
+        Err(e) => lines.push(lang.fill("cannot: {}", &[&crate::i18n::layout_error(lang, &e)])),
     }
     block(ui, lit, title, &lines);
     if method == Method::Paper || method == Method::Nominal {
         ui.label(
-            RichText::new("With the layout as believed; exact only when it has no deviations.")
-                .small()
-                .color(on_theme(WARN, ui)),
+            RichText::new(
+                lang.tr("With the layout as believed; exact only when it has no deviations."),
+            )
+            .small()
+            .color(on_theme(WARN, ui)),
         );
     }
 }

@@ -9,7 +9,8 @@ use fluxgate_review::Core;
 use crate::app::{FluxgateLab, NoticeKind};
 use crate::export::{self, Export};
 use crate::figures::Figure;
-use crate::files::{self, LayoutTarget};
+use crate::files::{self, LayoutTarget, Said};
+use crate::i18n::{Lang, tx};
 
 /// Something to export.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -77,64 +78,72 @@ impl Action {
     }
 }
 
-/// Does `action`; its outcome also goes to a notice.
+/// Does `action`; its outcome also goes to a notice (in the UI's language).
 ///
 /// # Errors
 /// Why it could not be done (a method the believed layout does not allow, a budget still
-/// running, a figure not on screen).
+/// running, a figure not on screen), in English: scripts get it.
 pub fn perform(app: &mut FluxgateLab, ctx: &egui::Context, action: Action) -> Result<(), String> {
-    let result = file_for(app, ctx, action).and_then(|file| {
+    let lang = app.lang();
+    let result = file_for(app, ctx, action, lang).and_then(|file| {
         let Some((export, mime)) = file else {
             return Ok(()); // a picture: delivered when the screenshot arrives
         };
-        let place = files::save(&export.name, mime, &export.bytes)?;
+        let place = files::save(lang, &export.name, mime, &export.bytes)?;
         files::forget_file_notices(app);
-        let same = if export.command.is_empty() {
-            String::new()
+        let line = if export.command.is_empty() {
+            place
         } else {
-            format!(" — what `{}` prints", export.command)
+            lang.fill("{} — what `{}` prints", &[&place, &export.command])
         };
         app.notify(
-            format!("file `{}`", export.name),
+            files::file_source(lang, &export.name),
             NoticeKind::Done,
-            vec![format!("{place}{same}")],
+            vec![line],
         );
         Ok(())
     });
-    if let Err(why) = &result {
-        app.notify("export".to_owned(), NoticeKind::Refused, vec![why.clone()]);
-    }
-    result
+    result.map_err(|why| {
+        app.notify(
+            lang.tr("export").to_owned(),
+            NoticeKind::Refused,
+            vec![why.shown],
+        );
+        why.english
+    })
 }
 
 fn file_for(
     app: &mut FluxgateLab,
     ctx: &egui::Context,
     action: Action,
-) -> Result<Option<(Export, &'static str)>, String> {
+    lang: Lang,
+) -> Result<Option<(Export, &'static str)>, Said> {
     const CSV: &str = "text/csv";
     let params = app.state.params;
-    let running = "the budget is still running";
+    let running = || Said::tr(lang, tx("the budget is still running"));
     let export = match action {
-        Action::Sweep(method) => export::sweep_csv(&params, app.state.analysis.axis, method)?,
-        Action::Map => export::map_csv(&params, app.state.analysis.map_method())?,
+        Action::Sweep(method) => {
+            export::sweep_csv_in(lang, &params, app.state.analysis.axis, method)?
+        }
+        Action::Map => export::map_csv_in(lang, &params, app.state.analysis.map_method())?,
         Action::BudgetSummary => app
             .budget
             .as_ref()
             .and_then(export::budget_summary_csv)
-            .ok_or(running)?,
+            .ok_or_else(running)?,
         Action::BudgetContributions => app
             .budget
             .as_ref()
             .and_then(export::budget_contributions_csv)
-            .ok_or(running)?,
+            .ok_or_else(running)?,
         Action::BudgetSamples => {
             let spec = app
                 .budget
                 .as_ref()
                 .map(|j| *j.spec())
-                .ok_or("run the budget first")?;
-            export::budget_samples_csv(&spec)?
+                .ok_or_else(|| Said::tr(lang, tx("run the budget first")))?;
+            export::budget_samples_csv_in(lang, &spec)?
         }
         Action::Tolerance => {
             let mut file = export::tolerance_file(&app.state.budget.spec(&params));
@@ -143,7 +152,9 @@ fn file_for(
         }
         Action::Housing => {
             let h = app.state.housing;
-            export::housing_csv(&Core::new(h.length, h.diameter).map_err(|e| e.to_string())?)?
+            // The engine's own words (English) for a core it refuses.
+            let core = Core::new(h.length, h.diameter).map_err(|e| Said::same(e.to_string()))?;
+            export::housing_csv(&core).map_err(Said::same)?
         }
         Action::Layout(target) => {
             let file = Export {
@@ -154,7 +165,7 @@ fn file_for(
             return Ok(Some((file, "application/json")));
         }
         Action::Png(figure) => {
-            app.figures.request(ctx, figure)?;
+            app.figures.request(ctx, figure, lang)?;
             return Ok(None);
         }
     };
@@ -166,25 +177,28 @@ pub fn deliver_figure(app: &mut FluxgateLab) {
     let Some((figure, image)) = app.figures.take_finished() else {
         return;
     };
+    let lang = app.lang();
     let name = figure.file_name();
     #[cfg(target_arch = "wasm32")]
-    let result =
-        crate::web::files::download_png(&name, &image).map(|()| format!("downloaded as {name}"));
+    let result = crate::web::files::download_png(lang, &name, &image)
+        .map(|()| lang.fill("downloaded as {}", &[&name]));
     #[cfg(not(target_arch = "wasm32"))]
     let result = crate::figures::encode_png(&image)
-        .and_then(|bytes| files::save(&name, "image/png", &bytes));
-    let source = format!("file `{name}`");
+        .map_err(Said::same)
+        .and_then(|bytes| files::save(lang, &name, "image/png", &bytes));
+    let source = files::file_source(lang, &name);
     files::forget_file_notices(app);
     match result {
         Ok(place) => app.notify(source, NoticeKind::Done, vec![place]),
-        Err(why) => app.notify(source, NoticeKind::Refused, vec![why]),
+        Err(why) => app.notify(source, NoticeKind::Refused, vec![why.shown]),
     }
 }
 
 /// An Export menu offering `items` (label, what it does) and the PNG of `figure`.
 pub fn ui(app: &mut FluxgateLab, ui: &mut egui::Ui, figure: Figure, items: &[(String, Action)]) {
+    let lang = app.lang();
     let mut chosen = None;
-    ui.menu_button("Export", |ui| {
+    ui.menu_button(lang.tr("Export"), |ui| {
         for (label, action) in items {
             if ui.button(label).clicked() {
                 chosen = Some(*action);
@@ -194,7 +208,7 @@ pub fn ui(app: &mut FluxgateLab, ui: &mut egui::Ui, figure: Figure, items: &[(St
         if !items.is_empty() {
             ui.separator();
         }
-        if ui.button(format!("PNG of the {}", figure.name())).clicked() {
+        if ui.button(lang.tr(figure.menu_item())).clicked() {
             chosen = Some(Action::Png(figure));
             ui.close();
         }
@@ -241,6 +255,46 @@ mod tests {
         for bad in ["csv:sweep:best", "png:scene", "csv", ""] {
             let why = Action::parse(bad).unwrap_err();
             assert!(why.contains('`'), "{bad}: {why}");
+        }
+    }
+
+    #[test]
+    fn i18n_refusals_are_english_for_scripts_and_translated_on_screen() {
+        // A believed layout the exact method cannot invert (β1 = 90°).
+        let params = crate::params::Params {
+            believed: Some(crate::params::LayoutDegrees([
+                90.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+            ])),
+            ..crate::params::Params::default()
+        };
+        let axis = crate::analysis::SweepAxis::Alpha;
+        let why = export::sweep_csv_in(Lang::Ru, &params, axis, Method::Exact).unwrap_err();
+        assert_eq!(
+            Err(why.english.clone()),
+            export::sweep_csv(&params, axis, Method::Exact),
+            "scripts get the English"
+        );
+        assert!(
+            why.english.starts_with("the exact method: "),
+            "{}",
+            why.english
+        );
+        assert!(why.shown.starts_with("метод «"), "{}", why.shown);
+
+        let ctx = egui::Context::default();
+        let mut figures = crate::figures::Figures::default();
+        let why = figures.request(&ctx, Figure::Map, Lang::Ru).unwrap_err();
+        assert_eq!(
+            why.english,
+            "the map is not on screen: open its panel first"
+        );
+        assert_ne!(why.shown, why.english);
+        for figure in Figure::ALL {
+            assert_eq!(
+                figure.menu_item(),
+                format!("PNG of the {}", figure.name()),
+                "the English item is as before"
+            );
         }
     }
 }

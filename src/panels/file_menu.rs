@@ -5,42 +5,49 @@ use eframe::egui;
 
 use crate::app::FluxgateLab;
 use crate::files::LayoutTarget;
+use crate::i18n::{Lang, tx};
 use crate::panels::export_menu::{self, Action};
 
 /// The File menu.
 pub fn ui(app: &mut FluxgateLab, ui: &mut egui::Ui) {
-    ui.menu_button("File", |ui| {
+    let lang = app.lang();
+    ui.menu_button(lang.tr("File"), |ui| {
         for target in [LayoutTarget::Built, LayoutTarget::Believed] {
-            open_item(app, ui, target);
+            open_item(app, ui, target, lang);
         }
         ui.label(
-            egui::RichText::new("…or drop a layout file onto the window")
+            egui::RichText::new(lang.tr("…or drop a layout file onto the window"))
                 .small()
                 .weak(),
         );
         ui.separator();
         for target in [LayoutTarget::Built, LayoutTarget::Believed] {
             let name = target.file_name();
-            let hint = match target {
-                LayoutTarget::Built => "what the readings come from: `fluxgate sweep --built`",
-                LayoutTarget::Believed => {
-                    "what the algorithm uses: `fluxgate … --layout` (the same as built \
-                     unless the instrument believes otherwise)"
-                }
+            let (label, hint) = match target {
+                LayoutTarget::Built => (
+                    lang.fill("Save the layout as built ({})", &[&name]),
+                    lang.tr("what the readings come from: `fluxgate sweep --built`"),
+                ),
+                LayoutTarget::Believed => (
+                    lang.fill("Save the layout as believed ({})", &[&name]),
+                    lang.tr(
+                        "what the algorithm uses: `fluxgate … --layout` (the same as built \
+                         unless the instrument believes otherwise)",
+                    ),
+                ),
             };
-            if ui
-                .button(format!("Save {} ({name})", target.description()))
-                .on_hover_text(hint)
-                .clicked()
-            {
+            if ui.button(label).on_hover_text(hint).clicked() {
                 let _ = export_menu::perform(app, &ui.ctx().clone(), Action::Layout(target));
                 ui.close();
             }
         }
         ui.separator();
-        ui.menu_button("Reset everything…", |ui| {
-            ui.label("Angles, both layouts, every panel's settings and the camera go back to a first visit's; the saved state is forgotten.");
-            if ui.button("Reset everything").clicked() {
+        ui.menu_button(lang.tr("Reset everything…"), |ui| {
+            ui.label(lang.tr(
+                "Angles, both layouts, every panel's settings and the camera go back to a first \
+                 visit's; the saved state is forgotten.",
+            ));
+            if ui.button(lang.tr("Reset everything")).clicked() {
                 app.reset_everything();
                 ui.close();
             }
@@ -48,19 +55,22 @@ pub fn ui(app: &mut FluxgateLab, ui: &mut egui::Ui) {
     });
 }
 
-fn open_item(app: &mut FluxgateLab, ui: &mut egui::Ui, target: LayoutTarget) {
-    let label = format!("Open {}…", target.description());
+fn open_item(app: &mut FluxgateLab, ui: &mut egui::Ui, target: LayoutTarget, lang: Lang) {
+    let label = lang.tr(match target {
+        LayoutTarget::Built => tx("Open the layout as built…"),
+        LayoutTarget::Believed => tx("Open the layout as believed…"),
+    });
     #[cfg(target_arch = "wasm32")]
     if ui
         .button(label)
-        .on_hover_text("A JSON layout file, as `fluxgate` reads")
+        .on_hover_text(lang.tr("A JSON layout file, as `fluxgate` reads"))
         .clicked()
     {
-        if let Err(why) = crate::web::files::pick(&app.inbox, target, ui.ctx()) {
+        if let Err(why) = crate::web::files::pick(lang, &app.inbox, target, ui.ctx()) {
             app.notify(
-                "file picker".to_owned(),
+                lang.tr("file picker").to_owned(),
                 crate::app::NoticeKind::Refused,
-                vec![why],
+                vec![why.shown],
             );
         }
         ui.close();
@@ -69,8 +79,9 @@ fn open_item(app: &mut FluxgateLab, ui: &mut egui::Ui, target: LayoutTarget) {
     {
         let _ = app;
         ui.add_enabled(false, egui::Button::new(label))
-            .on_disabled_hover_text(
-                "Drop the file onto the window (a file named *believed* becomes the layout as believed)",
-            );
+            .on_disabled_hover_text(lang.tr(
+                "Drop the file onto the window (a file named *believed* becomes the layout as \
+                 believed)",
+            ));
     }
 }

@@ -7,12 +7,13 @@
 use eframe::egui::{self, Color32, RichText, Stroke};
 use egui_plot::{Line, Plot, PlotPoints, VLine};
 use fluxgate_model::{Angle, Layout};
-use fluxgate_review::{BudgetSpec, Core, Quantity, budget};
+use fluxgate_review::{BudgetSpec, Core, HousingError, Quantity, budget};
 use serde::{Deserialize, Serialize};
 
 use crate::app::FluxgateLab;
 use crate::figures::Figure;
 use crate::format::{WARN, on_theme};
+use crate::i18n::Lang;
 use crate::panels::export_menu::{self, Action};
 
 /// The housing panel's inputs (serde: part of the saved state).
@@ -80,12 +81,13 @@ impl TiltErrors {
 
 /// The housing panel.
 pub fn ui(app: &mut FluxgateLab, ui: &mut egui::Ui) {
+    let lang = app.lang();
     let settings = &mut app.state.housing;
-    inputs(settings, ui);
+    inputs(settings, ui, lang);
     let core = match Core::new(settings.length, settings.diameter) {
         Ok(core) => core,
         Err(e) => {
-            ui.label(RichText::new(e.to_string()).color(on_theme(WARN, ui)));
+            ui.label(RichText::new(housing_error(lang, &e)).color(on_theme(WARN, ui)));
             return;
         }
     };
@@ -111,11 +113,11 @@ pub fn ui(app: &mut FluxgateLab, ui: &mut egui::Ui) {
         .height(130.0)
         .width(width)
         .link_axis(link, [true, false])
-        .y_axis_label("bore (mm)")
+        .y_axis_label(lang.tr("bore (mm)"))
         .include_y(0.0)
         .show(ui, |plot| {
             plot.line(
-                Line::new("bore diameter", PlotPoints::from(bore))
+                Line::new(lang.tr("bore diameter"), PlotPoints::from(bore))
                     .color(Color32::from_rgb(0x00, 0x72, 0xB2))
                     .width(2.0),
             );
@@ -132,23 +134,24 @@ pub fn ui(app: &mut FluxgateLab, ui: &mut egui::Ui) {
         .height(130.0)
         .width(width)
         .link_axis(link, [true, false])
-        .x_axis_label("tilt β1 = β2 (°)")
-        .y_axis_label("p95 |α error| (°)")
+        .x_axis_label(lang.tr("tilt β1 = β2 (°)"))
+        .y_axis_label(lang.tr("p95 |α error| (°)"))
         .include_x(0.0)
         .include_x(80.0)
         .include_y(0.0)
         .show(ui, |plot| {
             plot.line(
-                Line::new("p95 azimuth error", PlotPoints::from(errors))
+                Line::new(lang.tr("p95 azimuth error"), PlotPoints::from(errors))
                     .color(Color32::from_rgb(0xD5, 0x5E, 0x00))
                     .width(2.0),
             );
             plot.vline(VLine::new("", beta_now).color(Color32::GRAY));
         });
     ui.label(
-        RichText::new(format!(
-            "Error: the Budget tab's tolerance and method, {TRIALS_PER_TILT} trials per tilt, \
-             deviations as believed. Line: the current β1."
+        RichText::new(lang.fill(
+            "Error: the Budget tab's tolerance and method, {} trials per tilt, deviations as \
+             believed. Line: the current β1.",
+            &[&TRIALS_PER_TILT],
         ))
         .small()
         .weak(),
@@ -158,31 +161,57 @@ pub fn ui(app: &mut FluxgateLab, ui: &mut egui::Ui) {
         &core,
         params.built.get(fluxgate_model::LayoutKey::Beta1),
         params.built.get(fluxgate_model::LayoutKey::Beta2),
+        lang,
     );
     let drawn = egui::Rect::from_min_max(top, egui::pos2(top.x + width, ui.cursor().min.y));
     app.figures.record(Figure::Housing, drawn);
     let items = [(
-        "CSV: bore, axial extent and noise gain against β (fluxgate housing)".to_owned(),
+        lang.tr("CSV: bore, axial extent and noise gain against β (fluxgate housing)")
+            .to_owned(),
         Action::Housing,
     )];
     export_menu::ui(app, ui, Figure::Housing, &items);
 }
 
+/// Why a core or a tilt cannot be used, in `lang` (English: the engine's own message).
+fn housing_error(lang: Lang, error: &HousingError) -> String {
+    match *error {
+        HousingError::Length(length) => lang.fill(
+            "the core length must be a positive number of millimetres, got {}",
+            &[&length],
+        ),
+        HousingError::Diameter(diameter) => lang.fill(
+            "the core diameter must be a positive number of millimetres, got {}",
+            &[&diameter],
+        ),
+        HousingError::Squat { length, diameter } => lang.fill(
+            "the core diameter ({} mm) is larger than its length ({} mm): a fluxgate \
+             core is a rod, d ≤ L",
+            &[&diameter, &length],
+        ),
+        HousingError::Tilt(beta) => lang.fill(
+            "the tilt must be a finite angle with |β| < 90 degrees (at 90° the core lies along the \
+             housing axis and senses no cross-axis field), got {}",
+            &[&beta],
+        ),
+    }
+}
+
 /// The core's length and diameter.
-fn inputs(settings: &mut HousingSettings, ui: &mut egui::Ui) {
+fn inputs(settings: &mut HousingSettings, ui: &mut egui::Ui, lang: Lang) {
     ui.horizontal_wrapped(|ui| {
-        let label = ui.label("core length L");
+        let label = ui.label(lang.tr("core length L"));
         ui.add(
             egui::DragValue::new(&mut settings.length)
                 .range(crate::address::CORE_LENGTH)
-                .suffix(" mm"),
+                .suffix(lang.tr(" mm")),
         )
         .labelled_by(label.id);
-        let label = ui.label("diameter d");
+        let label = ui.label(lang.tr("diameter d"));
         ui.add(
             egui::DragValue::new(&mut settings.diameter)
                 .range(crate::address::CORE_DIAMETER)
-                .suffix(" mm"),
+                .suffix(lang.tr(" mm")),
         )
         .labelled_by(label.id);
     });
@@ -190,15 +219,21 @@ fn inputs(settings: &mut HousingSettings, ui: &mut egui::Ui) {
 
 /// The bore (for the larger of the two tilts) with F_x's and F_y's cores projected on the
 /// cross-section and F_z end-on at the centre, to scale.
-fn cross_section(ui: &mut egui::Ui, core: &Core, beta1: f64, beta2: f64) {
+fn cross_section(ui: &mut egui::Ui, core: &Core, beta1: f64, beta2: f64, lang: Lang) {
     let fits = [beta1, beta2].map(|b| core.fit(b.clamp(-89.0, 89.0)));
     let (Ok(f1), Ok(f2)) = (fits[0], fits[1]) else {
         return;
     };
     let bore = f1.inner_diameter.max(f2.inner_diameter);
-    ui.label(format!(
-        "Cross-section at β1 = {beta1:.1}°, β2 = {beta2:.1}°: bore {bore:.2} mm (flat cores need {:.2} mm)",
-        core.fit(0.0).map_or(f64::NAN, |f| f.inner_diameter)
+    let flat = core.fit(0.0).map_or(f64::NAN, |f| f.inner_diameter);
+    ui.label(lang.fill(
+        "Cross-section at β1 = {}°, β2 = {}°: bore {} mm (flat cores need {} mm)",
+        &[
+            &format!("{beta1:.1}"),
+            &format!("{beta2:.1}"),
+            &format!("{bore:.2}"),
+            &format!("{flat:.2}"),
+        ],
     ));
     let side = 170.0_f32;
     let (rect, _) = ui.allocate_exact_size(egui::vec2(side, side), egui::Sense::hover());
@@ -230,4 +265,25 @@ fn cross_section(ui: &mut egui::Ui, core: &Core, beta1: f64, beta2: f64) {
         painter.rect_filled(r, 1.0, colour.gamma_multiply(0.6));
     }
     painter.circle_filled(c, mm(d / 2.0), Color32::from_rgb(0xF0, 0xE4, 0x42));
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn i18n_housing_errors_in_english_are_the_engines() {
+        for e in [
+            HousingError::Length(-1.0),
+            HousingError::Diameter(0.0),
+            HousingError::Squat {
+                length: 2.0,
+                diameter: 3.5,
+            },
+            HousingError::Tilt(90.0),
+        ] {
+            assert_eq!(housing_error(Lang::En, &e), e.to_string());
+            assert_ne!(housing_error(Lang::Ru, &e), e.to_string());
+        }
+    }
 }

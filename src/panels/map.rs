@@ -12,6 +12,7 @@ use crate::app::FluxgateLab;
 use crate::app::frame_work_budget_ms;
 use crate::figures::Figure;
 use crate::format::{WARN, on_theme};
+use crate::i18n::{Lang, layout_error};
 use crate::panels::export_menu::{self, Action};
 
 /// The colour scale, low to high (viridis' stops).
@@ -83,14 +84,15 @@ const REFINE_MS: f64 = 25.0;
 
 /// The map panel.
 pub fn ui(app: &mut FluxgateLab, ui: &mut egui::Ui) {
+    let lang = app.lang();
     let settings = &mut app.state.analysis;
     ui.horizontal_wrapped(|ui| {
-        ui.label("|α error| of");
+        ui.label(lang.tr("|α error| of"));
         for (i, m) in Method::ALL.into_iter().enumerate() {
             #[allow(clippy::cast_possible_truncation)] // four methods
-            ui.selectable_value(&mut settings.map_method, i as u8, m.name());
+            ui.selectable_value(&mut settings.map_method, i as u8, lang.tr(m.name()));
         }
-        ui.checkbox(&mut settings.map_log, "log scale");
+        ui.checkbox(&mut settings.map_log, lang.tr("log scale"));
     });
     let (method, log) = (settings.map_method(), settings.map_log);
     // Refine only when no slider is held (dragging stays at the coarse map's cost), for
@@ -132,8 +134,8 @@ pub fn ui(app: &mut FluxgateLab, ui: &mut egui::Ui) {
     let response = Plot::new("error map")
         .view_aspect(2.0)
         .data_aspect(1.0)
-        .x_axis_label("true α (°)")
-        .y_axis_label("true θ (°)")
+        .x_axis_label(lang.tr("true α (°)"))
+        .y_axis_label(lang.tr("true θ (°)"))
         .include_x(0.0)
         .include_x(w)
         .include_y(0.0)
@@ -154,54 +156,48 @@ pub fn ui(app: &mut FluxgateLab, ui: &mut egui::Ui) {
             plot.hline(HLine::new("", theta).color(Color32::WHITE).width(1.0));
             plot.pointer_coordinate()
         });
-    colour_bar(ui, range, log);
+    colour_bar(ui, range, log, lang);
     let drawn = egui::Rect::from_min_max(
         top,
         egui::pos2(response.response.rect.right(), ui.cursor().min.y),
     );
     app.figures.record(Figure::Map, drawn);
     let hovered = response.inner.filter(|_| response.response.hovered());
-    let text = match hovered {
-        Some(p) if (0.0..w).contains(&p.x) && (0.0..h).contains(&p.y) => {
-            #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)] // in range
-            let (x, y) = ((p.x as usize) / cell, (p.y as usize) / cell);
-            #[allow(clippy::cast_precision_loss)]
-            let centre = |i: usize| (i * cell) as f64 + cell as f64 / 2.0;
-            match cells.get(y * cols + x).copied().flatten() {
-                Some(e) => format!("α {:.1}°, θ {:.1}°: α error {e:+.4}°", centre(x), centre(y)),
-                None => format!("α {:.1}°, θ {:.1}°: α undefined here", centre(x), centre(y)),
-            }
-        }
-        _ => "Hover the map for a cell's value.".to_owned(),
-    };
+    let text = hover_text(hovered, (cells, cols, cell), [w, h], lang);
     ui.label(RichText::new(text).monospace());
-    ui.label(summary_text(app.map.summary(), cell));
+    ui.label(summary_text(app.map.summary(), cell, lang));
     if let Some(why) = &app.map.unusable {
-        ui.label(RichText::new(format!("{method}: {why}")).color(on_theme(WARN, ui)));
+        let text = format!("{}: {}", lang.tr(method.name()), layout_error(lang, why));
+        ui.label(RichText::new(text).color(on_theme(WARN, ui)));
     }
     let items = [(
-        format!("CSV: every angle's error on the 1° grid, {method} method"),
+        lang.fill(
+            "CSV: every angle's error on the 1° grid, {} method",
+            &[&lang.tr(method.name())],
+        ),
         Action::Map,
     )];
     export_menu::ui(app, ui, Figure::Map, &items);
 }
 
-fn summary_text(summary: Option<MapSummary>, cell: usize) -> String {
+fn summary_text(summary: Option<MapSummary>, cell: usize, lang: Lang) -> String {
     match summary {
-        Some(s) => format!(
+        Some(s) => lang.fill(
             "1° cells at the current φ and ν: worst |α error| {}, rms {}, {} undefined cells \
              (hatched)",
-            s.worst_abs_alpha
-                .map_or("—".to_owned(), |w| format!("{w:.4}°")),
-            s.rms_alpha.map_or("—".to_owned(), |r| format!("{r:.4}°")),
-            s.undefined_cells
+            &[
+                &s.worst_abs_alpha
+                    .map_or("—".to_owned(), |w| format!("{w:.4}°")),
+                &s.rms_alpha.map_or("—".to_owned(), |r| format!("{r:.4}°")),
+                &s.undefined_cells,
+            ],
         ),
-        None => format!("Refining… ({cell}° cells shown)"),
+        None => lang.fill("Refining… ({}° cells shown)", &[&cell]),
     }
 }
 
 /// A horizontal colour bar under the map, with its ends in degrees.
-fn colour_bar(ui: &mut egui::Ui, (lo, hi): (f64, f64), log: bool) {
+fn colour_bar(ui: &mut egui::Ui, (lo, hi): (f64, f64), log: bool, lang: Lang) {
     ui.horizontal(|ui| {
         ui.label(
             RichText::new(if log {
@@ -224,11 +220,35 @@ fn colour_bar(ui: &mut egui::Ui, (lo, hi): (f64, f64), log: bool) {
             painter.rect_filled(r, 0.0, colour_at(f64::from(a)));
         }
         ui.label(
-            RichText::new(format!(
-                "{hi:.3}° |α error|{}",
-                if log { " (log)" } else { "" }
-            ))
+            RichText::new(if log {
+                lang.fill("{}° |α error| (log)", &[&format!("{hi:.3}")])
+            } else {
+                lang.fill("{}° |α error|", &[&format!("{hi:.3}")])
+            })
             .small(),
         );
     });
+}
+
+/// What the cell under the pointer holds (or how to find out).
+fn hover_text(
+    hovered: Option<PlotPoint>,
+    (cells, cols, cell): (&[Option<f64>], usize, usize),
+    [w, h]: [f64; 2],
+    lang: crate::i18n::Lang,
+) -> String {
+    match hovered {
+        Some(p) if (0.0..w).contains(&p.x) && (0.0..h).contains(&p.y) => {
+            #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)] // in range
+            let (x, y) = ((p.x as usize) / cell, (p.y as usize) / cell);
+            #[allow(clippy::cast_precision_loss)]
+            let centre = |i: usize| (i * cell) as f64 + cell as f64 / 2.0;
+            let (a, t) = (format!("{:.1}", centre(x)), format!("{:.1}", centre(y)));
+            match cells.get(y * cols + x).copied().flatten() {
+                Some(e) => lang.fill("α {}°, θ {}°: α error {}°", &[&a, &t, &format!("{e:+.4}")]),
+                None => lang.fill("α {}°, θ {}°: α undefined here", &[&a, &t]),
+            }
+        }
+        _ => lang.tr("Hover the map for a cell's value.").to_owned(),
+    }
 }

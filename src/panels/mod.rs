@@ -12,6 +12,7 @@ pub mod map;
 pub mod place;
 pub mod readouts;
 pub mod rotations;
+pub mod singular;
 pub mod sweep;
 pub mod toolbar;
 pub mod tour;
@@ -24,9 +25,10 @@ use crate::app::FluxgateLab;
 
 /// The analysis panel: a row of tabs (readouts, sweep, map, budget, housing) and the chosen one.
 pub fn analysis(app: &mut FluxgateLab, ui: &mut egui::Ui) {
+    let lang = app.lang();
     ui.horizontal(|ui| {
         for tab in Analysis::ALL {
-            ui.selectable_value(&mut app.state.analysis.shown, tab, tab.title());
+            ui.selectable_value(&mut app.state.analysis.shown, tab, lang.tr(tab.title()));
         }
     });
     ui.separator();
@@ -41,7 +43,7 @@ pub fn analysis(app: &mut FluxgateLab, ui: &mut egui::Ui) {
 }
 
 /// While files are dragged over the window: what dropping them does.
-pub fn drop_hint(ctx: &egui::Context) {
+pub fn drop_hint(ctx: &egui::Context, lang: crate::i18n::Lang) {
     if ctx.input(|i| i.raw.hovered_files.is_empty()) {
         return;
     }
@@ -54,8 +56,10 @@ pub fn drop_hint(ctx: &egui::Context) {
     painter.text(
         screen.center(),
         egui::Align2::CENTER_CENTER,
-        "Drop a layout file (JSON, as `fluxgate` reads):\nit becomes the layout as built —\n\
-         or, if its name says \"believed\", the layout as believed.",
+        lang.tr(
+            "Drop a layout file (JSON, as `fluxgate` reads):\nit becomes the layout as built —\n\
+             or, if its name says \"believed\", the layout as believed.",
+        ),
         egui::FontId::proportional(20.0),
         egui::Color32::WHITE,
     );

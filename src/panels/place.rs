@@ -9,6 +9,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::app::FluxgateLab;
 use crate::format::{BAD, WARN, on_theme};
+use crate::i18n::{Lang, tx};
 
 /// Where the instrument is (serde and the address: `lat`, `lon`, `alt_km`, `date`,
 /// `dip_from_place`).
@@ -69,15 +70,58 @@ impl PlaceSettings {
 }
 
 /// Named places: a high-latitude field where the horizontal field is weak, the West Siberian
-/// fields, the North Sea, the equator, and two near the north magnetic pole.
+/// fields, the North Sea, the equator, and two near the north magnetic pole. The names are
+/// English (shown through [`Lang::tr`]).
 pub const NAMED: [(&str, f64, f64); 6] = [
-    ("Prudhoe Bay, Alaska", 70.26, -148.6),
-    ("Surgut, West Siberia", 61.25, 73.4),
-    ("Aberdeen, North Sea", 57.15, -2.1),
-    ("Singapore, near the equator", 1.35, 103.8),
-    ("Resolute Bay, Canada (caution zone)", 74.7, -94.9),
-    ("By the north magnetic pole (blackout)", 85.8, 139.0),
+    (tx("Prudhoe Bay, Alaska"), 70.26, -148.6),
+    (tx("Surgut, West Siberia"), 61.25, 73.4),
+    (tx("Aberdeen, North Sea"), 57.15, -2.1),
+    (tx("Singapore, near the equator"), 1.35, 103.8),
+    (tx("Resolute Bay, Canada (caution zone)"), 74.7, -94.9),
+    (tx("By the north magnetic pole (blackout)"), 85.8, 139.0),
 ];
+
+/// A place's (or a date's) problem in `lang`: the review crate's own words in English.
+#[must_use]
+pub fn place_error(lang: Lang, error: &PlaceError) -> String {
+    if lang == Lang::En {
+        return error.to_string();
+    }
+    match error {
+        PlaceError::Latitude(v) => lang.fill("latitude {}° is not within −90° to 90°", &[v]),
+        PlaceError::Longitude(v) => lang.fill("longitude {}° is not within −180° to 360°", &[v]),
+        PlaceError::Altitude(v) => lang.fill(
+            "altitude {} km is not within −1 to 850 km above the WGS 84 ellipsoid",
+            &[v],
+        ),
+        PlaceError::Date(why) => date_problem(lang, why),
+        PlaceError::OutsideModel(date) => lang.fill(
+            "{} is outside WMM2025's span, 2025-01-01 to 2029-12-31",
+            &[date],
+        ),
+    }
+}
+
+/// A date's problem, as the review crate words it, in `lang` (read back from its English;
+/// words it does not know are left as they are).
+fn date_problem(lang: Lang, why: &str) -> String {
+    let between = |prefix: &str, suffix: &str| {
+        why.strip_prefix(prefix)
+            .and_then(|rest| rest.strip_suffix(suffix))
+            .map(str::to_owned)
+    };
+    if let Some(text) = between("`", "` is not a date YYYY-MM-DD") {
+        lang.fill("`{}` is not a date YYYY-MM-DD", &[&text])
+    } else if let Some(text) = between("`", "` is not a day of the calendar") {
+        lang.fill("`{}` is not a day of the calendar", &[&text])
+    } else if let Some(month) = between("month ", " does not exist") {
+        lang.fill("month {} does not exist", &[&month])
+    } else if let Some(date) = between("", " is not a day of the calendar") {
+        lang.fill("{} is not a day of the calendar", &[&date])
+    } else {
+        why.to_owned()
+    }
+}
 
 /// Sets the dip from the place when it follows it (a place without a field leaves it).
 pub fn follow(app: &mut FluxgateLab) {
@@ -92,35 +136,46 @@ pub fn follow(app: &mut FluxgateLab) {
 
 /// The place section.
 pub fn ui(app: &mut FluxgateLab, ui: &mut egui::Ui) {
+    let lang = app.lang();
     let id = ui.make_persistent_id("place date text");
-    egui::CollapsingHeader::new("Place on Earth (WMM2025)")
+    egui::CollapsingHeader::new(lang.tr("Place on Earth (WMM2025)"))
         .id_salt("place")
         .show(ui, |ui| {
             let settings = &mut app.state.place;
-            ui.checkbox(&mut settings.dip_from_place, "ν from the place")
-                .on_hover_text("The dip follows the place and date (WMM2025); off: the slider sets it");
+            ui.checkbox(&mut settings.dip_from_place, lang.tr("ν from the place"))
+                .on_hover_text(
+                    lang.tr(
+                        "The dip follows the place and date (WMM2025); off: the slider sets it",
+                    ),
+                );
             ui.horizontal_wrapped(|ui| {
                 for (label, value, range) in [
-                    ("lat", &mut settings.latitude, -90.0..=90.0),
-                    ("lon", &mut settings.longitude, -180.0..=360.0),
+                    (lang.tr("lat"), &mut settings.latitude, -90.0..=90.0),
+                    (lang.tr("lon"), &mut settings.longitude, -180.0..=360.0),
                 ] {
                     let l = ui.label(label);
-                    ui.add(egui::DragValue::new(value).range(range).speed(0.05).suffix("°").max_decimals(4))
-                        .labelled_by(l.id);
+                    ui.add(
+                        egui::DragValue::new(value)
+                            .range(range)
+                            .speed(0.05)
+                            .suffix("°")
+                            .max_decimals(4),
+                    )
+                    .labelled_by(l.id);
                 }
-                let l = ui.label("alt");
+                let l = ui.label(lang.tr("alt"));
                 ui.add(
                     egui::DragValue::new(&mut settings.altitude_km)
                         .range(-1.0..=850.0)
                         .speed(0.1)
-                        .suffix(" km"),
+                        .suffix(lang.tr(" km")),
                 )
                 .labelled_by(l.id);
             });
-            date_field(ui, id, settings);
-            ui.menu_button("Named places", |ui| {
+            date_field(ui, lang, id, settings);
+            ui.menu_button(lang.tr("Named places"), |ui| {
                 for (name, lat, lon) in NAMED {
-                    if ui.button(name).clicked() {
+                    if ui.button(lang.tr(name)).clicked() {
                         settings.latitude = lat;
                         settings.longitude = lon;
                         ui.close();
@@ -129,34 +184,52 @@ pub fn ui(app: &mut FluxgateLab, ui: &mut egui::Ui) {
             });
             match settings.field() {
                 Ok(f) => {
-                    ui.monospace(format!(
-                        "D {:+.2}°  ν {:.2}°  F {:.0} nT  H {:.0} nT  Z {:.0} nT",
-                        f.declination_deg, f.dip_deg, f.total_nt, f.horizontal_nt, f.vertical_nt
+                    ui.monospace(lang.fill(
+                        "D {}°  ν {}°  F {} nT  H {} nT  Z {} nT",
+                        &[
+                            &format!("{:+.2}", f.declination_deg),
+                            &format!("{:.2}", f.dip_deg),
+                            &format!("{:.0}", f.total_nt),
+                            &format!("{:.0}", f.horizontal_nt),
+                            &format!("{:.0}", f.vertical_nt),
+                        ],
                     ));
                     match f.zone {
                         Zone::Ok => {}
                         Zone::Caution => {
-                            ui.label(RichText::new("Caution zone: H under 6000 nT; the compass is to be used with caution.").color(on_theme(WARN, ui)));
+                            ui.label(
+                                RichText::new(lang.tr(
+                                    "Caution zone: H under 6000 nT; the compass is to be used \
+                                     with caution.",
+                                ))
+                                .color(on_theme(WARN, ui)),
+                            );
                         }
                         Zone::Blackout => {
-                            ui.label(RichText::new("Blackout zone: H under 2000 nT; the declination (and the azimuth) are not reliable here.").color(on_theme(BAD, ui)));
+                            ui.label(
+                                RichText::new(lang.tr(
+                                    "Blackout zone: H under 2000 nT; the declination (and the \
+                                     azimuth) are not reliable here.",
+                                ))
+                                .color(on_theme(BAD, ui)),
+                            );
                         }
                     }
                 }
                 Err(e) => {
-                    ui.label(RichText::new(e.to_string()).color(on_theme(BAD, ui)));
+                    ui.label(RichText::new(place_error(lang, &e)).color(on_theme(BAD, ui)));
                 }
             }
         });
 }
 
 /// The date as text, applied when it reads as a day; a bad one is named and keeps the last.
-fn date_field(ui: &mut egui::Ui, id: egui::Id, settings: &mut PlaceSettings) {
+fn date_field(ui: &mut egui::Ui, lang: Lang, id: egui::Id, settings: &mut PlaceSettings) {
     let mut text: String = ui
         .data_mut(|d| d.get_temp(id))
         .unwrap_or_else(|| settings.date_text());
     ui.horizontal(|ui| {
-        let l = ui.label("date");
+        let l = ui.label(lang.tr("date"));
         let response = ui
             .add(egui::TextEdit::singleline(&mut text).desired_width(90.0))
             .labelled_by(l.id);
@@ -168,7 +241,7 @@ fn date_field(ui: &mut egui::Ui, id: egui::Id, settings: &mut PlaceSettings) {
             text = settings.date_text();
         }
         if let Err(e) = place::parse_date(&text) {
-            ui.label(RichText::new(e.to_string()).color(on_theme(WARN, ui)));
+            ui.label(RichText::new(place_error(lang, &e)).color(on_theme(WARN, ui)));
         }
     });
     ui.data_mut(|d| d.insert_temp(id, text));

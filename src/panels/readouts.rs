@@ -6,16 +6,18 @@ use eframe::egui::{self, RichText};
 
 use crate::app::FluxgateLab;
 use crate::format::{BAD, WARN, direction, error_color, error_text, fixed, number, on_theme};
+use crate::i18n::Lang;
 use crate::panels::equations::{self, Equation};
 use crate::readout::{Readout, Reported, Shown as _, Solution};
 
 /// The readouts panel: the readings, the recovered field and angles with their errors.
 pub fn ui(app: &mut FluxgateLab, ui: &mut egui::Ui) {
+    let lang = app.lang();
     let readout = app.readout().clone();
-    ui.heading("Readouts");
-    ui.label("Unit fields |G| = |M| = 1; all numbers from the model crate.");
+    ui.heading(lang.tr("Readouts"));
+    ui.label(lang.tr("Unit fields |G| = |M| = 1; all numbers from the model crate."));
     ui.add_space(4.0);
-    ui.strong("Sensor readings");
+    ui.strong(lang.tr("Sensor readings"));
     let [gx, gy, gz, fx, fy, fz] = readout.readings.to_array();
     // Which equation a hovered number came from, for the equations below.
     let mut lit = None;
@@ -37,15 +39,16 @@ pub fn ui(app: &mut FluxgateLab, ui: &mut egui::Ui) {
         ui.end_row();
     });
     ui.add_space(6.0);
-    ui.strong("Field in the body frame, m, as each method recovers it");
+    ui.strong(lang.tr("Field in the body frame, m, as each method recovers it"));
     egui::Grid::new("fields").striped(true).show(ui, |ui| {
-        ui.label("method");
+        ui.label(lang.tr("method"));
         for name in ["m_x", "m_y", "m_z"] {
             ui.label(name);
         }
         ui.end_row();
         for s in &readout.solutions {
-            ui.label(s.method.name()).on_hover_text(s.method.summary());
+            ui.label(lang.tr(s.method.name()))
+                .on_hover_text(lang.tr(s.method.summary()));
             match &s.field_in_body {
                 Ok(m) => {
                     let m = m.components();
@@ -54,14 +57,14 @@ pub fn ui(app: &mut FluxgateLab, ui: &mut egui::Ui) {
                     }
                 }
                 Err(_) => {
-                    ui.label(RichText::new("cannot").color(on_theme(BAD, ui)));
+                    ui.label(RichText::new(lang.tr("cannot")).color(on_theme(BAD, ui)));
                 }
             }
             ui.end_row();
         }
     });
     ui.add_space(6.0);
-    ui.strong("Angles recovered, and their error against the truth");
+    ui.strong(lang.tr("Angles recovered, and their error against the truth"));
     egui::Grid::new("angles")
         .striped(true)
         .min_col_width(52.0)
@@ -69,10 +72,10 @@ pub fn ui(app: &mut FluxgateLab, ui: &mut egui::Ui) {
             ui.label("");
             for which in Reported::ALL {
                 ui.label(RichText::new(which.symbol()).strong())
-                    .on_hover_text(which.plain_name());
+                    .on_hover_text(lang.tr(which.plain_name()));
             }
             ui.end_row();
-            ui.label(RichText::new("true").weak());
+            ui.label(RichText::new(lang.tr("true")).weak());
             for which in Reported::ALL {
                 let t = readout.truth(which);
                 let text = if which.is_direction() {
@@ -84,30 +87,15 @@ pub fn ui(app: &mut FluxgateLab, ui: &mut egui::Ui) {
             }
             ui.end_row();
             for s in &readout.solutions {
-                solution_rows(ui, &readout, s, &mut from);
+                solution_rows(ui, lang, &readout, s, &mut from);
             }
         });
-    ui.add_space(6.0);
-    for s in &readout.solutions {
-        if let Some(problem) = &s.problem {
-            ui.label(
-                RichText::new(format!("{}: {problem}", s.method.name())).color(on_theme(WARN, ui)),
-            );
-        }
-    }
-    ui.add_space(6.0);
-    ui.label(
-        RichText::new(
-            "Error colours: green < 0.01°, yellow < 0.1°, orange < 1°, red ≥ 1°. \
-             α+φ is the magnetic toolface, defined even when the tool is vertical.",
-        )
-        .small()
-        .weak(),
-    );
+    problems(ui, lang, &readout);
+    crate::panels::singular::ui(app, ui, &readout);
     true_azimuth(app, ui, &readout);
     app.lit_equation = lit;
     ui.add_space(6.0);
-    egui::CollapsingHeader::new("The equations, with today's numbers")
+    egui::CollapsingHeader::new(lang.tr("The equations, with today's numbers"))
         .id_salt("equations")
         .show(ui, |ui| equations::ui(app, ui, lit));
 }
@@ -117,15 +105,19 @@ fn true_azimuth(app: &FluxgateLab, ui: &mut egui::Ui, readout: &Readout) {
     let Ok(field) = app.state.place.field() else {
         return;
     };
+    let lang = app.lang();
     let d = field.declination_deg;
     let of = |alpha: f64| direction((alpha + d).rem_euclid(360.0), 3);
-    let mut text = format!(
-        "True azimuth α + D (D = {d:+.2}° at the place): true {}°",
-        of(readout.orientation.azimuth.full_turn_degrees())
+    let mut text = lang.fill(
+        "True azimuth α + D (D = {}° at the place): true {}°",
+        &[
+            &format!("{d:+.2}"),
+            &of(readout.orientation.azimuth.full_turn_degrees()),
+        ],
     );
     for s in &readout.solutions {
         if let Some(alpha) = s.degrees(Reported::Azimuth) {
-            let _ = write!(text, ", {} {}°", s.method.name(), of(alpha));
+            let _ = write!(text, ", {} {}°", lang.tr(s.method.name()), of(alpha));
         }
     }
     ui.label(RichText::new(text).small());
@@ -133,11 +125,13 @@ fn true_azimuth(app: &FluxgateLab, ui: &mut egui::Ui, readout: &Readout) {
 
 fn solution_rows(
     ui: &mut egui::Ui,
+    lang: Lang,
     readout: &Readout,
     s: &Solution,
     from: &mut impl FnMut(&egui::Response, Equation),
 ) {
-    ui.label(s.method.name()).on_hover_text(s.method.summary());
+    ui.label(lang.tr(s.method.name()))
+        .on_hover_text(lang.tr(s.method.summary()));
     for which in Reported::ALL {
         let cell = match s.degrees(which) {
             Some(v) => {
@@ -150,11 +144,13 @@ fn solution_rows(
             }
             None => RichText::new("—").color(on_theme(WARN, ui)),
         };
-        let r = ui.label(cell).on_hover_text(format!(
+        let r = ui.label(cell).on_hover_text(lang.fill(
             "{} {} by the {} method",
-            which.symbol(),
-            which.plain_name(),
-            s.method.name()
+            &[
+                &which.symbol(),
+                &lang.tr(which.plain_name()),
+                &lang.tr(s.method.name()),
+            ],
         ));
         let equation = match which {
             Reported::Zenith | Reported::Visir => Equation::Inclination,
@@ -163,7 +159,7 @@ fn solution_rows(
         from(&r, equation);
     }
     ui.end_row();
-    ui.label(RichText::new("  error").weak());
+    ui.label(RichText::new(lang.tr("  error")).weak());
     for which in Reported::ALL {
         match readout.error_degrees(s, which) {
             Some(e) => ui.label(
@@ -172,8 +168,34 @@ fn solution_rows(
                     .small()
                     .color(on_theme(error_color(e), ui)),
             ),
-            None => ui.label(RichText::new("undefined").small().color(on_theme(WARN, ui))),
+            None => ui.label(
+                RichText::new(lang.tr("undefined"))
+                    .small()
+                    .color(on_theme(WARN, ui)),
+            ),
         };
     }
     ui.end_row();
+}
+
+/// Why a method's angles are (partly) undefined, and what the colours mean.
+fn problems(ui: &mut egui::Ui, lang: Lang, readout: &Readout) {
+    ui.add_space(6.0);
+    for s in &readout.solutions {
+        if let Some(problem) = s.problem_in(lang) {
+            ui.label(
+                RichText::new(format!("{}: {problem}", lang.tr(s.method.name())))
+                    .color(on_theme(WARN, ui)),
+            );
+        }
+    }
+    ui.add_space(6.0);
+    ui.label(
+        RichText::new(lang.tr(
+            "Error colours: green < 0.01°, yellow < 0.1°, orange < 1°, red ≥ 1°. \
+             α+φ is the magnetic toolface, defined even when the tool is vertical.",
+        ))
+        .small()
+        .weak(),
+    );
 }

@@ -62,9 +62,13 @@ const fn axis_name(axis: Axis) -> &'static str {
 
 /// The rotations tab.
 pub fn ui(app: &mut FluxgateLab, ui: &mut egui::Ui) {
+    let lang = app.lang();
     let mut on = app.state.walk.is_some();
     if ui
-        .checkbox(&mut on, "Step through the rotations, R0 to Rb (eq. 1)")
+        .checkbox(
+            &mut on,
+            lang.tr("Step through the rotations, R0 to Rb (eq. 1)"),
+        )
         .changed()
     {
         app.state.walk = on.then_some(0.0);
@@ -72,11 +76,11 @@ pub fn ui(app: &mut FluxgateLab, ui: &mut egui::Ui) {
     }
     let Some(mut position) = app.state.walk else {
         ui.label(
-            RichText::new(
+            RichText::new(lang.tr(
                 "R0 becomes Rb in three turns: α about z0, then θ about the new y, then φ about \
                  the new z, which is z_b. Switch this on to make them one at a time; the 3D view \
                  follows, with G and M fixed in R0.",
-            )
+            ))
             .weak(),
         );
         return;
@@ -85,7 +89,7 @@ pub fn ui(app: &mut FluxgateLab, ui: &mut egui::Ui) {
     // No step: a stepped slider rounds the value it is shown, which would stop a walk in
     // flight (and snap it) on the first frame.
     let slider = egui::Slider::new(&mut position, 0.0..=3.0)
-        .text("position: 0 = R0, 1 after α, 2 after θ, 3 = Rb");
+        .text(lang.tr("position: 0 = R0, 1 after α, 2 after θ, 3 = Rb"));
     if ui.add(slider).changed() {
         app.walk_player.playing = false;
     }
@@ -96,7 +100,7 @@ pub fn ui(app: &mut FluxgateLab, ui: &mut egui::Ui) {
         return;
     };
     let stage = match walk.turn {
-        None => "R0: nothing turned yet.".to_owned(),
+        None => lang.tr("R0: nothing turned yet.").to_owned(),
         Some(turn) => {
             let full = turn.angle(&orientation).degrees();
             let from = FRAME_AXES[Turn::ALL.iter().position(|t| *t == turn).unwrap_or(0)];
@@ -106,12 +110,19 @@ pub fn ui(app: &mut FluxgateLab, ui: &mut egui::Ui) {
                 Axis::Z => 2,
             }];
             if walk.position.fract() == 0.0 {
-                format!("{} = {full:.2}° turned about {axis}.", symbol(turn))
+                lang.fill(
+                    "{} = {}° turned about {}.",
+                    &[&symbol(turn), &format!("{full:.2}"), &axis],
+                )
             } else {
-                format!(
-                    "Turning {} about {axis}: {:.2}° of {full:.2}°.",
-                    symbol(turn),
-                    walk.angle_in_flight.degrees()
+                lang.fill(
+                    "Turning {} about {}: {}° of {}°.",
+                    &[
+                        &symbol(turn),
+                        &axis,
+                        &format!("{:.2}", walk.angle_in_flight.degrees()),
+                        &format!("{full:.2}"),
+                    ],
                 )
             }
         }
@@ -121,19 +132,32 @@ pub fn ui(app: &mut FluxgateLab, ui: &mut egui::Ui) {
         let (axis, angle) = walk.turn.map_or(("·", 0.0), |t| {
             (axis_name(t.axis()), walk.angle_in_flight.degrees())
         });
-        matrix(ui, &format!("A({axis}, {angle:.2}°)"), walk.rotation);
+        let rotation = format!("A({axis}, {angle:.2}°)");
+        matrix(ui, &rotation, &rotation, walk.rotation);
         matrix(
             ui,
+            lang.tr("running product: R' from R0"),
             "running product: R' from R0",
             walk.frame_from_reference.matrix(),
         );
     });
+    vectors(ui, lang, &walk, &params, position);
+}
+
+/// G and M in the frame reached, and what they become at Rb.
+fn vectors(
+    ui: &mut egui::Ui,
+    lang: crate::i18n::Lang,
+    walk: &fluxgate_model::WalkFrame,
+    params: &crate::params::Params,
+    position: f64,
+) {
     let g = walk.gravity().components();
     let m = walk.magnetic(&params.field()).components();
     egui::Grid::new("walk vectors")
         .striped(true)
         .show(ui, |ui| {
-            for h in ["in the frame reached", "x", "y", "z"] {
+            for h in [lang.tr("in the frame reached"), "x", "y", "z"] {
                 ui.label(RichText::new(h).strong());
             }
             ui.end_row();
@@ -146,31 +170,42 @@ pub fn ui(app: &mut FluxgateLab, ui: &mut egui::Ui) {
             }
         });
     let note = if position >= 3.0 {
-        "At Rb these are g (eq. 2) and m (eq. 3): the accelerometers' readings, and the field \
-         the fluxgates sample (see the Readouts tab)."
+        lang.tr(
+            "At Rb these are g (eq. 2) and m (eq. 3): the accelerometers' readings, and the \
+             field the fluxgates sample (see the Readouts tab).",
+        )
     } else {
-        "G and M stay fixed in R0; their components change because the frame turns."
+        lang.tr("G and M stay fixed in R0; their components change because the frame turns.")
     };
     ui.label(RichText::new(note).small().weak());
 }
 
 /// Back, play or pause, forward.
 fn buttons(app: &mut FluxgateLab, ui: &mut egui::Ui, position: &mut f64) {
+    let lang = app.lang();
     let player = &mut app.walk_player;
     ui.horizontal_wrapped(|ui| {
-        if ui.button("|< R0").on_hover_text("Back to R0").clicked() {
+        if ui
+            .button("|< R0")
+            .on_hover_text(lang.tr("Back to R0"))
+            .clicked()
+        {
             *position = 0.0;
             player.playing = false;
         }
         if ui
-            .button("< turn")
-            .on_hover_text("Back to the previous whole turn")
+            .button(lang.tr("< turn"))
+            .on_hover_text(lang.tr("Back to the previous whole turn"))
             .clicked()
         {
             *position = (position.ceil() - 1.0).max(0.0);
             player.playing = false;
         }
-        let label = if player.playing { "Pause" } else { "Play" };
+        let label = if player.playing {
+            lang.tr("Pause")
+        } else {
+            lang.tr("Play")
+        };
         if ui.button(label).clicked() {
             if !player.playing && *position >= 3.0 {
                 *position = 0.0;
@@ -178,23 +213,27 @@ fn buttons(app: &mut FluxgateLab, ui: &mut egui::Ui, position: &mut f64) {
             player.playing = !player.playing;
         }
         if ui
-            .button("turn >")
-            .on_hover_text("On to the next whole turn")
+            .button(lang.tr("turn >"))
+            .on_hover_text(lang.tr("On to the next whole turn"))
             .clicked()
         {
             *position = (position.floor() + 1.0).min(3.0);
             player.playing = false;
         }
-        if ui.button("Rb >|").on_hover_text("On to Rb").clicked() {
+        if ui
+            .button("Rb >|")
+            .on_hover_text(lang.tr("On to Rb"))
+            .clicked()
+        {
             *position = 3.0;
             player.playing = false;
         }
-        let label = ui.label("speed");
+        let label = ui.label(lang.tr("speed"));
         ui.add(
             egui::DragValue::new(&mut player.speed)
                 .range(0.05..=2.0)
                 .speed(0.01)
-                .suffix(" turns/s"),
+                .suffix(lang.tr(" turns/s")),
         )
         .labelled_by(label.id);
     });
@@ -203,11 +242,12 @@ fn buttons(app: &mut FluxgateLab, ui: &mut egui::Ui, position: &mut f64) {
     }
 }
 
-/// A 3×3 matrix with its title, to six decimals.
-fn matrix(ui: &mut egui::Ui, title: &str, m: DMat3) {
+/// A 3×3 matrix with its title, to six decimals; `id` names its grid (the same in every
+/// language).
+fn matrix(ui: &mut egui::Ui, title: &str, id: &str, m: DMat3) {
     ui.vertical(|ui| {
         ui.label(RichText::new(title).strong());
-        egui::Grid::new(title).show(ui, |ui| {
+        egui::Grid::new(id).show(ui, |ui| {
             for i in 0..3 {
                 for c in m.row(i).to_array() {
                     ui.monospace(format!("{c:+.6}"));

@@ -11,6 +11,7 @@ use crate::analysis::{SweepAxis, sweep_curves};
 use crate::app::FluxgateLab;
 use crate::figures::Figure;
 use crate::format::{WARN, on_theme};
+use crate::i18n::layout_error;
 use crate::panels::export_menu::{self, Action};
 use crate::readout::Shown as _;
 
@@ -24,16 +25,17 @@ pub const METHOD_COLOURS: [Color32; 4] = [
 
 /// The sweep panel.
 pub fn ui(app: &mut FluxgateLab, ui: &mut egui::Ui) {
+    let lang = app.lang();
     let settings = &mut app.state.analysis;
     ui.horizontal_wrapped(|ui| {
-        ui.label("Error of");
+        ui.label(lang.tr("Error of"));
         for (i, q) in Quantity::ALL.into_iter().enumerate() {
             #[allow(clippy::cast_possible_truncation)] // five quantities
             ui.selectable_value(&mut settings.quantity, i as u8, q.symbol());
         }
-        ui.label("against");
+        ui.label(lang.tr("against"));
         for axis in SweepAxis::ALL {
-            ui.selectable_value(&mut settings.axis, axis, axis.label());
+            ui.selectable_value(&mut settings.axis, axis, lang.tr(axis.label()));
         }
     });
     let (axis, quantity) = (settings.axis, settings.quantity());
@@ -53,7 +55,7 @@ pub fn ui(app: &mut FluxgateLab, ui: &mut egui::Ui) {
         .into_iter()
         .map(|m| {
             (
-                format!("CSV: every angle's error, {m} method"),
+                lang.fill("CSV: every angle's error, {} method", &[&lang.tr(m.name())]),
                 Action::Sweep(m),
             )
         })
@@ -62,8 +64,8 @@ pub fn ui(app: &mut FluxgateLab, ui: &mut egui::Ui) {
     let plot = Plot::new("sweep plot")
         .legend(Legend::default())
         .height(height)
-        .x_axis_label(axis.label())
-        .y_axis_label(format!("{} error (°)", quantity.symbol()))
+        .x_axis_label(lang.tr(axis.label()))
+        .y_axis_label(lang.fill("{} error (°)", &[&quantity.symbol()]))
         .include_x(0.0)
         .include_x(if axis == SweepAxis::Theta {
             180.0
@@ -73,11 +75,12 @@ pub fn ui(app: &mut FluxgateLab, ui: &mut egui::Ui) {
         .include_y(0.0)
         .show(ui, |plot| {
             for (curve, colour) in curves.iter().zip(METHOD_COLOURS) {
+                let method = lang.tr(curve.method.name());
                 let name = match (curve.worst, curve.rms) {
                     (Some(w), Some(r)) => {
-                        format!("{}: worst {}, rms {}", curve.method, short(w), short(r))
+                        lang.fill("{}: worst {}, rms {}", &[&method, &short(w), &short(r)])
                     }
-                    _ => format!("{}: undefined", curve.method),
+                    _ => lang.fill("{}: undefined", &[&method]),
                 };
                 for run in &curve.runs {
                     plot.line(
@@ -92,14 +95,19 @@ pub fn ui(app: &mut FluxgateLab, ui: &mut egui::Ui) {
     app.figures.record(Figure::Sweep, plot.response.rect);
     for curve in curves {
         if let Some(why) = &curve.unusable {
-            ui.label(RichText::new(format!("{}: {why}", curve.method)).color(on_theme(WARN, ui)));
+            let text = format!(
+                "{}: {}",
+                lang.tr(curve.method.name()),
+                layout_error(lang, why)
+            );
+            ui.label(RichText::new(text).color(on_theme(WARN, ui)));
         }
     }
     ui.label(
-        RichText::new(
+        RichText::new(lang.tr(
             "Error = recovered − true. Gaps: the angle is undefined there (vertical, pole). \
              Readings from the layout as built; each method recovers with the believed one.",
-        )
+        ))
         .small()
         .weak(),
     );

@@ -5,30 +5,40 @@ use eframe::egui::{self, RichText};
 
 use crate::app::FluxgateLab;
 use crate::appearance::Theme;
+use crate::i18n::Lang;
 use crate::layout::{Arrangement, Tab};
 
 /// The toolbar, for `arrangement`.
 pub fn ui(app: &mut FluxgateLab, ui: &mut egui::Ui, arrangement: Arrangement) {
     let theme_now = app.state.appearance.theme(ui.ctx());
+    let lang = app.lang();
     ui.horizontal_wrapped(|ui| {
         ui.strong("Fluxgate Lab");
         ui.separator();
         let panels = &mut app.state.panels;
         if arrangement == Arrangement::Narrow {
-            ui.selectable_value(&mut panels.tab, Tab::Angles, "Angles")
-                .on_hover_text("Show the angles under the view ([)");
-            ui.selectable_value(&mut panels.tab, Tab::Readouts, "Analysis")
-                .on_hover_text("Show the readouts, the sweep or the map under the view (])");
+            ui.selectable_value(&mut panels.tab, Tab::Angles, lang.tr("Angles"))
+                .on_hover_text(lang.tr("Show the angles under the view ([)"));
+            ui.selectable_value(&mut panels.tab, Tab::Readouts, lang.tr("Analysis"))
+                .on_hover_text(
+                    lang.tr("Show the readouts, the sweep or the map under the view (])"),
+                );
         } else {
-            ui.toggle_value(&mut panels.controls_open, "Angles")
-                .on_hover_text("Show or hide the angles panel ([)");
-            ui.toggle_value(&mut panels.readouts_open, "Analysis")
-                .on_hover_text("Show or hide the analysis panel: readouts, sweep, map (])");
+            ui.toggle_value(&mut panels.controls_open, lang.tr("Angles"))
+                .on_hover_text(lang.tr("Show or hide the angles panel ([)"));
+            ui.toggle_value(&mut panels.readouts_open, lang.tr("Analysis"))
+                .on_hover_text(
+                    lang.tr("Show or hide the analysis panel: readouts, sweep, map (])"),
+                );
         }
         crate::panels::file_menu::ui(app, ui);
-        ui.menu_button("Presets", |ui| {
+        ui.menu_button(lang.tr("Presets"), |ui| {
             for preset in crate::presets::PRESETS {
-                if ui.button(preset.name).on_hover_text(preset.about).clicked() {
+                if ui
+                    .button(lang.tr(preset.name))
+                    .on_hover_text(lang.tr(preset.about))
+                    .clicked()
+                {
                     app.state.params = preset.params;
                     ui.close();
                 }
@@ -36,36 +46,55 @@ pub fn ui(app: &mut FluxgateLab, ui: &mut egui::Ui, arrangement: Arrangement) {
         });
         let touring = app.state.tour_step.is_some();
         if ui
-            .selectable_label(touring, "Tour")
-            .on_hover_text("A guided tour of the sensor and the lab, step by step")
+            .selectable_label(touring, lang.tr("Tour"))
+            .on_hover_text(lang.tr("A guided tour of the sensor and the lab, step by step"))
             .clicked()
         {
             app.state.tour_step = if touring { None } else { Some(0) };
         }
         ui.separator();
-        ui.toggle_value(&mut app.state.appearance.lecture, "Lecture")
-            .on_hover_text("Lecture mode: larger text, thicker lines, less on screen (L)");
+        ui.toggle_value(&mut app.state.appearance.lecture, lang.tr("Lecture"))
+            .on_hover_text(lang.tr("Lecture mode: larger text, thicker lines, less on screen (L)"));
         let (label, next) = match theme_now {
-            Theme::Dark => ("Light theme", Theme::Light),
-            Theme::Light => ("Dark theme", Theme::Dark),
+            Theme::Dark => (lang.tr("Light theme"), Theme::Light),
+            Theme::Light => (lang.tr("Dark theme"), Theme::Dark),
         };
         if ui
             .button(label)
-            .on_hover_text("Switch between the dark and the light theme (T)")
+            .on_hover_text(lang.tr("Switch between the dark and the light theme (T)"))
             .clicked()
         {
             app.state.appearance.theme = Some(next);
         }
-        ui.toggle_value(&mut app.state.appearance.speak, "Speak")
+        ui.toggle_value(&mut app.state.appearance.speak, lang.tr("Speak"))
             .on_hover_text(
-                "Read the focused control aloud as you move with Tab (the browser's speech)",
+                lang.tr(
+                    "Read the focused control aloud as you move with Tab (the browser's speech)",
+                ),
             );
+        language_switch(app, ui, lang);
         if ui
             .button(RichText::new("?").strong())
-            .on_hover_text("Keyboard shortcuts and help (?)")
+            .on_hover_text(lang.tr("Keyboard shortcuts and help (?)"))
             .clicked()
         {
             app.help_open = !app.help_open;
         }
     });
+}
+
+/// The language switch: one button naming the other language in itself (`Русский` in
+/// English, `English` in Russian), so a reader of either finds it.
+fn language_switch(app: &mut FluxgateLab, ui: &mut egui::Ui, lang: Lang) {
+    let other = match lang {
+        Lang::En => Lang::Ru,
+        Lang::Ru => Lang::En,
+    };
+    if ui
+        .button(other.endonym())
+        .on_hover_text(lang.tr("Switch the language of the whole lab (English / Russian)"))
+        .clicked()
+    {
+        app.state.appearance.lang = Some(other);
+    }
 }

@@ -1,6 +1,8 @@
 //! The tour window: the current step's title and sentences, Back and Next (each step sets the
 //! lab to its address, keeping the appearance and the camera), and where it is. `tour=N` in
-//! the address opens it at step N.
+//! the address opens it at step N. The window's own words are in the UI's language; the
+//! tour's texts are shown through [`crate::i18n::Lang::tr_str`] (as they are, unless the
+//! table has them).
 
 use eframe::egui::{self, RichText};
 
@@ -44,9 +46,10 @@ pub fn ui(app: &mut FluxgateLab, ctx: &egui::Context) {
         return;
     };
     let count = app.tour.steps.len();
+    let lang = app.lang();
     let mut next = None;
     let mut open = true;
-    egui::Window::new(RichText::new(&app.tour.title).strong())
+    egui::Window::new(RichText::new(app.tour.title.get(lang)).strong())
         .id(egui::Id::unique("tour"))
         .open(&mut open)
         .collapsible(true)
@@ -54,25 +57,25 @@ pub fn ui(app: &mut FluxgateLab, ctx: &egui::Context) {
         .default_width(420.0)
         .anchor(egui::Align2::LEFT_BOTTOM, egui::vec2(12.0, -12.0))
         .show(ctx, |ui| {
-            ui.label(RichText::new(&step.title).heading());
-            ui.label(&step.text);
+            ui.label(RichText::new(step.title.get(lang)).heading());
+            ui.label(step.text.get(lang));
             ui.horizontal(|ui| {
                 if ui
-                    .add_enabled(index > 0, egui::Button::new("Back"))
+                    .add_enabled(index > 0, egui::Button::new(lang.tr("Back")))
                     .clicked()
                 {
                     next = Some(index - 1);
                 }
                 if ui
-                    .add_enabled(index + 1 < count, egui::Button::new("Next"))
+                    .add_enabled(index + 1 < count, egui::Button::new(lang.tr("Next")))
                     .clicked()
                 {
                     next = Some(index + 1);
                 }
-                ui.label(RichText::new(format!("step {} of {count}", index + 1)).weak());
+                ui.label(RichText::new(lang.fill("step {} of {}", &[&(index + 1), &count])).weak());
             });
             ui.label(
-                RichText::new(format!("This step's address: #{}", step.address))
+                RichText::new(lang.fill("This step's address: #{}", &[&step.address]))
                     .small()
                     .weak(),
             );

@@ -6,6 +6,7 @@ use eframe::egui_wgpu;
 use crate::app::FluxgateLab;
 use crate::camera::OrbitCamera;
 use crate::figures::Figure;
+use crate::i18n::Lang;
 use crate::panels::export_menu::{self, Action};
 use crate::render::{GpuFrame, SceneCallback};
 use crate::scene::{Scene, SceneStyle};
@@ -13,6 +14,7 @@ use crate::scene::{Scene, SceneStyle};
 /// The 3D view: the scene drawn by wgpu into the space `ui` has left, with the camera's
 /// presets above it and the labels painted over it. Returns the drawing area.
 pub fn ui(app: &mut FluxgateLab, ui: &mut egui::Ui) -> egui::Rect {
+    let lang = app.lang();
     let appearance = app.state.appearance;
     let style = SceneStyle {
         palette: *appearance.theme(ui.ctx()).palette(),
@@ -31,7 +33,7 @@ pub fn ui(app: &mut FluxgateLab, ui: &mut egui::Ui) -> egui::Rect {
         scene
     };
     let camera = &mut app.state.camera;
-    let picture = view_buttons(ui, camera, scene.tool_axis);
+    let picture = view_buttons(ui, camera, scene.tool_axis, lang);
     let size = ui.available_size().max(egui::vec2(1.0, 1.0));
     let (rect, response) = ui.allocate_exact_size(size, Sense::click_and_drag());
     app.figures.record(Figure::View, rect);
@@ -76,11 +78,25 @@ pub fn ui(app: &mut FluxgateLab, ui: &mut egui::Ui) -> egui::Rect {
         painter.text(
             rect.center(),
             egui::Align2::CENTER_CENTER,
-            "No GPU renderer: the 3D view needs wgpu (WebGPU, WebGL2, Vulkan, Metal or DX12).",
+            lang.tr(
+                "No GPU renderer: the 3D view needs wgpu (WebGPU, WebGL2, Vulkan, Metal or DX12).",
+            ),
             egui::FontId::proportional(14.0),
             Color32::LIGHT_GRAY,
         );
     }
+    labels(&painter, &scene, clip_from_world, rect, lang);
+    rect
+}
+
+/// The scene's labels, each over a shadow, where its point projects into `rect`.
+fn labels(
+    painter: &egui::Painter,
+    scene: &Scene,
+    clip_from_world: glam::Mat4,
+    rect: egui::Rect,
+    lang: crate::i18n::Lang,
+) {
     for label in &scene.labels {
         let clip = clip_from_world * label.at.extend(1.0);
         if clip.w <= 1e-3 {
@@ -96,22 +112,22 @@ pub fn ui(app: &mut FluxgateLab, ui: &mut egui::Ui) -> egui::Rect {
         let font = egui::FontId::proportional(15.0);
         let [sr, sg, sb, _] = scene.style.palette.label_shadow.map(channel);
         let shadow = Color32::from_rgb(sr, sg, sb);
+        let text = label.text_in(lang);
         painter.text(
             at + egui::vec2(1.0, 1.0),
             egui::Align2::CENTER_CENTER,
-            &label.text,
+            text,
             font.clone(),
             shadow,
         );
         painter.text(
             at,
             egui::Align2::CENTER_CENTER,
-            &label.text,
+            text,
             font,
             Color32::from_rgb(r, g, b),
         );
     }
-    rect
 }
 
 /// A colour channel in `[0, 1]` as a byte.
@@ -121,44 +137,49 @@ fn channel(c: f32) -> u8 {
 }
 
 /// The row of camera presets above the 3D view.
-fn view_buttons(ui: &mut egui::Ui, camera: &mut OrbitCamera, tool_axis: glam::Vec3) -> bool {
+fn view_buttons(
+    ui: &mut egui::Ui,
+    camera: &mut OrbitCamera,
+    tool_axis: glam::Vec3,
+    lang: Lang,
+) -> bool {
     let mut picture = false;
     ui.horizontal_wrapped(|ui| {
-        ui.label("View:");
+        ui.label(lang.tr("View:"));
         if ui
-            .button("Along z_b")
-            .on_hover_text("Look down the tool's axis")
+            .button(lang.tr("Along z_b"))
+            .on_hover_text(lang.tr("Look down the tool's axis"))
             .clicked()
         {
             camera.view_along(tool_axis);
         }
         if ui
-            .button("Side")
-            .on_hover_text("Look at the tool from the side, horizontally")
+            .button(lang.tr("Side"))
+            .on_hover_text(lang.tr("Look at the tool from the side, horizontally"))
             .clicked()
         {
             camera.view_side(tool_axis);
         }
         if ui
-            .button("Above")
-            .on_hover_text("Look straight down")
+            .button(lang.tr("Above"))
+            .on_hover_text(lang.tr("Look straight down"))
             .clicked()
         {
             camera.view_above();
         }
         if ui
-            .button("Reset view")
-            .on_hover_text("The default view (or double-click the view)")
+            .button(lang.tr("Reset view"))
+            .on_hover_text(lang.tr("The default view (or double-click the view)"))
             .clicked()
         {
             *camera = OrbitCamera::default();
         }
         picture = ui
             .button("PNG")
-            .on_hover_text("Save the 3D view as a PNG picture")
+            .on_hover_text(lang.tr("Save the 3D view as a PNG picture"))
             .clicked();
         ui.label(
-            RichText::new("drag: rotate · wheel/pinch: zoom · double-click: reset")
+            RichText::new(lang.tr("drag: rotate · wheel/pinch: zoom · double-click: reset"))
                 .small()
                 .weak(),
         );

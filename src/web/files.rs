@@ -6,8 +6,10 @@
 use eframe::wasm_bindgen::{JsCast as _, JsValue, closure::Closure};
 use eframe::web_sys;
 
-use crate::files::{Inbox, IncomingFile, LayoutTarget};
+use crate::files::{Inbox, IncomingFile, LayoutTarget, Said};
+use crate::i18n::{Lang, tx};
 
+/// The browser's own words (its language, not the lab's).
 fn js_message(e: &JsValue) -> String {
     e.as_string()
         .or_else(|| {
@@ -17,21 +19,25 @@ fn js_message(e: &JsValue) -> String {
         .unwrap_or_else(|| format!("{e:?}"))
 }
 
+fn js_said(e: &JsValue) -> Said {
+    Said::same(js_message(e))
+}
+
 /// Downloads `bytes` as a file called `name` of type `mime`.
 ///
 /// # Errors
-/// The browser's message when it refuses.
-pub fn download(name: &str, mime: &str, bytes: &[u8]) -> Result<(), String> {
+/// The browser's message when it refuses (ours in English and in `lang`).
+pub fn download(lang: Lang, name: &str, mime: &str, bytes: &[u8]) -> Result<(), Said> {
     let document = web_sys::window()
         .and_then(|w| w.document())
-        .ok_or("no document")?;
+        .ok_or_else(|| Said::tr(lang, tx("no document")))?;
     let parts = js_sys::Array::of1(&js_sys::Uint8Array::from(bytes));
     let options = web_sys::BlobPropertyBag::new();
     options.set_type(mime);
     let blob = web_sys::Blob::new_with_u8_array_sequence_and_options(&parts, &options)
-        .map_err(|e| js_message(&e))?;
-    let url = web_sys::Url::create_object_url_with_blob(&blob).map_err(|e| js_message(&e))?;
-    click_link(&document, &url, name)?;
+        .map_err(|e| js_said(&e))?;
+    let url = web_sys::Url::create_object_url_with_blob(&blob).map_err(|e| js_said(&e))?;
+    click_link(lang, &document, &url, name)?;
     // The download has started from the URL; the object can go once the click is handled.
     let revoke = Closure::once_into_js(move || {
         let _ = web_sys::Url::revoke_object_url(&url);
@@ -43,12 +49,17 @@ pub fn download(name: &str, mime: &str, bytes: &[u8]) -> Result<(), String> {
     Ok(())
 }
 
-fn click_link(document: &web_sys::Document, href: &str, name: &str) -> Result<(), String> {
+fn click_link(
+    lang: Lang,
+    document: &web_sys::Document,
+    href: &str,
+    name: &str,
+) -> Result<(), Said> {
     let link: web_sys::HtmlAnchorElement = document
         .create_element("a")
-        .map_err(|e| js_message(&e))?
+        .map_err(|e| js_said(&e))?
         .dyn_into()
-        .map_err(|_| "not a link")?;
+        .map_err(|_| Said::tr(lang, tx("not a link")))?;
     link.set_href(href);
     link.set_download(name);
     link.click();
@@ -58,25 +69,25 @@ fn click_link(document: &web_sys::Document, href: &str, name: &str) -> Result<()
 /// Downloads `image` as a PNG file called `name`, encoded by the browser (a 2D canvas).
 ///
 /// # Errors
-/// The browser's message when it refuses.
-pub fn download_png(name: &str, image: &eframe::egui::ColorImage) -> Result<(), String> {
+/// The browser's message when it refuses (ours in English and in `lang`).
+pub fn download_png(lang: Lang, name: &str, image: &eframe::egui::ColorImage) -> Result<(), Said> {
     let document = web_sys::window()
         .and_then(|w| w.document())
-        .ok_or("no document")?;
+        .ok_or_else(|| Said::tr(lang, tx("no document")))?;
     let [w, h] = image.size.map(|n| u32::try_from(n).unwrap_or(u32::MAX));
     let canvas: web_sys::HtmlCanvasElement = document
         .create_element("canvas")
-        .map_err(|e| js_message(&e))?
+        .map_err(|e| js_said(&e))?
         .dyn_into()
-        .map_err(|_| "not a canvas")?;
+        .map_err(|_| Said::tr(lang, tx("not a canvas")))?;
     canvas.set_width(w);
     canvas.set_height(h);
     let context: web_sys::CanvasRenderingContext2d = canvas
         .get_context("2d")
-        .map_err(|e| js_message(&e))?
-        .ok_or("no 2D canvas")?
+        .map_err(|e| js_said(&e))?
+        .ok_or_else(|| Said::tr(lang, tx("no 2D canvas")))?
         .dyn_into()
-        .map_err(|_| "not a 2D context")?;
+        .map_err(|_| Said::tr(lang, tx("not a 2D context")))?;
     let rgba: Vec<u8> = image
         .pixels
         .iter()
@@ -87,32 +98,33 @@ pub fn download_png(name: &str, image: &eframe::egui::ColorImage) -> Result<(), 
         w,
         h,
     )
-    .map_err(|e| js_message(&e))?;
+    .map_err(|e| js_said(&e))?;
     context
         .put_image_data(&data, 0.0, 0.0)
-        .map_err(|e| js_message(&e))?;
-    let url = canvas.to_data_url().map_err(|e| js_message(&e))?;
-    click_link(&document, &url, name)
+        .map_err(|e| js_said(&e))?;
+    let url = canvas.to_data_url().map_err(|e| js_said(&e))?;
+    click_link(lang, &document, &url, name)
 }
 
 /// Opens the browser's file picker for a layout file; the chosen file arrives in `inbox` for
 /// `target`, and `ctx` is asked to repaint.
 ///
 /// # Errors
-/// The browser's message when the picker cannot be made.
+/// The browser's message when the picker cannot be made (ours in English and in `lang`).
 pub fn pick(
+    lang: Lang,
     inbox: &Inbox,
     target: LayoutTarget,
     ctx: &eframe::egui::Context,
-) -> Result<(), String> {
+) -> Result<(), Said> {
     let document = web_sys::window()
         .and_then(|w| w.document())
-        .ok_or("no document")?;
+        .ok_or_else(|| Said::tr(lang, tx("no document")))?;
     let input: web_sys::HtmlInputElement = document
         .create_element("input")
-        .map_err(|e| js_message(&e))?
+        .map_err(|e| js_said(&e))?
         .dyn_into()
-        .map_err(|_| "not an input")?;
+        .map_err(|_| Said::tr(lang, tx("not an input")))?;
     input.set_type("file");
     input.set_accept(".json,application/json");
     let (inbox, ctx, picked) = (inbox.clone(), ctx.clone(), input.clone());
@@ -135,7 +147,7 @@ pub fn pick(
     });
     input
         .add_event_listener_with_callback("change", on_change.unchecked_ref())
-        .map_err(|e| js_message(&e))?;
+        .map_err(|e| js_said(&e))?;
     input.click();
     Ok(())
 }

@@ -166,7 +166,10 @@ pub(super) fn set_params(app: &mut FluxgateLab, values: &JsValue) -> Array {
         .iter()
         .map(|e| JsValue::from_str(&e.to_string()))
         .collect::<Array>();
-    app.set_notice("set() call", &errors);
+    // The returned problems stay English (scripts read them); the notice is in the UI's
+    // language.
+    let source = app.lang().tr("set() call");
+    app.set_notice(source, &errors);
     // A script's change is a deliberate one: the address follows at once.
     if app.web.synced.is_some() && app.web.synced != Some(super::synced_state(app)) {
         super::write_hash(app);

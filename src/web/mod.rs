@@ -250,6 +250,9 @@ pub fn start() {
                 Box::new(|cc| {
                     let mut app = FluxgateLab::new(cc);
                     app.remember = true;
+                    if let Some(tag) = web_sys::window().and_then(|w| w.navigator().language()) {
+                        app.system_lang = crate::i18n::Lang::from_locale(&tag);
+                    }
                     Ok(Box::new(app))
                 }),
             )

@@ -1,0 +1,37 @@
+//! The Russian table: each entry is `(English, Russian)`, English exactly as the code writes
+//! it. Grouped by where the text is shown; the terms are the paper's (Milovzorov & Yasoveev,
+//! Avtometriya 2018): азимут α, зенитный угол θ, визирный угол φ, магнитное наклонение ν,
+//! феррозонд, акселерометр, корпус, отклонения.
+
+mod analysis;
+mod common;
+mod messages;
+mod panels;
+mod teaching;
+
+/// Text that is the same in both languages (symbols, names, formats).
+pub const SAME_IN_BOTH: &[&str] = &[
+    "Fluxgate Lab",
+    "WebGL2",
+    "WebGPU",
+    "CSV",
+    "PNG",
+    "JSON",
+    "= φ = {}°",
+    "= 180° − φ",
+    "welleng sensor_to_survey: atan2(g_y, g_x)",
+];
+
+/// Every entry of the table.
+pub fn entries() -> impl Iterator<Item = (&'static str, &'static str)> {
+    [
+        common::ENTRIES,
+        panels::ENTRIES,
+        analysis::ENTRIES,
+        teaching::ENTRIES,
+        messages::ENTRIES,
+    ]
+    .into_iter()
+    .flatten()
+    .copied()
+}

@@ -1,0 +1,144 @@
+//! Russian: what an address or a `set()` call takes, named in its messages.
+
+pub const ENTRIES: &[(&str, &str)] = &[
+    ("1 or 0", "1 или 0"),
+    ("en or ru", "en или ru"),
+    ("light or dark", "light или dark"),
+    (
+        "off, or a position from 0 (R0) to 3 (Rb)",
+        "off или положение от 0 (R0) до 3 (Rb)",
+    ),
+    (
+        "off, or a step of the tour from 1",
+        "off или номер шага экскурсии от 1",
+    ),
+    ("a latitude from -90 to 90 (°)", "широта от -90 до 90 (°)"),
+    (
+        "a longitude from -180 to 360 (°)",
+        "долгота от -180 до 360 (°)",
+    ),
+    (
+        "an altitude from -1 to 850 (km)",
+        "высота от -1 до 850 (км)",
+    ),
+    ("a date YYYY-MM-DD", "дата ГГГГ-ММ-ДД"),
+    ("a length from 1 to 200 (mm)", "длина от 1 до 200 (мм)"),
+    (
+        "a diameter from 0.1 to 50 (mm)",
+        "диаметр от 0.1 до 50 (мм)",
+    ),
+    ("a 1σ from 0 to 10 (degrees)", "1σ от 0 до 10 (градусов)"),
+    (
+        "a 1σ from 0 to 0.1 (a fraction of the field)",
+        "1σ от 0 до 0.1 (доля модуля поля)",
+    ),
+    (
+        "exact, paper, nominal or orthogonal",
+        "exact, paper, nominal или orthogonal",
+    ),
+    (
+        "a whole number of trials from 100 to 1000000",
+        "целое число испытаний от 100 до 1000000",
+    ),
+    (
+        "a whole number from 0 to 18446744073709551615",
+        "целое число от 0 до 18446744073709551615",
+    ),
+    (
+        "lo:hi, inclinations in degrees with 0 ≤ lo ≤ hi ≤ 180",
+        "lo:hi, зенитные углы в градусах, 0 ≤ lo ≤ hi ≤ 180",
+    ),
+    (
+        "field, or a dip from -90 to 90 (°)",
+        "field или наклонение от -90 до 90 (°)",
+    ),
+    (
+        "readouts, rotations, sweep, map, budget or housing",
+        "readouts, rotations, sweep, map, budget или housing",
+    ),
+    ("alpha, theta or phi", "alpha, theta или phi"),
+    (
+        "alpha, theta, phi, dip or toolface_mag",
+        "alpha, theta, phi, dip или toolface_mag",
+    ),
+    // The singular places and the toolfaces, under the readouts.
+    ("A singular place", "Особая точка"),
+    (
+        "{} The cores drawn in red in the view are the axes that coincide.",
+        "{} Сердечники, выделенные в виде красным, — это совпадающие оси.",
+    ),
+    (
+        "Near vertical (θ = {}°) α and φ dissolve: an error of 1 % of |g| in the \
+         accelerometers moves α by up to {}° and φ by up to {}°, growing like \
+         1 / sin θ as θ → 0, while α + φ (the magnetic toolface, {}°) moves by at most \
+         {}°. Drillers therefore steer by the magnetic toolface below a few degrees \
+         of inclination and by the gravity toolface above.",
+        "Вблизи вертикали (θ = {}°) α и φ теряют смысл: погрешность акселерометров в 1 % \
+         от |g| сдвигает α до {}°, а φ до {}°, и это растёт как 1 / sin θ при θ → 0, тогда \
+         как α + φ (магнитный угол отклонителя, {}°) сдвигается не более чем на {}°. \
+         Поэтому при зенитном угле меньше нескольких градусов бурильщики ориентируют \
+         отклонитель по магнитному углу, а выше — по гравитационному.",
+    ),
+    (
+        "Vertical (θ = {}°): α and φ are not defined, only their sum α + φ = {}°, \
+         the magnetic toolface.",
+        "Вертикаль (θ = {}°): α и φ не определены, определена только их сумма \
+         α + φ = {}° — магнитный угол отклонителя.",
+    ),
+    (
+        "Near straight up (θ = {}°): here only φ − α stays defined (the tool's x_b seen \
+         from below turns the other way); α, φ and α + φ dissolve.",
+        "Прибор почти вертикально вверх (θ = {}°): здесь определена только разность φ − α \
+         (ось x_b, если смотреть снизу, поворачивается в другую сторону); α, φ и α + φ \
+         теряют смысл.",
+    ),
+    (
+        "Near a magnetic pole (ν = {}°) the horizontal field is only cos ν = {} of \
+         the total: an error of 1 % of |m| moves α by up to {}°, growing like \
+         1 / cos ν. At the pole itself there is no azimuth at all.",
+        "Вблизи магнитного полюса (ν = {}°) горизонтальная составляющая — лишь cos ν = {} \
+         от модуля поля: погрешность в 1 % от |m| сдвигает α до {}°, и это растёт как \
+         1 / cos ν. На самом полюсе азимута нет вовсе.",
+    ),
+    (
+        "At a magnetic pole (ν = {}°): no horizontal field, so no azimuth; θ and \
+         φ are still defined.",
+        "На магнитном полюсе (ν = {}°): горизонтальной составляющей нет, значит нет и \
+         азимута; θ и φ по-прежнему определены.",
+    ),
+    (
+        "Toolface: the driller's conventions",
+        "Угол отклонителя: как его определяют бурильщики",
+    ),
+    (
+        "Undefined here: the gravity toolfaces need gravity across the tool (θ not 0 or \
+         180°).",
+        "Здесь не определён: гравитационному углу отклонителя нужна составляющая силы \
+         тяжести поперёк прибора (θ не 0 и не 180°).",
+    ),
+    (
+        "gravity toolface (high side → x_b, clockwise looking down-hole)",
+        "гравитационный угол отклонителя (от верхней стороны к x_b по часовой стрелке, \
+         если смотреть вниз по скважине)",
+    ),
+    ("= φ = {}°", "= φ = {}°"),
+    (
+        "welleng sensor_to_survey: atan2(g_y, g_x)",
+        "welleng sensor_to_survey: atan2(g_y, g_x)",
+    ),
+    ("= 180° − φ", "= 180° − φ"),
+    (
+        "magnetic toolface (north across the tool → x_b): atan2(−m_y, m_x)",
+        "магнитный угол отклонителя (от севера в сечении прибора к x_b): atan2(−m_y, m_x)",
+    ),
+    (
+        "α + φ = {}° (equal at θ = 0)",
+        "α + φ = {}° (совпадают при θ = 0)",
+    ),
+    (
+        "Sources and derivations: README, 'Toolface conventions'. The paper's φ is the \
+         driller's gravity toolface of the x_b axis.",
+        "Источники и вывод: README, раздел «Toolface conventions». Визирный угол φ статьи — \
+         это гравитационный угол отклонителя оси x_b.",
+    ),
+];
