@@ -267,16 +267,37 @@ const NOT_ENGLISH: &[&str] = &[
     "Shift",
     "ISCWSA",
     "README",
+    "welleng",
 ];
 
-/// Labels egui gives its own widgets (for screen readers; never drawn).
-const EGUI_OWN: &[&str] = &["Resize panel"];
+/// Labels egui gives its own widgets (for screen readers; never drawn): a panel's and a
+/// window's resize handles, a window's collapse and close buttons.
+const EGUI_OWN: &[&str] = &["Resize panel", "Close window", "Hide", "Show"];
+
+/// Whether egui, not the lab, wrote `text`.
+fn egui_own(text: &str) -> bool {
+    EGUI_OWN.contains(&text) || text.starts_with("Resize window ")
+}
 
 /// The English words in `text`: words of three or more Latin letters that are not symbols,
 /// formula names or formats. A word with `_` or a digit in it is an identifier (`m_x`,
 /// `tol_beta1`, `WMM2025`), not English.
 fn english_words(text: &str) -> Vec<String> {
-    text.split(|c: char| !(c.is_alphanumeric() || c == '_'))
+    // Code spans (`fluxgate sweep --built`), file names (layout-built.json) and addresses
+    // (#analysis=map&beta1=45) are not prose.
+    let prose: String = text
+        .split('`')
+        .step_by(2)
+        .flat_map(str::split_whitespace)
+        .filter(|w| {
+            ![".json", ".csv", ".png", "="]
+                .iter()
+                .any(|ext| w.contains(ext))
+        })
+        .collect::<Vec<_>>()
+        .join(" ");
+    prose
+        .split(|c: char| !(c.is_alphanumeric() || c == '_'))
         .filter(|w| !w.contains('_') && !w.chars().any(|c| c.is_ascii_digit()))
         .filter(|w| w.len() >= 3 && w.chars().all(|c| c.is_ascii_alphabetic()))
         .filter(|w| !NOT_ENGLISH.contains(w))
@@ -287,26 +308,66 @@ fn english_words(text: &str) -> Vec<String> {
 fn english_left(harness: &Harness<'_, FluxgateLab>) -> Vec<String> {
     visible_texts(harness)
         .into_iter()
-        .filter(|t| !english_words(t).is_empty() && !EGUI_OWN.contains(&t.as_str()))
+        .filter(|t| !english_words(t).is_empty() && !egui_own(t))
         .collect()
 }
 
-#[test]
-fn in_russian_every_tab_has_no_english_left() {
-    let mut harness = harness("lang=ru");
+/// The collapsed sections, opened by a click on their (Russian) headers.
+const SECTIONS: [&str; 4] = [
+    "The equations, with today's numbers",
+    "Toolface: the driller's conventions",
+    "Place on Earth (WMM2025)",
+    "Misprints in the paper (the app uses the corrections)",
+];
+
+/// The lab in Russian at `address`, on every tab, with every section and the help open.
+fn english_left_at(address: &str) -> BTreeSet<String> {
+    let mut harness = harness(&format!("lang=ru&{address}"));
     assert_eq!(harness.state().lang(), Lang::Ru);
+    for section in SECTIONS {
+        if let Some(header) = harness.query_by_label(Lang::Ru.tr(section)) {
+            header.click();
+            harness.run_steps(2);
+        }
+    }
     let mut left = BTreeSet::new();
     for tab in Analysis::ALL {
         harness.state_mut().state.analysis.shown = tab;
         harness.run_steps(4);
         for text in english_left(&harness) {
-            left.insert(format!("{}: {text:?}", tab.name()));
+            left.insert(format!("{address} {}: {text:?}", tab.name()));
         }
+    }
+    for menu in ["File", "Presets"] {
+        harness.get_by_label(Lang::Ru.tr(menu)).click();
+        harness.run_steps(3);
+        for text in english_left(&harness) {
+            left.insert(format!("{address} menu {menu}: {text:?}"));
+        }
+        harness.key_press(egui::Key::Escape);
+        harness.run_steps(2);
     }
     harness.state_mut().help_open = true;
     harness.run_steps(3);
     for text in english_left(&harness) {
-        left.insert(format!("help: {text:?}"));
+        left.insert(format!("{address} help: {text:?}"));
+    }
+    left
+}
+
+#[test]
+fn in_russian_every_tab_has_no_english_left() {
+    let mut left = BTreeSet::new();
+    for address in [
+        "",
+        "theta=1&printed=1&eq_method=paper",
+        "theta=179.5",
+        "dip=86",
+        "beta1=90&dbeta1=0&delta_x=0&lambda=0&epsilon=0",
+        "tour=3&walk=1.5",
+        "lat=70.26&lon=-148.6&dip_from_place=1",
+    ] {
+        left.extend(english_left_at(address));
     }
     assert!(
         left.is_empty(),
@@ -335,7 +396,7 @@ fn the_switch_changes_every_label_and_the_address_keeps_it() {
     let russian = visible_texts(&harness);
     let unchanged: Vec<_> = english
         .intersection(&russian)
-        .filter(|t| !english_words(t).is_empty() && !EGUI_OWN.contains(&t.as_str()))
+        .filter(|t| !english_words(t).is_empty() && !egui_own(t))
         .collect();
     assert!(unchanged.is_empty(), "the same in both: {unchanged:#?}");
     assert!(russian.contains("Углы"));

@@ -116,6 +116,32 @@ export async function runFiles({ chromium, executablePath, flags, backend, base,
     await page.evaluate(() => { location.hash = 'tour=off'; });
     await frames(page, 4);
 
+    // English and Russian: lang=ru redraws every label in Cyrillic; a bad language is named.
+    const heading = async () => {
+      const c = (await page.evaluate(() => window.fluxgateLab.layout())).controls;
+      return page.screenshot({ clip: { x: c.x, y: c.y, width: Math.min(c.width, 420), height: 140 } });
+    };
+    await page.evaluate(() => window.fluxgateLab.set({ lang: 'en' }));
+    await frames(page, 6);
+    const english = await heading();
+    await page.evaluate(() => { location.hash = 'lang=ru'; });
+    await frames(page, 8);
+    state = await page.evaluate(() => window.fluxgateLab.state());
+    const russian = await heading();
+    const ruStats = await pixelStats(page, await page.screenshot(), { x: 0, y: 0.03, w: 0.3, h: 0.15 });
+    await page.screenshot({ path: join(artifacts, `lang-ru-${backend}.png`) });
+    check(`${tag} lang=ru renders the labels in Cyrillic`,
+      state.lang === 'ru' && !english.equals(russian) && ruStats.colours > 20 && state.messages.length === 0,
+      `lang ${state.lang}; heading pixels ${english.equals(russian) ? 'unchanged' : 'changed'}; ${ruStats.colours} colours; ${state.messages.join(' | ')}`);
+    await page.evaluate(() => { location.hash = 'lang=fr'; });
+    await frames(page, 6);
+    state = await page.evaluate(() => window.fluxgateLab.state());
+    check(`${tag} a bad language is named and changes nothing`,
+      state.lang === 'ru' && state.messages.some((m) => m.includes('`lang`') && m.includes('en или ru')),
+      `${state.lang}; ${state.messages.join(' | ')}`);
+    await page.evaluate(() => window.fluxgateLab.set({ lang: 'en' }));
+    await frames(page, 4);
+
     // The place on Earth: the dip that follows Prudhoe Bay is the one `fluxgate field` gives.
     await page.evaluate(() => window.fluxgateLab.set({ lat: 70.26, lon: -148.6, alt_km: 0, date: '2026-01-01', dip_from_place: 1 }));
     await frames(page, 6);
@@ -238,6 +264,19 @@ export async function runFiles({ chromium, executablePath, flags, backend, base,
     await page.screenshot({ path: join(artifacts, `files-${backend}.png`) });
     check(`${tag} no console errors`, errors.length === 0, errors.slice(0, 3).join(' | '));
     await context.close();
+
+    // A first visit from a Russian browser opens in Russian; an English one in English.
+    for (const [locale, expected] of [['ru-RU', 'ru'], ['en-GB', 'en']]) {
+      const fresh = await browser.newContext({ viewport: { width: 1440, height: 900 }, locale });
+      const p = await fresh.newPage();
+      await p.goto(`${base}/`, { waitUntil: 'load' });
+      await waitForApp(p);
+      const s = await p.evaluate(() => window.fluxgateLab.state());
+      check(`${tag} a first visit from a ${locale} browser opens in ${expected}`,
+        s.lang === expected && !(await p.evaluate(() => location.hash)).includes('lang='),
+        `lang ${s.lang}`);
+      await fresh.close();
+    }
   } catch (e) {
     check(`${tag} suite ran to the end`, false, String(e?.stack ?? e));
   } finally {

@@ -97,7 +97,7 @@ fn explain(lang: Lang, place: Place, readout: &Readout, c: Option<Conditioning>)
             Some(c) => lang.fill(
                 "Near vertical (θ = {}°) α and φ dissolve: an error of 1 % of |g| in the \
                  accelerometers moves α by up to {}° and φ by up to {}°, growing like \
-                 1 / sin θ as θ → 0, while α + φ (the magnetic toolface, {}°) moves by at most \
+                 1 / sin θ as θ goes to 0, while α + φ (the magnetic toolface, {}°) moves by at most \
                  {}°. Drillers therefore steer by the magnetic toolface below a few degrees \
                  of inclination and by the gravity toolface above.",
                 &[
@@ -156,7 +156,9 @@ fn toolfaces(ui: &mut egui::Ui, lang: Lang, readout: &Readout, t: Option<Toolfac
     egui::Grid::new("toolfaces").striped(true).show(ui, |ui| {
         let rows = [
             (
-                lang.tr("gravity toolface (high side → x_b, clockwise looking down-hole)"),
+                lang.tr(
+                    "gravity toolface (from the high side to x_b, clockwise looking down-hole)",
+                ),
                 degrees(t.gravity_high_side),
                 lang.fill("= φ = {}°", &[&degrees(o.visir)]),
             ),
@@ -166,7 +168,7 @@ fn toolfaces(ui: &mut egui::Ui, lang: Lang, readout: &Readout, t: Option<Toolfac
                 lang.tr("= 180° − φ").to_owned(),
             ),
             (
-                lang.tr("magnetic toolface (north across the tool → x_b): atan2(−m_y, m_x)"),
+                lang.tr("magnetic toolface (from north across the tool to x_b): atan2(−m_y, m_x)"),
                 degrees(t.magnetic),
                 lang.fill(
                     "α + φ = {}° (equal at θ = 0)",

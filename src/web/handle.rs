@@ -31,6 +31,7 @@ pub(super) fn state_object(app: &mut FluxgateLab) -> Object {
     }
     set(&out, "params", &params);
     set(&out, "walk", &number_or_null(app.state.walk));
+    set(&out, "lang", &JsValue::from_str(app.lang().name()));
     let believed = Object::new();
     for p in Param::BELIEVED {
         let Param::Believed(key) = p else { continue };

@@ -70,11 +70,11 @@ pub const ENTRIES: &[(&str, &str)] = &[
     (
         "Near vertical (θ = {}°) α and φ dissolve: an error of 1 % of |g| in the \
          accelerometers moves α by up to {}° and φ by up to {}°, growing like \
-         1 / sin θ as θ → 0, while α + φ (the magnetic toolface, {}°) moves by at most \
+         1 / sin θ as θ goes to 0, while α + φ (the magnetic toolface, {}°) moves by at most \
          {}°. Drillers therefore steer by the magnetic toolface below a few degrees \
          of inclination and by the gravity toolface above.",
         "Вблизи вертикали (θ = {}°) α и φ теряют смысл: погрешность акселерометров в 1 % \
-         от |g| сдвигает α до {}°, а φ до {}°, и это растёт как 1 / sin θ при θ → 0, тогда \
+         от |g| сдвигает α до {}°, а φ до {}°, и это растёт как 1 / sin θ при θ, стремящемся к 0, тогда \
          как α + φ (магнитный угол отклонителя, {}°) сдвигается не более чем на {}°. \
          Поэтому при зенитном угле меньше нескольких градусов бурильщики ориентируют \
          отклонитель по магнитному углу, а выше — по гравитационному.",
@@ -117,7 +117,7 @@ pub const ENTRIES: &[(&str, &str)] = &[
          тяжести поперёк прибора (θ не 0 и не 180°).",
     ),
     (
-        "gravity toolface (high side → x_b, clockwise looking down-hole)",
+        "gravity toolface (from the high side to x_b, clockwise looking down-hole)",
         "гравитационный угол отклонителя (от верхней стороны к x_b по часовой стрелке, \
          если смотреть вниз по скважине)",
     ),
@@ -128,7 +128,7 @@ pub const ENTRIES: &[(&str, &str)] = &[
     ),
     ("= 180° − φ", "= 180° − φ"),
     (
-        "magnetic toolface (north across the tool → x_b): atan2(−m_y, m_x)",
+        "magnetic toolface (from north across the tool to x_b): atan2(−m_y, m_x)",
         "магнитный угол отклонителя (от севера в сечении прибора к x_b): atan2(−m_y, m_x)",
     ),
     (
@@ -138,7 +138,7 @@ pub const ENTRIES: &[(&str, &str)] = &[
     (
         "Sources and derivations: README, 'Toolface conventions'. The paper's φ is the \
          driller's gravity toolface of the x_b axis.",
-        "Источники и вывод: README, раздел «Toolface conventions». Визирный угол φ статьи — \
-         это гравитационный угол отклонителя оси x_b.",
+        "Источники и вывод — в README. Визирный угол φ статьи — это гравитационный угол \
+         отклонителя оси x_b.",
     ),
 ];
