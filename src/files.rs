@@ -154,7 +154,10 @@ pub fn apply_layout_text(
     text: &str,
     target: LayoutTarget,
 ) -> Result<(), String> {
-    let degrees = LayoutDegrees(layout_file::parse_degrees(text)?);
+    let degrees = LayoutDegrees(
+        layout_file::parse_degrees(text)
+            .map_err(|e| crate::i18n::layout_file_error(app.lang(), &e))?,
+    );
     let mut params = app.state.params;
     for key in LayoutKey::ALL {
         let param = match target {
@@ -187,7 +190,8 @@ pub fn open_incoming(app: &mut FluxgateLab, files: Vec<IncomingFile>) {
         let source = file_source(lang, name);
         let result = result.and_then(|text| {
             if crate::tour::Tour::is_tour_file(&text) {
-                let tour = crate::tour::Tour::parse(&text)?;
+                let tour = crate::tour::Tour::parse(&text)
+                    .map_err(|e| crate::i18n::tour_error(lang, &e))?;
                 let news = lang.fill(
                     "opened as a tour: {} ({} steps)",
                     &[&tour.title.get(lang), &tour.steps.len()],

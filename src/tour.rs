@@ -64,6 +64,36 @@ pub struct Step {
     pub text: Localized,
 }
 
+/// Why a text is not a tour.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum TourError {
+    /// Not JSON (the parser's own words).
+    #[error("not valid JSON: {0}")]
+    NotJson(String),
+    /// JSON without a list of steps.
+    #[error("not a tour: a tour file is an object with a list of \"steps\"")]
+    NotATour,
+    /// An empty list of steps.
+    #[error("the tour has no steps")]
+    NoSteps,
+    /// A step without its title, address or text.
+    #[error("step {step} has no \"{key}\" (a string{})", if *key == "address" { "" } else { ", or {\"en\": …, \"ru\": …}" })]
+    Missing {
+        /// The step, from 1.
+        step: usize,
+        /// The missing key.
+        key: &'static str,
+    },
+    /// A step whose address the lab does not take.
+    #[error("step {step}'s address: {error}")]
+    BadAddress {
+        /// The step, from 1.
+        step: usize,
+        /// The address's first problem.
+        error: crate::params::ParamError,
+    },
+}
+
 /// A tour: a title and its steps.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct Tour {
@@ -92,31 +122,29 @@ impl Tour {
     /// Reads a tour file, and checks that every step's address is one the lab takes.
     ///
     /// # Errors
-    /// A message naming the problem: not JSON, not a tour (no `steps`), a step without a
+    /// [`TourError`], naming the problem: not JSON, not a tour (no `steps`), a step without a
     /// title, address or text, or an address with a bad key (its step and the key named).
-    pub fn parse(text: &str) -> Result<Self, String> {
+    pub fn parse(text: &str) -> Result<Self, TourError> {
         let value: Value =
-            serde_json::from_str(text).map_err(|e| format!("not valid JSON: {e}"))?;
+            serde_json::from_str(text).map_err(|e| TourError::NotJson(e.to_string()))?;
         let steps = value
             .get("steps")
             .and_then(Value::as_array)
-            .ok_or("not a tour: a tour file is an object with a list of \"steps\"")?;
+            .ok_or(TourError::NotATour)?;
         if steps.is_empty() {
-            return Err("the tour has no steps".to_owned());
+            return Err(TourError::NoSteps);
         }
-        let text_of = |v: &Value, key: &str, i: usize| {
-            v.get(key).and_then(Localized::from_json).ok_or_else(|| {
-                format!(
-                    "step {} has no \"{key}\" (a string, or {{\"en\": …, \"ru\": …}})",
-                    i + 1
-                )
-            })
+        let missing = |key: &'static str, i: usize| TourError::Missing { step: i + 1, key };
+        let text_of = |v: &Value, key: &'static str, i: usize| {
+            v.get(key)
+                .and_then(Localized::from_json)
+                .ok_or_else(|| missing(key, i))
         };
         let address_of = |v: &Value, i: usize| {
             v.get("address")
                 .and_then(Value::as_str)
                 .map(str::to_owned)
-                .ok_or_else(|| format!("step {} has no \"address\" (a string)", i + 1))
+                .ok_or_else(|| missing("address", i))
         };
         let steps = steps
             .iter()
@@ -129,11 +157,14 @@ impl Tour {
                 };
                 let mut state = UiState::default();
                 if let Some(e) = crate::address::apply(&mut state, &step.address).first() {
-                    return Err(format!("step {}'s address: {e}", i + 1));
+                    return Err(TourError::BadAddress {
+                        step: i + 1,
+                        error: e.clone(),
+                    });
                 }
                 Ok(step)
             })
-            .collect::<Result<Vec<_>, String>>()?;
+            .collect::<Result<Vec<_>, TourError>>()?;
         Ok(Self {
             title: value
                 .get("title")
@@ -225,7 +256,9 @@ mod tests {
             ),
         ] {
             let err = Tour::parse(text).unwrap_err();
-            assert!(err.contains(why), "{text}: {err}");
+            assert!(err.to_string().contains(why), "{text}: {err}");
+            let ru = crate::i18n::tour_error(Lang::Ru, &err);
+            assert!(ru.chars().any(|c| matches!(c, 'а'..='я')), "{ru}");
         }
     }
 }

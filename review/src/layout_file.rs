@@ -1,10 +1,36 @@
 //! The layout file: a JSON object of the eight layout angles, in degrees (a missing key is
 //! 0). `fluxgate` reads it; the lab opens and saves it.
 
-use fluxgate_model::{Angle, Layout, LayoutKey};
+use fluxgate_model::{Angle, Layout, LayoutError, LayoutKey};
 use serde_json::{Map, Value};
+use thiserror::Error;
 
 use crate::json::describe;
+
+/// Why a text is not a layout file the model can use.
+#[derive(Clone, Debug, PartialEq, Error)]
+pub enum LayoutFileError {
+    /// Not JSON (the parser's own words).
+    #[error("not valid JSON: {0}")]
+    NotJson(String),
+    /// JSON, but not an object (what was found, described).
+    #[error("expected a JSON object such as {{\"beta1\": 30, \"beta2\": -30}}, found {0}")]
+    NotAnObject(String),
+    /// A key that is not a layout angle.
+    #[error("unknown key `{0}`; the keys are {keys}", keys = key_list())]
+    UnknownKey(String),
+    /// A value that is not a number.
+    #[error("the value of `{key}` must be a number of degrees, found {found}")]
+    NotANumber {
+        /// The key.
+        key: String,
+        /// What it holds, described.
+        found: String,
+    },
+    /// Angles the model rejects.
+    #[error(transparent)]
+    Layout(#[from] LayoutError),
+}
 
 /// Parses and checks a layout file's text.
 ///
@@ -12,13 +38,13 @@ use crate::json::describe;
 /// use fluxgate_review::layout_file;
 /// let layout = layout_file::parse(r#"{"beta1": 40, "dbeta1": 0.5}"#)?;
 /// assert_eq!(layout_file::parse(&layout_file::to_json(&layout))?, layout);
-/// # Ok::<(), String>(())
+/// # Ok::<(), fluxgate_review::layout_file::LayoutFileError>(())
 /// ```
 ///
 /// # Errors
-/// A message naming the problem: not JSON, not an object, an unknown key, a value that is
-/// not a number (its key named), or a layout the model rejects ([`Layout::check`]).
-pub fn parse(text: &str) -> Result<Layout, String> {
+/// [`LayoutFileError`], naming the problem: not JSON, not an object, an unknown key, a value
+/// that is not a number (its key named), or a layout the model rejects ([`Layout::check`]).
+pub fn parse(text: &str) -> Result<Layout, LayoutFileError> {
     let degrees = parse_degrees(text)?;
     Ok(layout_of(&degrees))
 }
@@ -32,32 +58,29 @@ pub fn parse(text: &str) -> Result<Layout, String> {
 /// let degrees = layout_file::parse_degrees(r#"{"beta1": 40, "lambda": -0.75}"#)?;
 /// assert_eq!(degrees, [40.0, 0.0, 0.0, 0.0, 0.0, 0.0, -0.75, 0.0]);
 /// assert_eq!(layout_file::parse_degrees(&layout_file::degrees_to_json(&degrees))?, degrees);
-/// # Ok::<(), String>(())
+/// # Ok::<(), fluxgate_review::layout_file::LayoutFileError>(())
 /// ```
 ///
 /// # Errors
 /// As [`parse`].
-pub fn parse_degrees(text: &str) -> Result<[f64; 8], String> {
-    let value: Value = serde_json::from_str(text).map_err(|e| format!("not valid JSON: {e}"))?;
+pub fn parse_degrees(text: &str) -> Result<[f64; 8], LayoutFileError> {
+    let value: Value =
+        serde_json::from_str(text).map_err(|e| LayoutFileError::NotJson(e.to_string()))?;
     let Value::Object(map) = value else {
-        return Err(format!(
-            "expected a JSON object such as {{\"beta1\": 30, \"beta2\": -30}}, found {}",
-            describe(&value)
-        ));
+        return Err(LayoutFileError::NotAnObject(describe(&value)));
     };
     let mut degrees = [0.0; 8];
     for (key, value) in &map {
         let layout_key: LayoutKey = key
             .parse()
-            .map_err(|_| format!("unknown key `{key}`; the keys are {}", key_list()))?;
-        degrees[layout_key as usize] = value.as_f64().ok_or_else(|| {
-            format!(
-                "the value of `{key}` must be a number of degrees, found {}",
-                describe(value)
-            )
-        })?;
+            .map_err(|_| LayoutFileError::UnknownKey(key.clone()))?;
+        degrees[layout_key as usize] =
+            value.as_f64().ok_or_else(|| LayoutFileError::NotANumber {
+                key: key.clone(),
+                found: describe(value),
+            })?;
     }
-    layout_of(&degrees).check().map_err(|e| e.to_string())?;
+    layout_of(&degrees).check()?;
     Ok(degrees)
 }
 
@@ -88,7 +111,9 @@ pub fn degrees_to_json(degrees: &[f64; 8]) -> String {
 }
 
 /// `beta1, beta2, …, epsilon`.
-fn key_list() -> String {
+/// The layout keys, comma-separated, for the unknown-key message.
+#[must_use]
+pub fn key_list() -> String {
     LayoutKey::ALL.map(LayoutKey::name).join(", ")
 }
 
@@ -115,18 +140,21 @@ mod tests {
 
     #[test]
     fn errors_name_the_key() {
-        let err = parse(r#"{"beta1": 10, "gamma": 3}"#).unwrap_err();
+        let err = parse(r#"{"beta1": 10, "gamma": 3}"#)
+            .unwrap_err()
+            .to_string();
         assert!(err.contains("unknown key `gamma`"), "{err}");
-        let err = parse(r#"{"beta2": "ten"}"#).unwrap_err();
+        let err = parse(r#"{"beta2": "ten"}"#).unwrap_err().to_string();
         assert!(err.contains("`beta2`") && err.contains("a string"), "{err}");
-        let err = parse(r#"{"beta2": null}"#).unwrap_err();
+        let err = parse(r#"{"beta2": null}"#).unwrap_err().to_string();
         assert!(err.contains("`beta2`") && err.contains("null"), "{err}");
-        assert!(parse("[1, 2]").unwrap_err().contains("JSON object"));
-        assert!(parse("{beta1: 1}").unwrap_err().contains("not valid JSON"));
-        assert!(
-            parse(r#"{"beta1": 90}"#)
-                .unwrap_err()
-                .contains("degenerate")
-        );
+        let err = |text: &str| parse(text).unwrap_err().to_string();
+        assert!(err("[1, 2]").contains("JSON object"));
+        assert!(err("{beta1: 1}").contains("not valid JSON"));
+        assert!(err(r#"{"beta1": 90}"#).contains("degenerate"));
+        assert!(matches!(
+            parse(r#"{"beta1": 90}"#),
+            Err(LayoutFileError::Layout(LayoutError::ParallelAxes { .. }))
+        ));
     }
 }

@@ -6,8 +6,11 @@ use fluxgate_model::{
     VERTICAL_SIN_ZENITH,
 };
 
+use fluxgate_review::layout_file::{LayoutFileError, key_list};
+
 use super::Lang;
 use crate::params::{Param, ParamError, SETTING_KEYS};
+use crate::tour::TourError;
 
 /// A recovery method's name in Russian (the address and the CLI keep the English names).
 fn method_ru(method: Method) -> &'static str {
@@ -134,6 +137,73 @@ pub fn param_error(lang: Lang, error: &ParamError) -> String {
     }
 }
 
+/// Why a text is not a layout file (the JSON parser's own detail stays as it says it).
+#[must_use]
+pub fn layout_file_error(lang: Lang, error: &LayoutFileError) -> String {
+    if lang == Lang::En {
+        return error.to_string();
+    }
+    match error {
+        LayoutFileError::NotJson(detail) => format!("не JSON: {detail}"),
+        LayoutFileError::NotAnObject(found) => format!(
+            "ожидается объект JSON, например {{\"beta1\": 30, \"beta2\": -30}}, а найдено: {}",
+            json_kind_ru(found)
+        ),
+        LayoutFileError::UnknownKey(key) => {
+            format!("неизвестный ключ `{key}`; ключи: {}", key_list())
+        }
+        LayoutFileError::NotANumber { key, found } => {
+            format!(
+                "значение `{key}` должно быть числом градусов, а найдено: {}",
+                json_kind_ru(found)
+            )
+        }
+        LayoutFileError::Layout(e) => layout_error(lang, e),
+    }
+}
+
+/// Why a text is not a tour.
+#[must_use]
+pub fn tour_error(lang: Lang, error: &TourError) -> String {
+    if lang == Lang::En {
+        return error.to_string();
+    }
+    match error {
+        TourError::NotJson(detail) => format!("не JSON: {detail}"),
+        TourError::NotATour => {
+            "не экскурсия: файл экскурсии — это объект со списком \"steps\"".to_owned()
+        }
+        TourError::NoSteps => "в экскурсии нет шагов".to_owned(),
+        TourError::Missing { step, key } => format!(
+            "в шаге {step} нет \"{key}\" (строка{})",
+            if *key == "address" {
+                ""
+            } else {
+                " или {\"en\": …, \"ru\": …}"
+            }
+        ),
+        TourError::BadAddress { step, error } => {
+            format!("адрес шага {step}: {}", param_error(lang, error))
+        }
+    }
+}
+
+/// A JSON value as the review crate describes it ("a string, \"ten\""), its kind in Russian.
+fn json_kind_ru(found: &str) -> String {
+    const KINDS: [(&str, &str); 6] = [
+        ("a boolean", "логическое значение"),
+        ("a number", "число"),
+        ("a string", "строка"),
+        ("an array", "массив"),
+        ("an object", "объект"),
+        ("null", "null"),
+    ];
+    KINDS
+        .iter()
+        .find_map(|(en, ru)| found.strip_prefix(en).map(|rest| format!("{ru}{rest}")))
+        .unwrap_or_else(|| found.to_owned())
+}
+
 fn capitalise(text: &str) -> String {
     let mut chars = text.chars();
     chars.next().map_or_else(String::new, |first| {
@@ -169,5 +239,27 @@ mod tests {
         };
         assert!(solve_error(Lang::Ru, &v).contains("0.000010°"));
         assert!(solve_error(Lang::En, &v).contains("0.000010°"));
+    }
+
+    #[test]
+    fn every_layout_file_problem_is_said_in_russian_naming_the_same_key() {
+        for (text, key) in [
+            ("{", ""),
+            ("[1]", ""),
+            (r#"{"gamma": 1}"#, "gamma"),
+            (r#"{"beta2": "ten"}"#, "beta2"),
+            (r#"{"beta1": 90}"#, "F_x"),
+        ] {
+            let e = fluxgate_review::layout_file::parse(text).unwrap_err();
+            let (en, ru) = (
+                layout_file_error(Lang::En, &e),
+                layout_file_error(Lang::Ru, &e),
+            );
+            assert_eq!(en, e.to_string());
+            assert!(ru.chars().any(|c| matches!(c, 'а'..='я')), "{ru}");
+            assert!(en.contains(key) && ru.contains(key), "{en} / {ru}");
+        }
+        let e = fluxgate_review::layout_file::parse(r#"{"beta2": "ten"}"#).unwrap_err();
+        assert!(layout_file_error(Lang::Ru, &e).contains("строка, \"ten\""));
     }
 }

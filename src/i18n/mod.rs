@@ -18,7 +18,7 @@ use std::collections::HashMap;
 use std::fmt::Display;
 use std::sync::OnceLock;
 
-pub use errors::{layout_error, param_error, solve_error};
+pub use errors::{layout_error, layout_file_error, param_error, solve_error, tour_error};
 
 /// The UI's language.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, serde::Serialize, serde::Deserialize)]

@@ -152,8 +152,8 @@ fn file_for(
         }
         Action::Housing => {
             let h = app.state.housing;
-            // The engine's own words (English) for a core it refuses.
-            let core = Core::new(h.length, h.diameter).map_err(|e| Said::same(e.to_string()))?;
+            let core = Core::new(h.length, h.diameter)
+                .map_err(|e| Said::new(lang, |l| crate::panels::housing::housing_error(l, &e)))?;
             export::housing_csv(&core).map_err(Said::same)?
         }
         Action::Layout(target) => {

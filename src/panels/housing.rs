@@ -174,7 +174,7 @@ pub fn ui(app: &mut FluxgateLab, ui: &mut egui::Ui) {
 }
 
 /// Why a core or a tilt cannot be used, in `lang` (English: the engine's own message).
-fn housing_error(lang: Lang, error: &HousingError) -> String {
+pub(crate) fn housing_error(lang: Lang, error: &HousingError) -> String {
     match *error {
         HousingError::Length(length) => lang.fill(
             "the core length must be a positive number of millimetres, got {}",
