@@ -147,17 +147,29 @@ pub fn layout_text(app: &FluxgateLab, target: LayoutTarget) -> String {
 /// Reads `text` as a layout file for `target` and, if every angle is good, applies it.
 ///
 /// # Errors
-/// Why not: the layout file's own message ([`layout_file::parse_degrees`]), or an angle outside its
-/// slider's range; nothing is changed then.
+/// Why not: the layout file's own message ([`layout_file::parse_values`]), an angle outside
+/// its slider's range, or channel terms (bias, scale), which the lab does not show yet;
+/// nothing is changed then.
 pub fn apply_layout_text(
     app: &mut FluxgateLab,
     text: &str,
     target: LayoutTarget,
 ) -> Result<(), String> {
-    let degrees = LayoutDegrees(
-        layout_file::parse_degrees(text)
-            .map_err(|e| crate::i18n::layout_file_error(app.lang(), &e))?,
-    );
+    let lang = app.lang();
+    let values =
+        layout_file::parse_values(text).map_err(|e| crate::i18n::layout_file_error(lang, &e))?;
+    if let Some(key) = fluxgate_model::ChannelKey::ALL
+        .into_iter()
+        .find(|&k| values.channels.get(k).to_bits() != k.ideal().to_bits())
+    {
+        return Err(lang.fill(
+            "it gives the channel term `{}` = {}: the lab has no sliders for biases and scales \
+             yet, so it opens only files with ideal channels (`fluxgate simulate`, `solve`, \
+             `sweep` and `budget` use them)",
+            &[&key.name(), &values.channels.get(key)],
+        ));
+    }
+    let degrees = LayoutDegrees(values.degrees);
     let mut params = app.state.params;
     for key in LayoutKey::ALL {
         let param = match target {

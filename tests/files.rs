@@ -190,7 +190,7 @@ fn what_the_lab_saves_is_a_layout_file_that_reads_back() {
     ] {
         let text = files::layout_text(app, target);
         assert_eq!(
-            layout_file::parse_degrees(&text),
+            layout_file::parse_values(&text).map(|v| v.degrees),
             Ok(degrees.0),
             "{target:?}"
         );

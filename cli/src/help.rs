@@ -24,11 +24,18 @@ macro_rules! layout_section {
         delta_y  δy   F_y turned out of the y_b z_b plane, about z_b
         lambda   λ    F_z tilted off z_b by a turn about x_b (in the y_b z_b plane)
         epsilon  ε    F_z tilted off z_b by a turn about y_b (in the x_b z_b plane)
+    Optionally, each channel's bias and scale (a real instrument's; missing: ideal), so that
+    F = diag(s) K m + b and g_read = diag(s_g) g + b_g (simulate adds them, solve undoes them):
+        bias_x, bias_y, bias_z        fluxgate biases, fractions of |M| (default 0)
+        scale_x, scale_y, scale_z     fluxgate scale factors (default 1)
+        gbias_x, gbias_y, gbias_z     accelerometer biases, fractions of |G| (default 0)
+        gscale_x, gscale_y, gscale_z  accelerometer scale factors (default 1)
     Example: {"beta1": 40, "beta2": -35, "dbeta1": 0.5, "delta_y": -0.2, "lambda": 0.1}
     Errors (exit status 2, message on stderr): the file cannot be read, is not valid JSON or
     not an object; an unknown key (named); a value that is not a number (its key named); a
-    degenerate layout, i.e. two sensitivity axes parallel or all three in one plane (e.g.
-    beta1 = 90 puts F_x along F_z): the model's message says which axes.
+    scale that is not finite or below 0.001 (named); a degenerate layout, i.e. two
+    sensitivity axes parallel or all three in one plane (e.g. beta1 = 90 puts F_x along
+    F_z): the model's message says which axes.
 "#
     };
 }

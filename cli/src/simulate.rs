@@ -47,8 +47,12 @@ pub fn run<R: Read + Send, W: Write + Send, E: Write>(
                 Ok([alpha, theta, phi, dip]) => {
                     let orientation = Orientation::from_degrees(alpha, theta, phi);
                     let field = Field::from_dip_degrees(dip);
-                    let readings =
-                        forward::simulate_with(&orientation, &field, fluxgates_from_body);
+                    let readings = forward::simulate_with(
+                        &orientation,
+                        &field,
+                        fluxgates_from_body,
+                        &layout.channels,
+                    );
                     for x in readings.to_array() {
                         out.number(x).map_err(write_failed)?;
                     }

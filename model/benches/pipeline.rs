@@ -24,6 +24,7 @@ fn layout() -> Layout {
         delta_y: Angle::from_degrees(-0.4),
         lambda: Angle::from_degrees(0.15),
         epsilon: Angle::from_degrees(-0.25),
+        ..Layout::ORTHOGONAL
     }
 }
 

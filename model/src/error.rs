@@ -4,6 +4,7 @@
 use thiserror::Error;
 
 use crate::Angle;
+use crate::channels::{ChannelKey, MIN_SCALE};
 use crate::forward::Reading;
 use crate::layout::{Fluxgate, LayoutKey, MAX_CONDITION, MIN_PIVOT};
 use crate::recovery::Method;
@@ -17,6 +18,17 @@ pub enum LayoutError {
     NonFinite {
         /// The offending angle.
         key: LayoutKey,
+    },
+    /// A channel's bias is not finite, or its scale is not finite or below [`MIN_SCALE`].
+    #[error(
+        "channel `{key}` = {value} cannot be used: a bias must be finite, a scale finite and at \
+         least {MIN_SCALE}"
+    )]
+    BadChannel {
+        /// The offending bias or scale.
+        key: ChannelKey,
+        /// Its value.
+        value: f64,
     },
     /// Two sensitivity axes (nearly) coincide, so their readings cannot be told apart.
     #[error(

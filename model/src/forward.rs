@@ -1,5 +1,6 @@
 //! The forward model: from orientation, field and layout to what each sensor reads.
 
+use crate::channels::Channels;
 use crate::frame::{Body, Fluxgates, Transform, Vector};
 use crate::layout::Layout;
 use crate::orientation::{Field, Orientation};
@@ -135,12 +136,18 @@ impl Readings {
 }
 
 /// Everything the instrument reads in `orientation`, in `field`, with `layout`
-/// (|G| = |M| = 1): `g` by eq. (1)–(2), `F = K m` by eqs. (8)–(9).
+/// (|G| = |M| = 1): `g` by eq. (1)–(2), `F = K m` by eqs. (8)–(9), each channel then through
+/// its bias and scale (`layout.channels`; ideal in the paper).
 ///
 /// For many readings on one layout, build `K` once and call [`simulate_with`].
 #[must_use]
 pub fn simulate(orientation: &Orientation, field: &Field, layout: &Layout) -> Readings {
-    simulate_with(orientation, field, layout.fluxgates_from_body())
+    simulate_with(
+        orientation,
+        field,
+        layout.fluxgates_from_body(),
+        &layout.channels,
+    )
 }
 
 /// [`simulate`] with the layout's `K` ([`Layout::fluxgates_from_body`]) already built.
@@ -149,9 +156,12 @@ pub fn simulate_with(
     orientation: &Orientation,
     field: &Field,
     fluxgates_from_body: Transform<Fluxgates, Body>,
+    channels: &Channels,
 ) -> Readings {
+    let ideal = (fluxgates_from_body * field_in_body(orientation, field)).components();
+    let g = gravity_in_body(orientation).components();
     Readings {
-        gravity: gravity_in_body(orientation),
-        fluxgates: fluxgates_from_body * field_in_body(orientation, field),
+        gravity: Vector::new(channels.read_gravity(g)),
+        fluxgates: Vector::new(channels.read_fluxgates(ideal)),
     }
 }

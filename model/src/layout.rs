@@ -5,6 +5,7 @@ use core::str::FromStr;
 
 use glam::DVec3;
 
+use crate::channels::Channels;
 use crate::error::LayoutError;
 use crate::frame::{Body, Fluxgates, Transform, Vector};
 use crate::rotation::{Axis, plane_rotation};
@@ -91,6 +92,8 @@ pub struct Layout {
     /// ε: F_z tilted off z_b by a turn about y_b, i.e. in the x_b z_b plane (towards +x_b).
     /// The paper's prose places ε in the y_b z_b plane; its matrix `A(y, ε)` does not.
     pub epsilon: Angle,
+    /// The six channels' bias and scale (ideal: [`Channels::IDENTITY`], the paper's model).
+    pub channels: Channels,
 }
 
 /// The entries of `K` (eqs. 8–10), row by row: `F = K m`, with rows `(k_x, l_x, n_x)`,
@@ -121,6 +124,7 @@ impl Layout {
         delta_y: Angle::ZERO,
         lambda: Angle::ZERO,
         epsilon: Angle::ZERO,
+        channels: Channels::IDENTITY,
     };
 
     /// Tilted by `beta1`, `beta2` exactly as drawn (no deviations).
@@ -133,14 +137,14 @@ impl Layout {
         }
     }
 
-    /// The layout as drawn: the same β1, β2 with all deviations zero. What the `nominal`
-    /// recovery believes.
+    /// The layout as drawn: the same β1, β2 with all deviations zero and ideal channels.
+    /// What the `nominal` recovery believes about the axes.
     #[must_use]
     pub fn as_drawn(&self) -> Self {
         Self::tilted(self.beta1, self.beta2)
     }
 
-    /// Whether all six deviations are exactly zero.
+    /// Whether all six deviations are exactly zero and the channels ideal.
     #[must_use]
     pub fn has_no_deviations(&self) -> bool {
         *self == self.as_drawn()
@@ -233,18 +237,22 @@ impl Layout {
         frobenius_condition(self.fluxgates_from_body())
     }
 
-    /// Checks that the layout can be inverted: every angle finite and `K` within
-    /// [`MAX_CONDITION`]. The error says which axes are to blame.
+    /// Checks that the layout can be inverted: every angle finite, every channel usable
+    /// ([`Channels::first_unusable`]) and `K` within [`MAX_CONDITION`]. The error says which
+    /// angle, channel or axes are to blame.
     ///
     /// # Errors
-    /// [`LayoutError::NonFinite`], [`LayoutError::ParallelAxes`] or
-    /// [`LayoutError::CoplanarAxes`].
+    /// [`LayoutError::NonFinite`], [`LayoutError::BadChannel`],
+    /// [`LayoutError::ParallelAxes`] or [`LayoutError::CoplanarAxes`].
     pub fn check(&self) -> Result<(), LayoutError> {
         if let Some(key) = LayoutKey::ALL
             .into_iter()
             .find(|&k| !self.get(k).is_finite())
         {
             return Err(LayoutError::NonFinite { key });
+        }
+        if let Some((key, value)) = self.channels.first_unusable() {
+            return Err(LayoutError::BadChannel { key, value });
         }
         let k = self.fluxgates_from_body();
         let condition = frobenius_condition(k);

@@ -58,6 +58,7 @@
 #![cfg_attr(not(feature = "std"), no_std)]
 
 mod angle;
+mod channels;
 mod error;
 pub mod forward;
 mod frame;
@@ -71,6 +72,7 @@ mod solve;
 mod walk;
 
 pub use angle::Angle;
+pub use channels::{ChannelKey, Channels, MIN_SCALE, UnknownChannelKey};
 pub use error::{LayoutError, SolveError};
 pub use forward::{Reading, Readings};
 pub use frame::{Body, Fluxgates, Frame, Reference, Transform, Vector};

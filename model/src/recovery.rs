@@ -7,6 +7,7 @@
 use core::fmt;
 use core::str::FromStr;
 
+use crate::channels::Channels;
 use crate::error::LayoutError;
 use crate::frame::{Body, Fluxgates, Transform, Vector};
 use crate::layout::{Layout, MIN_PIVOT};
@@ -82,11 +83,13 @@ impl FromStr for Method {
     }
 }
 
-/// A method prepared for one layout: the matrix `P` of `m = P F`.
+/// A method prepared for one layout: the matrix `P` of `m = P F`, and the layout's channels
+/// (bias and scale), which every method undoes first.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Recovery {
     method: Method,
     body_from_fluxgates: Transform<Body, Fluxgates>,
+    channels: Channels,
 }
 
 impl Recovery {
@@ -96,10 +99,10 @@ impl Recovery {
     /// [`LayoutError`] when the method cannot invert this layout: `exact` when `K` is
     /// degenerate ([`Layout::check`]); `nominal` when `cos β1` or `cos β2` is below
     /// [`MIN_PIVOT`]; `paper` when `k_x`, `l_y` or `n_z` is. `orthogonal` never fails, but
-    /// every method refuses a layout with a non-finite angle.
+    /// every method refuses a layout with a non-finite angle or an unusable channel.
     pub fn new(method: Method, layout: &Layout) -> Result<Self, LayoutError> {
         let checked = layout.check();
-        if let Err(e @ LayoutError::NonFinite { .. }) = checked {
+        if let Err(e @ (LayoutError::NonFinite { .. } | LayoutError::BadChannel { .. })) = checked {
             return Err(e);
         }
         let body_from_fluxgates = match method {
@@ -114,6 +117,7 @@ impl Recovery {
         Ok(Self {
             method,
             body_from_fluxgates,
+            channels: layout.channels,
         })
     }
 
@@ -129,10 +133,24 @@ impl Recovery {
         self.body_from_fluxgates
     }
 
-    /// The field in Rb as this method recovers it from the readings `fluxgates`.
+    /// The field in Rb as this method recovers it from the readings `fluxgates`: the
+    /// channels' bias and scale undone, then `P`.
     #[must_use]
     pub fn field_in_body(&self, fluxgates: Vector<Fluxgates>) -> Vector<Body> {
-        self.body_from_fluxgates * fluxgates
+        let ideal = self.channels.undo_fluxgates(fluxgates.components());
+        self.body_from_fluxgates * Vector::new(ideal)
+    }
+
+    /// Gravity in Rb from the accelerometer readings: their bias and scale undone.
+    #[must_use]
+    pub fn gravity_in_body(&self, accelerometers: Vector<Body>) -> Vector<Body> {
+        Vector::new(self.channels.undo_gravity(accelerometers.components()))
+    }
+
+    /// The channels this recovery undoes.
+    #[must_use]
+    pub const fn channels(&self) -> &Channels {
+        &self.channels
     }
 }
 

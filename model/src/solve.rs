@@ -217,8 +217,8 @@ fn vertical(down: DVec3, m: DVec3, zenith: Angle) -> SolveError {
     }
 }
 
-/// The whole inverse chain for one set of raw readings: `m = P F` by `recovery`, then
-/// [`solve`].
+/// The whole inverse chain for one set of raw readings: the channels' bias and scale undone,
+/// `m = P F` by `recovery`, then [`solve`].
 ///
 /// # Errors
 /// [`SolveError::NonFiniteReading`] names the first bad raw reading; otherwise as
@@ -227,5 +227,8 @@ pub fn survey(readings: &Readings, recovery: &Recovery) -> Result<Angles, SolveE
     if let Some(reading) = readings.first_non_finite() {
         return Err(SolveError::NonFiniteReading { reading });
     }
-    solve(readings.gravity, recovery.field_in_body(readings.fluxgates))
+    solve(
+        recovery.gravity_in_body(readings.gravity),
+        recovery.field_in_body(readings.fluxgates),
+    )
 }

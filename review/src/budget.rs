@@ -204,7 +204,15 @@ impl Trials {
         } else {
             self.believed_fluxgates_from_body
         };
-        let exact = forward::simulate_with(&orientation, &self.field, built_fluxgates_from_body);
+        // The channels as built are the believed ones: the tolerance file has no 1σ for a
+        // bias or a scale yet.
+        let channels = &self.spec.believed.channels;
+        let exact = forward::simulate_with(
+            &orientation,
+            &self.field,
+            built_fluxgates_from_body,
+            channels,
+        );
         let readings = Readings {
             gravity: Vector::new(
                 exact.gravity.components() + g_normals * tolerance.sigma(Term::NoiseG),
@@ -229,8 +237,12 @@ impl Trials {
 
     /// The first-order squared error of each quantity at `orientation` (degrees²).
     fn linear_square(&self, orientation: &Orientation) -> [Option<f64>; 5] {
-        let nominal =
-            forward::simulate_with(orientation, &self.field, self.believed_fluxgates_from_body);
+        let nominal = forward::simulate_with(
+            orientation,
+            &self.field,
+            self.believed_fluxgates_from_body,
+            &self.spec.believed.channels,
+        );
         let result = survey(&nominal, &self.recovery);
         // At a singular place even the angles that stay defined sit at an extreme (θ = 0 or
         // 180° when vertical, ν = ±90° at a pole) where they have no derivative.

@@ -215,7 +215,12 @@ impl Instrument {
     /// What the built sensor reads in `orientation` and `field`.
     #[must_use]
     pub fn readings(&self, orientation: &Orientation, field: &Field) -> Readings {
-        forward::simulate_with(orientation, field, self.built_fluxgates_from_body)
+        forward::simulate_with(
+            orientation,
+            field,
+            self.built_fluxgates_from_body,
+            &self.built.channels,
+        )
     }
 
     /// What the instrument reports in `orientation` and `field`.

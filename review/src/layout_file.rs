@@ -1,7 +1,8 @@
 //! The layout file: a JSON object of the eight layout angles, in degrees (a missing key is
-//! 0). `fluxgate` reads it; the lab opens and saves it.
+//! 0), and the channels' biases and scales (`bias_x` … `gscale_z`; a missing key is ideal).
+//! `fluxgate` reads it; the lab opens and saves it.
 
-use fluxgate_model::{Angle, Layout, LayoutError, LayoutKey};
+use fluxgate_model::{Angle, ChannelKey, Channels, Layout, LayoutError, LayoutKey};
 use serde_json::{Map, Value};
 use thiserror::Error;
 
@@ -20,7 +21,7 @@ pub enum LayoutFileError {
     #[error("unknown key `{0}`; the keys are {keys}", keys = key_list())]
     UnknownKey(String),
     /// A value that is not a number.
-    #[error("the value of `{key}` must be a number of degrees, found {found}")]
+    #[error("the value of `{key}` must be a number, found {found}")]
     NotANumber {
         /// The key.
         key: String,
@@ -45,43 +46,72 @@ pub enum LayoutFileError {
 /// [`LayoutFileError`], naming the problem: not JSON, not an object, an unknown key, a value
 /// that is not a number (its key named), or a layout the model rejects ([`Layout::check`]).
 pub fn parse(text: &str) -> Result<Layout, LayoutFileError> {
-    let degrees = parse_degrees(text)?;
-    Ok(layout_of(&degrees))
+    Ok(parse_values(text)?.layout())
 }
 
-/// Parses and checks a layout file's text, giving the angles exactly as written: degrees in
-/// [`LayoutKey::ALL`] order (a missing key is 0). For a program that keeps degrees (the lab's
-/// sliders), so that a file read and written again is the same file.
+/// A layout file's numbers exactly as written: the eight angles in degrees
+/// ([`LayoutKey::ALL`] order; a missing key is 0) and the channels' biases and scales (a
+/// missing key is ideal: bias 0, scale 1).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct LayoutValues {
+    /// The angles, degrees.
+    pub degrees: [f64; 8],
+    /// The biases (fractions of |M| or |G|) and scales.
+    pub channels: Channels,
+}
+
+impl LayoutValues {
+    /// The layout these numbers describe.
+    #[must_use]
+    pub fn layout(&self) -> Layout {
+        Layout {
+            channels: self.channels,
+            ..layout_of(&self.degrees)
+        }
+    }
+}
+
+/// Parses and checks a layout file's text, giving the numbers exactly as written. For a
+/// program that keeps degrees (the lab's sliders), so that a file read and written again is
+/// the same file.
 ///
 /// ```
 /// use fluxgate_review::layout_file;
-/// let degrees = layout_file::parse_degrees(r#"{"beta1": 40, "lambda": -0.75}"#)?;
-/// assert_eq!(degrees, [40.0, 0.0, 0.0, 0.0, 0.0, 0.0, -0.75, 0.0]);
-/// assert_eq!(layout_file::parse_degrees(&layout_file::degrees_to_json(&degrees))?, degrees);
+/// let values = layout_file::parse_values(r#"{"beta1": 40, "lambda": -0.75, "scale_y": 1.002}"#)?;
+/// assert_eq!(values.degrees, [40.0, 0.0, 0.0, 0.0, 0.0, 0.0, -0.75, 0.0]);
+/// assert_eq!(values.channels.fluxgate_scale.y, 1.002);
+/// let again = layout_file::parse_values(&layout_file::degrees_to_json(&values.degrees))?;
+/// assert_eq!(again.degrees, values.degrees);
 /// # Ok::<(), fluxgate_review::layout_file::LayoutFileError>(())
 /// ```
 ///
 /// # Errors
 /// As [`parse`].
-pub fn parse_degrees(text: &str) -> Result<[f64; 8], LayoutFileError> {
+pub fn parse_values(text: &str) -> Result<LayoutValues, LayoutFileError> {
     let value: Value =
         serde_json::from_str(text).map_err(|e| LayoutFileError::NotJson(e.to_string()))?;
     let Value::Object(map) = value else {
         return Err(LayoutFileError::NotAnObject(describe(&value)));
     };
-    let mut degrees = [0.0; 8];
+    let mut values = LayoutValues {
+        degrees: [0.0; 8],
+        channels: Channels::IDENTITY,
+    };
     for (key, value) in &map {
-        let layout_key: LayoutKey = key
-            .parse()
-            .map_err(|_| LayoutFileError::UnknownKey(key.clone()))?;
-        degrees[layout_key as usize] =
-            value.as_f64().ok_or_else(|| LayoutFileError::NotANumber {
-                key: key.clone(),
-                found: describe(value),
-            })?;
+        let slot = if let Ok(layout_key) = key.parse::<LayoutKey>() {
+            &mut values.degrees[layout_key as usize]
+        } else if let Ok(channel) = key.parse::<ChannelKey>() {
+            values.channels.get_mut(channel)
+        } else {
+            return Err(LayoutFileError::UnknownKey(key.clone()));
+        };
+        *slot = value.as_f64().ok_or_else(|| LayoutFileError::NotANumber {
+            key: key.clone(),
+            found: describe(value),
+        })?;
     }
-    layout_of(&degrees).check()?;
-    Ok(degrees)
+    values.layout().check()?;
+    Ok(values)
 }
 
 fn layout_of(degrees: &[f64; 8]) -> Layout {
@@ -92,29 +122,42 @@ fn layout_of(degrees: &[f64; 8]) -> Layout {
     layout
 }
 
-/// The layout as a layout file, every key, pretty-printed; [`parse`] reads it back to the same
-/// layout.
+/// The layout as a layout file, every key (the eight angles and the twelve channel terms),
+/// pretty-printed; [`parse`] reads it back to the same layout.
 #[must_use]
 pub fn to_json(layout: &Layout) -> String {
-    degrees_to_json(&LayoutKey::ALL.map(|key| layout.get(key).degrees()))
-}
-
-/// A layout file of these degrees ([`LayoutKey::ALL`] order), every key, pretty-printed, each
-/// number in its shortest form that reads back exactly ([`parse_degrees`]).
-#[must_use]
-pub fn degrees_to_json(degrees: &[f64; 8]) -> String {
-    let map: Map<String, Value> = LayoutKey::ALL
-        .into_iter()
-        .map(|key| (key.name().to_owned(), Value::from(degrees[key as usize])))
-        .collect();
+    let mut map = angles_map(&LayoutKey::ALL.map(|key| layout.get(key).degrees()));
+    for key in ChannelKey::ALL {
+        map.insert(key.name().to_owned(), Value::from(layout.channels.get(key)));
+    }
     serde_json::to_string_pretty(&Value::Object(map)).unwrap_or_default()
 }
 
-/// `beta1, beta2, …, epsilon`.
-/// The layout keys, comma-separated, for the unknown-key message.
+fn angles_map(degrees: &[f64; 8]) -> Map<String, Value> {
+    LayoutKey::ALL
+        .into_iter()
+        .map(|key| (key.name().to_owned(), Value::from(degrees[key as usize])))
+        .collect()
+}
+
+/// A layout file of these degrees ([`LayoutKey::ALL`] order), the eight angle keys (the
+/// channels ideal), pretty-printed, each number in its shortest form that reads back exactly
+/// ([`parse_values`]).
+#[must_use]
+pub fn degrees_to_json(degrees: &[f64; 8]) -> String {
+    serde_json::to_string_pretty(&Value::Object(angles_map(degrees))).unwrap_or_default()
+}
+
+/// The keys a layout file takes, comma-separated, for the unknown-key message: `beta1, …,
+/// epsilon, bias_x, …, gscale_z`.
 #[must_use]
 pub fn key_list() -> String {
-    LayoutKey::ALL.map(LayoutKey::name).join(", ")
+    LayoutKey::ALL
+        .map(LayoutKey::name)
+        .into_iter()
+        .chain(ChannelKey::ALL.map(ChannelKey::name))
+        .collect::<Vec<_>>()
+        .join(", ")
 }
 
 #[cfg(test)]
@@ -156,5 +199,42 @@ mod tests {
             parse(r#"{"beta1": 90}"#),
             Err(LayoutFileError::Layout(LayoutError::ParallelAxes { .. }))
         ));
+    }
+
+    #[test]
+    #[allow(clippy::float_cmp)] // the numbers as written come back exactly
+    fn channel_terms_read_and_write_back_and_bad_ones_are_named() {
+        let text = r#"{"beta1": 35, "bias_x": 0.0014, "scale_z": 1.0016, "gbias_y": -0.0004}"#;
+        let layout = parse(text).unwrap();
+        assert_eq!(layout.channels.fluxgate_bias.x, 0.0014);
+        assert_eq!(
+            layout.channels.fluxgate_scale,
+            glam::DVec3::new(1.0, 1.0, 1.0016)
+        );
+        assert_eq!(layout.channels.gravity_bias.y, -0.0004);
+        assert_eq!(
+            parse(&to_json(&layout)).unwrap(),
+            layout,
+            "every key, back exactly"
+        );
+        assert!(to_json(&layout).contains("\"gscale_z\": 1.0"));
+        let err = parse(r#"{"gscale_x": 0}"#).unwrap_err();
+        assert!(matches!(
+            err,
+            LayoutFileError::Layout(LayoutError::BadChannel {
+                key: ChannelKey::GscaleX,
+                ..
+            })
+        ));
+        assert!(
+            parse(r#"{"gain": 1}"#)
+                .unwrap_err()
+                .to_string()
+                .contains("bias_x")
+        );
+        assert!(
+            degrees_to_json(&[0.0; 8]).find("bias").is_none(),
+            "the lab's eight keys"
+        );
     }
 }

@@ -32,6 +32,11 @@ pub fn layout_error(lang: Lang, error: &LayoutError) -> String {
         LayoutError::NonFinite { key } => {
             format!("угол схемы `{key}` — не конечное число")
         }
+        LayoutError::BadChannel { key, value } => format!(
+            "канал `{key}` = {value} нельзя использовать: смещение должно быть конечным, \
+             масштаб — конечным и не меньше {}",
+            fluxgate_model::MIN_SCALE
+        ),
         LayoutError::ParallelAxes {
             first,
             second,
@@ -154,7 +159,7 @@ pub fn layout_file_error(lang: Lang, error: &LayoutFileError) -> String {
         }
         LayoutFileError::NotANumber { key, found } => {
             format!(
-                "значение `{key}` должно быть числом градусов, а найдено: {}",
+                "значение `{key}` должно быть числом, а найдено: {}",
                 json_kind_ru(found)
             )
         }

@@ -8,6 +8,7 @@ wasm_bindgen_test::wasm_bindgen_test_configure!(run_in_browser);
 #[macro_use]
 mod support;
 
+mod channels;
 mod forward;
 mod inverse;
 mod singular;

@@ -59,6 +59,7 @@ impl Cases {
             delta_y: self.degrees(-3.0, 3.0),
             lambda: self.degrees(-3.0, 3.0),
             epsilon: self.degrees(-3.0, 3.0),
+            ..Layout::ORTHOGONAL
         }
     }
 }
