@@ -35,12 +35,12 @@ pub const CORE_LENGTH: std::ops::RangeInclusive<f64> = 1.0..=200.0;
 pub const CORE_DIAMETER: std::ops::RangeInclusive<f64> = 0.1..=50.0;
 
 /// The largest 1σ the budget panel takes for `term`: 10° for a layout angle, 0.1 of the
-/// field for a noise.
+/// field for a noise or a bias, 0.1 for a scale.
 #[must_use]
 pub const fn max_sigma(term: Term) -> f64 {
     match term {
         Term::Layout(_) => 10.0,
-        Term::NoiseG | Term::NoiseM => 0.1,
+        Term::NoiseG | Term::NoiseM | Term::Channel(_) => 0.1,
     }
 }
 
@@ -171,6 +171,7 @@ fn budget_pair(
         let i = Term::ALL.iter().position(|t| t.name() == name)?;
         let expected = match Term::ALL[i] {
             Term::Layout(_) => tx("a 1σ from 0 to 10 (degrees)"),
+            Term::Channel(key) if key.is_scale() => tx("a 1σ from 0 to 0.1 (a scale error)"),
             _ => tx("a 1σ from 0 to 0.1 (a fraction of the field)"),
         };
         let max = max_sigma(Term::ALL[i]);

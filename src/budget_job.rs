@@ -43,7 +43,7 @@ pub fn budget_error(lang: Lang, error: &BudgetError) -> String {
 #[serde(default)]
 pub struct BudgetSettings {
     /// 1σ per term, in [`Term::ALL`] order (degrees; fractions for the noises).
-    pub sigma: [f64; 10],
+    pub sigma: [f64; Term::COUNT],
     /// The method, as an index into [`Method::ALL`].
     pub method: u8,
     /// Trials.

@@ -228,8 +228,9 @@ impl ChannelKey {
         (self as usize) / 3
     }
 
-    /// 0, 1, 2 for x, y, z.
-    const fn axis(self) -> usize {
+    /// The channel's axis: 0, 1, 2 for x, y, z.
+    #[must_use]
+    pub const fn axis(self) -> usize {
         (self as usize) % 3
     }
 }

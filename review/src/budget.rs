@@ -13,8 +13,8 @@
 use core::f64::consts::PI;
 
 use fluxgate_model::{
-    Angle, Body, Field, Fluxgates, Layout, LayoutError, LayoutKey, Method, Orientation, Readings,
-    Recovery, SolveError, Transform, Vector, forward, survey,
+    Angle, Body, ChannelKey, Field, Fluxgates, Layout, LayoutError, LayoutKey, Method, Orientation,
+    Readings, Recovery, SolveError, Transform, Vector, forward, survey,
 };
 use glam::DVec3;
 use thiserror::Error;
@@ -117,9 +117,16 @@ pub struct Trials {
     axes_derivatives: [[DVec3; 3]; 8],
     cos_theta: (f64, f64),
     draws: Draws,
+    /// The channels' deviations come from a stream of their own, so that adding or leaving
+    /// out a channel term changes neither the orientations nor the other terms' draws.
+    channel_draws: Draws,
     drawn: u64,
     linearise: bool,
 }
+
+/// Mixed into the seed for the channels' stream ([`Trials`]): the first 64 bits of π's
+/// fraction, an arbitrary constant with no structure.
+const CHANNEL_STREAM: u64 = 0x243F_6A88_85A3_08D3;
 
 impl Trials {
     /// Prepares the run of `spec`; `linearise` adds [`Trial::linear_square`] to each trial.
@@ -150,6 +157,7 @@ impl Trials {
             axes_derivatives: LayoutKey::ALL.map(|key| axes_derivative(&spec.believed, key)),
             cos_theta: (Angle::from_degrees(lo).cos(), Angle::from_degrees(hi).cos()),
             draws: Draws::new(spec.seed),
+            channel_draws: Draws::new(spec.seed ^ CHANNEL_STREAM),
             drawn: 0,
             linearise,
         })
@@ -204,14 +212,21 @@ impl Trials {
         } else {
             self.believed_fluxgates_from_body
         };
-        // The channels as built are the believed ones: the tolerance file has no 1σ for a
-        // bias or a scale yet.
-        let channels = &self.spec.believed.channels;
+        // The channels as built: the believed ones plus their deviations, from their own
+        // stream (drawn only when the tolerance has channel terms, so a budget without them
+        // gives the same bits as before they existed).
+        let mut channels = self.spec.believed.channels;
+        if tolerance.varies_channels() {
+            for key in ChannelKey::ALL {
+                let z = self.channel_draws.normal();
+                *channels.get_mut(key) += tolerance.sigma(Term::Channel(key)) * z;
+            }
+        }
         let exact = forward::simulate_with(
             &orientation,
             &self.field,
             built_fluxgates_from_body,
-            channels,
+            &channels,
         );
         let readings = Readings {
             gravity: Vector::new(
@@ -251,11 +266,16 @@ impl Trials {
         }
         let bias = AngleErrors::of(orientation, &self.field, &result).to_array();
         let m_true = forward::field_in_body(orientation, &self.field).components();
-        let g = nominal.gravity.components();
-        let recover = self.recovery.body_from_fluxgates().matrix();
-        let m = recover * nominal.fluxgates.components();
+        let g = self.recovery.gravity_in_body(nominal.gravity).components();
+        let m = self.recovery.field_in_body(nominal.fluxgates).components();
         let gradients = AngleGradients::at(g, m);
         let tolerance = &self.spec.tolerance;
+        // A change δF of the raw fluxgate readings moves the recovered m by P (δF / s), with s
+        // the believed scales; a change δg of the raw accelerometer readings moves g by δg / s_g.
+        let believed = &self.spec.believed.channels;
+        let recover = self.recovery.body_from_fluxgates().matrix();
+        let field_change = |raw: DVec3| recover * (raw / believed.fluxgate_scale);
+        let gravity_change = |raw: DVec3| raw / believed.gravity_scale;
 
         let mut variance = [0.0; 5];
         let mut add = |change: [f64; 5], sigma_deg: f64| {
@@ -273,6 +293,8 @@ impl Trials {
                     rows[1].dot(m_true),
                     rows[2].dot(m_true),
                 );
+                // The raw reading changes by s ∘ δ(K m), which undoing the scale takes back
+                // to δ(K m): P δ(K m).
                 add(gradients.change(DVec3::ZERO, recover * df), sigma);
             }
         }
@@ -281,14 +303,39 @@ impl Trials {
         let noise_m = tolerance.sigma(Term::NoiseM);
         for axis in [DVec3::X, DVec3::Y, DVec3::Z] {
             if noise_g > 0.0 {
-                add(gradients.change(axis, DVec3::ZERO), noise_g * to_degrees);
+                add(
+                    gradients.change(gravity_change(axis), DVec3::ZERO),
+                    noise_g * to_degrees,
+                );
             }
             if noise_m > 0.0 {
                 add(
-                    gradients.change(DVec3::ZERO, recover * axis),
+                    gradients.change(DVec3::ZERO, field_change(axis)),
                     noise_m * to_degrees,
                 );
             }
+        }
+        // The channels: a bias moves its raw reading by δb, a scale by δs times the ideal
+        // reading (K m for a fluxgate, g for an accelerometer).
+        let ideal_f = self.believed_fluxgates_from_body.matrix() * m_true;
+        let g_true = forward::gravity_in_body(orientation).components();
+        for key in ChannelKey::ALL {
+            let sigma = tolerance.sigma(Term::Channel(key));
+            if sigma <= 0.0 {
+                continue;
+            }
+            let axis = [DVec3::X, DVec3::Y, DVec3::Z][key.axis()];
+            let per_unit = match (key.is_fluxgate(), key.is_scale()) {
+                (true, false) => gradients.change(DVec3::ZERO, field_change(axis)),
+                (true, true) => {
+                    gradients.change(DVec3::ZERO, field_change(axis * ideal_f.dot(axis)))
+                }
+                (false, false) => gradients.change(gravity_change(axis), DVec3::ZERO),
+                (false, true) => {
+                    gradients.change(gravity_change(axis * g_true.dot(axis)), DVec3::ZERO)
+                }
+            };
+            add(per_unit, sigma * to_degrees);
         }
         // Belt and braces: a gradient that overflowed gives no figure rather than NaN.
         core::array::from_fn(|i| {

@@ -2,7 +2,7 @@
 
 use core::fmt;
 
-use fluxgate_model::LayoutKey;
+use fluxgate_model::{ChannelKey, LayoutKey};
 use serde_json::{Map, Value};
 use thiserror::Error;
 
@@ -17,11 +17,18 @@ pub enum Term {
     NoiseG,
     /// Independent noise on each fluxgate channel (1σ as a fraction of |M|).
     NoiseM,
+    /// A channel's bias or scale as built differs from the believed one (1σ as a fraction
+    /// of |M| or |G| for a bias, as a pure number for a scale).
+    Channel(ChannelKey),
 }
 
 impl Term {
-    /// All ten, in file order: the eight layout keys, `noise_g`, `noise_m`.
-    pub const ALL: [Self; 10] = [
+    /// How many terms there are.
+    pub const COUNT: usize = 22;
+
+    /// All twenty-two, in file order: the eight layout keys, `noise_g`, `noise_m`, then the
+    /// twelve channel terms `bias_x` … `gscale_z`.
+    pub const ALL: [Self; Self::COUNT] = [
         Self::Layout(LayoutKey::Beta1),
         Self::Layout(LayoutKey::Beta2),
         Self::Layout(LayoutKey::Dbeta1),
@@ -32,15 +39,29 @@ impl Term {
         Self::Layout(LayoutKey::Epsilon),
         Self::NoiseG,
         Self::NoiseM,
+        Self::Channel(ChannelKey::BiasX),
+        Self::Channel(ChannelKey::BiasY),
+        Self::Channel(ChannelKey::BiasZ),
+        Self::Channel(ChannelKey::ScaleX),
+        Self::Channel(ChannelKey::ScaleY),
+        Self::Channel(ChannelKey::ScaleZ),
+        Self::Channel(ChannelKey::GbiasX),
+        Self::Channel(ChannelKey::GbiasY),
+        Self::Channel(ChannelKey::GbiasZ),
+        Self::Channel(ChannelKey::GscaleX),
+        Self::Channel(ChannelKey::GscaleY),
+        Self::Channel(ChannelKey::GscaleZ),
     ];
 
-    /// The key in a tolerance file: a layout key's name, `noise_g` or `noise_m`.
+    /// The key in a tolerance file: a layout key's name, `noise_g`, `noise_m`, or a channel
+    /// key's name (`bias_x` … `gscale_z`).
     #[must_use]
     pub const fn name(self) -> &'static str {
         match self {
             Self::Layout(key) => key.name(),
             Self::NoiseG => "noise_g",
             Self::NoiseM => "noise_m",
+            Self::Channel(key) => key.name(),
         }
     }
 
@@ -51,6 +72,9 @@ impl Term {
             Self::Layout(_) => "degrees",
             Self::NoiseG => "fraction of |G| per channel",
             Self::NoiseM => "fraction of |M| per channel",
+            Self::Channel(key) if key.is_scale() => "scale error (a pure number)",
+            Self::Channel(key) if key.is_fluxgate() => "fraction of |M|",
+            Self::Channel(_) => "fraction of |G|",
         }
     }
 
@@ -59,6 +83,7 @@ impl Term {
             Self::Layout(key) => layout_index(key),
             Self::NoiseG => 8,
             Self::NoiseM => 9,
+            Self::Channel(key) => 10 + key as usize,
         }
     }
 }
@@ -135,7 +160,7 @@ fn unit_of(key: &str) -> &'static str {
 /// ```
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct Tolerance {
-    sigma: [f64; 10],
+    sigma: [f64; Term::COUNT],
 }
 
 /// The preset shipped for a realistic MWD-grade build (see `review/presets/README.md` for
@@ -144,7 +169,9 @@ pub const MWD_GRADE_JSON: &str = include_str!("../presets/mwd-grade.json");
 
 impl Tolerance {
     /// No tolerance at all: every term zero.
-    pub const ZERO: Self = Self { sigma: [0.0; 10] };
+    pub const ZERO: Self = Self {
+        sigma: [0.0; Term::COUNT],
+    };
 
     /// The 1σ of `term`.
     #[must_use]
@@ -187,6 +214,13 @@ impl Tolerance {
         self.sigma[..8].iter().any(|&s| s > 0.0)
     }
 
+    /// Whether any channel term (bias or scale) is non-zero (so the as-built channels vary
+    /// from trial to trial).
+    #[must_use]
+    pub fn varies_channels(&self) -> bool {
+        self.sigma[10..].iter().any(|&s| s > 0.0)
+    }
+
     /// The MWD-grade preset ([`MWD_GRADE_JSON`]; a test proves that it parses).
     #[must_use]
     pub fn mwd_grade() -> Self {
@@ -194,8 +228,9 @@ impl Tolerance {
     }
 
     /// Parses a tolerance file: a JSON object of 1σ values, the eight layout keys in
-    /// degrees, `noise_g` and `noise_m` as fractions of |G| and |M| per channel. Missing
-    /// keys are zero.
+    /// degrees, `noise_g` and `noise_m` as fractions of |G| and |M| per channel, the
+    /// channels' biases as fractions of |M| (`bias_*`) or |G| (`gbias_*`) and their scales as
+    /// pure numbers. Missing keys are zero.
     ///
     /// # Errors
     /// [`ToleranceError`] naming the problem (and the key).

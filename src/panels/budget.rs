@@ -145,7 +145,7 @@ fn inputs(app: &mut FluxgateLab, ui: &mut egui::Ui) {
             settings.sigma = Term::ALL.map(|t| preset.sigma(t));
         }
         if ui.small_button(lang.tr("Zero")).clicked() {
-            settings.sigma = [0.0; 10];
+            settings.sigma = [0.0; Term::COUNT];
         }
     });
     egui::Grid::new("budget tolerance")
@@ -300,12 +300,20 @@ fn labelled(ui: &mut egui::Ui, text: &str, widget: impl egui::Widget) {
     ui.add(widget).labelled_by(label.id);
 }
 
-/// A tolerance term as the panel names it: the layout angle's symbol (Δβ1, δx, …), or the
-/// sensor whose noise it is. (Files, addresses and CSV columns keep the term's key.)
+/// A tolerance term as the panel names it: the layout angle's symbol (Δβ1, δx, …), the
+/// sensor whose noise it is, or a channel's bias or scale as a symbol (b_x, s_x for the
+/// fluxgates, b_gx, s_gx for the accelerometers). (Files, addresses and CSV columns keep
+/// the term's key.)
 fn term_label(term: Term, lang: Lang) -> String {
     match term {
         Term::Layout(key) => key.symbol().to_owned(),
         Term::NoiseG => lang.tr("noise of g").to_owned(),
         Term::NoiseM => lang.tr("noise of m").to_owned(),
+        Term::Channel(key) => {
+            let axis = ["x", "y", "z"][key.axis()];
+            let letter = if key.is_scale() { "s" } else { "b" };
+            let sensor = if key.is_fluxgate() { "" } else { "g" };
+            format!("{letter}_{sensor}{axis}")
+        }
     }
 }

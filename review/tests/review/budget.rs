@@ -3,7 +3,7 @@
 
 use core::f64::consts::PI;
 
-use fluxgate_model::{Angle, Layout, LayoutKey, Method};
+use fluxgate_model::{Angle, ChannelKey, Layout, LayoutKey, Method};
 use fluxgate_review::{
     BudgetError, BudgetSpec, Draws, Quantity, Term, Tolerance, Trials, budget, contributions,
 };
@@ -120,6 +120,45 @@ review_test! {
 }
 
 review_test! {
+    /// A believed layout with real channels (biases, scales far from ideal): the exact
+    /// method undoes them (no error without tolerance), and with the channel terms and the
+    /// noise the first-order figure still matches Monte Carlo, every term alone.
+    fn channels_as_believed_are_undone_and_their_terms_linearise() {
+        let mut believed = drawing();
+        for (i, key) in ChannelKey::ALL.into_iter().enumerate() {
+            #[allow(clippy::cast_precision_loss)]
+            let offset = 0.02 * (i as f64 - 5.5) / 6.0;
+            *believed.channels.get_mut(key) = key.ideal() + offset;
+        }
+        let clean = BudgetSpec { believed, samples: 2_000, ..BudgetSpec::default() };
+        for line in budget(&clean).unwrap().quantities {
+            assert!(line.stats.unwrap().max_abs < 1e-9, "{line:?}");
+        }
+        let terms = ChannelKey::ALL
+            .map(|k| (Term::Channel(k), 1e-4))
+            .into_iter()
+            .chain([(Term::NoiseG, 1e-4), (Term::NoiseM, 1e-4)]);
+        for (term, sigma) in terms {
+            let spec = BudgetSpec {
+                tolerance: tolerance(&[(term, sigma)]),
+                samples: 20_000,
+                ..clean
+            };
+            for quantity in [Quantity::Azimuth, Quantity::Zenith, Quantity::Dip] {
+                let r = ratio(&spec, quantity);
+                // A fluxgate's term leaves θ alone: 0 / 0 there, and Monte Carlo must agree.
+                if r.is_nan() {
+                    let line = *budget(&spec).unwrap().get(quantity);
+                    assert!(line.stats.unwrap().rms < 1e-12, "{term} {}: {line:?}", quantity.name());
+                    continue;
+                }
+                assert!((r - 1.0).abs() < 0.03, "{term} {}: MC/linear = {r}", quantity.name());
+            }
+        }
+    }
+}
+
+review_test! {
     fn an_approximate_method_carries_its_bias_into_both_figures() {
         // The paper's eq. (10) on a tilted layout with deviations is wrong even with no
         // tolerance: e₀ ≠ 0, and both figures report it.
@@ -155,7 +194,8 @@ review_test! {
         };
         let rows = contributions(&spec).unwrap();
         assert_eq!(rows.len(), t.terms().count());
-        assert_eq!(rows.len(), 9); // beta2 is 0 in the preset
+        // Six deviations, β1 (set here), twelve channel terms; β2 and the noises are 0.
+        assert_eq!(rows.len(), 19);
         for pair in rows.windows(2) {
             assert!(pair[0].azimuth.stats.unwrap().rms >= pair[1].azimuth.stats.unwrap().rms);
         }
@@ -171,7 +211,7 @@ review_test! {
         }
         // With the same seed, each term alone sees the same orientations as the full run.
         let full: Vec<_> = Trials::new(&spec, false).unwrap().take(50).map(|t| t.orientation).collect();
-        let alone = BudgetSpec { tolerance: t.only(Term::NoiseG), ..spec };
+        let alone = BudgetSpec { tolerance: t.only(Term::Channel(ChannelKey::GscaleY)), ..spec };
         let one: Vec<_> = Trials::new(&alone, false).unwrap().take(50).map(|t| t.orientation).collect();
         assert_eq!(full, one);
     }

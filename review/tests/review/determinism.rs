@@ -58,7 +58,7 @@ fn fingerprint(spec: &BudgetSpec) -> u64 {
 }
 
 /// Taken natively (x86_64 Linux); wasm32 in headless Chromium must give the same.
-const FINGERPRINT_SEED_42: u64 = 0x28da_ba19_bb17_b749;
+const FINGERPRINT_SEED_42: u64 = 0x18e3_362a_812f_4ecb;
 
 review_test! {
     fn the_same_seed_gives_the_same_bits_on_every_target() {

@@ -1,6 +1,6 @@
 //! Tolerance files: every key, every error, the shipped preset.
 
-use fluxgate_model::LayoutKey;
+use fluxgate_model::{ChannelKey, LayoutKey};
 use fluxgate_review::{MWD_GRADE_JSON, Term, Tolerance, ToleranceError};
 
 review_test! {
@@ -44,9 +44,13 @@ review_test! {
         let preset = Tolerance::from_json(MWD_GRADE_JSON).unwrap();
         assert_eq!(preset, Tolerance::mwd_grade());
         assert_eq!(preset.sigma(Term::Layout(LayoutKey::DeltaX)), 0.1);
-        assert_eq!(preset.sigma(Term::NoiseM), 0.0014);
-        assert!(preset.varies_layout());
+        assert_eq!(preset.sigma(Term::NoiseM), 0.0);
+        assert_eq!(preset.sigma(Term::Channel(ChannelKey::BiasZ)), 0.0014);
+        assert_eq!(preset.sigma(Term::Channel(ChannelKey::GscaleX)), 0.0005);
+        assert!(preset.varies_layout() && preset.varies_channels());
         assert_eq!(Tolerance::from_json(&preset.to_json()).unwrap(), preset);
-        assert_eq!(preset.only(Term::NoiseG).terms().collect::<Vec<_>>(), [Term::NoiseG]);
+        let bias = Term::Channel(ChannelKey::BiasY);
+        assert_eq!(preset.only(bias).terms().collect::<Vec<_>>(), [bias]);
+        assert_eq!(preset.only(Term::NoiseG).terms().count(), 0, "the preset has no noise");
     }
 }

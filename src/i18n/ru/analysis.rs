@@ -107,6 +107,12 @@ pub const ENTRIES: &[(&str, &str)] = &[
     ("Zero", "Обнулить"),
     ("degrees", "градусы"),
     ("fraction of |G| per channel", "доля |G| на канал"),
+    (
+        "scale error (a pure number)",
+        "погрешность масштаба (безразмерная)",
+    ),
+    ("fraction of |M|", "доля |M|"),
+    ("fraction of |G|", "доля |G|"),
     ("fraction of |M| per channel", "доля |M| на канал"),
     ("seed", "зерно ГСЧ"),
     ("noise of g", "шум g"),

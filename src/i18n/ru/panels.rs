@@ -29,6 +29,10 @@ pub const ENTRIES: &[(&str, &str)] = &[
     ),
     ("a 1σ from 0 to 10 (degrees)", "1σ от 0 до 10 (градусов)"),
     (
+        "a 1σ from 0 to 0.1 (a scale error)",
+        "1σ от 0 до 0.1 (погрешность масштаба)",
+    ),
+    (
         "a 1σ from 0 to 0.1 (a fraction of the field)",
         "1σ от 0 до 0.1 (доля модуля поля)",
     ),
