@@ -12,6 +12,8 @@
 //!   noise and orientations, beside the first-order (linearised) prediction.
 //! - **Housing size against tilt** ([`Core::fit`]): the bore a tilted core needs and what
 //!   the tilt costs in noise.
+//! - **Calibration on a test stand** ([`calibrate`]): the build deviations and channel
+//!   biases and scales behind readings at known orientations, with their 1σ.
 //! - **Conventions and singular places** ([`conventions`]): the driller's gravity and
 //!   magnetic toolfaces beside φ and α + φ, and how ill-determined α and φ become near
 //!   vertical and near a magnetic pole.
@@ -28,6 +30,7 @@
 //! parsed from and written to strings: [`layout_file`], [`Tolerance::from_json`]).
 
 mod budget;
+pub mod calibrate;
 pub mod conventions;
 mod draws;
 mod housing;

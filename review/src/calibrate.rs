@@ -1,0 +1,363 @@
+//! Calibration on a test stand: the layout terms (build deviations, channel biases and scales)
+//! that best explain readings taken at known orientations, by nonlinear least squares
+//! (Levenberg–Marquardt), with each estimate's 1σ, their correlations, and the stations that
+//! do not fit.
+//!
+//! The residual of a station is the six readings the model predicts for the trial layout at
+//! that station's orientation and dip, minus the six measured (all in the model's unit
+//! fields). The solver is written out here rather than taken from a crate: the problem is
+//! small and dense (≤ 20 parameters), the lab will run it in the browser, whose bundle has no
+//! room for a linear-algebra crate, and every step is checked by the tests (exact recovery
+//! from noise-free readings; the reported σ against the spread of repeated noisy fits).
+
+use fluxgate_model::{
+    Angle, ChannelKey, Field, Layout, LayoutError, LayoutKey, Orientation, Readings, forward,
+};
+use thiserror::Error;
+
+mod solver;
+
+pub use solver::Dense;
+
+/// A term the fit can estimate: a layout angle (degrees) or a channel's bias or scale.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum FitKey {
+    /// A layout angle, in degrees.
+    Layout(LayoutKey),
+    /// A channel term, as in the layout file.
+    Channel(ChannelKey),
+}
+
+impl FitKey {
+    /// What a stand fit estimates by default: the six deviations and the fluxgates' biases
+    /// and scales (β1, β2 stay nominal: only their sums with Δβ1, Δβ2 enter the model).
+    pub const STAND_DEFAULT: [Self; 12] = [
+        Self::Layout(LayoutKey::Dbeta1),
+        Self::Layout(LayoutKey::Dbeta2),
+        Self::Layout(LayoutKey::DeltaX),
+        Self::Layout(LayoutKey::DeltaY),
+        Self::Layout(LayoutKey::Lambda),
+        Self::Layout(LayoutKey::Epsilon),
+        Self::Channel(ChannelKey::BiasX),
+        Self::Channel(ChannelKey::BiasY),
+        Self::Channel(ChannelKey::BiasZ),
+        Self::Channel(ChannelKey::ScaleX),
+        Self::Channel(ChannelKey::ScaleY),
+        Self::Channel(ChannelKey::ScaleZ),
+    ];
+
+    /// The key as in the layout file.
+    #[must_use]
+    pub const fn name(self) -> &'static str {
+        match self {
+            Self::Layout(key) => key.name(),
+            Self::Channel(key) => key.name(),
+        }
+    }
+
+    /// The key named `name`, if the fit can estimate it (`beta1` and `beta2` cannot: only
+    /// their sums with `dbeta1`, `dbeta2` enter the model).
+    #[must_use]
+    pub fn parse(name: &str) -> Option<Self> {
+        if let Ok(key) = name.parse::<LayoutKey>() {
+            return key.is_deviation().then_some(Self::Layout(key));
+        }
+        name.parse::<ChannelKey>().ok().map(Self::Channel)
+    }
+
+    /// Its value in `layout` (degrees for an angle).
+    #[must_use]
+    pub fn value(self, layout: &Layout) -> f64 {
+        match self {
+            Self::Layout(key) => layout.get(key).degrees(),
+            Self::Channel(key) => layout.channels.get(key),
+        }
+    }
+
+    fn set(self, layout: &mut Layout, value: f64) {
+        match self {
+            Self::Layout(key) => *layout.get_mut(key) = Angle::from_degrees(value),
+            Self::Channel(key) => *layout.channels.get_mut(key) = value,
+        }
+    }
+
+    /// The finite-difference step for the Jacobian (in the key's unit).
+    const fn step(self) -> f64 {
+        match self {
+            Self::Layout(_) => 1e-5,
+            Self::Channel(_) => 1e-7,
+        }
+    }
+}
+
+/// One station of a test stand: its known orientation and dip, and what the instrument read.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct StandStation {
+    /// The stand's orientation.
+    pub orientation: Orientation,
+    /// The local dip.
+    pub dip: Angle,
+    /// The six readings.
+    pub readings: Readings,
+}
+
+/// One fitted term.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct FitParameter {
+    /// The term.
+    pub key: FitKey,
+    /// Its value in the nominal layout.
+    pub nominal: f64,
+    /// The estimate.
+    pub estimate: f64,
+    /// Its 1σ, from the covariance at the solution scaled by the residual.
+    pub sigma: f64,
+}
+
+/// The result of a fit.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Calibration {
+    /// The nominal layout with every fitted term at its estimate.
+    pub layout: Layout,
+    /// The fitted terms, in the order asked for.
+    pub parameters: Vec<FitParameter>,
+    /// Levenberg–Marquardt iterations taken.
+    pub iterations: usize,
+    /// Whether the last step was below the tolerance (rather than the iteration limit).
+    pub converged: bool,
+    /// The residual's root mean square over every reading.
+    pub residual_rms: f64,
+    /// Its RMS per channel: g_x, g_y, g_z, F_x, F_y, F_z.
+    pub channel_rms: [f64; 6],
+    /// Its RMS per station.
+    pub station_rms: Vec<f64>,
+    /// Every pair's correlation, the largest |r| first.
+    pub correlations: Vec<(FitKey, FitKey, f64)>,
+    /// Stations (from 0) with a reading more than 3σ off the fit.
+    pub outliers: Vec<usize>,
+}
+
+/// A reading off the fit by less than this (in the unit fields) is never an outlier.
+pub const OUTLIER_FLOOR: f64 = 1e-12;
+
+/// Above this |r|, two terms are not separable with these stations.
+pub const NOT_SEPARABLE: f64 = 0.9;
+
+/// Why a fit cannot be made.
+#[derive(Clone, Debug, PartialEq, Error)]
+pub enum CalibrationError {
+    /// Fewer readings than terms to fit.
+    #[error(
+        "{stations} stations give {} readings, fewer than the {parameters} terms to fit \
+         (each station gives six)",
+        6 * stations
+    )]
+    TooFewStations {
+        /// Stations given.
+        stations: usize,
+        /// Terms asked for.
+        parameters: usize,
+    },
+    /// A station with a non-finite reading or angle, or a dip outside ±90°.
+    #[error("station {station}: {why}")]
+    BadStation {
+        /// The station, from 1.
+        station: usize,
+        /// What is wrong.
+        why: String,
+    },
+    /// A term that no station's reading depends on.
+    #[error("no station excites `{0}`: the readings do not depend on it (add stations that do)")]
+    NotExcited(&'static str),
+    /// Two terms the stations cannot tell apart.
+    #[error(
+        "the stations cannot tell `{0}` from `{1}` (their effects on the readings are the \
+         same): add stations at other orientations, or fit one of them only"
+    )]
+    NotSeparable(&'static str, &'static str),
+    /// A key asked for twice.
+    #[error("`{0}` is asked for twice")]
+    Duplicate(&'static str),
+    /// The nominal layout, or a trial one, cannot be used.
+    #[error("layout: {0}")]
+    Layout(#[from] LayoutError),
+}
+
+/// Fits `keys` of `nominal` to the stations by Levenberg–Marquardt.
+///
+/// # Errors
+/// [`CalibrationError`]: too few stations, a bad station, a key asked twice, a term the
+/// stations do not excite or cannot separate from another, or an unusable layout.
+pub fn calibrate_stand(
+    nominal: &Layout,
+    keys: &[FitKey],
+    stations: &[StandStation],
+) -> Result<Calibration, CalibrationError> {
+    check_inputs(nominal, keys, stations)?;
+    let problem = Problem {
+        nominal,
+        keys,
+        stations,
+    };
+    let start: Vec<f64> = keys.iter().map(|k| k.value(nominal)).collect();
+    let fit = solver::levenberg_marquardt(&problem, start)?;
+    Ok(problem.report(&fit))
+}
+
+fn check_inputs(
+    nominal: &Layout,
+    keys: &[FitKey],
+    stations: &[StandStation],
+) -> Result<(), CalibrationError> {
+    nominal.check()?;
+    for (i, key) in keys.iter().enumerate() {
+        if keys[..i].contains(key) {
+            return Err(CalibrationError::Duplicate(key.name()));
+        }
+    }
+    if 6 * stations.len() < keys.len() {
+        return Err(CalibrationError::TooFewStations {
+            stations: stations.len(),
+            parameters: keys.len(),
+        });
+    }
+    for (i, s) in stations.iter().enumerate() {
+        let bad = |why: &str| CalibrationError::BadStation {
+            station: i + 1,
+            why: why.to_owned(),
+        };
+        if let Some(reading) = s.readings.first_non_finite() {
+            return Err(bad(&format!("reading {reading} is not a finite number")));
+        }
+        let o = &s.orientation;
+        if !(o.azimuth.is_finite() && o.zenith.is_finite() && o.visir.is_finite()) {
+            return Err(bad("an angle is not a finite number"));
+        }
+        if !(s.dip.is_finite() && s.dip.degrees().abs() <= 90.0) {
+            return Err(bad(&format!(
+                "the dip {} is outside -90 to 90 degrees",
+                s.dip.degrees()
+            )));
+        }
+    }
+    Ok(())
+}
+
+/// The least-squares problem: parameters → residuals.
+pub(crate) struct Problem<'a> {
+    nominal: &'a Layout,
+    keys: &'a [FitKey],
+    stations: &'a [StandStation],
+}
+
+impl Problem<'_> {
+    fn layout(&self, p: &[f64]) -> Layout {
+        let mut layout = *self.nominal;
+        for (key, &v) in self.keys.iter().zip(p) {
+            key.set(&mut layout, v);
+        }
+        layout
+    }
+
+    /// The residuals (predicted − read), six per station, or why the layout is unusable.
+    pub(crate) fn residuals(&self, p: &[f64]) -> Result<Vec<f64>, LayoutError> {
+        let layout = self.layout(p);
+        layout.check()?;
+        let k = layout.fluxgates_from_body();
+        let mut r = Vec::with_capacity(6 * self.stations.len());
+        for s in self.stations {
+            let field = Field { dip: s.dip };
+            let predicted =
+                forward::simulate_with(&s.orientation, &field, k, &layout.channels).to_array();
+            for (p, m) in predicted.iter().zip(s.readings.to_array()) {
+                r.push(p - m);
+            }
+        }
+        Ok(r)
+    }
+
+    pub(crate) fn keys(&self) -> &[FitKey] {
+        self.keys
+    }
+
+    pub(crate) fn step(&self, i: usize) -> f64 {
+        self.keys[i].step()
+    }
+
+    fn report(&self, fit: &solver::Fit) -> Calibration {
+        let n = self.keys.len();
+        let m = fit.residuals.len();
+        let rss: f64 = fit.residuals.iter().map(|r| r * r).sum();
+        #[allow(clippy::cast_precision_loss)] // counts far below 2^52
+        let (m_f, dof) = (m as f64, (m - n).max(1) as f64);
+        let s2 = rss / dof;
+        let sigma: Vec<f64> = (0..n)
+            .map(|i| libm::sqrt((fit.covariance.get(i, i) * s2).max(0.0)))
+            .collect();
+        let parameters = self
+            .keys
+            .iter()
+            .enumerate()
+            .map(|(i, &key)| FitParameter {
+                key,
+                nominal: key.value(self.nominal),
+                estimate: fit.parameters[i],
+                sigma: sigma[i],
+            })
+            .collect();
+        let mut correlations = Vec::new();
+        for a in 0..n {
+            for b in a + 1..n {
+                let d = libm::sqrt(fit.covariance.get(a, a) * fit.covariance.get(b, b));
+                let r = if d > 0.0 {
+                    fit.covariance.get(a, b) / d
+                } else {
+                    0.0
+                };
+                correlations.push((self.keys[a], self.keys[b], r));
+            }
+        }
+        correlations.sort_by(|x, y| y.2.abs().total_cmp(&x.2.abs()));
+        let rms = |values: &mut dyn Iterator<Item = f64>, count: usize| {
+            #[allow(clippy::cast_precision_loss)]
+            let c = count.max(1) as f64;
+            libm::sqrt(values.map(|r| r * r).sum::<f64>() / c)
+        };
+        let stations = self.stations.len();
+        let channel_rms = core::array::from_fn(|c| {
+            rms(
+                &mut fit.residuals.iter().skip(c).step_by(6).copied(),
+                stations,
+            )
+        });
+        let station_rms = fit
+            .residuals
+            .chunks(6)
+            .map(|r| rms(&mut r.iter().copied(), 6))
+            .collect();
+        // 3σ of the residual, but not below rounding: noise-free readings leave residuals
+        // of ~1e-17, of which some are "3σ" by chance.
+        let limit = (3.0 * libm::sqrt(s2)).max(OUTLIER_FLOOR);
+        let outliers = fit
+            .residuals
+            .chunks(6)
+            .enumerate()
+            .filter(|(_, r)| r.iter().any(|x| x.abs() > limit))
+            .map(|(i, _)| i)
+            .collect();
+        Calibration {
+            layout: self.layout(&fit.parameters),
+            parameters,
+            iterations: fit.iterations,
+            converged: fit.converged,
+            residual_rms: libm::sqrt(rss / m_f),
+            channel_rms,
+            station_rms,
+            correlations,
+            outliers,
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests;

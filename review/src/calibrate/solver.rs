@@ -1,0 +1,261 @@
+//! Levenberg–Marquardt on a small dense problem: central-difference Jacobian, Marquardt's
+//! diagonal damping, Cholesky solves, and the covariance `(JᵀJ)⁻¹` at the solution.
+
+use super::{CalibrationError, Problem};
+
+/// A square matrix, row-major, for the normal equations.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Dense {
+    n: usize,
+    data: Vec<f64>,
+}
+
+impl Dense {
+    fn zeros(n: usize) -> Self {
+        Self {
+            n,
+            data: vec![0.0; n * n],
+        }
+    }
+
+    /// The entry at row `i`, column `j`.
+    #[must_use]
+    pub fn get(&self, i: usize, j: usize) -> f64 {
+        self.data[i * self.n + j]
+    }
+
+    fn set(&mut self, i: usize, j: usize, v: f64) {
+        self.data[i * self.n + j] = v;
+    }
+
+    /// `L` with `L Lᵀ = self`, or `None` when a pivot is not positive (relative to the
+    /// diagonal: below `tiny` of it).
+    fn cholesky(&self, tiny: f64) -> Option<Self> {
+        let n = self.n;
+        let mut l = Self::zeros(n);
+        for i in 0..n {
+            for j in 0..=i {
+                let mut sum = self.get(i, j);
+                for k in 0..j {
+                    sum -= l.get(i, k) * l.get(j, k);
+                }
+                if i == j {
+                    let positive = sum.is_finite() && sum > tiny * self.get(i, i).abs();
+                    if !positive {
+                        return None;
+                    }
+                    l.set(i, i, libm::sqrt(sum));
+                } else {
+                    l.set(i, j, sum / l.get(j, j));
+                }
+            }
+        }
+        Some(l)
+    }
+
+    /// Solves `L Lᵀ x = b` for this `L`.
+    fn cholesky_solve(&self, b: &[f64]) -> Vec<f64> {
+        let n = self.n;
+        let mut y = b.to_vec();
+        for i in 0..n {
+            for k in 0..i {
+                y[i] -= self.get(i, k) * y[k];
+            }
+            y[i] /= self.get(i, i);
+        }
+        for i in (0..n).rev() {
+            for k in i + 1..n {
+                y[i] -= self.get(k, i) * y[k];
+            }
+            y[i] /= self.get(i, i);
+        }
+        y
+    }
+}
+
+/// What the solver found.
+pub(crate) struct Fit {
+    pub parameters: Vec<f64>,
+    pub residuals: Vec<f64>,
+    /// `(JᵀJ)⁻¹` at the solution.
+    pub covariance: Dense,
+    pub iterations: usize,
+    pub converged: bool,
+}
+
+const MAX_ITERATIONS: usize = 200;
+
+/// `J` by central differences, column by column (column-major: `n` columns of `m`).
+fn jacobian(problem: &Problem<'_>, p: &[f64]) -> Result<Vec<Vec<f64>>, CalibrationError> {
+    (0..p.len())
+        .map(|i| {
+            let h = problem.step(i);
+            let mut up = p.to_vec();
+            up[i] += h;
+            let mut down = p.to_vec();
+            down[i] -= h;
+            let (ru, rd) = (problem.residuals(&up)?, problem.residuals(&down)?);
+            Ok(ru
+                .iter()
+                .zip(&rd)
+                .map(|(a, b)| (a - b) / (2.0 * h))
+                .collect())
+        })
+        .collect()
+}
+
+/// `JᵀJ` and `Jᵀr`.
+fn normal_equations(j: &[Vec<f64>], r: &[f64]) -> (Dense, Vec<f64>) {
+    let n = j.len();
+    let mut a = Dense::zeros(n);
+    for p in 0..n {
+        for q in 0..=p {
+            let v: f64 = j[p].iter().zip(&j[q]).map(|(x, y)| x * y).sum();
+            a.set(p, q, v);
+            a.set(q, p, v);
+        }
+    }
+    let g = j
+        .iter()
+        .map(|col| col.iter().zip(r).map(|(x, y)| x * y).sum())
+        .collect();
+    (a, g)
+}
+
+fn cost(r: &[f64]) -> f64 {
+    r.iter().map(|x| x * x).sum()
+}
+
+/// Names a term no reading depends on, or two the readings cannot tell apart.
+fn identifiable(problem: &Problem<'_>, j: &[Vec<f64>]) -> Result<(), CalibrationError> {
+    let keys = problem.keys();
+    let norms: Vec<f64> = j.iter().map(|c| libm::sqrt(cost(c))).collect();
+    for (i, &norm) in norms.iter().enumerate() {
+        // Per unit of the key: a reading that moves less than 1e-12 per degree (or per unit
+        // of a channel term) is not moved at all.
+        if norm.is_nan() || norm <= 1e-12 {
+            return Err(CalibrationError::NotExcited(keys[i].name()));
+        }
+    }
+    // The normal equations of the columns scaled to unit length: their Cholesky factor
+    // exists unless some combination of columns (nearly) vanishes.
+    let scaled: Vec<Vec<f64>> = j
+        .iter()
+        .zip(&norms)
+        .map(|(c, n)| c.iter().map(|x| x / n).collect())
+        .collect();
+    let (c, _) = normal_equations(&scaled, &vec![0.0; scaled[0].len()]);
+    if c.cholesky(1e-12).is_some() {
+        return Ok(());
+    }
+    let n = keys.len();
+    let mut worst = (0, 1.min(n - 1), 0.0_f64);
+    for a in 0..n {
+        for b in a + 1..n {
+            if c.get(a, b).abs() > worst.2 {
+                worst = (a, b, c.get(a, b).abs());
+            }
+        }
+    }
+    Err(CalibrationError::NotSeparable(
+        keys[worst.0].name(),
+        keys[worst.1].name(),
+    ))
+}
+
+/// Minimises `Σ r²` from `p`.
+pub(crate) fn levenberg_marquardt(
+    problem: &Problem<'_>,
+    mut p: Vec<f64>,
+) -> Result<Fit, CalibrationError> {
+    let mut r = problem.residuals(&p)?;
+    let mut j = jacobian(problem, &p)?;
+    identifiable(problem, &j)?;
+    let mut lambda = 1e-3;
+    let mut iterations = 0;
+    let mut converged = false;
+    while iterations < MAX_ITERATIONS && !converged {
+        iterations += 1;
+        let (a, g) = normal_equations(&j, &r);
+        let current = cost(&r);
+        let mut accepted = false;
+        while lambda < 1e20 {
+            let mut damped = a.clone();
+            for i in 0..p.len() {
+                damped.set(i, i, a.get(i, i) * (1.0 + lambda));
+            }
+            let Some(l) = damped.cholesky(0.0) else {
+                lambda *= 10.0;
+                continue;
+            };
+            let step = l.cholesky_solve(&g.iter().map(|x| -x).collect::<Vec<_>>());
+            let trial: Vec<f64> = p.iter().zip(&step).map(|(x, d)| x + d).collect();
+            let Ok(rt) = problem.residuals(&trial) else {
+                lambda *= 10.0;
+                continue;
+            };
+            if cost(&rt) <= current {
+                let small = step
+                    .iter()
+                    .zip(&trial)
+                    .all(|(d, x)| d.abs() <= 1e-11 * (1.0 + x.abs()));
+                p = trial;
+                r = rt;
+                lambda = (lambda / 10.0).max(1e-15);
+                accepted = true;
+                converged = small || cost(&r) == 0.0;
+                break;
+            }
+            lambda *= 10.0;
+        }
+        if !accepted {
+            // No step lowers the cost: at the floor of rounding, the minimum.
+            converged = true;
+            break;
+        }
+        j = jacobian(problem, &p)?;
+    }
+    let (a, _) = normal_equations(&j, &r);
+    let n = p.len();
+    let l = a.cholesky(1e-14).ok_or_else(|| {
+        identifiable(problem, &j)
+            .err()
+            .unwrap_or(CalibrationError::NotExcited(problem.keys()[0].name()))
+    })?;
+    let mut covariance = Dense::zeros(n);
+    for col in 0..n {
+        let mut e = vec![0.0; n];
+        e[col] = 1.0;
+        for (row, v) in l.cholesky_solve(&e).into_iter().enumerate() {
+            covariance.set(row, col, v);
+        }
+    }
+    Ok(Fit {
+        parameters: p,
+        residuals: r,
+        covariance,
+        iterations,
+        converged,
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn cholesky_solves_and_refuses_a_singular_matrix() {
+        let mut a = Dense::zeros(2);
+        for (i, j, v) in [(0, 0, 4.0), (0, 1, 2.0), (1, 0, 2.0), (1, 1, 3.0)] {
+            a.set(i, j, v);
+        }
+        let x = a
+            .cholesky(0.0)
+            .expect("positive definite")
+            .cholesky_solve(&[2.0, 1.0]);
+        assert!((4.0 * x[0] + 2.0 * x[1] - 2.0).abs() < 1e-15);
+        assert!((2.0 * x[0] + 3.0 * x[1] - 1.0).abs() < 1e-15);
+        a.set(1, 1, 1.0);
+        assert!(a.cholesky(1e-12).is_none(), "singular");
+    }
+}
