@@ -38,6 +38,8 @@ pub enum Command {
     Housing(HousingArgs),
     /// `fluxgate field`: places on stdin, the geomagnetic field on stdout.
     Field,
+    /// `fluxgate calibrate …`.
+    Calibrate(crate::calibrate::CalibrateArgs),
 }
 
 /// Which subcommand, once its name has been read.
@@ -49,6 +51,7 @@ enum Sub {
     Budget,
     Housing,
     Field,
+    Calibrate,
 }
 
 impl Sub {
@@ -60,6 +63,7 @@ impl Sub {
             "budget" => Some(Self::Budget),
             "housing" => Some(Self::Housing),
             "field" => Some(Self::Field),
+            "calibrate" => Some(Self::Calibrate),
             _ => None,
         }
     }
@@ -72,6 +76,7 @@ impl Sub {
             Self::Budget => help::BUDGET,
             Self::Housing => help::HOUSING,
             Self::Field => help::FIELD,
+            Self::Calibrate => help::CALIBRATE,
         }
     }
 }
@@ -95,7 +100,7 @@ pub fn parse(args: impl IntoIterator<Item = OsString>) -> Result<Command, String
             Sub::from_name(&name).ok_or_else(|| {
                 format!(
                     "unknown command `{name}` (expected `simulate`, `solve`, `sweep`, `budget`, \
-                     `housing`, `field` or `help`)"
+                     `housing`, `field`, `calibrate` or `help`)"
                 )
             })?
         }
@@ -117,6 +122,9 @@ pub fn parse(args: impl IntoIterator<Item = OsString>) -> Result<Command, String
                     arg.unexpected()
                 )),
             };
+        }
+        Sub::Calibrate => {
+            return Ok(crate::calibrate::parse(&mut parser)?.map_or(help, Command::Calibrate));
         }
         Sub::Simulate | Sub::Solve => {}
     }

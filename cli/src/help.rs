@@ -7,6 +7,7 @@ pub const USAGE_HINT: &str = "usage: fluxgate simulate --layout FILE < angles.cs
        fluxgate sweep --layout FILE [--built FILE] --method M --alpha R --theta R --phi R --dip R
        fluxgate budget --layout FILE --tolerance FILE --method M [--samples N] [--seed S] ...
        fluxgate housing --length L --diameter d --beta R
+       fluxgate calibrate --layout NOMINAL [--fit KEYS] [--report FILE] < stations.csv > fitted.json
        fluxgate --help   (formats, conventions, exit codes, examples)
        fluxgate COMMAND --help";
 
@@ -390,6 +391,7 @@ USAGE
     fluxgate budget --layout FILE --tolerance FILE --method M [--samples N] [--seed S] ...
     fluxgate housing --length L --diameter d --beta R
     fluxgate field < places.csv > field.csv
+    fluxgate calibrate --layout NOMINAL [--fit KEYS] [--report FILE] < stations.csv > fitted.json
     fluxgate help [COMMAND]  |  fluxgate [COMMAND] --help  |  fluxgate --version
 
 COMMANDS
@@ -400,6 +402,7 @@ COMMANDS
     budget     a tolerance budget: Monte Carlo beside the linearised figure
     housing    the bore a tilted core needs, against the tilt
     field      lat,lon,alt_km,date  ->  the dip and declination there (WMM2025)
+    calibrate  a test stand's stations  ->  the fitted layout file, and a report
 
 ",
     layout_section!(),
@@ -457,3 +460,37 @@ EXAMPLE
     lat,lon,alt_km,date,declination,dip,total_nT,horizontal_nT,vertical_nT,zone,error
     70.26,-148.6,0.0,2026-01-01,14.243644,80.61691,57094.28,9308.349,56330.375,ok,
     61.0,73.4,0.0,2026-06-01,16.777948,78.122795,59685.71,12284.206,58407.89,ok,";
+
+/// `fluxgate calibrate --help`.
+pub const CALIBRATE: &str = r"fluxgate calibrate: the build deviations and channel biases and scales behind a test
+stand's readings, fitted by nonlinear least squares (Levenberg-Marquardt) from the nominal
+layout, with each estimate's 1 sigma.
+
+USAGE
+    fluxgate calibrate --layout NOMINAL [--mode stand] [--fit KEYS] [--report FILE]
+                       [--report-format text|json] < stations.csv > fitted.json
+
+INPUT (stdin, CSV with a header): one row per station, its known orientation and dip and the
+six readings: alpha,theta,phi,dip,gx,gy,gz,Fx,Fy,Fz (degrees; readings in the model's unit
+fields, as `fluxgate simulate` writes them). Other columns are ignored.
+
+OPTIONS
+    --layout NOMINAL       the layout file to start from; every term not fitted keeps its value
+    --fit KEYS             comma-separated terms to fit (default: dbeta1,dbeta2,delta_x,delta_y,
+                           lambda,epsilon,bias_x,bias_y,bias_z,scale_x,scale_y,scale_z; any of
+                           gbias_x … gscale_z too; beta1 and beta2 only enter with dbeta1, dbeta2)
+    --mode stand           known orientations (the only mode so far; field mode is not yet)
+    --report FILE          write the report there instead of stderr
+    --report-format F      text (default) or json: {mode, stations, iterations, converged,
+                           residual_rms, parameters: {KEY: {nominal, estimate, sigma}},
+                           correlations: [{a, b, r}], outliers: [station numbers, from 1]}
+
+OUTPUT: the fitted layout file on stdout (every key), which `solve` accepts. The report: each
+term's nominal value, estimate, 1 sigma (from the covariance at the solution, scaled by the
+residual) and change; the residual rms per channel; stations with a reading more than 3 sigma
+off the fit; the largest correlations, |r| > 0.9 flagged as not separable with these stations.
+
+EXIT STATUS: 0 fitted; 2 a usage error: too few stations for the terms, a term no station
+excites or two it cannot tell apart (named), a bad value (its line and column named), a
+station with a dip outside -90..90, an unusable layout.
+";

@@ -6,6 +6,7 @@
 //! `fluxgate --help` documents the formats, conventions and exit codes; see [`help`].
 
 mod args;
+mod calibrate;
 mod field;
 mod help;
 mod layout_file;
@@ -97,6 +98,10 @@ fn main() -> ExitCode {
         Command::Budget(args) => ("budget", run_budget(&args).map(|()| Summary::default())),
         Command::Housing(args) => ("housing", run_housing(&args).map(|()| Summary::default())),
         Command::Field => ("field", field::run(io::stdin().lock(), io::stdout().lock())),
+        Command::Calibrate(args) => (
+            "calibrate",
+            run_calibrate(&args).map(|()| Summary::default()),
+        ),
     };
     match result {
         Ok(summary) if summary.failed == 0 => ExitCode::SUCCESS,
@@ -191,6 +196,21 @@ fn run_budget(args: &review_args::BudgetArgs) -> Result<(), Fatal> {
         dip_deg: args.dip,
     };
     review::run_budget(io::stdout().lock(), &spec, args.output, &mut io::stderr())
+}
+
+fn run_calibrate(args: &calibrate::CalibrateArgs) -> Result<(), Fatal> {
+    let nominal = layout_file::read(&args.layout).map_err(Fatal::Usage)?;
+    let (layout, report) = calibrate::run(args, &nominal, io::stdin().lock())?;
+    match &args.report {
+        Some(path) => std::fs::write(path, &report)
+            .map_err(|e| Fatal::Io(format!("writing the report to {}: {e}", path.display())))?,
+        None => io::stderr()
+            .write_all(report.as_bytes())
+            .map_err(|e| Fatal::io("writing the report", &e))?,
+    }
+    io::stdout()
+        .write_all(layout.as_bytes())
+        .map_err(|e| Fatal::io("writing the fitted layout", &e))
 }
 
 fn run_housing(args: &review_args::HousingArgs) -> Result<(), Fatal> {

@@ -68,7 +68,7 @@ pub struct HousingArgs {
     pub beta: Span,
 }
 
-fn text(parser: &mut lexopt::Parser) -> Result<String, String> {
+pub(crate) fn text(parser: &mut lexopt::Parser) -> Result<String, String> {
     parser
         .value()
         .map_err(|e| e.to_string())?
@@ -76,7 +76,7 @@ fn text(parser: &mut lexopt::Parser) -> Result<String, String> {
         .map_err(|e| e.to_string())
 }
 
-fn set_once<T>(slot: &mut Option<T>, flag: &str, value: T) -> Result<(), String> {
+pub(crate) fn set_once<T>(slot: &mut Option<T>, flag: &str, value: T) -> Result<(), String> {
     if slot.replace(value).is_some() {
         Err(format!("{flag} given more than once"))
     } else {
@@ -112,7 +112,11 @@ fn number<T: std::str::FromStr>(
     set_once(slot, flag, parsed)
 }
 
-fn path(parser: &mut lexopt::Parser, flag: &str, slot: &mut Option<PathBuf>) -> Result<(), String> {
+pub(crate) fn path(
+    parser: &mut lexopt::Parser,
+    flag: &str,
+    slot: &mut Option<PathBuf>,
+) -> Result<(), String> {
     let value = parser.value().map_err(|e| e.to_string())?;
     set_once(slot, flag, PathBuf::from(value))
 }

@@ -1,5 +1,6 @@
 //! Criterion benchmarks of the review engine: a 100 000-trial tolerance budget (Monte Carlo
-//! with the linearised figure, as `fluxgate budget` runs it), and a 1° (α, θ) error map.
+//! with the linearised figure, as `fluxgate budget` runs it), a 1° (α, θ) error map, and a
+//! 24-station stand calibration of the twelve fluxgate terms.
 //!
 //! `cargo bench -p fluxgate-review --bench budget`
 
@@ -53,9 +54,54 @@ fn map_1deg(c: &mut Criterion) {
     group.finish();
 }
 
+fn stand_fit_24(c: &mut Criterion) {
+    use fluxgate_model::{Field, Orientation, Readings, Vector, forward};
+    use fluxgate_review::Draws;
+    use fluxgate_review::calibrate::{FitKey, StandStation, calibrate_stand};
+    let nominal = Layout::tilted(Angle::from_degrees(35.0), Angle::from_degrees(35.0));
+    let mut built = nominal;
+    for (key, offset) in FitKey::STAND_DEFAULT.into_iter().zip([
+        0.8, -0.5, 0.3, -0.4, 0.2, 0.35, 0.004, -0.003, 0.002, 0.006, -0.004, 0.003,
+    ]) {
+        match key {
+            FitKey::Layout(k) => *built.get_mut(k) = built.get(k) + Angle::from_degrees(offset),
+            FitKey::Channel(k) => *built.channels.get_mut(k) += offset,
+        }
+    }
+    let mut draws = Draws::new(5);
+    let mut noise = || glam::DVec3::new(draws.normal(), draws.normal(), draws.normal()) * 2e-4;
+    let mut stations = Vec::new();
+    for theta in [30.0, 90.0, 150.0] {
+        for k in 0..8 {
+            let k = f64::from(k);
+            let orientation = Orientation::from_degrees(20.0 + 45.0 * k, theta, 45.0 * k);
+            let dip = Angle::from_degrees(60.0);
+            let exact = forward::simulate(&orientation, &Field { dip }, &built);
+            stations.push(StandStation {
+                orientation,
+                dip,
+                readings: Readings {
+                    gravity: Vector::new(exact.gravity.components() + noise()),
+                    fluxgates: Vector::new(exact.fluxgates.components() + noise()),
+                },
+            });
+        }
+    }
+    let mut group = c.benchmark_group("calibrate");
+    group.bench_function("stand, 24 stations, 12 terms", |b| {
+        b.iter(|| calibrate_stand(&nominal, &FitKey::STAND_DEFAULT, &stations).expect("fits"));
+    });
+    group.finish();
+}
+
 /// Criterion's registration; `criterion_group!` defines an undocumented `pub fn`.
 #[allow(missing_docs)]
 mod registration {
-    criterion::criterion_group!(benches, super::budget_100k, super::map_1deg);
+    criterion::criterion_group!(
+        benches,
+        super::budget_100k,
+        super::map_1deg,
+        super::stand_fit_24
+    );
 }
 criterion_main!(registration::benches);

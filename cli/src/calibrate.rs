@@ -1,0 +1,276 @@
+//! `fluxgate calibrate`: the layout terms behind a test stand's readings
+//! ([`fluxgate_review::calibrate`]), the fitted layout on stdout, a report on stderr or in a
+//! file.
+
+use std::fmt::Write as _;
+use std::io::Read;
+use std::path::PathBuf;
+
+use fluxgate_model::{Angle, Orientation, Readings};
+use fluxgate_review::calibrate::{
+    Calibration, FitKey, NOT_SEPARABLE, StandStation, calibrate_stand,
+};
+use lexopt::prelude::*;
+use serde_json::{Map, Value, json};
+
+use crate::Fatal;
+use crate::review_args::{path, set_once, text};
+
+/// The report's format.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ReportFormat {
+    /// For a person.
+    Text,
+    /// For a program (the fields the README lists).
+    Json,
+}
+
+/// `fluxgate calibrate …`.
+#[derive(Clone, Debug, PartialEq)]
+pub struct CalibrateArgs {
+    /// The nominal layout (the start, and every term not fitted).
+    pub layout: PathBuf,
+    /// The terms to fit.
+    pub fit: Vec<FitKey>,
+    /// Where the report goes (stderr when `None`).
+    pub report: Option<PathBuf>,
+    /// Its format.
+    pub format: ReportFormat,
+}
+
+/// Parses the options. `Ok(None)` means `--help`.
+///
+/// # Errors
+/// A usage message.
+pub fn parse(parser: &mut lexopt::Parser) -> Result<Option<CalibrateArgs>, String> {
+    let (mut layout, mut fit, mut report, mut format, mut mode) = (None, None, None, None, None);
+    while let Some(arg) = parser.next().map_err(|e| e.to_string())? {
+        match arg {
+            Short('h') | Long("help") => return Ok(None),
+            Long("layout") => path(parser, "--layout", &mut layout)?,
+            Long("report") => path(parser, "--report", &mut report)?,
+            Long("mode") => set_once(&mut mode, "--mode", text(parser)?)?,
+            Long("fit") => {
+                let value = text(parser)?;
+                let keys = value
+                    .split(',')
+                    .map(|k| {
+                        FitKey::parse(k.trim()).ok_or_else(|| {
+                            format!(
+                                "--fit: `{}` is not a term the fit can estimate (dbeta1, dbeta2, \
+                                 delta_x, delta_y, lambda, epsilon, bias_x … gscale_z; beta1 and \
+                                 beta2 enter only with dbeta1 and dbeta2)",
+                                k.trim()
+                            )
+                        })
+                    })
+                    .collect::<Result<Vec<_>, _>>()?;
+                set_once(&mut fit, "--fit", keys)?;
+            }
+            Long("report-format") => {
+                let value = text(parser)?;
+                let parsed = match value.as_str() {
+                    "text" => ReportFormat::Text,
+                    "json" => ReportFormat::Json,
+                    _ => return Err(format!("--report-format: `{value}` is not text or json")),
+                };
+                set_once(&mut format, "--report-format", parsed)?;
+            }
+            _ => return Err(arg.unexpected().to_string()),
+        }
+    }
+    match mode.as_deref() {
+        None | Some("stand") => {}
+        Some("field") => {
+            return Err(
+                "--mode field is not implemented yet: only stand calibration \
+                        (known orientations) is"
+                    .into(),
+            );
+        }
+        Some(other) => return Err(format!("--mode: `{other}` is not stand or field")),
+    }
+    Ok(Some(CalibrateArgs {
+        layout: layout.ok_or("missing required option --layout FILE (the nominal layout)")?,
+        fit: fit.unwrap_or_else(|| FitKey::STAND_DEFAULT.to_vec()),
+        report,
+        format: format.unwrap_or(ReportFormat::Text),
+    }))
+}
+
+const COLUMNS: [&str; 10] = [
+    "alpha", "theta", "phi", "dip", "gx", "gy", "gz", "Fx", "Fy", "Fz",
+];
+
+/// Reads the stations: a CSV with the ten [`COLUMNS`] (others ignored).
+///
+/// # Errors
+/// [`Fatal::Usage`] naming a missing column or the line and column of a value that is not a
+/// number.
+pub fn read_stations(input: impl Read) -> Result<Vec<StandStation>, Fatal> {
+    let mut reader = csv::ReaderBuilder::new()
+        .trim(csv::Trim::All)
+        .from_reader(input);
+    let header = reader
+        .headers()
+        .map_err(|e| Fatal::csv("reading the header", &e))?
+        .clone();
+    let index: Vec<usize> = COLUMNS
+        .iter()
+        .map(|c| {
+            header.iter().position(|h| h == *c).ok_or_else(|| {
+                Fatal::Usage(format!(
+                    "the input has no `{c}` column (a stand's stations need {})",
+                    COLUMNS.join(",")
+                ))
+            })
+        })
+        .collect::<Result<_, _>>()?;
+    let mut stations = Vec::new();
+    for (row, record) in reader.records().enumerate() {
+        let record = record.map_err(|e| Fatal::csv("reading the stations", &e))?;
+        let line = row + 2;
+        let mut v = [0.0; 10];
+        for (slot, (&i, name)) in v.iter_mut().zip(index.iter().zip(COLUMNS)) {
+            let field = record.get(i).unwrap_or_default();
+            *slot = field.parse::<f64>().map_err(|_| {
+                Fatal::Usage(format!(
+                    "line {line}, column {name}: `{field}` is not a number"
+                ))
+            })?;
+        }
+        stations.push(StandStation {
+            orientation: Orientation::from_degrees(v[0], v[1], v[2]),
+            dip: Angle::from_degrees(v[3]),
+            readings: Readings::from_array([v[4], v[5], v[6], v[7], v[8], v[9]]),
+        });
+    }
+    Ok(stations)
+}
+
+/// Fits and returns the fitted layout file and the report.
+///
+/// # Errors
+/// [`Fatal::Usage`] with the fit's own message.
+pub fn run(
+    args: &CalibrateArgs,
+    nominal: &fluxgate_model::Layout,
+    input: impl Read,
+) -> Result<(String, String), Fatal> {
+    let stations = read_stations(input)?;
+    let fit =
+        calibrate_stand(nominal, &args.fit, &stations).map_err(|e| Fatal::Usage(e.to_string()))?;
+    let layout = fluxgate_review::layout_file::to_json(&fit.layout) + "\n";
+    let report = match args.format {
+        ReportFormat::Text => text_report(&fit, stations.len()),
+        ReportFormat::Json => json_report(&fit, stations.len()),
+    };
+    Ok((layout, report))
+}
+
+/// The report as JSON: `{mode, stations, iterations, converged, residual_rms, parameters:
+/// {KEY: {nominal, estimate, sigma}}, correlations: [{a, b, r}], outliers: [station, from 1]}`.
+#[must_use]
+pub fn json_report(fit: &Calibration, stations: usize) -> String {
+    let parameters: Map<String, Value> = fit
+        .parameters
+        .iter()
+        .map(|p| {
+            (
+                p.key.name().to_owned(),
+                json!({"nominal": p.nominal, "estimate": p.estimate, "sigma": p.sigma}),
+            )
+        })
+        .collect();
+    let correlations: Vec<Value> = fit
+        .correlations
+        .iter()
+        .map(|(a, b, r)| json!({"a": a.name(), "b": b.name(), "r": r}))
+        .collect();
+    let outliers: Vec<usize> = fit.outliers.iter().map(|i| i + 1).collect();
+    let report = json!({
+        "mode": "stand",
+        "stations": stations,
+        "iterations": fit.iterations,
+        "converged": fit.converged,
+        "residual_rms": fit.residual_rms,
+        "parameters": parameters,
+        "correlations": correlations,
+        "outliers": outliers,
+    });
+    serde_json::to_string_pretty(&report).unwrap_or_default() + "\n"
+}
+
+/// The report for a person.
+#[must_use]
+pub fn text_report(fit: &Calibration, stations: usize) -> String {
+    let mut out = String::new();
+    let _ = writeln!(
+        out,
+        "stand calibration: {stations} stations, {} terms, {} iterations, {}",
+        fit.parameters.len(),
+        fit.iterations,
+        if fit.converged {
+            "converged"
+        } else {
+            "NOT converged (iteration limit)"
+        }
+    );
+    let _ = writeln!(
+        out,
+        "{:<10} {:>14} {:>14} {:>12} {:>14}",
+        "term", "nominal", "estimate", "1 sigma", "change"
+    );
+    for p in &fit.parameters {
+        let unit = if matches!(p.key, FitKey::Layout(_)) {
+            "°"
+        } else {
+            ""
+        };
+        let _ = writeln!(
+            out,
+            "{:<10} {:>13.6}{unit:1} {:>13.6}{unit:1} {:>11.6}{unit:1} {:>+13.6}{unit:1}",
+            p.key.name(),
+            p.nominal,
+            p.estimate,
+            p.sigma,
+            p.estimate - p.nominal
+        );
+    }
+    let c = fit.channel_rms;
+    let _ = writeln!(
+        out,
+        "residual rms {:.3e}; per channel gx {:.3e} gy {:.3e} gz {:.3e} Fx {:.3e} Fy {:.3e} Fz {:.3e}",
+        fit.residual_rms, c[0], c[1], c[2], c[3], c[4], c[5]
+    );
+    if fit.outliers.is_empty() {
+        let _ = writeln!(
+            out,
+            "no outliers (no reading more than 3 sigma off the fit)"
+        );
+    } else {
+        for &i in &fit.outliers {
+            let _ = writeln!(
+                out,
+                "OUTLIER: station {} (line {}), rms {:.3e}: a reading more than 3 sigma off the fit",
+                i + 1,
+                i + 2,
+                fit.station_rms[i]
+            );
+        }
+    }
+    for (a, b, r) in fit.correlations.iter().take(5) {
+        let flag = if r.abs() > NOT_SEPARABLE {
+            "  <- not separable with these stations"
+        } else {
+            ""
+        };
+        let _ = writeln!(
+            out,
+            "correlation {} ~ {}: {r:+.3}{flag}",
+            a.name(),
+            b.name()
+        );
+    }
+    out
+}

@@ -1,0 +1,183 @@
+//! `fluxgate calibrate`: stations simulated from a known build come back as that build (to
+//! 1e-9°), the fitted file solves the stand's readings exactly, the JSON report has its
+//! fields, and bad input is a usage error that names the problem.
+
+mod common;
+
+use common::{assert_usage_error, code, layout_file, run, stderr, stdout};
+use fluxgate_review::layout_file as file;
+
+const NOMINAL: &str = r#"{"beta1": 35, "beta2": 35}"#;
+const BUILT: &str = r#"{"beta1": 35, "beta2": 35, "dbeta1": 0.8, "dbeta2": -0.5,
+    "delta_x": 0.3, "delta_y": -0.4, "lambda": 0.2, "epsilon": 0.35, "bias_x": 0.004,
+    "bias_y": -0.003, "bias_z": 0.002, "scale_x": 1.006, "scale_y": 0.996, "scale_z": 1.003}"#;
+
+/// 24 stations of a stand (θ 30°, 90°, 150°; eight toolfaces each) with the readings the
+/// built sensor gives there, as `alpha,theta,phi,dip,gx,…,Fz`.
+fn stations(built: &str) -> String {
+    let mut plan = vec!["alpha,theta,phi,dip".to_owned()];
+    for (t, theta) in [30, 90, 150].into_iter().enumerate() {
+        for k in 0..8 {
+            plan.push(format!(
+                "{},{theta},{},60",
+                (20 + 45 * k + 15 * t) % 360,
+                45 * k
+            ));
+        }
+    }
+    let plan = plan.join("\n") + "\n";
+    let layout = layout_file("calibrate-built", built).display().to_string();
+    let out = run(&["simulate", "--layout", &layout], &plan);
+    assert_eq!(code(&out), 0, "{}", stderr(&out));
+    let mut joined = String::new();
+    for (a, b) in plan.lines().zip(stdout(&out).lines()) {
+        joined.push_str(a);
+        joined.push(',');
+        joined.push_str(b);
+        joined.push('\n');
+    }
+    joined
+}
+
+#[test]
+fn a_known_build_comes_back_and_solves_its_stand_exactly() {
+    let nominal = layout_file("calibrate-nominal", NOMINAL)
+        .display()
+        .to_string();
+    let input = stations(BUILT);
+    let out = run(&["calibrate", "--layout", &nominal], &input);
+    assert_eq!(code(&out), 0, "{}", stderr(&out));
+    let fitted = file::parse(&stdout(&out)).expect("a layout file solve accepts");
+    let built = file::parse(BUILT).unwrap();
+    let (f, b) = (file::to_json(&fitted), file::to_json(&built));
+    let (f, b): (serde_json::Value, serde_json::Value) = (
+        serde_json::from_str(&f).unwrap(),
+        serde_json::from_str(&b).unwrap(),
+    );
+    for (key, want) in b.as_object().unwrap() {
+        let got = f[key].as_f64().unwrap();
+        assert!(
+            (got - want.as_f64().unwrap()).abs() < 1e-9,
+            "{key}: {got} vs {want}"
+        );
+    }
+    let report = stderr(&out);
+    assert!(
+        report.contains("24 stations, 12 terms") && report.contains("converged"),
+        "{report}"
+    );
+    assert!(
+        report.contains("dbeta1") && report.contains("no outliers"),
+        "{report}"
+    );
+    // The fitted file makes the stand's readings give the stand's angles back.
+    let fitted_path = layout_file("calibrate-fitted", &stdout(&out))
+        .display()
+        .to_string();
+    let readings: String = input
+        .lines()
+        .map(|l| l.split(',').skip(4).collect::<Vec<_>>().join(",") + "\n")
+        .collect();
+    let solved = run(
+        &["solve", "--layout", &fitted_path, "--method", "exact"],
+        &readings,
+    );
+    assert_eq!(code(&solved), 0, "{}", stderr(&solved));
+    for (row, station) in stdout(&solved).lines().skip(1).zip(input.lines().skip(1)) {
+        let theta: f64 = row.split(',').nth(1).unwrap().parse().unwrap();
+        let want: f64 = station.split(',').nth(1).unwrap().parse().unwrap();
+        assert!((theta - want).abs() < 1e-9, "{row} vs {station}");
+    }
+}
+
+#[test]
+fn the_json_report_has_its_fields() {
+    let nominal = layout_file("calibrate-nominal-json", NOMINAL)
+        .display()
+        .to_string();
+    let report = std::path::PathBuf::from(env!("CARGO_TARGET_TMPDIR"))
+        .join(format!("calibrate-report-{}.json", std::process::id()));
+    let report_arg = report.display().to_string();
+    let out = run(
+        &[
+            "calibrate",
+            "--layout",
+            &nominal,
+            "--fit",
+            "dbeta1,bias_z,gscale_x",
+            "--report",
+            &report_arg,
+            "--report-format",
+            "json",
+        ],
+        &stations(BUILT),
+    );
+    assert_eq!(code(&out), 0, "{}", stderr(&out));
+    assert!(out.stderr.is_empty(), "the report went to the file");
+    let json: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&report).unwrap()).unwrap();
+    assert_eq!(json["mode"], "stand");
+    assert_eq!(json["stations"], 24);
+    assert_eq!(json["parameters"].as_object().unwrap().len(), 3);
+    for key in [
+        "iterations",
+        "converged",
+        "residual_rms",
+        "correlations",
+        "outliers",
+    ] {
+        assert!(!json[key].is_null(), "{key}");
+    }
+    let p = &json["parameters"]["gscale_x"];
+    assert_eq!(p["nominal"], 1.0);
+    assert!(
+        p["sigma"].as_f64().unwrap() > 0.0,
+        "the other terms are not fitted: a residual"
+    );
+    assert_eq!(json["correlations"].as_array().unwrap().len(), 3);
+}
+
+#[test]
+fn bad_input_is_named() {
+    let nominal = layout_file("calibrate-nominal-bad", NOMINAL)
+        .display()
+        .to_string();
+    let good = stations(BUILT);
+    let two: String = good.lines().take(3).map(|l| l.to_owned() + "\n").collect();
+    let out = run(
+        &[
+            "calibrate",
+            "--layout",
+            &nominal,
+            "--fit",
+            "dbeta1,dbeta2,delta_x,delta_y,lambda,epsilon,bias_x,bias_y,bias_z,scale_x,scale_y,scale_z,gbias_x",
+        ],
+        &two,
+    );
+    assert_usage_error(&out, "2 stations give 12 readings, fewer than the 13 terms");
+    let mut broken: Vec<String> = good.lines().map(str::to_owned).collect();
+    broken[5] = broken[5].replacen(",60,", ",sixty,", 1);
+    let out = run(
+        &["calibrate", "--layout", &nominal],
+        &(broken.join("\n") + "\n"),
+    );
+    assert_usage_error(&out, "line 6, column dip: `sixty` is not a number");
+    let out = run(
+        &["calibrate", "--layout", &nominal],
+        "alpha,theta,phi,gx,gy,gz,Fx,Fy,Fz\n",
+    );
+    assert_usage_error(&out, "no `dip` column");
+    let out = run(
+        &["calibrate", "--layout", &nominal, "--fit", "beta1"],
+        &good,
+    );
+    assert_usage_error(&out, "`beta1` is not a term the fit can estimate");
+    let out = run(
+        &["calibrate", "--layout", &nominal, "--mode", "field"],
+        &good,
+    );
+    assert_usage_error(&out, "field is not implemented yet");
+    let far: String = good.replace(",60,", ",95,");
+    let out = run(&["calibrate", "--layout", &nominal], &far);
+    assert_usage_error(&out, "station 1: the dip 95 is outside -90 to 90 degrees");
+}
