@@ -40,6 +40,8 @@ pub enum Command {
     Field,
     /// `fluxgate calibrate …`.
     Calibrate(crate::calibrate::CalibrateArgs),
+    /// `fluxgate stations …`.
+    Stations(crate::stations::StationsArgs),
 }
 
 /// Which subcommand, once its name has been read.
@@ -52,6 +54,7 @@ enum Sub {
     Housing,
     Field,
     Calibrate,
+    Stations,
 }
 
 impl Sub {
@@ -64,6 +67,7 @@ impl Sub {
             "housing" => Some(Self::Housing),
             "field" => Some(Self::Field),
             "calibrate" => Some(Self::Calibrate),
+            "stations" => Some(Self::Stations),
             _ => None,
         }
     }
@@ -77,6 +81,7 @@ impl Sub {
             Self::Housing => help::HOUSING,
             Self::Field => help::FIELD,
             Self::Calibrate => help::CALIBRATE,
+            Self::Stations => help::STATIONS,
         }
     }
 }
@@ -100,7 +105,7 @@ pub fn parse(args: impl IntoIterator<Item = OsString>) -> Result<Command, String
             Sub::from_name(&name).ok_or_else(|| {
                 format!(
                     "unknown command `{name}` (expected `simulate`, `solve`, `sweep`, `budget`, \
-                     `housing`, `field`, `calibrate` or `help`)"
+                     `housing`, `field`, `calibrate`, `stations` or `help`)"
                 )
             })?
         }
@@ -125,6 +130,9 @@ pub fn parse(args: impl IntoIterator<Item = OsString>) -> Result<Command, String
         }
         Sub::Calibrate => {
             return Ok(crate::calibrate::parse(&mut parser)?.map_or(help, Command::Calibrate));
+        }
+        Sub::Stations => {
+            return Ok(crate::stations::parse(&mut parser)?.map_or(help, Command::Stations));
         }
         Sub::Simulate | Sub::Solve => {}
     }

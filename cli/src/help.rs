@@ -8,6 +8,7 @@ pub const USAGE_HINT: &str = "usage: fluxgate simulate --layout FILE < angles.cs
        fluxgate budget --layout FILE --tolerance FILE --method M [--samples N] [--seed S] ...
        fluxgate housing --length L --diameter d --beta R
        fluxgate calibrate --layout NOMINAL [--fit KEYS] [--report FILE] < stations.csv > fitted.json
+       fluxgate stations --count N [--plan optimal|classic12|classic24] [--tolerance FILE]
        fluxgate --help   (formats, conventions, exit codes, examples)
        fluxgate COMMAND --help";
 
@@ -392,6 +393,7 @@ USAGE
     fluxgate housing --length L --diameter d --beta R
     fluxgate field < places.csv > field.csv
     fluxgate calibrate --layout NOMINAL [--fit KEYS] [--report FILE] < stations.csv > fitted.json
+    fluxgate stations --count N [--plan optimal|classic12|classic24] [--tolerance FILE]
     fluxgate help [COMMAND]  |  fluxgate [COMMAND] --help  |  fluxgate --version
 
 COMMANDS
@@ -403,6 +405,7 @@ COMMANDS
     housing    the bore a tilted core needs, against the tilt
     field      lat,lon,alt_km,date  ->  the dip and declination there (WMM2025)
     calibrate  a test stand's stations  ->  the fitted layout file, and a report
+    stations   a test stand's plan (alpha,theta,phi,dip), and the 1 sigma it would give
 
 ",
     layout_section!(),
@@ -493,4 +496,31 @@ off the fit; the largest correlations, |r| > 0.9 flagged as not separable with t
 EXIT STATUS: 0 fitted; 2 a usage error: too few stations for the terms, a term no station
 excites or two it cannot tell apart (named), a bad value (its line and column named), a
 station with a dip outside -90..90, an unusable layout.
+";
+
+/// `fluxgate stations --help`.
+pub const STATIONS: &str = r"fluxgate stations: plan a test stand before a single reading is taken — the classic
+sequences or a D-optimal plan — and, with a reading noise, the 1 sigma each term of a stand
+fit (dbeta1 … scale_z, as `fluxgate calibrate` fits by default) would have.
+
+USAGE
+    fluxgate stations --count N [--plan optimal] [--layout NOMINAL] [--tolerance FILE] [--dip D]
+    fluxgate stations --plan classic12|classic24 [--layout NOMINAL] [--tolerance FILE] [--dip D]
+
+OPTIONS
+    --plan P          optimal (default): N stations chosen one by one from a grid (theta every
+                      30 degrees, toolface every 45, heading every 90), each the one that most
+                      increases det(J^T W J); classic12: the tool down, level and up at four
+                      toolfaces; classic24: theta 30, 90, 150 at eight toolfaces
+    --count N         stations in the optimal plan (1 to 1000)
+    --layout NOMINAL  the nominal layout (default: orthogonal, {})
+    --tolerance FILE  its noise_g and noise_m are the reading noise (1 sigma per reading, both
+                      above zero): the predicted 1 sigma per term goes to stderr
+    --dip D           the stand's local dip, degrees (default 70)
+
+OUTPUT: alpha,theta,phi,dip per station on stdout, ready for `fluxgate simulate` (and, with
+the readings pasted beside it, for `fluxgate calibrate`).
+
+EXIT STATUS: 0; 2 a usage error (a zero noise, a plan that cannot determine the terms, a bad
+option).
 ";

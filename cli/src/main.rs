@@ -14,6 +14,7 @@ mod review;
 mod review_args;
 mod simulate;
 mod solve;
+mod stations;
 mod stream;
 mod table;
 
@@ -98,6 +99,7 @@ fn main() -> ExitCode {
         Command::Budget(args) => ("budget", run_budget(&args).map(|()| Summary::default())),
         Command::Housing(args) => ("housing", run_housing(&args).map(|()| Summary::default())),
         Command::Field => ("field", field::run(io::stdin().lock(), io::stdout().lock())),
+        Command::Stations(args) => ("stations", run_stations(&args).map(|()| Summary::default())),
         Command::Calibrate(args) => (
             "calibrate",
             run_calibrate(&args).map(|()| Summary::default()),
@@ -211,6 +213,18 @@ fn run_calibrate(args: &calibrate::CalibrateArgs) -> Result<(), Fatal> {
     io::stdout()
         .write_all(layout.as_bytes())
         .map_err(|e| Fatal::io("writing the fitted layout", &e))
+}
+
+fn run_stations(args: &stations::StationsArgs) -> Result<(), Fatal> {
+    let (csv, report) = stations::run(args)?;
+    if let Some(report) = report {
+        io::stderr()
+            .write_all(report.as_bytes())
+            .map_err(|e| Fatal::io("writing the report", &e))?;
+    }
+    io::stdout()
+        .write_all(csv.as_bytes())
+        .map_err(|e| Fatal::io("writing the plan", &e))
 }
 
 fn run_housing(args: &review_args::HousingArgs) -> Result<(), Fatal> {

@@ -15,6 +15,7 @@ use fluxgate_model::{
 };
 use thiserror::Error;
 
+pub mod plan;
 mod solver;
 
 pub use solver::Dense;
@@ -175,6 +176,17 @@ pub enum CalibrationError {
          same): add stations at other orientations, or fit one of them only"
     )]
     NotSeparable(&'static str, &'static str),
+    /// A plan judged against a reading noise that is zero (or not finite).
+    #[error(
+        "the reading noise must be finite and above zero on both sensors to predict a 1σ \
+         (noise_g = {gravity}, noise_m = {field} in the tolerance file)"
+    )]
+    Noise {
+        /// On the accelerometers.
+        gravity: f64,
+        /// On the fluxgates.
+        field: f64,
+    },
     /// A key asked for twice.
     #[error("`{0}` is asked for twice")]
     Duplicate(&'static str),

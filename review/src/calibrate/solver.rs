@@ -11,7 +11,7 @@ pub struct Dense {
 }
 
 impl Dense {
-    fn zeros(n: usize) -> Self {
+    pub(crate) fn zeros(n: usize) -> Self {
         Self {
             n,
             data: vec![0.0; n * n],
@@ -26,6 +26,38 @@ impl Dense {
 
     fn set(&mut self, i: usize, j: usize, v: f64) {
         self.data[i * self.n + j] = v;
+    }
+
+    pub(crate) fn add(&mut self, i: usize, j: usize, v: f64) {
+        self.data[i * self.n + j] += v;
+    }
+
+    pub(crate) fn add_all(&mut self, other: &Self) {
+        for (a, b) in self.data.iter_mut().zip(&other.data) {
+            *a += b;
+        }
+    }
+
+    /// `log det` of this symmetric positive definite matrix, or `None` when it is not.
+    pub(crate) fn log_det(&self) -> Option<f64> {
+        let l = self.cholesky(0.0)?;
+        Some((0..self.n).map(|i| 2.0 * libm::log(l.get(i, i))).sum())
+    }
+
+    /// The inverse of this symmetric positive definite matrix, or `None` when it is not
+    /// (pivots below 1e-14 of the diagonal).
+    pub(crate) fn inverse(&self) -> Option<Self> {
+        let l = self.cholesky(1e-14)?;
+        let n = self.n;
+        let mut inverse = Self::zeros(n);
+        for col in 0..n {
+            let mut e = vec![0.0; n];
+            e[col] = 1.0;
+            for (row, v) in l.cholesky_solve(&e).into_iter().enumerate() {
+                inverse.set(row, col, v);
+            }
+        }
+        Some(inverse)
     }
 
     /// `L` with `L Lᵀ = self`, or `None` when a pivot is not positive (relative to the
@@ -128,7 +160,14 @@ fn cost(r: &[f64]) -> f64 {
 
 /// Names a term no reading depends on, or two the readings cannot tell apart.
 fn identifiable(problem: &Problem<'_>, j: &[Vec<f64>]) -> Result<(), CalibrationError> {
-    let keys = problem.keys();
+    identifiable_keys(problem.keys(), j)
+}
+
+/// [`identifiable`] for the Jacobian's columns `j` of `keys`.
+pub(crate) fn identifiable_keys(
+    keys: &[super::FitKey],
+    j: &[Vec<f64>],
+) -> Result<(), CalibrationError> {
     let norms: Vec<f64> = j.iter().map(|c| libm::sqrt(cost(c))).collect();
     for (i, &norm) in norms.iter().enumerate() {
         // Per unit of the key: a reading that moves less than 1e-12 per degree (or per unit
@@ -216,20 +255,11 @@ pub(crate) fn levenberg_marquardt(
         j = jacobian(problem, &p)?;
     }
     let (a, _) = normal_equations(&j, &r);
-    let n = p.len();
-    let l = a.cholesky(1e-14).ok_or_else(|| {
+    let covariance = a.inverse().ok_or_else(|| {
         identifiable(problem, &j)
             .err()
             .unwrap_or(CalibrationError::NotExcited(problem.keys()[0].name()))
     })?;
-    let mut covariance = Dense::zeros(n);
-    for col in 0..n {
-        let mut e = vec![0.0; n];
-        e[col] = 1.0;
-        for (row, v) in l.cholesky_solve(&e).into_iter().enumerate() {
-            covariance.set(row, col, v);
-        }
-    }
     Ok(Fit {
         parameters: p,
         residuals: r,

@@ -220,3 +220,97 @@ fn what_the_stations_cannot_tell_is_named() {
         Some(FitKey::Channel(ChannelKey::ScaleY))
     );
 }
+
+mod planning {
+    use super::*;
+    use crate::calibrate::plan::{Noise, classic_12, classic_24, d_optimal, predicted_sigma};
+
+    const NOISE: Noise = Noise {
+        gravity: 2e-4,
+        field: 2e-4,
+    };
+
+    fn dip() -> Angle {
+        Angle::from_degrees(60.0)
+    }
+
+    #[test]
+    fn the_predicted_sigma_is_what_a_fit_on_that_plan_reports() {
+        let predicted = predicted_sigma(
+            &nominal(),
+            &FitKey::STAND_DEFAULT,
+            &classic_24(),
+            dip(),
+            NOISE,
+        )
+        .expect("determined");
+        // The noisy fits' reported σ, averaged (the same plan as `plan()`).
+        let mut draws = Draws::new(11);
+        let mut mean = vec![0.0; predicted.len()];
+        for _ in 0..50 {
+            let fit = calibrate_stand(
+                &nominal(),
+                &FitKey::STAND_DEFAULT,
+                &stations(&built(), 2e-4, &mut draws),
+            )
+            .expect("fits");
+            for (m, p) in mean.iter_mut().zip(&fit.parameters) {
+                *m += p.sigma / 50.0;
+            }
+        }
+        for ((key, p), m) in FitKey::STAND_DEFAULT.iter().zip(&predicted).zip(&mean) {
+            // At the nominal layout vs at the build: a few percent apart.
+            assert!(
+                (p / m - 1.0).abs() < 0.1,
+                "{}: predicted {p}, fits {m}",
+                key.name()
+            );
+        }
+    }
+
+    #[test]
+    fn the_d_optimal_plan_beats_the_classic_ones_of_its_size() {
+        let keys = FitKey::STAND_DEFAULT;
+        let log_sum = |sigma: &[f64]| sigma.iter().map(|s| libm::log(*s)).sum::<f64>();
+        for (classic, name) in [(classic_12(), "12"), (classic_24(), "24")] {
+            let optimal =
+                d_optimal(&nominal(), &keys, classic.len(), dip(), NOISE).expect("a plan");
+            assert_eq!(optimal.len(), classic.len());
+            let o = predicted_sigma(&nominal(), &keys, &optimal, dip(), NOISE).unwrap();
+            let c = predicted_sigma(&nominal(), &keys, &classic, dip(), NOISE).unwrap();
+            // D-optimal minimises the determinant of the covariance: Σ log σ is a proxy that
+            // the greedy choice should not lose on.
+            assert!(log_sum(&o) <= log_sum(&c) + 0.5, "{name}: {o:?} vs {c:?}");
+        }
+    }
+
+    #[test]
+    fn a_plan_that_cannot_determine_the_terms_is_named() {
+        let vertical = vec![Orientation::from_degrees(0.0, 0.0, 0.0); 6];
+        let err = predicted_sigma(&nominal(), &FitKey::STAND_DEFAULT, &vertical, dip(), NOISE)
+            .unwrap_err();
+        assert!(
+            matches!(
+                err,
+                CalibrationError::NotSeparable(..) | CalibrationError::NotExcited(_)
+            ),
+            "{err}"
+        );
+        let silent = Noise {
+            gravity: 0.0,
+            field: 2e-4,
+        };
+        assert!(
+            predicted_sigma(
+                &nominal(),
+                &FitKey::STAND_DEFAULT,
+                &classic_24(),
+                dip(),
+                silent
+            )
+            .unwrap_err()
+            .to_string()
+            .contains("noise")
+        );
+    }
+}
