@@ -8,7 +8,7 @@ use std::path::PathBuf;
 
 use fluxgate_model::{Angle, Orientation, Readings};
 use fluxgate_review::calibrate::{
-    Calibration, FitKey, NOT_SEPARABLE, StandStation, calibrate_stand,
+    Calibration, DipInput, FitKey, NOT_SEPARABLE, StandStation, calibrate_field, calibrate_stand,
 };
 use lexopt::prelude::*;
 use serde_json::{Map, Value, json};
@@ -28,6 +28,12 @@ pub enum ReportFormat {
 /// `fluxgate calibrate …`.
 #[derive(Clone, Debug, PartialEq)]
 pub struct CalibrateArgs {
+    /// Stand (known orientations) or field (unknown).
+    pub field: bool,
+    /// The field mode's dip: `--dip D` (held, or the start when `dip` is in `--fit`).
+    pub dip: Option<f64>,
+    /// Whether the field mode fits the dip too (`dip` in `--fit`).
+    pub fit_dip: bool,
     /// The nominal layout (the start, and every term not fitted).
     pub layout: PathBuf,
     /// The terms to fit.
@@ -44,16 +50,31 @@ pub struct CalibrateArgs {
 /// A usage message.
 pub fn parse(parser: &mut lexopt::Parser) -> Result<Option<CalibrateArgs>, String> {
     let (mut layout, mut fit, mut report, mut format, mut mode) = (None, None, None, None, None);
+    let (mut dip, mut fit_dip) = (None, false);
     while let Some(arg) = parser.next().map_err(|e| e.to_string())? {
         match arg {
             Short('h') | Long("help") => return Ok(None),
             Long("layout") => path(parser, "--layout", &mut layout)?,
             Long("report") => path(parser, "--report", &mut report)?,
             Long("mode") => set_once(&mut mode, "--mode", text(parser)?)?,
+            Long("dip") => {
+                let value = text(parser)?;
+                let d = value
+                    .trim()
+                    .parse::<f64>()
+                    .ok()
+                    .filter(|d| d.abs() <= 90.0)
+                    .ok_or_else(|| {
+                        format!("--dip: `{value}` is not a dip from -90 to 90 degrees")
+                    })?;
+                set_once(&mut dip, "--dip", d)?;
+            }
             Long("fit") => {
                 let value = text(parser)?;
+                fit_dip = value.split(',').any(|k| k.trim() == "dip");
                 let keys = value
                     .split(',')
+                    .filter(|k| k.trim() != "dip")
                     .map(|k| {
                         FitKey::parse(k.trim()).ok_or_else(|| {
                             format!(
@@ -79,18 +100,29 @@ pub fn parse(parser: &mut lexopt::Parser) -> Result<Option<CalibrateArgs>, Strin
             _ => return Err(arg.unexpected().to_string()),
         }
     }
-    match mode.as_deref() {
-        None | Some("stand") => {}
-        Some("field") => {
-            return Err(
-                "--mode field is not implemented yet: only stand calibration \
-                        (known orientations) is"
-                    .into(),
-            );
-        }
+    let field = match mode.as_deref() {
+        None | Some("stand") => false,
+        Some("field") => true,
         Some(other) => return Err(format!("--mode: `{other}` is not stand or field")),
+    };
+    if field && dip.is_none() {
+        return Err(
+            "--mode field needs --dip D (the local dip, held fixed; with `dip` in \
+                    --fit, where the fit starts)"
+                .into(),
+        );
+    }
+    if !field && (dip.is_some() || fit_dip) {
+        return Err(
+            "--dip and fitting `dip` are for --mode field: a stand's stations carry \
+                    their own dip"
+                .into(),
+        );
     }
     Ok(Some(CalibrateArgs {
+        field,
+        dip,
+        fit_dip,
         layout: layout.ok_or("missing required option --layout FILE (the nominal layout)")?,
         fit: fit.unwrap_or_else(|| FitKey::STAND_DEFAULT.to_vec()),
         report,
@@ -102,12 +134,35 @@ const COLUMNS: [&str; 10] = [
     "alpha", "theta", "phi", "dip", "gx", "gy", "gz", "Fx", "Fy", "Fz",
 ];
 
+/// Reads field stations: a CSV with the six readings' columns (others ignored).
+///
+/// # Errors
+/// As [`read_stations`].
+pub fn read_readings(input: impl Read) -> Result<Vec<Readings>, Fatal> {
+    Ok(read_columns(input, &COLUMNS[4..], "field stations need")?
+        .into_iter()
+        .map(|v| Readings::from_array([v[0], v[1], v[2], v[3], v[4], v[5]]))
+        .collect())
+}
+
 /// Reads the stations: a CSV with the ten [`COLUMNS`] (others ignored).
 ///
 /// # Errors
 /// [`Fatal::Usage`] naming a missing column or the line and column of a value that is not a
 /// number.
 pub fn read_stations(input: impl Read) -> Result<Vec<StandStation>, Fatal> {
+    Ok(read_columns(input, &COLUMNS, "a stand's stations need")?
+        .into_iter()
+        .map(|v| StandStation {
+            orientation: Orientation::from_degrees(v[0], v[1], v[2]),
+            dip: Angle::from_degrees(v[3]),
+            readings: Readings::from_array([v[4], v[5], v[6], v[7], v[8], v[9]]),
+        })
+        .collect())
+}
+
+/// The `columns` of every row, as numbers.
+fn read_columns(input: impl Read, columns: &[&str], who: &str) -> Result<Vec<Vec<f64>>, Fatal> {
     let mut reader = csv::ReaderBuilder::new()
         .trim(csv::Trim::All)
         .from_reader(input);
@@ -115,37 +170,36 @@ pub fn read_stations(input: impl Read) -> Result<Vec<StandStation>, Fatal> {
         .headers()
         .map_err(|e| Fatal::csv("reading the header", &e))?
         .clone();
-    let index: Vec<usize> = COLUMNS
+    let index: Vec<usize> = columns
         .iter()
         .map(|c| {
             header.iter().position(|h| h == *c).ok_or_else(|| {
                 Fatal::Usage(format!(
-                    "the input has no `{c}` column (a stand's stations need {})",
-                    COLUMNS.join(",")
+                    "the input has no `{c}` column ({who} {})",
+                    columns.join(",")
                 ))
             })
         })
         .collect::<Result<_, _>>()?;
-    let mut stations = Vec::new();
+    let mut rows = Vec::new();
     for (row, record) in reader.records().enumerate() {
         let record = record.map_err(|e| Fatal::csv("reading the stations", &e))?;
         let line = row + 2;
-        let mut v = [0.0; 10];
-        for (slot, (&i, name)) in v.iter_mut().zip(index.iter().zip(COLUMNS)) {
-            let field = record.get(i).unwrap_or_default();
-            *slot = field.parse::<f64>().map_err(|_| {
-                Fatal::Usage(format!(
-                    "line {line}, column {name}: `{field}` is not a number"
-                ))
-            })?;
-        }
-        stations.push(StandStation {
-            orientation: Orientation::from_degrees(v[0], v[1], v[2]),
-            dip: Angle::from_degrees(v[3]),
-            readings: Readings::from_array([v[4], v[5], v[6], v[7], v[8], v[9]]),
-        });
+        let values = index
+            .iter()
+            .zip(columns)
+            .map(|(&i, name)| {
+                let field = record.get(i).unwrap_or_default();
+                field.parse::<f64>().map_err(|_| {
+                    Fatal::Usage(format!(
+                        "line {line}, column {name}: `{field}` is not a number"
+                    ))
+                })
+            })
+            .collect::<Result<Vec<_>, _>>()?;
+        rows.push(values);
     }
-    Ok(stations)
+    Ok(rows)
 }
 
 /// Fits and returns the fitted layout file and the report.
@@ -157,19 +211,33 @@ pub fn run(
     nominal: &fluxgate_model::Layout,
     input: impl Read,
 ) -> Result<(String, String), Fatal> {
-    let stations = read_stations(input)?;
-    let fit =
-        calibrate_stand(nominal, &args.fit, &stations).map_err(|e| Fatal::Usage(e.to_string()))?;
+    let usage = |e: fluxgate_review::calibrate::CalibrationError| Fatal::Usage(e.to_string());
+    let (fit, count) = if args.field {
+        let readings = read_readings(input)?;
+        let d = Angle::from_degrees(args.dip.unwrap_or_default());
+        let dip = if args.fit_dip {
+            DipInput::Fitted(d)
+        } else {
+            DipInput::Known(d)
+        };
+        let fit = calibrate_field(nominal, &args.fit, &readings, dip).map_err(usage)?;
+        (fit, readings.len())
+    } else {
+        let stations = read_stations(input)?;
+        let fit = calibrate_stand(nominal, &args.fit, &stations).map_err(usage)?;
+        (fit, stations.len())
+    };
     let layout = fluxgate_review::layout_file::to_json(&fit.layout) + "\n";
     let report = match args.format {
-        ReportFormat::Text => text_report(&fit, stations.len()),
-        ReportFormat::Json => json_report(&fit, stations.len()),
+        ReportFormat::Text => text_report(&fit, count),
+        ReportFormat::Json => json_report(&fit, count),
     };
     Ok((layout, report))
 }
 
 /// The report as JSON: `{mode, stations, iterations, converged, residual_rms, parameters:
-/// {KEY: {nominal, estimate, sigma}}, correlations: [{a, b, r}], outliers: [station, from 1]}`.
+/// {KEY: {nominal, estimate, sigma}}, correlations: [{a, b, r}], outliers: [station, from 1]}`,
+/// and `dip: {start, estimate, sigma}` when the field mode fitted it.
 #[must_use]
 pub fn json_report(fit: &Calibration, stations: usize) -> String {
     let parameters: Map<String, Value> = fit
@@ -188,8 +256,8 @@ pub fn json_report(fit: &Calibration, stations: usize) -> String {
         .map(|(a, b, r)| json!({"a": a.name(), "b": b.name(), "r": r}))
         .collect();
     let outliers: Vec<usize> = fit.outliers.iter().map(|i| i + 1).collect();
-    let report = json!({
-        "mode": "stand",
+    let mut report = json!({
+        "mode": fit.mode.name(),
         "stations": stations,
         "iterations": fit.iterations,
         "converged": fit.converged,
@@ -198,6 +266,9 @@ pub fn json_report(fit: &Calibration, stations: usize) -> String {
         "correlations": correlations,
         "outliers": outliers,
     });
+    if let Some(d) = fit.dip {
+        report["dip"] = json!({"start": d.start, "estimate": d.estimate, "sigma": d.sigma});
+    }
     serde_json::to_string_pretty(&report).unwrap_or_default() + "\n"
 }
 
@@ -207,7 +278,8 @@ pub fn text_report(fit: &Calibration, stations: usize) -> String {
     let mut out = String::new();
     let _ = writeln!(
         out,
-        "stand calibration: {stations} stations, {} terms, {} iterations, {}",
+        "{} calibration: {stations} stations, {} terms, {} iterations, {}",
+        fit.mode.name(),
         fit.parameters.len(),
         fit.iterations,
         if fit.converged {
@@ -237,12 +309,22 @@ pub fn text_report(fit: &Calibration, stations: usize) -> String {
             p.estimate - p.nominal
         );
     }
-    let c = fit.channel_rms;
-    let _ = writeln!(
-        out,
-        "residual rms {:.3e}; per channel gx {:.3e} gy {:.3e} gz {:.3e} Fx {:.3e} Fy {:.3e} Fz {:.3e}",
-        fit.residual_rms, c[0], c[1], c[2], c[3], c[4], c[5]
-    );
+    if let Some(d) = fit.dip {
+        let _ = writeln!(
+            out,
+            "{:<10} {:>13.6}° {:>13.6}° {:>11.6}° {:>+13.6}°",
+            "dip",
+            d.start,
+            d.estimate,
+            d.sigma,
+            d.estimate - d.start
+        );
+    }
+    let _ = write!(out, "residual rms {:.3e}; per channel", fit.residual_rms);
+    for (name, rms) in &fit.channel_rms {
+        let _ = write!(out, " {name} {rms:.3e}");
+    }
+    out.push('\n');
     if fit.outliers.is_empty() {
         let _ = writeln!(
             out,

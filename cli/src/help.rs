@@ -470,23 +470,33 @@ stand's readings, fitted by nonlinear least squares (Levenberg-Marquardt) from t
 layout, with each estimate's 1 sigma.
 
 USAGE
-    fluxgate calibrate --layout NOMINAL [--mode stand] [--fit KEYS] [--report FILE]
+    fluxgate calibrate --layout NOMINAL [--fit KEYS] [--report FILE]
                        [--report-format text|json] < stations.csv > fitted.json
+    fluxgate calibrate --layout NOMINAL --mode field --dip D [--fit KEYS[,dip]] ... < readings.csv
 
-INPUT (stdin, CSV with a header): one row per station, its known orientation and dip and the
-six readings: alpha,theta,phi,dip,gx,gy,gz,Fx,Fy,Fz (degrees; readings in the model's unit
-fields, as `fluxgate simulate` writes them). Other columns are ignored.
+INPUT (stdin, CSV with a header). Stand mode (the default): one row per station, its known
+orientation and dip and the six readings: alpha,theta,phi,dip,gx,gy,gz,Fx,Fy,Fz (degrees;
+readings in the model's unit fields, as `fluxgate simulate` writes them). Field mode: the six
+readings only (gx,gy,gz,Fx,Fy,Fz): each station's azimuth is fitted too, θ and φ come from its
+accelerometers, and the field's unit strength and the dip tie the stations together. Other
+columns are ignored.
 
 OPTIONS
     --layout NOMINAL       the layout file to start from; every term not fitted keeps its value
     --fit KEYS             comma-separated terms to fit (default: dbeta1,dbeta2,delta_x,delta_y,
                            lambda,epsilon,bias_x,bias_y,bias_z,scale_x,scale_y,scale_z; any of
                            gbias_x … gscale_z too; beta1 and beta2 only enter with dbeta1, dbeta2)
-    --mode stand           known orientations (the only mode so far; field mode is not yet)
+    --mode stand|field     known orientations (default), or unknown ones (multi-station
+                           analysis): every term is determined when the stations' gravity
+                           directions differ; with all stations vertical a common turn of the
+                           fluxgates about z_b is a change of azimuth, and the fit says so
+    --dip D                field mode: the local dip, degrees (held; with `dip` in --fit, the
+                           start of its fit)
     --report FILE          write the report there instead of stderr
     --report-format F      text (default) or json: {mode, stations, iterations, converged,
                            residual_rms, parameters: {KEY: {nominal, estimate, sigma}},
-                           correlations: [{a, b, r}], outliers: [station numbers, from 1]}
+                           correlations: [{a, b, r}], outliers: [station numbers, from 1]},
+                           and dip: {start, estimate, sigma} when it is fitted
 
 OUTPUT: the fitted layout file on stdout (every key), which `solve` accepts. The report: each
 term's nominal value, estimate, 1 sigma (from the covariance at the solution, scaled by the

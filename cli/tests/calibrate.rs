@@ -176,8 +176,64 @@ fn bad_input_is_named() {
         &["calibrate", "--layout", &nominal, "--mode", "field"],
         &good,
     );
-    assert_usage_error(&out, "field is not implemented yet");
+    assert_usage_error(&out, "--mode field needs --dip D");
+    let out = run(&["calibrate", "--layout", &nominal, "--dip", "60"], &good);
+    assert_usage_error(&out, "are for --mode field");
     let far: String = good.replace(",60,", ",95,");
     let out = run(&["calibrate", "--layout", &nominal], &far);
     assert_usage_error(&out, "station 1: the dip 95 is outside -90 to 90 degrees");
+}
+
+#[test]
+fn the_field_mode_finds_the_build_without_the_orientations() {
+    let nominal = layout_file("calibrate-nominal-field", NOMINAL)
+        .display()
+        .to_string();
+    // Forty stations at orientations the fit is not told (a fixed scatter), dip 60°.
+    let mut plan = vec!["alpha,theta,phi,dip".to_owned()];
+    for k in 0..40_u32 {
+        let k = f64::from(k);
+        plan.push(format!(
+            "{},{},{},60",
+            (k * 137.5) % 360.0,
+            10.0 + (k * 61.8) % 160.0,
+            (k * 97.3) % 360.0
+        ));
+    }
+    let plan = plan.join("\n") + "\n";
+    let built = layout_file("calibrate-built-field", BUILT)
+        .display()
+        .to_string();
+    let readings = run(&["simulate", "--layout", &built], &plan);
+    assert_eq!(code(&readings), 0, "{}", stderr(&readings));
+    for fit_dip in [false, true] {
+        let mut args = vec![
+            "calibrate",
+            "--layout",
+            &nominal,
+            "--mode",
+            "field",
+            "--dip",
+        ];
+        if fit_dip {
+            args.extend(["55", "--fit", "dbeta1,dbeta2,delta_x,delta_y,lambda,epsilon,bias_x,bias_y,bias_z,scale_x,scale_y,scale_z,dip"]);
+        } else {
+            args.push("60");
+        }
+        args.extend(["--report-format", "json"]);
+        let out = run(&args, &stdout(&readings));
+        assert_eq!(code(&out), 0, "{}", stderr(&out));
+        let fitted = file::parse(&stdout(&out)).unwrap();
+        let built = file::parse(BUILT).unwrap();
+        assert!((fitted.dbeta1.degrees() - built.dbeta1.degrees()).abs() < 1e-8);
+        assert!((fitted.channels.fluxgate_scale.y - 0.996).abs() < 1e-10);
+        let report: serde_json::Value = serde_json::from_str(&stderr(&out)).unwrap();
+        assert_eq!(report["mode"], "field");
+        if fit_dip {
+            assert!(
+                (report["dip"]["estimate"].as_f64().unwrap() - 60.0).abs() < 1e-8,
+                "{report}"
+            );
+        }
+    }
 }

@@ -1,6 +1,6 @@
 //! Criterion benchmarks of the review engine: a 100 000-trial tolerance budget (Monte Carlo
 //! with the linearised figure, as `fluxgate budget` runs it), a 1° (α, θ) error map, and a
-//! 24-station stand calibration of the twelve fluxgate terms.
+//! 24-station stand calibration of the twelve fluxgate terms, and a 200-station field one.
 //!
 //! `cargo bench -p fluxgate-review --bench budget`
 
@@ -87,9 +87,43 @@ fn stand_fit_24(c: &mut Criterion) {
             });
         }
     }
+    // The field mode: 200 stations at orientations the fit is not told.
+    let field: Vec<Readings> = (0..200_u32)
+        .map(|k| {
+            let k = f64::from(k);
+            let orientation = Orientation::from_degrees(
+                (k * 137.5) % 360.0,
+                10.0 + (k * 61.8) % 160.0,
+                (k * 97.3) % 360.0,
+            );
+            let exact = forward::simulate(
+                &orientation,
+                &Field {
+                    dip: Angle::from_degrees(60.0),
+                },
+                &built,
+            );
+            Readings {
+                gravity: Vector::new(exact.gravity.components() + noise()),
+                fluxgates: Vector::new(exact.fluxgates.components() + noise()),
+            }
+        })
+        .collect();
     let mut group = c.benchmark_group("calibrate");
     group.bench_function("stand, 24 stations, 12 terms", |b| {
         b.iter(|| calibrate_stand(&nominal, &FitKey::STAND_DEFAULT, &stations).expect("fits"));
+    });
+    group.sample_size(10);
+    group.bench_function("field, 200 stations, 12 terms + 200 azimuths", |b| {
+        b.iter(|| {
+            fluxgate_review::calibrate::calibrate_field(
+                &nominal,
+                &FitKey::STAND_DEFAULT,
+                &field,
+                fluxgate_review::calibrate::DipInput::Known(Angle::from_degrees(60.0)),
+            )
+            .expect("fits")
+        });
     });
     group.finish();
 }

@@ -15,8 +15,12 @@ use fluxgate_model::{
 };
 use thiserror::Error;
 
+mod field;
 pub mod plan;
+mod report;
 mod solver;
+
+pub use field::{DipInput, calibrate_field};
 
 pub use solver::Dense;
 
@@ -115,9 +119,46 @@ pub struct FitParameter {
     pub sigma: f64,
 }
 
+/// How the stations were taken.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Mode {
+    /// On a test stand, at known orientations.
+    Stand,
+    /// In the field: orientations unknown, tied together by the field's strength and dip.
+    Field,
+}
+
+impl Mode {
+    /// `stand` or `field`.
+    #[must_use]
+    pub const fn name(self) -> &'static str {
+        match self {
+            Self::Stand => "stand",
+            Self::Field => "field",
+        }
+    }
+}
+
+/// An estimate of a quantity that is not a layout term (the field mode's dip).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Estimate {
+    /// Where the fit started.
+    pub start: f64,
+    /// The estimate.
+    pub estimate: f64,
+    /// Its 1σ.
+    pub sigma: f64,
+}
+
 /// The result of a fit.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Calibration {
+    /// How the stations were taken.
+    pub mode: Mode,
+    /// The dip, degrees, when the field mode fitted it.
+    pub dip: Option<Estimate>,
+    /// Each station's azimuth, degrees, as the field mode fitted it (empty on a stand).
+    pub azimuths: Vec<f64>,
     /// The nominal layout with every fitted term at its estimate.
     pub layout: Layout,
     /// The fitted terms, in the order asked for.
@@ -128,8 +169,9 @@ pub struct Calibration {
     pub converged: bool,
     /// The residual's root mean square over every reading.
     pub residual_rms: f64,
-    /// Its RMS per channel: g_x, g_y, g_z, F_x, F_y, F_z.
-    pub channel_rms: [f64; 6],
+    /// Its RMS per residual channel: `gx` … `Fz` on a stand; `Fx`, `Fy`, `Fz` and `|g|`
+    /// (the accelerometers' magnitude against 1) in the field.
+    pub channel_rms: Vec<(&'static str, f64)>,
     /// Its RMS per station.
     pub station_rms: Vec<f64>,
     /// Every pair's correlation, the largest |r| first.
@@ -187,6 +229,9 @@ pub enum CalibrationError {
         /// On the fluxgates.
         field: f64,
     },
+    /// The field mode's dip outside ±90°.
+    #[error("the dip {0} is outside -90 to 90 degrees")]
+    Dip(f64),
     /// A key asked for twice.
     #[error("`{0}` is asked for twice")]
     Duplicate(&'static str),
@@ -213,7 +258,13 @@ pub fn calibrate_stand(
     };
     let start: Vec<f64> = keys.iter().map(|k| k.value(nominal)).collect();
     let fit = solver::levenberg_marquardt(&problem, start)?;
-    Ok(problem.report(&fit))
+    Ok(report::report(
+        nominal,
+        keys,
+        &fit,
+        &["gx", "gy", "gz", "Fx", "Fy", "Fz"],
+        Mode::Stand,
+    ))
 }
 
 fn check_inputs(
@@ -262,17 +313,22 @@ pub(crate) struct Problem<'a> {
     stations: &'a [StandStation],
 }
 
+/// `nominal` with each of `keys` at its value in `p` (further values of `p` ignored).
+fn layout_with(nominal: &Layout, keys: &[FitKey], p: &[f64]) -> Layout {
+    let mut layout = *nominal;
+    for (key, &v) in keys.iter().zip(p) {
+        key.set(&mut layout, v);
+    }
+    layout
+}
+
 impl Problem<'_> {
     fn layout(&self, p: &[f64]) -> Layout {
-        let mut layout = *self.nominal;
-        for (key, &v) in self.keys.iter().zip(p) {
-            key.set(&mut layout, v);
-        }
-        layout
+        layout_with(self.nominal, self.keys, p)
     }
 
     /// The residuals (predicted − read), six per station, or why the layout is unusable.
-    pub(crate) fn residuals(&self, p: &[f64]) -> Result<Vec<f64>, LayoutError> {
+    fn stand_residuals(&self, p: &[f64]) -> Result<Vec<f64>, LayoutError> {
         let layout = self.layout(p);
         layout.check()?;
         let k = layout.fluxgates_from_body();
@@ -287,87 +343,19 @@ impl Problem<'_> {
         }
         Ok(r)
     }
+}
 
-    pub(crate) fn keys(&self) -> &[FitKey] {
-        self.keys
+impl solver::LeastSquares for Problem<'_> {
+    fn residuals(&self, p: &[f64]) -> Result<Vec<f64>, LayoutError> {
+        self.stand_residuals(p)
     }
 
-    pub(crate) fn step(&self, i: usize) -> f64 {
+    fn step(&self, i: usize) -> f64 {
         self.keys[i].step()
     }
 
-    fn report(&self, fit: &solver::Fit) -> Calibration {
-        let n = self.keys.len();
-        let m = fit.residuals.len();
-        let rss: f64 = fit.residuals.iter().map(|r| r * r).sum();
-        #[allow(clippy::cast_precision_loss)] // counts far below 2^52
-        let (m_f, dof) = (m as f64, (m - n).max(1) as f64);
-        let s2 = rss / dof;
-        let sigma: Vec<f64> = (0..n)
-            .map(|i| libm::sqrt((fit.covariance.get(i, i) * s2).max(0.0)))
-            .collect();
-        let parameters = self
-            .keys
-            .iter()
-            .enumerate()
-            .map(|(i, &key)| FitParameter {
-                key,
-                nominal: key.value(self.nominal),
-                estimate: fit.parameters[i],
-                sigma: sigma[i],
-            })
-            .collect();
-        let mut correlations = Vec::new();
-        for a in 0..n {
-            for b in a + 1..n {
-                let d = libm::sqrt(fit.covariance.get(a, a) * fit.covariance.get(b, b));
-                let r = if d > 0.0 {
-                    fit.covariance.get(a, b) / d
-                } else {
-                    0.0
-                };
-                correlations.push((self.keys[a], self.keys[b], r));
-            }
-        }
-        correlations.sort_by(|x, y| y.2.abs().total_cmp(&x.2.abs()));
-        let rms = |values: &mut dyn Iterator<Item = f64>, count: usize| {
-            #[allow(clippy::cast_precision_loss)]
-            let c = count.max(1) as f64;
-            libm::sqrt(values.map(|r| r * r).sum::<f64>() / c)
-        };
-        let stations = self.stations.len();
-        let channel_rms = core::array::from_fn(|c| {
-            rms(
-                &mut fit.residuals.iter().skip(c).step_by(6).copied(),
-                stations,
-            )
-        });
-        let station_rms = fit
-            .residuals
-            .chunks(6)
-            .map(|r| rms(&mut r.iter().copied(), 6))
-            .collect();
-        // 3σ of the residual, but not below rounding: noise-free readings leave residuals
-        // of ~1e-17, of which some are "3σ" by chance.
-        let limit = (3.0 * libm::sqrt(s2)).max(OUTLIER_FLOOR);
-        let outliers = fit
-            .residuals
-            .chunks(6)
-            .enumerate()
-            .filter(|(_, r)| r.iter().any(|x| x.abs() > limit))
-            .map(|(i, _)| i)
-            .collect();
-        Calibration {
-            layout: self.layout(&fit.parameters),
-            parameters,
-            iterations: fit.iterations,
-            converged: fit.converged,
-            residual_rms: libm::sqrt(rss / m_f),
-            channel_rms,
-            station_rms,
-            correlations,
-            outliers,
-        }
+    fn name(&self, i: usize) -> &'static str {
+        self.keys[i].name()
     }
 }
 

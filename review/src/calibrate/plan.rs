@@ -161,7 +161,8 @@ pub fn predicted_sigma(
     let columns: Vec<Vec<f64>> = (0..n)
         .map(|k| rows.iter().flat_map(|r| r[k]).collect())
         .collect();
-    super::solver::identifiable_keys(keys, &columns)?;
+    let names: Vec<&'static str> = keys.iter().map(|k| k.name()).collect();
+    super::solver::identifiable_names(&names, &columns)?;
     let covariance = info
         .inverse()
         .ok_or(CalibrationError::NotExcited(keys[0].name()))?;

@@ -1,7 +1,38 @@
 //! Levenberg–Marquardt on a small dense problem: central-difference Jacobian, Marquardt's
 //! diagonal damping, Cholesky solves, and the covariance `(JᵀJ)⁻¹` at the solution.
 
-use super::{CalibrationError, Problem};
+use fluxgate_model::LayoutError;
+
+use super::CalibrationError;
+
+/// A least-squares problem: parameters → residuals, and how to differentiate them.
+pub(crate) trait LeastSquares {
+    /// The residuals at `p`, or why the layout there cannot be used.
+    fn residuals(&self, p: &[f64]) -> Result<Vec<f64>, LayoutError>;
+    /// The finite-difference step of parameter `i`.
+    fn step(&self, i: usize) -> f64;
+    /// Parameter `i`'s name, for the messages.
+    fn name(&self, i: usize) -> &'static str;
+    /// `J` column by column (each of the residuals' length); by default central differences
+    /// of [`LeastSquares::residuals`].
+    fn jacobian(&self, p: &[f64]) -> Result<Vec<Vec<f64>>, CalibrationError> {
+        (0..p.len())
+            .map(|i| {
+                let h = self.step(i);
+                let mut up = p.to_vec();
+                up[i] += h;
+                let mut down = p.to_vec();
+                down[i] -= h;
+                let (ru, rd) = (self.residuals(&up)?, self.residuals(&down)?);
+                Ok(ru
+                    .iter()
+                    .zip(&rd)
+                    .map(|(a, b)| (a - b) / (2.0 * h))
+                    .collect())
+            })
+            .collect()
+    }
+}
 
 /// A square matrix, row-major, for the normal equations.
 #[derive(Clone, Debug, PartialEq)]
@@ -107,6 +138,8 @@ impl Dense {
 
 /// What the solver found.
 pub(crate) struct Fit {
+    /// Where the fit started.
+    pub start: Vec<f64>,
     pub parameters: Vec<f64>,
     pub residuals: Vec<f64>,
     /// `(JᵀJ)⁻¹` at the solution.
@@ -116,25 +149,6 @@ pub(crate) struct Fit {
 }
 
 const MAX_ITERATIONS: usize = 200;
-
-/// `J` by central differences, column by column (column-major: `n` columns of `m`).
-fn jacobian(problem: &Problem<'_>, p: &[f64]) -> Result<Vec<Vec<f64>>, CalibrationError> {
-    (0..p.len())
-        .map(|i| {
-            let h = problem.step(i);
-            let mut up = p.to_vec();
-            up[i] += h;
-            let mut down = p.to_vec();
-            down[i] -= h;
-            let (ru, rd) = (problem.residuals(&up)?, problem.residuals(&down)?);
-            Ok(ru
-                .iter()
-                .zip(&rd)
-                .map(|(a, b)| (a - b) / (2.0 * h))
-                .collect())
-        })
-        .collect()
-}
 
 /// `JᵀJ` and `Jᵀr`.
 fn normal_equations(j: &[Vec<f64>], r: &[f64]) -> (Dense, Vec<f64>) {
@@ -159,13 +173,14 @@ fn cost(r: &[f64]) -> f64 {
 }
 
 /// Names a term no reading depends on, or two the readings cannot tell apart.
-fn identifiable(problem: &Problem<'_>, j: &[Vec<f64>]) -> Result<(), CalibrationError> {
-    identifiable_keys(problem.keys(), j)
+fn identifiable(problem: &impl LeastSquares, j: &[Vec<f64>]) -> Result<(), CalibrationError> {
+    let names: Vec<&'static str> = (0..j.len()).map(|i| problem.name(i)).collect();
+    identifiable_names(&names, j)
 }
 
-/// [`identifiable`] for the Jacobian's columns `j` of `keys`.
-pub(crate) fn identifiable_keys(
-    keys: &[super::FitKey],
+/// [`identifiable`] for the Jacobian's columns `j` of the parameters `names`.
+pub(crate) fn identifiable_names(
+    keys: &[&'static str],
     j: &[Vec<f64>],
 ) -> Result<(), CalibrationError> {
     let norms: Vec<f64> = j.iter().map(|c| libm::sqrt(cost(c))).collect();
@@ -173,7 +188,7 @@ pub(crate) fn identifiable_keys(
         // Per unit of the key: a reading that moves less than 1e-12 per degree (or per unit
         // of a channel term) is not moved at all.
         if norm.is_nan() || norm <= 1e-12 {
-            return Err(CalibrationError::NotExcited(keys[i].name()));
+            return Err(CalibrationError::NotExcited(keys[i]));
         }
     }
     // The normal equations of the columns scaled to unit length: their Cholesky factor
@@ -196,19 +211,17 @@ pub(crate) fn identifiable_keys(
             }
         }
     }
-    Err(CalibrationError::NotSeparable(
-        keys[worst.0].name(),
-        keys[worst.1].name(),
-    ))
+    Err(CalibrationError::NotSeparable(keys[worst.0], keys[worst.1]))
 }
 
 /// Minimises `Σ r²` from `p`.
 pub(crate) fn levenberg_marquardt(
-    problem: &Problem<'_>,
+    problem: &impl LeastSquares,
     mut p: Vec<f64>,
 ) -> Result<Fit, CalibrationError> {
+    let start = p.clone();
     let mut r = problem.residuals(&p)?;
-    let mut j = jacobian(problem, &p)?;
+    let mut j = problem.jacobian(&p)?;
     identifiable(problem, &j)?;
     let mut lambda = 1e-3;
     let mut iterations = 0;
@@ -252,15 +265,16 @@ pub(crate) fn levenberg_marquardt(
             converged = true;
             break;
         }
-        j = jacobian(problem, &p)?;
+        j = problem.jacobian(&p)?;
     }
     let (a, _) = normal_equations(&j, &r);
     let covariance = a.inverse().ok_or_else(|| {
         identifiable(problem, &j)
             .err()
-            .unwrap_or(CalibrationError::NotExcited(problem.keys()[0].name()))
+            .unwrap_or(CalibrationError::NotExcited(problem.name(0)))
     })?;
     Ok(Fit {
+        start,
         parameters: p,
         residuals: r,
         covariance,

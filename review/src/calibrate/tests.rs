@@ -314,3 +314,139 @@ mod planning {
         );
     }
 }
+
+mod field_mode {
+    use super::*;
+    use crate::calibrate::{DipInput, Mode, calibrate_field};
+
+    /// `count` stations at random orientations (θ 10°–170°), read by `layout` with `noise`.
+    fn field_readings(layout: &Layout, count: usize, noise: f64, seed: u64) -> Vec<Readings> {
+        let mut d = Draws::new(seed);
+        (0..count)
+            .map(|_| {
+                let o = Orientation::from_degrees(
+                    360.0 * d.uniform(),
+                    10.0 + 160.0 * d.uniform(),
+                    360.0 * d.uniform(),
+                );
+                let r = forward::simulate(
+                    &o,
+                    &Field {
+                        dip: Angle::from_degrees(60.0),
+                    },
+                    layout,
+                );
+                let mut n = || DVec3::new(d.normal(), d.normal(), d.normal()) * noise;
+                Readings {
+                    gravity: fluxgate_model::Vector::new(r.gravity.components() + n()),
+                    fluxgates: fluxgate_model::Vector::new(r.fluxgates.components() + n()),
+                }
+            })
+            .collect()
+    }
+
+    #[test]
+    fn noise_free_field_readings_give_the_build_back() {
+        let truth = built();
+        let readings = field_readings(&truth, 60, 0.0, 21);
+        for dip in [
+            DipInput::Known(Angle::from_degrees(60.0)),
+            DipInput::Fitted(Angle::from_degrees(55.0)),
+        ] {
+            let fit =
+                calibrate_field(&nominal(), &FitKey::STAND_DEFAULT, &readings, dip).expect("fits");
+            assert_eq!(fit.mode, Mode::Field);
+            assert!(fit.converged, "{fit:?}");
+            for p in &fit.parameters {
+                let want = p.key.value(&truth);
+                let tolerance = match p.key {
+                    FitKey::Layout(_) => 1e-8,
+                    FitKey::Channel(_) => 1e-10,
+                };
+                assert!(
+                    (p.estimate - want).abs() < tolerance,
+                    "{dip:?} {}: {} vs {want}",
+                    p.key.name(),
+                    p.estimate
+                );
+            }
+            if let DipInput::Fitted(_) = dip {
+                let d = fit.dip.expect("fitted");
+                assert!((d.estimate - 60.0).abs() < 1e-8, "{d:?}");
+            }
+            assert_eq!(fit.azimuths.len(), 60);
+        }
+    }
+
+    #[test]
+    fn noisy_field_fits_keep_the_truth_within_their_sigma() {
+        let truth = built();
+        let (mut inside, mut count) = (0, 0);
+        for seed in 0..40 {
+            let readings = field_readings(&truth, 80, 2e-4, 100 + seed);
+            let fit = calibrate_field(
+                &nominal(),
+                &FitKey::STAND_DEFAULT,
+                &readings,
+                DipInput::Known(Angle::from_degrees(60.0)),
+            )
+            .expect("fits");
+            for p in &fit.parameters {
+                count += 1;
+                if (p.estimate - p.key.value(&truth)).abs() <= 3.0 * p.sigma {
+                    inside += 1;
+                }
+            }
+        }
+        #[allow(clippy::cast_precision_loss)]
+        let share = f64::from(inside) / f64::from(count);
+        assert!(share >= 0.97, "inside ±3σ: {share}");
+    }
+
+    #[test]
+    fn all_vertical_stations_cannot_tell_a_turn_about_z_b_from_the_azimuth() {
+        let truth = built();
+        let field = Field {
+            dip: Angle::from_degrees(60.0),
+        };
+        let readings: Vec<Readings> = (0..30)
+            .map(|k| {
+                let o = Orientation::from_degrees(12.0 * f64::from(k), 0.0, 0.0);
+                forward::simulate(&o, &field, &truth)
+            })
+            .collect();
+        let err = calibrate_field(
+            &nominal(),
+            &FitKey::STAND_DEFAULT,
+            &readings,
+            DipInput::Known(field.dip),
+        )
+        .unwrap_err();
+        assert!(
+            matches!(
+                err,
+                CalibrationError::NotSeparable(..) | CalibrationError::NotExcited(_)
+            ),
+            "{err}"
+        );
+        let err = calibrate_field(
+            &nominal(),
+            &FitKey::STAND_DEFAULT,
+            &readings[..2],
+            DipInput::Known(field.dip),
+        )
+        .unwrap_err();
+        assert!(
+            matches!(err, CalibrationError::TooFewStations { .. }),
+            "{err}"
+        );
+        let err = calibrate_field(
+            &nominal(),
+            &FitKey::STAND_DEFAULT,
+            &readings,
+            DipInput::Known(Angle::from_degrees(95.0)),
+        )
+        .unwrap_err();
+        assert_eq!(err, CalibrationError::Dip(95.0));
+    }
+}

@@ -1,0 +1,210 @@
+//! Calibration in the field (multi-station analysis): the orientations are unknown, but the
+//! field's strength (1 in the model's units) and its dip are the same at every station, so
+//! readings that disagree with them reveal the sensor's errors.
+//!
+//! Each station's θ and φ come from its accelerometers (through their bias and scale where
+//! those are fitted: eq. 4); its azimuth α is a nuisance parameter of the fit. The residuals
+//! of a station are its three fluxgate readings against the model's at (α, θ, φ) and the dip,
+//! and its accelerometers' magnitude against 1.
+//!
+//! What this mode can and cannot tell (derived, and checked by the tests): `|m| = 1` at every
+//! station fixes the symmetric part of `diag(s) K` and the biases (the classic ellipsoid, nine
+//! terms), and `m · ĝ = sin ν` fixes the triad's turn against the accelerometers (three more),
+//! *provided the stations' gravity directions in the body differ*. A turn of the triad about
+//! an axis along which every station's gravity lies changes neither — so with every station
+//! vertical (θ = 0) a common turn of the fluxgates about z_b is exactly a change of each
+//! station's α, and the fit says it cannot separate the terms that make it up; with the dip
+//! fitted too, one more combination goes. The identifiability check names such pairs.
+
+use fluxgate_model::{Angle, Field, Layout, LayoutError, Orientation, Readings, forward};
+
+use super::solver::{self, LeastSquares};
+use super::{Calibration, CalibrationError, FitKey, Mode, layout_with, report};
+
+/// The dip in the field mode.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum DipInput {
+    /// Known (from WMM at the site): held fixed.
+    Known(Angle),
+    /// Fitted, starting from this value.
+    Fitted(Angle),
+}
+
+/// The residual channels of a field station.
+const CHANNELS: [&str; 4] = ["Fx", "Fy", "Fz", "|g|"];
+
+/// Step for the stations' azimuths and the dip, degrees.
+const ANGLE_STEP: f64 = 1e-5;
+
+struct FieldProblem<'a> {
+    nominal: &'a Layout,
+    keys: &'a [FitKey],
+    readings: &'a [Readings],
+    dip: DipInput,
+}
+
+impl FieldProblem<'_> {
+    fn extra(&self) -> usize {
+        usize::from(matches!(self.dip, DipInput::Fitted(_)))
+    }
+
+    fn dip_at(&self, p: &[f64]) -> Angle {
+        match self.dip {
+            DipInput::Known(d) => d,
+            DipInput::Fitted(_) => Angle::from_degrees(p[self.keys.len()]),
+        }
+    }
+
+    /// The four residuals of station `s` with azimuth `alpha` (degrees).
+    fn station(
+        &self,
+        layout: &Layout,
+        k: fluxgate_model::Transform<fluxgate_model::Fluxgates, fluxgate_model::Body>,
+        dip: Angle,
+        s: usize,
+        alpha: f64,
+    ) -> [f64; 4] {
+        let read = &self.readings[s];
+        let g = layout.channels.undo_gravity(read.gravity.components());
+        let orientation = Orientation {
+            azimuth: Angle::from_degrees(alpha),
+            zenith: Angle::from_radians(libm::atan2(libm::hypot(g.x, g.y), g.z)),
+            visir: Angle::from_radians(libm::atan2(g.y, -g.x)),
+        };
+        let m = forward::field_in_body(&orientation, &Field { dip });
+        let predicted = layout.channels.read_fluxgates((k * m).components());
+        let f = read.fluxgates.components();
+        [
+            predicted.x - f.x,
+            predicted.y - f.y,
+            predicted.z - f.z,
+            g.length() - 1.0,
+        ]
+    }
+
+    fn alpha_index(&self, s: usize) -> usize {
+        self.keys.len() + self.extra() + s
+    }
+}
+
+impl LeastSquares for FieldProblem<'_> {
+    fn residuals(&self, p: &[f64]) -> Result<Vec<f64>, LayoutError> {
+        let layout = layout_with(self.nominal, self.keys, p);
+        layout.check()?;
+        let k = layout.fluxgates_from_body();
+        let dip = self.dip_at(p);
+        Ok((0..self.readings.len())
+            .flat_map(|s| self.station(&layout, k, dip, s, p[self.alpha_index(s)]))
+            .collect())
+    }
+
+    fn step(&self, i: usize) -> f64 {
+        self.keys.get(i).map_or(ANGLE_STEP, |k| k.step())
+    }
+
+    fn name(&self, i: usize) -> &'static str {
+        match self.keys.get(i) {
+            Some(k) => k.name(),
+            None if i == self.keys.len() && self.extra() == 1 => "dip",
+            None => "a station's azimuth",
+        }
+    }
+
+    /// The layout terms' and the dip's columns by central differences over every station;
+    /// each azimuth's column over its own station only (it moves nothing else).
+    fn jacobian(&self, p: &[f64]) -> Result<Vec<Vec<f64>>, CalibrationError> {
+        let shared = self.keys.len() + self.extra();
+        let m = 4 * self.readings.len();
+        let mut columns = Vec::with_capacity(p.len());
+        for i in 0..shared {
+            let h = self.step(i);
+            let mut up = p.to_vec();
+            up[i] += h;
+            let mut down = p.to_vec();
+            down[i] -= h;
+            let (ru, rd) = (self.residuals(&up)?, self.residuals(&down)?);
+            columns.push(
+                ru.iter()
+                    .zip(&rd)
+                    .map(|(a, b)| (a - b) / (2.0 * h))
+                    .collect(),
+            );
+        }
+        let layout = layout_with(self.nominal, self.keys, p);
+        let k = layout.fluxgates_from_body();
+        let dip = self.dip_at(p);
+        for s in 0..self.readings.len() {
+            let alpha = p[self.alpha_index(s)];
+            let up = self.station(&layout, k, dip, s, alpha + ANGLE_STEP);
+            let down = self.station(&layout, k, dip, s, alpha - ANGLE_STEP);
+            let mut column = vec![0.0; m];
+            for c in 0..4 {
+                column[4 * s + c] = (up[c] - down[c]) / (2.0 * ANGLE_STEP);
+            }
+            columns.push(column);
+        }
+        Ok(columns)
+    }
+}
+
+/// Fits `keys` of `nominal` to readings taken at unknown orientations, by Levenberg–Marquardt
+/// with every station's azimuth a parameter too (and the dip, if [`DipInput::Fitted`]).
+///
+/// # Errors
+/// [`CalibrationError`]: too few stations (each gives four residuals and costs one azimuth),
+/// a bad reading or dip, a key asked twice, terms the stations cannot tell apart (see the
+/// module's derivation), an unusable layout.
+pub fn calibrate_field(
+    nominal: &Layout,
+    keys: &[FitKey],
+    readings: &[Readings],
+    dip: DipInput,
+) -> Result<Calibration, CalibrationError> {
+    nominal.check()?;
+    for (i, key) in keys.iter().enumerate() {
+        if keys[..i].contains(key) {
+            return Err(CalibrationError::Duplicate(key.name()));
+        }
+    }
+    let extra = usize::from(matches!(dip, DipInput::Fitted(_)));
+    // Four residuals per station against one azimuth each: 3 per station for the rest.
+    if 3 * readings.len() < keys.len() + extra {
+        return Err(CalibrationError::TooFewStations {
+            stations: readings.len(),
+            parameters: keys.len() + extra,
+        });
+    }
+    let start_dip = match dip {
+        DipInput::Known(d) | DipInput::Fitted(d) => d,
+    };
+    if !(start_dip.is_finite() && start_dip.degrees().abs() <= 90.0) {
+        return Err(CalibrationError::Dip(start_dip.degrees()));
+    }
+    for (i, r) in readings.iter().enumerate() {
+        if let Some(reading) = r.first_non_finite() {
+            return Err(CalibrationError::BadStation {
+                station: i + 1,
+                why: format!("reading {reading} is not a finite number"),
+            });
+        }
+    }
+    // Each station's azimuth starts where the nominal layout's exact recovery puts it.
+    let recovery = fluxgate_model::Recovery::new(fluxgate_model::Method::Exact, nominal)?;
+    let mut start: Vec<f64> = keys.iter().map(|k| k.value(nominal)).collect();
+    if extra == 1 {
+        start.push(start_dip.degrees());
+    }
+    start.extend(
+        readings
+            .iter()
+            .map(|r| fluxgate_model::survey(r, &recovery).map_or(0.0, |a| a.azimuth.degrees())),
+    );
+    let problem = FieldProblem {
+        nominal,
+        keys,
+        readings,
+        dip,
+    };
+    let fit = solver::levenberg_marquardt(&problem, start)?;
+    Ok(report::report(nominal, keys, &fit, &CHANNELS, Mode::Field))
+}
