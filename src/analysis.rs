@@ -26,17 +26,20 @@ pub enum Analysis {
     Budget,
     /// Housing size against tilt.
     Housing,
+    /// A test stand's calibration.
+    Calibration,
 }
 
 impl Analysis {
     /// Every tab, in order.
-    pub const ALL: [Self; 6] = [
+    pub const ALL: [Self; 7] = [
         Self::Readouts,
         Self::Rotations,
         Self::Sweep,
         Self::Map,
         Self::Budget,
         Self::Housing,
+        Self::Calibration,
     ];
 
     /// The name in the address (`analysis=…`).
@@ -49,6 +52,7 @@ impl Analysis {
             Self::Map => "map",
             Self::Budget => "budget",
             Self::Housing => "housing",
+            Self::Calibration => "calibration",
         }
     }
 
@@ -62,6 +66,7 @@ impl Analysis {
             Self::Map => tx("Map"),
             Self::Budget => tx("Budget"),
             Self::Housing => tx("Housing"),
+            Self::Calibration => tx("Calibration"),
         }
     }
 }
@@ -182,7 +187,9 @@ impl AnalysisSettings {
                 .into_iter()
                 .find(|a| a.name() == value)
                 .map(|a| self.shown = a)
-                .ok_or(tx("readouts, rotations, sweep, map, budget or housing")),
+                .ok_or(tx(
+                    "readouts, rotations, sweep, map, budget, housing or calibration",
+                )),
             "map_method" => position(&Method::ALL.map(Method::name))
                 .map(|i| self.map_method = u8::try_from(i).unwrap_or(0))
                 .ok_or(tx("exact, paper, nominal or orthogonal")),

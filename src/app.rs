@@ -38,6 +38,8 @@ pub struct UiState {
     pub tour_step: Option<usize>,
     /// The place on Earth (WMM2025), and whether the dip follows it.
     pub place: crate::panels::place::PlaceSettings,
+    /// The calibration tab's stand.
+    pub calibration: crate::panels::calibration::CalibrationSettings,
 }
 
 /// What a notice reports.
@@ -92,6 +94,8 @@ pub struct FluxgateLab {
     pub budget_problem: Option<String>,
     /// The housing panel's error-against-tilt curve.
     pub tilt_errors: crate::panels::housing::TiltErrors,
+    /// The calibration tab's last stand run.
+    pub stand: Option<crate::panels::calibration::StandRun>,
     /// The map's picture on the GPU, and the version and scale it shows.
     pub(crate) map_texture: Option<((u64, bool), egui::TextureHandle)>,
     /// Whether a touch has been seen: from then on, controls are sized for fingers.
@@ -177,6 +181,7 @@ impl FluxgateLab {
             budget: None,
             budget_problem: None,
             tilt_errors: crate::panels::housing::TiltErrors::default(),
+            stand: None,
             map_texture: None,
             zoom_correction: 1.0,
             system_lang: crate::i18n::Lang::En,

@@ -80,7 +80,8 @@ impl Default for Params {
 /// about an unknown key.
 pub const SETTING_KEYS: &str = "theme, lecture, speak, lang, analysis, map_method, map_log, \
      sweep_axis, sweep_quantity, eq_method, printed, tol_<term>, budget_method, budget_samples, budget_seed, \
-     budget_theta, budget_dip, core_length, core_diameter, walk, tour, lat, lon, alt_km, date, dip_from_place";
+     budget_theta, budget_dip, core_length, core_diameter, walk, tour, lat, lon, alt_km, date, dip_from_place, \
+     calib_plan, calib_noise, calib_seed";
 
 /// A problem with one `key=value` pair of an address or a `set()` call.
 #[derive(Clone, Debug, PartialEq)]

@@ -154,7 +154,7 @@ fn the_address_opens_a_panel_and_names_bad_values() {
     assert!(
         harness
             .query_by_label_contains(
-                "`analysis`: `plots` is not readouts, rotations, sweep, map, budget or housing"
+                "`analysis`: `plots` is not readouts, rotations, sweep, map, budget, housing or calibration"
             )
             .is_some()
     );

@@ -2,6 +2,7 @@
 //! placed is [`crate::layout`]'s business, not theirs.
 
 pub mod budget;
+pub mod calibration;
 pub mod controls;
 pub mod equations;
 pub mod export_menu;
@@ -26,7 +27,8 @@ use crate::app::FluxgateLab;
 /// The analysis panel: a row of tabs (readouts, sweep, map, budget, housing) and the chosen one.
 pub fn analysis(app: &mut FluxgateLab, ui: &mut egui::Ui) {
     let lang = app.lang();
-    ui.horizontal(|ui| {
+    // Wrapped, not cut: seven tabs are wider than a narrow panel.
+    ui.horizontal_wrapped(|ui| {
         for tab in Analysis::ALL {
             ui.selectable_value(&mut app.state.analysis.shown, tab, lang.tr(tab.title()));
         }
@@ -39,6 +41,7 @@ pub fn analysis(app: &mut FluxgateLab, ui: &mut egui::Ui) {
         Analysis::Map => map::ui(app, ui),
         Analysis::Budget => budget::ui(app, ui),
         Analysis::Housing => housing::ui(app, ui),
+        Analysis::Calibration => calibration::ui(app, ui),
     }
 }
 

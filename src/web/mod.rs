@@ -195,7 +195,7 @@ pub(super) fn synced_state(app: &FluxgateLab) -> Synced {
         s.analysis,
         s.budget,
         s.housing,
-        (s.walk, s.tour_step, s.place),
+        (s.walk, s.tour_step, s.place, s.calibration),
     )
 }
 
@@ -210,6 +210,7 @@ type Synced = (
         Option<f64>,
         Option<usize>,
         crate::panels::place::PlaceSettings,
+        crate::panels::calibration::CalibrationSettings,
     ),
 );
 

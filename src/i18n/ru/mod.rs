@@ -4,6 +4,7 @@
 //! феррозонд, акселерометр, корпус, отклонения.
 
 mod analysis;
+mod calibration;
 mod common;
 mod messages;
 mod panels;
@@ -26,6 +27,7 @@ pub const SAME_IN_BOTH: &[&str] = &[
 pub fn entries() -> impl Iterator<Item = (&'static str, &'static str)> {
     [
         common::ENTRIES,
+        calibration::ENTRIES,
         panels::ENTRIES,
         analysis::ENTRIES,
         teaching::ENTRIES,

@@ -57,8 +57,8 @@ pub const ENTRIES: &[(&str, &str)] = &[
         "field или наклонение от -90 до 90 (°)",
     ),
     (
-        "readouts, rotations, sweep, map, budget or housing",
-        "readouts, rotations, sweep, map, budget или housing",
+        "readouts, rotations, sweep, map, budget, housing or calibration",
+        "readouts, rotations, sweep, map, budget, housing или calibration",
     ),
     ("alpha, theta or phi", "alpha, theta или phi"),
     (
