@@ -129,6 +129,10 @@ fn a_noisy_stand_stays_within_its_sigma_and_bad_inputs_are_named() {
 fn harness_with_errors(address: &str) -> Vec<String> {
     let harness = harness(address);
     let app = harness.state();
-    assert_eq!(app.state.calibration, CalibrationSettings::default(), "nothing changed");
+    assert_eq!(
+        app.state.calibration,
+        CalibrationSettings::default(),
+        "nothing changed"
+    );
     app.notices.iter().flat_map(|n| n.lines.clone()).collect()
 }

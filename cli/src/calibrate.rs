@@ -14,7 +14,7 @@ use lexopt::prelude::*;
 use serde_json::{Map, Value, json};
 
 use crate::Fatal;
-use crate::review_args::{path, set_once, text};
+use crate::review_args::{dip_degrees, path, set_once, text};
 
 /// The report's format.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -57,18 +57,7 @@ pub fn parse(parser: &mut lexopt::Parser) -> Result<Option<CalibrateArgs>, Strin
             Long("layout") => path(parser, "--layout", &mut layout)?,
             Long("report") => path(parser, "--report", &mut report)?,
             Long("mode") => set_once(&mut mode, "--mode", text(parser)?)?,
-            Long("dip") => {
-                let value = text(parser)?;
-                let d = value
-                    .trim()
-                    .parse::<f64>()
-                    .ok()
-                    .filter(|d| d.abs() <= 90.0)
-                    .ok_or_else(|| {
-                        format!("--dip: `{value}` is not a dip from -90 to 90 degrees")
-                    })?;
-                set_once(&mut dip, "--dip", d)?;
-            }
+            Long("dip") => dip_degrees(parser, &mut dip)?,
             Long("fit") => {
                 let value = text(parser)?;
                 fit_dip = value.split(',').any(|k| k.trim() == "dip");

@@ -112,6 +112,21 @@ fn number<T: std::str::FromStr>(
     set_once(slot, flag, parsed)
 }
 
+/// `--dip D`: a dip from −90 to 90 degrees, once.
+pub(crate) fn dip_degrees(
+    parser: &mut lexopt::Parser,
+    slot: &mut Option<f64>,
+) -> Result<(), String> {
+    let value = text(parser)?;
+    let d = value
+        .trim()
+        .parse::<f64>()
+        .ok()
+        .filter(|d| d.abs() <= 90.0)
+        .ok_or_else(|| format!("--dip: `{value}` is not a dip from -90 to 90 degrees"))?;
+    set_once(slot, "--dip", d)
+}
+
 pub(crate) fn path(
     parser: &mut lexopt::Parser,
     flag: &str,

@@ -11,7 +11,7 @@ use fluxgate_review::calibrate::plan::{self, Noise};
 use lexopt::prelude::*;
 
 use crate::Fatal;
-use crate::review_args::{path, set_once, text};
+use crate::review_args::{dip_degrees, path, set_once, text};
 
 /// Which plan.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -75,18 +75,7 @@ pub fn parse(parser: &mut lexopt::Parser) -> Result<Option<StationsArgs>, String
                     .ok_or_else(|| format!("--count: `{value}` is not a whole number 1 to 1000"))?;
                 set_once(&mut count, "--count", n)?;
             }
-            Long("dip") => {
-                let value = text(parser)?;
-                let d = value
-                    .trim()
-                    .parse::<f64>()
-                    .ok()
-                    .filter(|d| d.abs() <= 90.0)
-                    .ok_or_else(|| {
-                        format!("--dip: `{value}` is not a dip from -90 to 90 degrees")
-                    })?;
-                set_once(&mut dip, "--dip", d)?;
-            }
+            Long("dip") => dip_degrees(parser, &mut dip)?,
             _ => return Err(arg.unexpected().to_string()),
         }
     }

@@ -117,18 +117,7 @@ impl LeastSquares for FieldProblem<'_> {
         let m = 4 * self.readings.len();
         let mut columns = Vec::with_capacity(p.len());
         for i in 0..shared {
-            let h = self.step(i);
-            let mut up = p.to_vec();
-            up[i] += h;
-            let mut down = p.to_vec();
-            down[i] -= h;
-            let (ru, rd) = (self.residuals(&up)?, self.residuals(&down)?);
-            columns.push(
-                ru.iter()
-                    .zip(&rd)
-                    .map(|(a, b)| (a - b) / (2.0 * h))
-                    .collect(),
-            );
+            columns.push(solver::central_difference(self, p, i)?);
         }
         let layout = layout_with(self.nominal, self.keys, p);
         let k = layout.fluxgates_from_body();

@@ -17,21 +17,28 @@ pub(crate) trait LeastSquares {
     /// of [`LeastSquares::residuals`].
     fn jacobian(&self, p: &[f64]) -> Result<Vec<Vec<f64>>, CalibrationError> {
         (0..p.len())
-            .map(|i| {
-                let h = self.step(i);
-                let mut up = p.to_vec();
-                up[i] += h;
-                let mut down = p.to_vec();
-                down[i] -= h;
-                let (ru, rd) = (self.residuals(&up)?, self.residuals(&down)?);
-                Ok(ru
-                    .iter()
-                    .zip(&rd)
-                    .map(|(a, b)| (a - b) / (2.0 * h))
-                    .collect())
-            })
+            .map(|i| central_difference(self, p, i))
             .collect()
     }
+}
+
+/// Column `i` of `J` at `p` by central differences of `problem`'s residuals.
+pub(crate) fn central_difference(
+    problem: &(impl LeastSquares + ?Sized),
+    p: &[f64],
+    i: usize,
+) -> Result<Vec<f64>, CalibrationError> {
+    let h = problem.step(i);
+    let mut up = p.to_vec();
+    up[i] += h;
+    let mut down = p.to_vec();
+    down[i] -= h;
+    let (ru, rd) = (problem.residuals(&up)?, problem.residuals(&down)?);
+    Ok(ru
+        .iter()
+        .zip(&rd)
+        .map(|(a, b)| (a - b) / (2.0 * h))
+        .collect())
 }
 
 /// A square matrix, row-major, for the normal equations.
