@@ -334,6 +334,13 @@ fn english_left_at(address: &str) -> BTreeSet<String> {
     for tab in Analysis::ALL {
         harness.state_mut().state.analysis.shown = tab;
         harness.run_steps(4);
+        if tab == Analysis::Calibration {
+            // The fit's results too, not only the controls.
+            harness
+                .get_by_label(Lang::Ru.tr("Take the stand's readings and fit"))
+                .click();
+            harness.run_steps(3);
+        }
         for text in english_left(&harness) {
             left.insert(format!("{address} {}: {text:?}", tab.name()));
         }

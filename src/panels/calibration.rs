@@ -254,10 +254,15 @@ fn results(ui: &mut egui::Ui, lang: Lang, fit: &Calibration, built: &fluxgate_mo
         .allow_zoom(false)
         .allow_scroll(false)
         .show(ui, |plot| plot.bar_chart(BarChart::new("residuals", bars)));
+    // The paper's symbols (Δβ1, δx, λ…), as in the table above.
+    let symbol = |k: &FitKey| match k {
+        FitKey::Layout(key) => key.symbol(),
+        FitKey::Channel(key) => key.name(),
+    };
     for (a, b, r) in fit.correlations.iter().take(3) {
         let mut text = lang.fill(
             "correlation {} ~ {}: {}",
-            &[&a.name(), &b.name(), &format!("{r:+.2}")],
+            &[&symbol(a), &symbol(b), &format!("{r:+.2}")],
         );
         if r.abs() > NOT_SEPARABLE {
             text.push_str(lang.tr(" — not separable with these stations"));
