@@ -267,17 +267,23 @@ pub fn calibrate_stand(
     ))
 }
 
-fn check_inputs(
-    nominal: &Layout,
-    keys: &[FitKey],
-    stations: &[StandStation],
-) -> Result<(), CalibrationError> {
+/// What both modes check first: a usable nominal layout, and each key asked for once.
+fn check_layout_and_keys(nominal: &Layout, keys: &[FitKey]) -> Result<(), CalibrationError> {
     nominal.check()?;
     for (i, key) in keys.iter().enumerate() {
         if keys[..i].contains(key) {
             return Err(CalibrationError::Duplicate(key.name()));
         }
     }
+    Ok(())
+}
+
+fn check_inputs(
+    nominal: &Layout,
+    keys: &[FitKey],
+    stations: &[StandStation],
+) -> Result<(), CalibrationError> {
+    check_layout_and_keys(nominal, keys)?;
     if 6 * stations.len() < keys.len() {
         return Err(CalibrationError::TooFewStations {
             stations: stations.len(),

@@ -19,7 +19,9 @@
 use fluxgate_model::{Angle, Field, Layout, LayoutError, Orientation, Readings, forward};
 
 use super::solver::{self, LeastSquares};
-use super::{Calibration, CalibrationError, FitKey, Mode, layout_with, report};
+use super::{
+    Calibration, CalibrationError, FitKey, Mode, check_layout_and_keys, layout_with, report,
+};
 
 /// The dip in the field mode.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -149,12 +151,7 @@ pub fn calibrate_field(
     readings: &[Readings],
     dip: DipInput,
 ) -> Result<Calibration, CalibrationError> {
-    nominal.check()?;
-    for (i, key) in keys.iter().enumerate() {
-        if keys[..i].contains(key) {
-            return Err(CalibrationError::Duplicate(key.name()));
-        }
-    }
+    check_layout_and_keys(nominal, keys)?;
     let extra = usize::from(matches!(dip, DipInput::Fitted(_)));
     // Four residuals per station against one azimuth each: 3 per station for the rest.
     if 3 * readings.len() < keys.len() + extra {
