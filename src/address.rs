@@ -126,28 +126,17 @@ pub fn apply_pair(state: &mut UiState, key: &str, value: &str) -> Result<(), Par
             .map(|d| state.place.date = d)
             .map_err(|_| tx("a date YYYY-MM-DD")),
         "dip_from_place" => switch(value).map(|on| state.place.dip_from_place = on),
-        "calib_plan" => crate::panels::calibration::StandPlan::ALL
-            .into_iter()
-            .find(|p| p.name() == value)
-            .map(|p| state.calibration.plan = p)
-            .ok_or(tx("classic12 or classic24")),
-        "calib_noise" => number_in(
-            value,
-            &(0.0..=crate::panels::calibration::MAX_NOISE),
-            tx("a reading noise from 0 to 0.05 (a fraction of the field)"),
-        )
-        .map(|x| state.calibration.noise = x),
-        "calib_seed" => value
-            .parse::<u64>()
-            .map(|s| state.calibration.seed = s)
-            .map_err(|_| tx("a whole number from 0 to 18446744073709551615")),
         "core_length" => number_in(value, &CORE_LENGTH, tx("a length from 1 to 200 (mm)"))
             .map(|x| state.housing.length = x),
         "core_diameter" => number_in(value, &CORE_DIAMETER, tx("a diameter from 0.1 to 50 (mm)"))
             .map(|x| state.housing.diameter = x),
         _ => match budget_pair(&mut state.budget, key, value) {
             Some(result) => result,
-            None => match state.analysis.apply(key, value) {
+            None => match state
+                .analysis
+                .apply(key, value)
+                .or_else(|| state.calibration.apply(key, value))
+            {
                 Some(result) => result,
                 None => return Err(ParamError::UnknownKey(key.to_owned())),
             },
@@ -303,18 +292,8 @@ pub fn settings_query(state: &UiState) -> String {
     if let Some(step) = state.tour_step {
         push(&mut query, "tour", step + 1);
     }
-    let (calibration, d) = (
-        &state.calibration,
-        crate::panels::calibration::CalibrationSettings::default(),
-    );
-    if calibration.plan != d.plan {
-        push(&mut query, "calib_plan", calibration.plan.name());
-    }
-    if calibration.noise.to_bits() != d.noise.to_bits() {
-        push(&mut query, "calib_noise", calibration.noise);
-    }
-    if calibration.seed != d.seed {
-        push(&mut query, "calib_seed", calibration.seed);
+    for (key, value) in state.calibration.to_pairs() {
+        push(&mut query, key, value);
     }
     let (housing, d) = (&state.housing, HousingSettings::default());
     if housing.length.to_bits() != d.length.to_bits() {

@@ -94,8 +94,14 @@ pub struct FluxgateLab {
     pub budget_problem: Option<String>,
     /// The housing panel's error-against-tilt curve.
     pub tilt_errors: crate::panels::housing::TiltErrors,
-    /// The calibration tab's last stand run.
-    pub stand: Option<crate::panels::calibration::StandRun>,
+    /// The calibration tab's last fit (or the one running).
+    pub calibration_run: Option<crate::calibration_run::CalibrationRun>,
+    /// The stations file last opened (dropped `.csv`, or picked on the calibration tab).
+    pub stations_file: Option<crate::calibration_run::StationsFile>,
+    /// Whether the calibration tab fits the file's stations (else simulated ones).
+    pub use_stations_file: bool,
+    /// Why the calibration tab could not start or use a fit.
+    pub calibration_problem: Option<String>,
     /// The map's picture on the GPU, and the version and scale it shows.
     pub(crate) map_texture: Option<((u64, bool), egui::TextureHandle)>,
     /// Whether a touch has been seen: from then on, controls are sized for fingers.
@@ -181,7 +187,10 @@ impl FluxgateLab {
             budget: None,
             budget_problem: None,
             tilt_errors: crate::panels::housing::TiltErrors::default(),
-            stand: None,
+            calibration_run: None,
+            stations_file: None,
+            use_stations_file: false,
+            calibration_problem: None,
             map_texture: None,
             zoom_correction: 1.0,
             system_lang: crate::i18n::Lang::En,

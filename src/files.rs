@@ -6,18 +6,19 @@
 //! Which layout a file becomes: the one the menu item names; for a dropped file, the layout
 //! as believed when its name says `believed` (as the lab's own `layout-believed.json`), else
 //! the layout as built. So dropping the two files the lab saved restores both. A file with
-//! `steps` is a tour ([`crate::tour`]) and opens as one.
+//! `steps` is a tour ([`crate::tour`]) and opens as one. A `.csv` file is a stations file
+//! for the calibration tab ([`crate::calibration_run::StationsFile`]).
 
 use std::cell::RefCell;
 use std::rc::Rc;
 
 use eframe::egui;
-use fluxgate_model::LayoutKey;
+use fluxgate_model::{ChannelKey, LayoutKey};
 use fluxgate_review::layout_file;
 
 use crate::app::{FluxgateLab, NoticeKind};
 use crate::i18n::{Lang, tx};
-use crate::params::{LayoutDegrees, Param};
+use crate::params::{LayoutInputs, Param};
 
 /// A message for both its readers: in English for scripts (what `fluxgateLab.export()`
 /// returns, the same words as ever), in the UI's language for the notice.
@@ -103,6 +104,28 @@ impl LayoutTarget {
     }
 }
 
+/// What a file is opened as.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Destination {
+    /// One of the two layouts (or a tour, which says so itself).
+    Layout(LayoutTarget),
+    /// The calibration tab's stations.
+    Stations,
+}
+
+impl Destination {
+    /// What a dropped file of this name becomes: stations for a `.csv`, else a layout
+    /// ([`LayoutTarget::for_dropped`]).
+    #[must_use]
+    pub fn for_dropped(name: &str) -> Self {
+        if name.to_ascii_lowercase().ends_with(".csv") {
+            Self::Stations
+        } else {
+            Self::Layout(LayoutTarget::for_dropped(name))
+        }
+    }
+}
+
 /// A file that arrived (dropped, or picked), with its contents or why they could not be read.
 #[derive(Clone, Debug)]
 pub struct IncomingFile {
@@ -110,8 +133,8 @@ pub struct IncomingFile {
     pub name: String,
     /// Its bytes.
     pub bytes: Result<Vec<u8>, String>,
-    /// The layout it is for; `None`: decide by its name ([`LayoutTarget::for_dropped`]).
-    pub target: Option<LayoutTarget>,
+    /// What it is for; `None`: decide by its name ([`Destination::for_dropped`]).
+    pub target: Option<Destination>,
 }
 
 /// Files waiting to be opened at the next frame. Browsers read files asynchronously, so the
@@ -141,15 +164,26 @@ pub fn layout_text(app: &FluxgateLab, target: LayoutTarget) -> String {
         LayoutTarget::Built => params.built,
         LayoutTarget::Believed => params.believed.unwrap_or(params.built),
     };
-    layout_file::degrees_to_json(&degrees.0) + "\n"
+    layout_file::values_to_json(&values_of(&degrees)) + "\n"
 }
 
-/// Reads `text` as a layout file for `target` and, if every angle is good, applies it.
+/// The review engine's numbers for the sliders' `inputs`.
+fn values_of(inputs: &LayoutInputs) -> layout_file::LayoutValues {
+    let mut channels = fluxgate_model::Channels::IDENTITY;
+    for key in ChannelKey::ALL {
+        *channels.get_mut(key) = inputs.channel(key);
+    }
+    layout_file::LayoutValues {
+        degrees: inputs.angles,
+        channels,
+    }
+}
+
+/// Reads `text` as a layout file for `target` and, if every value is good, applies it.
 ///
 /// # Errors
-/// Why not: the layout file's own message ([`layout_file::parse_values`]), an angle outside
-/// its slider's range, or channel terms (bias, scale), which the lab does not show yet;
-/// nothing is changed then.
+/// Why not: the layout file's own message ([`layout_file::parse_values`]) or a value outside
+/// its slider's range; nothing is changed then.
 pub fn apply_layout_text(
     app: &mut FluxgateLab,
     text: &str,
@@ -158,27 +192,28 @@ pub fn apply_layout_text(
     let lang = app.lang();
     let values =
         layout_file::parse_values(text).map_err(|e| crate::i18n::layout_file_error(lang, &e))?;
-    if let Some(key) = fluxgate_model::ChannelKey::ALL
-        .into_iter()
-        .find(|&k| values.channels.get(k).to_bits() != k.ideal().to_bits())
-    {
-        return Err(lang.fill(
-            "it gives the channel term `{}` = {}: the lab has no sliders for biases and scales \
-             yet, so it opens only files with ideal channels (`fluxgate simulate`, `solve`, \
-             `sweep` and `budget` use them)",
-            &[&key.name(), &values.channels.get(key)],
-        ));
-    }
-    let degrees = LayoutDegrees(values.degrees);
+    let inputs = LayoutInputs::angles(values.degrees).with_channels(&values.channels);
     let mut params = app.state.params;
+    let built = target == LayoutTarget::Built;
     for key in LayoutKey::ALL {
-        let param = match target {
-            LayoutTarget::Built => Param::Layout(key),
-            LayoutTarget::Believed => Param::Believed(key),
+        let param = if built {
+            Param::Layout(key)
+        } else {
+            Param::Believed(key)
         };
         params
-            .set(param, degrees.get(key))
-            .map_err(|e| crate::i18n::param_error(app.lang(), &e))?;
+            .set(param, inputs.get(key))
+            .map_err(|e| crate::i18n::param_error(lang, &e))?;
+    }
+    for key in ChannelKey::ALL {
+        let param = if built {
+            Param::Channel(key)
+        } else {
+            Param::BelievedChannel(key)
+        };
+        params
+            .set(param, inputs.channel(key))
+            .map_err(|e| crate::i18n::param_error(lang, &e))?;
     }
     app.state.params = params;
     Ok(())
@@ -188,9 +223,9 @@ pub fn apply_layout_text(
 pub fn open_incoming(app: &mut FluxgateLab, files: Vec<IncomingFile>) {
     let lang = app.lang();
     for file in files {
-        let target = file
+        let destination = file
             .target
-            .unwrap_or_else(|| LayoutTarget::for_dropped(&file.name));
+            .unwrap_or_else(|| Destination::for_dropped(&file.name));
         let result = file.bytes.and_then(|bytes| {
             String::from_utf8(bytes).map_err(|_| lang.tr("not a text file (not UTF-8)").to_owned())
         });
@@ -201,6 +236,10 @@ pub fn open_incoming(app: &mut FluxgateLab, files: Vec<IncomingFile>) {
         };
         let source = file_source(lang, name);
         let result = result.and_then(|text| {
+            let target = match destination {
+                Destination::Layout(target) => target,
+                Destination::Stations => return open_stations(app, name, &text),
+            };
             if crate::tour::Tour::is_tour_file(&text) {
                 let tour = crate::tour::Tour::parse(&text)
                     .map_err(|e| crate::i18n::tour_error(lang, &e))?;
@@ -227,6 +266,28 @@ pub fn open_incoming(app: &mut FluxgateLab, files: Vec<IncomingFile>) {
             Err(why) => app.notify(source, NoticeKind::Refused, vec![why]),
         }
     }
+}
+
+/// Opens `text` as the calibration tab's stations, and shows the tab.
+fn open_stations(app: &mut FluxgateLab, name: &str, text: &str) -> Result<String, String> {
+    let lang = app.lang();
+    let file = crate::calibration_run::StationsFile::parse(name, text, lang)?;
+    let news = lang.fill(
+        "opened as {} stations for the calibration tab ({})",
+        &[
+            &file.readings.len(),
+            &lang.tr(if file.stand.is_some() {
+                tx("with their orientations: a stand")
+            } else {
+                tx("readings only: a field survey")
+            }),
+        ],
+    );
+    app.state.calibration.field = file.stand.is_none();
+    app.stations_file = Some(file);
+    app.use_stations_file = true;
+    app.state.analysis.shown = crate::analysis::Analysis::Calibration;
+    Ok(news)
 }
 
 /// Moves the files dropped onto the window this frame into `inbox` (natively at once; in the

@@ -27,6 +27,7 @@ pub mod analysis;
 pub mod app;
 pub mod appearance;
 pub mod budget_job;
+pub mod calibration_run;
 pub mod camera;
 pub mod export;
 pub mod figures;

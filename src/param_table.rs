@@ -1,11 +1,12 @@
-//! The table of the input angles: each [`Param`]'s key (as in the address and the CLI), its
-//! symbol and plain name, what it means, its range and step, and its group on the side panel.
+//! The table of the inputs: each [`Param`]'s key (as in the address and the CLI), its symbol
+//! and plain name, what it means, its range, step and unit, and its group on the side panel.
 
 use core::fmt;
 
-use fluxgate_model::LayoutKey;
+use fluxgate_model::{ChannelKey, LayoutKey};
 
-/// One of the twelve input angles.
+/// One of the inputs: the twelve angles, the eight believed ones, and the twelve channel
+/// terms (biases and scales) as built and as believed.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Param {
     /// α, azimuth.
@@ -20,6 +21,11 @@ pub enum Param {
     Layout(LayoutKey),
     /// One of the eight angles the instrument's algorithm believes (address `cal_…`).
     Believed(LayoutKey),
+    /// A channel's bias or scale as built (`bias_x` … `gscale_z`): a bias as a fraction of
+    /// |M| (fluxgates) or |G| (accelerometers), a scale as a pure number.
+    Channel(ChannelKey),
+    /// A channel's bias or scale as the instrument believes it (`cal_bias_x` …).
+    BelievedChannel(ChannelKey),
 }
 
 /// The groups of the side panel, each with its own reset button.
@@ -33,13 +39,17 @@ pub enum Group {
     Tilt,
     /// Δβ1, Δβ2, δx, δy, λ, ε.
     Deviations,
+    /// The channels' biases and scales as built.
+    Channels,
     /// The eight angles the instrument believes, when they differ from the build.
     Believed,
+    /// The channels' biases and scales the instrument believes.
+    BelievedChannels,
 }
 
 impl Group {
-    /// The four groups of the sensor as it is, top to bottom ([`Group::Believed`] has a
-    /// section of its own).
+    /// The four groups of the sensor as it is, top to bottom, always open ([`Group::Channels`]
+    /// and the believed groups have sections of their own).
     pub const ALL: [Self; 4] = [Self::Orientation, Self::Field, Self::Tilt, Self::Deviations];
 
     /// The heading shown above the group.
@@ -50,16 +60,15 @@ impl Group {
             Self::Field => "Geomagnetic field",
             Self::Tilt => "Fluxgate tilts (as drawn)",
             Self::Deviations => "Build deviations",
+            Self::Channels => "Channel biases and scales",
             Self::Believed => "The instrument believes…",
+            Self::BelievedChannels => "Believed biases and scales",
         }
     }
 
     /// The parameters in this group, in display order.
     pub fn params(self) -> impl Iterator<Item = Param> {
-        Param::ALL
-            .into_iter()
-            .chain(Param::BELIEVED)
-            .filter(move |p| p.group() == self)
+        Param::every().filter(move |p| p.group() == self)
     }
 }
 
@@ -72,7 +81,7 @@ pub enum Upper {
     Exclusive,
 }
 
-/// The allowed values of a parameter, in degrees.
+/// The allowed values of a parameter, in its unit ([`Param::unit`]).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Range {
     /// Lowest allowed value.
@@ -149,8 +158,30 @@ impl Param {
         Self::Believed(LayoutKey::Epsilon),
     ];
 
+    /// The twelve channel terms as built (written in the address only where not ideal).
+    pub const CHANNELS: [Self; 12] = channels(false);
+
+    /// The twelve channel terms as believed (`cal_bias_x` …).
+    pub const BELIEVED_CHANNELS: [Self; 12] = channels(true);
+
+    /// Every input: [`Param::ALL`], [`Param::BELIEVED`], [`Param::CHANNELS`],
+    /// [`Param::BELIEVED_CHANNELS`].
+    pub fn every() -> impl Iterator<Item = Self> {
+        Self::ALL
+            .into_iter()
+            .chain(Self::BELIEVED)
+            .chain(Self::CHANNELS)
+            .chain(Self::BELIEVED_CHANNELS)
+    }
+
+    /// Whether this is a channel term (not an angle).
+    #[must_use]
+    pub const fn is_channel(self) -> bool {
+        matches!(self, Self::Channel(_) | Self::BelievedChannel(_))
+    }
+
     /// The key in the address and in the CLI's files: `alpha`, `theta`, `phi`, `dip`,
-    /// `beta1`, … `epsilon`.
+    /// `beta1`, … `epsilon`, `bias_x` … `gscale_z`, and `cal_` before each believed one.
     #[must_use]
     pub const fn key(self) -> &'static str {
         match self {
@@ -169,6 +200,21 @@ impl Param {
                 LayoutKey::Lambda => "cal_lambda",
                 LayoutKey::Epsilon => "cal_epsilon",
             },
+            Self::Channel(k) => k.name(),
+            Self::BelievedChannel(k) => match k {
+                ChannelKey::BiasX => "cal_bias_x",
+                ChannelKey::BiasY => "cal_bias_y",
+                ChannelKey::BiasZ => "cal_bias_z",
+                ChannelKey::ScaleX => "cal_scale_x",
+                ChannelKey::ScaleY => "cal_scale_y",
+                ChannelKey::ScaleZ => "cal_scale_z",
+                ChannelKey::GbiasX => "cal_gbias_x",
+                ChannelKey::GbiasY => "cal_gbias_y",
+                ChannelKey::GbiasZ => "cal_gbias_z",
+                ChannelKey::GscaleX => "cal_gscale_x",
+                ChannelKey::GscaleY => "cal_gscale_y",
+                ChannelKey::GscaleZ => "cal_gscale_z",
+            },
         }
     }
 
@@ -181,6 +227,7 @@ impl Param {
             Self::Phi => "φ",
             Self::Dip => "ν",
             Self::Layout(k) | Self::Believed(k) => k.symbol(),
+            Self::Channel(k) | Self::BelievedChannel(k) => k.symbol(),
         }
     }
 
@@ -188,6 +235,7 @@ impl Param {
     #[must_use]
     pub const fn plain_name(self) -> &'static str {
         match self {
+            Self::Channel(k) | Self::BelievedChannel(k) => channel_name(k),
             Self::Believed(k) => match k {
                 LayoutKey::Beta1 => "believed tilt of F_x",
                 LayoutKey::Beta2 => "believed tilt of F_y",
@@ -231,6 +279,18 @@ impl Param {
     #[must_use]
     pub const fn explanation(self) -> &'static str {
         match self {
+            Self::Channel(k) if k.is_scale() => {
+                "A channel's scale factor as built: the reading is this times the field's \
+                 component along the axis, plus the bias (1: ideal)."
+            }
+            Self::Channel(_) => {
+                "A channel's bias as built: added to the reading, as a fraction of |M| for a \
+                 fluxgate, of |G| for an accelerometer (0: ideal)."
+            }
+            Self::BelievedChannel(_) => {
+                "The bias or scale of this channel that the instrument's algorithm takes away \
+                 before it recovers the angles (from the data sheet or a calibration)."
+            }
             Self::Believed(_) => {
                 "The value of this layout angle that the instrument's algorithm uses (from the \
                  drawing or a calibration). The readings come from the sensor as built; every \
@@ -291,14 +351,50 @@ impl Param {
             Self::Layout(LayoutKey::Beta1 | LayoutKey::Beta2)
             | Self::Believed(LayoutKey::Beta1 | LayoutKey::Beta2) => Range::closed(-75.0, 75.0),
             Self::Layout(_) | Self::Believed(_) => Range::closed(-10.0, 10.0),
+            Self::Channel(k) | Self::BelievedChannel(k) if k.is_scale() => Range::closed(0.5, 2.0),
+            Self::Channel(_) | Self::BelievedChannel(_) => Range::closed(-0.5, 0.5),
         }
     }
 
-    /// The slider's step, degrees: 0.01° everywhere (the deviations need it; the rest
-    /// gain it for free).
+    /// The slider's step: 0.01° for every angle (the deviations need it; the rest gain it
+    /// for free), 0.0001 for a bias or a scale (the industry's magnitudes are 0.001).
     #[must_use]
     pub const fn step(self) -> f64 {
-        0.01
+        if self.is_channel() { 1e-4 } else { 0.01 }
+    }
+
+    /// The decimals a slider shows.
+    #[must_use]
+    pub const fn decimals(self) -> usize {
+        if self.is_channel() { 4 } else { 2 }
+    }
+
+    /// The unit after the value: `°` for an angle, `|M|` or `|G|` for a bias, none for a
+    /// scale.
+    #[must_use]
+    pub const fn unit(self) -> &'static str {
+        match self {
+            Self::Channel(k) | Self::BelievedChannel(k) => {
+                if k.is_scale() {
+                    ""
+                } else if k.is_fluxgate() {
+                    " |M|"
+                } else {
+                    " |G|"
+                }
+            }
+            _ => "°",
+        }
+    }
+
+    /// The value an ideal sensor has (0 for an angle or a bias, 1 for a scale): what a
+    /// reset sets a channel term back to.
+    #[must_use]
+    pub const fn ideal(self) -> f64 {
+        match self {
+            Self::Channel(k) | Self::BelievedChannel(k) => k.ideal(),
+            _ => 0.0,
+        }
     }
 
     /// The group the parameter is shown in.
@@ -310,16 +406,49 @@ impl Param {
             Self::Layout(LayoutKey::Beta1 | LayoutKey::Beta2) => Group::Tilt,
             Self::Layout(_) => Group::Deviations,
             Self::Believed(_) => Group::Believed,
+            Self::Channel(_) => Group::Channels,
+            Self::BelievedChannel(_) => Group::BelievedChannels,
         }
     }
 
-    /// The parameter whose key is `key` (the twelve and the eight `cal_…`).
+    /// The parameter whose key is `key` (any of [`Param::every`]).
     #[must_use]
     pub fn from_key(key: &str) -> Option<Self> {
-        Self::ALL
-            .into_iter()
-            .chain(Self::BELIEVED)
-            .find(|p| p.key() == key)
+        Self::every().find(|p| p.key() == key)
+    }
+}
+
+/// The twelve channel terms, as built or as believed, in [`ChannelKey::ALL`]'s order.
+const fn channels(believed: bool) -> [Param; 12] {
+    let mut out = [Param::Channel(ChannelKey::BiasX); 12];
+    let mut i = 0;
+    while i < 12 {
+        let key = ChannelKey::ALL[i];
+        out[i] = if believed {
+            Param::BelievedChannel(key)
+        } else {
+            Param::Channel(key)
+        };
+        i += 1;
+    }
+    out
+}
+
+/// A channel term's plain name.
+const fn channel_name(key: ChannelKey) -> &'static str {
+    match key {
+        ChannelKey::BiasX => "bias of F_x",
+        ChannelKey::BiasY => "bias of F_y",
+        ChannelKey::BiasZ => "bias of F_z",
+        ChannelKey::ScaleX => "scale of F_x",
+        ChannelKey::ScaleY => "scale of F_y",
+        ChannelKey::ScaleZ => "scale of F_z",
+        ChannelKey::GbiasX => "bias of g_x",
+        ChannelKey::GbiasY => "bias of g_y",
+        ChannelKey::GbiasZ => "bias of g_z",
+        ChannelKey::GscaleX => "scale of g_x",
+        ChannelKey::GscaleY => "scale of g_y",
+        ChannelKey::GscaleZ => "scale of g_z",
     }
 }
 

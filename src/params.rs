@@ -1,28 +1,65 @@
-//! [`Params`]: every input angle of the lab, in degrees — the whole UI state that matters,
-//! plain data (serde), with the address-bar encoding `alpha=..&theta=..&…`.
+//! [`Params`]: every input of the lab — the angles in degrees, the channels' biases and scales
+//! — the whole UI state that matters, plain data (serde), with the address-bar encoding
+//! `alpha=..&theta=..&…`.
 
 use core::fmt;
 
-use fluxgate_model::{Angle, Field, Layout, LayoutKey, Orientation};
+use fluxgate_model::{Angle, ChannelKey, Channels, Field, Layout, LayoutKey, Orientation};
 use serde::{Deserialize, Serialize};
 
 pub use crate::param_table::{Group, Param, Range, Upper};
 
-/// A layout's eight angles in degrees, indexed by [`LayoutKey`] in [`LayoutKey::ALL`]'s
-/// order: the one table that serves the built and the believed layout alike.
+/// A layout as the sliders hold it: its eight angles in degrees, indexed by [`LayoutKey`] in
+/// [`LayoutKey::ALL`]'s order, and its twelve channel terms in [`ChannelKey::ALL`]'s order —
+/// the one table that serves the built and the believed layout alike.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
-pub struct LayoutDegrees(pub [f64; 8]);
+pub struct LayoutInputs {
+    /// The eight angles, degrees.
+    pub angles: [f64; 8],
+    /// The twelve biases (fractions of |M| or |G|) and scales.
+    pub channels: [f64; 12],
+}
 
-impl LayoutDegrees {
+impl LayoutInputs {
+    /// The channel terms of an ideal sensor: biases 0, scales 1.
+    pub const IDEAL_CHANNELS: [f64; 12] =
+        [0.0, 0.0, 0.0, 1.0, 1.0, 1.0, 0.0, 0.0, 0.0, 1.0, 1.0, 1.0];
+
+    /// A layout of these angles with ideal channels.
+    #[must_use]
+    pub const fn angles(angles: [f64; 8]) -> Self {
+        Self {
+            angles,
+            channels: Self::IDEAL_CHANNELS,
+        }
+    }
+
     /// The angle of `key`, degrees.
     #[must_use]
     pub const fn get(&self, key: LayoutKey) -> f64 {
-        self.0[key as usize]
+        self.angles[key as usize]
     }
 
     /// The angle of `key`, degrees, for writing.
     pub const fn get_mut(&mut self, key: LayoutKey) -> &mut f64 {
-        &mut self.0[key as usize]
+        &mut self.angles[key as usize]
+    }
+
+    /// The channel term of `key`.
+    #[must_use]
+    pub const fn channel(&self, key: ChannelKey) -> f64 {
+        self.channels[key as usize]
+    }
+
+    /// The channel term of `key`, for writing.
+    pub const fn channel_mut(&mut self, key: ChannelKey) -> &mut f64 {
+        &mut self.channels[key as usize]
+    }
+
+    /// Whether every channel is ideal.
+    #[must_use]
+    pub fn ideal_channels(&self) -> bool {
+        self.channels == Self::IDEAL_CHANNELS
     }
 
     /// The model's layout.
@@ -32,13 +69,28 @@ impl LayoutDegrees {
         for key in LayoutKey::ALL {
             *layout.get_mut(key) = Angle::from_degrees(self.get(key));
         }
+        for key in ChannelKey::ALL {
+            *layout.channels.get_mut(key) = self.channel(key);
+        }
         layout
     }
 
-    /// The angles of the model's `layout`.
+    /// The inputs of the model's `layout`.
     #[must_use]
     pub fn of(layout: &Layout) -> Self {
-        Self(LayoutKey::ALL.map(|key| layout.get(key).degrees()))
+        Self {
+            angles: LayoutKey::ALL.map(|key| layout.get(key).degrees()),
+            channels: ChannelKey::ALL.map(|key| layout.channels.get(key)),
+        }
+    }
+
+    /// These angles with `channels`' terms.
+    #[must_use]
+    pub fn with_channels(self, channels: &Channels) -> Self {
+        Self {
+            channels: ChannelKey::ALL.map(|key| channels.get(key)),
+            ..self
+        }
     }
 }
 
@@ -55,9 +107,9 @@ pub struct Params {
     /// ν, degrees.
     pub dip: f64,
     /// The layout as built: what the readings come from.
-    pub built: LayoutDegrees,
+    pub built: LayoutInputs,
     /// The layout the instrument's algorithm uses; `None`: the same as built.
-    pub believed: Option<LayoutDegrees>,
+    pub believed: Option<LayoutInputs>,
 }
 
 impl Default for Params {
@@ -70,7 +122,7 @@ impl Default for Params {
             phi: 45.0,
             dip: 70.0,
             // β1, β2, Δβ1, Δβ2, δx, δy, λ, ε.
-            built: LayoutDegrees([35.0, 35.0, 1.0, -0.5, 0.5, -0.3, 0.2, 0.4]),
+            built: LayoutInputs::angles([35.0, 35.0, 1.0, -0.5, 0.5, -0.3, 0.2, 0.4]),
             believed: None,
         }
     }
@@ -81,7 +133,7 @@ impl Default for Params {
 pub const SETTING_KEYS: &str = "theme, lecture, speak, lang, analysis, map_method, map_log, \
      sweep_axis, sweep_quantity, eq_method, printed, tol_<term>, budget_method, budget_samples, budget_seed, \
      budget_theta, budget_dip, core_length, core_diameter, walk, tour, lat, lon, alt_km, date, dip_from_place, \
-     calib_plan, calib_noise, calib_seed";
+     calib_mode, calib_plan, calib_stations, calib_fit, calib_fit_dip, calib_noise, calib_seed";
 
 /// A problem with one `key=value` pair of an address or a `set()` call.
 #[derive(Clone, Debug, PartialEq)]
@@ -126,13 +178,17 @@ impl fmt::Display for ParamError {
                 value,
                 expected,
             } => write!(f, "`{key}`: `{value}` is not {expected}"),
+            Self::NotANumber { param, value } if param.is_channel() => {
+                write!(f, "`{param}`: `{value}` is not a number")
+            }
             Self::NotANumber { param, value } => {
                 write!(f, "`{param}`: `{value}` is not a number of degrees")
             }
             Self::OutOfRange { param, value } => write!(
                 f,
-                "`{param}` = {value}° is outside its range {}°",
-                param.range()
+                "`{param}` = {value}{unit} is outside its range {}{unit}",
+                param.range(),
+                unit = param.unit()
             ),
         }
     }
@@ -151,8 +207,12 @@ impl Params {
             Param::Theta => &self.theta,
             Param::Phi => &self.phi,
             Param::Dip => &self.dip,
-            Param::Layout(k) => &self.built.0[k as usize],
-            Param::Believed(k) => &self.believed.as_ref().unwrap_or(&self.built).0[k as usize],
+            Param::Layout(k) => &self.built.angles[k as usize],
+            Param::Believed(k) => &self.believed.as_ref().unwrap_or(&self.built).angles[k as usize],
+            Param::Channel(k) => &self.built.channels[k as usize],
+            Param::BelievedChannel(k) => {
+                &self.believed.as_ref().unwrap_or(&self.built).channels[k as usize]
+            }
         }
     }
 
@@ -166,15 +226,30 @@ impl Params {
             Param::Dip => &mut self.dip,
             Param::Layout(k) => self.built.get_mut(k),
             Param::Believed(k) => self.believed.get_or_insert(self.built).get_mut(k),
+            Param::Channel(k) => self.built.channel_mut(k),
+            Param::BelievedChannel(k) => self.believed.get_or_insert(self.built).channel_mut(k),
         }
     }
 
     /// Sets every parameter of `group` back to its default (for [`Group::Believed`]: back
-    /// to believing the build).
+    /// to believing the build; for the channels: ideal).
     pub fn reset_group(&mut self, group: Group) {
-        if group == Group::Believed {
-            self.believed = None;
-            return;
+        match group {
+            Group::Believed => {
+                self.believed = None;
+                return;
+            }
+            Group::Channels => {
+                self.built.channels = LayoutInputs::IDEAL_CHANNELS;
+                return;
+            }
+            Group::BelievedChannels => {
+                if let Some(believed) = &mut self.believed {
+                    believed.channels = LayoutInputs::IDEAL_CHANNELS;
+                }
+                return;
+            }
+            _ => {}
         }
         let defaults = Self::default();
         for p in group.params() {
@@ -239,7 +314,8 @@ impl Params {
     }
 
     /// The address encoding of every parameter, `alpha=30&theta=60&…`, each number in its
-    /// shortest form that reads back exactly.
+    /// shortest form that reads back exactly. Every angle is written; a channel term only
+    /// where it is not ideal, so links without them (ideal channels) stay as they were.
     #[must_use]
     pub fn to_query(&self) -> String {
         let believed: &[Param] = if self.believed.is_some() {
@@ -247,9 +323,19 @@ impl Params {
         } else {
             &[]
         };
+        let channels = self.built.channels != LayoutInputs::IDEAL_CHANNELS;
+        let believed_channels = self
+            .believed
+            .is_some_and(|b| b.channels != LayoutInputs::IDEAL_CHANNELS);
         Param::ALL
             .iter()
             .chain(believed)
+            .chain(Param::CHANNELS.iter().filter(|_| channels))
+            .chain(
+                Param::BELIEVED_CHANNELS
+                    .iter()
+                    .filter(|_| believed_channels),
+            )
             .map(|&p| format!("{}={}", p.key(), self.get(p)))
             .collect::<Vec<_>>()
             .join("&")
@@ -337,7 +423,7 @@ mod tests {
                 "the table's order is the model's"
             );
         }
-        assert_eq!(LayoutDegrees::of(&layout), p.built);
+        assert_eq!(LayoutInputs::of(&layout), p.built);
     }
 
     #[test]

@@ -2,7 +2,7 @@
 //! instrument believes).
 
 use crate::i18n::tx;
-use crate::params::{LayoutDegrees, Params};
+use crate::params::{LayoutInputs, Params};
 
 /// One scenario.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -16,18 +16,18 @@ pub struct Preset {
 }
 
 /// β1, β2 as drawn with no deviations.
-const fn drawn(beta: f64) -> LayoutDegrees {
-    LayoutDegrees([beta, beta, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0])
+const fn drawn(beta: f64) -> LayoutInputs {
+    LayoutInputs::angles([beta, beta, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0])
 }
 
 /// A realistic small build error around a tilt (tenths of a degree).
-const fn as_built(beta: f64) -> LayoutDegrees {
-    LayoutDegrees([beta, beta, 0.3, -0.2, 0.15, -0.1, 0.08, 0.12])
+const fn as_built(beta: f64) -> LayoutInputs {
+    LayoutInputs::angles([beta, beta, 0.3, -0.2, 0.15, -0.1, 0.08, 0.12])
 }
 
 const fn scenario(
-    built: LayoutDegrees,
-    believed: Option<LayoutDegrees>,
+    built: LayoutInputs,
+    believed: Option<LayoutInputs>,
     theta: f64,
     dip: f64,
 ) -> Params {

@@ -1,19 +1,33 @@
-//! The calibration tab under egui_kittest: a noise-free stand gives the build back and, made
-//! the believed layout, leaves the exact method exact; a noisy one stays within its σ; the
-//! inputs come from the address and bad ones are named.
+//! The calibration tab under egui_kittest: a noise-free stand gives the build back — angles,
+//! biases and scales — and, made the believed layout, leaves the exact method exact; a noisy
+//! one stays within its σ; a field survey is fitted over several frames; a stations file
+//! dropped on the window is fitted; the inputs come from the address and bad ones are named.
 #![cfg(not(target_arch = "wasm32"))]
+
+use std::fmt::Write as _;
+use std::path::{Path, PathBuf};
+use std::sync::Arc;
 
 use eframe::egui::{self, accesskit::Role};
 use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable as _;
 use fluxgate_lab::FluxgateLab;
-use fluxgate_lab::panels::calibration::{CalibrationSettings, StandPlan};
-use fluxgate_model::{LayoutKey, Method};
+use fluxgate_lab::panels::calibration::{CalibrationSettings, FitSet, StandPlan};
+use fluxgate_model::{ChannelKey, LayoutKey, Method};
+use fluxgate_review::calibrate::{Calibration, FitKey};
+
+/// The drawing (β 35°, no deviations, ideal channels) as the instrument's belief.
+const BELIEVES_THE_DRAWING: &str = "cal_beta1=35&cal_beta2=35&cal_dbeta1=0&cal_dbeta2=0\
+     &cal_delta_x=0&cal_delta_y=0&cal_lambda=0&cal_epsilon=0";
+
+/// Channel terms of the build (the default build has every deviation non-zero already).
+const BUILT_CHANNELS: &str = "bias_x=0.012&bias_y=-0.004&bias_z=0.0021&scale_x=1.003\
+     &scale_y=0.9984&scale_z=1.0012";
 
 fn harness(address: &str) -> Harness<'static, FluxgateLab> {
     let address = address.to_owned();
     let mut harness = Harness::builder()
-        .with_size(egui::vec2(1440.0, 1000.0))
+        .with_size(egui::vec2(1440.0, 1200.0))
         .wgpu()
         .build_eframe(move |cc| {
             let mut app = FluxgateLab::new(cc);
@@ -21,50 +35,51 @@ fn harness(address: &str) -> Harness<'static, FluxgateLab> {
             app
         });
     harness.run_steps(3);
+    assert!(
+        harness.state().notices.is_empty() || address_is_bad(harness.state()),
+        "{:?}",
+        harness.state().notices
+    );
     harness
 }
 
-fn take_readings(harness: &mut Harness<'static, FluxgateLab>) {
-    harness
-        .get_by_role_and_label(Role::Button, "Take the stand's readings and fit")
-        .click();
-    harness.run_steps(3);
+fn address_is_bad(app: &FluxgateLab) -> bool {
+    app.notices.iter().any(|n| n.source.contains("address"))
+}
+
+/// Presses Fit and runs frames until the fit is done.
+fn fit(harness: &mut Harness<'static, FluxgateLab>) -> Calibration {
+    harness.get_by_role_and_label(Role::Button, "Fit").click();
+    for _ in 0..400 {
+        harness.run_steps(1);
+        let run = harness.state().calibration_run.as_ref().expect("a run");
+        if let Some(result) = run.result.clone() {
+            harness.run_steps(2);
+            return result.expect("a fit");
+        }
+    }
+    panic!("the fit did not finish in 400 frames");
 }
 
 #[test]
 fn a_noise_free_stand_gives_the_build_back_and_the_believed_layout_follows() {
-    // The default build has every deviation non-zero; the instrument believes the drawing.
-    let mut harness = harness(
-        "analysis=calibration&calib_noise=0&cal_beta1=35&cal_beta2=35&cal_dbeta1=0&cal_dbeta2=0\
-         &cal_delta_x=0&cal_delta_y=0&cal_lambda=0&cal_epsilon=0",
-    );
-    assert!(
-        harness.state().notices.is_empty(),
-        "{:?}",
-        harness.state().notices
-    );
-    take_readings(&mut harness);
+    let mut harness = harness(&format!(
+        "analysis=calibration&calib_noise=0&{BELIEVES_THE_DRAWING}&{BUILT_CHANNELS}"
+    ));
+    let fit = fit(&mut harness);
     let built = harness.state().state.params.layout();
-    {
-        let app = harness.state();
-        let fit = app
-            .stand
-            .as_ref()
-            .expect("a run")
-            .result
-            .as_ref()
-            .expect("a fit");
-        assert_eq!(fit.station_rms.len(), 24);
-        for p in &fit.parameters {
-            let fluxgate_review::calibrate::FitKey::Layout(key) = p.key else {
-                panic!("the lab fits angles only")
-            };
-            assert!(
-                (p.estimate - built.get(key).degrees()).abs() < 1e-9,
-                "{key}: {p:?}"
-            );
-            assert!(p.nominal.abs() < 1e-12, "from the drawing");
-        }
+    assert_eq!(fit.station_rms.len(), 24);
+    assert_eq!(
+        fit.parameters.len(),
+        12,
+        "the deviations, biases and scales"
+    );
+    for p in &fit.parameters {
+        assert!(
+            (p.estimate - p.key.value(&built)).abs() < 1e-9,
+            "{}: {p:?}",
+            p.key.name()
+        );
     }
     harness.snapshot("calibration");
     harness
@@ -79,6 +94,12 @@ fn a_noise_free_stand_gives_the_build_back_and_the_believed_layout_follows() {
             "{key}"
         );
     }
+    for key in ChannelKey::ALL.into_iter().filter(|k| k.is_fluxgate()) {
+        assert!(
+            (believed.channel(key) - built.channels.get(key)).abs() < 1e-9,
+            "{key}"
+        );
+    }
     let readout = app.readout().clone();
     let exact = readout.solution(Method::Exact).expect("computed");
     let error = readout
@@ -88,42 +109,61 @@ fn a_noise_free_stand_gives_the_build_back_and_the_believed_layout_follows() {
         error.abs() < 1e-8,
         "after calibration, exact again: {error}"
     );
+    // The channel sliders show what is believed now, and the address carries it.
+    let address = fluxgate_lab::address::to_query(&app.state);
+    assert!(
+        address.contains("&bias_x=0.012&") && address.contains("cal_scale_x=1.00"),
+        "{address}"
+    );
 }
 
 #[test]
 fn a_noisy_stand_stays_within_its_sigma_and_bad_inputs_are_named() {
-    let mut harness =
-        harness("analysis=calibration&calib_plan=classic12&calib_noise=0.0005&calib_seed=7");
+    let mut harness = harness(
+        "analysis=calibration&calib_plan=classic12&calib_noise=0.0005&calib_seed=7\
+         &calib_fit=deviations",
+    );
     let settings = harness.state().state.calibration;
     assert_eq!(settings.plan, StandPlan::Classic12);
+    assert_eq!(settings.fit, FitSet::Deviations);
     assert!((settings.noise - 0.0005).abs() < 1e-15 && settings.seed == 7);
-    take_readings(&mut harness);
+    let fit = fit(&mut harness);
     let app = harness.state();
     let built = app.state.params.layout();
-    let fit = app.stand.as_ref().unwrap().result.as_ref().expect("a fit");
     assert_eq!(fit.station_rms.len(), 12);
+    assert_eq!(fit.parameters.len(), 6);
     for p in &fit.parameters {
-        let fluxgate_review::calibrate::FitKey::Layout(key) = p.key else {
-            continue;
-        };
-        let e = p.estimate - built.get(key).degrees();
+        let e = p.estimate - p.key.value(&built);
         assert!(
             e.abs() < 5.0 * p.sigma && p.sigma > 0.0,
-            "{key}: {e} vs σ {}",
+            "{}: {e} vs σ {}",
+            p.key.name(),
             p.sigma
         );
     }
     let address = fluxgate_lab::address::to_query(&app.state);
     assert!(
-        address.contains("calib_plan=classic12") && address.contains("calib_seed=7"),
+        address.contains("calib_plan=classic12")
+            && address.contains("calib_seed=7")
+            && address.contains("calib_fit=deviations"),
         "{address}"
     );
-    let bad = harness_with_errors("calib_plan=spiral&calib_noise=1&calib_seed=-1");
-    assert_eq!(bad.len(), 3, "{bad:?}");
-    assert!(
-        bad[0].contains("classic12 or classic24") && bad[1].contains("0 to 0.05"),
-        "{bad:?}"
+    let bad = harness_with_errors(
+        "calib_plan=spiral&calib_noise=1&calib_seed=-1&calib_mode=sky&calib_stations=3\
+         &calib_fit=everything&calib_fit_dip=maybe",
     );
+    assert_eq!(bad.len(), 7, "{bad:?}");
+    for (line, expected) in bad.iter().zip([
+        "classic12 or classic24",
+        "0 to 0.05",
+        "whole number",
+        "stand or field",
+        "10 to 500",
+        "deviations, fluxgates or all",
+        "1 or 0",
+    ]) {
+        assert!(line.contains(expected), "{line}: {expected}");
+    }
 }
 
 fn harness_with_errors(address: &str) -> Vec<String> {
@@ -135,4 +175,208 @@ fn harness_with_errors(address: &str) -> Vec<String> {
         "nothing changed"
     );
     app.notices.iter().flat_map(|n| n.lines.clone()).collect()
+}
+
+#[test]
+fn a_field_survey_is_fitted_over_frames_and_gives_the_build_back() {
+    let mut harness = harness(&format!(
+        "analysis=calibration&calib_mode=field&calib_stations=80&calib_noise=0\
+         &{BELIEVES_THE_DRAWING}&{BUILT_CHANNELS}"
+    ));
+    let fit = fit(&mut harness);
+    let built = harness.state().state.params.layout();
+    assert_eq!(fit.station_rms.len(), 80);
+    assert_eq!(fit.azimuths.len(), 80, "an azimuth per station");
+    for p in &fit.parameters {
+        assert!(
+            (p.estimate - p.key.value(&built)).abs() < 1e-7,
+            "{}: {p:?}",
+            p.key.name()
+        );
+    }
+    // The survey's stations are drawn where they were taken.
+    let run = harness.state().calibration_run.as_ref().expect("a run");
+    assert_eq!(run.stations.orientations().len(), 80);
+}
+
+#[test]
+fn the_fit_runs_an_iteration_at_a_time_and_can_be_stopped() {
+    use fluxgate_lab::calibration_run::{CalibrationRun, simulate};
+    use fluxgate_lab::i18n::Lang;
+    let settings = CalibrationSettings {
+        field: true,
+        stations: 60,
+        ..CalibrationSettings::default()
+    };
+    let params = fluxgate_lab::params::Params::default();
+    let stations = simulate(&settings, &params);
+    let of = (settings, params, None);
+    // A clock that is always past the budget: one iteration per call.
+    let late = {
+        let t = std::cell::Cell::new(0.0);
+        move || {
+            t.set(t.get() + 1e9);
+            t.get()
+        }
+    };
+    let mut run = CalibrationRun::start(of.clone(), stations.clone(), Lang::En);
+    let mut frames = 0;
+    while run.result.is_none() {
+        run.advance(10.0, &late, Lang::En);
+        frames += 1;
+        if run.result.is_none() {
+            assert_eq!(run.progress().map(|p| p.0), Some(frames), "one a frame");
+        }
+    }
+    assert!(frames > 2, "{frames} frames");
+    let stepped = run.result.clone().expect("done").expect("a fit");
+    let Stations::Field(readings, _) = &stations else {
+        panic!("a survey")
+    };
+    let at_once = fluxgate_review::calibrate::calibrate_field(
+        &params.believed_layout(),
+        &FitSet::Fluxgates.keys(),
+        readings,
+        fluxgate_review::calibrate::DipInput::Known(params.field().dip),
+    )
+    .expect("a fit");
+    assert_eq!(stepped, at_once, "the same fit, a frame at a time");
+    // Stopped: named, and nothing half-done is used.
+    let mut run = CalibrationRun::start(of, stations, Lang::En);
+    run.advance(10.0, &late, Lang::En);
+    run.cancel(Lang::En);
+    assert_eq!(
+        run.result,
+        Some(Err("stopped before it converged".to_owned()))
+    );
+}
+
+use fluxgate_lab::calibration_run::Stations;
+
+/// A file as a window system hands it over when dropped.
+#[derive(Debug)]
+struct Dropped {
+    path: PathBuf,
+    bytes: Vec<u8>,
+}
+
+impl egui::DroppedFile for Dropped {
+    fn path(&self) -> &Path {
+        &self.path
+    }
+    fn bytes(&self) -> Result<Vec<u8>, String> {
+        Ok(self.bytes.clone())
+    }
+}
+
+fn drop_file(harness: &mut Harness<'_, FluxgateLab>, name: &str, text: &str) {
+    harness.input_mut().dropped_files.push(Arc::new(Dropped {
+        path: PathBuf::from("/tmp").join(name),
+        bytes: text.as_bytes().to_vec(),
+    }));
+    harness.run_steps(3);
+}
+
+/// A stand's stations file, as `fluxgate simulate` writes it for `fluxgate stations`' plan:
+/// the default build (its deviations) read noise-free at the classic 24 stations.
+fn stand_file(with_orientations: bool) -> String {
+    let params = fluxgate_lab::params::Params::default();
+    let field = params.field();
+    let mut text = if with_orientations {
+        "alpha,theta,phi,dip,gx,gy,gz,Fx,Fy,Fz\n".to_owned()
+    } else {
+        "gx,gy,gz,Fx,Fy,Fz\n".to_owned()
+    };
+    for o in fluxgate_review::calibrate::plan::classic_24() {
+        let r = fluxgate_model::forward::simulate(&o, &field, &params.layout()).to_array();
+        if with_orientations {
+            let _ = write!(
+                text,
+                "{},{},{},{},",
+                o.azimuth.degrees(),
+                o.zenith.degrees(),
+                o.visir.degrees(),
+                params.dip
+            );
+        }
+        let cells: Vec<String> = r.iter().map(ToString::to_string).collect();
+        text += &cells.join(",");
+        text.push('\n');
+    }
+    text
+}
+
+#[test]
+fn a_dropped_stations_file_is_fitted_and_a_bad_one_is_named() {
+    let mut harness = harness(&format!("calib_fit=deviations&{BELIEVES_THE_DRAWING}"));
+    drop_file(&mut harness, "stand-7.csv", &stand_file(true));
+    {
+        let app = harness.state();
+        let note = app.notices.last().expect("a notice");
+        assert!(
+            note.lines
+                .join(" ")
+                .contains("24 stations for the calibration tab"),
+            "{note:?}"
+        );
+        assert_eq!(
+            app.state.analysis.shown,
+            fluxgate_lab::analysis::Analysis::Calibration,
+            "the tab opens"
+        );
+        assert!(app.use_stations_file);
+    }
+    harness.get_by_label_contains("the file stand-7.csv");
+    let fit = fit(&mut harness);
+    let built = harness.state().state.params.layout();
+    assert_eq!(
+        harness
+            .state()
+            .calibration_run
+            .as_ref()
+            .unwrap()
+            .of
+            .2
+            .as_deref(),
+        Some("stand-7.csv")
+    );
+    for p in &fit.parameters {
+        let FitKey::Layout(key) = p.key else {
+            panic!("deviations only")
+        };
+        assert!(
+            (p.estimate - built.get(key).degrees()).abs() < 1e-9,
+            "{key}: {p:?}"
+        );
+    }
+    // A file of readings only cannot be a stand: the tab says so, and the field mode fits it.
+    drop_file(&mut harness, "survey.csv", &stand_file(false));
+    assert!(
+        harness.state().state.calibration.field,
+        "readings only: the field mode"
+    );
+    harness.get_by_label("Test stand").click();
+    harness.run_steps(2);
+    harness.get_by_role_and_label(Role::Button, "Fit").click();
+    harness.run_steps(2);
+    let problem = harness.state().calibration_problem.clone().expect("named");
+    assert!(
+        problem.contains("no alpha, theta, phi, dip columns"),
+        "{problem}"
+    );
+    // A broken file changes nothing and says where.
+    let before = harness.state().stations_file.clone();
+    drop_file(
+        &mut harness,
+        "broken.csv",
+        "gx,gy,gz,Fx,Fy,Fz\n0,0,1,0.3,0,0.9\n0,0,1,0.3,zero,0.9\n",
+    );
+    assert_eq!(harness.state().stations_file, before);
+    let note = harness.state().notices.last().expect("a notice");
+    assert!(
+        note.lines
+            .join(" ")
+            .contains("line 3, column Fy: `zero` is not a number"),
+        "{note:?}"
+    );
 }

@@ -16,7 +16,7 @@ use egui_kittest::kittest::{NodeT as _, Queryable as _};
 use fluxgate_lab::app::NoticeKind;
 use fluxgate_lab::files::{self, LayoutTarget};
 use fluxgate_lab::{FluxgateLab, Param, UiState};
-use fluxgate_model::LayoutKey;
+use fluxgate_model::{ChannelKey, LayoutKey};
 use fluxgate_review::layout_file;
 
 /// A file as a window system hands it over when dropped.
@@ -124,6 +124,34 @@ fn a_file_named_believed_becomes_the_believed_layout() {
 }
 
 #[test]
+fn a_file_with_biases_and_scales_sets_the_channel_sliders() {
+    let mut harness = new_harness();
+    drop_file(
+        &mut harness,
+        "fitted-believed.json",
+        r#"{"beta1": 35, "beta2": 35, "bias_y": -0.0014, "scale_z": 1.0016, "gbias_x": 0.0004}"#,
+    );
+    let params = harness.state().state.params;
+    let believed = params.believed.expect("believes otherwise now");
+    assert_eq!(believed.channel(ChannelKey::BiasY), -0.0014);
+    assert_eq!(believed.channel(ChannelKey::ScaleZ), 1.0016);
+    assert_eq!(believed.channel(ChannelKey::GbiasX), 0.0004);
+    assert_eq!(
+        believed.channel(ChannelKey::ScaleX),
+        1.0,
+        "a missing key is ideal"
+    );
+    assert!(params.built.ideal_channels(), "the build is untouched");
+    assert_eq!(params.believed_layout().channels.fluxgate_scale.z, 1.0016);
+    // The address carries them, and only them.
+    let query = fluxgate_lab::address::to_query(&harness.state().state);
+    assert!(
+        query.contains("cal_bias_y=-0.0014") && !query.contains("&bias_y"),
+        "{query}"
+    );
+}
+
+#[test]
 fn a_broken_or_foreign_file_changes_nothing_and_says_why() {
     let mut harness = new_harness();
     for (name, text, why) in [
@@ -131,7 +159,7 @@ fn a_broken_or_foreign_file_changes_nothing_and_says_why() {
         (
             "angles.csv",
             "alpha,theta,phi,dip\n30,60,45,70\n",
-            "not valid JSON",
+            "no `gx` column",
         ),
         ("list.json", "[30, 30]", "expected a JSON object"),
         (
@@ -147,6 +175,8 @@ fn a_broken_or_foreign_file_changes_nothing_and_says_why() {
         ("flat.json", r#"{"beta1": 90}"#, "degenerate"),
         ("steep.json", r#"{"beta1": 80}"#, "outside its range"),
         ("big.json", r#"{"dbeta1": 12}"#, "outside its range"),
+        ("gain.json", r#"{"scale_x": 2.5}"#, "outside its range"),
+        ("dead.json", r#"{"scale_y": 0}"#, "scale_y"),
     ] {
         let before = harness.state().state;
         drop_file(&mut harness, name, text);
@@ -178,9 +208,9 @@ fn a_broken_or_foreign_file_changes_nothing_and_says_why() {
 #[test]
 fn what_the_lab_saves_is_a_layout_file_that_reads_back() {
     let mut harness = new_harness();
-    harness
-        .state_mut()
-        .apply_query("cal_beta1=20&cal_lambda=-0.75");
+    harness.state_mut().apply_query(
+        "cal_beta1=20&cal_lambda=-0.75&bias_x=0.0123&gscale_z=0.999&cal_scale_y=1.0016",
+    );
     harness.run_steps(2);
     let app = harness.state();
     let params = app.state.params;
@@ -191,7 +221,7 @@ fn what_the_lab_saves_is_a_layout_file_that_reads_back() {
         let text = files::layout_text(app, target);
         assert_eq!(
             layout_file::parse_values(&text).map(|v| v.degrees),
-            Ok(degrees.0),
+            Ok(degrees.angles),
             "{target:?}"
         );
         // `fluxgate` reads the same text as the same layout.

@@ -313,7 +313,9 @@ fn english_left(harness: &Harness<'_, FluxgateLab>) -> Vec<String> {
 }
 
 /// The collapsed sections, opened by a click on their (Russian) headers.
-const SECTIONS: [&str; 4] = [
+const SECTIONS: [&str; 6] = [
+    "Channel biases and scales",
+    "Believed biases and scales",
     "The equations, with today's numbers",
     "Toolface: the driller's conventions",
     "Place on Earth (WMM2025)",
@@ -337,9 +339,9 @@ fn english_left_at(address: &str) -> BTreeSet<String> {
         if tab == Analysis::Calibration {
             // The fit's results too, not only the controls.
             harness
-                .get_by_label(Lang::Ru.tr("Take the stand's readings and fit"))
+                .get_by_role_and_label(Role::Button, Lang::Ru.tr("Fit"))
                 .click();
-            harness.run_steps(3);
+            harness.run_steps(6);
         }
         for text in english_left(&harness) {
             left.insert(format!("{address} {}: {text:?}", tab.name()));

@@ -6,7 +6,8 @@ use std::fmt::Write as _;
 use std::io::Read;
 use std::path::PathBuf;
 
-use fluxgate_model::{Angle, Orientation, Readings};
+use fluxgate_model::{Angle, Readings};
+use fluxgate_review::calibrate::stations_file::{self, StationsFileError};
 use fluxgate_review::calibrate::{
     Calibration, DipInput, FitKey, NOT_SEPARABLE, StandStation, calibrate_field, calibrate_stand,
 };
@@ -119,76 +120,28 @@ pub fn parse(parser: &mut lexopt::Parser) -> Result<Option<CalibrateArgs>, Strin
     }))
 }
 
-const COLUMNS: [&str; 10] = [
-    "alpha", "theta", "phi", "dip", "gx", "gy", "gz", "Fx", "Fy", "Fz",
-];
-
 /// Reads field stations: a CSV with the six readings' columns (others ignored).
 ///
 /// # Errors
 /// As [`read_stations`].
 pub fn read_readings(input: impl Read) -> Result<Vec<Readings>, Fatal> {
-    Ok(read_columns(input, &COLUMNS[4..], "field stations need")?
-        .into_iter()
-        .map(|v| Readings::from_array([v[0], v[1], v[2], v[3], v[4], v[5]]))
-        .collect())
+    stations_file::read_field(input).map_err(fatal)
 }
 
-/// Reads the stations: a CSV with the ten [`COLUMNS`] (others ignored).
+/// Reads the stations: a CSV with the ten [`stations_file::STAND_COLUMNS`] (others ignored).
 ///
 /// # Errors
 /// [`Fatal::Usage`] naming a missing column or the line and column of a value that is not a
-/// number.
+/// number; [`Fatal::Io`] for text that is not CSV.
 pub fn read_stations(input: impl Read) -> Result<Vec<StandStation>, Fatal> {
-    Ok(read_columns(input, &COLUMNS, "a stand's stations need")?
-        .into_iter()
-        .map(|v| StandStation {
-            orientation: Orientation::from_degrees(v[0], v[1], v[2]),
-            dip: Angle::from_degrees(v[3]),
-            readings: Readings::from_array([v[4], v[5], v[6], v[7], v[8], v[9]]),
-        })
-        .collect())
+    stations_file::read_stand(input).map_err(fatal)
 }
 
-/// The `columns` of every row, as numbers.
-fn read_columns(input: impl Read, columns: &[&str], who: &str) -> Result<Vec<Vec<f64>>, Fatal> {
-    let mut reader = csv::ReaderBuilder::new()
-        .trim(csv::Trim::All)
-        .from_reader(input);
-    let header = reader
-        .headers()
-        .map_err(|e| Fatal::csv("reading the header", &e))?
-        .clone();
-    let index: Vec<usize> = columns
-        .iter()
-        .map(|c| {
-            header.iter().position(|h| h == *c).ok_or_else(|| {
-                Fatal::Usage(format!(
-                    "the input has no `{c}` column ({who} {})",
-                    columns.join(",")
-                ))
-            })
-        })
-        .collect::<Result<_, _>>()?;
-    let mut rows = Vec::new();
-    for (row, record) in reader.records().enumerate() {
-        let record = record.map_err(|e| Fatal::csv("reading the stations", &e))?;
-        let line = row + 2;
-        let values = index
-            .iter()
-            .zip(columns)
-            .map(|(&i, name)| {
-                let field = record.get(i).unwrap_or_default();
-                field.parse::<f64>().map_err(|_| {
-                    Fatal::Usage(format!(
-                        "line {line}, column {name}: `{field}` is not a number"
-                    ))
-                })
-            })
-            .collect::<Result<Vec<_>, _>>()?;
-        rows.push(values);
+fn fatal(e: StationsFileError) -> Fatal {
+    match e {
+        StationsFileError::Csv { .. } => Fatal::Io(e.to_string()),
+        _ => Fatal::Usage(e.to_string()),
     }
-    Ok(rows)
 }
 
 /// Fits and returns the fitted layout file and the report.

@@ -205,6 +205,32 @@ impl ChannelKey {
         }
     }
 
+    /// The symbol the lab shows: `b_x`, `s_x` for the fluxgates' bias and scale, `b_gx`,
+    /// `s_gx` for the accelerometers'.
+    ///
+    /// ```
+    /// use fluxgate_model::ChannelKey;
+    /// assert_eq!(ChannelKey::ScaleY.symbol(), "s_y");
+    /// assert_eq!(ChannelKey::GbiasZ.symbol(), "b_gz");
+    /// ```
+    #[must_use]
+    pub const fn symbol(self) -> &'static str {
+        match self {
+            Self::BiasX => "b_x",
+            Self::BiasY => "b_y",
+            Self::BiasZ => "b_z",
+            Self::ScaleX => "s_x",
+            Self::ScaleY => "s_y",
+            Self::ScaleZ => "s_z",
+            Self::GbiasX => "b_gx",
+            Self::GbiasY => "b_gy",
+            Self::GbiasZ => "b_gz",
+            Self::GscaleX => "s_gx",
+            Self::GscaleY => "s_gy",
+            Self::GscaleZ => "s_gz",
+        }
+    }
+
     /// Whether this is a scale (ideal value 1) rather than a bias (ideal 0).
     #[must_use]
     pub const fn is_scale(self) -> bool {

@@ -16,11 +16,14 @@ use fluxgate_model::{
 use thiserror::Error;
 
 mod field;
+mod job;
 pub mod plan;
 mod report;
 mod solver;
+pub mod stations_file;
 
 pub use field::{DipInput, calibrate_field};
+pub use job::CalibrationJob;
 
 pub use solver::Dense;
 
@@ -250,22 +253,11 @@ pub fn calibrate_stand(
     keys: &[FitKey],
     stations: &[StandStation],
 ) -> Result<Calibration, CalibrationError> {
-    check_inputs(nominal, keys, stations)?;
-    let problem = Problem {
-        nominal,
-        keys,
-        stations,
-    };
-    let start: Vec<f64> = keys.iter().map(|k| k.value(nominal)).collect();
-    let fit = solver::levenberg_marquardt(&problem, start)?;
-    Ok(report::report(
-        nominal,
-        keys,
-        &fit,
-        &["gx", "gy", "gz", "Fx", "Fy", "Fz"],
-        Mode::Stand,
-    ))
+    CalibrationJob::stand(nominal, keys, stations)?.run()
 }
+
+/// The residual channels of a stand station.
+const STAND_CHANNELS: [&str; 6] = ["gx", "gy", "gz", "Fx", "Fy", "Fz"];
 
 /// What both modes check first: a usable nominal layout, and each key asked for once.
 fn check_layout_and_keys(nominal: &Layout, keys: &[FitKey]) -> Result<(), CalibrationError> {
@@ -313,10 +305,11 @@ fn check_inputs(
 }
 
 /// The least-squares problem: parameters → residuals.
-pub(crate) struct Problem<'a> {
-    nominal: &'a Layout,
-    keys: &'a [FitKey],
-    stations: &'a [StandStation],
+#[derive(Clone, Debug)]
+pub(crate) struct Problem {
+    nominal: Layout,
+    keys: Vec<FitKey>,
+    stations: Vec<StandStation>,
 }
 
 /// `nominal` with each of `keys` at its value in `p` (further values of `p` ignored).
@@ -328,9 +321,9 @@ fn layout_with(nominal: &Layout, keys: &[FitKey], p: &[f64]) -> Layout {
     layout
 }
 
-impl Problem<'_> {
+impl Problem {
     fn layout(&self, p: &[f64]) -> Layout {
-        layout_with(self.nominal, self.keys, p)
+        layout_with(&self.nominal, &self.keys, p)
     }
 
     /// The residuals (predicted − read), six per station, or why the layout is unusable.
@@ -339,7 +332,7 @@ impl Problem<'_> {
         layout.check()?;
         let k = layout.fluxgates_from_body();
         let mut r = Vec::with_capacity(6 * self.stations.len());
-        for s in self.stations {
+        for s in &self.stations {
             let field = Field { dip: s.dip };
             let predicted =
                 forward::simulate_with(&s.orientation, &field, k, &layout.channels).to_array();
@@ -351,7 +344,7 @@ impl Problem<'_> {
     }
 }
 
-impl solver::LeastSquares for Problem<'_> {
+impl solver::LeastSquares for Problem {
     fn residuals(&self, p: &[f64]) -> Result<Vec<f64>, LayoutError> {
         self.stand_residuals(p)
     }

@@ -148,6 +148,20 @@ pub fn degrees_to_json(degrees: &[f64; 8]) -> String {
     serde_json::to_string_pretty(&Value::Object(angles_map(degrees))).unwrap_or_default()
 }
 
+/// A layout file of these values, each number in its shortest form that reads back exactly
+/// ([`parse_values`]): the eight angle keys when the channels are ideal (as
+/// [`degrees_to_json`]), every key when they are not.
+#[must_use]
+pub fn values_to_json(values: &LayoutValues) -> String {
+    let mut map = angles_map(&values.degrees);
+    if !values.channels.is_identity() {
+        for key in ChannelKey::ALL {
+            map.insert(key.name().to_owned(), Value::from(values.channels.get(key)));
+        }
+    }
+    serde_json::to_string_pretty(&Value::Object(map)).unwrap_or_default()
+}
+
 /// The keys a layout file takes, comma-separated, for the unknown-key message: `beta1, …,
 /// epsilon, bias_x, …, gscale_z`.
 #[must_use]

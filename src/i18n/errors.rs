@@ -132,12 +132,16 @@ pub fn param_error(lang: Lang, error: &ParamError) -> String {
             value,
             expected,
         } => format!("`{key}`: `{value}` — не {}", lang.tr(expected)),
+        ParamError::NotANumber { param, value } if param.is_channel() => {
+            format!("`{param}`: `{value}` — не число")
+        }
         ParamError::NotANumber { param, value } => {
             format!("`{param}`: `{value}` — не число градусов")
         }
         ParamError::OutOfRange { param, value } => format!(
-            "`{param}` = {value}° вне допустимого диапазона {}°",
-            param.range()
+            "`{param}` = {value}{unit} вне допустимого диапазона {}{unit}",
+            param.range(),
+            unit = param.unit()
         ),
     }
 }

@@ -11,6 +11,7 @@
 //! text the code asks for has no Russian, when an entry is empty, untranslated or has other
 //! placeholders than its English, and when English is left on a screen in Russian.
 
+mod calibration_errors;
 mod errors;
 pub mod ru;
 
@@ -18,6 +19,7 @@ use std::collections::HashMap;
 use std::fmt::Display;
 use std::sync::OnceLock;
 
+pub use calibration_errors::{calibration_error, stations_file_error};
 pub use errors::{layout_error, layout_file_error, param_error, solve_error, tour_error};
 
 /// The UI's language.

@@ -309,11 +309,6 @@ fn term_label(term: Term, lang: Lang) -> String {
         Term::Layout(key) => key.symbol().to_owned(),
         Term::NoiseG => lang.tr("noise of g").to_owned(),
         Term::NoiseM => lang.tr("noise of m").to_owned(),
-        Term::Channel(key) => {
-            let axis = ["x", "y", "z"][key.axis()];
-            let letter = if key.is_scale() { "s" } else { "b" };
-            let sensor = if key.is_fluxgate() { "" } else { "g" };
-            format!("{letter}_{sensor}{axis}")
-        }
+        Term::Channel(key) => key.symbol().to_owned(),
     }
 }

@@ -1,272 +1,248 @@
-//! The calibration tab: take a test stand's readings from the sensor as built (with reading
-//! noise), fit the six build deviations from the layout the instrument believes
-//! (`fluxgate_review::calibrate`, as `fluxgate calibrate` does), compare the fit with the
-//! build, and make it the believed layout — the review tabs then show what calibration leaves.
+//! The calibration tab: stations from a simulated stand or field survey of the sensor as built
+//! (with reading noise) or from a stations file; a fit of the chosen terms from the layout the
+//! instrument believes (`fluxgate_review::calibrate`, as `fluxgate calibrate` does), run a few
+//! iterations a frame with its progress shown; the fit against the build
+//! ([`super::calibration_results`]); and the fit made the believed layout — the review tabs
+//! then show what calibration leaves.
 
 use eframe::egui::{self, RichText};
-use egui_plot::{Bar, BarChart, Plot};
-use fluxgate_model::{LayoutKey, Readings, Vector, forward};
-use fluxgate_review::Draws;
-use fluxgate_review::calibrate::{
-    Calibration, FitKey, NOT_SEPARABLE, StandStation, calibrate_stand, plan,
-};
-use serde::{Deserialize, Serialize};
 
 use crate::app::FluxgateLab;
+pub use crate::calibration_run::{
+    CalibrationRun, CalibrationSettings, FitSet, MAX_NOISE, SURVEY_STATIONS, StandPlan,
+    StationsFile,
+};
+use crate::calibration_run::{from_file, simulate};
 use crate::format::{WARN, on_theme};
-use crate::i18n::{Lang, tx};
-use crate::params::LayoutDegrees;
-
-/// Which stand plan the readings are taken on.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
-pub enum StandPlan {
-    /// Down, level and up at four toolfaces.
-    Classic12,
-    /// θ 30°, 90°, 150° at eight toolfaces.
-    #[default]
-    Classic24,
-}
-
-impl StandPlan {
-    /// Both.
-    pub const ALL: [Self; 2] = [Self::Classic12, Self::Classic24];
-
-    /// The name in the address (`calib_plan=…`), as `fluxgate stations --plan` takes it.
-    #[must_use]
-    pub const fn name(self) -> &'static str {
-        match self {
-            Self::Classic12 => "classic12",
-            Self::Classic24 => "classic24",
-        }
-    }
-
-    /// What the selector says, in English.
-    #[must_use]
-    pub const fn label(self) -> &'static str {
-        match self {
-            Self::Classic12 => tx("12 stations: down, level, up × 4 toolfaces"),
-            Self::Classic24 => tx("24 stations: θ 30°, 90°, 150° × 8 toolfaces"),
-        }
-    }
-}
-
-/// The calibration tab's inputs (serde: part of the saved state; address keys `calib_plan`,
-/// `calib_noise`, `calib_seed`).
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(default)]
-pub struct CalibrationSettings {
-    /// The stand plan.
-    pub plan: StandPlan,
-    /// 1σ of each reading's noise, a fraction of the field.
-    pub noise: f64,
-    /// The noise's seed.
-    pub seed: u64,
-}
-
-impl Default for CalibrationSettings {
-    fn default() -> Self {
-        Self {
-            plan: StandPlan::Classic24,
-            noise: 2e-4,
-            seed: 1,
-        }
-    }
-}
-
-/// The largest reading noise the tab takes (a fraction of the field).
-pub const MAX_NOISE: f64 = 0.05;
-
-/// What the six deviations are fitted as (the lab's sensor has ideal channels).
-pub const LAB_KEYS: [FitKey; 6] = [
-    FitKey::Layout(LayoutKey::Dbeta1),
-    FitKey::Layout(LayoutKey::Dbeta2),
-    FitKey::Layout(LayoutKey::DeltaX),
-    FitKey::Layout(LayoutKey::DeltaY),
-    FitKey::Layout(LayoutKey::Lambda),
-    FitKey::Layout(LayoutKey::Epsilon),
-];
-
-/// The last stand run: what it was taken for and what the fit found.
-#[derive(Clone, Debug, PartialEq)]
-pub struct StandRun {
-    /// The settings and layouts it was taken with.
-    pub of: (CalibrationSettings, crate::params::Params),
-    /// The fit, or why there is none.
-    pub result: Result<Calibration, String>,
-}
-
-/// Takes the stand's readings from the built sensor at the current dip, with the noise, and
-/// fits the deviations from the believed layout.
-#[must_use]
-pub fn run_stand(
-    settings: &CalibrationSettings,
-    params: &crate::params::Params,
-    lang: Lang,
-) -> StandRun {
-    let built = params.layout();
-    let believed = params.believed_layout();
-    let field = params.field();
-    let orientations = match settings.plan {
-        StandPlan::Classic12 => plan::classic_12(),
-        StandPlan::Classic24 => plan::classic_24(),
-    };
-    let mut draws = Draws::new(settings.seed);
-    let stations: Vec<StandStation> = orientations
-        .iter()
-        .map(|o| {
-            let exact = forward::simulate(o, &field, &built);
-            let mut noise = || {
-                glam::DVec3::new(draws.normal(), draws.normal(), draws.normal()) * settings.noise
-            };
-            StandStation {
-                orientation: *o,
-                dip: field.dip,
-                readings: Readings {
-                    gravity: Vector::new(exact.gravity.components() + noise()),
-                    fluxgates: Vector::new(exact.fluxgates.components() + noise()),
-                },
-            }
-        })
-        .collect();
-    let result = calibrate_stand(&believed, &LAB_KEYS, &stations)
-        .map_err(|e| lang.fill("the fit failed: {}", &[&e]));
-    StandRun {
-        of: (*settings, *params),
-        result,
-    }
-}
+use crate::i18n::Lang;
 
 /// The tab.
 pub fn ui(app: &mut FluxgateLab, ui: &mut egui::Ui) {
     let lang = app.lang();
     ui.label(lang.tr(
-        "A test stand turns the tool through known orientations; the readings of the sensor \
-         as built, with noise, are fitted for the six build deviations, starting from the \
-         layout the instrument believes (as `fluxgate calibrate` does). Use the fit as the \
-         believed layout, and the other tabs show what the calibration leaves.",
+        "On a test stand the tool is turned through known orientations; in the field only \
+         the readings are known, tied together by the field's strength and dip. The readings \
+         (simulated from the sensor as built, with noise, or from a stations file) are fitted \
+         from the layout the instrument believes, as `fluxgate calibrate` does. Use the fit \
+         as the believed layout, and the other tabs show what the calibration leaves.",
     ));
-    let settings = &mut app.state.calibration;
-    egui::ComboBox::from_label(lang.tr("the stand's plan"))
-        .selected_text(lang.tr(settings.plan.label()))
-        .show_ui(ui, |ui| {
-            for plan in StandPlan::ALL {
-                ui.selectable_value(&mut settings.plan, plan, lang.tr(plan.label()));
-            }
-        });
+    inputs(app, ui, lang);
+    let settings = app.state.calibration;
+    let file_name = app
+        .use_stations_file
+        .then(|| app.stations_file.as_ref().map(|f| f.name.clone()))
+        .flatten();
+    let of = (settings, app.state.params, file_name);
+    let running = app
+        .calibration_run
+        .as_ref()
+        .is_some_and(|r| r.result.is_none());
     ui.horizontal(|ui| {
-        let label = ui.label(lang.tr("reading noise, 1σ of the field"));
-        ui.add(
-            egui::DragValue::new(&mut settings.noise)
-                .speed(1e-5)
-                .range(0.0..=MAX_NOISE)
-                .max_decimals(6),
-        )
-        .labelled_by(label.id);
-        let label = ui.label(lang.tr("seed"));
-        ui.add(egui::DragValue::new(&mut settings.seed))
-            .labelled_by(label.id);
+        if ui
+            .add_enabled(!running, egui::Button::new(lang.tr("Fit")))
+            .on_hover_text(lang.tr("Take the stations and fit the chosen terms"))
+            .clicked()
+        {
+            start(app, of.clone(), lang);
+        }
+        if running
+            && ui.button(lang.tr("Stop")).clicked()
+            && let Some(run) = &mut app.calibration_run
+        {
+            run.cancel(lang);
+        }
     });
-    let settings = *settings;
-    if ui
-        .button(lang.tr("Take the stand's readings and fit"))
-        .clicked()
-    {
-        app.stand = Some(run_stand(&settings, &app.state.params, lang));
-    }
-    let Some(run) = &app.stand else {
+    let Some(run) = &mut app.calibration_run else {
         return;
     };
-    if run.of != (settings, app.state.params) {
-        ui.label(
-            RichText::new(lang.tr("The inputs changed since this fit: take the readings again."))
-                .weak(),
-        );
+    if run.result.is_none() {
+        let clock: &dyn Fn() -> f64 = &crate::app::now_ms;
+        run.advance(crate::app::frame_work_budget_ms(ui), clock, lang);
+        ui.ctx().request_repaint();
     }
+    if let Some((iterations, rms)) = run.progress() {
+        ui.horizontal(|ui| {
+            ui.spinner();
+            ui.label(lang.fill(
+                "fitting: iteration {}, residual rms {}",
+                &[&iterations, &format!("{rms:.3e}")],
+            ));
+        });
+        return;
+    }
+    if run.of != of {
+        ui.label(RichText::new(lang.tr("The inputs changed since this fit: fit again.")).weak());
+    }
+    let run = run.clone();
     match &run.result {
-        Err(why) => {
+        Some(Err(why)) => {
             ui.label(RichText::new(why).color(on_theme(WARN, ui)));
         }
-        Ok(fit) => {
-            let fit = fit.clone();
-            let built = run.of.1.layout();
-            results(ui, lang, &fit, &built);
-            if ui
-                .button(lang.tr("Use the fit as the believed layout"))
-                .on_hover_text(lang.tr(
-                    "The instrument believes the fitted deviations from now on (the section \
-                     “The instrument believes…”)",
-                ))
-                .clicked()
-            {
-                app.state.params.believed = Some(LayoutDegrees::of(&fit.layout));
-            }
+        Some(Ok(fit)) => {
+            let built = (run.of.2.is_none()).then(|| run.of.1.layout());
+            super::calibration_results::ui(ui, lang, fit, built.as_ref());
+            use_as_believed(app, ui, lang, fit);
         }
+        None => {}
     }
 }
 
-/// The fit against the build: a table, the residual per station, the largest correlations.
-fn results(ui: &mut egui::Ui, lang: Lang, fit: &Calibration, built: &fluxgate_model::Layout) {
-    ui.label(lang.fill(
-        "{} stations, {} iterations; residual rms {}",
-        &[
-            &fit.station_rms.len(),
-            &fit.iterations,
-            &format!("{:.2e}", fit.residual_rms),
-        ],
-    ));
-    egui::Grid::new("calibration fit")
-        .striped(true)
-        .show(ui, |ui| {
-            for h in [
-                lang.tr("term"),
-                lang.tr("believed"),
-                lang.tr("fitted"),
-                "1σ",
-                lang.tr("as built"),
-            ] {
-                ui.label(RichText::new(h).strong());
-            }
-            ui.end_row();
-            for p in &fit.parameters {
-                let FitKey::Layout(key) = p.key else { continue };
-                ui.label(key.symbol());
-                for v in [p.nominal, p.estimate, p.sigma, built.get(key).degrees()] {
-                    ui.monospace(format!("{v:+.4}°"));
-                }
-                ui.end_row();
+/// Starts a fit of the stations `of` names (or says why it cannot).
+fn start(
+    app: &mut FluxgateLab,
+    of: (CalibrationSettings, crate::params::Params, Option<String>),
+    lang: Lang,
+) {
+    let stations = match (&of.2, &app.stations_file) {
+        (Some(_), Some(file)) => from_file(file, &of.0, &of.1, lang),
+        _ => Ok(simulate(&of.0, &of.1)),
+    };
+    match stations {
+        Ok(stations) => {
+            app.calibration_run = Some(CalibrationRun::start(of, stations, lang));
+            app.calibration_problem = None;
+        }
+        Err(why) => app.calibration_problem = Some(why),
+    }
+}
+
+/// The mode, the stations' source and what is fitted.
+fn inputs(app: &mut FluxgateLab, ui: &mut egui::Ui, lang: Lang) {
+    let settings = &mut app.state.calibration;
+    ui.horizontal(|ui| {
+        ui.radio_value(&mut settings.field, false, lang.tr("Test stand"))
+            .on_hover_text(lang.tr("Known orientations: every term of the layout can be fitted"));
+        ui.radio_value(&mut settings.field, true, lang.tr("Field survey"))
+            .on_hover_text(lang.tr(
+                "Orientations unknown: each station's azimuth is fitted too; the field's \
+                 strength (1) and the dip tie the stations together",
+            ));
+    });
+    ui.horizontal(|ui| {
+        ui.radio_value(&mut app.use_stations_file, false, lang.tr("simulated"));
+        let name = app.stations_file.as_ref().map(|f| f.name.clone());
+        ui.add_enabled_ui(name.is_some(), |ui| {
+            let label = name.map_or_else(
+                || lang.tr("a stations file (none yet)").to_owned(),
+                |n| lang.fill("the file {}", &[&n]),
+            );
+            ui.radio_value(&mut app.use_stations_file, true, label);
+        });
+        open_button(app, ui, lang);
+    });
+    if app.stations_file.is_none() {
+        app.use_stations_file = false;
+    }
+    let settings = &mut app.state.calibration;
+    if !app.use_stations_file {
+        if settings.field {
+            ui.horizontal(|ui| {
+                let label = ui.label(lang.tr("stations in the survey"));
+                ui.add(egui::DragValue::new(&mut settings.stations).range(SURVEY_STATIONS))
+                    .labelled_by(label.id);
+            });
+        } else {
+            egui::ComboBox::from_label(lang.tr("the stand's plan"))
+                .selected_text(lang.tr(settings.plan.label()))
+                .show_ui(ui, |ui| {
+                    for plan in StandPlan::ALL {
+                        ui.selectable_value(&mut settings.plan, plan, lang.tr(plan.label()));
+                    }
+                });
+        }
+        ui.horizontal(|ui| {
+            let label = ui.label(lang.tr("reading noise, 1σ of the field"));
+            ui.add(
+                egui::DragValue::new(&mut settings.noise)
+                    .speed(1e-5)
+                    .range(0.0..=MAX_NOISE)
+                    .max_decimals(6),
+            )
+            .labelled_by(label.id);
+            let label = ui.label(lang.tr("seed"));
+            ui.add(egui::DragValue::new(&mut settings.seed))
+                .labelled_by(label.id);
+        });
+    }
+    egui::ComboBox::from_label(lang.tr("fit"))
+        .selected_text(lang.tr(settings.fit.label()))
+        .show_ui(ui, |ui| {
+            for set in FitSet::ALL {
+                ui.selectable_value(&mut settings.fit, set, lang.tr(set.label()));
             }
         });
-    let bars: Vec<Bar> = fit
-        .station_rms
-        .iter()
-        .enumerate()
-        .map(|(i, r)| {
-            #[allow(clippy::cast_precision_loss)]
-            let x = (i + 1) as f64;
-            Bar::new(x, *r)
-        })
-        .collect();
-    Plot::new("calibration residuals")
-        .height(120.0)
-        .x_axis_label(lang.tr("station"))
-        .y_axis_label(lang.tr("residual rms"))
-        .allow_drag(false)
-        .allow_zoom(false)
-        .allow_scroll(false)
-        .show(ui, |plot| plot.bar_chart(BarChart::new("residuals", bars)));
-    // The paper's symbols (Δβ1, δx, λ…), as in the table above.
-    let symbol = |k: &FitKey| match k {
-        FitKey::Layout(key) => key.symbol(),
-        FitKey::Channel(key) => key.name(),
-    };
-    for (a, b, r) in fit.correlations.iter().take(3) {
-        let mut text = lang.fill(
-            "correlation {} ~ {}: {}",
-            &[&symbol(a), &symbol(b), &format!("{r:+.2}")],
-        );
-        if r.abs() > NOT_SEPARABLE {
-            text.push_str(lang.tr(" — not separable with these stations"));
+    if settings.field {
+        ui.checkbox(&mut settings.fit_dip, lang.tr("fit the dip too"))
+            .on_hover_text(lang.tr("Else the dip is held at ν (the Field section, or the place)"));
+    }
+    if let Some(why) = &app.calibration_problem {
+        ui.label(RichText::new(why).color(on_theme(WARN, ui)));
+    }
+}
+
+/// "Open a stations file…": the browser's picker (natively: drop the file).
+fn open_button(app: &mut FluxgateLab, ui: &mut egui::Ui, lang: Lang) {
+    let label = lang.tr("Open a stations file…");
+    #[cfg(target_arch = "wasm32")]
+    if ui
+        .small_button(label)
+        .on_hover_text(lang.tr("A CSV as `fluxgate stations` and `simulate` write it"))
+        .clicked()
+    {
+        let destination = crate::files::Destination::Stations;
+        if let Err(why) = crate::web::files::pick(lang, &app.inbox, destination, ui.ctx()) {
+            app.calibration_problem = Some(why.shown);
         }
-        ui.label(text);
+    }
+    #[cfg(not(target_arch = "wasm32"))]
+    {
+        let _ = app;
+        ui.add_enabled(false, egui::Button::new(label).small())
+            .on_disabled_hover_text(lang.tr("Drop a .csv file onto the window"));
+    }
+}
+
+/// "Use the fit as the believed layout": every believed angle and channel term from the fit,
+/// each checked against its slider's range.
+fn use_as_believed(
+    app: &mut FluxgateLab,
+    ui: &mut egui::Ui,
+    lang: Lang,
+    fit: &fluxgate_review::calibrate::Calibration,
+) {
+    if !ui
+        .button(lang.tr("Use the fit as the believed layout"))
+        .on_hover_text(lang.tr(
+            "The instrument believes the fitted terms from now on (the section “The \
+             instrument believes…”)",
+        ))
+        .clicked()
+    {
+        return;
+    }
+    let fitted = crate::params::LayoutInputs::of(&fit.layout);
+    let mut params = app.state.params;
+    let result = crate::params::Param::BELIEVED
+        .into_iter()
+        .chain(crate::params::Param::BELIEVED_CHANNELS)
+        .try_for_each(|p| {
+            let value = match p {
+                crate::params::Param::Believed(k) => fitted.get(k),
+                crate::params::Param::BelievedChannel(k) => fitted.channel(k),
+                _ => return Ok(()),
+            };
+            params.set(p, value)
+        });
+    match result {
+        Ok(()) => {
+            app.state.params = params;
+            app.calibration_problem = None;
+        }
+        Err(e) => {
+            app.calibration_problem = Some(lang.fill(
+                "the fit cannot be believed: {}",
+                &[&crate::i18n::param_error(lang, &e)],
+            ));
+        }
     }
 }

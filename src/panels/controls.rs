@@ -5,7 +5,7 @@ use eframe::egui::{self, Color32, RichText};
 use fluxgate_model::printed;
 
 use crate::app::{FluxgateLab, NoticeKind};
-use crate::params::{Group, LayoutDegrees, Param};
+use crate::params::{Group, LayoutInputs, Param};
 
 /// The notices, each with a button that dismisses it.
 fn notices(app: &mut FluxgateLab, ui: &mut egui::Ui) {
@@ -86,6 +86,7 @@ pub fn ui(app: &mut FluxgateLab, ui: &mut egui::Ui) {
             crate::panels::place::ui(app, ui);
         }
     }
+    channels(app, ui, Group::Channels);
     believed(app, ui);
     app.state.params.wrap_directions();
     ui.add_space(8.0);
@@ -141,9 +142,9 @@ fn slider(app: &mut FluxgateLab, ui: &mut egui::Ui, param: Param) {
             enabled,
             egui::Slider::new(value, range.lo..=range.hi)
                 .text(param.label_in(lang))
-                .suffix("°")
+                .suffix(param.unit())
                 .step_by(param.step())
-                .fixed_decimals(2)
+                .fixed_decimals(param.decimals())
                 .clamping(egui::SliderClamping::Edits),
         )
         .on_hover_text(lang.tr(param.explanation()));
@@ -151,6 +152,39 @@ fn slider(app: &mut FluxgateLab, ui: &mut egui::Ui, param: Param) {
         shift_nudge(ui, value, param.step(), range.lo..=range.hi);
     }
     app.slider_rects.push((param, response.rect));
+}
+
+/// The twelve channel terms of `group` ([`Group::Channels`] or [`Group::BelievedChannels`]),
+/// folded away until opened (most lessons never touch them), with their own reset.
+fn channels(app: &mut FluxgateLab, ui: &mut egui::Ui, group: Group) {
+    let lang = app.lang();
+    let title = lang.tr(group.title());
+    let open = !match group {
+        Group::BelievedChannels => app.state.params.believed.is_none_or(|b| b.ideal_channels()),
+        _ => app.state.params.built.ideal_channels(),
+    };
+    egui::CollapsingHeader::new(title)
+        .id_salt(group.title())
+        .default_open(open)
+        .show(ui, |ui| {
+            ui.label(
+                RichText::new(lang.tr(
+                    "Each reading is scale × component + bias; the instrument takes away the \
+                     believed bias and scale before recovering the angles.",
+                ))
+                .small(),
+            );
+            if ui
+                .small_button(lang.tr("Ideal channels"))
+                .on_hover_text(lang.tr("Every bias 0, every scale 1"))
+                .clicked()
+            {
+                app.state.params.reset_group(group);
+            }
+            for param in group.params() {
+                slider(app, ui, param);
+            }
+        });
 }
 
 /// "The instrument believes…": by default the same layout as built; switched off, eight
@@ -179,21 +213,24 @@ fn believed(app: &mut FluxgateLab, ui: &mut egui::Ui) {
     ui.horizontal(|ui| {
         if ui
             .small_button(lang.tr("Copy from as built"))
-            .on_hover_text(lang.tr("Set every believed angle to the built one"))
+            .on_hover_text(lang.tr("Set every believed angle, bias and scale to the built one"))
             .clicked()
         {
             params.believed = Some(params.built);
         }
         if ui
             .small_button(lang.tr("The drawing"))
-            .on_hover_text(lang.tr("Believe β1, β2 only: every deviation zero"))
+            .on_hover_text(
+                lang.tr("Believe β1, β2 only: every deviation zero, every channel ideal"),
+            )
             .clicked()
         {
-            let drawing = LayoutDegrees::of(&params.layout().as_drawn());
+            let drawing = LayoutInputs::of(&params.layout().as_drawn());
             params.believed = Some(drawing);
         }
     });
     for param in Param::BELIEVED {
         slider(app, ui, param);
     }
+    channels(app, ui, Group::BelievedChannels);
 }

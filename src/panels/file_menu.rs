@@ -66,7 +66,12 @@ fn open_item(app: &mut FluxgateLab, ui: &mut egui::Ui, target: LayoutTarget, lan
         .on_hover_text(lang.tr("A JSON layout file, as `fluxgate` reads"))
         .clicked()
     {
-        if let Err(why) = crate::web::files::pick(lang, &app.inbox, target, ui.ctx()) {
+        if let Err(why) = crate::web::files::pick(
+            lang,
+            &app.inbox,
+            crate::files::Destination::Layout(target),
+            ui.ctx(),
+        ) {
             app.notify(
                 lang.tr("file picker").to_owned(),
                 crate::app::NoticeKind::Refused,

@@ -3,6 +3,7 @@
 
 pub mod budget;
 pub mod calibration;
+pub mod calibration_results;
 pub mod controls;
 pub mod equations;
 pub mod export_menu;

@@ -31,17 +31,9 @@ pub fn ui(app: &mut FluxgateLab, ui: &mut egui::Ui) -> egui::Rect {
             scene.add_printed_field(&params);
         }
         if app.state.analysis.shown == crate::analysis::Analysis::Calibration
-            && let Some(run) = &app.stand
+            && let Some(run) = &app.calibration_run
         {
-            let orientations = match run.of.0.plan {
-                crate::panels::calibration::StandPlan::Classic12 => {
-                    fluxgate_review::calibrate::plan::classic_12()
-                }
-                crate::panels::calibration::StandPlan::Classic24 => {
-                    fluxgate_review::calibrate::plan::classic_24()
-                }
-            };
-            scene.add_stations(&orientations);
+            scene.add_stations(&run.stations.orientations());
         }
         scene
     };

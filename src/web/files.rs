@@ -6,7 +6,7 @@
 use eframe::wasm_bindgen::{JsCast as _, JsValue, closure::Closure};
 use eframe::web_sys;
 
-use crate::files::{Inbox, IncomingFile, LayoutTarget, Said};
+use crate::files::{Destination, Inbox, IncomingFile, Said};
 use crate::i18n::{Lang, tx};
 
 /// The browser's own words (its language, not the lab's).
@@ -106,15 +106,15 @@ pub fn download_png(lang: Lang, name: &str, image: &eframe::egui::ColorImage) ->
     click_link(lang, &document, &url, name)
 }
 
-/// Opens the browser's file picker for a layout file; the chosen file arrives in `inbox` for
-/// `target`, and `ctx` is asked to repaint.
+/// Opens the browser's file picker for a layout (JSON) or stations (CSV) file; the chosen file
+/// arrives in `inbox` for `target`, and `ctx` is asked to repaint.
 ///
 /// # Errors
 /// The browser's message when the picker cannot be made (ours in English and in `lang`).
 pub fn pick(
     lang: Lang,
     inbox: &Inbox,
-    target: LayoutTarget,
+    target: Destination,
     ctx: &eframe::egui::Context,
 ) -> Result<(), Said> {
     let document = web_sys::window()
@@ -126,7 +126,10 @@ pub fn pick(
         .dyn_into()
         .map_err(|_| Said::tr(lang, tx("not an input")))?;
     input.set_type("file");
-    input.set_accept(".json,application/json");
+    input.set_accept(match target {
+        Destination::Layout(_) => ".json,application/json",
+        Destination::Stations => ".csv,text/csv",
+    });
     let (inbox, ctx, picked) = (inbox.clone(), ctx.clone(), input.clone());
     let on_change = Closure::once_into_js(move || {
         let Some(file) = picked.files().and_then(|f| f.get(0)) else {

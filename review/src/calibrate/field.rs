@@ -20,7 +20,7 @@ use fluxgate_model::{Angle, Field, Layout, LayoutError, Orientation, Readings, f
 
 use super::solver::{self, LeastSquares};
 use super::{
-    Calibration, CalibrationError, FitKey, Mode, check_layout_and_keys, layout_with, report,
+    Calibration, CalibrationError, CalibrationJob, FitKey, check_layout_and_keys, layout_with,
 };
 
 /// The dip in the field mode.
@@ -33,19 +33,30 @@ pub enum DipInput {
 }
 
 /// The residual channels of a field station.
-const CHANNELS: [&str; 4] = ["Fx", "Fy", "Fz", "|g|"];
+pub(super) const FIELD_CHANNELS: [&str; 4] = ["Fx", "Fy", "Fz", "|g|"];
 
 /// Step for the stations' azimuths and the dip, degrees.
 const ANGLE_STEP: f64 = 1e-5;
 
-struct FieldProblem<'a> {
-    nominal: &'a Layout,
-    keys: &'a [FitKey],
-    readings: &'a [Readings],
+/// The field mode's least-squares problem: the layout terms, the dip if fitted, then one
+/// azimuth per station.
+#[derive(Clone, Debug)]
+pub(super) struct FieldProblem {
+    nominal: Layout,
+    keys: Vec<FitKey>,
+    readings: Vec<Readings>,
     dip: DipInput,
 }
 
-impl FieldProblem<'_> {
+impl FieldProblem {
+    pub(super) fn nominal(&self) -> &Layout {
+        &self.nominal
+    }
+
+    pub(super) fn keys(&self) -> &[FitKey] {
+        &self.keys
+    }
+
     fn extra(&self) -> usize {
         usize::from(matches!(self.dip, DipInput::Fitted(_)))
     }
@@ -89,9 +100,9 @@ impl FieldProblem<'_> {
     }
 }
 
-impl LeastSquares for FieldProblem<'_> {
+impl LeastSquares for FieldProblem {
     fn residuals(&self, p: &[f64]) -> Result<Vec<f64>, LayoutError> {
-        let layout = layout_with(self.nominal, self.keys, p);
+        let layout = layout_with(&self.nominal, &self.keys, p);
         layout.check()?;
         let k = layout.fluxgates_from_body();
         let dip = self.dip_at(p);
@@ -121,7 +132,7 @@ impl LeastSquares for FieldProblem<'_> {
         for i in 0..shared {
             columns.push(solver::central_difference(self, p, i)?);
         }
-        let layout = layout_with(self.nominal, self.keys, p);
+        let layout = layout_with(&self.nominal, &self.keys, p);
         let k = layout.fluxgates_from_body();
         let dip = self.dip_at(p);
         for s in 0..self.readings.len() {
@@ -151,6 +162,16 @@ pub fn calibrate_field(
     readings: &[Readings],
     dip: DipInput,
 ) -> Result<Calibration, CalibrationError> {
+    CalibrationJob::field(nominal, keys, readings, dip)?.run()
+}
+
+/// The field problem and where it starts, once the inputs are checked.
+pub(super) fn field_problem(
+    nominal: &Layout,
+    keys: &[FitKey],
+    readings: &[Readings],
+    dip: DipInput,
+) -> Result<(FieldProblem, Vec<f64>), CalibrationError> {
     check_layout_and_keys(nominal, keys)?;
     let extra = usize::from(matches!(dip, DipInput::Fitted(_)));
     // Four residuals per station against one azimuth each: 3 per station for the rest.
@@ -186,11 +207,10 @@ pub fn calibrate_field(
             .map(|r| fluxgate_model::survey(r, &recovery).map_or(0.0, |a| a.azimuth.degrees())),
     );
     let problem = FieldProblem {
-        nominal,
-        keys,
-        readings,
+        nominal: *nominal,
+        keys: keys.to_vec(),
+        readings: readings.to_vec(),
         dip,
     };
-    let fit = solver::levenberg_marquardt(&problem, start)?;
-    Ok(report::report(nominal, keys, &fit, &CHANNELS, Mode::Field))
+    Ok((problem, start))
 }

@@ -180,7 +180,10 @@ fn cost(r: &[f64]) -> f64 {
 }
 
 /// Names a term no reading depends on, or two the readings cannot tell apart.
-fn identifiable(problem: &impl LeastSquares, j: &[Vec<f64>]) -> Result<(), CalibrationError> {
+fn identifiable(
+    problem: &(impl LeastSquares + ?Sized),
+    j: &[Vec<f64>],
+) -> Result<(), CalibrationError> {
     let names: Vec<&'static str> = (0..j.len()).map(|i| problem.name(i)).collect();
     identifiable_names(&names, j)
 }
@@ -221,36 +224,82 @@ pub(crate) fn identifiable_names(
     Err(CalibrationError::NotSeparable(keys[worst.0], keys[worst.1]))
 }
 
-/// Minimises `Σ r²` from `p`.
-pub(crate) fn levenberg_marquardt(
-    problem: &impl LeastSquares,
-    mut p: Vec<f64>,
-) -> Result<Fit, CalibrationError> {
-    let start = p.clone();
-    let mut r = problem.residuals(&p)?;
-    let mut j = problem.jacobian(&p)?;
-    identifiable(problem, &j)?;
-    let mut lambda = 1e-3;
-    let mut iterations = 0;
-    let mut converged = false;
-    while iterations < MAX_ITERATIONS && !converged {
-        iterations += 1;
-        let (a, g) = normal_equations(&j, &r);
-        let current = cost(&r);
+/// Levenberg–Marquardt one iteration at a time, so that a caller (the lab, once a frame) can
+/// show progress and stay responsive: [`Solver::new`], [`Solver::iterate`] until
+/// [`Solver::done`], then [`Solver::finish`].
+#[derive(Clone, Debug)]
+pub(crate) struct Solver {
+    start: Vec<f64>,
+    p: Vec<f64>,
+    r: Vec<f64>,
+    j: Vec<Vec<f64>>,
+    lambda: f64,
+    iterations: usize,
+    converged: bool,
+}
+
+impl Solver {
+    /// Starts from `p`: the residuals and the Jacobian there, and the check that every
+    /// parameter is excited and separable.
+    pub(crate) fn new(
+        problem: &(impl LeastSquares + ?Sized),
+        p: Vec<f64>,
+    ) -> Result<Self, CalibrationError> {
+        let r = problem.residuals(&p)?;
+        let j = problem.jacobian(&p)?;
+        identifiable(problem, &j)?;
+        Ok(Self {
+            start: p.clone(),
+            p,
+            r,
+            j,
+            lambda: 1e-3,
+            iterations: 0,
+            converged: false,
+        })
+    }
+
+    /// Whether the fit has converged or reached the iteration limit.
+    pub(crate) fn done(&self) -> bool {
+        self.converged || self.iterations >= MAX_ITERATIONS
+    }
+
+    /// Iterations taken so far.
+    pub(crate) fn iterations(&self) -> usize {
+        self.iterations
+    }
+
+    /// The residuals' root mean square at the current parameters.
+    pub(crate) fn rms(&self) -> f64 {
+        libm::sqrt(cost(&self.r) / self.r.len().max(1) as f64)
+    }
+
+    /// One iteration: the damped step that lowers the cost (raising the damping until one
+    /// does), then the Jacobian at the new point.
+    pub(crate) fn iterate(
+        &mut self,
+        problem: &(impl LeastSquares + ?Sized),
+    ) -> Result<(), CalibrationError> {
+        if self.done() {
+            return Ok(());
+        }
+        self.iterations += 1;
+        let (a, g) = normal_equations(&self.j, &self.r);
+        let current = cost(&self.r);
         let mut accepted = false;
-        while lambda < 1e20 {
+        while self.lambda < 1e20 {
             let mut damped = a.clone();
-            for i in 0..p.len() {
-                damped.set(i, i, a.get(i, i) * (1.0 + lambda));
+            for i in 0..self.p.len() {
+                damped.set(i, i, a.get(i, i) * (1.0 + self.lambda));
             }
             let Some(l) = damped.cholesky(0.0) else {
-                lambda *= 10.0;
+                self.lambda *= 10.0;
                 continue;
             };
             let step = l.cholesky_solve(&g.iter().map(|x| -x).collect::<Vec<_>>());
-            let trial: Vec<f64> = p.iter().zip(&step).map(|(x, d)| x + d).collect();
+            let trial: Vec<f64> = self.p.iter().zip(&step).map(|(x, d)| x + d).collect();
             let Ok(rt) = problem.residuals(&trial) else {
-                lambda *= 10.0;
+                self.lambda *= 10.0;
                 continue;
             };
             if cost(&rt) <= current {
@@ -258,36 +307,44 @@ pub(crate) fn levenberg_marquardt(
                     .iter()
                     .zip(&trial)
                     .all(|(d, x)| d.abs() <= 1e-11 * (1.0 + x.abs()));
-                p = trial;
-                r = rt;
-                lambda = (lambda / 10.0).max(1e-15);
+                self.p = trial;
+                self.r = rt;
+                self.lambda = (self.lambda / 10.0).max(1e-15);
                 accepted = true;
-                converged = small || cost(&r) == 0.0;
+                self.converged = small || cost(&self.r) == 0.0;
                 break;
             }
-            lambda *= 10.0;
+            self.lambda *= 10.0;
         }
         if !accepted {
             // No step lowers the cost: at the floor of rounding, the minimum.
-            converged = true;
-            break;
+            self.converged = true;
+            return Ok(());
         }
-        j = problem.jacobian(&p)?;
+        self.j = problem.jacobian(&self.p)?;
+        Ok(())
     }
-    let (a, _) = normal_equations(&j, &r);
-    let covariance = a.inverse().ok_or_else(|| {
-        identifiable(problem, &j)
-            .err()
-            .unwrap_or(CalibrationError::NotExcited(problem.name(0)))
-    })?;
-    Ok(Fit {
-        start,
-        parameters: p,
-        residuals: r,
-        covariance,
-        iterations,
-        converged,
-    })
+
+    /// The fit: the parameters, residuals and `(JᵀJ)⁻¹` where the iterations stopped.
+    pub(crate) fn finish(
+        self,
+        problem: &(impl LeastSquares + ?Sized),
+    ) -> Result<Fit, CalibrationError> {
+        let (a, _) = normal_equations(&self.j, &self.r);
+        let covariance = a.inverse().ok_or_else(|| {
+            identifiable(problem, &self.j)
+                .err()
+                .unwrap_or(CalibrationError::NotExcited(problem.name(0)))
+        })?;
+        Ok(Fit {
+            start: self.start,
+            parameters: self.p,
+            residuals: self.r,
+            covariance,
+            iterations: self.iterations,
+            converged: self.converged,
+        })
+    }
 }
 
 #[cfg(test)]

@@ -54,13 +54,60 @@ pub const ENTRIES: &[(&str, &str)] = &[
     ),
     ("Copy from as built", "Скопировать из изготовленной"),
     (
-        "Set every believed angle to the built one",
-        "Приравнять каждый угол прибора изготовленному",
+        "Set every believed angle, bias and scale to the built one",
+        "Приравнять каждый угол, смещение и масштаб прибора изготовленному",
     ),
     ("The drawing", "По чертежу"),
     (
-        "Believe β1, β2 only: every deviation zero",
-        "Знать только β1, β2: все отклонения нулевые",
+        "Believe β1, β2 only: every deviation zero, every channel ideal",
+        "Знать только β1, β2: все отклонения нулевые, все каналы идеальные",
+    ),
+    // The channels' biases and scales.
+    ("Channel biases and scales", "Смещения и масштабы каналов"),
+    (
+        "Believed biases and scales",
+        "Смещения и масштабы по мнению прибора",
+    ),
+    (
+        "Each reading is scale × component + bias; the instrument takes away the \
+         believed bias and scale before recovering the angles.",
+        "Каждый отсчёт — масштаб × проекция + смещение; прибор вычитает известное ему \
+         смещение и делит на масштаб, прежде чем восстанавливать углы.",
+    ),
+    ("Ideal channels", "Идеальные каналы"),
+    (
+        "Every bias 0, every scale 1",
+        "Все смещения 0, все масштабы 1",
+    ),
+    ("bias of F_x", "смещение F_x"),
+    ("bias of F_y", "смещение F_y"),
+    ("bias of F_z", "смещение F_z"),
+    ("scale of F_x", "масштаб F_x"),
+    ("scale of F_y", "масштаб F_y"),
+    ("scale of F_z", "масштаб F_z"),
+    ("bias of g_x", "смещение g_x"),
+    ("bias of g_y", "смещение g_y"),
+    ("bias of g_z", "смещение g_z"),
+    ("scale of g_x", "масштаб g_x"),
+    ("scale of g_y", "масштаб g_y"),
+    ("scale of g_z", "масштаб g_z"),
+    (
+        "A channel's scale factor as built: the reading is this times the field's \
+         component along the axis, plus the bias (1: ideal).",
+        "Масштабный коэффициент канала в изготовленном датчике: отсчёт равен ему, \
+         умноженному на проекцию поля на ось, плюс смещение (1 — идеально).",
+    ),
+    (
+        "A channel's bias as built: added to the reading, as a fraction of |M| for a \
+         fluxgate, of |G| for an accelerometer (0: ideal).",
+        "Смещение канала в изготовленном датчике: прибавляется к отсчёту, в долях |M| для \
+         феррозонда и |G| для акселерометра (0 — идеально).",
+    ),
+    (
+        "The bias or scale of this channel that the instrument's algorithm takes away \
+         before it recovers the angles (from the data sheet or a calibration).",
+        "Смещение или масштаб канала, которые алгоритм прибора устраняет, прежде чем \
+         восстанавливать углы (по паспорту или по калибровке).",
     ),
     // The groups.
     ("Orientation of the tool", "Ориентация прибора"),

@@ -175,12 +175,4 @@ pub const ENTRIES: &[(&str, &str)] = &[
         "Изготовлен с теми же отклонениями, но прибор знает только β: во что обходятся \
          погрешности изготовления.",
     ),
-    (
-        "it gives the channel term `{}` = {}: the lab has no sliders for biases and scales \
-         yet, so it opens only files with ideal channels (`fluxgate simulate`, `solve`, \
-         `sweep` and `budget` use them)",
-        "в нём задан член канала `{}` = {}: ползунков для смещений и масштабов в лаборатории \
-         пока нет, поэтому она открывает только файлы с идеальными каналами (их учитывают \
-         `fluxgate simulate`, `solve`, `sweep` и `budget`)",
-    ),
 ];

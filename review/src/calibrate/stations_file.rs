@@ -1,0 +1,209 @@
+//! Stations files: the CSV that `fluxgate stations` and `fluxgate simulate` write and that
+//! `fluxgate calibrate` and the lab's Calibration tab read. A stand's stations need the columns
+//! `alpha,theta,phi,dip` (degrees) and the six readings `gx,gy,gz,Fx,Fy,Fz` (in units of the
+//! fields); field stations need only the readings. Other columns are ignored, the columns may
+//! come in any order, and spaces around a value are allowed.
+
+use std::io::Read;
+
+use fluxgate_model::{Angle, Orientation, Readings};
+use thiserror::Error;
+
+use super::StandStation;
+
+/// A stand station's columns: its orientation and dip, then its readings.
+pub const STAND_COLUMNS: [&str; 10] = [
+    "alpha", "theta", "phi", "dip", "gx", "gy", "gz", "Fx", "Fy", "Fz",
+];
+
+/// A field station's columns: the readings.
+pub const FIELD_COLUMNS: [&str; 6] = ["gx", "gy", "gz", "Fx", "Fy", "Fz"];
+
+/// Why a stations file cannot be read.
+#[derive(Clone, Debug, PartialEq, Eq, Error)]
+pub enum StationsFileError {
+    /// A column the mode needs is missing from the header.
+    #[error("the input has no `{column}` column ({} {})", need(*.stand), columns(*.stand))]
+    MissingColumn {
+        /// The column.
+        column: &'static str,
+        /// Whether a stand's stations were being read (else field stations).
+        stand: bool,
+    },
+    /// A value that is not a number.
+    #[error("line {line}, column {column}: `{value}` is not a number")]
+    NotANumber {
+        /// The line, from 1 (the header is line 1).
+        line: usize,
+        /// The column.
+        column: &'static str,
+        /// What was there.
+        value: String,
+    },
+    /// Not CSV (or not readable): the csv reader's own message.
+    #[error("{doing}: {why}")]
+    Csv {
+        /// What was being read: the header or the stations.
+        doing: &'static str,
+        /// The reader's message.
+        why: String,
+    },
+}
+
+fn need(stand: bool) -> &'static str {
+    if stand {
+        "a stand's stations need"
+    } else {
+        "field stations need"
+    }
+}
+
+fn columns(stand: bool) -> String {
+    if stand {
+        STAND_COLUMNS.join(",")
+    } else {
+        FIELD_COLUMNS.join(",")
+    }
+}
+
+/// Whether the header line of `text` names every column a stand needs (so its stations can be
+/// read with their orientations).
+#[must_use]
+pub fn has_orientations(text: &str) -> bool {
+    let mut reader = csv::ReaderBuilder::new()
+        .trim(csv::Trim::All)
+        .from_reader(text.as_bytes());
+    reader
+        .headers()
+        .is_ok_and(|h| STAND_COLUMNS.iter().all(|c| h.iter().any(|x| x == *c)))
+}
+
+/// Reads a stand's stations.
+///
+/// # Errors
+/// [`StationsFileError`]: a missing column, a value that is not a number (by line and
+/// column), text that is not CSV.
+pub fn read_stand(input: impl Read) -> Result<Vec<StandStation>, StationsFileError> {
+    Ok(read_columns(input, &STAND_COLUMNS, true)?
+        .into_iter()
+        .map(|v| StandStation {
+            orientation: Orientation::from_degrees(v[0], v[1], v[2]),
+            dip: Angle::from_degrees(v[3]),
+            readings: Readings::from_array([v[4], v[5], v[6], v[7], v[8], v[9]]),
+        })
+        .collect())
+}
+
+/// Reads field stations (the readings; any orientation columns are ignored).
+///
+/// # Errors
+/// As [`read_stand`].
+pub fn read_field(input: impl Read) -> Result<Vec<Readings>, StationsFileError> {
+    Ok(read_columns(input, &FIELD_COLUMNS, false)?
+        .into_iter()
+        .map(|v| Readings::from_array([v[0], v[1], v[2], v[3], v[4], v[5]]))
+        .collect())
+}
+
+/// The `columns` of every row, as numbers.
+fn read_columns(
+    input: impl Read,
+    columns: &[&'static str],
+    stand: bool,
+) -> Result<Vec<Vec<f64>>, StationsFileError> {
+    let csv_error = |doing: &'static str, e: &csv::Error| StationsFileError::Csv {
+        doing,
+        why: e.to_string(),
+    };
+    let mut reader = csv::ReaderBuilder::new()
+        .trim(csv::Trim::All)
+        .from_reader(input);
+    let header = reader
+        .headers()
+        .map_err(|e| csv_error("reading the header", &e))?
+        .clone();
+    let index: Vec<usize> = columns
+        .iter()
+        .map(|&column| {
+            header
+                .iter()
+                .position(|h| h == column)
+                .ok_or(StationsFileError::MissingColumn { column, stand })
+        })
+        .collect::<Result<_, _>>()?;
+    let mut rows = Vec::new();
+    for (row, record) in reader.records().enumerate() {
+        let record = record.map_err(|e| csv_error("reading the stations", &e))?;
+        let line = row + 2;
+        let values = index
+            .iter()
+            .zip(columns)
+            .map(|(&i, &column)| {
+                let field = record.get(i).unwrap_or_default();
+                field
+                    .parse::<f64>()
+                    .map_err(|_| StationsFileError::NotANumber {
+                        line,
+                        column,
+                        value: field.to_owned(),
+                    })
+            })
+            .collect::<Result<Vec<_>, _>>()?;
+        rows.push(values);
+    }
+    Ok(rows)
+}
+
+#[cfg(test)]
+#[allow(clippy::float_cmp)] // values must come back exactly
+mod tests {
+    use super::*;
+
+    #[test]
+    fn columns_in_any_order_with_spaces_and_extras() {
+        let text = "note, Fz,Fy,Fx,gz,gy,gx,dip,phi,theta,alpha\n\
+                    a, 6,5,4,3,2,1,70,45,60,30\n\
+                    \"b, quoted\",-6,-5,-4,-3,-2,-1e-3,-70,0,0,0\n";
+        let stand = read_stand(text.as_bytes()).unwrap();
+        assert_eq!(stand.len(), 2);
+        assert_eq!(stand[0].readings.to_array(), [1.0, 2.0, 3.0, 4.0, 5.0, 6.0]);
+        assert!((stand[0].orientation.azimuth.degrees() - 30.0).abs() < 1e-12);
+        assert!((stand[1].dip.degrees() + 70.0).abs() < 1e-12);
+        assert_eq!(stand[1].readings.gravity.components().x, -1e-3);
+        assert!(has_orientations(text));
+        let field = read_field(text.as_bytes()).unwrap();
+        assert_eq!(field[1].to_array(), stand[1].readings.to_array());
+    }
+
+    #[test]
+    fn a_field_file_is_not_a_stand_file_and_bad_values_are_named() {
+        let text = "gx,gy,gz,Fx,Fy,Fz\n0,0,1,0.3,0,0.9\n0,0,1,x,0,0.9\n";
+        assert!(!has_orientations(text));
+        assert_eq!(
+            read_stand(text.as_bytes()).unwrap_err().to_string(),
+            "the input has no `alpha` column (a stand's stations need \
+             alpha,theta,phi,dip,gx,gy,gz,Fx,Fy,Fz)"
+        );
+        assert_eq!(
+            read_field(text.as_bytes()).unwrap_err(),
+            StationsFileError::NotANumber {
+                line: 3,
+                column: "Fx",
+                value: "x".into()
+            }
+        );
+        let ragged = "gx,gy,gz,Fx,Fy,Fz\n0,0,1\n";
+        assert!(matches!(
+            read_field(ragged.as_bytes()),
+            Err(StationsFileError::Csv {
+                doing: "reading the stations",
+                ..
+            })
+        ));
+        assert_eq!(
+            read_field("Fx\n1\n".as_bytes()).unwrap_err().to_string(),
+            "the input has no `gx` column (field stations need gx,gy,gz,Fx,Fy,Fz)"
+        );
+        assert!(read_field("".as_bytes()).is_err());
+    }
+}

@@ -1,0 +1,489 @@
+//! The calibration tab's work, kept out of its drawing: where the stations come from (a
+//! simulated stand or field survey of the sensor as built, with noise, or a stations file),
+//! what is fitted, and the fit itself, run a few Levenberg–Marquardt iterations a frame so the
+//! page never freezes (a 200-station field fit takes ~0.2 s in the browser).
+
+use fluxgate_model::{ChannelKey, Method, Orientation, Readings, Recovery, Vector};
+use fluxgate_review::Draws;
+use fluxgate_review::calibrate::{
+    Calibration, CalibrationJob, DipInput, FitKey, Mode, StandStation, plan,
+};
+use serde::{Deserialize, Serialize};
+
+use crate::i18n::{Lang, tx};
+use crate::params::Params;
+
+/// Which stand plan a simulated stand is taken on.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+pub enum StandPlan {
+    /// Down, level and up at four toolfaces.
+    Classic12,
+    /// θ 30°, 90°, 150° at eight toolfaces.
+    #[default]
+    Classic24,
+}
+
+impl StandPlan {
+    /// Both.
+    pub const ALL: [Self; 2] = [Self::Classic12, Self::Classic24];
+
+    /// The name in the address (`calib_plan=…`), as `fluxgate stations --plan` takes it.
+    #[must_use]
+    pub const fn name(self) -> &'static str {
+        match self {
+            Self::Classic12 => "classic12",
+            Self::Classic24 => "classic24",
+        }
+    }
+
+    /// What the selector says, in English.
+    #[must_use]
+    pub const fn label(self) -> &'static str {
+        match self {
+            Self::Classic12 => tx("12 stations: down, level, up × 4 toolfaces"),
+            Self::Classic24 => tx("24 stations: θ 30°, 90°, 150° × 8 toolfaces"),
+        }
+    }
+
+    /// Its orientations.
+    #[must_use]
+    pub fn orientations(self) -> Vec<Orientation> {
+        match self {
+            Self::Classic12 => plan::classic_12(),
+            Self::Classic24 => plan::classic_24(),
+        }
+    }
+}
+
+/// Which terms are fitted.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+pub enum FitSet {
+    /// The six build deviations.
+    Deviations,
+    /// The deviations and the fluxgates' biases and scales (`fluxgate calibrate`'s default).
+    #[default]
+    Fluxgates,
+    /// Those and the accelerometers' biases and scales.
+    All,
+}
+
+impl FitSet {
+    /// All three.
+    pub const ALL: [Self; 3] = [Self::Deviations, Self::Fluxgates, Self::All];
+
+    /// The name in the address (`calib_fit=…`).
+    #[must_use]
+    pub const fn name(self) -> &'static str {
+        match self {
+            Self::Deviations => "deviations",
+            Self::Fluxgates => "fluxgates",
+            Self::All => "all",
+        }
+    }
+
+    /// What the selector says, in English.
+    #[must_use]
+    pub const fn label(self) -> &'static str {
+        match self {
+            Self::Deviations => tx("the six deviations"),
+            Self::Fluxgates => tx("deviations, fluxgate biases and scales (12)"),
+            Self::All => tx("and the accelerometers' biases and scales (18)"),
+        }
+    }
+
+    /// The terms.
+    #[must_use]
+    pub fn keys(self) -> Vec<FitKey> {
+        let mut keys = FitKey::STAND_DEFAULT.to_vec();
+        match self {
+            Self::Deviations => keys.retain(|k| matches!(k, FitKey::Layout(_))),
+            Self::Fluxgates => {}
+            Self::All => keys.extend(
+                ChannelKey::ALL
+                    .into_iter()
+                    .filter(|k| !k.is_fluxgate())
+                    .map(FitKey::Channel),
+            ),
+        }
+        keys
+    }
+}
+
+/// The calibration tab's inputs (serde: part of the saved state; address keys `calib_mode`,
+/// `calib_plan`, `calib_stations`, `calib_fit`, `calib_fit_dip`, `calib_noise`, `calib_seed`).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default)]
+pub struct CalibrationSettings {
+    /// Stand (known orientations) or field (unknown).
+    pub field: bool,
+    /// The simulated stand's plan.
+    pub plan: StandPlan,
+    /// The simulated field survey's stations.
+    pub stations: usize,
+    /// What is fitted.
+    pub fit: FitSet,
+    /// Whether the field mode fits the dip too (else holds ν).
+    pub fit_dip: bool,
+    /// 1σ of each simulated reading's noise, a fraction of the field.
+    pub noise: f64,
+    /// The noise's (and the survey's orientations') seed.
+    pub seed: u64,
+}
+
+impl Default for CalibrationSettings {
+    fn default() -> Self {
+        Self {
+            field: false,
+            plan: StandPlan::Classic24,
+            stations: 100,
+            fit: FitSet::Fluxgates,
+            fit_dip: false,
+            noise: 2e-4,
+            seed: 1,
+        }
+    }
+}
+
+impl CalibrationSettings {
+    /// Applies the address pair `key=value` if `key` is one of the tab's (`None` if not).
+    ///
+    /// # Errors
+    /// What the key takes, in English (the address translates it).
+    pub fn apply(&mut self, key: &str, value: &str) -> Option<Result<(), &'static str>> {
+        let result = match key {
+            "calib_mode" => match value {
+                "stand" => Ok(false),
+                "field" => Ok(true),
+                _ => Err(tx("stand or field")),
+            }
+            .map(|field| self.field = field),
+            "calib_plan" => StandPlan::ALL
+                .into_iter()
+                .find(|p| p.name() == value)
+                .map(|p| self.plan = p)
+                .ok_or(tx("classic12 or classic24")),
+            "calib_stations" => value
+                .parse::<usize>()
+                .ok()
+                .filter(|n| SURVEY_STATIONS.contains(n))
+                .map(|n| self.stations = n)
+                .ok_or(tx("a number of stations from 10 to 500")),
+            "calib_fit" => FitSet::ALL
+                .into_iter()
+                .find(|f| f.name() == value)
+                .map(|f| self.fit = f)
+                .ok_or(tx("deviations, fluxgates or all")),
+            "calib_fit_dip" => match value {
+                "1" | "true" | "on" => Ok(true),
+                "0" | "false" | "off" => Ok(false),
+                _ => Err(tx("1 or 0")),
+            }
+            .map(|on| self.fit_dip = on),
+            "calib_noise" => value
+                .parse::<f64>()
+                .ok()
+                .filter(|x| (0.0..=MAX_NOISE).contains(x))
+                .map(|x| self.noise = x)
+                .ok_or(tx(
+                    "a reading noise from 0 to 0.05 (a fraction of the field)",
+                )),
+            "calib_seed" => value
+                .parse::<u64>()
+                .map(|s| self.seed = s)
+                .map_err(|_| tx("a whole number from 0 to 18446744073709551615")),
+            _ => return None,
+        };
+        Some(result)
+    }
+
+    /// The address pairs of the settings that differ from the defaults.
+    #[must_use]
+    pub fn to_pairs(&self) -> Vec<(&'static str, String)> {
+        let d = Self::default();
+        let mut pairs = Vec::new();
+        if self.field != d.field {
+            pairs.push(("calib_mode", "field".to_owned()));
+        }
+        if self.plan != d.plan {
+            pairs.push(("calib_plan", self.plan.name().to_owned()));
+        }
+        if self.stations != d.stations {
+            pairs.push(("calib_stations", self.stations.to_string()));
+        }
+        if self.fit != d.fit {
+            pairs.push(("calib_fit", self.fit.name().to_owned()));
+        }
+        if self.fit_dip != d.fit_dip {
+            pairs.push(("calib_fit_dip", "1".to_owned()));
+        }
+        if self.noise.to_bits() != d.noise.to_bits() {
+            pairs.push(("calib_noise", self.noise.to_string()));
+        }
+        if self.seed != d.seed {
+            pairs.push(("calib_seed", self.seed.to_string()));
+        }
+        pairs
+    }
+}
+
+/// The largest reading noise the tab takes (a fraction of the field).
+pub const MAX_NOISE: f64 = 0.05;
+
+/// The field survey's size, as the tab allows.
+pub const SURVEY_STATIONS: std::ops::RangeInclusive<usize> = 10..=500;
+
+/// Stations read from a file: a stand's (with orientations) when the file has them, and the
+/// readings alone for the field mode.
+#[derive(Clone, Debug, PartialEq)]
+pub struct StationsFile {
+    /// The file's name.
+    pub name: String,
+    /// The stand's stations, when the file has `alpha,theta,phi,dip`.
+    pub stand: Option<Vec<StandStation>>,
+    /// Every station's readings.
+    pub readings: Vec<Readings>,
+}
+
+impl StationsFile {
+    /// Reads `text` (see [`fluxgate_review::calibrate::stations_file`]).
+    ///
+    /// # Errors
+    /// The reader's message in `lang`: a missing column, a value that is not a number, not
+    /// CSV.
+    pub fn parse(name: &str, text: &str, lang: Lang) -> Result<Self, String> {
+        use fluxgate_review::calibrate::stations_file as file;
+        let said = |e: file::StationsFileError| crate::i18n::stations_file_error(lang, &e);
+        let stand = if file::has_orientations(text) {
+            Some(file::read_stand(text.as_bytes()).map_err(said)?)
+        } else {
+            None
+        };
+        let readings = file::read_field(text.as_bytes()).map_err(said)?;
+        Ok(Self {
+            name: name.to_owned(),
+            stand,
+            readings,
+        })
+    }
+}
+
+/// The stations a fit is made from.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Stations {
+    /// Known orientations.
+    Stand(Vec<StandStation>),
+    /// Readings only, and the orientations to draw them at (the truth when simulated, the
+    /// believed layout's recovery when read from a file).
+    Field(Vec<Readings>, Vec<Orientation>),
+}
+
+impl Stations {
+    /// The orientations to draw in the 3D view.
+    #[must_use]
+    pub fn orientations(&self) -> Vec<Orientation> {
+        match self {
+            Self::Stand(s) => s.iter().map(|s| s.orientation).collect(),
+            Self::Field(_, o) => o.clone(),
+        }
+    }
+}
+
+/// Simulated stations: the sensor as built read at the plan's (or a seeded survey's)
+/// orientations at the current dip, with the noise.
+#[must_use]
+pub fn simulate(settings: &CalibrationSettings, params: &Params) -> Stations {
+    let built = params.layout();
+    let field = params.field();
+    let mut draws = Draws::new(settings.seed);
+    let orientations = if settings.field {
+        // A survey: azimuth and toolface anywhere, inclination spread over 0–90°.
+        (0..settings.stations)
+            .map(|_| {
+                let (a, t, p) = (draws.uniform(), draws.uniform(), draws.uniform());
+                Orientation::from_degrees(360.0 * a, 90.0 * t, 360.0 * p)
+            })
+            .collect()
+    } else {
+        settings.plan.orientations()
+    };
+    let readings: Vec<Readings> = orientations
+        .iter()
+        .map(|o| {
+            let exact = fluxgate_model::forward::simulate(o, &field, &built);
+            let mut noise = || {
+                glam::DVec3::new(draws.normal(), draws.normal(), draws.normal()) * settings.noise
+            };
+            Readings {
+                gravity: Vector::new(exact.gravity.components() + noise()),
+                fluxgates: Vector::new(exact.fluxgates.components() + noise()),
+            }
+        })
+        .collect();
+    if settings.field {
+        Stations::Field(readings, orientations)
+    } else {
+        Stations::Stand(
+            orientations
+                .iter()
+                .zip(readings)
+                .map(|(o, readings)| StandStation {
+                    orientation: *o,
+                    dip: field.dip,
+                    readings,
+                })
+                .collect(),
+        )
+    }
+}
+
+/// The stations of `file` for the mode.
+///
+/// # Errors
+/// A stand fit of a file without orientations.
+pub fn from_file(
+    file: &StationsFile,
+    settings: &CalibrationSettings,
+    params: &Params,
+    lang: Lang,
+) -> Result<Stations, String> {
+    if settings.field {
+        let recovery = Recovery::new(Method::Exact, &params.believed_layout()).ok();
+        let orientations = file
+            .readings
+            .iter()
+            .filter_map(|r| {
+                let a = fluxgate_model::survey(r, recovery.as_ref()?).ok()?;
+                Some(Orientation {
+                    azimuth: a.azimuth,
+                    zenith: a.zenith,
+                    visir: a.visir,
+                })
+            })
+            .collect();
+        return Ok(Stations::Field(file.readings.clone(), orientations));
+    }
+    file.stand.clone().map(Stations::Stand).ok_or_else(|| {
+        lang.tr(
+            "the file has no alpha, theta, phi, dip columns: a stand fit needs the \
+             stations' orientations (fit it in the field mode)",
+        )
+        .to_owned()
+    })
+}
+
+/// A fit running or done: what it was made from, and how far it is.
+#[derive(Clone, Debug)]
+pub struct CalibrationRun {
+    /// The settings and layouts it was made with, and the file's name if from a file.
+    pub of: (CalibrationSettings, Params, Option<String>),
+    /// The stations.
+    pub stations: Stations,
+    /// The fit under way.
+    job: Option<CalibrationJob>,
+    /// The fit, or why there is none; `None` while it runs.
+    pub result: Option<Result<Calibration, String>>,
+}
+
+impl CalibrationRun {
+    /// Starts fitting `stations` from the believed layout.
+    #[must_use]
+    pub fn start(
+        of: (CalibrationSettings, Params, Option<String>),
+        stations: Stations,
+        lang: Lang,
+    ) -> Self {
+        let (settings, params) = (&of.0, &of.1);
+        let believed = params.believed_layout();
+        let keys = settings.fit.keys();
+        let job = match &stations {
+            Stations::Stand(s) => CalibrationJob::stand(&believed, &keys, s),
+            Stations::Field(readings, _) => {
+                let dip = params.field().dip;
+                let dip = if settings.fit_dip {
+                    DipInput::Fitted(dip)
+                } else {
+                    DipInput::Known(dip)
+                };
+                CalibrationJob::field(&believed, &keys, readings, dip)
+            }
+        };
+        let (job, result) = match job {
+            Ok(job) => (Some(job), None),
+            Err(e) => (None, Some(Err(failed(lang, &e)))),
+        };
+        Self {
+            of,
+            stations,
+            job,
+            result,
+        }
+    }
+
+    /// Iterates until `budget_ms` of `clock` has passed (at least one iteration), and
+    /// finishes the fit when it is done.
+    pub fn advance(&mut self, budget_ms: f64, clock: &dyn Fn() -> f64, lang: Lang) {
+        let start = clock();
+        while let Some(job) = &mut self.job {
+            if let Err(e) = job.iterate() {
+                self.job = None;
+                self.result = Some(Err(failed(lang, &e)));
+                return;
+            }
+            if job.done() {
+                if let Some(job) = self.job.take() {
+                    self.result = Some(job.finish().map_err(|e| failed(lang, &e)));
+                }
+                return;
+            }
+            if clock() - start >= budget_ms {
+                return;
+            }
+        }
+    }
+
+    /// While running: the iterations so far and the residual rms now.
+    #[must_use]
+    pub fn progress(&self) -> Option<(usize, f64)> {
+        self.job
+            .as_ref()
+            .map(|j| (j.iterations(), j.residual_rms()))
+    }
+
+    /// Stops a fit under way (its result: stopped).
+    pub fn cancel(&mut self, lang: Lang) {
+        if self.job.take().is_some() {
+            self.result = Some(Err(lang.tr("stopped before it converged").to_owned()));
+        }
+    }
+
+    /// The fit's mode.
+    #[must_use]
+    pub fn mode(&self) -> Mode {
+        match self.stations {
+            Stations::Stand(_) => Mode::Stand,
+            Stations::Field(..) => Mode::Field,
+        }
+    }
+}
+
+fn failed(lang: Lang, e: &fluxgate_review::calibrate::CalibrationError) -> String {
+    lang.fill(
+        "the fit failed: {}",
+        &[&crate::i18n::calibration_error(lang, e)],
+    )
+}
+
+/// Whether `key` is a layout angle (shown in degrees) rather than a channel term.
+#[must_use]
+pub const fn is_angle(key: FitKey) -> bool {
+    matches!(key, FitKey::Layout(_))
+}
+
+/// The symbol the tab shows for `key`: the paper's (Δβ1, δx, λ…) or the channel's (b_x, s_x).
+#[must_use]
+pub const fn symbol(key: FitKey) -> &'static str {
+    match key {
+        FitKey::Layout(key) => key.symbol(),
+        FitKey::Channel(key) => key.symbol(),
+    }
+}

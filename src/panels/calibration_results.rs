@@ -1,0 +1,212 @@
+//! A fit's results on the calibration tab: each term against the believed layout and the
+//! build (when the build is known: simulated stations) with its 1σ, the residual per station,
+//! and the correlations of the fitted terms as a heat map, the pairs the stations cannot
+//! separate named.
+
+use eframe::egui::{self, Color32, RichText, Sense};
+use egui_plot::{Bar, BarChart, Plot};
+use fluxgate_model::Layout;
+use fluxgate_review::calibrate::{Calibration, FitKey, Mode, NOT_SEPARABLE};
+
+use crate::calibration_run::{is_angle, symbol};
+use crate::i18n::Lang;
+
+/// The results.
+pub fn ui(ui: &mut egui::Ui, lang: Lang, fit: &Calibration, built: Option<&Layout>) {
+    ui.label(lang.fill(
+        "{} stations, {} iterations; residual rms {}",
+        &[
+            &fit.station_rms.len(),
+            &fit.iterations,
+            &format!("{:.2e}", fit.residual_rms),
+        ],
+    ));
+    if !fit.converged {
+        ui.label(lang.tr("The fit stopped at the iteration limit before converging."));
+    }
+    table(ui, lang, fit, built);
+    residuals(ui, lang, fit);
+    ui.label(RichText::new(lang.tr("Correlations of the fitted terms")).strong());
+    heat_map(ui, lang, fit);
+    for (a, b, r) in fit.correlations.iter().take(3) {
+        let mut text = lang.fill(
+            "correlation {} ~ {}: {}",
+            &[&symbol(*a), &symbol(*b), &format!("{r:+.2}")],
+        );
+        if r.abs() > NOT_SEPARABLE {
+            text.push_str(lang.tr(" — not separable with these stations"));
+        }
+        ui.label(text);
+    }
+}
+
+/// A value in its unit: degrees for an angle, four significant decimals for a channel term.
+fn value_text(key: FitKey, v: f64) -> String {
+    if is_angle(key) {
+        format!("{v:+.4}°")
+    } else {
+        format!("{v:+.6}")
+    }
+}
+
+fn table(ui: &mut egui::Ui, lang: Lang, fit: &Calibration, built: Option<&Layout>) {
+    egui::Grid::new("calibration fit")
+        .striped(true)
+        .show(ui, |ui| {
+            let mut heads = vec![
+                lang.tr("term"),
+                lang.tr("believed"),
+                lang.tr("fitted"),
+                "1σ",
+            ];
+            if built.is_some() {
+                heads.push(lang.tr("as built"));
+            }
+            for h in heads {
+                ui.label(RichText::new(h).strong());
+            }
+            ui.end_row();
+            for p in &fit.parameters {
+                ui.label(symbol(p.key));
+                let mut values = vec![p.nominal, p.estimate, p.sigma];
+                if let Some(built) = built {
+                    values.push(p.key.value(built));
+                }
+                for v in values {
+                    ui.monospace(value_text(p.key, v));
+                }
+                ui.end_row();
+            }
+            if let (Mode::Field, Some(dip)) = (fit.mode, fit.dip) {
+                ui.label("ν");
+                for v in [dip.start, dip.estimate, dip.sigma] {
+                    ui.monospace(format!("{v:+.4}°"));
+                }
+                ui.end_row();
+            }
+        });
+}
+
+fn residuals(ui: &mut egui::Ui, lang: Lang, fit: &Calibration) {
+    let bars: Vec<Bar> = fit
+        .station_rms
+        .iter()
+        .enumerate()
+        .map(|(i, r)| {
+            let x = (i + 1) as f64;
+            let bar = Bar::new(x, *r);
+            if fit.outliers.contains(&i) {
+                bar.fill(Color32::from_rgb(220, 80, 60))
+            } else {
+                bar
+            }
+        })
+        .collect();
+    Plot::new("calibration residuals")
+        .height(120.0)
+        .x_axis_label(lang.tr("station"))
+        .y_axis_label(lang.tr("residual rms"))
+        .allow_drag(false)
+        .allow_zoom(false)
+        .allow_scroll(false)
+        .show(ui, |plot| plot.bar_chart(BarChart::new("residuals", bars)));
+    if !fit.outliers.is_empty() {
+        let stations: Vec<String> = fit.outliers.iter().map(|i| (i + 1).to_string()).collect();
+        ui.label(lang.fill(
+            "stations off the fit by more than 3σ: {}",
+            &[&stations.join(", ")],
+        ));
+    }
+}
+
+/// The correlation of `a` and `b` in the fit (1 on the diagonal).
+#[must_use]
+pub fn correlation(fit: &Calibration, a: FitKey, b: FitKey) -> f64 {
+    if a == b {
+        return 1.0;
+    }
+    fit.correlations
+        .iter()
+        .find(|(x, y, _)| (*x == a && *y == b) || (*x == b && *y == a))
+        .map_or(0.0, |c| c.2)
+}
+
+/// The colour of a correlation: red for +1, blue for −1, the background for 0.
+#[must_use]
+pub fn correlation_colour(r: f64, background: Color32) -> Color32 {
+    let towards = if r >= 0.0 {
+        Color32::from_rgb(215, 60, 50)
+    } else {
+        Color32::from_rgb(50, 100, 215)
+    };
+    #[allow(clippy::cast_possible_truncation)] // |r| ≤ 1
+    let t = r.abs().min(1.0) as f32;
+    background.lerp_to_gamma(towards, t)
+}
+
+/// The matrix of correlations: a cell per pair, its colour the correlation, the value on
+/// hover; the symbols along the left and the top.
+fn heat_map(ui: &mut egui::Ui, lang: Lang, fit: &Calibration) {
+    let keys: Vec<FitKey> = fit.parameters.iter().map(|p| p.key).collect();
+    let n = keys.len();
+    let label = egui::vec2(40.0, 30.0);
+    #[allow(clippy::cast_precision_loss)] // at most 18 terms
+    let cell = ((ui.available_width() - label.x) / n.max(1) as f32).clamp(12.0, 24.0);
+    #[allow(clippy::cast_precision_loss)]
+    let side = cell * n as f32;
+    let (rect, response) = ui.allocate_exact_size(label + egui::vec2(side, side), Sense::hover());
+    let painter = ui.painter_at(rect);
+    let visuals = ui.visuals();
+    let background = visuals.extreme_bg_color;
+    let text = visuals.text_color();
+    let font = egui::FontId::proportional(10.0);
+    let origin = rect.min + label;
+    #[allow(clippy::cast_precision_loss)]
+    let at = |i: usize| i as f32 * cell;
+    for (i, a) in keys.iter().enumerate() {
+        painter.text(
+            egui::pos2(origin.x - 4.0, origin.y + at(i) + cell / 2.0),
+            egui::Align2::RIGHT_CENTER,
+            symbol(*a),
+            font.clone(),
+            text,
+        );
+        // Along the top, every other symbol raised a line so that neighbours do not touch.
+        let raised = if i % 2 == 1 { 13.0 } else { 0.0 };
+        painter.text(
+            egui::pos2(origin.x + at(i) + cell / 2.0, origin.y - 3.0 - raised),
+            egui::Align2::CENTER_BOTTOM,
+            symbol(*a),
+            font.clone(),
+            text,
+        );
+        for (j, b) in keys.iter().enumerate() {
+            let r = correlation(fit, *a, *b);
+            let cell_rect = egui::Rect::from_min_size(
+                origin + egui::vec2(at(j), at(i)),
+                egui::vec2(cell - 1.0, cell - 1.0),
+            );
+            painter.rect_filled(cell_rect, 1.0, correlation_colour(r, background));
+            if i != j && r.abs() > NOT_SEPARABLE {
+                painter.rect_stroke(
+                    cell_rect,
+                    1.0,
+                    egui::Stroke::new(1.5, text),
+                    egui::StrokeKind::Inside,
+                );
+            }
+        }
+    }
+    if let Some(pos) = response.hover_pos() {
+        let d = pos - origin;
+        #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)] // checked ≥ 0
+        let (i, j) = ((d.y / cell) as usize, (d.x / cell) as usize);
+        if d.x >= 0.0 && d.y >= 0.0 && i < n && j < n {
+            let r = correlation(fit, keys[i], keys[j]);
+            response.on_hover_text_at_pointer(lang.fill(
+                "correlation {} ~ {}: {}",
+                &[&symbol(keys[i]), &symbol(keys[j]), &format!("{r:+.3}")],
+            ));
+        }
+    }
+}
