@@ -1,6 +1,7 @@
 // The analysis panel in the browser (WebGL2): the (α, θ) map's figures against `fluxgate
 // sweep` over the same grid, the frame rate while a slider is dragged with the map visible,
-// how soon the 1° map is back after the drag, and pixels in the sweep and the map.
+// how soon the 1° map is back after the drag, pixels in the sweep and the map, and a field
+// calibration fitted across frames.
 
 import { execFileSync } from 'node:child_process';
 import { mkdtempSync, writeFileSync } from 'node:fs';
@@ -136,6 +137,26 @@ export async function runAnalysis({ chromium, executablePath, flags, base, artif
     const sweepShot = await page.screenshot({ path: join(artifacts, 'analysis-sweep.png') });
     const sweepStats = await pixelStats(page, sweepShot, { x: r.x / 1440, y: r.y / 900, w: r.width / 1440, h: r.height / 900 });
     check('[analysis] the sweep has pixels', sweepStats.colours > 40, `${sweepStats.colours} colours in the panel`);
+    // Calibration: a 200-station field survey fitted in the page, a few iterations a frame, so
+    // the page keeps drawing while it runs.
+    await page.evaluate(() => { location.hash = 'analysis=calibration&calib_mode=field&calib_stations=200'; });
+    await frames(page, 8);
+    await page.evaluate(() => window.fluxgateLab.clearFrameTimes());
+    const started = await page.evaluate(() => ({ t: performance.now(), why: window.fluxgateLab.calibrate() }));
+    check('[analysis] calibrate() starts a fit', started.why === null, String(started.why));
+    await page.waitForFunction(() => window.fluxgateLab.state().calibration?.running === false, null, { timeout: 30000, polling: 5 });
+    const fitted = await page.evaluate(() => performance.now());
+    const fit = (await page.evaluate(() => window.fluxgateLab.state())).calibration;
+    const fitFrames = await page.evaluate(() => window.fluxgateLab.frameTimes());
+    const longest = Math.max(...fitFrames.map((f) => f.total));
+    figures.calibration = { ms: fitted - started.t, frames: fitFrames.length, longestFrameMs: longest, iterations: fit.iterations };
+    check('[analysis] a 200-station field survey is fitted in the page over several frames',
+      fit.error === null && fit.mode === 'field' && fit.stations === 200 && fit.iterations >= 2
+        && fitFrames.length >= 2 && Number.isFinite(fit.parameters.scale_x?.estimate),
+      JSON.stringify({ ...fit, parameters: Object.keys(fit.parameters).length, frames: fitFrames.length }));
+    checkTiming('[analysis] … within 1 s, no frame of the app longer than 100 ms meanwhile',
+      fitted - started.t <= 1000 && longest <= 100,
+      `${(fitted - started.t).toFixed(0)} ms, ${fit.iterations} iterations over ${fitFrames.length} frames, longest ${longest.toFixed(1)} ms`);
     check('[analysis] no console errors', errors.length === 0, errors.slice(0, 3).join(' | '));
     await context.close();
   } catch (e) {

@@ -27,12 +27,7 @@ pub fn ui(app: &mut FluxgateLab, ui: &mut egui::Ui) {
          as the believed layout, and the other tabs show what the calibration leaves.",
     ));
     inputs(app, ui, lang);
-    let settings = app.state.calibration;
-    let file_name = app
-        .use_stations_file
-        .then(|| app.stations_file.as_ref().map(|f| f.name.clone()))
-        .flatten();
-    let of = (settings, app.state.params, file_name);
+    let of = inputs_now(app);
     let running = app
         .calibration_run
         .as_ref()
@@ -43,7 +38,7 @@ pub fn ui(app: &mut FluxgateLab, ui: &mut egui::Ui) {
             .on_hover_text(lang.tr("Take the stations and fit the chosen terms"))
             .clicked()
         {
-            start(app, of.clone(), lang);
+            start(app);
         }
         if running
             && ui.button(lang.tr("Stop")).clicked()
@@ -87,12 +82,21 @@ pub fn ui(app: &mut FluxgateLab, ui: &mut egui::Ui) {
     }
 }
 
-/// Starts a fit of the stations `of` names (or says why it cannot).
-fn start(
-    app: &mut FluxgateLab,
-    of: (CalibrationSettings, crate::params::Params, Option<String>),
-    lang: Lang,
-) {
+/// What a fit started now would be made from: the settings, the parameters, and the stations
+/// file's name when the tab uses it.
+fn inputs_now(app: &FluxgateLab) -> (CalibrationSettings, crate::params::Params, Option<String>) {
+    let file_name = app
+        .use_stations_file
+        .then(|| app.stations_file.as_ref().map(|f| f.name.clone()))
+        .flatten();
+    (app.state.calibration, app.state.params, file_name)
+}
+
+/// Starts a fit of the current inputs, as the Fit button does (or says why it cannot, in
+/// `app.calibration_problem`). It advances while the tab is shown.
+pub fn start(app: &mut FluxgateLab) {
+    let lang = app.lang();
+    let of = inputs_now(app);
     let stations = match (&of.2, &app.stations_file) {
         (Some(_), Some(file)) => from_file(file, &of.0, &of.1, lang),
         _ => Ok(simulate(&of.0, &of.1)),

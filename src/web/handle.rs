@@ -71,6 +71,7 @@ pub(super) fn state_object(app: &mut FluxgateLab) -> Object {
             o.into()
         });
     set(&out, "map", &map);
+    set(&out, "calibration", &calibration_object(app));
 
     let readout = app.readout().clone();
     let readings = Object::new();
@@ -286,4 +287,42 @@ fn css_per_point(app: &FluxgateLab) -> f32 {
     #[allow(clippy::cast_possible_truncation)] // a display scale
     let css = (f64::from(app.web.ctx.pixels_per_point()) / app.web.canvas_ratio) as f32;
     css
+}
+
+/// `state().calibration`: the calibration tab's fit, `null` before the first.
+fn calibration_object(app: &FluxgateLab) -> JsValue {
+    let Some(run) = &app.calibration_run else {
+        return JsValue::NULL;
+    };
+    let o = Object::new();
+    set(&o, "mode", &JsValue::from_str(run.mode().name()));
+    #[allow(clippy::cast_precision_loss)] // a few hundred stations
+    let stations = run.stations.orientations().len() as f64;
+    set(&o, "stations", &JsValue::from_f64(stations));
+    set(&o, "running", &JsValue::from_bool(run.result.is_none()));
+    let (iterations, rms, error) = match (&run.result, run.progress()) {
+        (_, Some((i, rms))) => (i, rms, None),
+        (Some(Ok(fit)), _) => (fit.iterations, fit.residual_rms, None),
+        (Some(Err(why)), _) => (0, f64::NAN, Some(why.clone())),
+        (None, None) => (0, f64::NAN, None),
+    };
+    #[allow(clippy::cast_precision_loss)] // at most 200
+    set(&o, "iterations", &JsValue::from_f64(iterations as f64));
+    set(&o, "residualRms", &number_or_null(Some(rms)));
+    set(
+        &o,
+        "error",
+        &error.map_or(JsValue::NULL, |e| JsValue::from_str(&e)),
+    );
+    let parameters = Object::new();
+    if let Some(Ok(fit)) = &run.result {
+        for p in &fit.parameters {
+            let entry = Object::new();
+            set(&entry, "estimate", &JsValue::from_f64(p.estimate));
+            set(&entry, "sigma", &JsValue::from_f64(p.sigma));
+            set(&parameters, p.key.name(), &entry);
+        }
+    }
+    set(&o, "parameters", &parameters);
+    o.into()
 }

@@ -356,6 +356,13 @@ fn install(runner: &eframe::WebRunner) -> Result<(), JsValue> {
     method(runner, &handle, "layout", |app, _| {
         layout_object(app).into()
     });
+    method(runner, &handle, "calibrate", |app, _| {
+        crate::panels::calibration::start(app);
+        app.web.ctx.request_repaint();
+        app.calibration_problem
+            .clone()
+            .map_or(JsValue::NULL, |why| JsValue::from_str(&why))
+    });
     method(runner, &handle, "budget", |app, spec| {
         budget::promise(app, &spec)
     });
