@@ -125,7 +125,7 @@ pub fn parse(parser: &mut lexopt::Parser) -> Result<Option<CalibrateArgs>, Strin
 /// # Errors
 /// As [`read_stations`].
 pub fn read_readings(input: impl Read) -> Result<Vec<Readings>, Fatal> {
-    stations_file::read_field(input).map_err(fatal)
+    stations_file::read_field(input).map_err(|e| fatal(&e))
 }
 
 /// Reads the stations: a CSV with the ten [`stations_file::STAND_COLUMNS`] (others ignored).
@@ -134,10 +134,10 @@ pub fn read_readings(input: impl Read) -> Result<Vec<Readings>, Fatal> {
 /// [`Fatal::Usage`] naming a missing column or the line and column of a value that is not a
 /// number; [`Fatal::Io`] for text that is not CSV.
 pub fn read_stations(input: impl Read) -> Result<Vec<StandStation>, Fatal> {
-    stations_file::read_stand(input).map_err(fatal)
+    stations_file::read_stand(input).map_err(|e| fatal(&e))
 }
 
-fn fatal(e: StationsFileError) -> Fatal {
+fn fatal(e: &StationsFileError) -> Fatal {
     match e {
         StationsFileError::Csv { .. } => Fatal::Io(e.to_string()),
         _ => Fatal::Usage(e.to_string()),

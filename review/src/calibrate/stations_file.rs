@@ -70,12 +70,101 @@ fn columns(stand: bool) -> String {
 /// read with their orientations).
 #[must_use]
 pub fn has_orientations(text: &str) -> bool {
-    let mut reader = csv::ReaderBuilder::new()
-        .trim(csv::Trim::All)
-        .from_reader(text.as_bytes());
-    reader
-        .headers()
-        .is_ok_and(|h| STAND_COLUMNS.iter().all(|c| h.iter().any(|x| x == *c)))
+    records(text).next().is_some_and(|header| {
+        header.is_ok_and(|(_, h)| STAND_COLUMNS.iter().all(|c| h.iter().any(|x| x == c)))
+    })
+}
+
+/// The records of a CSV text as the csv crate reads them with `Trim::All` (RFC 4180: fields
+/// split at commas, `"…"` quoting with `""` for a quote, records ended by `\n`, `\r\n` or
+/// `\r`, blank lines skipped, spaces around a field trimmed), each with the line it starts on.
+/// Written out rather than taken from the csv crate to keep the browser bundle small; a
+/// property test holds it to the csv crate's records.
+pub(crate) fn records(
+    text: &str,
+) -> impl Iterator<Item = Result<(usize, Vec<String>), StationsFileError>> + '_ {
+    let mut chars = text.chars().peekable();
+    let mut line = 1;
+    let mut width = None;
+    core::iter::from_fn(move || {
+        loop {
+            chars.peek()?;
+            let start = line;
+            let mut fields = Vec::new();
+            let mut field = String::new();
+            let mut quoted = false;
+            let mut in_quotes = false;
+            let mut at_field_start = true;
+            while let Some(c) = chars.next() {
+                if in_quotes {
+                    if c == '"' {
+                        if chars.peek() == Some(&'"') {
+                            chars.next();
+                            field.push('"');
+                        } else {
+                            in_quotes = false;
+                        }
+                    } else {
+                        if c == '\n' || (c == '\r' && chars.peek() != Some(&'\n')) {
+                            line += 1;
+                        }
+                        field.push(c);
+                    }
+                    continue;
+                }
+                match c {
+                    '"' if at_field_start => {
+                        in_quotes = true;
+                        quoted = true;
+                        at_field_start = false;
+                    }
+                    ',' => {
+                        fields.push(finish(&mut field));
+                        quoted = false;
+                        at_field_start = true;
+                    }
+                    '\r' | '\n' => {
+                        if c == '\r' && chars.peek() == Some(&'\n') {
+                            chars.next();
+                        }
+                        line += 1;
+                        break;
+                    }
+                    _ => {
+                        field.push(c);
+                        at_field_start = false;
+                    }
+                }
+            }
+            if fields.is_empty() && field.is_empty() && !quoted {
+                // A blank line.
+                continue;
+            }
+            fields.push(finish(&mut field));
+            let expected = *width.get_or_insert(fields.len());
+            if fields.len() != expected {
+                return Some(Err(StationsFileError::Csv {
+                    doing: if start == 1 {
+                        "reading the header"
+                    } else {
+                        "reading the stations"
+                    },
+                    why: format!(
+                        "line {start} has {} fields, but the header has {expected}",
+                        fields.len()
+                    ),
+                }));
+            }
+            return Some(Ok((start, fields)));
+        }
+    })
+}
+
+/// The field read so far, trimmed (the csv crate's `Trim::All` trims quoted fields too).
+fn finish(field: &mut String) -> String {
+    let out = field.trim().to_owned();
+    field.clear();
+    out
 }
 
 /// Reads a stand's stations.
@@ -107,21 +196,22 @@ pub fn read_field(input: impl Read) -> Result<Vec<Readings>, StationsFileError> 
 
 /// The `columns` of every row, as numbers.
 fn read_columns(
-    input: impl Read,
+    mut input: impl Read,
     columns: &[&'static str],
     stand: bool,
 ) -> Result<Vec<Vec<f64>>, StationsFileError> {
-    let csv_error = |doing: &'static str, e: &csv::Error| StationsFileError::Csv {
-        doing,
-        why: e.to_string(),
+    let mut text = String::new();
+    input
+        .read_to_string(&mut text)
+        .map_err(|e| StationsFileError::Csv {
+            doing: "reading the stations",
+            why: e.to_string(),
+        })?;
+    let mut records = records(&text);
+    let header = match records.next() {
+        Some(header) => header?.1,
+        None => Vec::new(),
     };
-    let mut reader = csv::ReaderBuilder::new()
-        .trim(csv::Trim::All)
-        .from_reader(input);
-    let header = reader
-        .headers()
-        .map_err(|e| csv_error("reading the header", &e))?
-        .clone();
     let index: Vec<usize> = columns
         .iter()
         .map(|&column| {
@@ -132,14 +222,13 @@ fn read_columns(
         })
         .collect::<Result<_, _>>()?;
     let mut rows = Vec::new();
-    for (row, record) in reader.records().enumerate() {
-        let record = record.map_err(|e| csv_error("reading the stations", &e))?;
-        let line = row + 2;
+    for record in records {
+        let (line, record) = record?;
         let values = index
             .iter()
             .zip(columns)
             .map(|(&i, &column)| {
-                let field = record.get(i).unwrap_or_default();
+                let field = record[i].as_str();
                 field
                     .parse::<f64>()
                     .map_err(|_| StationsFileError::NotANumber {
@@ -158,6 +247,76 @@ fn read_columns(
 #[allow(clippy::float_cmp)] // values must come back exactly
 mod tests {
     use super::*;
+
+    /// The csv crate's records of `text` (`Trim::All`, no headers, not flexible).
+    fn csv_records(text: &str) -> Result<Vec<Vec<String>>, ()> {
+        csv::ReaderBuilder::new()
+            .has_headers(false)
+            .trim(csv::Trim::All)
+            .from_reader(text.as_bytes())
+            .records()
+            .map(|r| {
+                r.map(|r| r.iter().map(str::to_owned).collect())
+                    .map_err(|_| ())
+            })
+            .collect()
+    }
+
+    fn ours(text: &str) -> Result<Vec<Vec<String>>, ()> {
+        records(text)
+            .map(|r| r.map(|(_, f)| f).map_err(|_| ()))
+            .collect()
+    }
+
+    #[test]
+    fn the_records_are_the_csv_crates() {
+        for text in [
+            "a,b\n1,2\n",
+            "a,b\r\n1,2\r\n\r\n3,4",
+            "a,b\r1,2\r",
+            " a , b \n\n\n 1 ,2\n",
+            "\"a,1\",\"b\"\"q\"\n\"x\ny\",2\n",
+            "a,b\n1\n",
+            "a\n\"\"\n",
+            "a,b\n,\n",
+            "",
+            "\n\n",
+        ] {
+            assert_eq!(ours(text), csv_records(text), "{text:?}");
+        }
+    }
+
+    #[cfg(not(target_arch = "wasm32"))]
+    proptest::proptest! {
+        #[test]
+        fn random_tables_read_as_the_csv_crate_reads_them(
+            cells in proptest::collection::vec(
+                proptest::collection::vec("[ 0-9a-z.,\"\r\n-]{0,6}", 3),
+                1..6,
+            ),
+            crlf: bool,
+            quote_all: bool,
+        ) {
+            let end = if crlf { "\r\n" } else { "\n" };
+            let text: String = cells
+                .iter()
+                .map(|row| {
+                    row.iter()
+                        .map(|c| {
+                            if quote_all || c.contains([',', '"', '\r', '\n']) {
+                                format!("\"{}\"", c.replace('"', "\"\""))
+                            } else {
+                                c.clone()
+                            }
+                        })
+                        .collect::<Vec<_>>()
+                        .join(",")
+                        + end
+                })
+                .collect();
+            proptest::prop_assert_eq!(ours(&text), csv_records(&text), "{:?}", text);
+        }
+    }
 
     #[test]
     fn columns_in_any_order_with_spaces_and_extras() {
