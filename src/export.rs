@@ -11,6 +11,7 @@ use fluxgate_review::{BudgetSpec, Core, Grid, Instrument, Span, Trials, sweep};
 
 use crate::analysis::{SweepAxis, map_grid, sweep_grid};
 use crate::budget_job::BudgetJob;
+use crate::calibration_run::{CalibrationRun, Stations};
 use crate::files::{LayoutTarget, Said};
 use crate::i18n::{Lang, layout_error, tx};
 use crate::params::Params;
@@ -240,5 +241,84 @@ pub fn housing_csv(core: &Core) -> Result<Export, String> {
             core.length(),
             core.diameter()
         ),
+    })
+}
+
+/// The calibration's stations as `fluxgate calibrate` reads them: a stand's orientations and
+/// readings (`alpha,theta,phi,dip,gx,…,Fz`), or a field survey's readings alone.
+///
+/// # Errors
+/// When there has been no fit.
+pub fn stations_csv(run: Option<&CalibrationRun>, lang: Lang) -> Result<Export, Said> {
+    use fluxgate_review::calibrate::stations_file::{FIELD_COLUMNS, STAND_COLUMNS};
+    let run = run.ok_or_else(|| Said::tr(lang, tx("there are no stations yet: fit first")))?;
+    let bytes = csv(|out| match &run.stations {
+        Stations::Stand(stations) => {
+            out.text_row(&STAND_COLUMNS)?;
+            for s in stations {
+                let o = &s.orientation;
+                for v in [o.azimuth, o.zenith, o.visir, s.dip] {
+                    out.number(v.degrees())?;
+                }
+                for v in s.readings.to_array() {
+                    out.number(v)?;
+                }
+                out.end_row()?;
+            }
+            Ok(())
+        }
+        Stations::Field(readings, _) => {
+            out.text_row(&FIELD_COLUMNS)?;
+            for r in readings {
+                for v in r.to_array() {
+                    out.number(v)?;
+                }
+                out.end_row()?;
+            }
+            Ok(())
+        }
+    });
+    Ok(Export {
+        name: STATIONS_FILE.to_owned(),
+        bytes,
+        command: String::new(),
+    })
+}
+
+/// The name the stations are saved under.
+pub const STATIONS_FILE: &str = "calibration-stations.csv";
+
+/// The `fluxgate calibrate` command that fits the saved stations as the tab did, and prints the
+/// fitted layout.
+fn calibrate_command(run: &CalibrationRun) -> String {
+    let (settings, params) = (&run.of.0, &run.of.1);
+    let mut fit: Vec<&str> = settings.fit.keys().iter().map(|k| k.name()).collect();
+    let mut mode = String::new();
+    if settings.field {
+        if settings.fit_dip {
+            fit.push("dip");
+        }
+        mode = format!(" --mode field --dip {}", params.dip);
+    }
+    format!(
+        "fluxgate calibrate --layout {}{mode} --fit {} < {STATIONS_FILE}",
+        LayoutTarget::Believed.file_name(),
+        fit.join(",")
+    )
+}
+
+/// The fitted layout, every key, as `fluxgate calibrate` writes it on stdout.
+///
+/// # Errors
+/// When there is no fit.
+pub fn fitted_layout(run: Option<&CalibrationRun>, lang: Lang) -> Result<Export, Said> {
+    let fit = run
+        .and_then(|r| r.result.as_ref())
+        .and_then(|r| r.as_ref().ok())
+        .ok_or_else(|| Said::tr(lang, tx("there is no fit yet: fit first")))?;
+    Ok(Export {
+        name: "layout-fitted.json".to_owned(),
+        bytes: (fluxgate_review::layout_file::to_json(&fit.layout) + "\n").into_bytes(),
+        command: run.map(calibrate_command).unwrap_or_default(),
     })
 }

@@ -22,16 +22,19 @@ pub enum Figure {
     Budget,
     /// The housing's plots and cross-section.
     Housing,
+    /// The calibration's residuals and correlation map.
+    Calibration,
 }
 
 impl Figure {
     /// Every figure.
-    pub const ALL: [Self; 5] = [
+    pub const ALL: [Self; 6] = [
         Self::View,
         Self::Sweep,
         Self::Map,
         Self::Budget,
         Self::Housing,
+        Self::Calibration,
     ];
 
     /// Its name (`fluxgateLab.export('png:map')`, the file's name).
@@ -43,6 +46,7 @@ impl Figure {
             Self::Map => "map",
             Self::Budget => "budget",
             Self::Housing => "housing",
+            Self::Calibration => "calibration",
         }
     }
 
@@ -55,6 +59,7 @@ impl Figure {
             Self::Map => tx("PNG of the map"),
             Self::Budget => tx("PNG of the budget"),
             Self::Housing => tx("PNG of the housing"),
+            Self::Calibration => tx("PNG of the calibration"),
         }
     }
 
@@ -66,6 +71,9 @@ impl Figure {
             Self::Map => tx("the map is not on screen: open its panel first"),
             Self::Budget => tx("the budget is not on screen: open its panel first"),
             Self::Housing => tx("the housing is not on screen: open its panel first"),
+            Self::Calibration => {
+                tx("the calibration's results are not on screen: fit, on its tab, first")
+            }
         }
     }
 
@@ -87,7 +95,7 @@ struct Pending {
 /// Where the figures were drawn, and the screenshot asked for, if one is.
 #[derive(Default)]
 pub struct Figures {
-    rects: [Option<egui::Rect>; 5],
+    rects: [Option<egui::Rect>; 6],
     pending: Option<Pending>,
 }
 

@@ -380,3 +380,85 @@ fn a_dropped_stations_file_is_fitted_and_a_bad_one_is_named() {
         "{note:?}"
     );
 }
+
+#[test]
+fn the_stations_and_the_fit_export_as_fluxgate_calibrate_reads_and_writes_them() {
+    use fluxgate_lab::export::{fitted_layout, stations_csv};
+    use fluxgate_lab::i18n::Lang;
+    use fluxgate_review::calibrate::{DipInput, calibrate_field, calibrate_stand, stations_file};
+    // Before any fit: named.
+    let mut lab = harness(&format!(
+        "analysis=calibration&calib_plan=classic12&calib_noise=0.0003&{BELIEVES_THE_DRAWING}"
+    ));
+    let why = stations_csv(None, Lang::En).unwrap_err();
+    assert!(why.english.contains("fit first"), "{}", why.english);
+    let stand = fit(&mut lab);
+    let app = lab.state();
+    let run = app.calibration_run.as_ref();
+    let file = stations_csv(run, Lang::En).expect("stations");
+    assert_eq!(file.name, "calibration-stations.csv");
+    let fitted = fitted_layout(run, Lang::En).expect("a fit");
+    assert!(
+        fitted
+            .command
+            .starts_with("fluxgate calibrate --layout layout-believed.json --fit dbeta1,")
+            && fitted.command.ends_with(" < calibration-stations.csv"),
+        "{}",
+        fitted.command
+    );
+    // Read back as `fluxgate calibrate` reads it, the same stations give the same fit.
+    let stations = stations_file::read_stand(file.bytes.as_slice()).expect("a stand file");
+    let again = calibrate_stand(
+        &app.state.params.believed_layout(),
+        &FitSet::Fluxgates.keys(),
+        &stations,
+    )
+    .expect("a fit");
+    for (a, b) in stand.parameters.iter().zip(&again.parameters) {
+        assert!(
+            (a.estimate - b.estimate).abs() <= 1e-9 * (1.0 + a.estimate.abs()),
+            "{a:?} {b:?}"
+        );
+    }
+    // The fitted layout file is the fit, every key (angles in degrees: exact to rounding).
+    let parsed = fluxgate_review::layout_file::parse(std::str::from_utf8(&fitted.bytes).unwrap())
+        .expect("a layout file");
+    for p in &stand.parameters {
+        assert!(
+            (p.key.value(&parsed) - p.estimate).abs() <= 1e-12,
+            "{}",
+            p.key.name()
+        );
+    }
+    assert_eq!(
+        parsed.channels, stand.layout.channels,
+        "biases and scales exactly"
+    );
+    // A field survey saves its readings alone, and the command says the mode and the dip.
+    let mut lab =
+        harness("analysis=calibration&calib_mode=field&calib_stations=40&calib_fit_dip=1");
+    let field = fit(&mut lab);
+    let app = lab.state();
+    let file = stations_csv(app.calibration_run.as_ref(), Lang::En).expect("stations");
+    let text = std::str::from_utf8(&file.bytes).unwrap();
+    assert!(text.starts_with("gx,gy,gz,Fx,Fy,Fz\n"), "{text}");
+    let command = fitted_layout(app.calibration_run.as_ref(), Lang::En)
+        .expect("a fit")
+        .command;
+    assert!(
+        command.contains("--mode field --dip 70 --fit ") && command.contains(",dip <"),
+        "{command}"
+    );
+    let readings = stations_file::read_field(file.bytes.as_slice()).expect("readings");
+    let again = calibrate_field(
+        &app.state.params.believed_layout(),
+        &FitSet::Fluxgates.keys(),
+        &readings,
+        DipInput::Fitted(app.state.params.field().dip),
+    )
+    .expect("a fit");
+    assert_eq!(
+        again, field,
+        "readings saved exactly: the same fit, bit for bit"
+    );
+}

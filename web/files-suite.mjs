@@ -3,10 +3,11 @@
 // shows up in the state (a broken one changes nothing and says why); the layout files and
 // the CSV exports download, and each CSV is byte for byte what the `fluxgate` command its
 // notice names prints, run on the downloaded layout files; a figure downloads as a PNG with
-// pixels; "reset everything" forgets it all.
+// pixels; a calibration's stations and fitted layout download, and `fluxgate calibrate` on the
+// stations prints that layout; "reset everything" forgets it all.
 
 import { execFileSync } from 'node:child_process';
-import { mkdtempSync, writeFileSync } from 'node:fs';
+import { mkdtempSync, readFileSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { resolve } from 'node:path';
 
@@ -249,6 +250,37 @@ export async function runFiles({ chromium, executablePath, flags, backend, base,
     }
     const refused = await page.evaluate(() => window.fluxgateLab.export('csv:everything'));
     check(`${tag} an unknown export is refused by name`, typeof refused === 'string' && refused.includes('`csv:everything`'), String(refused));
+
+    // Calibration: a field survey fitted in the page; its stations saved, and `fluxgate
+    // calibrate` on them (with the saved believed layout) prints the lab's fitted layout.
+    await page.evaluate(() => window.fluxgateLab.set({ analysis: 'calibration', calib_mode: 'field', calib_stations: 40, calib_fit_dip: 1 }));
+    const why = await page.evaluate(() => window.fluxgateLab.calibrate());
+    await page.waitForFunction(() => window.fluxgateLab.state().calibration?.running === false, null, { timeout: 20000, polling: 20 }).catch(() => {});
+    const calibration = (await page.evaluate(() => window.fluxgateLab.state())).calibration;
+    check(`${tag} a field survey is fitted in the page`, why === null && calibration?.error === null && calibration?.stations === 40,
+      JSON.stringify({ why, calibration }));
+    const stationsFile = await download(page, 'csv:stations');
+    const believedFile = await download(page, 'layout:believed');
+    const fittedFile = await download(page, 'layout:fitted');
+    if (stationsFile.refused || believedFile.refused || fittedFile.refused) {
+      check(`${tag} the calibration's files download`, false, [stationsFile, believedFile, fittedFile].map((f) => f.refused).join(' | '));
+    } else {
+      writeFileSync(join(dir, stationsFile.name), stationsFile.text);
+      writeFileSync(join(dir, believedFile.name), believedFile.text);
+      const messages = await page.evaluate(() => window.fluxgateLab.state().messages);
+      const note = messages.find((m) => m.includes(fittedFile.name)) ?? '';
+      const command = /what `([^`]+)` prints/.exec(note)?.[1] ?? '';
+      const [line, input] = command.split(' < ');
+      let cli = '';
+      try {
+        cli = execFileSync(resolve(fluxgate), line.split(' ').slice(1), { cwd: dir, encoding: 'utf8', input: readFileSync(join(dir, input ?? 'missing')) });
+      } catch (e) {
+        cli = String(e.stderr ?? e);
+      }
+      check(`${tag} layout-fitted.json is byte for byte what \`fluxgate calibrate …\` prints on the saved stations`,
+        cli === fittedFile.text && stationsFile.text.startsWith('gx,gy,gz,Fx,Fy,Fz\n') && stationsFile.text.split('\n').length === 42,
+        `${command}; lab ${fittedFile.text.replace(/\s+/g, ' ').slice(0, 120)}…, CLI ${cli.replace(/\s+/g, ' ').slice(0, 120)}…`);
+    }
 
     // Reset everything: the defaults, and nothing saved for the next visit.
     await page.evaluate(() => window.fluxgateLab.reset());

@@ -7,12 +7,14 @@
 
 use eframe::egui::{self, RichText};
 
+use super::export_menu::{self, Action};
 use crate::app::FluxgateLab;
 pub use crate::calibration_run::{
     CalibrationRun, CalibrationSettings, FitSet, MAX_NOISE, SURVEY_STATIONS, StandPlan,
     StationsFile,
 };
 use crate::calibration_run::{from_file, simulate};
+use crate::figures::Figure;
 use crate::format::{WARN, on_theme};
 use crate::i18n::Lang;
 
@@ -75,8 +77,19 @@ pub fn ui(app: &mut FluxgateLab, ui: &mut egui::Ui) {
         }
         Some(Ok(fit)) => {
             let built = (run.of.2.is_none()).then(|| run.of.1.layout());
-            super::calibration_results::ui(ui, lang, fit, built.as_ref());
-            use_as_believed(app, ui, lang, fit);
+            let drawn = super::calibration_results::ui(ui, lang, fit, built.as_ref());
+            app.figures.record(Figure::Calibration, drawn);
+            ui.horizontal(|ui| {
+                use_as_believed(app, ui, lang, fit);
+                let items = [
+                    (lang.tr("CSV of the stations").to_owned(), Action::Stations),
+                    (
+                        lang.tr("The fitted layout (JSON)").to_owned(),
+                        Action::Fitted,
+                    ),
+                ];
+                export_menu::ui(app, ui, Figure::Calibration, &items);
+            });
         }
         None => {}
     }

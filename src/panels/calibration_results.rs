@@ -11,8 +11,8 @@ use fluxgate_review::calibrate::{Calibration, FitKey, Mode, NOT_SEPARABLE};
 use crate::calibration_run::{is_angle, symbol};
 use crate::i18n::Lang;
 
-/// The results.
-pub fn ui(ui: &mut egui::Ui, lang: Lang, fit: &Calibration, built: Option<&Layout>) {
+/// The results; returns where the residuals and the correlations were drawn (the figure).
+pub fn ui(ui: &mut egui::Ui, lang: Lang, fit: &Calibration, built: Option<&Layout>) -> egui::Rect {
     ui.label(lang.fill(
         "{} stations, {} iterations; residual rms {}",
         &[
@@ -25,9 +25,9 @@ pub fn ui(ui: &mut egui::Ui, lang: Lang, fit: &Calibration, built: Option<&Layou
         ui.label(lang.tr("The fit stopped at the iteration limit before converging."));
     }
     table(ui, lang, fit, built);
-    residuals(ui, lang, fit);
+    let plot = residuals(ui, lang, fit);
     ui.label(RichText::new(lang.tr("Correlations of the fitted terms")).strong());
-    heat_map(ui, lang, fit);
+    let map = heat_map(ui, lang, fit);
     for (a, b, r) in fit.correlations.iter().take(3) {
         let mut text = lang.fill(
             "correlation {} ~ {}: {}",
@@ -38,6 +38,7 @@ pub fn ui(ui: &mut egui::Ui, lang: Lang, fit: &Calibration, built: Option<&Layou
         }
         ui.label(text);
     }
+    plot.union(map)
 }
 
 /// A value in its unit: degrees for an angle, four significant decimals for a channel term.
@@ -87,7 +88,7 @@ fn table(ui: &mut egui::Ui, lang: Lang, fit: &Calibration, built: Option<&Layout
         });
 }
 
-fn residuals(ui: &mut egui::Ui, lang: Lang, fit: &Calibration) {
+fn residuals(ui: &mut egui::Ui, lang: Lang, fit: &Calibration) -> egui::Rect {
     let bars: Vec<Bar> = fit
         .station_rms
         .iter()
@@ -102,7 +103,7 @@ fn residuals(ui: &mut egui::Ui, lang: Lang, fit: &Calibration) {
             }
         })
         .collect();
-    Plot::new("calibration residuals")
+    let plot = Plot::new("calibration residuals")
         .height(120.0)
         .x_axis_label(lang.tr("station"))
         .y_axis_label(lang.tr("residual rms"))
@@ -110,13 +111,18 @@ fn residuals(ui: &mut egui::Ui, lang: Lang, fit: &Calibration) {
         .allow_zoom(false)
         .allow_scroll(false)
         .show(ui, |plot| plot.bar_chart(BarChart::new("residuals", bars)));
+    let mut rect = plot.response.rect;
     if !fit.outliers.is_empty() {
         let stations: Vec<String> = fit.outliers.iter().map(|i| (i + 1).to_string()).collect();
-        ui.label(lang.fill(
-            "stations off the fit by more than 3σ: {}",
-            &[&stations.join(", ")],
-        ));
+        rect = rect.union(
+            ui.label(lang.fill(
+                "stations off the fit by more than 3σ: {}",
+                &[&stations.join(", ")],
+            ))
+            .rect,
+        );
     }
+    rect
 }
 
 /// The correlation of `a` and `b` in the fit (1 on the diagonal).
@@ -146,7 +152,7 @@ pub fn correlation_colour(r: f64, background: Color32) -> Color32 {
 
 /// The matrix of correlations: a cell per pair, its colour the correlation, the value on
 /// hover; the symbols along the left and the top.
-fn heat_map(ui: &mut egui::Ui, lang: Lang, fit: &Calibration) {
+fn heat_map(ui: &mut egui::Ui, lang: Lang, fit: &Calibration) -> egui::Rect {
     let keys: Vec<FitKey> = fit.parameters.iter().map(|p| p.key).collect();
     let n = keys.len();
     let label = egui::vec2(40.0, 30.0);
@@ -197,6 +203,7 @@ fn heat_map(ui: &mut egui::Ui, lang: Lang, fit: &Calibration) {
             }
         }
     }
+    let drawn = response.rect;
     if let Some(pos) = response.hover_pos() {
         let d = pos - origin;
         #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)] // checked ≥ 0
@@ -209,4 +216,5 @@ fn heat_map(ui: &mut egui::Ui, lang: Lang, fit: &Calibration) {
             ));
         }
     }
+    drawn
 }

@@ -33,6 +33,10 @@ pub enum Action {
     Layout(LayoutTarget),
     /// A figure as PNG (`png:view`, `png:sweep`, …).
     Png(Figure),
+    /// The calibration's stations (`csv:stations`), for `fluxgate calibrate`.
+    Stations,
+    /// The calibration's fitted layout file (`layout:fitted`), as `fluxgate calibrate` writes it.
+    Fitted,
 }
 
 impl Action {
@@ -55,7 +59,10 @@ impl Action {
                 .find(|f| f.name() == figure)
                 .map(Self::Png)
                 .ok_or_else(|| {
-                    format!("`{figure}` is not a figure (view, sweep, map, budget, housing)")
+                    format!(
+                        "`{figure}` is not a figure (view, sweep, map, budget, housing, \
+                         calibration)"
+                    )
                 });
         }
         Ok(match name {
@@ -67,11 +74,14 @@ impl Action {
             "csv:housing" => Self::Housing,
             "layout:built" => Self::Layout(LayoutTarget::Built),
             "layout:believed" => Self::Layout(LayoutTarget::Believed),
+            "csv:stations" => Self::Stations,
+            "layout:fitted" => Self::Fitted,
             _ => {
                 return Err(format!(
                     "`{name}` is not an export: csv:sweep:<method>, csv:map, \
                      csv:budget-summary, csv:budget-contributions, csv:budget-samples, \
-                     tolerance, csv:housing, layout:built, layout:believed, png:<figure>"
+                     tolerance, csv:housing, layout:built, layout:believed, csv:stations, \
+                     layout:fitted, png:<figure>"
                 ));
             }
         })
@@ -168,6 +178,11 @@ fn file_for(
             app.figures.request(ctx, figure, lang)?;
             return Ok(None);
         }
+        Action::Stations => export::stations_csv(app.calibration_run.as_ref(), lang)?,
+        Action::Fitted => {
+            let file = export::fitted_layout(app.calibration_run.as_ref(), lang)?;
+            return Ok(Some((file, "application/json")));
+        }
     };
     Ok(Some((export, CSV)))
 }
@@ -237,11 +252,14 @@ mod tests {
             "csv:housing",
             "layout:built",
             "layout:believed",
+            "csv:stations",
+            "layout:fitted",
             "png:view",
             "png:sweep",
             "png:map",
             "png:budget",
             "png:housing",
+            "png:calibration",
         ];
         let actions: Vec<Action> = names.iter().map(|n| Action::parse(n).unwrap()).collect();
         for (i, a) in actions.iter().enumerate() {

@@ -148,6 +148,21 @@ pub const ENTRIES: &[(&str, &str)] = &[
         "deviations, fluxgates or all",
         "deviations, fluxgates или all",
     ),
+    ("PNG of the calibration", "PNG калибровки"),
+    (
+        "the calibration's results are not on screen: fit, on its tab, first",
+        "результатов калибровки нет на экране: сначала выполните подгонку на её вкладке",
+    ),
+    (
+        "there are no stations yet: fit first",
+        "положений ещё нет: сначала выполните подгонку",
+    ),
+    (
+        "there is no fit yet: fit first",
+        "подгонки ещё нет: сначала выполните её",
+    ),
+    ("CSV of the stations", "CSV положений"),
+    ("The fitted layout (JSON)", "Подогнанная схема (JSON)"),
     ("classic12 or classic24", "classic12 или classic24"),
     (
         "a reading noise from 0 to 0.05 (a fraction of the field)",
