@@ -125,3 +125,58 @@ fn hovering_a_readout_lights_its_equation() {
     harness.run_steps(2);
     assert_eq!(harness.state().lit_equation, Some(Equation::Readings));
 }
+
+#[test]
+fn with_biases_and_scales_the_equations_show_each_channel_step() {
+    let channels = "bias_x=0.01&scale_y=1.002&gbias_z=0.003&gscale_x=0.999";
+    let believed = "cal_beta1=35&cal_beta2=35&cal_dbeta1=1&cal_dbeta2=-0.5&cal_delta_x=0.5\
+                    &cal_delta_y=-0.3&cal_lambda=0.2&cal_epsilon=0.4&cal_bias_x=0.01\
+                    &cal_scale_y=1.002&cal_gbias_z=0.003&cal_gscale_x=0.999";
+    let mut harness = new_harness(&format!("#alpha=30&{channels}&{believed}"));
+    assert!(
+        harness.state().notices.is_empty(),
+        "{:?}",
+        harness.state().notices
+    );
+    let params = harness.state().state.params;
+    let readout = harness.state_mut().readout().clone();
+    let o = params.orientation();
+    // Forward: the ideal g and K m, then what the channels as built read.
+    let g = forward::gravity_in_body(&o).components();
+    harness.get_by_label(&format!("g = ({}, {}, {})", n(g.x), n(g.y), n(g.z)));
+    let read = readout.readings.gravity.components();
+    harness.get_by_label_contains(&format!(
+        "read: diag(s_g) g + b_g = ({}, {}, {})",
+        n(read.x),
+        n(read.y),
+        n(read.z)
+    ));
+    let f = readout.readings.fluxgates.components();
+    harness.get_by_label_contains(&format!(
+        "read: M = diag(s) K m + b = ({}, {}, {})",
+        n(f.x),
+        n(f.y),
+        n(f.z)
+    ));
+    // Inverse: the believed channels undone, then P, then eq. 4 on the undone g.
+    let undone = params.believed_layout().channels.undo_fluxgates(f);
+    harness.get_by_label_contains(&format!(
+        "M′ = (M − b) / s = ({}, {}, {})",
+        n(undone.x),
+        n(undone.y),
+        n(undone.z)
+    ));
+    let exact = readout.solution(Method::Exact).expect("computed");
+    let m = exact.field_in_body.expect("exact works").components();
+    harness.get_by_label(&format!("m = P M′ = ({}, {}, {})", n(m.x), n(m.y), n(m.z)));
+    let g_undone = params.believed_layout().channels.undo_gravity(read);
+    harness.get_by_label_contains(&format!(
+        "g = (read − b_g) / s_g = ({}, {}, {})",
+        n(g_undone.x),
+        n(g_undone.y),
+        n(g_undone.z)
+    ));
+    // Believed exactly: the exact method recovers the truth, channels and all.
+    let alpha = exact.angles.azimuth.unwrap().full_turn_degrees();
+    assert!((alpha - 30.0).abs() < 1e-9, "{alpha}");
+}

@@ -234,6 +234,7 @@ fn visible_texts(harness: &Harness<'_, FluxgateLab>) -> BTreeSet<String> {
 const NOT_ENGLISH: &[&str] = &[
     "cos",
     "sin",
+    "diag",
     "atan",
     "arctg",
     "tg",
@@ -375,6 +376,10 @@ fn in_russian_every_tab_has_no_english_left() {
         "beta1=90&dbeta1=0&delta_x=0&lambda=0&epsilon=0",
         "tour=3&walk=1.5",
         "lat=70.26&lon=-148.6&dip_from_place=1",
+        // Channel terms as built and believed (the sections open, the equations' channel
+        // steps), and the calibration tab's field mode fitting the dip.
+        "bias_x=0.01&gscale_z=1.002&cal_beta1=35&cal_scale_y=1.001&calib_mode=field\
+         &calib_stations=30&calib_fit_dip=1&calib_fit=all",
     ] {
         left.extend(english_left_at(address));
     }

@@ -273,7 +273,7 @@ export async function runFiles({ chromium, executablePath, flags, backend, base,
       const [line, input] = command.split(' < ');
       let cli = '';
       try {
-        cli = execFileSync(resolve(fluxgate), line.split(' ').slice(1), { cwd: dir, encoding: 'utf8', input: readFileSync(join(dir, input ?? 'missing')) });
+        cli = execFileSync(resolve(fluxgate), line.split(' ').slice(1), { cwd: dir, encoding: 'utf8', input: readFileSync(join(dir, input ?? 'missing')), stdio: ['pipe', 'pipe', 'pipe'] });
       } catch (e) {
         cli = String(e.stderr ?? e);
       }

@@ -81,7 +81,8 @@ pub fn ui(app: &mut FluxgateLab, ui: &mut egui::Ui, lit: Option<Equation>) {
         method,
         lit == Some(Equation::Recovery),
     );
-    inverse_blocks(ui, lang, &readout, method, lit, as_printed);
+    let believed = params.believed_layout().channels;
+    inverse_blocks(ui, lang, &readout, &believed, method, lit, as_printed);
 }
 
 /// Eqs. 2, 3 and 8–9: from the orientation to the readings.
@@ -95,15 +96,24 @@ fn forward_blocks(
 ) {
     let (o, field) = (params.orientation(), params.field());
     let (a, t, f, nu) = (params.alpha, params.theta, params.phi, params.dip);
-    let g = readout.readings.gravity.components();
+    let channels = params.layout().channels;
+    let g = forward::gravity_in_body(&o).components();
+    let mut lines = vec![
+        format!("φ = {}, θ = {}", deg(f), deg(t)),
+        format!("g = ({}, {}, {})", n(g.x), n(g.y), n(g.z)),
+    ];
+    if channels.gravity_bias != glam::DVec3::ZERO || channels.gravity_scale != glam::DVec3::ONE {
+        let read = readout.readings.gravity.components();
+        lines.push(lang.fill(
+            "read: diag(s_g) g + b_g = ({}, {}, {}) (the accelerometers as built)",
+            &[&n(read.x), &n(read.y), &n(read.z)],
+        ));
+    }
     block(
         ui,
         lit == Some(Equation::Gravity),
         lang.tr("eq. 2  g = (−cos φ sin θ, sin φ sin θ, cos θ)"),
-        &[
-            format!("φ = {}, θ = {}", deg(f), deg(t)),
-            format!("g = ({}, {}, {})", n(g.x), n(g.y), n(g.z)),
-        ],
+        &lines,
     );
     let m = forward::field_in_body(&o, &field).components();
     let mut lines = vec![
@@ -137,6 +147,8 @@ fn forward_blocks(
     );
     let k = params.layout().coefficients().rows();
     let fl = readout.readings.fluxgates.components();
+    let ideal =
+        channels.fluxgate_bias == glam::DVec3::ZERO && channels.fluxgate_scale == glam::DVec3::ONE;
     let mut lines = Vec::new();
     for (row, name) in k
         .iter()
@@ -149,7 +161,17 @@ fn forward_blocks(
             n(row.z)
         ));
     }
-    lines.push(format!("M = K m = ({}, {}, {})", n(fl.x), n(fl.y), n(fl.z)));
+    if ideal {
+        lines.push(format!("M = K m = ({}, {}, {})", n(fl.x), n(fl.y), n(fl.z)));
+    } else {
+        let km = params.layout().fluxgates_from_body() * forward::field_in_body(&o, &field);
+        let km = km.components();
+        lines.push(format!("K m = ({}, {}, {})", n(km.x), n(km.y), n(km.z)));
+        lines.push(lang.fill(
+            "read: M = diag(s) K m + b = ({}, {}, {}) (the channels as built)",
+            &[&n(fl.x), &n(fl.y), &n(fl.z)],
+        ));
+    }
     block(
         ui,
         lit == Some(Equation::Readings),
@@ -163,11 +185,21 @@ fn inverse_blocks(
     ui: &mut egui::Ui,
     lang: Lang,
     readout: &crate::readout::Readout,
+    believed: &fluxgate_model::Channels,
     method: Method,
     lit: Option<Equation>,
     as_printed: bool,
 ) {
-    let g = readout.readings.gravity.components();
+    // Gravity as the instrument takes it: the readings with the believed accelerometer
+    // channels undone (the readings themselves when they are ideal).
+    let read = readout.readings.gravity.components();
+    let g = believed.undo_gravity(read);
+    let undone = (g != read).then(|| {
+        lang.fill(
+            "g = (read − b_g) / s_g = ({}, {}, {}) (the believed accelerometer channels undone)",
+            &[&n(g.x), &n(g.y), &n(g.z)],
+        )
+    });
     let solution = readout.solution(method);
     let angles = solution.map(|s| s.angles).unwrap_or_default();
     let undefined = lang.tr("undefined");
@@ -178,22 +210,25 @@ fn inverse_blocks(
         ui,
         lit == Some(Equation::Inclination),
         lang.tr("eq. 4  φ = atan2(g_y, −g_x),  θ = atan2(√(g_x² + g_y²), g_z)"),
-        &[
-            format!(
-                "φ = atan2({}, {}) = {}",
-                n(g.y),
-                n(-g.x),
-                shown(angles.visir)
-            ),
-            format!(
-                "θ = atan2({}, {}) = {}",
-                n(g.x.hypot(g.y)),
-                n(g.z),
-                angles
-                    .zenith
-                    .map_or(undefined.to_owned(), |x| deg(x.degrees()))
-            ),
-        ],
+        &undone
+            .into_iter()
+            .chain([
+                format!(
+                    "φ = atan2({}, {}) = {}",
+                    n(g.y),
+                    n(-g.x),
+                    shown(angles.visir)
+                ),
+                format!(
+                    "θ = atan2({}, {}) = {}",
+                    n(g.x.hypot(g.y)),
+                    n(g.z),
+                    angles
+                        .zenith
+                        .map_or(undefined.to_owned(), |x| deg(x.degrees()))
+                ),
+            ])
+            .collect::<Vec<_>>(),
     );
     let mut lines = vec![
         lang.tr("north = m_z sin θ + cos θ (m_x cos φ − m_y sin φ)")
@@ -296,9 +331,23 @@ fn recovery(
                     &[&(i + 1), &n(r.x), &n(r.y), &n(r.z)],
                 ));
             }
+            let channels = params.believed_layout().channels;
+            let read = readout.readings.fluxgates.components();
+            let undone = channels.undo_fluxgates(read);
+            if undone != read {
+                lines.push(lang.fill(
+                    "M′ = (M − b) / s = ({}, {}, {}) (the believed fluxgate channels undone)",
+                    &[&n(undone.x), &n(undone.y), &n(undone.z)],
+                ));
+            }
             if let Some(Ok(m)) = readout.solution(method).map(|s| s.field_in_body) {
                 let m = m.components();
-                lines.push(format!("m = P M = ({}, {}, {})", n(m.x), n(m.y), n(m.z)));
+                let product = if undone == read {
+                    "m = P M"
+                } else {
+                    "m = P M′"
+                };
+                lines.push(format!("{product} = ({}, {}, {})", n(m.x), n(m.y), n(m.z)));
             }
         }
         Err(e) => lines.push(lang.fill("cannot: {}", &[&crate::i18n::layout_error(lang, &e)])),

@@ -63,6 +63,23 @@ pub const ENTRIES: &[(&str, &str)] = &[
         "Знать только β1, β2: все отклонения нулевые, все каналы идеальные",
     ),
     // The channels' biases and scales.
+    (
+        "read: diag(s_g) g + b_g = ({}, {}, {}) (the accelerometers as built)",
+        "отсчёт: diag(s_g) g + b_g = ({}, {}, {}) (акселерометры как изготовлены)",
+    ),
+    (
+        "read: M = diag(s) K m + b = ({}, {}, {}) (the channels as built)",
+        "отсчёт: M = diag(s) K m + b = ({}, {}, {}) (каналы как изготовлены)",
+    ),
+    (
+        "M′ = (M − b) / s = ({}, {}, {}) (the believed fluxgate channels undone)",
+        "M′ = (M − b) / s = ({}, {}, {}) (известные прибору каналы феррозондов устранены)",
+    ),
+    (
+        "g = (read − b_g) / s_g = ({}, {}, {}) (the believed accelerometer channels undone)",
+        "g = (отсчёт − b_g) / s_g = ({}, {}, {}) (известные прибору каналы акселерометров \
+         устранены)",
+    ),
     ("Channel biases and scales", "Смещения и масштабы каналов"),
     (
         "Believed biases and scales",
