@@ -28,6 +28,7 @@ pub mod app;
 pub mod appearance;
 pub mod budget_job;
 pub mod calibration_run;
+pub mod calibration_settings;
 pub mod camera;
 pub mod export;
 pub mod figures;
