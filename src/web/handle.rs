@@ -21,27 +21,7 @@ pub(super) fn number_or_null(v: Option<f64>) -> JsValue {
 /// `fluxgateLab.state()`: parameters, readings, and every method's recovered angles.
 pub(super) fn state_object(app: &mut FluxgateLab) -> Object {
     let out = Object::new();
-    let params = Object::new();
-    for p in Param::ALL {
-        set(
-            &params,
-            p.key(),
-            &JsValue::from_f64(app.state.params.get(p)),
-        );
-    }
-    set(&out, "params", &params);
-    set(&out, "walk", &number_or_null(app.state.walk));
-    set(&out, "lang", &JsValue::from_str(app.lang().name()));
-    let believed = Object::new();
-    for p in Param::BELIEVED {
-        let Param::Believed(key) = p else { continue };
-        set(
-            &believed,
-            key.name(),
-            &JsValue::from_f64(app.state.params.get(p)),
-        );
-    }
-    set(&out, "believed", &believed);
+    set_inputs(app, &out);
     set(
         &out,
         "believedSameAsBuilt",
@@ -325,4 +305,46 @@ fn calibration_object(app: &FluxgateLab) -> JsValue {
     }
     set(&o, "parameters", &parameters);
     o.into()
+}
+
+/// `state()`'s inputs: `params` (the twelve angles), `walk`, `lang`, `believed` (the eight
+/// believed angles),
+/// `channels` and `believedChannels`.
+fn set_inputs(app: &FluxgateLab, out: &Object) {
+    let params = Object::new();
+    for p in Param::ALL {
+        set(
+            &params,
+            p.key(),
+            &JsValue::from_f64(app.state.params.get(p)),
+        );
+    }
+    set(out, "params", &params);
+    set(out, "walk", &number_or_null(app.state.walk));
+    set(out, "lang", &JsValue::from_str(app.lang().name()));
+    let believed = Object::new();
+    for p in Param::BELIEVED {
+        let Param::Believed(key) = p else { continue };
+        set(
+            &believed,
+            key.name(),
+            &JsValue::from_f64(app.state.params.get(p)),
+        );
+    }
+    set(out, "believed", &believed);
+    // The channel terms (biases, scales), as built and as believed, by their layout-file keys.
+    for (name, params) in [
+        ("channels", Param::CHANNELS),
+        ("believedChannels", Param::BELIEVED_CHANNELS),
+    ] {
+        let channels = Object::new();
+        for (key, p) in fluxgate_model::ChannelKey::ALL.into_iter().zip(params) {
+            set(
+                &channels,
+                key.name(),
+                &JsValue::from_f64(app.state.params.get(p)),
+            );
+        }
+        set(out, name, &channels);
+    }
 }
