@@ -145,7 +145,11 @@ pub fn apply_pair(state: &mut UiState, key: &str, value: &str) -> Result<(), Par
     result.map_err(bad)
 }
 
-fn switch(value: &str) -> Result<bool, &'static str> {
+/// An on/off value: `1`, `true`, `on` or `0`, `false`, `off`.
+///
+/// # Errors
+/// What it takes, in English.
+pub(crate) fn switch(value: &str) -> Result<bool, &'static str> {
     match value {
         "1" | "true" | "on" => Ok(true),
         "0" | "false" | "off" => Ok(false),

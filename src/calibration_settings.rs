@@ -167,12 +167,7 @@ impl CalibrationSettings {
                 .find(|f| f.name() == value)
                 .map(|f| self.fit = f)
                 .ok_or(tx("deviations, fluxgates or all")),
-            "calib_fit_dip" => match value {
-                "1" | "true" | "on" => Ok(true),
-                "0" | "false" | "off" => Ok(false),
-                _ => Err(tx("1 or 0")),
-            }
-            .map(|on| self.fit_dip = on),
+            "calib_fit_dip" => crate::address::switch(value).map(|on| self.fit_dip = on),
             "calib_noise" => value
                 .parse::<f64>()
                 .ok()

@@ -5,8 +5,6 @@
 #![cfg(not(target_arch = "wasm32"))]
 
 use std::fmt::Write as _;
-use std::path::{Path, PathBuf};
-use std::sync::Arc;
 
 use eframe::egui::{self, accesskit::Role};
 use egui_kittest::Harness;
@@ -15,6 +13,9 @@ use fluxgate_lab::FluxgateLab;
 use fluxgate_lab::panels::calibration::{CalibrationSettings, FitSet, StandPlan};
 use fluxgate_model::{ChannelKey, LayoutKey, Method};
 use fluxgate_review::calibrate::{Calibration, FitKey};
+
+mod support;
+use support::drop_file;
 
 /// The drawing (β 35°, no deviations, ideal channels) as the instrument's belief.
 const BELIEVES_THE_DRAWING: &str = "cal_beta1=35&cal_beta2=35&cal_dbeta1=0&cal_dbeta2=0\
@@ -230,7 +231,7 @@ fn the_fit_runs_an_iteration_at_a_time_and_can_be_stopped() {
     }
     assert!(frames > 2, "{frames} frames");
     let stepped = run.result.clone().expect("done").expect("a fit");
-    let Stations::Field(readings, _) = &stations else {
+    let fluxgate_lab::calibration_run::Stations::Field(readings, _) = &stations else {
         panic!("a survey")
     };
     let at_once = fluxgate_review::calibrate::calibrate_field(
@@ -249,32 +250,6 @@ fn the_fit_runs_an_iteration_at_a_time_and_can_be_stopped() {
         run.result,
         Some(Err("stopped before it converged".to_owned()))
     );
-}
-
-use fluxgate_lab::calibration_run::Stations;
-
-/// A file as a window system hands it over when dropped.
-#[derive(Debug)]
-struct Dropped {
-    path: PathBuf,
-    bytes: Vec<u8>,
-}
-
-impl egui::DroppedFile for Dropped {
-    fn path(&self) -> &Path {
-        &self.path
-    }
-    fn bytes(&self) -> Result<Vec<u8>, String> {
-        Ok(self.bytes.clone())
-    }
-}
-
-fn drop_file(harness: &mut Harness<'_, FluxgateLab>, name: &str, text: &str) {
-    harness.input_mut().dropped_files.push(Arc::new(Dropped {
-        path: PathBuf::from("/tmp").join(name),
-        bytes: text.as_bytes().to_vec(),
-    }));
-    harness.run_steps(3);
 }
 
 /// A stand's stations file, as `fluxgate simulate` writes it for `fluxgate stations`' plan:

@@ -7,7 +7,6 @@
 // A dropped file's bytes are read natively here; the browser's drop is `web/e2e.mjs`'s.
 #![cfg(not(target_arch = "wasm32"))]
 
-use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
 use eframe::egui::{self, accesskit::Role};
@@ -19,21 +18,8 @@ use fluxgate_lab::{FluxgateLab, Param, UiState};
 use fluxgate_model::{ChannelKey, LayoutKey};
 use fluxgate_review::layout_file;
 
-/// A file as a window system hands it over when dropped.
-#[derive(Debug)]
-struct Dropped {
-    path: PathBuf,
-    bytes: Vec<u8>,
-}
-
-impl egui::DroppedFile for Dropped {
-    fn path(&self) -> &Path {
-        &self.path
-    }
-    fn bytes(&self) -> Result<Vec<u8>, String> {
-        Ok(self.bytes.clone())
-    }
-}
+mod support;
+use support::{Dropped, drop_file};
 
 fn new_harness() -> Harness<'static, FluxgateLab> {
     let mut harness = Harness::builder()
@@ -42,14 +28,6 @@ fn new_harness() -> Harness<'static, FluxgateLab> {
         .build_eframe(|cc| FluxgateLab::new(cc));
     harness.run_steps(2);
     harness
-}
-
-fn drop_file(harness: &mut Harness<'_, FluxgateLab>, name: &str, text: &str) {
-    harness.input_mut().dropped_files.push(Arc::new(Dropped {
-        path: PathBuf::from("/tmp").join(name),
-        bytes: text.as_bytes().to_vec(),
-    }));
-    harness.run_steps(3);
 }
 
 fn slider_value(harness: &Harness<'_, FluxgateLab>, param: Param) -> f64 {

@@ -218,3 +218,45 @@ fn heat_map(ui: &mut egui::Ui, lang: Lang, fit: &Calibration) -> egui::Rect {
     }
     drawn
 }
+
+#[cfg(test)]
+#[allow(clippy::float_cmp)] // the numbers are looked up, not computed: exactly
+mod tests {
+    use super::*;
+    use fluxgate_model::{ChannelKey, LayoutKey};
+
+    #[test]
+    fn the_heat_map_reads_each_pair_both_ways_and_colours_by_sign() {
+        let (a, b, c) = (
+            FitKey::Layout(LayoutKey::DeltaX),
+            FitKey::Channel(ChannelKey::BiasX),
+            FitKey::Channel(ChannelKey::ScaleZ),
+        );
+        let fit = Calibration {
+            mode: Mode::Stand,
+            dip: None,
+            azimuths: Vec::new(),
+            layout: Layout::ORTHOGONAL,
+            parameters: Vec::new(),
+            iterations: 1,
+            converged: true,
+            residual_rms: 0.0,
+            channel_rms: Vec::new(),
+            station_rms: Vec::new(),
+            correlations: vec![(a, b, 0.95), (b, c, -0.4)],
+            outliers: Vec::new(),
+        };
+        assert_eq!(correlation(&fit, a, b), 0.95);
+        assert_eq!(correlation(&fit, b, a), 0.95, "symmetric");
+        assert_eq!(correlation(&fit, c, b), -0.4);
+        assert_eq!(correlation(&fit, a, a), 1.0, "the diagonal");
+        assert_eq!(correlation(&fit, a, c), 0.0, "a pair not listed");
+        let background = Color32::from_gray(20);
+        assert_eq!(correlation_colour(0.0, background), background);
+        let red = correlation_colour(1.0, background);
+        let blue = correlation_colour(-1.0, background);
+        assert!(red.r() > red.b() && blue.b() > blue.r(), "{red:?} {blue:?}");
+        let half = correlation_colour(0.5, background);
+        assert!(half.r() < red.r() && half.r() > background.r(), "{half:?}");
+    }
+}
