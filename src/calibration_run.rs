@@ -202,20 +202,21 @@ impl CalibrationRun {
         }
     }
 
-    /// Iterates until `budget_ms` of `clock` has passed (at least one iteration), and
-    /// finishes the fit when it is done.
+    /// Iterates until `budget_ms` of `clock` has passed (at least one iteration); once the
+    /// iterations are done, the next call finishes the fit (the covariance and the report)
+    /// and does nothing else, so no frame carries both.
     pub fn advance(&mut self, budget_ms: f64, clock: &dyn Fn() -> f64, lang: Lang) {
         let start = clock();
         while let Some(job) = &mut self.job {
-            if let Err(e) = job.iterate() {
-                self.job = None;
-                self.result = Some(Err(failed(lang, &e)));
-                return;
-            }
             if job.done() {
                 if let Some(job) = self.job.take() {
                     self.result = Some(job.finish().map_err(|e| failed(lang, &e)));
                 }
+                return;
+            }
+            if let Err(e) = job.iterate() {
+                self.job = None;
+                self.result = Some(Err(failed(lang, &e)));
                 return;
             }
             if clock() - start >= budget_ms {
