@@ -183,6 +183,10 @@ pub struct Calibration {
     pub outliers: Vec<usize>,
 }
 
+/// The most stations the field mode takes: its normal equations are dense in one azimuth per
+/// station, so 2000 stations need 32 MB and a few seconds a Cholesky factorisation.
+pub const MAX_FIELD_STATIONS: usize = 2000;
+
 /// A reading off the fit by less than this (in the unit fields) is never an outlier.
 pub const OUTLIER_FLOOR: f64 = 1e-12;
 
@@ -203,6 +207,17 @@ pub enum CalibrationError {
         stations: usize,
         /// Terms asked for.
         parameters: usize,
+    },
+    /// More field stations than the dense normal equations are sized for.
+    #[error(
+        "{stations} field stations are more than {max}: each adds an azimuth, and the normal \
+         equations grow as the square of the unknowns (fit a sample of the survey)"
+    )]
+    TooManyStations {
+        /// Stations given.
+        stations: usize,
+        /// The most the field mode takes ([`MAX_FIELD_STATIONS`]).
+        max: usize,
     },
     /// A station with a non-finite reading or angle, or a dip outside ±90°.
     #[error("station {station}: {why}")]

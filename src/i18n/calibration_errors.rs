@@ -22,6 +22,10 @@ pub fn calibration_error(lang: Lang, error: &CalibrationError) -> String {
              (каждая станция даёт шесть)",
             6 * stations
         ),
+        CalibrationError::TooManyStations { stations, max } => format!(
+            "{stations} полевых замеров — больше {max}: каждый добавляет азимут, а нормальные \
+             уравнения растут как квадрат числа неизвестных (подгоните выборку из съёмки)"
+        ),
         CalibrationError::BadStation { station, why } => {
             format!("станция {station}: {}", bad_station_ru(why))
         }

@@ -181,6 +181,12 @@ pub(super) fn field_problem(
             parameters: keys.len() + extra,
         });
     }
+    if readings.len() > super::MAX_FIELD_STATIONS {
+        return Err(CalibrationError::TooManyStations {
+            stations: readings.len(),
+            max: super::MAX_FIELD_STATIONS,
+        });
+    }
     let start_dip = match dip {
         DipInput::Known(d) | DipInput::Fitted(d) => d,
     };

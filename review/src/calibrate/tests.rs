@@ -448,5 +448,21 @@ mod field_mode {
         )
         .unwrap_err();
         assert_eq!(err, CalibrationError::Dip(95.0));
+        // A survey too large for the dense normal equations is refused before any is built.
+        let many = vec![readings[0]; super::super::MAX_FIELD_STATIONS + 1];
+        let err = calibrate_field(
+            &nominal(),
+            &FitKey::STAND_DEFAULT,
+            &many,
+            DipInput::Known(field.dip),
+        )
+        .unwrap_err();
+        assert_eq!(
+            err,
+            CalibrationError::TooManyStations {
+                stations: 2001,
+                max: 2000
+            }
+        );
     }
 }
