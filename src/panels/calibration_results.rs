@@ -41,9 +41,12 @@ pub fn ui(ui: &mut egui::Ui, lang: Lang, fit: &Calibration, built: Option<&Layou
     plot.union(map)
 }
 
-/// A value in its unit: degrees for an angle, four significant decimals for a channel term.
-fn value_text(key: FitKey, v: f64) -> String {
-    if is_angle(key) {
+/// A value in its unit: degrees for an angle, six decimals for a channel term; a dash for a
+/// number that is not finite (never "NaN").
+fn value_text(angle: bool, v: f64) -> String {
+    if !v.is_finite() {
+        "—".to_owned()
+    } else if angle {
         format!("{v:+.4}°")
     } else {
         format!("{v:+.6}")
@@ -74,14 +77,14 @@ fn table(ui: &mut egui::Ui, lang: Lang, fit: &Calibration, built: Option<&Layout
                     values.push(p.key.value(built));
                 }
                 for v in values {
-                    ui.monospace(value_text(p.key, v));
+                    ui.monospace(value_text(is_angle(p.key), v));
                 }
                 ui.end_row();
             }
             if let (Mode::Field, Some(dip)) = (fit.mode, fit.dip) {
                 ui.label("ν");
                 for v in [dip.start, dip.estimate, dip.sigma] {
-                    ui.monospace(format!("{v:+.4}°"));
+                    ui.monospace(value_text(true, v));
                 }
                 ui.end_row();
             }
@@ -253,6 +256,8 @@ mod tests {
         assert_eq!(correlation(&fit, a, c), 0.0, "a pair not listed");
         let background = Color32::from_gray(20);
         assert_eq!(correlation_colour(0.0, background), background);
+        assert_eq!(value_text(true, f64::NAN), "—", "never NaN");
+        assert_eq!(value_text(false, 1.0016), "+1.001600");
         let red = correlation_colour(1.0, background);
         let blue = correlation_colour(-1.0, background);
         assert!(red.r() > red.b() && blue.b() > blue.r(), "{red:?} {blue:?}");
