@@ -388,6 +388,48 @@ mod tests {
     }
 
     #[test]
+    fn channel_terms_round_trip_and_a_believed_layout_keeps_its_own() {
+        use fluxgate_model::ChannelKey;
+        // Built channels apart from ideal, the believed ones ideal: the address writes the
+        // built ones only, after the believed angles, so reading it back (onto the defaults)
+        // gives the believed layout its own ideal channels again.
+        let mut p = Params::default();
+        p.set(Param::Believed(LayoutKey::Dbeta1), 0.0).unwrap();
+        p.set(Param::Channel(ChannelKey::BiasX), 0.004).unwrap();
+        p.set(Param::Channel(ChannelKey::GscaleZ), 0.999).unwrap();
+        assert!(p.believed.unwrap().ideal_channels());
+        let query = p.to_query();
+        assert!(
+            query.contains("&bias_x=0.004&") && !query.contains("cal_bias_x"),
+            "{query}"
+        );
+        let mut q = Params::default();
+        assert!(q.apply_query(&query).is_empty());
+        assert_eq!(p, q);
+        // Both apart: every believed channel key is written too.
+        p.set(Param::BelievedChannel(ChannelKey::ScaleY), 1.0016)
+            .unwrap();
+        let mut q = Params::default();
+        assert!(q.apply_query(&p.to_query()).is_empty());
+        assert_eq!(p, q);
+        assert_eq!(q.believed_layout().channels.fluxgate_scale.y, 1.0016);
+        assert_eq!(q.layout().channels.gravity_scale.z, 0.999);
+        // Out of range, and not a number: named in the channel's own terms.
+        let e = p.set(Param::Channel(ChannelKey::ScaleX), 2.5).unwrap_err();
+        assert_eq!(
+            e.to_string(),
+            "`scale_x` = 2.5 is outside its range [0.5, 2]"
+        );
+        let e = p.apply_query("cal_bias_z=big");
+        assert_eq!(e[0].to_string(), "`cal_bias_z`: `big` is not a number");
+        // Resetting the channel groups: ideal again, the angles untouched.
+        p.reset_group(Group::Channels);
+        p.reset_group(Group::BelievedChannels);
+        assert!(p.built.ideal_channels() && p.believed.unwrap().ideal_channels());
+        assert_eq!(p.believed.unwrap().get(LayoutKey::Dbeta1), 0.0);
+    }
+
+    #[test]
     fn bad_pairs_are_named_and_the_rest_applied() {
         let mut p = Params::default();
         let errors = p.apply_query("alpha=10&bogus=1&theta=abc&dip=95&phi=359.5");

@@ -58,7 +58,22 @@ fn the_tour_steps_through_its_states() {
     harness.get_by_label("Back").click();
     harness.run_steps(3);
     assert_eq!(harness.state().state.walk, None, "step 1's state again");
-    harness.get_by_label("step 1 of 10");
+    harness.get_by_label("step 1 of 11");
+    // The last step: the calibration tab, a build with channel terms, the drawing believed.
+    harness.state_mut().apply_query("#tour=11");
+    harness.run_steps(3);
+    harness.get_by_label(&tour.steps[10].title.en);
+    let state = harness.state().state;
+    assert_eq!(state.analysis.shown, Analysis::Calibration);
+    assert_eq!(
+        state
+            .params
+            .built
+            .channel(fluxgate_model::ChannelKey::BiasX),
+        0.004
+    );
+    let believed = state.params.believed.expect("the drawing");
+    assert!(believed.ideal_channels() && believed.get(LayoutKey::Dbeta1) == 0.0);
     // A link to step 4.
     harness.state_mut().apply_query("#tour=4");
     harness.run_steps(3);
