@@ -403,6 +403,10 @@ impl FluxgateLab {
         self.notices.clear();
         self.budget = None;
         self.budget_problem = None;
+        self.calibration_run = None;
+        self.stations_file = None;
+        self.use_stations_file = false;
+        self.calibration_problem = None;
         if self.remember {
             crate::persist::clear();
         }

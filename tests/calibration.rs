@@ -354,6 +354,11 @@ fn a_dropped_stations_file_is_fitted_and_a_bad_one_is_named() {
             .contains("line 3, column Fy: `zero` is not a number"),
         "{note:?}"
     );
+    // Reset everything forgets the file and the fit too.
+    harness.state_mut().reset_everything();
+    harness.run_steps(2);
+    let app = harness.state();
+    assert!(app.stations_file.is_none() && app.calibration_run.is_none() && !app.use_stations_file);
 }
 
 #[test]
