@@ -58,22 +58,7 @@ fn the_tour_steps_through_its_states() {
     harness.get_by_label("Back").click();
     harness.run_steps(3);
     assert_eq!(harness.state().state.walk, None, "step 1's state again");
-    harness.get_by_label("step 1 of 11");
-    // The last step: the calibration tab, a build with channel terms, the drawing believed.
-    harness.state_mut().apply_query("#tour=11");
-    harness.run_steps(3);
-    harness.get_by_label(&tour.steps[10].title.en);
-    let state = harness.state().state;
-    assert_eq!(state.analysis.shown, Analysis::Calibration);
-    assert_eq!(
-        state
-            .params
-            .built
-            .channel(fluxgate_model::ChannelKey::BiasX),
-        0.004
-    );
-    let believed = state.params.believed.expect("the drawing");
-    assert!(believed.ideal_channels() && believed.get(LayoutKey::Dbeta1) == 0.0);
+    harness.get_by_label("step 1 of 10");
     // A link to step 4.
     harness.state_mut().apply_query("#tour=4");
     harness.run_steps(3);
@@ -95,6 +80,38 @@ fn the_tour_steps_through_its_states() {
     harness.state_mut().apply_query("#tour=0");
     harness.run_steps(2);
     assert!(harness.state().notices[0].lines[0].contains("a step of the tour from 1"));
+}
+
+#[test]
+fn the_calibration_tour_opens_the_calibration_tab_with_a_build_to_find() {
+    let mut harness = new_harness();
+    let file = include_str!("../tour/calibration.json");
+    harness.input_mut().dropped_files.push(Arc::new(Dropped(
+        "/tmp/calibration.json".into(),
+        file.to_owned(),
+    )));
+    harness.run_steps(4);
+    let tour = harness.state().tour.clone();
+    assert_eq!(
+        (tour.title.en.as_str(), tour.steps.len()),
+        ("Calibration", 2)
+    );
+    harness.get_by_label(&tour.steps[0].title.en);
+    let state = harness.state().state;
+    assert_eq!(state.analysis.shown, Analysis::Calibration);
+    assert_eq!(
+        state
+            .params
+            .built
+            .channel(fluxgate_model::ChannelKey::BiasX),
+        0.004
+    );
+    let believed = state.params.believed.expect("the drawing");
+    assert!(believed.ideal_channels() && believed.get(LayoutKey::Dbeta1) == 0.0);
+    harness.get_by_label("Next").click();
+    harness.run_steps(3);
+    let state = harness.state().state;
+    assert!(state.calibration.field && state.calibration.stations == 120);
 }
 
 #[test]
