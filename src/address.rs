@@ -157,7 +157,11 @@ pub(crate) fn switch(value: &str) -> Result<bool, &'static str> {
     }
 }
 
-fn number_in(
+/// `value` as a number inside `range`.
+///
+/// # Errors
+/// `expected`, when it is not one.
+pub(crate) fn number_in(
     value: &str,
     range: &std::ops::RangeInclusive<f64>,
     expected: &'static str,

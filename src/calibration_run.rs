@@ -36,12 +36,14 @@ impl StationsFile {
     pub fn parse(name: &str, text: &str, lang: Lang) -> Result<Self, String> {
         use fluxgate_review::calibrate::stations_file as file;
         let said = |e: file::StationsFileError| crate::i18n::stations_file_error(lang, &e);
-        let stand = if file::has_orientations(text) {
-            Some(file::read_stand(text.as_bytes()).map_err(said)?)
+        // A stand's rows hold the readings too: the text is read once either way.
+        let (stand, readings) = if file::has_orientations(text) {
+            let stand = file::read_stand(text.as_bytes()).map_err(said)?;
+            let readings = stand.iter().map(|s| s.readings).collect();
+            (Some(stand), readings)
         } else {
-            None
+            (None, file::read_field(text.as_bytes()).map_err(said)?)
         };
-        let readings = file::read_field(text.as_bytes()).map_err(said)?;
         Ok(Self {
             name: name.to_owned(),
             stand,

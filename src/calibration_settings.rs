@@ -168,14 +168,12 @@ impl CalibrationSettings {
                 .map(|f| self.fit = f)
                 .ok_or(tx("deviations, fluxgates or all")),
             "calib_fit_dip" => crate::address::switch(value).map(|on| self.fit_dip = on),
-            "calib_noise" => value
-                .parse::<f64>()
-                .ok()
-                .filter(|x| (0.0..=MAX_NOISE).contains(x))
-                .map(|x| self.noise = x)
-                .ok_or(tx(
-                    "a reading noise from 0 to 0.05 (a fraction of the field)",
-                )),
+            "calib_noise" => crate::address::number_in(
+                value,
+                &(0.0..=MAX_NOISE),
+                tx("a reading noise from 0 to 0.05 (a fraction of the field)"),
+            )
+            .map(|x| self.noise = x),
             "calib_seed" => value
                 .parse::<u64>()
                 .map(|s| self.seed = s)

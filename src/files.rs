@@ -13,12 +13,12 @@ use std::cell::RefCell;
 use std::rc::Rc;
 
 use eframe::egui;
-use fluxgate_model::{ChannelKey, LayoutKey};
+use fluxgate_model::ChannelKey;
 use fluxgate_review::layout_file;
 
 use crate::app::{FluxgateLab, NoticeKind};
 use crate::i18n::{Lang, tx};
-use crate::params::{LayoutInputs, Param};
+use crate::params::LayoutInputs;
 
 /// A message for both its readers: in English for scripts (what `fluxgateLab.export()`
 /// returns, the same words as ever), in the UI's language for the notice.
@@ -193,30 +193,10 @@ pub fn apply_layout_text(
     let values =
         layout_file::parse_values(text).map_err(|e| crate::i18n::layout_file_error(lang, &e))?;
     let inputs = LayoutInputs::angles(values.degrees).with_channels(&values.channels);
-    let mut params = app.state.params;
-    let built = target == LayoutTarget::Built;
-    for key in LayoutKey::ALL {
-        let param = if built {
-            Param::Layout(key)
-        } else {
-            Param::Believed(key)
-        };
-        params
-            .set(param, inputs.get(key))
-            .map_err(|e| crate::i18n::param_error(lang, &e))?;
-    }
-    for key in ChannelKey::ALL {
-        let param = if built {
-            Param::Channel(key)
-        } else {
-            Param::BelievedChannel(key)
-        };
-        params
-            .set(param, inputs.channel(key))
-            .map_err(|e| crate::i18n::param_error(lang, &e))?;
-    }
-    app.state.params = params;
-    Ok(())
+    app.state
+        .params
+        .set_layout(target == LayoutTarget::Believed, &inputs)
+        .map_err(|e| crate::i18n::param_error(lang, &e))
 }
 
 /// Opens the files that arrived: each becomes its layout, or a notice says why not.

@@ -286,6 +286,33 @@ impl Params {
         Ok(())
     }
 
+    /// Sets every angle and channel term of the built layout, or (`believed`) of the believed
+    /// one, to `inputs`, each checked against its slider's range; on a problem nothing changes.
+    ///
+    /// # Errors
+    /// The first value outside its range (or not finite).
+    pub fn set_layout(&mut self, believed: bool, inputs: &LayoutInputs) -> Result<(), ParamError> {
+        let mut next = *self;
+        for key in LayoutKey::ALL {
+            let param = if believed {
+                Param::Believed(key)
+            } else {
+                Param::Layout(key)
+            };
+            next.set(param, inputs.get(key))?;
+        }
+        for key in ChannelKey::ALL {
+            let param = if believed {
+                Param::BelievedChannel(key)
+            } else {
+                Param::Channel(key)
+            };
+            next.set(param, inputs.channel(key))?;
+        }
+        *self = next;
+        Ok(())
+    }
+
     /// Applies an address such as `#alpha=30&theta=60`: every good pair is applied, every
     /// bad one is reported (missing keys keep their values). A leading `#` is optional;
     /// empty pieces are ignored.

@@ -15,7 +15,7 @@ use fluxgate_model::{ChannelKey, LayoutKey, Method};
 use fluxgate_review::calibrate::{Calibration, FitKey};
 
 mod support;
-use support::drop_file;
+use support::{drop_file, lab_at};
 
 /// The drawing (β 35°, no deviations, ideal channels) as the instrument's belief.
 const BELIEVES_THE_DRAWING: &str = "cal_beta1=35&cal_beta2=35&cal_dbeta1=0&cal_dbeta2=0\
@@ -26,16 +26,7 @@ const BUILT_CHANNELS: &str = "bias_x=0.012&bias_y=-0.004&bias_z=0.0021&scale_x=1
      &scale_y=0.9984&scale_z=1.0012";
 
 fn harness(address: &str) -> Harness<'static, FluxgateLab> {
-    let address = address.to_owned();
-    let mut harness = Harness::builder()
-        .with_size(egui::vec2(1440.0, 1200.0))
-        .wgpu()
-        .build_eframe(move |cc| {
-            let mut app = FluxgateLab::new(cc);
-            app.apply_query(&address);
-            app
-        });
-    harness.run_steps(3);
+    let harness = lab_at(address, egui::vec2(1440.0, 1200.0));
     assert!(
         harness.state().notices.is_empty() || address_is_bad(harness.state()),
         "{:?}",

@@ -16,6 +16,8 @@ use fluxgate_lab::FluxgateLab;
 use fluxgate_lab::analysis::Analysis;
 use fluxgate_lab::i18n::{self, Lang};
 
+mod support;
+
 /// The value of the Rust string literal starting at `text[0] == '"'` (escapes and line
 /// continuations resolved), and the bytes it spans.
 fn literal(text: &str) -> Option<(String, usize)> {
@@ -195,17 +197,7 @@ fn every_english_text_asked_for_has_russian_and_no_entry_is_stale() {
 }
 
 fn harness(address: &str) -> Harness<'static, FluxgateLab> {
-    let address = address.to_owned();
-    let mut harness = Harness::builder()
-        .with_size(egui::vec2(1440.0, 900.0))
-        .wgpu()
-        .build_eframe(move |cc| {
-            let mut app = FluxgateLab::new(cc);
-            app.apply_query(&address);
-            app
-        });
-    harness.run_steps(3);
-    harness
+    support::lab_at(address, egui::vec2(1440.0, 900.0))
 }
 
 /// Every label, value and description on screen.

@@ -70,13 +70,15 @@ pub fn ui(app: &mut FluxgateLab, ui: &mut egui::Ui) {
     if run.of != of {
         ui.label(RichText::new(lang.tr("The inputs changed since this fit: fit again.")).weak());
     }
-    let run = run.clone();
-    match &run.result {
+    // The result alone is taken out of the run (the buttons below need `app`); the stations
+    // stay where they are.
+    let built = run.of.2.is_none().then(|| run.of.1.layout());
+    match run.result.clone() {
         Some(Err(why)) => {
             ui.label(RichText::new(why).color(on_theme(WARN, ui)));
         }
         Some(Ok(fit)) => {
-            let built = (run.of.2.is_none()).then(|| run.of.1.layout());
+            let fit = &fit;
             let drawn = super::calibration_results::ui(ui, lang, fit, built.as_ref());
             app.figures.record(Figure::Calibration, drawn);
             ui.horizontal(|ui| {
@@ -238,23 +240,9 @@ fn use_as_believed(
         return;
     }
     let fitted = crate::params::LayoutInputs::of(&fit.layout);
-    let mut params = app.state.params;
-    let result = crate::params::Param::BELIEVED
-        .into_iter()
-        .chain(crate::params::Param::BELIEVED_CHANNELS)
-        .try_for_each(|p| {
-            let value = match p {
-                crate::params::Param::Believed(k) => fitted.get(k),
-                crate::params::Param::BelievedChannel(k) => fitted.channel(k),
-                _ => return Ok(()),
-            };
-            params.set(p, value)
-        });
+    let result = app.state.params.set_layout(true, &fitted);
     match result {
-        Ok(()) => {
-            app.state.params = params;
-            app.calibration_problem = None;
-        }
+        Ok(()) => app.calibration_problem = None,
         Err(e) => {
             app.calibration_problem = Some(lang.fill(
                 "the fit cannot be believed: {}",

@@ -1,4 +1,7 @@
-//! What the UI tests share: a file dropped onto the window, as a window system hands it over.
+//! What the UI tests share: the lab opened at an address, and a file dropped onto the window as
+//! a window system hands it over.
+// Each test crate compiles this module and uses a part of it.
+#![allow(dead_code)]
 
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
@@ -23,6 +26,21 @@ impl egui::DroppedFile for Dropped {
     fn bytes(&self) -> Result<Vec<u8>, String> {
         Ok(self.bytes.clone())
     }
+}
+
+/// The lab at `address` (its problems become notices), `size` points, after three frames.
+pub fn lab_at(address: &str, size: egui::Vec2) -> Harness<'static, FluxgateLab> {
+    let address = address.to_owned();
+    let mut harness = Harness::builder()
+        .with_size(size)
+        .wgpu()
+        .build_eframe(move |cc| {
+            let mut app = FluxgateLab::new(cc);
+            app.apply_query(&address);
+            app
+        });
+    harness.run_steps(3);
+    harness
 }
 
 /// Drops a text file called `name` onto the lab and runs three frames.
