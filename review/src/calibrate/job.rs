@@ -125,15 +125,6 @@ impl CalibrationJob {
         self.solver.rms()
     }
 
-    /// Stand or field.
-    #[must_use]
-    pub fn mode(&self) -> Mode {
-        match self.problem {
-            Owned::Stand(_) => Mode::Stand,
-            Owned::Field(_) => Mode::Field,
-        }
-    }
-
     /// The result where the iterations stand (done or not).
     ///
     /// # Errors
