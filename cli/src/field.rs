@@ -29,18 +29,16 @@ pub const OUTPUT: [&str; 11] = [
 ];
 
 /// Reads `lat,lon,alt_km,date` rows and writes one output row per input row, in order. A row
-/// that cannot be read, or a place or date the model does not cover, keeps its place: the
-/// field's cells are empty and `error` says why (counted as a failed row).
+/// that cannot be read, or a place or date the model does not cover, keeps its place: its
+/// number cells are empty (the date is kept when it is one) and `error` says why (counted as
+/// a failed row).
 ///
 /// # Errors
 /// [`Fatal::Usage`] when the header lacks a required column; [`Fatal::Io`] when reading or
 /// writing fails.
 pub fn run<R: Read, W: Write>(input: R, output: W) -> Result<Summary, Fatal> {
     let mut reader = table::reader(input);
-    let header = reader
-        .byte_headers()
-        .map_err(|e| Fatal::csv("reading the input", &e))?
-        .clone();
+    let header = table::header(&mut reader)?;
     let all = Columns::find(&header, INPUT).map_err(Fatal::Usage)?;
     let numbers = Columns::find(&header, ["lat", "lon", "alt_km"]).map_err(Fatal::Usage)?;
     let mut out = RowWriter::new(std::io::BufWriter::new(output));
@@ -48,17 +46,11 @@ pub fn run<R: Read, W: Write>(input: R, output: W) -> Result<Summary, Fatal> {
     out.text_row(&OUTPUT).map_err(|e| write_failed(&e))?;
     let mut summary = Summary::default();
     let mut record = ByteRecord::new();
-    loop {
-        match reader.read_byte_record(&mut record) {
-            Ok(true) => {}
-            Ok(false) => break,
-            Err(e) => return Err(Fatal::csv("reading the input", &e)),
-        }
-        if table::is_blank(&record) {
-            continue;
-        }
-        let line = table::first_line(&record, &reader);
-        let values = numbers.parse(&record, line);
+    while let Some(place) = table::next_record(&mut reader, &mut record)? {
+        let line = place.line;
+        let values = numbers
+            .parse(&record, line)
+            .and_then(|v| place.check().map(|()| v));
         let date_text = all
             .raw(&record, 3)
             .map(|f| String::from_utf8_lossy(f.trim_ascii()).into_owned());
@@ -80,14 +72,19 @@ pub fn run<R: Read, W: Write>(input: R, output: W) -> Result<Summary, Fatal> {
                 .map_err(|e| format!("line {line}: {e}"))
         });
         (|| {
+            // A bad row's number cells are empty, as `solve` leaves them: never a NaN, an
+            // inf or a megabyte of digits written back. Its date is echoed if it is one.
             let place_cells = match &result {
                 Ok((place, _)) => place.map(Some),
-                Err(_) => [0, 1, 2].map(|k| all.raw(&record, k).and_then(table::number)),
+                Err(_) => [None; 3],
             };
             for cell in place_cells {
                 out.maybe(cell)?;
             }
-            out.text(date_text.as_deref().unwrap_or_default())?;
+            let date_cell = date_text
+                .as_deref()
+                .filter(|d| result.is_ok() || parse_date(d).is_ok());
+            out.text(date_cell.unwrap_or_default())?;
             match &result {
                 Ok((_, f)) => {
                     for x in [

@@ -5,6 +5,7 @@
 //! one output row per input row, and both take the fluxgates' layout from a JSON file.
 //! `fluxgate --help` documents the formats, conventions and exit codes; see [`help`].
 
+mod angles;
 mod args;
 mod calibrate;
 mod field;

@@ -6,6 +6,8 @@ use fluxgate_model::Method;
 use fluxgate_review::Span;
 use lexopt::prelude::*;
 
+use crate::angles::Angle;
+
 /// `fluxgate sweep`.
 #[derive(Clone, Debug, PartialEq)]
 pub struct SweepArgs {
@@ -161,7 +163,7 @@ pub fn sweep(parser: &mut lexopt::Parser) -> Result<Option<SweepArgs>, String> {
     }
     let required =
         |flag: &str| format!("missing required option {flag} (a value or start:stop:step)");
-    Ok(Some(SweepArgs {
+    let args = SweepArgs {
         believed: believed.ok_or("missing required option --layout FILE (the believed layout)")?,
         built,
         method: m.ok_or(METHOD_MISSING)?,
@@ -169,7 +171,24 @@ pub fn sweep(parser: &mut lexopt::Parser) -> Result<Option<SweepArgs>, String> {
         theta: theta.ok_or_else(|| required("--theta"))?,
         phi: phi.ok_or_else(|| required("--phi"))?,
         dip: dip.ok_or_else(|| required("--dip"))?,
-    }))
+    };
+    for (flag, span, angle) in [
+        ("--alpha", &args.alpha, Angle::Alpha),
+        ("--theta", &args.theta, Angle::Theta),
+        ("--phi", &args.phi, Angle::Phi),
+        ("--dip", &args.dip, Angle::Dip),
+    ] {
+        in_range(flag, span, angle)?;
+    }
+    Ok(Some(args))
+}
+
+/// Every value of `span` is one `angle` takes: a span is monotonic, so its ends tell.
+fn in_range(flag: &str, span: &Span, angle: Angle) -> Result<(), String> {
+    for end in [span.start(), span.value(span.len() - 1)] {
+        angle.check(end).map_err(|why| format!("{flag}: {why}"))?;
+    }
+    Ok(())
 }
 
 /// `A:B`, two numbers of degrees.

@@ -4,6 +4,7 @@ use std::io::{Read, Write};
 
 use fluxgate_model::{Field, Layout, Orientation, Reading, forward};
 
+use crate::angles;
 use crate::stream;
 use crate::table::{self, Columns};
 use crate::{Fatal, Summary};
@@ -15,8 +16,8 @@ pub const INPUT: [&str; 4] = ["alpha", "theta", "phi", "dip"];
 const MAX_MESSAGES: u64 = 20;
 
 /// Reads `alpha,theta,phi,dip` rows from `input` and writes `gx,gy,gz,Fx,Fy,Fz` rows to
-/// `output` (|G| = |M| = 1), one per input row. A row that cannot be read (or holds a
-/// non-finite angle) is written as an empty row and reported on `diagnostics` with its line.
+/// `output` (|G| = |M| = 1), one per input row. A row that cannot be read (or holds an
+/// angle out of its range) is written as an empty row and reported on `diagnostics` with its line.
 ///
 /// # Errors
 /// [`Fatal::Usage`] when the header lacks a required column; [`Fatal::Io`] when reading or
@@ -28,10 +29,8 @@ pub fn run<R: Read + Send, W: Write + Send, E: Write>(
     diagnostics: &mut E,
 ) -> Result<Summary, Fatal> {
     let mut reader = table::reader(input);
-    let header = reader
-        .byte_headers()
-        .map_err(|e| Fatal::csv("reading the input", &e))?;
-    let columns = Columns::find(header, INPUT).map_err(Fatal::Usage)?;
+    let header = table::header(&mut reader)?;
+    let columns = Columns::find(&header, INPUT).map_err(Fatal::Usage)?;
 
     let write_failed = |e: std::io::Error| Fatal::io("writing the output", &e);
 
@@ -43,7 +42,7 @@ pub fn run<R: Read + Send, W: Write + Send, E: Write>(
         output,
         &Reading::ALL.map(Reading::name),
         |(line, values), out| {
-            match values.and_then(|v| finite(v, line)) {
+            match values.and_then(|v| in_range(v, line)) {
                 Ok([alpha, theta, phi, dip]) => {
                     let orientation = Orientation::from_degrees(alpha, theta, phi);
                     let field = Field::from_dip_degrees(dip);
@@ -76,14 +75,15 @@ pub fn run<R: Read + Send, W: Write + Send, E: Write>(
     Ok(summary)
 }
 
-/// The angles, unless one is NaN or infinite (which would give NaN readings).
-fn finite(values: [f64; 4], line: u64) -> Result<[f64; 4], String> {
-    match INPUT.iter().zip(values).find(|(_, v)| !v.is_finite()) {
-        None => Ok(values),
-        Some((name, v)) => Err(format!(
-            "line {line}, column {name}: {v} is not a finite number of degrees"
-        )),
+/// The angles, unless one is outside its range ([`angles::Angle::takes`]: θ in [0, 180], ν
+/// in [−90, 90], α and φ within ±1e6°) or not finite (which would give NaN readings).
+fn in_range(values: [f64; 4], line: u64) -> Result<[f64; 4], String> {
+    for ((name, angle), v) in INPUT.iter().zip(angles::Angle::ALL).zip(values) {
+        angle
+            .check(v)
+            .map_err(|why| format!("line {line}, column {name}: {why}"))?;
     }
+    Ok(values)
 }
 
 fn report<E: Write>(diagnostics: &mut E, message: &str) -> Result<(), Fatal> {

@@ -38,10 +38,8 @@ pub fn run<R: Read + Send, W: Write + Send>(
     declination: Option<f64>,
 ) -> Result<Summary, Fatal> {
     let mut reader = table::reader(input);
-    let header = reader
-        .byte_headers()
-        .map_err(|e| Fatal::csv("reading the input", &e))?;
-    let columns = Columns::find(header, Reading::ALL.map(Reading::name)).map_err(Fatal::Usage)?;
+    let header = table::header(&mut reader)?;
+    let columns = Columns::find(&header, Reading::ALL.map(Reading::name)).map_err(Fatal::Usage)?;
 
     let write_failed = |e: std::io::Error| Fatal::io("writing the output", &e);
 

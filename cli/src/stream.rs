@@ -78,7 +78,11 @@ where
                             each(row, &mut out)?;
                         }
                     }
-                    Batch::Failed(fatal) => return Err(fatal),
+                    Batch::Failed(fatal) => {
+                        // The rows before the failure are written.
+                        out.flush().map_err(write_failed)?;
+                        return Err(fatal);
+                    }
                 }
             }
             out.flush().map_err(write_failed)
@@ -103,15 +107,16 @@ fn read_batches<R: Read, const N: usize>(
         let mut rows = Vec::with_capacity(BATCH_ROWS);
         let mut failure = None;
         while rows.len() < BATCH_ROWS {
-            match reader.read_byte_record(&mut record) {
-                Ok(true) if table::is_blank(&record) => {}
-                Ok(true) => {
-                    let line = table::first_line(&record, &reader);
-                    rows.push((line, columns.parse(&record, line)));
+            match table::next_record(&mut reader, &mut record) {
+                Ok(Some(place)) => {
+                    let values = columns
+                        .parse(&record, place.line)
+                        .and_then(|v| place.check().map(|()| v));
+                    rows.push((place.line, values));
                 }
-                Ok(false) => break,
-                Err(e) => {
-                    failure = Some(Fatal::csv("reading the input", &e));
+                Ok(None) => break,
+                Err(fatal) => {
+                    failure = Some(fatal);
                     break;
                 }
             }

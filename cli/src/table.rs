@@ -5,14 +5,21 @@ use std::io::{self, Read};
 
 use csv::ByteRecord;
 
+use crate::Fatal;
+
 /// Input buffer size: large reads keep the per-record cost down.
 const READ_BUFFER: usize = 1 << 16;
+
+/// The longest record (with any blank lines before it) the commands read, in bytes: a
+/// line of numbers is a few hundred bytes at most, and a line without an end (`< /dev/zero`)
+/// must stop with a message, not take all memory.
+pub const MAX_RECORD: u64 = 1 << 16;
 
 /// A CSV reader over `input`: comma-separated, first row the header, rows of any length
 /// (a short row becomes an error for that row, not for the stream).
 ///
 /// Records end at `\n` only, so that a `\r\n` line ending is consumed with its record and
-/// [`first_line`] can tell each record's line exactly; the `\r` stays at the end of the last
+/// [`next_record`] can tell each record's line exactly; the `\r` stays at the end of the last
 /// field, where the blanks around every name and value are trimmed anyway.
 pub fn reader<R: Read>(input: R) -> csv::Reader<Tally<R>> {
     csv::ReaderBuilder::new()
@@ -23,15 +30,32 @@ pub fn reader<R: Read>(input: R) -> csv::Reader<Tally<R>> {
             inner: input,
             bytes: 0,
             last: None,
+            before_last: None,
+            this_record: 0,
+            record_line: 1,
         })
 }
 
 /// The input as the csv reader sees it, counting what it has read: enough to tell whether a
-/// record ended at a `\n` or at the end of the input.
+/// record ended at a `\n` or at the end of the input, and to stop a record that never ends
+/// before it fills memory.
 pub struct Tally<R> {
     inner: R,
     bytes: u64,
     last: Option<u8>,
+    before_last: Option<u8>,
+    /// Bytes read since the current record's read began.
+    this_record: u64,
+    /// The line on which it began.
+    record_line: u64,
+}
+
+impl<R> Tally<R> {
+    /// Marks the start of a record's read, at `line`.
+    fn begin(&mut self, line: u64) {
+        self.this_record = 0;
+        self.record_line = line;
+    }
 }
 
 impl<R: Read> Read for Tally<R> {
@@ -39,39 +63,170 @@ impl<R: Read> Read for Tally<R> {
         let n = self.inner.read(buf)?;
         if let Some(&last) = buf[..n].last() {
             self.bytes += n as u64;
+            self.before_last = if n >= 2 { Some(buf[n - 2]) } else { self.last };
             self.last = Some(last);
+            self.this_record += n as u64;
+            // The reader's buffer may hold up to READ_BUFFER bytes read ahead: beyond that,
+            // the record itself is longer than MAX_RECORD.
+            if self.this_record > MAX_RECORD + READ_BUFFER as u64 {
+                return Err(io::Error::new(
+                    io::ErrorKind::InvalidData,
+                    TooLong {
+                        line: self.record_line,
+                    },
+                ));
+            }
         }
         Ok(n)
+    }
+}
+
+/// A record longer than [`MAX_RECORD`] bytes.
+#[derive(Debug)]
+pub struct TooLong {
+    /// The line on which its read began.
+    pub line: u64,
+}
+
+impl std::fmt::Display for TooLong {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(
+            f,
+            "line {}: a record longer than {MAX_RECORD} bytes (a line without its end, or a \
+             quoted field that never closes); stopped reading there",
+            self.line
+        )
+    }
+}
+
+impl std::error::Error for TooLong {}
+
+/// Whether a csv error is a [`TooLong`] record.
+fn too_long(error: &csv::Error) -> Option<&TooLong> {
+    match error.kind() {
+        csv::ErrorKind::Io(e) => e.get_ref()?.downcast_ref::<TooLong>(),
+        _ => None,
+    }
+}
+
+/// Reads the header (line 1).
+///
+/// # Errors
+/// [`Fatal::Usage`] when it is longer than [`MAX_RECORD`]; [`Fatal::Io`] when reading fails.
+pub fn header<R: Read>(reader: &mut csv::Reader<Tally<R>>) -> Result<ByteRecord, Fatal> {
+    reader.get_mut().begin(1);
+    let read = reader.byte_headers().cloned();
+    match read {
+        Ok(_) if reader.position().byte() > MAX_RECORD => {
+            Err(Fatal::Usage(TooLong { line: 1 }.to_string()))
+        }
+        Ok(header) => Ok(header),
+        Err(e) => Err(too_long(&e).map_or_else(
+            || Fatal::csv("reading the input", &e),
+            |t| Fatal::Usage(t.to_string()),
+        )),
+    }
+}
+
+/// A data record just read: the line it starts on (1 = the header), and why it cannot be
+/// used whatever its values, if so (it runs over line breaks in a quoted field).
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Place {
+    /// The line it starts on.
+    pub line: u64,
+    /// A quoted field in it holds this many line breaks (numbers need none).
+    pub breaks: u64,
+}
+
+impl Place {
+    /// The error of a row whose values were read: none, unless it runs over lines.
+    ///
+    /// # Errors
+    /// A message naming the lines, when a quoted field holds a line break.
+    pub fn check(&self) -> Result<(), String> {
+        if self.breaks == 0 {
+            return Ok(());
+        }
+        Err(format!(
+            "line {}: a quoted field runs over {} line break{} (a `\"` without its closing \
+             `\"`?); numbers need no quotes, and every row is one line",
+            self.line,
+            self.breaks,
+            if self.breaks == 1 { "" } else { "s" }
+        ))
+    }
+}
+
+/// Reads the next data record into `record`, skipping blank lines: `Ok(None)` at the end.
+///
+/// The csv crate's own `record.position()` is where the *read* started, before any blank
+/// lines it skipped; so the line is counted back from where the record ended instead: the
+/// lines it ended on, less the line breaks inside it (in quoted fields) and its own `\n`.
+///
+/// # Errors
+/// [`Fatal::Io`] when reading fails or the record is longer than [`MAX_RECORD`] bytes.
+pub fn next_record<R: Read>(
+    reader: &mut csv::Reader<Tally<R>>,
+    record: &mut ByteRecord,
+) -> Result<Option<Place>, Fatal> {
+    loop {
+        let start = reader.position().byte();
+        let line = reader.position().line();
+        reader.get_mut().begin(line);
+        match reader.read_byte_record(record) {
+            Ok(true) => {}
+            Ok(false) => return Ok(None),
+            Err(e) => {
+                return Err(too_long(&e).map_or_else(
+                    || Fatal::csv("reading the input", &e),
+                    |t| Fatal::Io(format!("reading the input: {t}")),
+                ));
+            }
+        }
+        if reader.position().byte() - start > MAX_RECORD {
+            return Err(Fatal::Io(format!(
+                "reading the input: {}",
+                TooLong { line }
+            )));
+        }
+        if is_blank(record) {
+            continue;
+        }
+        return Ok(Some(place(record, reader)));
     }
 }
 
 /// Whether `record` is a blank line (nothing but blanks, or a lone `\r`): skipped, as the
 /// csv crate skips empty lines.
 #[must_use]
-pub fn is_blank(record: &ByteRecord) -> bool {
+fn is_blank(record: &ByteRecord) -> bool {
     record.len() == 1 && record[0].trim_ascii().is_empty()
 }
 
-/// The line (1 = the header) on which `record`, just read by `reader`, starts.
-///
-/// The csv crate's own `record.position()` is where the *read* started, before any blank
-/// lines it skipped; so it is counted back from where the record ended instead: the lines
-/// it ended on, less the line breaks inside it (in quoted fields) and its own `\n`.
-#[must_use]
-pub fn first_line<R: Read>(record: &ByteRecord, reader: &csv::Reader<Tally<R>>) -> u64 {
+/// Where `record`, just read by `reader`, starts, and how many line breaks it holds.
+fn place<R: Read>(record: &ByteRecord, reader: &csv::Reader<Tally<R>>) -> Place {
     let end = reader.position();
     let tally = reader.get_ref();
-    let ended_at_eof = end.byte() == tally.bytes && tally.last != Some(b'\n');
     let fields = record.as_slice();
     // `contains` is a memchr: the usual record, without a line break, costs next to nothing.
     // The rare one is a hundred bytes or so: counting them plainly is not worth a dependency.
     #[allow(clippy::naive_bytecount)]
-    let inside = if fields.contains(&b'\n') {
+    let breaks = if fields.contains(&b'\n') {
         fields.iter().filter(|&&b| b == b'\n').count() as u64
     } else {
         0
     };
-    end.line() - inside - u64::from(!ended_at_eof)
+    // Whether the record ended at a `\n` of its own, not at the end of the input. A last
+    // `\n` that the record's last field holds was inside a quote that never closed, unless a
+    // closing quote came just before it (`"a\n"\n`).
+    let at_end = end.byte() == tally.bytes;
+    let last_field = record.iter().next_back().unwrap_or_default();
+    let swallowed = last_field.last() == Some(&b'\n') && tally.before_last != Some(b'"');
+    let own_break = !at_end || (tally.last == Some(b'\n') && !swallowed);
+    Place {
+        line: end.line() - breaks - u64::from(own_break),
+        breaks,
+    }
 }
 
 /// The positions of `N` required columns, found by name in a header.

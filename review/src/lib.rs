@@ -39,6 +39,7 @@ mod json;
 pub mod layout_file;
 pub mod linear;
 pub mod place;
+pub mod shown;
 mod span;
 mod stats;
 mod sweep;

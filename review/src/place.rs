@@ -9,6 +9,7 @@
 //! decimal year is `year + (day of year − 1) / days in that year`. Only WMM2025's own span,
 //! 2025-01-01 to 2029-12-31, is accepted.
 
+use crate::shown::{number, text as shown_text};
 use core::fmt;
 
 use world_magnetic_model::GeomagneticField;
@@ -89,11 +90,14 @@ pub enum PlaceError {
 impl fmt::Display for PlaceError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
-            Self::Latitude(v) => write!(f, "latitude {v}° is not within −90° to 90°"),
-            Self::Longitude(v) => write!(f, "longitude {v}° is not within −180° to 360°"),
+            Self::Latitude(v) => write!(f, "latitude {}° is not within −90° to 90°", number(*v)),
+            Self::Longitude(v) => {
+                write!(f, "longitude {}° is not within −180° to 360°", number(*v))
+            }
             Self::Altitude(v) => write!(
                 f,
-                "altitude {v} km is not within −1 to 850 km above the WGS 84 ellipsoid"
+                "altitude {} km is not within −1 to 850 km above the WGS 84 ellipsoid",
+                number(*v)
             ),
             Self::Date(why) => write!(f, "{why}"),
             Self::OutsideModel(date) => write!(
@@ -114,7 +118,7 @@ const SPAN: [(i32, u8, u8); 2] = [(2025, 1, 1), (2029, 12, 31)];
 /// # Errors
 /// [`PlaceError::Date`] naming what is wrong.
 pub fn parse_date(text: &str) -> Result<(i32, u8, u8), PlaceError> {
-    let bad = || PlaceError::Date(format!("`{text}` is not a date YYYY-MM-DD"));
+    let bad = || PlaceError::Date(format!("`{}` is not a date YYYY-MM-DD", shown_text(text)));
     let mut parts = text.trim().split('-');
     let (Some(y), Some(m), Some(d), None) =
         (parts.next(), parts.next(), parts.next(), parts.next())
@@ -129,8 +133,12 @@ pub fn parse_date(text: &str) -> Result<(i32, u8, u8), PlaceError> {
         m.parse().map_err(|_| bad())?,
         d.parse().map_err(|_| bad())?,
     );
-    calendar_date(date)
-        .map_err(|_| PlaceError::Date(format!("`{text}` is not a day of the calendar")))?;
+    calendar_date(date).map_err(|_| {
+        PlaceError::Date(format!(
+            "`{}` is not a day of the calendar",
+            shown_text(text)
+        ))
+    })?;
     Ok(date)
 }
 

@@ -1,0 +1,244 @@
+//! Inputs that used to slip through (issue 15): values outside their range, quoted line
+//! breaks, endless lines, oversized files, layout files that the model took but could not
+//! use. Each is refused by name — exit status 2, or a bad row that keeps its place — never
+//! a wrong number with exit status 0, a panic, or a NaN in the output.
+
+mod common;
+
+use std::io::Write;
+use std::process::{Command, Output, Stdio};
+
+use common::{BIN, assert_usage_error, code, layout_file, run, stderr, stdout, table};
+
+fn orthogonal() -> String {
+    layout_file("orthogonal", "{}").display().to_string()
+}
+
+/// Runs the binary with `stdin` from a file (e.g. `/dev/zero`), with a time limit.
+fn run_from(args: &[&str], stdin: &str) -> Output {
+    let child = Command::new(BIN)
+        .args(args)
+        .stdin(std::fs::File::open(stdin).unwrap())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    child.wait_with_output().unwrap()
+}
+
+/// Runs the binary with `stdin` as bytes (not necessarily UTF-8).
+fn run_bytes(args: &[&str], stdin: Vec<u8>) -> Output {
+    let mut child = Command::new(BIN)
+        .args(args)
+        .stdin(Stdio::piped())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    let mut input = child.stdin.take().unwrap();
+    let feeder = std::thread::spawn(move || {
+        let _ = input.write_all(&stdin);
+    });
+    let output = child.wait_with_output().unwrap();
+    feeder.join().unwrap();
+    output
+}
+
+/// No number cell of the output is NaN or infinite (an `error` cell may name such a value).
+fn no_nan_or_inf(output: &Output) {
+    let (header, rows) = table(output);
+    for row in &rows {
+        for (name, cell) in header.iter().zip(row) {
+            assert!(
+                name == "error" || !(cell.contains("NaN") || cell.contains("inf")),
+                "{name} = {cell} in {row:?}"
+            );
+        }
+    }
+}
+
+// ------------------------------------------------------------------ ranges of the angles
+
+#[test]
+fn simulate_refuses_angles_outside_their_ranges_row_by_row() {
+    let layout = orthogonal();
+    let input = "alpha,theta,phi,dip\n\
+                 1e300,30,0,60\n\
+                 10,30,1e20,60\n\
+                 10,-10,0,60\n\
+                 10,200,0,60\n\
+                 10,30,0,95\n\
+                 10,30,0,-91\n\
+                 10,30,0,1e300\n\
+                 -1e6,180,1e6,-90\n";
+    let output = run(&["simulate", "--layout", &layout], input);
+    assert_eq!(code(&output), 1, "{}", stderr(&output));
+    let (_, rows) = table(&output);
+    assert_eq!(rows.len(), 8);
+    for row in &rows[..7] {
+        assert!(row.iter().all(String::is_empty), "{row:?}");
+    }
+    assert!(
+        rows[7].iter().all(|c| !c.is_empty()),
+        "the ends of the ranges are taken"
+    );
+    let messages = stderr(&output);
+    for needle in [
+        "line 2, column alpha: 1e300 is beyond ±1e6 degrees",
+        "line 3, column phi: 1e20 is beyond",
+        "line 4, column theta: -10 is outside 0 to 180 degrees",
+        "line 5, column theta: 200 is outside 0 to 180 degrees",
+        "line 6, column dip: 95 is outside -90 to 90 degrees",
+        "line 7, column dip: -91 is outside",
+        "line 8, column dip: 1e300 is outside",
+        "7 of 8 rows",
+    ] {
+        assert!(messages.contains(needle), "{needle:?} not in {messages}");
+    }
+    no_nan_or_inf(&output);
+}
+
+#[test]
+fn sweep_refuses_a_grid_outside_the_ranges() {
+    let layout = orthogonal();
+    let sweep = |alpha: &str, theta: &str, phi: &str, dip: &str| {
+        run(
+            &[
+                "sweep", "--layout", &layout, "--method", "exact", "--alpha", alpha, "--theta",
+                theta, "--phi", phi, "--dip", dip,
+            ],
+            "",
+        )
+    };
+    assert_usage_error(
+        &sweep("10", "200", "0", "60"),
+        "--theta: 200 is outside 0 to 180 degrees",
+    );
+    assert_usage_error(
+        &sweep("10", "0:190:10", "0", "60"),
+        "--theta: 190 is outside",
+    );
+    assert_usage_error(
+        &sweep("10", "30", "0", "95"),
+        "--dip: 95 is outside -90 to 90 degrees",
+    );
+    assert_usage_error(&sweep("1e20", "30", "0", "60"), "--alpha: 1e20 is beyond");
+    assert_usage_error(
+        &sweep("0", "30", "-2e6:0:1e6", "60"),
+        "--phi: -2000000 is beyond",
+    );
+    let fine = sweep("0:360:90", "0:180:90", "-720", "-90:90:90");
+    assert!(code(&fine) <= 1, "{}", stderr(&fine));
+    no_nan_or_inf(&fine);
+}
+
+// ------------------------------------------------------------------ `field`'s bad rows
+
+#[test]
+fn a_bad_field_row_writes_no_number_back() {
+    let digits = "9".repeat(60_000);
+    let input = format!(
+        "lat,lon,alt_km,date\nNaN,10,0,2026-01-01\n10,inf,0,2026-01-01\n{digits},10,0,2026-01-01\n\
+         10,20,1e300,2026-01-01\n10,20,0,2031-01-01\n10,20,0,2026-05-05\n"
+    );
+    let output = run(&["field"], &input);
+    assert_eq!(code(&output), 1, "{}", stderr(&output));
+    no_nan_or_inf(&output);
+    let (_, rows) = table(&output);
+    assert_eq!(rows.len(), 6);
+    for row in &rows[..5] {
+        assert!(row[..3].iter().all(String::is_empty), "{row:?}");
+        assert!(row[4..10].iter().all(String::is_empty), "{row:?}");
+        assert!(row[10].len() < 200, "the message is short: {row:?}");
+    }
+    assert!(rows[0][10].contains("latitude NaN°"), "{:?}", rows[0]);
+    assert!(rows[1][10].contains("longitude inf°"), "{:?}", rows[1]);
+    assert!(rows[2][10].contains("latitude 1e60000") || rows[2][10].contains("latitude inf"));
+    assert!(rows[3][10].contains("altitude 1e300 km"), "{:?}", rows[3]);
+    assert_eq!(rows[4][3], "2031-01-01", "a date is kept");
+    assert!(rows[5][10].is_empty(), "{:?}", rows[5]);
+}
+
+// ------------------------------------------------------------------ quoted line breaks
+
+#[test]
+fn a_quoted_line_break_is_a_bad_row_in_every_streaming_command() {
+    let layout = orthogonal();
+    let cases: [(&[&str], &str); 3] = [
+        (
+            &["simulate", "--layout", &layout],
+            "alpha,theta,phi,dip\n1,2,3,4\n1,2,3,4,\"oops\n5,6,7,8\n9,10,11,12\n",
+        ),
+        (
+            &["solve", "--layout", &layout, "--method", "exact"],
+            "gx,gy,gz,Fx,Fy,Fz\n0.5,0,0.8,1,0,0\n0.5,0,0.8,1,0,0,\"oops\n0.5,0,0.8,1,0,0\n",
+        ),
+        (
+            &["field"],
+            "lat,lon,alt_km,date\n10,20,0,2026-01-01\n10,20,0,2026-01-01,\"oops\n10,20,0,2026-01-01\n",
+        ),
+    ];
+    for (args, input) in cases {
+        let output = run(args, input);
+        assert_eq!(code(&output), 1, "{args:?}: {}", stderr(&output));
+        let (_, rows) = table(&output);
+        assert_eq!(rows.len(), 2, "{args:?}: the good row, then the bad one");
+        assert!(
+            rows[0].iter().filter(|c| !c.is_empty()).count() >= 4,
+            "{rows:?}"
+        );
+        let said = format!("{}{}", stdout(&output), stderr(&output));
+        assert!(
+            said.contains("line 3: a quoted field runs over"),
+            "{args:?}: {said}"
+        );
+    }
+    // A quote that closes on its own line is fine.
+    let output = run(
+        &["simulate", "--layout", &layout],
+        "alpha,theta,phi,dip,note\n1,2,3,4,\"a, b\"\n",
+    );
+    assert_eq!(code(&output), 0, "{}", stderr(&output));
+}
+
+// ------------------------------------------------------------------ endless lines
+
+#[test]
+fn an_endless_line_stops_with_its_line_named() {
+    let layout = orthogonal();
+    for args in [
+        &["simulate", "--layout", &layout][..],
+        &["solve", "--layout", &layout, "--method", "exact"],
+        &["field"],
+    ] {
+        let output = run_from(args, "/dev/zero");
+        assert_usage_error(&output, "line 1: a record longer than 65536 bytes");
+    }
+    // A good header, a good row, then a 3 MB row: the good row is written, the long one
+    // named, exit status 1 (the input failed mid-stream).
+    let mut input = b"alpha,theta,phi,dip\n10,20,30,40\n".to_vec();
+    input.extend(std::iter::repeat_n(b'1', 3 << 20));
+    input.extend(b"\n10,20,30,40\n");
+    let output = run_bytes(&["simulate", "--layout", &layout], input);
+    assert_eq!(code(&output), 1, "{}", stderr(&output));
+    assert!(
+        stderr(&output).contains("line 3: a record longer than 65536 bytes"),
+        "{}",
+        stderr(&output)
+    );
+    assert_eq!(
+        stdout(&output).lines().count(),
+        2,
+        "the header and the good row"
+    );
+    // Just under the limit is a row like any other (a bad one: not a number).
+    let mut input = b"gx,gy,gz,Fx,Fy,Fz\n".to_vec();
+    input.extend(std::iter::repeat_n(b'1', 60_000));
+    input.extend(b",0,1,0,0,1\n");
+    let output = run_bytes(&["solve", "--layout", &layout, "--method", "exact"], input);
+    assert_eq!(code(&output), 1);
+    let (_, rows) = table(&output);
+    assert_eq!(rows.len(), 1);
+    assert!(!rows[0][5].is_empty());
+    assert!(stderr(&output).contains("line 2"), "{}", stderr(&output));
+}

@@ -1,0 +1,41 @@
+//! Values as messages show them: short whatever they hold, so that an error about a
+//! megabyte of input is not a megabyte long.
+
+/// The most characters of a text a message quotes.
+pub const MAX_CHARS: usize = 40;
+
+/// A number for a message: as written for everyday magnitudes (`91`, `0.25`, `-3.5`), in
+/// exponent form beyond them (`1e300`, `1e-300`, not three hundred digits), `NaN`, `inf`.
+///
+/// ```
+/// use fluxgate_review::shown;
+/// assert_eq!(shown::number(91.0), "91");
+/// assert_eq!(shown::number(1e300), "1e300");
+/// assert_eq!(shown::number(-1e-300), "-1e-300");
+/// assert_eq!(shown::number(f64::NAN), "NaN");
+/// ```
+#[must_use]
+pub fn number(x: f64) -> String {
+    let magnitude = x.abs();
+    if x == 0.0 || (1e-5..1e16).contains(&magnitude) {
+        format!("{x}")
+    } else {
+        // Debug switches to the exponent form for very large and very small magnitudes.
+        format!("{x:?}")
+    }
+}
+
+/// A text for a message: whole when short, else its first [`MAX_CHARS`] characters and `…`.
+///
+/// ```
+/// use fluxgate_review::shown;
+/// assert_eq!(shown::text("beta1"), "beta1");
+/// assert_eq!(shown::text(&"x".repeat(10_000)).chars().count(), 41);
+/// ```
+#[must_use]
+pub fn text(s: &str) -> String {
+    match s.char_indices().nth(MAX_CHARS) {
+        None => s.to_owned(),
+        Some((cut, _)) => format!("{}…", &s[..cut]),
+    }
+}
