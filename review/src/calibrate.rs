@@ -17,6 +17,7 @@ use thiserror::Error;
 
 mod field;
 mod job;
+mod normal;
 pub mod plan;
 mod report;
 mod solver;
@@ -25,7 +26,7 @@ pub mod stations_file;
 pub use field::{DipInput, calibrate_field};
 pub use job::CalibrationJob;
 
-pub use solver::Dense;
+pub use normal::Dense;
 
 /// A term the fit can estimate: a layout angle (degrees) or a channel's bias or scale.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -153,6 +154,17 @@ pub struct Estimate {
     pub sigma: f64,
 }
 
+/// A sensor's reading noise as the fit estimates it from its own residuals.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SensorNoise {
+    /// `fluxgate` or `accelerometer`.
+    pub sensor: &'static str,
+    /// The residuals' 1σ, `√(RSS / dof)`, in the model's unit fields.
+    pub sigma: f64,
+    /// Its degrees of freedom: the sensor's readings less the unknowns they determine.
+    pub dof: f64,
+}
+
 /// The result of a fit.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Calibration {
@@ -179,13 +191,18 @@ pub struct Calibration {
     pub station_rms: Vec<f64>,
     /// Every pair's correlation, the largest |r| first.
     pub correlations: Vec<(FitKey, FitKey, f64)>,
-    /// Stations (from 0) with a reading more than 3σ off the fit.
+    /// Stations (from 0) with a reading more than 3σ off the fit (its sensor's σ, and its
+    /// own leverage).
     pub outliers: Vec<usize>,
+    /// The noise of each sensor some fitted term moves, as estimated: every 1σ is scaled by
+    /// its own sensor's (fluxgates first).
+    pub noise: Vec<SensorNoise>,
 }
 
-/// The most stations the field mode takes: its normal equations are dense in one azimuth per
-/// station, so 2000 stations need 32 MB and a few seconds a Cholesky factorisation.
-pub const MAX_FIELD_STATIONS: usize = 2000;
+/// The most stations the field mode takes. Each station's azimuth is eliminated from the
+/// normal equations (a Schur complement), so time and memory grow as the stations: 50 000
+/// stations hold the Jacobian in about 32 MB (20 terms) and fit in seconds natively.
+pub const MAX_FIELD_STATIONS: usize = 50_000;
 
 /// A reading off the fit by less than this (in the unit fields) is never an outlier.
 pub const OUTLIER_FLOOR: f64 = 1e-12;
@@ -208,10 +225,10 @@ pub enum CalibrationError {
         /// Terms asked for.
         parameters: usize,
     },
-    /// More field stations than the dense normal equations are sized for.
+    /// More field stations than the field mode takes.
     #[error(
-        "{stations} field stations are more than {max}: each adds an azimuth, and the normal \
-         equations grow as the square of the unknowns (fit a sample of the survey)"
+        "{stations} field stations are more than {max}, the most the field mode takes (fit a \
+         sample of the survey)"
     )]
     TooManyStations {
         /// Stations given.
@@ -219,6 +236,26 @@ pub enum CalibrationError {
         /// The most the field mode takes ([`MAX_FIELD_STATIONS`]).
         max: usize,
     },
+    /// A sensor's readings leave no degree of freedom over the unknowns they determine, so
+    /// its noise, and every σ, cannot be estimated.
+    #[error(
+        "sigma cannot be estimated: the {readings} {sensors} readings leave no degrees of \
+         freedom over the {unknowns} unknowns they determine (add stations)"
+    )]
+    NoDegreesOfFreedom {
+        /// The sensor: `fluxgate` or `accelerometer`.
+        sensors: &'static str,
+        /// Its readings (residual rows).
+        readings: usize,
+        /// The unknowns they determine.
+        unknowns: usize,
+    },
+    /// The fit's numbers overflowed: readings far outside the model's unit fields.
+    #[error(
+        "the fit is unusable: its {0} is not a finite number (are the readings in the model's \
+         unit fields, |G| = |M| = 1?)"
+    )]
+    NotFinite(&'static str),
     /// A station with a non-finite reading or angle, or a dip outside ±90°.
     #[error("station {station}: {why}")]
     BadStation {
@@ -302,8 +339,8 @@ fn check_inputs(
             station: i + 1,
             why: why.to_owned(),
         };
-        if let Some(reading) = s.readings.first_non_finite() {
-            return Err(bad(&format!("reading {reading} is not a finite number")));
+        if let Some(why) = reading_problem(&s.readings) {
+            return Err(bad(&why));
         }
         let o = &s.orientation;
         if !(o.azimuth.is_finite() && o.zenith.is_finite() && o.visir.is_finite()) {
@@ -317,6 +354,25 @@ fn check_inputs(
         }
     }
     Ok(())
+}
+
+/// The largest reading a station may have, in the model's unit fields: a real one is about 1
+/// (|G| = |M| = 1, times a scale near 1, plus a bias), so one past this is in other units.
+pub const MAX_READING: f64 = 100.0;
+
+/// What is wrong with a station's readings: one not finite, or far outside the unit fields.
+fn reading_problem(readings: &Readings) -> Option<String> {
+    if let Some(reading) = readings.first_non_finite() {
+        return Some(format!("reading {reading} is not a finite number"));
+    }
+    let (name, value) = fluxgate_model::Reading::ALL
+        .into_iter()
+        .zip(readings.to_array())
+        .find(|(_, v)| v.abs() > MAX_READING)?;
+    Some(format!(
+        "reading {name} = {value:e} is far outside the model's unit fields (|G| = |M| = 1; \
+         divide the readings by the field's strength)"
+    ))
 }
 
 /// The least-squares problem: parameters → residuals.
@@ -359,9 +415,19 @@ impl Problem {
     }
 }
 
+/// The sensor of each of a stand station's residuals ([`STAND_CHANNELS`]).
+const STAND_GROUPS: [solver::Group; 6] = {
+    use solver::Group::{Accelerometers as A, Fluxgates as F};
+    [A, A, A, F, F, F]
+};
+
 impl solver::LeastSquares for Problem {
     fn residuals(&self, p: &[f64]) -> Result<Vec<f64>, LayoutError> {
         self.stand_residuals(p)
+    }
+
+    fn groups(&self) -> &'static [solver::Group] {
+        &STAND_GROUPS
     }
 
     fn step(&self, i: usize) -> f64 {
@@ -373,5 +439,7 @@ impl solver::LeastSquares for Problem {
     }
 }
 
+#[cfg(test)]
+mod noise_tests;
 #[cfg(test)]
 mod tests;

@@ -23,8 +23,32 @@ pub fn calibration_error(lang: Lang, error: &CalibrationError) -> String {
             6 * stations
         ),
         CalibrationError::TooManyStations { stations, max } => format!(
-            "{stations} полевых замеров — больше {max}: каждый добавляет азимут, а нормальные \
-             уравнения растут как квадрат числа неизвестных (подгоните выборку из съёмки)"
+            "{stations} полевых замеров — больше {max}, наибольшего числа, которое принимает \
+             полевой режим (подгоните выборку из съёмки)"
+        ),
+        CalibrationError::NoDegreesOfFreedom {
+            sensors,
+            readings,
+            unknowns,
+        } => format!(
+            "σ нельзя оценить: {readings} отсчётов {} не оставляют степеней свободы сверх \
+             {unknowns} неизвестных, которые они определяют (добавьте станции)",
+            if *sensors == "fluxgate" {
+                "феррозондов"
+            } else {
+                "акселерометров"
+            }
+        ),
+        CalibrationError::NotFinite(what) => format!(
+            "подгонка непригодна: {} — не конечное число (отсчёты в единицах поля \
+             модели, |G| = |M| = 1?)",
+            match *what {
+                "residual" => "невязка",
+                "1 sigma" => "1σ",
+                "dip" => "наклонение",
+                "a station's azimuth" => "азимут станции",
+                key => key,
+            }
         ),
         CalibrationError::BadStation { station, why } => {
             format!("станция {station}: {}", bad_station_ru(why))

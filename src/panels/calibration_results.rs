@@ -248,6 +248,7 @@ mod tests {
             station_rms: Vec::new(),
             correlations: vec![(a, b, 0.95), (b, c, -0.4)],
             outliers: Vec::new(),
+            noise: Vec::new(),
         };
         assert_eq!(correlation(&fit, a, b), 0.95);
         assert_eq!(correlation(&fit, b, a), 0.95, "symmetric");

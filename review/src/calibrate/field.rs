@@ -18,7 +18,8 @@
 
 use fluxgate_model::{Angle, Field, Layout, LayoutError, Orientation, Readings, forward};
 
-use super::solver::{self, LeastSquares};
+use super::normal::Jacobian;
+use super::solver::{self, Group, LeastSquares};
 use super::{
     Calibration, CalibrationError, CalibrationJob, FitKey, check_layout_and_keys, layout_with,
 };
@@ -34,6 +35,14 @@ pub enum DipInput {
 
 /// The residual channels of a field station.
 pub(super) const FIELD_CHANNELS: [&str; 4] = ["Fx", "Fy", "Fz", "|g|"];
+
+/// The sensor of each of them.
+const FIELD_GROUPS: [Group; 4] = [
+    Group::Fluxgates,
+    Group::Fluxgates,
+    Group::Fluxgates,
+    Group::Accelerometers,
+];
 
 /// Step for the stations' azimuths and the dip, degrees.
 const ANGLE_STEP: f64 = 1e-5;
@@ -119,33 +128,36 @@ impl LeastSquares for FieldProblem {
         match self.keys.get(i) {
             Some(k) => k.name(),
             None if i == self.keys.len() && self.extra() == 1 => "dip",
-            None => "a station's azimuth",
+            None => solver::AZIMUTH,
         }
     }
 
+    fn groups(&self) -> &'static [Group] {
+        &FIELD_GROUPS
+    }
+
     /// The layout terms' and the dip's columns by central differences over every station;
-    /// each azimuth's column over its own station only (it moves nothing else).
-    fn jacobian(&self, p: &[f64]) -> Result<Vec<Vec<f64>>, CalibrationError> {
+    /// each azimuth's derivative over its own station only (it moves nothing else).
+    fn jacobian(&self, p: &[f64]) -> Result<Jacobian, CalibrationError> {
         let shared = self.keys.len() + self.extra();
-        let m = 4 * self.readings.len();
-        let mut columns = Vec::with_capacity(p.len());
+        let mut columns = Vec::with_capacity(shared);
         for i in 0..shared {
             columns.push(solver::central_difference(self, p, i)?);
         }
         let layout = layout_with(&self.nominal, &self.keys, p);
         let k = layout.fluxgates_from_body();
         let dip = self.dip_at(p);
+        let mut local = Vec::with_capacity(4 * self.readings.len());
         for s in 0..self.readings.len() {
             let alpha = p[self.alpha_index(s)];
             let up = self.station(&layout, k, dip, s, alpha + ANGLE_STEP);
             let down = self.station(&layout, k, dip, s, alpha - ANGLE_STEP);
-            let mut column = vec![0.0; m];
-            for c in 0..4 {
-                column[4 * s + c] = (up[c] - down[c]) / (2.0 * ANGLE_STEP);
-            }
-            columns.push(column);
+            local.extend((0..4).map(|c| (up[c] - down[c]) / (2.0 * ANGLE_STEP)));
         }
-        Ok(columns)
+        Ok(Jacobian {
+            shared: columns,
+            local,
+        })
     }
 }
 
@@ -194,10 +206,10 @@ pub(super) fn field_problem(
         return Err(CalibrationError::Dip(start_dip.degrees()));
     }
     for (i, r) in readings.iter().enumerate() {
-        if let Some(reading) = r.first_non_finite() {
+        if let Some(why) = super::reading_problem(r) {
             return Err(CalibrationError::BadStation {
                 station: i + 1,
-                why: format!("reading {reading} is not a finite number"),
+                why,
             });
         }
     }

@@ -128,8 +128,15 @@ impl CalibrationJob {
     /// The result where the iterations stand (done or not).
     ///
     /// # Errors
-    /// Terms the stations cannot separate at the solution.
+    /// Terms the stations cannot separate at the solution, a sensor whose readings leave no
+    /// degree of freedom for its σ, numbers that overflowed.
     pub fn finish(self) -> Result<Calibration, CalibrationError> {
+        let calibration = self.report()?;
+        report::check_finite(&calibration)?;
+        Ok(calibration)
+    }
+
+    fn report(self) -> Result<Calibration, CalibrationError> {
         match self.problem {
             Owned::Stand(p) => {
                 let fit = self.solver.finish(&p)?;

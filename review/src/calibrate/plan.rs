@@ -9,7 +9,7 @@
 
 use fluxgate_model::{Angle, Field, Layout, Orientation, forward};
 
-use super::solver::Dense;
+use super::normal::Dense;
 use super::{CalibrationError, FitKey};
 
 /// A station of a plan: where the stand puts the tool.

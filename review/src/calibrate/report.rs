@@ -3,8 +3,36 @@
 
 use fluxgate_model::Layout;
 
-use super::solver::Fit;
-use super::{Calibration, Estimate, FitKey, FitParameter, Mode, OUTLIER_FLOOR, layout_with};
+use super::solver::{Fit, Group};
+use super::{
+    Calibration, CalibrationError, Estimate, FitKey, FitParameter, Mode, OUTLIER_FLOOR,
+    SensorNoise, layout_with,
+};
+
+/// A fit whose numbers overflowed (readings far outside the unit fields) is an error, named,
+/// not a report of `inf`.
+pub(crate) fn check_finite(fit: &Calibration) -> Result<(), CalibrationError> {
+    if !fit.residual_rms.is_finite() {
+        return Err(CalibrationError::NotFinite("residual"));
+    }
+    for p in &fit.parameters {
+        if !p.estimate.is_finite() {
+            return Err(CalibrationError::NotFinite(p.key.name()));
+        }
+        if !p.sigma.is_finite() {
+            return Err(CalibrationError::NotFinite("1 sigma"));
+        }
+    }
+    if let Some(d) = fit.dip
+        && !(d.estimate.is_finite() && d.sigma.is_finite())
+    {
+        return Err(CalibrationError::NotFinite("dip"));
+    }
+    if fit.azimuths.iter().any(|a| !a.is_finite()) {
+        return Err(CalibrationError::NotFinite("a station's azimuth"));
+    }
+    Ok(())
+}
 
 /// The report of `fit` over `keys` (its first parameters; in the field mode the dip and the
 /// stations' azimuths follow), with `channels` naming each station's residuals in order.
@@ -16,13 +44,12 @@ pub(crate) fn report(
     mode: Mode,
 ) -> Calibration {
     let stride = channels.len();
-    let n_all = fit.parameters.len();
     let m = fit.residuals.len();
     let rss: f64 = fit.residuals.iter().map(|r| r * r).sum();
     #[allow(clippy::cast_precision_loss)] // counts far below 2^52
-    let (m_f, dof) = (m as f64, (m.saturating_sub(n_all)).max(1) as f64);
-    let s2 = rss / dof;
-    let sigma = |i: usize| libm::sqrt((fit.covariance.get(i, i) * s2).max(0.0));
+    let m_f = m as f64;
+    // The covariance is in true units already: each group weighted by its own s².
+    let sigma = |i: usize| libm::sqrt(fit.covariance.get(i, i).max(0.0));
     let n = keys.len();
     let parameters = keys
         .iter()
@@ -66,20 +93,24 @@ pub(crate) fn report(
         .chunks(stride)
         .map(|r| rms(&mut r.iter().copied(), stride))
         .collect();
-    // 3σ of the residual, but not below rounding: noise-free readings leave residuals of
-    // ~1e-17, of which some are "3σ" by chance.
-    let limit = (3.0 * libm::sqrt(s2)).max(OUTLIER_FLOOR);
+    // 3σ of the residual (its own sensor's s and its own leverage), but not below rounding:
+    // noise-free readings leave residuals of ~1e-17, of which some are "3σ" by chance.
     let outliers = fit
         .residuals
         .chunks(stride)
+        .zip(fit.standardized.chunks(stride))
         .enumerate()
-        .filter(|(_, r)| r.iter().any(|x| x.abs() > limit))
+        .filter(|(_, (r, z))| {
+            r.iter()
+                .zip(*z)
+                .any(|(r, z)| z.abs() > 3.0 && r.abs() > OUTLIER_FLOOR)
+        })
         .map(|(i, _)| i)
         .collect();
     let (dip, azimuths) = match mode {
         Mode::Stand => (None, Vec::new()),
         Mode::Field => {
-            let extra = n_all - n - stations;
+            let extra = fit.covariance.size() - n;
             let dip = (extra == 1).then(|| Estimate {
                 start: fit.start[n],
                 estimate: fit.parameters[n],
@@ -105,5 +136,21 @@ pub(crate) fn report(
         station_rms,
         correlations,
         outliers,
+        noise: noise(fit),
     }
+}
+
+/// Each moved group's estimated noise, fluxgates first.
+fn noise(fit: &Fit) -> Vec<SensorNoise> {
+    [Group::Fluxgates, Group::Accelerometers]
+        .into_iter()
+        .filter_map(|g| {
+            let f = fit.groups[g as usize];
+            f.moved().then(|| SensorNoise {
+                sensor: g.name(),
+                sigma: libm::sqrt(f.rss / f.dof().max(1e-300)),
+                dof: f.dof(),
+            })
+        })
+        .collect()
 }

@@ -448,7 +448,7 @@ mod field_mode {
         )
         .unwrap_err();
         assert_eq!(err, CalibrationError::Dip(95.0));
-        // A survey too large for the dense normal equations is refused before any is built.
+        // A survey too large is refused before anything is built.
         let many = vec![readings[0]; super::super::MAX_FIELD_STATIONS + 1];
         let err = calibrate_field(
             &nominal(),
@@ -460,8 +460,8 @@ mod field_mode {
         assert_eq!(
             err,
             CalibrationError::TooManyStations {
-                stations: 2001,
-                max: 2000
+                stations: super::super::MAX_FIELD_STATIONS + 1,
+                max: super::super::MAX_FIELD_STATIONS
             }
         );
     }
