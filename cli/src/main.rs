@@ -181,12 +181,7 @@ fn run_sweep(args: &review_args::SweepArgs) -> Result<Summary, Fatal> {
 
 fn run_budget(args: &review_args::BudgetArgs) -> Result<(), Fatal> {
     let believed = layout_file::read(&args.layout).map_err(Fatal::Usage)?;
-    let text = std::fs::read_to_string(&args.tolerance).map_err(|e| {
-        Fatal::Usage(format!(
-            "cannot read the tolerance file {}: {e}",
-            args.tolerance.display()
-        ))
-    })?;
+    let text = layout_file::read_text(&args.tolerance, "tolerance file").map_err(Fatal::Usage)?;
     let tolerance = fluxgate_review::Tolerance::from_json(&text)
         .map_err(|e| Fatal::Usage(format!("tolerance file {}: {e}", args.tolerance.display())))?;
     let spec = fluxgate_review::BudgetSpec {

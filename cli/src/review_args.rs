@@ -183,9 +183,15 @@ pub fn sweep(parser: &mut lexopt::Parser) -> Result<Option<SweepArgs>, String> {
     Ok(Some(args))
 }
 
-/// Every value of `span` is one `angle` takes: a span is monotonic, so its ends tell.
+/// Every value of `span` is one `angle` takes: a span is monotonic, so its ends tell. The
+/// last value may be `start + n·step` rounded a little past the range (`0:180:0.00002` ends
+/// at 180.00000000000003): within 1e-9° of it is taken.
 fn in_range(flag: &str, span: &Span, angle: Angle) -> Result<(), String> {
+    const ROUNDING_DEG: f64 = 1e-9;
     for end in [span.start(), span.value(span.len() - 1)] {
+        if angle.takes(end - ROUNDING_DEG) || angle.takes(end + ROUNDING_DEG) {
+            continue;
+        }
         angle.check(end).map_err(|why| format!("{flag}: {why}"))?;
     }
     Ok(())

@@ -115,12 +115,7 @@ pub fn run(args: &StationsArgs) -> Result<(String, Option<String>), Fatal> {
     };
     let noise = match &args.tolerance {
         Some(p) => {
-            let text = std::fs::read_to_string(p).map_err(|e| {
-                Fatal::Usage(format!(
-                    "cannot read the tolerance file {}: {e}",
-                    p.display()
-                ))
-            })?;
+            let text = crate::layout_file::read_text(p, "tolerance file").map_err(Fatal::Usage)?;
             let t = fluxgate_review::Tolerance::from_json(&text)
                 .map_err(|e| Fatal::Usage(format!("tolerance file {}: {e}", p.display())))?;
             Some(Noise {

@@ -242,3 +242,179 @@ fn an_endless_line_stops_with_its_line_named() {
     assert!(!rows[0][5].is_empty());
     assert!(stderr(&output).contains("line 2"), "{}", stderr(&output));
 }
+
+// ------------------------------------------------------------------ layout and tolerance files
+
+#[test]
+fn a_layout_with_a_bias_or_scale_no_sensor_has_is_refused_by_name() {
+    for (file, needle) in [
+        (
+            r#"{"scale_x": 1.7e308}"#,
+            "channel `scale_x` = 1.7e308 cannot be used",
+        ),
+        (
+            r#"{"bias_x": 1.7e308}"#,
+            "channel `bias_x` = 1.7e308 cannot be used",
+        ),
+        (
+            r#"{"bias_y": 1e300, "bias_z": 1e300}"#,
+            "channel `bias_y` = 1e300",
+        ),
+        (
+            r#"{"gscale_z": 2.5}"#,
+            "a sensor's scale is within 0.5 to 2",
+        ),
+        (
+            r#"{"gbias_x": -0.6}"#,
+            "a sensor's bias is within -0.5 to 0.5",
+        ),
+        (
+            r#"{"scale_y": 1e-300}"#,
+            "channel `scale_y` = 1e-300 cannot be used",
+        ),
+    ] {
+        let layout = layout_file("channels", file).display().to_string();
+        for args in [
+            &["simulate", "--layout", &layout][..],
+            &["solve", "--layout", &layout, "--method", "exact"],
+        ] {
+            let output = run(args, "alpha,theta,phi,dip\n10,30,0,60\n");
+            assert_usage_error(&output, needle);
+            assert!(stderr(&output).len() < 500, "short: {}", stderr(&output));
+        }
+    }
+    // The ends of the ranges are taken.
+    let layout = layout_file(
+        "channel-ends",
+        r#"{"bias_x": 0.5, "bias_y": -0.5, "scale_z": 2, "gscale_x": 0.5}"#,
+    );
+    let output = run(
+        &["simulate", "--layout", &layout.display().to_string()],
+        "alpha,theta,phi,dip\n10,30,0,60\n",
+    );
+    assert_eq!(code(&output), 0, "{}", stderr(&output));
+}
+
+#[test]
+fn a_json_file_says_each_key_once_may_start_with_a_bom_and_is_echoed_short() {
+    let twice = layout_file("twice", r#"{"beta1": 10, "beta2": 0, "beta1": 20}"#);
+    let output = run(
+        &["simulate", "--layout", &twice.display().to_string()],
+        "alpha,theta,phi,dip\n",
+    );
+    assert_usage_error(&output, "the key `beta1` is given twice");
+    let layout = orthogonal();
+    let tolerance = layout_file("tolerance-twice", r#"{"noise_m": 1e-3, "noise_m": 0}"#);
+    let output = run(
+        &[
+            "budget",
+            "--layout",
+            &layout,
+            "--tolerance",
+            &tolerance.display().to_string(),
+            "--method",
+            "exact",
+            "--samples",
+            "10",
+        ],
+        "",
+    );
+    assert_usage_error(&output, "the key `noise_m` is given twice");
+
+    let bom = layout_file("bom", "\u{feff}{\"beta1\": 10}");
+    let output = run(
+        &["simulate", "--layout", &bom.display().to_string()],
+        "alpha,theta,phi,dip\n10,30,0,60\n",
+    );
+    assert_eq!(code(&output), 0, "{}", stderr(&output));
+
+    let long_key = format!("{{\"{}\": 1}}", "k".repeat(500_000));
+    let long = layout_file("long-key", &long_key);
+    let output = run(&["simulate", "--layout", &long.display().to_string()], "");
+    assert_usage_error(&output, &format!("unknown key `{}…`", "k".repeat(40)));
+    assert!(stderr(&output).len() < 1000, "{}", stderr(&output).len());
+}
+
+#[test]
+fn layout_and_tolerance_files_are_capped_at_a_megabyte() {
+    let layout = orthogonal();
+    let big = layout_file("big", &format!("{{\"beta1\": 1{}}}", " ".repeat(2 << 20)));
+    let big = big.display().to_string();
+    for args in [
+        &["simulate", "--layout", &big][..],
+        &[
+            "budget",
+            "--layout",
+            &layout,
+            "--tolerance",
+            &big,
+            "--method",
+            "exact",
+        ],
+        &["stations", "--count", "12", "--tolerance", &big],
+        &["calibrate", "--layout", &big],
+    ] {
+        assert_usage_error(&run(args, ""), "is larger than 1 MB");
+    }
+    let started = std::time::Instant::now();
+    for args in [
+        &["simulate", "--layout", "/dev/urandom"][..],
+        &["simulate", "--layout", "/dev/zero"],
+        &[
+            "budget",
+            "--layout",
+            &layout,
+            "--tolerance",
+            "/dev/urandom",
+            "--method",
+            "exact",
+        ],
+    ] {
+        assert_usage_error(&run(args, ""), "is larger than 1 MB");
+    }
+    assert!(started.elapsed().as_secs() < 10, "{:?}", started.elapsed());
+}
+
+#[test]
+fn a_huge_count_of_points_is_said_as_a_number() {
+    let layout = orthogonal();
+    let output = run(
+        &[
+            "sweep",
+            "--layout",
+            &layout,
+            "--method",
+            "exact",
+            "--alpha",
+            "0:1e300:1e-1",
+            "--theta",
+            "30",
+            "--phi",
+            "0",
+            "--dip",
+            "60",
+        ],
+        "",
+    );
+    assert_usage_error(&output, "has 1e301 points");
+    let output = run(
+        &[
+            "sweep",
+            "--layout",
+            &layout,
+            "--method",
+            "exact",
+            "--alpha",
+            "0:9999:0.001",
+            "--theta",
+            "0:180:0.00002",
+            "--phi",
+            "0:9999:0.001",
+            "--dip",
+            "-90:90:0.00002",
+        ],
+        "",
+    );
+    assert_usage_error(&output, "the grid has 8.098383500478558e27 points");
+    assert!(!stderr(&output).contains("18446744073709551615"));
+}

@@ -27,6 +27,15 @@ use glam::DVec3;
 /// nothing and its readings cannot be undone.
 pub const MIN_SCALE: f64 = 1e-3;
 
+/// The biases a sensor can have, as a fraction of |M| (a fluxgate's) or |G| (an
+/// accelerometer's): what a layout file takes and the lab's sliders offer. A real one is
+/// of the order of 1e-3; half the field is already no instrument.
+pub const BIAS_RANGE: (f64, f64) = (-0.5, 0.5);
+
+/// The scale factors a sensor can have (1 ideal; a real one is within 1e-2 of it): what a
+/// layout file takes and the lab's sliders offer.
+pub const SCALE_RANGE: (f64, f64) = (0.5, 2.0);
+
 /// Bias and scale of the three fluxgates and the three accelerometers.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Channels {
@@ -241,6 +250,25 @@ impl ChannelKey {
     #[must_use]
     pub const fn is_fluxgate(self) -> bool {
         self.group() < 2
+    }
+
+    /// The values a sensor's channel can have: [`SCALE_RANGE`] for a scale, [`BIAS_RANGE`]
+    /// for a bias (the model itself computes with any usable value: see
+    /// [`Channels::first_unusable`]).
+    #[must_use]
+    pub const fn sensor_range(self) -> (f64, f64) {
+        if self.is_scale() {
+            SCALE_RANGE
+        } else {
+            BIAS_RANGE
+        }
+    }
+
+    /// Whether `value` is within [`ChannelKey::sensor_range`].
+    #[must_use]
+    pub fn in_sensor_range(self, value: f64) -> bool {
+        let (low, high) = self.sensor_range();
+        value >= low && value <= high
     }
 
     /// The ideal value: 0 for a bias, 1 for a scale.

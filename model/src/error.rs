@@ -19,11 +19,10 @@ pub enum LayoutError {
         /// The offending angle.
         key: LayoutKey,
     },
-    /// A channel's bias is not finite, or its scale is not finite or below [`MIN_SCALE`].
-    #[error(
-        "channel `{key}` = {value} cannot be used: a bias must be finite, a scale finite and at \
-         least {MIN_SCALE}"
-    )]
+    /// A channel's bias is not finite, or its scale is not finite or below [`MIN_SCALE`]
+    /// (what the model cannot compute with); or, where a layout is read from a file, a value
+    /// outside [`ChannelKey::sensor_range`] (what no sensor has). The message says which.
+    #[error("channel `{key}` = {} cannot be used: {}", ShowNumber(*value), why_unusable(*key, *value))]
     BadChannel {
         /// The offending bias or scale.
         key: ChannelKey,
@@ -69,6 +68,34 @@ pub enum LayoutError {
         /// Its value.
         value: f64,
     },
+}
+
+/// Why a channel's value cannot be used.
+fn why_unusable(key: ChannelKey, value: f64) -> &'static str {
+    if !value.is_finite() {
+        "it is not a finite number"
+    } else if key.is_scale() && value < MIN_SCALE {
+        "a scale below 0.001 reads (almost) nothing, or reads backwards"
+    } else if key.is_scale() {
+        "a sensor's scale is within 0.5 to 2 (ideal 1)"
+    } else {
+        "a sensor's bias is within -0.5 to 0.5 of the field (ideal 0)"
+    }
+}
+
+/// A number short whatever its size: as written for everyday magnitudes, in exponent form
+/// beyond them (`1e300`, not three hundred digits).
+pub(crate) struct ShowNumber(pub f64);
+
+impl core::fmt::Display for ShowNumber {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        let magnitude = self.0.abs();
+        if self.0 == 0.0 || (1e-5..1e16).contains(&magnitude) {
+            write!(f, "{}", self.0)
+        } else {
+            write!(f, "{:?}", self.0)
+        }
+    }
 }
 
 /// Shows a condition number, or says that the matrix is singular.

@@ -72,7 +72,7 @@ mod solve;
 mod walk;
 
 pub use angle::Angle;
-pub use channels::{ChannelKey, Channels, MIN_SCALE, UnknownChannelKey};
+pub use channels::{BIAS_RANGE, ChannelKey, Channels, MIN_SCALE, SCALE_RANGE, UnknownChannelKey};
 pub use error::{LayoutError, SolveError};
 pub use forward::{Reading, Readings};
 pub use frame::{Body, Fluxgates, Frame, Reference, Transform, Vector};

@@ -5,6 +5,8 @@ use core::str::FromStr;
 
 use thiserror::Error;
 
+use crate::shown;
+
 /// Most points a [`Span`] (or a whole grid of them) may hold.
 pub const MAX_POINTS: u64 = 10_000_000;
 
@@ -53,12 +55,16 @@ pub enum SpanError {
         stop: f64,
     },
     /// More than [`MAX_POINTS`].
-    #[error("`{text}` has {count} points, more than the limit of {MAX_POINTS}")]
+    #[error(
+        "`{}` has {} points, more than the limit of {MAX_POINTS}",
+        shown::text(text),
+        shown::number(*count)
+    )]
     TooMany {
         /// The whole text.
         text: String,
-        /// How many points it would hold (rounded down for huge counts).
-        count: u64,
+        /// How many points it would hold (a float: 1e301 is a count too).
+        count: f64,
     },
 }
 
@@ -131,15 +137,18 @@ impl Span {
                 stop,
             });
         }
-        // 0 ≤ steps; `as` saturates at u64::MAX for a huge or infinite quotient.
-        #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)]
-        let steps = libm::floor((stop - start) / step + LANDING) as u64;
-        if steps >= MAX_POINTS {
+        // 0 ≤ steps, possibly huge (1e301) or infinite (an overflowing quotient).
+        let steps = libm::floor((stop - start) / step + LANDING);
+        #[allow(clippy::cast_precision_loss)] // 1e7: exact
+        if steps >= MAX_POINTS as f64 {
             return Err(SpanError::TooMany {
                 text: text(),
-                count: steps.saturating_add(1),
+                count: steps + 1.0,
             });
         }
+        // 0 ≤ steps < MAX_POINTS: exact.
+        #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)]
+        let steps = steps as u64;
         let len = steps + 1;
         Ok(Self {
             start,

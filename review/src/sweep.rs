@@ -7,11 +7,14 @@ use crate::instrument::{Instrument, Outcome};
 use crate::span::{MAX_POINTS, Span};
 
 /// A grid too large to sweep.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Error)]
-#[error("the grid has {points} points (α × θ × φ × ν), more than the limit of {MAX_POINTS}")]
+#[derive(Clone, Copy, Debug, PartialEq, Error)]
+#[error(
+    "the grid has {} points (α × θ × φ × ν), more than the limit of {MAX_POINTS}",
+    crate::shown::number(*points)
+)]
 pub struct GridTooLarge {
-    /// α × θ × φ × ν points, saturating.
-    pub points: u64,
+    /// α × θ × φ × ν points (a float: each span holds up to 1e7, the product up to 1e28).
+    pub points: f64,
 }
 
 /// One grid point, in degrees as given: α, θ, φ and the dip ν.
@@ -60,10 +63,12 @@ impl Grid {
     /// # Errors
     /// [`GridTooLarge`] past [`MAX_POINTS`] points in all.
     pub fn new(alpha: Span, theta: Span, phi: Span, dip: Span) -> Result<Self, GridTooLarge> {
+        #[allow(clippy::cast_precision_loss)] // each ≤ 1e7; the product's rounding is harmless
         let points = [alpha, theta, phi, dip]
             .iter()
-            .fold(1u64, |n, s| n.saturating_mul(s.len()));
-        if points > MAX_POINTS {
+            .fold(1.0, |n, s| n * s.len() as f64);
+        #[allow(clippy::cast_precision_loss)] // 1e7: exact
+        if points > MAX_POINTS as f64 {
             return Err(GridTooLarge { points });
         }
         Ok(Self {

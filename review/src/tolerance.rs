@@ -6,7 +6,8 @@ use fluxgate_model::{ChannelKey, LayoutKey};
 use serde_json::{Map, Value};
 use thiserror::Error;
 
-use crate::json::describe;
+use crate::json::{self, describe};
+use crate::shown;
 
 /// One independent source of error in a tolerance budget.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -187,7 +188,7 @@ impl Tolerance {
         if !(sigma.is_finite() && sigma >= 0.0) {
             return Err(ToleranceError::Negative {
                 key: term.name().to_owned(),
-                value: sigma.to_string(),
+                value: shown::number(sigma),
             });
         }
         self.sigma[term.index()] = sigma + 0.0;
@@ -235,17 +236,19 @@ impl Tolerance {
     /// # Errors
     /// [`ToleranceError`] naming the problem (and the key).
     pub fn from_json(text: &str) -> Result<Self, ToleranceError> {
-        let value: Value =
-            serde_json::from_str(text).map_err(|e| ToleranceError::Json(e.to_string()))?;
-        let Value::Object(map) = value else {
-            return Err(ToleranceError::NotAnObject(describe(&value)));
+        let entries = match json::object(text) {
+            json::Object::NotJson(why) => return Err(ToleranceError::Json(why)),
+            json::Object::NotAnObject(found) => return Err(ToleranceError::NotAnObject(found)),
+            json::Object::Entries(entries) => entries,
         };
         let mut tolerance = Self::ZERO;
-        for (key, value) in &map {
+        for (key, value) in &entries {
             let term = Term::ALL
                 .into_iter()
                 .find(|t| t.name() == key)
-                .ok_or_else(|| ToleranceError::UnknownKey { key: key.clone() })?;
+                .ok_or_else(|| ToleranceError::UnknownKey {
+                    key: shown::text(key),
+                })?;
             let sigma = value.as_f64().ok_or_else(|| ToleranceError::NotANumber {
                 key: key.clone(),
                 found: describe(value),
