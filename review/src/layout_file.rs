@@ -1,12 +1,16 @@
 //! The layout file: a JSON object of the eight layout angles, in degrees (a missing key is
 //! 0), and the channels' biases and scales (`bias_x` … `gscale_z`; a missing key is ideal).
-//! `fluxgate` reads it; the lab opens and saves it.
+//! `fluxgate` reads it; the lab opens and saves it. A bias must be within
+//! [`fluxgate_model::BIAS_RANGE`] and a scale within [`fluxgate_model::SCALE_RANGE`] (what a
+//! sensor can have); each key is given once; a UTF-8 byte-order mark before the object is
+//! skipped.
 
 use fluxgate_model::{Angle, ChannelKey, Channels, Layout, LayoutError, LayoutKey};
 use serde_json::{Map, Value};
 use thiserror::Error;
 
-use crate::json::describe;
+use crate::json::{self, describe};
+use crate::shown;
 
 /// Why a text is not a layout file the model can use.
 #[derive(Clone, Debug, PartialEq, Error)]
@@ -88,27 +92,32 @@ impl LayoutValues {
 /// # Errors
 /// As [`parse`].
 pub fn parse_values(text: &str) -> Result<LayoutValues, LayoutFileError> {
-    let value: Value =
-        serde_json::from_str(text).map_err(|e| LayoutFileError::NotJson(e.to_string()))?;
-    let Value::Object(map) = value else {
-        return Err(LayoutFileError::NotAnObject(describe(&value)));
+    let entries = match json::object(text) {
+        json::Object::NotJson(why) => return Err(LayoutFileError::NotJson(why)),
+        json::Object::NotAnObject(found) => return Err(LayoutFileError::NotAnObject(found)),
+        json::Object::Entries(entries) => entries,
     };
     let mut values = LayoutValues {
         degrees: [0.0; 8],
         channels: Channels::IDENTITY,
     };
-    for (key, value) in &map {
-        let slot = if let Ok(layout_key) = key.parse::<LayoutKey>() {
-            &mut values.degrees[layout_key as usize]
+    for (key, value) in &entries {
+        let (slot, channel) = if let Ok(layout_key) = key.parse::<LayoutKey>() {
+            (&mut values.degrees[layout_key as usize], None)
         } else if let Ok(channel) = key.parse::<ChannelKey>() {
-            values.channels.get_mut(channel)
+            (values.channels.get_mut(channel), Some(channel))
         } else {
-            return Err(LayoutFileError::UnknownKey(key.clone()));
+            return Err(LayoutFileError::UnknownKey(shown::text(key)));
         };
         *slot = value.as_f64().ok_or_else(|| LayoutFileError::NotANumber {
             key: key.clone(),
             found: describe(value),
         })?;
+        // A bias or scale no sensor has (1e300, 1.7e308) would give readings of inf, or
+        // azimuths off by any amount.
+        if let Some(key) = channel.filter(|k| !k.in_sensor_range(*slot)) {
+            return Err(LayoutError::BadChannel { key, value: *slot }.into());
+        }
     }
     values.layout().check()?;
     Ok(values)
@@ -250,5 +259,37 @@ mod tests {
             degrees_to_json(&[0.0; 8]).find("bias").is_none(),
             "the lab's eight keys"
         );
+    }
+
+    #[test]
+    fn a_bom_is_skipped_a_key_twice_refused_and_channels_bounded() {
+        assert_eq!(
+            parse("\u{feff}{\"beta1\": 10}").unwrap(),
+            parse(r#"{"beta1": 10}"#).unwrap()
+        );
+        let err = parse(r#"{"beta1": 10, "beta1": 20}"#)
+            .unwrap_err()
+            .to_string();
+        assert!(err.contains("the key `beta1` is given twice"), "{err}");
+        for (text, key) in [
+            (r#"{"scale_x": 1.7e308}"#, ChannelKey::ScaleX),
+            (r#"{"bias_z": 0.5000001}"#, ChannelKey::BiasZ),
+            (r#"{"gscale_y": 0.49}"#, ChannelKey::GscaleY),
+        ] {
+            assert!(
+                matches!(
+                    parse(text),
+                    Err(LayoutFileError::Layout(LayoutError::BadChannel { key: k, .. })) if k == key
+                ),
+                "{text}"
+            );
+        }
+        let err = parse(r#"{"scale_x": 1e-300}"#).unwrap_err().to_string();
+        assert!(err.contains("= 1e-300 cannot be used"), "{err}");
+        assert!(parse(r#"{"bias_x": -0.5, "scale_y": 2, "gscale_z": 0.5}"#).is_ok());
+        let err = parse(&format!("{{\"{}\": 1}}", "é".repeat(1000)))
+            .unwrap_err()
+            .to_string();
+        assert!(err.contains(&format!("`{}…`", "é".repeat(40))), "{err}");
     }
 }
