@@ -178,8 +178,10 @@ pub fn run(
 }
 
 /// The report as JSON: `{mode, stations, iterations, converged, residual_rms, parameters:
-/// {KEY: {nominal, estimate, sigma}}, correlations: [{a, b, r}], outliers: [station, from 1]}`,
-/// and `dip: {start, estimate, sigma}` when the field mode fitted it.
+/// {KEY: {nominal, estimate, sigma}}, noise: [{sensor, sigma, dof}], correlations: [{a, b, r}],
+/// outliers: [station, from 1]}`, and `dip: {start, estimate, sigma}` when the field mode
+/// fitted it. `noise` is each sensor's residual 1σ as estimated (in the unit fields), with
+/// its own degrees of freedom: every term's σ is scaled by its own sensor's.
 #[must_use]
 pub fn json_report(fit: &Calibration, stations: usize) -> String {
     let parameters: Map<String, Value> = fit
@@ -198,6 +200,11 @@ pub fn json_report(fit: &Calibration, stations: usize) -> String {
         .map(|(a, b, r)| json!({"a": a.name(), "b": b.name(), "r": r}))
         .collect();
     let outliers: Vec<usize> = fit.outliers.iter().map(|i| i + 1).collect();
+    let noise: Vec<Value> = fit
+        .noise
+        .iter()
+        .map(|n| json!({"sensor": n.sensor, "sigma": n.sigma, "dof": n.dof}))
+        .collect();
     let mut report = json!({
         "mode": fit.mode.name(),
         "stations": stations,
@@ -205,6 +212,7 @@ pub fn json_report(fit: &Calibration, stations: usize) -> String {
         "converged": fit.converged,
         "residual_rms": fit.residual_rms,
         "parameters": parameters,
+        "noise": noise,
         "correlations": correlations,
         "outliers": outliers,
     });
@@ -267,6 +275,13 @@ pub fn text_report(fit: &Calibration, stations: usize) -> String {
         let _ = write!(out, " {name} {rms:.3e}");
     }
     out.push('\n');
+    for n in &fit.noise {
+        let _ = writeln!(
+            out,
+            "{} noise {:.3e} ({:.1} degrees of freedom): the 1 sigma of the terms it reads",
+            n.sensor, n.sigma, n.dof
+        );
+    }
     if fit.outliers.is_empty() {
         let _ = writeln!(
             out,

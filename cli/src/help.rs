@@ -495,16 +495,26 @@ OPTIONS
     --report FILE          write the report there instead of stderr
     --report-format F      text (default) or json: {mode, stations, iterations, converged,
                            residual_rms, parameters: {KEY: {nominal, estimate, sigma}},
-                           correlations: [{a, b, r}], outliers: [station numbers, from 1]},
-                           and dip: {start, estimate, sigma} when it is fitted
+                           noise: [{sensor, sigma, dof}], correlations: [{a, b, r}],
+                           outliers: [station numbers, from 1]}, and dip: {start, estimate,
+                           sigma} when it is fitted
 
-OUTPUT: the fitted layout file on stdout (every key), which `solve` accepts. The report: each
-term's nominal value, estimate, 1 sigma (from the covariance at the solution, scaled by the
-residual) and change; the residual rms per channel; stations with a reading more than 3 sigma
-off the fit; the largest correlations, |r| > 0.9 flagged as not separable with these stations.
+OUTPUT: the fitted layout file on stdout (every key, a term not fitted exactly as given), which
+`solve` accepts. The report: each term's nominal value, estimate, 1 sigma and change; each
+sensor's noise as estimated from its own residuals (fluxgates, and accelerometers when their
+terms are fitted), with its own degrees of freedom (its readings less the unknowns they
+determine); the residual rms per channel; stations with a reading more than 3 sigma (its own
+sensor's) off the fit; the largest correlations, |r| > 0.9 flagged as not separable.
+Each 1 sigma is (J'WJ)^-1 at the solution, each sensor's readings weighted by 1/noise^2: a
+stand's accelerometers and fluxgates have different noise, and one pooled residual would be
+wrong for both. In the field mode the accelerometers' noise also reaches the fluxgate
+residuals through theta and phi; the 1 sigma treats it as fluxgate noise (measured: within
+20% of the spread of repeated fits at MWD-grade noise).
 
-EXIT STATUS: 0 fitted; 2 a usage error: too few stations for the terms, a term no station
-excites or two it cannot tell apart (named), a bad value (its line and column named), a
+EXIT STATUS: 0 fitted; 2 a usage error: too few stations for the terms, or a sensor whose
+readings leave no degree of freedom for its noise (sigma cannot be estimated), a term no station
+excites or two it cannot tell apart (named), a fit whose numbers overflow (readings far outside
+the unit fields), a bad value (its line and column named), a
 station with a dip outside -90..90, an unusable layout.
 ";
 

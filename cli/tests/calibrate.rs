@@ -237,3 +237,68 @@ fn the_field_mode_finds_the_build_without_the_orientations() {
         }
     }
 }
+
+#[test]
+fn a_term_held_fixed_comes_back_exactly_as_given() {
+    let nominal = layout_file("calibrate-fixed", r#"{"beta1": 30, "beta2": 35.7}"#)
+        .display()
+        .to_string();
+    let out = run(&["calibrate", "--layout", &nominal], &stations(BUILT));
+    assert_eq!(code(&out), 0, "{}", stderr(&out));
+    let text = stdout(&out);
+    assert!(text.contains("\"beta1\": 30.0,"), "{text}");
+    assert!(text.contains("\"beta2\": 35.7,"), "{text}");
+}
+
+#[test]
+fn no_degree_of_freedom_left_or_an_overflowing_fit_is_a_usage_error() {
+    let nominal = layout_file("calibrate-dof", NOMINAL).display().to_string();
+    // Four stations: twelve fluxgate readings for the twelve fluxgate terms.
+    let four: String = stations(BUILT)
+        .lines()
+        .take(5)
+        .map(|l| format!("{l}\n"))
+        .collect();
+    let out = run(&["calibrate", "--layout", &nominal], &four);
+    assert_usage_error(
+        &out,
+        "sigma cannot be estimated: the 12 fluxgate readings leave no degrees of freedom",
+    );
+    let five: String = stations(BUILT)
+        .lines()
+        .take(6)
+        .map(|l| format!("{l}\n"))
+        .collect();
+    let out = run(&["calibrate", "--layout", &nominal], &five);
+    assert_eq!(code(&out), 0, "{}", stderr(&out));
+    assert!(stderr(&out).contains("fluxgate noise"), "{}", stderr(&out));
+    // One station read at 1e300: refused by name, not "converged" with every sigma inf.
+    let mut rows: Vec<String> = stations(BUILT).lines().map(str::to_owned).collect();
+    rows[3] = "20,30,90,60,1e300,1e300,1e300,1e300,1e300,1e300".to_owned();
+    let out = run(
+        &["calibrate", "--layout", &nominal],
+        &(rows.join("\n") + "\n"),
+    );
+    assert_usage_error(&out, "station 3: reading gx = 1e300 is far outside");
+}
+
+#[test]
+fn the_report_gives_each_sensors_noise() {
+    let nominal = layout_file("calibrate-noise", NOMINAL)
+        .display()
+        .to_string();
+    let out = run(
+        &["calibrate", "--layout", &nominal, "--report-format", "json"],
+        &stations(BUILT),
+    );
+    assert_eq!(code(&out), 0, "{}", stderr(&out));
+    let report: serde_json::Value = serde_json::from_str(&stderr(&out)).expect("json");
+    let noise = report["noise"].as_array().expect("noise");
+    assert_eq!(
+        noise.len(),
+        1,
+        "only the fluxgates' terms are fitted: {noise:?}"
+    );
+    assert_eq!(noise[0]["sensor"], "fluxgate");
+    assert_eq!(noise[0]["dof"].as_f64().map(f64::round), Some(60.0));
+}

@@ -135,11 +135,22 @@ fn layout_of(degrees: &[f64; 8]) -> Layout {
 /// pretty-printed; [`parse`] reads it back to the same layout.
 #[must_use]
 pub fn to_json(layout: &Layout) -> String {
-    let mut map = angles_map(&LayoutKey::ALL.map(|key| layout.get(key).degrees()));
+    let mut map = angles_map(&LayoutKey::ALL.map(|key| file_degrees(layout.get(key))));
     for key in ChannelKey::ALL {
         map.insert(key.name().to_owned(), Value::from(layout.channels.get(key)));
     }
     serde_json::to_string_pretty(&Value::Object(map)).unwrap_or_default()
+}
+
+/// The degrees a file writes for `angle`: the shortest decimal that reads back to exactly this
+/// angle, so that 30° read in is written as 30 (not 29.999999999999996, its radians' own
+/// degrees); where no decimal reads back exactly, the radians' own degrees.
+fn file_degrees(angle: Angle) -> f64 {
+    let exact = angle.degrees();
+    (0..17)
+        .filter_map(|digits| format!("{exact:.digits$e}").parse::<f64>().ok())
+        .find(|d| Angle::from_degrees(*d).radians().to_bits() == angle.radians().to_bits())
+        .unwrap_or(exact)
 }
 
 fn angles_map(degrees: &[f64; 8]) -> Map<String, Value> {
@@ -186,6 +197,31 @@ pub fn key_list() -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn an_angle_read_is_written_as_given_and_every_layout_reads_back() {
+        let layout = parse(r#"{"beta1": 30, "beta2": 35.7, "lambda": -0.1}"#).expect("parses");
+        let text = to_json(&layout);
+        assert!(text.contains("\"beta1\": 30.0,"), "{text}");
+        assert!(text.contains("\"beta2\": 35.7,"), "{text}");
+        assert!(text.contains("\"lambda\": -0.1,"), "{text}");
+        let mut d = crate::Draws::new(2);
+        for _ in 0..2000 {
+            let mut random = Layout::ORTHOGONAL;
+            for key in LayoutKey::ALL {
+                *random.get_mut(key) = Angle::from_radians((d.uniform() - 0.5) * 0.3);
+            }
+            let again = parse(&to_json(&random)).expect("reads back");
+            // Not every f64 of radians is some decimal's degrees: then within a rounding.
+            for key in LayoutKey::ALL {
+                let (a, b) = (again.get(key).radians(), random.get(key).radians());
+                assert!(
+                    (a - b).abs() <= 2.0 * f64::EPSILON * b.abs(),
+                    "{key}: {a} vs {b}"
+                );
+            }
+        }
+    }
 
     #[test]
     fn keys_are_degrees_and_missing_ones_zero() {
