@@ -131,15 +131,21 @@ pub fn read_readings(input: impl Read) -> Result<Vec<Readings>, Fatal> {
 /// Reads the stations: a CSV with the ten [`stations_file::STAND_COLUMNS`] (others ignored).
 ///
 /// # Errors
-/// [`Fatal::Usage`] naming a missing column or the line and column of a value that is not a
-/// number; [`Fatal::Io`] for text that is not CSV.
+/// [`Fatal::Usage`] naming a missing column, the line and column of a value that is not a
+/// finite number, text that is not CSV or not UTF-8 (its line), an input over
+/// [`stations_file::MAX_BYTES`]; [`Fatal::Io`] when stdin cannot be read.
 pub fn read_stations(input: impl Read) -> Result<Vec<StandStation>, Fatal> {
     stations_file::read_stand(input).map_err(|e| fatal(&e))
 }
 
+/// Stdin that could not be read is an I/O failure (exit status 1); anything wrong with what
+/// it holds (not UTF-8, ragged rows, too large, a bad value) is a usage error (2), as a bad
+/// layout file is.
 fn fatal(e: &StationsFileError) -> Fatal {
     match e {
-        StationsFileError::Csv { .. } => Fatal::Io(e.to_string()),
+        StationsFileError::Csv { doing, .. } if *doing == stations_file::READING_INPUT => {
+            Fatal::Io(e.to_string())
+        }
         _ => Fatal::Usage(e.to_string()),
     }
 }

@@ -511,11 +511,14 @@ wrong for both. In the field mode the accelerometers' noise also reaches the flu
 residuals through theta and phi; the 1 sigma treats it as fluxgate noise (measured: within
 20% of the spread of repeated fits at MWD-grade noise).
 
-EXIT STATUS: 0 fitted; 2 a usage error: too few stations for the terms, or a sensor whose
-readings leave no degree of freedom for its noise (sigma cannot be estimated), a term no station
-excites or two it cannot tell apart (named), a fit whose numbers overflow (readings far outside
-the unit fields), a bad value (its line and column named), a
-station with a dip outside -90..90, an unusable layout.
+EXIT STATUS: 0 fitted; 1 the report or the fitted layout could not be written (e.g. --report
+in a directory that does not exist), or stdin could not be read; 2 a usage error, nothing on
+stdout: too few stations for the terms, or a sensor whose readings leave no degree of freedom
+for its noise (sigma cannot be estimated), a term no station excites or two it cannot tell
+apart (named), a fit whose numbers overflow (readings far outside the unit fields), a value
+that is not a finite number (NaN, inf: its line and column named), stdin that is not CSV
+(a row with more or fewer fields than the header), not UTF-8 text (its line named) or larger
+than 32 MB, a station with a dip outside -90..90, an unusable layout.
 ";
 
 /// `fluxgate stations --help`.

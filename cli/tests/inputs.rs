@@ -418,3 +418,75 @@ fn a_huge_count_of_points_is_said_as_a_number() {
     assert_usage_error(&output, "the grid has 8.098383500478558e27 points");
     assert!(!stderr(&output).contains("18446744073709551615"));
 }
+
+// ------------------------------------------------------------------ calibrate's stations
+
+/// A stand's stations file: the twelve classic positions with ideal readings.
+fn stand_stations() -> String {
+    let plan = run(&["stations", "--plan", "classic12"], "");
+    assert_eq!(code(&plan), 0, "{}", stderr(&plan));
+    let plan = stdout(&plan);
+    let layout = orthogonal();
+    let readings = run(&["simulate", "--layout", &layout], &plan);
+    assert_eq!(code(&readings), 0, "{}", stderr(&readings));
+    plan.lines()
+        .zip(stdout(&readings).lines())
+        .map(|(a, b)| format!("{a},{b}\n"))
+        .collect()
+}
+
+#[test]
+fn calibrate_names_a_non_finite_value_by_line_and_column() {
+    let layout = orthogonal();
+    let good = stand_stations();
+    let mut lines: Vec<String> = good.lines().map(str::to_owned).collect();
+    // Station 5 is on line 6; its phi (column 3) made NaN.
+    let mut cells: Vec<&str> = lines[5].split(',').collect();
+    cells[2] = "NaN";
+    lines[5] = cells.join(",");
+    let output = run(
+        &["calibrate", "--layout", &layout],
+        &(lines.join("\n") + "\n"),
+    );
+    assert_usage_error(&output, "line 6, column phi: `NaN` is not a finite number");
+    let output = run(
+        &["calibrate", "--layout", &layout],
+        &good.replacen(",0.0,", ",inf,", 1),
+    );
+    assert_usage_error(&output, "is not a finite number");
+}
+
+#[test]
+fn calibrate_exit_status_follows_the_convention() {
+    let layout = orthogonal();
+    let good = stand_stations();
+    // Stdin that is not UTF-8 is bad input, named by line: a usage error, 2.
+    let mut bytes = good.clone().into_bytes();
+    let third_line = good.lines().take(2).map(|l| l.len() + 1).sum::<usize>();
+    bytes[third_line] = 0xff;
+    let output = run_bytes(&["calibrate", "--layout", &layout], bytes);
+    assert_usage_error(&output, "line 3, byte 1: not UTF-8 text");
+    // So is an endless input (capped at 32 MB, not read until memory runs out).
+    let output = run_from(&["calibrate", "--layout", &layout], "/dev/zero");
+    assert_usage_error(&output, "larger than 32 MB");
+    // A report that cannot be written is an output failure: 1, nothing on stdout.
+    let output = run(
+        &[
+            "calibrate",
+            "--layout",
+            &layout,
+            "--report",
+            "/nonexistent-directory/report.txt",
+        ],
+        &good,
+    );
+    assert_eq!(code(&output), 1, "{}", stderr(&output));
+    assert!(output.stdout.is_empty());
+    assert!(stderr(&output).contains("writing the report to /nonexistent-directory/report.txt"));
+    // And the help says so.
+    let help = stdout(&run(&["calibrate", "--help"], ""));
+    assert!(
+        help.contains("1 the report or the fitted layout could not be written"),
+        "{help}"
+    );
+}

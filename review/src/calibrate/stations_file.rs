@@ -30,8 +30,8 @@ pub enum StationsFileError {
         /// Whether a stand's stations were being read (else field stations).
         stand: bool,
     },
-    /// A value that is not a number.
-    #[error("line {line}, column {column}: `{value}` is not a number")]
+    /// A value that is not a number, or not a finite one (`NaN`, `inf`).
+    #[error("line {line}, column {column}: {}", not_a_number(value))]
     NotANumber {
         /// The line, from 1 (the header is line 1).
         line: usize,
@@ -40,7 +40,8 @@ pub enum StationsFileError {
         /// What was there.
         value: String,
     },
-    /// Not CSV (or not readable): the csv reader's own message.
+    /// Not CSV, not UTF-8, too large ([`MAX_BYTES`]), or not readable ([`READING_INPUT`]):
+    /// what and where.
     #[error("{doing}: {why}")]
     Csv {
         /// What was being read: the header or the stations.
@@ -48,6 +49,24 @@ pub enum StationsFileError {
         /// The reader's message.
         why: String,
     },
+}
+
+/// The most bytes a stations file may hold: some hundred thousand stations, far more than a
+/// fit takes, and a wrong input (`< /dev/zero`) stops with a message, not out of memory.
+pub const MAX_BYTES: u64 = 32 << 20;
+
+/// The `doing` of a [`StationsFileError::Csv`] when the input itself could not be read (an
+/// I/O error), not when what it holds is wrong.
+pub const READING_INPUT: &str = "reading the input";
+
+/// What is wrong with a value that was not taken: not a number, or not a finite one.
+fn not_a_number(value: &str) -> String {
+    let shown = crate::shown::text(value);
+    if value.parse::<f64>().is_ok() {
+        format!("`{shown}` is not a finite number")
+    } else {
+        format!("`{shown}` is not a number")
+    }
 }
 
 fn need(stand: bool) -> &'static str {
@@ -194,19 +213,48 @@ pub fn read_field(input: impl Read) -> Result<Vec<Readings>, StationsFileError> 
         .collect())
 }
 
+/// The whole input as text: at most [`MAX_BYTES`], UTF-8 (the line of the first byte that is
+/// not is named).
+fn read_text(input: &mut impl Read) -> Result<String, StationsFileError> {
+    let mut bytes = Vec::new();
+    input
+        .take(MAX_BYTES + 1)
+        .read_to_end(&mut bytes)
+        .map_err(|e| StationsFileError::Csv {
+            doing: READING_INPUT,
+            why: e.to_string(),
+        })?;
+    if bytes.len() as u64 > MAX_BYTES {
+        return Err(StationsFileError::Csv {
+            doing: "reading the stations",
+            why: format!(
+                "the input is larger than {} MB, the most a stations file may hold",
+                MAX_BYTES >> 20
+            ),
+        });
+    }
+    String::from_utf8(bytes).map_err(|e| {
+        let good = &e.as_bytes()[..e.utf8_error().valid_up_to()];
+        let line = 1 + good.iter().filter(|&&b| b == b'\n').count();
+        let column = 1 + good.iter().rev().take_while(|&&b| b != b'\n').count();
+        StationsFileError::Csv {
+            doing: if line == 1 {
+                "reading the header"
+            } else {
+                "reading the stations"
+            },
+            why: format!("line {line}, byte {column}: not UTF-8 text"),
+        }
+    })
+}
+
 /// The `columns` of every row, as numbers.
 fn read_columns(
     mut input: impl Read,
     columns: &[&'static str],
     stand: bool,
 ) -> Result<Vec<Vec<f64>>, StationsFileError> {
-    let mut text = String::new();
-    input
-        .read_to_string(&mut text)
-        .map_err(|e| StationsFileError::Csv {
-            doing: "reading the stations",
-            why: e.to_string(),
-        })?;
+    let text = read_text(&mut input)?;
     let mut records = records(&text);
     let header = match records.next() {
         Some(header) => header?.1,
@@ -229,12 +277,15 @@ fn read_columns(
             .zip(columns)
             .map(|(&i, &column)| {
                 let field = record[i].as_str();
+                // NaN and inf parse, and would reach the fit: named here, by line and column.
                 field
                     .parse::<f64>()
-                    .map_err(|_| StationsFileError::NotANumber {
+                    .ok()
+                    .filter(|v| v.is_finite())
+                    .ok_or_else(|| StationsFileError::NotANumber {
                         line,
                         column,
-                        value: field.to_owned(),
+                        value: crate::shown::text(field),
                     })
             })
             .collect::<Result<Vec<_>, _>>()?;
@@ -332,6 +383,32 @@ mod tests {
         assert!(has_orientations(text));
         let field = read_field(text.as_bytes()).unwrap();
         assert_eq!(field[1].to_array(), stand[1].readings.to_array());
+    }
+
+    #[test]
+    fn non_finite_values_non_utf8_text_and_huge_inputs_are_named() {
+        let text = "gx,gy,gz,Fx,Fy,Fz\n0,0,1,0.3,0,0.9\n0,0,1,0.3,NaN,0.9\n";
+        assert_eq!(
+            read_field(text.as_bytes()).unwrap_err().to_string(),
+            "line 3, column Fy: `NaN` is not a finite number"
+        );
+        let text = "alpha,theta,phi,dip,gx,gy,gz,Fx,Fy,Fz\n0,90,0,inf,0,0,1,1,0,0\n";
+        assert_eq!(
+            read_stand(text.as_bytes()).unwrap_err().to_string(),
+            "line 2, column dip: `inf` is not a finite number"
+        );
+        let mut bytes = b"gx,gy,gz,Fx,Fy,Fz\n0,0,1,0.3,0,0.9\n0,0,\xff".to_vec();
+        bytes.extend(b"1,0,0,0\n");
+        assert_eq!(
+            read_field(bytes.as_slice()).unwrap_err().to_string(),
+            "reading the stations: line 3, byte 5: not UTF-8 text"
+        );
+        let long = format!("gx,gy,gz,Fx,Fy,Fz\n0,0,1,0.3,0,{}\n", "9x".repeat(1000));
+        let said = read_field(long.as_bytes()).unwrap_err().to_string();
+        assert!(said.len() < 100, "{said}");
+        let endless = std::io::repeat(b'0').take(MAX_BYTES + 10);
+        let said = read_field(endless).unwrap_err().to_string();
+        assert!(said.contains("larger than 32 MB"), "{said}");
     }
 
     #[test]
