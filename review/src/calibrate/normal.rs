@@ -229,8 +229,8 @@ impl Normal {
                 if wp == 0.0 {
                     continue;
                 }
-                for q in 0..=p {
-                    a.add(p, q, wp * row[q]);
+                for (q, &x) in row.iter().enumerate().take(p + 1) {
+                    a.add(p, q, wp * x);
                 }
                 gradient_shared[p] += wp * r[i];
             }
@@ -279,8 +279,8 @@ impl Normal {
                 if bp == 0.0 {
                     continue;
                 }
-                for q in 0..k {
-                    s.add(p, q, -bp * b[q]);
+                for (q, &x) in b.iter().enumerate() {
+                    s.add(p, q, -bp * x);
                 }
             }
             d.push(dd);
@@ -440,9 +440,9 @@ mod tests {
             }
         }
         let mut trace = 0.0;
-        for i in 0..6 {
-            let a = arrow.leverage(&j, i, 2, w[i]);
-            let b = full.leverage(&Jacobian::dense(columns.clone()), i, 2, w[i]);
+        for (i, &wi) in w.iter().enumerate() {
+            let a = arrow.leverage(&j, i, 2, wi);
+            let b = full.leverage(&Jacobian::dense(columns.clone()), i, 2, wi);
             assert!((a - b).abs() < 1e-12, "row {i}: {a} vs {b}");
             trace += a;
         }
