@@ -33,11 +33,14 @@ macro_rules! layout_section {
         gbias_x, gbias_y, gbias_z     accelerometer biases, fractions of |G| (default 0)
         gscale_x, gscale_y, gscale_z  accelerometer scale factors (default 1)
     Example: {"beta1": 40, "beta2": -35, "dbeta1": 0.5, "delta_y": -0.2, "lambda": 0.1}
-    Errors (exit status 2, message on stderr): the file cannot be read, is not valid JSON or
-    not an object; an unknown key (named); a value that is not a number (its key named); a
-    scale that is not finite or below 0.001 (named); a degenerate layout, i.e. two
-    sensitivity axes parallel or all three in one plane (e.g. beta1 = 90 puts F_x along
-    F_z): the model's message says which axes.
+    Each key at most once; a UTF-8 byte-order mark before the object is skipped. A bias must
+    be within -0.5 to 0.5 (of |M| or |G|) and a scale within 0.5 to 2: what a sensor can
+    have (a real one's are within 1e-2 of ideal).
+    Errors (exit status 2, message on stderr): the file cannot be read, is larger than 1 MB,
+    is not UTF-8, not valid JSON or not an object; an unknown key or a key given twice
+    (named); a value that is not a number (its key named); a bias or scale outside its range
+    (named); a degenerate layout, i.e. two sensitivity axes parallel or all three in one plane
+    (e.g. beta1 = 90 puts F_x along F_z): the model's message says which axes.
 "#
     };
 }
@@ -74,8 +77,12 @@ macro_rules! csv_section {
     Output numbers have full precision, in the shortest form that reads back as the same
     64-bit float (0.1, 359.99999999999994, 1e-7); negative zero is printed as 0.0. The data is
     streamed row by row, so a file of any length needs little memory. Lines end with LF or
-    CRLF; blank lines are skipped. Line numbers in messages are lines of the file, the header
-    being line 1.
+    CRLF; blank lines are skipped; a UTF-8 byte-order mark is skipped. Every row is one line:
+    a field may be quoted ("1.5", "a, note"), but a quoted field that runs over a line break
+    (a quote left open) makes a bad row, named by its first line. A line (with any blank lines
+    before it) is at most 64 kB: a longer one stops the stream there, named (exit status 1;
+    2 if it is the header). Line numbers in messages are lines of the file, the header being
+    line 1.
 "#
     };
 }
@@ -85,11 +92,12 @@ macro_rules! exit_section {
         r#"EXIT STATUS
     0  every row was simulated or solved
     1  some row has an error (its output row is still written; see above), or reading stdin
-       or writing stdout failed; stderr says how many rows and the first one's line
+       or writing stdout failed, or a line was longer than 64 kB (the rows before it are
+       written); stderr says how many rows and the first one's line, or where it stopped
     2  usage error, with a message on stderr and nothing on stdout: bad, missing or repeated
        flags, unknown command or method, unreadable or invalid layout file, a method that
        cannot be used with the layout, an input header without the required columns (or
-       with one of them twice)
+       with one of them twice, or longer than 64 kB)
 "#
     };
 }
@@ -126,10 +134,13 @@ OUTPUT (stdout)
     The header gx,gy,gz,Fx,Fy,Fz, then one row per input row, in order, for unit fields
     (|G| = |M| = 1): gx, gy, gz gravity in Rb; Fx, Fy, Fz the three fluxgates' readings.
 BAD ROWS
-    A row with a value missing, empty, not a number or not finite is written as an empty row
-    (",,,,,") so that output rows stay aligned with input rows. stderr names its line and
-    column (`fluxgate simulate: line 7, column theta: "abc" is not a number`; the first 20
-    such rows one by one), and the exit status is 1.
+    A row with a value missing, empty, not a number or out of its range — theta outside 0 to
+    180, dip outside -90 to 90, alpha or phi beyond ±1e6 (angles wrap, but a float that
+    large has no digits of a turn left), anything not finite — or running over a line break
+    in a quoted field is written as an empty row (",,,,,") so that output rows stay aligned
+    with input rows. stderr names its line and column (`fluxgate simulate: line 7, column
+    theta: 200 is outside 0 to 180 degrees (θ, the zenith angle)`; the first 20 such rows one
+    by one), and the exit status is 1.
 "#
     };
 }
@@ -166,6 +177,7 @@ ROWS THAT CANNOT BE SOLVED
     why (CSV-quoted when it holds a comma or a quote):
     - a value missing, empty or not a number: every angle empty; `error` names the line and
       the column, e.g. `line 7, column gz: "abc" is not a number`
+    - a quoted field running over a line break: every angle empty, `error` names the line
     - a reading NaN or infinite, no gravity (all g zero), a zero field: every angle empty
     - the tool vertical, pointing down (sin θ < 1e-6): alpha and phi are not separately
       defined and are empty; theta, dip and toolface_mag (α + φ) are given
@@ -186,7 +198,8 @@ macro_rules! review_conventions_section {
     R, a value or a range of degrees: `45`, or `start:stop:step` meaning start, start+step,
     ... up to and including stop where the grid lands on it (within 1e-9 of a step). A step
     <= 0, a stop before the start, a non-number, or more than 10 000 000 points in all is a
-    usage error (exit status 2).
+    usage error (exit status 2); so is, for sweep, a theta outside 0 to 180, a dip outside
+    -90 to 90, or an alpha or phi beyond ±1e6 (named).
 "#
     };
 }
@@ -248,8 +261,9 @@ OPTIONS
     --layout FILE     the believed layout (required)
     --tolerance FILE  JSON, 1σ per term (required): the eight layout keys in degrees,
                       noise_g and noise_m as fractions of |G| and |M| per channel; a missing
-                      key is 0; an unknown key, a non-number, a negative or non-finite value
-                      is a usage error. e.g. {"dbeta1": 0.2, "delta_x": 0.1, "noise_m": 1e-3}
+                      key is 0; an unknown key, a key given twice, a non-number, a negative or
+                      non-finite value, a file over 1 MB is a usage error.
+                      e.g. {"dbeta1": 0.2, "delta_x": 0.1, "noise_m": 1e-3}
     --method METHOD   exact, paper, nominal or orthogonal (required)
     --samples N       trials, 1 to 10 000 000 (default 100000)
     --seed S          seed of the random stream, 0 to 2^64-1 (default 1)
@@ -451,12 +465,15 @@ OUTPUT
     per input row, in order: D (degrees, positive east), the dip (WMM's inclination I, degrees,
     positive down), F, H and Z (nT), WMM's zone (`ok`; `caution` where H < 6000 nT; `blackout`
     where H < 2000 nT, around a magnetic pole, where the declination is not reliable). A row
-    that cannot be read, or a place or date outside the model, keeps its place with the field
-    empty and `error` saying why.
+    that cannot be read, or a place or date outside the model, keeps its place with its number
+    cells empty (lat, lon and alt_km too; the date is kept if it is one) and `error` saying
+    why. Rows are lines as for `fluxgate simulate` (see its CSV section: a quoted line break
+    makes a bad row, a line is at most 64 kB).
 
 EXIT STATUS
-    0 every row has its field; 1 some rows have an error (named on stderr, first line first);
-    2 a usage error (a missing column, an option), nothing but the header written.
+    0 every row has its field; 1 some rows have an error (named on stderr, first line first),
+    or a line longer than 64 kB stopped the stream (the rows before it written); 2 a usage
+    error (a missing column, a header over 64 kB, an option), nothing written.
 
 EXAMPLE
     $ printf 'lat,lon,alt_km,date\n70.26,-148.6,0,2026-01-01\n61.0,73.4,0,2026-06-01\n' | fluxgate field
