@@ -279,10 +279,14 @@ fn stand_stations() -> String {
     let layout = file("stand-layout", LAYOUT.as_bytes());
     let readings = run(&args(&["simulate", "--layout", &layout]), plan.as_bytes());
     let readings = String::from_utf8(readings.stdout).unwrap();
-    plan.lines()
-        .zip(readings.lines())
-        .map(|(a, b)| format!("{a},{b}\n"))
-        .collect()
+    let mut joined = String::new();
+    for (a, b) in plan.lines().zip(readings.lines()) {
+        joined.push_str(a);
+        joined.push(',');
+        joined.push_str(b);
+        joined.push('\n');
+    }
+    joined
 }
 
 fn args(items: &[&str]) -> Vec<String> {
@@ -563,107 +567,107 @@ fn the_review_commands_take_any_flags_and_files() {
         } else {
             valid_layout.clone()
         };
-        let method = (*rng.pick(&["exact", "paper", "nominal", "orthogonal"])).to_owned();
-        let args: Vec<String> = match i % 4 {
-            0 => {
-                let mut a = args(&["sweep", "--layout", &layout, "--method", &method]);
-                if rng.chance(30) {
-                    a.extend(args(&["--built", &file("built", &layout_bytes(&mut rng))]));
-                }
-                for flag in ["--alpha", "--theta", "--phi", "--dip"] {
-                    // Mostly small valid grids, so that some runs get through.
-                    let value = if rng.chance(60) {
-                        (*rng.pick(&["0", "30", "0:90:45", "60", "-30", "90", "180"])).to_owned()
-                    } else {
-                        span(&mut rng)
-                    };
-                    a.extend([flag.to_owned(), value]);
-                }
-                a
-            }
-            1 => {
-                let tolerance = if rng.chance(50) {
-                    let bytes = match rng.below(3) {
-                        0 => noise(&mut rng),
-                        _ => mutate(&mut rng, TOLERANCE.as_bytes()),
-                    };
-                    file("tolerance", &bytes)
-                } else {
-                    valid_tolerance.clone()
-                };
-                let mut a = args(&[
-                    "budget",
-                    "--layout",
-                    &layout,
-                    "--tolerance",
-                    &tolerance,
-                    "--method",
-                    &method,
-                    "--samples",
-                    *rng.pick(&["1", "20", "50", "0", "x", "1e3"]),
-                ]);
-                if rng.chance(40) {
-                    a.extend(args(&[
-                        "--theta",
-                        &format!("{}:{}", rng.pick(TOKENS), rng.pick(TOKENS)),
-                    ]));
-                }
-                if rng.chance(40) {
-                    a.extend(args(&["--dip", *rng.pick(TOKENS)]));
-                }
-                if rng.chance(50) {
-                    a.extend(args(&[
-                        "--output",
-                        *rng.pick(&["summary", "samples", "contributions"]),
-                    ]));
-                }
-                a
-            }
-            2 => {
-                let token = |rng: &mut Rng| {
-                    (*rng.pick(&[
-                        "30", "3", "1e300", "1e200", "1e-300", "0", "-1", "NaN", "5e307",
-                    ]))
-                    .to_owned()
-                };
-                let (length, diameter) = (token(&mut rng), token(&mut rng));
-                let beta = if rng.chance(50) {
-                    "0:60:30".to_owned()
-                } else {
-                    span(&mut rng)
-                };
-                args(&[
-                    "housing",
-                    "--length",
-                    &length,
-                    "--diameter",
-                    &diameter,
-                    "--beta",
-                    &beta,
-                ])
-            }
-            _ => {
-                let mut a = args(&[
-                    "stations",
-                    "--count",
-                    *rng.pick(&["1", "6", "12", "0", "x"]),
-                ]);
-                if rng.chance(50) {
-                    a.extend(args(&["--layout", &layout]));
-                }
-                if rng.chance(50) {
-                    let bytes = mutate(&mut rng, TOLERANCE.as_bytes());
-                    a.extend(args(&["--tolerance", &file("stations-tolerance", &bytes)]));
-                }
-                if rng.chance(30) {
-                    a.extend(args(&["--dip", *rng.pick(TOKENS)]));
-                }
-                a
-            }
+        let method = *rng.pick(&["exact", "paper", "nominal", "orthogonal"]);
+        let args = match i % 4 {
+            0 => sweep_args(&mut rng, &layout, method),
+            1 => budget_args(&mut rng, &layout, &valid_tolerance, method),
+            2 => housing_args(&mut rng),
+            _ => stations_args(&mut rng, &layout),
         };
         let output = run(&args, b"");
         check_any(&args, b"", &output);
     }
+}
+
+fn sweep_args(rng: &mut Rng, layout: &str, method: &str) -> Vec<String> {
+    let mut a = args(&["sweep", "--layout", layout, "--method", method]);
+    if rng.chance(30) {
+        let built = file("built", &layout_bytes(rng));
+        a.extend(args(&["--built", &built]));
+    }
+    for flag in ["--alpha", "--theta", "--phi", "--dip"] {
+        // Mostly small valid grids, so that some runs get through.
+        let value = if rng.chance(60) {
+            (*rng.pick(&["0", "30", "0:90:45", "60", "-30", "90", "180"])).to_owned()
+        } else {
+            span(rng)
+        };
+        a.extend([flag.to_owned(), value]);
+    }
+    a
+}
+
+fn budget_args(rng: &mut Rng, layout: &str, valid_tolerance: &str, method: &str) -> Vec<String> {
+    let tolerance = if rng.chance(50) {
+        let bytes = match rng.below(3) {
+            0 => noise(rng),
+            _ => mutate(rng, TOLERANCE.as_bytes()),
+        };
+        file("tolerance", &bytes)
+    } else {
+        valid_tolerance.to_owned()
+    };
+    let samples = *rng.pick(&["1", "20", "50", "0", "x", "1e3"]);
+    let mut a = args(&[
+        "budget",
+        "--layout",
+        layout,
+        "--tolerance",
+        &tolerance,
+        "--method",
+        method,
+        "--samples",
+        samples,
+    ]);
+    if rng.chance(40) {
+        let theta = format!("{}:{}", rng.pick(TOKENS), rng.pick(TOKENS));
+        a.extend(args(&["--theta", &theta]));
+    }
+    if rng.chance(40) {
+        a.extend(args(&["--dip", *rng.pick(TOKENS)]));
+    }
+    if rng.chance(50) {
+        let output = *rng.pick(&["summary", "samples", "contributions"]);
+        a.extend(args(&["--output", output]));
+    }
+    a
+}
+
+fn housing_args(rng: &mut Rng) -> Vec<String> {
+    const SIZES: &[&str] = &[
+        "30", "3", "1e300", "1e200", "1e-300", "0", "-1", "NaN", "5e307",
+    ];
+    let (length, diameter) = (*rng.pick(SIZES), *rng.pick(SIZES));
+    let beta = if rng.chance(50) {
+        "0:60:30".to_owned()
+    } else {
+        span(rng)
+    };
+    args(&[
+        "housing",
+        "--length",
+        length,
+        "--diameter",
+        diameter,
+        "--beta",
+        &beta,
+    ])
+}
+
+fn stations_args(rng: &mut Rng, layout: &str) -> Vec<String> {
+    let count = *rng.pick(&["1", "6", "12", "0", "x"]);
+    let mut a = args(&["stations", "--count", count]);
+    if rng.chance(50) {
+        a.extend(args(&["--layout", layout]));
+    }
+    if rng.chance(50) {
+        let bytes = mutate(rng, TOLERANCE.as_bytes());
+        a.extend(args(&["--tolerance", &file("stations-tolerance", &bytes)]));
+    }
+    if rng.chance(30) {
+        a.extend(args(&["--dip", *rng.pick(TOKENS)]));
+    }
+    a
 }
 
 fn layout_bytes(rng: &mut Rng) -> Vec<u8> {

@@ -429,10 +429,14 @@ fn stand_stations() -> String {
     let layout = orthogonal();
     let readings = run(&["simulate", "--layout", &layout], &plan);
     assert_eq!(code(&readings), 0, "{}", stderr(&readings));
-    plan.lines()
-        .zip(stdout(&readings).lines())
-        .map(|(a, b)| format!("{a},{b}\n"))
-        .collect()
+    let mut joined = String::new();
+    for (a, b) in plan.lines().zip(stdout(&readings).lines()) {
+        joined.push_str(a);
+        joined.push(',');
+        joined.push_str(b);
+        joined.push('\n');
+    }
+    joined
 }
 
 #[test]

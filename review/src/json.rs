@@ -8,7 +8,7 @@ use serde_json::Value;
 use crate::shown;
 
 /// A JSON file's text read as an object.
-pub(crate) enum Object {
+pub(crate) enum Read {
     /// Not JSON, or a key given twice (the message, with the parser's line and column).
     NotJson(String),
     /// JSON, but not an object (what it is, described).
@@ -20,18 +20,18 @@ pub(crate) enum Object {
 /// Reads `text` as a JSON object: a UTF-8 byte-order mark before it is skipped (as editors on
 /// Windows write it, and as the CSV readers skip it), a key given twice is refused by name
 /// (JSON parsers differ on which value wins).
-pub(crate) fn object(text: &str) -> Object {
+pub(crate) fn object(text: &str) -> Read {
     let text = text.strip_prefix('\u{feff}').unwrap_or(text);
     let value: Value = match serde_json::from_str(text) {
         Ok(value) => value,
-        Err(e) => return Object::NotJson(e.to_string()),
+        Err(e) => return Read::NotJson(e.to_string()),
     };
     if !value.is_object() {
-        return Object::NotAnObject(describe(&value));
+        return Read::NotAnObject(describe(&value));
     }
     match serde_json::from_str::<Entries>(text) {
-        Ok(Entries(entries)) => Object::Entries(entries),
-        Err(e) => Object::NotJson(e.to_string()),
+        Ok(Entries(entries)) => Read::Entries(entries),
+        Err(e) => Read::NotJson(e.to_string()),
     }
 }
 

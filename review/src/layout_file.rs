@@ -93,9 +93,9 @@ impl LayoutValues {
 /// As [`parse`].
 pub fn parse_values(text: &str) -> Result<LayoutValues, LayoutFileError> {
     let entries = match json::object(text) {
-        json::Object::NotJson(why) => return Err(LayoutFileError::NotJson(why)),
-        json::Object::NotAnObject(found) => return Err(LayoutFileError::NotAnObject(found)),
-        json::Object::Entries(entries) => entries,
+        json::Read::NotJson(why) => return Err(LayoutFileError::NotJson(why)),
+        json::Read::NotAnObject(found) => return Err(LayoutFileError::NotAnObject(found)),
+        json::Read::Entries(entries) => entries,
     };
     let mut values = LayoutValues {
         degrees: [0.0; 8],

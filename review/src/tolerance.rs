@@ -237,9 +237,9 @@ impl Tolerance {
     /// [`ToleranceError`] naming the problem (and the key).
     pub fn from_json(text: &str) -> Result<Self, ToleranceError> {
         let entries = match json::object(text) {
-            json::Object::NotJson(why) => return Err(ToleranceError::Json(why)),
-            json::Object::NotAnObject(found) => return Err(ToleranceError::NotAnObject(found)),
-            json::Object::Entries(entries) => entries,
+            json::Read::NotJson(why) => return Err(ToleranceError::Json(why)),
+            json::Read::NotAnObject(found) => return Err(ToleranceError::NotAnObject(found)),
+            json::Read::Entries(entries) => entries,
         };
         let mut tolerance = Self::ZERO;
         for (key, value) in &entries {

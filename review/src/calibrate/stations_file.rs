@@ -235,6 +235,8 @@ fn read_text(input: &mut impl Read) -> Result<String, StationsFileError> {
     }
     String::from_utf8(bytes).map_err(|e| {
         let good = &e.as_bytes()[..e.utf8_error().valid_up_to()];
+        // Once, on a bad file: counting plainly is not worth a dependency.
+        #[allow(clippy::naive_bytecount)]
         let line = 1 + good.iter().filter(|&&b| b == b'\n').count();
         let column = 1 + good.iter().rev().take_while(|&&b| b != b'\n').count();
         StationsFileError::Csv {

@@ -139,6 +139,8 @@ review_test! {
         assert!(matches!(err("0:inf:1"), SpanError::NonFinite { .. }));
         assert!(matches!(err("0:1e12:1"), SpanError::TooMany { .. }));
         assert!(err("0:1e12:1").to_string().contains("10000000"));
+        // A count past u64 is said as a number, not as u64::MAX.
+        assert!(err("0:1e300:1e-1").to_string().contains("has 1e301 points"));
         assert_eq!(span("0:9999999:1").len(), 10_000_000);
         assert!(matches!(err("0:10000000:1"), SpanError::TooMany { .. }));
     }
@@ -148,7 +150,8 @@ review_test! {
     fn a_grid_past_ten_million_points_is_refused() {
         let too_many = Grid::new(span("0:359:1"), span("0:179:1"), span("0:359:1"), span("70"));
         let err = too_many.unwrap_err();
-        assert_eq!(err.points, 360 * 180 * 360);
+        assert!((err.points - f64::from(360 * 180 * 360)).abs() < 0.5, "{err}");
+        assert!(err.to_string().contains("the grid has 23328000 points"), "{err}");
         assert!(err.to_string().contains("more than the limit"));
         assert!(Grid::new(span("0:99:1"), span("0:99:1"), span("0:999:1"), span("70")).is_ok());
     }
