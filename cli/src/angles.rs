@@ -68,6 +68,13 @@ impl Angle {
     }
 }
 
+/// A text for a message: its first 40 characters and `…` when longer (a flag's value can
+/// be 128 kB).
+#[must_use]
+pub fn short(text: &str) -> String {
+    fluxgate_review::shown::text(text)
+}
+
 /// A number for a message: short whatever its size (`1e300`, not three hundred digits).
 #[must_use]
 pub fn shown(x: f64) -> String {

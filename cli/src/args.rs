@@ -104,8 +104,9 @@ pub fn parse(args: impl IntoIterator<Item = OsString>) -> Result<Command, String
             }
             Sub::from_name(&name).ok_or_else(|| {
                 format!(
-                    "unknown command `{name}` (expected `simulate`, `solve`, `sweep`, `budget`, \
-                     `housing`, `field`, `calibrate`, `stations` or `help`)"
+                    "unknown command `{}` (expected `simulate`, `solve`, `sweep`, `budget`, \
+                     `housing`, `field`, `calibrate`, `stations` or `help`)",
+                    crate::angles::short(&name)
                 )
             })?
         }
@@ -152,7 +153,7 @@ pub fn parse(args: impl IntoIterator<Item = OsString>) -> Result<Command, String
                 let name = value.string().map_err(|e| e.to_string())?;
                 let parsed = name
                     .parse::<Method>()
-                    .map_err(|e| format!("`{name}`: {e}"))?;
+                    .map_err(|e| format!("`{}`: {e}", crate::angles::short(&name)))?;
                 set_once(&mut method, "--method", parsed)?;
             }
             Long("declination") if sub == Sub::Solve => {
@@ -165,7 +166,8 @@ pub fn parse(args: impl IntoIterator<Item = OsString>) -> Result<Command, String
                     .filter(|d| (-180.0..=180.0).contains(d))
                     .ok_or_else(|| {
                         format!(
-                            "--declination: `{text}` is not a number of degrees from -180 to 180"
+                            "--declination: `{}` is not a number of degrees from -180 to 180",
+                            crate::angles::short(&text)
                         )
                     })?;
                 set_once(&mut declination, "--declination", d)?;
@@ -195,8 +197,9 @@ fn help_for(parser: &mut lexopt::Parser) -> Result<Command, String> {
             let name = name.string().map_err(|e| e.to_string())?;
             let sub = Sub::from_name(&name).ok_or_else(|| {
                 format!(
-                    "no help for `{name}`: the commands are `simulate`, `solve`, `sweep`, \
-                     `budget`, `housing` and `field`"
+                    "no help for `{}`: the commands are `simulate`, `solve`, `sweep`, \
+                     `budget`, `housing`, `field`, `calibrate` and `stations`",
+                    crate::angles::short(&name)
                 )
             })?;
             Ok(Command::Help(sub.help()))

@@ -71,7 +71,7 @@ pub fn parse(parser: &mut lexopt::Parser) -> Result<Option<CalibrateArgs>, Strin
                                 "--fit: `{}` is not a term the fit can estimate (dbeta1, dbeta2, \
                                  delta_x, delta_y, lambda, epsilon, bias_x … gscale_z; beta1 and \
                                  beta2 enter only with dbeta1 and dbeta2)",
-                                k.trim()
+                                crate::angles::short(k.trim())
                             )
                         })
                     })
@@ -83,7 +83,12 @@ pub fn parse(parser: &mut lexopt::Parser) -> Result<Option<CalibrateArgs>, Strin
                 let parsed = match value.as_str() {
                     "text" => ReportFormat::Text,
                     "json" => ReportFormat::Json,
-                    _ => return Err(format!("--report-format: `{value}` is not text or json")),
+                    _ => {
+                        return Err(format!(
+                            "--report-format: `{}` is not text or json",
+                            crate::angles::short(&value)
+                        ));
+                    }
                 };
                 set_once(&mut format, "--report-format", parsed)?;
             }
@@ -93,7 +98,12 @@ pub fn parse(parser: &mut lexopt::Parser) -> Result<Option<CalibrateArgs>, Strin
     let field = match mode.as_deref() {
         None | Some("stand") => false,
         Some("field") => true,
-        Some(other) => return Err(format!("--mode: `{other}` is not stand or field")),
+        Some(other) => {
+            return Err(format!(
+                "--mode: `{}` is not stand or field",
+                crate::angles::short(&other)
+            ));
+        }
     };
     if field && dip.is_none() {
         return Err(

@@ -90,7 +90,7 @@ fn method(parser: &mut lexopt::Parser, slot: &mut Option<Method>) -> Result<(), 
     let name = text(parser)?;
     let parsed = name
         .parse::<Method>()
-        .map_err(|e| format!("`{name}`: {e}"))?;
+        .map_err(|e| format!("`{}`: {e}", crate::angles::short(&name)))?;
     set_once(slot, "--method", parsed)
 }
 
@@ -110,7 +110,7 @@ fn number<T: std::str::FromStr>(
     let parsed = value
         .trim()
         .parse::<T>()
-        .map_err(|_| format!("{flag}: `{value}` is not {what}"))?;
+        .map_err(|_| format!("{flag}: `{}` is not {what}", crate::angles::short(&value)))?;
     set_once(slot, flag, parsed)
 }
 
@@ -125,7 +125,12 @@ pub(crate) fn dip_degrees(
         .parse::<f64>()
         .ok()
         .filter(|d| d.abs() <= 90.0)
-        .ok_or_else(|| format!("--dip: `{value}` is not a dip from -90 to 90 degrees"))?;
+        .ok_or_else(|| {
+            format!(
+                "--dip: `{}` is not a dip from -90 to 90 degrees",
+                crate::angles::short(&value)
+            )
+        })?;
     set_once(slot, "--dip", d)
 }
 
@@ -200,14 +205,22 @@ fn in_range(flag: &str, span: &Span, angle: Angle) -> Result<(), String> {
 /// `A:B`, two numbers of degrees.
 fn theta_range(parser: &mut lexopt::Parser, slot: &mut Option<(f64, f64)>) -> Result<(), String> {
     let value = text(parser)?;
-    let bad = || format!("--theta: `{value}` is not a range A:B of degrees (e.g. 5:175)");
+    let bad = || {
+        format!(
+            "--theta: `{}` is not a range A:B of degrees (e.g. 5:175)",
+            crate::angles::short(&value)
+        )
+    };
     let (a, b) = value.split_once(':').ok_or_else(bad)?;
     let (a, b) = (
         a.trim().parse::<f64>().map_err(|_| bad())?,
         b.trim().parse::<f64>().map_err(|_| bad())?,
     );
     if !(a >= 0.0 && a <= b && b <= 180.0) {
-        return Err(format!("--theta: `{value}` must satisfy 0 ≤ A ≤ B ≤ 180"));
+        return Err(format!(
+            "--theta: `{}` must satisfy 0 ≤ A ≤ B ≤ 180",
+            crate::angles::short(&value)
+        ));
     }
     set_once(slot, "--theta", (a, b))
 }
@@ -242,7 +255,8 @@ pub fn budget(parser: &mut lexopt::Parser) -> Result<Option<BudgetArgs>, String>
                     "contributions" => BudgetOutput::Contributions,
                     _ => {
                         return Err(format!(
-                            "--output: `{value}` is not one of summary, samples, contributions"
+                            "--output: `{}` is not one of summary, samples, contributions",
+                            crate::angles::short(&value)
                         ));
                     }
                 };

@@ -59,7 +59,8 @@ pub fn parse(parser: &mut lexopt::Parser) -> Result<Option<StationsArgs>, String
                     "optimal" => PlanKind::Optimal,
                     _ => {
                         return Err(format!(
-                            "--plan: `{value}` is not classic12, classic24 or optimal"
+                            "--plan: `{}` is not classic12, classic24 or optimal",
+                            crate::angles::short(&value)
                         ));
                     }
                 };
@@ -72,7 +73,12 @@ pub fn parse(parser: &mut lexopt::Parser) -> Result<Option<StationsArgs>, String
                     .parse::<usize>()
                     .ok()
                     .filter(|n| (1..=1000).contains(n))
-                    .ok_or_else(|| format!("--count: `{value}` is not a whole number 1 to 1000"))?;
+                    .ok_or_else(|| {
+                        format!(
+                            "--count: `{}` is not a whole number 1 to 1000",
+                            crate::angles::short(&value)
+                        )
+                    })?;
                 set_once(&mut count, "--count", n)?;
             }
             Long("dip") => dip_degrees(parser, &mut dip)?,

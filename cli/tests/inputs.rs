@@ -494,3 +494,24 @@ fn calibrate_exit_status_follows_the_convention() {
         "{help}"
     );
 }
+
+#[test]
+fn a_long_flag_value_is_echoed_short() {
+    let long = "x".repeat(100_000);
+    let layout = orthogonal();
+    for args in [
+        &[long.as_str()][..],
+        &[
+            "sweep", "--layout", &layout, "--method", "exact", "--alpha", &long,
+        ],
+        &["budget", "--samples", &long],
+        &["stations", "--count", &long],
+        &["calibrate", "--layout", &layout, "--mode", &long],
+        &["solve", "--layout", &layout, "--method", &long],
+    ] {
+        let output = run(args, "");
+        assert_usage_error(&output, &format!("{}…", "x".repeat(40)));
+        let first = stderr(&output).lines().next().unwrap_or_default().len();
+        assert!(first < 400, "{args:?}: {first} bytes");
+    }
+}

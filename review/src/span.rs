@@ -17,13 +17,16 @@ const LANDING: f64 = 1e-9;
 #[derive(Clone, Debug, PartialEq, Error)]
 pub enum SpanError {
     /// Not a number, nor three numbers joined by `:`.
-    #[error("`{text}` is neither a value (45) nor a range start:stop:step (0:360:5)")]
+    #[error(
+        "`{}` is neither a value (45) nor a range start:stop:step (0:360:5)",
+        shown::text(text)
+    )]
     Malformed {
         /// The text as given.
         text: String,
     },
     /// A part is not a number.
-    #[error("`{part}` in `{text}` is not a number")]
+    #[error("`{}` in `{}` is not a number", shown::text(part), shown::text(text))]
     NotANumber {
         /// The offending part.
         part: String,
@@ -31,13 +34,17 @@ pub enum SpanError {
         text: String,
     },
     /// A value is NaN or infinite.
-    #[error("`{text}`: every value must be finite")]
+    #[error("`{}`: every value must be finite", shown::text(text))]
     NonFinite {
         /// The whole text.
         text: String,
     },
     /// `step ≤ 0`.
-    #[error("`{text}`: the step must be positive, got {step}")]
+    #[error(
+        "`{}`: the step must be positive, got {}",
+        shown::text(text),
+        shown::number(*step)
+    )]
     Step {
         /// The whole text.
         text: String,
@@ -45,7 +52,12 @@ pub enum SpanError {
         step: f64,
     },
     /// `stop < start`.
-    #[error("`{text}`: stop {stop} is before start {start}")]
+    #[error(
+        "`{}`: stop {} is before start {}",
+        shown::text(text),
+        shown::number(*stop),
+        shown::number(*start)
+    )]
     Backwards {
         /// The whole text.
         text: String,
