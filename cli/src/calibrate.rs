@@ -101,7 +101,7 @@ pub fn parse(parser: &mut lexopt::Parser) -> Result<Option<CalibrateArgs>, Strin
         Some(other) => {
             return Err(format!(
                 "--mode: `{}` is not stand or field",
-                crate::angles::short(&other)
+                crate::angles::short(other)
             ));
         }
     };
