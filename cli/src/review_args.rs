@@ -275,7 +275,8 @@ pub fn budget(parser: &mut lexopt::Parser) -> Result<Option<BudgetArgs>, String>
     let dip: f64 = dip.unwrap_or(70.0);
     if dip.is_nan() || dip.abs() > 90.0 {
         return Err(format!(
-            "--dip: must be a finite angle within ±90 degrees, got {dip}"
+            "--dip: must be a finite angle within ±90 degrees, got {}",
+            crate::angles::shown(dip)
         ));
     }
     Ok(Some(BudgetArgs {

@@ -4,6 +4,7 @@
 //! in, the binary must
 //! - exit with status 0, 1 or 2 (not be killed by a signal), without a panic message;
 //! - write no NaN or infinite number (an `error` cell may name such a value);
+//! - say nothing on stderr in lines over 1000 bytes (what a message names is cut short);
 //! - for the streaming commands, write one row per input row whenever it wrote rows: every
 //!   row on exit status 0, and the count its summary names on status 1;
 //! - write nothing on stdout with exit status 2.
@@ -315,6 +316,12 @@ fn check_any(args: &[String], stdin: &[u8], output: &Output) {
     assert!(
         !stderr.contains("panicked"),
         "{}: {stderr}",
+        shown(args, stdin)
+    );
+    // Messages quote what they name short (a value of 1e300, a 100 kB key).
+    assert!(
+        stderr.lines().all(|l| l.len() < 1000),
+        "{}: a long message {stderr}",
         shown(args, stdin)
     );
     if code == Some(2) {

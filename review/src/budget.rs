@@ -76,7 +76,11 @@ pub enum BudgetError {
     #[error("the number of samples must be 1 to {MAX_POINTS}, got {0}")]
     Samples(u64),
     /// θ range outside `0 ≤ lo ≤ hi ≤ 180`.
-    #[error("the θ range must satisfy 0 ≤ A ≤ B ≤ 180 (degrees), got {lo}:{hi}")]
+    #[error(
+        "the θ range must satisfy 0 ≤ A ≤ B ≤ 180 (degrees), got {}:{}",
+        crate::shown::number(*lo),
+        crate::shown::number(*hi)
+    )]
     Theta {
         /// Lower end.
         lo: f64,
@@ -84,7 +88,10 @@ pub enum BudgetError {
         hi: f64,
     },
     /// Dip outside ±90° or not finite.
-    #[error("the dip must be a finite angle within ±90 degrees, got {0}")]
+    #[error(
+        "the dip must be a finite angle within ±90 degrees, got {}",
+        crate::shown::number(*.0)
+    )]
     Dip(f64),
 }
 

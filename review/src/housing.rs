@@ -24,19 +24,29 @@
 use fluxgate_model::Angle;
 use thiserror::Error;
 
+use crate::shown;
+
 /// A core or tilt that cannot be fitted.
 #[derive(Clone, Copy, Debug, PartialEq, Error)]
 pub enum HousingError {
     /// `L ≤ 0` or not finite.
-    #[error("the core length must be a positive number of millimetres, got {0}")]
+    #[error(
+        "the core length must be a positive number of millimetres, got {}",
+        shown::number(*.0)
+    )]
     Length(f64),
     /// `d ≤ 0` or not finite.
-    #[error("the core diameter must be a positive number of millimetres, got {0}")]
+    #[error(
+        "the core diameter must be a positive number of millimetres, got {}",
+        shown::number(*.0)
+    )]
     Diameter(f64),
     /// `d > L`: not a rod-shaped core.
     #[error(
-        "the core diameter ({diameter} mm) is larger than its length ({length} mm): a fluxgate \
-         core is a rod, d ≤ L"
+        "the core diameter ({} mm) is larger than its length ({} mm): a fluxgate core is a \
+         rod, d ≤ L",
+        shown::number(*diameter),
+        shown::number(*length)
     )]
     Squat {
         /// L, mm.
@@ -47,7 +57,8 @@ pub enum HousingError {
     /// `|β| ≥ 90°` or not finite.
     #[error(
         "the tilt must be a finite angle with |β| < 90 degrees (at 90° the core lies along the \
-         housing axis and senses no cross-axis field), got {0}"
+         housing axis and senses no cross-axis field), got {}",
+        shown::number(*.0)
     )]
     Tilt(f64),
 }
