@@ -257,7 +257,7 @@ fn no_degree_of_freedom_left_or_an_overflowing_fit_is_a_usage_error() {
     let four: String = stations(BUILT)
         .lines()
         .take(5)
-        .map(|l| format!("{l}\n"))
+        .flat_map(|l| [l, "\n"])
         .collect();
     let out = run(&["calibrate", "--layout", &nominal], &four);
     assert_usage_error(
@@ -267,7 +267,7 @@ fn no_degree_of_freedom_left_or_an_overflowing_fit_is_a_usage_error() {
     let five: String = stations(BUILT)
         .lines()
         .take(6)
-        .map(|l| format!("{l}\n"))
+        .flat_map(|l| [l, "\n"])
         .collect();
     let out = run(&["calibrate", "--layout", &nominal], &five);
     assert_eq!(code(&out), 0, "{}", stderr(&out));
