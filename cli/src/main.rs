@@ -27,10 +27,12 @@ use args::Command;
 /// Why a run stopped before its end, and so which exit status it gets.
 #[derive(Debug)]
 pub enum Fatal {
-    /// Bad flags, an unreadable or invalid layout, input without the required columns:
-    /// exit status 2, nothing (or only the header) written.
+    /// Bad flags, an unreadable or invalid layout (or one over 1 MB), input without the
+    /// required columns (or a header over 64 kB), bad content of a file read whole (a
+    /// stations file): exit status 2, nothing written.
     Usage(String),
-    /// Reading stdin or writing stdout failed mid-stream: exit status 1.
+    /// Reading stdin or writing stdout (or a report) failed, or a line over 64 kB stopped the
+    /// stream (the rows before it written): exit status 1.
     Io(String),
     /// Stdout was closed by its reader (`fluxgate solve | head`): stop quietly, status 1.
     BrokenPipe,
