@@ -32,10 +32,9 @@ step "native tests" cargo test --workspace
 step "model docs (no broken links)" env RUSTDOCFLAGS="-D warnings" cargo doc -p fluxgate-model --no-deps
 step "no_std build (thumbv7em)" \
   cargo build -p fluxgate-model --no-default-features --target thumbv7em-none-eabihf
-step "model tests in headless Chromium" \
-  env CHROMEDRIVER=/usr/bin/chromedriver wasm-pack test --headless --chrome model
-step "review engine tests in headless Chromium (same bits as native)" \
-  env CHROMEDRIVER=/usr/bin/chromedriver wasm-pack test --headless --chrome review
+# Optimised, with a time limit, and leaving no browser behind (see the script).
+step "model tests in headless Chromium" scripts/browser-tests.sh model
+step "review engine tests in headless Chromium (same bits as native)" scripts/browser-tests.sh review
 if [ -x web/e2e.sh ]; then
   # Timing budgets are reported here, not failed on (a loaded machine would fail them);
   # web/budgets.sh enforces them.
