@@ -8,7 +8,7 @@ use crate::analysis::{AnalysisSettings, ErrorMap, SweepAxis, SweepCurve};
 use crate::appearance::{Appearance, Theme};
 use crate::camera::OrbitCamera;
 pub use crate::frame_times::{FrameTime, FrameTimes};
-use crate::layout::{Arrangement, LayoutRects, PanelState, Tab, narrow_view_height};
+use crate::layout::{Arrangement, ContentWidth, LayoutRects, PanelState, Tab, narrow_view_height};
 use crate::panels;
 use crate::params::{Param, ParamError, Params};
 use crate::readout::Readout;
@@ -73,6 +73,9 @@ pub struct FluxgateLab {
     pub notices: Vec<Notice>,
     /// Where each slider was last drawn (points), for scripts that drag them.
     pub slider_rects: Vec<(Param, egui::Rect)>,
+    /// How much wider (points) the angles panel may still grow this frame: its labels wrap
+    /// only beyond that, so it takes the width they need up to its largest, then they wrap.
+    pub controls_room: f32,
     /// The graphics backend, as the user should hear of it (`WebGPU`, `WebGL2`, `Vulkan`…).
     pub backend: String,
     /// Whether the help overlay is open.
@@ -178,6 +181,7 @@ impl FluxgateLab {
             state,
             notices: Vec::new(),
             slider_rects: Vec::new(),
+            controls_room: 0.0,
             help_open: false,
             layout: LayoutRects::default(),
             view_target_px: [0, 0],
@@ -335,7 +339,12 @@ impl FluxgateLab {
                     })
                     .size_range(220.0..=side_max)
                     .show_collapsible(ui, &mut open, |ui| {
-                        scrolled("controls").show(ui, |ui| panels::controls::ui(self, ui));
+                        // Here the clip is the panel's outer rectangle: as egui's panels do,
+                        // it grows to fit content wider than it, up to `side_max`.
+                        self.controls_room = (side_max - ui.clip_rect().width()).max(0.0);
+                        let shown =
+                            scrolled("controls").show(ui, |ui| panels::controls::ui(self, ui));
+                        rects.controls_content = Some(ContentWidth::of(&shown));
                     })
                     .map(|r| r.response.rect);
                 self.state.panels.controls_open = open;
@@ -376,12 +385,16 @@ impl FluxgateLab {
                 times[2] = now_ms() - t;
                 let t = now_ms();
                 let tab = self.state.panels.tab;
+                self.controls_room = 0.0;
                 let below = egui::CentralPanel::default()
                     .show(ui, |ui| {
-                        scrolled("tab").show(ui, |ui| match tab {
+                        let shown = scrolled("tab").show(ui, |ui| match tab {
                             Tab::Angles => panels::controls::ui(self, ui),
                             Tab::Readouts => panels::analysis(self, ui),
                         });
+                        if tab == Tab::Angles {
+                            rects.controls_content = Some(ContentWidth::of(&shown));
+                        }
                     })
                     .response
                     .rect;

@@ -117,6 +117,35 @@ pub struct LayoutRects {
     pub readouts: Option<egui::Rect>,
     /// The 3D view's drawing area.
     pub view: egui::Rect,
+    /// The angles panel's content, when shown: how wide it was laid out against how wide
+    /// the panel shows it. Wider than shown means something in it is clipped.
+    pub controls_content: Option<ContentWidth>,
+}
+
+/// How wide a scrolling panel's content was laid out, and how wide the panel shows it (points).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ContentWidth {
+    /// The width the content took.
+    pub content: f32,
+    /// The width the panel shows.
+    pub visible: f32,
+}
+
+impl ContentWidth {
+    /// The widths of a vertical scroll area's content and of what it shows.
+    #[must_use]
+    pub fn of<R>(output: &egui::scroll_area::ScrollAreaOutput<R>) -> Self {
+        Self {
+            content: output.content_size.x,
+            visible: output.inner_rect.width(),
+        }
+    }
+
+    /// Whether the content fits (to half a point).
+    #[must_use]
+    pub fn fits(self) -> bool {
+        self.content <= self.visible + 0.5
+    }
 }
 
 impl Default for LayoutRects {
@@ -128,6 +157,7 @@ impl Default for LayoutRects {
             controls: None,
             readouts: None,
             view: egui::Rect::NOTHING,
+            controls_content: None,
         }
     }
 }

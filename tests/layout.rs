@@ -112,6 +112,44 @@ fn check_arrangement(width: f32, height: f32, arrangement: Arrangement, name: &s
     }
 }
 
+/// Nothing in the angles panel reaches past its edge (where it would be clipped) at the
+/// sizes of tablets either way up, small laptops and phones, in both languages: issue 15 found
+/// the sliders' labels and the misprints' heading cut at 768×1024.
+#[test]
+fn the_angles_panel_clips_nothing_on_tablets_laptops_and_phones() {
+    let sizes = [
+        (360.0, 640.0),
+        (600.0, 960.0),
+        (768.0, 1024.0),
+        (800.0, 1280.0),
+        (1024.0, 640.0),
+        (1024.0, 768.0),
+        (1180.0, 820.0),
+    ];
+    for lang in ["en", "ru"] {
+        for (width, height) in sizes {
+            let mut harness = harness(width, height);
+            harness.state_mut().apply_query(&format!("#lang={lang}"));
+            harness.run();
+            let rects = harness.state().layout;
+            let panel = rects.controls.expect("the angles panel is shown");
+            let content = rects.controls_content.expect("its content is measured");
+            assert!(
+                content.fits(),
+                "{lang} {width}×{height}: the angles panel's content is wider than the panel: \
+                 {content:?}"
+            );
+            for (param, rect) in &harness.state().slider_rects {
+                assert!(
+                    rect.left() >= panel.left() - 0.5 && rect.right() <= panel.right() + 0.5,
+                    "{lang} {width}×{height}: the {param} slider {rect:?} reaches past the \
+                     angles panel {panel:?}"
+                );
+            }
+        }
+    }
+}
+
 #[test]
 fn the_narrow_tabs_switch_between_angles_and_readouts() {
     let mut harness = harness(412.0, 860.0);

@@ -3,16 +3,18 @@
 # ../run.sh --build-only, serves it on a free localhost port, runs the Playwright suite in
 # headless Chromium on WebGL2 and on WebGPU, and writes screenshots and budget figures to
 # web/artifacts/. Exits non-zero on any failure.
-#   web/e2e.sh [--skip-build] [--backend webgl2|webgpu|both]
+#   web/e2e.sh [--skip-build] [--backend webgl2|webgpu|both] [--suite layouts,analysis,...]
 set -euo pipefail
 cd "$(dirname "$0")"
 
 SKIP_BUILD=0
 BACKEND=both
+SUITE=()
 while [[ $# -gt 0 ]]; do
   case "$1" in
     --skip-build) SKIP_BUILD=1 ;;
     --backend) BACKEND="$2"; shift ;;
+    --suite) SUITE=(--suite "$2"); shift ;;
     *) echo "unknown argument: $1" >&2; exit 2 ;;
   esac
   shift
@@ -55,4 +57,4 @@ TARGET_DIR="$(cd .. && cargo metadata --format-version 1 --no-deps | python3 -c 
 
 mkdir -p artifacts
 node e2e.mjs --base "http://127.0.0.1:$PORT" --backend "$BACKEND" --artifacts artifacts --dist ../dist \
-  --fluxgate "$TARGET_DIR/release/fluxgate"
+  --fluxgate "$TARGET_DIR/release/fluxgate" "${SUITE[@]}"

@@ -1,5 +1,5 @@
 // The lab on every screen it will be shown on: window sizes from a phone to a 1440p
-// monitor, both themes, lecture mode, a 2× display, and colour-vision-deficiency renders.
+// monitor (tablets both ways up among them), both themes, lecture mode, a 2× display, and colour-vision-deficiency renders.
 // Called by e2e.mjs with its helpers; checks the rectangles the app reports through
 // window.fluxgateLab.layout() (CSS pixels) and the pixels of the 3D view, and keeps a
 // screenshot of each case in the artifacts directory.
@@ -7,7 +7,8 @@
 import { dragAtDisplayRate } from './drag.mjs';
 
 export const SIZES = [
-  [360, 640], [412, 860], [800, 1280], [1024, 768], [1280, 720], [1366, 768], [1440, 900], [2560, 1440],
+  [360, 640], [412, 860], [600, 960], [768, 1024], [800, 1280], [1024, 640], [1024, 768], [1180, 820],
+  [1280, 720], [1366, 768], [1440, 900], [2560, 1440],
 ];
 
 // In egui points (CSS pixels over the zoom: lecture mode has fewer, larger points).
@@ -48,6 +49,21 @@ async function checkLayout(page, label, size, { check, pixelStats, frames }, sho
     .filter(([, r]) => r.x < -1 || r.x + r.width > width + 1)
     .map(([k]) => k);
   check(`${label} no slider is cut off at the sides`, cut.length === 0, cut.join(', '));
+  // A slider's rectangle includes its label: one reaching past the angles panel's edge is
+  // clipped there, even inside the window.
+  const controls = layout.controls;
+  if (controls) {
+    const past = Object.entries(layout.sliders)
+      .filter(([, r]) => r.x < controls.x - 1 || r.x + r.width > controls.x + controls.width + 1)
+      .map(([k, r]) => `${k} to ${(r.x + r.width).toFixed(0)}`);
+    check(`${label} every slider and its label lie within the angles panel`, past.length === 0,
+      `${past.join(', ')} (panel ${controls.x.toFixed(0)}–${(controls.x + controls.width).toFixed(0)})`);
+    // Anything wider than the panel's scrolling area (a heading, a label) is clipped.
+    const content = layout.controlsContent;
+    check(`${label} nothing in the angles panel is wider than the panel`,
+      content && content.width <= content.visibleWidth + 1,
+      content ? `content ${content.width.toFixed(0)} px in ${content.visibleWidth.toFixed(0)} px` : 'not reported');
+  }
   const shot = await page.screenshot({ path: shotPath });
   const region = { x: view.x / width, y: view.y / height, w: view.width / width, h: view.height / height };
   const stats = await pixelStats(page, shot, region);

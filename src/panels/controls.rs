@@ -90,17 +90,19 @@ pub fn ui(app: &mut FluxgateLab, ui: &mut egui::Ui) {
     believed(app, ui);
     app.state.params.wrap_directions();
     ui.add_space(8.0);
-    ui.collapsing(
+    let title = wrapped_title(
+        ui,
+        app.controls_room,
         lang.tr("Misprints in the paper (the app uses the corrections)"),
-        |ui| {
-            for e in &printed::ERRATA {
-                ui.label(RichText::new(lang.tr(e.place)).strong());
-                ui.label(lang.fill("printed: {}", &[&lang.tr_str(e.printed)]));
-                ui.label(lang.fill("correct: {}", &[&lang.tr_str(e.corrected)]));
-                ui.add_space(4.0);
-            }
-        },
     );
+    egui::CollapsingHeader::new(title).show(ui, |ui| {
+        for e in &printed::ERRATA {
+            ui.label(RichText::new(lang.tr(e.place)).strong());
+            ui.label(lang.fill("printed: {}", &[&lang.tr_str(e.printed)]));
+            ui.label(lang.fill("correct: {}", &[&lang.tr_str(e.corrected)]));
+            ui.add_space(4.0);
+        }
+    });
     if !app.state.appearance.lecture {
         // What a lecture does not need.
         ui.add_space(4.0);
@@ -130,28 +132,82 @@ fn shift_nudge(ui: &egui::Ui, value: &mut f64, step: f64, range: std::ops::Range
     *value = (*value + 9.0 * step * presses).clamp(*range.start(), *range.end());
 }
 
+/// `text` laid out to wrap at `width` points more than the room left in `ui`, in `style`.
+///
+/// egui never wraps a slider's label or a collapsing header's title: the panel grows to fit
+/// them, up to its largest width ([`FluxgateLab::controls_room`] to go), and beyond that they
+/// were clipped (a tablet held upright, issue 15). Text laid out here grows the panel the
+/// same way and wraps where the panel cannot grow any more; where it fits, it is the same
+/// single line.
+fn wrapped(
+    ui: &egui::Ui,
+    text: &str,
+    width: f32,
+    style: egui::TextStyle,
+) -> std::sync::Arc<egui::Galley> {
+    egui::WidgetText::from(text).into_galley(ui, Some(egui::TextWrapMode::Wrap), width, style)
+}
+
+/// A collapsing header's title, wrapped where the panel cannot grow to fit it ([`wrapped`]).
+fn wrapped_title(ui: &egui::Ui, room: f32, title: &str) -> egui::WidgetText {
+    let spacing = ui.spacing();
+    let width = ui.available_width() + room - spacing.indent - spacing.button_padding.x;
+    wrapped(ui, title, width, egui::TextStyle::Button).into()
+}
+
+/// Less room than this (points) beside a slider, and its label goes on a line of its own below
+/// it rather than wrapping into a narrow column.
+const MIN_LABEL_BESIDE: f32 = 80.0;
+
 /// One angle's slider, with its hover text and keyboard nudges; its rectangle is recorded.
+///
+/// The label is egui's slider label, except that it wraps: egui's never does, and a narrow
+/// panel (a tablet held upright) would clip it.
 fn slider(app: &mut FluxgateLab, ui: &mut egui::Ui, param: Param) {
     let lang = app.lang();
     let range = param.range();
     // The dip follows the place when it is switched to.
     let enabled = !(param == Param::Dip && app.state.place.dip_from_place);
     let value = app.state.params.get_mut(param);
-    let response = ui
-        .add_enabled(
-            enabled,
-            egui::Slider::new(value, range.lo..=range.hi)
-                .text(param.label_in(lang))
-                .suffix(param.unit())
-                .step_by(param.step())
-                .fixed_decimals(param.decimals())
-                .clamping(egui::SliderClamping::Edits),
-        )
-        .on_hover_text(lang.tr(param.explanation()));
+    let text = param.label_in(lang);
+    let room = app.controls_room;
+    let label = |ui: &mut egui::Ui| {
+        let width = ui.available_width() + room;
+        ui.add(egui::Label::new(wrapped(
+            ui,
+            &text,
+            width,
+            egui::TextStyle::Body,
+        )))
+    };
+    let row = ui.add_enabled_ui(enabled, |ui| {
+        let row = ui.horizontal(|ui| {
+            let slider = ui.add(
+                egui::Slider::new(value, range.lo..=range.hi)
+                    .suffix(param.unit())
+                    .step_by(param.step())
+                    .fixed_decimals(param.decimals())
+                    .clamping(egui::SliderClamping::Edits),
+            );
+            let beside = ui.available_width() + room >= MIN_LABEL_BESIDE;
+            (slider, beside.then(|| label(ui)))
+        });
+        let (slider, beside) = row.inner;
+        let label = beside.unwrap_or_else(|| label(ui));
+        // Named as egui names a slider with a label (the number beside it takes its name
+        // from the slider), so screen readers and the UI tests find it by its label.
+        ui.ctx().accesskit_node_builder(slider.id, |node| {
+            node.set_label(text.as_str());
+        });
+        let rect = row.response.rect.union(label.rect);
+        (slider | label, rect)
+    });
+    let (response, rect) = row.inner;
+    let response = response.on_hover_text(lang.tr(param.explanation()));
     if response.has_focus() {
         shift_nudge(ui, value, param.step(), range.lo..=range.hi);
     }
-    app.slider_rects.push((param, response.rect));
+    app.slider_rects.push((param, rect));
 }
 
 /// The twelve channel terms of `group` ([`Group::Channels`] or [`Group::BelievedChannels`]),
@@ -163,7 +219,7 @@ fn channels(app: &mut FluxgateLab, ui: &mut egui::Ui, group: Group) {
         Group::BelievedChannels => app.state.params.believed.is_none_or(|b| b.ideal_channels()),
         _ => app.state.params.built.ideal_channels(),
     };
-    egui::CollapsingHeader::new(title)
+    egui::CollapsingHeader::new(wrapped_title(ui, app.controls_room, title))
         .id_salt(group.title())
         .default_open(open)
         .show(ui, |ui| {

@@ -188,10 +188,12 @@ pub(super) fn slider_rect(app: &FluxgateLab, key: &str) -> JsValue {
     rect_object(*rect * css_per_point(app))
 }
 
-/// `{arrangement, window, toolbar, controls, readouts, view, sliders, pixelsPerPoint,
-/// zoom, canvasRatio, viewTargetPx, theme, lecture, helpOpen}`: where the last frame put
-/// everything, in CSS pixels; `controls`/`readouts` are `null` when hidden; `viewTargetPx` is
-/// the 3D view's render target in device pixels.
+/// `{arrangement, window, toolbar, controls, readouts, view, sliders, controlsContent,
+/// pixelsPerPoint, zoom, canvasRatio, viewTargetPx, theme, lecture, helpOpen}`: where the last
+/// frame put everything, in CSS pixels; `controls`/`readouts` are `null` when hidden;
+/// `controlsContent` is `{width, visibleWidth}` of the angles panel's content (wider than
+/// visible: something is clipped); `viewTargetPx` is the 3D view's render target in device
+/// pixels.
 pub(super) fn layout_object(app: &FluxgateLab) -> Object {
     let l = &app.layout;
     // The zoom the user chose (lecture mode), without the page glue's pixel-ratio correction.
@@ -211,6 +213,22 @@ pub(super) fn layout_object(app: &FluxgateLab) -> Object {
         set(&sliders, param.key(), &css(*rect));
     }
     set(&o, "sliders", &sliders);
+    if let Some(c) = l.controls_content {
+        let content = Object::new();
+        set(
+            &content,
+            "width",
+            &JsValue::from_f64(f64::from(c.content * css_per_point)),
+        );
+        set(
+            &content,
+            "visibleWidth",
+            &JsValue::from_f64(f64::from(c.visible * css_per_point)),
+        );
+        set(&o, "controlsContent", &content);
+    } else {
+        set(&o, "controlsContent", &JsValue::NULL);
+    }
     set(
         &o,
         "pixelsPerPoint",
