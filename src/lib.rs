@@ -45,9 +45,6 @@ pub mod presets;
 pub mod readout;
 pub mod render;
 pub mod scene;
-pub mod scene_printed;
-pub mod scene_stations;
-pub mod scene_walk;
 pub mod tour;
 #[cfg(target_arch = "wasm32")]
 pub mod web;

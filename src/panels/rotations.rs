@@ -1,14 +1,14 @@
 //! The Rotations tab: R0 to Rb one turn at a time (eq. 1), forwards, backwards or played, with
 //! the plane rotation being applied and the running product in numbers, and G and M in the
 //! frame reached — so `g` (eq. 2) and `m` (eq. 3) are seen to emerge. The 3D view follows
-//! ([`crate::scene_walk`]). The position is part of the address (`walk=0..3`).
+//! ([`crate::scene::walk`]). The position is part of the address (`walk=0..3`).
 
 use eframe::egui::{self, RichText};
 use fluxgate_model::{Axis, Turn};
 use glam::DMat3;
 
 use crate::app::FluxgateLab;
-use crate::scene_walk::FRAME_AXES;
+use crate::scene::walk::FRAME_AXES;
 
 /// Playing the walk: on or paused, and how fast.
 #[derive(Clone, Copy, Debug, PartialEq)]

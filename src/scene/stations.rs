@@ -5,7 +5,7 @@
 
 use fluxgate_model::Orientation;
 
-use crate::scene::{Line, Scene, tool_axis_in_world};
+use super::{Line, Scene, tool_axis_in_world};
 
 /// The radius the stations are drawn at, in the view's units (the housing is about 1 long).
 pub const STATION_RADIUS: f32 = 1.6;

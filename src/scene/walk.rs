@@ -6,8 +6,8 @@
 use fluxgate_model::{Intermediate, Readings, Reference, Transform, Turn, WalkFrame};
 use glam::Vec3;
 
+use super::{HOUSING_HALF_LENGTH, HOUSING_RADIUS, Line, Scene, SceneStyle, Shape, Solid};
 use crate::params::Params;
-use crate::scene::{HOUSING_HALF_LENGTH, HOUSING_RADIUS, Line, Scene, SceneStyle, Shape, Solid};
 
 /// The names of the axes of the frames on the way: R0's, after α, after θ, Rb's.
 pub const FRAME_AXES: [[&str; 3]; 4] = [

@@ -10,6 +10,10 @@ use glam::{DVec3, Vec3};
 use crate::i18n::{Lang, tx};
 use crate::params::Params;
 
+pub mod printed;
+pub mod stations;
+pub mod walk;
+
 /// Drawn length of the unit vectors G and M.
 pub const FIELD_SCALE: f32 = 1.6;
 /// Radius of the housing.
@@ -456,5 +460,4 @@ fn dim(c: Rgba, k: f32) -> Rgba {
 }
 
 #[cfg(test)]
-#[path = "scene_tests.rs"]
 mod tests;

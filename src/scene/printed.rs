@@ -5,9 +5,9 @@
 use fluxgate_model::{Body, Vector, forward, printed};
 use glam::Vec3;
 
+use super::{FIELD_SCALE, Line, Scene};
 use crate::i18n::tx;
 use crate::params::Params;
-use crate::scene::{FIELD_SCALE, Line, Scene};
 
 impl Scene {
     /// Adds the ghost of M as the printed eq. 3 gives it, and its label.
