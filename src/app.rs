@@ -436,7 +436,7 @@ impl FluxgateLab {
         let lang = self.lang();
         let lines = errors
             .iter()
-            .map(|e| crate::i18n::param_error(lang, e))
+            .map(|e| crate::messages::param_error(lang, e))
             .collect();
         self.notify(source.to_owned(), NoticeKind::Partial, lines);
     }

@@ -11,7 +11,8 @@ use fluxgate_review::{
 };
 use serde::{Deserialize, Serialize};
 
-use crate::i18n::{Lang, layout_error};
+use crate::i18n::Lang;
+use crate::messages::layout_error;
 use crate::params::Params;
 
 /// Why a budget cannot be run, in `lang` (English: the engine's own message, as `fluxgate

@@ -35,7 +35,7 @@ impl StationsFile {
     /// CSV.
     pub fn parse(name: &str, text: &str, lang: Lang) -> Result<Self, String> {
         use fluxgate_review::calibrate::stations_file as file;
-        let said = |e: file::StationsFileError| crate::i18n::stations_file_error(lang, &e);
+        let said = |e: file::StationsFileError| crate::messages::stations_file_error(lang, &e);
         // A stand's rows hold the readings too: the text is read once either way.
         let (stand, readings) = if file::has_orientations(text) {
             let stand = file::read_stand(text.as_bytes()).map_err(said)?;
@@ -255,7 +255,7 @@ impl CalibrationRun {
 fn failed(lang: Lang, e: &fluxgate_review::calibrate::CalibrationError) -> String {
     lang.fill(
         "the fit failed: {}",
-        &[&crate::i18n::calibration_error(lang, e)],
+        &[&crate::messages::calibration_error(lang, e)],
     )
 }
 

@@ -13,7 +13,8 @@ use crate::analysis::{SweepAxis, map_grid, sweep_grid};
 use crate::budget_job::BudgetJob;
 use crate::calibration_run::{CalibrationRun, Stations};
 use crate::files::{LayoutTarget, Said};
-use crate::i18n::{Lang, layout_error, tx};
+use crate::i18n::{Lang, tx};
+use crate::messages::layout_error;
 use crate::params::Params;
 
 /// A file to hand to the user, and the `fluxgate` command that prints the same.

@@ -191,12 +191,12 @@ pub fn apply_layout_text(
 ) -> Result<(), String> {
     let lang = app.lang();
     let values =
-        layout_file::parse_values(text).map_err(|e| crate::i18n::layout_file_error(lang, &e))?;
+        layout_file::parse_values(text).map_err(|e| crate::messages::layout_file_error(lang, &e))?;
     let inputs = LayoutInputs::angles(values.degrees).with_channels(&values.channels);
     app.state
         .params
         .set_layout(target == LayoutTarget::Believed, &inputs)
-        .map_err(|e| crate::i18n::param_error(lang, &e))
+        .map_err(|e| crate::messages::param_error(lang, &e))
 }
 
 /// Opens the files that arrived: each becomes its layout, or a notice says why not.
@@ -222,7 +222,7 @@ pub fn open_incoming(app: &mut FluxgateLab, files: Vec<IncomingFile>) {
             };
             if crate::tour::Tour::is_tour_file(&text) {
                 let tour = crate::tour::Tour::parse(&text)
-                    .map_err(|e| crate::i18n::tour_error(lang, &e))?;
+                    .map_err(|e| crate::messages::tour_error(lang, &e))?;
                 let news = lang.fill(
                     "opened as a tour: {} ({} steps)",
                     &[&tour.title.get(lang), &tour.steps.len()],

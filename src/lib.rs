@@ -37,6 +37,7 @@ pub mod format;
 pub mod frame_times;
 pub mod i18n;
 pub mod layout;
+pub mod messages;
 pub mod panels;
 pub mod param_table;
 pub mod params;

@@ -97,8 +97,8 @@ impl Solution {
     #[must_use]
     pub fn problem_in(&self, lang: crate::i18n::Lang) -> Option<String> {
         self.error.map(|e| match e {
-            Problem::Layout(e) => crate::i18n::layout_error(lang, &e),
-            Problem::Solve(e) => crate::i18n::solve_error(lang, &e),
+            Problem::Layout(e) => crate::messages::layout_error(lang, &e),
+            Problem::Solve(e) => crate::messages::solve_error(lang, &e),
         })
     }
 

@@ -257,7 +257,7 @@ mod tests {
         ] {
             let err = Tour::parse(text).unwrap_err();
             assert!(err.to_string().contains(why), "{text}: {err}");
-            let ru = crate::i18n::tour_error(Lang::Ru, &err);
+            let ru = crate::messages::tour_error(Lang::Ru, &err);
             assert!(ru.chars().any(|c| matches!(c, 'а'..='я')), "{ru}");
         }
     }

@@ -11,16 +11,12 @@
 //! text the code asks for has no Russian, when an entry is empty, untranslated or has other
 //! placeholders than its English, and when English is left on a screen in Russian.
 
-mod calibration_errors;
-mod errors;
 pub mod ru;
 
 use std::collections::HashMap;
 use std::fmt::Display;
 use std::sync::OnceLock;
 
-pub use calibration_errors::{calibration_error, stations_file_error};
-pub use errors::{layout_error, layout_file_error, param_error, solve_error, tour_error};
 
 /// The UI's language.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, serde::Serialize, serde::Deserialize)]

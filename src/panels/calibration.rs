@@ -246,7 +246,7 @@ fn use_as_believed(
         Err(e) => {
             app.calibration_problem = Some(lang.fill(
                 "the fit cannot be believed: {}",
-                &[&crate::i18n::param_error(lang, &e)],
+                &[&crate::messages::param_error(lang, &e)],
             ));
         }
     }

@@ -350,7 +350,7 @@ fn recovery(
                 lines.push(format!("{product} = ({}, {}, {})", n(m.x), n(m.y), n(m.z)));
             }
         }
-        Err(e) => lines.push(lang.fill("cannot: {}", &[&crate::i18n::layout_error(lang, &e)])),
+        Err(e) => lines.push(lang.fill("cannot: {}", &[&crate::messages::layout_error(lang, &e)])),
     }
     block(ui, lit, title, &lines);
     if method == Method::Paper || method == Method::Nominal {

@@ -12,7 +12,8 @@ use crate::app::FluxgateLab;
 use crate::app::frame_work_budget_ms;
 use crate::figures::Figure;
 use crate::format::{WARN, on_theme};
-use crate::i18n::{Lang, layout_error};
+use crate::i18n::Lang;
+use crate::messages::layout_error;
 use crate::panels::export_menu::{self, Action};
 
 /// The colour scale, low to high (viridis' stops).

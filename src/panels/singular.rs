@@ -91,7 +91,7 @@ fn explain(lang: Lang, place: Place, readout: &Readout, c: Option<Conditioning>)
     match place {
         Place::Degenerate(e) => lang.fill(
             "{} The cores drawn in red in the view are the axes that coincide.",
-            &[&crate::i18n::layout_error(lang, &e)],
+            &[&crate::messages::layout_error(lang, &e)],
         ),
         Place::NearVertical => match c {
             Some(c) => lang.fill(

@@ -11,7 +11,7 @@ use crate::analysis::{SweepAxis, sweep_curves};
 use crate::app::FluxgateLab;
 use crate::figures::Figure;
 use crate::format::{WARN, on_theme};
-use crate::i18n::layout_error;
+use crate::messages::layout_error;
 use crate::panels::export_menu::{self, Action};
 use crate::readout::Shown as _;
 

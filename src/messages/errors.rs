@@ -8,7 +8,7 @@ use fluxgate_model::{
 
 use fluxgate_review::layout_file::{LayoutFileError, key_list};
 
-use super::Lang;
+use crate::i18n::Lang;
 use crate::params::{Param, ParamError, SETTING_KEYS};
 use crate::tour::TourError;
 

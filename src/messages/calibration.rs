@@ -5,7 +5,7 @@
 use fluxgate_review::calibrate::CalibrationError;
 use fluxgate_review::calibrate::stations_file::StationsFileError;
 
-use super::Lang;
+use crate::i18n::Lang;
 
 /// Why a fit cannot be made.
 #[must_use]

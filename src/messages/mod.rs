@@ -1,0 +1,12 @@
+//! Errors said in the user's language, where they are shown: the model's, the review
+//! engine's, the address's and the tour file's. English is each error's own `Display` (the
+//! same words as `fluxgate`); Russian says the same, with the same names and numbers.
+//!
+//! Above [`crate::i18n`] (which knows no app module) and beside the errors it words: an error
+//! is raised as a typed value and turned into text only here.
+
+mod calibration;
+mod errors;
+
+pub use calibration::{calibration_error, stations_file_error};
+pub use errors::{layout_error, layout_file_error, param_error, solve_error, tour_error};
