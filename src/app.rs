@@ -7,6 +7,7 @@ use serde::{Deserialize, Serialize};
 use crate::analysis::{AnalysisSettings, ErrorMap, SweepAxis, SweepCurve};
 use crate::appearance::{Appearance, Theme};
 use crate::camera::OrbitCamera;
+use crate::clock::now_ms;
 pub use crate::frame_times::{FrameTime, FrameTimes};
 use crate::layout::{Arrangement, ContentWidth, LayoutRects, PanelState, Tab, narrow_view_height};
 use crate::panels;
@@ -486,33 +487,6 @@ pub fn backend_name(backend: eframe::wgpu::Backend) -> &'static str {
         Backend::Metal => "Metal",
         Backend::Dx12 => "DirectX 12",
         Backend::Noop => "none",
-    }
-}
-
-/// Milliseconds of background work (map refinement, budgets) a frame may take: 8 ms, or 15 %
-/// of the last frame's time when frames are slow (a software-rendered display), at most 40.
-#[must_use]
-pub fn frame_work_budget_ms(ui: &egui::Ui) -> f64 {
-    let dt = ui.input(|i| f64::from(i.unstable_dt));
-    (0.15 * dt * 1e3).clamp(8.0, 40.0)
-}
-
-/// The current time in milliseconds, from an arbitrary origin (on the web: since navigation).
-#[must_use]
-pub fn now_ms() -> f64 {
-    #[cfg(target_arch = "wasm32")]
-    {
-        crate::web::now_ms()
-    }
-    #[cfg(not(target_arch = "wasm32"))]
-    {
-        use std::sync::OnceLock;
-        static START: OnceLock<std::time::Instant> = OnceLock::new();
-        START
-            .get_or_init(std::time::Instant::now)
-            .elapsed()
-            .as_secs_f64()
-            * 1e3
     }
 }
 

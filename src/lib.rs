@@ -30,6 +30,7 @@ pub mod budget_job;
 pub mod calibration_run;
 pub mod calibration_settings;
 pub mod camera;
+pub mod clock;
 pub mod export;
 pub mod figures;
 pub mod files;

@@ -25,8 +25,8 @@ pub fn ui(app: &mut FluxgateLab, ui: &mut egui::Ui) {
         return;
     };
     if !job.is_done() {
-        let clock: &dyn Fn() -> f64 = &crate::app::now_ms;
-        job.advance(crate::app::frame_work_budget_ms(ui), clock);
+        let clock: &dyn Fn() -> f64 = &crate::clock::now_ms;
+        job.advance(crate::clock::frame_work_budget_ms(ui), clock);
         ui.add(egui::ProgressBar::new(job.progress()).show_percentage());
         ui.ctx().request_repaint();
     }

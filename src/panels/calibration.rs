@@ -53,8 +53,8 @@ pub fn ui(app: &mut FluxgateLab, ui: &mut egui::Ui) {
         return;
     };
     if run.result.is_none() {
-        let clock: &dyn Fn() -> f64 = &crate::app::now_ms;
-        run.advance(crate::app::frame_work_budget_ms(ui), clock, lang);
+        let clock: &dyn Fn() -> f64 = &crate::clock::now_ms;
+        run.advance(crate::clock::frame_work_budget_ms(ui), clock, lang);
         ui.ctx().request_repaint();
     }
     if let Some((iterations, rms)) = run.progress() {

@@ -62,8 +62,8 @@ impl TiltErrors {
             self.key = Some(base);
             self.points.clear();
         }
-        let start = crate::app::now_ms();
-        while self.points.len() < BETAS.len() && crate::app::now_ms() - start < budget_ms {
+        let start = crate::clock::now_ms();
+        while self.points.len() < BETAS.len() && crate::clock::now_ms() - start < budget_ms {
             let beta = BETAS[self.points.len()];
             let believed = Layout {
                 beta1: Angle::from_degrees(beta),
@@ -94,7 +94,7 @@ pub fn ui(app: &mut FluxgateLab, ui: &mut egui::Ui) {
     let params = app.state.params;
     let spec = app.state.budget.spec(&params);
     app.tilt_errors
-        .update(&spec, crate::app::frame_work_budget_ms(ui));
+        .update(&spec, crate::clock::frame_work_budget_ms(ui));
     if app.tilt_errors.points.len() < BETAS.len() {
         ui.ctx().request_repaint();
     }

@@ -9,7 +9,7 @@ use fluxgate_model::Method;
 
 use crate::analysis::{MAP_SIZE, MapSummary};
 use crate::app::FluxgateLab;
-use crate::app::frame_work_budget_ms;
+use crate::clock::frame_work_budget_ms;
 use crate::figures::Figure;
 use crate::format::{WARN, on_theme};
 use crate::i18n::Lang;
@@ -103,7 +103,7 @@ pub fn ui(app: &mut FluxgateLab, ui: &mut egui::Ui) {
     // that much), while a frame that refines still stays above 30 frames/s.
     let held = ui.input(|i| i.pointer.any_down());
     let budget_ms = frame_work_budget_ms(ui).max(REFINE_MS);
-    let clock: &dyn Fn() -> f64 = &crate::app::now_ms;
+    let clock: &dyn Fn() -> f64 = &crate::clock::now_ms;
     app.map.update(
         &app.state.params,
         method,

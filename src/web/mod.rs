@@ -56,13 +56,7 @@ impl AppBridge {
     }
 }
 
-/// `performance.now()`: milliseconds since navigation started.
-#[must_use]
-pub fn now_ms() -> f64 {
-    web_sys::window()
-        .and_then(|w| w.performance())
-        .map_or(0.0, |p| p.now())
-}
+use crate::clock::now_ms;
 
 fn location_hash() -> String {
     web_sys::window()
