@@ -26,6 +26,7 @@ use crate::budget_job::BudgetSettings;
 use crate::i18n::tx;
 use crate::panels::housing::HousingSettings;
 use crate::params::{Param, ParamError};
+use crate::value::{number_in, switch};
 
 /// The trials a budget may run, as the budget panel allows.
 pub const SAMPLES: std::ops::RangeInclusive<u32> = 100..=1_000_000;
@@ -143,34 +144,6 @@ pub fn apply_pair(state: &mut UiState, key: &str, value: &str) -> Result<(), Par
         },
     };
     result.map_err(bad)
-}
-
-/// An on/off value: `1`, `true`, `on` or `0`, `false`, `off`.
-///
-/// # Errors
-/// What it takes, in English.
-pub(crate) fn switch(value: &str) -> Result<bool, &'static str> {
-    match value {
-        "1" | "true" | "on" => Ok(true),
-        "0" | "false" | "off" => Ok(false),
-        _ => Err(tx("1 or 0")),
-    }
-}
-
-/// `value` as a number inside `range`.
-///
-/// # Errors
-/// `expected`, when it is not one.
-pub(crate) fn number_in(
-    value: &str,
-    range: &std::ops::RangeInclusive<f64>,
-    expected: &'static str,
-) -> Result<f64, &'static str> {
-    value
-        .parse::<f64>()
-        .ok()
-        .filter(|x| range.contains(x))
-        .ok_or(expected)
 }
 
 /// One of the budget's keys; `None`: not a budget key.
@@ -321,6 +294,34 @@ fn push(query: &mut String, key: &str, value: impl std::fmt::Display) {
 #[allow(clippy::float_cmp)] // the values are exact: parsed from the decimals written
 mod tests {
     use super::*;
+
+    #[test]
+    fn every_switch_takes_the_same_words() {
+        for (key, read) in [
+            (
+                "map_log",
+                (|s: &UiState| s.analysis.map_log) as fn(&UiState) -> bool,
+            ),
+            ("printed", |s| s.analysis.printed),
+            ("lecture", |s| s.appearance.lecture),
+            ("calib_fit_dip", |s| s.calibration.fit_dip),
+        ] {
+            for (word, on) in [("true", true), ("off", false), ("on", true), ("0", false)] {
+                let mut state = UiState::default();
+                assert!(
+                    apply(&mut state, &format!("{key}={word}")).is_empty(),
+                    "{key}={word}"
+                );
+                assert_eq!(read(&state), on, "{key}={word}");
+            }
+            let mut state = UiState::default();
+            assert_eq!(
+                apply(&mut state, &format!("{key}=yes")).len(),
+                1,
+                "{key}=yes refused"
+            );
+        }
+    }
 
     #[test]
     fn every_setting_round_trips() {

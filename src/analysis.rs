@@ -193,23 +193,11 @@ impl AnalysisSettings {
             "map_method" => position(&Method::ALL.map(Method::name))
                 .map(|i| self.map_method = u8::try_from(i).unwrap_or(0))
                 .ok_or(tx("exact, paper, nominal or orthogonal")),
-            "map_log" => match value {
-                "1" | "0" => {
-                    self.map_log = value == "1";
-                    Ok(())
-                }
-                _ => Err(tx("1 or 0")),
-            },
+            "map_log" => crate::value::switch(value).map(|on| self.map_log = on),
             "eq_method" => position(&Method::ALL.map(Method::name))
                 .map(|i| self.equations_method = u8::try_from(i).unwrap_or(3))
                 .ok_or(tx("exact, paper, nominal or orthogonal")),
-            "printed" => match value {
-                "1" | "0" => {
-                    self.printed = value == "1";
-                    Ok(())
-                }
-                _ => Err(tx("1 or 0")),
-            },
+            "printed" => crate::value::switch(value).map(|on| self.printed = on),
             "sweep_axis" => position(&SweepAxis::ALL.map(SweepAxis::name))
                 .map(|i| self.axis = SweepAxis::ALL[i])
                 .ok_or(tx("alpha, theta or phi")),

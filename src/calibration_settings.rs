@@ -167,8 +167,8 @@ impl CalibrationSettings {
                 .find(|f| f.name() == value)
                 .map(|f| self.fit = f)
                 .ok_or(tx("deviations, fluxgates or all")),
-            "calib_fit_dip" => crate::address::switch(value).map(|on| self.fit_dip = on),
-            "calib_noise" => crate::address::number_in(
+            "calib_fit_dip" => crate::value::switch(value).map(|on| self.fit_dip = on),
+            "calib_noise" => crate::value::number_in(
                 value,
                 &(0.0..=MAX_NOISE),
                 tx("a reading noise from 0 to 0.05 (a fraction of the field)"),

@@ -48,6 +48,7 @@ pub mod readout;
 pub mod render;
 pub mod scene;
 pub mod tour;
+pub mod value;
 #[cfg(target_arch = "wasm32")]
 pub mod web;
 
