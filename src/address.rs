@@ -20,12 +20,12 @@ use std::fmt::Write as _;
 use fluxgate_model::Method;
 use fluxgate_review::Term;
 
-use crate::app::UiState;
 use crate::appearance::Theme;
 use crate::budget_job::BudgetSettings;
 use crate::i18n::tx;
-use crate::panels::housing::HousingSettings;
 use crate::params::{Param, ParamError};
+use crate::state::UiState;
+use crate::state::housing::HousingSettings;
 use crate::value::{number_in, switch};
 
 /// The trials a budget may run, as the budget panel allows.
@@ -254,7 +254,7 @@ pub fn settings_query(state: &UiState) -> String {
     if let Some(position) = state.walk {
         push(&mut query, "walk", position);
     }
-    let (place, d) = (&state.place, crate::panels::place::PlaceSettings::default());
+    let (place, d) = (&state.place, crate::state::place::PlaceSettings::default());
     if place.latitude.to_bits() != d.latitude.to_bits() {
         push(&mut query, "lat", place.latitude);
     }

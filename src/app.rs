@@ -2,46 +2,19 @@
 //! ([`crate::layout`]), the keyboard shortcuts, and the frame-time bookkeeping.
 
 use eframe::egui;
-use serde::{Deserialize, Serialize};
 
-use crate::analysis::{AnalysisSettings, ErrorMap, SweepAxis, SweepCurve};
-use crate::appearance::{Appearance, Theme};
+use crate::analysis::{ErrorMap, SweepAxis, SweepCurve};
+use crate::appearance::Theme;
 use crate::camera::OrbitCamera;
 use crate::clock::now_ms;
 pub use crate::frame_times::{FrameTime, FrameTimes};
-use crate::layout::{Arrangement, ContentWidth, LayoutRects, PanelState, Tab, narrow_view_height};
+use crate::layout::{Arrangement, ContentWidth, LayoutRects, Tab, narrow_view_height};
 use crate::panels;
 use crate::params::{Param, ParamError, Params};
 use crate::readout::Readout;
 use crate::render::SceneRenderer;
 
-/// The UI's plain state: what a link or a saved session would restore.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
-#[serde(default)]
-pub struct UiState {
-    /// Every input angle.
-    pub params: Params,
-    /// The 3D view's camera.
-    pub camera: OrbitCamera,
-    /// Which panels are open.
-    pub panels: PanelState,
-    /// Theme and lecture mode.
-    pub appearance: Appearance,
-    /// What the analysis panel shows and how.
-    pub analysis: AnalysisSettings,
-    /// The tolerance budget's inputs.
-    pub budget: crate::budget_job::BudgetSettings,
-    /// The housing panel's core.
-    pub housing: crate::panels::housing::HousingSettings,
-    /// Where the walk from R0 to Rb is (0 to 3), when stepping through the rotations.
-    pub walk: Option<f64>,
-    /// The step of the tour being shown (0-based), while the tour is open.
-    pub tour_step: Option<usize>,
-    /// The place on Earth (WMM2025), and whether the dip follows it.
-    pub place: crate::panels::place::PlaceSettings,
-    /// The calibration tab's stand.
-    pub calibration: crate::panels::calibration::CalibrationSettings,
-}
+pub use crate::state::UiState;
 
 /// What a notice reports.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

@@ -9,11 +9,11 @@ use fluxgate_review::calibrate::{
     Calibration, CalibrationJob, DipInput, FitKey, Mode, StandStation,
 };
 
-pub use crate::calibration_settings::{
-    CalibrationSettings, FitSet, MAX_NOISE, SURVEY_STATIONS, StandPlan,
-};
 use crate::i18n::Lang;
 use crate::params::Params;
+pub use crate::state::calibration::{
+    CalibrationSettings, FitSet, MAX_NOISE, SURVEY_STATIONS, StandPlan,
+};
 
 /// Stations read from a file: a stand's (with orientations) when the file has them, and the
 /// readings alone for the field mode.

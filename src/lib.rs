@@ -28,7 +28,6 @@ pub mod app;
 pub mod appearance;
 pub mod budget_job;
 pub mod calibration_run;
-pub mod calibration_settings;
 pub mod camera;
 pub mod clock;
 pub mod export;
@@ -47,6 +46,7 @@ pub mod presets;
 pub mod readout;
 pub mod render;
 pub mod scene;
+pub mod state;
 pub mod tour;
 pub mod value;
 #[cfg(target_arch = "wasm32")]

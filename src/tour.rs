@@ -11,8 +11,8 @@
 
 use serde_json::Value;
 
-use crate::app::UiState;
 use crate::i18n::Lang;
+use crate::state::UiState;
 
 /// A tour's text, in English and, where the file gives it, Russian.
 #[derive(Clone, Debug, Default, PartialEq, Eq)]

@@ -8,7 +8,6 @@ use eframe::egui::{self, Color32, RichText, Stroke};
 use egui_plot::{Line, Plot, PlotPoints, VLine};
 use fluxgate_model::{Angle, Layout};
 use fluxgate_review::{BudgetSpec, Core, HousingError, Quantity, budget};
-use serde::{Deserialize, Serialize};
 
 use crate::app::FluxgateLab;
 use crate::figures::Figure;
@@ -16,24 +15,7 @@ use crate::format::{WARN, on_theme};
 use crate::i18n::Lang;
 use crate::panels::export_menu::{self, Action};
 
-/// The housing panel's inputs (serde: part of the saved state).
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(default)]
-pub struct HousingSettings {
-    /// Core length, mm.
-    pub length: f64,
-    /// Core diameter, mm.
-    pub diameter: f64,
-}
-
-impl Default for HousingSettings {
-    fn default() -> Self {
-        Self {
-            length: 25.0,
-            diameter: 3.0,
-        }
-    }
-}
+pub use crate::state::housing::HousingSettings;
 
 /// Tilts on the curve, degrees.
 const BETAS: [f64; 16] = [

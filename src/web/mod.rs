@@ -199,12 +199,12 @@ type Synced = (
     crate::appearance::Appearance,
     crate::analysis::AnalysisSettings,
     crate::budget_job::BudgetSettings,
-    crate::panels::housing::HousingSettings,
+    crate::state::housing::HousingSettings,
     (
         Option<f64>,
         Option<usize>,
-        crate::panels::place::PlaceSettings,
-        crate::panels::calibration::CalibrationSettings,
+        crate::state::place::PlaceSettings,
+        crate::state::calibration::CalibrationSettings,
     ),
 );
 
