@@ -351,8 +351,11 @@ impl Param {
             Self::Layout(LayoutKey::Beta1 | LayoutKey::Beta2)
             | Self::Believed(LayoutKey::Beta1 | LayoutKey::Beta2) => Range::closed(-75.0, 75.0),
             Self::Layout(_) | Self::Believed(_) => Range::closed(-10.0, 10.0),
-            Self::Channel(k) | Self::BelievedChannel(k) if k.is_scale() => Range::closed(0.5, 2.0),
-            Self::Channel(_) | Self::BelievedChannel(_) => Range::closed(-0.5, 0.5),
+            // What a sensor can have: the same ranges a layout file takes (the model's).
+            Self::Channel(k) | Self::BelievedChannel(k) => {
+                let (lo, hi) = k.sensor_range();
+                Range::closed(lo, hi)
+            }
         }
     }
 
