@@ -100,7 +100,7 @@ pub struct FluxgateLab {
     /// The equation the readout under the pointer came from, if one is.
     pub lit_equation: Option<crate::panels::equations::Equation>,
     /// Playing the walk through the rotations.
-    pub walk_player: crate::panels::rotations::Player,
+    pub rotations: crate::panels::rotations::Rotations,
     /// Where the figures were drawn, and a PNG on its way.
     pub figures: crate::figures::Figures,
     /// Files dropped or picked, waiting to be opened at the next frame.
@@ -177,7 +177,7 @@ impl FluxgateLab {
             frame_times_ms: FrameTimes::default(),
             inbox: crate::files::Inbox::default(),
             figures: crate::figures::Figures::default(),
-            walk_player: crate::panels::rotations::Player::default(),
+            rotations: crate::panels::rotations::Rotations::default(),
             lit_equation: None,
             tour: crate::tour::Tour::default_tour(),
             tour_shown: None,
@@ -480,7 +480,7 @@ impl eframe::App for FluxgateLab {
         self.shortcuts(&ctx, arrangement, tool_axis);
         let t0 = now_ms();
         let dt = ctx.input(|i| f64::from(i.stable_dt));
-        panels::rotations::advance(self, dt);
+        self.rotations.advance(&mut self.state, dt);
         panels::place::follow(self);
         crate::files::collect_dropped(&ctx, &self.inbox);
         let incoming = self.inbox.take();

@@ -36,6 +36,7 @@ pub mod files;
 pub mod format;
 pub mod frame_times;
 pub mod i18n;
+pub mod lab_ctx;
 pub mod layout;
 pub mod messages;
 pub mod panels;

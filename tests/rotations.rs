@@ -104,15 +104,15 @@ fn playing_moves_on_and_stops_at_rb() {
     let mut harness = new_harness("#analysis=rotations&walk=2");
     harness.get_by_role_and_label(Role::Button, "Play").click();
     harness.run_steps(1);
-    assert!(harness.state().walk_player.playing);
+    assert!(harness.state().rotations.player.playing);
     harness.run_steps(1);
     let moved = walk(&harness).expect("on");
-    assert!(harness.state().walk_player.playing, "at {moved}");
+    assert!(harness.state().rotations.player.playing, "at {moved}");
     assert!(moved > 2.0 && moved < 3.0, "{moved}");
     harness.get_by_role_and_label(Role::Button, "Pause");
     harness.run_steps(80);
     assert_eq!(walk(&harness), Some(3.0), "stopped at Rb");
-    assert!(!harness.state().walk_player.playing);
+    assert!(!harness.state().rotations.player.playing);
     // Play from Rb starts again at R0.
     harness.get_by_role_and_label(Role::Button, "Play").click();
     harness.run_steps(1);

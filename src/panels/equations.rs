@@ -8,9 +8,10 @@
 use eframe::egui::{self, Color32, RichText};
 use fluxgate_model::{Method, Recovery, eq5_sums, forward, printed};
 
-use crate::app::FluxgateLab;
 use crate::format::{WARN, on_theme};
 use crate::i18n::Lang;
+use crate::lab_ctx::LabCtx;
+use crate::state::UiState;
 
 /// An equation block, as a readout points to it.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -56,10 +57,11 @@ fn block(ui: &mut egui::Ui, lit: bool, title: &str, lines: &[String]) {
         });
 }
 
-/// The equations section, `lit` the equation a hovered readout came from.
-pub fn ui(app: &mut FluxgateLab, ui: &mut egui::Ui, lit: Option<Equation>) {
-    let lang = app.lang();
-    let settings = &mut app.state.analysis;
+/// The equations section, `lit` the equation a hovered readout came from: the recovery
+/// method and *as printed* are the state's; every number is `ctx`'s readout.
+pub fn ui(state: &mut UiState, ctx: &LabCtx, ui: &mut egui::Ui, lit: Option<Equation>) {
+    let lang = ctx.lang;
+    let settings = &mut state.analysis;
     ui.horizontal_wrapped(|ui| {
         ui.label(lang.tr("Recover m by"));
         for (i, m) in Method::ALL.into_iter().enumerate() {
@@ -70,8 +72,8 @@ pub fn ui(app: &mut FluxgateLab, ui: &mut egui::Ui, lit: Option<Equation>) {
             .on_hover_text(lang.tr("Also compute the paper's printed eq. 3 m_y and eq. 5 α"));
     });
     let (method, as_printed) = (settings.equations_method(), settings.printed);
-    let params = app.state.params;
-    let readout = app.readout().clone();
+    let params = state.params;
+    let readout = ctx.readout;
     forward_blocks(ui, lang, &params, &readout, lit, as_printed);
     recovery(
         ui,

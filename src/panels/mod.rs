@@ -37,7 +37,15 @@ pub fn analysis(app: &mut FluxgateLab, ui: &mut egui::Ui) {
     ui.separator();
     match app.state.analysis.shown {
         Analysis::Readouts => readouts::ui(app, ui),
-        Analysis::Rotations => rotations::ui(app, ui),
+        Analysis::Rotations => {
+            let readout = app.readout().clone();
+            let ctx = crate::lab_ctx::LabCtx {
+                lang,
+                readout: &readout,
+                work_budget_ms: crate::clock::frame_work_budget_ms(ui),
+            };
+            app.rotations.ui(&mut app.state, &ctx, ui);
+        }
         Analysis::Sweep => sweep::ui(app, ui),
         Analysis::Map => map::ui(app, ui),
         Analysis::Budget => budget::ui(app, ui),

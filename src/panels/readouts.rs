@@ -91,13 +91,20 @@ pub fn ui(app: &mut FluxgateLab, ui: &mut egui::Ui) {
             }
         });
     problems(ui, lang, &readout);
-    crate::panels::singular::ui(app, ui, &readout);
+    crate::panels::singular::ui(lang, ui, &readout);
     true_azimuth(app, ui, &readout);
     app.lit_equation = lit;
     ui.add_space(6.0);
     egui::CollapsingHeader::new(lang.tr("The equations, with today's numbers"))
         .id_salt("equations")
-        .show(ui, |ui| equations::ui(app, ui, lit));
+        .show(ui, |ui| {
+            let ctx = crate::lab_ctx::LabCtx {
+                lang,
+                readout: &readout,
+                work_budget_ms: crate::clock::frame_work_budget_ms(ui),
+            };
+            equations::ui(&mut app.state, &ctx, ui, lit);
+        });
 }
 
 /// The azimuth from true north, α + D, with D from the place on Earth.

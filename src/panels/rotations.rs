@@ -7,8 +7,9 @@ use eframe::egui::{self, RichText};
 use fluxgate_model::{Axis, Turn};
 use glam::DMat3;
 
-use crate::app::FluxgateLab;
+use crate::lab_ctx::LabCtx;
 use crate::scene::walk::FRAME_AXES;
+use crate::state::UiState;
 
 /// Playing the walk: on or paused, and how fast.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -28,10 +29,29 @@ impl Default for Player {
     }
 }
 
+/// The Rotations tab: the walk's position is the state's (`walk`, in the address); how it is
+/// played is the panel's own.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Rotations {
+    /// Playing the walk.
+    pub player: Player,
+}
+
+impl Rotations {
+    /// Moves a playing walk on by `dt` seconds; it stops at Rb.
+    pub fn advance(&mut self, state: &mut UiState, dt: f64) {
+        advance(&mut self.player, state, dt);
+    }
+
+    /// The tab.
+    pub fn ui(&mut self, state: &mut UiState, ctx: &LabCtx, ui: &mut egui::Ui) {
+        tab(&mut self.player, state, ctx, ui);
+    }
+}
+
 /// Moves a playing walk on by `dt` seconds; it stops at Rb.
-pub fn advance(app: &mut FluxgateLab, dt: f64) {
-    let player = &mut app.walk_player;
-    let Some(position) = &mut app.state.walk else {
+fn advance(player: &mut Player, state: &mut UiState, dt: f64) {
+    let Some(position) = &mut state.walk else {
         player.playing = false;
         return;
     };
@@ -61,9 +81,9 @@ const fn axis_name(axis: Axis) -> &'static str {
 }
 
 /// The rotations tab.
-pub fn ui(app: &mut FluxgateLab, ui: &mut egui::Ui) {
-    let lang = app.lang();
-    let mut on = app.state.walk.is_some();
+fn tab(player: &mut Player, state: &mut UiState, ctx: &LabCtx, ui: &mut egui::Ui) {
+    let lang = ctx.lang;
+    let mut on = state.walk.is_some();
     if ui
         .checkbox(
             &mut on,
@@ -71,10 +91,10 @@ pub fn ui(app: &mut FluxgateLab, ui: &mut egui::Ui) {
         )
         .changed()
     {
-        app.state.walk = on.then_some(0.0);
-        app.walk_player.playing = false;
+        state.walk = on.then_some(0.0);
+        player.playing = false;
     }
-    let Some(mut position) = app.state.walk else {
+    let Some(mut position) = state.walk else {
         ui.label(
             RichText::new(lang.tr(
                 "R0 becomes Rb in three turns: α about z0, then θ about the new y, then φ about \
@@ -85,16 +105,16 @@ pub fn ui(app: &mut FluxgateLab, ui: &mut egui::Ui) {
         );
         return;
     };
-    buttons(app, ui, &mut position);
+    buttons(player, lang, ui, &mut position);
     // No step: a stepped slider rounds the value it is shown, which would stop a walk in
     // flight (and snap it) on the first frame.
     let slider = egui::Slider::new(&mut position, 0.0..=3.0)
         .text(lang.tr("position: 0 = R0, 1 after α, 2 after θ, 3 = Rb"));
     if ui.add(slider).changed() {
-        app.walk_player.playing = false;
+        player.playing = false;
     }
-    app.state.walk = Some(position);
-    let params = app.state.params;
+    state.walk = Some(position);
+    let params = state.params;
     let orientation = params.orientation();
     let Some(walk) = orientation.walk(position) else {
         return;
@@ -181,9 +201,7 @@ fn vectors(
 }
 
 /// Back, play or pause, forward.
-fn buttons(app: &mut FluxgateLab, ui: &mut egui::Ui, position: &mut f64) {
-    let lang = app.lang();
-    let player = &mut app.walk_player;
+fn buttons(player: &mut Player, lang: crate::i18n::Lang, ui: &mut egui::Ui, position: &mut f64) {
     ui.horizontal_wrapped(|ui| {
         if ui
             .button("|< R0")

@@ -6,7 +6,6 @@ use eframe::egui::{self, RichText};
 use fluxgate_model::{Angle, LayoutError, Method};
 use fluxgate_review::conventions::{Conditioning, Toolfaces};
 
-use crate::app::FluxgateLab;
 use crate::format::{WARN, on_theme};
 use crate::i18n::Lang;
 use crate::readout::{Problem, Readout};
@@ -58,8 +57,7 @@ fn degrees(a: Angle) -> String {
 }
 
 /// The section: toolfaces always, a singular place's explanation when near one.
-pub fn ui(app: &FluxgateLab, ui: &mut egui::Ui, readout: &Readout) {
-    let lang = app.lang();
+pub fn ui(lang: Lang, ui: &mut egui::Ui, readout: &Readout) {
     let g = readout.readings.gravity;
     let m = readout
         .solution(Method::Exact)
