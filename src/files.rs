@@ -190,8 +190,8 @@ pub fn apply_layout_text(
     target: LayoutTarget,
 ) -> Result<(), String> {
     let lang = app.lang();
-    let values =
-        layout_file::parse_values(text).map_err(|e| crate::messages::layout_file_error(lang, &e))?;
+    let values = layout_file::parse_values(text)
+        .map_err(|e| crate::messages::layout_file_error(lang, &e))?;
     let inputs = LayoutInputs::angles(values.degrees).with_channels(&values.channels);
     app.state
         .params
