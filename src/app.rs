@@ -97,8 +97,8 @@ pub struct FluxgateLab {
     pub tour: crate::tour::Tour,
     /// The step the lab was last set to, to notice a link or a button asking for another.
     pub tour_shown: Option<usize>,
-    /// The equation the readout under the pointer came from, if one is.
-    pub lit_equation: Option<crate::panels::equations::Equation>,
+    /// The Readouts tab (the equation a hovered readout came from).
+    pub readouts: crate::panels::readouts::Readouts,
     /// Playing the walk through the rotations.
     pub rotations: crate::panels::rotations::Rotations,
     /// Where the figures were drawn, and a PNG on its way.
@@ -178,7 +178,7 @@ impl FluxgateLab {
             inbox: crate::files::Inbox::default(),
             figures: crate::figures::Figures::default(),
             rotations: crate::panels::rotations::Rotations::default(),
-            lit_equation: None,
+            readouts: crate::panels::readouts::Readouts::default(),
             tour: crate::tour::Tour::default_tour(),
             tour_shown: None,
             remember: false,
@@ -481,7 +481,7 @@ impl eframe::App for FluxgateLab {
         let t0 = now_ms();
         let dt = ctx.input(|i| f64::from(i.stable_dt));
         self.rotations.advance(&mut self.state, dt);
-        panels::place::follow(self);
+        panels::place::follow(&mut self.state);
         crate::files::collect_dropped(&ctx, &self.inbox);
         let incoming = self.inbox.take();
         if !incoming.is_empty() {
@@ -490,7 +490,10 @@ impl eframe::App for FluxgateLab {
         let [controls_ms, readouts_ms, view_ms] = self.panels(ui, arrangement);
         panels::tour::follow(self);
         panels::tour::ui(self, &ctx);
-        panels::help::ui(self, &ctx);
+        {
+            let lang = self.lang();
+            panels::help::ui(&mut self.help_open, lang, &ctx);
+        }
         panels::drop_hint(&ctx, self.lang());
         if self.figures.is_pending() {
             // The screenshot is read back through a mapped buffer, whose callback wgpu's GL

@@ -115,7 +115,10 @@ fn hovering_a_readout_lights_its_equation() {
         .expect("g_x shown")
         .hover();
     harness.run_steps(2);
-    assert_eq!(harness.state().lit_equation, Some(Equation::Gravity));
+    assert_eq!(
+        harness.state().readouts.lit_equation,
+        Some(Equation::Gravity)
+    );
     let f = readout.readings.fluxgates.components();
     harness
         .get_all_by_label(&fluxgate_lab::format::number(f.y))
@@ -123,7 +126,10 @@ fn hovering_a_readout_lights_its_equation() {
         .expect("F_y")
         .hover();
     harness.run_steps(2);
-    assert_eq!(harness.state().lit_equation, Some(Equation::Readings));
+    assert_eq!(
+        harness.state().readouts.lit_equation,
+        Some(Equation::Readings)
+    );
 }
 
 #[test]

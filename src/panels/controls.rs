@@ -83,7 +83,10 @@ pub fn ui(app: &mut FluxgateLab, ui: &mut egui::Ui) {
             slider(app, ui, param);
         }
         if group == Group::Field {
-            crate::panels::place::ui(app, ui);
+            {
+                let lang = app.lang();
+                crate::panels::place::ui(&mut app.state, lang, ui);
+            }
         }
     }
     channels(app, ui, Group::Channels);

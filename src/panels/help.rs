@@ -2,7 +2,7 @@
 
 use eframe::egui::{self, RichText};
 
-use crate::app::FluxgateLab;
+use crate::i18n::Lang;
 use crate::i18n::tx;
 
 /// Every shortcut, as `(keys, what it does)`.
@@ -21,12 +21,11 @@ pub const SHORTCUTS: [(&str, &str); 12] = [
     ("? / Esc", tx("this help, open or closed")),
 ];
 
-/// The overlay, when open.
-pub fn ui(app: &mut FluxgateLab, ctx: &egui::Context) {
-    if !app.help_open {
+/// The overlay, when `open` (which its *Close* and Esc clear).
+pub fn ui(open: &mut bool, lang: Lang, ctx: &egui::Context) {
+    if !*open {
         return;
     }
-    let lang = app.lang();
     let modal = egui::Modal::new(egui::Id::unique("help overlay")).show(ctx, |ui| {
         ui.set_max_width(460.0);
         ui.heading(lang.tr("Keyboard and help"));
@@ -51,6 +50,6 @@ pub fn ui(app: &mut FluxgateLab, ctx: &egui::Context) {
             .inner
     });
     if modal.inner || modal.should_close() {
-        app.help_open = false;
+        *open = false;
     }
 }

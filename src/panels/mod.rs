@@ -36,14 +36,14 @@ pub fn analysis(app: &mut FluxgateLab, ui: &mut egui::Ui) {
     });
     ui.separator();
     match app.state.analysis.shown {
-        Analysis::Readouts => readouts::ui(app, ui),
+        Analysis::Readouts => {
+            let readout = app.readout().clone();
+            let ctx = lab_ctx(lang, &readout, ui);
+            app.readouts.ui(&mut app.state, &ctx, ui);
+        }
         Analysis::Rotations => {
             let readout = app.readout().clone();
-            let ctx = crate::lab_ctx::LabCtx {
-                lang,
-                readout: &readout,
-                work_budget_ms: crate::clock::frame_work_budget_ms(ui),
-            };
+            let ctx = lab_ctx(lang, &readout, ui);
             app.rotations.ui(&mut app.state, &ctx, ui);
         }
         Analysis::Sweep => sweep::ui(app, ui),
@@ -51,6 +51,19 @@ pub fn analysis(app: &mut FluxgateLab, ui: &mut egui::Ui) {
         Analysis::Budget => budget::ui(app, ui),
         Analysis::Housing => housing::ui(app, ui),
         Analysis::Calibration => calibration::ui(app, ui),
+    }
+}
+
+/// This frame's context for a panel of `ui`.
+fn lab_ctx<'a>(
+    lang: crate::i18n::Lang,
+    readout: &'a crate::readout::Readout,
+    ui: &egui::Ui,
+) -> crate::lab_ctx::LabCtx<'a> {
+    crate::lab_ctx::LabCtx {
+        lang,
+        readout,
+        work_budget_ms: crate::clock::frame_work_budget_ms(ui),
     }
 }
 

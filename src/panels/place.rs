@@ -6,9 +6,9 @@
 use eframe::egui::{self, RichText};
 use fluxgate_review::place::{self, PlaceError, Zone};
 
-use crate::app::FluxgateLab;
 use crate::format::{BAD, WARN, on_theme};
 use crate::i18n::{Lang, tx};
+use crate::state::UiState;
 
 pub use crate::state::place::PlaceSettings;
 
@@ -67,24 +67,23 @@ fn date_problem(lang: Lang, why: &str) -> String {
 }
 
 /// Sets the dip from the place when it follows it (a place without a field leaves it).
-pub fn follow(app: &mut FluxgateLab) {
-    let settings = app.state.place;
+pub fn follow(state: &mut UiState) {
+    let settings = state.place;
     if settings.dip_from_place
         && let Ok(field) = settings.field()
-        && field.dip_deg.to_bits() != app.state.params.dip.to_bits()
+        && field.dip_deg.to_bits() != state.params.dip.to_bits()
     {
-        app.state.params.dip = field.dip_deg.clamp(-90.0, 90.0);
+        state.params.dip = field.dip_deg.clamp(-90.0, 90.0);
     }
 }
 
 /// The place section.
-pub fn ui(app: &mut FluxgateLab, ui: &mut egui::Ui) {
-    let lang = app.lang();
+pub fn ui(state: &mut UiState, lang: Lang, ui: &mut egui::Ui) {
     let id = ui.make_persistent_id("place date text");
     egui::CollapsingHeader::new(lang.tr("Place on Earth (WMM2025)"))
         .id_salt("place")
         .show(ui, |ui| {
-            let settings = &mut app.state.place;
+            let settings = &mut state.place;
             ui.checkbox(&mut settings.dip_from_place, lang.tr("ν from the place"))
                 .on_hover_text(
                     lang.tr(

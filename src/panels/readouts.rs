@@ -4,16 +4,37 @@ use std::fmt::Write as _;
 
 use eframe::egui::{self, RichText};
 
-use crate::app::FluxgateLab;
 use crate::format::{BAD, WARN, direction, error_color, error_text, fixed, number, on_theme};
 use crate::i18n::Lang;
+use crate::lab_ctx::LabCtx;
 use crate::panels::equations::{self, Equation};
 use crate::readout::{Readout, Reported, Shown as _, Solution};
+use crate::state::UiState;
 
 /// The readouts panel: the readings, the recovered field and angles with their errors.
-pub fn ui(app: &mut FluxgateLab, ui: &mut egui::Ui) {
-    let lang = app.lang();
-    let readout = app.readout().clone();
+/// The Readouts tab: what its panel keeps of its own is the equation a hovered readout came
+/// from (lit in the equations below it).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct Readouts {
+    /// The equation the readout under the pointer came from, if one is.
+    pub lit_equation: Option<crate::panels::equations::Equation>,
+}
+
+impl Readouts {
+    /// The tab.
+    pub fn ui(&mut self, state: &mut UiState, ctx: &LabCtx, ui: &mut egui::Ui) {
+        self.lit_equation = tab(state, ctx, ui);
+    }
+}
+
+/// The tab; the equation the hovered readout came from.
+fn tab(
+    state: &mut UiState,
+    ctx: &LabCtx,
+    ui: &mut egui::Ui,
+) -> Option<crate::panels::equations::Equation> {
+    let lang = ctx.lang;
+    let readout = ctx.readout;
     ui.heading(lang.tr("Readouts"));
     ui.label(lang.tr("Unit fields |G| = |M| = 1; all numbers from the model crate."));
     ui.add_space(4.0);
@@ -92,27 +113,19 @@ pub fn ui(app: &mut FluxgateLab, ui: &mut egui::Ui) {
         });
     problems(ui, lang, &readout);
     crate::panels::singular::ui(lang, ui, &readout);
-    true_azimuth(app, ui, &readout);
-    app.lit_equation = lit;
+    true_azimuth(state, lang, ui, readout);
     ui.add_space(6.0);
     egui::CollapsingHeader::new(lang.tr("The equations, with today's numbers"))
         .id_salt("equations")
-        .show(ui, |ui| {
-            let ctx = crate::lab_ctx::LabCtx {
-                lang,
-                readout: &readout,
-                work_budget_ms: crate::clock::frame_work_budget_ms(ui),
-            };
-            equations::ui(&mut app.state, &ctx, ui, lit);
-        });
+        .show(ui, |ui| equations::ui(state, ctx, ui, lit));
+    lit
 }
 
 /// The azimuth from true north, α + D, with D from the place on Earth.
-fn true_azimuth(app: &FluxgateLab, ui: &mut egui::Ui, readout: &Readout) {
-    let Ok(field) = app.state.place.field() else {
+fn true_azimuth(state: &UiState, lang: Lang, ui: &mut egui::Ui, readout: &Readout) {
+    let Ok(field) = state.place.field() else {
         return;
     };
-    let lang = app.lang();
     let d = field.declination_deg;
     let of = |alpha: f64| direction((alpha + d).rem_euclid(360.0), 3);
     let mut text = lang.fill(
