@@ -29,14 +29,7 @@ fn stations(built: &str) -> String {
     let layout = layout_file("calibrate-built", built).display().to_string();
     let out = run(&["simulate", "--layout", &layout], &plan);
     assert_eq!(code(&out), 0, "{}", stderr(&out));
-    let mut joined = String::new();
-    for (a, b) in plan.lines().zip(stdout(&out).lines()) {
-        joined.push_str(a);
-        joined.push(',');
-        joined.push_str(b);
-        joined.push('\n');
-    }
-    joined
+    common::paste(&plan, &stdout(&out))
 }
 
 #[test]

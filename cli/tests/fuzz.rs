@@ -15,9 +15,8 @@
 
 mod common;
 
-use std::io::Write;
 use std::path::PathBuf;
-use std::process::{Command, Output, Stdio};
+use std::process::{Command, Output};
 
 /// A small, seeded generator (xorshift64*): the same inputs on every machine.
 struct Rng(u64);
@@ -79,22 +78,8 @@ fn file(name: &str, contents: &[u8]) -> String {
 }
 
 fn run(args: &[String], stdin: &[u8]) -> Output {
-    // An argument cannot hold a NUL: the operating system's strings end there.
-    let mut child = Command::new(binary())
-        .args(args.iter().map(|a| a.replace('\0', "")))
-        .stdin(Stdio::piped())
-        .stdout(Stdio::piped())
-        .stderr(Stdio::piped())
-        .spawn()
-        .expect("the fluxgate binary runs");
-    let mut input = child.stdin.take().unwrap();
-    let stdin = stdin.to_vec();
-    let feeder = std::thread::spawn(move || {
-        let _ = input.write_all(&stdin);
-    });
-    let output = child.wait_with_output().unwrap();
-    feeder.join().unwrap();
-    output
+    let args: Vec<&str> = args.iter().map(String::as_str).collect();
+    common::run_with(&binary(), &args, stdin.to_vec())
 }
 
 // ------------------------------------------------------------------ mutations
@@ -280,14 +265,7 @@ fn stand_stations() -> String {
     let layout = file("stand-layout", LAYOUT.as_bytes());
     let readings = run(&args(&["simulate", "--layout", &layout]), plan.as_bytes());
     let readings = String::from_utf8(readings.stdout).unwrap();
-    let mut joined = String::new();
-    for (a, b) in plan.lines().zip(readings.lines()) {
-        joined.push_str(a);
-        joined.push(',');
-        joined.push_str(b);
-        joined.push('\n');
-    }
-    joined
+    common::paste(&plan, &readings)
 }
 
 fn args(items: &[&str]) -> Vec<String> {

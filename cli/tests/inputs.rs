@@ -5,7 +5,6 @@
 
 mod common;
 
-use std::io::Write;
 use std::process::{Command, Output, Stdio};
 
 use common::{BIN, assert_usage_error, code, layout_file, run, stderr, stdout, table};
@@ -28,20 +27,7 @@ fn run_from(args: &[&str], stdin: &str) -> Output {
 
 /// Runs the binary with `stdin` as bytes (not necessarily UTF-8).
 fn run_bytes(args: &[&str], stdin: Vec<u8>) -> Output {
-    let mut child = Command::new(BIN)
-        .args(args)
-        .stdin(Stdio::piped())
-        .stdout(Stdio::piped())
-        .stderr(Stdio::piped())
-        .spawn()
-        .unwrap();
-    let mut input = child.stdin.take().unwrap();
-    let feeder = std::thread::spawn(move || {
-        let _ = input.write_all(&stdin);
-    });
-    let output = child.wait_with_output().unwrap();
-    feeder.join().unwrap();
-    output
+    common::run_with(std::path::Path::new(common::BIN), args, stdin)
 }
 
 /// No number cell of the output is NaN or infinite (an `error` cell may name such a value).
@@ -429,14 +415,7 @@ fn stand_stations() -> String {
     let layout = orthogonal();
     let readings = run(&["simulate", "--layout", &layout], &plan);
     assert_eq!(code(&readings), 0, "{}", stderr(&readings));
-    let mut joined = String::new();
-    for (a, b) in plan.lines().zip(stdout(&readings).lines()) {
-        joined.push_str(a);
-        joined.push(',');
-        joined.push_str(b);
-        joined.push('\n');
-    }
-    joined
+    common::paste(&plan, &stdout(&readings))
 }
 
 #[test]

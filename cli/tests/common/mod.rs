@@ -27,22 +27,41 @@ pub fn layout_file(name: &str, contents: &str) -> PathBuf {
 /// Runs the binary with `args`, feeding `stdin` (from another thread, so large inputs
 /// cannot deadlock against a full stdout pipe).
 pub fn run(args: &[&str], stdin: &str) -> Output {
-    let mut child = Command::new(BIN)
-        .args(args)
+    run_with(std::path::Path::new(BIN), args, stdin.as_bytes().to_vec())
+}
+
+/// Runs `binary` with `args`, feeding `stdin` as bytes (not necessarily UTF-8) from another
+/// thread. An argument cannot hold a NUL (the operating system's strings end there): any is
+/// dropped.
+pub fn run_with(binary: &std::path::Path, args: &[&str], stdin: Vec<u8>) -> Output {
+    let mut child = Command::new(binary)
+        .args(args.iter().map(|a| a.replace('\0', "")))
         .stdin(Stdio::piped())
         .stdout(Stdio::piped())
         .stderr(Stdio::piped())
         .spawn()
         .expect("the fluxgate binary runs");
     let mut input = child.stdin.take().unwrap();
-    let stdin = stdin.to_owned();
     let feeder = std::thread::spawn(move || {
         // A command that exits early (usage error) closes its stdin: not a test failure.
-        let _ = input.write_all(stdin.as_bytes());
+        let _ = input.write_all(&stdin);
     });
     let output = child.wait_with_output().unwrap();
     feeder.join().unwrap();
     output
+}
+
+/// `left` and `right` side by side, line by line, joined by a comma (a plan and the readings
+/// `simulate` gives for it: a stations file).
+pub fn paste(left: &str, right: &str) -> String {
+    let mut joined = String::new();
+    for (a, b) in left.lines().zip(right.lines()) {
+        joined.push_str(a);
+        joined.push(',');
+        joined.push_str(b);
+        joined.push('\n');
+    }
+    joined
 }
 
 pub fn stdout(output: &Output) -> String {

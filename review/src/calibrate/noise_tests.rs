@@ -3,32 +3,17 @@
 //! against the spread of repeated fits, whatever the other sensor's noise; a fit that leaves a
 //! sensor no degree of freedom, or whose numbers overflow, is refused by name.
 
-use fluxgate_model::{Angle, ChannelKey, Field, Layout, Orientation, Readings, forward};
+use fluxgate_model::{Angle, ChannelKey, Field, Orientation, Readings, forward};
 use glam::DVec3;
 
 use super::plan::{Noise, classic_24, predicted_sigma};
 use super::*;
 use crate::Draws;
 
-fn nominal() -> Layout {
-    Layout::tilted(Angle::from_degrees(35.0), Angle::from_degrees(35.0))
-}
+use super::tests::{built, nominal};
 
 fn dip() -> Angle {
     Angle::from_degrees(60.0)
-}
-
-/// The nominal layout with every default term off by a realistic amount.
-fn built() -> Layout {
-    let mut layout = nominal();
-    let offsets = [
-        0.8, -0.5, 0.3, -0.4, 0.2, 0.35, 0.004, -0.003, 0.002, 0.006, -0.004, 0.003,
-    ];
-    for (key, offset) in FitKey::STAND_DEFAULT.into_iter().zip(offsets) {
-        let v = key.value(&layout) + offset;
-        key.set(&mut layout, v);
-    }
-    layout
 }
 
 /// `exact` with independent normal noise: `sigma_g` on each accelerometer, `sigma_m` on

@@ -24,12 +24,12 @@ fn plan() -> Vec<(Orientation, Angle)> {
     stations
 }
 
-fn nominal() -> Layout {
+pub(super) fn nominal() -> Layout {
     Layout::tilted(Angle::from_degrees(35.0), Angle::from_degrees(35.0))
 }
 
 /// The nominal layout with every default term off by a realistic amount.
-fn built() -> Layout {
+pub(super) fn built() -> Layout {
     let mut layout = nominal();
     let offsets = [
         0.8, -0.5, 0.3, -0.4, 0.2, 0.35, 0.004, -0.003, 0.002, 0.006, -0.004, 0.003,
