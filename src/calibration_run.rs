@@ -132,6 +132,14 @@ pub fn from_file(
     lang: Lang,
 ) -> Result<Stations, String> {
     if settings.field {
+        if file.readings.len() > LAB_FIELD_STATIONS {
+            return Err(lang.fill(
+                "{} field stations are more than the {} the lab fits (each iteration takes \
+                 one frame, and the page must stay responsive): fit them with `fluxgate \
+                 calibrate --mode field`, which takes 50 000",
+                &[&file.readings.len(), &LAB_FIELD_STATIONS],
+            ));
+        }
         let recovery = Recovery::new(Method::Exact, &params.believed_layout()).ok();
         let orientations = file
             .readings
@@ -155,6 +163,11 @@ pub fn from_file(
         .to_owned()
     })
 }
+
+/// The most field stations the lab fits: one Levenberg–Marquardt iteration runs in one frame,
+/// and it grows with the stations (`fluxgate calibrate` takes up to
+/// [`fluxgate_review::calibrate::MAX_FIELD_STATIONS`]).
+pub const LAB_FIELD_STATIONS: usize = 2000;
 
 /// A fit running or done: what it was made from, and how far it is.
 #[derive(Clone, Debug)]

@@ -330,6 +330,19 @@ fn a_dropped_stations_file_is_fitted_and_a_bad_one_is_named() {
         problem.contains("no alpha, theta, phi, dip columns"),
         "{problem}"
     );
+    // More field stations than the lab fits in a frame an iteration: named, with the CLI's
+    // command for them.
+    let row = "0.1,0.2,0.97,0.3,0.1,0.9\n";
+    let many = format!("gx,gy,gz,Fx,Fy,Fz\n{}", row.repeat(2001));
+    drop_file(&mut harness, "many.csv", &many);
+    harness.get_by_role_and_label(Role::Button, "Fit").click();
+    harness.run_steps(2);
+    let problem = harness.state().calibration_problem.clone().expect("named");
+    assert!(
+        problem.contains("2001 field stations are more than the 2000 the lab fits")
+            && problem.contains("fluxgate calibrate --mode field"),
+        "{problem}"
+    );
     // A broken file changes nothing and says where.
     let before = harness.state().stations_file.clone();
     drop_file(

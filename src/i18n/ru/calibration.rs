@@ -115,6 +115,14 @@ pub const ENTRIES: &[(&str, &str)] = &[
          прибора (подгоните его как полевые замеры)",
     ),
     (
+        "{} field stations are more than the {} the lab fits (each iteration takes one \
+         frame, and the page must stay responsive): fit them with `fluxgate calibrate --mode \
+         field`, which takes 50 000",
+        "{} полевых замеров — больше {}, которые подгоняет лаборатория (каждая итерация идёт \
+         за один кадр, а страница должна отвечать): подгоните их `fluxgate calibrate --mode \
+         field`, которая принимает 50 000",
+    ),
+    (
         "the fit cannot be believed: {}",
         "результат нельзя принять: {}",
     ),
