@@ -153,7 +153,11 @@ fn a_broken_or_foreign_file_changes_nothing_and_says_why() {
         ("flat.json", r#"{"beta1": 90}"#, "degenerate"),
         ("steep.json", r#"{"beta1": 80}"#, "outside its range"),
         ("big.json", r#"{"dbeta1": 12}"#, "outside its range"),
-        ("gain.json", r#"{"scale_x": 2.5}"#, "outside its range"),
+        (
+            "gain.json",
+            r#"{"scale_x": 2.5}"#,
+            "a sensor's scale is within 0.5 to 2",
+        ),
         ("dead.json", r#"{"scale_y": 0}"#, "scale_y"),
     ] {
         let before = harness.state().state;

@@ -32,11 +32,21 @@ pub fn layout_error(lang: Lang, error: &LayoutError) -> String {
         LayoutError::NonFinite { key } => {
             format!("угол схемы `{key}` — не конечное число")
         }
-        LayoutError::BadChannel { key, value } => format!(
-            "канал `{key}` = {value} нельзя использовать: смещение должно быть конечным, \
-             масштаб — конечным и не меньше {}",
-            fluxgate_model::MIN_SCALE
-        ),
+        LayoutError::BadChannel { key, value } => {
+            let why = if !value.is_finite() {
+                "это не конечное число".to_owned()
+            } else if key.is_scale() && value < fluxgate_model::MIN_SCALE {
+                "масштаб меньше 0.001 почти ничего не читает или читает наоборот".to_owned()
+            } else {
+                let (lo, hi) = key.sensor_range();
+                if key.is_scale() {
+                    format!("масштаб датчика — от {lo} до {hi} (идеальный 1)")
+                } else {
+                    format!("смещение датчика — от {lo} до {hi} доли поля (идеальное 0)")
+                }
+            };
+            format!("канал `{key}` = {value:?} нельзя использовать: {why}")
+        }
         LayoutError::ParallelAxes {
             first,
             second,
