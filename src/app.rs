@@ -144,6 +144,7 @@ impl FluxgateLab {
         } else {
             false
         };
+        cc.egui_ctx.set_fonts(crate::fonts::definitions());
         cc.egui_ctx.all_styles_mut(|style| {
             style.spacing.slider_width = 150.0;
         });

@@ -14,7 +14,8 @@
 //! - [`panels`]: one module per panel (angles, readouts, 3D view, toolbar, help), each a
 //!   `ui` function over the app's plain state.
 //! - [`layout`]: where each panel goes for the window's size; [`appearance`]: theme and
-//!   lecture mode; [`format`]: how numbers are shown.
+//!   lecture mode; [`format`]: how numbers are shown; [`fonts`]: the fonts (subsets of
+//!   egui's own faces).
 //! - [`app`]: the eframe app tying them together; `web` (wasm32 only): the page glue and
 //!   `window.fluxgateLab`.
 //!
@@ -33,6 +34,7 @@ pub mod clock;
 pub mod export;
 pub mod figures;
 pub mod files;
+pub mod fonts;
 pub mod format;
 pub mod frame_times;
 pub mod i18n;
