@@ -74,17 +74,17 @@ pub fn ui(state: &mut UiState, ctx: &LabCtx, ui: &mut egui::Ui, lit: Option<Equa
     let (method, as_printed) = (settings.equations_method(), settings.printed);
     let params = state.params;
     let readout = ctx.readout;
-    forward_blocks(ui, lang, &params, &readout, lit, as_printed);
+    forward_blocks(ui, lang, &params, readout, lit, as_printed);
     recovery(
         ui,
         lang,
-        &readout,
+        readout,
         &params,
         method,
         lit == Some(Equation::Recovery),
     );
     let believed = params.believed_layout().channels;
-    inverse_blocks(ui, lang, &readout, &believed, method, lit, as_printed);
+    inverse_blocks(ui, lang, readout, &believed, method, lit, as_printed);
 }
 
 /// Eqs. 2, 3 and 8–9: from the orientation to the readings.

@@ -108,11 +108,11 @@ fn tab(
             }
             ui.end_row();
             for s in &readout.solutions {
-                solution_rows(ui, lang, &readout, s, &mut from);
+                solution_rows(ui, lang, readout, s, &mut from);
             }
         });
-    problems(ui, lang, &readout);
-    crate::panels::singular::ui(lang, ui, &readout);
+    problems(ui, lang, readout);
+    crate::panels::singular::ui(lang, ui, readout);
     true_azimuth(state, lang, ui, readout);
     ui.add_space(6.0);
     egui::CollapsingHeader::new(lang.tr("The equations, with today's numbers"))
