@@ -15,47 +15,9 @@ fn root() -> &'static Path {
     Path::new(env!("CARGO_MANIFEST_DIR"))
 }
 
-/// The value of the Rust string literal starting at `text[0] == '"'` (escapes and line
-/// continuations resolved), and the bytes it spans. As in tests/language.rs.
-fn literal(text: &str) -> Option<(String, usize)> {
-    let mut out = String::new();
-    let mut chars = text.char_indices().skip(1).peekable();
-    while let Some((i, c)) = chars.next() {
-        match c {
-            '"' => return Some((out, i + 1)),
-            '\\' => match chars.next()?.1 {
-                'n' => out.push('\n'),
-                't' => out.push('\t'),
-                '0' => out.push('\0'),
-                '\\' => out.push('\\'),
-                '"' => out.push('"'),
-                '\'' => out.push('\''),
-                '\n' => {
-                    while chars.peek().is_some_and(|(_, c)| c.is_whitespace()) {
-                        chars.next();
-                    }
-                }
-                'u' => {
-                    let mut hex = String::new();
-                    for (_, c) in chars.by_ref() {
-                        match c {
-                            '{' => {}
-                            '}' => break,
-                            _ => hex.push(c),
-                        }
-                    }
-                    out.push(char::from_u32(u32::from_str_radix(&hex, 16).ok()?)?);
-                }
-                other => {
-                    out.push('\\');
-                    out.push(other);
-                }
-            },
-            _ => out.push(c),
-        }
-    }
-    None
-}
+mod support;
+
+use support::literal;
 
 /// Every string, raw string and char literal in `source`, comments skipped (tests/language.rs's
 /// reader, keeping the raw strings and the chars it skips).

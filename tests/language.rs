@@ -18,47 +18,7 @@ use fluxgate_lab::i18n::{self, Lang};
 
 mod support;
 
-/// The value of the Rust string literal starting at `text[0] == '"'` (escapes and line
-/// continuations resolved), and the bytes it spans.
-fn literal(text: &str) -> Option<(String, usize)> {
-    let mut out = String::new();
-    let mut chars = text.char_indices().skip(1).peekable();
-    while let Some((i, c)) = chars.next() {
-        match c {
-            '"' => return Some((out, i + 1)),
-            '\\' => match chars.next()?.1 {
-                'n' => out.push('\n'),
-                't' => out.push('\t'),
-                '0' => out.push('\0'),
-                '\\' => out.push('\\'),
-                '"' => out.push('"'),
-                '\'' => out.push('\''),
-                '\n' => {
-                    while chars.peek().is_some_and(|(_, c)| c.is_whitespace()) {
-                        chars.next();
-                    }
-                }
-                'u' => {
-                    let mut hex = String::new();
-                    for (_, c) in chars.by_ref() {
-                        match c {
-                            '{' => {}
-                            '}' => break,
-                            _ => hex.push(c),
-                        }
-                    }
-                    out.push(char::from_u32(u32::from_str_radix(&hex, 16).ok()?)?);
-                }
-                other => {
-                    out.push('\\');
-                    out.push(other);
-                }
-            },
-            _ => out.push(c),
-        }
-    }
-    None
-}
+use support::literal;
 
 /// Every plain string literal in `source` (comments skipped; char literals and lifetimes
 /// told apart).

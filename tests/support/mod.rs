@@ -51,3 +51,46 @@ pub fn drop_file(harness: &mut Harness<'_, FluxgateLab>, name: &str, text: &str)
     }));
     harness.run_steps(3);
 }
+
+/// The value of the Rust string literal starting at `text[0] == '"'` (escapes and line
+/// continuations resolved), and the bytes it spans: how the language and glyph tests read
+/// every text the lab can show from its source.
+pub fn literal(text: &str) -> Option<(String, usize)> {
+    let mut out = String::new();
+    let mut chars = text.char_indices().skip(1).peekable();
+    while let Some((i, c)) = chars.next() {
+        match c {
+            '"' => return Some((out, i + 1)),
+            '\\' => match chars.next()?.1 {
+                'n' => out.push('\n'),
+                't' => out.push('\t'),
+                '0' => out.push('\0'),
+                '\\' => out.push('\\'),
+                '"' => out.push('"'),
+                '\'' => out.push('\''),
+                '\n' => {
+                    while chars.peek().is_some_and(|(_, c)| c.is_whitespace()) {
+                        chars.next();
+                    }
+                }
+                'u' => {
+                    let mut hex = String::new();
+                    for (_, c) in chars.by_ref() {
+                        match c {
+                            '{' => {}
+                            '}' => break,
+                            _ => hex.push(c),
+                        }
+                    }
+                    out.push(char::from_u32(u32::from_str_radix(&hex, 16).ok()?)?);
+                }
+                other => {
+                    out.push('\\');
+                    out.push(other);
+                }
+            },
+            _ => out.push(c),
+        }
+    }
+    None
+}
