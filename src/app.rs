@@ -1,14 +1,14 @@
 //! [`FluxgateLab`]: the eframe app — its state, the shell that places the panels
-//! ([`crate::layout`]), the keyboard shortcuts, and the frame-time bookkeeping.
+//! ([`crate::arrangement`]), the keyboard shortcuts, and the frame-time bookkeeping.
 
 use eframe::egui;
 
 use crate::analysis::{ErrorMap, SweepAxis, SweepCurve};
 use crate::appearance::Theme;
+use crate::arrangement::{Arrangement, ContentWidth, LayoutRects, Tab, narrow_view_height};
 use crate::camera::OrbitCamera;
 use crate::clock::now_ms;
 pub use crate::frame_times::{FrameTime, FrameTimes};
-use crate::layout::{Arrangement, ContentWidth, LayoutRects, Tab, narrow_view_height};
 use crate::panels;
 use crate::params::{Param, ParamError, Params};
 use crate::readout::Readout;

@@ -13,7 +13,7 @@
 //! - [`camera`]: the orbit camera (plain state).
 //! - [`panels`]: one module per panel (angles, readouts, 3D view, toolbar, help), each a
 //!   `ui` function over the app's plain state.
-//! - [`layout`]: where each panel goes for the window's size; [`appearance`]: theme and
+//! - [`arrangement`]: where each panel goes for the window's size; [`appearance`]: theme and
 //!   lecture mode; [`format`]: how numbers are shown; [`fonts`]: the fonts (subsets of
 //!   egui's own faces).
 //! - [`app`]: the eframe app tying them together; `web` (wasm32 only): the page glue and
@@ -27,6 +27,7 @@ pub mod address;
 pub mod analysis;
 pub mod app;
 pub mod appearance;
+pub mod arrangement;
 pub mod budget_job;
 pub mod calibration_run;
 pub mod camera;
@@ -39,7 +40,6 @@ pub mod format;
 pub mod frame_times;
 pub mod i18n;
 pub mod lab_ctx;
-pub mod layout;
 pub mod messages;
 pub mod panels;
 pub mod param_table;

@@ -6,7 +6,7 @@
 use eframe::egui::{self, Key, Modifiers, accesskit::Role};
 use egui_kittest::kittest::Queryable as _;
 use egui_kittest::{Harness, SnapshotOptions};
-use fluxgate_lab::layout::{Arrangement, LayoutRects, Tab};
+use fluxgate_lab::arrangement::{Arrangement, LayoutRects, Tab};
 use fluxgate_lab::{FluxgateLab, Param};
 
 fn harness(width: f32, height: f32) -> Harness<'static, FluxgateLab> {

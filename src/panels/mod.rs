@@ -1,5 +1,5 @@
 //! One module per panel, each a `ui` function over the app's plain state. Where a panel is
-//! placed is [`crate::layout`]'s business, not theirs.
+//! placed is [`crate::arrangement`]'s business, not theirs.
 
 pub mod budget;
 pub mod calibration;

@@ -5,8 +5,8 @@ use eframe::egui::{self, RichText};
 
 use crate::app::FluxgateLab;
 use crate::appearance::Theme;
+use crate::arrangement::{Arrangement, Tab};
 use crate::i18n::Lang;
-use crate::layout::{Arrangement, Tab};
 
 /// The toolbar, for `arrangement`.
 pub fn ui(app: &mut FluxgateLab, ui: &mut egui::Ui, arrangement: Arrangement) {

@@ -9,9 +9,9 @@ pub mod place;
 
 use crate::analysis::AnalysisSettings;
 use crate::appearance::Appearance;
+use crate::arrangement::PanelState;
 use crate::budget_job::BudgetSettings;
 use crate::camera::OrbitCamera;
-use crate::layout::PanelState;
 use crate::params::Params;
 
 /// The UI's plain state: what a link or a saved session would restore.

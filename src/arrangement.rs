@@ -1,4 +1,4 @@
-//! The layout system: one place decides, for every window size, where each panel goes, so
+//! Where each panel goes on the window (not the model's `Layout`, where the fluxgates go in the housing): one place decides, for every window size, where each panel goes, so
 //! that the 3D view is never covered and no widget is cut off. Panels only draw into the
 //! `Ui` they are given ([`crate::panels`]); this module gives it to them.
 //!
@@ -33,7 +33,7 @@ impl Arrangement {
     /// The arrangement for a window `width` points wide.
     ///
     /// ```
-    /// use fluxgate_lab::layout::Arrangement;
+    /// use fluxgate_lab::arrangement::Arrangement;
     /// assert_eq!(Arrangement::for_width(1440.0), Arrangement::Wide);
     /// assert_eq!(Arrangement::for_width(1024.0), Arrangement::Medium);
     /// assert_eq!(Arrangement::for_width(412.0), Arrangement::Narrow);
