@@ -3,84 +3,35 @@
 
 use eframe::egui;
 
-use crate::analysis::{ErrorMap, SweepAxis, SweepCurve};
 use crate::appearance::Theme;
 use crate::arrangement::{Arrangement, ContentWidth, LayoutRects, Tab, narrow_view_height};
 use crate::camera::OrbitCamera;
 use crate::clock::now_ms;
+use crate::export::{self, Action};
+use crate::figures::Figures;
+use crate::files::{Arrival, Inbox};
 pub use crate::frame_times::{FrameTime, FrameTimes};
-use crate::panels;
-use crate::params::{Param, ParamError, Params};
+use crate::i18n::Lang;
+use crate::lab_ctx::{LabCtx, Outbox, Request};
+pub use crate::notice::{Notice, NoticeKind, Notices};
+use crate::panels::{self, Panels};
+use crate::params::{ParamError, Params};
 use crate::readout::Readout;
 use crate::render::SceneRenderer;
 
 pub use crate::state::UiState;
 
-/// What a notice reports.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum NoticeKind {
-    /// Some values were bad; every other one was applied (an address, a `set()` call).
-    Partial,
-    /// Nothing was changed (a file that does not parse).
-    Refused,
-    /// Done as asked (a file opened or saved).
-    Done,
-}
-
-/// A message to show at the top of the angles panel until it is dismissed or replaced.
-#[derive(Clone, Debug, PartialEq)]
-pub struct Notice {
-    /// Where it came from (`address`, `set() call`, ``file `x.json` ``).
-    pub source: String,
-    /// What it reports.
-    pub kind: NoticeKind,
-    /// One line per problem (or the one line of news).
-    pub lines: Vec<String>,
-}
-
-/// The app.
-#[allow(clippy::struct_excessive_bools)] // independent flags, not a state machine
+/// The app: the shell that places the panels, routes files, exports and scripts' calls to
+/// them, and keeps the frame's bookkeeping. Panels never see it ([`crate::panels`]).
 pub struct FluxgateLab {
     /// The plain UI state.
     pub state: UiState,
-    /// Problems with the last address or `set()` call; empty when there are none.
-    pub notices: Vec<Notice>,
-    /// Where each slider was last drawn (points), for scripts that drag them.
-    pub slider_rects: Vec<(Param, egui::Rect)>,
-    /// How much wider (points) the angles panel may still grow this frame: its labels wrap
-    /// only beyond that, so it takes the width they need up to its largest, then they wrap.
-    pub controls_room: f32,
-    /// The graphics backend, as the user should hear of it (`WebGPU`, `WebGL2`, `Vulkan`…).
-    pub backend: String,
-    /// Whether the help overlay is open.
-    pub help_open: bool,
+    /// Every panel's own state.
+    pub panels: Panels,
+    /// The notices shown, and what the panels ask of the shell this frame.
+    pub outbox: Outbox,
     /// Where the last frame put every panel (points).
     pub layout: LayoutRects,
-    /// The 3D view's render target in the last frame, device pixels.
-    pub view_target_px: [u32; 2],
-    /// The last sweep and what it was computed for.
-    pub sweep: Option<(
-        (Params, SweepAxis, fluxgate_review::Quantity),
-        Vec<SweepCurve>,
-    )>,
-    /// The (α, θ) error map, refined over frames.
-    pub map: ErrorMap,
-    /// The last tolerance budget run (or the one running).
-    pub budget: Option<crate::budget_job::BudgetJob>,
-    /// Why the last budget could not start.
-    pub budget_problem: Option<String>,
-    /// The housing panel's error-against-tilt curve.
-    pub tilt_errors: crate::panels::housing::TiltErrors,
-    /// The calibration tab's last fit (or the one running).
-    pub calibration_run: Option<crate::calibration_run::CalibrationRun>,
-    /// The stations file last opened (dropped `.csv`, or picked on the calibration tab).
-    pub stations_file: Option<crate::calibration_run::StationsFile>,
-    /// Whether the calibration tab fits the file's stations (else simulated ones).
-    pub use_stations_file: bool,
-    /// Why the calibration tab could not start or use a fit.
-    pub calibration_problem: Option<String>,
-    /// The map's picture on the GPU, and the version and scale it shows.
-    pub(crate) map_texture: Option<((u64, bool), egui::TextureHandle)>,
     /// Whether a touch has been seen: from then on, controls are sized for fingers.
     pub touch_seen: bool,
     /// A factor on egui's zoom that makes points CSS pixels where the browser's pixel
@@ -88,23 +39,14 @@ pub struct FluxgateLab {
     pub zoom_correction: f32,
     /// The system's language (the browser's, or `LANG` natively), used when the state does
     /// not choose one.
-    pub system_lang: crate::i18n::Lang,
+    pub system_lang: Lang,
     readout: Readout,
     readout_of: Params,
-    pub(crate) has_renderer: bool,
     frame_times_ms: FrameTimes,
-    /// The tour (the lab's own, or one dropped onto it).
-    pub tour: crate::tour::Tour,
-    /// The step the lab was last set to, to notice a link or a button asking for another.
-    pub tour_shown: Option<usize>,
-    /// The Readouts tab (the equation a hovered readout came from).
-    pub readouts: crate::panels::readouts::Readouts,
-    /// Playing the walk through the rotations.
-    pub rotations: crate::panels::rotations::Rotations,
     /// Where the figures were drawn, and a PNG on its way.
-    pub figures: crate::figures::Figures,
+    pub figures: Figures,
     /// Files dropped or picked, waiting to be opened at the next frame.
-    pub inbox: crate::files::Inbox,
+    pub inbox: Inbox,
     /// Whether the state is stored for the next visit ([`crate::persist`]): on for the app a
     /// person runs, off for tests.
     pub remember: bool,
@@ -150,38 +92,22 @@ impl FluxgateLab {
         });
         state.appearance.apply(&cc.egui_ctx, 1.0);
         let readout = Readout::compute(&state.params);
+        let mut panels = Panels::default();
+        panels.view.has_renderer = has_renderer;
+        backend.clone_into(&mut panels.controls.backend);
         Self {
             readout_of: state.params,
             readout,
             state,
-            notices: Vec::new(),
-            slider_rects: Vec::new(),
-            controls_room: 0.0,
-            help_open: false,
+            panels,
+            outbox: Outbox::default(),
             layout: LayoutRects::default(),
-            view_target_px: [0, 0],
             touch_seen: false,
-            sweep: None,
-            map: ErrorMap::default(),
-            budget: None,
-            budget_problem: None,
-            tilt_errors: crate::panels::housing::TiltErrors::default(),
-            calibration_run: None,
-            stations_file: None,
-            use_stations_file: false,
-            calibration_problem: None,
-            map_texture: None,
             zoom_correction: 1.0,
-            system_lang: crate::i18n::Lang::En,
-            backend: backend.to_owned(),
-            has_renderer,
+            system_lang: Lang::En,
             frame_times_ms: FrameTimes::default(),
-            inbox: crate::files::Inbox::default(),
-            figures: crate::figures::Figures::default(),
-            rotations: crate::panels::rotations::Rotations::default(),
-            readouts: crate::panels::readouts::Readouts::default(),
-            tour: crate::tour::Tour::default_tour(),
-            tour_shown: None,
+            inbox: Inbox::default(),
+            figures: Figures::default(),
             remember: false,
             created_ms: now_ms(),
             renderer_setup_ms: now_ms() - setup_start,
@@ -192,11 +118,18 @@ impl FluxgateLab {
 
     /// The readout of the current parameters (recomputed when they changed).
     pub fn readout(&mut self) -> &Readout {
-        if self.readout_of != self.state.params {
-            self.readout = Readout::compute(&self.state.params);
-            self.readout_of = self.state.params;
-        }
-        &self.readout
+        refresh(&mut self.readout, &mut self.readout_of, &self.state.params)
+    }
+
+    /// The notices being shown, oldest first.
+    pub fn notices(&self) -> std::cell::Ref<'_, Notices> {
+        self.outbox.read_notices()
+    }
+
+    /// The graphics backend, as the user should hear of it (`WebGPU`, `WebGL2`, `Vulkan`…).
+    #[must_use]
+    pub fn backend(&self) -> &str {
+        &self.panels.controls.backend
     }
 
     /// CPU time of recent frames' UI + model + scene update, milliseconds.
@@ -239,9 +172,9 @@ impl FluxgateLab {
         }
         let pressed = |key| ctx.input_mut(|i| i.consume_key(Modifiers::NONE, key));
         if pressed(Key::Questionmark) {
-            self.help_open = !self.help_open;
+            self.panels.help_open = !self.panels.help_open;
         }
-        if self.help_open {
+        if self.panels.help_open {
             return;
         }
         let panels = &mut self.state.panels;
@@ -287,122 +220,136 @@ impl FluxgateLab {
     /// Places every panel for `arrangement` and records where they went. Returns the
     /// milliseconds spent in the angles panel, the readouts panel and the view.
     fn panels(&mut self, ui: &mut egui::Ui, arrangement: Arrangement) -> [f64; 3] {
+        let lang = self.lang();
+        let Self {
+            state,
+            panels,
+            outbox,
+            inbox,
+            readout,
+            readout_of,
+            ..
+        } = self;
+        let mut shared = Shared {
+            lang,
+            readout,
+            readout_of,
+            outbox,
+            inbox,
+        };
         let window = ui.max_rect();
-        let mut times = [0.0; 3];
         let mut rects = LayoutRects {
             arrangement,
             window,
             ..LayoutRects::default()
         };
         rects.toolbar = egui::Panel::top("toolbar")
-            .show(ui, |ui| panels::toolbar::ui(self, ui, arrangement))
+            .show(ui, |ui| {
+                let ctx = shared.ctx(&state.params, ui);
+                panels::toolbar::ui(state, &ctx, ui, arrangement, &mut panels.help_open);
+            })
             .response
             .rect;
-        let side_max = (window.width() * arrangement.side_panel_max_fraction()).max(200.0);
-        let scrolled =
-            |id: &'static str| egui::ScrollArea::vertical().id_salt(id).auto_shrink(false);
-        match arrangement {
+        let times = match arrangement {
             Arrangement::Wide | Arrangement::Medium => {
-                let t = now_ms();
-                let mut open = self.state.panels.controls_open;
-                rects.controls = egui::Panel::left("controls")
-                    .resizable(true)
-                    .default_size(if arrangement == Arrangement::Wide {
-                        330.0
-                    } else {
-                        300.0
-                    })
-                    .size_range(220.0..=side_max)
-                    .show_collapsible(ui, &mut open, |ui| {
-                        // Here the clip is the panel's outer rectangle: as egui's panels do,
-                        // it grows to fit content wider than it, up to `side_max`.
-                        self.controls_room = (side_max - ui.clip_rect().width()).max(0.0);
-                        let shown =
-                            scrolled("controls").show(ui, |ui| panels::controls::ui(self, ui));
-                        rects.controls_content = Some(ContentWidth::of(&shown));
-                    })
-                    .map(|r| r.response.rect);
-                self.state.panels.controls_open = open;
-                times[0] = now_ms() - t;
-                let t = now_ms();
-                let mut open = self.state.panels.readouts_open;
-                let readouts = if arrangement == Arrangement::Wide {
-                    egui::Panel::right("readouts")
-                        .resizable(true)
-                        .default_size(430.0)
-                        .size_range(260.0..=side_max)
-                } else {
-                    let height = window.height();
-                    egui::Panel::bottom("readouts below")
-                        .resizable(true)
-                        .default_size(height * 0.38)
-                        .size_range(120.0..=height * 0.55)
-                };
-                rects.readouts = readouts
-                    .show_collapsible(ui, &mut open, |ui| {
-                        scrolled("readouts").show(ui, |ui| panels::analysis(self, ui));
-                    })
-                    .map(|r| r.response.rect);
-                self.state.panels.readouts_open = open;
-                times[1] = now_ms() - t;
-                let t = now_ms();
-                egui::CentralPanel::default().show(ui, |ui| {
-                    rects.view = panels::view::ui(self, ui);
-                });
-                times[2] = now_ms() - t;
+                side_by_side(state, panels, &mut shared, ui, &mut rects)
             }
-            Arrangement::Narrow => {
-                let t = now_ms();
-                egui::Panel::top("view on top")
-                    .resizable(false)
-                    .exact_size(narrow_view_height(window.height()))
-                    .show(ui, |ui| rects.view = panels::view::ui(self, ui));
-                times[2] = now_ms() - t;
-                let t = now_ms();
-                let tab = self.state.panels.tab;
-                self.controls_room = 0.0;
-                let below = egui::CentralPanel::default()
-                    .show(ui, |ui| {
-                        let shown = scrolled("tab").show(ui, |ui| match tab {
-                            Tab::Angles => panels::controls::ui(self, ui),
-                            Tab::Readouts => panels::analysis(self, ui),
-                        });
-                        if tab == Tab::Angles {
-                            rects.controls_content = Some(ContentWidth::of(&shown));
-                        }
-                    })
-                    .response
-                    .rect;
-                match tab {
-                    Tab::Angles => rects.controls = Some(below),
-                    Tab::Readouts => rects.readouts = Some(below),
-                }
-                times[usize::from(tab == Tab::Readouts)] = now_ms() - t;
-            }
-        }
+            Arrangement::Narrow => stacked(state, panels, &mut shared, ui, &mut rects),
+        };
         self.layout = rects;
         times
     }
 
+    /// Does what the panels asked this frame, in the order they asked: notes where figures
+    /// were drawn, performs exports, resets.
+    fn requests(&mut self, ctx: &egui::Context) {
+        for request in self.outbox.take_requests() {
+            match request {
+                Request::FigureDrawn(figure, rect) => self.figures.record(figure, rect),
+                Request::Export(action) => {
+                    let _ = self.perform(ctx, action);
+                }
+                Request::ResetEverything => self.reset_everything(),
+            }
+        }
+    }
+
+    /// Does `action` (an Export menu's item, or a script's `export()`); its outcome also goes
+    /// to a notice.
+    ///
+    /// # Errors
+    /// Why it could not be done, in English (scripts get it).
+    pub fn perform(&mut self, ctx: &egui::Context, action: Action) -> Result<(), String> {
+        let sources = export::Sources {
+            lang: self.lang(),
+            state: &self.state,
+            budget: self.panels.budget.job.as_ref(),
+            calibration: self.panels.calibration.run.as_ref(),
+        };
+        export::perform(
+            &sources,
+            &mut self.figures,
+            self.outbox.notices_mut(),
+            ctx,
+            action,
+        )
+    }
+
+    /// Opens the files that arrived: each applies to the state, or goes to its panel (a tour,
+    /// stations); a notice says what became of it.
+    fn open_incoming(&mut self, files: Vec<crate::files::IncomingFile>) {
+        let lang = self.lang();
+        for file in files {
+            let opened = crate::files::open(&mut self.state, lang, file);
+            let notices = self.outbox.notices_mut();
+            match opened.outcome {
+                Ok((news, arrival)) => {
+                    match arrival {
+                        Some(Arrival::Tour(tour)) => self.panels.tour.open(tour),
+                        Some(Arrival::Stations(file)) => self.panels.calibration.take_file(file),
+                        None => {}
+                    }
+                    notices.notify_file(lang, &opened.name, NoticeKind::Done, news);
+                }
+                Err(why) => notices.notify_file(lang, &opened.name, NoticeKind::Refused, why),
+            }
+        }
+    }
+
     /// Puts everything back as on a first visit: the angles, both layouts, every setting, the
-    /// camera; forgets the stored state and the analyses' results.
+    /// camera; forgets the notices, the stored state and the analyses' results. Every field is
+    /// named, so that a new one cannot be forgotten here.
     pub fn reset_everything(&mut self) {
-        self.state = UiState::default();
-        self.notices.clear();
-        self.budget = None;
-        self.budget_problem = None;
-        self.calibration_run = None;
-        self.stations_file = None;
-        self.use_stations_file = false;
-        self.calibration_problem = None;
-        if self.remember {
+        let Self {
+            state,
+            panels,
+            outbox,
+            layout: _,          // where the last frame put the panels
+            touch_seen: _,      // the device, not the state
+            zoom_correction: _, // the page's
+            system_lang: _,     // the system's
+            readout: _,         // follows the state
+            readout_of: _,      // follows the state
+            frame_times_ms: _,  // measurements
+            figures: _,         // where figures were drawn; a PNG on its way still arrives
+            inbox: _,           // files on their way still arrive
+            remember,
+            created_ms: _,
+            renderer_setup_ms: _,
+            #[cfg(target_arch = "wasm32")]
+                web: _,
+        } = self;
+        *state = UiState::default();
+        outbox.notices_mut().clear();
+        panels.reset_results();
+        if *remember {
             crate::persist::clear();
         }
     }
 
     /// The UI's language: the state's choice, else the system's.
     #[must_use]
-    pub fn lang(&self) -> crate::i18n::Lang {
+    pub fn lang(&self) -> Lang {
         self.state.appearance.lang.unwrap_or(self.system_lang)
     }
 
@@ -418,15 +365,162 @@ impl FluxgateLab {
 
     /// Replaces the notice from `source` by `lines` of `kind` (no lines: removes it).
     pub fn notify(&mut self, source: String, kind: NoticeKind, lines: Vec<String>) {
-        self.notices.retain(|n| n.source != source);
-        if !lines.is_empty() {
-            self.notices.push(Notice {
-                source,
-                kind,
-                lines,
+        self.outbox.notices_mut().notify(source, kind, lines);
+    }
+}
+
+/// A vertical scroll area that fills its panel.
+fn scrolled(id: &'static str) -> egui::ScrollArea {
+    egui::ScrollArea::vertical().id_salt(id).auto_shrink(false)
+}
+
+/// The wide and medium arrangements: the angles on the left, the analysis on the right (or
+/// below), the view in the middle. Returns the milliseconds spent in each.
+fn side_by_side(
+    state: &mut UiState,
+    panels: &mut Panels,
+    shared: &mut Shared<'_>,
+    ui: &mut egui::Ui,
+    rects: &mut LayoutRects,
+) -> [f64; 3] {
+    let (arrangement, window) = (rects.arrangement, rects.window);
+    let side_max = (window.width() * arrangement.side_panel_max_fraction()).max(200.0);
+    let mut times = [0.0; 3];
+    let t = now_ms();
+    let mut open = state.panels.controls_open;
+    rects.controls = egui::Panel::left("controls")
+        .resizable(true)
+        .default_size(if arrangement == Arrangement::Wide {
+            330.0
+        } else {
+            300.0
+        })
+        .size_range(220.0..=side_max)
+        .show_collapsible(ui, &mut open, |ui| {
+            // Here the clip is the panel's outer rectangle: as egui's panels do,
+            // it grows to fit content wider than it, up to `side_max`.
+            panels.controls.room = (side_max - ui.clip_rect().width()).max(0.0);
+            let shown = scrolled("controls").show(ui, |ui| {
+                let ctx = shared.ctx(&state.params, ui);
+                panels.controls.ui(state, &ctx, ui);
             });
+            rects.controls_content = Some(ContentWidth::of(&shown));
+        })
+        .map(|r| r.response.rect);
+    state.panels.controls_open = open;
+    times[0] = now_ms() - t;
+    let t = now_ms();
+    let mut open = state.panels.readouts_open;
+    let readouts = if arrangement == Arrangement::Wide {
+        egui::Panel::right("readouts")
+            .resizable(true)
+            .default_size(430.0)
+            .size_range(260.0..=side_max)
+    } else {
+        let height = window.height();
+        egui::Panel::bottom("readouts below")
+            .resizable(true)
+            .default_size(height * 0.38)
+            .size_range(120.0..=height * 0.55)
+    };
+    rects.readouts = readouts
+        .show_collapsible(ui, &mut open, |ui| {
+            scrolled("readouts").show(ui, |ui| {
+                let ctx = shared.ctx(&state.params, ui);
+                panels.analysis(state, &ctx, ui);
+            });
+        })
+        .map(|r| r.response.rect);
+    state.panels.readouts_open = open;
+    times[1] = now_ms() - t;
+    let t = now_ms();
+    egui::CentralPanel::default().show(ui, |ui| {
+        let ctx = shared.ctx(&state.params, ui);
+        let stations = panels.calibration.run.as_ref().map(|r| &r.stations);
+        rects.view = panels.view.ui(state, &ctx, ui, stations);
+    });
+    times[2] = now_ms() - t;
+    times
+}
+
+/// The narrow arrangement: the view on top, the angles or the analysis (a tab) below.
+/// Returns the milliseconds spent in each.
+fn stacked(
+    state: &mut UiState,
+    panels: &mut Panels,
+    shared: &mut Shared<'_>,
+    ui: &mut egui::Ui,
+    rects: &mut LayoutRects,
+) -> [f64; 3] {
+    let window = rects.window;
+    let mut times = [0.0; 3];
+    let t = now_ms();
+    egui::Panel::top("view on top")
+        .resizable(false)
+        .exact_size(narrow_view_height(window.height()))
+        .show(ui, |ui| {
+            let ctx = shared.ctx(&state.params, ui);
+            let stations = panels.calibration.run.as_ref().map(|r| &r.stations);
+            rects.view = panels.view.ui(state, &ctx, ui, stations);
+        });
+    times[2] = now_ms() - t;
+    let t = now_ms();
+    let tab = state.panels.tab;
+    panels.controls.room = 0.0;
+    let below = egui::CentralPanel::default()
+        .show(ui, |ui| {
+            let shown = scrolled("tab").show(ui, |ui| {
+                let ctx = shared.ctx(&state.params, ui);
+                match tab {
+                    Tab::Angles => panels.controls.ui(state, &ctx, ui),
+                    Tab::Readouts => panels.analysis(state, &ctx, ui),
+                }
+            });
+            if tab == Tab::Angles {
+                rects.controls_content = Some(ContentWidth::of(&shown));
+            }
+        })
+        .response
+        .rect;
+    match tab {
+        Tab::Angles => rects.controls = Some(below),
+        Tab::Readouts => rects.readouts = Some(below),
+    }
+    times[usize::from(tab == Tab::Readouts)] = now_ms() - t;
+    times
+}
+
+/// What every panel's context is made from: borrowed from the shell for one frame's panels.
+struct Shared<'a> {
+    lang: Lang,
+    readout: &'a mut Readout,
+    readout_of: &'a mut Params,
+    outbox: &'a Outbox,
+    inbox: &'a Inbox,
+}
+
+impl Shared<'_> {
+    /// The context for a panel about to draw into `ui`, with the readout of `params` as they
+    /// are now (a panel drawn earlier this frame may have moved them).
+    fn ctx(&mut self, params: &Params, ui: &egui::Ui) -> LabCtx<'_> {
+        refresh(self.readout, self.readout_of, params);
+        LabCtx {
+            lang: self.lang,
+            readout: self.readout,
+            work_budget_ms: crate::clock::frame_work_budget_ms(ui),
+            outbox: self.outbox,
+            inbox: self.inbox,
         }
     }
+}
+
+/// `readout`, recomputed if it is not of `params` (`readout_of`).
+fn refresh<'a>(readout: &'a mut Readout, readout_of: &mut Params, params: &Params) -> &'a Readout {
+    if *readout_of != *params {
+        *readout = Readout::compute(params);
+        *readout_of = *params;
+    }
+    readout
 }
 
 /// Height of a control, points: egui's default, and for fingers (a phone's layout, or once a
@@ -481,20 +575,39 @@ impl eframe::App for FluxgateLab {
         self.shortcuts(&ctx, arrangement, tool_axis);
         let t0 = now_ms();
         let dt = ctx.input(|i| f64::from(i.stable_dt));
-        self.rotations.advance(&mut self.state, dt);
+        self.panels.rotations.advance(&mut self.state, dt);
         panels::place::follow(&mut self.state);
         crate::files::collect_dropped(&ctx, &self.inbox);
         let incoming = self.inbox.take();
         if !incoming.is_empty() {
-            crate::files::open_incoming(self, incoming);
+            self.open_incoming(incoming);
         }
         let [controls_ms, readouts_ms, view_ms] = self.panels(ui, arrangement);
-        panels::tour::follow(self);
-        panels::tour::ui(self, &ctx);
+        self.requests(&ctx);
+        self.panels.tour.follow(&mut self.state);
         {
             let lang = self.lang();
-            panels::help::ui(&mut self.help_open, lang, &ctx);
+            let Self {
+                state,
+                panels,
+                outbox,
+                inbox,
+                readout,
+                readout_of,
+                ..
+            } = self;
+            let mut shared = Shared {
+                lang,
+                readout,
+                readout_of,
+                outbox,
+                inbox,
+            };
+            let lab = shared.ctx(&state.params, ui);
+            panels.tour.ui(state, &lab, &ctx);
+            panels::help::ui(&mut panels.help_open, lang, &ctx);
         }
+        self.requests(&ctx);
         panels::drop_hint(&ctx, self.lang());
         if self.figures.is_pending() {
             // The screenshot is read back through a mapped buffer, whose callback wgpu's GL
@@ -504,7 +617,10 @@ impl eframe::App for FluxgateLab {
             }
             ctx.request_repaint();
         }
-        panels::export_menu::deliver_figure(self);
+        {
+            let lang = self.lang();
+            export::deliver_figure(&mut self.figures, self.outbox.notices_mut(), lang);
+        }
         let t3 = now_ms();
 
         #[cfg(target_arch = "wasm32")]

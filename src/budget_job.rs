@@ -6,38 +6,12 @@
 
 use fluxgate_model::Method;
 use fluxgate_review::{
-    Accumulator, BudgetError, BudgetSpec, BudgetSummary, Contribution, MAX_POINTS, Quantity, Term,
-    Tolerance, Trials, sort_contributions,
+    Accumulator, BudgetError, BudgetSpec, BudgetSummary, Contribution, Quantity, Term, Tolerance,
+    Trials, sort_contributions,
 };
 use serde::{Deserialize, Serialize};
 
-use crate::i18n::Lang;
-use crate::messages::layout_error;
 use crate::params::Params;
-
-/// Why a budget cannot be run, in `lang` (English: the engine's own message, as `fluxgate
-/// budget` prints it).
-#[must_use]
-pub fn budget_error(lang: Lang, error: &BudgetError) -> String {
-    match *error {
-        BudgetError::Layout { method, source } => lang.fill(
-            "the {} method cannot be used with this layout: {}",
-            &[&lang.tr(method.name()), &layout_error(lang, &source)],
-        ),
-        BudgetError::Samples(n) => lang.fill(
-            "the number of samples must be 1 to {}, got {}",
-            &[&MAX_POINTS, &n],
-        ),
-        BudgetError::Theta { lo, hi } => lang.fill(
-            "the θ range must satisfy 0 ≤ A ≤ B ≤ 180 (degrees), got {}:{}",
-            &[&lo, &hi],
-        ),
-        BudgetError::Dip(dip) => lang.fill(
-            "the dip must be a finite angle within ±90 degrees, got {}",
-            &[&dip],
-        ),
-    }
-}
 
 /// The budget panel's inputs (serde: part of the saved state).
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
@@ -255,33 +229,5 @@ impl BudgetJob {
     #[must_use]
     pub fn errors(&self, quantity: Quantity) -> &[f64] {
         self.whole.as_ref().map_or(&[], |a| a.errors(quantity))
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-    use fluxgate_model::{Fluxgate, LayoutError};
-
-    #[test]
-    fn i18n_budget_errors_in_english_are_the_engines() {
-        for e in [
-            BudgetError::Layout {
-                method: Method::Paper,
-                source: LayoutError::ParallelAxes {
-                    first: Fluxgate::X,
-                    second: Fluxgate::Y,
-                    angle_deg: 0.5,
-                    opposite: false,
-                },
-            },
-            BudgetError::Samples(0),
-            BudgetError::Theta { lo: 10.0, hi: 5.5 },
-            BudgetError::Dip(91.0),
-        ] {
-            assert_eq!(budget_error(Lang::En, &e), e.to_string());
-            let ru = budget_error(Lang::Ru, &e);
-            assert_ne!(ru, e.to_string());
-        }
     }
 }

@@ -124,21 +124,18 @@ pub fn simulate(settings: &CalibrationSettings, params: &Params) -> Stations {
 /// The stations of `file` for the mode.
 ///
 /// # Errors
-/// A stand fit of a file without orientations.
+/// A stand fit of a file without orientations; more field stations than the lab fits.
 pub fn from_file(
     file: &StationsFile,
     settings: &CalibrationSettings,
     params: &Params,
-    lang: Lang,
-) -> Result<Stations, String> {
+) -> Result<Stations, StationsError> {
     if settings.field {
         if file.readings.len() > LAB_FIELD_STATIONS {
-            return Err(lang.fill(
-                "{} field stations are more than the {} the lab fits (each iteration takes \
-                 one frame, and the page must stay responsive): fit them with `fluxgate \
-                 calibrate --mode field`, which takes 50 000",
-                &[&file.readings.len(), &LAB_FIELD_STATIONS],
-            ));
+            return Err(StationsError::TooManyForTheLab {
+                count: file.readings.len(),
+                max: LAB_FIELD_STATIONS,
+            });
         }
         let recovery = Recovery::new(Method::Exact, &params.believed_layout()).ok();
         let orientations = file
@@ -155,13 +152,34 @@ pub fn from_file(
             .collect();
         return Ok(Stations::Field(file.readings.clone(), orientations));
     }
-    file.stand.clone().map(Stations::Stand).ok_or_else(|| {
-        lang.tr(
-            "the file has no alpha, theta, phi, dip columns: a stand fit needs the \
-             stations' orientations (fit it in the field mode)",
-        )
-        .to_owned()
-    })
+    file.stand
+        .clone()
+        .map(Stations::Stand)
+        .ok_or(StationsError::NoOrientations)
+}
+
+/// Why the calibration tab cannot take a stations file's stations for a fit (said in the UI's
+/// language by [`crate::messages::stations_error`]).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, thiserror::Error)]
+pub enum StationsError {
+    /// More field stations than the lab fits a frame an iteration.
+    #[error(
+        "{count} field stations are more than the {max} the lab fits (each iteration takes one \
+         frame, and the page must stay responsive): fit them with `fluxgate calibrate --mode \
+         field`, which takes 50 000"
+    )]
+    TooManyForTheLab {
+        /// The file's stations.
+        count: usize,
+        /// [`LAB_FIELD_STATIONS`].
+        max: usize,
+    },
+    /// A stand fit of a file without the stations' orientations.
+    #[error(
+        "the file has no alpha, theta, phi, dip columns: a stand fit needs the stations' \
+         orientations (fit it in the field mode)"
+    )]
+    NoOrientations,
 }
 
 /// The most field stations the lab fits: one Levenberg–Marquardt iteration runs in one frame,

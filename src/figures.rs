@@ -6,8 +6,8 @@ use std::sync::{Arc, Mutex};
 
 use eframe::egui;
 
-use crate::files::Said;
 use crate::i18n::{Lang, tx};
+use crate::notice::Said;
 
 /// A figure that can be saved.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

@@ -1,7 +1,8 @@
-//! Layout files in and out of the lab: the CLI's JSON layout file
-//! ([`fluxgate_review::layout_file`]), opened from a file picker or dropped onto the window,
-//! saved as a download (natively: into the working directory). A file that does not parse,
-//! or holds an angle outside its slider's range, changes nothing and says why.
+//! Files into the lab: the CLI's JSON layout file ([`fluxgate_review::layout_file`]), a tour
+//! or a stations file, opened from a file picker or dropped onto the window, applied to the
+//! state or handed back for its panel ([`Arrival`]); and the layout file's text for saving
+//! (saving itself is [`crate::export`]'s). A file that does not parse, or holds an angle
+//! outside its slider's range, changes nothing and says why.
 //!
 //! Which layout a file becomes: the one the menu item names; for a dropped file, the layout
 //! as believed when its name says `believed` (as the lab's own `layout-believed.json`), else
@@ -16,54 +17,11 @@ use eframe::egui;
 use fluxgate_model::ChannelKey;
 use fluxgate_review::layout_file;
 
-use crate::app::{FluxgateLab, NoticeKind};
+use crate::calibration_run::StationsFile;
 use crate::i18n::{Lang, tx};
-use crate::params::LayoutInputs;
-
-/// A message for both its readers: in English for scripts (what `fluxgateLab.export()`
-/// returns, the same words as ever), in the UI's language for the notice.
-#[derive(Clone, Debug, PartialEq, Eq)]
-pub struct Said {
-    /// In English.
-    pub english: String,
-    /// In the UI's language.
-    pub shown: String,
-}
-
-impl Said {
-    /// The message `say` writes, in English and in `lang`.
-    pub fn new(lang: Lang, say: impl Fn(Lang) -> String) -> Self {
-        Self {
-            english: say(Lang::En),
-            shown: say(lang),
-        }
-    }
-
-    /// The English text `english`, and its entry in `lang`.
-    #[must_use]
-    pub fn tr(lang: Lang, english: &'static str) -> Self {
-        Self {
-            english: english.to_owned(),
-            shown: lang.tr(english).to_owned(),
-        }
-    }
-
-    /// Text that is not the lab's (the system's or the browser's words, a path), the same for
-    /// both.
-    #[must_use]
-    pub fn same(text: String) -> Self {
-        Self {
-            shown: text.clone(),
-            english: text,
-        }
-    }
-}
-
-/// The notices' name for the file `name`.
-#[must_use]
-pub fn file_source(lang: Lang, name: &str) -> String {
-    lang.fill("file `{}`", &[&name])
-}
+use crate::params::{LayoutInputs, Params};
+use crate::state::UiState;
+use crate::tour::Tour;
 
 /// Which of the two layouts a file describes.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -155,11 +113,10 @@ impl Inbox {
     }
 }
 
-/// The layout file's text for `target` of the current parameters: the sliders' degrees
-/// exactly, so that opening it again gives the same sliders.
+/// The layout file's text for `target` of `params`: the sliders' degrees exactly, so that
+/// opening it again gives the same sliders.
 #[must_use]
-pub fn layout_text(app: &FluxgateLab, target: LayoutTarget) -> String {
-    let params = &app.state.params;
+pub fn layout_text(params: &Params, target: LayoutTarget) -> String {
     let degrees = match target {
         LayoutTarget::Built => params.built,
         LayoutTarget::Believed => params.believed.unwrap_or(params.built),
@@ -179,79 +136,93 @@ fn values_of(inputs: &LayoutInputs) -> layout_file::LayoutValues {
     }
 }
 
-/// Reads `text` as a layout file for `target` and, if every value is good, applies it.
+/// Reads `text` as a layout file for `target` and, if every value is good, applies it to
+/// `params`.
 ///
 /// # Errors
-/// Why not: the layout file's own message ([`layout_file::parse_values`]) or a value outside
-/// its slider's range; nothing is changed then.
+/// Why not, in `lang`: the layout file's own message ([`layout_file::parse_values`]) or a
+/// value outside its slider's range; nothing is changed then.
 pub fn apply_layout_text(
-    app: &mut FluxgateLab,
+    params: &mut Params,
+    lang: Lang,
     text: &str,
     target: LayoutTarget,
 ) -> Result<(), String> {
-    let lang = app.lang();
     let values = layout_file::parse_values(text)
         .map_err(|e| crate::messages::layout_file_error(lang, &e))?;
     let inputs = LayoutInputs::angles(values.degrees).with_channels(&values.channels);
-    app.state
-        .params
+    params
         .set_layout(target == LayoutTarget::Believed, &inputs)
         .map_err(|e| crate::messages::param_error(lang, &e))
 }
 
-/// Opens the files that arrived: each becomes its layout, or a notice says why not.
-pub fn open_incoming(app: &mut FluxgateLab, files: Vec<IncomingFile>) {
-    let lang = app.lang();
-    for file in files {
-        let destination = file
-            .target
-            .unwrap_or_else(|| Destination::for_dropped(&file.name));
-        let result = file.bytes.and_then(|bytes| {
-            String::from_utf8(bytes).map_err(|_| lang.tr("not a text file (not UTF-8)").to_owned())
-        });
-        let name = if file.name.is_empty() {
-            lang.tr("dropped file")
-        } else {
-            file.name.as_str()
-        };
-        let source = file_source(lang, name);
-        let result = result.and_then(|text| {
-            let target = match destination {
-                Destination::Layout(target) => target,
-                Destination::Stations => return open_stations(app, name, &text),
-            };
-            if crate::tour::Tour::is_tour_file(&text) {
-                let tour = crate::tour::Tour::parse(&text)
-                    .map_err(|e| crate::messages::tour_error(lang, &e))?;
-                let news = lang.fill(
-                    "opened as a tour: {} ({} steps)",
-                    &[&tour.title.get(lang), &tour.steps.len()],
-                );
-                app.tour = tour;
-                app.state.tour_step = Some(0);
-                app.tour_shown = None;
-                return Ok(news);
-            }
-            apply_layout_text(app, &text, target)?;
-            Ok(lang
-                .tr(match target {
-                    LayoutTarget::Built => tx("opened as the layout as built"),
-                    LayoutTarget::Believed => tx("opened as the layout as believed"),
-                })
-                .to_owned())
-        });
-        forget_file_notices(app);
-        match result {
-            Ok(news) => app.notify(source, NoticeKind::Done, vec![news]),
-            Err(why) => app.notify(source, NoticeKind::Refused, vec![why]),
-        }
-    }
+/// What a file brought that belongs to a panel rather than to the state: the shell hands it
+/// on.
+#[derive(Clone, Debug)]
+pub enum Arrival {
+    /// A tour, to show from its first step (the state's `tour_step` is set already).
+    Tour(Tour),
+    /// Stations for the calibration tab (the tab is shown and its mode set already).
+    Stations(StationsFile),
 }
 
-/// Opens `text` as the calibration tab's stations, and shows the tab.
-fn open_stations(app: &mut FluxgateLab, name: &str, text: &str) -> Result<String, String> {
-    let lang = app.lang();
-    let file = crate::calibration_run::StationsFile::parse(name, text, lang)?;
+/// A file opened: the name its notice gives it, and its news (with what it brought for a
+/// panel) or why it changed nothing, in the UI's language.
+#[derive(Clone, Debug)]
+pub struct Opened {
+    /// The file's name, or "dropped file" in the UI's language.
+    pub name: String,
+    /// The notice's line, and what goes to a panel; or why nothing was changed.
+    pub outcome: Result<(String, Option<Arrival>), String>,
+}
+
+/// Opens a file that arrived: a layout applied to `state`, a tour or a stations file handed
+/// back for its panel; or why not (nothing is changed then).
+#[must_use]
+pub fn open(state: &mut UiState, lang: Lang, file: IncomingFile) -> Opened {
+    let destination = file
+        .target
+        .unwrap_or_else(|| Destination::for_dropped(&file.name));
+    let text = file.bytes.and_then(|bytes| {
+        String::from_utf8(bytes).map_err(|_| lang.tr("not a text file (not UTF-8)").to_owned())
+    });
+    let name = if file.name.is_empty() {
+        lang.tr("dropped file").to_owned()
+    } else {
+        file.name
+    };
+    let outcome = text.and_then(|text| {
+        let target = match destination {
+            Destination::Layout(target) => target,
+            Destination::Stations => return open_stations(state, lang, &name, &text),
+        };
+        if Tour::is_tour_file(&text) {
+            let tour = Tour::parse(&text).map_err(|e| crate::messages::tour_error(lang, &e))?;
+            let news = lang.fill(
+                "opened as a tour: {} ({} steps)",
+                &[&tour.title.get(lang), &tour.steps.len()],
+            );
+            state.tour_step = Some(0);
+            return Ok((news, Some(Arrival::Tour(tour))));
+        }
+        apply_layout_text(&mut state.params, lang, &text, target)?;
+        let news = lang.tr(match target {
+            LayoutTarget::Built => tx("opened as the layout as built"),
+            LayoutTarget::Believed => tx("opened as the layout as believed"),
+        });
+        Ok((news.to_owned(), None))
+    });
+    Opened { name, outcome }
+}
+
+/// Reads `text` as the calibration tab's stations, and shows the tab in their mode.
+fn open_stations(
+    state: &mut UiState,
+    lang: Lang,
+    name: &str,
+    text: &str,
+) -> Result<(String, Option<Arrival>), String> {
+    let file = StationsFile::parse(name, text, lang)?;
     let news = lang.fill(
         "opened as {} stations for the calibration tab ({})",
         &[
@@ -263,11 +234,9 @@ fn open_stations(app: &mut FluxgateLab, name: &str, text: &str) -> Result<String
             }),
         ],
     );
-    app.state.calibration.field = file.stand.is_none();
-    app.stations_file = Some(file);
-    app.use_stations_file = true;
-    app.state.analysis.shown = crate::analysis::Analysis::Calibration;
-    Ok(news)
+    state.calibration.field = file.stand.is_none();
+    state.analysis.shown = crate::analysis::Analysis::Calibration;
+    Ok((news, Some(Arrival::Stations(file))))
 }
 
 /// Moves the files dropped onto the window this frame into `inbox` (natively at once; in the
@@ -299,60 +268,5 @@ pub fn collect_dropped(ctx: &egui::Context, inbox: &Inbox) {
                 ctx.request_repaint();
             });
         }
-    }
-}
-
-/// Hands `bytes` to the user as a file called `name`: a download in the browser, a file in
-/// the working directory natively. Returns where it went, in `lang`.
-///
-/// # Errors
-/// Why it could not be saved.
-pub fn save(lang: Lang, name: &str, mime: &str, bytes: &[u8]) -> Result<String, Said> {
-    #[cfg(target_arch = "wasm32")]
-    {
-        crate::web::files::download(lang, name, mime, bytes)?;
-        Ok(lang.fill("downloaded as {}", &[&name]))
-    }
-    #[cfg(not(target_arch = "wasm32"))]
-    {
-        let _ = mime;
-        let path = std::env::current_dir()
-            .map_err(|e| Said::new(lang, |l| l.fill("no working directory: {}", &[&e])))?
-            .join(name);
-        std::fs::write(&path, bytes).map_err(|e| Said::same(format!("{}: {e}", path.display())))?;
-        Ok(lang.fill("saved to {}", &[&path.display()]))
-    }
-}
-
-/// Only the latest file's news is worth showing (in either language: the notices of a file
-/// opened before the language changed go too).
-pub fn forget_file_notices(app: &mut FluxgateLab) {
-    app.notices.retain(|n| !is_file_source(&n.source));
-}
-
-/// Whether a notice's `source` is a file's ([`file_source`], in either language).
-#[must_use]
-pub fn is_file_source(source: &str) -> bool {
-    Lang::ALL.into_iter().any(|lang| {
-        let template = lang.tr("file `{}`");
-        source.starts_with(template.split("{}").next().unwrap_or(template))
-    })
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn i18n_file_notices_are_known_in_either_language() {
-        assert_eq!(file_source(Lang::En, "a.json"), "file `a.json`");
-        for lang in Lang::ALL {
-            assert!(is_file_source(&file_source(lang, "a.json")), "{lang:?}");
-        }
-        assert!(file_source(Lang::Ru, "a.json").contains("a.json"));
-        assert!(!is_file_source("export") && !is_file_source(Lang::Ru.tr("export")));
-        let said = Said::tr(Lang::Ru, "the budget is still running");
-        assert_eq!(said.english, "the budget is still running");
-        assert_ne!(said.shown, said.english);
     }
 }

@@ -1,9 +1,19 @@
 //! What a panel is given besides the state it shows and changes: this frame's context — the
 //! language, the numbers of the state's parameters, how much background work the frame may
-//! take. Panels that take a [`LabCtx`] and `&mut` [`crate::state::UiState`] (rather than the
-//! whole app) cannot reach what is not theirs.
+//! take, where picked files go — and the [`Outbox`], where a panel posts what only the shell
+//! can do (notices, exports, a reset, where a figure was drawn). Panels take a [`LabCtx`] and
+//! `&mut` [`crate::state::UiState`], never the whole app, so they cannot reach what is not
+//! theirs.
 
+use std::cell::{Ref, RefCell, RefMut};
+
+use eframe::egui;
+
+use crate::export::Action;
+use crate::figures::Figure;
+use crate::files::Inbox;
 use crate::i18n::Lang;
+use crate::notice::{NoticeKind, Notices};
 use crate::readout::Readout;
 
 /// This frame's context for a panel.
@@ -16,4 +26,75 @@ pub struct LabCtx<'a> {
     /// Milliseconds of background work (refinement, budgets, fits) this frame may take
     /// ([`crate::clock::frame_work_budget_ms`]).
     pub work_budget_ms: f64,
+    /// What the panels post for the shell.
+    pub outbox: &'a Outbox,
+    /// Where a file picker puts the files it reads ([`crate::files::Inbox`]).
+    pub inbox: &'a Inbox,
+}
+
+impl LabCtx<'_> {
+    /// Replaces the notice from `source` by `lines` of `kind` (no lines: removes it).
+    pub fn notify(&self, source: String, kind: NoticeKind, lines: Vec<String>) {
+        self.outbox.notices().notify(source, kind, lines);
+    }
+
+    /// Asks the shell to do `action` after this frame's panels.
+    pub fn export(&self, action: Action) {
+        self.outbox.post(Request::Export(action));
+    }
+
+    /// Notes where `figure` was drawn this frame (points), for its PNG.
+    pub fn figure_drawn(&self, figure: Figure, rect: egui::Rect) {
+        self.outbox.post(Request::FigureDrawn(figure, rect));
+    }
+
+    /// Asks the shell to put everything back as on a first visit.
+    pub fn reset_everything(&self) {
+        self.outbox.post(Request::ResetEverything);
+    }
+}
+
+/// What a panel asks of the shell.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Request {
+    /// Export this (a file, or a figure's PNG).
+    Export(Action),
+    /// The figure was drawn here this frame (points).
+    FigureDrawn(Figure, egui::Rect),
+    /// Reset everything (File ▸ Reset everything).
+    ResetEverything,
+}
+
+/// The notices being shown, and the requests the panels posted this frame.
+#[derive(Debug, Default)]
+pub struct Outbox {
+    notices: RefCell<Notices>,
+    requests: RefCell<Vec<Request>>,
+}
+
+impl Outbox {
+    /// The notices, to read, post or dismiss (not to be held across a call that posts one).
+    pub fn notices(&self) -> RefMut<'_, Notices> {
+        self.notices.borrow_mut()
+    }
+
+    /// The notices, to read.
+    pub fn read_notices(&self) -> Ref<'_, Notices> {
+        self.notices.borrow()
+    }
+
+    /// The notices, when the outbox is not shared.
+    pub fn notices_mut(&mut self) -> &mut Notices {
+        self.notices.get_mut()
+    }
+
+    /// Adds a request for the shell.
+    pub fn post(&self, request: Request) {
+        self.requests.borrow_mut().push(request);
+    }
+
+    /// Takes the requests posted so far, oldest first.
+    pub fn take_requests(&mut self) -> Vec<Request> {
+        std::mem::take(self.requests.get_mut())
+    }
 }

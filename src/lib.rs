@@ -41,6 +41,7 @@ pub mod frame_times;
 pub mod i18n;
 pub mod lab_ctx;
 pub mod messages;
+pub mod notice;
 pub mod panels;
 pub mod param_table;
 pub mod params;

@@ -29,7 +29,7 @@ fn the_sweep_shows_every_method_and_knows_the_exact_one_is_exact() {
     harness.get_by_role_and_label(Role::Button, "Sweep").click();
     harness.run();
     assert_eq!(harness.state().state.analysis.shown, Analysis::Sweep);
-    let (_, curves) = harness.state().sweep.clone().expect("computed");
+    let (_, curves) = harness.state().panels.sweep.last.clone().expect("computed");
     assert_eq!(curves.len(), 4);
     let exact = curves.iter().find(|c| c.method == Method::Exact).unwrap();
     assert!(
@@ -60,7 +60,7 @@ fn the_sweep_follows_the_believed_layout_and_the_axis() {
         .get_by_role_and_label(Role::Button, "true θ (°)")
         .click();
     harness.run();
-    let (key, curves) = harness.state().sweep.clone().expect("computed");
+    let (key, curves) = harness.state().panels.sweep.last.clone().expect("computed");
     assert_eq!(key.0.believed.unwrap().get(LayoutKey::Dbeta1), 0.0);
     let exact = curves.iter().find(|c| c.method == Method::Exact).unwrap();
     assert!(
@@ -79,6 +79,8 @@ fn the_map_refines_to_the_engines_grid_and_numbers() {
     harness.run_steps(20);
     let summary = harness
         .state()
+        .panels
+        .map
         .map
         .summary()
         .expect("refined within 20 frames");
@@ -117,7 +119,7 @@ fn the_map_refines_to_the_engines_grid_and_numbers() {
     // A change starts over from the coarse map.
     harness.state_mut().apply_query("#phi=100");
     harness.step();
-    assert!(harness.state().map.summary().is_none());
+    assert!(harness.state().panels.map.map.summary().is_none());
 }
 
 #[test]
@@ -180,13 +182,15 @@ fn the_budget_runs_in_the_background_and_gives_the_engines_numbers() {
     harness.state_mut().state.budget.samples = 20_000;
     harness.get_by_role_and_label(Role::Button, "Run").click();
     harness.step();
-    let job = harness.state().budget.as_ref().expect("started");
+    let job = harness.state().panels.budget.job.as_ref().expect("started");
     assert!(!job.is_done() || job.progress() >= 1.0);
     let spec = *job.spec();
     for _ in 0..400 {
         if harness
             .state()
+            .panels
             .budget
+            .job
             .as_ref()
             .is_some_and(fluxgate_lab::budget_job::BudgetJob::is_done)
         {
@@ -194,7 +198,7 @@ fn the_budget_runs_in_the_background_and_gives_the_engines_numbers() {
         }
         harness.step();
     }
-    let job = harness.state().budget.as_ref().unwrap();
+    let job = harness.state().panels.budget.job.as_ref().unwrap();
     assert!(
         job.is_done(),
         "a 20 000-trial budget with 9 terms finishes in 400 frames"
@@ -237,7 +241,7 @@ fn the_housing_tab_shows_the_trade_off_and_refuses_a_squat_core() {
     let mut harness = new_harness();
     harness.state_mut().apply_query("#analysis=housing");
     harness.run_steps(40);
-    let points = harness.state().tilt_errors.points.clone();
+    let points = harness.state().panels.housing.tilt_errors.points.clone();
     assert_eq!(points.len(), 16, "every tilt's budget ran");
     assert!(
         points[15][1] > 2.0 * points[0][1],

@@ -28,15 +28,15 @@ const BUILT_CHANNELS: &str = "bias_x=0.012&bias_y=-0.004&bias_z=0.0021&scale_x=1
 fn harness(address: &str) -> Harness<'static, FluxgateLab> {
     let harness = lab_at(address, egui::vec2(1440.0, 1200.0));
     assert!(
-        harness.state().notices.is_empty() || address_is_bad(harness.state()),
+        harness.state().notices().is_empty() || address_is_bad(harness.state()),
         "{:?}",
-        harness.state().notices
+        harness.state().notices()
     );
     harness
 }
 
 fn address_is_bad(app: &FluxgateLab) -> bool {
-    app.notices.iter().any(|n| n.source.contains("address"))
+    app.notices().iter().any(|n| n.source.contains("address"))
 }
 
 /// Presses Fit and runs frames until the fit is done.
@@ -44,7 +44,13 @@ fn fit(harness: &mut Harness<'static, FluxgateLab>) -> Calibration {
     harness.get_by_role_and_label(Role::Button, "Fit").click();
     for _ in 0..400 {
         harness.run_steps(1);
-        let run = harness.state().calibration_run.as_ref().expect("a run");
+        let run = harness
+            .state()
+            .panels
+            .calibration
+            .run
+            .as_ref()
+            .expect("a run");
         if let Some(result) = run.result.clone() {
             harness.run_steps(2);
             return result.expect("a fit");
@@ -166,7 +172,7 @@ fn harness_with_errors(address: &str) -> Vec<String> {
         CalibrationSettings::default(),
         "nothing changed"
     );
-    app.notices.iter().flat_map(|n| n.lines.clone()).collect()
+    app.notices().iter().flat_map(|n| n.lines.clone()).collect()
 }
 
 #[test]
@@ -187,7 +193,13 @@ fn a_field_survey_is_fitted_over_frames_and_gives_the_build_back() {
         );
     }
     // The survey's stations are drawn where they were taken.
-    let run = harness.state().calibration_run.as_ref().expect("a run");
+    let run = harness
+        .state()
+        .panels
+        .calibration
+        .run
+        .as_ref()
+        .expect("a run");
     assert_eq!(run.stations.orientations().len(), 80);
 }
 
@@ -278,7 +290,7 @@ fn a_dropped_stations_file_is_fitted_and_a_bad_one_is_named() {
     drop_file(&mut harness, "stand-7.csv", &stand_file(true));
     {
         let app = harness.state();
-        let note = app.notices.last().expect("a notice");
+        let note = app.notices().last().cloned().expect("a notice");
         assert!(
             note.lines
                 .join(" ")
@@ -290,7 +302,7 @@ fn a_dropped_stations_file_is_fitted_and_a_bad_one_is_named() {
             fluxgate_lab::analysis::Analysis::Calibration,
             "the tab opens"
         );
-        assert!(app.use_stations_file);
+        assert!(app.panels.calibration.use_file);
     }
     harness.get_by_label_contains("the file stand-7.csv");
     let fit = fit(&mut harness);
@@ -298,7 +310,9 @@ fn a_dropped_stations_file_is_fitted_and_a_bad_one_is_named() {
     assert_eq!(
         harness
             .state()
-            .calibration_run
+            .panels
+            .calibration
+            .run
             .as_ref()
             .unwrap()
             .of
@@ -325,7 +339,12 @@ fn a_dropped_stations_file_is_fitted_and_a_bad_one_is_named() {
     harness.run_steps(2);
     harness.get_by_role_and_label(Role::Button, "Fit").click();
     harness.run_steps(2);
-    let problem = harness.state().calibration_problem.clone().expect("named");
+    let problem = harness
+        .state()
+        .panels
+        .calibration
+        .problem_said(fluxgate_lab::i18n::Lang::En)
+        .expect("named");
     assert!(
         problem.contains("no alpha, theta, phi, dip columns"),
         "{problem}"
@@ -337,21 +356,26 @@ fn a_dropped_stations_file_is_fitted_and_a_bad_one_is_named() {
     drop_file(&mut harness, "many.csv", &many);
     harness.get_by_role_and_label(Role::Button, "Fit").click();
     harness.run_steps(2);
-    let problem = harness.state().calibration_problem.clone().expect("named");
+    let problem = harness
+        .state()
+        .panels
+        .calibration
+        .problem_said(fluxgate_lab::i18n::Lang::En)
+        .expect("named");
     assert!(
         problem.contains("2001 field stations are more than the 2000 the lab fits")
             && problem.contains("fluxgate calibrate --mode field"),
         "{problem}"
     );
     // A broken file changes nothing and says where.
-    let before = harness.state().stations_file.clone();
+    let before = harness.state().panels.calibration.file.clone();
     drop_file(
         &mut harness,
         "broken.csv",
         "gx,gy,gz,Fx,Fy,Fz\n0,0,1,0.3,0,0.9\n0,0,1,0.3,zero,0.9\n",
     );
-    assert_eq!(harness.state().stations_file, before);
-    let note = harness.state().notices.last().expect("a notice");
+    assert_eq!(harness.state().panels.calibration.file, before);
+    let note = harness.state().notices().last().cloned().expect("a notice");
     assert!(
         note.lines
             .join(" ")
@@ -362,7 +386,11 @@ fn a_dropped_stations_file_is_fitted_and_a_bad_one_is_named() {
     harness.state_mut().reset_everything();
     harness.run_steps(2);
     let app = harness.state();
-    assert!(app.stations_file.is_none() && app.calibration_run.is_none() && !app.use_stations_file);
+    assert!(
+        app.panels.calibration.file.is_none()
+            && app.panels.calibration.run.is_none()
+            && !app.panels.calibration.use_file
+    );
 }
 
 #[test]
@@ -378,7 +406,7 @@ fn the_stations_and_the_fit_export_as_fluxgate_calibrate_reads_and_writes_them()
     assert!(why.english.contains("fit first"), "{}", why.english);
     let stand = fit(&mut lab);
     let app = lab.state();
-    let run = app.calibration_run.as_ref();
+    let run = app.panels.calibration.run.as_ref();
     let file = stations_csv(run, Lang::En).expect("stations");
     assert_eq!(file.name, "calibration-stations.csv");
     let fitted = fitted_layout(run, Lang::En).expect("a fit");
@@ -423,10 +451,10 @@ fn the_stations_and_the_fit_export_as_fluxgate_calibrate_reads_and_writes_them()
         harness("analysis=calibration&calib_mode=field&calib_stations=40&calib_fit_dip=1");
     let field = fit(&mut lab);
     let app = lab.state();
-    let file = stations_csv(app.calibration_run.as_ref(), Lang::En).expect("stations");
+    let file = stations_csv(app.panels.calibration.run.as_ref(), Lang::En).expect("stations");
     let text = std::str::from_utf8(&file.bytes).unwrap();
     assert!(text.starts_with("gx,gy,gz,Fx,Fy,Fz\n"), "{text}");
-    let command = fitted_layout(app.calibration_run.as_ref(), Lang::En)
+    let command = fitted_layout(app.panels.calibration.run.as_ref(), Lang::En)
         .expect("a fit")
         .command;
     assert!(

@@ -116,7 +116,7 @@ fn hovering_a_readout_lights_its_equation() {
         .hover();
     harness.run_steps(2);
     assert_eq!(
-        harness.state().readouts.lit_equation,
+        harness.state().panels.readouts.lit_equation,
         Some(Equation::Gravity)
     );
     let f = readout.readings.fluxgates.components();
@@ -127,7 +127,7 @@ fn hovering_a_readout_lights_its_equation() {
         .hover();
     harness.run_steps(2);
     assert_eq!(
-        harness.state().readouts.lit_equation,
+        harness.state().panels.readouts.lit_equation,
         Some(Equation::Readings)
     );
 }
@@ -140,9 +140,9 @@ fn with_biases_and_scales_the_equations_show_each_channel_step() {
                     &cal_scale_y=1.002&cal_gbias_z=0.003&cal_gscale_x=0.999";
     let mut harness = new_harness(&format!("#alpha=30&{channels}&{believed}"));
     assert!(
-        harness.state().notices.is_empty(),
+        harness.state().notices().is_empty(),
         "{:?}",
-        harness.state().notices
+        harness.state().notices()
     );
     let params = harness.state().state.params;
     let readout = harness.state_mut().readout().clone();

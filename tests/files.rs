@@ -40,7 +40,7 @@ fn slider_value(harness: &Harness<'_, FluxgateLab>, param: Param) -> f64 {
 
 fn notice(harness: &Harness<'_, FluxgateLab>) -> (NoticeKind, String) {
     let app = harness.state();
-    let n = app.notices.last().expect("a notice");
+    let n = app.notices().last().cloned().expect("a notice");
     (n.kind, format!("{}: {}", n.source, n.lines.join("; ")))
 }
 
@@ -181,10 +181,10 @@ fn a_broken_or_foreign_file_changes_nothing_and_says_why() {
     assert_eq!(harness.state().state, before);
     assert!(notice(&harness).1.contains("not a text file"));
     // The notice goes when dismissed.
-    let count = harness.state().notices.len();
+    let count = harness.state().notices().len();
     harness.get_by_label("×").click();
     harness.run_steps(2);
-    assert_eq!(harness.state().notices.len(), count - 1);
+    assert_eq!(harness.state().notices().len(), count - 1);
 }
 
 #[test]
@@ -200,7 +200,7 @@ fn what_the_lab_saves_is_a_layout_file_that_reads_back() {
         (LayoutTarget::Built, params.built),
         (LayoutTarget::Believed, params.believed.expect("set")),
     ] {
-        let text = files::layout_text(app, target);
+        let text = files::layout_text(&app.state.params, target);
         assert_eq!(
             layout_file::parse_values(&text).map(|v| v.degrees),
             Ok(degrees.angles),
@@ -215,8 +215,8 @@ fn what_the_lab_saves_is_a_layout_file_that_reads_back() {
     }
     // And opening the two saved files in a fresh lab restores both layouts.
     let (built, believed) = (
-        files::layout_text(app, LayoutTarget::Built),
-        files::layout_text(app, LayoutTarget::Believed),
+        files::layout_text(&app.state.params, LayoutTarget::Built),
+        files::layout_text(&app.state.params, LayoutTarget::Believed),
     );
     let expected = app.state.params;
     let mut fresh = new_harness();
@@ -237,7 +237,7 @@ fn the_whole_plain_state_survives_the_address_and_reset_forgets_it() {
          &budget_theta=20:70&core_length=31&map_method=paper",
     );
     harness.run_steps(2);
-    assert!(harness.state().notices.is_empty());
+    assert!(harness.state().notices().is_empty());
     let state = harness.state().state;
     let stored = fluxgate_lab::address::to_query(&state);
     let mut restored = new_harness();

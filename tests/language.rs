@@ -309,7 +309,7 @@ fn english_left_at(address: &str) -> BTreeSet<String> {
         harness.key_press(egui::Key::Escape);
         harness.run_steps(2);
     }
-    harness.state_mut().help_open = true;
+    harness.state_mut().panels.help_open = true;
     harness.run_steps(3);
     for text in english_left(&harness) {
         left.insert(format!("{address} help: {text:?}"));
@@ -386,7 +386,7 @@ fn a_bad_language_is_named_and_changes_nothing() {
         (app.state.params.alpha - 12.0).abs() < 1e-12,
         "the rest applied"
     );
-    let line = &app.notices[0].lines[0];
+    let line = &app.notices()[0].lines[0];
     assert!(
         line.contains("`lang`") && line.contains("en or ru"),
         "{line}"

@@ -78,7 +78,7 @@ fn check_arrangement(width: f32, height: f32, arrangement: Arrangement, name: &s
         assert_eq!(rects.arrangement, arrangement, "{width}×{height}");
         assert_view_uncovered(&rects, 0.2);
         // Every slider fits across the window (the narrow layout scrolls down, not across).
-        for (param, rect) in &harness.state().slider_rects {
+        for (param, rect) in &harness.state().panels.controls.slider_rects {
             assert!(
                 rect.left() >= 0.0 && rect.right() <= width,
                 "{width}×{height}: the {param} slider {rect:?} is cut off"
@@ -139,7 +139,7 @@ fn the_angles_panel_clips_nothing_on_tablets_laptops_and_phones() {
                 "{lang} {width}×{height}: the angles panel's content is wider than the panel: \
                  {content:?}"
             );
-            for (param, rect) in &harness.state().slider_rects {
+            for (param, rect) in &harness.state().panels.controls.slider_rects {
                 assert!(
                     rect.left() >= panel.left() - 0.5 && rect.right() <= panel.right() + 0.5,
                     "{lang} {width}×{height}: the {param} slider {rect:?} reaches past the \
@@ -222,7 +222,7 @@ fn the_help_overlay_lists_the_shortcuts_and_closes() {
     let mut harness = harness(1440.0, 900.0);
     harness.key_press(Key::Questionmark);
     harness.run();
-    assert!(harness.state().help_open);
+    assert!(harness.state().panels.help_open);
     assert!(harness.query_by_label("Keyboard and help").is_some());
     for (keys, _) in fluxgate_lab::panels::help::SHORTCUTS {
         assert!(
@@ -233,7 +233,7 @@ fn the_help_overlay_lists_the_shortcuts_and_closes() {
     snapshot(&mut harness, "help_overlay");
     harness.key_press(Key::Escape);
     harness.run();
-    assert!(!harness.state().help_open);
+    assert!(!harness.state().panels.help_open);
     assert!(harness.query_by_label("Keyboard and help").is_none());
 }
 
@@ -258,6 +258,8 @@ fn lecture_mode_enlarges_everything_and_hides_the_renderer_line() {
     let mut harness = harness(1440.0, 900.0);
     let slider = |h: &Harness<'_, FluxgateLab>| {
         h.state()
+            .panels
+            .controls
             .slider_rects
             .iter()
             .find(|(p, _)| *p == Param::Alpha)
@@ -337,7 +339,7 @@ fn at_two_pixels_per_point_the_view_renders_at_device_pixels() {
         .build_eframe(|cc| FluxgateLab::new(cc));
     harness.run();
     let view = harness.state().layout.view;
-    let [w, h] = harness.state().view_target_px;
+    let [w, h] = harness.state().panels.view.target_px;
     assert!(
         (w as f32 - 2.0 * view.width()).abs() <= 1.0
             && (h as f32 - 2.0 * view.height()).abs() <= 1.0,
@@ -383,6 +385,6 @@ fn a_two_finger_pinch_zooms_the_view_and_touch_sizes_the_controls() {
     );
     // Once a touch is seen, the controls are sized for fingers.
     assert!(harness.state().touch_seen);
-    let (_, alpha) = harness.state().slider_rects[0];
+    let (_, alpha) = harness.state().panels.controls.slider_rects[0];
     assert!(alpha.height() >= 36.0, "{alpha:?}");
 }

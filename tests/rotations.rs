@@ -104,15 +104,18 @@ fn playing_moves_on_and_stops_at_rb() {
     let mut harness = new_harness("#analysis=rotations&walk=2");
     harness.get_by_role_and_label(Role::Button, "Play").click();
     harness.run_steps(1);
-    assert!(harness.state().rotations.player.playing);
+    assert!(harness.state().panels.rotations.player.playing);
     harness.run_steps(1);
     let moved = walk(&harness).expect("on");
-    assert!(harness.state().rotations.player.playing, "at {moved}");
+    assert!(
+        harness.state().panels.rotations.player.playing,
+        "at {moved}"
+    );
     assert!(moved > 2.0 && moved < 3.0, "{moved}");
     harness.get_by_role_and_label(Role::Button, "Pause");
     harness.run_steps(80);
     assert_eq!(walk(&harness), Some(3.0), "stopped at Rb");
-    assert!(!harness.state().rotations.player.playing);
+    assert!(!harness.state().panels.rotations.player.playing);
     // Play from Rb starts again at R0.
     harness.get_by_role_and_label(Role::Button, "Play").click();
     harness.run_steps(1);
@@ -126,7 +129,7 @@ fn a_bad_walk_is_named_and_changes_nothing() {
         harness.state_mut().apply_query(bad);
         harness.run_steps(2);
         assert_eq!(walk(&harness), Some(2.0), "{bad}");
-        let message = harness.state().notices[0].lines.join(" ");
+        let message = harness.state().notices()[0].lines.join(" ");
         assert!(
             message.contains("`walk`") && message.contains("from 0 (R0) to 3 (Rb)"),
             "{bad}: {message}"

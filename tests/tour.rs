@@ -79,7 +79,7 @@ fn the_tour_steps_through_its_states() {
     );
     harness.state_mut().apply_query("#tour=0");
     harness.run_steps(2);
-    assert!(harness.state().notices[0].lines[0].contains("a step of the tour from 1"));
+    assert!(harness.state().notices()[0].lines[0].contains("a step of the tour from 1"));
 }
 
 #[test]
@@ -91,7 +91,7 @@ fn the_calibration_tour_opens_the_calibration_tab_with_a_build_to_find() {
         file.to_owned(),
     )));
     harness.run_steps(4);
-    let tour = harness.state().tour.clone();
+    let tour = harness.state().panels.tour.tour.clone();
     assert_eq!(
         (tour.title.en.as_str(), tour.steps.len()),
         ("Calibration", 2)
@@ -125,10 +125,13 @@ fn a_teachers_tour_file_replaces_the_tour_and_a_broken_one_changes_nothing() {
         .dropped_files
         .push(Arc::new(Dropped("/tmp/poles.json".into(), file.to_owned())));
     harness.run_steps(4);
-    assert_eq!(harness.state().tour.title.en, "Poles");
+    assert_eq!(harness.state().panels.tour.tour.title.en, "Poles");
     harness.get_by_label("At the pole");
     assert_eq!(harness.state().state.params.dip, 90.0);
-    let before = (harness.state().state, harness.state().tour.clone());
+    let before = (
+        harness.state().state,
+        harness.state().panels.tour.tour.clone(),
+    );
     let broken = r#"{"steps": [{"title": "x", "address": "dip=100", "text": "y"}]}"#;
     harness
         .input_mut()
@@ -136,10 +139,13 @@ fn a_teachers_tour_file_replaces_the_tour_and_a_broken_one_changes_nothing() {
         .push(Arc::new(Dropped("/tmp/bad.json".into(), broken.to_owned())));
     harness.run_steps(4);
     assert_eq!(
-        (harness.state().state, harness.state().tour.clone()),
+        (
+            harness.state().state,
+            harness.state().panels.tour.tour.clone()
+        ),
         before
     );
-    let notice = &harness.state().notices[0];
+    let notice = &harness.state().notices()[0];
     assert!(
         notice.lines[0].contains("step 1's address"),
         "{:?}",

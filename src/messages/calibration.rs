@@ -5,7 +5,29 @@
 use fluxgate_review::calibrate::CalibrationError;
 use fluxgate_review::calibrate::stations_file::StationsFileError;
 
-use crate::i18n::Lang;
+use crate::calibration_run::StationsError;
+use crate::i18n::{Lang, tx};
+
+/// Why the calibration tab cannot take a stations file's stations for a fit.
+#[must_use]
+pub fn stations_error(lang: Lang, error: &StationsError) -> String {
+    match *error {
+        StationsError::TooManyForTheLab { count, max } => lang.fill(
+            tx(
+                "{} field stations are more than the {} the lab fits (each iteration takes one \
+                frame, and the page must stay responsive): fit them with `fluxgate calibrate \
+                --mode field`, which takes 50 000",
+            ),
+            &[&count, &max],
+        ),
+        StationsError::NoOrientations => lang
+            .tr(tx(
+                "the file has no alpha, theta, phi, dip columns: a stand fit needs the \
+                    stations' orientations (fit it in the field mode)",
+            ))
+            .to_owned(),
+    }
+}
 
 /// Why a fit cannot be made.
 #[must_use]
@@ -133,6 +155,20 @@ pub fn stations_file_error(lang: Lang, error: &StationsFileError) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_lab_s_stations_errors_in_english_are_their_own_display() {
+        for e in [
+            StationsError::TooManyForTheLab {
+                count: 2001,
+                max: 2000,
+            },
+            StationsError::NoOrientations,
+        ] {
+            assert_eq!(stations_error(Lang::En, &e), e.to_string());
+            assert_ne!(stations_error(Lang::Ru, &e), e.to_string());
+        }
+    }
 
     #[test]
     fn russian_calibration_messages_keep_the_names_and_numbers() {

@@ -7,6 +7,8 @@
 
 mod calibration;
 mod errors;
+mod review;
 
-pub use calibration::{calibration_error, stations_file_error};
+pub use calibration::{calibration_error, stations_error, stations_file_error};
 pub use errors::{layout_error, layout_file_error, param_error, solve_error, tour_error};
+pub use review::{budget_error, housing_error};

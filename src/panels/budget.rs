@@ -6,94 +6,210 @@
 use eframe::egui::{self, RichText};
 use egui_plot::{Bar, BarChart, Plot, VLine};
 use fluxgate_model::Method;
-use fluxgate_review::{Quantity, QuantitySummary, Term, Tolerance};
+use fluxgate_review::{BudgetError, Quantity, QuantitySummary, Term, Tolerance};
 
-use crate::app::FluxgateLab;
-use crate::budget_job::{BudgetJob, BudgetSettings, budget_error};
+use crate::budget_job::{BudgetJob, BudgetSettings};
 use crate::figures::Figure;
 use crate::format::{WARN, on_theme};
 use crate::i18n::Lang;
+use crate::lab_ctx::LabCtx;
+use crate::messages::budget_error;
 use crate::panels::export_menu::{self, Action};
 use crate::readout::Shown as _;
+use crate::state::UiState;
 
-/// The budget panel.
-pub fn ui(app: &mut FluxgateLab, ui: &mut egui::Ui) {
-    let lang = app.lang();
-    inputs(app, ui);
-    let Some(job) = &mut app.budget else {
-        ui.label(RichText::new(lang.tr("Set the tolerance and press Run.")).weak());
-        return;
-    };
-    if !job.is_done() {
-        let clock: &dyn Fn() -> f64 = &crate::clock::now_ms;
-        job.advance(crate::clock::frame_work_budget_ms(ui), clock);
-        ui.add(egui::ProgressBar::new(job.progress()).show_percentage());
-        ui.ctx().request_repaint();
-    }
-    let Some(summary) = job.summary().cloned() else {
-        return;
-    };
-    let width = (ui.available_width() / 2.0 - 10.0).clamp(140.0, 320.0);
-    let histograms = ui.horizontal(|ui| {
-        for q in [Quantity::Azimuth, Quantity::Zenith] {
-            histogram(ui, job, summary.get(q), width, lang);
+/// The budget tab: the last run (or the one running) and why the last one could not start.
+#[derive(Default)]
+pub struct Budget {
+    /// The last tolerance budget run, or the one running.
+    pub job: Option<BudgetJob>,
+    /// Why the last budget could not start (said in the UI's language where it is shown).
+    pub problem: Option<BudgetError>,
+}
+
+impl Budget {
+    /// The budget's inputs, its run's progress, histograms and tables, and its Export menu.
+    pub fn ui(&mut self, state: &mut UiState, ctx: &LabCtx<'_>, ui: &mut egui::Ui) {
+        let lang = ctx.lang;
+        self.inputs(state, lang, ui);
+        let Some(job) = &mut self.job else {
+            ui.label(RichText::new(lang.tr("Set the tolerance and press Run.")).weak());
+            return;
+        };
+        if !job.is_done() {
+            let clock: &dyn Fn() -> f64 = &crate::clock::now_ms;
+            job.advance(ctx.work_budget_ms, clock);
+            ui.add(egui::ProgressBar::new(job.progress()).show_percentage());
+            ui.ctx().request_repaint();
         }
-    });
-    app.figures.record(Figure::Budget, histograms.response.rect);
-    ui.strong(lang.fill("Summary of {} trials, degrees", &[&summary.trials]));
-    egui::Grid::new("budget summary")
-        .striped(true)
-        .show(ui, |ui| {
-            for h in [
-                "",
-                lang.tr("samples"),
-                lang.tr("mean"),
-                lang.tr("std"),
-                lang.tr("rms"),
-                "p95 |e|",
-                lang.tr("max |e|"),
-                lang.tr("linear rms"),
-            ] {
-                ui.label(RichText::new(h).strong());
-            }
-            ui.end_row();
-            for line in &summary.quantities {
-                ui.label(line.quantity.symbol());
-                ui.monospace(line.samples.to_string());
-                let s = line.stats;
-                for v in [
-                    s.map(|s| s.mean),
-                    s.map(|s| s.std),
-                    s.map(|s| s.rms),
-                    s.map(|s| s.p95_abs),
-                    s.map(|s| s.max_abs),
-                    line.linear_rms,
-                ] {
-                    ui.monospace(v.map_or("—".to_owned(), figure));
-                }
-                ui.end_row();
+        let Some(summary) = job.summary().cloned() else {
+            return;
+        };
+        let width = (ui.available_width() / 2.0 - 10.0).clamp(140.0, 320.0);
+        let histograms = ui.horizontal(|ui| {
+            for q in [Quantity::Azimuth, Quantity::Zenith] {
+                histogram(ui, job, summary.get(q), width, lang);
             }
         });
-    contributions_table(ui, job, lang);
-    let items = [
-        (
-            lang.tr("CSV: the summary (fluxgate budget)").to_owned(),
-            Action::BudgetSummary,
-        ),
-        (
-            lang.tr("CSV: the contributions").to_owned(),
-            Action::BudgetContributions,
-        ),
-        (
-            lang.tr("CSV: every trial's errors").to_owned(),
-            Action::BudgetSamples,
-        ),
-        (
-            lang.tr("The tolerance file (JSON)").to_owned(),
-            Action::Tolerance,
-        ),
-    ];
-    export_menu::ui(app, ui, Figure::Budget, &items);
+        ctx.figure_drawn(Figure::Budget, histograms.response.rect);
+        ui.strong(lang.fill("Summary of {} trials, degrees", &[&summary.trials]));
+        egui::Grid::new("budget summary")
+            .striped(true)
+            .show(ui, |ui| {
+                for h in [
+                    "",
+                    lang.tr("samples"),
+                    lang.tr("mean"),
+                    lang.tr("std"),
+                    lang.tr("rms"),
+                    "p95 |e|",
+                    lang.tr("max |e|"),
+                    lang.tr("linear rms"),
+                ] {
+                    ui.label(RichText::new(h).strong());
+                }
+                ui.end_row();
+                for line in &summary.quantities {
+                    ui.label(line.quantity.symbol());
+                    ui.monospace(line.samples.to_string());
+                    let s = line.stats;
+                    for v in [
+                        s.map(|s| s.mean),
+                        s.map(|s| s.std),
+                        s.map(|s| s.rms),
+                        s.map(|s| s.p95_abs),
+                        s.map(|s| s.max_abs),
+                        line.linear_rms,
+                    ] {
+                        ui.monospace(v.map_or("—".to_owned(), figure));
+                    }
+                    ui.end_row();
+                }
+            });
+        contributions_table(ui, job, lang);
+        let items = [
+            (
+                lang.tr("CSV: the summary (fluxgate budget)").to_owned(),
+                Action::BudgetSummary,
+            ),
+            (
+                lang.tr("CSV: the contributions").to_owned(),
+                Action::BudgetContributions,
+            ),
+            (
+                lang.tr("CSV: every trial's errors").to_owned(),
+                Action::BudgetSamples,
+            ),
+            (
+                lang.tr("The tolerance file (JSON)").to_owned(),
+                Action::Tolerance,
+            ),
+        ];
+        export_menu::ui(ctx, ui, Figure::Budget, &items);
+    }
+
+    /// The tolerance, method, trials, θ range and dip, and Run.
+    fn inputs(&mut self, state: &mut UiState, lang: Lang, ui: &mut egui::Ui) {
+        let settings: &mut BudgetSettings = &mut state.budget;
+        ui.horizontal_wrapped(|ui| {
+            ui.label(lang.tr("1σ of each term:"));
+            if ui
+                .small_button(lang.tr("MWD-grade"))
+                .on_hover_text(lang.tr("ISCWSA MWD magnitudes (see the README)"))
+                .clicked()
+            {
+                let preset = Tolerance::mwd_grade();
+                settings.sigma = Term::ALL.map(|t| preset.sigma(t));
+            }
+            if ui.small_button(lang.tr("Zero")).clicked() {
+                settings.sigma = [0.0; Term::COUNT];
+            }
+        });
+        egui::Grid::new("budget tolerance")
+            .num_columns(4)
+            .show(ui, |ui| {
+                for (i, term) in Term::ALL.into_iter().enumerate() {
+                    let (speed, suffix) = match term {
+                        Term::Layout(_) => (0.01, "°"),
+                        _ => (1e-5, ""),
+                    };
+                    let max = crate::address::max_sigma(term);
+                    let label = ui.label(term_label(term, lang)).on_hover_text(lang.fill(
+                        "1σ in {}; the address key tol_{}",
+                        &[&lang.tr(term.unit()), &term.name()],
+                    ));
+                    ui.add(
+                        egui::DragValue::new(&mut settings.sigma[i])
+                            .speed(speed)
+                            .range(0.0..=max)
+                            .max_decimals(5)
+                            .suffix(suffix),
+                    )
+                    .labelled_by(label.id);
+                    if i % 2 == 1 {
+                        ui.end_row();
+                    }
+                }
+            });
+        ui.horizontal_wrapped(|ui| {
+            for (i, m) in Method::ALL.into_iter().enumerate() {
+                #[allow(clippy::cast_possible_truncation)] // four methods
+                ui.selectable_value(&mut settings.method, i as u8, lang.tr(m.name()));
+            }
+        });
+        ui.horizontal_wrapped(|ui| {
+            let samples = egui::DragValue::new(&mut settings.samples)
+                .range(crate::address::SAMPLES)
+                .speed(1000);
+            labelled(ui, lang.tr("samples"), samples);
+            labelled(
+                ui,
+                lang.tr("seed"),
+                egui::DragValue::new(&mut settings.seed),
+            );
+            let [lo, hi] = &mut settings.theta;
+            labelled(
+                ui,
+                lang.tr("θ from"),
+                egui::DragValue::new(lo).range(0.0..=180.0).suffix("°"),
+            );
+            labelled(
+                ui,
+                lang.tr("to"),
+                egui::DragValue::new(hi).range(0.0..=180.0).suffix("°"),
+            );
+            ui.checkbox(&mut settings.dip_from_field, lang.tr("dip ν of the field"));
+            if !settings.dip_from_field {
+                let dip = egui::DragValue::new(&mut settings.dip)
+                    .range(-90.0..=90.0)
+                    .suffix("°");
+                labelled(ui, lang.tr("dip"), dip);
+            }
+        });
+        let spec = settings.spec(&state.params);
+        let running = self.job.as_ref().is_some_and(|j| !j.is_done());
+        let stale = self.job.as_ref().is_some_and(|j| *j.spec() != spec);
+        ui.horizontal(|ui| {
+            if ui
+                .add_enabled(!running, egui::Button::new(lang.tr("Run")))
+                .clicked()
+            {
+                match BudgetJob::start(spec) {
+                    Ok(job) => {
+                        self.job = Some(job);
+                        self.problem = None;
+                    }
+                    Err(e) => self.problem = Some(e),
+                }
+            }
+            if stale && !running {
+                ui.label(RichText::new(lang.tr("inputs changed since this run")).weak());
+            }
+        });
+        if let Some(problem) = &self.problem {
+            ui.label(RichText::new(budget_error(lang, problem)).color(on_theme(WARN, ui)));
+        }
+    }
 }
 
 /// Which term dominates, once every term has run alone.
@@ -129,109 +245,6 @@ fn contributions_table(ui: &mut egui::Ui, job: &BudgetJob, lang: Lang) {
                 ui.end_row();
             }
         });
-}
-
-fn inputs(app: &mut FluxgateLab, ui: &mut egui::Ui) {
-    let lang = app.lang();
-    let settings: &mut BudgetSettings = &mut app.state.budget;
-    ui.horizontal_wrapped(|ui| {
-        ui.label(lang.tr("1σ of each term:"));
-        if ui
-            .small_button(lang.tr("MWD-grade"))
-            .on_hover_text(lang.tr("ISCWSA MWD magnitudes (see the README)"))
-            .clicked()
-        {
-            let preset = Tolerance::mwd_grade();
-            settings.sigma = Term::ALL.map(|t| preset.sigma(t));
-        }
-        if ui.small_button(lang.tr("Zero")).clicked() {
-            settings.sigma = [0.0; Term::COUNT];
-        }
-    });
-    egui::Grid::new("budget tolerance")
-        .num_columns(4)
-        .show(ui, |ui| {
-            for (i, term) in Term::ALL.into_iter().enumerate() {
-                let (speed, suffix) = match term {
-                    Term::Layout(_) => (0.01, "°"),
-                    _ => (1e-5, ""),
-                };
-                let max = crate::address::max_sigma(term);
-                let label = ui.label(term_label(term, lang)).on_hover_text(lang.fill(
-                    "1σ in {}; the address key tol_{}",
-                    &[&lang.tr(term.unit()), &term.name()],
-                ));
-                ui.add(
-                    egui::DragValue::new(&mut settings.sigma[i])
-                        .speed(speed)
-                        .range(0.0..=max)
-                        .max_decimals(5)
-                        .suffix(suffix),
-                )
-                .labelled_by(label.id);
-                if i % 2 == 1 {
-                    ui.end_row();
-                }
-            }
-        });
-    ui.horizontal_wrapped(|ui| {
-        for (i, m) in Method::ALL.into_iter().enumerate() {
-            #[allow(clippy::cast_possible_truncation)] // four methods
-            ui.selectable_value(&mut settings.method, i as u8, lang.tr(m.name()));
-        }
-    });
-    ui.horizontal_wrapped(|ui| {
-        let samples = egui::DragValue::new(&mut settings.samples)
-            .range(crate::address::SAMPLES)
-            .speed(1000);
-        labelled(ui, lang.tr("samples"), samples);
-        labelled(
-            ui,
-            lang.tr("seed"),
-            egui::DragValue::new(&mut settings.seed),
-        );
-        let [lo, hi] = &mut settings.theta;
-        labelled(
-            ui,
-            lang.tr("θ from"),
-            egui::DragValue::new(lo).range(0.0..=180.0).suffix("°"),
-        );
-        labelled(
-            ui,
-            lang.tr("to"),
-            egui::DragValue::new(hi).range(0.0..=180.0).suffix("°"),
-        );
-        ui.checkbox(&mut settings.dip_from_field, lang.tr("dip ν of the field"));
-        if !settings.dip_from_field {
-            let dip = egui::DragValue::new(&mut settings.dip)
-                .range(-90.0..=90.0)
-                .suffix("°");
-            labelled(ui, lang.tr("dip"), dip);
-        }
-    });
-    let spec = settings.spec(&app.state.params);
-    let running = app.budget.as_ref().is_some_and(|j| !j.is_done());
-    let stale = app.budget.as_ref().is_some_and(|j| *j.spec() != spec);
-    ui.horizontal(|ui| {
-        if ui
-            .add_enabled(!running, egui::Button::new(lang.tr("Run")))
-            .clicked()
-        {
-            match BudgetJob::start(spec) {
-                Ok(job) => {
-                    app.budget = Some(job);
-                    app.budget_problem = None;
-                }
-                Err(e) => app.budget_problem = Some(budget_error(lang, &e)),
-            }
-        }
-        if stale && !running {
-            ui.label(RichText::new(lang.tr("inputs changed since this run")).weak());
-        }
-    });
-    if let Some(problem) = &app.budget_problem {
-        ui.label(RichText::new(problem).color(on_theme(WARN, ui)));
-    }
 }
 
 /// A histogram of one quantity's errors, with ±p95 and ±max marked.

@@ -4,14 +4,17 @@
 use eframe::egui::{self, Color32, RichText};
 use fluxgate_model::printed;
 
-use crate::app::{FluxgateLab, NoticeKind};
+use crate::lab_ctx::LabCtx;
+use crate::notice::NoticeKind;
 use crate::params::{Group, LayoutInputs, Param};
+use crate::state::UiState;
 
 /// The notices, each with a button that dismisses it.
-fn notices(app: &mut FluxgateLab, ui: &mut egui::Ui) {
-    let lang = app.lang();
+fn notices(ctx: &LabCtx<'_>, ui: &mut egui::Ui) {
+    let lang = ctx.lang;
+    let mut notices = ctx.outbox.notices();
     let mut dismissed = None;
-    for (i, notice) in app.notices.iter().enumerate() {
+    for (i, notice) in notices.iter().enumerate() {
         let (fill, heading, footer) = match notice.kind {
             NoticeKind::Partial => (
                 Color32::from_rgb(90, 30, 30),
@@ -53,67 +56,81 @@ fn notices(app: &mut FluxgateLab, ui: &mut egui::Ui) {
             });
     }
     if let Some(i) = dismissed {
-        app.notices.remove(i);
+        notices.0.remove(i);
     }
 }
 
-/// The angles panel: a slider for every input angle, grouped, with the notices on top.
-pub fn ui(app: &mut FluxgateLab, ui: &mut egui::Ui) {
-    let lang = app.lang();
-    ui.heading(lang.tr("Angles"));
-    ui.label(lang.tr(
-        "A three-component fluxgate azimuth sensor with tilted fluxgates \
+/// The angles panel: where its sliders were drawn, and how far it may still grow.
+#[derive(Clone, Debug, Default)]
+pub struct Controls {
+    /// Where each slider was last drawn (points), for scripts that drag them.
+    pub slider_rects: Vec<(Param, egui::Rect)>,
+    /// How much wider (points) the panel may still grow this frame: its labels wrap only
+    /// beyond that, so it takes the width they need up to its largest, then they wrap (set by
+    /// the shell, which places it).
+    pub room: f32,
+    /// The graphics backend, as the user should hear of it (`WebGPU`, `WebGL2`, `Vulkan`…).
+    pub backend: String,
+}
+
+impl Controls {
+    /// The angles panel: a slider for every input angle, grouped, with the notices on top.
+    pub fn ui(&mut self, state: &mut UiState, ctx: &LabCtx<'_>, ui: &mut egui::Ui) {
+        let lang = ctx.lang;
+        ui.heading(lang.tr("Angles"));
+        ui.label(lang.tr(
+            "A three-component fluxgate azimuth sensor with tilted fluxgates \
          (Milovzorov & Yasoveev, 2018). Move an angle; every number is recomputed.",
-    ));
-    notices(app, ui);
-    app.slider_rects.clear();
-    for group in Group::ALL {
-        ui.add_space(6.0);
-        ui.horizontal(|ui| {
-            ui.strong(lang.tr(group.title()));
-            if ui
-                .small_button(lang.tr("Reset"))
-                .on_hover_text(lang.fill("Set {} back to the defaults", &[&lang.tr(group.title())]))
-                .clicked()
-            {
-                app.state.params.reset_group(group);
+        ));
+        notices(ctx, ui);
+        self.slider_rects.clear();
+        for group in Group::ALL {
+            ui.add_space(6.0);
+            ui.horizontal(|ui| {
+                ui.strong(lang.tr(group.title()));
+                if ui
+                    .small_button(lang.tr("Reset"))
+                    .on_hover_text(
+                        lang.fill("Set {} back to the defaults", &[&lang.tr(group.title())]),
+                    )
+                    .clicked()
+                {
+                    state.params.reset_group(group);
+                }
+            });
+            for param in group.params() {
+                self.slider(state, ctx, ui, param);
+            }
+            if group == Group::Field {
+                crate::panels::place::ui(state, lang, ui);
+            }
+        }
+        self.channels(state, ctx, ui, Group::Channels);
+        self.believed(state, ctx, ui);
+        state.params.wrap_directions();
+        ui.add_space(8.0);
+        let title = wrapped_title(
+            ui,
+            self.room,
+            lang.tr("Misprints in the paper (the app uses the corrections)"),
+        );
+        egui::CollapsingHeader::new(title).show(ui, |ui| {
+            for e in &printed::ERRATA {
+                ui.label(RichText::new(lang.tr(e.place)).strong());
+                ui.label(lang.fill("printed: {}", &[&lang.tr_str(e.printed)]));
+                ui.label(lang.fill("correct: {}", &[&lang.tr_str(e.corrected)]));
+                ui.add_space(4.0);
             }
         });
-        for param in group.params() {
-            slider(app, ui, param);
-        }
-        if group == Group::Field {
-            {
-                let lang = app.lang();
-                crate::panels::place::ui(&mut app.state, lang, ui);
-            }
-        }
-    }
-    channels(app, ui, Group::Channels);
-    believed(app, ui);
-    app.state.params.wrap_directions();
-    ui.add_space(8.0);
-    let title = wrapped_title(
-        ui,
-        app.controls_room,
-        lang.tr("Misprints in the paper (the app uses the corrections)"),
-    );
-    egui::CollapsingHeader::new(title).show(ui, |ui| {
-        for e in &printed::ERRATA {
-            ui.label(RichText::new(lang.tr(e.place)).strong());
-            ui.label(lang.fill("printed: {}", &[&lang.tr_str(e.printed)]));
-            ui.label(lang.fill("correct: {}", &[&lang.tr_str(e.corrected)]));
+        if !state.appearance.lecture {
+            // What a lecture does not need.
             ui.add_space(4.0);
+            ui.label(
+                RichText::new(lang.fill("Renderer: {}", &[&self.backend]))
+                    .small()
+                    .weak(),
+            );
         }
-    });
-    if !app.state.appearance.lecture {
-        // What a lecture does not need.
-        ui.add_space(4.0);
-        ui.label(
-            RichText::new(lang.fill("Renderer: {}", &[&app.backend]))
-                .small()
-                .weak(),
-        );
     }
 }
 
@@ -162,134 +179,136 @@ fn wrapped_title(ui: &egui::Ui, room: f32, title: &str) -> egui::WidgetText {
 /// it rather than wrapping into a narrow column.
 const MIN_LABEL_BESIDE: f32 = 80.0;
 
-/// One angle's slider, with its hover text and keyboard nudges; its rectangle is recorded.
-///
-/// The label is egui's slider label, except that it wraps: egui's never does, and a narrow
-/// panel (a tablet held upright) would clip it.
-fn slider(app: &mut FluxgateLab, ui: &mut egui::Ui, param: Param) {
-    let lang = app.lang();
-    let range = param.range();
-    // The dip follows the place when it is switched to.
-    let enabled = !(param == Param::Dip && app.state.place.dip_from_place);
-    let value = app.state.params.get_mut(param);
-    let text = param.label_in(lang);
-    let room = app.controls_room;
-    let label = |ui: &mut egui::Ui| {
-        let width = ui.available_width() + room;
-        ui.add(egui::Label::new(wrapped(
-            ui,
-            &text,
-            width,
-            egui::TextStyle::Body,
-        )))
-    };
-    let row = ui.add_enabled_ui(enabled, |ui| {
-        let row = ui.horizontal(|ui| {
-            let slider = ui.add(
-                egui::Slider::new(value, range.lo..=range.hi)
-                    .suffix(param.unit())
-                    .step_by(param.step())
-                    .fixed_decimals(param.decimals())
-                    .clamping(egui::SliderClamping::Edits),
-            );
-            let beside = ui.available_width() + room >= MIN_LABEL_BESIDE;
-            (slider, beside.then(|| label(ui)))
+impl Controls {
+    /// One angle's slider, with its hover text and keyboard nudges; its rectangle is recorded.
+    ///
+    /// The label is egui's slider label, except that it wraps: egui's never does, and a narrow
+    /// panel (a tablet held upright) would clip it.
+    fn slider(&mut self, state: &mut UiState, ctx: &LabCtx<'_>, ui: &mut egui::Ui, param: Param) {
+        let lang = ctx.lang;
+        let range = param.range();
+        // The dip follows the place when it is switched to.
+        let enabled = !(param == Param::Dip && state.place.dip_from_place);
+        let value = state.params.get_mut(param);
+        let text = param.label_in(lang);
+        let room = self.room;
+        let label = |ui: &mut egui::Ui| {
+            let width = ui.available_width() + room;
+            ui.add(egui::Label::new(wrapped(
+                ui,
+                &text,
+                width,
+                egui::TextStyle::Body,
+            )))
+        };
+        let row = ui.add_enabled_ui(enabled, |ui| {
+            let row = ui.horizontal(|ui| {
+                let slider = ui.add(
+                    egui::Slider::new(value, range.lo..=range.hi)
+                        .suffix(param.unit())
+                        .step_by(param.step())
+                        .fixed_decimals(param.decimals())
+                        .clamping(egui::SliderClamping::Edits),
+                );
+                let beside = ui.available_width() + room >= MIN_LABEL_BESIDE;
+                (slider, beside.then(|| label(ui)))
+            });
+            let (slider, beside) = row.inner;
+            let label = beside.unwrap_or_else(|| label(ui));
+            // Named as egui names a slider with a label (the number beside it takes its name
+            // from the slider), so screen readers and the UI tests find it by its label.
+            ui.ctx().accesskit_node_builder(slider.id, |node| {
+                node.set_label(text.as_str());
+            });
+            let rect = row.response.rect.union(label.rect);
+            (slider | label, rect)
         });
-        let (slider, beside) = row.inner;
-        let label = beside.unwrap_or_else(|| label(ui));
-        // Named as egui names a slider with a label (the number beside it takes its name
-        // from the slider), so screen readers and the UI tests find it by its label.
-        ui.ctx().accesskit_node_builder(slider.id, |node| {
-            node.set_label(text.as_str());
-        });
-        let rect = row.response.rect.union(label.rect);
-        (slider | label, rect)
-    });
-    let (response, rect) = row.inner;
-    let response = response.on_hover_text(lang.tr(param.explanation()));
-    if response.has_focus() {
-        shift_nudge(ui, value, param.step(), range.lo..=range.hi);
+        let (response, rect) = row.inner;
+        let response = response.on_hover_text(lang.tr(param.explanation()));
+        if response.has_focus() {
+            shift_nudge(ui, value, param.step(), range.lo..=range.hi);
+        }
+        self.slider_rects.push((param, rect));
     }
-    app.slider_rects.push((param, rect));
-}
 
-/// The twelve channel terms of `group` ([`Group::Channels`] or [`Group::BelievedChannels`]),
-/// folded away until opened (most lessons never touch them), with their own reset.
-fn channels(app: &mut FluxgateLab, ui: &mut egui::Ui, group: Group) {
-    let lang = app.lang();
-    let title = lang.tr(group.title());
-    let open = !match group {
-        Group::BelievedChannels => app.state.params.believed.is_none_or(|b| b.ideal_channels()),
-        _ => app.state.params.built.ideal_channels(),
-    };
-    egui::CollapsingHeader::new(wrapped_title(ui, app.controls_room, title))
-        .id_salt(group.title())
-        .default_open(open)
-        .show(ui, |ui| {
-            ui.label(
-                RichText::new(lang.tr(
-                    "Each reading is scale × component + bias; the instrument takes away the \
+    /// The twelve channel terms of `group` ([`Group::Channels`] or [`Group::BelievedChannels`]),
+    /// folded away until opened (most lessons never touch them), with their own reset.
+    fn channels(&mut self, state: &mut UiState, ctx: &LabCtx<'_>, ui: &mut egui::Ui, group: Group) {
+        let lang = ctx.lang;
+        let title = lang.tr(group.title());
+        let open = !match group {
+            Group::BelievedChannels => state.params.believed.is_none_or(|b| b.ideal_channels()),
+            _ => state.params.built.ideal_channels(),
+        };
+        egui::CollapsingHeader::new(wrapped_title(ui, self.room, title))
+            .id_salt(group.title())
+            .default_open(open)
+            .show(ui, |ui| {
+                ui.label(
+                    RichText::new(lang.tr(
+                        "Each reading is scale × component + bias; the instrument takes away the \
                      believed bias and scale before recovering the angles.",
-                ))
-                .small(),
-            );
+                    ))
+                    .small(),
+                );
+                if ui
+                    .small_button(lang.tr("Ideal channels"))
+                    .on_hover_text(lang.tr("Every bias 0, every scale 1"))
+                    .clicked()
+                {
+                    state.params.reset_group(group);
+                }
+                for param in group.params() {
+                    self.slider(state, ctx, ui, param);
+                }
+            });
+    }
+
+    /// "The instrument believes…": by default the same layout as built; switched off, eight
+    /// sliders of its own (the drawing, or a calibration) and a one-click copy of the build.
+    fn believed(&mut self, state: &mut UiState, ctx: &LabCtx<'_>, ui: &mut egui::Ui) {
+        let lang = ctx.lang;
+        ui.add_space(6.0);
+        let params = &mut state.params;
+        ui.horizontal(|ui| {
+            ui.strong(lang.tr(Group::Believed.title()));
+            let mut same = params.believed.is_none();
             if ui
-                .small_button(lang.tr("Ideal channels"))
-                .on_hover_text(lang.tr("Every bias 0, every scale 1"))
+                .checkbox(&mut same, lang.tr("the same as built"))
+                .on_hover_text(lang.tr(
+                    "Whether the algorithm knows the layout exactly as built. Switch off to give \
+                 it a layout of its own: the drawing, or what a calibration found.",
+                ))
+                .changed()
+            {
+                params.believed = if same { None } else { Some(params.built) };
+            }
+        });
+        if params.believed.is_none() {
+            return;
+        }
+        ui.horizontal(|ui| {
+            if ui
+                .small_button(lang.tr("Copy from as built"))
+                .on_hover_text(lang.tr("Set every believed angle, bias and scale to the built one"))
                 .clicked()
             {
-                app.state.params.reset_group(group);
+                params.believed = Some(params.built);
             }
-            for param in group.params() {
-                slider(app, ui, param);
+            if ui
+                .small_button(lang.tr("The drawing"))
+                .on_hover_text(
+                    lang.tr("Believe β1, β2 only: every deviation zero, every channel ideal"),
+                )
+                .clicked()
+            {
+                let drawing = LayoutInputs::of(&params.layout().as_drawn());
+                params.believed = Some(drawing);
             }
         });
-}
-
-/// "The instrument believes…": by default the same layout as built; switched off, eight
-/// sliders of its own (the drawing, or a calibration) and a one-click copy of the build.
-fn believed(app: &mut FluxgateLab, ui: &mut egui::Ui) {
-    let lang = app.lang();
-    ui.add_space(6.0);
-    let params = &mut app.state.params;
-    ui.horizontal(|ui| {
-        ui.strong(lang.tr(Group::Believed.title()));
-        let mut same = params.believed.is_none();
-        if ui
-            .checkbox(&mut same, lang.tr("the same as built"))
-            .on_hover_text(lang.tr(
-                "Whether the algorithm knows the layout exactly as built. Switch off to give \
-                 it a layout of its own: the drawing, or what a calibration found.",
-            ))
-            .changed()
-        {
-            params.believed = if same { None } else { Some(params.built) };
+        for param in Param::BELIEVED {
+            self.slider(state, ctx, ui, param);
         }
-    });
-    if params.believed.is_none() {
-        return;
+        self.channels(state, ctx, ui, Group::BelievedChannels);
     }
-    ui.horizontal(|ui| {
-        if ui
-            .small_button(lang.tr("Copy from as built"))
-            .on_hover_text(lang.tr("Set every believed angle, bias and scale to the built one"))
-            .clicked()
-        {
-            params.believed = Some(params.built);
-        }
-        if ui
-            .small_button(lang.tr("The drawing"))
-            .on_hover_text(
-                lang.tr("Believe β1, β2 only: every deviation zero, every channel ideal"),
-            )
-            .clicked()
-        {
-            let drawing = LayoutInputs::of(&params.layout().as_drawn());
-            params.believed = Some(drawing);
-        }
-    });
-    for param in Param::BELIEVED {
-        slider(app, ui, param);
-    }
-    channels(app, ui, Group::BelievedChannels);
 }

@@ -3,17 +3,17 @@
 
 use eframe::egui;
 
-use crate::app::FluxgateLab;
 use crate::files::LayoutTarget;
-use crate::i18n::{Lang, tx};
-use crate::panels::export_menu::{self, Action};
+use crate::i18n::tx;
+use crate::lab_ctx::LabCtx;
+use crate::panels::export_menu::Action;
 
 /// The File menu.
-pub fn ui(app: &mut FluxgateLab, ui: &mut egui::Ui) {
-    let lang = app.lang();
+pub fn ui(ctx: &LabCtx<'_>, ui: &mut egui::Ui) {
+    let lang = ctx.lang;
     ui.menu_button(lang.tr("File"), |ui| {
         for target in [LayoutTarget::Built, LayoutTarget::Believed] {
-            open_item(app, ui, target, lang);
+            open_item(ctx, ui, target);
         }
         ui.label(
             egui::RichText::new(lang.tr("…or drop a layout file onto the window"))
@@ -37,7 +37,7 @@ pub fn ui(app: &mut FluxgateLab, ui: &mut egui::Ui) {
                 ),
             };
             if ui.button(label).on_hover_text(hint).clicked() {
-                let _ = export_menu::perform(app, &ui.ctx().clone(), Action::Layout(target));
+                ctx.export(Action::Layout(target));
                 ui.close();
             }
         }
@@ -48,14 +48,15 @@ pub fn ui(app: &mut FluxgateLab, ui: &mut egui::Ui) {
                  visit's; the saved state is forgotten.",
             ));
             if ui.button(lang.tr("Reset everything")).clicked() {
-                app.reset_everything();
+                ctx.reset_everything();
                 ui.close();
             }
         });
     });
 }
 
-fn open_item(app: &mut FluxgateLab, ui: &mut egui::Ui, target: LayoutTarget, lang: Lang) {
+fn open_item(ctx: &LabCtx<'_>, ui: &mut egui::Ui, target: LayoutTarget) {
+    let lang = ctx.lang;
     let label = lang.tr(match target {
         LayoutTarget::Built => tx("Open the layout as built…"),
         LayoutTarget::Believed => tx("Open the layout as believed…"),
@@ -68,13 +69,13 @@ fn open_item(app: &mut FluxgateLab, ui: &mut egui::Ui, target: LayoutTarget, lan
     {
         if let Err(why) = crate::web::files::pick(
             lang,
-            &app.inbox,
+            ctx.inbox,
             crate::files::Destination::Layout(target),
             ui.ctx(),
         ) {
-            app.notify(
+            ctx.notify(
                 lang.tr("file picker").to_owned(),
-                crate::app::NoticeKind::Refused,
+                crate::notice::NoticeKind::Refused,
                 vec![why.shown],
             );
         }
@@ -82,7 +83,6 @@ fn open_item(app: &mut FluxgateLab, ui: &mut egui::Ui, target: LayoutTarget, lan
     }
     #[cfg(not(target_arch = "wasm32"))]
     {
-        let _ = app;
         ui.add_enabled(false, egui::Button::new(label))
             .on_disabled_hover_text(lang.tr(
                 "Drop the file onto the window (a file named *believed* becomes the layout as \

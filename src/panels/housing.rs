@@ -7,13 +7,15 @@
 use eframe::egui::{self, Color32, RichText, Stroke};
 use egui_plot::{Line, Plot, PlotPoints, VLine};
 use fluxgate_model::{Angle, Layout};
-use fluxgate_review::{BudgetSpec, Core, HousingError, Quantity, budget};
+use fluxgate_review::{BudgetSpec, Core, Quantity, budget};
 
-use crate::app::FluxgateLab;
 use crate::figures::Figure;
 use crate::format::{WARN, on_theme};
 use crate::i18n::Lang;
+use crate::lab_ctx::LabCtx;
+use crate::messages::housing_error;
 use crate::panels::export_menu::{self, Action};
+use crate::state::UiState;
 
 pub use crate::state::housing::HousingSettings;
 
@@ -61,121 +63,106 @@ impl TiltErrors {
     }
 }
 
-/// The housing panel.
-pub fn ui(app: &mut FluxgateLab, ui: &mut egui::Ui) {
-    let lang = app.lang();
-    let settings = &mut app.state.housing;
-    inputs(settings, ui, lang);
-    let core = match Core::new(settings.length, settings.diameter) {
-        Ok(core) => core,
-        Err(e) => {
-            ui.label(RichText::new(housing_error(lang, &e)).color(on_theme(WARN, ui)));
-            return;
-        }
-    };
-    let params = app.state.params;
-    let spec = app.state.budget.spec(&params);
-    app.tilt_errors
-        .update(&spec, crate::clock::frame_work_budget_ms(ui));
-    if app.tilt_errors.points.len() < BETAS.len() {
-        ui.ctx().request_repaint();
-    }
-    let bore: Vec<[f64; 2]> = (0..=80)
-        .filter_map(|b| {
-            core.fit(f64::from(b))
-                .ok()
-                .map(|f| [f64::from(b), f.inner_diameter])
-        })
-        .collect();
-    let beta_now = params.built.get(fluxgate_model::LayoutKey::Beta1);
-    let width = ui.available_width();
-    let top = ui.cursor().min;
-    let link = egui::Id::unique("housing plots");
-    Plot::new("housing bore")
-        .height(130.0)
-        .width(width)
-        .link_axis(link, [true, false])
-        .y_axis_label(lang.tr("bore (mm)"))
-        .include_y(0.0)
-        .show(ui, |plot| {
-            plot.line(
-                Line::new(lang.tr("bore diameter"), PlotPoints::from(bore))
-                    .color(Color32::from_rgb(0x00, 0x72, 0xB2))
-                    .width(2.0),
-            );
-            plot.vline(VLine::new("", beta_now).color(Color32::GRAY));
-        });
-    let errors: Vec<[f64; 2]> = app
-        .tilt_errors
-        .points
-        .iter()
-        .copied()
-        .filter(|p| p[1].is_finite())
-        .collect();
-    Plot::new("housing error")
-        .height(130.0)
-        .width(width)
-        .link_axis(link, [true, false])
-        .x_axis_label(lang.tr("tilt β1 = β2 (°)"))
-        .y_axis_label(lang.tr("p95 |α error| (°)"))
-        .include_x(0.0)
-        .include_x(80.0)
-        .include_y(0.0)
-        .show(ui, |plot| {
-            plot.line(
-                Line::new(lang.tr("p95 azimuth error"), PlotPoints::from(errors))
-                    .color(Color32::from_rgb(0xD5, 0x5E, 0x00))
-                    .width(2.0),
-            );
-            plot.vline(VLine::new("", beta_now).color(Color32::GRAY));
-        });
-    ui.label(
-        RichText::new(lang.fill(
-            "Error: the Budget tab's tolerance and method, {} trials per tilt, deviations as \
-             believed. Line: the current β1.",
-            &[&TRIALS_PER_TILT],
-        ))
-        .small()
-        .weak(),
-    );
-    cross_section(
-        ui,
-        &core,
-        params.built.get(fluxgate_model::LayoutKey::Beta1),
-        params.built.get(fluxgate_model::LayoutKey::Beta2),
-        lang,
-    );
-    let drawn = egui::Rect::from_min_max(top, egui::pos2(top.x + width, ui.cursor().min.y));
-    app.figures.record(Figure::Housing, drawn);
-    let items = [(
-        lang.tr("CSV: bore, axial extent and noise gain against β (fluxgate housing)")
-            .to_owned(),
-        Action::Housing,
-    )];
-    export_menu::ui(app, ui, Figure::Housing, &items);
+/// The housing tab: its error-against-tilt curve, filled in over frames.
+#[derive(Clone, Debug, Default)]
+pub struct Housing {
+    /// The p95 azimuth error against the tilt.
+    pub tilt_errors: TiltErrors,
 }
 
-/// Why a core or a tilt cannot be used, in `lang` (English: the engine's own message).
-pub(crate) fn housing_error(lang: Lang, error: &HousingError) -> String {
-    match *error {
-        HousingError::Length(length) => lang.fill(
-            "the core length must be a positive number of millimetres, got {}",
-            &[&length],
-        ),
-        HousingError::Diameter(diameter) => lang.fill(
-            "the core diameter must be a positive number of millimetres, got {}",
-            &[&diameter],
-        ),
-        HousingError::Squat { length, diameter } => lang.fill(
-            "the core diameter ({} mm) is larger than its length ({} mm): a fluxgate \
-             core is a rod, d ≤ L",
-            &[&diameter, &length],
-        ),
-        HousingError::Tilt(beta) => lang.fill(
-            "the tilt must be a finite angle with |β| < 90 degrees (at 90° the core lies along the \
-             housing axis and senses no cross-axis field), got {}",
-            &[&beta],
-        ),
+impl Housing {
+    /// The core's inputs, the bore and error plots against β, the cross-section, and the
+    /// Export menu.
+    pub fn ui(&mut self, state: &mut UiState, ctx: &LabCtx<'_>, ui: &mut egui::Ui) {
+        let lang = ctx.lang;
+        let settings = &mut state.housing;
+        inputs(settings, ui, lang);
+        let core = match Core::new(settings.length, settings.diameter) {
+            Ok(core) => core,
+            Err(e) => {
+                ui.label(RichText::new(housing_error(lang, &e)).color(on_theme(WARN, ui)));
+                return;
+            }
+        };
+        let params = state.params;
+        let spec = state.budget.spec(&params);
+        self.tilt_errors.update(&spec, ctx.work_budget_ms);
+        if self.tilt_errors.points.len() < BETAS.len() {
+            ui.ctx().request_repaint();
+        }
+        let bore: Vec<[f64; 2]> = (0..=80)
+            .filter_map(|b| {
+                core.fit(f64::from(b))
+                    .ok()
+                    .map(|f| [f64::from(b), f.inner_diameter])
+            })
+            .collect();
+        let beta_now = params.built.get(fluxgate_model::LayoutKey::Beta1);
+        let width = ui.available_width();
+        let top = ui.cursor().min;
+        let link = egui::Id::unique("housing plots");
+        Plot::new("housing bore")
+            .height(130.0)
+            .width(width)
+            .link_axis(link, [true, false])
+            .y_axis_label(lang.tr("bore (mm)"))
+            .include_y(0.0)
+            .show(ui, |plot| {
+                plot.line(
+                    Line::new(lang.tr("bore diameter"), PlotPoints::from(bore))
+                        .color(Color32::from_rgb(0x00, 0x72, 0xB2))
+                        .width(2.0),
+                );
+                plot.vline(VLine::new("", beta_now).color(Color32::GRAY));
+            });
+        let errors: Vec<[f64; 2]> = self
+            .tilt_errors
+            .points
+            .iter()
+            .copied()
+            .filter(|p| p[1].is_finite())
+            .collect();
+        Plot::new("housing error")
+            .height(130.0)
+            .width(width)
+            .link_axis(link, [true, false])
+            .x_axis_label(lang.tr("tilt β1 = β2 (°)"))
+            .y_axis_label(lang.tr("p95 |α error| (°)"))
+            .include_x(0.0)
+            .include_x(80.0)
+            .include_y(0.0)
+            .show(ui, |plot| {
+                plot.line(
+                    Line::new(lang.tr("p95 azimuth error"), PlotPoints::from(errors))
+                        .color(Color32::from_rgb(0xD5, 0x5E, 0x00))
+                        .width(2.0),
+                );
+                plot.vline(VLine::new("", beta_now).color(Color32::GRAY));
+            });
+        ui.label(
+            RichText::new(lang.fill(
+                "Error: the Budget tab's tolerance and method, {} trials per tilt, deviations as \
+             believed. Line: the current β1.",
+                &[&TRIALS_PER_TILT],
+            ))
+            .small()
+            .weak(),
+        );
+        cross_section(
+            ui,
+            &core,
+            params.built.get(fluxgate_model::LayoutKey::Beta1),
+            params.built.get(fluxgate_model::LayoutKey::Beta2),
+            lang,
+        );
+        let drawn = egui::Rect::from_min_max(top, egui::pos2(top.x + width, ui.cursor().min.y));
+        ctx.figure_drawn(Figure::Housing, drawn);
+        let items = [(
+            lang.tr("CSV: bore, axial extent and noise gain against β (fluxgate housing)")
+                .to_owned(),
+            Action::Housing,
+        )];
+        export_menu::ui(ctx, ui, Figure::Housing, &items);
     }
 }
 
@@ -247,25 +234,4 @@ fn cross_section(ui: &mut egui::Ui, core: &Core, beta1: f64, beta2: f64, lang: L
         painter.rect_filled(r, 1.0, colour.gamma_multiply(0.6));
     }
     painter.circle_filled(c, mm(d / 2.0), Color32::from_rgb(0xF0, 0xE4, 0x42));
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn i18n_housing_errors_in_english_are_the_engines() {
-        for e in [
-            HousingError::Length(-1.0),
-            HousingError::Diameter(0.0),
-            HousingError::Squat {
-                length: 2.0,
-                diameter: 3.5,
-            },
-            HousingError::Tilt(90.0),
-        ] {
-            assert_eq!(housing_error(Lang::En, &e), e.to_string());
-            assert_ne!(housing_error(Lang::Ru, &e), e.to_string());
-        }
-    }
 }

@@ -7,14 +7,14 @@ use eframe::egui::{self, Color32, ColorImage, RichText, TextureOptions};
 use egui_plot::{HLine, Plot, PlotImage, PlotPoint, VLine};
 use fluxgate_model::Method;
 
-use crate::analysis::{MAP_SIZE, MapSummary};
-use crate::app::FluxgateLab;
-use crate::clock::frame_work_budget_ms;
+use crate::analysis::{ErrorMap, MAP_SIZE, MapSummary};
 use crate::figures::Figure;
 use crate::format::{WARN, on_theme};
 use crate::i18n::Lang;
+use crate::lab_ctx::LabCtx;
 use crate::messages::layout_error;
 use crate::panels::export_menu::{self, Action};
+use crate::state::UiState;
 
 /// The colour scale, low to high (viridis' stops).
 const STOPS: [[f32; 3]; 6] = [
@@ -83,102 +83,110 @@ fn image(cells: &[Option<f64>], cols: usize, rows: usize, log: bool) -> ColorIma
 /// Milliseconds a frame spends refining the map, at least.
 const REFINE_MS: f64 = 25.0;
 
-/// The map panel.
-pub fn ui(app: &mut FluxgateLab, ui: &mut egui::Ui) {
-    let lang = app.lang();
-    let settings = &mut app.state.analysis;
-    ui.horizontal_wrapped(|ui| {
-        ui.label(lang.tr("|α error| of"));
-        for (i, m) in Method::ALL.into_iter().enumerate() {
-            #[allow(clippy::cast_possible_truncation)] // four methods
-            ui.selectable_value(&mut settings.map_method, i as u8, lang.tr(m.name()));
-        }
-        ui.checkbox(&mut settings.map_log, lang.tr("log scale"));
-    });
-    let (method, log) = (settings.map_method(), settings.map_log);
-    // Refine only when no slider is held (dragging stays at the coarse map's cost), for
-    // REFINE_MS a frame or the frame's usual background budget, whichever is more: the whole
-    // 1° map (64 800 evaluations, ~19 ms in wasm) in one or two frames even where frames are
-    // slow (a software-rendered display, where a frame is ~200 ms and every extra frame costs
-    // that much), while a frame that refines still stays above 30 frames/s.
-    let held = ui.input(|i| i.pointer.any_down());
-    let budget_ms = frame_work_budget_ms(ui).max(REFINE_MS);
-    let clock: &dyn Fn() -> f64 = &crate::clock::now_ms;
-    app.map.update(
-        &app.state.params,
-        method,
-        (!held).then_some((budget_ms, clock)),
-    );
-    if !app.map.is_complete() && app.map.unusable.is_none() {
-        ui.ctx().request_repaint();
-    }
-    let (cells, cols, rows, cell) = app.map.cells();
-    let range = scale(cells, log);
-    let stamp = (app.map.version, log);
-    if app.map_texture.as_ref().is_none_or(|(s, _)| *s != stamp) {
-        let picture = image(cells, cols, rows, log);
-        let texture = ui
-            .ctx()
-            .load_texture("error map", picture, TextureOptions::NEAREST);
-        app.map_texture = Some((stamp, texture));
-    }
-    let Some((_, texture)) = &app.map_texture else {
-        return;
-    };
-    let [w, h] = MAP_SIZE.map(|n| {
-        #[allow(clippy::cast_precision_loss)]
-        let n = n as f64;
-        n
-    });
-    let (alpha, theta) = (app.state.params.alpha, app.state.params.theta);
-    let top = ui.cursor().min;
-    let response = Plot::new("error map")
-        .view_aspect(2.0)
-        .data_aspect(1.0)
-        .x_axis_label(lang.tr("true α (°)"))
-        .y_axis_label(lang.tr("true θ (°)"))
-        .include_x(0.0)
-        .include_x(w)
-        .include_y(0.0)
-        .include_y(h)
-        .allow_drag(false)
-        .allow_zoom(false)
-        .allow_scroll(false)
-        .show(ui, |plot| {
-            #[allow(clippy::cast_possible_truncation)]
-            let size = egui::vec2(w as f32, h as f32);
-            plot.image(PlotImage::new(
-                "map",
-                texture.id(),
-                PlotPoint::new(w / 2.0, h / 2.0),
-                size,
-            ));
-            plot.vline(VLine::new("", alpha).color(Color32::WHITE).width(1.0));
-            plot.hline(HLine::new("", theta).color(Color32::WHITE).width(1.0));
-            plot.pointer_coordinate()
+/// The map tab: the (α, θ) error map, refined over frames, and its picture on the GPU.
+#[derive(Default)]
+pub struct Map {
+    /// The map, refined over frames.
+    pub map: ErrorMap,
+    /// The map's picture on the GPU, and the version and scale it shows.
+    texture: Option<((u64, bool), egui::TextureHandle)>,
+}
+
+impl Map {
+    /// The map's choices, the heat map with its colour bar, and its Export menu.
+    pub fn ui(&mut self, state: &mut UiState, ctx: &LabCtx<'_>, ui: &mut egui::Ui) {
+        let lang = ctx.lang;
+        let settings = &mut state.analysis;
+        ui.horizontal_wrapped(|ui| {
+            ui.label(lang.tr("|α error| of"));
+            for (i, m) in Method::ALL.into_iter().enumerate() {
+                #[allow(clippy::cast_possible_truncation)] // four methods
+                ui.selectable_value(&mut settings.map_method, i as u8, lang.tr(m.name()));
+            }
+            ui.checkbox(&mut settings.map_log, lang.tr("log scale"));
         });
-    colour_bar(ui, range, log, lang);
-    let drawn = egui::Rect::from_min_max(
-        top,
-        egui::pos2(response.response.rect.right(), ui.cursor().min.y),
-    );
-    app.figures.record(Figure::Map, drawn);
-    let hovered = response.inner.filter(|_| response.response.hovered());
-    let text = hover_text(hovered, (cells, cols, cell), [w, h], lang);
-    ui.label(RichText::new(text).monospace());
-    ui.label(summary_text(app.map.summary(), cell, lang));
-    if let Some(why) = &app.map.unusable {
-        let text = format!("{}: {}", lang.tr(method.name()), layout_error(lang, why));
-        ui.label(RichText::new(text).color(on_theme(WARN, ui)));
+        let (method, log) = (settings.map_method(), settings.map_log);
+        // Refine only when no slider is held (dragging stays at the coarse map's cost), for
+        // REFINE_MS a frame or the frame's usual background budget, whichever is more: the whole
+        // 1° map (64 800 evaluations, ~19 ms in wasm) in one or two frames even where frames are
+        // slow (a software-rendered display, where a frame is ~200 ms and every extra frame costs
+        // that much), while a frame that refines still stays above 30 frames/s.
+        let held = ui.input(|i| i.pointer.any_down());
+        let budget_ms = ctx.work_budget_ms.max(REFINE_MS);
+        let clock: &dyn Fn() -> f64 = &crate::clock::now_ms;
+        self.map
+            .update(&state.params, method, (!held).then_some((budget_ms, clock)));
+        if !self.map.is_complete() && self.map.unusable.is_none() {
+            ui.ctx().request_repaint();
+        }
+        let (cells, cols, rows, cell) = self.map.cells();
+        let range = scale(cells, log);
+        let stamp = (self.map.version, log);
+        if self.texture.as_ref().is_none_or(|(s, _)| *s != stamp) {
+            let picture = image(cells, cols, rows, log);
+            let texture = ui
+                .ctx()
+                .load_texture("error map", picture, TextureOptions::NEAREST);
+            self.texture = Some((stamp, texture));
+        }
+        let Some((_, texture)) = &self.texture else {
+            return;
+        };
+        let [w, h] = MAP_SIZE.map(|n| {
+            #[allow(clippy::cast_precision_loss)]
+            let n = n as f64;
+            n
+        });
+        let (alpha, theta) = (state.params.alpha, state.params.theta);
+        let top = ui.cursor().min;
+        let response = Plot::new("error map")
+            .view_aspect(2.0)
+            .data_aspect(1.0)
+            .x_axis_label(lang.tr("true α (°)"))
+            .y_axis_label(lang.tr("true θ (°)"))
+            .include_x(0.0)
+            .include_x(w)
+            .include_y(0.0)
+            .include_y(h)
+            .allow_drag(false)
+            .allow_zoom(false)
+            .allow_scroll(false)
+            .show(ui, |plot| {
+                #[allow(clippy::cast_possible_truncation)]
+                let size = egui::vec2(w as f32, h as f32);
+                plot.image(PlotImage::new(
+                    "map",
+                    texture.id(),
+                    PlotPoint::new(w / 2.0, h / 2.0),
+                    size,
+                ));
+                plot.vline(VLine::new("", alpha).color(Color32::WHITE).width(1.0));
+                plot.hline(HLine::new("", theta).color(Color32::WHITE).width(1.0));
+                plot.pointer_coordinate()
+            });
+        colour_bar(ui, range, log, lang);
+        let drawn = egui::Rect::from_min_max(
+            top,
+            egui::pos2(response.response.rect.right(), ui.cursor().min.y),
+        );
+        ctx.figure_drawn(Figure::Map, drawn);
+        let hovered = response.inner.filter(|_| response.response.hovered());
+        let text = hover_text(hovered, (cells, cols, cell), [w, h], lang);
+        ui.label(RichText::new(text).monospace());
+        ui.label(summary_text(self.map.summary(), cell, lang));
+        if let Some(why) = &self.map.unusable {
+            let text = format!("{}: {}", lang.tr(method.name()), layout_error(lang, why));
+            ui.label(RichText::new(text).color(on_theme(WARN, ui)));
+        }
+        let items = [(
+            lang.fill(
+                "CSV: every angle's error on the 1° grid, {} method",
+                &[&lang.tr(method.name())],
+            ),
+            Action::Map,
+        )];
+        export_menu::ui(ctx, ui, Figure::Map, &items);
     }
-    let items = [(
-        lang.fill(
-            "CSV: every angle's error on the 1° grid, {} method",
-            &[&lang.tr(method.name())],
-        ),
-        Action::Map,
-    )];
-    export_menu::ui(app, ui, Figure::Map, &items);
 }
 
 fn summary_text(summary: Option<MapSummary>, cell: usize, lang: Lang) -> String {

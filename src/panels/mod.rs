@@ -1,5 +1,8 @@
-//! One module per panel, each a `ui` function over the app's plain state. Where a panel is
-//! placed is [`crate::arrangement`]'s business, not theirs.
+//! One module per panel. A panel with state of its own is a struct (gathered in [`Panels`])
+//! whose `ui(&mut self, state, ctx, ui)` shows and changes the plain [`UiState`], given this
+//! frame's [`LabCtx`]; a panel without is a function of the same. No panel sees the app:
+//! what only the shell can do (an export, a reset) is posted to the context's outbox. Where a
+//! panel is placed is [`crate::arrangement`]'s business, not theirs.
 
 pub mod budget;
 pub mod calibration;
@@ -23,47 +26,80 @@ pub mod view;
 use eframe::egui;
 
 use crate::analysis::Analysis;
-use crate::app::FluxgateLab;
+use crate::lab_ctx::LabCtx;
+use crate::state::UiState;
 
-/// The analysis panel: a row of tabs (readouts, sweep, map, budget, housing) and the chosen one.
-pub fn analysis(app: &mut FluxgateLab, ui: &mut egui::Ui) {
-    let lang = app.lang();
-    // Wrapped, not cut: seven tabs are wider than a narrow panel.
-    ui.horizontal_wrapped(|ui| {
-        for tab in Analysis::ALL {
-            ui.selectable_value(&mut app.state.analysis.shown, tab, lang.tr(tab.title()));
-        }
-    });
-    ui.separator();
-    match app.state.analysis.shown {
-        Analysis::Readouts => {
-            let readout = app.readout().clone();
-            let ctx = lab_ctx(lang, &readout, ui);
-            app.readouts.ui(&mut app.state, &ctx, ui);
-        }
-        Analysis::Rotations => {
-            let readout = app.readout().clone();
-            let ctx = lab_ctx(lang, &readout, ui);
-            app.rotations.ui(&mut app.state, &ctx, ui);
-        }
-        Analysis::Sweep => sweep::ui(app, ui),
-        Analysis::Map => map::ui(app, ui),
-        Analysis::Budget => budget::ui(app, ui),
-        Analysis::Housing => housing::ui(app, ui),
-        Analysis::Calibration => calibration::ui(app, ui),
-    }
+/// Every panel's own state: what only that panel uses (a job, a texture, a player), kept
+/// apart from the plain [`UiState`] that every panel shows and changes.
+#[derive(Default)]
+pub struct Panels {
+    /// The angles panel.
+    pub controls: controls::Controls,
+    /// The Readouts tab (the equation a hovered readout came from).
+    pub readouts: readouts::Readouts,
+    /// The Rotations tab (playing the walk through the rotations).
+    pub rotations: rotations::Rotations,
+    /// The Sweep tab.
+    pub sweep: sweep::Sweep,
+    /// The Map tab.
+    pub map: map::Map,
+    /// The Budget tab.
+    pub budget: budget::Budget,
+    /// The Housing tab.
+    pub housing: housing::Housing,
+    /// The Calibration tab.
+    pub calibration: calibration::Calibration,
+    /// The 3D view.
+    pub view: view::View,
+    /// The tour window.
+    pub tour: tour::TourWindow,
+    /// Whether the help overlay is open.
+    pub help_open: bool,
 }
 
-/// This frame's context for a panel of `ui`.
-fn lab_ctx<'a>(
-    lang: crate::i18n::Lang,
-    readout: &'a crate::readout::Readout,
-    ui: &egui::Ui,
-) -> crate::lab_ctx::LabCtx<'a> {
-    crate::lab_ctx::LabCtx {
-        lang,
-        readout,
-        work_budget_ms: crate::clock::frame_work_budget_ms(ui),
+impl Panels {
+    /// Forgets the analyses' results, for *Reset everything*: the budget's run and the
+    /// calibration's fit and file. Every panel is named, so that a new one cannot be
+    /// forgotten here; the others keep only caches of the state (recomputed when it changes)
+    /// or what is the user's rather than the state's.
+    pub fn reset_results(&mut self) {
+        let Self {
+            controls: _,  // where the sliders were drawn
+            readouts: _,  // the equation hovered
+            rotations: _, // the player (the walk itself is in the state)
+            sweep: _,     // a cache of the state's curves
+            map: _,       // a cache of the state's map
+            budget,
+            housing: _, // a cache of the state's curve
+            calibration,
+            view: _, // the renderer
+            tour: _, // the tour opened (its step is in the state)
+            help_open: _,
+        } = self;
+        *budget = budget::Budget::default();
+        *calibration = calibration::Calibration::default();
+    }
+
+    /// The analysis panel: a row of tabs (readouts, rotations, sweep, map, budget, housing,
+    /// calibration) and the chosen one.
+    pub fn analysis(&mut self, state: &mut UiState, ctx: &LabCtx<'_>, ui: &mut egui::Ui) {
+        let lang = ctx.lang;
+        // Wrapped, not cut: seven tabs are wider than a narrow panel.
+        ui.horizontal_wrapped(|ui| {
+            for tab in Analysis::ALL {
+                ui.selectable_value(&mut state.analysis.shown, tab, lang.tr(tab.title()));
+            }
+        });
+        ui.separator();
+        match state.analysis.shown {
+            Analysis::Readouts => self.readouts.ui(state, ctx, ui),
+            Analysis::Rotations => self.rotations.ui(state, ctx, ui),
+            Analysis::Sweep => self.sweep.ui(state, ctx, ui),
+            Analysis::Map => self.map.ui(state, ctx, ui),
+            Analysis::Budget => self.budget.ui(state, ctx, ui),
+            Analysis::Housing => self.housing.ui(state, ctx, ui),
+            Analysis::Calibration => self.calibration.ui(state, ctx, ui),
+        }
     }
 }
 

@@ -7,13 +7,15 @@ use egui_plot::{Legend, Line, Plot, PlotPoints, VLine};
 use fluxgate_model::Method;
 use fluxgate_review::Quantity;
 
-use crate::analysis::{SweepAxis, sweep_curves};
-use crate::app::FluxgateLab;
+use crate::analysis::{SweepAxis, SweepCurve, sweep_curves};
 use crate::figures::Figure;
 use crate::format::{WARN, on_theme};
+use crate::lab_ctx::LabCtx;
 use crate::messages::layout_error;
 use crate::panels::export_menu::{self, Action};
+use crate::params::Params;
 use crate::readout::Shown as _;
+use crate::state::UiState;
 
 /// The four methods' colours (Okabe–Ito: told apart with common colour-vision deficiencies).
 pub const METHOD_COLOURS: [Color32; 4] = [
@@ -23,95 +25,108 @@ pub const METHOD_COLOURS: [Color32; 4] = [
     Color32::from_rgb(0x00, 0x9E, 0x73),
 ];
 
-/// The sweep panel.
-pub fn ui(app: &mut FluxgateLab, ui: &mut egui::Ui) {
-    let lang = app.lang();
-    let settings = &mut app.state.analysis;
-    ui.horizontal_wrapped(|ui| {
-        ui.label(lang.tr("Error of"));
-        for (i, q) in Quantity::ALL.into_iter().enumerate() {
-            #[allow(clippy::cast_possible_truncation)] // five quantities
-            ui.selectable_value(&mut settings.quantity, i as u8, q.symbol());
-        }
-        ui.label(lang.tr("against"));
-        for axis in SweepAxis::ALL {
-            ui.selectable_value(&mut settings.axis, axis, lang.tr(axis.label()));
-        }
-    });
-    let (axis, quantity) = (settings.axis, settings.quantity());
-    let key = (app.state.params, axis, quantity);
-    if app.sweep.as_ref().is_none_or(|(k, _)| *k != key) {
-        app.sweep = Some((key, sweep_curves(&app.state.params, axis, quantity)));
-    }
-    let Some((_, curves)) = &app.sweep else {
-        return;
-    };
-    let at = match axis {
-        SweepAxis::Alpha => app.state.params.alpha,
-        SweepAxis::Theta => app.state.params.theta,
-        SweepAxis::Phi => app.state.params.phi,
-    };
-    let items: Vec<(String, Action)> = Method::ALL
-        .into_iter()
-        .map(|m| {
-            (
-                lang.fill("CSV: every angle's error, {} method", &[&lang.tr(m.name())]),
-                Action::Sweep(m),
-            )
-        })
-        .collect();
-    let height = (ui.available_height() - 60.0).clamp(160.0, 520.0);
-    let plot = Plot::new("sweep plot")
-        .legend(Legend::default())
-        .height(height)
-        .x_axis_label(lang.tr(axis.label()))
-        .y_axis_label(lang.fill("{} error (°)", &[&quantity.symbol()]))
-        .include_x(0.0)
-        .include_x(if axis == SweepAxis::Theta {
-            180.0
-        } else {
-            360.0
-        })
-        .include_y(0.0)
-        .show(ui, |plot| {
-            for (curve, colour) in curves.iter().zip(METHOD_COLOURS) {
-                let method = lang.tr(curve.method.name());
-                let name = match (curve.worst, curve.rms) {
-                    (Some(w), Some(r)) => {
-                        lang.fill("{}: worst {}, rms {}", &[&method, &short(w), &short(r)])
-                    }
-                    _ => lang.fill("{}: undefined", &[&method]),
-                };
-                for run in &curve.runs {
-                    plot.line(
-                        Line::new(name.clone(), PlotPoints::from(run.clone()))
-                            .color(colour)
-                            .width(2.0),
-                    );
-                }
+/// What the curves were computed for: the parameters, the true angle swept, the quantity.
+type SweepKey = (Params, SweepAxis, Quantity);
+
+/// The sweep tab: its last curves, recomputed when an input changes.
+#[derive(Clone, Debug, Default)]
+pub struct Sweep {
+    /// The curves, and what they were computed for.
+    pub last: Option<(SweepKey, Vec<SweepCurve>)>,
+}
+
+impl Sweep {
+    /// The sweep's choices, its plot and its Export menu.
+    pub fn ui(&mut self, state: &mut UiState, ctx: &LabCtx<'_>, ui: &mut egui::Ui) {
+        let last = &mut self.last;
+        let lang = ctx.lang;
+        let settings = &mut state.analysis;
+        ui.horizontal_wrapped(|ui| {
+            ui.label(lang.tr("Error of"));
+            for (i, q) in Quantity::ALL.into_iter().enumerate() {
+                #[allow(clippy::cast_possible_truncation)] // five quantities
+                ui.selectable_value(&mut settings.quantity, i as u8, q.symbol());
             }
-            plot.vline(VLine::new("", at).color(Color32::GRAY));
+            ui.label(lang.tr("against"));
+            for axis in SweepAxis::ALL {
+                ui.selectable_value(&mut settings.axis, axis, lang.tr(axis.label()));
+            }
         });
-    app.figures.record(Figure::Sweep, plot.response.rect);
-    for curve in curves {
-        if let Some(why) = &curve.unusable {
-            let text = format!(
-                "{}: {}",
-                lang.tr(curve.method.name()),
-                layout_error(lang, why)
-            );
-            ui.label(RichText::new(text).color(on_theme(WARN, ui)));
+        let (axis, quantity) = (settings.axis, settings.quantity());
+        let key = (state.params, axis, quantity);
+        if last.as_ref().is_none_or(|(k, _)| *k != key) {
+            *last = Some((key, sweep_curves(&state.params, axis, quantity)));
         }
-    }
-    ui.label(
-        RichText::new(lang.tr(
-            "Error = recovered − true. Gaps: the angle is undefined there (vertical, pole). \
+        let Some((_, curves)) = last else {
+            return;
+        };
+        let at = match axis {
+            SweepAxis::Alpha => state.params.alpha,
+            SweepAxis::Theta => state.params.theta,
+            SweepAxis::Phi => state.params.phi,
+        };
+        let items: Vec<(String, Action)> = Method::ALL
+            .into_iter()
+            .map(|m| {
+                (
+                    lang.fill("CSV: every angle's error, {} method", &[&lang.tr(m.name())]),
+                    Action::Sweep(m),
+                )
+            })
+            .collect();
+        let height = (ui.available_height() - 60.0).clamp(160.0, 520.0);
+        let plot = Plot::new("sweep plot")
+            .legend(Legend::default())
+            .height(height)
+            .x_axis_label(lang.tr(axis.label()))
+            .y_axis_label(lang.fill("{} error (°)", &[&quantity.symbol()]))
+            .include_x(0.0)
+            .include_x(if axis == SweepAxis::Theta {
+                180.0
+            } else {
+                360.0
+            })
+            .include_y(0.0)
+            .show(ui, |plot| {
+                for (curve, colour) in curves.iter().zip(METHOD_COLOURS) {
+                    let method = lang.tr(curve.method.name());
+                    let name = match (curve.worst, curve.rms) {
+                        (Some(w), Some(r)) => {
+                            lang.fill("{}: worst {}, rms {}", &[&method, &short(w), &short(r)])
+                        }
+                        _ => lang.fill("{}: undefined", &[&method]),
+                    };
+                    for run in &curve.runs {
+                        plot.line(
+                            Line::new(name.clone(), PlotPoints::from(run.clone()))
+                                .color(colour)
+                                .width(2.0),
+                        );
+                    }
+                }
+                plot.vline(VLine::new("", at).color(Color32::GRAY));
+            });
+        ctx.figure_drawn(Figure::Sweep, plot.response.rect);
+        for curve in curves {
+            if let Some(why) = &curve.unusable {
+                let text = format!(
+                    "{}: {}",
+                    lang.tr(curve.method.name()),
+                    layout_error(lang, why)
+                );
+                ui.label(RichText::new(text).color(on_theme(WARN, ui)));
+            }
+        }
+        ui.label(
+            RichText::new(lang.tr(
+                "Error = recovered − true. Gaps: the angle is undefined there (vertical, pole). \
              Readings from the layout as built; each method recovers with the believed one.",
-        ))
-        .small()
-        .weak(),
-    );
-    export_menu::ui(app, ui, Figure::Sweep, &items);
+            ))
+            .small()
+            .weak(),
+        );
+        export_menu::ui(ctx, ui, Figure::Sweep, &items);
+    }
 }
 
 /// An error in degrees, short: three significant figures.

@@ -3,19 +3,26 @@
 
 use eframe::egui::{self, RichText};
 
-use crate::app::FluxgateLab;
 use crate::appearance::Theme;
 use crate::arrangement::{Arrangement, Tab};
 use crate::i18n::Lang;
+use crate::lab_ctx::LabCtx;
+use crate::state::UiState;
 
-/// The toolbar, for `arrangement`.
-pub fn ui(app: &mut FluxgateLab, ui: &mut egui::Ui, arrangement: Arrangement) {
-    let theme_now = app.state.appearance.theme(ui.ctx());
-    let lang = app.lang();
+/// The toolbar, for `arrangement`; `help_open` is whether the help overlay is open.
+pub fn ui(
+    state: &mut UiState,
+    ctx: &LabCtx<'_>,
+    ui: &mut egui::Ui,
+    arrangement: Arrangement,
+    help_open: &mut bool,
+) {
+    let theme_now = state.appearance.theme(ui.ctx());
+    let lang = ctx.lang;
     ui.horizontal_wrapped(|ui| {
         ui.strong("Fluxgate Lab");
         ui.separator();
-        let panels = &mut app.state.panels;
+        let panels = &mut state.panels;
         if arrangement == Arrangement::Narrow {
             ui.selectable_value(&mut panels.tab, Tab::Angles, lang.tr("Angles"))
                 .on_hover_text(lang.tr("Show the angles under the view ([)"));
@@ -31,7 +38,7 @@ pub fn ui(app: &mut FluxgateLab, ui: &mut egui::Ui, arrangement: Arrangement) {
                     lang.tr("Show or hide the analysis panel: readouts, sweep, map (])"),
                 );
         }
-        crate::panels::file_menu::ui(app, ui);
+        crate::panels::file_menu::ui(ctx, ui);
         ui.menu_button(lang.tr("Presets"), |ui| {
             for preset in crate::presets::PRESETS {
                 if ui
@@ -39,21 +46,21 @@ pub fn ui(app: &mut FluxgateLab, ui: &mut egui::Ui, arrangement: Arrangement) {
                     .on_hover_text(lang.tr(preset.about))
                     .clicked()
                 {
-                    app.state.params = preset.params;
+                    state.params = preset.params;
                     ui.close();
                 }
             }
         });
-        let touring = app.state.tour_step.is_some();
+        let touring = state.tour_step.is_some();
         if ui
             .selectable_label(touring, lang.tr("Tour"))
             .on_hover_text(lang.tr("A guided tour of the sensor and the lab, step by step"))
             .clicked()
         {
-            app.state.tour_step = if touring { None } else { Some(0) };
+            state.tour_step = if touring { None } else { Some(0) };
         }
         ui.separator();
-        ui.toggle_value(&mut app.state.appearance.lecture, lang.tr("Lecture"))
+        ui.toggle_value(&mut state.appearance.lecture, lang.tr("Lecture"))
             .on_hover_text(lang.tr("Lecture mode: larger text, thicker lines, less on screen (L)"));
         let (label, next) = match theme_now {
             Theme::Dark => (lang.tr("Light theme"), Theme::Light),
@@ -64,28 +71,28 @@ pub fn ui(app: &mut FluxgateLab, ui: &mut egui::Ui, arrangement: Arrangement) {
             .on_hover_text(lang.tr("Switch between the dark and the light theme (T)"))
             .clicked()
         {
-            app.state.appearance.theme = Some(next);
+            state.appearance.theme = Some(next);
         }
-        ui.toggle_value(&mut app.state.appearance.speak, lang.tr("Speak"))
+        ui.toggle_value(&mut state.appearance.speak, lang.tr("Speak"))
             .on_hover_text(
                 lang.tr(
                     "Read the focused control aloud as you move with Tab (the browser's speech)",
                 ),
             );
-        language_switch(app, ui, lang);
+        language_switch(state, ui, lang);
         if ui
             .button(RichText::new("?").strong())
             .on_hover_text(lang.tr("Keyboard shortcuts and help (?)"))
             .clicked()
         {
-            app.help_open = !app.help_open;
+            *help_open = !*help_open;
         }
     });
 }
 
 /// The language switch: one button naming the other language in itself (`Русский` in
 /// English, `English` in Russian), so a reader of either finds it.
-fn language_switch(app: &mut FluxgateLab, ui: &mut egui::Ui, lang: Lang) {
+fn language_switch(state: &mut UiState, ui: &mut egui::Ui, lang: Lang) {
     let other = match lang {
         Lang::En => Lang::Ru,
         Lang::Ru => Lang::En,
@@ -95,6 +102,6 @@ fn language_switch(app: &mut FluxgateLab, ui: &mut egui::Ui, lang: Lang) {
         .on_hover_text(lang.tr("Switch the language of the whole lab (English / Russian)"))
         .clicked()
     {
-        app.state.appearance.lang = Some(other);
+        state.appearance.lang = Some(other);
     }
 }

@@ -6,85 +6,117 @@
 
 use eframe::egui::{self, RichText};
 
-use crate::app::FluxgateLab;
+use crate::lab_ctx::LabCtx;
+use crate::state::UiState;
+use crate::tour::Tour;
 
-/// Sets the lab to step `index` of its tour (0-based, clamped), keeping the appearance, the
-/// panels and the camera.
-pub fn go_to(app: &mut FluxgateLab, index: usize) {
-    let last = app.tour.steps.len().saturating_sub(1);
-    let index = index.min(last);
-    let Some(step) = app.tour.steps.get(index) else {
-        app.state.tour_step = None;
-        return;
-    };
-    let address = step.address.clone();
-    let kept = (app.state.appearance, app.state.panels, app.state.camera);
-    app.state = crate::UiState::default();
-    (app.state.appearance, app.state.panels, app.state.camera) = kept;
-    // The tour was checked when it was read: its addresses apply cleanly.
-    let _ = crate::address::apply(&mut app.state, &address);
-    app.state.tour_step = Some(index);
-    app.tour_shown = Some(index);
+/// The tour window: the tour shown (the lab's own, or one dropped onto it) and the step the
+/// lab was last set to.
+#[derive(Clone, Debug)]
+pub struct TourWindow {
+    /// The tour (the lab's own, or one dropped onto it).
+    pub tour: Tour,
+    /// The step the lab was last set to, to notice a link or a button asking for another.
+    pub shown: Option<usize>,
 }
 
-/// Brings the lab to the step the state names, when that changed (a link, a button).
-pub fn follow(app: &mut FluxgateLab) {
-    if app.state.tour_step != app.tour_shown {
-        match app.state.tour_step {
-            Some(index) => go_to(app, index),
-            None => app.tour_shown = None,
+impl Default for TourWindow {
+    fn default() -> Self {
+        Self {
+            tour: Tour::default_tour(),
+            shown: None,
         }
     }
 }
 
-/// The tour window, while a tour is open.
-pub fn ui(app: &mut FluxgateLab, ctx: &egui::Context) {
-    let Some(index) = app.state.tour_step else {
-        return;
-    };
-    let Some(step) = app.tour.steps.get(index).cloned() else {
-        return;
-    };
-    let count = app.tour.steps.len();
-    let lang = app.lang();
-    let mut next = None;
-    let mut open = true;
-    egui::Window::new(RichText::new(app.tour.title.get(lang)).strong())
-        .id(egui::Id::unique("tour"))
-        .open(&mut open)
-        .collapsible(true)
-        .resizable(true)
-        .default_width(420.0)
-        .anchor(egui::Align2::LEFT_BOTTOM, egui::vec2(12.0, -12.0))
-        .show(ctx, |ui| {
-            ui.label(RichText::new(step.title.get(lang)).heading());
-            ui.label(step.text.get(lang));
-            ui.horizontal(|ui| {
-                if ui
-                    .add_enabled(index > 0, egui::Button::new(lang.tr("Back")))
-                    .clicked()
-                {
-                    next = Some(index - 1);
-                }
-                if ui
-                    .add_enabled(index + 1 < count, egui::Button::new(lang.tr("Next")))
-                    .clicked()
-                {
-                    next = Some(index + 1);
-                }
-                ui.label(RichText::new(lang.fill("step {} of {}", &[&(index + 1), &count])).weak());
-            });
-            ui.label(
-                RichText::new(lang.fill("This step's address: #{}", &[&step.address]))
-                    .small()
-                    .weak(),
-            );
-        });
-    if let Some(i) = next {
-        go_to(app, i);
+impl TourWindow {
+    /// Shows `tour` from now on (the state names its step: a file opened sets it to the
+    /// first).
+    pub fn open(&mut self, tour: Tour) {
+        self.tour = tour;
+        self.shown = None;
     }
-    if !open {
-        app.state.tour_step = None;
-        app.tour_shown = None;
+
+    /// Sets the lab to step `index` of its tour (0-based, clamped), keeping the appearance, the
+    /// panels and the camera.
+    pub fn go_to(&mut self, state: &mut UiState, index: usize) {
+        let last = self.tour.steps.len().saturating_sub(1);
+        let index = index.min(last);
+        let Some(step) = self.tour.steps.get(index) else {
+            state.tour_step = None;
+            return;
+        };
+        let address = step.address.clone();
+        let kept = (state.appearance, state.panels, state.camera);
+        *state = UiState::default();
+        (state.appearance, state.panels, state.camera) = kept;
+        // The tour was checked when it was read: its addresses apply cleanly.
+        let _ = crate::address::apply(state, &address);
+        state.tour_step = Some(index);
+        self.shown = Some(index);
+    }
+
+    /// Brings the lab to the step the state names, when that changed (a link, a button).
+    pub fn follow(&mut self, state: &mut UiState) {
+        if state.tour_step != self.shown {
+            match state.tour_step {
+                Some(index) => self.go_to(state, index),
+                None => self.shown = None,
+            }
+        }
+    }
+
+    /// The tour window, while a tour is open.
+    pub fn ui(&mut self, state: &mut UiState, lab: &LabCtx<'_>, ctx: &egui::Context) {
+        let Some(index) = state.tour_step else {
+            return;
+        };
+        let Some(step) = self.tour.steps.get(index).cloned() else {
+            return;
+        };
+        let count = self.tour.steps.len();
+        let lang = lab.lang;
+        let mut next = None;
+        let mut open = true;
+        egui::Window::new(RichText::new(self.tour.title.get(lang)).strong())
+            .id(egui::Id::unique("tour"))
+            .open(&mut open)
+            .collapsible(true)
+            .resizable(true)
+            .default_width(420.0)
+            .anchor(egui::Align2::LEFT_BOTTOM, egui::vec2(12.0, -12.0))
+            .show(ctx, |ui| {
+                ui.label(RichText::new(step.title.get(lang)).heading());
+                ui.label(step.text.get(lang));
+                ui.horizontal(|ui| {
+                    if ui
+                        .add_enabled(index > 0, egui::Button::new(lang.tr("Back")))
+                        .clicked()
+                    {
+                        next = Some(index - 1);
+                    }
+                    if ui
+                        .add_enabled(index + 1 < count, egui::Button::new(lang.tr("Next")))
+                        .clicked()
+                    {
+                        next = Some(index + 1);
+                    }
+                    ui.label(
+                        RichText::new(lang.fill("step {} of {}", &[&(index + 1), &count])).weak(),
+                    );
+                });
+                ui.label(
+                    RichText::new(lang.fill("This step's address: #{}", &[&step.address]))
+                        .small()
+                        .weak(),
+                );
+            });
+        if let Some(i) = next {
+            self.go_to(state, i);
+        }
+        if !open {
+            state.tour_step = None;
+            self.shown = None;
+        }
     }
 }

@@ -3,84 +3,103 @@
 use eframe::egui::{self, Color32, RichText, Sense};
 use eframe::egui_wgpu;
 
-use crate::app::FluxgateLab;
+use crate::calibration_run::Stations;
 use crate::camera::OrbitCamera;
 use crate::figures::Figure;
 use crate::i18n::Lang;
-use crate::panels::export_menu::{self, Action};
+use crate::lab_ctx::LabCtx;
+use crate::panels::export_menu::Action;
 use crate::render::{GpuFrame, SceneCallback};
 use crate::scene::{Scene, SceneStyle};
+use crate::state::UiState;
 
-/// The 3D view: the scene drawn by wgpu into the space `ui` has left, with the camera's
-/// presets above it and the labels painted over it. Returns the drawing area.
-pub fn ui(app: &mut FluxgateLab, ui: &mut egui::Ui) -> egui::Rect {
-    let lang = app.lang();
-    let appearance = app.state.appearance;
-    let style = SceneStyle {
-        palette: *appearance.theme(ui.ctx()).palette(),
-        thickness: appearance.thickness(),
-    };
-    let scene = {
-        let params = app.state.params;
-        let readings = app.readout().readings;
-        let mut scene = match app.state.walk.and_then(|p| params.orientation().walk(p)) {
-            Some(walk) => Scene::build_walk(&params, &readings, style, &walk),
-            None => Scene::build_styled(&params, &readings, style),
+/// The 3D view: whether it has a GPU renderer, and the size of its render target.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct View {
+    /// Whether the scene's wgpu pipelines were made (else the view says why it is empty).
+    pub has_renderer: bool,
+    /// The render target in the last frame, device pixels.
+    pub target_px: [u32; 2],
+}
+
+impl View {
+    /// The 3D view: the scene drawn by wgpu into the space `ui` has left, with the camera's
+    /// presets above it and the labels painted over it; the calibration's `stations` shown
+    /// where there are some to show. Returns the drawing area.
+    pub fn ui(
+        &mut self,
+        state: &mut UiState,
+        ctx: &LabCtx<'_>,
+        ui: &mut egui::Ui,
+        stations: Option<&Stations>,
+    ) -> egui::Rect {
+        let lang = ctx.lang;
+        let appearance = state.appearance;
+        let style = SceneStyle {
+            palette: *appearance.theme(ui.ctx()).palette(),
+            thickness: appearance.thickness(),
         };
-        if app.state.analysis.printed {
-            scene.add_printed_field(&params);
+        let scene = {
+            let params = state.params;
+            let readings = ctx.readout.readings;
+            let mut scene = match state.walk.and_then(|p| params.orientation().walk(p)) {
+                Some(walk) => Scene::build_walk(&params, &readings, style, &walk),
+                None => Scene::build_styled(&params, &readings, style),
+            };
+            if state.analysis.printed {
+                scene.add_printed_field(&params);
+            }
+            if state.analysis.shown == crate::analysis::Analysis::Calibration
+                && let Some(stations) = stations
+            {
+                scene.add_stations(&stations.orientations());
+            }
+            scene
+        };
+        let camera = &mut state.camera;
+        let picture = view_buttons(ui, camera, scene.tool_axis, lang);
+        let size = ui.available_size().max(egui::vec2(1.0, 1.0));
+        let (rect, response) = ui.allocate_exact_size(size, Sense::click_and_drag());
+        ctx.figure_drawn(Figure::View, rect);
+        if picture {
+            ctx.export(Action::Png(Figure::View));
         }
-        if app.state.analysis.shown == crate::analysis::Analysis::Calibration
-            && let Some(run) = &app.calibration_run
-        {
-            scene.add_stations(&run.stations.orientations());
+        let camera = &mut state.camera;
+        if response.dragged() {
+            let d = response.drag_delta();
+            camera.drag(d.x, d.y);
         }
-        scene
-    };
-    let camera = &mut app.state.camera;
-    let picture = view_buttons(ui, camera, scene.tool_axis, lang);
-    let size = ui.available_size().max(egui::vec2(1.0, 1.0));
-    let (rect, response) = ui.allocate_exact_size(size, Sense::click_and_drag());
-    app.figures.record(Figure::View, rect);
-    if picture {
-        let _ = export_menu::perform(app, &ui.ctx().clone(), Action::Png(Figure::View));
-    }
-    let camera = &mut app.state.camera;
-    if response.dragged() {
-        let d = response.drag_delta();
-        camera.drag(d.x, d.y);
-    }
-    if response.double_clicked() {
-        *camera = OrbitCamera::default();
-    }
-    // Wheel or trackpad pinch over the view, or two fingers pinching on it (a touch screen
-    // need not report a hovering pointer).
-    let (scroll, zoom, pinch_at) = ui.input(|i| {
-        (
-            i.smooth_scroll_delta.y,
-            i.zoom_delta(),
-            i.multi_touch().map(|t| t.center_pos),
-        )
-    });
-    if response.hovered() || pinch_at.is_some_and(|at| rect.contains(at)) {
-        camera.zoom(zoom * (scroll * 0.002).exp());
-    }
-    let clip_from_world = camera.clip_from_world(rect.aspect_ratio());
-    let painter = ui.painter_at(rect);
-    if app.has_renderer {
-        let ppp = ui.ctx().pixels_per_point();
-        let size_px = [rect.width(), rect.height()].map(|s| px(s * ppp));
-        app.view_target_px = size_px;
-        painter.add(egui_wgpu::Callback::new_paint_callback(
-            rect,
-            SceneCallback {
-                frame: GpuFrame::new(&scene, clip_from_world, camera.eye()),
-                size_px,
-            },
-        ));
-    } else {
-        painter.rect_filled(rect, 0.0, Color32::from_gray(20));
-        painter.text(
+        if response.double_clicked() {
+            *camera = OrbitCamera::default();
+        }
+        // Wheel or trackpad pinch over the view, or two fingers pinching on it (a touch screen
+        // need not report a hovering pointer).
+        let (scroll, zoom, pinch_at) = ui.input(|i| {
+            (
+                i.smooth_scroll_delta.y,
+                i.zoom_delta(),
+                i.multi_touch().map(|t| t.center_pos),
+            )
+        });
+        if response.hovered() || pinch_at.is_some_and(|at| rect.contains(at)) {
+            camera.zoom(zoom * (scroll * 0.002).exp());
+        }
+        let clip_from_world = camera.clip_from_world(rect.aspect_ratio());
+        let painter = ui.painter_at(rect);
+        if self.has_renderer {
+            let ppp = ui.ctx().pixels_per_point();
+            let size_px = [rect.width(), rect.height()].map(|s| px(s * ppp));
+            self.target_px = size_px;
+            painter.add(egui_wgpu::Callback::new_paint_callback(
+                rect,
+                SceneCallback {
+                    frame: GpuFrame::new(&scene, clip_from_world, camera.eye()),
+                    size_px,
+                },
+            ));
+        } else {
+            painter.rect_filled(rect, 0.0, Color32::from_gray(20));
+            painter.text(
             rect.center(),
             egui::Align2::CENTER_CENTER,
             lang.tr(
@@ -89,9 +108,10 @@ pub fn ui(app: &mut FluxgateLab, ui: &mut egui::Ui) -> egui::Rect {
             egui::FontId::proportional(14.0),
             Color32::LIGHT_GRAY,
         );
+        }
+        labels(&painter, &scene, clip_from_world, rect, lang);
+        rect
     }
-    labels(&painter, &scene, clip_from_world, rect, lang);
-    rect
 }
 
 /// The scene's labels, each over a shadow, where its point projects into `rect`.

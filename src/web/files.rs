@@ -6,8 +6,9 @@
 use eframe::wasm_bindgen::{JsCast as _, JsValue, closure::Closure};
 use eframe::web_sys;
 
-use crate::files::{Destination, Inbox, IncomingFile, Said};
+use crate::files::{Destination, Inbox, IncomingFile};
 use crate::i18n::{Lang, tx};
+use crate::notice::Said;
 
 /// The browser's own words (its language, not the lab's).
 fn js_message(e: &JsValue) -> String {

@@ -30,12 +30,14 @@ pub(super) fn state_object(app: &mut FluxgateLab) -> Object {
     // The map's summary once it is at full resolution for the current state; null while it
     // is refining, or when the map is not shown.
     let map = app
+        .panels
+        .map
         .map
         .summary()
         .filter(|s| {
             s.method == app.state.analysis.map_method()
                 && app.state.analysis.shown == crate::analysis::Analysis::Map
-                && app.map.is_for(&app.state.params)
+                && app.panels.map.map.is_for(&app.state.params)
         })
         .map_or(JsValue::NULL, |s| {
             let o = Object::new();
@@ -96,13 +98,13 @@ pub(super) fn state_object(app: &mut FluxgateLab) -> Object {
     set(&out, "solutions", &solutions);
 
     let notices = Array::new();
-    for n in &app.notices {
+    for n in app.notices().iter() {
         for e in &n.lines {
             notices.push(&JsValue::from_str(&format!("{}: {e}", n.source)));
         }
     }
     set(&out, "messages", &notices);
-    set(&out, "backend", &JsValue::from_str(&app.backend));
+    set(&out, "backend", &JsValue::from_str(app.backend()));
     out
 }
 
@@ -182,7 +184,13 @@ pub(super) fn frame_times(app: &FluxgateLab) -> Array {
 }
 
 pub(super) fn slider_rect(app: &FluxgateLab, key: &str) -> JsValue {
-    let Some((_, rect)) = app.slider_rects.iter().find(|(p, _)| p.key() == key) else {
+    let Some((_, rect)) = app
+        .panels
+        .controls
+        .slider_rects
+        .iter()
+        .find(|(p, _)| p.key() == key)
+    else {
         return JsValue::NULL;
     };
     rect_object(*rect * css_per_point(app))
@@ -209,7 +217,7 @@ pub(super) fn layout_object(app: &FluxgateLab) -> Object {
     set(&o, "readouts", &l.readouts.map_or(JsValue::NULL, css));
     set(&o, "view", &css(l.view));
     let sliders = Object::new();
-    for (param, rect) in &app.slider_rects {
+    for (param, rect) in &app.panels.controls.slider_rects {
         set(&sliders, param.key(), &css(*rect));
     }
     set(&o, "sliders", &sliders);
@@ -248,12 +256,12 @@ pub(super) fn layout_object(app: &FluxgateLab) -> Object {
     set(
         &target,
         "width",
-        &JsValue::from_f64(f64::from(app.view_target_px[0])),
+        &JsValue::from_f64(f64::from(app.panels.view.target_px[0])),
     );
     set(
         &target,
         "height",
-        &JsValue::from_f64(f64::from(app.view_target_px[1])),
+        &JsValue::from_f64(f64::from(app.panels.view.target_px[1])),
     );
     set(&o, "viewTargetPx", &target);
     let theme = app.state.appearance.theme(&app.web.ctx);
@@ -263,7 +271,7 @@ pub(super) fn layout_object(app: &FluxgateLab) -> Object {
         "lecture",
         &JsValue::from_bool(app.state.appearance.lecture),
     );
-    set(&o, "helpOpen", &JsValue::from_bool(app.help_open));
+    set(&o, "helpOpen", &JsValue::from_bool(app.panels.help_open));
     o
 }
 
@@ -289,7 +297,7 @@ fn css_per_point(app: &FluxgateLab) -> f32 {
 
 /// `state().calibration`: the calibration tab's fit, `null` before the first.
 fn calibration_object(app: &FluxgateLab) -> JsValue {
-    let Some(run) = &app.calibration_run else {
+    let Some(run) = &app.panels.calibration.run else {
         return JsValue::NULL;
     };
     let o = Object::new();

@@ -351,10 +351,12 @@ fn install(runner: &eframe::WebRunner) -> Result<(), JsValue> {
         layout_object(app).into()
     });
     method(runner, &handle, "calibrate", |app, _| {
-        crate::panels::calibration::start(app);
+        let lang = app.lang();
+        app.panels.calibration.start(&app.state, lang);
         app.web.ctx.request_repaint();
-        app.calibration_problem
-            .clone()
+        app.panels
+            .calibration
+            .problem_said(lang)
             .map_or(JsValue::NULL, |why| JsValue::from_str(&why))
     });
     method(runner, &handle, "budget", |app, spec| {
@@ -362,9 +364,8 @@ fn install(runner: &eframe::WebRunner) -> Result<(), JsValue> {
     });
     method(runner, &handle, "export", |app, what| {
         let ctx = app.web.ctx.clone();
-        let result =
-            crate::panels::export_menu::Action::parse(&what.as_string().unwrap_or_default())
-                .and_then(|action| crate::panels::export_menu::perform(app, &ctx, action));
+        let result = crate::export::Action::parse(&what.as_string().unwrap_or_default())
+            .and_then(|action| app.perform(&ctx, action));
         ctx.request_repaint();
         result.map_or_else(|why| JsValue::from_str(&why), |()| JsValue::NULL)
     });
@@ -374,7 +375,7 @@ fn install(runner: &eframe::WebRunner) -> Result<(), JsValue> {
         JsValue::UNDEFINED
     });
     method(runner, &handle, "backend", |app, _| {
-        JsValue::from_str(&app.backend)
+        JsValue::from_str(app.backend())
     });
     {
         let runner = runner.clone();

@@ -1,4 +1,4 @@
-//! The analyses' data as CSV files, written by the same code as `fluxgate`'s output
+//! The analyses' data as files (CSV, JSON), written by the same code as `fluxgate`'s output
 //! ([`fluxgate_review::table`]) over the same grids, so each file is, byte for byte, what the
 //! command it names prints — the command comes with it, to reproduce or extend the run with
 //! the layout files the File menu saves.
@@ -12,9 +12,10 @@ use fluxgate_review::{BudgetSpec, Core, Grid, Instrument, Span, Trials, sweep};
 use crate::analysis::{SweepAxis, map_grid, sweep_grid};
 use crate::budget_job::BudgetJob;
 use crate::calibration_run::{CalibrationRun, Stations};
-use crate::files::{LayoutTarget, Said};
+use crate::files::LayoutTarget;
 use crate::i18n::{Lang, tx};
 use crate::messages::layout_error;
+use crate::notice::Said;
 use crate::params::Params;
 
 /// A file to hand to the user, and the `fluxgate` command that prints the same.
@@ -191,7 +192,7 @@ pub fn budget_samples_csv(spec: &BudgetSpec) -> Result<Export, String> {
 /// As [`budget_samples_csv`].
 pub fn budget_samples_csv_in(lang: Lang, spec: &BudgetSpec) -> Result<Export, Said> {
     let trials = Trials::new(spec, false)
-        .map_err(|e| Said::new(lang, |l| crate::budget_job::budget_error(l, &e)))?;
+        .map_err(|e| Said::new(lang, |l| crate::messages::budget_error(l, &e)))?;
     Ok(Export {
         name: "fluxgate-budget-samples.csv".to_owned(),
         bytes: csv(|out| {

@@ -1,0 +1,337 @@
+//! Export dispatch: every file and picture the lab hands out, by [`Action`] — the analyses'
+//! data as CSV (what `fluxgate` prints, the command named in the notice; [`data`]), the
+//! layout files, the figures as PNG. The Export menus post an action, scripts name one
+//! (`fluxgateLab.export('csv:map')`); the shell performs it here, over the [`Sources`] it
+//! holds.
+
+pub mod data;
+
+use eframe::egui;
+use fluxgate_model::Method;
+use fluxgate_review::Core;
+
+pub use data::{
+    Export, budget_contributions_csv, budget_samples_csv, budget_samples_csv_in,
+    budget_summary_csv, fitted_layout, housing_csv, map_csv, map_csv_in, stations_csv, sweep_csv,
+    sweep_csv_in, tolerance_file,
+};
+
+use crate::budget_job::BudgetJob;
+use crate::calibration_run::CalibrationRun;
+use crate::figures::{Figure, Figures};
+use crate::files::{self, LayoutTarget};
+use crate::i18n::{Lang, tx};
+use crate::notice::{NoticeKind, Notices, Said};
+use crate::state::UiState;
+
+/// Something to export.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Action {
+    /// The sweep's data for one method (`csv:sweep:<method>`).
+    Sweep(Method),
+    /// The map's data for its method (`csv:map`).
+    Map,
+    /// The budget's summary (`csv:budget-summary`).
+    BudgetSummary,
+    /// The budget's contributions (`csv:budget-contributions`).
+    BudgetContributions,
+    /// The budget's trials (`csv:budget-samples`).
+    BudgetSamples,
+    /// The budget's tolerance file (`tolerance`).
+    Tolerance,
+    /// The housing table (`csv:housing`).
+    Housing,
+    /// A layout file (`layout:built`, `layout:believed`).
+    Layout(LayoutTarget),
+    /// A figure as PNG (`png:view`, `png:sweep`, …).
+    Png(Figure),
+    /// The calibration's stations (`csv:stations`), for `fluxgate calibrate`.
+    Stations,
+    /// The calibration's fitted layout file (`layout:fitted`), as `fluxgate calibrate` writes it.
+    Fitted,
+}
+
+impl Action {
+    /// Reads a script's name for an action.
+    ///
+    /// # Errors
+    /// A message listing the names.
+    pub fn parse(name: &str) -> Result<Self, String> {
+        let name = name.trim();
+        if let Some(method) = name.strip_prefix("csv:sweep:") {
+            return Method::ALL
+                .into_iter()
+                .find(|m| m.name() == method)
+                .map(Self::Sweep)
+                .ok_or_else(|| format!("`{method}` is not exact, paper, nominal or orthogonal"));
+        }
+        if let Some(figure) = name.strip_prefix("png:") {
+            return Figure::ALL
+                .into_iter()
+                .find(|f| f.name() == figure)
+                .map(Self::Png)
+                .ok_or_else(|| {
+                    format!(
+                        "`{figure}` is not a figure (view, sweep, map, budget, housing, \
+                         calibration)"
+                    )
+                });
+        }
+        Ok(match name {
+            "csv:map" => Self::Map,
+            "csv:budget-summary" => Self::BudgetSummary,
+            "csv:budget-contributions" => Self::BudgetContributions,
+            "csv:budget-samples" => Self::BudgetSamples,
+            "tolerance" => Self::Tolerance,
+            "csv:housing" => Self::Housing,
+            "layout:built" => Self::Layout(LayoutTarget::Built),
+            "layout:believed" => Self::Layout(LayoutTarget::Believed),
+            "csv:stations" => Self::Stations,
+            "layout:fitted" => Self::Fitted,
+            _ => {
+                return Err(format!(
+                    "`{name}` is not an export: csv:sweep:<method>, csv:map, \
+                     csv:budget-summary, csv:budget-contributions, csv:budget-samples, \
+                     tolerance, csv:housing, layout:built, layout:believed, csv:stations, \
+                     layout:fitted, png:<figure>"
+                ));
+            }
+        })
+    }
+}
+
+/// What an export is made from: the state, the budget's last run and the calibration's last
+/// fit (each held by its panel), in the UI's language.
+#[derive(Clone, Copy)]
+pub struct Sources<'a> {
+    /// The UI's language, for the notices and the refusals shown.
+    pub lang: Lang,
+    /// The plain state (angles, settings).
+    pub state: &'a UiState,
+    /// The budget's last run, if any.
+    pub budget: Option<&'a BudgetJob>,
+    /// The calibration's last fit, if any.
+    pub calibration: Option<&'a CalibrationRun>,
+}
+
+/// Does `action`; its outcome also goes to a notice (in the UI's language).
+///
+/// # Errors
+/// Why it could not be done (a method the believed layout does not allow, a budget still
+/// running, a figure not on screen), in English: scripts get it.
+pub fn perform(
+    sources: &Sources<'_>,
+    figures: &mut Figures,
+    notices: &mut Notices,
+    ctx: &egui::Context,
+    action: Action,
+) -> Result<(), String> {
+    let lang = sources.lang;
+    let result = file_for(sources, figures, ctx, action).and_then(|file| {
+        let Some((export, mime)) = file else {
+            return Ok(()); // a picture: delivered when the screenshot arrives
+        };
+        let place = save(lang, &export.name, mime, &export.bytes)?;
+        let line = if export.command.is_empty() {
+            place
+        } else {
+            lang.fill("{} — what `{}` prints", &[&place, &export.command])
+        };
+        notices.notify_file(lang, &export.name, NoticeKind::Done, line);
+        Ok(())
+    });
+    result.map_err(|why| {
+        notices.notify(
+            lang.tr("export").to_owned(),
+            NoticeKind::Refused,
+            vec![why.shown],
+        );
+        why.english
+    })
+}
+
+fn file_for(
+    sources: &Sources<'_>,
+    figures: &mut Figures,
+    ctx: &egui::Context,
+    action: Action,
+) -> Result<Option<(Export, &'static str)>, Said> {
+    const CSV: &str = "text/csv";
+    let lang = sources.lang;
+    let state = sources.state;
+    let params = state.params;
+    let running = || Said::tr(lang, tx("the budget is still running"));
+    let export = match action {
+        Action::Sweep(method) => sweep_csv_in(lang, &params, state.analysis.axis, method)?,
+        Action::Map => map_csv_in(lang, &params, state.analysis.map_method())?,
+        Action::BudgetSummary => sources
+            .budget
+            .and_then(budget_summary_csv)
+            .ok_or_else(running)?,
+        Action::BudgetContributions => sources
+            .budget
+            .and_then(budget_contributions_csv)
+            .ok_or_else(running)?,
+        Action::BudgetSamples => {
+            let spec = sources
+                .budget
+                .map(|j| *j.spec())
+                .ok_or_else(|| Said::tr(lang, tx("run the budget first")))?;
+            budget_samples_csv_in(lang, &spec)?
+        }
+        Action::Tolerance => {
+            let mut file = tolerance_file(&state.budget.spec(&params));
+            file.command = String::new();
+            return Ok(Some((file, "application/json")));
+        }
+        Action::Housing => {
+            let h = state.housing;
+            let core = Core::new(h.length, h.diameter)
+                .map_err(|e| Said::new(lang, |l| crate::messages::housing_error(l, &e)))?;
+            housing_csv(&core).map_err(Said::same)?
+        }
+        Action::Layout(target) => {
+            let file = Export {
+                name: target.file_name().to_owned(),
+                bytes: files::layout_text(&params, target).into_bytes(),
+                command: String::new(),
+            };
+            return Ok(Some((file, "application/json")));
+        }
+        Action::Png(figure) => {
+            figures.request(ctx, figure, lang)?;
+            return Ok(None);
+        }
+        Action::Stations => stations_csv(sources.calibration, lang)?,
+        Action::Fitted => {
+            let file = fitted_layout(sources.calibration, lang)?;
+            return Ok(Some((file, "application/json")));
+        }
+    };
+    Ok(Some((export, CSV)))
+}
+
+/// Saves the figure whose screenshot has arrived, if one has.
+pub fn deliver_figure(figures: &mut Figures, notices: &mut Notices, lang: Lang) {
+    let Some((figure, image)) = figures.take_finished() else {
+        return;
+    };
+    let name = figure.file_name();
+    #[cfg(target_arch = "wasm32")]
+    let result = crate::web::files::download_png(lang, &name, &image)
+        .map(|()| lang.fill("downloaded as {}", &[&name]));
+    #[cfg(not(target_arch = "wasm32"))]
+    let result = crate::figures::encode_png(&image)
+        .map_err(Said::same)
+        .and_then(|bytes| save(lang, &name, "image/png", &bytes));
+    match result {
+        Ok(place) => notices.notify_file(lang, &name, NoticeKind::Done, place),
+        Err(why) => notices.notify_file(lang, &name, NoticeKind::Refused, why.shown),
+    }
+}
+
+/// Hands `bytes` to the user as a file called `name`: a download in the browser, a file in
+/// the working directory natively. Returns where it went, in `lang`.
+///
+/// # Errors
+/// Why it could not be saved.
+pub fn save(lang: Lang, name: &str, mime: &str, bytes: &[u8]) -> Result<String, Said> {
+    #[cfg(target_arch = "wasm32")]
+    {
+        crate::web::files::download(lang, name, mime, bytes)?;
+        Ok(lang.fill("downloaded as {}", &[&name]))
+    }
+    #[cfg(not(target_arch = "wasm32"))]
+    {
+        let _ = mime;
+        let path = std::env::current_dir()
+            .map_err(|e| Said::new(lang, |l| l.fill("no working directory: {}", &[&e])))?
+            .join(name);
+        std::fs::write(&path, bytes).map_err(|e| Said::same(format!("{}: {e}", path.display())))?;
+        Ok(lang.fill("saved to {}", &[&path.display()]))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn every_action_has_a_name_scripts_can_use() {
+        let names = [
+            "csv:sweep:exact",
+            "csv:sweep:paper",
+            "csv:sweep:nominal",
+            "csv:sweep:orthogonal",
+            "csv:map",
+            "csv:budget-summary",
+            "csv:budget-contributions",
+            "csv:budget-samples",
+            "tolerance",
+            "csv:housing",
+            "layout:built",
+            "layout:believed",
+            "csv:stations",
+            "layout:fitted",
+            "png:view",
+            "png:sweep",
+            "png:map",
+            "png:budget",
+            "png:housing",
+            "png:calibration",
+        ];
+        let actions: Vec<Action> = names.iter().map(|n| Action::parse(n).unwrap()).collect();
+        for (i, a) in actions.iter().enumerate() {
+            assert!(!actions[..i].contains(a), "{} repeats an action", names[i]);
+        }
+        assert_eq!(
+            Action::parse("png:map"),
+            Ok(Action::Png(Figure::Map)),
+            "figures by name"
+        );
+        for bad in ["csv:sweep:best", "png:scene", "csv", ""] {
+            let why = Action::parse(bad).unwrap_err();
+            assert!(why.contains('`'), "{bad}: {why}");
+        }
+    }
+
+    #[test]
+    fn i18n_refusals_are_english_for_scripts_and_translated_on_screen() {
+        // A believed layout the exact method cannot invert (β1 = 90°).
+        let params = crate::params::Params {
+            believed: Some(crate::params::LayoutInputs::angles([
+                90.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+            ])),
+            ..crate::params::Params::default()
+        };
+        let axis = crate::analysis::SweepAxis::Alpha;
+        let why = data::sweep_csv_in(Lang::Ru, &params, axis, Method::Exact).unwrap_err();
+        assert_eq!(
+            Err(why.english.clone()),
+            data::sweep_csv(&params, axis, Method::Exact),
+            "scripts get the English"
+        );
+        assert!(
+            why.english.starts_with("the exact method: "),
+            "{}",
+            why.english
+        );
+        assert!(why.shown.starts_with("метод «"), "{}", why.shown);
+
+        let ctx = egui::Context::default();
+        let mut figures = crate::figures::Figures::default();
+        let why = figures.request(&ctx, Figure::Map, Lang::Ru).unwrap_err();
+        assert_eq!(
+            why.english,
+            "the map is not on screen: open its panel first"
+        );
+        assert_ne!(why.shown, why.english);
+        for figure in Figure::ALL {
+            assert_eq!(
+                figure.menu_item(),
+                format!("PNG of the {}", figure.name()),
+                "the English item is as before"
+            );
+        }
+    }
+}
