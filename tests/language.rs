@@ -220,6 +220,10 @@ const NOT_ENGLISH: &[&str] = &[
     "Shift",
     "ISCWSA",
     "README",
+    "docs",
+    "model",
+    "cli",
+    "md",
     "welleng",
 ];
 

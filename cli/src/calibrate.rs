@@ -22,7 +22,7 @@ use crate::review_args::{dip_degrees, path, set_once, text};
 pub enum ReportFormat {
     /// For a person.
     Text,
-    /// For a program (the fields the README lists).
+    /// For a program (the fields `docs/cli.md` lists).
     Json,
 }
 

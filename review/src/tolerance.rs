@@ -164,8 +164,8 @@ pub struct Tolerance {
     sigma: [f64; Term::COUNT],
 }
 
-/// The preset shipped for a realistic MWD-grade build (see `review/presets/README.md` for
-/// where each number comes from).
+/// The preset shipped for a realistic MWD-grade build (see `docs/cli.md`, "The MWD-grade
+/// preset", for where each number comes from).
 pub const MWD_GRADE_JSON: &str = include_str!("../presets/mwd-grade.json");
 
 impl Tolerance {

@@ -115,7 +115,7 @@ impl Budget {
             ui.label(lang.tr("1σ of each term:"));
             if ui
                 .small_button(lang.tr("MWD-grade"))
-                .on_hover_text(lang.tr("ISCWSA MWD magnitudes (see the README)"))
+                .on_hover_text(lang.tr("ISCWSA MWD magnitudes (see docs/cli.md)"))
                 .clicked()
             {
                 let preset = Tolerance::mwd_grade();

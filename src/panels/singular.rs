@@ -183,8 +183,8 @@ fn toolfaces(ui: &mut egui::Ui, lang: Lang, readout: &Readout, t: Option<Toolfac
     });
     ui.label(
         RichText::new(lang.tr(
-            "Sources and derivations: README, 'Toolface conventions'. The paper's φ is the \
-             driller's gravity toolface of the x_b axis.",
+            "Sources and derivations: docs/model.md, 'Toolface conventions'. The paper's φ is \
+             the driller's gravity toolface of the x_b axis.",
         ))
         .small()
         .weak(),

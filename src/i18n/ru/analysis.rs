@@ -101,8 +101,8 @@ pub const ENTRIES: &[(&str, &str)] = &[
     ("1σ of each term:", "1σ каждого источника:"),
     ("MWD-grade", "Уровень MWD"),
     (
-        "ISCWSA MWD magnitudes (see the README)",
-        "Величины ISCWSA для MWD (см. README)",
+        "ISCWSA MWD magnitudes (see docs/cli.md)",
+        "Величины ISCWSA для MWD (см. docs/cli.md)",
     ),
     ("Zero", "Обнулить"),
     ("degrees", "градусы"),

@@ -140,9 +140,9 @@ pub const ENTRIES: &[(&str, &str)] = &[
         "α + φ = {}° (совпадают при θ = 0)",
     ),
     (
-        "Sources and derivations: README, 'Toolface conventions'. The paper's φ is the \
-         driller's gravity toolface of the x_b axis.",
-        "Источники и вывод — в README. Визирный угол φ статьи — это гравитационный угол \
+        "Sources and derivations: docs/model.md, 'Toolface conventions'. The paper's φ is \
+         the driller's gravity toolface of the x_b axis.",
+        "Источники и вывод — в docs/model.md. Визирный угол φ статьи — это гравитационный угол \
          отклонителя оси x_b.",
     ),
 ];
