@@ -21,13 +21,14 @@ pub struct Readouts {
 }
 
 impl Readouts {
-    /// The tab.
+    /// The readouts of the state's parameters (recovered angles, their errors, the
+    /// projections), hovering one lights the equation it came from.
     pub fn ui(&mut self, state: &mut UiState, ctx: &LabCtx, ui: &mut egui::Ui) {
         self.lit_equation = tab(state, ctx, ui);
     }
 }
 
-/// The tab; the equation the hovered readout came from.
+/// The readouts and the equations; returns the equation the hovered readout came from.
 fn tab(
     state: &mut UiState,
     ctx: &LabCtx,

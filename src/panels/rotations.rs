@@ -43,7 +43,8 @@ impl Rotations {
         advance(&mut self.player, state, dt);
     }
 
-    /// The tab.
+    /// The walk from R0 to Rb, one rotation at a time: its slider, Play, and each step's
+    /// matrix and angle.
     pub fn ui(&mut self, state: &mut UiState, ctx: &LabCtx, ui: &mut egui::Ui) {
         tab(&mut self.player, state, ctx, ui);
     }
@@ -80,7 +81,7 @@ const fn axis_name(axis: Axis) -> &'static str {
     }
 }
 
-/// The rotations tab.
+/// The walk's switch, slider and player, and the steps of the walk so far.
 fn tab(player: &mut Player, state: &mut UiState, ctx: &LabCtx, ui: &mut egui::Ui) {
     let lang = ctx.lang;
     let mut on = state.walk.is_some();

@@ -3,16 +3,14 @@
 
 use eframe::egui;
 
-use crate::appearance::Theme;
-use crate::arrangement::{Arrangement, ContentWidth, LayoutRects, Tab, narrow_view_height};
-use crate::camera::OrbitCamera;
+use crate::arrangement::{Arrangement, LayoutRects};
 use crate::clock::now_ms;
 use crate::export::{self, Action};
 use crate::figures::Figures;
 use crate::files::{Arrival, Inbox};
 pub use crate::frame_times::{FrameTime, FrameTimes};
 use crate::i18n::Lang;
-use crate::lab_ctx::{LabCtx, Outbox, Request};
+use crate::lab_ctx::{Outbox, Request};
 pub use crate::notice::{Notice, NoticeKind, Notices};
 use crate::panels::{self, Panels};
 use crate::params::{ParamError, Params};
@@ -20,6 +18,11 @@ use crate::readout::Readout;
 use crate::render::SceneRenderer;
 
 pub use crate::state::UiState;
+
+mod input;
+mod placement;
+
+use placement::Shared;
 
 /// The app: the shell that places the panels, routes files, exports and scripts' calls to
 /// them, and keeps the frame's bookkeeping. Panels never see it ([`crate::panels`]).
@@ -118,7 +121,7 @@ impl FluxgateLab {
 
     /// The readout of the current parameters (recomputed when they changed).
     pub fn readout(&mut self) -> &Readout {
-        refresh(&mut self.readout, &mut self.readout_of, &self.state.params)
+        placement::refresh(&mut self.readout, &mut self.readout_of, &self.state.params)
     }
 
     /// The notices being shown, oldest first.
@@ -164,62 +167,18 @@ impl FluxgateLab {
         crate::address::settings_query(&self.state)
     }
 
-    /// The keyboard shortcuts (none while a text field has the keyboard).
-    fn shortcuts(&mut self, ctx: &egui::Context, arrangement: Arrangement, tool_axis: glam::Vec3) {
-        use egui::{Key, Modifiers};
-        if ctx.egui_wants_keyboard_input() {
-            return;
-        }
-        let pressed = |key| ctx.input_mut(|i| i.consume_key(Modifiers::NONE, key));
-        if pressed(Key::Questionmark) {
-            self.panels.help_open = !self.panels.help_open;
-        }
-        if self.panels.help_open {
-            return;
-        }
-        let panels = &mut self.state.panels;
-        if pressed(Key::OpenBracket) {
-            if arrangement == Arrangement::Narrow {
-                panels.tab = Tab::Angles;
-            } else {
-                panels.controls_open = !panels.controls_open;
-            }
-        }
-        if pressed(Key::CloseBracket) {
-            if arrangement == Arrangement::Narrow {
-                panels.tab = Tab::Readouts;
-            } else {
-                panels.readouts_open = !panels.readouts_open;
-            }
-        }
-        let camera = &mut self.state.camera;
-        if pressed(Key::Z) {
-            camera.view_along(tool_axis);
-        }
-        if pressed(Key::S) {
-            camera.view_side(tool_axis);
-        }
-        if pressed(Key::A) {
-            camera.view_above();
-        }
-        if pressed(Key::R) {
-            *camera = OrbitCamera::default();
-        }
-        if pressed(Key::L) {
-            self.state.appearance.lecture = !self.state.appearance.lecture;
-        }
-        if pressed(Key::T) {
-            let next = match self.state.appearance.theme(ctx) {
-                Theme::Dark => Theme::Light,
-                Theme::Light => Theme::Dark,
-            };
-            self.state.appearance.theme = Some(next);
-        }
-    }
-
     /// Places every panel for `arrangement` and records where they went. Returns the
     /// milliseconds spent in the angles panel, the readouts panel and the view.
     fn panels(&mut self, ui: &mut egui::Ui, arrangement: Arrangement) -> [f64; 3] {
+        let (mut shared, state, panels) = self.shared();
+        let (rects, times) = placement::place(state, panels, &mut shared, ui, arrangement);
+        self.layout = rects;
+        times
+    }
+
+    /// What every panel's context is made from, and the state and the panels, borrowed apart
+    /// for this frame's panels.
+    fn shared(&mut self) -> (Shared<'_>, &mut UiState, &mut Panels) {
         let lang = self.lang();
         let Self {
             state,
@@ -230,34 +189,14 @@ impl FluxgateLab {
             readout_of,
             ..
         } = self;
-        let mut shared = Shared {
+        let shared = Shared {
             lang,
             readout,
             readout_of,
             outbox,
             inbox,
         };
-        let window = ui.max_rect();
-        let mut rects = LayoutRects {
-            arrangement,
-            window,
-            ..LayoutRects::default()
-        };
-        rects.toolbar = egui::Panel::top("toolbar")
-            .show(ui, |ui| {
-                let ctx = shared.ctx(&state.params, ui);
-                panels::toolbar::ui(state, &ctx, ui, arrangement, &mut panels.help_open);
-            })
-            .response
-            .rect;
-        let times = match arrangement {
-            Arrangement::Wide | Arrangement::Medium => {
-                side_by_side(state, panels, &mut shared, ui, &mut rects)
-            }
-            Arrangement::Narrow => stacked(state, panels, &mut shared, ui, &mut rects),
-        };
-        self.layout = rects;
-        times
+        (shared, state, panels)
     }
 
     /// Does what the panels asked this frame, in the order they asked: notes where figures
@@ -369,175 +308,6 @@ impl FluxgateLab {
     }
 }
 
-/// A vertical scroll area that fills its panel.
-fn scrolled(id: &'static str) -> egui::ScrollArea {
-    egui::ScrollArea::vertical().id_salt(id).auto_shrink(false)
-}
-
-/// The wide and medium arrangements: the angles on the left, the analysis on the right (or
-/// below), the view in the middle. Returns the milliseconds spent in each.
-fn side_by_side(
-    state: &mut UiState,
-    panels: &mut Panels,
-    shared: &mut Shared<'_>,
-    ui: &mut egui::Ui,
-    rects: &mut LayoutRects,
-) -> [f64; 3] {
-    let (arrangement, window) = (rects.arrangement, rects.window);
-    let side_max = (window.width() * arrangement.side_panel_max_fraction()).max(200.0);
-    let mut times = [0.0; 3];
-    let t = now_ms();
-    let mut open = state.panels.controls_open;
-    rects.controls = egui::Panel::left("controls")
-        .resizable(true)
-        .default_size(if arrangement == Arrangement::Wide {
-            330.0
-        } else {
-            300.0
-        })
-        .size_range(220.0..=side_max)
-        .show_collapsible(ui, &mut open, |ui| {
-            // Here the clip is the panel's outer rectangle: as egui's panels do,
-            // it grows to fit content wider than it, up to `side_max`.
-            panels.controls.room = (side_max - ui.clip_rect().width()).max(0.0);
-            let shown = scrolled("controls").show(ui, |ui| {
-                let ctx = shared.ctx(&state.params, ui);
-                panels.controls.ui(state, &ctx, ui);
-            });
-            rects.controls_content = Some(ContentWidth::of(&shown));
-        })
-        .map(|r| r.response.rect);
-    state.panels.controls_open = open;
-    times[0] = now_ms() - t;
-    let t = now_ms();
-    let mut open = state.panels.readouts_open;
-    let readouts = if arrangement == Arrangement::Wide {
-        egui::Panel::right("readouts")
-            .resizable(true)
-            .default_size(430.0)
-            .size_range(260.0..=side_max)
-    } else {
-        let height = window.height();
-        egui::Panel::bottom("readouts below")
-            .resizable(true)
-            .default_size(height * 0.38)
-            .size_range(120.0..=height * 0.55)
-    };
-    rects.readouts = readouts
-        .show_collapsible(ui, &mut open, |ui| {
-            scrolled("readouts").show(ui, |ui| {
-                let ctx = shared.ctx(&state.params, ui);
-                panels.analysis(state, &ctx, ui);
-            });
-        })
-        .map(|r| r.response.rect);
-    state.panels.readouts_open = open;
-    times[1] = now_ms() - t;
-    let t = now_ms();
-    egui::CentralPanel::default().show(ui, |ui| {
-        let ctx = shared.ctx(&state.params, ui);
-        let stations = panels.calibration.run.as_ref().map(|r| &r.stations);
-        rects.view = panels.view.ui(state, &ctx, ui, stations);
-    });
-    times[2] = now_ms() - t;
-    times
-}
-
-/// The narrow arrangement: the view on top, the angles or the analysis (a tab) below.
-/// Returns the milliseconds spent in each.
-fn stacked(
-    state: &mut UiState,
-    panels: &mut Panels,
-    shared: &mut Shared<'_>,
-    ui: &mut egui::Ui,
-    rects: &mut LayoutRects,
-) -> [f64; 3] {
-    let window = rects.window;
-    let mut times = [0.0; 3];
-    let t = now_ms();
-    egui::Panel::top("view on top")
-        .resizable(false)
-        .exact_size(narrow_view_height(window.height()))
-        .show(ui, |ui| {
-            let ctx = shared.ctx(&state.params, ui);
-            let stations = panels.calibration.run.as_ref().map(|r| &r.stations);
-            rects.view = panels.view.ui(state, &ctx, ui, stations);
-        });
-    times[2] = now_ms() - t;
-    let t = now_ms();
-    let tab = state.panels.tab;
-    panels.controls.room = 0.0;
-    let below = egui::CentralPanel::default()
-        .show(ui, |ui| {
-            let shown = scrolled("tab").show(ui, |ui| {
-                let ctx = shared.ctx(&state.params, ui);
-                match tab {
-                    Tab::Angles => panels.controls.ui(state, &ctx, ui),
-                    Tab::Readouts => panels.analysis(state, &ctx, ui),
-                }
-            });
-            if tab == Tab::Angles {
-                rects.controls_content = Some(ContentWidth::of(&shown));
-            }
-        })
-        .response
-        .rect;
-    match tab {
-        Tab::Angles => rects.controls = Some(below),
-        Tab::Readouts => rects.readouts = Some(below),
-    }
-    times[usize::from(tab == Tab::Readouts)] = now_ms() - t;
-    times
-}
-
-/// What every panel's context is made from: borrowed from the shell for one frame's panels.
-struct Shared<'a> {
-    lang: Lang,
-    readout: &'a mut Readout,
-    readout_of: &'a mut Params,
-    outbox: &'a Outbox,
-    inbox: &'a Inbox,
-}
-
-impl Shared<'_> {
-    /// The context for a panel about to draw into `ui`, with the readout of `params` as they
-    /// are now (a panel drawn earlier this frame may have moved them).
-    fn ctx(&mut self, params: &Params, ui: &egui::Ui) -> LabCtx<'_> {
-        refresh(self.readout, self.readout_of, params);
-        LabCtx {
-            lang: self.lang,
-            readout: self.readout,
-            work_budget_ms: crate::clock::frame_work_budget_ms(ui),
-            outbox: self.outbox,
-            inbox: self.inbox,
-        }
-    }
-}
-
-/// `readout`, recomputed if it is not of `params` (`readout_of`).
-fn refresh<'a>(readout: &'a mut Readout, readout_of: &mut Params, params: &Params) -> &'a Readout {
-    if *readout_of != *params {
-        *readout = Readout::compute(params);
-        *readout_of = *params;
-    }
-    readout
-}
-
-/// Height of a control, points: egui's default, and for fingers (a phone's layout, or once a
-/// touch has been seen) — about 7 mm, the size touch guidelines ask for.
-const CONTROL_HEIGHT: [f32; 2] = [20.0, 36.0];
-
-/// Sizes the controls for a mouse or for fingers; only touches the style when that changes.
-fn set_touch_sizes(ctx: &egui::Context, for_fingers: bool) {
-    let height = CONTROL_HEIGHT[usize::from(for_fingers)];
-    if (ctx.global_style().spacing.interact_size.y - height).abs() > f32::EPSILON {
-        ctx.all_styles_mut(|style| {
-            style.spacing.interact_size.y = height;
-            style.spacing.slider_rail_height = if for_fingers { 12.0 } else { 8.0 };
-        });
-    }
-}
-
 /// A graphics backend as a user would name it.
 #[must_use]
 pub fn backend_name(backend: eframe::wgpu::Backend) -> &'static str {
@@ -569,10 +339,16 @@ impl eframe::App for FluxgateLab {
         self.state.appearance.apply(&ctx, self.zoom_correction);
         let arrangement = Arrangement::for_width(ui.max_rect().width());
         self.touch_seen |= ctx.input(egui::InputState::any_touches);
-        set_touch_sizes(&ctx, arrangement == Arrangement::Narrow || self.touch_seen);
+        input::set_touch_sizes(&ctx, arrangement == Arrangement::Narrow || self.touch_seen);
         let tool_axis = self.state.params.orientation();
         let tool_axis = crate::scene::tool_axis_in_world(&tool_axis);
-        self.shortcuts(&ctx, arrangement, tool_axis);
+        input::shortcuts(
+            &mut self.state,
+            &mut self.panels.help_open,
+            &ctx,
+            arrangement,
+            tool_axis,
+        );
         let t0 = now_ms();
         let dt = ctx.input(|i| f64::from(i.stable_dt));
         self.panels.rotations.advance(&mut self.state, dt);
@@ -586,23 +362,8 @@ impl eframe::App for FluxgateLab {
         self.requests(&ctx);
         self.panels.tour.follow(&mut self.state);
         {
-            let lang = self.lang();
-            let Self {
-                state,
-                panels,
-                outbox,
-                inbox,
-                readout,
-                readout_of,
-                ..
-            } = self;
-            let mut shared = Shared {
-                lang,
-                readout,
-                readout_of,
-                outbox,
-                inbox,
-            };
+            let (mut shared, state, panels) = self.shared();
+            let lang = shared.lang;
             let lab = shared.ctx(&state.params, ui);
             panels.tour.ui(state, &lab, &ctx);
             panels::help::ui(&mut panels.help_open, lang, &ctx);
