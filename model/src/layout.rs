@@ -4,12 +4,14 @@ use core::fmt;
 use core::str::FromStr;
 
 use glam::DVec3;
+use thiserror::Error;
 
-use crate::channels::Channels;
-use crate::error::LayoutError;
+use crate::angle::Angle;
+use crate::channels::{ChannelKey, Channels, MIN_SCALE};
 use crate::frame::{Body, Fluxgates, Transform, Vector};
+use crate::math;
+use crate::method::Method;
 use crate::rotation::{Axis, plane_rotation};
-use crate::{Angle, math};
 
 /// Largest Frobenius condition number `‖K‖·‖K⁻¹‖` a recovery matrix may have.
 ///
@@ -284,6 +286,108 @@ impl Layout {
                 }
             }
             _ => LayoutError::CoplanarAxes { condition },
+        }
+    }
+}
+
+/// A layout that cannot be inverted, or that one recovery method cannot use. The message
+/// says what and why; no NaN is ever returned in its place.
+#[derive(Clone, Copy, Debug, PartialEq, Error)]
+pub enum LayoutError {
+    /// An angle of the layout is NaN or infinite.
+    #[error("layout angle `{key}` is not a finite number")]
+    NonFinite {
+        /// The offending angle.
+        key: LayoutKey,
+    },
+    /// A channel's bias is not finite, or its scale is not finite or below [`MIN_SCALE`]
+    /// (what the model cannot compute with); or, where a layout is read from a file, a value
+    /// outside [`ChannelKey::sensor_range`] (what no sensor has). The message says which.
+    #[error("channel `{key}` = {} cannot be used: {}", ShowNumber(*value), why_unusable(*key, *value))]
+    BadChannel {
+        /// The offending bias or scale.
+        key: ChannelKey,
+        /// Its value.
+        value: f64,
+    },
+    /// Two sensitivity axes (nearly) coincide, so their readings cannot be told apart.
+    #[error(
+        "degenerate layout: the {first} and {second} sensitivity axes are parallel \
+         ({angle_deg:.4}° apart{}), so the field components along them cannot be told apart",
+        if *opposite { ", pointing opposite ways" } else { "" }
+    )]
+    ParallelAxes {
+        /// One of the two fluxgates.
+        first: Fluxgate,
+        /// The other.
+        second: Fluxgate,
+        /// Angle between the two axes (as lines), degrees.
+        angle_deg: f64,
+        /// Whether they point in opposite directions.
+        opposite: bool,
+    },
+    /// The three sensitivity axes (nearly) lie in one plane.
+    #[error(
+        "degenerate layout: F_x, F_y and F_z lie (nearly) in one plane (condition number of K \
+         {}, limit {MAX_CONDITION:e}), so the field across that plane cannot be measured",
+        ShowCondition(*condition)
+    )]
+    CoplanarAxes {
+        /// `‖K‖·‖K⁻¹‖`; infinite when `K` is exactly singular.
+        condition: f64,
+    },
+    /// A recovery method divides by a coefficient that is (nearly) zero for this layout.
+    #[error(
+        "the {method} method divides by {divisor} = {value:.3e}, which is below {MIN_PIVOT:e}: \
+         it cannot recover the field for this layout"
+    )]
+    DivisionByZero {
+        /// The method that cannot be used.
+        method: Method,
+        /// The divisor, as a formula (e.g. `cos β1`).
+        divisor: &'static str,
+        /// Its value.
+        value: f64,
+    },
+}
+
+/// Why a channel's value cannot be used.
+fn why_unusable(key: ChannelKey, value: f64) -> &'static str {
+    if !value.is_finite() {
+        "it is not a finite number"
+    } else if key.is_scale() && value < MIN_SCALE {
+        "a scale below 0.001 reads (almost) nothing, or reads backwards"
+    } else if key.is_scale() {
+        "a sensor's scale is within 0.5 to 2 (ideal 1)"
+    } else {
+        "a sensor's bias is within -0.5 to 0.5 of the field (ideal 0)"
+    }
+}
+
+/// A number short whatever its size: as written for everyday magnitudes, in exponent form
+/// beyond them (`1e300`, not three hundred digits).
+struct ShowNumber(f64);
+
+impl core::fmt::Display for ShowNumber {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        let magnitude = self.0.abs();
+        if self.0 == 0.0 || (1e-5..1e16).contains(&magnitude) {
+            write!(f, "{}", self.0)
+        } else {
+            write!(f, "{:?}", self.0)
+        }
+    }
+}
+
+/// Shows a condition number, or says that the matrix is singular.
+struct ShowCondition(f64);
+
+impl core::fmt::Display for ShowCondition {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        if self.0.is_finite() {
+            write!(f, "{:.3e}", self.0)
+        } else {
+            f.write_str("infinite: K is singular")
         }
     }
 }

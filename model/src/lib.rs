@@ -59,11 +59,11 @@
 
 mod angle;
 mod channels;
-mod error;
 pub mod forward;
 mod frame;
 mod layout;
 mod math;
+mod method;
 mod orientation;
 pub mod printed;
 mod recovery;
@@ -73,17 +73,18 @@ mod walk;
 
 pub use angle::Angle;
 pub use channels::{BIAS_RANGE, ChannelKey, Channels, MIN_SCALE, SCALE_RANGE, UnknownChannelKey};
-pub use error::{LayoutError, SolveError};
 pub use forward::{Reading, Readings};
 pub use frame::{Body, Fluxgates, Frame, Reference, Transform, Vector};
 pub use layout::{
-    Coefficients, Fluxgate, Layout, LayoutKey, MAX_CONDITION, MIN_PIVOT, PARALLEL_AXES_SIN,
-    UnknownLayoutKey,
+    Coefficients, Fluxgate, Layout, LayoutError, LayoutKey, MAX_CONDITION, MIN_PIVOT,
+    PARALLEL_AXES_SIN, UnknownLayoutKey,
 };
+pub use method::{Method, UnknownMethod};
 pub use orientation::{Field, Orientation};
-pub use recovery::{Method, Recovery, UnknownMethod};
+pub use recovery::Recovery;
 pub use rotation::{Axis, plane_rotation};
 pub use solve::{
-    Angles, MIN_HORIZONTAL_FIELD, PartialAngles, VERTICAL_SIN_ZENITH, eq5_sums, solve, survey,
+    Angles, MIN_HORIZONTAL_FIELD, PartialAngles, SolveError, VERTICAL_SIN_ZENITH, eq5_sums, solve,
+    survey,
 };
 pub use walk::{Intermediate, Turn, WalkFrame};

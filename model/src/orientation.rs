@@ -1,6 +1,6 @@
 //! The tool's orientation (α, θ, φ) and the local geomagnetic field (dip ν).
 
-use crate::Angle;
+use crate::angle::Angle;
 use crate::frame::{Body, Reference, Transform, Vector};
 use crate::rotation::{Axis, plane_rotation};
 

@@ -6,7 +6,7 @@
 
 use glam::DMat3;
 
-use crate::Angle;
+use crate::angle::Angle;
 
 /// A coordinate axis about which a plane rotation turns.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

@@ -1,12 +1,13 @@
 //! The inverse model: from `g` and `m` in Rb to the angles (eqs. 4–5, corrected).
 
 use glam::DVec3;
+use thiserror::Error;
 
-use crate::error::SolveError;
-use crate::forward::Readings;
+use crate::angle::Angle;
+use crate::forward::{Reading, Readings};
 use crate::frame::{Body, Vector};
+use crate::math;
 use crate::recovery::Recovery;
-use crate::{Angle, math};
 
 /// Below this `sin θ` the tool counts as vertical and α, φ are not reported separately.
 ///
@@ -73,6 +74,108 @@ impl PartialAngles {
     }
 }
 
+/// Readings from which some or all of the angles cannot be recovered. The message says what
+/// and why; no NaN is ever returned in its place.
+///
+/// The variants that still determine some angles carry them: see
+/// [`SolveError::known_angles`].
+#[derive(Clone, Copy, Debug, PartialEq, Error)]
+pub enum SolveError {
+    /// A raw reading is NaN or infinite.
+    #[error("reading {reading} is not a finite number")]
+    NonFiniteReading {
+        /// The offending reading.
+        reading: Reading,
+    },
+    /// The recovered field overflowed (readings too large for the recovery matrix).
+    #[error("the recovered field is not finite: readings too large for this layout")]
+    NonFiniteField,
+    /// `g_x = g_y = g_z = 0`.
+    #[error("the accelerometer readings are all zero: no gravity, so no inclination or toolface")]
+    ZeroGravity,
+    /// The recovered field is exactly zero.
+    #[error("the fluxgate readings give a zero magnetic field: no azimuth or dip")]
+    ZeroField,
+    /// The tool points straight down (θ ≈ 0): α and φ are not separately defined.
+    #[error(
+        "the tool is vertical (θ = {:.6}°, sin θ below {VERTICAL_SIN_ZENITH:e}): azimuth α and \
+         visir φ are not separately defined, only the magnetic toolface α + φ",
+        zenith.degrees()
+    )]
+    Vertical {
+        /// θ, still defined.
+        zenith: Angle,
+        /// ν, still defined.
+        dip: Angle,
+        /// α + φ in `[0, 2π)`, still defined.
+        toolface_mag: Angle,
+    },
+    /// The tool points straight up (θ ≈ 180°): only φ − α is defined, not α + φ.
+    #[error(
+        "the tool points straight up (θ = {:.6}°, sin θ below {VERTICAL_SIN_ZENITH:e}): \
+         azimuth α, visir φ and the magnetic toolface α + φ are undefined; only φ − α is \
+         ({:.6}°)",
+        zenith.degrees(),
+        visir_minus_azimuth.full_turn_degrees()
+    )]
+    VerticalUp {
+        /// θ, still defined.
+        zenith: Angle,
+        /// ν, still defined.
+        dip: Angle,
+        /// φ − α in `[0, 2π)`, the one combination still defined.
+        visir_minus_azimuth: Angle,
+    },
+    /// No horizontal field (at a magnetic pole, |cos ν| ≈ 0): α is undefined.
+    #[error(
+        "no horizontal magnetic field (|cos ν| below {MIN_HORIZONTAL_FIELD:e}, as at a magnetic \
+         pole): azimuth α and magnetic toolface are undefined"
+    )]
+    NoHorizontalField {
+        /// θ, still defined.
+        zenith: Angle,
+        /// φ, defined unless the tool is also vertical.
+        visir: Option<Angle>,
+        /// ν (±90°), still defined.
+        dip: Angle,
+    },
+}
+
+impl SolveError {
+    /// The angles that these readings still determine.
+    #[must_use]
+    pub fn known_angles(&self) -> PartialAngles {
+        use PartialAngles as P;
+        match *self {
+            Self::NonFiniteReading { .. }
+            | Self::NonFiniteField
+            | Self::ZeroGravity
+            | Self::ZeroField => P::default(),
+            Self::Vertical {
+                zenith,
+                dip,
+                toolface_mag,
+            } => P {
+                zenith: Some(zenith),
+                dip: Some(dip),
+                toolface_mag: Some(toolface_mag),
+                ..P::default()
+            },
+            Self::VerticalUp { zenith, dip, .. } => P {
+                zenith: Some(zenith),
+                dip: Some(dip),
+                ..P::default()
+            },
+            Self::NoHorizontalField { zenith, visir, dip } => P {
+                zenith: Some(zenith),
+                visir,
+                dip: Some(dip),
+                ..P::default()
+            },
+        }
+    }
+}
+
 /// `v` scaled so that its largest component is ±1, or `None` when it is zero. Makes every
 /// later square safe from overflow and underflow, and the model scale-free.
 fn unit_scaled(v: DVec3) -> Option<DVec3> {
@@ -102,10 +205,10 @@ pub fn solve(
 ) -> Result<Angles, SolveError> {
     if !gravity_in_body.is_finite() {
         let g = gravity_in_body.components();
-        let reading = [(g.x, crate::Reading::Gx), (g.y, crate::Reading::Gy)]
+        let reading = [(g.x, Reading::Gx), (g.y, Reading::Gy)]
             .into_iter()
             .find_map(|(v, r)| (!v.is_finite()).then_some(r))
-            .unwrap_or(crate::Reading::Gz);
+            .unwrap_or(Reading::Gz);
         return Err(SolveError::NonFiniteReading { reading });
     }
     if !field_in_body.is_finite() {

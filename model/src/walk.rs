@@ -16,7 +16,7 @@
 
 use glam::DMat3;
 
-use crate::Angle;
+use crate::angle::Angle;
 use crate::frame::{Frame, Reference, Transform, Vector};
 use crate::orientation::{Field, Orientation};
 use crate::rotation::{Axis, plane_rotation};
