@@ -13,12 +13,10 @@ use std::cell::RefCell;
 use std::rc::Rc;
 
 use eframe::egui;
-use fluxgate_model::ChannelKey;
 use fluxgate_review::layout_file;
 
 use crate::app::{FluxgateLab, NoticeKind};
 use crate::i18n::{Lang, tx};
-use crate::params::LayoutInputs;
 
 /// A message for both its readers: in English for scripts (what `fluxgateLab.export()`
 /// returns, the same words as ever), in the UI's language for the notice.
@@ -164,19 +162,7 @@ pub fn layout_text(app: &FluxgateLab, target: LayoutTarget) -> String {
         LayoutTarget::Built => params.built,
         LayoutTarget::Believed => params.believed.unwrap_or(params.built),
     };
-    layout_file::values_to_json(&values_of(&degrees)) + "\n"
-}
-
-/// The review engine's numbers for the sliders' `inputs`.
-fn values_of(inputs: &LayoutInputs) -> layout_file::LayoutValues {
-    let mut channels = fluxgate_model::Channels::IDENTITY;
-    for key in ChannelKey::ALL {
-        *channels.get_mut(key) = inputs.channel(key);
-    }
-    layout_file::LayoutValues {
-        degrees: inputs.angles,
-        channels,
-    }
+    layout_file::values_to_json(&degrees) + "\n"
 }
 
 /// Reads `text` as a layout file for `target` and, if every value is good, applies it.
@@ -192,10 +178,9 @@ pub fn apply_layout_text(
     let lang = app.lang();
     let values = layout_file::parse_values(text)
         .map_err(|e| crate::messages::layout_file_error(lang, &e))?;
-    let inputs = LayoutInputs::angles(values.degrees).with_channels(&values.channels);
     app.state
         .params
-        .set_layout(target == LayoutTarget::Believed, &inputs)
+        .set_layout(target == LayoutTarget::Believed, &values)
         .map_err(|e| crate::messages::param_error(lang, &e))
 }
 

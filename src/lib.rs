@@ -5,7 +5,7 @@
 //! angle and live readouts — every number from [`fluxgate_model`].
 //!
 //! ## Layers
-//! - [`params`]: the input angles (plain, serde) and their address encoding; [`address`]:
+//! - [`params`]: the input angles (plain data) and their address encoding; [`address`]:
 //!   the whole state's address (angles and settings), for links, reloads and scripts.
 //! - [`readout`]: every number shown, computed by the model from the parameters.
 //! - [`scene`]: *what* the 3D view shows (solids, lines, labels in R0), from the model.

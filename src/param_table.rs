@@ -130,39 +130,19 @@ impl fmt::Display for Range {
 }
 
 impl Param {
-    /// All twelve, in the address's order.
-    pub const ALL: [Self; 12] = [
-        Self::Alpha,
-        Self::Theta,
-        Self::Phi,
-        Self::Dip,
-        Self::Layout(LayoutKey::Beta1),
-        Self::Layout(LayoutKey::Beta2),
-        Self::Layout(LayoutKey::Dbeta1),
-        Self::Layout(LayoutKey::Dbeta2),
-        Self::Layout(LayoutKey::DeltaX),
-        Self::Layout(LayoutKey::DeltaY),
-        Self::Layout(LayoutKey::Lambda),
-        Self::Layout(LayoutKey::Epsilon),
-    ];
+    /// All twelve, in the address's order: α, θ, φ, ν, then the layout's angles as built in
+    /// [`LayoutKey::ALL`]'s order.
+    pub const ALL: [Self; 4 + LayoutKey::ALL.len()] = sensor_params();
 
-    /// The eight believed angles, in the address's order (after [`Param::ALL`]).
-    pub const BELIEVED: [Self; 8] = [
-        Self::Believed(LayoutKey::Beta1),
-        Self::Believed(LayoutKey::Beta2),
-        Self::Believed(LayoutKey::Dbeta1),
-        Self::Believed(LayoutKey::Dbeta2),
-        Self::Believed(LayoutKey::DeltaX),
-        Self::Believed(LayoutKey::DeltaY),
-        Self::Believed(LayoutKey::Lambda),
-        Self::Believed(LayoutKey::Epsilon),
-    ];
+    /// The eight believed angles, in the address's order (after [`Param::ALL`]), in
+    /// [`LayoutKey::ALL`]'s order.
+    pub const BELIEVED: [Self; LayoutKey::ALL.len()] = believed_angles();
 
     /// The twelve channel terms as built (written in the address only where not ideal).
-    pub const CHANNELS: [Self; 12] = channels(false);
+    pub const CHANNELS: [Self; ChannelKey::ALL.len()] = channels(false);
 
     /// The twelve channel terms as believed (`cal_bias_x` …).
-    pub const BELIEVED_CHANNELS: [Self; 12] = channels(true);
+    pub const BELIEVED_CHANNELS: [Self; ChannelKey::ALL.len()] = channels(true);
 
     /// Every input: [`Param::ALL`], [`Param::BELIEVED`], [`Param::CHANNELS`],
     /// [`Param::BELIEVED_CHANNELS`].
@@ -421,11 +401,36 @@ impl Param {
     }
 }
 
-/// The twelve channel terms, as built or as believed, in [`ChannelKey::ALL`]'s order.
-const fn channels(believed: bool) -> [Param; 12] {
-    let mut out = [Param::Channel(ChannelKey::BiasX); 12];
+/// α, θ, φ, ν, then the layout's angles as built, in [`LayoutKey::ALL`]'s order.
+const fn sensor_params() -> [Param; 4 + LayoutKey::ALL.len()] {
+    let mut out = [Param::Alpha; 4 + LayoutKey::ALL.len()];
+    out[1] = Param::Theta;
+    out[2] = Param::Phi;
+    out[3] = Param::Dip;
     let mut i = 0;
-    while i < 12 {
+    while i < LayoutKey::ALL.len() {
+        out[4 + i] = Param::Layout(LayoutKey::ALL[i]);
+        i += 1;
+    }
+    out
+}
+
+/// The layout's angles as believed, in [`LayoutKey::ALL`]'s order.
+const fn believed_angles() -> [Param; LayoutKey::ALL.len()] {
+    let mut out = [Param::Believed(LayoutKey::ALL[0]); LayoutKey::ALL.len()];
+    let mut i = 0;
+    while i < LayoutKey::ALL.len() {
+        out[i] = Param::Believed(LayoutKey::ALL[i]);
+        i += 1;
+    }
+    out
+}
+
+/// The twelve channel terms, as built or as believed, in [`ChannelKey::ALL`]'s order.
+const fn channels(believed: bool) -> [Param; ChannelKey::ALL.len()] {
+    let mut out = [Param::Channel(ChannelKey::ALL[0]); ChannelKey::ALL.len()];
+    let mut i = 0;
+    while i < ChannelKey::ALL.len() {
         let key = ChannelKey::ALL[i];
         out[i] = if believed {
             Param::BelievedChannel(key)
@@ -458,5 +463,47 @@ const fn channel_name(key: ChannelKey) -> &'static str {
 impl fmt::Display for Param {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         f.write_str(self.key())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_lists_are_the_models_keys_in_the_address_order() {
+        // Spelled out: the address, the stored state and the side panel depend on this order.
+        assert_eq!(
+            Param::ALL.map(Param::key),
+            [
+                "alpha", "theta", "phi", "dip", "beta1", "beta2", "dbeta1", "dbeta2", "delta_x",
+                "delta_y", "lambda", "epsilon",
+            ]
+        );
+        assert_eq!(
+            Param::BELIEVED.map(Param::key),
+            [
+                "cal_beta1",
+                "cal_beta2",
+                "cal_dbeta1",
+                "cal_dbeta2",
+                "cal_delta_x",
+                "cal_delta_y",
+                "cal_lambda",
+                "cal_epsilon",
+            ]
+        );
+        let channels = [
+            "bias_x", "bias_y", "bias_z", "scale_x", "scale_y", "scale_z", "gbias_x", "gbias_y",
+            "gbias_z", "gscale_x", "gscale_y", "gscale_z",
+        ];
+        assert_eq!(Param::CHANNELS.map(Param::key), channels);
+        assert_eq!(
+            Param::BELIEVED_CHANNELS.map(Param::key),
+            channels
+                .map(|k| format!("cal_{k}"))
+                .each_ref()
+                .map(String::as_str)
+        );
     }
 }

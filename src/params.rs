@@ -1,102 +1,16 @@
 //! [`Params`]: every input of the lab — the angles in degrees, the channels' biases and scales
-//! — the whole UI state that matters, plain data (serde), with the address-bar encoding
+//! — the whole UI state that matters, plain data, with the address-bar encoding
 //! `alpha=..&theta=..&…`.
 
 use core::fmt;
 
-use fluxgate_model::{Angle, ChannelKey, Channels, Field, Layout, LayoutKey, Orientation};
-use serde::{Deserialize, Serialize};
+use fluxgate_model::{ChannelKey, Channels, Field, Layout, LayoutKey, Orientation};
+use fluxgate_review::layout_file::LayoutValues;
 
 pub use crate::param_table::{Group, Param, Range, Upper};
 
-/// A layout as the sliders hold it: its eight angles in degrees, indexed by [`LayoutKey`] in
-/// [`LayoutKey::ALL`]'s order, and its twelve channel terms in [`ChannelKey::ALL`]'s order —
-/// the one table that serves the built and the believed layout alike.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
-pub struct LayoutInputs {
-    /// The eight angles, degrees.
-    pub angles: [f64; 8],
-    /// The twelve biases (fractions of |M| or |G|) and scales.
-    pub channels: [f64; 12],
-}
-
-impl LayoutInputs {
-    /// The channel terms of an ideal sensor: biases 0, scales 1.
-    pub const IDEAL_CHANNELS: [f64; 12] =
-        [0.0, 0.0, 0.0, 1.0, 1.0, 1.0, 0.0, 0.0, 0.0, 1.0, 1.0, 1.0];
-
-    /// A layout of these angles with ideal channels.
-    #[must_use]
-    pub const fn angles(angles: [f64; 8]) -> Self {
-        Self {
-            angles,
-            channels: Self::IDEAL_CHANNELS,
-        }
-    }
-
-    /// The angle of `key`, degrees.
-    #[must_use]
-    pub const fn get(&self, key: LayoutKey) -> f64 {
-        self.angles[key as usize]
-    }
-
-    /// The angle of `key`, degrees, for writing.
-    pub const fn get_mut(&mut self, key: LayoutKey) -> &mut f64 {
-        &mut self.angles[key as usize]
-    }
-
-    /// The channel term of `key`.
-    #[must_use]
-    pub const fn channel(&self, key: ChannelKey) -> f64 {
-        self.channels[key as usize]
-    }
-
-    /// The channel term of `key`, for writing.
-    pub const fn channel_mut(&mut self, key: ChannelKey) -> &mut f64 {
-        &mut self.channels[key as usize]
-    }
-
-    /// Whether every channel is ideal.
-    #[must_use]
-    pub fn ideal_channels(&self) -> bool {
-        self.channels == Self::IDEAL_CHANNELS
-    }
-
-    /// The model's layout.
-    #[must_use]
-    pub fn layout(&self) -> Layout {
-        let mut layout = Layout::ORTHOGONAL;
-        for key in LayoutKey::ALL {
-            *layout.get_mut(key) = Angle::from_degrees(self.get(key));
-        }
-        for key in ChannelKey::ALL {
-            *layout.channels.get_mut(key) = self.channel(key);
-        }
-        layout
-    }
-
-    /// The inputs of the model's `layout`.
-    #[must_use]
-    pub fn of(layout: &Layout) -> Self {
-        Self {
-            angles: LayoutKey::ALL.map(|key| layout.get(key).degrees()),
-            channels: ChannelKey::ALL.map(|key| layout.channels.get(key)),
-        }
-    }
-
-    /// These angles with `channels`' terms.
-    #[must_use]
-    pub fn with_channels(self, channels: &Channels) -> Self {
-        Self {
-            channels: ChannelKey::ALL.map(|key| channels.get(key)),
-            ..self
-        }
-    }
-}
-
 /// Every input angle, in degrees, as shown on the sliders.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(default)]
+#[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Params {
     /// α, degrees.
     pub alpha: f64,
@@ -107,9 +21,9 @@ pub struct Params {
     /// ν, degrees.
     pub dip: f64,
     /// The layout as built: what the readings come from.
-    pub built: LayoutInputs,
+    pub built: LayoutValues,
     /// The layout the instrument's algorithm uses; `None`: the same as built.
-    pub believed: Option<LayoutInputs>,
+    pub believed: Option<LayoutValues>,
 }
 
 impl Default for Params {
@@ -122,7 +36,7 @@ impl Default for Params {
             phi: 45.0,
             dip: 70.0,
             // β1, β2, Δβ1, Δβ2, δx, δy, λ, ε.
-            built: LayoutInputs::angles([35.0, 35.0, 1.0, -0.5, 0.5, -0.3, 0.2, 0.4]),
+            built: LayoutValues::angles([35.0, 35.0, 1.0, -0.5, 0.5, -0.3, 0.2, 0.4]),
             believed: None,
         }
     }
@@ -198,21 +112,16 @@ impl Params {
     /// The value of `param`, degrees.
     #[must_use]
     pub fn get(&self, param: Param) -> f64 {
-        *self.get_ref(param)
-    }
-
-    fn get_ref(&self, param: Param) -> &f64 {
+        let believed = self.believed.as_ref().unwrap_or(&self.built);
         match param {
-            Param::Alpha => &self.alpha,
-            Param::Theta => &self.theta,
-            Param::Phi => &self.phi,
-            Param::Dip => &self.dip,
-            Param::Layout(k) => &self.built.angles[k as usize],
-            Param::Believed(k) => &self.believed.as_ref().unwrap_or(&self.built).angles[k as usize],
-            Param::Channel(k) => &self.built.channels[k as usize],
-            Param::BelievedChannel(k) => {
-                &self.believed.as_ref().unwrap_or(&self.built).channels[k as usize]
-            }
+            Param::Alpha => self.alpha,
+            Param::Theta => self.theta,
+            Param::Phi => self.phi,
+            Param::Dip => self.dip,
+            Param::Layout(k) => self.built.get(k),
+            Param::Believed(k) => believed.get(k),
+            Param::Channel(k) => self.built.channel(k),
+            Param::BelievedChannel(k) => believed.channel(k),
         }
     }
 
@@ -240,12 +149,12 @@ impl Params {
                 return;
             }
             Group::Channels => {
-                self.built.channels = LayoutInputs::IDEAL_CHANNELS;
+                self.built.channels = Channels::IDENTITY;
                 return;
             }
             Group::BelievedChannels => {
                 if let Some(believed) = &mut self.believed {
-                    believed.channels = LayoutInputs::IDEAL_CHANNELS;
+                    believed.channels = Channels::IDENTITY;
                 }
                 return;
             }
@@ -291,7 +200,7 @@ impl Params {
     ///
     /// # Errors
     /// The first value outside its range (or not finite).
-    pub fn set_layout(&mut self, believed: bool, inputs: &LayoutInputs) -> Result<(), ParamError> {
+    pub fn set_layout(&mut self, believed: bool, inputs: &LayoutValues) -> Result<(), ParamError> {
         let mut next = *self;
         for key in LayoutKey::ALL {
             let param = if believed {
@@ -350,10 +259,8 @@ impl Params {
         } else {
             &[]
         };
-        let channels = self.built.channels != LayoutInputs::IDEAL_CHANNELS;
-        let believed_channels = self
-            .believed
-            .is_some_and(|b| b.channels != LayoutInputs::IDEAL_CHANNELS);
+        let channels = !self.built.ideal_channels();
+        let believed_channels = self.believed.is_some_and(|b| !b.ideal_channels());
         Param::ALL
             .iter()
             .chain(believed)
@@ -396,6 +303,8 @@ impl Params {
 #[cfg(test)]
 #[allow(clippy::float_cmp)] // values must come back exactly, not approximately
 mod tests {
+    use fluxgate_model::Angle;
+
     use super::*;
 
     #[test]
@@ -492,7 +401,7 @@ mod tests {
                 "the table's order is the model's"
             );
         }
-        assert_eq!(LayoutInputs::of(&layout), p.built);
+        assert_eq!(LayoutValues::of(&layout), p.built);
     }
 
     #[test]

@@ -1,8 +1,10 @@
 //! Named scenarios a reviewer or a teacher starts from: each sets the angles (and what the
 //! instrument believes).
 
+use fluxgate_review::layout_file::LayoutValues;
+
 use crate::i18n::tx;
-use crate::params::{LayoutInputs, Params};
+use crate::params::Params;
 
 /// One scenario.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -16,18 +18,18 @@ pub struct Preset {
 }
 
 /// β1, β2 as drawn with no deviations.
-const fn drawn(beta: f64) -> LayoutInputs {
-    LayoutInputs::angles([beta, beta, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0])
+const fn drawn(beta: f64) -> LayoutValues {
+    LayoutValues::angles([beta, beta, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0])
 }
 
 /// A realistic small build error around a tilt (tenths of a degree).
-const fn as_built(beta: f64) -> LayoutInputs {
-    LayoutInputs::angles([beta, beta, 0.3, -0.2, 0.15, -0.1, 0.08, 0.12])
+const fn as_built(beta: f64) -> LayoutValues {
+    LayoutValues::angles([beta, beta, 0.3, -0.2, 0.15, -0.1, 0.08, 0.12])
 }
 
 const fn scenario(
-    built: LayoutInputs,
-    believed: Option<LayoutInputs>,
+    built: LayoutValues,
+    believed: Option<LayoutValues>,
     theta: f64,
     dip: f64,
 ) -> Params {

@@ -204,7 +204,7 @@ impl Readout {
 #[allow(clippy::float_cmp)] // values must come back exactly, not approximately
 mod tests {
     use super::*;
-    use crate::params::LayoutInputs;
+    use fluxgate_review::layout_file::LayoutValues;
 
     #[test]
     fn exact_recovers_the_truth() {
@@ -234,7 +234,7 @@ mod tests {
 
         let degenerate = Readout::compute(&Params {
             // β1 = 90°, every deviation of F_x and F_z zero: F_x along −z_b, parallel to F_z.
-            built: LayoutInputs::angles([90.0, 35.0, 0.0, -0.5, 0.0, -0.3, 0.0, 0.0]),
+            built: LayoutValues::angles([90.0, 35.0, 0.0, -0.5, 0.0, -0.3, 0.0, 0.0]),
             ..Params::default()
         });
         let exact = degenerate.solution(Method::Exact).expect("computed");

@@ -49,7 +49,7 @@ fn run(export: &Export, params: &Params, tolerance: Option<&str>) -> Vec<u8> {
     ] {
         std::fs::write(
             dir.join(target.file_name()),
-            layout_file::degrees_to_json(&degrees.angles),
+            layout_file::degrees_to_json(&degrees.degrees),
         )
         .unwrap();
     }
@@ -156,7 +156,7 @@ fn an_unusable_method_is_said_not_exported() {
     // A believed layout no slider reaches (β1 = 90°: the x fluxgate along the tool's axis):
     // the exact and nominal methods cannot invert it; the orthogonal one always can.
     let params = Params {
-        believed: Some(fluxgate_lab::params::LayoutInputs::angles([
+        believed: Some(fluxgate_review::layout_file::LayoutValues::angles([
             90.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
         ])),
         ..Params::default()

@@ -203,7 +203,7 @@ fn what_the_lab_saves_is_a_layout_file_that_reads_back() {
         let text = files::layout_text(app, target);
         assert_eq!(
             layout_file::parse_values(&text).map(|v| v.degrees),
-            Ok(degrees.angles),
+            Ok(degrees.degrees),
             "{target:?}"
         );
         // `fluxgate` reads the same text as the same layout.

@@ -5,8 +5,8 @@
 use eframe::egui::accesskit::Role;
 use egui_kittest::kittest::{NodeT as _, Queryable as _};
 use egui_kittest::{Harness, SnapshotOptions};
-use fluxgate_lab::params::LayoutInputs;
 use fluxgate_lab::{FluxgateLab, Param, Params};
+use fluxgate_review::layout_file::LayoutValues;
 
 fn harness() -> Harness<'static, FluxgateLab> {
     let mut harness = Harness::builder()
@@ -60,7 +60,7 @@ fn a_degenerate_layout_explains_itself() {
         // Past the sliders' range on purpose: F_x turned onto −z_b, parallel to F_z.
         let params = &mut harness.state_mut().state.params;
         *params = Params {
-            built: LayoutInputs::angles([90.0, 35.0, 0.0, -0.5, 0.0, -0.3, 0.0, 0.0]),
+            built: LayoutValues::angles([90.0, 35.0, 0.0, -0.5, 0.0, -0.3, 0.0, 0.0]),
             ..Params::default()
         };
     }

@@ -39,21 +39,9 @@ pub enum FitKey {
 
 impl FitKey {
     /// What a stand fit estimates by default: the six deviations and the fluxgates' biases
-    /// and scales (β1, β2 stay nominal: only their sums with Δβ1, Δβ2 enter the model).
-    pub const STAND_DEFAULT: [Self; 12] = [
-        Self::Layout(LayoutKey::Dbeta1),
-        Self::Layout(LayoutKey::Dbeta2),
-        Self::Layout(LayoutKey::DeltaX),
-        Self::Layout(LayoutKey::DeltaY),
-        Self::Layout(LayoutKey::Lambda),
-        Self::Layout(LayoutKey::Epsilon),
-        Self::Channel(ChannelKey::BiasX),
-        Self::Channel(ChannelKey::BiasY),
-        Self::Channel(ChannelKey::BiasZ),
-        Self::Channel(ChannelKey::ScaleX),
-        Self::Channel(ChannelKey::ScaleY),
-        Self::Channel(ChannelKey::ScaleZ),
-    ];
+    /// and scales (β1, β2 stay nominal: only their sums with Δβ1, Δβ2 enter the model), in
+    /// [`LayoutKey::ALL`]'s and [`ChannelKey::ALL`]'s orders.
+    pub const STAND_DEFAULT: [Self; STAND_DEFAULT_COUNT] = stand_default();
 
     /// The key as in the layout file.
     #[must_use]
@@ -97,6 +85,60 @@ impl FitKey {
             Self::Channel(_) => 1e-7,
         }
     }
+}
+
+/// Whether a stand fit estimates `key` by default: a deviation (not β1, β2).
+const fn stand_fits_layout(key: LayoutKey) -> bool {
+    key.is_deviation()
+}
+
+/// Whether a stand fit estimates `key` by default: a fluxgate's bias or scale (the
+/// accelerometers' are not).
+const fn stand_fits_channel(key: ChannelKey) -> bool {
+    key.is_fluxgate()
+}
+
+/// How many terms [`FitKey::STAND_DEFAULT`] has.
+const STAND_DEFAULT_COUNT: usize = {
+    let mut n = 0;
+    let mut i = 0;
+    while i < LayoutKey::ALL.len() {
+        if stand_fits_layout(LayoutKey::ALL[i]) {
+            n += 1;
+        }
+        i += 1;
+    }
+    let mut i = 0;
+    while i < ChannelKey::ALL.len() {
+        if stand_fits_channel(ChannelKey::ALL[i]) {
+            n += 1;
+        }
+        i += 1;
+    }
+    n
+};
+
+/// [`FitKey::STAND_DEFAULT`], built from the model's key tables.
+const fn stand_default() -> [FitKey; STAND_DEFAULT_COUNT] {
+    let mut out = [FitKey::Layout(LayoutKey::ALL[0]); STAND_DEFAULT_COUNT];
+    let mut n = 0;
+    let mut i = 0;
+    while i < LayoutKey::ALL.len() {
+        if stand_fits_layout(LayoutKey::ALL[i]) {
+            out[n] = FitKey::Layout(LayoutKey::ALL[i]);
+            n += 1;
+        }
+        i += 1;
+    }
+    let mut i = 0;
+    while i < ChannelKey::ALL.len() {
+        if stand_fits_channel(ChannelKey::ALL[i]) {
+            out[n] = FitKey::Channel(ChannelKey::ALL[i]);
+            n += 1;
+        }
+        i += 1;
+    }
+    out
 }
 
 /// One station of a test stand: its known orientation and dip, and what the instrument read.

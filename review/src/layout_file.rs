@@ -53,24 +53,86 @@ pub fn parse(text: &str) -> Result<Layout, LayoutFileError> {
     Ok(parse_values(text)?.layout())
 }
 
-/// A layout file's numbers exactly as written: the eight angles in degrees
-/// ([`LayoutKey::ALL`] order; a missing key is 0) and the channels' biases and scales (a
-/// missing key is ideal: bias 0, scale 1).
+/// A layout as a person writes it: the eight angles in degrees, indexed by [`LayoutKey`] in
+/// [`LayoutKey::ALL`]'s order (a missing key is 0), and the channels' biases and scales (a
+/// missing key is ideal: bias 0, scale 1). A layout file's numbers exactly as written, and
+/// what the lab's sliders hold, for the built and the believed layout alike.
+///
+/// ```
+/// use fluxgate_model::{ChannelKey, LayoutKey};
+/// use fluxgate_review::layout_file::LayoutValues;
+/// let mut values = LayoutValues::angles([35.0, 35.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0]);
+/// *values.channel_mut(ChannelKey::ScaleY) = 1.002;
+/// assert_eq!(values.get(LayoutKey::Dbeta1), 1.0);
+/// assert!(!values.ideal_channels());
+/// assert_eq!(values.layout().channels.fluxgate_scale.y, 1.002);
+/// assert_eq!(LayoutValues::of(&values.layout()).get(LayoutKey::Beta1), 35.0);
+/// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct LayoutValues {
     /// The angles, degrees.
-    pub degrees: [f64; 8],
+    pub degrees: [f64; LayoutKey::ALL.len()],
     /// The biases (fractions of |M| or |G|) and scales.
     pub channels: Channels,
 }
 
 impl LayoutValues {
+    /// A layout of these angles (degrees) with ideal channels.
+    #[must_use]
+    pub const fn angles(degrees: [f64; LayoutKey::ALL.len()]) -> Self {
+        Self {
+            degrees,
+            channels: Channels::IDENTITY,
+        }
+    }
+
+    /// The angle of `key`, degrees.
+    #[must_use]
+    pub const fn get(&self, key: LayoutKey) -> f64 {
+        self.degrees[key as usize]
+    }
+
+    /// The angle of `key`, degrees, for writing.
+    pub const fn get_mut(&mut self, key: LayoutKey) -> &mut f64 {
+        &mut self.degrees[key as usize]
+    }
+
+    /// The channel term of `key`.
+    #[must_use]
+    pub fn channel(&self, key: ChannelKey) -> f64 {
+        self.channels.get(key)
+    }
+
+    /// The channel term of `key`, for writing.
+    pub fn channel_mut(&mut self, key: ChannelKey) -> &mut f64 {
+        self.channels.get_mut(key)
+    }
+
+    /// Whether every channel is ideal.
+    #[must_use]
+    pub fn ideal_channels(&self) -> bool {
+        self.channels.is_identity()
+    }
+
     /// The layout these numbers describe.
     #[must_use]
     pub fn layout(&self) -> Layout {
-        Layout {
+        let mut layout = Layout {
             channels: self.channels,
-            ..layout_of(&self.degrees)
+            ..Layout::ORTHOGONAL
+        };
+        for key in LayoutKey::ALL {
+            *layout.get_mut(key) = Angle::from_degrees(self.get(key));
+        }
+        layout
+    }
+
+    /// The numbers of the model's `layout`: its angles' own degrees, its channels.
+    #[must_use]
+    pub fn of(layout: &Layout) -> Self {
+        Self {
+            degrees: LayoutKey::ALL.map(|key| layout.get(key).degrees()),
+            channels: layout.channels,
         }
     }
 }
@@ -97,15 +159,12 @@ pub fn parse_values(text: &str) -> Result<LayoutValues, LayoutFileError> {
         json::Read::NotAnObject(found) => return Err(LayoutFileError::NotAnObject(found)),
         json::Read::Entries(entries) => entries,
     };
-    let mut values = LayoutValues {
-        degrees: [0.0; 8],
-        channels: Channels::IDENTITY,
-    };
+    let mut values = LayoutValues::angles([0.0; LayoutKey::ALL.len()]);
     for (key, value) in &entries {
         let (slot, channel) = if let Ok(layout_key) = key.parse::<LayoutKey>() {
-            (&mut values.degrees[layout_key as usize], None)
+            (values.get_mut(layout_key), None)
         } else if let Ok(channel) = key.parse::<ChannelKey>() {
-            (values.channels.get_mut(channel), Some(channel))
+            (values.channel_mut(channel), Some(channel))
         } else {
             return Err(LayoutFileError::UnknownKey(shown::text(key)));
         };
@@ -121,14 +180,6 @@ pub fn parse_values(text: &str) -> Result<LayoutValues, LayoutFileError> {
     }
     values.layout().check()?;
     Ok(values)
-}
-
-fn layout_of(degrees: &[f64; 8]) -> Layout {
-    let mut layout = Layout::ORTHOGONAL;
-    for key in LayoutKey::ALL {
-        *layout.get_mut(key) = Angle::from_degrees(degrees[key as usize]);
-    }
-    layout
 }
 
 /// The layout as a layout file, every key (the eight angles and the twelve channel terms),
@@ -153,7 +204,7 @@ fn file_degrees(angle: Angle) -> f64 {
         .unwrap_or(exact)
 }
 
-fn angles_map(degrees: &[f64; 8]) -> Map<String, Value> {
+fn angles_map(degrees: &[f64; LayoutKey::ALL.len()]) -> Map<String, Value> {
     LayoutKey::ALL
         .into_iter()
         .map(|key| (key.name().to_owned(), Value::from(degrees[key as usize])))
@@ -164,7 +215,7 @@ fn angles_map(degrees: &[f64; 8]) -> Map<String, Value> {
 /// channels ideal), pretty-printed, each number in its shortest form that reads back exactly
 /// ([`parse_values`]).
 #[must_use]
-pub fn degrees_to_json(degrees: &[f64; 8]) -> String {
+pub fn degrees_to_json(degrees: &[f64; LayoutKey::ALL.len()]) -> String {
     serde_json::to_string_pretty(&Value::Object(angles_map(degrees))).unwrap_or_default()
 }
 
@@ -174,9 +225,9 @@ pub fn degrees_to_json(degrees: &[f64; 8]) -> String {
 #[must_use]
 pub fn values_to_json(values: &LayoutValues) -> String {
     let mut map = angles_map(&values.degrees);
-    if !values.channels.is_identity() {
+    if !values.ideal_channels() {
         for key in ChannelKey::ALL {
-            map.insert(key.name().to_owned(), Value::from(values.channels.get(key)));
+            map.insert(key.name().to_owned(), Value::from(values.channel(key)));
         }
     }
     serde_json::to_string_pretty(&Value::Object(map)).unwrap_or_default()

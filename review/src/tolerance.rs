@@ -24,35 +24,13 @@ pub enum Term {
 }
 
 impl Term {
-    /// How many terms there are.
-    pub const COUNT: usize = 22;
+    /// How many terms there are: the model's layout keys, the two noises, the model's
+    /// channel keys.
+    pub const COUNT: usize = LAYOUT_TERMS + 2 + ChannelKey::ALL.len();
 
-    /// All twenty-two, in file order: the eight layout keys, `noise_g`, `noise_m`, then the
-    /// twelve channel terms `bias_x` … `gscale_z`.
-    pub const ALL: [Self; Self::COUNT] = [
-        Self::Layout(LayoutKey::Beta1),
-        Self::Layout(LayoutKey::Beta2),
-        Self::Layout(LayoutKey::Dbeta1),
-        Self::Layout(LayoutKey::Dbeta2),
-        Self::Layout(LayoutKey::DeltaX),
-        Self::Layout(LayoutKey::DeltaY),
-        Self::Layout(LayoutKey::Lambda),
-        Self::Layout(LayoutKey::Epsilon),
-        Self::NoiseG,
-        Self::NoiseM,
-        Self::Channel(ChannelKey::BiasX),
-        Self::Channel(ChannelKey::BiasY),
-        Self::Channel(ChannelKey::BiasZ),
-        Self::Channel(ChannelKey::ScaleX),
-        Self::Channel(ChannelKey::ScaleY),
-        Self::Channel(ChannelKey::ScaleZ),
-        Self::Channel(ChannelKey::GbiasX),
-        Self::Channel(ChannelKey::GbiasY),
-        Self::Channel(ChannelKey::GbiasZ),
-        Self::Channel(ChannelKey::GscaleX),
-        Self::Channel(ChannelKey::GscaleY),
-        Self::Channel(ChannelKey::GscaleZ),
-    ];
+    /// All twenty-two, in file order: the eight layout keys ([`LayoutKey::ALL`]), `noise_g`,
+    /// `noise_m`, then the twelve channel terms `bias_x` … `gscale_z` ([`ChannelKey::ALL`]).
+    pub const ALL: [Self; Self::COUNT] = all_terms();
 
     /// The key in a tolerance file: a layout key's name, `noise_g`, `noise_m`, or a channel
     /// key's name (`bias_x` … `gscale_z`).
@@ -82,11 +60,36 @@ impl Term {
     const fn index(self) -> usize {
         match self {
             Self::Layout(key) => layout_index(key),
-            Self::NoiseG => 8,
-            Self::NoiseM => 9,
-            Self::Channel(key) => 10 + key as usize,
+            Self::NoiseG => NOISE_G,
+            Self::NoiseM => NOISE_G + 1,
+            Self::Channel(key) => FIRST_CHANNEL + key as usize,
         }
     }
+}
+
+/// How many layout terms there are; they come first.
+const LAYOUT_TERMS: usize = LayoutKey::ALL.len();
+/// Where `noise_g` stands (`noise_m` after it).
+const NOISE_G: usize = LAYOUT_TERMS;
+/// Where the channel terms begin.
+const FIRST_CHANNEL: usize = NOISE_G + 2;
+
+/// [`Term::ALL`], built from the model's key tables.
+const fn all_terms() -> [Term; Term::COUNT] {
+    let mut out = [Term::NoiseG; Term::COUNT];
+    let mut i = 0;
+    while i < LayoutKey::ALL.len() {
+        out[i] = Term::Layout(LayoutKey::ALL[i]);
+        i += 1;
+    }
+    out[NOISE_G] = Term::NoiseG;
+    out[NOISE_G + 1] = Term::NoiseM;
+    let mut i = 0;
+    while i < ChannelKey::ALL.len() {
+        out[FIRST_CHANNEL + i] = Term::Channel(ChannelKey::ALL[i]);
+        i += 1;
+    }
+    out
 }
 
 /// Position of `key` in [`LayoutKey::ALL`].
@@ -212,14 +215,14 @@ impl Tolerance {
     /// trial).
     #[must_use]
     pub fn varies_layout(&self) -> bool {
-        self.sigma[..8].iter().any(|&s| s > 0.0)
+        self.sigma[..LAYOUT_TERMS].iter().any(|&s| s > 0.0)
     }
 
     /// Whether any channel term (bias or scale) is non-zero (so the as-built channels vary
     /// from trial to trial).
     #[must_use]
     pub fn varies_channels(&self) -> bool {
-        self.sigma[10..].iter().any(|&s| s > 0.0)
+        self.sigma[FIRST_CHANNEL..].iter().any(|&s| s > 0.0)
     }
 
     /// The MWD-grade preset ([`MWD_GRADE_JSON`]; a test proves that it parses).
@@ -267,5 +270,35 @@ impl Tolerance {
             .map(|t| (t.name().to_owned(), Value::from(self.sigma(t))))
             .collect();
         serde_json::to_string_pretty(&Value::Object(map)).unwrap_or_default()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_terms_are_the_models_keys_in_file_order() {
+        // Spelled out: the tolerance files, the budget's order and the lab's address keys
+        // depend on this order.
+        assert_eq!(
+            Term::ALL.map(Term::name),
+            [
+                "beta1", "beta2", "dbeta1", "dbeta2", "delta_x", "delta_y", "lambda", "epsilon",
+                "noise_g", "noise_m", "bias_x", "bias_y", "bias_z", "scale_x", "scale_y",
+                "scale_z", "gbias_x", "gbias_y", "gbias_z", "gscale_x", "gscale_y", "gscale_z",
+            ]
+        );
+        for (i, term) in Term::ALL.into_iter().enumerate() {
+            assert_eq!(term.index(), i, "{term}");
+        }
+        let layout = Term::ALL.map(|t| matches!(t, Term::Layout(_)));
+        assert_eq!(layout.iter().filter(|&&l| l).count(), LAYOUT_TERMS);
+        assert!(layout[..LAYOUT_TERMS].iter().all(|&l| l));
+        assert!(
+            Term::ALL[FIRST_CHANNEL..]
+                .iter()
+                .all(|t| matches!(t, Term::Channel(_)))
+        );
     }
 }

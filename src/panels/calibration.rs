@@ -239,7 +239,7 @@ fn use_as_believed(
     {
         return;
     }
-    let fitted = crate::params::LayoutInputs::of(&fit.layout);
+    let fitted = fluxgate_review::layout_file::LayoutValues::of(&fit.layout);
     let result = app.state.params.set_layout(true, &fitted);
     match result {
         Ok(()) => app.calibration_problem = None,

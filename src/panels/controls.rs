@@ -3,9 +3,10 @@
 
 use eframe::egui::{self, Color32, RichText};
 use fluxgate_model::printed;
+use fluxgate_review::layout_file::LayoutValues;
 
 use crate::app::{FluxgateLab, NoticeKind};
-use crate::params::{Group, LayoutInputs, Param};
+use crate::params::{Group, Param};
 
 /// The notices, each with a button that dismisses it.
 fn notices(app: &mut FluxgateLab, ui: &mut egui::Ui) {
@@ -284,7 +285,7 @@ fn believed(app: &mut FluxgateLab, ui: &mut egui::Ui) {
             )
             .clicked()
         {
-            let drawing = LayoutInputs::of(&params.layout().as_drawn());
+            let drawing = LayoutValues::of(&params.layout().as_drawn());
             params.believed = Some(drawing);
         }
     });

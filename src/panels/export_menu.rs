@@ -280,7 +280,7 @@ mod tests {
     fn i18n_refusals_are_english_for_scripts_and_translated_on_screen() {
         // A believed layout the exact method cannot invert (β1 = 90°).
         let params = crate::params::Params {
-            believed: Some(crate::params::LayoutInputs::angles([
+            believed: Some(fluxgate_review::layout_file::LayoutValues::angles([
                 90.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
             ])),
             ..crate::params::Params::default()

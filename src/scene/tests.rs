@@ -116,7 +116,7 @@ fn every_label_is_finite() {
 
 #[test]
 fn a_degenerate_layout_draws_its_parallel_axes_in_red() {
-    use crate::params::LayoutInputs;
+    use fluxgate_review::layout_file::LayoutValues;
     let count_red = |params: &Params| {
         let readout = Readout::compute(params);
         Scene::build(params, &readout.readings)
@@ -128,7 +128,7 @@ fn a_degenerate_layout_draws_its_parallel_axes_in_red() {
     assert_eq!(count_red(&Params::default()), 0);
     // β1 = 90° with F_x's and F_z's deviations zero: F_x along −z_b, parallel to F_z.
     let parallel = Params {
-        built: LayoutInputs::angles([90.0, 35.0, 0.0, -0.5, 0.0, -0.3, 0.0, 0.0]),
+        built: LayoutValues::angles([90.0, 35.0, 0.0, -0.5, 0.0, -0.3, 0.0, 0.0]),
         ..Params::default()
     };
     assert_eq!(count_red(&parallel), 2, "F_x and F_z");

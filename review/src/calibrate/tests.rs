@@ -60,6 +60,19 @@ fn stations(layout: &Layout, noise: f64, draws: &mut Draws) -> Vec<StandStation>
 }
 
 #[test]
+fn the_stand_default_is_the_deviations_and_the_fluxgate_channels_in_the_models_order() {
+    // Spelled out: the lab's and the CLI's default fit, and the order of its report, depend
+    // on it.
+    assert_eq!(
+        FitKey::STAND_DEFAULT.map(FitKey::name),
+        [
+            "dbeta1", "dbeta2", "delta_x", "delta_y", "lambda", "epsilon", "bias_x", "bias_y",
+            "bias_z", "scale_x", "scale_y", "scale_z",
+        ]
+    );
+}
+
+#[test]
 fn noise_free_readings_give_the_build_back_exactly() {
     let truth = built();
     let fit = calibrate_stand(
