@@ -14,12 +14,11 @@ use std::cell::RefCell;
 use std::rc::Rc;
 
 use eframe::egui;
-use fluxgate_model::ChannelKey;
 use fluxgate_review::layout_file;
 
 use crate::calibration_run::StationsFile;
 use crate::i18n::{Lang, tx};
-use crate::params::{LayoutInputs, Params};
+use crate::params::Params;
 use crate::state::UiState;
 use crate::tour::Tour;
 
@@ -121,19 +120,7 @@ pub fn layout_text(params: &Params, target: LayoutTarget) -> String {
         LayoutTarget::Built => params.built,
         LayoutTarget::Believed => params.believed.unwrap_or(params.built),
     };
-    layout_file::values_to_json(&values_of(&degrees)) + "\n"
-}
-
-/// The review engine's numbers for the sliders' `inputs`.
-fn values_of(inputs: &LayoutInputs) -> layout_file::LayoutValues {
-    let mut channels = fluxgate_model::Channels::IDENTITY;
-    for key in ChannelKey::ALL {
-        *channels.get_mut(key) = inputs.channel(key);
-    }
-    layout_file::LayoutValues {
-        degrees: inputs.angles,
-        channels,
-    }
+    layout_file::values_to_json(&degrees) + "\n"
 }
 
 /// Reads `text` as a layout file for `target` and, if every value is good, applies it to
@@ -150,9 +137,8 @@ pub fn apply_layout_text(
 ) -> Result<(), String> {
     let values = layout_file::parse_values(text)
         .map_err(|e| crate::messages::layout_file_error(lang, &e))?;
-    let inputs = LayoutInputs::angles(values.degrees).with_channels(&values.channels);
     params
-        .set_layout(target == LayoutTarget::Believed, &inputs)
+        .set_layout(target == LayoutTarget::Believed, &values)
         .map_err(|e| crate::messages::param_error(lang, &e))
 }
 

@@ -301,7 +301,7 @@ impl Calibration {
         {
             return;
         }
-        let fitted = crate::params::LayoutInputs::of(&fit.layout);
+        let fitted = fluxgate_review::layout_file::LayoutValues::of(&fit.layout);
         match state.params.set_layout(true, &fitted) {
             Ok(()) => self.problem = None,
             Err(e) => self.problem = Some(Problem::NotBelievable(e)),

@@ -3,10 +3,11 @@
 
 use eframe::egui::{self, Color32, RichText};
 use fluxgate_model::printed;
+use fluxgate_review::layout_file::LayoutValues;
 
 use crate::lab_ctx::LabCtx;
 use crate::notice::NoticeKind;
-use crate::params::{Group, LayoutInputs, Param};
+use crate::params::{Group, Param};
 use crate::state::UiState;
 
 /// The notices, each with a button that dismisses it.
@@ -302,7 +303,7 @@ impl Controls {
                 )
                 .clicked()
             {
-                let drawing = LayoutInputs::of(&params.layout().as_drawn());
+                let drawing = LayoutValues::of(&params.layout().as_drawn());
                 params.believed = Some(drawing);
             }
         });
