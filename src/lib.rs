@@ -4,20 +4,31 @@
 //! eframe app (native and in the browser) with a 3D view drawn by wgpu, a slider for every
 //! angle and live readouts — every number from [`fluxgate_model`].
 //!
-//! ## Layers
-//! - [`params`]: the input angles (plain data) and their address encoding; [`address`]:
-//!   the whole state's address (angles and settings), for links, reloads and scripts.
-//! - [`readout`]: every number shown, computed by the model from the parameters.
-//! - [`scene`]: *what* the 3D view shows (solids, lines, labels in R0), from the model.
-//! - [`render`]: *how* it is drawn (wgpu pipelines in egui_wgpu's callback resources).
-//! - [`camera`]: the orbit camera (plain state).
-//! - [`panels`]: one module per panel (angles, readouts, 3D view, toolbar, help), each a
-//!   `ui` function over the app's plain state.
-//! - [`arrangement`]: where each panel goes for the window's size; [`appearance`]: theme and
-//!   lecture mode; [`format`]: how numbers are shown; [`fonts`]: the fonts (subsets of
-//!   egui's own faces).
-//! - [`app`]: the eframe app tying them together; `web` (wasm32 only): the page glue and
+//! ## The house, from the ground up
+//! Imports point down; the only circle is the app shell and the page glue (`app` ↔ `web`).
+//! - **Plain state and leaves.** [`state`]: `UiState` and every panel's settings (what a
+//!   link carries); [`params`] and [`param_table`]: the input angles and their sliders;
+//!   [`value`]: one parser for numbers and switches; [`clock`]: the time and the frame's work
+//!   budget; [`notice`]: notices and two-reader messages; [`i18n`]: the UI's language;
+//!   [`camera`], [`arrangement`] (where each panel goes for the window's size),
+//!   [`appearance`], [`format`], [`fonts`], [`frame_times`], [`persist`].
+//! - **What is computed**, by the model and the review engine: [`readout`] (every number
+//!   shown), [`analysis`] (sweeps, the map), [`budget_job`], [`calibration_run`],
+//!   [`scene`] (*what* the 3D view shows, in R0), [`render`] (*how*: wgpu pipelines in
+//!   egui_wgpu's callback resources), [`tour`], [`presets`].
+//! - **Words and files.** [`messages`]: every error said in the user's language, where it
+//!   is shown; [`address`]: the whole state's address; [`files`]: files into the lab;
+//!   [`figures`] and [`export`]: every file and picture out of it.
+//! - **Panels.** [`lab_ctx`]: what a panel is given (the language, the readout, the work
+//!   budget, an outbox for what only the shell can do); [`panels`]: one module per panel,
+//!   each owning its own state.
+//! - **The shell.** [`app`]: the eframe app that places the panels and routes files,
+//!   exports and scripts' calls to them; `web` (wasm32 only): the page glue and
 //!   `window.fluxgateLab`.
+//!
+//! Files over ~500 lines are one cohesive thing each: `render.rs` (one wgpu pipeline and
+//! its resources), `param_table.rs` (the table of every slider), `analysis.rs` (the sweep's
+//! and the map's computation).
 //!
 //! ## Conventions
 //! World space of the 3D view is R0 (x0 north, y0 east, z0 down); angles are degrees in the
