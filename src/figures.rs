@@ -95,11 +95,18 @@ struct Pending {
 /// Where the figures were drawn, and the screenshot asked for, if one is.
 #[derive(Default)]
 pub struct Figures {
-    rects: [Option<egui::Rect>; 6],
+    rects: [Option<egui::Rect>; Figure::ALL.len()],
     pending: Option<Pending>,
 }
 
 impl Figures {
+    /// Forgets where the figures were drawn: at the start of a frame, so that only what the
+    /// last frame drew can be taken (a figure of a tab not shown is refused by name, not cut
+    /// out of whatever is on screen where it once was).
+    pub fn begin_frame(&mut self) {
+        self.rects = [None; Figure::ALL.len()];
+    }
+
     /// Notes where `figure` was drawn this frame (points); the picture takes a margin of
     /// four points around it, so that nothing at its edge (an axis label) is cut.
     pub fn record(&mut self, figure: Figure, rect: egui::Rect) {

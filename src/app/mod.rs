@@ -358,6 +358,7 @@ impl eframe::App for FluxgateLab {
         if !incoming.is_empty() {
             self.open_incoming(incoming);
         }
+        self.figures.begin_frame();
         let [controls_ms, readouts_ms, view_ms] = self.panels(ui, arrangement);
         self.requests(&ctx);
         self.panels.tour.follow(&mut self.state);

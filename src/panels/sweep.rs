@@ -75,6 +75,7 @@ impl Sweep {
             })
             .collect();
         let height = (ui.available_height() - 60.0).clamp(160.0, 520.0);
+        let top = ui.cursor().min;
         let plot = Plot::new("sweep plot")
             .legend(Legend::default())
             .height(height)
@@ -106,7 +107,12 @@ impl Sweep {
                 }
                 plot.vline(VLine::new("", at).color(Color32::GRAY));
             });
-        ctx.figure_drawn(Figure::Sweep, plot.response.rect);
+        // The whole plot with its axes and their labels, not only the frame inside them.
+        let drawn = egui::Rect::from_min_max(
+            top,
+            egui::pos2(plot.response.rect.right(), ui.cursor().min.y),
+        );
+        ctx.figure_drawn(Figure::Sweep, drawn);
         for curve in curves {
             if let Some(why) = &curve.unusable {
                 let text = format!(
