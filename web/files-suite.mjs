@@ -248,6 +248,11 @@ export async function runFiles({ chromium, executablePath, flags, backend, base,
         png.href.startsWith('data:image/png') && picture.width > 300 && picture.height > 150 && picture.colours > 100,
         `${picture.width}×${picture.height} px, ${picture.colours} colours`);
     }
+    // A figure not on screen (the Budget tab is not shown) is refused by name, not cut out of
+    // whatever is where it was last drawn.
+    const hidden = await page.evaluate(() => window.fluxgateLab.export('png:budget'));
+    check(`${tag} the budget's PNG is refused while its tab is not shown`,
+      typeof hidden === 'string' && hidden.includes('the budget is not on screen'), String(hidden));
     const refused = await page.evaluate(() => window.fluxgateLab.export('csv:everything'));
     check(`${tag} an unknown export is refused by name`, typeof refused === 'string' && refused.includes('`csv:everything`'), String(refused));
 
