@@ -152,3 +152,48 @@ fn a_teachers_tour_file_replaces_the_tour_and_a_broken_one_changes_nothing() {
         notice.lines
     );
 }
+
+#[test]
+fn closing_the_tour_brings_back_the_users_layouts() {
+    let mut harness = new_harness();
+    // The user's own work: a tilted build, a believed layout of its own, the map.
+    harness
+        .state_mut()
+        .apply_query("#beta1=20&beta2=25&cal_beta1=35&analysis=map&lang=en");
+    harness.run_steps(2);
+    let before = harness.state().state;
+    assert_eq!(before.params.built.get(LayoutKey::Beta1), 20.0);
+    harness.get_by_role_and_label(Role::Button, "Tour").click();
+    harness.run_steps(3);
+    assert_eq!(
+        harness.state().state.params.built.get(LayoutKey::Beta1),
+        0.0,
+        "the tour's first step: the orthogonal sensor"
+    );
+    harness.get_by_label_contains("closing the tour brings back");
+    harness.get_by_label("Next").click();
+    harness.run_steps(3);
+    // Closed from the toolbar: the user's state again, the theme chosen meanwhile kept.
+    harness.state_mut().state.appearance.lecture = true;
+    harness.get_by_role_and_label(Role::Button, "Tour").click();
+    harness.run_steps(3);
+    let after = harness.state().state;
+    assert_eq!(after.params, before.params);
+    assert_eq!(after.analysis, before.analysis);
+    assert_eq!(after.tour_step, None);
+    assert!(after.appearance.lecture, "the appearance is as it is now");
+    // Closed by a link, the same; and a reset during the tour is not undone by closing it.
+    harness.state_mut().apply_query("#tour=3");
+    harness.run_steps(3);
+    harness.state_mut().apply_query("#tour=off");
+    harness.run_steps(3);
+    assert_eq!(harness.state().state.params, before.params);
+    harness.state_mut().apply_query("#tour=2");
+    harness.run_steps(3);
+    harness.state_mut().reset_everything();
+    harness.run_steps(3);
+    assert_eq!(
+        harness.state().state.params,
+        fluxgate_lab::Params::default()
+    );
+}

@@ -73,9 +73,12 @@ impl Panels {
             housing: _, // a cache of the state's curve
             calibration,
             view: _, // the renderer
-            tour: _, // the tour opened (its step is in the state)
+            tour,
             help_open: _,
         } = self;
+        // The tour opened stays (its step is in the state); what it would bring back goes, so
+        // that closing it cannot undo the reset.
+        tour.before = None;
         *budget = budget::Budget::default();
         *calibration = calibration::Calibration::default();
     }

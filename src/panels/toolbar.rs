@@ -54,7 +54,10 @@ pub fn ui(
         let touring = state.tour_step.is_some();
         if ui
             .selectable_label(touring, lang.tr("Tour"))
-            .on_hover_text(lang.tr("A guided tour of the sensor and the lab, step by step"))
+            .on_hover_text(lang.tr(
+                "A guided tour of the sensor and the lab, step by step: each step sets the lab; \
+                 closing the tour brings your angles and settings back",
+            ))
             .clicked()
         {
             state.tour_step = if touring { None } else { Some(0) };

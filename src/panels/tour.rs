@@ -10,14 +10,18 @@ use crate::lab_ctx::LabCtx;
 use crate::state::UiState;
 use crate::tour::Tour;
 
-/// The tour window: the tour shown (the lab's own, or one dropped onto it) and the step the
-/// lab was last set to.
+/// The tour window: the tour shown (the lab's own, or one dropped onto it), the step the lab
+/// was last set to, and the lab as it was before the tour, to bring back when it closes.
 #[derive(Clone, Debug)]
 pub struct TourWindow {
     /// The tour (the lab's own, or one dropped onto it).
     pub tour: Tour,
     /// The step the lab was last set to, to notice a link or a button asking for another.
     pub shown: Option<usize>,
+    /// The state before the tour's first step replaced it: closing the tour (its ×, the
+    /// toolbar's Tour, `tour=off`) brings it back, with the appearance, panels and camera
+    /// as they are then.
+    pub before: Option<UiState>,
 }
 
 impl Default for TourWindow {
@@ -25,6 +29,7 @@ impl Default for TourWindow {
         Self {
             tour: Tour::default_tour(),
             shown: None,
+            before: None,
         }
     }
 }
@@ -47,6 +52,12 @@ impl TourWindow {
             return;
         };
         let address = step.address.clone();
+        if self.before.is_none() {
+            self.before = Some(UiState {
+                tour_step: None,
+                ..*state
+            });
+        }
         let kept = (state.appearance, state.panels, state.camera);
         *state = UiState::default();
         (state.appearance, state.panels, state.camera) = kept;
@@ -61,8 +72,20 @@ impl TourWindow {
         if state.tour_step != self.shown {
             match state.tour_step {
                 Some(index) => self.go_to(state, index),
-                None => self.shown = None,
+                None => self.close(state),
             }
+        }
+    }
+
+    /// Closes the tour and brings back the lab as it was before it, keeping the appearance,
+    /// the panels and the camera as they are now.
+    pub fn close(&mut self, state: &mut UiState) {
+        self.shown = None;
+        state.tour_step = None;
+        if let Some(before) = self.before.take() {
+            let kept = (state.appearance, state.panels, state.camera);
+            *state = before;
+            (state.appearance, state.panels, state.camera) = kept;
         }
     }
 
@@ -110,13 +133,20 @@ impl TourWindow {
                         .small()
                         .weak(),
                 );
+                ui.label(
+                    RichText::new(lang.tr(
+                        "Each step sets the lab to its own state; closing the tour brings back \
+                         your angles and settings as they were before it.",
+                    ))
+                    .small()
+                    .weak(),
+                );
             });
         if let Some(i) = next {
             self.go_to(state, i);
         }
         if !open {
-            state.tour_step = None;
-            self.shown = None;
+            self.close(state);
         }
     }
 }

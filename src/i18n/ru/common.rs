@@ -248,8 +248,10 @@ pub const ENTRIES: &[(&str, &str)] = &[
     ("Presets", "Примеры"),
     ("Tour", "Экскурсия"),
     (
-        "A guided tour of the sensor and the lab, step by step",
-        "Пошаговая экскурсия по датчику и лаборатории",
+        "A guided tour of the sensor and the lab, step by step: each step sets the lab; \
+         closing the tour brings your angles and settings back",
+        "Пошаговая экскурсия по датчику и лаборатории: каждый шаг устанавливает лабораторию; \
+         когда экскурсия закрыта, ваши углы и настройки возвращаются",
     ),
     ("Lecture", "Лекция"),
     (

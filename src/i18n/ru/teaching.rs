@@ -284,6 +284,12 @@ pub const ENTRIES: &[(&str, &str)] = &[
     ("Next", "Далее"),
     ("step {} of {}", "шаг {} из {}"),
     ("This step's address: #{}", "Адрес этого шага: #{}"),
+    (
+        "Each step sets the lab to its own state; closing the tour brings back your angles and \
+         settings as they were before it.",
+        "Каждый шаг устанавливает лабораторию в своё состояние; когда экскурсия закрыта, \
+         ваши углы и настройки возвращаются такими, какими были до неё.",
+    ),
 ];
 
 #[cfg(test)]
