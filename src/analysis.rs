@@ -5,245 +5,19 @@
 
 use fluxgate_model::{LayoutError, Method};
 use fluxgate_review::{Grid, Instrument, Quantity, Span, Stats, sweep};
-use serde::{Deserialize, Serialize};
 
-use crate::i18n::tx;
 use crate::params::Params;
 
-/// What the readouts panel shows.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
-pub enum Analysis {
-    /// The numbers of the current orientation.
-    #[default]
-    Readouts,
-    /// R0 → Rb one turn at a time.
-    Rotations,
-    /// Error against one angle, every method.
-    Sweep,
-    /// |α error| over (α, θ) for one method.
-    Map,
-    /// The tolerance budget.
-    Budget,
-    /// Housing size against tilt.
-    Housing,
-    /// A test stand's calibration.
-    Calibration,
-}
+pub use crate::state::analysis::{Analysis, AnalysisSettings, SweepAxis};
 
-impl Analysis {
-    /// Every tab, in order.
-    pub const ALL: [Self; 7] = [
-        Self::Readouts,
-        Self::Rotations,
-        Self::Sweep,
-        Self::Map,
-        Self::Budget,
-        Self::Housing,
-        Self::Calibration,
-    ];
-
-    /// The name in the address (`analysis=…`).
-    #[must_use]
-    pub const fn name(self) -> &'static str {
-        match self {
-            Self::Readouts => "readouts",
-            Self::Rotations => "rotations",
-            Self::Sweep => "sweep",
-            Self::Map => "map",
-            Self::Budget => "budget",
-            Self::Housing => "housing",
-            Self::Calibration => "calibration",
-        }
-    }
-
-    /// The tab's title, in English (shown through `Lang::tr`).
-    #[must_use]
-    pub const fn title(self) -> &'static str {
-        match self {
-            Self::Readouts => tx("Readouts"),
-            Self::Rotations => tx("Rotations"),
-            Self::Sweep => tx("Sweep"),
-            Self::Map => tx("Map"),
-            Self::Budget => tx("Budget"),
-            Self::Housing => tx("Housing"),
-            Self::Calibration => tx("Calibration"),
-        }
-    }
-}
-
-/// The angle a sweep runs along.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
-pub enum SweepAxis {
-    /// α over 0–360°.
-    #[default]
-    Alpha,
-    /// θ over 0–180°.
-    Theta,
-    /// φ over 0–360°.
-    Phi,
-}
-
-impl SweepAxis {
-    /// All three.
-    pub const ALL: [Self; 3] = [Self::Alpha, Self::Theta, Self::Phi];
-
-    /// The axis's label, in English (shown through `Lang::tr`).
-    #[must_use]
-    pub const fn label(self) -> &'static str {
-        match self {
-            Self::Alpha => tx("true α (°)"),
-            Self::Theta => tx("true θ (°)"),
-            Self::Phi => tx("true φ (°)"),
-        }
-    }
-
-    /// The name in the address (`sweep_axis=…`) and in file names.
-    #[must_use]
-    pub const fn name(self) -> &'static str {
-        match self {
-            Self::Alpha => "alpha",
-            Self::Theta => "theta",
-            Self::Phi => "phi",
-        }
-    }
-
-    /// The span swept, as `fluxgate sweep` takes it: `0:360:1`, for θ `0:180:1`.
-    #[must_use]
-    pub const fn span_text(self) -> &'static str {
-        match self {
-            Self::Theta => "0:180:1",
-            Self::Alpha | Self::Phi => "0:360:1",
-        }
-    }
-
-    /// The span swept, 1° apart.
-    fn span(self) -> Span {
-        let stop = if self == Self::Theta { 180.0 } else { 360.0 };
-        Span::range(0.0, stop, 1.0).unwrap_or_else(|_| single(0.0))
-    }
-}
-
-/// What the analyses show, as the UI state keeps it (serde: part of the saved state).
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(default)]
-pub struct AnalysisSettings {
-    /// The readouts panel's tab.
-    pub shown: Analysis,
-    /// The sweep's axis.
-    pub axis: SweepAxis,
-    /// The swept quantity, as an index into [`Quantity::ALL`].
-    pub quantity: u8,
-    /// The map's method, as an index into [`Method::ALL`].
-    pub map_method: u8,
-    /// Whether the map's colours follow log10 |error|.
-    pub map_log: bool,
-    /// The equations' recovery method, as an index into [`Method::ALL`].
-    pub equations_method: u8,
-    /// Whether the equations also show the paper's printed eq. 3 m_y and eq. 5 α.
-    pub printed: bool,
-}
-
-impl Default for AnalysisSettings {
-    fn default() -> Self {
-        Self {
-            shown: Analysis::Readouts,
-            axis: SweepAxis::Alpha,
-            quantity: 0,
-            map_method: 1, // nominal: the method whose errors a designer reviews first
-            map_log: false,
-            equations_method: 3, // exact
-            printed: false,
-        }
-    }
-}
-
-impl AnalysisSettings {
-    /// The swept quantity.
-    #[must_use]
-    pub fn quantity(&self) -> Quantity {
-        Quantity::ALL[usize::from(self.quantity).min(Quantity::ALL.len() - 1)]
-    }
-
-    /// The map's method.
-    #[must_use]
-    pub fn map_method(&self) -> Method {
-        Method::ALL[usize::from(self.map_method).min(Method::ALL.len() - 1)]
-    }
-
-    /// The equations' recovery method.
-    #[must_use]
-    pub fn equations_method(&self) -> Method {
-        Method::ALL[usize::from(self.equations_method).min(Method::ALL.len() - 1)]
-    }
-
-    /// Applies one address pair, if it is one of the analysis keys (`analysis`,
-    /// `map_method`, `map_log`, `sweep_axis`, `sweep_quantity`). `None`: not an analysis
-    /// key; `Some(Err(expected))`: a bad value.
-    pub fn apply(&mut self, key: &str, value: &str) -> Option<Result<(), &'static str>> {
-        let value = value.trim();
-        let position = |names: &[&str]| names.iter().position(|n| *n == value);
-        let result = match key {
-            "analysis" => Analysis::ALL
-                .into_iter()
-                .find(|a| a.name() == value)
-                .map(|a| self.shown = a)
-                .ok_or(tx(
-                    "readouts, rotations, sweep, map, budget, housing or calibration",
-                )),
-            "map_method" => position(&Method::ALL.map(Method::name))
-                .map(|i| self.map_method = u8::try_from(i).unwrap_or(0))
-                .ok_or(tx("exact, paper, nominal or orthogonal")),
-            "map_log" => crate::value::switch(value).map(|on| self.map_log = on),
-            "eq_method" => position(&Method::ALL.map(Method::name))
-                .map(|i| self.equations_method = u8::try_from(i).unwrap_or(3))
-                .ok_or(tx("exact, paper, nominal or orthogonal")),
-            "printed" => crate::value::switch(value).map(|on| self.printed = on),
-            "sweep_axis" => position(&SweepAxis::ALL.map(SweepAxis::name))
-                .map(|i| self.axis = SweepAxis::ALL[i])
-                .ok_or(tx("alpha, theta or phi")),
-            "sweep_quantity" => position(&Quantity::ALL.map(Quantity::name))
-                .map(|i| self.quantity = u8::try_from(i).unwrap_or(0))
-                .ok_or(tx("alpha, theta, phi, dip or toolface_mag")),
-            _ => return None,
-        };
-        Some(result)
-    }
-
-    /// The address pairs for what differs from the defaults, each starting with `&`.
-    #[must_use]
-    pub fn to_query(&self) -> String {
-        let d = Self::default();
-        let mut pairs: Vec<(&str, &str)> = Vec::new();
-        if self.shown != d.shown {
-            pairs.push(("analysis", self.shown.name()));
-        }
-        if self.map_method != d.map_method {
-            pairs.push(("map_method", self.map_method().name()));
-        }
-        if self.map_log {
-            pairs.push(("map_log", "1"));
-        }
-        if self.equations_method != d.equations_method {
-            pairs.push(("eq_method", self.equations_method().name()));
-        }
-        if self.printed {
-            pairs.push(("printed", "1"));
-        }
-        if self.axis != d.axis {
-            pairs.push(("sweep_axis", self.axis.name()));
-        }
-        if self.quantity != d.quantity {
-            pairs.push(("sweep_quantity", self.quantity().name()));
-        }
-        let mut query = String::new();
-        for (k, v) in pairs {
-            query.push('&');
-            query.push_str(k);
-            query.push('=');
-            query.push_str(v);
-        }
-        query
-    }
+/// The span `axis` sweeps, 1° apart.
+fn span(axis: SweepAxis) -> Span {
+    let stop = if axis == SweepAxis::Theta {
+        180.0
+    } else {
+        360.0
+    };
+    Span::range(0.0, stop, 1.0).unwrap_or_else(|_| single(0.0))
 }
 
 fn single(value: f64) -> Span {
@@ -269,7 +43,7 @@ pub struct SweepCurve {
 /// The sweep panel's grid: `axis` over its span, 1° apart, the other angles as they are.
 #[must_use]
 pub fn sweep_grid(params: &Params, axis: SweepAxis) -> Option<Grid> {
-    let span = axis.span();
+    let span = span(axis);
     let at = |a: SweepAxis, value: f64| if a == axis { span } else { single(value) };
     Grid::new(
         at(SweepAxis::Alpha, params.alpha),

@@ -1,40 +1,14 @@
-//! Theme and lecture mode: how the lab looks, for a laptop, a projector or the back row.
+//! Theme and lecture mode as egui and the 3D view take them: how the lab looks, for a laptop,
+//! a projector or the back row. The choices themselves are plain state
+//! ([`crate::state::appearance`]).
 
 use eframe::egui;
-use serde::{Deserialize, Serialize};
 
 use crate::scene::Palette;
+pub use crate::state::appearance::{Appearance, Theme};
 
-/// The colour theme.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
-pub enum Theme {
-    /// Light text on dark panels (the default where the system has no preference).
-    #[default]
-    Dark,
-    /// Dark text on light panels: projectors wash dark themes out.
-    Light,
-}
-
+/// What a theme means to the 3D view and to egui.
 impl Theme {
-    /// `dark` or `light`, as in the address.
-    #[must_use]
-    pub const fn name(self) -> &'static str {
-        match self {
-            Self::Dark => "dark",
-            Self::Light => "light",
-        }
-    }
-
-    /// The theme named `name` (`dark` or `light`).
-    #[must_use]
-    pub fn from_name(name: &str) -> Option<Self> {
-        match name {
-            "dark" => Some(Self::Dark),
-            "light" => Some(Self::Light),
-            _ => None,
-        }
-    }
-
     /// The 3D view's colours for this theme.
     #[must_use]
     pub const fn palette(self) -> &'static Palette {
@@ -44,7 +18,7 @@ impl Theme {
         }
     }
 
-    fn egui(self) -> egui::Theme {
+    const fn egui(self) -> egui::Theme {
         match self {
             Self::Dark => egui::Theme::Dark,
             Self::Light => egui::Theme::Light,
@@ -52,28 +26,8 @@ impl Theme {
     }
 }
 
-/// How the lab looks (and sounds, and which language it speaks). Part of the UI state; the
-/// address keys are `theme=light|dark`, `lecture=1|0`, `speak=1|0` and `lang=en|ru`.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(default)]
-pub struct Appearance {
-    /// The theme; `None` follows the system's (the browser's) preference.
-    pub theme: Option<Theme>,
-    /// Lecture mode: larger text and thicker lines for the back row, less on screen.
-    pub lecture: bool,
-    /// Read the focused control aloud (egui's screen-reader output; in the browser through
-    /// its speech synthesis, since eframe's web backend has no AccessKit yet).
-    pub speak: bool,
-    /// The UI's language; `None` follows the system's (the browser's) language.
-    pub lang: Option<crate::i18n::Lang>,
-}
-
+/// What an appearance asks of egui.
 impl Appearance {
-    /// egui's zoom in lecture mode.
-    pub const LECTURE_ZOOM: f32 = 1.5;
-    /// How much thicker the 3D view's vectors are in lecture mode.
-    pub const LECTURE_THICKNESS: f32 = 1.8;
-
     /// The theme in force: the chosen one, else the system's, else dark.
     #[must_use]
     pub fn theme(&self, ctx: &egui::Context) -> Theme {
@@ -81,26 +35,6 @@ impl Appearance {
             Some(egui::Theme::Light) => Theme::Light,
             _ => Theme::Dark,
         })
-    }
-
-    /// The zoom factor this appearance asks of egui.
-    #[must_use]
-    pub const fn zoom(&self) -> f32 {
-        if self.lecture {
-            Self::LECTURE_ZOOM
-        } else {
-            1.0
-        }
-    }
-
-    /// The 3D view's line-thickness factor.
-    #[must_use]
-    pub const fn thickness(&self) -> f32 {
-        if self.lecture {
-            Self::LECTURE_THICKNESS
-        } else {
-            1.0
-        }
     }
 
     /// Makes egui look like this (theme, zoom, screen-reader output); cheap when nothing

@@ -11,7 +11,6 @@
 //! sizes are fractions of the window, so the view always keeps most of it.
 
 use eframe::egui;
-use serde::{Deserialize, Serialize};
 
 /// How the window is divided.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -69,37 +68,7 @@ impl Arrangement {
     }
 }
 
-/// Which panel the narrow layout shows under the view.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
-pub enum Tab {
-    /// The sliders.
-    #[default]
-    Angles,
-    /// The readouts.
-    Readouts,
-}
-
-/// Which side panels are open. Part of the UI state, so it survives a reload.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(default)]
-pub struct PanelState {
-    /// The angles panel (left).
-    pub controls_open: bool,
-    /// The readouts panel (right, or below the view).
-    pub readouts_open: bool,
-    /// The tab shown in the narrow layout.
-    pub tab: Tab,
-}
-
-impl Default for PanelState {
-    fn default() -> Self {
-        Self {
-            controls_open: true,
-            readouts_open: true,
-            tab: Tab::Angles,
-        }
-    }
-}
+pub use crate::state::panels::{PanelState, Tab};
 
 /// Where everything was drawn in the last frame, in points: for tests, and for scripts
 /// through `window.fluxgateLab.layout()`.

@@ -4,16 +4,13 @@
 //! `fluxgate budget` prints for the same inputs, bit for bit: the same trials, in the same
 //! order, through the same accumulator.
 
-use fluxgate_model::Method;
 use fluxgate_review::{
     Accumulator, BudgetError, BudgetSpec, BudgetSummary, Contribution, MAX_POINTS, Quantity, Term,
-    Tolerance, Trials, sort_contributions,
+    Trials, sort_contributions,
 };
-use serde::{Deserialize, Serialize};
 
 use crate::i18n::Lang;
 use crate::messages::layout_error;
-use crate::params::Params;
 
 /// Why a budget cannot be run, in `lang` (English: the engine's own message, as `fluxgate
 /// budget` prints it).
@@ -39,76 +36,7 @@ pub fn budget_error(lang: Lang, error: &BudgetError) -> String {
     }
 }
 
-/// The budget panel's inputs (serde: part of the saved state).
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(default)]
-pub struct BudgetSettings {
-    /// 1σ per term, in [`Term::ALL`] order (degrees; fractions for the noises).
-    pub sigma: [f64; Term::COUNT],
-    /// The method, as an index into [`Method::ALL`].
-    pub method: u8,
-    /// Trials.
-    pub samples: u32,
-    /// Seed.
-    pub seed: u64,
-    /// θ range, degrees.
-    pub theta: [f64; 2],
-    /// Whether the dip is the field's ν (else [`BudgetSettings::dip`]).
-    pub dip_from_field: bool,
-    /// The dip when not the field's, degrees.
-    pub dip: f64,
-}
-
-impl Default for BudgetSettings {
-    fn default() -> Self {
-        let preset = Tolerance::mwd_grade();
-        Self {
-            sigma: Term::ALL.map(|t| preset.sigma(t)),
-            method: 3, // exact
-            samples: 100_000,
-            seed: 1,
-            theta: [5.0, 175.0],
-            dip_from_field: true,
-            dip: 70.0,
-        }
-    }
-}
-
-impl BudgetSettings {
-    /// The method.
-    #[must_use]
-    pub fn method(&self) -> Method {
-        Method::ALL[usize::from(self.method).min(Method::ALL.len() - 1)]
-    }
-
-    /// The tolerance; a negative or non-finite 1σ (which the inputs do not allow) is zero.
-    #[must_use]
-    pub fn tolerance(&self) -> Tolerance {
-        let mut t = Tolerance::ZERO;
-        for (term, sigma) in Term::ALL.into_iter().zip(self.sigma) {
-            let _ = t.set(term, sigma);
-        }
-        t
-    }
-
-    /// The engine's spec for these inputs, the believed layout of `params`.
-    #[must_use]
-    pub fn spec(&self, params: &Params) -> BudgetSpec {
-        BudgetSpec {
-            believed: params.believed_layout(),
-            tolerance: self.tolerance(),
-            method: self.method(),
-            samples: u64::from(self.samples),
-            seed: self.seed,
-            theta_deg: (self.theta[0], self.theta[1]),
-            dip_deg: if self.dip_from_field {
-                params.dip
-            } else {
-                self.dip
-            },
-        }
-    }
-}
+pub use crate::state::budget::BudgetSettings;
 
 /// Trials drawn between two looks at the clock.
 const BATCH: usize = 500;

@@ -40,6 +40,7 @@ pub mod format;
 pub mod frame_times;
 pub mod i18n;
 pub mod lab_ctx;
+pub mod lang;
 pub mod messages;
 pub mod panels;
 pub mod param_table;

@@ -2,8 +2,6 @@
 //! — the whole UI state that matters, plain data (serde), with the address-bar encoding
 //! `alpha=..&theta=..&…`.
 
-use core::fmt;
-
 use fluxgate_model::{Angle, ChannelKey, Channels, Field, Layout, LayoutKey, Orientation};
 use serde::{Deserialize, Serialize};
 
@@ -128,14 +126,8 @@ impl Default for Params {
     }
 }
 
-/// Every key of the address that is not an angle (see [`crate::address`]), for the message
-/// about an unknown key.
-pub const SETTING_KEYS: &str = "theme, lecture, speak, lang, analysis, map_method, map_log, \
-     sweep_axis, sweep_quantity, eq_method, printed, tol_<term>, budget_method, budget_samples, budget_seed, \
-     budget_theta, budget_dip, core_length, core_diameter, walk, tour, lat, lon, alt_km, date, dip_from_place, \
-     calib_mode, calib_plan, calib_stations, calib_fit, calib_fit_dip, calib_noise, calib_seed";
-
-/// A problem with one `key=value` pair of an address or a `set()` call.
+/// A problem with one `key=value` pair of an address or a `set()` call (shown, in English, by
+/// [`crate::address`], which knows every key).
 #[derive(Clone, Debug, PartialEq)]
 pub enum ParamError {
     /// The key is not one of the twelve.
@@ -163,35 +155,6 @@ pub enum ParamError {
         /// What it takes.
         expected: &'static str,
     },
-}
-
-impl fmt::Display for ParamError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match self {
-            Self::UnknownKey(key) => write!(
-                f,
-                "unknown key `{key}` (expected one of {}, cal_…, {SETTING_KEYS})",
-                Param::ALL.map(Param::key).join(", ")
-            ),
-            Self::BadSetting {
-                key,
-                value,
-                expected,
-            } => write!(f, "`{key}`: `{value}` is not {expected}"),
-            Self::NotANumber { param, value } if param.is_channel() => {
-                write!(f, "`{param}`: `{value}` is not a number")
-            }
-            Self::NotANumber { param, value } => {
-                write!(f, "`{param}`: `{value}` is not a number of degrees")
-            }
-            Self::OutOfRange { param, value } => write!(
-                f,
-                "`{param}` = {value}{unit} is outside its range {}{unit}",
-                param.range(),
-                unit = param.unit()
-            ),
-        }
-    }
 }
 
 impl Params {

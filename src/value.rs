@@ -1,9 +1,9 @@
 //! How a setting's text becomes its value, one parser per kind, shared by every setting of
-//! that kind (the address, `fluxgateLab.set()`, tour steps): an on/off switch, a number in a
-//! range. A leaf: each returns what it expected, in English (marked for translation), for the
-//! caller's message.
+//! that kind (the address, `fluxgateLab.set()`, tour steps): an on/off switch, a number or a
+//! whole number in a range, one of a list of names. A leaf: each returns what it expected,
+//! in English (marked for translation), for the caller's message.
 
-use crate::i18n::tx;
+use crate::lang::tx;
 
 /// An on/off value: `1`, `true`, `on` or `0`, `false`, `off`.
 ///
@@ -33,6 +33,38 @@ pub fn number_in(
         .ok_or(expected)
 }
 
+/// `value` as a whole number (`u32`, `u64`, `usize`…) inside `range`.
+///
+/// # Errors
+/// `expected`, when it is not one.
+pub fn whole_in<T: std::str::FromStr + PartialOrd>(
+    value: &str,
+    range: &std::ops::RangeInclusive<T>,
+    expected: &'static str,
+) -> Result<T, &'static str> {
+    value
+        .parse::<T>()
+        .ok()
+        .filter(|n| range.contains(n))
+        .ok_or(expected)
+}
+
+/// The one of `all` whose `name` is `value`.
+///
+/// # Errors
+/// `expected`, when none is.
+pub fn named<T: Copy>(
+    value: &str,
+    all: &[T],
+    name: fn(T) -> &'static str,
+    expected: &'static str,
+) -> Result<T, &'static str> {
+    all.iter()
+        .copied()
+        .find(|&t| name(t) == value)
+        .ok_or(expected)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -49,5 +81,19 @@ mod tests {
         assert_eq!(number_in("2.5", &(0.0..=3.0), "x"), Ok(2.5));
         assert_eq!(number_in("4", &(0.0..=3.0), "x"), Err("x"));
         assert_eq!(number_in("NaN", &(0.0..=3.0), "x"), Err("x"));
+    }
+
+    #[test]
+    fn whole_numbers_and_names() {
+        assert_eq!(whole_in("200", &(10_usize..=500), "n"), Ok(200));
+        assert_eq!(whole_in("5", &(10_usize..=500), "n"), Err("n"));
+        assert_eq!(whole_in("-3", &(0_u64..=u64::MAX), "n"), Err("n"));
+        assert_eq!(whole_in("2.5", &(0_u32..=9), "n"), Err("n"));
+        let name = |b: bool| if b { "yes" } else { "no" };
+        assert_eq!(named("no", &[true, false], name, "yes or no"), Ok(false));
+        assert_eq!(
+            named("maybe", &[true, false], name, "yes or no"),
+            Err("yes or no")
+        );
     }
 }

@@ -13,71 +13,13 @@
 
 pub mod ru;
 
+pub use crate::lang::{Lang, tx};
 use std::collections::HashMap;
 use std::fmt::Display;
 use std::sync::OnceLock;
 
-/// The UI's language.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
-pub enum Lang {
-    /// English (the default where the system's language is not Russian).
-    #[default]
-    En,
-    /// Russian, the paper's language.
-    Ru,
-}
-
-/// Marks English text that is translated elsewhere (where it is shown), so the tests that
-/// look for text without Russian find it. Returns its argument.
-#[must_use]
-pub const fn tx(english: &'static str) -> &'static str {
-    english
-}
-
+/// What each language says.
 impl Lang {
-    /// Both languages, in the order the switch shows them.
-    pub const ALL: [Self; 2] = [Self::En, Self::Ru];
-
-    /// `en` or `ru`, as in the address.
-    #[must_use]
-    pub const fn name(self) -> &'static str {
-        match self {
-            Self::En => "en",
-            Self::Ru => "ru",
-        }
-    }
-
-    /// The language's own name for itself, for the switch.
-    #[must_use]
-    pub const fn endonym(self) -> &'static str {
-        match self {
-            Self::En => "English",
-            Self::Ru => "Русский",
-        }
-    }
-
-    /// The language named `name` (`en` or `ru`).
-    #[must_use]
-    pub fn from_name(name: &str) -> Option<Self> {
-        match name {
-            "en" => Some(Self::En),
-            "ru" => Some(Self::Ru),
-            _ => None,
-        }
-    }
-
-    /// The language of a locale tag (`ru`, `ru-RU`, `ru_RU.UTF-8`, `en-GB`…): Russian for
-    /// Russian, English for everything else.
-    #[must_use]
-    pub fn from_locale(tag: &str) -> Self {
-        let primary = tag.split(['-', '_', '.']).next().unwrap_or_default();
-        if primary.eq_ignore_ascii_case("ru") {
-            Self::Ru
-        } else {
-            Self::En
-        }
-    }
-
     /// `english` in this language. English text that has no entry is shown as it is (and
     /// recorded, for the tests: [`missing`]).
     #[must_use]

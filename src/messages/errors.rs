@@ -8,8 +8,9 @@ use fluxgate_model::{
 
 use fluxgate_review::layout_file::{LayoutFileError, key_list};
 
+use crate::address::SETTING_KEYS;
 use crate::i18n::Lang;
-use crate::params::{Param, ParamError, SETTING_KEYS};
+use crate::params::{Param, ParamError};
 use crate::tour::TourError;
 
 /// A recovery method's name in Russian (the address and the CLI keep the English names).

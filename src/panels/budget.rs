@@ -175,9 +175,8 @@ fn inputs(app: &mut FluxgateLab, ui: &mut egui::Ui) {
             }
         });
     ui.horizontal_wrapped(|ui| {
-        for (i, m) in Method::ALL.into_iter().enumerate() {
-            #[allow(clippy::cast_possible_truncation)] // four methods
-            ui.selectable_value(&mut settings.method, i as u8, lang.tr(m.name()));
+        for m in Method::ALL {
+            ui.selectable_value(&mut settings.method, m, lang.tr(m.name()));
         }
     });
     ui.horizontal_wrapped(|ui| {

@@ -64,9 +64,8 @@ pub fn ui(state: &mut UiState, ctx: &LabCtx, ui: &mut egui::Ui, lit: Option<Equa
     let settings = &mut state.analysis;
     ui.horizontal_wrapped(|ui| {
         ui.label(lang.tr("Recover m by"));
-        for (i, m) in Method::ALL.into_iter().enumerate() {
-            #[allow(clippy::cast_possible_truncation)] // four methods
-            ui.selectable_value(&mut settings.equations_method, i as u8, lang.tr(m.name()));
+        for m in Method::ALL {
+            ui.selectable_value(&mut settings.equations_method, m, lang.tr(m.name()));
         }
         ui.checkbox(&mut settings.printed, lang.tr("as printed"))
             .on_hover_text(lang.tr("Also compute the paper's printed eq. 3 m_y and eq. 5 α"));

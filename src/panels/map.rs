@@ -89,9 +89,8 @@ pub fn ui(app: &mut FluxgateLab, ui: &mut egui::Ui) {
     let settings = &mut app.state.analysis;
     ui.horizontal_wrapped(|ui| {
         ui.label(lang.tr("|α error| of"));
-        for (i, m) in Method::ALL.into_iter().enumerate() {
-            #[allow(clippy::cast_possible_truncation)] // four methods
-            ui.selectable_value(&mut settings.map_method, i as u8, lang.tr(m.name()));
+        for m in Method::ALL {
+            ui.selectable_value(&mut settings.map_method, m, lang.tr(m.name()));
         }
         ui.checkbox(&mut settings.map_log, lang.tr("log scale"));
     });

@@ -29,9 +29,8 @@ pub fn ui(app: &mut FluxgateLab, ui: &mut egui::Ui) {
     let settings = &mut app.state.analysis;
     ui.horizontal_wrapped(|ui| {
         ui.label(lang.tr("Error of"));
-        for (i, q) in Quantity::ALL.into_iter().enumerate() {
-            #[allow(clippy::cast_possible_truncation)] // five quantities
-            ui.selectable_value(&mut settings.quantity, i as u8, q.symbol());
+        for q in Quantity::ALL {
+            ui.selectable_value(&mut settings.quantity, q, q.symbol());
         }
         ui.label(lang.tr("against"));
         for axis in SweepAxis::ALL {

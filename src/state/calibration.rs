@@ -3,12 +3,14 @@
 
 use fluxgate_model::{ChannelKey, Orientation};
 use fluxgate_review::calibrate::{FitKey, plan};
-use serde::{Deserialize, Serialize};
 
-use crate::i18n::tx;
+use crate::lang::tx;
+use crate::value::{named, number_in, switch, whole_in};
+
+use super::setting::{Setting, apart, name_apart, number_apart, switch_apart};
 
 /// Which stand plan a simulated stand is taken on.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub enum StandPlan {
     /// Down, level and up at four toolfaces.
     Classic12,
@@ -50,7 +52,7 @@ impl StandPlan {
 }
 
 /// Which terms are fitted.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub enum FitSet {
     /// The six build deviations.
     Deviations,
@@ -103,10 +105,9 @@ impl FitSet {
     }
 }
 
-/// The calibration tab's inputs (serde: part of the saved state; address keys `calib_mode`,
+/// The calibration tab's inputs (address keys `calib_mode`,
 /// `calib_plan`, `calib_stations`, `calib_fit`, `calib_fit_dip`, `calib_noise`, `calib_seed`).
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(default)]
+#[derive(Clone, Copy, Debug, PartialEq)]
 pub struct CalibrationSettings {
     /// Stand (known orientations) or field (unknown).
     pub field: bool,
@@ -139,78 +140,87 @@ impl Default for CalibrationSettings {
 }
 
 impl CalibrationSettings {
-    /// Applies the address pair `key=value` if `key` is one of the tab's (`None` if not).
-    ///
-    /// # Errors
-    /// What the key takes, in English (the address translates it).
-    pub fn apply(&mut self, key: &str, value: &str) -> Option<Result<(), &'static str>> {
-        let result = match key {
-            "calib_mode" => match value {
-                "stand" => Ok(false),
-                "field" => Ok(true),
-                _ => Err(tx("stand or field")),
-            }
-            .map(|field| self.field = field),
-            "calib_plan" => StandPlan::ALL
-                .into_iter()
-                .find(|p| p.name() == value)
-                .map(|p| self.plan = p)
-                .ok_or(tx("classic12 or classic24")),
-            "calib_stations" => value
-                .parse::<usize>()
-                .ok()
-                .filter(|n| SURVEY_STATIONS.contains(n))
-                .map(|n| self.stations = n)
-                .ok_or(tx("a number of stations from 10 to 500")),
-            "calib_fit" => FitSet::ALL
-                .into_iter()
-                .find(|f| f.name() == value)
-                .map(|f| self.fit = f)
-                .ok_or(tx("deviations, fluxgates or all")),
-            "calib_fit_dip" => crate::value::switch(value).map(|on| self.fit_dip = on),
-            "calib_noise" => crate::value::number_in(
-                value,
-                &(0.0..=MAX_NOISE),
-                tx("a reading noise from 0 to 0.05 (a fraction of the field)"),
-            )
-            .map(|x| self.noise = x),
-            "calib_seed" => value
-                .parse::<u64>()
-                .map(|s| self.seed = s)
-                .map_err(|_| tx("a whole number from 0 to 18446744073709551615")),
-            _ => return None,
-        };
-        Some(result)
-    }
+    /// The address settings: `calib_mode`, `calib_plan`, `calib_stations`, `calib_fit`,
+    /// `calib_fit_dip`, `calib_noise`, `calib_seed`.
+    pub const SETTINGS: &[Setting<Self>] = &[
+        Setting::one(
+            "calib_mode",
+            |c, v| named(v, &[false, true], mode_name, tx("stand or field")).map(|f| c.field = f),
+            |c, d| name_apart(c.field, d.field, mode_name),
+        ),
+        Setting::one(
+            "calib_plan",
+            |c, v| {
+                named(
+                    v,
+                    &StandPlan::ALL,
+                    StandPlan::name,
+                    tx("classic12 or classic24"),
+                )
+                .map(|p| c.plan = p)
+            },
+            |c, d| name_apart(c.plan, d.plan, StandPlan::name),
+        ),
+        Setting::one(
+            "calib_stations",
+            |c, v| {
+                whole_in(
+                    v,
+                    &SURVEY_STATIONS,
+                    tx("a number of stations from 10 to 500"),
+                )
+                .map(|n| c.stations = n)
+            },
+            |c, d| apart(c.stations, d.stations),
+        ),
+        Setting::one(
+            "calib_fit",
+            |c, v| {
+                named(
+                    v,
+                    &FitSet::ALL,
+                    FitSet::name,
+                    tx("deviations, fluxgates or all"),
+                )
+                .map(|f| c.fit = f)
+            },
+            |c, d| name_apart(c.fit, d.fit, FitSet::name),
+        ),
+        Setting::one(
+            "calib_fit_dip",
+            |c, v| switch(v).map(|on| c.fit_dip = on),
+            |c, d| switch_apart(c.fit_dip, d.fit_dip),
+        ),
+        Setting::one(
+            "calib_noise",
+            |c, v| {
+                number_in(
+                    v,
+                    &(0.0..=MAX_NOISE),
+                    tx("a reading noise from 0 to 0.05 (a fraction of the field)"),
+                )
+                .map(|x| c.noise = x)
+            },
+            |c, d| number_apart(c.noise, d.noise),
+        ),
+        Setting::one(
+            "calib_seed",
+            |c, v| {
+                whole_in(
+                    v,
+                    &(0..=u64::MAX),
+                    tx("a whole number from 0 to 18446744073709551615"),
+                )
+                .map(|s| c.seed = s)
+            },
+            |c, d| apart(c.seed, d.seed),
+        ),
+    ];
+}
 
-    /// The address pairs of the settings that differ from the defaults.
-    #[must_use]
-    pub fn to_pairs(&self) -> Vec<(&'static str, String)> {
-        let d = Self::default();
-        let mut pairs = Vec::new();
-        if self.field != d.field {
-            pairs.push(("calib_mode", "field".to_owned()));
-        }
-        if self.plan != d.plan {
-            pairs.push(("calib_plan", self.plan.name().to_owned()));
-        }
-        if self.stations != d.stations {
-            pairs.push(("calib_stations", self.stations.to_string()));
-        }
-        if self.fit != d.fit {
-            pairs.push(("calib_fit", self.fit.name().to_owned()));
-        }
-        if self.fit_dip != d.fit_dip {
-            pairs.push(("calib_fit_dip", "1".to_owned()));
-        }
-        if self.noise.to_bits() != d.noise.to_bits() {
-            pairs.push(("calib_noise", self.noise.to_string()));
-        }
-        if self.seed != d.seed {
-            pairs.push(("calib_seed", self.seed.to_string()));
-        }
-        pairs
-    }
+/// The mode's name in the address (`calib_mode=…`): a field survey or a stand.
+const fn mode_name(field: bool) -> &'static str {
+    if field { "field" } else { "stand" }
 }
 
 /// The largest reading noise the tab takes (a fraction of the field).

@@ -1,18 +1,24 @@
 //! The lab's plain state, below everything: what a link carries, a reload restores and
 //! *Reset everything* sets back — every input angle and every panel's settings. Plain data:
-//! nothing here imports a panel, the app shell or the renderer; the address
-//! ([`crate::address`]) reads and writes it, the panels show and change it.
+//! nothing here imports a panel, the app shell, the renderer or the UI's texts. Each part
+//! declares its own address settings ([`setting::Setting`] tables); the address
+//! ([`crate::address`]) chains them, the panels show and change the state.
 
+pub mod analysis;
+pub mod appearance;
+pub mod budget;
 pub mod calibration;
 pub mod housing;
+pub mod panels;
 pub mod place;
+pub mod setting;
 
-use crate::analysis::AnalysisSettings;
-use crate::appearance::Appearance;
-use crate::arrangement::PanelState;
-use crate::budget_job::BudgetSettings;
 use crate::camera::OrbitCamera;
+use crate::lang::tx;
 use crate::params::Params;
+use crate::value::number_in;
+
+use setting::Setting;
 
 /// The UI's plain state: what a link or a saved session would restore.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -22,13 +28,13 @@ pub struct UiState {
     /// The 3D view's camera.
     pub camera: OrbitCamera,
     /// Which panels are open.
-    pub panels: PanelState,
+    pub panels: panels::PanelState,
     /// Theme and lecture mode.
-    pub appearance: Appearance,
+    pub appearance: appearance::Appearance,
     /// What the analysis panel shows and how.
-    pub analysis: AnalysisSettings,
+    pub analysis: analysis::AnalysisSettings,
     /// The tolerance budget's inputs.
-    pub budget: BudgetSettings,
+    pub budget: budget::BudgetSettings,
     /// The housing panel's core.
     pub housing: housing::HousingSettings,
     /// Where the walk from R0 to Rb is (0 to 3), when stepping through the rotations.
@@ -40,3 +46,39 @@ pub struct UiState {
     /// The calibration tab's stand.
     pub calibration: calibration::CalibrationSettings,
 }
+
+/// The walk's address setting, [`UiState::walk`]: `walk=0..3`; absent or `off`: not walking.
+pub const WALK: &[Setting<Option<f64>>] = &[Setting::one(
+    "walk",
+    |walk, v| {
+        if v == "off" {
+            *walk = None;
+            return Ok(());
+        }
+        number_in(
+            v,
+            &(0.0..=3.0),
+            tx("off, or a position from 0 (R0) to 3 (Rb)"),
+        )
+        .map(|p| *walk = Some(p))
+    },
+    |walk, _| walk.map(|p| p.to_string()),
+)];
+
+/// The tour's address setting, [`UiState::tour_step`]: `tour=N` from 1; absent or `off`: the
+/// tour is closed.
+pub const TOUR: &[Setting<Option<usize>>] = &[Setting::one(
+    "tour",
+    |step, v| {
+        if v == "off" {
+            *step = None;
+            return Ok(());
+        }
+        v.parse::<usize>()
+            .ok()
+            .filter(|&n| n >= 1)
+            .map(|n| *step = Some(n - 1))
+            .ok_or(tx("off, or a step of the tour from 1"))
+    },
+    |step, _| step.map(|s| (s + 1).to_string()),
+)];

@@ -11,7 +11,6 @@ mod budget;
 pub(crate) mod files;
 mod handle;
 
-use crate::params::Params;
 use handle::{
     frame_times, layout_object, number_or_null, set, set_params, slider_rect, state_object,
 };
@@ -30,7 +29,7 @@ pub struct AppBridge {
     ctx: eframe::egui::Context,
     /// An address that arrived by `hashchange`, to apply at the next frame.
     pending_hash: Option<String>,
-    /// The parameters and appearance last written to (or read from) the address.
+    /// The address last written (or read), as [`crate::address::to_query`] writes it.
     synced: Option<Synced>,
     /// When the address was last written, `now_ms()`.
     hash_written_ms: f64,
@@ -180,39 +179,20 @@ pub(crate) fn after_frame(app: &mut FluxgateLab) {
     write_hash(app);
 }
 
-/// What the address holds: the angles and the settings.
+/// What the address holds: the angles and the settings, as the address writes them (so the
+/// page compares exactly what it would write; the camera and the panels are not in it).
 pub(super) fn synced_state(app: &FluxgateLab) -> Synced {
-    let s = &app.state;
-    (
-        s.params,
-        s.appearance,
-        s.analysis,
-        s.budget,
-        s.housing,
-        (s.walk, s.tour_step, s.place, s.calibration),
-    )
+    crate::address::to_query(&app.state)
 }
 
-/// What the address holds.
-type Synced = (
-    Params,
-    crate::appearance::Appearance,
-    crate::analysis::AnalysisSettings,
-    crate::budget_job::BudgetSettings,
-    crate::state::housing::HousingSettings,
-    (
-        Option<f64>,
-        Option<usize>,
-        crate::state::place::PlaceSettings,
-        crate::state::calibration::CalibrationSettings,
-    ),
-);
+/// What the address holds: its text, without the `#`.
+type Synced = String;
 
 /// Writes the parameters into the address now.
 pub(super) fn write_hash(app: &mut FluxgateLab) {
     app.web.hash_written_ms = now_ms();
-    app.web.synced = Some(synced_state(app));
-    let query = crate::address::to_query(&app.state);
+    let query = synced_state(app);
+    app.web.synced = Some(query.clone());
     if app.remember {
         crate::persist::save(&query);
     }
