@@ -269,3 +269,44 @@ mod tests {
         );
     }
 }
+
+#[cfg(test)]
+mod declared {
+    use super::*;
+
+    #[test]
+    fn the_unknown_key_message_names_every_setting_as_it_always_did() {
+        assert_eq!(
+            SETTING_KEYS.to_string(),
+            "theme, lecture, speak, lang, analysis, map_method, map_log, sweep_axis, \
+             sweep_quantity, eq_method, printed, tol_<term>, budget_method, budget_samples, \
+             budget_seed, budget_theta, budget_dip, core_length, core_diameter, walk, tour, \
+             lat, lon, alt_km, date, dip_from_place, calib_mode, calib_plan, calib_stations, \
+             calib_fit, calib_fit_dip, calib_noise, calib_seed"
+        );
+    }
+
+    #[test]
+    fn every_declared_setting_is_written_in_the_declared_order_and_reads_back() {
+        let query = "&theme=light&lecture=1&speak=1&lang=ru&analysis=map&map_method=exact\
+                     &map_log=1&sweep_axis=phi&sweep_quantity=dip&eq_method=paper&printed=1\
+                     &tol_beta1=0.3&budget_method=paper&budget_samples=2000&budget_seed=9\
+                     &budget_theta=10:80&budget_dip=-45&core_length=40&core_diameter=2.5\
+                     &walk=1.5&tour=2&lat=10&lon=20&alt_km=1&date=2027-02-03&dip_from_place=1\
+                     &calib_mode=field&calib_plan=classic12&calib_stations=200&calib_fit=all\
+                     &calib_fit_dip=1&calib_noise=0.001&calib_seed=5";
+        let mut state = UiState::default();
+        assert_eq!(apply(&mut state, query), vec![]);
+        assert_eq!(settings_query(&state), query);
+        // Back to the defaults by the same keys: nothing is written.
+        let defaults = "theme=dark&lang=en&lecture=0&analysis=readouts&walk=off&tour=off\
+                        &budget_dip=field&calib_mode=stand";
+        let mut state = UiState::default();
+        assert_eq!(apply(&mut state, defaults), vec![]);
+        assert_eq!(settings_query(&state), "&theme=dark&lang=en");
+        assert_eq!(
+            apply(&mut state, "tol_bogus=1")[0],
+            ParamError::UnknownKey("tol_bogus".to_owned())
+        );
+    }
+}

@@ -189,7 +189,7 @@ impl BudgetJob {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use fluxgate_model::{Fluxgate, LayoutError};
+    use fluxgate_model::{Fluxgate, LayoutError, Method};
 
     #[test]
     fn i18n_budget_errors_in_english_are_the_engines() {

@@ -5,8 +5,10 @@
 //! angle and live readouts — every number from [`fluxgate_model`].
 //!
 //! ## Layers
-//! - [`params`]: the input angles (plain, serde) and their address encoding; [`address`]:
-//!   the whole state's address (angles and settings), for links, reloads and scripts.
+//! - [`state`]: the plain state below everything (the angles' [`params`] and every panel's
+//!   settings), each part declaring its own address keys; [`address`]: the whole state's
+//!   address (angles and settings), chaining the parts, for links, reloads and scripts;
+//!   [`value`]: how a setting's text is read; [`lang`]: which language (the texts: [`i18n`]).
 //! - [`readout`]: every number shown, computed by the model from the parameters.
 //! - [`scene`]: *what* the 3D view shows (solids, lines, labels in R0), from the model.
 //! - [`render`]: *how* it is drawn (wgpu pipelines in egui_wgpu's callback resources).
