@@ -111,7 +111,7 @@ pub fn number_apart(value: f64, default: f64) -> Option<String> {
 
 /// A value's text where it differs from the default's.
 #[must_use]
-pub fn apart<T: PartialEq + fmt::Display>(value: T, default: T) -> Option<String> {
+pub fn apart<T: PartialEq + Copy + fmt::Display>(value: T, default: T) -> Option<String> {
     (value != default).then(|| value.to_string())
 }
 
@@ -123,7 +123,7 @@ pub fn switch_apart(on: bool, default: bool) -> Option<String> {
 
 /// A name's text where it differs from the default's (`name` gives each value's).
 #[must_use]
-pub fn name_apart<T: PartialEq>(
+pub fn name_apart<T: PartialEq + Copy>(
     value: T,
     default: T,
     name: fn(T) -> &'static str,
