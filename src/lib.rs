@@ -7,9 +7,10 @@
 //! ## The house, from the ground up
 //! Imports point down; the only circle is the app shell and the page glue (`app` ↔ `web`).
 //! - **Plain state and leaves.** [`state`]: `UiState` and every panel's settings (what a
-//!   link carries); [`params`] and [`param_table`]: the input angles and their sliders;
-//!   [`value`]: one parser for numbers and switches; [`clock`]: the time and the frame's work
-//!   budget; [`notice`]: notices and two-reader messages; [`i18n`]: the UI's language;
+//!   link carries), each part declaring its own address keys; [`params`] and
+//!   [`param_table`]: the input angles and their sliders; [`value`]: one parser for numbers
+//!   and switches; [`clock`]: the time and the frame's work budget; [`notice`]: notices and
+//!   two-reader messages; [`lang`]: which language, [`i18n`]: the texts in it;
 //!   [`camera`], [`arrangement`] (where each panel goes for the window's size),
 //!   [`appearance`], [`format`], [`fonts`], [`frame_times`], [`persist`].
 //! - **What is computed**, by the model and the review engine: [`readout`] (every number
@@ -17,7 +18,8 @@
 //!   [`scene`] (*what* the 3D view shows, in R0), [`render`] (*how*: wgpu pipelines in
 //!   egui_wgpu's callback resources), [`tour`], [`presets`].
 //! - **Words and files.** [`messages`]: every error said in the user's language, where it
-//!   is shown; [`address`]: the whole state's address; [`files`]: files into the lab;
+//!   is shown; [`address`]: the whole state's address, chaining the state's parts;
+//!   [`files`]: files into the lab;
 //!   [`figures`] and [`export`]: every file and picture out of it.
 //! - **Panels.** [`lab_ctx`]: what a panel is given (the language, the readout, the work
 //!   budget, an outbox for what only the shell can do); [`panels`]: one module per panel,
@@ -51,6 +53,7 @@ pub mod format;
 pub mod frame_times;
 pub mod i18n;
 pub mod lab_ctx;
+pub mod lang;
 pub mod messages;
 pub mod notice;
 pub mod panels;

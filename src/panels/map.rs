@@ -99,9 +99,8 @@ impl Map {
         let settings = &mut state.analysis;
         ui.horizontal_wrapped(|ui| {
             ui.label(lang.tr("|α error| of"));
-            for (i, m) in Method::ALL.into_iter().enumerate() {
-                #[allow(clippy::cast_possible_truncation)] // four methods
-                ui.selectable_value(&mut settings.map_method, i as u8, lang.tr(m.name()));
+            for m in Method::ALL {
+                ui.selectable_value(&mut settings.map_method, m, lang.tr(m.name()));
             }
             ui.checkbox(&mut settings.map_log, lang.tr("log scale"));
         });
