@@ -249,12 +249,6 @@ impl Param {
         format!("{} {}", self.symbol(), self.plain_name())
     }
 
-    /// The slider's label in `lang`.
-    #[must_use]
-    pub fn label_in(self, lang: crate::i18n::Lang) -> String {
-        format!("{} {}", self.symbol(), lang.tr(self.plain_name()))
-    }
-
     /// What the angle is, for the hover text.
     #[must_use]
     pub const fn explanation(self) -> &'static str {

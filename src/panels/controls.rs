@@ -191,7 +191,7 @@ impl Controls {
         // The dip follows the place when it is switched to.
         let enabled = !(param == Param::Dip && state.place.dip_from_place);
         let value = state.params.get_mut(param);
-        let text = param.label_in(lang);
+        let text = format!("{} {}", param.symbol(), lang.tr(param.plain_name()));
         let room = self.room;
         let label = |ui: &mut egui::Ui| {
             let width = ui.available_width() + room;
