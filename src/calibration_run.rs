@@ -31,18 +31,19 @@ impl StationsFile {
     /// Reads `text` (see [`fluxgate_review::calibrate::stations_file`]).
     ///
     /// # Errors
-    /// The reader's message in `lang`: a missing column, a value that is not a number, not
-    /// CSV.
-    pub fn parse(name: &str, text: &str, lang: Lang) -> Result<Self, String> {
+    /// The reader's: a missing column, a value that is not a number, not CSV.
+    pub fn parse(
+        name: &str,
+        text: &str,
+    ) -> Result<Self, fluxgate_review::calibrate::stations_file::StationsFileError> {
         use fluxgate_review::calibrate::stations_file as file;
-        let said = |e: file::StationsFileError| crate::messages::stations_file_error(lang, &e);
         // A stand's rows hold the readings too: the text is read once either way.
         let (stand, readings) = if file::has_orientations(text) {
-            let stand = file::read_stand(text.as_bytes()).map_err(said)?;
+            let stand = file::read_stand(text.as_bytes())?;
             let readings = stand.iter().map(|s| s.readings).collect();
             (Some(stand), readings)
         } else {
-            (None, file::read_field(text.as_bytes()).map_err(said)?)
+            (None, file::read_field(text.as_bytes())?)
         };
         Ok(Self {
             name: name.to_owned(),

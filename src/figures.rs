@@ -6,7 +6,7 @@ use std::sync::{Arc, Mutex};
 
 use eframe::egui;
 
-use crate::i18n::{Lang, tx};
+use crate::i18n::tx;
 use crate::notice::Said;
 
 /// A figure that can be saved.
@@ -118,13 +118,13 @@ impl Figures {
     /// # Errors
     /// When `figure` has not been drawn (its panel is closed), or a screenshot is on its way
     /// (in English and in `lang`).
-    pub fn request(&mut self, ctx: &egui::Context, figure: Figure, lang: Lang) -> Result<(), Said> {
+    pub fn request(&mut self, ctx: &egui::Context, figure: Figure) -> Result<(), Said> {
         if self.pending.is_some() {
-            return Err(Said::tr(lang, tx("a picture is already being taken")));
+            return Err(Said::tr(tx("a picture is already being taken")));
         }
         let rect = self.rects[figure as usize]
             .filter(|r| r.width() >= 1.0 && r.height() >= 1.0)
-            .ok_or_else(|| Said::tr(lang, figure.not_on_screen()))?;
+            .ok_or_else(|| Said::tr(figure.not_on_screen()))?;
         let image = Arc::new(Mutex::new(None));
         let slot = Arc::clone(&image);
         let repaint = ctx.clone();

@@ -18,6 +18,7 @@ use fluxgate_review::layout_file;
 
 use crate::calibration_run::StationsFile;
 use crate::i18n::{Lang, tx};
+use crate::notice::Said;
 use crate::params::Params;
 use crate::state::UiState;
 use crate::tour::Tour;
@@ -127,19 +128,18 @@ pub fn layout_text(params: &Params, target: LayoutTarget) -> String {
 /// `params`.
 ///
 /// # Errors
-/// Why not, in `lang`: the layout file's own message ([`layout_file::parse_values`]) or a
-/// value outside its slider's range; nothing is changed then.
+/// Why not: the layout file's own message ([`layout_file::parse_values`]) or a value outside
+/// its slider's range; nothing is changed then.
 pub fn apply_layout_text(
     params: &mut Params,
-    lang: Lang,
     text: &str,
     target: LayoutTarget,
-) -> Result<(), String> {
+) -> Result<(), Said> {
     let values = layout_file::parse_values(text)
-        .map_err(|e| crate::messages::layout_file_error(lang, &e))?;
+        .map_err(|e| Said::new(move |l| crate::messages::layout_file_error(l, &e)))?;
     params
         .set_layout(target == LayoutTarget::Believed, &values)
-        .map_err(|e| crate::messages::param_error(lang, &e))
+        .map_err(|e| Said::new(move |l| crate::messages::param_error(l, &e)))
 }
 
 /// What a file brought that belongs to a panel rather than to the state: the shell hands it
@@ -152,51 +152,56 @@ pub enum Arrival {
     Stations(StationsFile),
 }
 
-/// A file opened: the name its notice gives it, and its news (with what it brought for a
-/// panel) or why it changed nothing, in the UI's language.
+/// A file opened: its name (empty for a dropped file without one), and its news (with what it
+/// brought for a panel) or why it changed nothing.
 #[derive(Clone, Debug)]
 pub struct Opened {
-    /// The file's name, or "dropped file" in the UI's language.
+    /// The file's name, as the browser or the system gave it.
     pub name: String,
     /// The notice's line, and what goes to a panel; or why nothing was changed.
-    pub outcome: Result<(String, Option<Arrival>), String>,
+    pub outcome: Result<(Said, Option<Arrival>), Said>,
 }
 
 /// Opens a file that arrived: a layout applied to `state`, a tour or a stations file handed
-/// back for its panel; or why not (nothing is changed then).
+/// back for its panel; or why not (nothing is changed then). `lang` names a stations file
+/// that has no name.
 #[must_use]
 pub fn open(state: &mut UiState, lang: Lang, file: IncomingFile) -> Opened {
     let destination = file
         .target
         .unwrap_or_else(|| Destination::for_dropped(&file.name));
-    let text = file.bytes.and_then(|bytes| {
-        String::from_utf8(bytes).map_err(|_| lang.tr("not a text file (not UTF-8)").to_owned())
+    let text = file.bytes.map_err(Said::same).and_then(|bytes| {
+        String::from_utf8(bytes).map_err(|_| Said::tr("not a text file (not UTF-8)"))
     });
-    let name = if file.name.is_empty() {
-        lang.tr("dropped file").to_owned()
-    } else {
-        file.name
-    };
+    let name = file.name;
     let outcome = text.and_then(|text| {
         let target = match destination {
             Destination::Layout(target) => target,
-            Destination::Stations => return open_stations(state, lang, &name, &text),
+            Destination::Stations => {
+                let shown = if name.is_empty() {
+                    lang.tr("dropped file")
+                } else {
+                    &name
+                };
+                return open_stations(state, shown, &text);
+            }
         };
         if Tour::is_tour_file(&text) {
-            let tour = Tour::parse(&text).map_err(|e| crate::messages::tour_error(lang, &e))?;
-            let news = lang.fill(
-                "opened as a tour: {} ({} steps)",
-                &[&tour.title.get(lang), &tour.steps.len()],
-            );
+            let tour = Tour::parse(&text)
+                .map_err(|e| Said::new(move |l| crate::messages::tour_error(l, &e)))?;
+            let (title, steps) = (tour.title.clone(), tour.steps.len());
+            let news = Said::new(move |l| {
+                l.fill("opened as a tour: {} ({} steps)", &[&title.get(l), &steps])
+            });
             state.tour_step = Some(0);
             return Ok((news, Some(Arrival::Tour(tour))));
         }
-        apply_layout_text(&mut state.params, lang, &text, target)?;
-        let news = lang.tr(match target {
+        apply_layout_text(&mut state.params, &text, target)?;
+        let news = Said::tr(match target {
             LayoutTarget::Built => tx("opened as the layout as built"),
             LayoutTarget::Believed => tx("opened as the layout as believed"),
         });
-        Ok((news.to_owned(), None))
+        Ok((news, None))
     });
     Opened { name, outcome }
 }
@@ -204,23 +209,26 @@ pub fn open(state: &mut UiState, lang: Lang, file: IncomingFile) -> Opened {
 /// Reads `text` as the calibration tab's stations, and shows the tab in their mode.
 fn open_stations(
     state: &mut UiState,
-    lang: Lang,
     name: &str,
     text: &str,
-) -> Result<(String, Option<Arrival>), String> {
-    let file = StationsFile::parse(name, text, lang)?;
-    let news = lang.fill(
-        "opened as {} stations for the calibration tab ({})",
-        &[
-            &file.readings.len(),
-            &lang.tr(if file.stand.is_some() {
-                tx("with their orientations: a stand")
-            } else {
-                tx("readings only: a field survey")
-            }),
-        ],
-    );
-    state.calibration.field = file.stand.is_none();
+) -> Result<(Said, Option<Arrival>), Said> {
+    let file = StationsFile::parse(name, text)
+        .map_err(|e| Said::new(move |l| crate::messages::stations_file_error(l, &e)))?;
+    let (count, stand) = (file.readings.len(), file.stand.is_some());
+    let news = Said::new(move |l| {
+        l.fill(
+            "opened as {} stations for the calibration tab ({})",
+            &[
+                &count,
+                &l.tr(if stand {
+                    tx("with their orientations: a stand")
+                } else {
+                    tx("readings only: a field survey")
+                }),
+            ],
+        )
+    });
+    state.calibration.field = !stand;
     state.analysis.shown = crate::analysis::Analysis::Calibration;
     Ok((news, Some(Arrival::Stations(file))))
 }

@@ -13,7 +13,7 @@ use crate::export::Action;
 use crate::figures::Figure;
 use crate::files::Inbox;
 use crate::i18n::Lang;
-use crate::notice::{NoticeKind, Notices};
+use crate::notice::{NoticeKind, Notices, Said};
 use crate::readout::Readout;
 
 /// This frame's context for a panel.
@@ -34,7 +34,7 @@ pub struct LabCtx<'a> {
 
 impl LabCtx<'_> {
     /// Replaces the notice from `source` by `lines` of `kind` (no lines: removes it).
-    pub fn notify(&self, source: String, kind: NoticeKind, lines: Vec<String>) {
+    pub fn notify(&self, source: Said, kind: NoticeKind, lines: Vec<Said>) {
         self.outbox.notices().notify(source, kind, lines);
     }
 

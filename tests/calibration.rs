@@ -36,7 +36,7 @@ fn harness(address: &str) -> Harness<'static, FluxgateLab> {
 }
 
 fn address_is_bad(app: &FluxgateLab) -> bool {
-    app.notices().iter().any(|n| n.source.contains("address"))
+    app.notices().iter().any(|n| n.source.english().contains("address"))
 }
 
 /// Presses Fit and runs frames until the fit is done.
@@ -172,7 +172,7 @@ fn harness_with_errors(address: &str) -> Vec<String> {
         CalibrationSettings::default(),
         "nothing changed"
     );
-    app.notices().iter().flat_map(|n| n.lines.clone()).collect()
+    app.notices().iter().flat_map(|n| n.lines_in(fluxgate_lab::i18n::Lang::En)).collect()
 }
 
 #[test]
@@ -292,7 +292,7 @@ fn a_dropped_stations_file_is_fitted_and_a_bad_one_is_named() {
         let app = harness.state();
         let note = app.notices().last().cloned().expect("a notice");
         assert!(
-            note.lines
+            note.lines_in(fluxgate_lab::i18n::Lang::En)
                 .join(" ")
                 .contains("24 stations for the calibration tab"),
             "{note:?}"
@@ -377,7 +377,7 @@ fn a_dropped_stations_file_is_fitted_and_a_bad_one_is_named() {
     assert_eq!(harness.state().panels.calibration.file, before);
     let note = harness.state().notices().last().cloned().expect("a notice");
     assert!(
-        note.lines
+        note.lines_in(fluxgate_lab::i18n::Lang::En)
             .join(" ")
             .contains("line 3, column Fy: `zero` is not a number"),
         "{note:?}"
@@ -396,20 +396,19 @@ fn a_dropped_stations_file_is_fitted_and_a_bad_one_is_named() {
 #[test]
 fn the_stations_and_the_fit_export_as_fluxgate_calibrate_reads_and_writes_them() {
     use fluxgate_lab::export::{fitted_layout, stations_csv};
-    use fluxgate_lab::i18n::Lang;
     use fluxgate_review::calibrate::{DipInput, calibrate_field, calibrate_stand, stations_file};
     // Before any fit: named.
     let mut lab = harness(&format!(
         "analysis=calibration&calib_plan=classic12&calib_noise=0.0003&{BELIEVES_THE_DRAWING}"
     ));
-    let why = stations_csv(None, Lang::En).unwrap_err();
-    assert!(why.english.contains("fit first"), "{}", why.english);
+    let why = stations_csv(None).unwrap_err();
+    assert!(why.english().contains("fit first"), "{}", why.english());
     let stand = fit(&mut lab);
     let app = lab.state();
     let run = app.panels.calibration.run.as_ref();
-    let file = stations_csv(run, Lang::En).expect("stations");
+    let file = stations_csv(run).expect("stations");
     assert_eq!(file.name, "calibration-stations.csv");
-    let fitted = fitted_layout(run, Lang::En).expect("a fit");
+    let fitted = fitted_layout(run).expect("a fit");
     assert!(
         fitted
             .command
@@ -451,10 +450,10 @@ fn the_stations_and_the_fit_export_as_fluxgate_calibrate_reads_and_writes_them()
         harness("analysis=calibration&calib_mode=field&calib_stations=40&calib_fit_dip=1");
     let field = fit(&mut lab);
     let app = lab.state();
-    let file = stations_csv(app.panels.calibration.run.as_ref(), Lang::En).expect("stations");
+    let file = stations_csv(app.panels.calibration.run.as_ref()).expect("stations");
     let text = std::str::from_utf8(&file.bytes).unwrap();
     assert!(text.starts_with("gx,gy,gz,Fx,Fy,Fz\n"), "{text}");
-    let command = fitted_layout(app.panels.calibration.run.as_ref(), Lang::En)
+    let command = fitted_layout(app.panels.calibration.run.as_ref())
         .expect("a fit")
         .command;
     assert!(

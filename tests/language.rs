@@ -390,7 +390,7 @@ fn a_bad_language_is_named_and_changes_nothing() {
         (app.state.params.alpha - 12.0).abs() < 1e-12,
         "the rest applied"
     );
-    let line = &app.notices()[0].lines[0];
+    let line = app.notices()[0].lines_in(Lang::En)[0].clone();
     assert!(
         line.contains("`lang`") && line.contains("en or ru"),
         "{line}"
@@ -405,4 +405,19 @@ fn the_cyrillic_renders() {
     harness.state_mut().state.appearance.lang = Some(Lang::En);
     harness.run_steps(3);
     harness.snapshot("language_en");
+}
+
+#[test]
+fn a_notice_is_said_in_the_language_it_is_shown_in() {
+    // Raised in English (a bad language in the address), then the user switches to Russian:
+    // the notice on screen is in Russian now, not in the words of the moment it was raised.
+    let mut harness = harness("lang=fr&alpha=12");
+    assert!(harness.query_by_label_contains("en or ru").is_some());
+    harness.state_mut().state.appearance.lang = Some(Lang::Ru);
+    harness.run_steps(3);
+    assert!(
+        harness.query_by_label_contains("en или ru").is_some(),
+        "the notice in Russian"
+    );
+    assert!(harness.query_by_label_contains("en or ru").is_none());
 }

@@ -79,7 +79,7 @@ fn the_tour_steps_through_its_states() {
     );
     harness.state_mut().apply_query("#tour=0");
     harness.run_steps(2);
-    assert!(harness.state().notices()[0].lines[0].contains("a step of the tour from 1"));
+    assert!(harness.state().notices()[0].lines_in(fluxgate_lab::i18n::Lang::En)[0].contains("a step of the tour from 1"));
 }
 
 #[test]
@@ -147,7 +147,7 @@ fn a_teachers_tour_file_replaces_the_tour_and_a_broken_one_changes_nothing() {
     );
     let notice = &harness.state().notices()[0];
     assert!(
-        notice.lines[0].contains("step 1's address"),
+        notice.lines_in(fluxgate_lab::i18n::Lang::En)[0].contains("step 1's address"),
         "{:?}",
         notice.lines
     );

@@ -11,7 +11,7 @@ use crate::files::{Arrival, Inbox};
 pub use crate::frame_times::{FrameTime, FrameTimes};
 use crate::i18n::Lang;
 use crate::lab_ctx::{Outbox, Request};
-pub use crate::notice::{Notice, NoticeKind, Notices};
+pub use crate::notice::{Notice, NoticeKind, Notices, Said};
 use crate::panels::{self, Panels};
 use crate::params::{ParamError, Params};
 use crate::readout::Readout;
@@ -220,7 +220,6 @@ impl FluxgateLab {
     /// Why it could not be done, in English (scripts get it).
     pub fn perform(&mut self, ctx: &egui::Context, action: Action) -> Result<(), String> {
         let sources = export::Sources {
-            lang: self.lang(),
             state: &self.state,
             budget: self.panels.budget.job.as_ref(),
             calibration: self.panels.calibration.run.as_ref(),
@@ -248,9 +247,9 @@ impl FluxgateLab {
                         Some(Arrival::Stations(file)) => self.panels.calibration.take_file(file),
                         None => {}
                     }
-                    notices.notify_file(lang, &opened.name, NoticeKind::Done, news);
+                    notices.notify_file(&opened.name, NoticeKind::Done, news);
                 }
-                Err(why) => notices.notify_file(lang, &opened.name, NoticeKind::Refused, why),
+                Err(why) => notices.notify_file(&opened.name, NoticeKind::Refused, why),
             }
         }
     }
@@ -292,18 +291,21 @@ impl FluxgateLab {
         self.state.appearance.lang.unwrap_or(self.system_lang)
     }
 
-    /// Replaces the notice from `source` by `errors` (none: removes it).
-    pub fn set_notice(&mut self, source: &str, errors: &[ParamError]) {
-        let lang = self.lang();
+    /// Replaces the notice from `source` (English, a key of the i18n table) by `errors`
+    /// (none: removes it); each is said in the UI's language when it is shown.
+    pub fn set_notice(&mut self, source: &'static str, errors: &[ParamError]) {
         let lines = errors
             .iter()
-            .map(|e| crate::messages::param_error(lang, e))
+            .map(|e| {
+                let e = e.clone();
+                Said::new(move |l| crate::messages::param_error(l, &e))
+            })
             .collect();
-        self.notify(source.to_owned(), NoticeKind::Partial, lines);
+        self.notify(Said::tr(source), NoticeKind::Partial, lines);
     }
 
     /// Replaces the notice from `source` by `lines` of `kind` (no lines: removes it).
-    pub fn notify(&mut self, source: String, kind: NoticeKind, lines: Vec<String>) {
+    pub fn notify(&mut self, source: Said, kind: NoticeKind, lines: Vec<Said>) {
         self.outbox.notices_mut().notify(source, kind, lines);
     }
 }
@@ -379,10 +381,7 @@ impl eframe::App for FluxgateLab {
             }
             ctx.request_repaint();
         }
-        {
-            let lang = self.lang();
-            export::deliver_figure(&mut self.figures, self.outbox.notices_mut(), lang);
-        }
+        export::deliver_figure(&mut self.figures, self.outbox.notices_mut());
         let t3 = now_ms();
 
         #[cfg(target_arch = "wasm32")]

@@ -13,7 +13,7 @@ use crate::analysis::{SweepAxis, map_grid, sweep_grid};
 use crate::budget_job::BudgetJob;
 use crate::calibration_run::{CalibrationRun, Stations};
 use crate::files::LayoutTarget;
-use crate::i18n::{Lang, tx};
+use crate::i18n::tx;
 use crate::messages::layout_error;
 use crate::notice::Said;
 use crate::params::Params;
@@ -52,11 +52,10 @@ fn sweep_file(
     grid: &Grid,
     name: String,
     spans: &str,
-    lang: Lang,
 ) -> Result<Export, Said> {
     let instrument =
         Instrument::new(method, &params.layout(), &params.believed_layout()).map_err(|e| {
-            Said::new(lang, |l| {
+            Said::new(move |l| {
                 l.fill(
                     "the {} method: {}",
                     &[&l.tr(method.name()), &layout_error(l, &e)],
@@ -86,21 +85,15 @@ fn sweep_file(
 /// # Errors
 /// Why the method cannot be used with the believed layout.
 pub fn sweep_csv(params: &Params, axis: SweepAxis, method: Method) -> Result<Export, String> {
-    sweep_csv_in(Lang::En, params, axis, method).map_err(|why| why.english)
+    sweep_export(params, axis, method).map_err(|why| why.english())
 }
 
 /// [`sweep_csv`], saying why not in English and in `lang`.
 ///
 /// # Errors
 /// As [`sweep_csv`].
-pub fn sweep_csv_in(
-    lang: Lang,
-    params: &Params,
-    axis: SweepAxis,
-    method: Method,
-) -> Result<Export, Said> {
-    let grid =
-        sweep_grid(params, axis).ok_or_else(|| Said::tr(lang, tx("the sweep's grid is empty")))?;
+pub fn sweep_export(params: &Params, axis: SweepAxis, method: Method) -> Result<Export, Said> {
+    let grid = sweep_grid(params, axis).ok_or_else(|| Said::tr(tx("the sweep's grid is empty")))?;
     let at = |a: SweepAxis, value: f64| {
         if a == axis {
             axis.span_text().to_owned()
@@ -116,7 +109,7 @@ pub fn sweep_csv_in(
         params.dip
     );
     let name = format!("fluxgate-sweep-{}-{}.csv", axis.name(), method.name());
-    sweep_file(params, method, &grid, name, &spans, lang)
+    sweep_file(params, method, &grid, name, &spans)
 }
 
 /// The map's data for `method`: every quantity's error at each 1° cell's centre.
@@ -124,21 +117,21 @@ pub fn sweep_csv_in(
 /// # Errors
 /// Why the method cannot be used with the believed layout.
 pub fn map_csv(params: &Params, method: Method) -> Result<Export, String> {
-    map_csv_in(Lang::En, params, method).map_err(|why| why.english)
+    map_export(params, method).map_err(|why| why.english())
 }
 
 /// [`map_csv`], saying why not in English and in `lang`.
 ///
 /// # Errors
 /// As [`map_csv`].
-pub fn map_csv_in(lang: Lang, params: &Params, method: Method) -> Result<Export, Said> {
-    let grid = map_grid(params).ok_or_else(|| Said::tr(lang, tx("the map's grid is empty")))?;
+pub fn map_export(params: &Params, method: Method) -> Result<Export, Said> {
+    let grid = map_grid(params).ok_or_else(|| Said::tr(tx("the map's grid is empty")))?;
     let spans = format!(
         "--alpha 0.5:359.5:1 --theta 0.5:179.5:1 --phi {} --dip {}",
         params.phi, params.dip
     );
     let name = format!("fluxgate-map-{}.csv", method.name());
-    sweep_file(params, method, &grid, name, &spans, lang)
+    sweep_file(params, method, &grid, name, &spans)
 }
 
 fn budget_command(spec: &BudgetSpec, output: &str) -> String {
@@ -183,16 +176,16 @@ pub fn budget_contributions_csv(job: &BudgetJob) -> Option<Export> {
 /// # Errors
 /// The engine's reason for refusing `spec`.
 pub fn budget_samples_csv(spec: &BudgetSpec) -> Result<Export, String> {
-    budget_samples_csv_in(Lang::En, spec).map_err(|why| why.english)
+    budget_samples_export(spec).map_err(|why| why.english())
 }
 
 /// [`budget_samples_csv`], saying why not in English and in `lang`.
 ///
 /// # Errors
 /// As [`budget_samples_csv`].
-pub fn budget_samples_csv_in(lang: Lang, spec: &BudgetSpec) -> Result<Export, Said> {
+pub fn budget_samples_export(spec: &BudgetSpec) -> Result<Export, Said> {
     let trials = Trials::new(spec, false)
-        .map_err(|e| Said::new(lang, |l| crate::messages::budget_error(l, &e)))?;
+        .map_err(|e| Said::new(move |l| crate::messages::budget_error(l, &e)))?;
     Ok(Export {
         name: "fluxgate-budget-samples.csv".to_owned(),
         bytes: csv(|out| {
@@ -251,9 +244,9 @@ pub fn housing_csv(core: &Core) -> Result<Export, String> {
 ///
 /// # Errors
 /// When there has been no fit.
-pub fn stations_csv(run: Option<&CalibrationRun>, lang: Lang) -> Result<Export, Said> {
+pub fn stations_csv(run: Option<&CalibrationRun>) -> Result<Export, Said> {
     use fluxgate_review::calibrate::stations_file::{FIELD_COLUMNS, STAND_COLUMNS};
-    let run = run.ok_or_else(|| Said::tr(lang, tx("there are no stations yet: fit first")))?;
+    let run = run.ok_or_else(|| Said::tr(tx("there are no stations yet: fit first")))?;
     let bytes = csv(|out| match &run.stations {
         Stations::Stand(stations) => {
             out.text_row(&STAND_COLUMNS)?;
@@ -313,11 +306,11 @@ fn calibrate_command(run: &CalibrationRun) -> String {
 ///
 /// # Errors
 /// When there is no fit.
-pub fn fitted_layout(run: Option<&CalibrationRun>, lang: Lang) -> Result<Export, Said> {
+pub fn fitted_layout(run: Option<&CalibrationRun>) -> Result<Export, Said> {
     let fit = run
         .and_then(|r| r.result.as_ref())
         .and_then(|r| r.as_ref().ok())
-        .ok_or_else(|| Said::tr(lang, tx("there is no fit yet: fit first")))?;
+        .ok_or_else(|| Said::tr(tx("there is no fit yet: fit first")))?;
     Ok(Export {
         name: "layout-fitted.json".to_owned(),
         bytes: (fluxgate_review::layout_file::to_json(&fit.layout) + "\n").into_bytes(),

@@ -11,16 +11,16 @@ use fluxgate_model::Method;
 use fluxgate_review::Core;
 
 pub use data::{
-    Export, budget_contributions_csv, budget_samples_csv, budget_samples_csv_in,
-    budget_summary_csv, fitted_layout, housing_csv, map_csv, map_csv_in, stations_csv, sweep_csv,
-    sweep_csv_in, tolerance_file,
+    Export, budget_contributions_csv, budget_samples_csv, budget_samples_export,
+    budget_summary_csv, fitted_layout, housing_csv, map_csv, map_export, stations_csv, sweep_csv,
+    sweep_export, tolerance_file,
 };
 
 use crate::budget_job::BudgetJob;
 use crate::calibration_run::CalibrationRun;
 use crate::figures::{Figure, Figures};
 use crate::files::{self, LayoutTarget};
-use crate::i18n::{Lang, tx};
+use crate::i18n::tx;
 use crate::notice::{NoticeKind, Notices, Said};
 use crate::state::UiState;
 
@@ -101,11 +101,9 @@ impl Action {
 }
 
 /// What an export is made from: the state, the budget's last run and the calibration's last
-/// fit (each held by its panel), in the UI's language.
+/// fit (each held by its panel).
 #[derive(Clone, Copy)]
 pub struct Sources<'a> {
-    /// The UI's language, for the notices and the refusals shown.
-    pub lang: Lang,
     /// The plain state (angles, settings).
     pub state: &'a UiState,
     /// The budget's last run, if any.
@@ -126,27 +124,24 @@ pub fn perform(
     ctx: &egui::Context,
     action: Action,
 ) -> Result<(), String> {
-    let lang = sources.lang;
     let result = file_for(sources, figures, ctx, action).and_then(|file| {
         let Some((export, mime)) = file else {
             return Ok(()); // a picture: delivered when the screenshot arrives
         };
-        let place = save(lang, &export.name, mime, &export.bytes)?;
+        let place = save(&export.name, mime, &export.bytes)?;
         let line = if export.command.is_empty() {
             place
         } else {
-            lang.fill("{} — what `{}` prints", &[&place, &export.command])
+            let command = export.command;
+            Said::new(move |l| l.fill("{} — what `{}` prints", &[&place.in_lang(l), &command]))
         };
-        notices.notify_file(lang, &export.name, NoticeKind::Done, line);
+        notices.notify_file(&export.name, NoticeKind::Done, line);
         Ok(())
     });
     result.map_err(|why| {
-        notices.notify(
-            lang.tr("export").to_owned(),
-            NoticeKind::Refused,
-            vec![why.shown],
-        );
-        why.english
+        let english = why.english();
+        notices.notify(Said::tr("export"), NoticeKind::Refused, vec![why]);
+        english
     })
 }
 
@@ -157,13 +152,12 @@ fn file_for(
     action: Action,
 ) -> Result<Option<(Export, &'static str)>, Said> {
     const CSV: &str = "text/csv";
-    let lang = sources.lang;
     let state = sources.state;
     let params = state.params;
-    let running = || Said::tr(lang, tx("the budget is still running"));
+    let running = || Said::tr(tx("the budget is still running"));
     let export = match action {
-        Action::Sweep(method) => sweep_csv_in(lang, &params, state.analysis.axis, method)?,
-        Action::Map => map_csv_in(lang, &params, state.analysis.map_method())?,
+        Action::Sweep(method) => sweep_export(&params, state.analysis.axis, method)?,
+        Action::Map => map_export(&params, state.analysis.map_method())?,
         Action::BudgetSummary => sources
             .budget
             .and_then(budget_summary_csv)
@@ -176,8 +170,8 @@ fn file_for(
             let spec = sources
                 .budget
                 .map(|j| *j.spec())
-                .ok_or_else(|| Said::tr(lang, tx("run the budget first")))?;
-            budget_samples_csv_in(lang, &spec)?
+                .ok_or_else(|| Said::tr(tx("run the budget first")))?;
+            budget_samples_export(&spec)?
         }
         Action::Tolerance => {
             let mut file = tolerance_file(&state.budget.spec(&params));
@@ -187,7 +181,7 @@ fn file_for(
         Action::Housing => {
             let h = state.housing;
             let core = Core::new(h.length, h.diameter)
-                .map_err(|e| Said::new(lang, |l| crate::messages::housing_error(l, &e)))?;
+                .map_err(|e| Said::new(move |l| crate::messages::housing_error(l, &e)))?;
             housing_csv(&core).map_err(Said::same)?
         }
         Action::Layout(target) => {
@@ -199,12 +193,12 @@ fn file_for(
             return Ok(Some((file, "application/json")));
         }
         Action::Png(figure) => {
-            figures.request(ctx, figure, lang)?;
+            figures.request(ctx, figure)?;
             return Ok(None);
         }
-        Action::Stations => stations_csv(sources.calibration, lang)?,
+        Action::Stations => stations_csv(sources.calibration)?,
         Action::Fitted => {
-            let file = fitted_layout(sources.calibration, lang)?;
+            let file = fitted_layout(sources.calibration)?;
             return Ok(Some((file, "application/json")));
         }
     };
@@ -212,49 +206,57 @@ fn file_for(
 }
 
 /// Saves the figure whose screenshot has arrived, if one has.
-pub fn deliver_figure(figures: &mut Figures, notices: &mut Notices, lang: Lang) {
+pub fn deliver_figure(figures: &mut Figures, notices: &mut Notices) {
     let Some((figure, image)) = figures.take_finished() else {
         return;
     };
     let name = figure.file_name();
     #[cfg(target_arch = "wasm32")]
-    let result = crate::web::files::download_png(lang, &name, &image)
-        .map(|()| lang.fill("downloaded as {}", &[&name]));
+    let result = crate::web::files::download_png(&name, &image).map(|()| downloaded(&name));
     #[cfg(not(target_arch = "wasm32"))]
     let result = crate::figures::encode_png(&image)
         .map_err(Said::same)
-        .and_then(|bytes| save(lang, &name, "image/png", &bytes));
+        .and_then(|bytes| save(&name, "image/png", &bytes));
     match result {
-        Ok(place) => notices.notify_file(lang, &name, NoticeKind::Done, place),
-        Err(why) => notices.notify_file(lang, &name, NoticeKind::Refused, why.shown),
+        Ok(place) => notices.notify_file(&name, NoticeKind::Done, place),
+        Err(why) => notices.notify_file(&name, NoticeKind::Refused, why),
     }
 }
 
 /// Hands `bytes` to the user as a file called `name`: a download in the browser, a file in
-/// the working directory natively. Returns where it went, in `lang`.
+/// the working directory natively. Returns where it went.
 ///
 /// # Errors
 /// Why it could not be saved.
-pub fn save(lang: Lang, name: &str, mime: &str, bytes: &[u8]) -> Result<String, Said> {
+pub fn save(name: &str, mime: &str, bytes: &[u8]) -> Result<Said, Said> {
     #[cfg(target_arch = "wasm32")]
     {
-        crate::web::files::download(lang, name, mime, bytes)?;
-        Ok(lang.fill("downloaded as {}", &[&name]))
+        crate::web::files::download(name, mime, bytes)?;
+        Ok(downloaded(name))
     }
     #[cfg(not(target_arch = "wasm32"))]
     {
         let _ = mime;
         let path = std::env::current_dir()
-            .map_err(|e| Said::new(lang, |l| l.fill("no working directory: {}", &[&e])))?
+            .map_err(|e| Said::new(move |l| l.fill("no working directory: {}", &[&e])))?
             .join(name);
         std::fs::write(&path, bytes).map_err(|e| Said::same(format!("{}: {e}", path.display())))?;
-        Ok(lang.fill("saved to {}", &[&path.display()]))
+        let path = path.display().to_string();
+        Ok(Said::new(move |l| l.fill("saved to {}", &[&path])))
     }
+}
+
+/// "downloaded as `name`", in the language it is shown in.
+#[cfg(target_arch = "wasm32")]
+fn downloaded(name: &str) -> Said {
+    let name = name.to_owned();
+    Said::new(move |l| l.fill("downloaded as {}", &[&name]))
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::i18n::Lang;
 
     #[test]
     fn every_action_has_a_name_scripts_can_use() {
@@ -305,27 +307,31 @@ mod tests {
             ..crate::params::Params::default()
         };
         let axis = crate::analysis::SweepAxis::Alpha;
-        let why = data::sweep_csv_in(Lang::Ru, &params, axis, Method::Exact).unwrap_err();
+        let why = data::sweep_export(&params, axis, Method::Exact).unwrap_err();
         assert_eq!(
-            Err(why.english.clone()),
+            Err(why.english()),
             data::sweep_csv(&params, axis, Method::Exact),
             "scripts get the English"
         );
         assert!(
-            why.english.starts_with("the exact method: "),
+            why.english().starts_with("the exact method: "),
             "{}",
-            why.english
+            why.english()
         );
-        assert!(why.shown.starts_with("метод «"), "{}", why.shown);
+        assert!(
+            why.in_lang(Lang::Ru).starts_with("метод «"),
+            "{}",
+            why.in_lang(Lang::Ru)
+        );
 
         let ctx = egui::Context::default();
         let mut figures = crate::figures::Figures::default();
-        let why = figures.request(&ctx, Figure::Map, Lang::Ru).unwrap_err();
+        let why = figures.request(&ctx, Figure::Map).unwrap_err();
         assert_eq!(
-            why.english,
+            why.english(),
             "the map is not on screen: open its panel first"
         );
-        assert_ne!(why.shown, why.english);
+        assert_ne!(why.in_lang(Lang::Ru), why.english());
         for figure in Figure::ALL {
             assert_eq!(
                 figure.menu_item(),

@@ -38,7 +38,7 @@ impl Problem {
     pub fn said(&self, lang: Lang) -> String {
         match self {
             Self::Stations(e) => crate::messages::stations_error(lang, e),
-            Self::Picker(said) => said.shown.clone(),
+            Self::Picker(said) => said.in_lang(lang),
             Self::NotBelievable(e) => lang.fill(
                 "the fit cannot be believed: {}",
                 &[&crate::messages::param_error(lang, e)],
@@ -270,7 +270,7 @@ impl Calibration {
             .clicked()
         {
             let destination = crate::files::Destination::Stations;
-            if let Err(why) = crate::web::files::pick(lang, ctx.inbox, destination, ui.ctx()) {
+            if let Err(why) = crate::web::files::pick(ctx.inbox, destination, ui.ctx()) {
                 self.problem = Some(Problem::Picker(why));
             }
         }

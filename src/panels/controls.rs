@@ -19,17 +19,17 @@ fn notices(ctx: &LabCtx<'_>, ui: &mut egui::Ui) {
         let (fill, heading, footer) = match notice.kind {
             NoticeKind::Partial => (
                 Color32::from_rgb(90, 30, 30),
-                lang.fill("Problems in the {}:", &[&lang.tr_str(&notice.source)]),
+                lang.fill("Problems in the {}:", &[&notice.source.in_lang(lang)]),
                 Some(lang.tr("Every other value was applied.")),
             ),
             NoticeKind::Refused => (
                 Color32::from_rgb(90, 30, 30),
-                lang.fill("Could not use the {}:", &[&lang.tr_str(&notice.source)]),
+                lang.fill("Could not use the {}:", &[&notice.source.in_lang(lang)]),
                 Some(lang.tr("Nothing was changed.")),
             ),
             NoticeKind::Done => (
                 Color32::from_rgb(25, 70, 45),
-                lang.fill("The {}:", &[&lang.tr_str(&notice.source)]),
+                lang.fill("The {}:", &[&notice.source.in_lang(lang)]),
                 None,
             ),
         };
@@ -49,6 +49,7 @@ fn notices(ctx: &LabCtx<'_>, ui: &mut egui::Ui) {
                     }
                 });
                 for line in &notice.lines {
+                    let line = line.in_lang(lang);
                     ui.label(RichText::new(format!("• {line}")).color(Color32::WHITE));
                 }
                 if let Some(footer) = footer {

@@ -68,15 +68,14 @@ fn open_item(ctx: &LabCtx<'_>, ui: &mut egui::Ui, target: LayoutTarget) {
         .clicked()
     {
         if let Err(why) = crate::web::files::pick(
-            lang,
             ctx.inbox,
             crate::files::Destination::Layout(target),
             ui.ctx(),
         ) {
             ctx.notify(
-                lang.tr("file picker").to_owned(),
+                crate::notice::Said::tr("file picker"),
                 crate::notice::NoticeKind::Refused,
-                vec![why.shown],
+                vec![why],
             );
         }
         ui.close();

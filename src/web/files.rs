@@ -7,7 +7,7 @@ use eframe::wasm_bindgen::{JsCast as _, JsValue, closure::Closure};
 use eframe::web_sys;
 
 use crate::files::{Destination, Inbox, IncomingFile};
-use crate::i18n::{Lang, tx};
+use crate::i18n::tx;
 use crate::notice::Said;
 
 /// The browser's own words (its language, not the lab's).
@@ -27,18 +27,18 @@ fn js_said(e: &JsValue) -> Said {
 /// Downloads `bytes` as a file called `name` of type `mime`.
 ///
 /// # Errors
-/// The browser's message when it refuses (ours in English and in `lang`).
-pub fn download(lang: Lang, name: &str, mime: &str, bytes: &[u8]) -> Result<(), Said> {
+/// The browser's message when it refuses.
+pub fn download(name: &str, mime: &str, bytes: &[u8]) -> Result<(), Said> {
     let document = web_sys::window()
         .and_then(|w| w.document())
-        .ok_or_else(|| Said::tr(lang, tx("no document")))?;
+        .ok_or_else(|| Said::tr(tx("no document")))?;
     let parts = js_sys::Array::of1(&js_sys::Uint8Array::from(bytes));
     let options = web_sys::BlobPropertyBag::new();
     options.set_type(mime);
     let blob = web_sys::Blob::new_with_u8_array_sequence_and_options(&parts, &options)
         .map_err(|e| js_said(&e))?;
     let url = web_sys::Url::create_object_url_with_blob(&blob).map_err(|e| js_said(&e))?;
-    click_link(lang, &document, &url, name)?;
+    click_link(&document, &url, name)?;
     // The download has started from the URL; the object can go once the click is handled.
     let revoke = Closure::once_into_js(move || {
         let _ = web_sys::Url::revoke_object_url(&url);
@@ -50,17 +50,12 @@ pub fn download(lang: Lang, name: &str, mime: &str, bytes: &[u8]) -> Result<(), 
     Ok(())
 }
 
-fn click_link(
-    lang: Lang,
-    document: &web_sys::Document,
-    href: &str,
-    name: &str,
-) -> Result<(), Said> {
+fn click_link(document: &web_sys::Document, href: &str, name: &str) -> Result<(), Said> {
     let link: web_sys::HtmlAnchorElement = document
         .create_element("a")
         .map_err(|e| js_said(&e))?
         .dyn_into()
-        .map_err(|_| Said::tr(lang, tx("not a link")))?;
+        .map_err(|_| Said::tr(tx("not a link")))?;
     link.set_href(href);
     link.set_download(name);
     link.click();
@@ -70,25 +65,25 @@ fn click_link(
 /// Downloads `image` as a PNG file called `name`, encoded by the browser (a 2D canvas).
 ///
 /// # Errors
-/// The browser's message when it refuses (ours in English and in `lang`).
-pub fn download_png(lang: Lang, name: &str, image: &eframe::egui::ColorImage) -> Result<(), Said> {
+/// The browser's message when it refuses.
+pub fn download_png(name: &str, image: &eframe::egui::ColorImage) -> Result<(), Said> {
     let document = web_sys::window()
         .and_then(|w| w.document())
-        .ok_or_else(|| Said::tr(lang, tx("no document")))?;
+        .ok_or_else(|| Said::tr(tx("no document")))?;
     let [w, h] = image.size.map(|n| u32::try_from(n).unwrap_or(u32::MAX));
     let canvas: web_sys::HtmlCanvasElement = document
         .create_element("canvas")
         .map_err(|e| js_said(&e))?
         .dyn_into()
-        .map_err(|_| Said::tr(lang, tx("not a canvas")))?;
+        .map_err(|_| Said::tr(tx("not a canvas")))?;
     canvas.set_width(w);
     canvas.set_height(h);
     let context: web_sys::CanvasRenderingContext2d = canvas
         .get_context("2d")
         .map_err(|e| js_said(&e))?
-        .ok_or_else(|| Said::tr(lang, tx("no 2D canvas")))?
+        .ok_or_else(|| Said::tr(tx("no 2D canvas")))?
         .dyn_into()
-        .map_err(|_| Said::tr(lang, tx("not a 2D context")))?;
+        .map_err(|_| Said::tr(tx("not a 2D context")))?;
     let rgba: Vec<u8> = image
         .pixels
         .iter()
@@ -104,28 +99,23 @@ pub fn download_png(lang: Lang, name: &str, image: &eframe::egui::ColorImage) ->
         .put_image_data(&data, 0.0, 0.0)
         .map_err(|e| js_said(&e))?;
     let url = canvas.to_data_url().map_err(|e| js_said(&e))?;
-    click_link(lang, &document, &url, name)
+    click_link(&document, &url, name)
 }
 
 /// Opens the browser's file picker for a layout (JSON) or stations (CSV) file; the chosen file
 /// arrives in `inbox` for `target`, and `ctx` is asked to repaint.
 ///
 /// # Errors
-/// The browser's message when the picker cannot be made (ours in English and in `lang`).
-pub fn pick(
-    lang: Lang,
-    inbox: &Inbox,
-    target: Destination,
-    ctx: &eframe::egui::Context,
-) -> Result<(), Said> {
+/// The browser's message when the picker cannot be made.
+pub fn pick(inbox: &Inbox, target: Destination, ctx: &eframe::egui::Context) -> Result<(), Said> {
     let document = web_sys::window()
         .and_then(|w| w.document())
-        .ok_or_else(|| Said::tr(lang, tx("no document")))?;
+        .ok_or_else(|| Said::tr(tx("no document")))?;
     let input: web_sys::HtmlInputElement = document
         .create_element("input")
         .map_err(|e| js_said(&e))?
         .dyn_into()
-        .map_err(|_| Said::tr(lang, tx("not an input")))?;
+        .map_err(|_| Said::tr(tx("not an input")))?;
     input.set_type("file");
     input.set_accept(match target {
         Destination::Layout(_) => ".json,application/json",

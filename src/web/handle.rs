@@ -98,9 +98,11 @@ pub(super) fn state_object(app: &mut FluxgateLab) -> Object {
     set(&out, "solutions", &solutions);
 
     let notices = Array::new();
+    let lang = app.lang();
     for n in app.notices().iter() {
         for e in &n.lines {
-            notices.push(&JsValue::from_str(&format!("{}: {e}", n.source)));
+            let (source, line) = (n.source.english(), e.in_lang(lang));
+            notices.push(&JsValue::from_str(&format!("{source}: {line}")));
         }
     }
     set(&out, "messages", &notices);
@@ -152,8 +154,7 @@ pub(super) fn set_params(app: &mut FluxgateLab, values: &JsValue) -> Array {
         .collect::<Array>();
     // The returned problems stay English (scripts read them); the notice is in the UI's
     // language.
-    let source = app.lang().tr("set() call");
-    app.set_notice(source, &errors);
+    app.set_notice("set() call", &errors);
     // A script's change is a deliberate one: the address follows at once.
     if app.web.synced.is_some() && app.web.synced != Some(super::synced_state(app)) {
         super::write_hash(app);
