@@ -20,7 +20,7 @@ pub enum StandPlan {
 }
 
 impl StandPlan {
-    /// Both.
+    /// Both plans, in the order the stand-plan menu lists them.
     pub const ALL: [Self; 2] = [Self::Classic12, Self::Classic24];
 
     /// The name in the address (`calib_plan=…`), as `fluxgate stations --plan` takes it.
