@@ -275,11 +275,11 @@ mod declared {
     use super::*;
 
     #[test]
-    fn the_unknown_key_message_names_every_setting_as_it_always_did() {
+    fn the_unknown_key_message_names_every_setting() {
         assert_eq!(
             SETTING_KEYS.to_string(),
             "theme, lecture, speak, lang, analysis, map_method, map_log, sweep_axis, \
-             sweep_quantity, eq_method, printed, tol_<term>, budget_method, budget_samples, \
+             sweep_quantity, sweep_methods, eq_method, printed, tol_<term>, budget_method, budget_samples, \
              budget_seed, budget_theta, budget_dip, core_length, core_diameter, walk, tour, \
              lat, lon, alt_km, date, dip_from_place, calib_mode, calib_plan, calib_stations, \
              calib_fit, calib_fit_dip, calib_noise, calib_seed"

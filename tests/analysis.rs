@@ -306,3 +306,60 @@ fn a_figure_is_taken_only_from_the_tab_that_shows_it() {
     );
     assert!(harness.state().figures.is_pending());
 }
+
+#[test]
+fn the_sweep_is_scaled_to_the_curves_shown_and_keeps_the_choice() {
+    let mut harness = new_harness();
+    harness.state_mut().apply_query(
+        "#beta1=35&beta2=35&dbeta1=1&dbeta2=-0.5&delta_x=0.5&cal_beta1=35&cal_beta2=35&analysis=sweep",
+    );
+    harness.run_steps(3);
+    let range = |h: &Harness<'_, FluxgateLab>| h.state().panels.sweep.y_range.expect("drawn");
+    // The orthogonal method (tens of degrees wrong on this layout) is not drawn by default:
+    // the others' errors (a few degrees) fill the plot.
+    let [lo, hi] = range(&harness);
+    assert!(
+        hi - lo < 12.0,
+        "scaled to exact, paper, nominal: {lo}..{hi}"
+    );
+    harness.get_by_label("orthogonal").click();
+    harness.run_steps(3);
+    let [lo, hi] = range(&harness);
+    assert!(
+        hi - lo > 40.0,
+        "the orthogonal curve sets the scale: {lo}..{hi}"
+    );
+    assert!(
+        harness
+            .state()
+            .settings_query()
+            .contains("sweep_methods=orthogonal,nominal,paper,exact")
+    );
+    // The choice is kept when the axis changes (egui_plot's legend forgets it).
+    harness
+        .get_by_role_and_label(Role::Button, "true θ (°)")
+        .click();
+    harness.run_steps(3);
+    assert!(
+        harness
+            .state()
+            .state
+            .analysis
+            .sweep_shows(Method::Orthogonal)
+    );
+    // The last curve cannot be taken away.
+    harness
+        .state_mut()
+        .apply_query("#sweep_methods=exact&sweep_axis=alpha");
+    harness.run_steps(2);
+    harness.get_by_label("exact").click();
+    harness.run_steps(2);
+    assert!(harness.state().state.analysis.sweep_shows(Method::Exact));
+    // A bad list is named and changes nothing.
+    harness.state_mut().apply_query("#sweep_methods=best");
+    harness.run_steps(2);
+    assert!(
+        harness.state().notices()[0].lines_in(fluxgate_lab::i18n::Lang::En)[0]
+            .contains("one or more of exact, paper, nominal, orthogonal")
+    );
+}

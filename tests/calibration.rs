@@ -36,7 +36,9 @@ fn harness(address: &str) -> Harness<'static, FluxgateLab> {
 }
 
 fn address_is_bad(app: &FluxgateLab) -> bool {
-    app.notices().iter().any(|n| n.source.english().contains("address"))
+    app.notices()
+        .iter()
+        .any(|n| n.source.english().contains("address"))
 }
 
 /// Presses Fit and runs frames until the fit is done.
@@ -172,7 +174,10 @@ fn harness_with_errors(address: &str) -> Vec<String> {
         CalibrationSettings::default(),
         "nothing changed"
     );
-    app.notices().iter().flat_map(|n| n.lines_in(fluxgate_lab::i18n::Lang::En)).collect()
+    app.notices()
+        .iter()
+        .flat_map(|n| n.lines_in(fluxgate_lab::i18n::Lang::En))
+        .collect()
 }
 
 #[test]

@@ -41,7 +41,14 @@ fn slider_value(harness: &Harness<'_, FluxgateLab>, param: Param) -> f64 {
 fn notice(harness: &Harness<'_, FluxgateLab>) -> (NoticeKind, String) {
     let app = harness.state();
     let n = app.notices().last().cloned().expect("a notice");
-    (n.kind, format!("{}: {}", n.source.english(), n.lines_in(fluxgate_lab::i18n::Lang::En).join("; ")))
+    (
+        n.kind,
+        format!(
+            "{}: {}",
+            n.source.english(),
+            n.lines_in(fluxgate_lab::i18n::Lang::En).join("; ")
+        ),
+    )
 }
 
 #[test]

@@ -103,7 +103,9 @@ fn a_place_or_date_outside_the_model_is_named_and_changes_nothing() {
         harness.state_mut().apply_query(bad);
         harness.run_steps(2);
         let key = bad.split('=').next().unwrap();
-        let message = harness.state().notices()[0].lines_in(fluxgate_lab::i18n::Lang::En).join(" ");
+        let message = harness.state().notices()[0]
+            .lines_in(fluxgate_lab::i18n::Lang::En)
+            .join(" ");
         assert!(message.contains(&format!("`{key}`")), "{bad}: {message}");
     }
     assert_eq!(

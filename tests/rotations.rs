@@ -129,7 +129,9 @@ fn a_bad_walk_is_named_and_changes_nothing() {
         harness.state_mut().apply_query(bad);
         harness.run_steps(2);
         assert_eq!(walk(&harness), Some(2.0), "{bad}");
-        let message = harness.state().notices()[0].lines_in(fluxgate_lab::i18n::Lang::En).join(" ");
+        let message = harness.state().notices()[0]
+            .lines_in(fluxgate_lab::i18n::Lang::En)
+            .join(" ");
         assert!(
             message.contains("`walk`") && message.contains("from 0 (R0) to 3 (Rb)"),
             "{bad}: {message}"

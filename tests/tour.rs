@@ -79,7 +79,10 @@ fn the_tour_steps_through_its_states() {
     );
     harness.state_mut().apply_query("#tour=0");
     harness.run_steps(2);
-    assert!(harness.state().notices()[0].lines_in(fluxgate_lab::i18n::Lang::En)[0].contains("a step of the tour from 1"));
+    assert!(
+        harness.state().notices()[0].lines_in(fluxgate_lab::i18n::Lang::En)[0]
+            .contains("a step of the tour from 1")
+    );
 }
 
 #[test]

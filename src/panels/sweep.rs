@@ -10,12 +10,14 @@ use fluxgate_review::Quantity;
 use crate::analysis::{SweepAxis, SweepCurve, sweep_curves};
 use crate::figures::Figure;
 use crate::format::{WARN, on_theme};
+use crate::i18n::Lang;
 use crate::lab_ctx::LabCtx;
 use crate::messages::layout_error;
 use crate::panels::export_menu::{self, Action};
 use crate::params::Params;
 use crate::readout::Shown as _;
 use crate::state::UiState;
+use crate::state::analysis::AnalysisSettings;
 
 /// The four methods' colours (Okabe–Ito: told apart with common colour-vision deficiencies).
 pub const METHOD_COLOURS: [Color32; 4] = [
@@ -33,6 +35,8 @@ type SweepKey = (Params, SweepAxis, Quantity);
 pub struct Sweep {
     /// The curves, and what they were computed for.
     pub last: Option<(SweepKey, Vec<SweepCurve>)>,
+    /// The plot's y range in the last frame (degrees): what the curves shown are scaled to.
+    pub y_range: Option<[f64; 2]>,
 }
 
 impl Sweep {
@@ -41,16 +45,8 @@ impl Sweep {
         let last = &mut self.last;
         let lang = ctx.lang;
         let settings = &mut state.analysis;
-        ui.horizontal_wrapped(|ui| {
-            ui.label(lang.tr("Error of"));
-            for q in Quantity::ALL {
-                ui.selectable_value(&mut settings.quantity, q, q.symbol());
-            }
-            ui.label(lang.tr("against"));
-            for axis in SweepAxis::ALL {
-                ui.selectable_value(&mut settings.axis, axis, lang.tr(axis.label()));
-            }
-        });
+        choices(settings, lang, ui);
+        let shows = settings.sweep_methods;
         let (axis, quantity) = (settings.axis, settings.quantity());
         let key = (state.params, axis, quantity);
         if last.as_ref().is_none_or(|(k, _)| *k != key) {
@@ -88,7 +84,12 @@ impl Sweep {
             })
             .include_y(0.0)
             .show(ui, |plot| {
-                for (curve, colour) in curves.iter().zip(METHOD_COLOURS) {
+                for ((curve, colour), _) in curves
+                    .iter()
+                    .zip(METHOD_COLOURS)
+                    .zip(shows)
+                    .filter(|(_, shown)| *shown)
+                {
                     let method = lang.tr(curve.method.name());
                     let name = match (curve.worst, curve.rms) {
                         (Some(w), Some(r)) => {
@@ -106,6 +107,8 @@ impl Sweep {
                 }
                 plot.vline(VLine::new("", at).color(Color32::GRAY));
             });
+        let bounds = plot.transform.bounds();
+        self.y_range = Some([bounds.min()[1], bounds.max()[1]]);
         // The whole plot with its axes and their labels, not only the frame inside them.
         let drawn = egui::Rect::from_min_max(
             top,
@@ -131,6 +134,45 @@ impl Sweep {
             .weak(),
         );
         export_menu::ui(ctx, ui, Figure::Sweep, &items);
+    }
+}
+
+/// What is swept (the quantity, against which angle) and which methods' curves are drawn.
+fn choices(settings: &mut AnalysisSettings, lang: Lang, ui: &mut egui::Ui) {
+    ui.horizontal_wrapped(|ui| {
+        ui.label(lang.tr("Error of"));
+        for q in Quantity::ALL {
+            ui.selectable_value(&mut settings.quantity, q, q.symbol());
+        }
+        ui.label(lang.tr("against"));
+        for axis in SweepAxis::ALL {
+            ui.selectable_value(&mut settings.axis, axis, lang.tr(axis.label()));
+        }
+    });
+    // Which curves are drawn, kept in the state (and the address): the plot is scaled to
+    // them, so the methods that matter are not flattened by one that does not.
+    let before = settings.sweep_methods;
+    ui.horizontal_wrapped(|ui| {
+        ui.label(lang.tr("Show"));
+        for ((method, shown), colour) in Method::ALL
+            .into_iter()
+            .zip(&mut settings.sweep_methods)
+            .zip(METHOD_COLOURS)
+        {
+            let text = RichText::new(lang.tr(method.name())).color(on_theme(colour, ui));
+            let hint = if method == Method::Orthogonal {
+                lang.tr(
+                    "The orthogonal method ignores the tilt: on a tilted layout its error \
+                     (tens of degrees) sets the plot's scale and flattens the others",
+                )
+            } else {
+                lang.tr("Draw this method's curve; the plot is scaled to the curves drawn")
+            };
+            ui.checkbox(shown, text).on_hover_text(hint);
+        }
+    });
+    if !settings.sweep_methods.contains(&true) {
+        settings.sweep_methods = before; // the last curve stays
     }
 }
 

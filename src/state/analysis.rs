@@ -127,6 +127,10 @@ pub struct AnalysisSettings {
     pub axis: SweepAxis,
     /// The swept quantity.
     pub quantity: Quantity,
+    /// Which methods' curves the sweep draws, in [`Method::ALL`]'s order: the plot is scaled
+    /// to them. By default not the orthogonal method, whose error on a tilted layout (tens of
+    /// degrees) would flatten the others' onto zero.
+    pub sweep_methods: [bool; 4],
     /// The map's method.
     pub map_method: Method,
     /// Whether the map's colours follow log10 |error|.
@@ -143,12 +147,45 @@ impl Default for AnalysisSettings {
             shown: Analysis::Readouts,
             axis: SweepAxis::Alpha,
             quantity: Quantity::Azimuth,
+            sweep_methods: Method::ALL.map(|m| m != Method::Orthogonal),
             map_method: Method::Nominal, // the method whose errors a designer reviews first
             map_log: false,
             equations_method: Method::Exact,
             printed: false,
         }
     }
+}
+
+/// Reads a list of methods (`exact,paper,nominal`), at least one, in any order.
+fn method_set(value: &str) -> Result<[bool; 4], &'static str> {
+    const EXPECTED: &str = tx(
+        "a list of one or more of exact, paper, nominal, orthogonal, \
+                              separated by commas",
+    );
+    let mut set = [false; 4];
+    for name in value.split(',').map(str::trim) {
+        let i = Method::ALL
+            .iter()
+            .position(|m| m.name() == name)
+            .ok_or(EXPECTED)?;
+        set[i] = true;
+    }
+    if set.contains(&true) {
+        Ok(set)
+    } else {
+        Err(EXPECTED)
+    }
+}
+
+/// The list of the methods in `set`, in [`Method::ALL`]'s order.
+fn method_list(set: [bool; 4]) -> String {
+    Method::ALL
+        .iter()
+        .zip(set)
+        .filter(|(_, on)| *on)
+        .map(|(m, _)| m.name())
+        .collect::<Vec<_>>()
+        .join(",")
 }
 
 /// What the method keys take.
@@ -208,6 +245,11 @@ impl AnalysisSettings {
             |s, d| name_apart(s.quantity, d.quantity, Quantity::name),
         ),
         Setting::one(
+            "sweep_methods",
+            |s, v| method_set(v).map(|set| s.sweep_methods = set),
+            |s, d| (s.sweep_methods != d.sweep_methods).then(|| method_list(s.sweep_methods)),
+        ),
+        Setting::one(
             "eq_method",
             |s, v| named(v, &Method::ALL, Method::name, METHODS).map(|m| s.equations_method = m),
             |s, d| name_apart(s.equations_method, d.equations_method, Method::name),
@@ -218,6 +260,15 @@ impl AnalysisSettings {
             |s, d| switch_apart(s.printed, d.printed),
         ),
     ];
+
+    /// Whether the sweep draws `method`'s curve.
+    #[must_use]
+    pub fn sweep_shows(&self, method: Method) -> bool {
+        Method::ALL
+            .iter()
+            .position(|&m| m == method)
+            .is_some_and(|i| self.sweep_methods[i])
+    }
 
     /// The swept quantity.
     #[must_use]

@@ -19,6 +19,17 @@ pub const ENTRIES: &[(&str, &str)] = &[
     ("true φ (°)", "истинный φ (°)"),
     ("Error of", "Погрешность"),
     ("against", "в зависимости от"),
+    ("Show", "Показать"),
+    (
+        "The orthogonal method ignores the tilt: on a tilted layout its error (tens of degrees) \
+         sets the plot's scale and flattens the others",
+        "Ортогональный метод не учитывает наклон: на наклонной схеме его погрешность (десятки \
+         градусов) задаёт масштаб графика и прижимает остальные кривые к нулю",
+    ),
+    (
+        "Draw this method's curve; the plot is scaled to the curves drawn",
+        "Рисовать кривую этого метода; масштаб графика — по нарисованным кривым",
+    ),
     (
         "CSV: every angle's error, {} method",
         "CSV: погрешность каждого угла, метод «{}»",

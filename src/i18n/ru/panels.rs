@@ -62,6 +62,10 @@ pub const ENTRIES: &[(&str, &str)] = &[
     ),
     ("alpha, theta or phi", "alpha, theta или phi"),
     (
+        "a list of one or more of exact, paper, nominal, orthogonal, separated by commas",
+        "список через запятую из одного или нескольких: exact, paper, nominal, orthogonal",
+    ),
+    (
         "alpha, theta, phi, dip or toolface_mag",
         "alpha, theta, phi, dip или toolface_mag",
     ),
