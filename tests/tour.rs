@@ -200,3 +200,48 @@ fn closing_the_tour_brings_back_the_users_layouts() {
         fluxgate_lab::Params::default()
     );
 }
+
+/// The worst |α error| of each method on the sweep the lab shows, by method name.
+fn sweep_worst(harness: &Harness<'_, FluxgateLab>) -> std::collections::HashMap<&'static str, f64> {
+    let (_, curves) = harness
+        .state()
+        .panels
+        .sweep
+        .last
+        .clone()
+        .expect("the sweep is shown");
+    curves
+        .iter()
+        .map(|c| (c.method.name(), c.worst.unwrap_or(f64::NAN)))
+        .collect()
+}
+
+#[test]
+fn step_6_shows_what_its_words_say() {
+    let mut harness = new_harness();
+    harness.state_mut().apply_query("#tour=6");
+    harness.run_steps(4);
+    assert_eq!(harness.state().state.analysis.shown, Analysis::Sweep);
+    let at_60 = sweep_worst(&harness);
+    let words = &Tour::default_tour().steps[5].text.en;
+    assert!(
+        words.contains("about 0.9°") && words.contains("about 3.6°"),
+        "{words}"
+    );
+    // "the exact one is flat at zero"
+    assert!(at_60["exact"] < 1e-9, "{at_60:?}");
+    // "eq. 10 leaves about 0.9° … the nominal method about 3.6°": the words' numbers, to the
+    // first decimal, and the plot scaled so that both can be read.
+    assert!((at_60["paper"] - 0.9).abs() < 0.05, "{at_60:?}");
+    assert!((at_60["nominal"] - 3.6).abs() < 0.1, "{at_60:?}");
+    let [lo, hi] = harness.state().panels.sweep.y_range.expect("drawn");
+    assert!(hi - lo < 10.0, "the curves fill the plot: {lo}..{hi}");
+    // "Set β1 and β2 back towards 0 and watch eq. 10's curve shrink"
+    harness.state_mut().apply_query("#beta1=10&beta2=10");
+    harness.run_steps(3);
+    let at_10 = sweep_worst(&harness);
+    assert!(
+        at_10["paper"] < at_60["paper"] / 3.0,
+        "{at_10:?} against {at_60:?}"
+    );
+}
