@@ -388,3 +388,34 @@ fn a_two_finger_pinch_zooms_the_view_and_touch_sizes_the_controls() {
     let (_, alpha) = harness.state().panels.controls.slider_rects[0];
     assert!(alpha.height() >= 36.0, "{alpha:?}");
 }
+
+#[test]
+fn the_analysis_tab_bar_stays_put_while_its_content_scrolls() {
+    // A short window: the readouts tab is taller than its panel and scrolls.
+    let mut harness = harness(1440.0, 600.0);
+    let tab =
+        |h: &Harness<'_, FluxgateLab>| h.get_by_role_and_label(Role::Button, "Housing").rect();
+    let before = tab(&harness);
+    let panel = harness.state().layout.readouts.expect("the analysis panel");
+    harness
+        .input_mut()
+        .events
+        .push(egui::Event::PointerMoved(panel.center()));
+    harness.input_mut().events.push(egui::Event::MouseWheel {
+        unit: egui::MouseWheelUnit::Point,
+        delta: egui::vec2(0.0, -400.0),
+        phase: egui::TouchPhase::Move,
+        source: egui::MouseWheelSource::Unknown,
+        modifiers: Modifiers::NONE,
+    });
+    harness.run_steps(6);
+    assert_eq!(
+        tab(&harness),
+        before,
+        "a click where a tab was still hits that tab"
+    );
+    // …while the content did scroll (a readout's heading went up under the tab bar).
+    let heading = harness.query_by_label("Sensor readings");
+    let moved = heading.is_none_or(|h| h.rect().top() < before.bottom());
+    assert!(moved, "the content scrolled under the tab bar");
+}

@@ -101,9 +101,11 @@ fn side_by_side(
     };
     rects.readouts = readouts
         .show_collapsible(ui, &mut open, |ui| {
+            // The tab bar stays put; only the tab's content scrolls.
+            Panels::analysis_tabs(state, shared.lang, ui);
             scrolled("readouts").show(ui, |ui| {
                 let ctx = shared.ctx(&state.params, ui);
-                panels.analysis(state, &ctx, ui);
+                panels.analysis_tab(state, &ctx, ui);
             });
         })
         .map(|r| r.response.rect);
@@ -145,11 +147,15 @@ fn stacked(
     panels.controls.room = 0.0;
     let below = egui::CentralPanel::default()
         .show(ui, |ui| {
+            if tab == Tab::Readouts {
+                // The tab bar stays put; only the tab's content scrolls.
+                Panels::analysis_tabs(state, shared.lang, ui);
+            }
             let shown = scrolled("tab").show(ui, |ui| {
                 let ctx = shared.ctx(&state.params, ui);
                 match tab {
                     Tab::Angles => panels.controls.ui(state, &ctx, ui),
-                    Tab::Readouts => panels.analysis(state, &ctx, ui),
+                    Tab::Readouts => panels.analysis_tab(state, &ctx, ui),
                 }
             });
             if tab == Tab::Angles {

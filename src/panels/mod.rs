@@ -83,10 +83,9 @@ impl Panels {
         *calibration = calibration::Calibration::default();
     }
 
-    /// The analysis panel: a row of tabs (readouts, rotations, sweep, map, budget, housing,
-    /// calibration) and the chosen one.
-    pub fn analysis(&mut self, state: &mut UiState, ctx: &LabCtx<'_>, ui: &mut egui::Ui) {
-        let lang = ctx.lang;
+    /// The analysis panel's row of tabs (readouts, rotations, sweep, map, budget, housing,
+    /// calibration), above the scrolled content so that it does not move with it.
+    pub fn analysis_tabs(state: &mut UiState, lang: crate::i18n::Lang, ui: &mut egui::Ui) {
         // Wrapped, not cut: seven tabs are wider than a narrow panel.
         ui.horizontal_wrapped(|ui| {
             for tab in Analysis::ALL {
@@ -94,6 +93,10 @@ impl Panels {
             }
         });
         ui.separator();
+    }
+
+    /// The analysis tab chosen ([`Panels::analysis_tabs`]).
+    pub fn analysis_tab(&mut self, state: &mut UiState, ctx: &LabCtx<'_>, ui: &mut egui::Ui) {
         match state.analysis.shown {
             Analysis::Readouts => self.readouts.ui(state, ctx, ui),
             Analysis::Rotations => self.rotations.ui(state, ctx, ui),
