@@ -115,6 +115,23 @@ fn a_noise_free_stand_gives_the_build_back_and_the_believed_layout_follows() {
         address.contains("&bias_x=0.012&") && address.contains("cal_scale_x=1.00"),
         "{address}"
     );
+    // The fit is what is believed now: said so, not "the inputs changed: fit again".
+    harness.run_steps(2);
+    assert!(
+        harness
+            .query_by_label_contains("The fit is the believed layout now")
+            .is_some()
+    );
+    assert!(harness.query_by_label_contains("fit again").is_none());
+    // A field survey chosen: the stand's results are not shown as the survey's.
+    harness.get_by_label("Field survey").click();
+    harness.run_steps(2);
+    assert!(
+        harness
+            .query_by_label_contains("These results are of a test stand")
+            .is_some()
+    );
+    assert!(harness.query_by_label("believed when fitted").is_none());
 }
 
 #[test]

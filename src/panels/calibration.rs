@@ -15,7 +15,7 @@ pub use crate::calibration_run::{
 use crate::calibration_run::{from_file, simulate};
 use crate::figures::Figure;
 use crate::format::{WARN, on_theme};
-use crate::i18n::Lang;
+use crate::i18n::{Lang, tx};
 use crate::lab_ctx::LabCtx;
 use crate::notice::Said;
 use crate::params::{ParamError, Params};
@@ -59,6 +59,9 @@ pub struct Calibration {
     pub use_file: bool,
     /// Why the tab could not start, open or use a fit.
     pub problem: Option<Problem>,
+    /// The parameters as *Use the fit as the believed layout* left them: while they are
+    /// unchanged, the fit is not stale, it is what the instrument believes.
+    pub adopted: Option<Params>,
 }
 
 impl Calibration {
@@ -121,7 +124,21 @@ impl Calibration {
             });
             return;
         }
-        if run.of != of {
+        if run.of.0.field != of.0.field {
+            // The other mode's results would read as this mode's.
+            ui.label(RichText::new(lang.tr(if run.of.0.field {
+                tx("These results are of a field survey: press Fit for the test stand.")
+            } else {
+                tx("These results are of a test stand: press Fit for the field survey.")
+            })));
+            return;
+        }
+        if self.adopted == Some(of.1) {
+            ui.label(RichText::new(lang.tr(
+                "The fit is the believed layout now: the other tabs show what the calibration \
+                 leaves. Fit again to see what is left to find.",
+            )));
+        } else if run.of != of {
             ui.label(
                 RichText::new(lang.tr("The inputs changed since this fit: fit again.")).weak(),
             );
@@ -303,7 +320,10 @@ impl Calibration {
         }
         let fitted = fluxgate_review::layout_file::LayoutValues::of(&fit.layout);
         match state.params.set_layout(true, &fitted) {
-            Ok(()) => self.problem = None,
+            Ok(()) => {
+                self.problem = None;
+                self.adopted = Some(state.params);
+            }
             Err(e) => self.problem = Some(Problem::NotBelievable(e)),
         }
     }

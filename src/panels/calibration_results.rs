@@ -59,7 +59,7 @@ fn table(ui: &mut egui::Ui, lang: Lang, fit: &Calibration, built: Option<&Layout
         .show(ui, |ui| {
             let mut heads = vec![
                 lang.tr("term"),
-                lang.tr("believed"),
+                lang.tr("believed when fitted"),
                 lang.tr("fitted"),
                 "1σ",
             ];

@@ -31,6 +31,7 @@ pub const ENTRIES: &[(&str, &str)] = &[
         "{} положений, {} итераций; СКО невязки {}",
     ),
     ("believed", "по мнению прибора"),
+    ("believed when fitted", "по мнению прибора до подгонки"),
     ("fitted", "подогнано"),
     ("as built", "изготовлено"),
     ("station", "положение"),
@@ -107,6 +108,20 @@ pub const ENTRIES: &[(&str, &str)] = &[
     (
         "The inputs changed since this fit: fit again.",
         "Исходные данные изменились после этой подгонки: подгоните заново.",
+    ),
+    (
+        "These results are of a field survey: press Fit for the test stand.",
+        "Это результаты полевых замеров: нажмите «Подогнать» для стенда.",
+    ),
+    (
+        "These results are of a test stand: press Fit for the field survey.",
+        "Это результаты стенда: нажмите «Подогнать» для полевых замеров.",
+    ),
+    (
+        "The fit is the believed layout now: the other tabs show what the calibration leaves. \
+         Fit again to see what is left to find.",
+        "Подгонка теперь — схема, известная прибору: другие вкладки показывают, что остаётся \
+         после калибровки. Подгоните снова, чтобы увидеть, что ещё осталось найти.",
     ),
     (
         "the file has no alpha, theta, phi, dip columns: a stand fit needs the \
