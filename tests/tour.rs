@@ -245,3 +245,21 @@ fn step_6_shows_what_its_words_say() {
         "{at_10:?} against {at_60:?}"
     );
 }
+
+#[test]
+fn next_stays_under_the_pointer_from_step_to_step() {
+    let mut harness = new_harness();
+    harness.get_by_role_and_label(Role::Button, "Tour").click();
+    harness.run_steps(3);
+    let next = |h: &Harness<'_, FluxgateLab>| h.get_by_role_and_label(Role::Button, "Next").rect();
+    let first = next(&harness);
+    for step in 2..=5 {
+        harness.get_by_role_and_label(Role::Button, "Next").click();
+        harness.run_steps(4);
+        let at = next(&harness);
+        assert!(
+            (at.center() - first.center()).length() < 1.0,
+            "step {step}: Next at {at:?}, was at {first:?}"
+        );
+    }
+}

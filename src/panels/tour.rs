@@ -111,6 +111,21 @@ impl TourWindow {
             .show(ctx, |ui| {
                 ui.label(RichText::new(step.title.get(lang)).heading());
                 ui.label(step.text.get(lang));
+                ui.label(
+                    RichText::new(lang.fill("This step's address: #{}", &[&step.address]))
+                        .small()
+                        .weak(),
+                );
+                ui.label(
+                    RichText::new(lang.tr(
+                        "Each step sets the lab to its own state; closing the tour brings back \
+                         your angles and settings as they were before it.",
+                    ))
+                    .small()
+                    .weak(),
+                );
+                // Last, at the window's anchored bottom edge: Back and Next stay where they are
+                // from step to step, however long a step's text.
                 ui.horizontal(|ui| {
                     if ui
                         .add_enabled(index > 0, egui::Button::new(lang.tr("Back")))
@@ -128,19 +143,6 @@ impl TourWindow {
                         RichText::new(lang.fill("step {} of {}", &[&(index + 1), &count])).weak(),
                     );
                 });
-                ui.label(
-                    RichText::new(lang.fill("This step's address: #{}", &[&step.address]))
-                        .small()
-                        .weak(),
-                );
-                ui.label(
-                    RichText::new(lang.tr(
-                        "Each step sets the lab to its own state; closing the tour brings back \
-                         your angles and settings as they were before it.",
-                    ))
-                    .small()
-                    .weak(),
-                );
             });
         if let Some(i) = next {
             self.go_to(state, i);
