@@ -1,6 +1,6 @@
-//! The notices at the top of the angles panel — what an address, a `set()` call, a file or an
-//! export reports — and [`Said`], a message for both its readers (scripts in English, the
-//! user in the UI's language). Plain data and i18n only: any layer may post a notice.
+//! The notices shown over the 3D view — what an address, a `set()` call, a file or an export
+//! reports — and [`Said`], a message for both its readers (scripts in English, the user in the
+//! UI's language). Plain data and i18n only: any layer may post a notice.
 
 use std::fmt;
 use std::rc::Rc;
@@ -18,7 +18,7 @@ pub enum NoticeKind {
     Done,
 }
 
-/// A message to show at the top of the angles panel until it is dismissed or replaced, kept
+/// A message to show over the 3D view until it is dismissed, replaced or old, kept
 /// as what it says rather than as text in one language: it is said in the UI's language when
 /// it is shown.
 #[derive(Clone, Debug, PartialEq)]
@@ -31,6 +31,8 @@ pub struct Notice {
     pub lines: Vec<Said>,
     /// Whether it is a file's news (only the latest file's is kept).
     pub from_file: bool,
+    /// When it was first shown (egui's time, seconds): it goes by itself a while after.
+    pub shown_since: Option<f64>,
 }
 
 impl Notice {
@@ -75,6 +77,7 @@ impl Notices {
                 kind,
                 lines,
                 from_file,
+                shown_since: None,
             });
         }
     }

@@ -419,3 +419,52 @@ fn the_analysis_tab_bar_stays_put_while_its_content_scrolls() {
     let moved = heading.is_none_or(|h| h.rect().top() < before.bottom());
     assert!(moved, "the content scrolled under the tab bar");
 }
+
+#[test]
+fn a_notice_floats_over_the_view_moves_no_control_and_goes_by_itself() {
+    let mut harness = harness(1440.0, 900.0);
+    let slider = |h: &Harness<'_, FluxgateLab>, param: Param| {
+        h.state()
+            .panels
+            .controls
+            .slider_rects
+            .iter()
+            .find(|(p, _)| *p == param)
+            .map(|(_, r)| *r)
+            .expect("drawn")
+    };
+    let (alpha, dip) = (slider(&harness, Param::Alpha), slider(&harness, Param::Dip));
+    harness.state_mut().apply_query("#dip=95");
+    harness.run_steps(2);
+    let shown = harness.get_by_label_contains("is outside its range").rect();
+    assert_eq!(
+        (slider(&harness, Param::Alpha), slider(&harness, Param::Dip)),
+        (alpha, dip),
+        "the sliders stay where they were"
+    );
+    let view = harness.state().layout.view;
+    assert!(
+        view.contains_rect(shown),
+        "over the view: {shown:?} in {view:?}"
+    );
+    // A problem stays a while (30 s), then goes by itself; kittest steps a quarter second.
+    harness.run_steps(100);
+    assert!(
+        harness
+            .query_by_label_contains("is outside its range")
+            .is_some()
+    );
+    harness.run_steps(25);
+    assert!(
+        harness
+            .query_by_label_contains("is outside its range")
+            .is_none()
+    );
+    assert!(harness.state().notices().is_empty());
+    // And one is dismissed by its ×.
+    harness.state_mut().apply_query("#dip=96");
+    harness.run_steps(2);
+    harness.get_by_label("×").click();
+    harness.run_steps(2);
+    assert!(harness.state().notices().is_empty());
+}

@@ -365,10 +365,12 @@ impl eframe::App for FluxgateLab {
         self.requests(&ctx);
         self.panels.tour.follow(&mut self.state);
         {
+            let view = self.layout.view;
             let (mut shared, state, panels) = self.shared();
             let lang = shared.lang;
             let lab = shared.ctx(&state.params, ui);
             panels.tour.ui(state, &lab, &ctx);
+            panels::notices::ui(&lab, &ctx, view);
             panels::help::ui(&mut panels.help_open, lang, &ctx);
         }
         self.requests(&ctx);

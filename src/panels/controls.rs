@@ -1,66 +1,12 @@
-//! The angles panel: a slider for every input angle, the address's problems, the paper's
-//! misprints.
+//! The angles panel: a slider for every input angle, grouped, and the paper's misprints.
 
-use eframe::egui::{self, Color32, RichText};
+use eframe::egui::{self, RichText};
 use fluxgate_model::printed;
 use fluxgate_review::layout_file::LayoutValues;
 
 use crate::lab_ctx::LabCtx;
-use crate::notice::NoticeKind;
 use crate::params::{Group, Param};
 use crate::state::UiState;
-
-/// The notices, each with a button that dismisses it.
-fn notices(ctx: &LabCtx<'_>, ui: &mut egui::Ui) {
-    let lang = ctx.lang;
-    let mut notices = ctx.outbox.notices();
-    let mut dismissed = None;
-    for (i, notice) in notices.iter().enumerate() {
-        let (fill, heading, footer) = match notice.kind {
-            NoticeKind::Partial => (
-                Color32::from_rgb(90, 30, 30),
-                lang.fill("Problems in the {}:", &[&notice.source.in_lang(lang)]),
-                Some(lang.tr("Every other value was applied.")),
-            ),
-            NoticeKind::Refused => (
-                Color32::from_rgb(90, 30, 30),
-                lang.fill("Could not use the {}:", &[&notice.source.in_lang(lang)]),
-                Some(lang.tr("Nothing was changed.")),
-            ),
-            NoticeKind::Done => (
-                Color32::from_rgb(25, 70, 45),
-                lang.fill("The {}:", &[&notice.source.in_lang(lang)]),
-                None,
-            ),
-        };
-        egui::Frame::new()
-            .fill(fill)
-            .inner_margin(6.0)
-            .corner_radius(4.0)
-            .show(ui, |ui| {
-                ui.horizontal(|ui| {
-                    ui.label(RichText::new(heading).strong().color(Color32::WHITE));
-                    if ui
-                        .small_button(RichText::new("×").color(Color32::WHITE))
-                        .on_hover_text(lang.tr("Dismiss"))
-                        .clicked()
-                    {
-                        dismissed = Some(i);
-                    }
-                });
-                for line in &notice.lines {
-                    let line = line.in_lang(lang);
-                    ui.label(RichText::new(format!("• {line}")).color(Color32::WHITE));
-                }
-                if let Some(footer) = footer {
-                    ui.label(RichText::new(footer).color(Color32::LIGHT_GRAY));
-                }
-            });
-    }
-    if let Some(i) = dismissed {
-        notices.0.remove(i);
-    }
-}
 
 /// The angles panel: where its sliders were drawn, and how far it may still grow.
 #[derive(Clone, Debug, Default)]
@@ -76,7 +22,7 @@ pub struct Controls {
 }
 
 impl Controls {
-    /// The angles panel: a slider for every input angle, grouped, with the notices on top.
+    /// The angles panel: a slider for every input angle, grouped.
     pub fn ui(&mut self, state: &mut UiState, ctx: &LabCtx<'_>, ui: &mut egui::Ui) {
         let lang = ctx.lang;
         ui.heading(lang.tr("Angles"));
@@ -84,7 +30,6 @@ impl Controls {
             "A three-component fluxgate azimuth sensor with tilted fluxgates \
          (Milovzorov & Yasoveev, 2018). Move an angle; every number is recomputed.",
         ));
-        notices(ctx, ui);
         self.slider_rects.clear();
         for group in Group::ALL {
             ui.add_space(6.0);

@@ -14,6 +14,7 @@ pub mod file_menu;
 pub mod help;
 pub mod housing;
 pub mod map;
+pub mod notices;
 pub mod place;
 pub mod readouts;
 pub mod rotations;
