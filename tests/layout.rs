@@ -468,3 +468,60 @@ fn a_notice_floats_over_the_view_moves_no_control_and_goes_by_itself() {
     harness.run_steps(2);
     assert!(harness.state().notices().is_empty());
 }
+
+/// Types `text` into the number field of `param`'s slider and presses Enter.
+fn type_into(harness: &mut Harness<'_, FluxgateLab>, param: Param, text: &str) {
+    harness
+        .get_by_role_and_label(Role::SpinButton, &param.label())
+        .click();
+    harness.run_steps(2);
+    // The field's text is selected when it opens for editing: typing replaces it.
+    harness
+        .input_mut()
+        .events
+        .push(egui::Event::Text(text.to_owned()));
+    harness.run_steps(1);
+    harness.key_press(Key::Enter);
+    harness.run_steps(2);
+}
+
+#[test]
+fn a_typed_value_is_wrapped_clamped_or_refused_and_said_at_the_field() {
+    let mut harness = harness(1440.0, 900.0);
+    type_into(&mut harness, Param::Alpha, "400");
+    assert!(
+        (harness.state().state.params.alpha - 40.0).abs() < 1e-9,
+        "a direction wraps"
+    );
+    assert!(
+        harness
+            .query_by_label_contains("is the same direction as 40°")
+            .is_some()
+    );
+    type_into(&mut harness, Param::Theta, "-20");
+    assert_eq!(harness.state().state.params.theta, 0.0);
+    assert!(
+        harness
+            .query_by_label_contains("-20° is outside the range: set to 0°")
+            .is_some()
+    );
+    let before = harness.state().state.params.phi;
+    type_into(&mut harness, Param::Phi, "abc");
+    assert_eq!(
+        harness.state().state.params.phi,
+        before,
+        "text changes nothing"
+    );
+    assert!(
+        harness
+            .query_by_label_contains("“abc” is not a number")
+            .is_some()
+    );
+    // The note goes after a few seconds.
+    harness.run_steps(30);
+    assert!(
+        harness
+            .query_by_label_contains("“abc” is not a number")
+            .is_none()
+    );
+}

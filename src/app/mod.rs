@@ -371,6 +371,7 @@ impl eframe::App for FluxgateLab {
             let lab = shared.ctx(&state.params, ui);
             panels.tour.ui(state, &lab, &ctx);
             panels::notices::ui(&lab, &ctx, view);
+            panels::typed::show(&ctx, lang);
             panels::help::ui(&mut panels.help_open, lang, &ctx);
         }
         self.requests(&ctx);

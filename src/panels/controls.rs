@@ -5,7 +5,7 @@ use fluxgate_model::printed;
 use fluxgate_review::layout_file::LayoutValues;
 
 use crate::lab_ctx::LabCtx;
-use crate::params::{Group, Param};
+use crate::params::{Group, Param, Upper};
 use crate::state::UiState;
 
 /// The angles panel: where its sliders were drawn, and how far it may still grow.
@@ -148,6 +148,9 @@ impl Controls {
                 egui::TextStyle::Body,
             )))
         };
+        // What became of a typed value (wrapped, clamped, refused): said under the field.
+        let typed = std::cell::Cell::new(None);
+        let wraps = range.upper == Upper::Exclusive;
         let row = ui.add_enabled_ui(enabled, |ui| {
             let row = ui.horizontal(|ui| {
                 let slider = ui.add(
@@ -155,12 +158,20 @@ impl Controls {
                         .suffix(param.unit())
                         .step_by(param.step())
                         .fixed_decimals(param.decimals())
-                        .clamping(egui::SliderClamping::Edits),
+                        .clamping(egui::SliderClamping::Edits)
+                        .custom_parser(super::typed::parser(
+                            &typed,
+                            range.lo,
+                            range.hi,
+                            wraps,
+                            param.unit(),
+                        )),
                 );
                 let beside = ui.available_width() + room >= MIN_LABEL_BESIDE;
                 (slider, beside.then(|| label(ui)))
             });
             let (slider, beside) = row.inner;
+            super::typed::note(ui, &slider, typed.take(), param.unit());
             let label = beside.unwrap_or_else(|| label(ui));
             // Named as egui names a slider with a label (the number beside it takes its name
             // from the slider), so screen readers and the UI tests find it by its label.

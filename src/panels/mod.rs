@@ -22,6 +22,7 @@ pub mod singular;
 pub mod sweep;
 pub mod toolbar;
 pub mod tour;
+pub mod typed;
 pub mod view;
 
 use eframe::egui;

@@ -62,6 +62,18 @@ pub const ENTRIES: &[(&str, &str)] = &[
     ),
     ("alpha, theta or phi", "alpha, theta или phi"),
     (
+        "“{}” is not a number: nothing changed",
+        "«{}» — не число: ничего не изменено",
+    ),
+    (
+        "{}{} is outside the range: set to {}{}",
+        "{}{} вне диапазона: установлено {}{}",
+    ),
+    (
+        "{}{} is the same direction as {}{}",
+        "{}{} — то же направление, что {}{}",
+    ),
+    (
         "a list of one or more of exact, paper, nominal, orthogonal, separated by commas",
         "список через запятую из одного или нескольких: exact, paper, nominal, orthogonal",
     ),

@@ -1,0 +1,243 @@
+//! What a person types into a number field (a slider's or a drag value's text): a direction
+//! that goes round is wrapped (α = 400° is 40°), a number outside the field's range is
+//! clamped, text that is not a number is refused — and each is said in a note just under the
+//! field, for a few seconds, so that nothing is changed silently. The note floats, so nothing
+//! else moves.
+
+use std::cell::Cell;
+
+use eframe::egui::{self, Color32, RichText};
+
+use crate::i18n::Lang;
+
+/// How long a note stays under its field, seconds.
+pub const NOTE_FOR_S: f64 = 6.0;
+
+/// What became of a typed value that was not taken as typed.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Typed {
+    /// Not a number: refused, the value kept.
+    NotANumber(String),
+    /// Outside the range: set to its nearest end.
+    Clamped {
+        /// What was typed.
+        typed: f64,
+        /// What the field took.
+        to: f64,
+    },
+    /// A direction past a full turn: the same direction within the range.
+    Wrapped {
+        /// What was typed.
+        typed: f64,
+        /// What the field took.
+        to: f64,
+    },
+}
+
+impl Typed {
+    /// The note in `lang`; `unit` is the field's (`°`, or empty).
+    #[must_use]
+    pub fn said(&self, lang: Lang, unit: &str) -> String {
+        match self {
+            Self::NotANumber(text) => lang.fill("“{}” is not a number: nothing changed", &[text]),
+            Self::Clamped { typed, to } => lang.fill(
+                "{}{} is outside the range: set to {}{}",
+                &[&shown(*typed), &unit, &shown(*to), &unit],
+            ),
+            Self::Wrapped { typed, to } => lang.fill(
+                "{}{} is the same direction as {}{}",
+                &[&shown(*typed), &unit, &shown(*to), &unit],
+            ),
+        }
+    }
+}
+
+/// A number as typed, without needless digits.
+fn shown(x: f64) -> String {
+    let text = format!("{x:.6}");
+    text.trim_end_matches('0').trim_end_matches('.').to_owned()
+}
+
+/// Reads `text` for a field of `lo..=hi` (`wraps`: a direction, `hi` the same as `lo`),
+/// allowing the unit after the number (`30°`): the value to take, and what became of it
+/// when it was not taken as typed.
+#[must_use]
+pub fn read(text: &str, lo: f64, hi: f64, wraps: bool, unit: &str) -> (Option<f64>, Option<Typed>) {
+    let trimmed = text.trim();
+    let number = trimmed
+        .strip_suffix(unit)
+        .filter(|_| !unit.is_empty())
+        .unwrap_or(trimmed)
+        .trim()
+        .replace(',', ".");
+    let Some(typed) = number.parse::<f64>().ok().filter(|x| x.is_finite()) else {
+        return (None, Some(Typed::NotANumber(text.trim().to_owned())));
+    };
+    let inside = if wraps {
+        (lo..hi).contains(&typed)
+    } else {
+        (lo..=hi).contains(&typed)
+    };
+    if inside {
+        return (Some(typed), None);
+    }
+    if wraps {
+        let to = lo + (typed - lo).rem_euclid(hi - lo);
+        return (Some(to), Some(Typed::Wrapped { typed, to }));
+    }
+    let to = typed.clamp(lo, hi);
+    (Some(to), Some(Typed::Clamped { typed, to }))
+}
+
+/// A parser for a field's `custom_parser` that keeps what became of the value in `outcome`.
+pub fn parser<'a>(
+    outcome: &'a Cell<Option<Typed>>,
+    lo: f64,
+    hi: f64,
+    wraps: bool,
+    unit: &'a str,
+) -> impl Fn(&str) -> Option<f64> + 'a {
+    move |text| {
+        let (value, typed) = read(text, lo, hi, wraps, unit);
+        outcome.set(typed);
+        value
+    }
+}
+
+/// Where the notes are kept between frames (egui's memory): each field's note, where it
+/// goes, and since when.
+fn notes_id() -> egui::Id {
+    egui::Id::unique("typed notes")
+}
+
+/// A note under a field.
+#[derive(Clone, Debug)]
+struct Note {
+    field: egui::Id,
+    at: egui::Pos2,
+    typed: Typed,
+    unit: &'static str,
+    since: f64,
+}
+
+/// After the field `response` was drawn: keeps a new note (from its parser's `outcome`), and
+/// where the field's note goes now. The notes are drawn by [`show`], over everything.
+pub fn note(ui: &egui::Ui, response: &egui::Response, outcome: Option<Typed>, unit: &'static str) {
+    let now = ui.input(|i| i.time);
+    let at = response.rect.left_bottom() + egui::vec2(0.0, 2.0);
+    ui.data_mut(|d| {
+        let notes = d.get_temp_mut_or_default::<Vec<Note>>(notes_id());
+        if let Some(typed) = outcome {
+            notes.retain(|n| n.field != response.id);
+            notes.push(Note {
+                field: response.id,
+                at,
+                typed,
+                unit,
+                since: now,
+            });
+        } else if let Some(n) = notes.iter_mut().find(|n| n.field == response.id) {
+            n.at = at; // the field may have moved (a scroll)
+        }
+    });
+}
+
+/// Shows every note younger than [`NOTE_FOR_S`] just under its field, in `lang`, over
+/// everything (so that nothing moves); forgets the older ones.
+pub fn show(ctx: &egui::Context, lang: Lang) {
+    let now = ctx.input(|i| i.time);
+    let notes = ctx.data_mut(|d| {
+        let notes = d.get_temp_mut_or_default::<Vec<Note>>(notes_id());
+        notes.retain(|n| now - n.since <= NOTE_FOR_S);
+        notes.clone()
+    });
+    for note in notes {
+        let left = NOTE_FOR_S - (now - note.since);
+        #[allow(clippy::cast_possible_truncation)] // seconds
+        ctx.request_repaint_after(std::time::Duration::from_secs_f32(left.max(0.05) as f32));
+        egui::Area::new(note.field.with("typed note"))
+            .order(egui::Order::Foreground)
+            .fixed_pos(note.at)
+            .interactable(false) // the pointer reaches the field under it
+            .show(ctx, |ui| {
+                egui::Frame::popup(ui.style()).show(ui, |ui| {
+                    ui.set_max_width(320.0);
+                    let text = note.typed.said(lang, note.unit);
+                    ui.label(RichText::new(text).color(Color32::from_rgb(0xE6, 0x9F, 0x00)));
+                });
+            });
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    #[allow(clippy::float_cmp)] // the values are taken exactly as typed
+    fn a_typed_value_is_taken_wrapped_clamped_or_refused_and_said() {
+        assert_eq!(read("40", 0.0, 360.0, true, "°"), (Some(40.0), None));
+        assert_eq!(read(" 40° ", 0.0, 360.0, true, "°"), (Some(40.0), None));
+        assert_eq!(
+            read("400", 0.0, 360.0, true, "°"),
+            (
+                Some(40.0),
+                Some(Typed::Wrapped {
+                    typed: 400.0,
+                    to: 40.0
+                })
+            )
+        );
+        assert_eq!(
+            read("-30", 0.0, 360.0, true, "°"),
+            (
+                Some(330.0),
+                Some(Typed::Wrapped {
+                    typed: -30.0,
+                    to: 330.0
+                })
+            )
+        );
+        assert_eq!(
+            read("360", 0.0, 360.0, true, "°"),
+            (
+                Some(0.0),
+                Some(Typed::Wrapped {
+                    typed: 360.0,
+                    to: 0.0
+                })
+            )
+        );
+        assert_eq!(read("180", 0.0, 180.0, false, "°"), (Some(180.0), None));
+        assert_eq!(
+            read("-20", 0.0, 180.0, false, "°"),
+            (
+                Some(0.0),
+                Some(Typed::Clamped {
+                    typed: -20.0,
+                    to: 0.0
+                })
+            )
+        );
+        assert_eq!(
+            read("abc", 0.0, 180.0, false, "°"),
+            (None, Some(Typed::NotANumber("abc".into())))
+        );
+        assert_eq!(read("inf", 0.0, 1.0, false, "").0, None);
+        assert_eq!(
+            read("0,5", 0.0, 1.0, false, "").0,
+            Some(0.5),
+            "a decimal comma"
+        );
+        let said = Typed::Clamped {
+            typed: -20.0,
+            to: 0.0,
+        }
+        .said(Lang::En, "°");
+        assert_eq!(said, "-20° is outside the range: set to 0°");
+        assert_ne!(
+            Typed::NotANumber("x".into()).said(Lang::Ru, ""),
+            Typed::NotANumber("x".into()).said(Lang::En, "")
+        );
+    }
+}
