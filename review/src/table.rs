@@ -1,7 +1,8 @@
 //! The review's tables as CSV, written the same way wherever they are written: `fluxgate
 //! sweep | budget | housing` on stdout, and the lab's exports. Numbers in shortest round-trip
-//! form (ryu), so a number read back is the number computed; an undefined value is an empty
-//! cell; text quoted only where it must be.
+//! form, byte for byte as ryu writes them (printed with zmij, about twice as fast), so a number
+//! read back is the number computed; an undefined value is an empty cell; text quoted only
+//! where it must be.
 
 use std::io::{self, Write};
 
@@ -61,7 +62,7 @@ pub const HOUSING_COLUMNS: [&str; 4] = ["beta", "inner_diameter", "axial_extent"
 /// Every method fails only when writing to `W` fails, with `W`'s error.
 pub struct RowWriter<W: Write> {
     out: W,
-    ryu: ryu::Buffer,
+    digits: zmij::Buffer,
     at_row_start: bool,
 }
 
@@ -72,7 +73,7 @@ impl<W: Write> RowWriter<W> {
     pub fn new(output: W) -> Self {
         Self {
             out: output,
-            ryu: ryu::Buffer::new(),
+            digits: zmij::Buffer::new(),
             at_row_start: true,
         }
     }
@@ -86,11 +87,24 @@ impl<W: Write> RowWriter<W> {
         }
     }
 
-    /// A number in shortest round-trip decimal form (ryu), negative zero printed as `0.0`.
+    /// A number in shortest round-trip decimal form, negative zero printed as `0.0`: the
+    /// bytes ryu writes (`1e-7`, `1e16`, `NaN`, `inf`), proven by a test below on a million
+    /// random values.
     pub fn number(&mut self, x: f64) -> io::Result<()> {
         self.separate()?;
         // `-0.0 + 0.0` is `+0.0`; every other value is unchanged.
-        self.out.write_all(self.ryu.format(x + 0.0).as_bytes())
+        let digits = self.digits.format(x + 0.0).as_bytes();
+        // zmij writes a positive exponent with its sign (`1e+16`), ryu without (`1e16`);
+        // nothing else differs. The sign, when there is one, is among the last five bytes
+        // (`e+308` at most).
+        let tail = digits.len().saturating_sub(5);
+        match digits[tail..].iter().position(|&b| b == b'+') {
+            None => self.out.write_all(digits),
+            Some(i) => {
+                self.out.write_all(&digits[..tail + i])?;
+                self.out.write_all(&digits[tail + i + 1..])
+            }
+        }
     }
 
     /// A whole number, in decimal.
@@ -275,6 +289,63 @@ mod tests {
             text,
             "0.30000000000000004,0.0,1e-300,359.99999999999994,-2.5,\n"
         );
+    }
+
+    /// The numbers' bytes are ryu's (the formatter before zmij), `-0.0` aside, on a million
+    /// seeded random values: half random bit patterns (every exponent, subnormals, NaN and
+    /// the infinities), half angles in degrees as the CLI writes them, and the edges of the
+    /// switch to exponent notation.
+    #[test]
+    fn numbers_are_ryus_bytes_on_a_million_random_values() {
+        let mut state = 0x2545_f491_4f6c_dd1d_u64;
+        let mut next = move || {
+            // splitmix64
+            state = state.wrapping_add(0x9e37_79b9_7f4a_7c15);
+            let mut z = state;
+            z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
+            z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
+            z ^ (z >> 31)
+        };
+        let mut values: Vec<f64> = (0..1_000_000)
+            .map(|i| {
+                let bits = next();
+                if i % 2 == 0 {
+                    f64::from_bits(bits)
+                } else {
+                    // [-360, 360) from 53 random bits
+                    ((bits >> 11) as f64 / (1_u64 << 53) as f64).mul_add(720.0, -360.0)
+                }
+            })
+            .collect();
+        for e in -20..25 {
+            let p = 10_f64.powi(e);
+            values.extend([p, -p, p.next_up(), p.next_down(), 9.999_999_999_999_999 * p]);
+        }
+        values.extend([0.0, -0.0, f64::MIN_POSITIVE, 5e-324, f64::MAX, f64::MIN]);
+        values.extend([f64::NAN, f64::INFINITY, f64::NEG_INFINITY]);
+
+        let text = written(|out| {
+            for &x in &values {
+                out.number(x)?;
+            }
+            out.end_row()
+        });
+        let mut ryu = ryu::Buffer::new();
+        let mut expected = String::new();
+        for (i, &x) in values.iter().enumerate() {
+            if i > 0 {
+                expected.push(',');
+            }
+            expected.push_str(ryu.format(x + 0.0));
+        }
+        expected.push('\n');
+        if text != expected {
+            let first = text
+                .split(',')
+                .zip(expected.split(','))
+                .find(|(a, b)| a != b);
+            panic!("first difference (ours, ryu's): {first:?}");
+        }
     }
 
     #[test]
