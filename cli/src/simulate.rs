@@ -5,8 +5,8 @@ use std::io::{Read, Write};
 use fluxgate_model::{Field, Layout, Orientation, Reading, forward};
 
 use crate::angles;
-use crate::stream;
-use crate::table::{self, Columns};
+use crate::stream::{self, Row};
+use crate::table::{Columns, RowWriter};
 use crate::{Fatal, Summary};
 
 /// The input's required columns, in degrees.
@@ -22,59 +22,56 @@ const MAX_MESSAGES: u64 = 20;
 /// # Errors
 /// [`Fatal::Usage`] when the header lacks a required column; [`Fatal::Io`] when reading or
 /// writing fails.
-pub fn run<R: Read + Send, W: Write + Send, E: Write>(
+pub fn run<R: Read + Send, W: Write, E: Write>(
     input: R,
     output: W,
     layout: &Layout,
     diagnostics: &mut E,
 ) -> Result<Summary, Fatal> {
-    let mut reader = table::reader(input);
-    let header = table::header(&mut reader)?;
+    let (source, header) = stream::open(input)?;
     let columns = Columns::find(&header, INPUT).map_err(Fatal::Usage)?;
 
-    let write_failed = |e: std::io::Error| Fatal::io("writing the output", &e);
-
     let fluxgates_from_body = layout.fluxgates_from_body();
-    let mut summary = Summary::default();
+    let each = |(line, values): Row<4>, out: &mut RowWriter<&mut Vec<u8>>| match values
+        .and_then(|v| in_range(v, line))
+    {
+        Ok([alpha, theta, phi, dip]) => {
+            let orientation = Orientation::from_degrees(alpha, theta, phi);
+            let field = Field::from_dip_degrees(dip);
+            let readings =
+                forward::simulate_with(&orientation, &field, fluxgates_from_body, &layout.channels);
+            for x in readings.to_array() {
+                out.number(x)?;
+            }
+            out.end_row()?;
+            Ok(None)
+        }
+        Err(message) => {
+            for _ in Reading::ALL {
+                out.empty()?;
+            }
+            out.end_row()?;
+            Ok(Some(message))
+        }
+    };
+    // The first MAX_MESSAGES bad rows are reported one by one, then that there are more.
+    let kept = usize::try_from(MAX_MESSAGES + 1).unwrap_or(usize::MAX);
     stream::run(
-        reader,
+        source,
         columns,
         output,
         &Reading::ALL.map(Reading::name),
-        |(line, values), out| {
-            match values.and_then(|v| in_range(v, line)) {
-                Ok([alpha, theta, phi, dip]) => {
-                    let orientation = Orientation::from_degrees(alpha, theta, phi);
-                    let field = Field::from_dip_degrees(dip);
-                    let readings = forward::simulate_with(
-                        &orientation,
-                        &field,
-                        fluxgates_from_body,
-                        &layout.channels,
-                    );
-                    for x in readings.to_array() {
-                        out.number(x).map_err(write_failed)?;
-                    }
-                    summary.count(None);
-                }
-                Err(message) => {
-                    if summary.failed < MAX_MESSAGES {
-                        report(diagnostics, &message)?;
-                    } else if summary.failed == MAX_MESSAGES {
-                        report(diagnostics, "further bad rows are not reported one by one")?;
-                    }
-                    for _ in Reading::ALL {
-                        out.empty().map_err(write_failed)?;
-                    }
-                    summary.count(Some(line));
-                }
+        &each,
+        kept,
+        |before, message| {
+            if before < MAX_MESSAGES {
+                report(diagnostics, message)
+            } else {
+                report(diagnostics, "further bad rows are not reported one by one")
             }
-            out.end_row().map_err(write_failed)
         },
-    )?;
-    Ok(summary)
+    )
 }
-
 /// The angles, unless one is outside its range ([`angles::Angle::takes`]: θ in [0, 180], ν
 /// in [−90, 90], α and φ within ±1e6°) or not finite (which would give NaN readings).
 fn in_range(values: [f64; 4], line: u64) -> Result<[f64; 4], String> {

@@ -4,8 +4,8 @@ use std::io::{Read, Write};
 
 use fluxgate_model::{Angle, PartialAngles, Reading, Readings, Recovery, survey};
 
-use crate::stream;
-use crate::table::{self, Columns};
+use crate::stream::{self, Row};
+use crate::table::{Columns, RowWriter};
 use crate::{Fatal, Summary};
 
 /// The output's columns: angles in degrees, then why some are missing.
@@ -31,25 +31,21 @@ pub const OUTPUT_TRUE: [&str; 7] = [
 /// # Errors
 /// [`Fatal::Usage`] when the header lacks a required column; [`Fatal::Io`] when reading or
 /// writing fails.
-pub fn run<R: Read + Send, W: Write + Send>(
+pub fn run<R: Read + Send, W: Write>(
     input: R,
     output: W,
     recovery: &Recovery,
     declination: Option<f64>,
 ) -> Result<Summary, Fatal> {
-    let mut reader = table::reader(input);
-    let header = table::header(&mut reader)?;
+    let (source, header) = stream::open(input)?;
     let columns = Columns::find(&header, Reading::ALL.map(Reading::name)).map_err(Fatal::Usage)?;
 
-    let write_failed = |e: std::io::Error| Fatal::io("writing the output", &e);
-
-    let mut summary = Summary::default();
     let header: &[&str] = if declination.is_some() {
         &OUTPUT_TRUE
     } else {
         &OUTPUT
     };
-    stream::run(reader, columns, output, header, |(line, values), out| {
+    let each = |(_line, values): Row<6>, out: &mut RowWriter<&mut Vec<u8>>| {
         let (angles, error) = match values {
             Ok(values) => {
                 let result = survey(&Readings::from_array(values), recovery);
@@ -75,22 +71,17 @@ pub fn run<R: Read + Send, W: Write + Send>(
             toolface_mag.map(Angle::full_turn_degrees),
         ];
         for field in fields {
-            match field {
-                Some(x) => out.number(x),
-                None => out.empty(),
-            }
-            .map_err(write_failed)?;
+            out.maybe(field)?;
         }
-        out.text(error.as_deref().unwrap_or_default())
-            .map_err(write_failed)?;
+        out.text(error.as_deref().unwrap_or_default())?;
         if let Some(d) = declination {
             // α_true = α + D, into [0, 360).
             let true_azimuth = azimuth.map(|a| (a + Angle::from_degrees(d)).full_turn_degrees());
-            out.maybe(true_azimuth).map_err(write_failed)?;
+            out.maybe(true_azimuth)?;
         }
-        out.end_row().map_err(write_failed)?;
-        summary.count(error.is_some().then_some(line));
-        Ok(())
-    })?;
-    Ok(summary)
+        out.end_row()?;
+        Ok(error)
+    };
+    // The messages are in the `error` column: none kept for stderr.
+    stream::run(source, columns, output, header, &each, 0, |_, _| Ok(()))
 }

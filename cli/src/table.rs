@@ -22,7 +22,18 @@ pub const MAX_RECORD: u64 = 1 << 16;
 /// [`next_record`] can tell each record's line exactly; the `\r` stays at the end of the last
 /// field, where the blanks around every name and value are trimmed anyway.
 pub fn reader<R: Read>(input: R) -> csv::Reader<Tally<R>> {
+    reader_from_line(input, 0, true)
+}
+
+/// The same reader over the rest of an input whose first `lines_before` lines were read
+/// elsewhere (its lines are numbered from `lines_before + 1`), with or without a header.
+pub fn reader_from_line<R: Read>(
+    input: R,
+    lines_before: u64,
+    has_header: bool,
+) -> csv::Reader<Tally<R>> {
     csv::ReaderBuilder::new()
+        .has_headers(has_header)
         .flexible(true)
         .terminator(csv::Terminator::Any(b'\n'))
         .buffer_capacity(READ_BUFFER)
@@ -33,6 +44,7 @@ pub fn reader<R: Read>(input: R) -> csv::Reader<Tally<R>> {
             before_last: None,
             this_record: 0,
             record_line: 1,
+            lines_before,
         })
 }
 
@@ -48,6 +60,8 @@ pub struct Tally<R> {
     this_record: u64,
     /// The line on which it began.
     record_line: u64,
+    /// Lines of the input before this reader's first (read elsewhere).
+    lines_before: u64,
 }
 
 impl<R> Tally<R> {
@@ -171,7 +185,7 @@ pub fn next_record<R: Read>(
 ) -> Result<Option<Place>, Fatal> {
     loop {
         let start = reader.position().byte();
-        let line = reader.position().line();
+        let line = reader.position().line() + reader.get_ref().lines_before;
         reader.get_mut().begin(line);
         match reader.read_byte_record(record) {
             Ok(true) => {}
@@ -224,7 +238,7 @@ fn place<R: Read>(record: &ByteRecord, reader: &csv::Reader<Tally<R>>) -> Place 
     let swallowed = last_field.last() == Some(&b'\n') && tally.before_last != Some(b'"');
     let own_break = !at_end || (tally.last == Some(b'\n') && !swallowed);
     Place {
-        line: end.line() - breaks - u64::from(own_break),
+        line: tally.lines_before + end.line() - breaks - u64::from(own_break),
         breaks,
     }
 }
@@ -279,6 +293,12 @@ impl<const N: usize> Columns<N> {
         ))
     }
 
+    /// How many fields a row needs to hold every required column.
+    #[must_use]
+    pub fn width(&self) -> usize {
+        self.indices.iter().max().map_or(0, |&i| i + 1)
+    }
+
     /// The raw field of the `k`-th required column in `record`, if the row has it.
     #[must_use]
     pub fn raw<'r>(&self, record: &'r ByteRecord, k: usize) -> Option<&'r [u8]> {
@@ -291,14 +311,28 @@ impl<const N: usize> Columns<N> {
     /// A message naming the line and the column of the first value that is missing, empty
     /// or not a number.
     pub fn parse(&self, record: &ByteRecord, line: u64) -> Result<[f64; N], String> {
+        self.parse_fields(|i| record.get(i), || record.len(), line)
+    }
+
+    /// The same for a row whose `i`-th field is `field(i)` (`None` past its end), of
+    /// `len()` fields (asked only for the message when a field is missing).
+    ///
+    /// # Errors
+    /// As [`Columns::parse`].
+    pub fn parse_fields<'f>(
+        &self,
+        field: impl Fn(usize) -> Option<&'f [u8]>,
+        len: impl FnOnce() -> usize,
+        line: u64,
+    ) -> Result<[f64; N], String> {
         let mut values = [0.0; N];
         for ((value, &index), name) in values.iter_mut().zip(&self.indices).zip(self.names) {
-            let Some(field) = record.get(index) else {
+            let Some(field) = field(index) else {
+                let len = len();
                 return Err(format!(
-                    "line {line}, column {name}: missing (the row has {} field{}, the header \
+                    "line {line}, column {name}: missing (the row has {len} field{}, the header \
                      more)",
-                    record.len(),
-                    if record.len() == 1 { "" } else { "s" }
+                    if len == 1 { "" } else { "s" }
                 ));
             };
             *value = number(field).ok_or_else(|| {
