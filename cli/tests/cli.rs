@@ -831,3 +831,81 @@ fn a_hundred_thousand_rows_stream_through_simulate_and_solve() {
     assert_eq!(rows.len(), N);
     assert_recovered(&rows, &angles, 1e-9);
 }
+
+#[test]
+fn many_chunks_with_bad_rows_read_as_the_csv_crate_reads() {
+    // 60 000 rows (about 50 chunks of the pipeline), bad rows spread over them, read the fast
+    // way (a plain header) and the csv crate's way (the same header with a quoted name,
+    // which sends the whole input through the csv crate): the same bytes, exit status and
+    // message, and the rows in input order.
+    let layout = tilted_layout();
+    let file = tilted_file();
+    let mut body = String::new();
+    let mut bad = Vec::new();
+    for i in 0..60_000_u32 {
+        let line = u64::from(i) + 2;
+        match i % 4999 {
+            17 => {
+                body.push_str("0.1,0.2,oops,1,2,3\n");
+                bad.push(line);
+            }
+            18 => {
+                body.push_str("0.1,0.2\n");
+                bad.push(line);
+            }
+            _ => {
+                let f = f64::from(i);
+                body.push_str(&readings_line(
+                    &layout,
+                    f * 0.37 % 360.0,
+                    1.0 + f * 0.11 % 178.0,
+                    f * 0.53 % 360.0,
+                    40.0,
+                ));
+                body.push('\n');
+            }
+        }
+    }
+    let fast = run(
+        &["solve", "--layout", &file, "--method", "exact"],
+        &format!("gx,gy,gz,Fx,Fy,Fz\n{body}"),
+    );
+    let by_csv = run(
+        &["solve", "--layout", &file, "--method", "exact"],
+        &format!("\"gx\",gy,gz,Fx,Fy,Fz\n{body}"),
+    );
+    assert_eq!(code(&fast), 1);
+    assert_eq!(code(&by_csv), 1);
+    assert_eq!(stderr(&fast), stderr(&by_csv));
+    assert_eq!(
+        stderr(&fast).trim_end(),
+        format!(
+            "fluxgate solve: {} of 60000 rows have an error (see the `error` column); the first \
+             is on line {}",
+            bad.len(),
+            bad[0]
+        )
+    );
+    assert!(fast.stdout == by_csv.stdout, "the two ways differ");
+    let (_, rows) = table(&fast);
+    assert_eq!(rows.len(), 60_000);
+    for &line in &bad {
+        let error = &rows[usize::try_from(line).unwrap() - 2][5];
+        assert!(
+            error.starts_with(&format!("line {line}, column ")),
+            "{line}: {error}"
+        );
+    }
+    // In order: row k is orientation k (its α back to 1e-6°).
+    for (k, row) in rows
+        .iter()
+        .enumerate()
+        .filter(|(k, _)| !matches!(k % 4999, 17 | 18))
+    {
+        let alpha = (k as f64 * 0.37) % 360.0;
+        assert!(
+            angular_gap_deg(number(&row[0]), alpha) < 1e-6,
+            "row {k}: {row:?}"
+        );
+    }
+}
