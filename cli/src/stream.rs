@@ -2,9 +2,9 @@
 //! of whole lines, worker threads (one per core) each split, parse, compute and format a
 //! chunk, and the calling thread writes the chunks out in input order.
 //!
-//! Splitting the CSV, parsing and printing the numbers are most of the work; the model per
-//! row a third. Spread over both cores, chunk by chunk, a million rows of `fluxgate solve`
-//! take a third of a second. Memory stays bounded whatever the input's length: at most
+//! Splitting the CSV, parsing and printing the numbers are most of the work, the model per
+//! row a fifth of it: all of it is done chunk by chunk on every core, so the wall time on an
+//! idle machine is about the CPU time over the cores (docs/budgets.md). Memory stays bounded whatever the input's length: at most
 //! [`CHUNKS_IN_FLIGHT`] chunks of about [`CHUNK_BYTES`] (and their output) exist at once.
 //! Rows keep their order: each chunk carries its number, and the calling thread writes
 //! chunk `k` only after chunk `k − 1`.
