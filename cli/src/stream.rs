@@ -3,7 +3,7 @@
 //! chunk, and the calling thread writes the chunks out in input order.
 //!
 //! Splitting the CSV, parsing and printing the numbers are most of the work, the model per
-//! row a fifth of it: all of it is done chunk by chunk on every core, so the wall time on an
+//! row about a quarter: all of it is done chunk by chunk on every core, so the wall time on an
 //! idle machine is about the CPU time over the cores (docs/budgets.md). Memory stays bounded whatever the input's length: at most
 //! [`CHUNKS_IN_FLIGHT`] chunks of about [`CHUNK_BYTES`] (and their output) exist at once.
 //! Rows keep their order: each chunk carries its number, and the calling thread writes
