@@ -3,7 +3,6 @@
 //! World space is R0 (x0 north, y0 east, z0 down), so "up" on screen is −z0.
 
 use glam::{Mat4, Vec3};
-use serde::{Deserialize, Serialize};
 
 const MAX_PITCH: f32 = 89.5_f32.to_radians();
 const MIN_DISTANCE: f32 = 2.0;
@@ -12,7 +11,7 @@ const FOV_Y: f32 = 35.0_f32.to_radians();
 
 /// Where the camera looks from: a direction (yaw about the vertical, pitch above the
 /// horizontal) and a distance from the origin.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Copy, Debug, PartialEq)]
 pub struct OrbitCamera {
     /// Direction of the eye from the origin, about the vertical, from north towards east.
     pub yaw: f32,
