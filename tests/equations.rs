@@ -35,14 +35,14 @@ fn every_result_is_the_readouts_number() {
     let g = readout.readings.gravity.components();
     harness.get_by_label(&format!("g = ({}, {}, {})", n(g.x), n(g.y), n(g.z)));
     let f = readout.readings.fluxgates.components();
-    harness.get_by_label(&format!("M = K m = ({}, {}, {})", n(f.x), n(f.y), n(f.z)));
+    harness.get_by_label(&format!("F = K m = ({}, {}, {})", n(f.x), n(f.y), n(f.z)));
     let params = harness.state().state.params;
     let m = forward::field_in_body(&params.orientation(), &params.field()).components();
     harness.get_by_label(&format!("m = ({}, {}, {})", n(m.x), n(m.y), n(m.z)));
     let exact = readout.solution(Method::Exact).expect("computed");
     let m_hat = exact.field_in_body.expect("exact works");
     let c = m_hat.components();
-    harness.get_by_label(&format!("m = P M = ({}, {}, {})", n(c.x), n(c.y), n(c.z)));
+    harness.get_by_label(&format!("m = P F = ({}, {}, {})", n(c.x), n(c.y), n(c.z)));
     let angles = exact.angles;
     let [north, east, down] = eq5_sums(m_hat, angles.zenith.unwrap(), angles.visir.unwrap());
     harness.get_by_label(&format!(
@@ -159,7 +159,7 @@ fn with_biases_and_scales_the_equations_show_each_channel_step() {
     ));
     let f = readout.readings.fluxgates.components();
     harness.get_by_label_contains(&format!(
-        "read: M = diag(s) K m + b = ({}, {}, {})",
+        "read: F = diag(s) K m + b = ({}, {}, {})",
         n(f.x),
         n(f.y),
         n(f.z)
@@ -167,14 +167,14 @@ fn with_biases_and_scales_the_equations_show_each_channel_step() {
     // Inverse: the believed channels undone, then P, then eq. 4 on the undone g.
     let undone = params.believed_layout().channels.undo_fluxgates(f);
     harness.get_by_label_contains(&format!(
-        "M′ = (M − b) / s = ({}, {}, {})",
+        "F′ = (F − b) / s = ({}, {}, {})",
         n(undone.x),
         n(undone.y),
         n(undone.z)
     ));
     let exact = readout.solution(Method::Exact).expect("computed");
     let m = exact.field_in_body.expect("exact works").components();
-    harness.get_by_label(&format!("m = P M′ = ({}, {}, {})", n(m.x), n(m.y), n(m.z)));
+    harness.get_by_label(&format!("m = P F′ = ({}, {}, {})", n(m.x), n(m.y), n(m.z)));
     let g_undone = params.believed_layout().channels.undo_gravity(read);
     harness.get_by_label_contains(&format!(
         "g = (read − b_g) / s_g = ({}, {}, {})",

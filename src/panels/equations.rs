@@ -70,6 +70,15 @@ pub fn ui(state: &mut UiState, ctx: &LabCtx, ui: &mut egui::Ui, lit: Option<Equa
         ui.checkbox(&mut settings.printed, lang.tr("as printed"))
             .on_hover_text(lang.tr("Also compute the paper's printed eq. 3 m_y and eq. 5 α"));
     });
+    ui.label(
+        egui::RichText::new(lang.tr(
+            "Names: M is the geomagnetic field and m its components in the body frame; F_x, F_y, \
+             F_z are the fluxgates' readings (the paper writes them M_x, M_y, M_z; the lab, like \
+             `fluxgate`, names them after the fluxgates); g is gravity in the body frame.",
+        ))
+        .small()
+        .weak(),
+    );
     let (method, as_printed) = (settings.equations_method(), settings.printed);
     let params = state.params;
     let readout = ctx.readout;
@@ -163,20 +172,20 @@ fn forward_blocks(
         ));
     }
     if ideal {
-        lines.push(format!("M = K m = ({}, {}, {})", n(fl.x), n(fl.y), n(fl.z)));
+        lines.push(format!("F = K m = ({}, {}, {})", n(fl.x), n(fl.y), n(fl.z)));
     } else {
         let km = params.layout().fluxgates_from_body() * forward::field_in_body(&o, &field);
         let km = km.components();
         lines.push(format!("K m = ({}, {}, {})", n(km.x), n(km.y), n(km.z)));
         lines.push(lang.fill(
-            "read: M = diag(s) K m + b = ({}, {}, {}) (the channels as built)",
+            "read: F = diag(s) K m + b = ({}, {}, {}) (the channels as built)",
             &[&n(fl.x), &n(fl.y), &n(fl.z)],
         ));
     }
     block(
         ui,
         lit == Some(Equation::Readings),
-        lang.tr("eqs. 8–9  the readings M = K m, K of the layout as built"),
+        lang.tr("eqs. 8–9  the readings F = K m, K of the layout as built"),
         &lines,
     );
 }
@@ -298,27 +307,27 @@ fn recovery(
 ) {
     let (title, mut lines): (&str, Vec<String>) = match method {
         Method::Orthogonal => (
-            lang.tr("recovery: orthogonal  m = M"),
+            lang.tr("recovery: orthogonal  m = F"),
             vec![lang.tr("(the tilts ignored)").to_owned()],
         ),
         Method::Nominal => (
             lang.tr("eq. 7  recovery with the tilts known"),
             vec![
-                "m_x = (M_x + M_z sin β1) / cos β1".to_owned(),
-                "m_y = (M_y − M_z sin β2) / cos β2".to_owned(),
-                "m_z = M_z".to_owned(),
+                "m_x = (F_x + F_z sin β1) / cos β1".to_owned(),
+                "m_y = (F_y − F_z sin β2) / cos β2".to_owned(),
+                "m_z = F_z".to_owned(),
             ],
         ),
         Method::Paper => (
             lang.tr("eq. 10  the paper's refined recovery"),
             vec![
-                "m_x = [M_x − (l_x/l_y) M_y − (n_x/n_z) M_z] / k_x".to_owned(),
-                "m_y = [M_y − (k_y/k_x) M_x − (n_y/n_z) M_z] / l_y".to_owned(),
-                "m_z = [M_z − (l_z/l_y) M_y − (k_z/k_x) M_x] / n_z".to_owned(),
+                "m_x = [F_x − (l_x/l_y) F_y − (n_x/n_z) F_z] / k_x".to_owned(),
+                "m_y = [F_y − (k_y/k_x) F_x − (n_y/n_z) F_z] / l_y".to_owned(),
+                "m_z = [F_z − (l_z/l_y) F_y − (k_z/k_x) F_x] / n_z".to_owned(),
             ],
         ),
         Method::Exact => (
-            lang.tr("exact  m = K^-1 M"),
+            lang.tr("exact  m = K^-1 F"),
             vec![lang.tr("K of the layout as believed, inverted").to_owned()],
         ),
     };
@@ -337,16 +346,16 @@ fn recovery(
             let undone = channels.undo_fluxgates(read);
             if undone != read {
                 lines.push(lang.fill(
-                    "M′ = (M − b) / s = ({}, {}, {}) (the believed fluxgate channels undone)",
+                    "F′ = (F − b) / s = ({}, {}, {}) (the believed fluxgate channels undone)",
                     &[&n(undone.x), &n(undone.y), &n(undone.z)],
                 ));
             }
             if let Some(Ok(m)) = readout.solution(method).map(|s| s.field_in_body) {
                 let m = m.components();
                 let product = if undone == read {
-                    "m = P M"
+                    "m = P F"
                 } else {
-                    "m = P M′"
+                    "m = P F′"
                 };
                 lines.push(format!("{product} = ({}, {}, {})", n(m.x), n(m.y), n(m.z)));
             }

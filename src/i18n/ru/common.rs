@@ -68,12 +68,12 @@ pub const ENTRIES: &[(&str, &str)] = &[
         "отсчёт: diag(s_g) g + b_g = ({}, {}, {}) (акселерометры как изготовлены)",
     ),
     (
-        "read: M = diag(s) K m + b = ({}, {}, {}) (the channels as built)",
-        "отсчёт: M = diag(s) K m + b = ({}, {}, {}) (каналы как изготовлены)",
+        "read: F = diag(s) K m + b = ({}, {}, {}) (the channels as built)",
+        "отсчёт: F = diag(s) K m + b = ({}, {}, {}) (каналы как изготовлены)",
     ),
     (
-        "M′ = (M − b) / s = ({}, {}, {}) (the believed fluxgate channels undone)",
-        "M′ = (M − b) / s = ({}, {}, {}) (известные прибору каналы феррозондов устранены)",
+        "F′ = (F − b) / s = ({}, {}, {}) (the believed fluxgate channels undone)",
+        "F′ = (F − b) / s = ({}, {}, {}) (известные прибору каналы феррозондов устранены)",
     ),
     (
         "g = (read − b_g) / s_g = ({}, {}, {}) (the believed accelerometer channels undone)",

@@ -77,8 +77,8 @@ pub const ENTRIES: &[(&str, &str)] = &[
     ),
     ("eq. 3  m in Rb", "ф. 3  m в Rb"),
     (
-        "eqs. 8–9  the readings M = K m, K of the layout as built",
-        "ф. 8–9  показания M = K m, K схемы, как она изготовлена",
+        "eqs. 8–9  the readings F = K m, K of the layout as built",
+        "ф. 8–9  показания F = K m, K схемы, как она изготовлена",
     ),
     (
         "eq. 4  φ = atan2(g_y, −g_x),  θ = atan2(√(g_x² + g_y²), g_z)",
@@ -122,8 +122,8 @@ pub const ENTRIES: &[(&str, &str)] = &[
         "ф. 5 (исправленная)  α = atan2(восток, север),  ν = atan2(вниз, √(север² + восток²))",
     ),
     (
-        "recovery: orthogonal  m = M",
-        "восстановление: ортогональный  m = M",
+        "recovery: orthogonal  m = F",
+        "восстановление: ортогональный  m = F",
     ),
     ("(the tilts ignored)", "(наклоны не учитываются)"),
     (
@@ -134,7 +134,15 @@ pub const ENTRIES: &[(&str, &str)] = &[
         "eq. 10  the paper's refined recovery",
         "ф. 10  уточнённое восстановление из статьи",
     ),
-    ("exact  m = K^-1 M", "точный  m = K^-1 M"),
+    ("exact  m = K^-1 F", "точный  m = K^-1 F"),
+    (
+        "Names: M is the geomagnetic field and m its components in the body frame; F_x, F_y, F_z \
+         are the fluxgates' readings (the paper writes them M_x, M_y, M_z; the lab, like \
+         `fluxgate`, names them after the fluxgates); g is gravity in the body frame.",
+        "Обозначения: M — геомагнитное поле, m — его компоненты в связанной системе; F_x, F_y, \
+         F_z — показания феррозондов (в статье M_x, M_y, M_z; лаборатория, как и `fluxgate`, \
+         называет их по феррозондам); g — сила тяжести в связанной системе.",
+    ),
     (
         "K of the layout as believed, inverted",
         "обращённая K схемы, как её считает прибор",
