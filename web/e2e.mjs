@@ -32,7 +32,7 @@ const executablePath = args.chromium ?? process.env.CHROMIUM ?? '/usr/bin/chromi
 mkdirSync(artifacts, { recursive: true });
 
 const BUDGET = {
-  wasmGzipBytes: 2.4e6,
+  wasmGzipBytes: 2.2e6,
   firstFrameMs: 1500,
   frameCpuMedianMs: 4,
 };
