@@ -495,3 +495,25 @@ fn the_stations_and_the_fit_export_as_fluxgate_calibrate_reads_and_writes_them()
         "readings saved exactly: the same fit, bit for bit"
     );
 }
+
+#[test]
+fn a_typed_station_count_outside_the_range_is_clamped_and_said() {
+    let mut harness = harness("analysis=calibration&calib_mode=field");
+    harness
+        .get_by_role_and_label(Role::SpinButton, "stations in the survey")
+        .click();
+    harness.run_steps(2);
+    harness
+        .input_mut()
+        .events
+        .push(egui::Event::Text("99999".to_owned()));
+    harness.run_steps(1);
+    harness.key_press(egui::Key::Enter);
+    harness.run_steps(2);
+    assert_eq!(harness.state().state.calibration.stations, 500);
+    assert!(
+        harness
+            .query_by_label_contains("99999 is outside the range: set to 500")
+            .is_some()
+    );
+}

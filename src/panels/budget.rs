@@ -157,10 +157,15 @@ impl Budget {
             }
         });
         ui.horizontal_wrapped(|ui| {
-            let samples = egui::DragValue::new(&mut settings.samples)
-                .range(crate::address::SAMPLES)
-                .speed(1000);
-            labelled(ui, lang.tr("samples"), samples);
+            let label = ui.label(lang.tr("samples"));
+            super::typed::drag(
+                ui,
+                &mut settings.samples,
+                crate::address::SAMPLES,
+                1000.0,
+                "",
+            )
+            .labelled_by(label.id);
             labelled(
                 ui,
                 lang.tr("seed"),

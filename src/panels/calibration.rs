@@ -232,7 +232,7 @@ impl Calibration {
             if settings.field {
                 ui.horizontal(|ui| {
                     let label = ui.label(lang.tr("stations in the survey"));
-                    ui.add(egui::DragValue::new(&mut settings.stations).range(SURVEY_STATIONS))
+                    super::typed::drag(ui, &mut settings.stations, SURVEY_STATIONS, 1.0, "")
                         .labelled_by(label.id);
                 });
             } else {

@@ -104,6 +104,28 @@ pub fn parser<'a>(
     }
 }
 
+/// A number field for `value` within `range`, dragged at `speed`: a typed value outside the
+/// range is clamped and text refused, each said in a note under the field ([`note`]).
+pub fn drag<N: egui::emath::Numeric>(
+    ui: &mut egui::Ui,
+    value: &mut N,
+    range: std::ops::RangeInclusive<N>,
+    speed: f64,
+    unit: &'static str,
+) -> egui::Response {
+    let outcome = Cell::new(None);
+    let (lo, hi) = (range.start().to_f64(), range.end().to_f64());
+    let response = ui.add(
+        egui::DragValue::new(value)
+            .range(range)
+            .speed(speed)
+            .suffix(unit)
+            .custom_parser(parser(&outcome, lo, hi, false, unit)),
+    );
+    note(ui, &response, outcome.take(), unit);
+    response
+}
+
 /// Where the notes are kept between frames (egui's memory): each field's note, where it
 /// goes, and since when.
 fn notes_id() -> egui::Id {
