@@ -156,40 +156,7 @@ impl Budget {
                 ui.selectable_value(&mut settings.method, m, lang.tr(m.name()));
             }
         });
-        ui.horizontal_wrapped(|ui| {
-            let label = ui.label(lang.tr("samples"));
-            super::typed::drag(
-                ui,
-                &mut settings.samples,
-                crate::address::SAMPLES,
-                1000.0,
-                "",
-            )
-            .labelled_by(label.id);
-            labelled(
-                ui,
-                lang.tr("seed"),
-                egui::DragValue::new(&mut settings.seed),
-            );
-            let [lo, hi] = &mut settings.theta;
-            labelled(
-                ui,
-                lang.tr("θ from"),
-                egui::DragValue::new(lo).range(0.0..=180.0).suffix("°"),
-            );
-            labelled(
-                ui,
-                lang.tr("to"),
-                egui::DragValue::new(hi).range(0.0..=180.0).suffix("°"),
-            );
-            ui.checkbox(&mut settings.dip_from_field, lang.tr("dip ν of the field"));
-            if !settings.dip_from_field {
-                let dip = egui::DragValue::new(&mut settings.dip)
-                    .range(-90.0..=90.0)
-                    .suffix("°");
-                labelled(ui, lang.tr("dip"), dip);
-            }
-        });
+        trials(settings, lang, ui);
         let spec = settings.spec(&state.params);
         let running = self.job.as_ref().is_some_and(|j| !j.is_done());
         let stale = self.job.as_ref().is_some_and(|j| *j.spec() != spec);
@@ -214,6 +181,44 @@ impl Budget {
             ui.label(RichText::new(budget_error(lang, problem)).color(on_theme(WARN, ui)));
         }
     }
+}
+
+/// The trials: how many, the seed, the θ range and the dip.
+fn trials(settings: &mut BudgetSettings, lang: Lang, ui: &mut egui::Ui) {
+    ui.horizontal_wrapped(|ui| {
+        let label = ui.label(lang.tr("samples"));
+        super::typed::drag(
+            ui,
+            &mut settings.samples,
+            crate::address::SAMPLES,
+            1000.0,
+            "",
+        )
+        .labelled_by(label.id);
+        labelled(
+            ui,
+            lang.tr("seed"),
+            egui::DragValue::new(&mut settings.seed),
+        );
+        let [lo, hi] = &mut settings.theta;
+        labelled(
+            ui,
+            lang.tr("θ from"),
+            egui::DragValue::new(lo).range(0.0..=180.0).suffix("°"),
+        );
+        labelled(
+            ui,
+            lang.tr("to"),
+            egui::DragValue::new(hi).range(0.0..=180.0).suffix("°"),
+        );
+        ui.checkbox(&mut settings.dip_from_field, lang.tr("dip ν of the field"));
+        if !settings.dip_from_field {
+            let dip = egui::DragValue::new(&mut settings.dip)
+                .range(-90.0..=90.0)
+                .suffix("°");
+            labelled(ui, lang.tr("dip"), dip);
+        }
+    });
 }
 
 /// Which term dominates, once every term has run alone.
