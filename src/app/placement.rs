@@ -50,6 +50,18 @@ fn scrolled(id: &'static str) -> egui::ScrollArea {
     egui::ScrollArea::vertical().id_salt(id).auto_shrink(false)
 }
 
+/// The 3D view, with the calibration's stations when it has some; returns where it was drawn.
+fn view(
+    state: &mut UiState,
+    panels: &mut Panels,
+    shared: &mut Shared<'_>,
+    ui: &mut egui::Ui,
+) -> egui::Rect {
+    let ctx = shared.ctx(&state.params, ui);
+    let stations = panels.calibration.run.as_ref().map(|r| &r.stations);
+    panels.view.ui(state, &ctx, ui, stations)
+}
+
 /// The wide and medium arrangements: the angles on the left, the analysis on the right (or
 /// below), the view in the middle. Returns the milliseconds spent in each.
 fn side_by_side(
@@ -113,9 +125,7 @@ fn side_by_side(
     times[1] = now_ms() - t;
     let t = now_ms();
     egui::CentralPanel::default().show(ui, |ui| {
-        let ctx = shared.ctx(&state.params, ui);
-        let stations = panels.calibration.run.as_ref().map(|r| &r.stations);
-        rects.view = panels.view.ui(state, &ctx, ui, stations);
+        rects.view = view(state, panels, shared, ui);
     });
     times[2] = now_ms() - t;
     times
@@ -136,11 +146,7 @@ fn stacked(
     egui::Panel::top("view on top")
         .resizable(false)
         .exact_size(narrow_view_height(window.height()))
-        .show(ui, |ui| {
-            let ctx = shared.ctx(&state.params, ui);
-            let stations = panels.calibration.run.as_ref().map(|r| &r.stations);
-            rects.view = panels.view.ui(state, &ctx, ui, stations);
-        });
+        .show(ui, |ui| rects.view = view(state, panels, shared, ui));
     times[2] = now_ms() - t;
     let t = now_ms();
     let tab = state.panels.tab;
