@@ -84,7 +84,13 @@ fn notice(ui: &mut egui::Ui, notice: &Notice, lang: Lang) -> bool {
                 ui.horizontal(|ui| {
                     ui.label(RichText::new(heading).strong().color(Color32::WHITE));
                     if ui
-                        .small_button(RichText::new("×").color(Color32::WHITE))
+                        // Its own dark fill: the theme's button fill is light in the light
+                        // theme, where a white × on it could not be seen.
+                        .add(
+                            egui::Button::new(RichText::new("×").color(Color32::WHITE))
+                                .small()
+                                .fill(Color32::from_black_alpha(90)),
+                        )
                         .on_hover_text(lang.tr("Dismiss"))
                         .clicked()
                     {
