@@ -517,3 +517,37 @@ fn a_typed_station_count_outside_the_range_is_clamped_and_said() {
             .is_some()
     );
 }
+
+/// Issue 17, item 6: a simulated survey of 100 stations at noise 2e-4 once flagged 36 stations
+/// beyond 3σ in the tab, the CLI 1 on a comparable survey. The tab and the CLI share one engine
+/// (the export test above holds the tab's fit to the CLI's path bit for bit, outliers
+/// included); this holds the count to chance. With per-sensor σ and leverage-standardised
+/// residuals, a station is flagged when any of its `k` residuals is beyond 3σ, which happens by
+/// chance with probability 1 − (1 − 0.0027)^k: over eight seeded surveys, well under 1 in 100.
+#[test]
+fn a_noisy_survey_flags_as_many_outliers_as_chance_gives() {
+    const P_BEYOND_3_SIGMA: f64 = 0.002_699_796; // erfc(3/√2)
+    let (mut flagged, mut stations, mut expected) = (0usize, 0usize, 0.0);
+    for seed in 1..=8 {
+        let mut lab = harness(&format!(
+            "analysis=calibration&calib_mode=field&calib_stations=100&calib_noise=0.0002\
+             &calib_seed={seed}"
+        ));
+        let fit = fit(&mut lab);
+        let k = i32::try_from(fit.channel_rms.len()).expect("a few channels");
+        expected += 100.0 * (1.0 - (1.0 - P_BEYOND_3_SIGMA).powi(k));
+        assert!(fit.outliers.len() <= 5, "seed {seed}: {:?}", fit.outliers);
+        flagged += fit.outliers.len();
+        stations += fit.station_rms.len();
+    }
+    assert_eq!(stations, 800);
+    // A Poisson count of mean `expected` (about 6): 3× is far in its tail, 36 per survey far
+    // beyond.
+    #[allow(clippy::cast_precision_loss)]
+    let flagged_f = flagged as f64;
+    assert!(
+        flagged_f <= 3.0 * expected + 3.0,
+        "{flagged} of 800 flagged, chance gives {expected:.1}"
+    );
+    eprintln!("{flagged} of 800 flagged, chance gives {expected:.1}");
+}
