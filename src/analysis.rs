@@ -168,8 +168,9 @@ impl ErrorMap {
         method: Method,
         refine: Option<(f64, &dyn Fn() -> f64)>,
     ) {
-        if self.key != Some((*params, method)) {
-            self.key = Some((*params, method));
+        let key = Some((map_key(params), method));
+        if self.key != key {
+            self.key = key;
             self.fine.clear();
             self.fine_rows = 0;
             self.summary = None;
@@ -231,10 +232,11 @@ impl ErrorMap {
         out
     }
 
-    /// Whether the map was made for `params` (as opposed to an earlier state).
+    /// Whether the map was made for `params` (as opposed to an earlier state): the same φ, ν
+    /// and layouts, whatever α and θ.
     #[must_use]
     pub fn is_for(&self, params: &Params) -> bool {
-        self.key.is_some_and(|(p, _)| p == *params)
+        self.key.is_some_and(|(p, _)| p == map_key(params))
     }
 
     /// Whether the 1° map is complete.
@@ -261,6 +263,16 @@ impl ErrorMap {
     }
 }
 
+/// What the map depends on: everything but the current α and θ, which the map spans (they
+/// place only its cross-hair). Dragging α or θ with the map shown keeps the map as it is.
+fn map_key(params: &Params) -> Params {
+    Params {
+        alpha: 0.0,
+        theta: 0.0,
+        ..*params
+    }
+}
+
 /// The worst |error|, rms and undefined count of `cells`, by the engine's statistics.
 fn summarise(method: Method, cells: &[Option<f64>]) -> MapSummary {
     let defined: Vec<f64> = cells.iter().flatten().copied().collect();
@@ -270,5 +282,56 @@ fn summarise(method: Method, cells: &[Option<f64>]) -> MapSummary {
         worst_abs_alpha: stats.map(|s| s.max_abs),
         rms_alpha: stats.map(|s| s.rms),
         undefined_cells: cells.len() - defined.len(),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::{ErrorMap, MAP_SIZE};
+    use crate::params::Params;
+    use fluxgate_model::Method;
+
+    fn refined(params: &Params) -> ErrorMap {
+        let mut map = ErrorMap::default();
+        let clock = || 0.0;
+        map.update(params, Method::Nominal, None);
+        while !map.is_complete() {
+            map.update(params, Method::Nominal, Some((0.0, &clock)));
+        }
+        map
+    }
+
+    /// The map spans α and θ: moving them keeps the map (no recomputation, the same version),
+    /// and a map made afresh at another α and θ has the same cells, bit for bit. Moving φ
+    /// starts it again.
+    #[test]
+    fn the_current_alpha_and_theta_do_not_change_the_map() {
+        let start = Params::default();
+        let mut map = refined(&start);
+        let version = map.version;
+        let moved = Params {
+            alpha: start.alpha + 123.0,
+            theta: 17.0,
+            ..start
+        };
+        map.update(&moved, Method::Nominal, None);
+        assert!(map.is_complete() && map.is_for(&moved));
+        assert_eq!(map.version, version, "no new map for α and θ");
+        let afresh = refined(&moved);
+        assert_eq!(map.cells().0, afresh.cells().0);
+        assert!(
+            map.summary()
+                .and_then(|s| s.worst_abs_alpha)
+                .is_some_and(|w| w > 0.1),
+            "a map with errors to compare"
+        );
+        assert_eq!(map.cells().0.len(), MAP_SIZE[0] * MAP_SIZE[1]);
+        let turned = Params {
+            phi: start.phi + 1.0,
+            ..moved
+        };
+        map.update(&turned, Method::Nominal, None);
+        assert!(!map.is_complete(), "φ changes the map");
+        assert_ne!(map.version, version);
     }
 }

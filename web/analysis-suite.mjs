@@ -115,6 +115,20 @@ export async function runAnalysis({ chromium, executablePath, flags, base, artif
     const sorted = moved.map((f) => f.total).sort((a, b) => a - b);
     const median = sorted.length ? sorted[Math.floor((sorted.length - 1) / 2)] : NaN;
     figures.mapDrag = { fps, medianCpuMs: median, refineMs: refined - released, frames: moved.length };
+    // Drag φ with the map visible: the map depends on φ, so each moved frame recomputes the 4°
+    // map (α and θ only move its cross-hair). Reported, not a budget.
+    const phiRail = layout.sliders.phi;
+    const phiY = phiRail.y + phiRail.height / 2;
+    await page.evaluate(() => window.fluxgateLab.clearFrameTimes());
+    await dragAtDisplayRate(page, { x0: phiRail.x + 6, x1: phiRail.x + 150 - 6, y: phiY, steps: 120 });
+    const phiReleased = await page.evaluate(() => performance.now());
+    await page.waitForFunction(() => window.fluxgateLab.state().map !== null, null, { timeout: 10000, polling: 10 });
+    const phiRefined = await page.evaluate(() => performance.now());
+    const phiMoved = (await page.evaluate(() => window.fluxgateLab.frameTimes())).filter((f) => f.changed);
+    const phiSorted = phiMoved.map((f) => f.total).sort((a, b) => a - b);
+    const phiMedian = phiSorted.length ? phiSorted[Math.floor((phiSorted.length - 1) / 2)] : NaN;
+    figures.mapPhiDrag = { medianCpuMs: phiMedian, refineMs: phiRefined - phiReleased, frames: phiMoved.length };
+    console.log(`  info [analysis] dragging φ with the map visible (the 4° map recomputed each moved frame): app CPU per moved frame median ${phiMedian.toFixed(2)} ms over ${phiMoved.length} frames; the 1° map back ${(phiRefined - phiReleased).toFixed(0)} ms after letting go`);
     // The same drag with the readouts tab instead of the map: what the display itself allows.
     await page.evaluate(() => { location.hash = 'analysis=readouts'; });
     await frames(page, 8);
