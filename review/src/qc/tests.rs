@@ -1,0 +1,179 @@
+//! The QC deltas against an independent computation, the limits' edges, and what cannot be
+//! checked.
+
+use fluxgate_model::{Field, Method, Orientation, Readings, Recovery, forward};
+
+use super::{Check, Limits, LimitsError, Status, check};
+use crate::layout_file;
+use crate::profile::{Reference, STANDARD_GRAVITY};
+
+const EARTH: Reference = Reference {
+    gravity: 9.806_2,
+    field: 48_500.0,
+    dip: 66.5,
+};
+
+/// Readings of a station at `dip`, with the field and gravity scaled.
+fn station(
+    layout: &fluxgate_model::Layout,
+    o: &Orientation,
+    dip: f64,
+    field_scale: f64,
+    gravity_scale: f64,
+) -> Readings {
+    let r = forward::simulate(o, &Field::from_dip_degrees(dip), layout);
+    Readings {
+        gravity: fluxgate_model::Vector::new(r.gravity.components() * gravity_scale),
+        fluxgates: fluxgate_model::Vector::new(r.fluxgates.components() * field_scale),
+    }
+}
+
+/// For the orthogonal sensor the readings are the vectors themselves: |g|, |F| and
+/// ν = asin(ĝ·F̂) by glam, against the QC's deltas; a tilted sensor with deviations, recovered
+/// exactly, gives the same deltas as the scale and dip it was read at.
+#[test]
+fn deltas_against_an_independent_computation() {
+    let tilted = layout_file::parse(
+        r#"{"beta1": 35, "beta2": 35, "dbeta1": 1, "dbeta2": -0.5, "delta_x": 0.5, "delta_y": -0.3, "lambda": 0.2, "epsilon": 0.4}"#,
+    )
+    .expect("a layout");
+    let orthogonal = fluxgate_model::Layout::ORTHOGONAL;
+    for (i, (a, t, p)) in [(30.0, 60.0, 45.0), (200.0, 5.0, 300.0), (95.0, 120.0, 10.0)]
+        .into_iter()
+        .enumerate()
+    {
+        let o = Orientation::from_degrees(a, t, p);
+        #[allow(clippy::cast_precision_loss)]
+        let (dip, fs, gs) = (
+            66.5 + 0.1 * i as f64,
+            1.0 + 0.004 * i as f64,
+            0.9997 + 1e-4 * i as f64,
+        );
+        for layout in [orthogonal, tilted] {
+            let r = station(&layout, &o, dip, fs, gs);
+            let qc = check(
+                &r,
+                &Recovery::new(Method::Exact, &layout).unwrap(),
+                &EARTH,
+                &Limits::default(),
+            );
+            let (g, f) = if layout == orthogonal {
+                let (g, f) = (r.gravity.components(), r.fluxgates.components());
+                (g.length(), f.length())
+            } else {
+                (gs, fs)
+            };
+            let nu = if layout == orthogonal {
+                let (g, f) = (r.gravity.components(), r.fluxgates.components());
+                g.normalize().dot(f.normalize()).asin().to_degrees()
+            } else {
+                dip
+            };
+            let dg = (g * EARTH.gravity - EARTH.gravity) / STANDARD_GRAVITY * 1e3;
+            let db = f * EARTH.field - EARTH.field;
+            assert!((qc.d_gtotal_mg.unwrap() - dg).abs() < 1e-9, "{qc:?} {dg}");
+            assert!((qc.d_btotal_nt.unwrap() - db).abs() < 1e-8, "{qc:?} {db}");
+            assert!(
+                (qc.d_dip_deg.unwrap() - (nu - EARTH.dip)).abs() < 1e-9,
+                "{qc:?}"
+            );
+            assert!((qc.gtotal.unwrap() - g * EARTH.gravity).abs() < 1e-12);
+        }
+    }
+}
+
+#[test]
+fn each_limit_is_held_at_its_edge_and_the_failing_checks_named_in_order() {
+    let layout = fluxgate_model::Layout::ORTHOGONAL;
+    let recovery = Recovery::new(Method::Exact, &layout).unwrap();
+    let o = Orientation::from_degrees(30.0, 60.0, 45.0);
+    let limits = Limits::default();
+    // 299 nT and 301 nT; 2.4 and 2.6 mg; 0.44° and 0.46°.
+    let fs = |nt: f64| 1.0 + nt / EARTH.field;
+    let gs = |mg: f64| 1.0 + mg * 1e-3 * STANDARD_GRAVITY / EARTH.gravity;
+    let cases = [
+        ((0.0, 299.0, 2.4), Status::Pass),
+        ((0.0, 301.0, 0.0), Status::Fail(vec![Check::Btotal])),
+        (
+            (0.0, -301.0, -2.6),
+            Status::Fail(vec![Check::Gtotal, Check::Btotal]),
+        ),
+        ((0.44, 0.0, 0.0), Status::Pass),
+        (
+            (-0.46, 0.0, 2.6),
+            Status::Fail(vec![Check::Gtotal, Check::Dip]),
+        ),
+    ];
+    for ((dd, db, dg), expected) in cases {
+        let r = station(&layout, &o, EARTH.dip + dd, fs(db), gs(dg));
+        let qc = check(&r, &recovery, &EARTH, &limits);
+        assert_eq!(qc.status, expected, "{qc:?}");
+    }
+    let failed = Status::Fail(vec![Check::Gtotal, Check::Btotal, Check::Dip]);
+    assert_eq!(
+        (failed.name(), failed.reason().as_str()),
+        ("fail", "gtotal btotal dip")
+    );
+    assert_eq!(
+        (Status::Pass.name(), Status::Pass.reason().as_str()),
+        ("pass", "")
+    );
+}
+
+#[test]
+fn a_vertical_station_is_checked_and_unreadable_ones_are_undefined() {
+    let layout = fluxgate_model::Layout::ORTHOGONAL;
+    let recovery = Recovery::new(Method::Exact, &layout).unwrap();
+    // Vertical: no azimuth, but the magnitudes and the dip are there to check.
+    let r = station(
+        &layout,
+        &Orientation::from_degrees(0.0, 0.0, 0.0),
+        EARTH.dip,
+        1.0,
+        1.0,
+    );
+    let qc = check(&r, &recovery, &EARTH, &Limits::default());
+    assert_eq!(qc.status, Status::Pass);
+    assert!(qc.angles.azimuth.is_none() && qc.angles.dip.is_some());
+    for readings in [
+        [0.0, 0.0, 0.0, 0.3, 0.1, 0.9],
+        [0.1, 0.2, 0.9, 0.0, 0.0, 0.0],
+        [f64::NAN, 0.2, 0.9, 0.3, 0.1, 0.9],
+    ] {
+        let qc = check(
+            &Readings::from_array(readings),
+            &recovery,
+            &EARTH,
+            &Limits::default(),
+        );
+        let Status::Undefined(why) = &qc.status else {
+            panic!("{qc:?}")
+        };
+        assert!(!why.is_empty() && qc.d_dip_deg.is_none(), "{qc:?}");
+        assert!(!qc.status.reason().contains("NaN"));
+    }
+}
+
+#[test]
+fn limits_files_are_read_and_bad_ones_named() {
+    assert_eq!(Limits::parse("{}"), Ok(Limits::default()));
+    let l = Limits::parse(r#"{"gtotal_mg": 1, "btotal_nT": 150, "dip_deg": 0.2}"#).unwrap();
+    assert_eq!(Limits::parse(&l.to_json()), Ok(l));
+    for (text, expected) in [
+        ("[]", "expected a JSON object"),
+        (r#"{"btotal_nt": 1}"#, "unknown key `btotal_nt`"),
+        (
+            r#"{"dip_deg": 0}"#,
+            "`dip_deg` must be a positive number, found a number, 0",
+        ),
+        (r#"{"dip_deg": -1}"#, "`dip_deg` must be a positive number"),
+        (
+            r#"{"dip_deg": "1"}"#,
+            "`dip_deg` must be a positive number, found a string",
+        ),
+        (r#"{"dip_deg": 1, "dip_deg": 2}"#, "given twice"),
+    ] {
+        let e: LimitsError = Limits::parse(text).unwrap_err();
+        assert!(e.to_string().contains(expected), "{text}: {e}");
+    }
+}
