@@ -42,6 +42,8 @@ pub enum Command {
     Calibrate(crate::calibrate::CalibrateArgs),
     /// `fluxgate stations …`.
     Stations(crate::stations::StationsArgs),
+    /// `fluxgate qc …`.
+    Qc(crate::qc::QcArgs),
 }
 
 /// Which subcommand, once its name has been read.
@@ -55,6 +57,7 @@ enum Sub {
     Field,
     Calibrate,
     Stations,
+    Qc,
 }
 
 impl Sub {
@@ -68,6 +71,7 @@ impl Sub {
             "field" => Some(Self::Field),
             "calibrate" => Some(Self::Calibrate),
             "stations" => Some(Self::Stations),
+            "qc" => Some(Self::Qc),
             _ => None,
         }
     }
@@ -82,6 +86,7 @@ impl Sub {
             Self::Field => help::FIELD,
             Self::Calibrate => help::CALIBRATE,
             Self::Stations => help::STATIONS,
+            Self::Qc => help::QC,
         }
     }
 }
@@ -105,7 +110,7 @@ pub fn parse(args: impl IntoIterator<Item = OsString>) -> Result<Command, String
             Sub::from_name(&name).ok_or_else(|| {
                 format!(
                     "unknown command `{}` (expected `simulate`, `solve`, `sweep`, `budget`, \
-                     `housing`, `field`, `calibrate`, `stations` or `help`)",
+                     `housing`, `field`, `calibrate`, `stations`, `qc` or `help`)",
                     crate::angles::short(&name)
                 )
             })?
@@ -135,6 +140,7 @@ pub fn parse(args: impl IntoIterator<Item = OsString>) -> Result<Command, String
         Sub::Stations => {
             return Ok(crate::stations::parse(&mut parser)?.map_or(help, Command::Stations));
         }
+        Sub::Qc => return Ok(crate::qc::parse(&mut parser)?.map_or(help, Command::Qc)),
         Sub::Simulate | Sub::Solve => {}
     }
 
@@ -198,7 +204,7 @@ fn help_for(parser: &mut lexopt::Parser) -> Result<Command, String> {
             let sub = Sub::from_name(&name).ok_or_else(|| {
                 format!(
                     "no help for `{}`: the commands are `simulate`, `solve`, `sweep`, \
-                     `budget`, `housing`, `field`, `calibrate` and `stations`",
+                     `budget`, `housing`, `field`, `calibrate`, `stations` and `qc`",
                     crate::angles::short(&name)
                 )
             })?;

@@ -9,6 +9,7 @@ pub const USAGE_HINT: &str = "usage: fluxgate simulate --layout FILE < angles.cs
        fluxgate housing --length L --diameter d --beta R
        fluxgate calibrate --layout NOMINAL [--fit KEYS] [--report FILE] < stations.csv > fitted.json
        fluxgate stations --count N [--plan optimal|classic12|classic24] [--tolerance FILE]
+       fluxgate qc --layout FILE (--place LAT,LON,ALT_KM,DATE | --field-total NT --dip DEG) < survey.csv
        fluxgate --help   (formats, conventions, exit codes, examples)
        fluxgate COMMAND --help";
 
@@ -408,6 +409,8 @@ USAGE
     fluxgate field < places.csv > field.csv
     fluxgate calibrate --layout NOMINAL [--fit KEYS] [--report FILE] < stations.csv > fitted.json
     fluxgate stations --count N [--plan optimal|classic12|classic24] [--tolerance FILE]
+    fluxgate qc --layout FILE [--profile P] (--place LAT,LON,ALT_KM,DATE | --field-total NT
+                --dip DEG [--gravity M_S2]) [--limits FILE] < survey.csv > qc.csv
     fluxgate help [COMMAND]  |  fluxgate [COMMAND] --help  |  fluxgate --version
 
 COMMANDS
@@ -420,6 +423,8 @@ COMMANDS
     field      lat,lon,alt_km,date  ->  the dip and declination there (WMM2025)
     calibrate  a test stand's stations  ->  the fitted layout file, and a report
     stations   a test stand's plan (alpha,theta,phi,dip), and the 1 sigma it would give
+  survey quality control (a survey file on stdin):
+    qc         each station's total gravity, total field and dip against the Earth's there
 
 ",
     layout_section!(),
@@ -564,3 +569,52 @@ the readings pasted beside it, for `fluxgate calibrate`).
 EXIT STATUS: 0; 2 a usage error (a zero noise, a plan that cannot determine the terms, a bad
 option).
 ";
+
+/// `fluxgate qc --help`.
+pub const QC: &str = r#"fluxgate qc: the survey's gross-error check. Each station's measured total gravity, total
+field and dip against what the Earth has at the place (WMM2025 and WGS 84 normal gravity), or
+the numbers given, within limits (ISCWSA eBook section 22.1; the common defaults 2.5 mg,
+300 nT, 0.45 degrees).
+
+USAGE
+    fluxgate qc --layout FILE [--method exact] [--profile P]
+                (--place LAT,LON,ALT_KM,DATE | --field-total NT --dip DEG [--gravity M_S2])
+                [--limits FILE] < survey.csv > qc.csv
+
+OPTIONS
+    --layout FILE       the layout the instrument believes (see fluxgate --help)
+    --method M          exact (default), paper, nominal or orthogonal
+    --profile P         how the file's columns become the readings: `normalised` (default:
+                        columns gx,gy,gz,Fx,Fy,Fz as fractions of the reference magnitudes),
+                        `si` (the same columns in m/s2 and nT), or a profile file:
+                          {"gravity": {"columns": ["GX","GY","GZ"], "signs": [1,-1,1],
+                                       "unit": "mg", "scale": 1},
+                           "field":   {"columns": ["HX","HY","HZ"], "signs": [1,-1,1],
+                                       "unit": "nT", "scale": 1}}
+                        columns: the header's names for g_x, g_y, g_z (along x_b, y_b, z_b)
+                        and F_x, F_y, F_z (the fluxgates in the model's order); signs +1 or
+                        -1 (default all +1); a value in the unit is sign x scale x raw
+                        (scale for counts, default 1); gravity units m/s2, g (9.80665 m/s2),
+                        mg, reference; field units nT, uT, mG (100 nT), G, reference
+    --place LAT,LON,ALT_KM,DATE
+                        the reference from WMM2025 (total field, dip) and normal gravity
+                        (Somigliana, with the second-order height term of NIMA TR8350.2
+                        eq. 4-3) at geodetic LAT, LON (degrees), ALT_KM above the ellipsoid,
+                        on DATE (YYYY-MM-DD, 2025-01-01 to 2029-12-31)
+    --field-total NT --dip DEG [--gravity M_S2]
+                        the reference given (gravity 9.80665 m/s2 unless given)
+    --limits FILE       {"gtotal_mg": 2.5, "btotal_nT": 300, "dip_deg": 0.45} (a missing key
+                        keeps its default)
+
+OUTPUT, one row per input row: the columns the profile does not use (depth, time, station),
+in their input order, then alpha,theta,phi,dip (degrees, empty where undefined), gtotal
+(m/s2: the accelerometer vector's magnitude, the believed channels undone), btotal (nT: the
+field the method recovers in the body frame), d_gtotal (mg), d_btotal (nT), d_dip (degrees),
+each measured - reference, lim_gtotal, lim_btotal, lim_dip, status (pass, fail or undefined)
+and reason (the failing checks, space-separated; why, when undefined).
+
+EXIT STATUS: 0 when every station could be checked (passed or failed); 1 when some are
+undefined (a bad row or readings without a magnitude or dip: the row keeps its place); 2 a
+usage error (a bad option, profile, limits or layout file, a header without the profile's
+columns, a place WMM2025 does not cover).
+"#;

@@ -11,6 +11,7 @@ mod calibrate;
 mod field;
 mod help;
 mod layout_file;
+mod qc;
 mod review;
 mod review_args;
 mod simulate;
@@ -103,6 +104,7 @@ fn main() -> ExitCode {
         Command::Housing(args) => ("housing", run_housing(&args).map(|()| Summary::default())),
         Command::Field => ("field", field::run(io::stdin().lock(), io::stdout().lock())),
         Command::Stations(args) => ("stations", run_stations(&args).map(|()| Summary::default())),
+        Command::Qc(args) => ("qc", run_qc(&args)),
         Command::Calibrate(args) => (
             "calibrate",
             run_calibrate(&args).map(|()| Summary::default()),
@@ -114,6 +116,7 @@ fn main() -> ExitCode {
             let first = summary.first_failed_line.unwrap_or_default();
             let (what, place) = match name {
                 "solve" | "field" => ("rows have an error (see the `error` column)", "line"),
+                "qc" => ("rows are undefined (see the `reason` column)", "line"),
                 "sweep" => (
                     "grid points do not determine every angle (see the `error` column)",
                     "output line",
@@ -160,6 +163,35 @@ fn run_solve(
         ))
     })?;
     solve::run(io::stdin(), io::stdout(), &recovery, declination)
+}
+
+fn run_qc(args: &qc::QcArgs) -> Result<Summary, Fatal> {
+    let layout = layout_file::read(&args.layout).map_err(Fatal::Usage)?;
+    let recovery = fluxgate_model::Recovery::new(args.method, &layout).map_err(|e| {
+        Fatal::Usage(format!(
+            "the {} method cannot be used with the layout in {}: {e}",
+            args.method,
+            args.layout.display()
+        ))
+    })?;
+    let profile = qc::profile(args.profile.as_deref())?;
+    let reference = qc::reference(&args.reference)?;
+    let limits = match &args.limits {
+        Some(path) => {
+            let text = layout_file::read_text(path, "limits file").map_err(Fatal::Usage)?;
+            fluxgate_review::qc::Limits::parse(&text)
+                .map_err(|e| Fatal::Usage(format!("limits file {}: {e}", path.display())))?
+        }
+        None => fluxgate_review::qc::Limits::default(),
+    };
+    qc::run(
+        io::stdin().lock(),
+        io::stdout().lock(),
+        &recovery,
+        &profile,
+        &reference,
+        &limits,
+    )
 }
 
 fn run_sweep(args: &review_args::SweepArgs) -> Result<Summary, Fatal> {

@@ -86,7 +86,7 @@ pub(crate) fn set_once<T>(slot: &mut Option<T>, flag: &str, value: T) -> Result<
     }
 }
 
-fn method(parser: &mut lexopt::Parser, slot: &mut Option<Method>) -> Result<(), String> {
+pub(crate) fn method(parser: &mut lexopt::Parser, slot: &mut Option<Method>) -> Result<(), String> {
     let name = text(parser)?;
     let parsed = name
         .parse::<Method>()

@@ -326,28 +326,43 @@ impl<const N: usize> Columns<N> {
         line: u64,
     ) -> Result<[f64; N], String> {
         let mut values = [0.0; N];
+        let mut len = Some(len);
         for ((value, &index), name) in values.iter_mut().zip(&self.indices).zip(self.names) {
-            let Some(field) = field(index) else {
-                let len = len();
-                return Err(format!(
-                    "line {line}, column {name}: missing (the row has {len} field{}, the header \
-                     more)",
-                    if len == 1 { "" } else { "s" }
-                ));
-            };
-            *value = number(field).ok_or_else(|| {
-                if field.trim_ascii().is_empty() {
-                    format!("line {line}, column {name}: empty, expected a number")
-                } else {
-                    format!(
-                        "line {line}, column {name}: {} is not a number",
-                        shown(field)
-                    )
-                }
-            })?;
+            *value = cell(field(index), name, line, || len.take().map_or(0, |l| l()))?;
         }
         Ok(values)
     }
+}
+
+/// The number in `field` of the column `name` on line `line` (`None`: the row has only
+/// `len()` fields).
+///
+/// # Errors
+/// A message naming the line and the column when the field is missing, empty or not a
+/// number.
+pub fn cell(
+    field: Option<&[u8]>,
+    name: &str,
+    line: u64,
+    len: impl FnOnce() -> usize,
+) -> Result<f64, String> {
+    let Some(field) = field else {
+        let len = len();
+        return Err(format!(
+            "line {line}, column {name}: missing (the row has {len} field{}, the header more)",
+            if len == 1 { "" } else { "s" }
+        ));
+    };
+    number(field).ok_or_else(|| {
+        if field.trim_ascii().is_empty() {
+            format!("line {line}, column {name}: empty, expected a number")
+        } else {
+            format!(
+                "line {line}, column {name}: {} is not a number",
+                shown(field)
+            )
+        }
+    })
 }
 
 /// The header as one comma-joined line, for messages.

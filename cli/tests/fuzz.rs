@@ -338,8 +338,9 @@ fn check_numbers(args: &[String], stdin: &[u8], stdout: &str) {
             header = record.iter().map(str::to_owned).collect();
             continue;
         }
+        // The message columns quote the bad text as it came.
         for (k, cell) in record.iter().enumerate() {
-            if header.get(k).is_some_and(|h| h == "error") {
+            if header.get(k).is_some_and(|h| h == "error" || h == "reason") {
                 continue;
             }
             let lower = cell.to_ascii_lowercase();
@@ -468,6 +469,37 @@ fn field_takes_any_stdin() {
         let output = run(&args, &stdin);
         check_any(&args, &stdin, &output);
         check_rows(&args, &stdin, &output);
+    }
+}
+
+#[test]
+fn qc_takes_any_stdin_and_any_layout() {
+    let mut rng = Rng::new(seed() ^ 3);
+    let valid_layout = file("layout", LAYOUT.as_bytes());
+    for _ in 0..runs(150) {
+        let layout = if rng.chance(25) {
+            file("layout", &layout(&mut rng))
+        } else {
+            valid_layout.clone()
+        };
+        let mut a = args(&["qc", "--layout", &layout]);
+        if rng.chance(50) {
+            a.extend(args(&["--place", "57.1,-2.1,0,2026-06-01"]));
+        } else {
+            a.extend(args(&[
+                "--field-total",
+                *rng.pick(TOKENS),
+                "--dip",
+                *rng.pick(TOKENS),
+            ]));
+        }
+        if rng.chance(20) {
+            a.extend(args(&["--profile", *rng.pick(&["si", "normalised", "x"])]));
+        }
+        let stdin = input(&mut rng, READINGS, "gx,gy,gz,Fx,Fy,Fz");
+        let output = run(&a, &stdin);
+        check_any(&a, &stdin, &output);
+        check_rows(&a, &stdin, &output);
     }
 }
 

@@ -1,0 +1,328 @@
+//! `fluxgate qc`: a real tool's file (its own columns, axis order, flipped signs, mg and nT,
+//! a depth column) checked against WMM2025 and normal gravity at the place, with a magnetised
+//! collar and a dip off flagged where they are; the deltas against the readings' own
+//! construction; every bad option, profile, limits file and row named.
+
+mod common;
+
+use std::fmt::Write as _;
+
+use common::{assert_usage_error, code, layout_file, number, run, stderr, table};
+use fluxgate_model::{Field, Orientation, forward};
+use fluxgate_review::gravity::normal_gravity;
+use fluxgate_review::place::{Place, field_at};
+
+const LAYOUT: &str = r#"{"beta1": 35, "beta2": 35, "dbeta1": 1, "dbeta2": -0.5, "delta_x": 0.5,
+    "delta_y": -0.3, "lambda": 0.2, "epsilon": 0.4}"#;
+
+/// An MWD-style profile: z, y, x order, Gx and Bx inverted, mg and nT.
+const MWD: &str = r#"{"gravity": {"columns": ["GX", "GY", "GZ"], "signs": [-1, 1, 1], "unit": "mg"},
+    "field": {"columns": ["BX", "BY", "BZ"], "signs": [-1, 1, 1], "unit": "nT"}}"#;
+
+const PLACE: &str = "57.1,-2.1,0.05,2026-06-01";
+
+/// The survey: depth, then GZ, GY, GX, BZ, BY, BX as the tool writes them; station 3 read
+/// with a magnetised collar (+450 nT along the field), station 4 with its dip 0.6° steep.
+fn survey() -> (String, f64, f64) {
+    let place = Place {
+        latitude_deg: 57.1,
+        longitude_deg: -2.1,
+        altitude_km: 0.05,
+        date: (2026, 6, 1),
+    };
+    let earth = field_at(&place).expect("WMM2025 covers it");
+    let gravity = normal_gravity(57.1, 0.05);
+    let layout = fluxgate_review::layout_file::parse(LAYOUT).unwrap();
+    let mut text = String::from("Depth,GZ,GY,GX,BZ,BY,BX\n");
+    for (i, (a, t, p)) in [
+        (10.0, 3.0, 20.0),
+        (45.0, 30.0, 100.0),
+        (80.0, 60.0, 200.0),
+        (120.0, 85.0, 300.0),
+        (250.0, 95.0, 45.0),
+    ]
+    .into_iter()
+    .enumerate()
+    {
+        let dip = earth.dip_deg + if i == 3 { 0.6 } else { 0.0 };
+        let field_scale = if i == 2 {
+            1.0 + 450.0 / earth.total_nt
+        } else {
+            1.0
+        };
+        let r = forward::simulate(
+            &Orientation::from_degrees(a, t, p),
+            &Field::from_dip_degrees(dip),
+            &layout,
+        )
+        .to_array();
+        let mg = |g: f64| g * gravity / 9.806_65e-3;
+        let nt = |f: f64| f * earth.total_nt * field_scale;
+        writeln!(
+            text,
+            "{},{},{},{},{},{},{}",
+            1000 + 30 * i,
+            mg(r[2]),
+            mg(r[1]),
+            -mg(r[0]),
+            nt(r[5]),
+            nt(r[4]),
+            -nt(r[3])
+        )
+        .unwrap();
+    }
+    (text, earth.total_nt, earth.dip_deg)
+}
+
+#[test]
+fn a_tools_own_file_is_checked_against_the_earth_at_the_place() {
+    let (text, _, _) = survey();
+    let layout = layout_file("qc-layout", LAYOUT);
+    let profile = layout_file("qc-mwd", MWD);
+    let out = run(
+        &[
+            "qc",
+            "--layout",
+            layout.to_str().unwrap(),
+            "--profile",
+            profile.to_str().unwrap(),
+            "--place",
+            PLACE,
+        ],
+        &text,
+    );
+    assert_eq!(code(&out), 0, "{}", stderr(&out));
+    let (header, rows) = table(&out);
+    assert_eq!(header[0], "Depth", "the passthrough column first");
+    assert_eq!(header[1..], fluxgate_cli_output());
+    let col = |name: &str| header.iter().position(|h| h == name).unwrap();
+    let statuses: Vec<(&str, &str)> = rows
+        .iter()
+        .map(|r| (r[col("status")].as_str(), r[col("reason")].as_str()))
+        .collect();
+    assert_eq!(
+        statuses,
+        [
+            ("pass", ""),
+            ("pass", ""),
+            ("fail", "btotal"),
+            ("fail", "dip"),
+            ("pass", "")
+        ]
+    );
+    assert_eq!(rows[2][0], "1060");
+    // The deltas are what the readings were made with.
+    assert!(
+        (number(&rows[2][col("d_btotal")]) - 450.0).abs() < 1e-6,
+        "{:?}",
+        rows[2]
+    );
+    assert!(
+        (number(&rows[3][col("d_dip")]) - 0.6).abs() < 1e-9,
+        "{:?}",
+        rows[3]
+    );
+    for row in &rows {
+        assert!(number(&row[col("d_gtotal")]).abs() < 1e-9, "{row:?}");
+        assert_eq!(row[col("lim_btotal")], "300.0");
+    }
+    // The angles are the orientations read, through the profile's order and signs.
+    assert!(common::angular_gap_deg(number(&rows[1][col("alpha")]), 45.0) < 1e-9);
+    assert!((number(&rows[1][col("theta")]) - 30.0).abs() < 1e-9);
+}
+
+fn fluxgate_cli_output() -> Vec<String> {
+    [
+        "alpha",
+        "theta",
+        "phi",
+        "dip",
+        "gtotal",
+        "btotal",
+        "d_gtotal",
+        "d_btotal",
+        "d_dip",
+        "lim_gtotal",
+        "lim_btotal",
+        "lim_dip",
+        "status",
+        "reason",
+    ]
+    .map(str::to_owned)
+    .to_vec()
+}
+
+#[test]
+fn the_reference_given_as_numbers_and_limits_from_a_file() {
+    // Today's columns in the model's units: no passthrough, the same rows as `solve` reads.
+    let layout = layout_file("qc-layout-2", LAYOUT);
+    let readings = forward::simulate(
+        &Orientation::from_degrees(30.0, 60.0, 45.0),
+        &Field::from_dip_degrees(70.2),
+        &fluxgate_review::layout_file::parse(LAYOUT).unwrap(),
+    )
+    .to_array()
+    .map(|v| v.to_string())
+    .join(",");
+    let input = format!("gx,gy,gz,Fx,Fy,Fz\n{readings}\n");
+    let args = |limits: Option<&str>| {
+        let mut a = vec![
+            "qc",
+            "--layout",
+            layout.to_str().unwrap(),
+            "--field-total",
+            "50000",
+            "--dip",
+            "70",
+        ]
+        .into_iter()
+        .map(str::to_owned)
+        .collect::<Vec<_>>();
+        if let Some(l) = limits {
+            a.extend(["--limits".to_owned(), l.to_owned()]);
+        }
+        a
+    };
+    let out = run(
+        &args(None).iter().map(String::as_str).collect::<Vec<_>>(),
+        &input,
+    );
+    let (header, rows) = table(&out);
+    assert_eq!(header, fluxgate_cli_output());
+    assert_eq!(rows[0][12], "pass");
+    assert!((number(&rows[0][8]) - 0.2).abs() < 1e-9);
+    assert!((number(&rows[0][5]) - 50_000.0).abs() < 1e-9);
+    let tight = layout_file("qc-limits", r#"{"dip_deg": 0.1}"#);
+    let out = run(
+        &args(Some(tight.to_str().unwrap()))
+            .iter()
+            .map(String::as_str)
+            .collect::<Vec<_>>(),
+        &input,
+    );
+    let (_, rows) = table(&out);
+    assert_eq!(
+        (rows[0][11].as_str(), rows[0][12].as_str()),
+        ("0.1", "fail")
+    );
+    assert_eq!(rows[0][9], "2.5", "a missing key keeps its default");
+}
+
+#[test]
+fn bad_options_profiles_limits_and_rows_are_named() {
+    let layout = layout_file("qc-layout-3", "{}");
+    let l = layout.to_str().unwrap();
+    let good = "gx,gy,gz,Fx,Fy,Fz\n0,0,1,0.34,0,0.94\n";
+    let reference = ["--field-total", "50000", "--dip", "70"];
+    let with = |extra: &[&str]| {
+        let mut a = vec!["qc", "--layout", l];
+        a.extend_from_slice(extra);
+        a.iter().map(|s| (*s).to_owned()).collect::<Vec<_>>()
+    };
+    let go = |args: Vec<String>, input: &str| {
+        run(&args.iter().map(String::as_str).collect::<Vec<_>>(), input)
+    };
+    let bad_sign = layout_file(
+        "qc-bad-sign",
+        r#"{"gravity": {"columns": ["gx","gy","gz"], "unit": "g", "signs": [1, 0, 1]},
+            "field": {"columns": ["Fx","Fy","Fz"], "unit": "nT"}}"#,
+    );
+    let bad_unit = layout_file(
+        "qc-bad-unit",
+        r#"{"gravity": {"columns": ["gx","gy","gz"], "unit": "gal"},
+            "field": {"columns": ["Fx","Fy","Fz"], "unit": "nT"}}"#,
+    );
+    let bad_limits = layout_file("qc-bad-limits", r#"{"btotal_nT": -3}"#);
+    let cases: Vec<(Vec<String>, &str, &str)> = vec![
+        (with(&[]), good, "missing the reference"),
+        (with(&["--place", "57,-2,0,2031-01-01"]), good, "--place"),
+        (
+            with(&["--place", "57,-2"]),
+            good,
+            "is not LAT,LON,ALT_KM,DATE",
+        ),
+        (
+            with(&["--place", PLACE, "--dip", "70"]),
+            good,
+            "--place gives the reference",
+        ),
+        (
+            with(&["--field-total", "-5", "--dip", "70"]),
+            good,
+            "--field-total",
+        ),
+        (
+            with(&[&reference[..], &["--profile", "mwd"]].concat()),
+            good,
+            "unknown profile `mwd`",
+        ),
+        (
+            with(&[&reference[..], &["--profile", bad_sign.to_str().unwrap()]].concat()),
+            good,
+            "`gravity.signs` must be three numbers, each 1 or -1",
+        ),
+        (
+            with(&[&reference[..], &["--profile", bad_unit.to_str().unwrap()]].concat()),
+            good,
+            "`gravity.unit` a string, \"gal\" is not a unit of gravity",
+        ),
+        (
+            with(&[&reference[..], &["--limits", bad_limits.to_str().unwrap()]].concat()),
+            good,
+            "`btotal_nT` must be a positive number",
+        ),
+        (
+            with(&reference),
+            "gx,gy,gz,Fx,Fz\n0,0,1,0.3,0.9\n",
+            "the profile's column `Fy` (Fy) is not in the header (gx,gy,gz,Fx,Fz)",
+        ),
+        (
+            with(&[&reference[..], &["--method", "best"]].concat()),
+            good,
+            "`best`",
+        ),
+    ];
+    for (args, input, needle) in cases {
+        assert_usage_error(&go(args.clone(), input), needle);
+    }
+}
+
+#[test]
+fn a_bad_row_keeps_its_place_and_is_named() {
+    let layout = layout_file("qc-layout-4", "{}");
+    let out = run(
+        &[
+            "qc",
+            "--layout",
+            layout.to_str().unwrap(),
+            "--field-total",
+            "50000",
+            "--dip",
+            "70",
+        ],
+        "id,gx,gy,gz,Fx,Fy,Fz\nA,0,0,1,0.34,0,0.94\nB,0,zero,1,0.3,0,0.9\nC,0,0,0,0,0,0\n",
+    );
+    // Undefined with its reason; exit 1 with the line named.
+    assert_eq!(code(&out), 1, "{}", stderr(&out));
+    assert!(
+        stderr(&out).contains("2 of 3 rows are undefined"),
+        "{}",
+        stderr(&out)
+    );
+    let (_, rows) = table(&out);
+    assert_eq!(rows.len(), 3);
+    assert_eq!((rows[0][0].as_str(), rows[0][13].as_str()), ("A", "pass"));
+    assert_eq!(rows[1][13], "undefined");
+    assert!(
+        rows[1][14].contains("line 3, column gy: \"zero\" is not a number"),
+        "{:?}",
+        rows[1]
+    );
+    assert_eq!(rows[2][13], "undefined");
+    assert!(!rows[2][14].is_empty());
+    assert!(
+        rows.iter()
+            .flatten()
+            .all(|f| !f.contains("NaN") && !f.contains("inf"))
+    );
+}
