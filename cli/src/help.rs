@@ -410,7 +410,8 @@ USAGE
     fluxgate calibrate --layout NOMINAL [--fit KEYS] [--report FILE] < stations.csv > fitted.json
     fluxgate stations --count N [--plan optimal|classic12|classic24] [--tolerance FILE]
     fluxgate qc --layout FILE [--profile P] (--place LAT,LON,ALT_KM,DATE | --field-total NT
-                --dip DEG [--gravity M_S2]) [--limits FILE] < survey.csv > qc.csv
+                --dip DEG [--gravity M_S2]) [--limits FILE | --limits-from TOLERANCE]
+                < survey.csv > qc.csv
     fluxgate help [COMMAND]  |  fluxgate [COMMAND] --help  |  fluxgate --version
 
 COMMANDS
@@ -579,7 +580,7 @@ the numbers given, within limits (ISCWSA eBook section 22.1; the common defaults
 USAGE
     fluxgate qc --layout FILE [--method exact] [--profile P]
                 (--place LAT,LON,ALT_KM,DATE | --field-total NT --dip DEG [--gravity M_S2])
-                [--limits FILE] < survey.csv > qc.csv
+                [--limits FILE | --limits-from TOLERANCE_FILE] < survey.csv > qc.csv
 
 OPTIONS
     --layout FILE       the layout the instrument believes (see fluxgate --help)
@@ -605,6 +606,12 @@ OPTIONS
                         the reference given (gravity 9.80665 m/s2 unless given)
     --limits FILE       {"gtotal_mg": 2.5, "btotal_nT": 300, "dip_deg": 0.45} (a missing key
                         keeps its default)
+    --limits-from TOLERANCE_FILE
+                        each station's own limits: three times the linearised 1 sigma of the
+                        total gravity, total field and dip at its orientation and the
+                        reference field, for the build the tolerance file describes around
+                        the layout (the file `fluxgate budget --tolerance` reads; the same
+                        closed-form derivatives as the budget's linearised figure)
 
 OUTPUT, one row per input row: the columns the profile does not use (depth, time, station),
 in their input order, then alpha,theta,phi,dip (degrees, empty where undefined), gtotal
@@ -615,6 +622,7 @@ and reason (the failing checks, space-separated; why, when undefined).
 
 EXIT STATUS: 0 when every station could be checked (passed or failed); 1 when some are
 undefined (a bad row or readings without a magnitude or dip: the row keeps its place); 2 a
-usage error (a bad option, profile, limits or layout file, a header without the profile's
-columns, a place WMM2025 does not cover).
+usage error (a bad option, profile, limits, tolerance or layout file, a header without the
+profile's columns, a place WMM2025 does not cover). With --limits-from, a station whose
+tolerance moves none of the three checks has no limits: undefined, said why.
 "#;

@@ -177,12 +177,20 @@ fn run_qc(args: &qc::QcArgs) -> Result<Summary, Fatal> {
     let profile = qc::profile(args.profile.as_deref())?;
     let reference = qc::reference(&args.reference)?;
     let limits = match &args.limits {
-        Some(path) => {
+        qc::LimitsArgs::Default => qc::LimitSource::Fixed(fluxgate_review::qc::Limits::default()),
+        qc::LimitsArgs::File(path) => {
             let text = layout_file::read_text(path, "limits file").map_err(Fatal::Usage)?;
-            fluxgate_review::qc::Limits::parse(&text)
-                .map_err(|e| Fatal::Usage(format!("limits file {}: {e}", path.display())))?
+            qc::LimitSource::Fixed(
+                fluxgate_review::qc::Limits::parse(&text)
+                    .map_err(|e| Fatal::Usage(format!("limits file {}: {e}", path.display())))?,
+            )
         }
-        None => fluxgate_review::qc::Limits::default(),
+        qc::LimitsArgs::FromTolerance(path) => {
+            let text = layout_file::read_text(path, "tolerance file").map_err(Fatal::Usage)?;
+            let tolerance = fluxgate_review::Tolerance::from_json(&text)
+                .map_err(|e| Fatal::Usage(format!("tolerance file {}: {e}", path.display())))?;
+            qc::LimitSource::Budget(Box::new((tolerance, layout)))
+        }
     };
     qc::run(
         io::stdin().lock(),

@@ -8,10 +8,11 @@ use std::path::PathBuf;
 
 use csv::ByteRecord;
 use fluxgate_model::{Angle, Method, Readings, Recovery};
+use fluxgate_review::Tolerance;
 use fluxgate_review::gravity::normal_gravity;
 use fluxgate_review::place::{Place, field_at, parse_date};
 use fluxgate_review::profile::{Reference, STANDARD_GRAVITY, ToolProfile};
-use fluxgate_review::qc::{Limits, check};
+use fluxgate_review::qc::{Limits, StationQc, Status, check, limits_from};
 use lexopt::prelude::*;
 
 use crate::review_args::{dip_degrees, method, path, set_once, text};
@@ -56,8 +57,28 @@ pub struct QcArgs {
     pub profile: Option<String>,
     /// The reference.
     pub reference: ReferenceArgs,
-    /// A limits file (the defaults otherwise).
-    pub limits: Option<PathBuf>,
+    /// Where the limits come from.
+    pub limits: LimitsArgs,
+}
+
+/// Where the limits come from.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum LimitsArgs {
+    /// The defaults: 2.5 mg, 300 nT, 0.45°.
+    Default,
+    /// `--limits FILE`.
+    File(PathBuf),
+    /// `--limits-from TOLERANCE_FILE`: each station's own, 3σ of its tolerance budget.
+    FromTolerance(PathBuf),
+}
+
+/// The limits a run holds each station to.
+#[derive(Clone, Debug)]
+pub enum LimitSource {
+    /// The same for every station.
+    Fixed(Limits),
+    /// 3σ of this tolerance around the believed layout, at each station's orientation.
+    Budget(Box<(Tolerance, fluxgate_model::Layout)>),
 }
 
 /// Parses the options. `Ok(None)` means `--help`.
@@ -65,7 +86,8 @@ pub struct QcArgs {
 /// # Errors
 /// A usage message.
 pub fn parse(parser: &mut lexopt::Parser) -> Result<Option<QcArgs>, String> {
-    let (mut layout, mut m, mut profile, mut limits) = (None, None, None, None);
+    let (mut layout, mut m, mut profile) = (None, None, None);
+    let (mut limits, mut limits_from) = (None, None);
     let (mut place, mut total, mut dip, mut gravity) = (None, None, None, None);
     while let Some(arg) = parser.next().map_err(|e| e.to_string())? {
         match arg {
@@ -74,6 +96,7 @@ pub fn parse(parser: &mut lexopt::Parser) -> Result<Option<QcArgs>, String> {
             Long("method") => method(parser, &mut m)?,
             Long("profile") => set_once(&mut profile, "--profile", text(parser)?)?,
             Long("limits") => path(parser, "--limits", &mut limits)?,
+            Long("limits-from") => path(parser, "--limits-from", &mut limits_from)?,
             Long("place") => set_once(&mut place, "--place", place_of(&text(parser)?)?)?,
             Long("field-total") => {
                 set_once(
@@ -110,6 +133,18 @@ pub fn parse(parser: &mut lexopt::Parser) -> Result<Option<QcArgs>, String> {
             return Err("missing the reference: --place LAT,LON,ALT_KM,DATE, or \
                         --field-total NT and --dip DEG (with --gravity M_S2 if not 9.80665)"
                 .into());
+        }
+    };
+    let limits = match (limits, limits_from) {
+        (None, None) => LimitsArgs::Default,
+        (Some(file), None) => LimitsArgs::File(file),
+        (None, Some(file)) => LimitsArgs::FromTolerance(file),
+        (Some(_), Some(_)) => {
+            return Err(
+                "--limits and --limits-from: give one (fixed limits, or each \
+                        station's from a tolerance file)"
+                    .into(),
+            );
         }
     };
     Ok(Some(QcArgs {
@@ -206,6 +241,49 @@ pub fn profile(name: Option<&str>) -> Result<ToolProfile, Fatal> {
         .map_err(|e| Fatal::Usage(format!("profile file {}: {e}", path.display())))
 }
 
+/// One station checked within the run's limits.
+fn judged(
+    readings: &Readings,
+    recovery: &Recovery,
+    reference: &Reference,
+    limits: &LimitSource,
+) -> StationQc {
+    match limits {
+        LimitSource::Fixed(limits) => check(readings, recovery, reference, limits),
+        LimitSource::Budget(budget) => {
+            let (tolerance, believed) = &**budget;
+            // Measured first (the limits are the defaults' until the station's are known).
+            let measured = check(readings, recovery, reference, &Limits::default());
+            let own = measured
+                .orientation()
+                .and_then(|o| limits_from(tolerance, believed, recovery, &o, reference));
+            match own {
+                Some(own) => measured.within(&own),
+                None if matches!(measured.status, Status::Undefined(_)) => StationQc {
+                    limits: NO_LIMITS,
+                    ..measured
+                },
+                None => StationQc {
+                    limits: NO_LIMITS,
+                    status: Status::Undefined(
+                        "the tolerance file gives this station no limit (no term in it moves \
+                         the total gravity, the total field or the dip here)"
+                            .into(),
+                    ),
+                    ..measured
+                },
+            }
+        }
+    }
+}
+
+/// Limits not known (written as empty cells).
+const NO_LIMITS: Limits = Limits {
+    gtotal_mg: f64::NAN,
+    btotal_nt: f64::NAN,
+    dip_deg: f64::NAN,
+};
+
 /// Runs the check over `input`'s rows, writing the table to `output`.
 ///
 /// # Errors
@@ -217,7 +295,7 @@ pub fn run<R: Read, W: Write>(
     recovery: &Recovery,
     profile: &ToolProfile,
     reference: &Reference,
-    limits: &Limits,
+    limits: &LimitSource,
 ) -> Result<Summary, Fatal> {
     let mut reader = table::reader(input);
     let header = table::header(&mut reader)?;
@@ -249,7 +327,7 @@ pub fn run<R: Read, W: Write>(
         });
         let qc = raw.as_ref().ok().map(|raw| {
             let readings = Readings::from_array(profile.to_model(*raw, reference));
-            check(&readings, recovery, reference, limits)
+            judged(&readings, recovery, reference, limits)
         });
         (|| {
             for &i in &passthrough {
@@ -271,8 +349,9 @@ pub fn run<R: Read, W: Write>(
                 ] {
                     out.maybe(angle)?;
                 }
-                for limit in [limits.gtotal_mg, limits.btotal_nt, limits.dip_deg] {
-                    out.number(limit)?;
+                let l = &qc.limits;
+                for limit in [l.gtotal_mg, l.btotal_nt, l.dip_deg] {
+                    out.maybe(limit.is_finite().then_some(limit))?;
                 }
                 out.text(qc.status.name())?;
                 out.text(&qc.status.reason())?;

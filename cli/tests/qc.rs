@@ -326,3 +326,88 @@ fn a_bad_row_keeps_its_place_and_is_named() {
             .all(|f| !f.contains("NaN") && !f.contains("inf"))
     );
 }
+
+/// `--limits-from`: each station is held to 3σ of the tool's own tolerance budget at its
+/// orientation (the engine's `limits_from`, held to Monte Carlo in its own test), so one dip
+/// error passes where the budget allows it and fails where it does not.
+#[test]
+fn limits_from_a_tolerance_file_are_each_stations_own() {
+    use fluxgate_model::{Method, Recovery};
+    use fluxgate_review::profile::Reference;
+    use fluxgate_review::qc::limits_from;
+    let believed = fluxgate_review::layout_file::parse(LAYOUT).unwrap();
+    let layout = layout_file("qc-layout-5", LAYOUT);
+    let tolerance = layout_file("qc-mwd-grade", fluxgate_review::MWD_GRADE_JSON);
+    let reference = Reference {
+        gravity: 9.806_65,
+        field: 50_000.0,
+        dip: 70.0,
+    };
+    // The same 0.5° dip error at two orientations.
+    let orientations = [(30.0, 60.0, 45.0), (120.0, 85.0, 300.0)];
+    let mut input = String::from("gx,gy,gz,Fx,Fy,Fz\n");
+    for (a, t, p) in orientations {
+        let r = forward::simulate(
+            &Orientation::from_degrees(a, t, p),
+            &Field::from_dip_degrees(70.5),
+            &believed,
+        )
+        .to_array()
+        .map(|v| v.to_string());
+        writeln!(input, "{}", r.join(",")).unwrap();
+    }
+    let args = [
+        "qc",
+        "--layout",
+        layout.to_str().unwrap(),
+        "--field-total",
+        "50000",
+        "--dip",
+        "70",
+        "--limits-from",
+        tolerance.to_str().unwrap(),
+    ];
+    let out = run(&args, &input);
+    assert_eq!(code(&out), 0, "{}", stderr(&out));
+    let (header, rows) = table(&out);
+    let col = |name: &str| header.iter().position(|h| h == name).unwrap();
+    let recovery = Recovery::new(Method::Exact, &believed).unwrap();
+    let tolerance = fluxgate_review::Tolerance::mwd_grade();
+    let mut statuses = Vec::new();
+    for (row, (a, t, p)) in rows.iter().zip(orientations) {
+        let own = limits_from(
+            &tolerance,
+            &believed,
+            &recovery,
+            &Orientation::from_degrees(a, t, p),
+            &reference,
+        )
+        .unwrap();
+        // At the solved orientation, which is the true one to 1e-12°.
+        assert!(
+            (number(&row[col("lim_dip")]) - own.dip_deg).abs() < 1e-9,
+            "{row:?}"
+        );
+        assert!((number(&row[col("lim_btotal")]) - own.btotal_nt).abs() < 1e-6);
+        assert!((number(&row[col("lim_gtotal")]) - own.gtotal_mg).abs() < 1e-9);
+        let expected = if own.dip_deg < 0.5 { "fail" } else { "pass" };
+        assert_eq!(row[col("status")], expected, "{row:?} {own:?}");
+        statuses.push(row[col("status")].clone());
+    }
+    assert_eq!(statuses, ["pass", "fail"], "the budget tells the two apart");
+    // Both kinds of limits at once: named.
+    let limits_file = layout_file("qc-limits-both", "{}");
+    let mut both = args.to_vec();
+    both.extend(["--limits", limits_file.to_str().unwrap()]);
+    assert_usage_error(&run(&both, &input), "--limits and --limits-from: give one");
+    // A tolerance that moves nothing: each station undefined, said why; exit 1.
+    let zero = layout_file("qc-zero-tolerance", "{}");
+    let mut none = args.to_vec();
+    none[8] = zero.to_str().unwrap();
+    let out = run(&none, &input);
+    assert_eq!(code(&out), 1);
+    let (_, rows) = table(&out);
+    assert!(rows.iter().all(|r| r[col("status")] == "undefined"
+        && r[col("reason")].contains("gives this station no limit")
+        && r[col("lim_dip")].is_empty()));
+}

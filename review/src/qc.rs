@@ -227,29 +227,17 @@ pub fn check(
     let d_gtotal_mg = gtotal.map(|g| (g - reference.gravity) / STANDARD_GRAVITY * 1e3);
     let d_btotal_nt = btotal.map(|b| b - reference.field);
     let d_dip_deg = angles.dip.map(|d| Angle::degrees(d) - reference.dip);
-    let status = match (d_gtotal_mg, d_btotal_nt, d_dip_deg) {
-        (Some(dg), Some(db), Some(dd))
-            if gtotal.is_some_and(|g| g > 0.0) && btotal.is_some_and(|b| b > 0.0) =>
-        {
-            let failing: Vec<Check> = [
-                (Check::Gtotal, dg.abs() > limits.gtotal_mg),
-                (Check::Btotal, db.abs() > limits.btotal_nt),
-                (Check::Dip, dd.abs() > limits.dip_deg),
-            ]
-            .into_iter()
-            .filter_map(|(c, over)| over.then_some(c))
-            .collect();
-            if failing.is_empty() {
-                Status::Pass
-            } else {
-                Status::Fail(failing)
-            }
-        }
-        _ => Status::Undefined(result.err().map_or_else(
-            || "the readings give no magnitude to check".to_owned(),
-            |e| e.to_string(),
-        )),
-    };
+    let status = judge(
+        [gtotal, btotal],
+        [d_gtotal_mg, d_btotal_nt, d_dip_deg],
+        limits,
+        || {
+            result.err().map_or_else(
+                || "the readings give no magnitude to check".to_owned(),
+                |e| e.to_string(),
+            )
+        },
+    );
     StationQc {
         angles,
         gtotal,
@@ -259,6 +247,74 @@ pub fn check(
         d_dip_deg,
         limits: *limits,
         status,
+    }
+}
+
+mod budget_limits;
+
+pub use budget_limits::{limits_from, sigmas};
+
+/// The verdict on the deltas within `limits`; `why` says why when there is nothing to judge.
+fn judge(
+    [gtotal, btotal]: [Option<f64>; 2],
+    deltas: [Option<f64>; 3],
+    limits: &Limits,
+    why: impl FnOnce() -> String,
+) -> Status {
+    let [Some(dg), Some(db), Some(dd)] = deltas else {
+        return Status::Undefined(why());
+    };
+    if !(gtotal.is_some_and(|g| g > 0.0) && btotal.is_some_and(|b| b > 0.0)) {
+        return Status::Undefined(why());
+    }
+    let failing: Vec<Check> = [
+        (Check::Gtotal, dg.abs() > limits.gtotal_mg),
+        (Check::Btotal, db.abs() > limits.btotal_nt),
+        (Check::Dip, dd.abs() > limits.dip_deg),
+    ]
+    .into_iter()
+    .filter_map(|(c, over)| over.then_some(c))
+    .collect();
+    if failing.is_empty() {
+        Status::Pass
+    } else {
+        Status::Fail(failing)
+    }
+}
+
+impl StationQc {
+    /// The same station held to other `limits` (a station's own, from its tolerance budget).
+    #[must_use]
+    pub fn within(mut self, limits: &Limits) -> Self {
+        if !matches!(self.status, Status::Undefined(_)) {
+            self.status = judge(
+                [self.gtotal, self.btotal],
+                [self.d_gtotal_mg, self.d_btotal_nt, self.d_dip_deg],
+                limits,
+                String::new,
+            );
+        }
+        self.limits = *limits;
+        self
+    }
+
+    /// The orientation the station was read at, as far as the readings tell it: α taken as 0
+    /// and φ as the magnetic toolface α + φ when vertical (where only their sum is known);
+    /// `None` without θ.
+    #[must_use]
+    pub fn orientation(&self) -> Option<fluxgate_model::Orientation> {
+        let a = self.angles;
+        let zenith = a.zenith?;
+        let (azimuth, visir) = match (a.azimuth, a.visir) {
+            (Some(az), Some(v)) => (az, v),
+            (None, Some(v)) => (Angle::from_radians(0.0), v),
+            _ => (Angle::from_radians(0.0), a.toolface_mag?),
+        };
+        Some(fluxgate_model::Orientation {
+            azimuth,
+            zenith,
+            visir,
+        })
     }
 }
 

@@ -177,3 +177,90 @@ fn limits_files_are_read_and_bad_ones_named() {
         assert!(e.to_string().contains(expected), "{text}: {e}");
     }
 }
+
+/// `--limits-from`: the linearised σ of |g|, |m| and the dip at a station against the spread
+/// of Monte Carlo builds of the same tolerance (the MWD-grade preset with reading noise), read
+/// at that station and checked by [`check`] itself.
+#[test]
+fn limits_from_a_tolerance_match_monte_carlo_per_station() {
+    use crate::Draws;
+    use crate::qc::{limits_from, sigmas};
+    use crate::tolerance::{Term, Tolerance};
+    use fluxgate_model::{Angle, ChannelKey, LayoutKey};
+
+    let believed = layout_file::parse(r#"{"beta1": 35, "beta2": 35, "dbeta1": 0.4}"#).unwrap();
+    let recovery = Recovery::new(Method::Exact, &believed).unwrap();
+    let mut tolerance = Tolerance::mwd_grade();
+    tolerance.set(Term::NoiseG, 2e-4).unwrap();
+    tolerance.set(Term::NoiseM, 1e-3).unwrap();
+    let unit = Reference {
+        gravity: 1.0,
+        field: 1.0,
+        dip: EARTH.dip,
+    };
+    let field = Field::from_dip_degrees(EARTH.dip);
+    let mut draws = Draws::new(7);
+    for (a, t, p) in [
+        (30.0, 60.0, 45.0),
+        (200.0, 10.0, 300.0),
+        (95.0, 120.0, 10.0),
+    ] {
+        let o = Orientation::from_degrees(a, t, p);
+        let linear = sigmas(&tolerance, &believed, &recovery, &o, EARTH.dip).expect("σ");
+        let n = 6000;
+        let mut sums = [[0.0; 2]; 3];
+        for _ in 0..n {
+            let mut built = believed;
+            for key in LayoutKey::ALL {
+                let s = tolerance.sigma(Term::Layout(key));
+                *built.get_mut(key) = built.get(key) + Angle::from_degrees(s * draws.normal());
+            }
+            let mut channels = believed.channels;
+            for key in ChannelKey::ALL {
+                *channels.get_mut(key) += tolerance.sigma(Term::Channel(key)) * draws.normal();
+            }
+            let exact = forward::simulate_with(&o, &field, built.fluxgates_from_body(), &channels);
+            let noise =
+                |d: &mut Draws, s: f64| glam::DVec3::new(d.normal(), d.normal(), d.normal()) * s;
+            let readings = Readings {
+                gravity: fluxgate_model::Vector::new(
+                    exact.gravity.components() + noise(&mut draws, tolerance.sigma(Term::NoiseG)),
+                ),
+                fluxgates: fluxgate_model::Vector::new(
+                    exact.fluxgates.components() + noise(&mut draws, tolerance.sigma(Term::NoiseM)),
+                ),
+            };
+            let qc = check(&readings, &recovery, &unit, &Limits::default());
+            let values = [
+                qc.gtotal.unwrap(),
+                qc.btotal.unwrap(),
+                qc.d_dip_deg.unwrap().to_radians(),
+            ];
+            for (s, v) in sums.iter_mut().zip(values) {
+                s[0] += v;
+                s[1] += v * v;
+            }
+        }
+        #[allow(clippy::cast_precision_loss)]
+        let n = f64::from(n);
+        for (k, ([sum, sum2], lin)) in sums.iter().zip(linear).enumerate() {
+            let mean = sum / n;
+            let sd = (sum2 / n - mean * mean).max(0.0).sqrt();
+            // Sampling error of a σ from 6000 draws is about 1 %.
+            assert!(
+                (sd / lin - 1.0).abs() < 0.05,
+                "check {k} at {o:?}: MC {sd}, linear {lin}"
+            );
+        }
+        // In the QC's units: 3σ.
+        let l = limits_from(&tolerance, &believed, &recovery, &o, &EARTH).unwrap();
+        assert!((l.btotal_nt - 3.0 * linear[1] * EARTH.field).abs() < 1e-9);
+        assert!((l.dip_deg - 3.0 * linear[2].to_degrees()).abs() < 1e-12);
+        assert!(
+            (l.gtotal_mg - 3.0 * linear[0] * EARTH.gravity / STANDARD_GRAVITY * 1e3).abs() < 1e-9
+        );
+    }
+    // A tolerance that moves nothing gives no limits (a zero limit would fail every reading).
+    let o = Orientation::from_degrees(30.0, 60.0, 45.0);
+    assert!(limits_from(&Tolerance::ZERO, &believed, &recovery, &o, &EARTH).is_none());
+}
