@@ -11,6 +11,7 @@ mod calibrate;
 mod field;
 mod help;
 mod layout_file;
+mod profiled;
 mod qc;
 mod review;
 mod review_args;
@@ -174,8 +175,8 @@ fn run_qc(args: &qc::QcArgs) -> Result<Summary, Fatal> {
             args.layout.display()
         ))
     })?;
-    let profile = qc::profile(args.profile.as_deref())?;
-    let reference = qc::reference(&args.reference)?;
+    let profile = profiled::profile(args.profile.as_deref())?;
+    let reference = profiled::reference(&args.reference)?;
     let limits = match &args.limits {
         qc::LimitsArgs::Default => qc::LimitSource::Fixed(fluxgate_review::qc::Limits::default()),
         qc::LimitsArgs::File(path) => {

@@ -6,18 +6,16 @@
 use std::io::{Read, Write};
 use std::path::PathBuf;
 
-use csv::ByteRecord;
 use fluxgate_model::{Angle, Method, Readings, Recovery};
 use fluxgate_review::Tolerance;
-use fluxgate_review::gravity::normal_gravity;
-use fluxgate_review::place::{Place, field_at, parse_date};
-use fluxgate_review::profile::{Reference, STANDARD_GRAVITY, ToolProfile};
+use fluxgate_review::profile::{Reference, ToolProfile};
 use fluxgate_review::qc::{Limits, StationQc, Status, check, limits_from};
 use lexopt::prelude::*;
 
-use crate::review_args::{dip_degrees, method, path, set_once, text};
-use crate::table::{self, RowWriter};
-use crate::{Fatal, Summary, layout_file};
+use crate::profiled::{ProfiledInput, ProfiledRow, ReferenceArgs, ReferenceFlags};
+use crate::review_args::{method, path, set_once, text};
+use crate::table::RowWriter;
+use crate::{Fatal, Summary};
 
 /// The results' columns, after the passthrough columns.
 pub const OUTPUT: [&str; 14] = [
@@ -36,15 +34,6 @@ pub const OUTPUT: [&str; 14] = [
     "status",
     "reason",
 ];
-
-/// Where the reference comes from.
-#[derive(Clone, Debug, PartialEq)]
-pub enum ReferenceArgs {
-    /// `--place LAT,LON,ALT_KM,DATE`: WMM2025 and normal gravity there.
-    Place(Place),
-    /// `--field-total NT --dip DEG [--gravity M_S2]`.
-    Given(Reference),
-}
 
 /// `fluxgate qc …`.
 #[derive(Clone, Debug, PartialEq)]
@@ -88,53 +77,23 @@ pub enum LimitSource {
 pub fn parse(parser: &mut lexopt::Parser) -> Result<Option<QcArgs>, String> {
     let (mut layout, mut m, mut profile) = (None, None, None);
     let (mut limits, mut limits_from) = (None, None);
-    let (mut place, mut total, mut dip, mut gravity) = (None, None, None, None);
+    let mut flags = ReferenceFlags::default();
     while let Some(arg) = parser.next().map_err(|e| e.to_string())? {
         match arg {
             Short('h') | Long("help") => return Ok(None),
+            Long(flag) if ReferenceFlags::FLAGS.contains(&flag) => {
+                let flag = flag.to_owned();
+                flags.take(&flag, parser)?;
+            }
             Long("layout") => path(parser, "--layout", &mut layout)?,
             Long("method") => method(parser, &mut m)?,
             Long("profile") => set_once(&mut profile, "--profile", text(parser)?)?,
             Long("limits") => path(parser, "--limits", &mut limits)?,
             Long("limits-from") => path(parser, "--limits-from", &mut limits_from)?,
-            Long("place") => set_once(&mut place, "--place", place_of(&text(parser)?)?)?,
-            Long("field-total") => {
-                set_once(
-                    &mut total,
-                    "--field-total",
-                    positive(parser, "--field-total", 1e6)?,
-                )?;
-            }
-            Long("gravity") => {
-                set_once(
-                    &mut gravity,
-                    "--gravity",
-                    positive(parser, "--gravity", 100.0)?,
-                )?;
-            }
-            Long("dip") => dip_degrees(parser, &mut dip)?,
             _ => return Err(arg.unexpected().to_string()),
         }
     }
-    let reference = match (place, total, dip) {
-        (Some(place), None, None) if gravity.is_none() => ReferenceArgs::Place(place),
-        (None, Some(field), Some(dip)) => ReferenceArgs::Given(Reference {
-            gravity: gravity.unwrap_or(STANDARD_GRAVITY),
-            field,
-            dip,
-        }),
-        (Some(_), _, _) => {
-            return Err(
-                "--place gives the reference: --field-total, --dip and --gravity go without it"
-                    .into(),
-            );
-        }
-        (None, _, _) => {
-            return Err("missing the reference: --place LAT,LON,ALT_KM,DATE, or \
-                        --field-total NT and --dip DEG (with --gravity M_S2 if not 9.80665)"
-                .into());
-        }
-    };
+    let reference = flags.finish(true)?.ok_or("missing the reference")?;
     let limits = match (limits, limits_from) {
         (None, None) => LimitsArgs::Default,
         (Some(file), None) => LimitsArgs::File(file),
@@ -154,91 +113,6 @@ pub fn parse(parser: &mut lexopt::Parser) -> Result<Option<QcArgs>, String> {
         reference,
         limits,
     }))
-}
-
-/// A positive number below `max` for `flag`.
-fn positive(parser: &mut lexopt::Parser, flag: &str, max: f64) -> Result<f64, String> {
-    let value = text(parser)?;
-    value
-        .trim()
-        .parse::<f64>()
-        .ok()
-        .filter(|v| *v > 0.0 && *v < max)
-        .ok_or_else(|| {
-            format!(
-                "{flag}: `{}` is not a positive number below {max}",
-                crate::angles::short(&value)
-            )
-        })
-}
-
-/// `LAT,LON,ALT_KM,DATE`.
-fn place_of(value: &str) -> Result<Place, String> {
-    let parts: Vec<&str> = value.split(',').map(str::trim).collect();
-    let [lat, lon, alt, date] = parts[..] else {
-        return Err(format!(
-            "--place: `{}` is not LAT,LON,ALT_KM,DATE (e.g. 57.1,-2.1,0,2026-06-01)",
-            crate::angles::short(value)
-        ));
-    };
-    let number = |name: &str, t: &str| {
-        t.parse::<f64>()
-            .ok()
-            .filter(|v| v.is_finite())
-            .ok_or_else(|| {
-                format!(
-                    "--place: the {name} `{}` is not a number",
-                    crate::angles::short(t)
-                )
-            })
-    };
-    Ok(Place {
-        latitude_deg: number("latitude", lat)?,
-        longitude_deg: number("longitude", lon)?,
-        altitude_km: number("altitude", alt)?,
-        date: parse_date(date).map_err(|e| format!("--place: {e}"))?,
-    })
-}
-
-/// The reference the arguments give.
-///
-/// # Errors
-/// [`Fatal::Usage`] for a place WMM2025 does not cover.
-pub fn reference(args: &ReferenceArgs) -> Result<Reference, Fatal> {
-    match args {
-        ReferenceArgs::Given(r) => Ok(*r),
-        ReferenceArgs::Place(place) => {
-            let field = field_at(place).map_err(|e| Fatal::Usage(format!("--place: {e}")))?;
-            Ok(Reference {
-                gravity: normal_gravity(place.latitude_deg, place.altitude_km),
-                field: field.total_nt,
-                dip: field.dip_deg,
-            })
-        }
-    }
-}
-
-/// A profile by name or from a file.
-///
-/// # Errors
-/// [`Fatal::Usage`] naming the problem.
-pub fn profile(name: Option<&str>) -> Result<ToolProfile, Fatal> {
-    let Some(name) = name else {
-        return Ok(ToolProfile::normalised());
-    };
-    if let Ok(p) = ToolProfile::built_in(name) {
-        return Ok(p);
-    }
-    let path = std::path::Path::new(name);
-    if !path.exists() {
-        return Err(Fatal::Usage(format!(
-            "--profile: {}",
-            ToolProfile::built_in(name).unwrap_err()
-        )));
-    }
-    let text = layout_file::read_text(path, "profile file").map_err(Fatal::Usage)?;
-    ToolProfile::parse(&text)
-        .map_err(|e| Fatal::Usage(format!("profile file {}: {e}", path.display())))
 }
 
 /// One station checked within the run's limits.
@@ -297,42 +171,26 @@ pub fn run<R: Read, W: Write>(
     reference: &Reference,
     limits: &LimitSource,
 ) -> Result<Summary, Fatal> {
-    let mut reader = table::reader(input);
-    let header = table::header(&mut reader)?;
-    let names: Vec<String> = header
-        .iter()
-        .map(|f| String::from_utf8_lossy(f).trim().to_owned())
-        .collect();
-    let name_refs: Vec<&str> = names.iter().map(String::as_str).collect();
-    let at = profile
-        .find(&name_refs)
-        .map_err(|e| Fatal::Usage(e.to_string()))?;
-    let passthrough: Vec<usize> = (0..names.len()).filter(|i| !at.contains(i)).collect();
+    let mut rows = ProfiledInput::open(input, profile)?;
     let mut out = RowWriter::new(std::io::BufWriter::new(output));
     let write_failed = |e: &std::io::Error| Fatal::io("writing the output", e);
-    let mut heading: Vec<&str> = passthrough.iter().map(|&i| name_refs[i]).collect();
+    let mut heading = rows.passthrough_names();
     heading.extend(OUTPUT);
     out.text_row(&heading).map_err(|e| write_failed(&e))?;
-    let column_names = profile.column_names();
     let mut summary = Summary::default();
-    let mut record = ByteRecord::new();
-    while let Some(place) = table::next_record(&mut reader, &mut record)? {
-        let line = place.line;
-        let raw: Result<[f64; 6], String> = place.check().and_then(|()| {
-            let mut raw = [0.0; 6];
-            for (k, value) in raw.iter_mut().enumerate() {
-                *value = table::cell(record.get(at[k]), column_names[k], line, || record.len())?;
-            }
-            Ok(raw)
-        });
+    while let Some(ProfiledRow {
+        line,
+        passthrough,
+        raw,
+    }) = rows.next_row()?
+    {
         let qc = raw.as_ref().ok().map(|raw| {
             let readings = Readings::from_array(profile.to_model(*raw, reference));
             judged(&readings, recovery, reference, limits)
         });
         (|| {
-            for &i in &passthrough {
-                let field = record.get(i).unwrap_or_default();
-                out.text(String::from_utf8_lossy(field).trim())?;
+            for field in &passthrough {
+                out.text(field)?;
             }
             if let Some(qc) = &qc {
                 let a = qc.angles;

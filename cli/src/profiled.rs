@@ -1,0 +1,267 @@
+//! What `qc`, `solve` and `simulate` share for real readings: the tool profile
+//! ([`fluxgate_review::profile`]) by name or file, the reference magnitudes (`--place`, or
+//! `--field-total`, `--dip`, `--gravity`), and a reader of a survey's rows through the
+//! profile, the columns it does not use kept to be copied ahead of the results.
+
+use std::io::Read;
+
+use csv::ByteRecord;
+use fluxgate_review::gravity::normal_gravity;
+use fluxgate_review::place::{Place, field_at, parse_date};
+use fluxgate_review::profile::{ProfileError, Reference, STANDARD_GRAVITY, ToolProfile};
+
+use crate::review_args::{dip_degrees, set_once, text};
+use crate::table::{self, Tally};
+use crate::{Fatal, layout_file};
+
+/// Where the reference comes from.
+#[derive(Clone, Debug, PartialEq)]
+pub enum ReferenceArgs {
+    /// `--place LAT,LON,ALT_KM,DATE`: WMM2025 and normal gravity there.
+    Place(Place),
+    /// `--field-total NT --dip DEG [--gravity M_S2]`.
+    Given(Reference),
+}
+
+/// A positive number below `max` for `flag`.
+pub(crate) fn positive(parser: &mut lexopt::Parser, flag: &str, max: f64) -> Result<f64, String> {
+    let value = text(parser)?;
+    value
+        .trim()
+        .parse::<f64>()
+        .ok()
+        .filter(|v| *v > 0.0 && *v < max)
+        .ok_or_else(|| {
+            format!(
+                "{flag}: `{}` is not a positive number below {max}",
+                crate::angles::short(&value)
+            )
+        })
+}
+
+/// `LAT,LON,ALT_KM,DATE`.
+pub(crate) fn place_of(value: &str) -> Result<Place, String> {
+    let parts: Vec<&str> = value.split(',').map(str::trim).collect();
+    let [lat, lon, alt, date] = parts[..] else {
+        return Err(format!(
+            "--place: `{}` is not LAT,LON,ALT_KM,DATE (e.g. 57.1,-2.1,0,2026-06-01)",
+            crate::angles::short(value)
+        ));
+    };
+    let number = |name: &str, t: &str| {
+        t.parse::<f64>()
+            .ok()
+            .filter(|v| v.is_finite())
+            .ok_or_else(|| {
+                format!(
+                    "--place: the {name} `{}` is not a number",
+                    crate::angles::short(t)
+                )
+            })
+    };
+    Ok(Place {
+        latitude_deg: number("latitude", lat)?,
+        longitude_deg: number("longitude", lon)?,
+        altitude_km: number("altitude", alt)?,
+        date: parse_date(date).map_err(|e| format!("--place: {e}"))?,
+    })
+}
+
+/// The reference the arguments give.
+///
+/// # Errors
+/// [`Fatal::Usage`] for a place WMM2025 does not cover.
+pub fn reference(args: &ReferenceArgs) -> Result<Reference, Fatal> {
+    match args {
+        ReferenceArgs::Given(r) => Ok(*r),
+        ReferenceArgs::Place(place) => {
+            let field = field_at(place).map_err(|e| Fatal::Usage(format!("--place: {e}")))?;
+            Ok(Reference {
+                gravity: normal_gravity(place.latitude_deg, place.altitude_km),
+                field: field.total_nt,
+                dip: field.dip_deg,
+            })
+        }
+    }
+}
+
+/// A profile by name or from a file.
+///
+/// # Errors
+/// [`Fatal::Usage`] naming the problem.
+pub fn profile(name: Option<&str>) -> Result<ToolProfile, Fatal> {
+    let Some(name) = name else {
+        return Ok(ToolProfile::normalised());
+    };
+    if let Ok(p) = ToolProfile::built_in(name) {
+        return Ok(p);
+    }
+    let path = std::path::Path::new(name);
+    if !path.exists() {
+        return Err(Fatal::Usage(format!(
+            "--profile: {}",
+            ProfileError::UnknownBuiltIn(fluxgate_review::shown::text(name))
+        )));
+    }
+    let text = layout_file::read_text(path, "profile file").map_err(Fatal::Usage)?;
+    ToolProfile::parse(&text)
+        .map_err(|e| Fatal::Usage(format!("profile file {}: {e}", path.display())))
+}
+
+/// The reference flags as given, before they are checked against each other.
+#[derive(Debug, Default)]
+pub struct ReferenceFlags {
+    place: Option<Place>,
+    total: Option<f64>,
+    dip: Option<f64>,
+    gravity: Option<f64>,
+}
+
+impl ReferenceFlags {
+    /// The long flags [`ReferenceFlags::take`] takes.
+    pub const FLAGS: [&str; 4] = ["place", "field-total", "dip", "gravity"];
+
+    /// Takes the value of `--{flag}`, one of [`ReferenceFlags::FLAGS`].
+    ///
+    /// # Errors
+    /// A usage message for a bad or repeated value.
+    pub fn take(&mut self, flag: &str, parser: &mut lexopt::Parser) -> Result<(), String> {
+        match flag {
+            "place" => set_once(&mut self.place, "--place", place_of(&text(parser)?)?)?,
+            "field-total" => set_once(
+                &mut self.total,
+                "--field-total",
+                positive(parser, "--field-total", 1e6)?,
+            )?,
+            "gravity" => {
+                set_once(
+                    &mut self.gravity,
+                    "--gravity",
+                    positive(parser, "--gravity", 100.0)?,
+                )?;
+            }
+            _ => dip_degrees(parser, &mut self.dip)?,
+        }
+        Ok(())
+    }
+
+    /// The reference: `--place`, or `--field-total` with `--dip` (and `--gravity`, 9.80665
+    /// unless given). Without any flag, `None` (`required` makes that an error).
+    ///
+    /// # Errors
+    /// A usage message for flags that do not go together, or a missing one.
+    pub fn finish(self, required: bool) -> Result<Option<ReferenceArgs>, String> {
+        let missing = "missing the reference: --place LAT,LON,ALT_KM,DATE, or --field-total NT \
+                       and --dip DEG (with --gravity M_S2 if not 9.80665)";
+        match (self.place, self.total, self.dip) {
+            (Some(place), None, None) if self.gravity.is_none() => {
+                Ok(Some(ReferenceArgs::Place(place)))
+            }
+            (None, Some(field), Some(dip)) => Ok(Some(ReferenceArgs::Given(Reference {
+                gravity: self.gravity.unwrap_or(STANDARD_GRAVITY),
+                field,
+                dip,
+            }))),
+            (Some(_), _, _) => Err(
+                "--place gives the reference: --field-total, --dip and --gravity go without it"
+                    .into(),
+            ),
+            (None, None, None) if self.gravity.is_none() && !required => Ok(None),
+            (None, _, _) => Err(missing.into()),
+        }
+    }
+}
+
+/// One data row read through a profile.
+#[derive(Debug)]
+pub struct ProfiledRow {
+    /// Its first line.
+    pub line: u64,
+    /// The fields of the columns the profile does not use, in their order.
+    pub passthrough: Vec<String>,
+    /// The six raw values in the model's reading order, or why they cannot be read.
+    pub raw: Result<[f64; 6], String>,
+}
+
+/// A survey file read row by row through a profile (the csv crate, one record at a time:
+/// memory flat in the row count).
+pub struct ProfiledInput<R: Read> {
+    reader: csv::Reader<Tally<R>>,
+    at: [usize; 6],
+    passthrough: Vec<usize>,
+    names: Vec<String>,
+    columns: [String; 6],
+    record: ByteRecord,
+}
+
+impl<R: Read> ProfiledInput<R> {
+    /// Reads the header and finds the profile's columns in it.
+    ///
+    /// # Errors
+    /// [`Fatal::Usage`] naming a column the header lacks; [`Fatal::Io`] when reading fails.
+    pub fn open(input: R, profile: &ToolProfile) -> Result<Self, Fatal> {
+        let mut reader = table::reader(input);
+        let header = table::header(&mut reader)?;
+        let names: Vec<String> = header
+            .iter()
+            .map(|f| String::from_utf8_lossy(f).trim().to_owned())
+            .collect();
+        let refs: Vec<&str> = names.iter().map(String::as_str).collect();
+        let at = profile
+            .find(&refs)
+            .map_err(|e| Fatal::Usage(e.to_string()))?;
+        let passthrough = (0..names.len()).filter(|i| !at.contains(i)).collect();
+        Ok(Self {
+            reader,
+            at,
+            passthrough,
+            columns: profile.column_names().map(str::to_owned),
+            names,
+            record: ByteRecord::new(),
+        })
+    }
+
+    /// The names of the columns copied ahead, in their order.
+    #[must_use]
+    pub fn passthrough_names(&self) -> Vec<&str> {
+        self.passthrough
+            .iter()
+            .map(|&i| self.names[i].as_str())
+            .collect()
+    }
+
+    /// The next data row, or `None` at the end.
+    ///
+    /// # Errors
+    /// [`Fatal::Io`] when reading fails or a record is too long.
+    pub fn next_row(&mut self) -> Result<Option<ProfiledRow>, Fatal> {
+        let Some(place) = table::next_record(&mut self.reader, &mut self.record)? else {
+            return Ok(None);
+        };
+        let line = place.line;
+        let record = &self.record;
+        let raw = place.check().and_then(|()| {
+            let mut raw = [0.0; 6];
+            for (k, value) in raw.iter_mut().enumerate() {
+                *value = table::cell(record.get(self.at[k]), &self.columns[k], line, || {
+                    record.len()
+                })?;
+            }
+            Ok(raw)
+        });
+        let passthrough = self
+            .passthrough
+            .iter()
+            .map(|&i| {
+                String::from_utf8_lossy(record.get(i).unwrap_or_default())
+                    .trim()
+                    .to_owned()
+            })
+            .collect();
+        Ok(Some(ProfiledRow {
+            line,
+            passthrough,
+            raw,
+        }))
+    }
+}
