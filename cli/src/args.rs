@@ -29,6 +29,10 @@ pub enum Command {
         method: Method,
         /// The declination, degrees east: adds the `alpha_true` column.
         declination: Option<f64>,
+        /// `--profile P`: a built-in profile's name or a profile file.
+        profile: Option<String>,
+        /// The reference magnitudes readings in units are divided by.
+        reference: Option<crate::profiled::ReferenceArgs>,
     },
     /// `fluxgate sweep …`.
     Sweep(SweepArgs),
@@ -119,37 +123,47 @@ pub fn parse(args: impl IntoIterator<Item = OsString>) -> Result<Command, String
     };
     let help = Command::Help(sub.help());
     match sub {
-        Sub::Sweep => return Ok(review_args::sweep(&mut parser)?.map_or(help, Command::Sweep)),
-        Sub::Budget => return Ok(review_args::budget(&mut parser)?.map_or(help, Command::Budget)),
-        Sub::Housing => {
-            return Ok(review_args::housing(&mut parser)?.map_or(help, Command::Housing));
-        }
-        Sub::Field => {
-            return match parser.next().map_err(|e| e.to_string())? {
-                None => Ok(Command::Field),
-                Some(Short('h') | Long("help")) => Ok(help),
-                Some(arg) => Err(format!(
-                    "{} (`fluxgate field` takes no options: places come on stdin)",
-                    arg.unexpected()
-                )),
-            };
-        }
+        Sub::Sweep => Ok(review_args::sweep(&mut parser)?.map_or(help, Command::Sweep)),
+        Sub::Budget => Ok(review_args::budget(&mut parser)?.map_or(help, Command::Budget)),
+        Sub::Housing => Ok(review_args::housing(&mut parser)?.map_or(help, Command::Housing)),
+        Sub::Field => match parser.next().map_err(|e| e.to_string())? {
+            None => Ok(Command::Field),
+            Some(Short('h') | Long("help")) => Ok(help),
+            Some(arg) => Err(format!(
+                "{} (`fluxgate field` takes no options: places come on stdin)",
+                arg.unexpected()
+            )),
+        },
         Sub::Calibrate => {
-            return Ok(crate::calibrate::parse(&mut parser)?.map_or(help, Command::Calibrate));
+            Ok(crate::calibrate::parse(&mut parser)?.map_or(help, Command::Calibrate))
         }
-        Sub::Stations => {
-            return Ok(crate::stations::parse(&mut parser)?.map_or(help, Command::Stations));
-        }
-        Sub::Qc => return Ok(crate::qc::parse(&mut parser)?.map_or(help, Command::Qc)),
-        Sub::Simulate | Sub::Solve => {}
+        Sub::Stations => Ok(crate::stations::parse(&mut parser)?.map_or(help, Command::Stations)),
+        Sub::Qc => Ok(crate::qc::parse(&mut parser)?.map_or(help, Command::Qc)),
+        Sub::Simulate | Sub::Solve => simulate_or_solve(sub, &mut parser),
     }
+}
 
+/// `fluxgate simulate` and `fluxgate solve`'s options.
+fn simulate_or_solve(sub: Sub, parser: &mut lexopt::Parser) -> Result<Command, String> {
     let mut layout: Option<PathBuf> = None;
     let mut method: Option<Method> = None;
     let mut declination: Option<f64> = None;
+    let mut profile: Option<String> = None;
+    let mut flags = crate::profiled::ReferenceFlags::default();
     while let Some(arg) = parser.next().map_err(|e| e.to_string())? {
         match arg {
             Short('h') | Long("help") => return Ok(Command::Help(sub.help())),
+            Long("profile") if sub == Sub::Solve => {
+                let value = parser.value().map_err(|e| e.to_string())?;
+                let name = value.string().map_err(|e| e.to_string())?;
+                set_once(&mut profile, "--profile", name)?;
+            }
+            Long(flag)
+                if sub == Sub::Solve && crate::profiled::ReferenceFlags::FLAGS.contains(&flag) =>
+            {
+                let flag = flag.to_owned();
+                flags.take(&flag, parser)?;
+            }
             Long("layout") => {
                 let value = parser.value().map_err(|e| e.to_string())?;
                 set_once(&mut layout, "--layout", PathBuf::from(value))?;
@@ -190,6 +204,8 @@ pub fn parse(args: impl IntoIterator<Item = OsString>) -> Result<Command, String
                 "missing required option --method METHOD (exact, paper, nominal or orthogonal)",
             )?,
             declination,
+            reference: flags.finish(false)?,
+            profile,
         },
         _ => Command::Simulate { layout },
     })
@@ -236,6 +252,8 @@ mod tests {
             layout: "l.json".into(),
             method: Method::Paper,
             declination: None,
+            profile: None,
+            reference: None,
         };
         assert_eq!(
             parse_str(&["solve", "--layout", "l.json", "--method", "paper"]),
@@ -245,6 +263,8 @@ mod tests {
             layout: "l.json".into(),
             method: Method::Paper,
             declination: None,
+            profile: None,
+            reference: None,
         };
         assert_eq!(
             parse_str(&["solve", "--method=paper", "--layout=l.json"]),

@@ -151,7 +151,7 @@ macro_rules! solve_section {
         r#"fluxgate solve: azimuth, inclination, toolface and dip from the six readings.
 
 USAGE
-    fluxgate solve --layout FILE --method METHOD < readings.csv > angles.csv
+    fluxgate solve --layout FILE --method METHOD [--profile P] < readings.csv > angles.csv
 
 OPTIONS
     --layout FILE     the fluxgates' layout, a JSON object in degrees (required; see LAYOUT
@@ -164,6 +164,13 @@ OPTIONS
         orthogonal    eq. (5) on the raw readings, as if the fluxgates were orthogonal
     --declination D   the local declination, degrees east (-180 to 180; `fluxgate field`
                       gives it): adds a last column alpha_true = alpha + D, in [0, 360)
+    --profile P       a tool's own columns, axis order, signs and units (`normalised`, `si`
+                      or a profile file; see `fluxgate qc --help`). The columns the profile
+                      does not use (depth, time, station) are copied ahead of the angles;
+                      with `normalised` and no other columns the output is the same bytes
+    --place LAT,LON,ALT_KM,DATE | --field-total NT [--gravity M_S2]
+                      the reference magnitudes readings in units are divided by; needed only
+                      when the layout has channel biases (fractions of |G| and |M|)
     -h, --help        print this help
 
 INPUT (stdin)

@@ -99,7 +99,18 @@ fn main() -> ExitCode {
             layout,
             method,
             declination,
-        } => ("solve", run_solve(&layout, method, declination)),
+            profile,
+            reference,
+        } => (
+            "solve",
+            run_solve(
+                &layout,
+                method,
+                declination,
+                profile.as_deref(),
+                reference.as_ref(),
+            ),
+        ),
         Command::Sweep(args) => ("sweep", run_sweep(&args)),
         Command::Budget(args) => ("budget", run_budget(&args).map(|()| Summary::default())),
         Command::Housing(args) => ("housing", run_housing(&args).map(|()| Summary::default())),
@@ -155,6 +166,8 @@ fn run_solve(
     layout_path: &std::path::Path,
     method: fluxgate_model::Method,
     declination: Option<f64>,
+    profile: Option<&str>,
+    reference: Option<&profiled::ReferenceArgs>,
 ) -> Result<Summary, Fatal> {
     let layout = layout_file::read(layout_path).map_err(Fatal::Usage)?;
     let recovery = fluxgate_model::Recovery::new(method, &layout).map_err(|e| {
@@ -163,7 +176,22 @@ fn run_solve(
             layout_path.display()
         ))
     })?;
-    solve::run(io::stdin(), io::stdout(), &recovery, declination)
+    if profile.is_none() && reference.is_none() {
+        return solve::run(io::stdin(), io::stdout(), &recovery, declination);
+    }
+    let profile = profiled::profile(profile)?;
+    let reference = match reference {
+        Some(r) => profiled::reference(r)?,
+        None => profiled::unit_reference(&profile, &layout).map_err(Fatal::Usage)?,
+    };
+    solve::run_profiled(
+        io::stdin().lock(),
+        io::stdout().lock(),
+        &recovery,
+        &profile,
+        &reference,
+        declination,
+    )
 }
 
 fn run_qc(args: &qc::QcArgs) -> Result<Summary, Fatal> {

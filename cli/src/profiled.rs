@@ -108,6 +108,32 @@ pub fn profile(name: Option<&str>) -> Result<ToolProfile, Fatal> {
         .map_err(|e| Fatal::Usage(format!("profile file {}: {e}", path.display())))
 }
 
+/// The reference for `solve` when none is given: the angles do not depend on the readings'
+/// scale, so readings in units need no reference — unless the layout's channel biases (which
+/// are fractions of |M| and |G|) must be undone first.
+///
+/// # Errors
+/// A usage message when the profile has units and the layout has channel terms.
+pub fn unit_reference(
+    profile: &ToolProfile,
+    layout: &fluxgate_model::Layout,
+) -> Result<Reference, String> {
+    let in_units = profile.gravity.unit.in_si().is_some() || profile.field.unit.in_si().is_some();
+    if in_units && layout.channels != fluxgate_model::Channels::IDENTITY {
+        return Err(
+            "the layout's channel biases are fractions of |G| and |M|, and the profile's \
+                    readings are in units: give the reference (--place LAT,LON,ALT_KM,DATE or \
+                    --field-total NT [--gravity M_S2])"
+                .into(),
+        );
+    }
+    Ok(Reference {
+        gravity: 1.0,
+        field: 1.0,
+        dip: 0.0,
+    })
+}
+
 /// The reference flags as given, before they are checked against each other.
 #[derive(Debug, Default)]
 pub struct ReferenceFlags {
@@ -150,7 +176,11 @@ impl ReferenceFlags {
     ///
     /// # Errors
     /// A usage message for flags that do not go together, or a missing one.
-    pub fn finish(self, required: bool) -> Result<Option<ReferenceArgs>, String> {
+    pub fn finish(mut self, required: bool) -> Result<Option<ReferenceArgs>, String> {
+        if !required && self.total.is_some() && self.dip.is_none() {
+            // `solve` needs the magnitudes only.
+            self.dip = Some(0.0);
+        }
         let missing = "missing the reference: --place LAT,LON,ALT_KM,DATE, or --field-total NT \
                        and --dip DEG (with --gravity M_S2 if not 9.80665)";
         match (self.place, self.total, self.dip) {
