@@ -20,6 +20,12 @@ pub enum Command {
     Simulate {
         /// The layout file.
         layout: PathBuf,
+        /// `--profile P`: write the readings as a tool does.
+        profile: Option<String>,
+        /// The reference magnitudes readings in units are multiplied by.
+        reference: Option<crate::profiled::ReferenceArgs>,
+        /// Reading noise, if any.
+        noise: Option<crate::simulate::Noise>,
     },
     /// `fluxgate solve --layout FILE --method METHOD [--declination D]`.
     Solve {
@@ -150,16 +156,18 @@ fn simulate_or_solve(sub: Sub, parser: &mut lexopt::Parser) -> Result<Command, S
     let mut declination: Option<f64> = None;
     let mut profile: Option<String> = None;
     let mut flags = crate::profiled::ReferenceFlags::default();
+    let mut noise = crate::simulate::NoiseFlags::default();
     while let Some(arg) = parser.next().map_err(|e| e.to_string())? {
         match arg {
             Short('h') | Long("help") => return Ok(Command::Help(sub.help())),
-            Long("profile") if sub == Sub::Solve => {
+            Long("profile") => {
                 let value = parser.value().map_err(|e| e.to_string())?;
                 let name = value.string().map_err(|e| e.to_string())?;
                 set_once(&mut profile, "--profile", name)?;
             }
+            // The dip comes from each row (simulate) or does not matter (solve): not a flag.
             Long(flag)
-                if sub == Sub::Solve && crate::profiled::ReferenceFlags::FLAGS.contains(&flag) =>
+                if flag != "dip" && crate::profiled::ReferenceFlags::FLAGS.contains(&flag) =>
             {
                 let flag = flag.to_owned();
                 flags.take(&flag, parser)?;
@@ -167,6 +175,10 @@ fn simulate_or_solve(sub: Sub, parser: &mut lexopt::Parser) -> Result<Command, S
             Long("layout") => {
                 let value = parser.value().map_err(|e| e.to_string())?;
                 set_once(&mut layout, "--layout", PathBuf::from(value))?;
+            }
+            Long(flag @ ("noise-g" | "noise-m" | "seed")) if sub == Sub::Simulate => {
+                let flag = flag.to_owned();
+                noise.take(&flag, parser)?;
             }
             Long("method") if sub == Sub::Solve => {
                 let value = parser.value().map_err(|e| e.to_string())?;
@@ -207,7 +219,12 @@ fn simulate_or_solve(sub: Sub, parser: &mut lexopt::Parser) -> Result<Command, S
             reference: flags.finish(false)?,
             profile,
         },
-        _ => Command::Simulate { layout },
+        _ => Command::Simulate {
+            layout,
+            reference: flags.finish(false)?,
+            profile,
+            noise: noise.finish()?,
+        },
     })
 }
 

@@ -122,10 +122,21 @@ macro_rules! simulate_section {
         r#"fluxgate simulate: the six readings a tool would give in a given orientation.
 
 USAGE
-    fluxgate simulate --layout FILE < angles.csv > readings.csv
+    fluxgate simulate --layout FILE [--profile P --field-total NT [--gravity M_S2]]
+                      [--noise-g S] [--noise-m S] [--seed N] < angles.csv > readings.csv
 
 OPTIONS
     --layout FILE   the fluxgates' layout, a JSON object in degrees (required; see LAYOUT FILE)
+    --profile P     write the readings as a tool does: its columns, signs and units
+                    (`normalised`, `si` or a profile file; see `fluxgate qc --help`), the
+                    input's other columns (depth, station) copied ahead
+    --place LAT,LON,ALT_KM,DATE | --field-total NT [--gravity M_S2]
+                    the magnitudes of readings in units (required for them; each row's dip
+                    is its own)
+    --noise-g S, --noise-m S
+                    reading noise, 1 sigma per accelerometer / fluxgate channel as a
+                    fraction of |G| / |M| (0 to 0.1), drawn per row from --seed (default 1)
+                    and the row's line: the same bytes whatever the cores or the profile
     -h, --help      print this help
 
 INPUT (stdin)

@@ -94,7 +94,20 @@ fn main() -> ExitCode {
         Command::Version => {
             return print_stdout(&format!("fluxgate {}\n", env!("CARGO_PKG_VERSION")));
         }
-        Command::Simulate { layout } => ("simulate", run_simulate(&layout)),
+        Command::Simulate {
+            layout,
+            profile,
+            reference,
+            noise,
+        } => (
+            "simulate",
+            run_simulate(
+                &layout,
+                profile.as_deref(),
+                reference.as_ref(),
+                noise.as_ref(),
+            ),
+        ),
         Command::Solve {
             layout,
             method,
@@ -156,10 +169,50 @@ fn main() -> ExitCode {
     }
 }
 
-fn run_simulate(layout_path: &std::path::Path) -> Result<Summary, Fatal> {
+fn run_simulate(
+    layout_path: &std::path::Path,
+    profile: Option<&str>,
+    reference: Option<&profiled::ReferenceArgs>,
+    noise: Option<&simulate::Noise>,
+) -> Result<Summary, Fatal> {
     let layout = layout_file::read(layout_path).map_err(Fatal::Usage)?;
     let stderr = io::stderr();
-    simulate::run(io::stdin(), io::stdout(), &layout, &mut stderr.lock())
+    if profile.is_none() && reference.is_none() {
+        return simulate::run(
+            io::stdin(),
+            io::stdout(),
+            &layout,
+            noise,
+            &mut stderr.lock(),
+        );
+    }
+    let profile = profiled::profile(profile)?;
+    let reference = match reference {
+        Some(r) => profiled::reference(r)?,
+        None if profile.gravity.unit.in_si().is_none() && profile.field.unit.in_si().is_none() => {
+            fluxgate_review::profile::Reference {
+                gravity: 1.0,
+                field: 1.0,
+                dip: 0.0,
+            }
+        }
+        None => {
+            return Err(Fatal::Usage(
+                "readings in units need the magnitudes: --place LAT,LON,ALT_KM,DATE or \
+                 --field-total NT [--gravity M_S2]"
+                    .into(),
+            ));
+        }
+    };
+    simulate::run_profiled(
+        io::stdin().lock(),
+        io::stdout().lock(),
+        &layout,
+        &profile,
+        &reference,
+        noise,
+        &mut stderr.lock(),
+    )
 }
 
 fn run_solve(

@@ -202,29 +202,30 @@ impl ReferenceFlags {
     }
 }
 
-/// One data row read through a profile.
+/// One data row read through a profile (or by named columns).
 #[derive(Debug)]
-pub struct ProfiledRow {
+pub struct ProfiledRow<const N: usize = 6> {
     /// Its first line.
     pub line: u64,
     /// The fields of the columns the profile does not use, in their order.
     pub passthrough: Vec<String>,
-    /// The six raw values in the model's reading order, or why they cannot be read.
-    pub raw: Result<[f64; 6], String>,
+    /// The raw values (for a profile, the six in the model's reading order), or why they
+    /// cannot be read.
+    pub raw: Result<[f64; N], String>,
 }
 
 /// A survey file read row by row through a profile (the csv crate, one record at a time:
 /// memory flat in the row count).
-pub struct ProfiledInput<R: Read> {
+pub struct ProfiledInput<R: Read, const N: usize = 6> {
     reader: csv::Reader<Tally<R>>,
-    at: [usize; 6],
+    at: [usize; N],
     passthrough: Vec<usize>,
     names: Vec<String>,
-    columns: [String; 6],
+    columns: [String; N],
     record: ByteRecord,
 }
 
-impl<R: Read> ProfiledInput<R> {
+impl<R: Read> ProfiledInput<R, 6> {
     /// Reads the header and finds the profile's columns in it.
     ///
     /// # Errors
@@ -240,15 +241,47 @@ impl<R: Read> ProfiledInput<R> {
         let at = profile
             .find(&refs)
             .map_err(|e| Fatal::Usage(e.to_string()))?;
+        Ok(Self::with(
+            reader,
+            names,
+            at,
+            profile.column_names().map(str::to_owned),
+        ))
+    }
+}
+
+impl<R: Read, const N: usize> ProfiledInput<R, N> {
+    fn with(
+        reader: csv::Reader<Tally<R>>,
+        names: Vec<String>,
+        at: [usize; N],
+        columns: [String; N],
+    ) -> Self {
         let passthrough = (0..names.len()).filter(|i| !at.contains(i)).collect();
-        Ok(Self {
+        Self {
             reader,
             at,
             passthrough,
-            columns: profile.column_names().map(str::to_owned),
+            columns,
             names,
             record: ByteRecord::new(),
-        })
+        }
+    }
+
+    /// Reads the header and finds the columns `required` in it (the others pass through).
+    ///
+    /// # Errors
+    /// [`Fatal::Usage`] naming the columns the header lacks; [`Fatal::Io`] when reading fails.
+    pub fn named(input: R, required: [&'static str; N]) -> Result<Self, Fatal> {
+        let mut reader = table::reader(input);
+        let header = table::header(&mut reader)?;
+        let found = table::Columns::find(&header, required).map_err(Fatal::Usage)?;
+        let names = header
+            .iter()
+            .map(|f| String::from_utf8_lossy(f).trim().to_owned())
+            .collect();
+        let at = found.indices();
+        Ok(Self::with(reader, names, at, required.map(str::to_owned)))
     }
 
     /// The names of the columns copied ahead, in their order.
@@ -264,14 +297,14 @@ impl<R: Read> ProfiledInput<R> {
     ///
     /// # Errors
     /// [`Fatal::Io`] when reading fails or a record is too long.
-    pub fn next_row(&mut self) -> Result<Option<ProfiledRow>, Fatal> {
+    pub fn next_row(&mut self) -> Result<Option<ProfiledRow<N>>, Fatal> {
         let Some(place) = table::next_record(&mut self.reader, &mut self.record)? else {
             return Ok(None);
         };
         let line = place.line;
         let record = &self.record;
         let raw = place.check().and_then(|()| {
-            let mut raw = [0.0; 6];
+            let mut raw = [0.0; N];
             for (k, value) in raw.iter_mut().enumerate() {
                 *value = table::cell(record.get(self.at[k]), &self.columns[k], line, || {
                     record.len()

@@ -293,6 +293,12 @@ impl<const N: usize> Columns<N> {
         ))
     }
 
+    /// Where each required column is in the header.
+    #[must_use]
+    pub const fn indices(&self) -> [usize; N] {
+        self.indices
+    }
+
     /// How many fields a row needs to hold every required column.
     #[must_use]
     pub fn width(&self) -> usize {

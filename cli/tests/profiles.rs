@@ -190,3 +190,139 @@ fn a_tools_own_file_solves_to_the_orientations_it_was_read_at() {
     twice.extend(["--profile", "si"]);
     assert_usage_error(&run(&twice, &input), "--profile given more than once");
 }
+
+/// `simulate --profile` writes what `solve --profile` and `qc --profile` read: a round trip
+/// through a tool's own units; the same file read through a second profile that describes it
+/// differently (g with a scale of 1e-3 for mg, nT with a scale of 1000 for µT) gives the same
+/// angles; noise is the same with and without a profile, and seeded.
+#[test]
+fn simulate_writes_a_profile_that_solve_and_qc_read_back() {
+    let layout = layout_file("profiles-layout-3", LAYOUT);
+    let l = layout.to_str().unwrap();
+    let profile = layout_file("profiles-mwd-2", MWD);
+    let same_file = layout_file(
+        "profiles-mwd-other",
+        r#"{"gravity": {"columns": ["GX", "GY", "GZ"], "signs": [-1, 1, 1], "unit": "g", "scale": 0.001},
+            "field": {"columns": ["BX", "BY", "BZ"], "signs": [-1, 1, 1], "unit": "nT", "scale": 1000}}"#,
+    );
+    let angles = "station,alpha,theta,phi,dip,depth\nA,10,3,20,66,500\nB,45,30,100,66,530\nC,250,95,45,66,560\n";
+    let magnitudes = ["--field-total", "51200", "--gravity", "9.81"];
+    let mut args = vec![
+        "simulate",
+        "--layout",
+        l,
+        "--profile",
+        profile.to_str().unwrap(),
+    ];
+    args.extend(magnitudes);
+    let written = run(&args, angles);
+    assert_eq!(code(&written), 0, "{}", stderr(&written));
+    let survey = stdout(&written);
+    assert!(
+        survey.starts_with("station,depth,GX,GY,GZ,BX,BY,BZ\nA,500,"),
+        "{survey}"
+    );
+    for reader in [&profile, &same_file] {
+        let out = run(
+            &[
+                "solve",
+                "--layout",
+                l,
+                "--method",
+                "exact",
+                "--profile",
+                reader.to_str().unwrap(),
+            ],
+            &survey,
+        );
+        let (header, rows) = table(&out);
+        assert_eq!(header[..3], ["station", "depth", "alpha"]);
+        for (row, (a, t)) in rows.iter().zip([(10.0, 3.0), (45.0, 30.0), (250.0, 95.0)]) {
+            assert!(
+                common::angular_gap_deg(number(&row[2]), a) < 1e-9,
+                "{row:?}"
+            );
+            assert!((number(&row[3]) - t).abs() < 1e-9, "{row:?}");
+        }
+        let qc = run(
+            &[
+                "qc",
+                "--layout",
+                l,
+                "--profile",
+                reader.to_str().unwrap(),
+                "--field-total",
+                "51200",
+                "--gravity",
+                "9.81",
+                "--dip",
+                "66",
+            ],
+            &survey,
+        );
+        let (header, rows) = table(&qc);
+        let status = header.iter().position(|h| h == "status").unwrap();
+        assert!(rows.iter().all(|r| r[status] == "pass"), "{}", stdout(&qc));
+    }
+    // In units without the magnitudes: named.
+    assert_usage_error(
+        &run(&["simulate", "--layout", l, "--profile", "si"], angles),
+        "readings in units need the magnitudes",
+    );
+}
+
+/// `simulate --noise-m/--noise-g --seed`: seeded, by row, the same with and without a profile;
+/// bad values named.
+#[test]
+fn simulated_noise_is_seeded_by_row() {
+    let layout = layout_file("profiles-layout-4", LAYOUT);
+    let l = layout.to_str().unwrap();
+    let angles = "station,alpha,theta,phi,dip,depth\nA,10,3,20,66,500\nB,45,30,100,66,530\nC,250,95,45,66,560\n";
+    let noisy = |extra: &[&str]| {
+        let mut a = vec![
+            "simulate",
+            "--layout",
+            l,
+            "--noise-m",
+            "1e-3",
+            "--noise-g",
+            "2e-4",
+            "--seed",
+            "5",
+        ];
+        a.extend_from_slice(extra);
+        stdout(&run(&a, angles))
+    };
+    let plain = noisy(&[]);
+    assert_eq!(plain, noisy(&[]));
+    let profiled = noisy(&["--profile", "normalised"]);
+    let strip = |t: &str| {
+        t.lines()
+            .skip(1)
+            .map(|l| l.split(',').skip(2).collect::<Vec<_>>().join(","))
+            .collect::<Vec<_>>()
+    };
+    assert_eq!(
+        strip(&profiled),
+        plain.lines().skip(1).map(str::to_owned).collect::<Vec<_>>()
+    );
+    let clean = stdout(&run(&["simulate", "--layout", l], angles));
+    assert_ne!(plain, clean);
+    for (a, b) in plain.lines().skip(1).zip(clean.lines().skip(1)) {
+        for (x, y) in a.split(',').zip(b.split(',')) {
+            assert!((number(x) - number(y)).abs() < 1e-2, "{a} {b}");
+        }
+    }
+    assert_usage_error(
+        &run(&["simulate", "--layout", l, "--seed", "3"], angles),
+        "--seed goes with",
+    );
+    assert_usage_error(
+        &run(&["simulate", "--layout", l, "--noise-m", "2"], angles),
+        "--noise-m: `2` is not a 1 sigma",
+    );
+    assert_usage_error(
+        &run(&["simulate", "--layout", l, "--dip", "70"], angles),
+        "--dip",
+    );
+}
