@@ -6,16 +6,19 @@ use std::fmt::Write as _;
 use std::io::Read;
 use std::path::PathBuf;
 
-use fluxgate_model::{Angle, Readings};
+use fluxgate_model::{Angle, Reading, Readings};
 use fluxgate_review::calibrate::stations_file::{self, StationsFileError};
 use fluxgate_review::calibrate::{
     Calibration, DipInput, FitKey, NOT_SEPARABLE, StandStation, calibrate_field, calibrate_stand,
 };
+use fluxgate_review::profile::{Reference, ToolProfile};
 use lexopt::prelude::*;
 use serde_json::{Map, Value, json};
 
 use crate::Fatal;
+use crate::profiled::{self, ProfiledInput, ReferenceArgs, ReferenceFlags};
 use crate::review_args::{dip_degrees, path, set_once, text};
+use crate::table::RowWriter;
 
 /// The report's format.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -43,6 +46,11 @@ pub struct CalibrateArgs {
     pub report: Option<PathBuf>,
     /// Its format.
     pub format: ReportFormat,
+    /// `--profile P`: the stations file in a tool's own columns and units.
+    pub profile: Option<String>,
+    /// The reference magnitudes readings in units are divided by (`--place` also gives the
+    /// field mode its dip).
+    pub reference: Option<ReferenceArgs>,
 }
 
 /// Parses the options. `Ok(None)` means `--help`.
@@ -52,9 +60,16 @@ pub struct CalibrateArgs {
 pub fn parse(parser: &mut lexopt::Parser) -> Result<Option<CalibrateArgs>, String> {
     let (mut layout, mut fit, mut report, mut format, mut mode) = (None, None, None, None, None);
     let (mut dip, mut fit_dip) = (None, false);
+    let (mut profile, mut flags) = (None, ReferenceFlags::default());
     while let Some(arg) = parser.next().map_err(|e| e.to_string())? {
         match arg {
             Short('h') | Long("help") => return Ok(None),
+            Long("profile") => set_once(&mut profile, "--profile", text(parser)?)?,
+            // `--dip` is the field mode's own (below).
+            Long(flag) if flag != "dip" && ReferenceFlags::FLAGS.contains(&flag) => {
+                let flag = flag.to_owned();
+                flags.take(&flag, parser)?;
+            }
             Long("layout") => path(parser, "--layout", &mut layout)?,
             Long("report") => path(parser, "--report", &mut report)?,
             Long("mode") => set_once(&mut mode, "--mode", text(parser)?)?,
@@ -105,10 +120,12 @@ pub fn parse(parser: &mut lexopt::Parser) -> Result<Option<CalibrateArgs>, Strin
             ));
         }
     };
-    if field && dip.is_none() {
+    let reference = flags.finish(false)?;
+    let place_gives_dip = matches!(reference, Some(ReferenceArgs::Place(_)));
+    if field && dip.is_none() && !place_gives_dip {
         return Err(
             "--mode field needs --dip D (the local dip, held fixed; with `dip` in \
-                    --fit, where the fit starts)"
+                    --fit, where the fit starts) or --place LAT,LON,ALT_KM,DATE"
                 .into(),
         );
     }
@@ -127,6 +144,8 @@ pub fn parse(parser: &mut lexopt::Parser) -> Result<Option<CalibrateArgs>, Strin
         fit: fit.unwrap_or_else(|| FitKey::STAND_DEFAULT.to_vec()),
         report,
         format: format.unwrap_or(ReportFormat::Text),
+        profile,
+        reference,
     }))
 }
 
@@ -170,9 +189,22 @@ pub fn run(
     input: impl Read,
 ) -> Result<(String, String), Fatal> {
     let usage = |e: fluxgate_review::calibrate::CalibrationError| Fatal::Usage(e.to_string());
+    let units = Units::of(args)?;
+    let normalised;
+    let input: Box<dyn Read> = match &units {
+        None => Box::new(input),
+        Some(units) => {
+            normalised = units.normalised(input)?;
+            Box::new(normalised.as_slice())
+        }
+    };
     let (fit, count) = if args.field {
         let readings = read_readings(input)?;
-        let d = Angle::from_degrees(args.dip.unwrap_or_default());
+        let dip = args
+            .dip
+            .or_else(|| units.as_ref().and_then(|u| u.place_dip))
+            .unwrap_or_default();
+        let d = Angle::from_degrees(dip);
         let dip = if args.fit_dip {
             DipInput::Fitted(d)
         } else {
@@ -186,11 +218,156 @@ pub fn run(
         (fit, stations.len())
     };
     let layout = fluxgate_review::layout_file::to_json(&fit.layout) + "\n";
-    let report = match args.format {
+    let mut report = match args.format {
         ReportFormat::Text => text_report(&fit, count),
         ReportFormat::Json => json_report(&fit, count),
     };
+    if let Some(units) = &units {
+        report = units.annotated(&fit, args.format, report);
+    }
     Ok((layout, report))
+}
+
+/// Readings in a tool's own columns and units: the profile and the reference they are
+/// divided by.
+struct Units {
+    profile: ToolProfile,
+    reference: Reference,
+    /// The dip at `--place`, for the field mode without `--dip`.
+    place_dip: Option<f64>,
+}
+
+impl Units {
+    /// The units the arguments ask for; `None` for today's normalised files.
+    fn of(args: &CalibrateArgs) -> Result<Option<Self>, Fatal> {
+        if args.profile.is_none() && args.reference.is_none() {
+            return Ok(None);
+        }
+        let profile = profiled::profile(args.profile.as_deref())?;
+        let in_units =
+            profile.gravity.unit.in_si().is_some() || profile.field.unit.in_si().is_some();
+        let (reference, place_dip) = match &args.reference {
+            Some(r) => {
+                let reference = profiled::reference(r)?;
+                let dip = matches!(r, ReferenceArgs::Place(_)).then_some(reference.dip);
+                (reference, dip)
+            }
+            None if in_units => {
+                return Err(Fatal::Usage(
+                    "readings in units are divided by the reference magnitudes before the fit: \
+                     give --place LAT,LON,ALT_KM,DATE or --field-total NT [--gravity M_S2]"
+                        .into(),
+                ));
+            }
+            None => (
+                profiled::unit_reference(&profile, &fluxgate_model::Layout::ORTHOGONAL)
+                    .map_err(Fatal::Usage)?,
+                None,
+            ),
+        };
+        Ok(Some(Self {
+            profile,
+            reference,
+            place_dip,
+        }))
+    }
+
+    /// The stations file rewritten in the model's columns and units, each record on its own
+    /// line as in the input (so that a message names the input's line).
+    fn normalised(&self, input: impl Read) -> Result<Vec<u8>, Fatal> {
+        let mut rows = ProfiledInput::open(input, &self.profile)?;
+        let mut bytes = Vec::new();
+        let mut out = RowWriter::new(&mut bytes);
+        let failed = |e: &std::io::Error| Fatal::Io(format!("rewriting the stations: {e}"));
+        let mut heading = rows.passthrough_names();
+        heading.extend(Reading::ALL.map(Reading::name));
+        out.text_row(&heading).map_err(|e| failed(&e))?;
+        let mut line = 2;
+        while let Some(row) = rows.next_row()? {
+            let raw = row.raw.map_err(Fatal::Usage)?;
+            let model = self.profile.to_model(raw, &self.reference);
+            (|| {
+                while line < row.line {
+                    out.end_row()?; // a blank line, skipped by the reader
+                    line += 1;
+                }
+                for field in &row.passthrough {
+                    out.text(field)?;
+                }
+                for x in model {
+                    out.number(x)?;
+                }
+                out.end_row()
+            })()
+            .map_err(|e| failed(&e))?;
+            line += 1;
+        }
+        drop(out);
+        Ok(bytes)
+    }
+
+    /// A bias in the profile's unit: `(value, unit)`; `None` for a scale or an angle.
+    fn bias_in_unit(&self, key: FitKey, value: f64) -> Option<(f64, &'static str)> {
+        let FitKey::Channel(channel) = key else {
+            return None;
+        };
+        if channel.is_scale() {
+            return None;
+        }
+        if channel.is_fluxgate() {
+            let unit = self.profile.field.unit;
+            unit.in_si()
+                .map(|si| (value * self.reference.field / si, unit.name()))
+        } else {
+            let unit = self.profile.gravity.unit;
+            unit.in_si()
+                .map(|si| (value * self.reference.gravity / si, unit.name()))
+        }
+    }
+
+    /// The report with each bias also in the profile's unit.
+    fn annotated(&self, fit: &Calibration, format: ReportFormat, report: String) -> String {
+        let biases: Vec<(FitKey, (f64, f64, &str))> = fit
+            .parameters
+            .iter()
+            .filter_map(|p| {
+                let (estimate, unit) = self.bias_in_unit(p.key, p.estimate)?;
+                let (sigma, _) = self.bias_in_unit(p.key, p.sigma)?;
+                Some((p.key, (estimate, sigma, unit)))
+            })
+            .collect();
+        match format {
+            ReportFormat::Json => {
+                let Ok(mut value) = serde_json::from_str::<Value>(&report) else {
+                    return report;
+                };
+                for (key, (estimate, sigma, unit)) in &biases {
+                    value["parameters"][key.name()]["in_unit"] =
+                        json!({"estimate": estimate, "sigma": sigma, "unit": unit});
+                }
+                serde_json::to_string_pretty(&value).unwrap_or(report) + "\n"
+            }
+            ReportFormat::Text => {
+                let mut out = report;
+                if !biases.is_empty() {
+                    let _ = writeln!(
+                        out,
+                        "biases in the profile's units (the reference: {} nT, {} m/s2):",
+                        fluxgate_review::shown::number(self.reference.field),
+                        fluxgate_review::shown::number(self.reference.gravity)
+                    );
+                    for (key, (estimate, sigma, unit)) in &biases {
+                        let _ = writeln!(
+                            out,
+                            "  {:<8} {estimate:+.2} {unit} ± {sigma:.2} {unit}",
+                            key.name()
+                        );
+                    }
+                }
+                out
+            }
+        }
+    }
 }
 
 /// The report as JSON: `{mode, stations, iterations, converged, residual_rms, parameters:

@@ -532,7 +532,14 @@ OPTIONS
                            directions differ; with all stations vertical a common turn of the
                            fluxgates about z_b is a change of azimuth, and the fit says so
     --dip D                field mode: the local dip, degrees (held; with `dip` in --fit, the
-                           start of its fit)
+                           start of its fit); WMM2025's at --place when not given
+    --profile P            the stations in a tool's own columns and units (`normalised`, `si`
+                           or a profile file; see `fluxgate qc --help`), divided by the
+                           reference magnitudes before the fit: the fitted layout stays in
+                           the model's units, and the report gives each bias in the
+                           profile's unit too (JSON: parameters.KEY.in_unit)
+    --place LAT,LON,ALT_KM,DATE | --field-total NT [--gravity M_S2]
+                           the reference magnitudes (required for readings in units)
     --report FILE          write the report there instead of stderr
     --report-format F      text (default) or json: {mode, stations, iterations, converged,
                            residual_rms, parameters: {KEY: {nominal, estimate, sigma}},

@@ -295,3 +295,73 @@ fn the_report_gives_each_sensors_noise() {
     assert_eq!(noise[0]["sensor"], "fluxgate");
     assert_eq!(noise[0]["dof"].as_f64().map(f64::round), Some(60.0));
 }
+
+/// Calibration in units (issue 19): the same stand written as an MWD tool writes it (mg and
+/// nT, y axes inverted) fits to the same build as the normalised file, the report gives each
+/// bias in nT and mg too, and readings in units without a reference are named.
+#[test]
+fn a_stand_in_a_tools_units_fits_the_same_build() {
+    let profile = layout_file(
+        "calibrate-profile",
+        r#"{"gravity": {"columns": ["GX", "GY", "GZ"], "signs": [1, -1, 1], "unit": "mg"},
+            "field": {"columns": ["HX", "HY", "HZ"], "signs": [1, -1, 1], "unit": "nT"}}"#,
+    );
+    let p = profile.to_str().unwrap();
+    let built = layout_file("calibrate-built-units", BUILT)
+        .display()
+        .to_string();
+    let nominal = layout_file("calibrate-nominal-units", NOMINAL)
+        .display()
+        .to_string();
+    let normalised = stations(BUILT);
+    let plan: String = normalised
+        .lines()
+        .map(|l| l.split(',').take(4).collect::<Vec<_>>().join(",") + "\n")
+        .collect();
+    let magnitudes = ["--field-total", "51200", "--gravity", "9.81"];
+    let mut simulate = vec!["simulate", "--layout", &built, "--profile", p];
+    simulate.extend(magnitudes);
+    let readings = run(&simulate, &plan);
+    assert_eq!(code(&readings), 0, "{}", stderr(&readings));
+    let in_units = common::paste(&plan, &stdout(&readings));
+    assert!(in_units.starts_with("alpha,theta,phi,dip,GX,GY,GZ,HX,HY,HZ\n"));
+    let mut calibrate = vec!["calibrate", "--layout", &nominal, "--profile", p];
+    calibrate.extend(magnitudes);
+    let out = run(&calibrate, &in_units);
+    assert_eq!(code(&out), 0, "{}", stderr(&out));
+    let plain = run(&["calibrate", "--layout", &nominal], &normalised);
+    let (a, b): (serde_json::Value, serde_json::Value) = (
+        serde_json::from_str(&stdout(&out)).unwrap(),
+        serde_json::from_str(&stdout(&plain)).unwrap(),
+    );
+    for (key, want) in b.as_object().unwrap() {
+        let got = a[key].as_f64().unwrap();
+        assert!(
+            (got - want.as_f64().unwrap()).abs() < 1e-9,
+            "{key}: {got} vs {want}"
+        );
+    }
+    // bias_x 0.004 of 51 200 nT is 204.8 nT.
+    let report = stderr(&out);
+    assert!(report.contains("biases in the profile's units"), "{report}");
+    assert!(report.contains("bias_x   +204.80 nT"), "{report}");
+    // The JSON report carries the same.
+    let mut json = calibrate.clone();
+    json.extend(["--report-format", "json"]);
+    let out = run(&json, &in_units);
+    let report: serde_json::Value = serde_json::from_str(&stderr(&out)).unwrap();
+    let bias = &report["parameters"]["bias_y"]["in_unit"];
+    assert_eq!(bias["unit"], "nT");
+    assert!(
+        (bias["estimate"].as_f64().unwrap() + 0.003 * 51_200.0).abs() < 1e-6,
+        "{bias}"
+    );
+    // In units without the reference: named.
+    assert_usage_error(
+        &run(
+            &["calibrate", "--layout", &nominal, "--profile", p],
+            &in_units,
+        ),
+        "give --place LAT,LON,ALT_KM,DATE or --field-total NT",
+    );
+}
