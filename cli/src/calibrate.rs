@@ -302,7 +302,6 @@ impl Units {
             .map_err(|e| failed(&e))?;
             line += 1;
         }
-        drop(out);
         Ok(bytes)
     }
 
