@@ -38,6 +38,7 @@ mod housing;
 mod instrument;
 mod json;
 pub mod layout_file;
+pub mod line_protocol;
 pub mod linear;
 pub mod place;
 pub mod profile;
