@@ -29,6 +29,7 @@
 //! No I/O and no UI here: the `fluxgate` CLI and the lab both call this crate (files are
 //! parsed from and written to strings: [`layout_file`], [`Tolerance::from_json`]).
 
+pub mod board;
 mod budget;
 pub mod calibrate;
 pub mod conventions;
