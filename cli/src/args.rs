@@ -39,6 +39,8 @@ pub enum Command {
         profile: Option<String>,
         /// The reference magnitudes readings in units are divided by.
         reference: Option<crate::profiled::ReferenceArgs>,
+        /// `--format motioncal|uni|csv`: a live board's lines instead of a CSV file.
+        format: Option<String>,
     },
     /// `fluxgate sweep …`.
     Sweep(SweepArgs),
@@ -54,6 +56,8 @@ pub enum Command {
     Stations(crate::stations::StationsArgs),
     /// `fluxgate qc …`.
     Qc(crate::qc::QcArgs),
+    /// `fluxgate emit …`.
+    Emit(crate::live::EmitArgs),
 }
 
 /// Which subcommand, once its name has been read.
@@ -68,6 +72,7 @@ enum Sub {
     Calibrate,
     Stations,
     Qc,
+    Emit,
 }
 
 impl Sub {
@@ -82,6 +87,7 @@ impl Sub {
             "calibrate" => Some(Self::Calibrate),
             "stations" => Some(Self::Stations),
             "qc" => Some(Self::Qc),
+            "emit" => Some(Self::Emit),
             _ => None,
         }
     }
@@ -97,6 +103,7 @@ impl Sub {
             Self::Calibrate => help::CALIBRATE,
             Self::Stations => help::STATIONS,
             Self::Qc => help::QC,
+            Self::Emit => help::EMIT,
         }
     }
 }
@@ -120,7 +127,7 @@ pub fn parse(args: impl IntoIterator<Item = OsString>) -> Result<Command, String
             Sub::from_name(&name).ok_or_else(|| {
                 format!(
                     "unknown command `{}` (expected `simulate`, `solve`, `sweep`, `budget`, \
-                     `housing`, `field`, `calibrate`, `stations`, `qc` or `help`)",
+                     `housing`, `field`, `calibrate`, `stations`, `qc`, `emit` or `help`)",
                     crate::angles::short(&name)
                 )
             })?
@@ -145,6 +152,7 @@ pub fn parse(args: impl IntoIterator<Item = OsString>) -> Result<Command, String
         }
         Sub::Stations => Ok(crate::stations::parse(&mut parser)?.map_or(help, Command::Stations)),
         Sub::Qc => Ok(crate::qc::parse(&mut parser)?.map_or(help, Command::Qc)),
+        Sub::Emit => Ok(crate::live::parse_emit(&mut parser)?.map_or(help, Command::Emit)),
         Sub::Simulate | Sub::Solve => simulate_or_solve(sub, &mut parser),
     }
 }
@@ -155,11 +163,17 @@ fn simulate_or_solve(sub: Sub, parser: &mut lexopt::Parser) -> Result<Command, S
     let mut method: Option<Method> = None;
     let mut declination: Option<f64> = None;
     let mut profile: Option<String> = None;
+    let mut format: Option<String> = None;
     let mut flags = crate::profiled::ReferenceFlags::default();
     let mut noise = crate::simulate::NoiseFlags::default();
     while let Some(arg) = parser.next().map_err(|e| e.to_string())? {
         match arg {
             Short('h') | Long("help") => return Ok(Command::Help(sub.help())),
+            Long("format") if sub == Sub::Solve => {
+                let value = parser.value().map_err(|e| e.to_string())?;
+                let name = value.string().map_err(|e| e.to_string())?;
+                set_once(&mut format, "--format", name)?;
+            }
             Long("profile") => {
                 let value = parser.value().map_err(|e| e.to_string())?;
                 let name = value.string().map_err(|e| e.to_string())?;
@@ -218,6 +232,7 @@ fn simulate_or_solve(sub: Sub, parser: &mut lexopt::Parser) -> Result<Command, S
             declination,
             reference: flags.finish(false)?,
             profile,
+            format,
         },
         _ => Command::Simulate {
             layout,
@@ -237,7 +252,7 @@ fn help_for(parser: &mut lexopt::Parser) -> Result<Command, String> {
             let sub = Sub::from_name(&name).ok_or_else(|| {
                 format!(
                     "no help for `{}`: the commands are `simulate`, `solve`, `sweep`, \
-                     `budget`, `housing`, `field`, `calibrate`, `stations` and `qc`",
+                     `budget`, `housing`, `field`, `calibrate`, `stations`, `qc` and `emit`",
                     crate::angles::short(&name)
                 )
             })?;
@@ -271,6 +286,7 @@ mod tests {
             declination: None,
             profile: None,
             reference: None,
+            format: None,
         };
         assert_eq!(
             parse_str(&["solve", "--layout", "l.json", "--method", "paper"]),
@@ -282,6 +298,7 @@ mod tests {
             declination: None,
             profile: None,
             reference: None,
+            format: None,
         };
         assert_eq!(
             parse_str(&["solve", "--method=paper", "--layout=l.json"]),

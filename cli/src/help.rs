@@ -175,6 +175,10 @@ OPTIONS
         orthogonal    eq. (5) on the raw readings, as if the fluxgates were orthogonal
     --declination D   the local declination, degrees east (-180 to 180; `fluxgate field`
                       gives it): adds a last column alpha_true = alpha + D, in [0, 360)
+    --format F        read a live board's lines instead of a CSV file: motioncal, uni or
+                      csv (see `fluxgate emit --help`); each row is written and flushed as
+                      its line completes, lines that are not the format's are counted on
+                      stderr (never fatal); the output has one row per reading
     --profile P       a tool's own columns, axis order, signs and units (`normalised`, `si`
                       or a profile file; see `fluxgate qc --help`). The columns the profile
                       does not use (depth, time, station) are copied ahead of the angles;
@@ -444,6 +448,8 @@ COMMANDS
     stations   a test stand's plan (alpha,theta,phi,dip), and the 1 sigma it would give
   survey quality control (a survey file on stdin):
     qc         each station's total gravity, total field and dip against the Earth's there
+  a live sensor:
+    emit       a simulated board's lines (motioncal, uni, csv), for `solve --format`
 
 ",
     layout_section!(),
@@ -651,3 +657,37 @@ usage error (a bad option, profile, limits, tolerance or layout file, a header w
 profile's columns, a place WMM2025 does not cover). With --limits-from, a station whose
 tolerance moves none of the three checks has no limits: undefined, said why.
 "#;
+
+/// `fluxgate emit --help`.
+pub const EMIT: &str = r"fluxgate emit: a simulated sensor board's lines, as a live board writes them, for the sensor
+as built (its layout, biases and scales: a hard-iron bias is a bias), with reading noise, held
+still or tumbling. Pipe them into `fluxgate solve --format` (or the lab) to run the live
+pipeline without hardware.
+
+USAGE
+    fluxgate emit --layout FILE --format motioncal|uni|csv --count N [--rate HZ]
+                  [--noise S] [--motion still:ALPHA,THETA,PHI | tumble] [--seed N]
+                  [--place LAT,LON,ALT_KM,DATE | --field-total NT --dip DEG [--gravity M_S2]]
+                  [--profile P]
+
+OPTIONS
+    --layout FILE     the sensor as built (see fluxgate --help)
+    --format F        motioncal: PJRC MotionCal's Raw:ax,ay,az,gx,gy,gz,mx,my,mz, integer
+                      counts of 1/8192 g and 0.1 uT (the gyro written as 0);
+                      uni: Uni:ax,ay,az,gx,gy,gz,mx,my,mz, floats in m/s2, rad/s and uT;
+                      csv: a header, then rows under --profile (normalised by default)
+                      The accelerometer lines carry specific force: at rest a board reads
+                      +1 g upward, so ax,ay,az = -g (the model's gravity points down)
+    --count N         lines to write (up to 1e8)
+    --rate HZ         lines per second, paced in real time and flushed line by line
+                      (default 100; 0: as fast as they can be written)
+    --noise S         1 sigma per channel, a fraction of |G| and |M| (0 to 0.1; default 0),
+                      seeded by --seed (default 1) and the line number
+    --motion M        still:ALPHA,THETA,PHI (degrees), or tumble (default): alpha turns at
+                      15 deg/s, phi at 40 deg/s, theta swings 5 to 175 deg every 40 s
+    --place, --field-total NT --dip DEG [--gravity M_S2]
+                      the field's strength and dip and gravity (default 50000 nT, 70 deg,
+                      9.80665 m/s2)
+
+EXIT STATUS: 0; 1 when writing fails; 2 a usage error.
+";

@@ -11,6 +11,7 @@ mod calibrate;
 mod field;
 mod help;
 mod layout_file;
+mod live;
 mod profiled;
 mod qc;
 mod review;
@@ -114,15 +115,20 @@ fn main() -> ExitCode {
             declination,
             profile,
             reference,
+            format,
         } => (
             "solve",
             run_solve(
                 &layout,
                 method,
                 declination,
-                profile.as_deref(),
+                (profile.as_deref(), format.as_deref()),
                 reference.as_ref(),
             ),
+        ),
+        Command::Emit(args) => (
+            "emit",
+            live::emit(&args, io::stdout().lock()).map(|()| Summary::default()),
         ),
         Command::Sweep(args) => ("sweep", run_sweep(&args)),
         Command::Budget(args) => ("budget", run_budget(&args).map(|()| Summary::default())),
@@ -219,7 +225,7 @@ fn run_solve(
     layout_path: &std::path::Path,
     method: fluxgate_model::Method,
     declination: Option<f64>,
-    profile: Option<&str>,
+    (profile, format): (Option<&str>, Option<&str>),
     reference: Option<&profiled::ReferenceArgs>,
 ) -> Result<Summary, Fatal> {
     let layout = layout_file::read(layout_path).map_err(Fatal::Usage)?;
@@ -229,6 +235,27 @@ fn run_solve(
             layout_path.display()
         ))
     })?;
+    if let Some(name) = format {
+        let format = live::format(name, profile)?;
+        let reference = if let Some(r) = reference {
+            profiled::reference(r)?
+        } else {
+            let units = match &format {
+                fluxgate_review::line_protocol::LineFormat::Csv(p) => (**p).clone(),
+                _ => fluxgate_review::profile::ToolProfile::si(),
+            };
+            profiled::unit_reference(&units, &layout).map_err(Fatal::Usage)?
+        };
+        return live::solve_lines(
+            io::stdin().lock(),
+            io::stdout().lock(),
+            &recovery,
+            format,
+            &reference,
+            declination,
+            &mut io::stderr().lock(),
+        );
+    }
     if profile.is_none() && reference.is_none() {
         return solve::run(io::stdin(), io::stdout(), &recovery, declination);
     }

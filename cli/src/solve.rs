@@ -57,7 +57,7 @@ pub fn run<R: Read + Send, W: Write>(
 
 /// Solves one row's readings (or writes why they could not be read) as the row's angles, its
 /// `error` cell and, with a `declination`, `alpha_true`; ends the row. The error, if any.
-fn write_solved<W: Write>(
+pub(crate) fn write_solved<W: Write>(
     out: &mut RowWriter<W>,
     values: Result<[f64; 6], String>,
     recovery: &Recovery,
