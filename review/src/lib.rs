@@ -44,6 +44,7 @@ pub mod linear;
 pub mod place;
 pub mod profile;
 pub mod qc;
+pub mod report;
 pub mod shown;
 mod span;
 mod stats;

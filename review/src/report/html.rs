@@ -1,0 +1,431 @@
+//! The report as one self-contained HTML file: inline CSS and SVG, no script, no reference to
+//! anything outside the file, print styles for A4 with a page per candidate.
+
+use core::fmt::Write as _;
+
+use super::json::Provenance;
+use super::{CandidateReport, REQUIREMENT_KEYS, Report, THETA_BAND};
+use crate::instrument::Quantity;
+
+const STYLE: &str = "
+body{font-family:system-ui,sans-serif;color:#111;margin:2em;max-width:60em}
+h1{font-size:1.6em}h2{font-size:1.25em;margin-top:1.6em}h3{font-size:1.05em}
+table{border-collapse:collapse;margin:.6em 0}
+th,td{border:1px solid #999;padding:.2em .5em;text-align:right}
+th:first-child,td:first-child{text-align:left}
+th{background:#eee}
+.best{font-weight:bold;background:#e3f2e3}
+.pass{color:#0a5d0a;font-weight:bold}.fail{color:#a00000;font-weight:bold}
+pre{background:#f4f4f4;padding:.6em;white-space:pre-wrap;font-size:.85em}
+svg{display:block;margin:.6em 0}
+svg text{font-family:system-ui,sans-serif;font-size:11px}
+@page{size:A4;margin:15mm}
+@media print{body{margin:0}section.candidate{break-before:page}}
+";
+
+/// Text for HTML: `&`, `<`, `>` and `"` escaped.
+fn esc(s: &str) -> String {
+    s.replace('&', "&amp;")
+        .replace('<', "&lt;")
+        .replace('>', "&gt;")
+        .replace('"', "&quot;")
+}
+
+/// A number for a person: four significant digits, `—` when undefined.
+fn num(x: Option<f64>) -> String {
+    match x {
+        Some(v) if v.is_finite() => {
+            let a = v.abs();
+            if a != 0.0 && !(1e-3..1e5).contains(&a) {
+                format!("{v:.3e}")
+            } else {
+                let digits = if a >= 100.0 {
+                    1
+                } else if a >= 1.0 {
+                    3
+                } else {
+                    4
+                };
+                format!("{v:.digits$}")
+            }
+        }
+        _ => "—".into(),
+    }
+}
+
+/// The comparison table's rows: label, requirement key (to take the value by), unit.
+const ROWS: [(&str, &str, &str); 6] = [
+    ("p95 |Δα|", "p95_abs_alpha", "°"),
+    ("p95 |Δθ|", "p95_abs_theta", "°"),
+    ("rms Δα", "rms_alpha", "°"),
+    ("max |Δα|", "max_abs_alpha", "°"),
+    ("bore", "bore_mm", "mm"),
+    ("noise gain", "noise_gain", ""),
+];
+
+/// The report as HTML.
+#[must_use]
+pub fn to_html(report: &Report, provenance: &Provenance) -> String {
+    let mut h = String::new();
+    let s = &report.spec;
+    let _ = write!(
+        h,
+        "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\
+         <title>Fluxgate sensor design review</title><style>{STYLE}</style></head><body>\n\
+         <h1>Fluxgate sensor design review</h1>\n<p>{} candidates; the {} method; θ {}–{}°, \
+         dip {}°; {} Monte Carlo trials per budget, seed {}; cores {} mm long, {} mm in \
+         diameter. Made by fluxgate {}.</p>\n",
+        report.candidates.len(),
+        esc(&s.method.to_string()),
+        num(Some(s.theta_deg.0)),
+        num(Some(s.theta_deg.1)),
+        num(Some(s.dip_deg)),
+        s.samples,
+        s.seed,
+        num(Some(s.core.length())),
+        num(Some(s.core.diameter())),
+        esc(&provenance.version)
+    );
+    comparison(&mut h, report);
+    verdicts(&mut h, report);
+    h.push_str("<h2>p95 |Δα| against θ</h2>\n");
+    theta_chart(&mut h, report);
+    for c in &report.candidates {
+        candidate(&mut h, c, report);
+    }
+    h.push_str("<section><h2>How to reproduce it</h2>\n<p>Every number above comes from:</p>\n");
+    for command in &provenance.commands {
+        let _ = writeln!(h, "<pre>{}</pre>", esc(command));
+    }
+    h.push_str("<p>with these input files, verbatim:</p>\n");
+    for (name, text) in &provenance.files {
+        let _ = writeln!(h, "<h3>{}</h3>\n<pre>{}</pre>", esc(name), esc(text));
+    }
+    h.push_str("</section>\n</body></html>\n");
+    h
+}
+
+fn comparison(h: &mut String, report: &Report) {
+    h.push_str("<h2>Side by side</h2>\n<table><tr><th></th>");
+    for c in &report.candidates {
+        let _ = write!(h, "<th>{}</th>", esc(&c.candidate.name));
+    }
+    h.push_str("</tr>\n");
+    let mut rows: Vec<(String, Vec<Option<f64>>)> = ROWS
+        .iter()
+        .map(|(label, key, unit)| {
+            let unit = if unit.is_empty() {
+                String::new()
+            } else {
+                format!(", {unit}")
+            };
+            (
+                format!("{label}{unit}"),
+                report.candidates.iter().map(|c| c.value(key)).collect(),
+            )
+        })
+        .collect();
+    rows.push((
+        "axial extent, mm".into(),
+        report
+            .candidates
+            .iter()
+            .map(|c| Some(c.axial_extent_mm))
+            .collect(),
+    ));
+    rows.push((
+        "condition of K".into(),
+        report
+            .candidates
+            .iter()
+            .map(|c| Some(c.condition))
+            .collect(),
+    ));
+    for (label, values) in rows {
+        let best = values
+            .iter()
+            .flatten()
+            .fold(f64::INFINITY, |m, v| m.min(*v));
+        let _ = write!(h, "<tr><td>{}</td>", esc(&label));
+        for v in values {
+            let is_best = report.candidates.len() > 1 && v == Some(best);
+            let class = if is_best { " class=\"best\"" } else { "" };
+            let mark = if is_best { " ★" } else { "" };
+            let _ = write!(h, "<td{class}>{}{mark}</td>", num(v));
+        }
+        h.push_str("</tr>\n");
+    }
+    h.push_str("</table>\n<p>★ the best (smallest) of each row.</p>\n");
+}
+
+fn verdicts(h: &mut String, report: &Report) {
+    let keys: Vec<&str> = REQUIREMENT_KEYS
+        .iter()
+        .copied()
+        .filter(|k| report.spec.requirements.get(k).is_some())
+        .collect();
+    if keys.is_empty() {
+        h.push_str("<h2>Requirements</h2>\n<p>None given.</p>\n");
+        return;
+    }
+    h.push_str("<h2>Requirements</h2>\n<table><tr><th>requirement</th><th>at most</th>");
+    for c in &report.candidates {
+        let _ = write!(h, "<th>{}</th>", esc(&c.candidate.name));
+    }
+    h.push_str("</tr>\n");
+    for key in keys {
+        let limit = report.spec.requirements.get(key);
+        let _ = write!(h, "<tr><td>{key}</td><td>{}</td>", num(limit));
+        for c in &report.candidates {
+            let Some(v) = c.verdicts.iter().find(|v| v.key == key) else {
+                continue;
+            };
+            let (class, word) = if v.pass {
+                ("pass", "PASS")
+            } else {
+                ("fail", "FAIL")
+            };
+            let _ = write!(
+                h,
+                "<td><span class=\"{class}\">{word}</span> {}</td>",
+                num(v.value)
+            );
+        }
+        h.push_str("</tr>\n");
+    }
+    h.push_str("</table>\n");
+}
+
+/// Stroke colours for up to eight candidates (distinct in lightness too).
+const COLOURS: [&str; 8] = [
+    "#1b5e9f", "#c0392b", "#2e7d32", "#7b1fa2", "#ef6c00", "#00838f", "#5d4037", "#455a64",
+];
+
+fn theta_chart(h: &mut String, report: &Report) {
+    let (w, ht, left, bottom) = (560.0, 260.0, 50.0, 30.0);
+    let (lo, hi) = report.spec.theta_deg;
+    let top = report
+        .candidates
+        .iter()
+        .flat_map(|c| c.by_theta.iter().filter_map(|b| b.p95_abs_alpha))
+        .fold(0.0f64, f64::max)
+        .max(1e-9);
+    let x = |t: f64| left + (t - lo) / (hi - lo).max(1e-9) * (w - left - 10.0);
+    let y = |v: f64| ht - bottom - v / top * (ht - bottom - 10.0);
+    let _ = writeln!(
+        h,
+        "<svg width=\"{w}\" height=\"{ht}\" viewBox=\"0 0 {w} {ht}\" role=\"img\" \
+         aria-label=\"p95 of the azimuth error against the zenith angle\">"
+    );
+    let _ = writeln!(
+        h,
+        "<rect x=\"{left}\" y=\"10\" width=\"{}\" height=\"{}\" fill=\"none\" stroke=\"#999\"/>",
+        w - left - 10.0,
+        ht - bottom - 10.0
+    );
+    for k in 0..=4 {
+        let v = top * f64::from(k) / 4.0;
+        let _ = writeln!(
+            h,
+            "<text x=\"{}\" y=\"{}\" text-anchor=\"end\">{}</text>",
+            left - 4.0,
+            y(v) + 4.0,
+            num(Some(v))
+        );
+    }
+    let mut t = (lo / 30.0).ceil() * 30.0;
+    while t <= hi + 1e-9 {
+        let _ = writeln!(
+            h,
+            "<text x=\"{}\" y=\"{}\" text-anchor=\"middle\">{t}°</text>",
+            x(t),
+            ht - bottom + 14.0
+        );
+        t += 30.0;
+    }
+    let _ = writeln!(
+        h,
+        "<text x=\"{}\" y=\"{}\" text-anchor=\"middle\">θ (bands of {THETA_BAND}°)</text>\
+         <text x=\"12\" y=\"{}\" transform=\"rotate(-90 12 {})\" text-anchor=\"middle\">p95 |Δα|, °</text>",
+        f64::midpoint(w, left),
+        ht - 2.0,
+        ht / 2.0,
+        ht / 2.0
+    );
+    for (i, c) in report.candidates.iter().enumerate() {
+        let points: Vec<String> = c
+            .by_theta
+            .iter()
+            .filter_map(|b| {
+                let v = b.p95_abs_alpha?;
+                Some(format!(
+                    "{:.1},{:.1}",
+                    x(0.5 * (b.theta_lo + b.theta_hi)),
+                    y(v)
+                ))
+            })
+            .collect();
+        let colour = COLOURS[i % COLOURS.len()];
+        let _ = writeln!(
+            h,
+            "<polyline fill=\"none\" stroke=\"{colour}\" stroke-width=\"2\" points=\"{}\"/>\
+             <text x=\"{}\" y=\"{}\" fill=\"{colour}\">{}</text>",
+            points.join(" "),
+            left + 8.0,
+            24.0 + 14.0 * i as f64,
+            esc(&c.candidate.name)
+        );
+    }
+    h.push_str("</svg>\n");
+}
+
+fn candidate(h: &mut String, c: &CandidateReport, report: &Report) {
+    let _ = writeln!(
+        h,
+        "<section class=\"candidate\"><h2>{}</h2>",
+        esc(&c.candidate.name)
+    );
+    h.push_str(
+        "<h3>Budget</h3>\n<table><tr><th>quantity</th><th>trials</th><th>mean</th><th>std</th>\
+         <th>rms</th><th>p95 |e|</th><th>max |e|</th><th>linear rms</th></tr>\n",
+    );
+    for q in Quantity::ALL {
+        let line = c.budget.get(q);
+        let s = line.stats;
+        let _ = writeln!(
+            h,
+            "<tr><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>",
+            q.name(),
+            line.samples,
+            num(s.map(|s| s.mean)),
+            num(s.map(|s| s.std)),
+            num(s.map(|s| s.rms)),
+            num(s.map(|s| s.p95_abs)),
+            num(s.map(|s| s.max_abs)),
+            num(line.linear_rms)
+        );
+    }
+    h.push_str("</table>\n<p>Degrees; errors are recovered − true.</p>\n");
+    h.push_str(
+        "<h3>The largest contributions (each term alone)</h3>\n<table><tr><th>term</th>\
+         <th>rms Δα</th><th>p95 |Δα|</th><th>rms Δθ</th><th>p95 |Δθ|</th></tr>\n",
+    );
+    for t in &c.contributions {
+        let (a, z) = (t.azimuth.stats, t.zenith.stats);
+        let _ = writeln!(
+            h,
+            "<tr><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>",
+            t.term.name(),
+            num(a.map(|s| s.rms)),
+            num(a.map(|s| s.p95_abs)),
+            num(z.map(|s| s.rms)),
+            num(z.map(|s| s.p95_abs))
+        );
+    }
+    h.push_str("</table>\n");
+    let _ = writeln!(
+        h,
+        "<h3>Housing</h3>\n<p>Bore {} mm, the cores stacked over {} mm; noise gain {}, \
+         condition of K {}.</p>",
+        num(Some(c.bore_mm)),
+        num(Some(c.axial_extent_mm)),
+        num(Some(c.noise_gain)),
+        num(Some(c.condition))
+    );
+    cores(h, c, report);
+    h.push_str("</section>\n");
+}
+
+/// The cores in the housing, to scale: the side view (the three cores one after another along
+/// the housing axis, the tilted ones at their β) and the end view (the bore, the cores
+/// projected on the cross-section).
+fn cores(h: &mut String, c: &CandidateReport, report: &Report) {
+    let (l, d) = (report.spec.core.length(), report.spec.core.diameter());
+    let layout = &c.candidate.layout;
+    let tilts = [
+        (layout.beta1 + layout.dbeta1).degrees(),
+        (layout.beta2 + layout.dbeta2).degrees(),
+    ];
+    let bore = c.bore_mm;
+    let scale = 200.0 / bore.max(c.axial_extent_mm).max(1e-9);
+    let (side_w, side_h) = (c.axial_extent_mm * scale + 20.0, bore * scale + 20.0);
+    let _ = writeln!(
+        h,
+        "<svg width=\"{side_w:.0}\" height=\"{side_h:.0}\" viewBox=\"0 0 {side_w:.1} {side_h:.1}\" \
+         role=\"img\" aria-label=\"side view of the cores in the housing\">"
+    );
+    let _ = writeln!(
+        h,
+        "<rect x=\"10\" y=\"10\" width=\"{:.1}\" height=\"{:.1}\" fill=\"#f8f8f8\" stroke=\"#555\"/>",
+        c.axial_extent_mm * scale,
+        bore * scale
+    );
+    let mut at = 10.0;
+    let cy = 10.0 + bore * scale / 2.0;
+    // The tilted cores: tilt β from the cross-section, so the core's axis makes 90° − β with
+    // the housing axis (drawn left to right).
+    for (k, beta) in tilts.iter().enumerate() {
+        let fit = report.spec.core.fit(*beta);
+        let extent = fit.map_or(l, |f| f.axial_extent) * scale;
+        let cx = at + extent / 2.0;
+        let _ = writeln!(
+            h,
+            "<rect x=\"{:.1}\" y=\"{:.1}\" width=\"{:.1}\" height=\"{:.1}\" fill=\"{}\" \
+             transform=\"rotate({:.2} {cx:.1} {cy:.1})\"/><text x=\"{cx:.1}\" y=\"{:.1}\" \
+             text-anchor=\"middle\">F{}</text>",
+            cx - d * scale / 2.0,
+            cy - l * scale / 2.0,
+            d * scale,
+            l * scale,
+            COLOURS[k],
+            -beta,
+            side_h - 1.0,
+            ["x", "y"][k]
+        );
+        at += extent;
+    }
+    let cx = at + l * scale / 2.0;
+    let _ = writeln!(
+        h,
+        "<rect x=\"{:.1}\" y=\"{:.1}\" width=\"{:.1}\" height=\"{:.1}\" fill=\"{}\"/>\
+         <text x=\"{cx:.1}\" y=\"{:.1}\" text-anchor=\"middle\">Fz</text></svg>",
+        at,
+        cy - d * scale / 2.0,
+        l * scale,
+        d * scale,
+        COLOURS[2],
+        side_h - 1.0
+    );
+    // End view: the bore and each core's shadow on the cross-section.
+    let size = bore * scale + 20.0;
+    let mid = size / 2.0;
+    let _ = writeln!(
+        h,
+        "<svg width=\"{size:.0}\" height=\"{size:.0}\" viewBox=\"0 0 {size:.1} {size:.1}\" role=\"img\" \
+         aria-label=\"end view of the cores in the bore\"><circle cx=\"{mid:.1}\" cy=\"{mid:.1}\" \
+         r=\"{:.1}\" fill=\"#f8f8f8\" stroke=\"#555\"/>",
+        bore * scale / 2.0
+    );
+    for (k, beta) in tilts.iter().enumerate() {
+        let shadow = l * beta.to_radians().cos() * scale;
+        let (w, hgt) = if k == 0 {
+            (shadow, d * scale)
+        } else {
+            (d * scale, shadow)
+        };
+        let _ = writeln!(
+            h,
+            "<rect x=\"{:.1}\" y=\"{:.1}\" width=\"{w:.1}\" height=\"{hgt:.1}\" fill=\"{}\" \
+             fill-opacity=\"0.6\"/>",
+            mid - w / 2.0,
+            mid - hgt / 2.0,
+            COLOURS[k]
+        );
+    }
+    let _ = writeln!(
+        h,
+        "<circle cx=\"{mid:.1}\" cy=\"{mid:.1}\" r=\"{:.1}\" fill=\"{}\" fill-opacity=\"0.6\"/></svg>",
+        d * scale / 2.0,
+        COLOURS[2]
+    );
+}

@@ -1,0 +1,229 @@
+//! The report against the analyses run separately, the verdicts at their limits, the same
+//! bytes twice, nothing outside the HTML, the JSON against its schema, bad specs named.
+
+use fluxgate_model::Method;
+
+use super::json::{Provenance, to_json};
+use super::{Candidate, ReportError, ReportSpec, Requirements, html::to_html, report};
+use crate::budget::{BudgetSpec, budget, contributions};
+use crate::housing::Core;
+use crate::layout_file;
+use crate::tolerance::Tolerance;
+
+fn candidate(name: &str, layout: &str) -> Candidate {
+    Candidate {
+        name: name.into(),
+        layout: layout_file::parse(layout).unwrap(),
+        tolerance: Tolerance::mwd_grade(),
+    }
+}
+
+fn spec(requirements: Requirements) -> ReportSpec {
+    ReportSpec {
+        candidates: vec![
+            candidate("orthogonal", "{}"),
+            candidate("tilted 35", r#"{"beta1": 35, "beta2": 35}"#),
+            candidate("tilted 45", r#"{"beta1": 45, "beta2": -45}"#),
+        ],
+        core: Core::new(20.0, 2.0).unwrap(),
+        requirements,
+        method: Method::Exact,
+        theta_deg: (0.0, 90.0),
+        dip_deg: 70.0,
+        samples: 250,
+        seed: 9,
+    }
+}
+
+#[test]
+fn the_numbers_are_the_analyses_run_separately() {
+    let s = spec(Requirements::default());
+    let r = report(&s).unwrap();
+    for (c, given) in r.candidates.iter().zip(&s.candidates) {
+        let b = BudgetSpec {
+            believed: given.layout,
+            tolerance: given.tolerance,
+            method: s.method,
+            samples: s.samples,
+            seed: s.seed,
+            theta_deg: s.theta_deg,
+            dip_deg: s.dip_deg,
+        };
+        assert_eq!(c.budget, budget(&b).unwrap(), "{}", given.name);
+        let mut top = contributions(&b).unwrap();
+        top.truncate(10);
+        assert_eq!(c.contributions, top);
+        // The bore: the largest of the tilted cores' and the axial core's diameter.
+        let l = &given.layout;
+        let fits =
+            [l.beta1 + l.dbeta1, l.beta2 + l.dbeta2].map(|b| s.core.fit(b.degrees()).unwrap());
+        let bore = fits.iter().map(|f| f.inner_diameter).fold(2.0, f64::max);
+        assert!((c.bore_mm - bore).abs() < 1e-12);
+        assert!(
+            (c.axial_extent_mm - (20.0 + fits[0].axial_extent + fits[1].axial_extent)).abs()
+                < 1e-12
+        );
+        // The bands hold every trial once.
+        let total: usize = c.by_theta.iter().map(|b| b.samples).sum();
+        assert_eq!(total as u64, s.samples);
+        assert_eq!(c.by_theta.len(), 18);
+    }
+    let ortho = &r.candidates[0];
+    assert!(
+        (ortho.bore_mm - (400.0f64 + 4.0).sqrt()).abs() < 1e-12,
+        "a flat core's diagonal"
+    );
+    assert!((ortho.noise_gain - 1.0).abs() < 1e-12 && (ortho.condition - 1.0).abs() < 1e-9);
+    assert!(
+        r.candidates[2].bore_mm < r.candidates[1].bore_mm,
+        "more tilt, a smaller bore"
+    );
+    assert!(
+        r.candidates[2].noise_gain > r.candidates[1].noise_gain,
+        "and more noise"
+    );
+}
+
+#[test]
+fn each_verdict_at_just_under_and_just_over_its_limit() {
+    let base = report(&spec(Requirements::default())).unwrap();
+    let c = &base.candidates[1];
+    for key in super::REQUIREMENT_KEYS {
+        let value = c.value(key).unwrap();
+        for (limit, pass) in [
+            (value, true),
+            (value * (1.0 - 1e-12), false),
+            (value * (1.0 + 1e-12), true),
+        ] {
+            let mut req = Requirements::default();
+            *req.slot(key).unwrap() = Some(limit);
+            let r = report(&spec(req)).unwrap();
+            let v = r.candidates[1].verdicts[0];
+            assert_eq!((v.key, v.pass), (key, pass), "{key} at {limit} for {value}");
+            assert_eq!(r.candidates[1].verdicts.len(), 1);
+        }
+    }
+}
+
+fn provenance() -> Provenance {
+    Provenance {
+        files: vec![("tolerance.json".into(), "{\"noise_m\": 1e-3}".into())],
+        version: "0.0.0-test".into(),
+        commands: vec!["fluxgate report --candidate a=a.json <escaped & \"quoted\">".into()],
+    }
+}
+
+#[test]
+fn the_same_inputs_give_the_same_bytes_and_the_html_stands_alone() {
+    let req = Requirements {
+        p95_abs_alpha: Some(50.0),
+        bore_mm: Some(15.0),
+        ..Requirements::default()
+    };
+    let (a, b) = (report(&spec(req)).unwrap(), report(&spec(req)).unwrap());
+    let p = provenance();
+    assert_eq!(to_json(&a, &p), to_json(&b, &p));
+    let html = to_html(&a, &p);
+    assert_eq!(html, to_html(&b, &p));
+    for outside in ["http", "//", "url(", "src=", "href=", "<script", "@import"] {
+        assert!(!html.contains(outside), "{outside} in the HTML");
+    }
+    assert!(
+        html.contains("&lt;escaped &amp; &quot;quoted&quot;&gt;"),
+        "escaped"
+    );
+    assert_eq!(html.matches("<section class=\"candidate\">").count(), 3);
+    assert_eq!(
+        html.matches("<svg").count(),
+        1 + 2 * 3,
+        "a chart and two views per candidate"
+    );
+    assert!(html.contains("PASS") && html.contains("FAIL"));
+    assert!(!html.contains("NaN") && !html.contains("inf"));
+}
+
+/// A small validator of the schema's subset (`type`, `required`, `properties`, `items`,
+/// `additionalProperties` as a schema).
+fn validate(schema: &serde_json::Value, value: &serde_json::Value, at: &str) {
+    use serde_json::Value;
+    if let Some(types) = schema.get("type") {
+        let types: Vec<&str> = match types {
+            Value::String(t) => vec![t.as_str()],
+            Value::Array(ts) => ts.iter().filter_map(Value::as_str).collect(),
+            _ => vec![],
+        };
+        let kind = match value {
+            Value::Null => "null",
+            Value::Bool(_) => "boolean",
+            Value::Number(n) if n.is_u64() || n.is_i64() => "integer",
+            Value::Number(_) => "number",
+            Value::String(_) => "string",
+            Value::Array(_) => "array",
+            Value::Object(_) => "object",
+        };
+        let ok = types.contains(&kind) || (kind == "integer" && types.contains(&"number"));
+        assert!(ok, "{at}: {kind}, the schema says {types:?}");
+    }
+    if let (Some(required), Some(object)) = (schema.get("required"), value.as_object()) {
+        for key in required.as_array().unwrap() {
+            assert!(
+                object.contains_key(key.as_str().unwrap()),
+                "{at}: no `{key}`"
+            );
+        }
+    }
+    if let Some(object) = value.as_object() {
+        for (k, v) in object {
+            let sub = schema
+                .get("properties")
+                .and_then(|p| p.get(k))
+                .or_else(|| schema.get("additionalProperties").filter(|a| a.is_object()));
+            if let Some(sub) = sub {
+                validate(sub, v, &format!("{at}.{k}"));
+            }
+        }
+    }
+    if let (Some(items), Some(array)) = (schema.get("items"), value.as_array()) {
+        for (i, v) in array.iter().enumerate() {
+            validate(items, v, &format!("{at}[{i}]"));
+        }
+    }
+}
+
+#[test]
+fn the_json_follows_its_schema() {
+    let schema: serde_json::Value =
+        serde_json::from_str(include_str!("../../../docs/report.schema.json")).unwrap();
+    let req = Requirements {
+        p95_abs_alpha: Some(0.5),
+        noise_gain: Some(1.3),
+        ..Requirements::default()
+    };
+    let json: serde_json::Value =
+        serde_json::from_str(&to_json(&report(&spec(req)).unwrap(), &provenance())).unwrap();
+    validate(&schema, &json, "report");
+    assert_eq!(
+        json["candidates"][1]["verdicts"]["noise_gain"]["limit"],
+        1.3
+    );
+    // And it can fail: a document without `candidates` does not pass.
+    let mut broken = json.clone();
+    broken.as_object_mut().unwrap().remove("candidates");
+    assert!(std::panic::catch_unwind(|| validate(&schema, &broken, "report")).is_err());
+}
+
+#[test]
+fn bad_specs_are_named() {
+    let mut s = spec(Requirements::default());
+    s.candidates.clear();
+    assert_eq!(report(&s).unwrap_err(), ReportError::Count(0));
+    let mut s = spec(Requirements::default());
+    s.candidates = (0..9).map(|i| candidate(&format!("c{i}"), "{}")).collect();
+    assert_eq!(report(&s).unwrap_err(), ReportError::Count(9));
+    let mut s = spec(Requirements::default());
+    s.candidates[2].name = "orthogonal".into();
+    assert_eq!(
+        report(&s).unwrap_err().to_string(),
+        "two candidates are named `orthogonal`: each needs a name of its own"
+    );
+}
