@@ -58,6 +58,8 @@ pub enum Command {
     Qc(crate::qc::QcArgs),
     /// `fluxgate emit …`.
     Emit(crate::live::EmitArgs),
+    /// `fluxgate report …`.
+    Report(crate::report::ReportArgs),
 }
 
 /// Which subcommand, once its name has been read.
@@ -73,6 +75,7 @@ enum Sub {
     Stations,
     Qc,
     Emit,
+    Report,
 }
 
 impl Sub {
@@ -88,6 +91,7 @@ impl Sub {
             "stations" => Some(Self::Stations),
             "qc" => Some(Self::Qc),
             "emit" => Some(Self::Emit),
+            "report" => Some(Self::Report),
             _ => None,
         }
     }
@@ -104,6 +108,7 @@ impl Sub {
             Self::Stations => help::STATIONS,
             Self::Qc => help::QC,
             Self::Emit => help::EMIT,
+            Self::Report => help::REPORT,
         }
     }
 }
@@ -114,6 +119,11 @@ impl Sub {
 /// A message for stderr (exit status 2): unknown command or option, a missing or repeated
 /// value, an unknown method.
 pub fn parse(args: impl IntoIterator<Item = OsString>) -> Result<Command, String> {
+    let args: Vec<OsString> = args.into_iter().collect();
+    let command = std::iter::once("fluxgate".to_owned())
+        .chain(args.iter().map(|a| quoted(&a.to_string_lossy())))
+        .collect::<Vec<_>>()
+        .join(" ");
     let mut parser = lexopt::Parser::from_args(args);
     let sub = match parser.next().map_err(|e| e.to_string())? {
         None => return Err("no command given".into()),
@@ -127,7 +137,7 @@ pub fn parse(args: impl IntoIterator<Item = OsString>) -> Result<Command, String
             Sub::from_name(&name).ok_or_else(|| {
                 format!(
                     "unknown command `{}` (expected `simulate`, `solve`, `sweep`, `budget`, \
-                     `housing`, `field`, `calibrate`, `stations`, `qc`, `emit` or `help`)",
+                     `housing`, `field`, `calibrate`, `stations`, `qc`, `emit`, `report` or `help`)",
                     crate::angles::short(&name)
                 )
             })?
@@ -153,6 +163,9 @@ pub fn parse(args: impl IntoIterator<Item = OsString>) -> Result<Command, String
         Sub::Stations => Ok(crate::stations::parse(&mut parser)?.map_or(help, Command::Stations)),
         Sub::Qc => Ok(crate::qc::parse(&mut parser)?.map_or(help, Command::Qc)),
         Sub::Emit => Ok(crate::live::parse_emit(&mut parser)?.map_or(help, Command::Emit)),
+        Sub::Report => {
+            Ok(crate::report::parse(&mut parser, command)?.map_or(help, Command::Report))
+        }
         Sub::Simulate | Sub::Solve => simulate_or_solve(sub, &mut parser),
     }
 }
@@ -243,6 +256,19 @@ fn simulate_or_solve(sub: Sub, parser: &mut lexopt::Parser) -> Result<Command, S
     })
 }
 
+/// An argument as a shell would need it: as it is when plain, else in single quotes.
+fn quoted(arg: &str) -> String {
+    let plain = !arg.is_empty()
+        && arg
+            .chars()
+            .all(|c| c.is_ascii_alphanumeric() || "-_=.,:/+@%".contains(c));
+    if plain {
+        arg.to_owned()
+    } else {
+        format!("'{}'", arg.replace('\'', "'\\''"))
+    }
+}
+
 /// `fluxgate help [COMMAND]`.
 fn help_for(parser: &mut lexopt::Parser) -> Result<Command, String> {
     match parser.next().map_err(|e| e.to_string())? {
@@ -252,7 +278,7 @@ fn help_for(parser: &mut lexopt::Parser) -> Result<Command, String> {
             let sub = Sub::from_name(&name).ok_or_else(|| {
                 format!(
                     "no help for `{}`: the commands are `simulate`, `solve`, `sweep`, \
-                     `budget`, `housing`, `field`, `calibrate`, `stations`, `qc` and `emit`",
+                     `budget`, `housing`, `field`, `calibrate`, `stations`, `qc`, `emit` and `report`",
                     crate::angles::short(&name)
                 )
             })?;

@@ -450,6 +450,8 @@ COMMANDS
     qc         each station's total gravity, total field and dip against the Earth's there
   a live sensor:
     emit       a simulated board's lines (motioncal, uni, csv), for `solve --format`
+  the review's deliverable:
+    report     candidates side by side, requirements judged: one HTML file, or JSON
 
 ",
     layout_section!(),
@@ -691,3 +693,43 @@ OPTIONS
 
 EXIT STATUS: 0; 1 when writing fails; 2 a usage error.
 ";
+
+/// `fluxgate report --help`.
+pub const REPORT: &str = r#"fluxgate report: the design review's deliverable. One to eight candidate layouts side by side:
+each one's tolerance budget (Monte Carlo beside the linearised figure, exactly what `fluxgate
+budget` prints for the same inputs) and its ten largest contributions, p95 |dalpha| and
+|dtheta| against theta in 5 degree bands, the bore and axial extent its three cores need, the
+noise gain of the exact recovery and the condition number of K, drawings of the cores in the
+housing; a comparison table with the best of each row marked; a verdict per requirement; the
+inputs embedded verbatim and the commands that regenerate every number.
+
+USAGE
+    fluxgate report --candidate NAME=LAYOUT_FILE[,TOLERANCE_FILE] [--candidate ...]
+                    --tolerance FILE --core LENGTH_MM,DIAMETER_MM [--requirements FILE]
+                    [--method exact] [--theta LO:HI] [--dip DEG | --place LAT,LON,ALT_KM,DATE]
+                    [--samples N] [--seed S] [--format html|json] [--output FILE] [--date D]
+
+OPTIONS
+    --candidate NAME=LAYOUT[,TOLERANCE]
+                      a candidate: its layout file (as drawn, channel terms allowed) and its
+                      tolerance file (default --tolerance); one to eight, names distinct
+    --tolerance FILE  the default tolerance file (see fluxgate budget --help)
+    --core L,D        the fluxgate cores' length and diameter, mm
+    --requirements FILE
+                      {"p95_abs_alpha": 0.5, "p95_abs_theta": 0.1, "rms_alpha": ...,
+                       "max_abs_alpha": ..., "bore_mm": 30, "noise_gain": ...}: each a
+                      maximum (degrees, mm), any subset
+    --method M        exact (default), paper, nominal or orthogonal
+    --theta LO:HI     the budget's inclinations (default 5:175)
+    --dip DEG         the dip (default 70), or --place LAT,LON,ALT_KM,DATE: WMM2025's there
+    --samples N       Monte Carlo trials per budget (default 20000), --seed S (default 1)
+    --format F        html (default): one self-contained file, inline CSS and SVG, no script
+                      and no reference outside it, print styles for A4 with a page per
+                      candidate; json: the same numbers as data (docs/report.schema.json)
+    --output FILE     write it there instead of stdout
+    --date D          a date to print in it (none by default: the same inputs give the same
+                      bytes)
+
+EXIT STATUS: 0; 1 when writing fails; 2 a usage error (a file that does not parse, two
+candidates with one name, an unknown requirement, more than eight candidates): nothing written.
+"#;

@@ -14,6 +14,7 @@ mod layout_file;
 mod live;
 mod profiled;
 mod qc;
+mod report;
 mod review;
 mod review_args;
 mod simulate;
@@ -126,6 +127,7 @@ fn main() -> ExitCode {
                 reference.as_ref(),
             ),
         ),
+        Command::Report(args) => ("report", run_report(&args).map(|()| Summary::default())),
         Command::Emit(args) => (
             "emit",
             live::emit(&args, io::stdout().lock()).map(|()| Summary::default()),
@@ -309,6 +311,17 @@ fn run_qc(args: &qc::QcArgs) -> Result<Summary, Fatal> {
         &reference,
         &limits,
     )
+}
+
+fn run_report(args: &report::ReportArgs) -> Result<(), Fatal> {
+    let text = report::run(args)?;
+    match &args.output {
+        Some(path) => std::fs::write(path, text)
+            .map_err(|e| Fatal::Io(format!("writing the report to {}: {e}", path.display()))),
+        None => io::stdout()
+            .write_all(text.as_bytes())
+            .map_err(|e| Fatal::io("writing the report", &e)),
+    }
 }
 
 fn run_sweep(args: &review_args::SweepArgs) -> Result<Summary, Fatal> {

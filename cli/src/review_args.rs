@@ -100,7 +100,7 @@ fn span(parser: &mut lexopt::Parser, flag: &str, slot: &mut Option<Span>) -> Res
     set_once(slot, flag, parsed)
 }
 
-fn number<T: std::str::FromStr>(
+pub(crate) fn number<T: std::str::FromStr>(
     parser: &mut lexopt::Parser,
     flag: &str,
     what: &str,
@@ -203,7 +203,10 @@ fn in_range(flag: &str, span: &Span, angle: Angle) -> Result<(), String> {
 }
 
 /// `A:B`, two numbers of degrees.
-fn theta_range(parser: &mut lexopt::Parser, slot: &mut Option<(f64, f64)>) -> Result<(), String> {
+pub(crate) fn theta_range(
+    parser: &mut lexopt::Parser,
+    slot: &mut Option<(f64, f64)>,
+) -> Result<(), String> {
     let value = text(parser)?;
     let bad = || {
         format!(

@@ -71,6 +71,50 @@ pub const REQUIREMENT_KEYS: [&str; 6] = [
 ];
 
 impl Requirements {
+    /// Reads a requirements file: `{"p95_abs_alpha": 0.5, "bore_mm": 30, …}`, each a maximum
+    /// (positive), any subset of [`REQUIREMENT_KEYS`].
+    ///
+    /// ```
+    /// use fluxgate_review::report::Requirements;
+    /// let r = Requirements::parse(r#"{"p95_abs_alpha": 0.5, "bore_mm": 30}"#)?;
+    /// assert_eq!((r.p95_abs_alpha, r.bore_mm, r.rms_alpha), (Some(0.5), Some(30.0), None));
+    /// assert!(Requirements::parse(r#"{"p95_alpha": 1}"#).is_err());
+    /// # Ok::<(), String>(())
+    /// ```
+    ///
+    /// # Errors
+    /// A message naming the key: not JSON, an unknown key, a limit that is not a positive
+    /// number.
+    pub fn parse(text: &str) -> Result<Self, String> {
+        let entries = match crate::json::object(text) {
+            crate::json::Read::NotJson(e) => return Err(format!("not valid JSON: {e}")),
+            crate::json::Read::NotAnObject(found) => {
+                return Err(format!(
+                    "expected a JSON object such as {{\"p95_abs_alpha\": 0.5}}, found {found}"
+                ));
+            }
+            crate::json::Read::Entries(entries) => entries,
+        };
+        let mut requirements = Self::default();
+        for (key, value) in entries {
+            let Some(slot) = requirements.slot(&key) else {
+                return Err(format!(
+                    "unknown requirement `{}`; the requirements are {}",
+                    crate::shown::text(&key),
+                    REQUIREMENT_KEYS.map(|k| format!("`{k}`")).join(", ")
+                ));
+            };
+            let limit = value.as_f64().filter(|v| v.is_finite() && *v > 0.0);
+            *slot = Some(limit.ok_or_else(|| {
+                format!(
+                    "`{key}` must be a positive number (a maximum), found {}",
+                    crate::json::describe(&value)
+                )
+            })?);
+        }
+        Ok(requirements)
+    }
+
     /// The limit of `key` (one of [`REQUIREMENT_KEYS`]).
     #[must_use]
     pub fn get(&self, key: &str) -> Option<f64> {

@@ -6,6 +6,7 @@ use core::fmt::Write as _;
 use super::json::Provenance;
 use super::{CandidateReport, REQUIREMENT_KEYS, Report, THETA_BAND};
 use crate::instrument::Quantity;
+use crate::shown;
 
 const STYLE: &str = "
 body{font-family:system-ui,sans-serif;color:#111;margin:2em;max-width:60em}
@@ -77,13 +78,13 @@ pub fn to_html(report: &Report, provenance: &Provenance) -> String {
          diameter. Made by fluxgate {}.</p>\n",
         report.candidates.len(),
         esc(&s.method.to_string()),
-        num(Some(s.theta_deg.0)),
-        num(Some(s.theta_deg.1)),
-        num(Some(s.dip_deg)),
+        shown::number(s.theta_deg.0),
+        shown::number(s.theta_deg.1),
+        shown::number(s.dip_deg),
         s.samples,
         s.seed,
-        num(Some(s.core.length())),
-        num(Some(s.core.diameter())),
+        shown::number(s.core.length()),
+        shown::number(s.core.diameter()),
         esc(&provenance.version)
     );
     comparison(&mut h, report);
@@ -203,6 +204,7 @@ const COLOURS: [&str; 8] = [
 
 fn theta_chart(h: &mut String, report: &Report) {
     let (w, ht, left, bottom) = (560.0, 260.0, 50.0, 30.0);
+    let legend = 130.0; // the candidates' names, right of the plot
     let (lo, hi) = report.spec.theta_deg;
     let top = report
         .candidates
@@ -211,10 +213,11 @@ fn theta_chart(h: &mut String, report: &Report) {
         .fold(0.0f64, f64::max)
         .max(1e-9);
     let x = |t: f64| left + (t - lo) / (hi - lo).max(1e-9) * (w - left - 10.0);
+    let full = w + legend;
     let y = |v: f64| ht - bottom - v / top * (ht - bottom - 10.0);
     let _ = writeln!(
         h,
-        "<svg width=\"{w}\" height=\"{ht}\" viewBox=\"0 0 {w} {ht}\" role=\"img\" \
+        "<svg width=\"{full}\" height=\"{ht}\" viewBox=\"0 0 {full} {ht}\" role=\"img\" \
          aria-label=\"p95 of the azimuth error against the zenith angle\">"
     );
     let _ = writeln!(
@@ -271,7 +274,7 @@ fn theta_chart(h: &mut String, report: &Report) {
             "<polyline fill=\"none\" stroke=\"{colour}\" stroke-width=\"2\" points=\"{}\"/>\
              <text x=\"{}\" y=\"{}\" fill=\"{colour}\">{}</text>",
             points.join(" "),
-            left + 8.0,
+            w + 6.0,
             24.0 + 14.0 * i as f64,
             esc(&c.candidate.name)
         );
