@@ -363,3 +363,30 @@ fn the_sweep_is_scaled_to_the_curves_shown_and_keeps_the_choice() {
             .contains("one or more of exact, paper, nominal, orthogonal")
     );
 }
+
+#[test]
+fn the_budgets_typed_values_are_clamped_or_refused_and_said() {
+    let mut harness = new_harness();
+    harness.state_mut().apply_query("#analysis=budget");
+    harness.run();
+    let mut type_into = |label: &str, text: &str| {
+        harness
+            .get_by_role_and_label(Role::SpinButton, label)
+            .click();
+        harness.run_steps(2);
+        harness
+            .input_mut()
+            .events
+            .push(egui::Event::Text(text.to_owned()));
+        harness.run_steps(1);
+        harness.key_press(egui::Key::Enter);
+        harness.run_steps(2);
+    };
+    type_into("θ from", "-20");
+    type_into("seed", "abc");
+    let budget = &harness.state().state.budget;
+    assert_eq!(budget.theta[0], 0.0, "θ = −20 was 0 silently; now said");
+    assert_eq!(budget.seed, 1, "text changes nothing");
+    harness.get_by_label_contains("-20° is outside the range: set to 0°");
+    harness.get_by_label_contains("“abc” is not a number: nothing changed");
+}

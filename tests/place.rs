@@ -114,3 +114,36 @@ fn a_place_or_date_outside_the_model_is_named_and_changes_nothing() {
         "bad dates left the last good one"
     );
 }
+
+/// Types `text` into the number field labelled `label` and presses Enter.
+fn type_into(harness: &mut Harness<'_, FluxgateLab>, label: &str, text: &str) {
+    harness
+        .get_by_role_and_label(Role::SpinButton, label)
+        .click();
+    harness.run_steps(2);
+    harness
+        .input_mut()
+        .events
+        .push(egui::Event::Text(text.to_owned()));
+    harness.run_steps(1);
+    harness.key_press(egui::Key::Enter);
+    harness.run_steps(2);
+}
+
+#[test]
+fn a_typed_longitude_wraps_a_latitude_is_clamped_and_text_is_refused_each_said() {
+    let mut harness = new_harness("");
+    type_into(&mut harness, "lon", "400");
+    assert_eq!(
+        harness.state().state.place.longitude,
+        40.0,
+        "a full turn on"
+    );
+    harness.get_by_label_contains("400° is the same direction as 40°");
+    type_into(&mut harness, "lat", "100");
+    assert_eq!(harness.state().state.place.latitude, 90.0, "the pole");
+    harness.get_by_label_contains("100° is outside the range: set to 90°");
+    type_into(&mut harness, "alt", "high");
+    assert_eq!(harness.state().state.place.altitude_km, 0.0, "unchanged");
+    harness.get_by_label_contains("“high” is not a number: nothing changed");
+}

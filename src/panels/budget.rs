@@ -138,12 +138,14 @@ impl Budget {
                         "1σ in {}; the address key tol_{}",
                         &[&lang.tr(term.unit()), &term.name()],
                     ));
-                    ui.add(
-                        egui::DragValue::new(&mut settings.sigma[i])
-                            .speed(speed)
-                            .range(0.0..=max)
-                            .max_decimals(5)
-                            .suffix(suffix),
+                    let sigma = &mut settings.sigma[i];
+                    super::typed::drag_field(
+                        ui,
+                        sigma,
+                        0.0..=max,
+                        super::typed::Outside::Clamp,
+                        suffix,
+                        |d| d.speed(speed).max_decimals(5),
                     )
                     .labelled_by(label.id);
                     if i % 2 == 1 {
@@ -195,28 +197,17 @@ fn trials(settings: &mut BudgetSettings, lang: Lang, ui: &mut egui::Ui) {
             "",
         )
         .labelled_by(label.id);
-        labelled(
-            ui,
-            lang.tr("seed"),
-            egui::DragValue::new(&mut settings.seed),
-        );
+        let label = ui.label(lang.tr("seed"));
+        super::typed::drag(ui, &mut settings.seed, 0..=u64::MAX, 1.0, "").labelled_by(label.id);
         let [lo, hi] = &mut settings.theta;
-        labelled(
-            ui,
-            lang.tr("θ from"),
-            egui::DragValue::new(lo).range(0.0..=180.0).suffix("°"),
-        );
-        labelled(
-            ui,
-            lang.tr("to"),
-            egui::DragValue::new(hi).range(0.0..=180.0).suffix("°"),
-        );
+        let label = ui.label(lang.tr("θ from"));
+        super::typed::drag(ui, lo, 0.0..=180.0, 1.0, "°").labelled_by(label.id);
+        let label = ui.label(lang.tr("to"));
+        super::typed::drag(ui, hi, 0.0..=180.0, 1.0, "°").labelled_by(label.id);
         ui.checkbox(&mut settings.dip_from_field, lang.tr("dip ν of the field"));
         if !settings.dip_from_field {
-            let dip = egui::DragValue::new(&mut settings.dip)
-                .range(-90.0..=90.0)
-                .suffix("°");
-            labelled(ui, lang.tr("dip"), dip);
+            let label = ui.label(lang.tr("dip"));
+            super::typed::drag(ui, &mut settings.dip, -90.0..=90.0, 1.0, "°").labelled_by(label.id);
         }
     });
 }
@@ -314,12 +305,6 @@ fn figure(v: f64) -> String {
     } else {
         format!("{v:.3}")
     }
-}
-
-/// A label and the widget it names (for screen readers and the UI tests).
-fn labelled(ui: &mut egui::Ui, text: &str, widget: impl egui::Widget) {
-    let label = ui.label(text);
-    ui.add(widget).labelled_by(label.id);
 }
 
 /// A tolerance term as the panel names it: the layout angle's symbol (Δβ1, δx, …), the

@@ -246,15 +246,18 @@ impl Calibration {
             }
             ui.horizontal(|ui| {
                 let label = ui.label(lang.tr("reading noise, 1σ of the field"));
-                ui.add(
-                    egui::DragValue::new(&mut settings.noise)
-                        .speed(1e-5)
-                        .range(0.0..=MAX_NOISE)
-                        .max_decimals(6),
+                let noise = &mut settings.noise;
+                super::typed::drag_field(
+                    ui,
+                    noise,
+                    0.0..=MAX_NOISE,
+                    super::typed::Outside::Clamp,
+                    "",
+                    |d| d.speed(1e-5).max_decimals(6),
                 )
                 .labelled_by(label.id);
                 let label = ui.label(lang.tr("seed"));
-                ui.add(egui::DragValue::new(&mut settings.seed))
+                super::typed::drag(ui, &mut settings.seed, 0..=u64::MAX, 1.0, "")
                     .labelled_by(label.id);
             });
         }

@@ -170,19 +170,11 @@ impl Housing {
 fn inputs(settings: &mut HousingSettings, ui: &mut egui::Ui, lang: Lang) {
     ui.horizontal_wrapped(|ui| {
         let label = ui.label(lang.tr("core length L"));
-        ui.add(
-            egui::DragValue::new(&mut settings.length)
-                .range(crate::address::CORE_LENGTH)
-                .suffix(lang.tr(" mm")),
-        )
-        .labelled_by(label.id);
+        let (length, mm) = (crate::address::CORE_LENGTH, lang.tr(" mm"));
+        super::typed::drag(ui, &mut settings.length, length, 1.0, mm).labelled_by(label.id);
         let label = ui.label(lang.tr("diameter d"));
-        ui.add(
-            egui::DragValue::new(&mut settings.diameter)
-                .range(crate::address::CORE_DIAMETER)
-                .suffix(lang.tr(" mm")),
-        )
-        .labelled_by(label.id);
+        let diameter = crate::address::CORE_DIAMETER;
+        super::typed::drag(ui, &mut settings.diameter, diameter, 1.0, mm).labelled_by(label.id);
     });
 }
 

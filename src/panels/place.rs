@@ -91,28 +91,31 @@ pub fn ui(state: &mut UiState, lang: Lang, ui: &mut egui::Ui) {
                     ),
                 );
             ui.horizontal_wrapped(|ui| {
-                for (label, value, range) in [
-                    (lang.tr("lat"), &mut settings.latitude, -90.0..=90.0),
-                    (lang.tr("lon"), &mut settings.longitude, -180.0..=360.0),
+                // A latitude past a pole is clamped, a longitude past a full turn wraps.
+                for (label, value, range, outside) in [
+                    (
+                        lang.tr("lat"),
+                        &mut settings.latitude,
+                        -90.0..=90.0,
+                        super::typed::Outside::Clamp,
+                    ),
+                    (
+                        lang.tr("lon"),
+                        &mut settings.longitude,
+                        -180.0..=360.0,
+                        super::typed::Outside::Wrap,
+                    ),
                 ] {
                     let l = ui.label(label);
-                    ui.add(
-                        egui::DragValue::new(value)
-                            .range(range)
-                            .speed(0.05)
-                            .suffix("°")
-                            .max_decimals(4),
-                    )
+                    super::typed::drag_field(ui, value, range, outside, "°", |d| {
+                        d.speed(0.05).max_decimals(4)
+                    })
                     .labelled_by(l.id);
                 }
                 let l = ui.label(lang.tr("alt"));
-                ui.add(
-                    egui::DragValue::new(&mut settings.altitude_km)
-                        .range(-1.0..=850.0)
-                        .speed(0.1)
-                        .suffix(lang.tr(" km")),
-                )
-                .labelled_by(l.id);
+                let km = lang.tr(" km");
+                super::typed::drag(ui, &mut settings.altitude_km, -1.0..=850.0, 0.1, km)
+                    .labelled_by(l.id);
             });
             date_field(ui, lang, id, settings);
             ui.menu_button(lang.tr("Named places"), |ui| {

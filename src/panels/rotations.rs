@@ -248,13 +248,8 @@ fn buttons(player: &mut Player, lang: crate::i18n::Lang, ui: &mut egui::Ui, posi
             player.playing = false;
         }
         let label = ui.label(lang.tr("speed"));
-        ui.add(
-            egui::DragValue::new(&mut player.speed)
-                .range(0.05..=2.0)
-                .speed(0.01)
-                .suffix(lang.tr(" turns/s")),
-        )
-        .labelled_by(label.id);
+        let unit = lang.tr(" turns/s");
+        super::typed::drag(ui, &mut player.speed, 0.05..=2.0, 0.01, unit).labelled_by(label.id);
     });
     if player.playing {
         ui.ctx().request_repaint();

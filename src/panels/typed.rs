@@ -65,8 +65,8 @@ fn shown(x: f64) -> String {
 pub fn read(text: &str, lo: f64, hi: f64, wraps: bool, unit: &str) -> (Option<f64>, Option<Typed>) {
     let trimmed = text.trim();
     let number = trimmed
-        .strip_suffix(unit)
-        .filter(|_| !unit.is_empty())
+        .strip_suffix(unit.trim())
+        .filter(|_| !unit.trim().is_empty())
         .unwrap_or(trimmed)
         .trim()
         .replace(',', ".");
@@ -113,15 +113,43 @@ pub fn drag<N: egui::emath::Numeric>(
     speed: f64,
     unit: &'static str,
 ) -> egui::Response {
+    drag_field(ui, value, range, Outside::Clamp, unit, |d| d.speed(speed))
+}
+
+/// What a number field does with a typed value outside its range.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Outside {
+    /// Sets it to the nearest end of the range.
+    Clamp,
+    /// A direction: takes the same direction in the full turn from the range's start (a
+    /// longitude of 200° is -160° in a range from -180°).
+    Wrap,
+}
+
+/// A number field for `value` within `range`, `outside` saying what becomes of a typed value
+/// outside it; `style` sets the field's speed, decimals and so on. What was not taken as
+/// typed (wrapped, clamped, or text refused) is said in a note under the field ([`note`]).
+pub fn drag_field<N: egui::emath::Numeric>(
+    ui: &mut egui::Ui,
+    value: &mut N,
+    range: std::ops::RangeInclusive<N>,
+    outside: Outside,
+    unit: &'static str,
+    style: impl FnOnce(egui::DragValue<'_>) -> egui::DragValue<'_>,
+) -> egui::Response {
     let outcome = Cell::new(None);
     let (lo, hi) = (range.start().to_f64(), range.end().to_f64());
-    let response = ui.add(
-        egui::DragValue::new(value)
-            .range(range)
-            .speed(speed)
-            .suffix(unit)
-            .custom_parser(parser(&outcome, lo, hi, false, unit)),
-    );
+    let parse = |text: &str| {
+        let (mut value, mut typed) = read(text, lo, hi, false, unit);
+        if let (Outside::Wrap, Some(Typed::Clamped { typed: t, .. })) = (outside, &typed) {
+            let to = lo + (t - lo).rem_euclid(360.0);
+            (value, typed) = (Some(to), Some(Typed::Wrapped { typed: *t, to }));
+        }
+        outcome.set(typed);
+        value
+    };
+    let field = egui::DragValue::new(value).range(range).suffix(unit);
+    let response = ui.add(style(field).custom_parser(parse));
     note(ui, &response, outcome.take(), unit);
     response
 }
