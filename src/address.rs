@@ -186,6 +186,7 @@ mod tests {
                 (|s: &UiState| s.analysis.map_log) as fn(&UiState) -> bool,
             ),
             ("printed", |s| s.analysis.printed),
+            ("equations", |s| s.analysis.equations_open),
             ("lecture", |s| s.appearance.lecture),
             ("calib_fit_dip", |s| s.calibration.fit_dip),
         ] {
@@ -279,7 +280,7 @@ mod declared {
         assert_eq!(
             SETTING_KEYS.to_string(),
             "theme, lecture, speak, lang, analysis, map_method, map_log, sweep_axis, \
-             sweep_quantity, sweep_methods, eq_method, printed, tol_<term>, budget_method, budget_samples, \
+             sweep_quantity, sweep_methods, eq_method, printed, equations, tol_<term>, budget_method, budget_samples, \
              budget_seed, budget_theta, budget_dip, core_length, core_diameter, walk, tour, \
              lat, lon, alt_km, date, dip_from_place, calib_mode, calib_plan, calib_stations, \
              calib_fit, calib_fit_dip, calib_noise, calib_seed"
@@ -290,7 +291,7 @@ mod declared {
     fn every_declared_setting_is_written_in_the_declared_order_and_reads_back() {
         let query = "&theme=light&lecture=1&speak=1&lang=ru&analysis=map&map_method=exact\
                      &map_log=1&sweep_axis=phi&sweep_quantity=dip&eq_method=paper&printed=1\
-                     &tol_beta1=0.3&budget_method=paper&budget_samples=2000&budget_seed=9\
+                     &equations=1&tol_beta1=0.3&budget_method=paper&budget_samples=2000&budget_seed=9\
                      &budget_theta=10:80&budget_dip=-45&core_length=40&core_diameter=2.5\
                      &walk=1.5&tour=2&lat=10&lon=20&alt_km=1&date=2027-02-03&dip_from_place=1\
                      &calib_mode=field&calib_plan=classic12&calib_stations=200&calib_fit=all\

@@ -4,6 +4,7 @@
 #![allow(clippy::float_cmp)] // values set from addresses arrive exactly
 #![cfg(not(target_arch = "wasm32"))] // the drop reads the file natively
 
+use std::collections::HashMap;
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
@@ -12,8 +13,10 @@ use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable as _;
 use fluxgate_lab::FluxgateLab;
 use fluxgate_lab::analysis::Analysis;
+use fluxgate_lab::readout::Reported;
 use fluxgate_lab::tour::Tour;
 use fluxgate_model::LayoutKey;
+use fluxgate_review::conventions::Conditioning;
 
 #[derive(Debug)]
 struct Dropped(PathBuf, String);
@@ -262,4 +265,160 @@ fn next_stays_under_the_pointer_from_step_to_step() {
             "step {step}: Next at {at:?}, was at {first:?}"
         );
     }
+}
+
+/// The lab at tour step `n` (from 1), and the step's English words.
+fn at_step(n: usize) -> (Harness<'static, FluxgateLab>, String) {
+    let mut harness = new_harness();
+    harness.state_mut().apply_query(&format!("#tour={n}"));
+    harness.run_steps(4);
+    assert_eq!(harness.state().state.tour_step, Some(n - 1));
+    (harness, Tour::default_tour().steps[n - 1].text.en.clone())
+}
+
+/// Each method's |error| of `which` at the orientation shown, by method name.
+fn errors(h: &mut Harness<'_, FluxgateLab>, which: Reported) -> HashMap<&'static str, f64> {
+    let readout = h.state_mut().readout().clone();
+    let solutions = readout.solutions.iter();
+    solutions
+        .map(|s| {
+            (
+                s.method.name(),
+                readout.error_degrees(s, which).map_or(f64::NAN, f64::abs),
+            )
+        })
+        .collect()
+}
+
+#[test]
+fn steps_1_to_5_show_what_their_words_say() {
+    // 1: "every method recovers α, θ, φ and ν exactly".
+    let (mut harness, words) = at_step(1);
+    assert!(words.contains("every method recovers α, θ, φ and ν exactly"));
+    for which in [
+        Reported::Azimuth,
+        Reported::Zenith,
+        Reported::Visir,
+        Reported::Dip,
+    ] {
+        let e = errors(&mut harness, which);
+        assert!(
+            e.len() == 4 && e.values().all(|e| *e < 1e-9),
+            "{which:?}: {e:?}"
+        );
+    }
+    // 2: "Here θ is half turned".
+    let (harness, words) = at_step(2);
+    assert!(words.contains("Here θ is half turned"));
+    harness.get_by_label_contains("30.00° of 60.00°");
+    // 3: "g = (−cos φ sin θ, sin φ sin θ, cos θ)", at the step's θ and φ.
+    let (mut harness, words) = at_step(3);
+    assert!(words.contains("g = (−cos φ sin θ, sin φ sin θ, cos θ)"));
+    let p = harness.state().state.params;
+    let (t, f) = (p.theta.to_radians(), p.phi.to_radians());
+    let g = harness.state_mut().readout().readings.gravity.components();
+    let formula = [-f.cos() * t.sin(), f.sin() * t.sin(), t.cos()];
+    assert!((g.x - formula[0]).abs() + (g.y - formula[1]).abs() + (g.z - formula[2]).abs() < 1e-12);
+    // 4: "F_x reads cos β1 m_x − sin β1 m_z: the orthogonal method is badly wrong, while eq. 7
+    // … undoes the tilt exactly ('nominal')".
+    let (mut harness, words) = at_step(4);
+    assert!(words.contains("F_x reads cos β1 m_x − sin β1 m_z"));
+    let p = harness.state().state.params;
+    let m = fluxgate_model::forward::field_in_body(&p.orientation(), &p.field()).components();
+    let b = p.built.get(LayoutKey::Beta1).to_radians();
+    let fx = harness
+        .state_mut()
+        .readout()
+        .readings
+        .fluxgates
+        .components()
+        .x;
+    assert!((fx - (b.cos() * m.x - b.sin() * m.z)).abs() < 1e-12, "{fx}");
+    let e = errors(&mut harness, Reported::Azimuth);
+    assert!(e["nominal"] < 1e-9 && e["orthogonal"] > 5.0, "{e:?}");
+    // 5: "the nominal azimuth is now off by more than a degree … The exact method … is exact".
+    let (mut harness, words) = at_step(5);
+    assert!(words.contains("off by more than a degree"));
+    let e = errors(&mut harness, Reported::Azimuth);
+    assert!(e["nominal"] > 1.0 && e["exact"] < 1e-9, "{e:?}");
+}
+
+#[test]
+fn step_7_gives_the_singular_places_own_numbers() {
+    let (mut harness, words) = at_step(7);
+    assert_eq!(harness.state().state.analysis.shown, Analysis::Readouts);
+    let readout = harness.state_mut().readout().clone();
+    let m = readout
+        .solution(fluxgate_model::Method::Exact)
+        .unwrap()
+        .field_in_body
+        .unwrap();
+    let c = Conditioning::at(readout.readings.gravity, m).expect("θ = 0.5° is not vertical");
+    let (a, v, t) = (
+        c.azimuth_per_gravity,
+        c.visir_per_gravity,
+        c.toolface_per_error,
+    );
+    // "moves α by up to A° and φ by up to V° … while α + φ moves by at most T°": the numbers
+    // the box under the readouts shows.
+    let said = format!("moves α by up to {a:.2}° and φ by up to {v:.2}°");
+    assert!(words.contains(&said), "{said} / {words}");
+    assert!(
+        words.contains(&format!("α + φ moves by at most {t:.3}°")),
+        "{t} / {words}"
+    );
+    // The box's own words (the tour's are shorter).
+    harness.get_by_label_contains(&format!(
+        "accelerometers moves α by up to {a:.2}° and φ by up to {v:.2}°, growing like 1 / sin θ as \
+         θ goes to 0, while α + φ (the magnetic toolface, 75.000°) moves by at most {t:.3}°"
+    ));
+    // "Set θ to 0 and the tables show α and φ as — while α + φ keeps its value".
+    harness.state_mut().apply_query("#theta=0");
+    harness.run_steps(3);
+    let readout = harness.state_mut().readout().clone();
+    for s in &readout.solutions {
+        assert!(s.degrees(Reported::Azimuth).is_none() && s.degrees(Reported::Visir).is_none());
+        assert!(s.degrees(Reported::ToolfaceMag).is_some(), "{:?}", s.method);
+    }
+}
+
+#[test]
+fn step_8_opens_the_equations_and_its_printed_azimuths_are_the_screens() {
+    let (mut harness, words) = at_step(8);
+    let analysis = harness.state().state.analysis;
+    assert!(analysis.equations_open && analysis.printed, "{analysis:?}");
+    for (dip, shown) in [(40.0, "30.790°"), (70.0, "10.314°")] {
+        harness.state_mut().apply_query(&format!("#dip={dip}"));
+        harness.run_steps(3);
+        let p = harness.state().state.params;
+        let o = p.orientation();
+        let m = fluxgate_model::forward::field_in_body(&o, &p.field());
+        let printed = fluxgate_model::printed::azimuth_as_printed(m, o.zenith, o.visir);
+        assert_eq!(format!("{:.3}°", printed.full_turn_degrees()), shown);
+        assert!(
+            words.contains(&format!("ν = {dip:.0}°")) && words.contains(shown),
+            "{words}"
+        );
+        harness.get_by_label_contains(&format!("as printed, α = atan2(east, down) = {shown}"));
+    }
+    // "The corrected α stays at 30°".
+    let readout = harness.state_mut().readout().clone();
+    let exact = readout.solution(fluxgate_model::Method::Exact).unwrap();
+    assert!((exact.degrees(Reported::Azimuth).unwrap() - 30.0).abs() < 1e-9);
+}
+
+#[test]
+fn steps_9_and_10_open_the_tabs_they_name() {
+    // 9: "The Housing tab plots … for your core's length and diameter".
+    let (harness, _) = at_step(9);
+    assert_eq!(harness.state().state.analysis.shown, Analysis::Housing);
+    harness.get_by_role_and_label(Role::SpinButton, "core length L");
+    harness.get_by_role_and_label(Role::SpinButton, "diameter d");
+    // 10: "The Budget tab … (MWD-grade by default) … Press Run".
+    let (harness, words) = at_step(10);
+    assert!(words.contains("MWD-grade by default"));
+    assert_eq!(harness.state().state.analysis.shown, Analysis::Budget);
+    let tolerance = harness.state().state.budget.tolerance();
+    assert_eq!(tolerance, fluxgate_review::Tolerance::mwd_grade());
+    harness.get_by_role_and_label(Role::Button, "Run");
 }

@@ -116,9 +116,15 @@ fn tab(
     crate::panels::singular::ui(lang, ui, readout);
     true_azimuth(state, lang, ui, readout);
     ui.add_space(6.0);
-    egui::CollapsingHeader::new(lang.tr("The equations, with today's numbers"))
+    // Open or folded as the state says (a tour step opens it); a click on the header
+    // toggles the state.
+    let section = egui::CollapsingHeader::new(lang.tr("The equations, with today's numbers"))
         .id_salt("equations")
+        .open(Some(state.analysis.equations_open))
         .show(ui, |ui| equations::ui(state, ctx, ui, lit));
+    if section.header_response.clicked() {
+        state.analysis.equations_open = !state.analysis.equations_open;
+    }
     lit
 }
 

@@ -1,6 +1,7 @@
 //! What the analyses show, as plain state: the readouts panel's tab, the sweep's axis and
 //! quantity, the map's and the equations' methods — with their address keys (`analysis`,
-//! `map_method`, `map_log`, `sweep_axis`, `sweep_quantity`, `eq_method`, `printed`). The
+//! `map_method`, `map_log`, `sweep_axis`, `sweep_quantity`, `eq_method`, `printed`,
+//! `equations`). The
 //! analyses themselves are [`crate::analysis`]'s.
 
 use fluxgate_model::Method;
@@ -139,6 +140,9 @@ pub struct AnalysisSettings {
     pub equations_method: Method,
     /// Whether the equations also show the paper's printed eq. 3 m_y and eq. 5 α.
     pub printed: bool,
+    /// Whether the section *The equations, with today's numbers* is open under the readouts
+    /// (a tour step that talks about the equations opens it).
+    pub equations_open: bool,
 }
 
 impl Default for AnalysisSettings {
@@ -152,6 +156,7 @@ impl Default for AnalysisSettings {
             map_log: false,
             equations_method: Method::Exact,
             printed: false,
+            equations_open: false,
         }
     }
 }
@@ -193,7 +198,8 @@ const METHODS: &str = tx("exact, paper, nominal or orthogonal");
 
 impl AnalysisSettings {
     /// The address settings: `analysis`, `map_method`, `map_log`, `sweep_axis`,
-    /// `sweep_quantity`, `eq_method`, `printed`.
+    /// `sweep_quantity`, `sweep_methods`, `eq_method`, `printed`, `equations` (the equations
+    /// section open).
     pub const SETTINGS: &[Setting<Self>] = &[
         Setting::one(
             "analysis",
@@ -258,6 +264,11 @@ impl AnalysisSettings {
             "printed",
             |s, v| switch(v).map(|on| s.printed = on),
             |s, d| switch_apart(s.printed, d.printed),
+        ),
+        Setting::one(
+            "equations",
+            |s, v| switch(v).map(|on| s.equations_open = on),
+            |s, d| switch_apart(s.equations_open, d.equations_open),
         ),
     ];
 
