@@ -140,3 +140,76 @@ fn step_4_the_budget_and_the_term_that_dominates() {
     let left = number(&channels[0][4]);
     says(&format!("the channels alone still leave {left:.2}° rms"));
 }
+
+/// The ```console blocks of docs/cli.md: each a list of commands (`$ …`, a trailing `\`
+/// continuing on the next line) with the lines each prints.
+fn console_blocks() -> Vec<Vec<(String, Vec<String>)>> {
+    let page = include_str!("../../docs/cli.md");
+    let mut blocks = Vec::new();
+    for block in page.split("```console\n").skip(1) {
+        let body = block.split("```").next().unwrap_or_default();
+        let mut commands: Vec<(String, Vec<String>)> = Vec::new();
+        let mut continued = false;
+        for line in body.lines() {
+            if let Some(command) = line.strip_prefix("$ ") {
+                commands.push((command.to_owned(), Vec::new()));
+            } else if let Some(last) = commands.last_mut().filter(|_| continued) {
+                last.0.push('\n');
+                last.0.push_str(line);
+            } else if let Some(last) = commands.last_mut() {
+                last.1.push(line.to_owned());
+            }
+            continued = line.ends_with('\\');
+        }
+        blocks.push(commands);
+    }
+    blocks
+}
+
+#[test]
+fn the_cli_pages_worked_examples_print_what_they_show() {
+    // Run in a directory of their own, one after another (the sweep's files serve the budget),
+    // with `fluxgate` on the PATH and the preset where the page names it.
+    let dir = std::path::PathBuf::from(env!("CARGO_TARGET_TMPDIR"))
+        .join(format!("cli-md-{}", std::process::id()));
+    std::fs::create_dir_all(dir.join("review/presets")).unwrap();
+    std::fs::write(dir.join("review/presets/mwd-grade.json"), MWD).unwrap();
+    let bin = std::path::Path::new(common::BIN).parent().unwrap();
+    let path = format!(
+        "{}:{}",
+        bin.display(),
+        std::env::var("PATH").unwrap_or_default()
+    );
+    let mut checked = Vec::new();
+    for commands in console_blocks() {
+        // The solve and calibrate examples read files the page does not write (layout.json,
+        // readings.csv, plan.csv): cli.rs and calibrate.rs check those.
+        let first = &commands[0].0;
+        if ![
+            "sweep",
+            "budget",
+            "housing",
+            "field",
+            "echo '{\"beta1\": 45",
+        ]
+        .iter()
+        .any(|c| first.contains(c))
+        {
+            continue;
+        }
+        for (command, shown) in commands {
+            let output = std::process::Command::new("sh")
+                .args(["-c", &command])
+                .current_dir(&dir)
+                .env("PATH", &path)
+                .output()
+                .unwrap();
+            assert!(output.status.success(), "{command}: {}", stderr(&output));
+            let printed = String::from_utf8(output.stdout).unwrap();
+            let printed: Vec<&str> = printed.lines().collect();
+            assert_eq!(printed, shown, "docs/cli.md: `{command}` prints");
+            checked.push(command);
+        }
+    }
+    assert_eq!(checked.len(), 7, "{checked:?}");
+}
