@@ -213,3 +213,51 @@ fn the_cli_pages_worked_examples_print_what_they_show() {
     }
     assert_eq!(checked.len(), 7, "{checked:?}");
 }
+
+#[test]
+fn the_housing_trade_off_in_words_is_the_runs() {
+    // docs/cli.md: "from 30° to 60° the bore shrinks from 23 to 15 mm while the azimuth rms
+    // grows from 0.44° to 0.79°; past 60° the error climbs steeply (1.2° at 70°, 1.5° at 75°)"
+    let page = include_str!("../../docs/cli.md");
+    let page = page.split_whitespace().collect::<Vec<_>>().join(" ");
+    let bore = |beta: &str| {
+        let output = run(
+            &[
+                "housing",
+                "--length",
+                "25",
+                "--diameter",
+                "3",
+                "--beta",
+                beta,
+            ],
+            "",
+        );
+        number(&table(&output).1[0][1])
+    };
+    let rms = |beta: u32| {
+        let tilted = format!(r#"{{"beta1": {beta}, "beta2": {beta}}}"#);
+        let (layout, tolerance) = (file("tilted", &tilted), file("mwd", MWD));
+        let args = [
+            "budget",
+            "--layout",
+            &layout,
+            "--tolerance",
+            &tolerance,
+            "--method",
+            "exact",
+        ];
+        number(&table(&run(&args, "")).1[0][4])
+    };
+    let words = format!(
+        "from 30° to 60° the bore shrinks from {:.0} to {:.0} mm while the azimuth rms grows \
+         from {:.2}° to {:.2}°; past 60° the error climbs steeply ({:.1}° at 70°, {:.1}° at 75°)",
+        bore("30"),
+        bore("60"),
+        rms(30),
+        rms(60),
+        rms(70),
+        rms(75)
+    );
+    assert!(page.contains(&words), "docs/cli.md does not say “{words}”");
+}
