@@ -408,12 +408,27 @@ fn step_8_opens_the_equations_and_its_printed_azimuths_are_the_screens() {
 }
 
 #[test]
-fn steps_9_and_10_open_the_tabs_they_name() {
-    // 9: "The Housing tab plots … for your core's length and diameter".
-    let (harness, _) = at_step(9);
+fn steps_9_and_10_show_what_their_words_say() {
+    // 9: "a core tilted by β needs a smaller bore. The Housing tab plots the bore against β
+    // above the 95th-percentile azimuth error … for your core's length and diameter".
+    let (mut harness, words) = at_step(9);
+    assert!(words.contains("a core tilted by β needs a smaller bore"));
     assert_eq!(harness.state().state.analysis.shown, Analysis::Housing);
     harness.get_by_role_and_label(Role::SpinButton, "core length L");
     harness.get_by_role_and_label(Role::SpinButton, "diameter d");
+    let housing = harness.state().state.housing;
+    let core = fluxgate_review::Core::new(housing.length, housing.diameter).expect("a core");
+    let bore = |beta: f64| core.fit(beta).expect("fits").inner_diameter;
+    assert!(bore(60.0) < bore(30.0) && bore(30.0) < bore(0.0));
+    for _ in 0..40 {
+        if harness.state().panels.housing.tilt_errors.points.len() == 16 {
+            break;
+        }
+        harness.run_steps(1);
+    }
+    let p95 = harness.state().panels.housing.tilt_errors.points.clone();
+    assert_eq!(p95.len(), 16, "the error curve, every tilt");
+    assert!(p95[15][1] > p95[0][1], "what the tilt costs: {p95:?}");
     // 10: "The Budget tab … (MWD-grade by default) … Press Run".
     let (harness, words) = at_step(10);
     assert!(words.contains("MWD-grade by default"));
