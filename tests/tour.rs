@@ -399,7 +399,10 @@ fn step_8_opens_the_equations_and_its_printed_azimuths_are_the_screens() {
             words.contains(&format!("ν = {dip:.0}°")) && words.contains(shown),
             "{words}"
         );
-        harness.get_by_label_contains(&format!("as printed, α = atan2(east, down) = {shown}"));
+        let printed_line = format!("as printed, α = atan2(east, down) = {shown}");
+        let line = harness.get_by_label_contains(&printed_line);
+        // On the screen: the panel scrolled down to eq. 5 when the step opened the section.
+        assert!(line.rect().max.y < 900.0, "{:?}", line.rect());
     }
     // "The corrected α stays at 30°".
     let readout = harness.state_mut().readout().clone();

@@ -116,16 +116,41 @@ fn tab(
     crate::panels::singular::ui(lang, ui, readout);
     true_azimuth(state, lang, ui, readout);
     ui.add_space(6.0);
-    // Open or folded as the state says (a tour step opens it); a click on the header
-    // toggles the state.
+    equations_section(state, ctx, ui, lit);
+    lit
+}
+
+/// *The equations, with today's numbers*: open or folded as the state says (a tour step opens
+/// it), a click on the header toggles the state. Opened by the state (a tour step, a link),
+/// the panel scrolls down to eq. 5, the last block, once the section has unfolded.
+fn equations_section(state: &mut UiState, ctx: &LabCtx, ui: &mut egui::Ui, lit: Option<Equation>) {
+    let lang = ctx.lang;
+    let scroll = ui.make_persistent_id("scroll to the equations");
+    let was_open = ui.data(|d| d.get_temp::<bool>(scroll.with("open")));
+    let open = state.analysis.equations_open;
     let section = egui::CollapsingHeader::new(lang.tr("The equations, with today's numbers"))
         .id_salt("equations")
-        .open(Some(state.analysis.equations_open))
+        .open(Some(open))
         .show(ui, |ui| equations::ui(state, ctx, ui, lit));
+    let pending = ui.data_mut(|d| {
+        d.insert_temp(scroll.with("open"), open);
+        let pending = d.get_temp_mut_or_default::<bool>(scroll);
+        *pending = open && (*pending || was_open != Some(true));
+        *pending
+    });
     if section.header_response.clicked() {
-        state.analysis.equations_open = !state.analysis.equations_open;
+        // The user's own click: the section unfolds where it is.
+        state.analysis.equations_open = !open;
+        ui.data_mut(|d| {
+            d.insert_temp(scroll.with("open"), !open);
+            d.insert_temp(scroll, false);
+        });
+    } else if let Some(body) = section.body_response.filter(|_| pending)
+        && section.openness >= 1.0
+    {
+        ui.scroll_to_rect(body.rect, Some(egui::Align::Max));
+        ui.data_mut(|d| d.insert_temp(scroll, false));
     }
-    lit
 }
 
 /// The azimuth from true north, α + D, with D from the place on Earth.
