@@ -305,23 +305,9 @@ impl Units {
         Ok(bytes)
     }
 
-    /// A bias in the profile's unit: `(value, unit)`; `None` for a scale or an angle.
+    /// A bias in the profile's unit (see [`profiled::bias_in_unit`]).
     fn bias_in_unit(&self, key: FitKey, value: f64) -> Option<(f64, &'static str)> {
-        let FitKey::Channel(channel) = key else {
-            return None;
-        };
-        if channel.is_scale() {
-            return None;
-        }
-        if channel.is_fluxgate() {
-            let unit = self.profile.field.unit;
-            unit.in_si()
-                .map(|si| (value * self.reference.field / si, unit.name()))
-        } else {
-            let unit = self.profile.gravity.unit;
-            unit.in_si()
-                .map(|si| (value * self.reference.gravity / si, unit.name()))
-        }
+        profiled::bias_in_unit(&self.profile, &self.reference, key, value)
     }
 
     /// The report with each bias also in the profile's unit.

@@ -596,6 +596,9 @@ OPTIONS
     --tolerance FILE  its noise_g and noise_m are the reading noise (1 sigma per reading, both
                       above zero): the predicted 1 sigma per term goes to stderr
     --dip D           the stand's local dip, degrees (default 70)
+    --profile P --place LAT,LON,ALT_KM,DATE | --field-total NT [--gravity M_S2]
+                      give each bias's predicted 1 sigma in the profile's unit too (nT, mg:
+                      sigma times the reference magnitude)
 
 OUTPUT: alpha,theta,phi,dip per station on stdout, ready for `fluxgate simulate` (and, with
 the readings pasted beside it, for `fluxgate calibrate`).

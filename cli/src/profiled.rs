@@ -108,6 +108,32 @@ pub fn profile(name: Option<&str>) -> Result<ToolProfile, Fatal> {
         .map_err(|e| Fatal::Usage(format!("profile file {}: {e}", path.display())))
 }
 
+/// A fitted bias `value` (a fraction of |M| or |G|) in the profile's unit: `(value, unit)`;
+/// `None` for a scale, an angle, or a profile in the reference's own unit.
+#[must_use]
+pub fn bias_in_unit(
+    profile: &ToolProfile,
+    reference: &Reference,
+    key: fluxgate_review::calibrate::FitKey,
+    value: f64,
+) -> Option<(f64, &'static str)> {
+    let fluxgate_review::calibrate::FitKey::Channel(channel) = key else {
+        return None;
+    };
+    if channel.is_scale() {
+        return None;
+    }
+    if channel.is_fluxgate() {
+        let unit = profile.field.unit;
+        unit.in_si()
+            .map(|si| (value * reference.field / si, unit.name()))
+    } else {
+        let unit = profile.gravity.unit;
+        unit.in_si()
+            .map(|si| (value * reference.gravity / si, unit.name()))
+    }
+}
+
 /// The reference for `solve` when none is given: the angles do not depend on the readings'
 /// scale, so readings in units need no reference — unless the layout's channel biases (which
 /// are fractions of |M| and |G|) must be undone first.

@@ -37,6 +37,8 @@ pub struct StationsArgs {
     pub tolerance: Option<PathBuf>,
     /// The stand's dip, degrees.
     pub dip: f64,
+    /// `--profile P` with a reference: each bias's predicted 1σ in the profile's unit too.
+    pub units: Option<(String, crate::profiled::ReferenceArgs)>,
 }
 
 /// Parses the options. `Ok(None)` means `--help`.
@@ -46,9 +48,17 @@ pub struct StationsArgs {
 pub fn parse(parser: &mut lexopt::Parser) -> Result<Option<StationsArgs>, String> {
     let (mut plan_kind, mut count, mut layout, mut tolerance, mut dip) =
         (None, None, None, None, None);
+    let (mut profile, mut flags) = (None, crate::profiled::ReferenceFlags::default());
     while let Some(arg) = parser.next().map_err(|e| e.to_string())? {
         match arg {
             Short('h') | Long("help") => return Ok(None),
+            Long("profile") => set_once(&mut profile, "--profile", text(parser)?)?,
+            Long(flag)
+                if flag != "dip" && crate::profiled::ReferenceFlags::FLAGS.contains(&flag) =>
+            {
+                let flag = flag.to_owned();
+                flags.take(&flag, parser)?;
+            }
             Long("layout") => path(parser, "--layout", &mut layout)?,
             Long("tolerance") => path(parser, "--tolerance", &mut tolerance)?,
             Long("plan") => {
@@ -100,12 +110,25 @@ pub fn parse(parser: &mut lexopt::Parser) -> Result<Option<StationsArgs>, String
         }
         _ => {}
     }
+    let units = match (profile, flags.finish(false)?) {
+        (None, None) => None,
+        (Some(p), Some(r)) => Some((p, r)),
+        _ => {
+            return Err(
+                "--profile and the reference (--place LAT,LON,ALT_KM,DATE or \
+                        --field-total NT [--gravity M_S2]) go together: the biases' 1 sigma \
+                        in the profile's units needs both"
+                    .into(),
+            );
+        }
+    };
     Ok(Some(StationsArgs {
         plan: plan_kind,
         count: count.or(fixed),
         layout,
         tolerance,
         dip: dip.unwrap_or(70.0),
+        units,
     }))
 }
 
@@ -167,13 +190,27 @@ pub fn run(args: &StationsArgs) -> Result<(String, Option<String>), Fatal> {
                 noise.gravity,
                 noise.field
             );
+            let units = match &args.units {
+                Some((p, r)) => Some((
+                    crate::profiled::profile(Some(p))?,
+                    crate::profiled::reference(r)?,
+                )),
+                None => None,
+            };
             for (key, s) in keys.iter().zip(sigma) {
                 let unit = if matches!(key, FitKey::Layout(_)) {
                     "°"
                 } else {
                     ""
                 };
-                let _ = writeln!(out, "{:<10} {s:.6e}{unit}", key.name());
+                let _ = write!(out, "{:<10} {s:.6e}{unit}", key.name());
+                if let Some((value, unit)) = units
+                    .as_ref()
+                    .and_then(|(p, r)| crate::profiled::bias_in_unit(p, r, *key, s))
+                {
+                    let _ = write!(out, " ({value:.2} {unit})");
+                }
+                out.push('\n');
             }
             Some(out)
         }

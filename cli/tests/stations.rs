@@ -103,3 +103,58 @@ fn bad_plans_are_named() {
         "not a whole number 1 to 1000",
     );
 }
+
+/// With a profile and a reference (issue 19), each bias's predicted 1σ is also given in the
+/// profile's unit: σ × the reference magnitude; without the reference, named.
+#[test]
+fn the_biases_sigma_in_the_profiles_units() {
+    let noise = common::layout_file(
+        "stations-noise-units",
+        r#"{"noise_g": 2e-4, "noise_m": 5e-4}"#,
+    );
+    let profile = common::layout_file(
+        "stations-profile",
+        r#"{"gravity": {"columns": ["GX","GY","GZ"], "unit": "mg"}, "field": {"columns": ["HX","HY","HZ"], "unit": "uT"}}"#,
+    );
+    let (n, p) = (noise.to_str().unwrap(), profile.to_str().unwrap());
+    let out = run(
+        &[
+            "stations",
+            "--plan",
+            "classic24",
+            "--tolerance",
+            n,
+            "--profile",
+            p,
+            "--field-total",
+            "50000",
+        ],
+        "",
+    );
+    assert_eq!(common::code(&out), 0, "{}", common::stderr(&out));
+    let report = common::stderr(&out);
+    let line = report.lines().find(|l| l.starts_with("bias_x")).unwrap();
+    let sigma: f64 = line.split_whitespace().nth(1).unwrap().parse().unwrap();
+    let shown = format!("({:.2} uT)", sigma * 50.0);
+    assert!(line.ends_with(&shown), "{line} {shown}");
+    assert!(
+        !report
+            .lines()
+            .any(|l| l.starts_with("scale_x") && l.contains('('))
+    );
+    assert_usage_error(
+        &run(
+            &[
+                "stations",
+                "--plan",
+                "classic24",
+                "--tolerance",
+                n,
+                "--profile",
+                p,
+            ],
+            "",
+        ),
+        "--profile and the reference",
+    );
+}
