@@ -45,7 +45,9 @@ impl Appearance {
         if ctx.theme() != theme {
             ctx.set_theme(theme);
         }
-        let zoom = self.zoom() * zoom_correction;
+        // The window at zoom 1 (the content rectangle is in points at the zoom in force).
+        let window = ctx.content_rect().size() * ctx.zoom_factor() / zoom_correction;
+        let zoom = self.zoom_for(window.x, window.y) * zoom_correction;
         if (ctx.zoom_factor() - zoom).abs() > f32::EPSILON {
             ctx.set_zoom_factor(zoom);
         }

@@ -1,6 +1,6 @@
 //! The layout system under egui_kittest (rendered by wgpu on lavapipe): the arrangement at
 //! narrow, medium and wide sizes (snapshots), the collapse buttons, the keyboard (slider
-//! nudges, shortcuts, the help overlay), lecture mode and the light theme.
+//! nudges, shortcuts, the help overlay) and the light theme (lecture mode: tests/lecture.rs).
 #![allow(clippy::float_cmp)] // values stepped through the UI must arrive exactly
 
 use eframe::egui::{self, Key, Modifiers, accesskit::Role};
@@ -251,38 +251,6 @@ fn view_shortcuts_move_the_camera() {
     harness.key_press(Key::R);
     harness.run();
     assert_eq!(harness.state().state.camera, default);
-}
-
-#[test]
-fn lecture_mode_enlarges_everything_and_hides_the_renderer_line() {
-    let mut harness = harness(1440.0, 900.0);
-    let slider = |h: &Harness<'_, FluxgateLab>| {
-        h.state()
-            .panels
-            .controls
-            .slider_rects
-            .iter()
-            .find(|(p, _)| *p == Param::Alpha)
-            .map(|(_, r)| *r)
-            .unwrap()
-    };
-    let normal = slider(&harness);
-    assert!(harness.query_by_label_contains("Renderer:").is_some());
-    harness.state_mut().apply_query("#lecture=1");
-    harness.run();
-    assert!(harness.state().state.appearance.lecture);
-    assert_eq!(harness.ctx.zoom_factor(), 1.5);
-    let big = slider(&harness);
-    // Rectangles are in points; on screen a point is now 1.5 pixels.
-    assert!(
-        big.height() * 1.5 > normal.height() * 1.4,
-        "{normal:?} → {big:?}"
-    );
-    assert!(harness.query_by_label_contains("Renderer:").is_none());
-    assert_view_uncovered(&harness.state().layout, 0.15);
-    harness.state_mut().apply_query("#lecture=0");
-    harness.run();
-    assert_eq!(harness.ctx.zoom_factor(), 1.0);
 }
 
 #[test]

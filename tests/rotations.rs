@@ -142,3 +142,70 @@ fn a_bad_walk_is_named_and_changes_nothing() {
     assert_eq!(walk(&harness), None);
     assert!(!fluxgate_lab::address::to_query(&harness.state().state).contains("walk"));
 }
+
+/// Clicks the analysis tab titled `title` (the one in the analysis panel).
+fn tab(harness: &mut Harness<'_, FluxgateLab>, title: &str) {
+    let panel = harness.state().layout.readouts.expect("shown");
+    harness
+        .get_all_by_role_and_label(Role::Button, title)
+        .find(|b| panel.contains_rect(b.rect()))
+        .unwrap_or_else(|| panic!("the {title} tab"))
+        .click();
+    harness.run_steps(3);
+}
+
+#[test]
+fn leaving_the_tab_mid_turn_the_view_shows_the_full_orientation_as_the_tables_do() {
+    let mut harness = new_harness("#analysis=rotations&walk=0.5");
+    harness.get_by_role_and_label(Role::Button, "Play").click();
+    harness.run_steps(2);
+    let mid = walk(&harness).expect("on");
+    assert!(mid > 0.5 && mid < 3.0, "{mid}");
+    assert_eq!(
+        harness.state().panels.view.walk,
+        Some(mid),
+        "the view follows"
+    );
+    let texts = |h: &Harness<'_, FluxgateLab>| -> Vec<String> {
+        h.state()
+            .panels
+            .view
+            .labels
+            .iter()
+            .map(|l| l.text.clone())
+            .collect()
+    };
+    assert!(
+        texts(&harness).contains(&"x'".to_owned()),
+        "{:?}",
+        texts(&harness)
+    );
+    tab(&mut harness, "Readouts");
+    let paused = walk(&harness).expect("kept");
+    harness.run_steps(3);
+    let app = harness.state();
+    assert_eq!(
+        app.panels.view.walk, None,
+        "the full orientation, as the tables"
+    );
+    assert!(!app.panels.rotations.player.playing, "the player paused");
+    assert_eq!(
+        walk(&harness),
+        Some(paused),
+        "where it was, for coming back"
+    );
+    let shown = texts(&harness);
+    assert!(
+        !shown.contains(&"x'".to_owned())
+            && ["F_x", "F_y", "F_z"]
+                .iter()
+                .any(|f| shown.contains(&(*f).to_owned())),
+        "the body and its fluxgates, not a frame in flight: {shown:?}"
+    );
+    tab(&mut harness, "Rotations");
+    assert_eq!(
+        harness.state().panels.view.walk,
+        Some(paused),
+        "the walk again"
+    );
+}

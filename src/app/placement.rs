@@ -45,9 +45,12 @@ pub fn place(
     (rects, times)
 }
 
-/// A vertical scroll area that fills its panel.
+/// A scroll area that fills its panel. It scrolls both ways: content wider than the panel
+/// (a Russian label, a matrix) scrolls sideways instead of widening the panel, so a panel's
+/// width is its default for the arrangement or what the user dragged it to, and nothing in it
+/// or beside it moves when its content changes (issue 17, item 3). Text wraps at the width.
 fn scrolled(id: &'static str) -> egui::ScrollArea {
-    egui::ScrollArea::vertical().id_salt(id).auto_shrink(false)
+    egui::ScrollArea::both().id_salt(id).auto_shrink(false)
 }
 
 /// The 3D view, with the calibration's stations when it has some; returns where it was drawn.
@@ -78,16 +81,14 @@ fn side_by_side(
     let mut open = state.panels.controls_open;
     rects.controls = egui::Panel::left("controls")
         .resizable(true)
+        // Wide enough for every English slider label beside its slider.
         .default_size(if arrangement == Arrangement::Wide {
-            330.0
+            350.0
         } else {
-            300.0
+            330.0
         })
         .size_range(220.0..=side_max)
         .show_collapsible(ui, &mut open, |ui| {
-            // Here the clip is the panel's outer rectangle: as egui's panels do,
-            // it grows to fit content wider than it, up to `side_max`.
-            panels.controls.room = (side_max - ui.clip_rect().width()).max(0.0);
             let shown = scrolled("controls").show(ui, |ui| {
                 let ctx = shared.ctx(&state.params, ui);
                 panels.controls.ui(state, &ctx, ui);
@@ -102,7 +103,8 @@ fn side_by_side(
     let readouts = if arrangement == Arrangement::Wide {
         egui::Panel::right("readouts")
             .resizable(true)
-            .default_size(430.0)
+            // Wide enough for the error table in English beside a view of useful size.
+            .default_size(460.0)
             .size_range(260.0..=side_max)
     } else {
         let height = window.height();
@@ -150,7 +152,6 @@ fn stacked(
     times[2] = now_ms() - t;
     let t = now_ms();
     let tab = state.panels.tab;
-    panels.controls.room = 0.0;
     let below = egui::CentralPanel::default()
         .show(ui, |ui| {
             if tab == Tab::Readouts {

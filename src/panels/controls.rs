@@ -8,15 +8,11 @@ use crate::lab_ctx::LabCtx;
 use crate::params::{Group, Param, Upper};
 use crate::state::UiState;
 
-/// The angles panel: where its sliders were drawn, and how far it may still grow.
+/// The angles panel: where its sliders were drawn.
 #[derive(Clone, Debug, Default)]
 pub struct Controls {
     /// Where each slider was last drawn (points), for scripts that drag them.
     pub slider_rects: Vec<(Param, egui::Rect)>,
-    /// How much wider (points) the panel may still grow this frame: its labels wrap only
-    /// beyond that, so it takes the width they need up to its largest, then they wrap (set by
-    /// the shell, which places it).
-    pub room: f32,
     /// The graphics backend, as the user should hear of it (`WebGPU`, `WebGL2`, `Vulkan`…).
     pub backend: String,
 }
@@ -33,7 +29,7 @@ impl Controls {
         self.slider_rects.clear();
         for group in Group::ALL {
             ui.add_space(6.0);
-            ui.horizontal(|ui| {
+            ui.horizontal_wrapped(|ui| {
                 ui.strong(lang.tr(group.title()));
                 if ui
                     .small_button(lang.tr("Reset"))
@@ -58,7 +54,6 @@ impl Controls {
         ui.add_space(8.0);
         let title = wrapped_title(
             ui,
-            self.room,
             lang.tr("Misprints in the paper (the app uses the corrections)"),
         );
         egui::CollapsingHeader::new(title).show(ui, |ui| {
@@ -99,13 +94,12 @@ fn shift_nudge(ui: &egui::Ui, value: &mut f64, step: f64, range: std::ops::Range
     *value = (*value + 9.0 * step * presses).clamp(*range.start(), *range.end());
 }
 
-/// `text` laid out to wrap at `width` points more than the room left in `ui`, in `style`.
+/// `text` laid out to wrap at `width` points, in `style`.
 ///
-/// egui never wraps a slider's label or a collapsing header's title: the panel grows to fit
-/// them, up to its largest width ([`FluxgateLab::controls_room`] to go), and beyond that they
-/// were clipped (a tablet held upright, issue 15). Text laid out here grows the panel the
-/// same way and wraps where the panel cannot grow any more; where it fits, it is the same
-/// single line.
+/// egui never wraps a slider's label or a collapsing header's title: a panel grew to fit them
+/// (and stayed wider after, issue 17 item 3), or clipped them (a tablet held upright, issue
+/// 15). The panel keeps its width ([`crate::app`]'s placement), and text laid out here wraps at
+/// it; where it fits, it is the same single line.
 fn wrapped(
     ui: &egui::Ui,
     text: &str,
@@ -116,9 +110,9 @@ fn wrapped(
 }
 
 /// A collapsing header's title, wrapped where the panel cannot grow to fit it ([`wrapped`]).
-fn wrapped_title(ui: &egui::Ui, room: f32, title: &str) -> egui::WidgetText {
+fn wrapped_title(ui: &egui::Ui, title: &str) -> egui::WidgetText {
     let spacing = ui.spacing();
-    let width = ui.available_width() + room - spacing.indent - spacing.button_padding.x;
+    let width = ui.available_width() - spacing.indent - spacing.button_padding.x;
     wrapped(ui, title, width, egui::TextStyle::Button).into()
 }
 
@@ -138,9 +132,8 @@ impl Controls {
         let enabled = !(param == Param::Dip && state.place.dip_from_place);
         let value = state.params.get_mut(param);
         let text = format!("{} {}", param.symbol(), lang.tr(param.plain_name()));
-        let room = self.room;
         let label = |ui: &mut egui::Ui| {
-            let width = ui.available_width() + room;
+            let width = ui.available_width();
             ui.add(egui::Label::new(wrapped(
                 ui,
                 &text,
@@ -167,7 +160,7 @@ impl Controls {
                             param.unit(),
                         )),
                 );
-                let beside = ui.available_width() + room >= MIN_LABEL_BESIDE;
+                let beside = ui.available_width() >= MIN_LABEL_BESIDE;
                 (slider, beside.then(|| label(ui)))
             });
             let (slider, beside) = row.inner;
@@ -198,7 +191,7 @@ impl Controls {
             Group::BelievedChannels => state.params.believed.is_none_or(|b| b.ideal_channels()),
             _ => state.params.built.ideal_channels(),
         };
-        egui::CollapsingHeader::new(wrapped_title(ui, self.room, title))
+        egui::CollapsingHeader::new(wrapped_title(ui, title))
             .id_salt(group.title())
             .default_open(open)
             .show(ui, |ui| {
@@ -228,7 +221,7 @@ impl Controls {
         let lang = ctx.lang;
         ui.add_space(6.0);
         let params = &mut state.params;
-        ui.horizontal(|ui| {
+        ui.horizontal_wrapped(|ui| {
             ui.strong(lang.tr(Group::Believed.title()));
             let mut same = params.believed.is_none();
             if ui
@@ -245,7 +238,7 @@ impl Controls {
         if params.believed.is_none() {
             return;
         }
-        ui.horizontal(|ui| {
+        ui.horizontal_wrapped(|ui| {
             if ui
                 .small_button(lang.tr("Copy from as built"))
                 .on_hover_text(lang.tr("Set every believed angle, bias and scale to the built one"))

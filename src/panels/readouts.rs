@@ -14,26 +14,32 @@ use crate::state::UiState;
 /// The readouts panel: the readings, the recovered field and angles with their errors.
 /// The Readouts tab: what its panel keeps of its own is the equation a hovered readout came
 /// from (lit in the equations below it).
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct Readouts {
     /// The equation the readout under the pointer came from, if one is.
     pub lit_equation: Option<crate::panels::equations::Equation>,
+    /// Where the table of the angles recovered and their errors was drawn in the last frame
+    /// (points, on the screen), for the tests: it should be on screen whole.
+    pub error_table: Option<egui::Rect>,
 }
 
 impl Readouts {
     /// The readouts of the state's parameters (recovered angles, their errors, the
     /// projections), hovering one lights the equation it came from.
     pub fn ui(&mut self, state: &mut UiState, ctx: &LabCtx, ui: &mut egui::Ui) {
-        self.lit_equation = tab(state, ctx, ui);
+        let (lit, table) = tab(state, ctx, ui);
+        self.lit_equation = lit;
+        self.error_table = Some(table);
     }
 }
 
-/// The readouts and the equations; returns the equation the hovered readout came from.
+/// The readouts and the equations; returns the equation the hovered readout came from, and
+/// where the table of the errors went.
 fn tab(
     state: &mut UiState,
     ctx: &LabCtx,
     ui: &mut egui::Ui,
-) -> Option<crate::panels::equations::Equation> {
+) -> (Option<crate::panels::equations::Equation>, egui::Rect) {
     let lang = ctx.lang;
     let readout = ctx.readout;
     ui.heading(lang.tr("Readouts"));
@@ -87,7 +93,7 @@ fn tab(
     });
     ui.add_space(6.0);
     ui.strong(lang.tr("Angles recovered, and their error against the truth"));
-    egui::Grid::new("angles")
+    let table = egui::Grid::new("angles")
         .striped(true)
         .min_col_width(52.0)
         .show(ui, |ui| {
@@ -111,7 +117,9 @@ fn tab(
             for s in &readout.solutions {
                 solution_rows(ui, lang, readout, s, &mut from);
             }
-        });
+        })
+        .response
+        .rect;
     problems(ui, lang, readout);
     crate::panels::singular::ui(lang, ui, readout);
     true_azimuth(state, lang, ui, readout);
@@ -119,7 +127,7 @@ fn tab(
     egui::CollapsingHeader::new(lang.tr("The equations, with today's numbers"))
         .id_salt("equations")
         .show(ui, |ui| equations::ui(state, ctx, ui, lit));
-    lit
+    (lit, table)
 }
 
 /// The azimuth from true north, α + D, with D from the place on Earth.

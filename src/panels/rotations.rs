@@ -50,12 +50,18 @@ impl Rotations {
     }
 }
 
-/// Moves a playing walk on by `dt` seconds; it stops at Rb.
+/// Moves a playing walk on by `dt` seconds; it stops at Rb, and pauses where it is when the
+/// Rotations tab is not shown (the view then shows the full orientation,
+/// [`UiState::walk_in_view`]).
 fn advance(player: &mut Player, state: &mut UiState, dt: f64) {
     let Some(position) = &mut state.walk else {
         player.playing = false;
         return;
     };
+    if state.analysis.shown != crate::analysis::Analysis::Rotations {
+        player.playing = false;
+        return;
+    }
     if !player.playing {
         return;
     }
@@ -109,9 +115,10 @@ fn tab(player: &mut Player, state: &mut UiState, ctx: &LabCtx, ui: &mut egui::Ui
     buttons(player, lang, ui, &mut position);
     // No step: a stepped slider rounds the value it is shown, which would stop a walk in
     // flight (and snap it) on the first frame.
-    let slider = egui::Slider::new(&mut position, 0.0..=3.0)
-        .text(lang.tr("position: 0 = R0, 1 after α, 2 after θ, 3 = Rb"));
-    if ui.add(slider).changed() {
+    // The slider's own text never wraps: its words go under it, where they can.
+    let slider = ui.add(egui::Slider::new(&mut position, 0.0..=3.0));
+    let words = ui.label(lang.tr("position: 0 = R0, 1 after α, 2 after θ, 3 = Rb"));
+    if slider.labelled_by(words.id).changed() {
         player.playing = false;
     }
     state.walk = Some(position);
@@ -149,11 +156,11 @@ fn tab(player: &mut Player, state: &mut UiState, ctx: &LabCtx, ui: &mut egui::Ui
         }
     };
     ui.label(RichText::new(stage).strong());
-    ui.horizontal_wrapped(|ui| {
-        let (axis, angle) = walk.turn.map_or(("·", 0.0), |t| {
-            (axis_name(t.axis()), walk.angle_in_flight.degrees())
-        });
-        let rotation = format!("A({axis}, {angle:.2}°)");
+    let (axis, angle) = walk.turn.map_or(("·", 0.0), |t| {
+        (axis_name(t.axis()), walk.angle_in_flight.degrees())
+    });
+    let rotation = format!("A({axis}, {angle:.2}°)");
+    let both = |ui: &mut egui::Ui| {
         matrix(ui, &rotation, &rotation, walk.rotation);
         matrix(
             ui,
@@ -161,7 +168,15 @@ fn tab(player: &mut Player, state: &mut UiState, ctx: &LabCtx, ui: &mut egui::Ui
             "running product: R' from R0",
             walk.frame_from_reference.matrix(),
         );
-    });
+    };
+    // Side by side where the panel has room for both, else one under the other: the panel
+    // keeps its width whatever is in it (issue 17, item 3), and a wrapping row would put the
+    // second beside the first before knowing it does not fit.
+    if ui.available_width() >= 2.0 * matrix_width(ui) + 2.0 * ui.spacing().item_spacing.x {
+        ui.horizontal(both);
+    } else {
+        both(ui);
+    }
     vectors(ui, lang, &walk, &params, position);
 }
 
@@ -259,6 +274,15 @@ fn buttons(player: &mut Player, lang: crate::i18n::Lang, ui: &mut egui::Ui, posi
     if player.playing {
         ui.ctx().request_repaint();
     }
+}
+
+/// How wide [`matrix`] draws a matrix's numbers (points).
+fn matrix_width(ui: &egui::Ui) -> f32 {
+    let font = egui::TextStyle::Monospace.resolve(ui.style());
+    let number = ui
+        .painter()
+        .layout_no_wrap("+0.000000".to_owned(), font, egui::Color32::WHITE);
+    3.0 * number.size().x + 2.0 * ui.spacing().item_spacing.x
 }
 
 /// A 3×3 matrix with its title, to six decimals; `id` names its grid (the same in every

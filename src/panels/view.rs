@@ -10,16 +10,30 @@ use crate::i18n::Lang;
 use crate::lab_ctx::LabCtx;
 use crate::panels::export_menu::Action;
 use crate::render::{GpuFrame, SceneCallback};
-use crate::scene::{Scene, SceneStyle};
+use crate::scene::{Scene, SceneStyle, declutter};
 use crate::state::UiState;
 
-/// The 3D view: whether it has a GPU renderer, and the size of its render target.
-#[derive(Clone, Copy, Debug, Default)]
+/// The 3D view: whether it has a GPU renderer, the size of its render target, and what it
+/// drew in the last frame (for the tests, as the figures are recorded).
+#[derive(Clone, Debug, Default)]
 pub struct View {
     /// Whether the scene's wgpu pipelines were made (else the view says why it is empty).
     pub has_renderer: bool,
     /// The render target in the last frame, device pixels.
     pub target_px: [u32; 2],
+    /// The labels painted in the last frame, in the lab's language, and where (points).
+    pub labels: Vec<DrawnLabel>,
+    /// The walk's position the last frame drew, or `None`: the full orientation.
+    pub walk: Option<f64>,
+}
+
+/// A label the view painted: its text and where.
+#[derive(Clone, Debug, PartialEq)]
+pub struct DrawnLabel {
+    /// The text, as painted.
+    pub text: String,
+    /// Where (points), its shadow included.
+    pub rect: egui::Rect,
 }
 
 impl View {
@@ -42,7 +56,10 @@ impl View {
         let scene = {
             let params = state.params;
             let readings = ctx.readout.readings;
-            let mut scene = match state.walk.and_then(|p| params.orientation().walk(p)) {
+            let mut scene = match state
+                .walk_in_view()
+                .and_then(|p| params.orientation().walk(p))
+            {
                 Some(walk) => Scene::build_walk(&params, &readings, style, &walk),
                 None => Scene::build_styled(&params, &readings, style),
             };
@@ -109,19 +126,27 @@ impl View {
             Color32::LIGHT_GRAY,
         );
         }
-        labels(&painter, &scene, clip_from_world, rect, lang);
+        self.labels = labels(&painter, &scene, clip_from_world, rect, lang);
+        self.walk = state.walk_in_view();
         rect
     }
 }
 
-/// The scene's labels, each over a shadow, where its point projects into `rect`.
+/// The scene's labels, each over a shadow, near where its point projects into `rect` and
+/// apart from each other ([`declutter::place`]; one that finds no room is left out). Returns
+/// each label painted, with where.
 fn labels(
     painter: &egui::Painter,
     scene: &Scene,
     clip_from_world: glam::Mat4,
     rect: egui::Rect,
     lang: crate::i18n::Lang,
-) {
+) -> Vec<DrawnLabel> {
+    let font = egui::FontId::proportional(15.0);
+    let [sr, sg, sb, _] = scene.style.palette.label_shadow.map(channel);
+    let shadow = Color32::from_rgb(sr, sg, sb);
+    let mut wanted = Vec::with_capacity(scene.labels.len());
+    let mut texts = Vec::with_capacity(scene.labels.len());
     for label in &scene.labels {
         let clip = clip_from_world * label.at.extend(1.0);
         if clip.w <= 1e-3 {
@@ -132,27 +157,30 @@ fn labels(
             rect.left() + (ndc.x + 1.0) * 0.5 * rect.width(),
             rect.top() + (1.0 - ndc.y) * 0.5 * rect.height(),
         );
-        #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)] // in [0, 255]
         let [r, g, b, _] = label.color.map(channel);
-        let font = egui::FontId::proportional(15.0);
-        let [sr, sg, sb, _] = scene.style.palette.label_shadow.map(channel);
-        let shadow = Color32::from_rgb(sr, sg, sb);
         let text = label.text_in(lang);
-        painter.text(
-            at + egui::vec2(1.0, 1.0),
-            egui::Align2::CENTER_CENTER,
-            text,
-            font.clone(),
+        let galley =
+            painter.layout_no_wrap(text.to_owned(), font.clone(), Color32::from_rgb(r, g, b));
+        // The shadow is a point right and below: part of the label's room.
+        wanted.push(declutter::Wanted {
+            at,
+            size: galley.size() + egui::vec2(1.0, 1.0),
+        });
+        texts.push((text.to_owned(), galley));
+    }
+    let places = declutter::place(&wanted, rect);
+    let mut drawn = Vec::with_capacity(places.len());
+    for ((text, galley), place) in texts.into_iter().zip(places) {
+        let Some(place) = place else { continue };
+        painter.galley_with_override_text_color(
+            place.min + egui::vec2(1.0, 1.0),
+            galley.clone(),
             shadow,
         );
-        painter.text(
-            at,
-            egui::Align2::CENTER_CENTER,
-            text,
-            font,
-            Color32::from_rgb(r, g, b),
-        );
+        painter.galley(place.min, galley, Color32::PLACEHOLDER);
+        drawn.push(DrawnLabel { text, rect: place });
     }
+    drawn
 }
 
 /// A colour channel in `[0, 1]` as a byte.

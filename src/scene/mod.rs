@@ -10,6 +10,7 @@ use glam::{DVec3, Vec3};
 use crate::i18n::{Lang, tx};
 use crate::params::Params;
 
+pub mod declutter;
 pub mod printed;
 pub mod stations;
 pub mod walk;

@@ -84,11 +84,36 @@ impl Appearance {
         ),
     ];
 
-    /// The zoom factor this appearance asks of egui.
+    /// The least room (points, at the lecture zoom) lecture mode leaves: the wide arrangement's
+    /// width (1200, `Arrangement::WIDE_FROM`), so that the view keeps the middle
+    /// with the angles and the readouts beside it, and a height that keeps the readouts' error
+    /// table on screen.
+    pub const LECTURE_ROOM: [f32; 2] = [1200.0, 640.0];
+
+    /// The zoom factor this appearance asks of egui, in a window `width` × `height` points at
+    /// zoom 1: 1 normally; in lecture mode the largest up to [`Self::LECTURE_ZOOM`] that still
+    /// leaves [`Self::LECTURE_ROOM`], and never below 1 (issue 17, item 8: at 1.5 a 1440×900
+    /// projector fell to the medium arrangement, the view small and its labels piled up).
+    ///
+    /// ```
+    /// use fluxgate_lab::state::appearance::Appearance;
+    /// let lecture = Appearance { lecture: true, ..Appearance::default() };
+    /// assert_eq!(lecture.zoom_for(1920.0, 1080.0), 1.5);
+    /// assert_eq!(lecture.zoom_for(1440.0, 900.0), 1.2);
+    /// assert_eq!(lecture.zoom_for(1280.0, 720.0), 1.06);
+    /// assert_eq!(lecture.zoom_for(800.0, 600.0), 1.0);
+    /// assert_eq!(Appearance::default().zoom_for(1920.0, 1080.0), 1.0);
+    /// ```
     #[must_use]
-    pub const fn zoom(&self) -> f32 {
-        if self.lecture {
-            Self::LECTURE_ZOOM
+    pub fn zoom_for(&self, width: f32, height: f32) -> f32 {
+        if !self.lecture {
+            return 1.0;
+        }
+        let [w, h] = Self::LECTURE_ROOM;
+        // In hundredths, rounded down: a zoom a hair too large would leave 1199.99 points.
+        let fits = ((width / w).min(height / h) * 100.0).floor() / 100.0;
+        if fits.is_finite() {
+            fits.clamp(1.0, Self::LECTURE_ZOOM)
         } else {
             1.0
         }

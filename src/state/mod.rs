@@ -47,6 +47,18 @@ pub struct UiState {
     pub calibration: calibration::CalibrationSettings,
 }
 
+impl UiState {
+    /// The walk the 3D view shows: [`UiState::walk`] while the Rotations tab is the analysis
+    /// chosen, else none — the full orientation, which every other tab's tables show, so the
+    /// view and the tables agree at all times (issue 17, item 8). The walk itself stays where
+    /// it was, for when the Rotations tab is chosen again.
+    #[must_use]
+    pub fn walk_in_view(&self) -> Option<f64> {
+        self.walk
+            .filter(|_| self.analysis.shown == analysis::Analysis::Rotations)
+    }
+}
+
 /// The walk's address setting, [`UiState::walk`]: `walk=0..3`; absent or `off`: not walking.
 pub const WALK: &[Setting<Option<f64>>] = &[Setting::one(
     "walk",
