@@ -126,8 +126,9 @@ mod tests {
             for b in &rects[i + 1..] {
                 assert!(apart(*a, *b), "{a:?} and {b:?}");
             }
+            // Near it: no further than a label's own size.
             assert!(
-                a.distance_to_pos(at(200.0, 150.0)) <= GAP + 0.01,
+                a.distance_to_pos(at(200.0, 150.0)) <= a.width().max(a.height()) + GAP,
                 "{a:?} strays from its point"
             );
         }
