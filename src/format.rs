@@ -9,20 +9,46 @@ pub const FAIR: Color32 = Color32::from_rgb(225, 215, 90);
 /// An error below 1°, or a warning.
 pub const WARN: Color32 = Color32::from_rgb(240, 160, 70);
 /// An error of 1° or more, or a failure.
-pub const BAD: Color32 = Color32::from_rgb(240, 90, 80);
+pub const BAD: Color32 = Color32::from_rgb(250, 120, 110);
 
-/// `color` made readable on the current theme's background: as is on dark panels, darker on
-/// light ones (the status colours are bright for a dark theme).
+/// [`GOOD`] as drawn on a light theme.
+pub const GOOD_ON_LIGHT: Color32 = Color32::from_rgb(0, 110, 0);
+/// [`FAIR`] as drawn on a light theme (a dark yellow).
+pub const FAIR_ON_LIGHT: Color32 = Color32::from_rgb(125, 95, 0);
+/// [`WARN`] as drawn on a light theme.
+pub const WARN_ON_LIGHT: Color32 = Color32::from_rgb(160, 70, 0);
+/// [`BAD`] as drawn on a light theme.
+pub const BAD_ON_LIGHT: Color32 = Color32::from_rgb(170, 20, 20);
+
+/// `color` made readable on the current theme's background (see [`for_theme`]).
 #[must_use]
 pub fn on_theme(color: Color32, ui: &eframe::egui::Ui) -> Color32 {
-    if ui.visuals().dark_mode {
-        color
-    } else {
-        let [r, g, b, a] = color.to_array();
-        #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)] // within [0, 255]
-        let darker = |c: u8| (f32::from(c) * 0.6) as u8;
-        Color32::from_rgba_premultiplied(darker(r), darker(g), darker(b), a)
+    for_theme(color, ui.visuals().dark_mode)
+}
+
+/// `color` made readable on a dark (`dark_mode`) or light theme: as is on dark panels; on
+/// light ones the status colours' own dark variants (each with a contrast of at least 4.5:1
+/// on egui's light panels, also as seen with deuteranopia and protanopia,
+/// `tests/readability.rs`), any other colour darkened.
+#[must_use]
+pub fn for_theme(color: Color32, dark_mode: bool) -> Color32 {
+    if dark_mode {
+        return color;
     }
+    for (bright, dark) in [
+        (GOOD, GOOD_ON_LIGHT),
+        (FAIR, FAIR_ON_LIGHT),
+        (WARN, WARN_ON_LIGHT),
+        (BAD, BAD_ON_LIGHT),
+    ] {
+        if color == bright {
+            return dark;
+        }
+    }
+    let [r, g, b, a] = color.to_array();
+    #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)] // within [0, 255]
+    let darker = |c: u8| (f32::from(c) * 0.6) as u8;
+    Color32::from_rgba_premultiplied(darker(r), darker(g), darker(b), a)
 }
 
 /// The colour of an error of `deg` degrees.

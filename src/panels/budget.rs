@@ -53,39 +53,11 @@ impl Budget {
         });
         ctx.figure_drawn(Figure::Budget, histograms.response.rect);
         ui.strong(lang.fill("Summary of {} trials, degrees", &[&summary.trials]));
-        egui::Grid::new("budget summary")
-            .striped(true)
-            .show(ui, |ui| {
-                for h in [
-                    "",
-                    lang.tr("samples"),
-                    lang.tr("mean"),
-                    lang.tr("std"),
-                    lang.tr("rms"),
-                    "p95 |e|",
-                    lang.tr("max |e|"),
-                    lang.tr("linear rms"),
-                ] {
-                    ui.label(RichText::new(h).strong());
-                }
-                ui.end_row();
-                for line in &summary.quantities {
-                    ui.label(line.quantity.symbol());
-                    ui.monospace(line.samples.to_string());
-                    let s = line.stats;
-                    for v in [
-                        s.map(|s| s.mean),
-                        s.map(|s| s.std),
-                        s.map(|s| s.rms),
-                        s.map(|s| s.p95_abs),
-                        s.map(|s| s.max_abs),
-                        line.linear_rms,
-                    ] {
-                        ui.monospace(v.map_or("—".to_owned(), figure));
-                    }
-                    ui.end_row();
-                }
-            });
+        // A table wider than the panel (a narrow window, a longer language) scrolls sideways
+        // instead of being cut at the panel's edge.
+        egui::ScrollArea::horizontal()
+            .id_salt("budget summary scroll")
+            .show(ui, |ui| summary_table(ui, &summary, lang));
         contributions_table(ui, job, lang);
         let items = [
             (
@@ -219,6 +191,48 @@ fn trials(settings: &mut BudgetSettings, lang: Lang, ui: &mut egui::Ui) {
             labelled(ui, lang.tr("dip"), dip);
         }
     });
+}
+
+/// The summary table: a row per quantity, Monte Carlo statistics and the linearised rms. The
+/// headers break at their spaces (two short lines instead of one long one), so the columns are
+/// as wide as their numbers and the table fits the panel at 1440 px.
+fn summary_table(ui: &mut egui::Ui, summary: &fluxgate_review::BudgetSummary, lang: Lang) {
+    egui::Grid::new("budget summary")
+        .striped(true)
+        .show(ui, |ui| {
+            for h in [
+                "",
+                lang.tr("samples"),
+                lang.tr("mean"),
+                lang.tr("std"),
+                lang.tr("rms"),
+                "p95 |e|",
+                lang.tr("max |e|"),
+            ] {
+                ui.label(RichText::new(h.replace(' ', "\n")).strong());
+            }
+            ui.label(RichText::new(lang.tr("linear rms").replace(' ', "\n")).strong())
+                .on_hover_text(lang.tr(
+                    "The rms of the linearised (first-order) figure, beside the Monte Carlo's",
+                ));
+            ui.end_row();
+            for line in &summary.quantities {
+                ui.label(line.quantity.symbol());
+                ui.monospace(line.samples.to_string());
+                let s = line.stats;
+                for v in [
+                    s.map(|s| s.mean),
+                    s.map(|s| s.std),
+                    s.map(|s| s.rms),
+                    s.map(|s| s.p95_abs),
+                    s.map(|s| s.max_abs),
+                    line.linear_rms,
+                ] {
+                    ui.monospace(v.map_or("—".to_owned(), figure));
+                }
+                ui.end_row();
+            }
+        });
 }
 
 /// Which term dominates, once every term has run alone.

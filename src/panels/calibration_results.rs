@@ -4,7 +4,7 @@
 //! separate named.
 
 use eframe::egui::{self, Color32, RichText, Sense};
-use egui_plot::{Bar, BarChart, Plot};
+use egui_plot::{AxisHints, Bar, BarChart, Plot};
 use fluxgate_model::Layout;
 use fluxgate_review::calibrate::{Calibration, FitKey, Mode, NOT_SEPARABLE};
 
@@ -106,10 +106,30 @@ fn residuals(ui: &mut egui::Ui, lang: Lang, fit: &Calibration) -> egui::Rect {
             }
         })
         .collect();
+    let largest = fit
+        .station_rms
+        .iter()
+        .copied()
+        .filter(|r| r.is_finite())
+        .fold(0.0, f64::max);
+    let power = power_of_ten(largest);
+    let unit = 10f64.powi(power);
+    let y_label = if power == 0 {
+        lang.tr("residual rms (fraction of |G|, |M|)").to_owned()
+    } else {
+        lang.fill("residual rms (×1e{}, fraction of |G|, |M|)", &[&power])
+    };
     let plot = Plot::new("calibration residuals")
         .height(120.0)
         .x_axis_label(lang.tr("station"))
-        .y_axis_label(lang.tr("residual rms"))
+        // A tick label in full or not at all (egui_plot fades close ones below readability).
+        .custom_y_axes(vec![
+            AxisHints::new_y()
+                .label(y_label)
+                .formatter(move |mark, _| scaled_tick(mark.value, mark.step_size, unit))
+                .label_spacing(20.0..=20.5),
+        ])
+        .include_y(0.0)
         .allow_drag(false)
         .allow_zoom(false)
         .allow_scroll(false)
@@ -126,6 +146,32 @@ fn residuals(ui: &mut egui::Ui, lang: Lang, fit: &Calibration) -> egui::Rect {
         );
     }
     rect
+}
+
+/// The power of ten the residual axis counts in: that of the largest residual, or 0 (plain
+/// numbers) when the residuals are within 0.01–100 or there are none.
+#[must_use]
+pub fn power_of_ten(largest: f64) -> i32 {
+    if !largest.is_finite() || largest <= 0.0 || (0.01..100.0).contains(&largest) {
+        return 0;
+    }
+    #[allow(clippy::cast_possible_truncation)] // |log10| of a finite f64 is below 400
+    let power = largest.log10().floor() as i32;
+    power
+}
+
+/// A tick at `value` of an axis whose ticks are `step` apart, in units of `unit`: as many
+/// decimals as the step needs, so that neighbouring ticks differ (never all "0.00").
+#[must_use]
+pub fn scaled_tick(value: f64, step: f64, unit: f64) -> String {
+    let step = (step / unit).abs();
+    #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)] // clamped to 0..=6
+    let decimals = if step > 0.0 && step.is_finite() {
+        (-step.log10().floor()).clamp(0.0, 6.0) as usize
+    } else {
+        0
+    };
+    crate::format::fixed(value / unit, decimals)
 }
 
 /// The correlation of `a` and `b` in the fit (1 on the diagonal).

@@ -5,7 +5,7 @@
 //! few tilts per frame.
 
 use eframe::egui::{self, Color32, RichText, Stroke};
-use egui_plot::{Line, Plot, PlotPoints, VLine};
+use egui_plot::{AxisHints, Line, Plot, PlotPoint, PlotPoints, Text, VLine};
 use fluxgate_model::{Angle, Layout};
 use fluxgate_review::{BudgetSpec, Core, Quantity, budget};
 
@@ -100,21 +100,16 @@ impl Housing {
         let beta_now = params.built.get(fluxgate_model::LayoutKey::Beta1);
         let width = ui.available_width();
         let top = ui.cursor().min;
-        let link = egui::Id::unique("housing plots");
-        Plot::new("housing bore")
-            .height(130.0)
-            .width(width)
-            .link_axis(link, [true, false])
-            .y_axis_label(lang.tr("bore (mm)"))
-            .include_y(0.0)
-            .show(ui, |plot| {
-                plot.line(
-                    Line::new(lang.tr("bore diameter"), PlotPoints::from(bore))
-                        .color(Color32::from_rgb(0x00, 0x72, 0xB2))
-                        .width(2.0),
-                );
-                plot.vline(VLine::new("", beta_now).color(Color32::GRAY));
-            });
+        let marker = on_theme(MARKER, ui);
+        let marker_label = lang.fill("current β1 = {}°", &[&format!("{beta_now:.1}")]);
+        tilt_plot("housing bore", width, lang.tr("bore (mm)")).show(ui, |plot| {
+            plot.line(
+                Line::new(lang.tr("bore diameter"), PlotPoints::from(bore))
+                    .color(Color32::from_rgb(0x00, 0x72, 0xB2))
+                    .width(2.0),
+            );
+            current_beta(plot, beta_now, marker, &marker_label);
+        });
         let errors: Vec<[f64; 2]> = self
             .tilt_errors
             .points
@@ -122,32 +117,21 @@ impl Housing {
             .copied()
             .filter(|p| p[1].is_finite())
             .collect();
-        Plot::new("housing error")
-            .height(130.0)
-            .width(width)
-            .link_axis(link, [true, false])
+        tilt_plot("housing error", width, lang.tr("p95 |α error| (°)"))
             .x_axis_label(lang.tr("tilt β1 = β2 (°)"))
-            .y_axis_label(lang.tr("p95 |α error| (°)"))
-            .include_x(0.0)
-            .include_x(80.0)
-            .include_y(0.0)
             .show(ui, |plot| {
                 plot.line(
                     Line::new(lang.tr("p95 azimuth error"), PlotPoints::from(errors))
                         .color(Color32::from_rgb(0xD5, 0x5E, 0x00))
                         .width(2.0),
                 );
-                plot.vline(VLine::new("", beta_now).color(Color32::GRAY));
+                current_beta(plot, beta_now, marker, "");
             });
-        ui.label(
-            RichText::new(lang.fill(
-                "Error: the Budget tab's tolerance and method, {} trials per tilt, deviations as \
+        ui.label(lang.fill(
+            "Error: the Budget tab's tolerance and method, {} trials per tilt, deviations as \
              believed. Line: the current β1.",
-                &[&TRIALS_PER_TILT],
-            ))
-            .small()
-            .weak(),
-        );
+            &[&TRIALS_PER_TILT],
+        ));
         cross_section(
             ui,
             &core,
@@ -163,6 +147,55 @@ impl Housing {
             Action::Housing,
         )];
         export_menu::ui(ctx, ui, Figure::Housing, &items);
+    }
+}
+
+/// The current β's marker: the Okabe–Ito reddish purple, apart from both curves' colours and
+/// from the grey grid.
+pub const MARKER: Color32 = Color32::from_rgb(0xCC, 0x79, 0xA7);
+
+/// Width of the plots' y axes (their label and tick labels), the same for both so that their
+/// x axes line up; egui_plot widens an axis whose label and ticks need more (ticks up to
+/// "100" fit).
+const Y_AXIS_WIDTH: f32 = 56.0;
+
+/// One of the two plots against the tilt: the x axis 0–80° with a labelled tick every 10°
+/// (egui_plot's default shows only "0" at this width), linked to the other plot's, and a y
+/// axis of the same width as the other plot's, from 0. A tick label is shown in full or not
+/// at all (egui_plot fades those it finds close together, below a readable contrast).
+fn tilt_plot<'a>(id: &'a str, width: f32, y_label: &str) -> Plot<'a> {
+    Plot::new(id)
+        .height(130.0)
+        .width(width)
+        .link_axis(egui::Id::unique("housing plots"), [true, false])
+        .custom_x_axes(vec![AxisHints::new_x().label_spacing(24.0..=24.5)])
+        .custom_y_axes(vec![AxisHints::new_y().label_spacing(20.0..=20.5)])
+        .y_axis_label(y_label)
+        .y_axis_min_width(Y_AXIS_WIDTH)
+        .include_x(0.0)
+        .include_x(80.0)
+        .include_y(0.0)
+}
+
+/// The current β as a thick coloured line across a plot, named at its foot (on the side with
+/// room) when `label` is not empty.
+fn current_beta(plot: &mut egui_plot::PlotUi<'_>, beta: f64, colour: Color32, label: &str) {
+    plot.vline(VLine::new("", beta).color(colour).width(2.5));
+    if !label.is_empty() {
+        let anchor = if beta > 50.0 {
+            egui::Align2::RIGHT_BOTTOM
+        } else {
+            egui::Align2::LEFT_BOTTOM
+        };
+        plot.text(
+            Text::new(
+                "",
+                PlotPoint::new(beta, 0.0),
+                RichText::new(format!(" {label} ")).text_style(egui::TextStyle::Body),
+            )
+            .color(colour)
+            .anchor(anchor),
+        );
     }
 }
 

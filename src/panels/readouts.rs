@@ -141,7 +141,7 @@ fn true_azimuth(state: &UiState, lang: Lang, ui: &mut egui::Ui, readout: &Readou
             let _ = write!(text, ", {} {}°", lang.tr(s.method.name()), of(alpha));
         }
     }
-    ui.label(RichText::new(text).small());
+    ui.label(text);
 }
 
 fn solution_rows(
@@ -186,14 +186,9 @@ fn solution_rows(
             Some(e) => ui.label(
                 RichText::new(error_text(e))
                     .monospace()
-                    .small()
                     .color(on_theme(error_color(e), ui)),
             ),
-            None => ui.label(
-                RichText::new(lang.tr("undefined"))
-                    .small()
-                    .color(on_theme(WARN, ui)),
-            ),
+            None => ui.label(RichText::new(lang.tr("undefined")).color(on_theme(WARN, ui))),
         };
     }
     ui.end_row();
@@ -211,12 +206,8 @@ fn problems(ui: &mut egui::Ui, lang: Lang, readout: &Readout) {
         }
     }
     ui.add_space(6.0);
-    ui.label(
-        RichText::new(lang.tr(
-            "Error colours: green < 0.01°, yellow < 0.1°, orange < 1°, red ≥ 1°. \
+    ui.label(lang.tr(
+        "Error colours: green < 0.01°, yellow < 0.1°, orange < 1°, red ≥ 1°. \
              α+φ is the magnetic toolface, defined even when the tool is vertical.",
-        ))
-        .small()
-        .weak(),
-    );
+    ));
 }

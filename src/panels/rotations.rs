@@ -149,19 +149,26 @@ fn tab(player: &mut Player, state: &mut UiState, ctx: &LabCtx, ui: &mut egui::Ui
         }
     };
     ui.label(RichText::new(stage).strong());
-    ui.horizontal_wrapped(|ui| {
-        let (axis, angle) = walk.turn.map_or(("·", 0.0), |t| {
-            (axis_name(t.axis()), walk.angle_in_flight.degrees())
-        });
-        let rotation = format!("A({axis}, {angle:.2}°)");
-        matrix(ui, &rotation, &rotation, walk.rotation);
-        matrix(
-            ui,
-            lang.tr("running product: R' from R0"),
-            "running product: R' from R0",
-            walk.frame_from_reference.matrix(),
-        );
+    // Two matrices, one above the other, each framed under its own title: side by side they
+    // read as one six-column block.
+    let (axis, angle) = walk.turn.map_or(("·", 0.0), |t| {
+        (axis_name(t.axis()), walk.angle_in_flight.degrees())
     });
+    let rotation = format!("A({axis}, {angle:.2}°)");
+    matrix(
+        ui,
+        &lang.fill("the turn being made: {}", &[&rotation]),
+        "the turn being made",
+        walk.rotation,
+    );
+    ui.add_space(6.0);
+    matrix(
+        ui,
+        lang.tr("running product: R' from R0"),
+        "running product: R' from R0",
+        walk.frame_from_reference.matrix(),
+    );
+    ui.add_space(6.0);
     vectors(ui, lang, &walk, &params, position);
 }
 
@@ -261,10 +268,10 @@ fn buttons(player: &mut Player, lang: crate::i18n::Lang, ui: &mut egui::Ui, posi
     }
 }
 
-/// A 3×3 matrix with its title, to six decimals; `id` names its grid (the same in every
-/// language).
+/// A 3×3 matrix with its title, to six decimals, in a frame of its own; `id` names its grid
+/// (the same in every language).
 fn matrix(ui: &mut egui::Ui, title: &str, id: &str, m: DMat3) {
-    ui.vertical(|ui| {
+    ui.group(|ui| {
         ui.label(RichText::new(title).strong());
         egui::Grid::new(id).show(ui, |ui| {
             for i in 0..3 {

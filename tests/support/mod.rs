@@ -3,6 +3,8 @@
 // Each test crate compiles this module and uses a part of it.
 #![allow(dead_code)]
 
+pub mod painted;
+
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
 

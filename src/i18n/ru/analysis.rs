@@ -89,7 +89,7 @@ pub const ENTRIES: &[(&str, &str)] = &[
     ("std", "ст. откл."),
     ("rms", "СКО"),
     ("max |e|", "макс. |e|"),
-    ("linear rms", "СКО (линеаризованное)"),
+    ("linear rms", "СКО (лин.)"),
     (
         "CSV: the summary (fluxgate budget)",
         "CSV: итоги (fluxgate budget)",
@@ -108,7 +108,11 @@ pub const ENTRIES: &[(&str, &str)] = &[
     ("term", "источник"),
     ("rms α", "СКО α"),
     ("rms θ", "СКО θ"),
-    ("linear rms α", "СКО α (линеаризованное)"),
+    ("linear rms α", "СКО α (лин.)"),
+    (
+        "The rms of the linearised (first-order) figure, beside the Monte Carlo's",
+        "СКО по линеаризованной (первого порядка) оценке, рядом с оценкой Монте-Карло",
+    ),
     ("1σ of each term:", "1σ каждого источника:"),
     ("MWD-grade", "Уровень MWD"),
     (
@@ -163,6 +167,7 @@ pub const ENTRIES: &[(&str, &str)] = &[
     ("tilt β1 = β2 (°)", "наклон β1 = β2 (°)"),
     ("p95 |α error| (°)", "p95 |погрешность α| (°)"),
     ("p95 azimuth error", "p95 погрешности азимута"),
+    ("current β1 = {}°", "текущий β1 = {}°"),
     (
         "Error: the Budget tab's tolerance and method, {} trials per tilt, deviations as \
          believed. Line: the current β1.",

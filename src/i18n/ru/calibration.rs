@@ -35,7 +35,14 @@ pub const ENTRIES: &[(&str, &str)] = &[
     ("fitted", "подогнано"),
     ("as built", "изготовлено"),
     ("station", "положение"),
-    ("residual rms", "СКО невязки"),
+    (
+        "residual rms (fraction of |G|, |M|)",
+        "СКО невязки (в долях |G|, |M|)",
+    ),
+    (
+        "residual rms (×1e{}, fraction of |G|, |M|)",
+        "СКО невязки (×1e{}, в долях |G|, |M|)",
+    ),
     ("correlation {} ~ {}: {}", "корреляция {} ~ {}: {}"),
     (
         " — not separable with these stations",

@@ -182,6 +182,7 @@ pub const ENTRIES: &[(&str, &str)] = &[
         "Turning {} about {}: {}° of {}°.",
         "Поворот {} вокруг {}: {}° из {}°.",
     ),
+    ("the turn being made: {}", "выполняемый поворот: {}"),
     (
         "running product: R' from R0",
         "накопленное произведение: R' из R0",

@@ -1,0 +1,375 @@
+//! Readability under egui_kittest, judged on what egui painted (`support::painted`): the
+//! numbers a user reads are at least the body text size with a WCAG contrast of at least
+//! 4.5:1 against what is behind them, on both themes (and, as `scene::tests` does for the 3D
+//! view's colours, as seen with the common colour-vision deficiencies); the plots have ticks
+//! on both axes and the housing plots' axes line up; no table header is cut off; the Rotations
+//! tab's two matrices are apart (issue 17, item 4).
+
+use eframe::egui::{self, Color32, TextStyle, accesskit::Role};
+use egui_kittest::Harness;
+use egui_kittest::kittest::Queryable as _;
+use fluxgate_lab::FluxgateLab;
+use fluxgate_lab::format::{BAD, FAIR, GOOD, WARN, for_theme};
+
+mod support;
+use support::lab_at;
+use support::painted::{self, Text, contrast, contrast_of, is_number, linear_rgb, luminance, over};
+
+const WCAG_AA: f64 = 4.5;
+
+fn body_size(harness: &Harness<'_, FluxgateLab>) -> f32 {
+    harness.ctx.global_style().text_styles[&TextStyle::Body].size
+}
+
+/// Every section of `t` at least `body` points and readable on what is behind it.
+fn assert_readable(t: &Text, body: f32, theme: &str) {
+    for (color, size) in &t.sections {
+        assert!(
+            *size >= body,
+            "{theme}: {:?} is {size} pt, below the body's {body} pt",
+            t.text
+        );
+        let c = contrast(*color, t.background);
+        assert!(
+            c >= WCAG_AA,
+            "{theme}: {:?} in {color:?} on {:?}: contrast {c:.2}",
+            t.text,
+            t.background
+        );
+    }
+}
+
+#[test]
+fn the_status_colours_read_on_every_background_of_both_themes_and_with_colour_blindness() {
+    // Machado, Oliveira & Fernandes (2009), severity 1, on linear RGB (as in scene::tests).
+    let normal = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]];
+    let deuteranopia = [
+        [0.367_322, 0.860_646, -0.227_968],
+        [0.280_085, 0.672_501, 0.047_413],
+        [-0.011_820, 0.042_940, 0.968_881],
+    ];
+    let protanopia = [
+        [0.152_286, 1.052_583, -0.204_868],
+        [0.114_503, 0.786_281, 0.099_216],
+        [-0.003_882, -0.048_116, 1.051_998],
+    ];
+    let seen = |c: Color32, m: &[[f64; 3]; 3]| {
+        let rgb = linear_rgb(c);
+        luminance(
+            m.map(|row| (row[0] * rgb[0] + row[1] * rgb[1] + row[2] * rgb[2]).clamp(0.0, 1.0)),
+        )
+    };
+    for (theme, v) in [
+        ("dark", egui::Visuals::dark()),
+        ("light", egui::Visuals::light()),
+    ] {
+        // The panels, a striped grid's rows, windows, and a plot's or text field's inside.
+        let backgrounds = [
+            ("panel", v.panel_fill),
+            ("stripe", over(v.faint_bg_color, v.panel_fill)),
+            ("window", v.window_fill),
+            ("plot", v.extreme_bg_color),
+        ];
+        for (name, status) in [("good", GOOD), ("fair", FAIR), ("warn", WARN), ("bad", BAD)] {
+            let fg = for_theme(status, v.dark_mode);
+            for (on, bg) in backgrounds {
+                for (vision, m) in [
+                    ("normal", normal),
+                    ("deuteranopia", deuteranopia),
+                    ("protanopia", protanopia),
+                ] {
+                    let c = contrast_of(seen(fg, &m), seen(bg, &m));
+                    assert!(
+                        c >= WCAG_AA,
+                        "{theme}, {vision}: {name} {fg:?} on the {on} {bg:?}: contrast {c:.2}"
+                    );
+                }
+            }
+        }
+    }
+}
+
+#[test]
+fn the_readouts_numbers_are_body_sized_and_readable_on_both_themes() {
+    for theme in ["dark", "light"] {
+        let harness = lab_at(
+            &format!("analysis=readouts&theme={theme}"),
+            egui::vec2(1440.0, 900.0),
+        );
+        assert_eq!(
+            harness.ctx.global_style().visuals.dark_mode,
+            theme == "dark"
+        );
+        let body = body_size(&harness);
+        let left = harness
+            .get_by_label("Unit fields |G| = |M| = 1; all numbers from the model crate.")
+            .rect()
+            .left()
+            - 4.0;
+        let numbers: Vec<Text> = painted::texts(&harness)
+            .into_iter()
+            .filter(|t| t.rect.left() >= left && is_number(&t.text))
+            .collect();
+        let errors = numbers
+            .iter()
+            .filter(|t| t.text.ends_with('°') && (t.text.starts_with(['+', '-']) || t.text == "0°"))
+            .count();
+        assert!(
+            errors >= 12,
+            "{theme}: the error row of each method is painted ({errors} errors among {:?})",
+            numbers.iter().map(|t| &t.text).collect::<Vec<_>>()
+        );
+        for t in &numbers {
+            assert_readable(t, body, theme);
+        }
+    }
+}
+
+/// The numeric texts right of `left`, grouped into rows of the same top (an x axis's ticks),
+/// top to bottom; and the rest (y axes' ticks, single numbers).
+fn tick_rows(texts: &[Text], left: f32) -> (Vec<Vec<Text>>, Vec<Text>) {
+    let mut rows: Vec<Vec<Text>> = Vec::new();
+    for t in texts
+        .iter()
+        .filter(|t| t.rect.left() >= left && is_number(&t.text))
+    {
+        match rows
+            .iter_mut()
+            .find(|r| (r[0].rect.top() - t.rect.top()).abs() < 0.5)
+        {
+            Some(row) => row.push(t.clone()),
+            None => rows.push(vec![t.clone()]),
+        }
+    }
+    rows.sort_by(|a, b| a[0].rect.top().total_cmp(&b[0].rect.top()));
+    let (rows, rest): (Vec<_>, Vec<_>) = rows.into_iter().partition(|r| r.len() >= 3);
+    (rows, rest.into_iter().flatten().collect())
+}
+
+#[test]
+fn the_housing_plots_have_ticks_aligned_x_axes_and_a_marked_current_beta() {
+    for theme in ["dark", "light"] {
+        let mut harness = lab_at(
+            &format!("analysis=housing&theme={theme}"),
+            egui::vec2(1440.0, 900.0),
+        );
+        harness.run_steps(40);
+        let body = body_size(&harness);
+        let left = harness
+            .get_by_role_and_label(Role::Label, "core length L")
+            .rect()
+            .left()
+            - 4.0;
+        let texts = painted::texts(&harness);
+        let (rows, rest) = tick_rows(&texts, left);
+        assert_eq!(
+            rows.len(),
+            2,
+            "{theme}: each plot's tilt axis has a row of ticks: {rows:#?}"
+        );
+        for row in &rows {
+            let labels: Vec<&str> = row.iter().map(|t| t.text.as_str()).collect();
+            assert!(
+                labels.len() >= 5 && labels.contains(&"0") && labels.contains(&"40"),
+                "{theme}: ticks along the tilt: {labels:?}; other numbers {:?}",
+                rest.iter().map(|t| (&t.text, t.rect)).collect::<Vec<_>>()
+            );
+            for t in row {
+                assert_readable(t, body, theme);
+            }
+        }
+        // The same tilt is at the same x in both plots.
+        for t in &rows[0] {
+            let below = rows[1]
+                .iter()
+                .find(|u| u.text == t.text)
+                .unwrap_or_else(|| panic!("{theme}: tick {} in both plots", t.text));
+            assert!(
+                (t.rect.center().x - below.rect.center().x).abs() < 0.5,
+                "{theme}: tick {} at x {} above, {} below",
+                t.text,
+                t.rect.center().x,
+                below.rect.center().x
+            );
+        }
+        // Each plot's y axis has ticks too.
+        let (top, bottom) = (rows[0][0].rect.top(), rows[1][0].rect.top());
+        for (plot, within) in [("bore", 0.0..top), ("error", top..bottom)] {
+            let ticks: Vec<&Text> = rest
+                .iter()
+                .filter(|t| within.contains(&t.rect.top()))
+                .collect();
+            assert!(
+                ticks.len() >= 3,
+                "{theme}: the {plot} plot's y ticks: {ticks:#?}"
+            );
+            for t in ticks {
+                assert_readable(t, body, theme);
+            }
+        }
+        // The current β: a thick line in its own colour at the same x in both plots, named.
+        let marker = for_theme(fluxgate_lab::panels::housing::MARKER, theme == "dark");
+        let lines: Vec<_> = painted::segments(&harness)
+            .into_iter()
+            .filter(|s| s.color == marker && s.width >= 2.0)
+            .collect();
+        assert_eq!(lines.len(), 2, "{theme}: one marker per plot: {lines:?}");
+        assert!((lines[0].points[0].x - lines[1].points[0].x).abs() < 0.5);
+        assert!(
+            (lines[0].points[0].x - lines[0].points[1].x).abs() < 0.5,
+            "vertical"
+        );
+        let label = texts
+            .iter()
+            .find(|t| t.text.trim() == "current β1 = 35.0°")
+            .expect("the marker is named");
+        assert_readable(label, body, theme);
+    }
+}
+
+#[test]
+fn the_field_surveys_residual_axis_shows_its_values() {
+    let mut harness = lab_at(
+        "analysis=calibration&calib_mode=field&calib_stations=40&calib_noise=0.0002",
+        egui::vec2(1440.0, 1200.0),
+    );
+    harness.get_by_role_and_label(Role::Button, "Fit").click();
+    let mut fit = None;
+    for _ in 0..400 {
+        harness.run_steps(1);
+        let run = harness
+            .state()
+            .panels
+            .calibration
+            .run
+            .as_ref()
+            .expect("a run");
+        if let Some(result) = run.result.clone() {
+            fit = Some(result.expect("a fit"));
+            break;
+        }
+    }
+    let fit = fit.expect("the fit finished in 400 frames");
+    harness.run_steps(2);
+    let largest = fit.station_rms.iter().copied().fold(0.0, f64::max);
+    assert!(
+        largest > 1e-5 && largest < 1e-2,
+        "a noisy survey: {largest}"
+    );
+    let power = fluxgate_lab::panels::calibration_results::power_of_ten(largest);
+    assert!(power < 0);
+    let texts = painted::texts(&harness);
+    let axis = texts
+        .iter()
+        .find(|t| t.text.starts_with("residual rms ("))
+        .expect("the residual axis is labelled");
+    assert!(
+        axis.text.contains(&format!("×1e{power}")),
+        "the axis says its scale: {}",
+        axis.text
+    );
+    // The y ticks: numbers just right of the (rotated) axis label, within its span.
+    let ticks: Vec<&Text> = texts
+        .iter()
+        .filter(|t| {
+            is_number(&t.text)
+                && t.rect.left() > axis.rect.right()
+                && t.rect.left() < axis.rect.right() + 60.0
+                && t.rect.top() > axis.rect.top() - 40.0
+                && t.rect.bottom() < axis.rect.bottom() + 40.0
+        })
+        .collect();
+    let values: Vec<f64> = ticks
+        .iter()
+        .map(|t| t.text.parse::<f64>().expect("a number"))
+        .collect();
+    assert!(
+        values.len() >= 3 && values.iter().filter(|v| **v != 0.0).count() >= 2,
+        "ticks with real values: {values:?}"
+    );
+    let body = body_size(&harness);
+    for t in ticks {
+        assert_readable(t, body, "dark");
+    }
+}
+
+#[test]
+fn the_budget_summary_headers_are_not_cut_off() {
+    let mut harness = lab_at("analysis=budget", egui::vec2(1440.0, 900.0));
+    harness.state_mut().state.budget.samples = 2000;
+    harness.get_by_role_and_label(Role::Button, "Run").click();
+    for _ in 0..200 {
+        harness.step();
+        let done = harness
+            .state()
+            .panels
+            .budget
+            .job
+            .as_ref()
+            .is_some_and(fluxgate_lab::budget_job::BudgetJob::is_done);
+        if done {
+            break;
+        }
+    }
+    harness.run_steps(2);
+    let texts = painted::texts(&harness);
+    for header in [
+        "samples",
+        "mean",
+        "std",
+        "rms",
+        "p95 |e|",
+        "max |e|",
+        "linear rms",
+    ] {
+        let t = texts
+            .iter()
+            .find(|t| t.text.replace('\n', " ") == header)
+            .unwrap_or_else(|| panic!("the header {header:?} is painted"));
+        assert!(
+            t.clip.contains_rect(t.rect),
+            "{header:?} at {:?} is cut off by {:?}",
+            t.rect,
+            t.clip
+        );
+    }
+}
+
+#[test]
+fn the_turn_and_the_running_product_are_two_matrices_one_above_the_other() {
+    let harness = lab_at("analysis=rotations&walk=1.5", egui::vec2(1440.0, 900.0));
+    let turn = harness.get_by_label_contains("A(y, 30.00°)").rect();
+    let product = harness.get_by_label("running product: R' from R0").rect();
+    assert!(
+        product.top() > turn.bottom(),
+        "the product's title is below the turn's"
+    );
+    let params = harness.state().state.params;
+    let walk = params.orientation().walk(1.5).expect("in range");
+    let cells = |m: glam::DMat3| -> Vec<String> {
+        (0..3)
+            .flat_map(|i| m.row(i).to_array())
+            .map(|c| format!("{c:+.6}"))
+            .collect()
+    };
+    // The turn's nine numbers lie between the two titles, the product's below its own.
+    for (what, m, from, to) in [
+        ("turn", walk.rotation, turn.bottom(), product.top()),
+        (
+            "product",
+            walk.frame_from_reference.matrix(),
+            product.bottom(),
+            product.bottom() + 100.0,
+        ),
+    ] {
+        for cell in cells(m) {
+            assert!(
+                harness.get_all_by_label(&cell).any(|n| {
+                    let r = n.rect();
+                    r.top() >= from && r.bottom() <= to
+                }),
+                "the {what}'s {cell} lies under its title"
+            );
+        }
+    }
+}
