@@ -261,7 +261,7 @@ fn the_field_surveys_residual_axis_shows_its_values() {
     let texts = painted::texts(&harness);
     let axis = texts
         .iter()
-        .find(|t| t.text.starts_with("residual rms ("))
+        .find(|t| t.text.starts_with("residual (×1e"))
         .expect("the residual axis is labelled");
     assert!(
         axis.text.contains(&format!("×1e{power}")),

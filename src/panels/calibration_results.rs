@@ -115,12 +115,12 @@ fn residuals(ui: &mut egui::Ui, lang: Lang, fit: &Calibration) -> egui::Rect {
     let power = power_of_ten(largest);
     let unit = 10f64.powi(power);
     let y_label = if power == 0 {
-        lang.tr("residual rms (fraction of |G|, |M|)").to_owned()
+        lang.tr("residual").to_owned()
     } else {
-        lang.fill("residual rms (×1e{}, fraction of |G|, |M|)", &[&power])
+        lang.fill("residual (×1e{})", &[&power])
     };
     let plot = Plot::new("calibration residuals")
-        .height(120.0)
+        .height(140.0)
         .x_axis_label(lang.tr("station"))
         // A tick label in full or not at all (egui_plot fades close ones below readability).
         .custom_y_axes(vec![
@@ -134,7 +134,12 @@ fn residuals(ui: &mut egui::Ui, lang: Lang, fit: &Calibration) -> egui::Rect {
         .allow_zoom(false)
         .allow_scroll(false)
         .show(ui, |plot| plot.bar_chart(BarChart::new("residuals", bars)));
-    let mut rect = plot.response.rect;
+    let mut rect = plot.response.rect.union(
+        ui.label(
+            lang.tr("The residual rms of each station, in units of the fields (|G| = |M| = 1)."),
+        )
+        .rect,
+    );
     if !fit.outliers.is_empty() {
         let stations: Vec<String> = fit.outliers.iter().map(|i| (i + 1).to_string()).collect();
         rect = rect.union(

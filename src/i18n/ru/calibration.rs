@@ -35,13 +35,11 @@ pub const ENTRIES: &[(&str, &str)] = &[
     ("fitted", "подогнано"),
     ("as built", "изготовлено"),
     ("station", "положение"),
+    ("residual", "невязка"),
+    ("residual (×1e{})", "невязка (×1e{})"),
     (
-        "residual rms (fraction of |G|, |M|)",
-        "СКО невязки (в долях |G|, |M|)",
-    ),
-    (
-        "residual rms (×1e{}, fraction of |G|, |M|)",
-        "СКО невязки (×1e{}, в долях |G|, |M|)",
+        "The residual rms of each station, in units of the fields (|G| = |M| = 1).",
+        "СКО невязки каждого положения, в единицах полей (|G| = |M| = 1).",
     ),
     ("correlation {} ~ {}: {}", "корреляция {} ~ {}: {}"),
     (
