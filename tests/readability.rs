@@ -227,12 +227,10 @@ fn the_housing_plots_have_ticks_aligned_x_axes_and_a_marked_current_beta() {
     }
 }
 
-#[test]
-fn the_field_surveys_residual_axis_shows_its_values() {
-    let mut harness = lab_at(
-        "analysis=calibration&calib_mode=field&calib_stations=40&calib_noise=0.0002",
-        egui::vec2(1440.0, 1200.0),
-    );
+/// Fits the calibration tab's stations at `address` and checks the residual plot's y axis:
+/// it says its power of ten, and its ticks show values.
+fn residual_axis_shows_values(address: &str) {
+    let mut harness = lab_at(address, egui::vec2(1440.0, 1200.0));
     harness.get_by_role_and_label(Role::Button, "Fit").click();
     let mut fit = None;
     for _ in 0..400 {
@@ -252,22 +250,17 @@ fn the_field_surveys_residual_axis_shows_its_values() {
     let fit = fit.expect("the fit finished in 400 frames");
     harness.run_steps(2);
     let largest = fit.station_rms.iter().copied().fold(0.0, f64::max);
-    assert!(
-        largest > 1e-5 && largest < 1e-2,
-        "a noisy survey: {largest}"
-    );
     let power = fluxgate_lab::panels::calibration_results::power_of_ten(largest);
-    assert!(power < 0);
+    assert!(
+        power < 0,
+        "{address}: residuals this small are scaled: {largest}"
+    );
     let texts = painted::texts(&harness);
     let axis = texts
         .iter()
         .find(|t| t.text.starts_with("residual (×1e"))
-        .expect("the residual axis is labelled");
-    assert!(
-        axis.text.contains(&format!("×1e{power}")),
-        "the axis says its scale: {}",
-        axis.text
-    );
+        .unwrap_or_else(|| panic!("{address}: the residual axis says its scale"));
+    assert_eq!(axis.text, format!("residual (×1e{power})"));
     // The y ticks: numbers just right of the (rotated) axis label, within its span.
     let ticks: Vec<&Text> = texts
         .iter()
@@ -285,12 +278,27 @@ fn the_field_surveys_residual_axis_shows_its_values() {
         .collect();
     assert!(
         values.len() >= 3 && values.iter().filter(|v| **v != 0.0).count() >= 2,
-        "ticks with real values: {values:?}"
+        "{address}: ticks with real values: {values:?}"
     );
     let body = body_size(&harness);
     for t in ticks {
         assert_readable(t, body, "dark");
     }
+}
+
+#[test]
+fn the_residual_axis_shows_its_values_for_a_noisy_field_survey_and_a_noise_free_stand() {
+    // Residuals of about 1e-4 (the field survey) and 1e-17 (rounding: egui_plot draws no grid
+    // for steps that small unless the values are scaled).
+    residual_axis_shows_values(
+        "analysis=calibration&calib_mode=field&calib_stations=40&calib_noise=0.0002",
+    );
+    // The calibration snapshot's stand: the drawing believed, the build's biases and scales.
+    residual_axis_shows_values(
+        "analysis=calibration&calib_mode=stand&calib_noise=0&cal_beta1=35&cal_beta2=35\
+         &cal_dbeta1=0&cal_dbeta2=0&cal_delta_x=0&cal_delta_y=0&cal_lambda=0&cal_epsilon=0\
+         &bias_x=0.012&bias_y=-0.004&bias_z=0.0021&scale_x=1.003&scale_y=0.9984&scale_z=1.0012",
+    );
 }
 
 #[test]

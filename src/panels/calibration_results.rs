@@ -4,12 +4,13 @@
 //! separate named.
 
 use eframe::egui::{self, Color32, RichText, Sense};
-use egui_plot::{AxisHints, Bar, BarChart, Plot};
+use egui_plot::{Bar, BarChart, Plot};
 use fluxgate_model::Layout;
 use fluxgate_review::calibrate::{Calibration, FitKey, Mode, NOT_SEPARABLE};
 
 use crate::calibration_run::{is_angle, symbol};
 use crate::i18n::Lang;
+use crate::panels::axes;
 
 /// The results; returns where the residuals and the correlations were drawn (the figure).
 pub fn ui(ui: &mut egui::Ui, lang: Lang, fit: &Calibration, built: Option<&Layout>) -> egui::Rect {
@@ -92,20 +93,6 @@ fn table(ui: &mut egui::Ui, lang: Lang, fit: &Calibration, built: Option<&Layout
 }
 
 fn residuals(ui: &mut egui::Ui, lang: Lang, fit: &Calibration) -> egui::Rect {
-    let bars: Vec<Bar> = fit
-        .station_rms
-        .iter()
-        .enumerate()
-        .map(|(i, r)| {
-            let x = (i + 1) as f64;
-            let bar = Bar::new(x, *r);
-            if fit.outliers.contains(&i) {
-                bar.fill(Color32::from_rgb(220, 80, 60))
-            } else {
-                bar
-            }
-        })
-        .collect();
     let largest = fit
         .station_rms
         .iter()
@@ -113,7 +100,23 @@ fn residuals(ui: &mut egui::Ui, lang: Lang, fit: &Calibration) -> egui::Rect {
         .filter(|r| r.is_finite())
         .fold(0.0, f64::max);
     let power = power_of_ten(largest);
+    // The bars are drawn in units of 10^power: egui_plot draws no grid (and no ticks) for
+    // steps below f64::EPSILON, as a noise-free fit's 1e-17 would need.
     let unit = 10f64.powi(power);
+    let bars: Vec<Bar> = fit
+        .station_rms
+        .iter()
+        .enumerate()
+        .map(|(i, r)| {
+            let x = (i + 1) as f64;
+            let bar = Bar::new(x, *r / unit);
+            if fit.outliers.contains(&i) {
+                bar.fill(Color32::from_rgb(220, 80, 60))
+            } else {
+                bar
+            }
+        })
+        .collect();
     let y_label = if power == 0 {
         lang.tr("residual").to_owned()
     } else {
@@ -122,13 +125,12 @@ fn residuals(ui: &mut egui::Ui, lang: Lang, fit: &Calibration) -> egui::Rect {
     let plot = Plot::new("calibration residuals")
         .height(140.0)
         .x_axis_label(lang.tr("station"))
-        // A tick label in full or not at all (egui_plot fades close ones below readability).
         .custom_y_axes(vec![
-            AxisHints::new_y()
+            axes::y_axis()
                 .label(y_label)
-                .formatter(move |mark, _| scaled_tick(mark.value, mark.step_size, unit))
-                .label_spacing(20.0..=20.5),
+                .formatter(|mark, _| tick(mark.value, mark.step_size)),
         ])
+        .y_grid_spacer(axes::grid(4.0))
         .include_y(0.0)
         .allow_drag(false)
         .allow_zoom(false)
@@ -165,18 +167,18 @@ pub fn power_of_ten(largest: f64) -> i32 {
     power
 }
 
-/// A tick at `value` of an axis whose ticks are `step` apart, in units of `unit`: as many
-/// decimals as the step needs, so that neighbouring ticks differ (never all "0.00").
+/// A tick at `value` of an axis whose ticks are `step` apart: as many decimals as the step
+/// needs, so that neighbouring ticks differ (never all "0.00").
 #[must_use]
-pub fn scaled_tick(value: f64, step: f64, unit: f64) -> String {
-    let step = (step / unit).abs();
+pub fn tick(value: f64, step: f64) -> String {
+    let step = step.abs();
     #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)] // clamped to 0..=6
     let decimals = if step > 0.0 && step.is_finite() {
         (-step.log10().floor()).clamp(0.0, 6.0) as usize
     } else {
         0
     };
-    crate::format::fixed(value / unit, decimals)
+    crate::format::fixed(value, decimals)
 }
 
 /// The correlation of `a` and `b` in the fit (1 on the diagonal).

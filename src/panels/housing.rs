@@ -5,7 +5,7 @@
 //! few tilts per frame.
 
 use eframe::egui::{self, Color32, RichText, Stroke};
-use egui_plot::{AxisHints, Line, Plot, PlotPoint, PlotPoints, Text, VLine};
+use egui_plot::{Line, Plot, PlotPoint, PlotPoints, Text, VLine};
 use fluxgate_model::{Angle, Layout};
 use fluxgate_review::{BudgetSpec, Core, Quantity, budget};
 
@@ -14,6 +14,7 @@ use crate::format::{WARN, on_theme};
 use crate::i18n::Lang;
 use crate::lab_ctx::LabCtx;
 use crate::messages::housing_error;
+use crate::panels::axes;
 use crate::panels::export_menu::{self, Action};
 use crate::state::UiState;
 
@@ -161,15 +162,16 @@ const Y_AXIS_WIDTH: f32 = 56.0;
 
 /// One of the two plots against the tilt: the x axis 0–80° with a labelled tick every 10°
 /// (egui_plot's default shows only "0" at this width), linked to the other plot's, and a y
-/// axis of the same width as the other plot's, from 0. A tick label is shown in full or not
-/// at all (egui_plot fades those it finds close together, below a readable contrast).
+/// axis of the same width as the other plot's, from 0, with about four round ticks
+/// ([`axes`]).
 fn tilt_plot<'a>(id: &'a str, width: f32, y_label: &str) -> Plot<'a> {
     Plot::new(id)
         .height(130.0)
         .width(width)
         .link_axis(egui::Id::unique("housing plots"), [true, false])
-        .custom_x_axes(vec![AxisHints::new_x().label_spacing(24.0..=24.5)])
-        .custom_y_axes(vec![AxisHints::new_y().label_spacing(20.0..=20.5)])
+        .custom_x_axes(vec![axes::x_axis()])
+        .custom_y_axes(vec![axes::y_axis()])
+        .y_grid_spacer(axes::grid(4.0))
         .y_axis_label(y_label)
         .y_axis_min_width(Y_AXIS_WIDTH)
         .include_x(0.0)

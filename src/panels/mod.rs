@@ -4,6 +4,7 @@
 //! what only the shell can do (an export, a reset) is posted to the context's outbox. Where a
 //! panel is placed is [`crate::arrangement`]'s business, not theirs.
 
+pub mod axes;
 pub mod budget;
 pub mod calibration;
 pub mod calibration_results;

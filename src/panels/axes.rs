@@ -1,0 +1,61 @@
+//! Plot axes a person can read: a handful of ticks at round values (1, 2 or 5 times a power
+//! of ten), each label drawn in full or not at all. egui_plot's defaults subdivide by ten and
+//! fade labels it finds close together, which leaves a short axis with one "0" tick, or with
+//! labels below a readable contrast.
+
+use egui_plot::{AxisHints, GridInput, GridMark, uniform_grid_spacer};
+
+/// The round step (1, 2 or 5 × 10^k) that cuts `span` into about `ticks` intervals, at least
+/// `min_step`.
+#[must_use]
+pub fn round_step(span: f64, ticks: f64, min_step: f64) -> f64 {
+    let rough = (span.abs() / ticks.max(1.0)).max(min_step.abs());
+    if !rough.is_finite() || rough <= 0.0 {
+        return 1.0;
+    }
+    let power = 10f64.powf(rough.log10().floor());
+    [1.0, 2.0, 5.0, 10.0]
+        .into_iter()
+        .map(|m| m * power)
+        .find(|s| *s >= rough * (1.0 - 1e-9))
+        .unwrap_or(10.0 * power)
+}
+
+/// A grid of about `ticks` labelled intervals at round values (and fainter lines at a fifth
+/// of the step).
+pub fn grid(ticks: f64) -> impl Fn(GridInput) -> Vec<GridMark> {
+    uniform_grid_spacer(move |input: GridInput| {
+        let (lo, hi) = input.bounds;
+        let step = round_step(hi - lo, ticks, input.base_step_size);
+        [step / 5.0, step, step * 5.0]
+    })
+}
+
+/// An x axis whose tick labels are drawn in full once they are 24 points apart, else not.
+#[must_use]
+pub fn x_axis<'a>() -> AxisHints<'a> {
+    AxisHints::new_x().label_spacing(24.0..=24.5)
+}
+
+/// A y axis whose tick labels are drawn in full once they are 16 points apart (a line of
+/// text), else not.
+#[must_use]
+pub fn y_axis<'a>() -> AxisHints<'a> {
+    AxisHints::new_y().label_spacing(16.0..=16.5)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::round_step;
+
+    #[test]
+    fn steps_are_round_and_cut_the_span_into_about_so_many() {
+        assert_eq!(round_step(5.9, 4.0, 0.0), 2.0);
+        assert_eq!(round_step(9.9, 4.0, 0.0), 5.0);
+        assert_eq!(round_step(3.0, 4.0, 0.0), 1.0);
+        assert_eq!(round_step(25.0, 4.0, 0.0), 10.0);
+        assert_eq!(round_step(0.0, 4.0, 0.0), 1.0);
+        assert_eq!(round_step(1.0, 4.0, 0.5), 0.5);
+        assert!(round_step(f64::NAN, 4.0, 0.0).is_finite());
+    }
+}
