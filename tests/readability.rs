@@ -302,44 +302,76 @@ fn the_residual_axis_shows_its_values_for_a_noisy_field_survey_and_a_noise_free_
 }
 
 #[test]
-fn the_budget_summary_headers_are_not_cut_off() {
-    let mut harness = lab_at("analysis=budget", egui::vec2(1440.0, 900.0));
-    harness.state_mut().state.budget.samples = 2000;
-    harness.get_by_role_and_label(Role::Button, "Run").click();
-    for _ in 0..200 {
-        harness.step();
-        let done = harness
-            .state()
-            .panels
-            .budget
-            .job
-            .as_ref()
-            .is_some_and(fluxgate_lab::budget_job::BudgetJob::is_done);
-        if done {
-            break;
-        }
-    }
-    harness.run_steps(2);
-    let texts = painted::texts(&harness);
-    for header in [
-        "samples",
-        "mean",
-        "std",
-        "rms",
-        "p95 |e|",
-        "max |e|",
-        "linear rms",
-    ] {
-        let t = texts
-            .iter()
-            .find(|t| t.text.replace('\n', " ") == header)
-            .unwrap_or_else(|| panic!("the header {header:?} is painted"));
-        assert!(
-            t.clip.contains_rect(t.rect),
-            "{header:?} at {:?} is cut off by {:?}",
-            t.rect,
-            t.clip
+fn the_budget_summary_headers_are_not_cut_off_in_either_language() {
+    use fluxgate_lab::i18n::Lang;
+    for lang in [Lang::En, Lang::Ru] {
+        let code = if lang == Lang::En { "en" } else { "ru" };
+        let mut harness = lab_at(
+            &format!("analysis=budget&lang={code}"),
+            egui::vec2(1440.0, 900.0),
         );
+        harness.state_mut().state.budget.samples = 2000;
+        harness
+            .get_by_role_and_label(Role::Button, lang.tr("Run"))
+            .click();
+        for _ in 0..200 {
+            harness.step();
+            let done = harness
+                .state()
+                .panels
+                .budget
+                .job
+                .as_ref()
+                .is_some_and(fluxgate_lab::budget_job::BudgetJob::is_done);
+            if done {
+                break;
+            }
+        }
+        harness.run_steps(2);
+        let texts = painted::texts(&harness);
+        let title = lang.fill("Summary of {} trials, degrees", &[&2000]);
+        let below = texts
+            .iter()
+            .find(|t| t.text == title)
+            .unwrap_or_else(|| panic!("{code}: {title:?} is painted"))
+            .rect
+            .bottom();
+        let end = texts
+            .iter()
+            .find(|t| t.text == lang.tr("Which term dominates (each alone, same seed), degrees"))
+            .unwrap_or_else(|| panic!("{code}: the contributions are painted"))
+            .rect
+            .top();
+        let table: Vec<&Text> = texts
+            .iter()
+            .filter(|t| t.rect.top() > below && t.rect.bottom() < end)
+            .collect();
+        for header in [
+            lang.tr("samples"),
+            lang.tr("mean"),
+            lang.tr("std"),
+            lang.tr("rms"),
+            "p95 |e|",
+            lang.tr("max |e|"),
+            lang.tr("linear rms"),
+        ] {
+            assert!(
+                table.iter().any(|t| t.text.replace('\n', " ") == header),
+                "{code}: the header {header:?} is painted"
+            );
+        }
+        // Every header and number inside what may be painted, left of the panel's right
+        // margin (8 points) and of the floating scroll bar egui draws over the content's edge.
+        let bar = harness.ctx.global_style().spacing.scroll.bar_width;
+        for t in table {
+            let inside = t.clip.with_max_x(t.clip.right() - 8.0 - bar);
+            assert!(
+                inside.contains_rect(t.rect),
+                "{code}: {:?} at {:?} is cut off (may paint in {inside:?})",
+                t.text,
+                t.rect
+            );
+        }
     }
 }
 

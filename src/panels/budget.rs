@@ -199,6 +199,7 @@ fn trials(settings: &mut BudgetSettings, lang: Lang, ui: &mut egui::Ui) {
 fn summary_table(ui: &mut egui::Ui, summary: &fluxgate_review::BudgetSummary, lang: Lang) {
     egui::Grid::new("budget summary")
         .striped(true)
+        .spacing([4.0, ui.spacing().item_spacing.y])
         .show(ui, |ui| {
             for h in [
                 "",
