@@ -13,7 +13,9 @@ use fluxgate_lab::format::{BAD, FAIR, GOOD, WARN, for_theme};
 
 mod support;
 use support::lab_at;
-use support::painted::{self, Text, contrast, contrast_of, is_number, linear_rgb, luminance, over};
+use support::painted::{
+    self, Painted, contrast, contrast_of, is_number, linear_rgb, luminance, over,
+};
 
 const WCAG_AA: f64 = 4.5;
 
@@ -22,7 +24,7 @@ fn body_size(harness: &Harness<'_, FluxgateLab>) -> f32 {
 }
 
 /// Every section of `t` at least `body` points and readable on what is behind it.
-fn assert_readable(t: &Text, body: f32, theme: &str) {
+fn assert_readable(t: &Painted, body: f32, theme: &str) {
     for (color, size) in &t.sections {
         assert!(
             *size >= body,
@@ -106,7 +108,7 @@ fn the_readouts_numbers_are_body_sized_and_readable_on_both_themes() {
             .rect()
             .left()
             - 4.0;
-        let numbers: Vec<Text> = painted::texts(&harness)
+        let numbers: Vec<Painted> = painted::texts(&harness)
             .into_iter()
             .filter(|t| t.rect.left() >= left && is_number(&t.text))
             .collect();
@@ -127,8 +129,8 @@ fn the_readouts_numbers_are_body_sized_and_readable_on_both_themes() {
 
 /// The numeric texts right of `left`, grouped into rows of the same top (an x axis's ticks),
 /// top to bottom; and the rest (y axes' ticks, single numbers).
-fn tick_rows(texts: &[Text], left: f32) -> (Vec<Vec<Text>>, Vec<Text>) {
-    let mut rows: Vec<Vec<Text>> = Vec::new();
+fn tick_rows(texts: &[Painted], left: f32) -> (Vec<Vec<Painted>>, Vec<Painted>) {
+    let mut rows: Vec<Vec<Painted>> = Vec::new();
     for t in texts
         .iter()
         .filter(|t| t.rect.left() >= left && is_number(&t.text))
@@ -195,7 +197,7 @@ fn the_housing_plots_have_ticks_aligned_x_axes_and_a_marked_current_beta() {
         // Each plot's y axis has ticks too.
         let (top, bottom) = (rows[0][0].rect.top(), rows[1][0].rect.top());
         for (plot, within) in [("bore", 0.0..top), ("error", top..bottom)] {
-            let ticks: Vec<&Text> = rest
+            let ticks: Vec<&Painted> = rest
                 .iter()
                 .filter(|t| within.contains(&t.rect.top()))
                 .collect();
@@ -262,7 +264,7 @@ fn residual_axis_shows_values(address: &str) {
         .unwrap_or_else(|| panic!("{address}: the residual axis says its scale"));
     assert_eq!(axis.text, format!("residual (×1e{power})"));
     // The y ticks: numbers just right of the (rotated) axis label, within its span.
-    let ticks: Vec<&Text> = texts
+    let ticks: Vec<&Painted> = texts
         .iter()
         .filter(|t| {
             is_number(&t.text)
@@ -342,7 +344,7 @@ fn the_budget_summary_headers_are_not_cut_off_in_either_language() {
             .unwrap_or_else(|| panic!("{code}: the contributions are painted"))
             .rect
             .top();
-        let table: Vec<&Text> = texts
+        let table: Vec<&Painted> = texts
             .iter()
             .filter(|t| t.rect.top() > below && t.rect.bottom() < end)
             .collect();

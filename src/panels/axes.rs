@@ -49,6 +49,7 @@ mod tests {
     use super::round_step;
 
     #[test]
+    #[allow(clippy::float_cmp)] // a round step is exact: 1, 2 or 5 times a power of ten
     fn steps_are_round_and_cut_the_span_into_about_so_many() {
         assert_eq!(round_step(5.9, 4.0, 0.0), 2.0);
         assert_eq!(round_step(9.9, 4.0, 0.0), 5.0);

@@ -7,7 +7,7 @@ use egui_kittest::Harness;
 
 /// A text as painted.
 #[derive(Clone, Debug)]
-pub struct Text {
+pub struct Painted {
     /// What it says.
     pub text: String,
     /// Where it is on screen (its glyphs' bounds).
@@ -75,7 +75,7 @@ pub fn over(top: Color32, bottom: Color32) -> Color32 {
 
 /// Every text of the last frame, in paint order.
 #[must_use]
-pub fn texts<H>(harness: &Harness<'_, H>) -> Vec<Text> {
+pub fn texts<H>(harness: &Harness<'_, H>) -> Vec<Painted> {
     let panel = harness.ctx.global_style().visuals.panel_fill;
     let shapes = painted(harness);
     let mut out = Vec::new();
@@ -114,7 +114,7 @@ pub fn texts<H>(harness: &Harness<'_, H>) -> Vec<Text> {
                 )
             })
             .collect();
-        out.push(Text {
+        out.push(Painted {
             text: t.galley.text().to_owned(),
             rect,
             clip: *clip,
