@@ -10,6 +10,7 @@ use fluxgate_review::calibrate::{Calibration, FitKey, Mode, NOT_SEPARABLE};
 
 use crate::calibration_run::{is_angle, symbol};
 use crate::i18n::Lang;
+use crate::panels::axes;
 
 /// The results; returns where the residuals and the correlations were drawn (the figure).
 pub fn ui(ui: &mut egui::Ui, lang: Lang, fit: &Calibration, built: Option<&Layout>) -> egui::Rect {
@@ -92,13 +93,23 @@ fn table(ui: &mut egui::Ui, lang: Lang, fit: &Calibration, built: Option<&Layout
 }
 
 fn residuals(ui: &mut egui::Ui, lang: Lang, fit: &Calibration) -> egui::Rect {
+    let largest = fit
+        .station_rms
+        .iter()
+        .copied()
+        .filter(|r| r.is_finite())
+        .fold(0.0, f64::max);
+    let power = power_of_ten(largest);
+    // The bars are drawn in units of 10^power: egui_plot draws no grid (and no ticks) for
+    // steps below f64::EPSILON, as a noise-free fit's 1e-17 would need.
+    let unit = 10f64.powi(power);
     let bars: Vec<Bar> = fit
         .station_rms
         .iter()
         .enumerate()
         .map(|(i, r)| {
             let x = (i + 1) as f64;
-            let bar = Bar::new(x, *r);
+            let bar = Bar::new(x, *r / unit);
             if fit.outliers.contains(&i) {
                 bar.fill(Color32::from_rgb(220, 80, 60))
             } else {
@@ -106,15 +117,31 @@ fn residuals(ui: &mut egui::Ui, lang: Lang, fit: &Calibration) -> egui::Rect {
             }
         })
         .collect();
+    let y_label = if power == 0 {
+        lang.tr("residual").to_owned()
+    } else {
+        lang.fill("residual (×1e{})", &[&power])
+    };
     let plot = Plot::new("calibration residuals")
-        .height(120.0)
+        .height(140.0)
         .x_axis_label(lang.tr("station"))
-        .y_axis_label(lang.tr("residual rms"))
+        .custom_y_axes(vec![
+            axes::y_axis()
+                .label(y_label)
+                .formatter(|mark, _| tick(mark.value, mark.step_size)),
+        ])
+        .y_grid_spacer(axes::grid(4.0))
+        .include_y(0.0)
         .allow_drag(false)
         .allow_zoom(false)
         .allow_scroll(false)
         .show(ui, |plot| plot.bar_chart(BarChart::new("residuals", bars)));
-    let mut rect = plot.response.rect;
+    let mut rect = plot.response.rect.union(
+        ui.label(
+            lang.tr("The residual rms of each station, in units of the fields (|G| = |M| = 1)."),
+        )
+        .rect,
+    );
     if !fit.outliers.is_empty() {
         let stations: Vec<String> = fit.outliers.iter().map(|i| (i + 1).to_string()).collect();
         rect = rect.union(
@@ -126,6 +153,32 @@ fn residuals(ui: &mut egui::Ui, lang: Lang, fit: &Calibration) -> egui::Rect {
         );
     }
     rect
+}
+
+/// The power of ten the residual axis counts in: that of the largest residual, or 0 (plain
+/// numbers) when the residuals are within 0.01–100 or there are none.
+#[must_use]
+pub fn power_of_ten(largest: f64) -> i32 {
+    if !largest.is_finite() || largest <= 0.0 || (0.01..100.0).contains(&largest) {
+        return 0;
+    }
+    #[allow(clippy::cast_possible_truncation)] // |log10| of a finite f64 is below 400
+    let power = largest.log10().floor() as i32;
+    power
+}
+
+/// A tick at `value` of an axis whose ticks are `step` apart: as many decimals as the step
+/// needs, so that neighbouring ticks differ (never all "0.00").
+#[must_use]
+pub fn tick(value: f64, step: f64) -> String {
+    let step = step.abs();
+    #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)] // clamped to 0..=6
+    let decimals = if step > 0.0 && step.is_finite() {
+        (-step.log10().floor()).clamp(0.0, 6.0) as usize
+    } else {
+        0
+    };
+    crate::format::fixed(value, decimals)
 }
 
 /// The correlation of `a` and `b` in the fit (1 on the diagonal).

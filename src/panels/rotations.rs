@@ -156,27 +156,26 @@ fn tab(player: &mut Player, state: &mut UiState, ctx: &LabCtx, ui: &mut egui::Ui
         }
     };
     ui.label(RichText::new(stage).strong());
+    // Two matrices, one above the other, each framed under its own title: side by side they
+    // read as one six-column block.
     let (axis, angle) = walk.turn.map_or(("·", 0.0), |t| {
         (axis_name(t.axis()), walk.angle_in_flight.degrees())
     });
     let rotation = format!("A({axis}, {angle:.2}°)");
-    let both = |ui: &mut egui::Ui| {
-        matrix(ui, &rotation, &rotation, walk.rotation);
-        matrix(
-            ui,
-            lang.tr("running product: R' from R0"),
-            "running product: R' from R0",
-            walk.frame_from_reference.matrix(),
-        );
-    };
-    // Side by side where the panel has room for both, else one under the other: the panel
-    // keeps its width whatever is in it (issue 17, item 3), and a wrapping row would put the
-    // second beside the first before knowing it does not fit.
-    if ui.available_width() >= 2.0 * matrix_width(ui) + 2.0 * ui.spacing().item_spacing.x {
-        ui.horizontal(both);
-    } else {
-        both(ui);
-    }
+    matrix(
+        ui,
+        &lang.fill("the turn being made: {}", &[&rotation]),
+        "the turn being made",
+        walk.rotation,
+    );
+    ui.add_space(6.0);
+    matrix(
+        ui,
+        lang.tr("running product: R' from R0"),
+        "running product: R' from R0",
+        walk.frame_from_reference.matrix(),
+    );
+    ui.add_space(6.0);
     vectors(ui, lang, &walk, &params, position);
 }
 
@@ -271,19 +270,10 @@ fn buttons(player: &mut Player, lang: crate::i18n::Lang, ui: &mut egui::Ui, posi
     }
 }
 
-/// How wide [`matrix`] draws a matrix's numbers (points).
-fn matrix_width(ui: &egui::Ui) -> f32 {
-    let font = egui::TextStyle::Monospace.resolve(ui.style());
-    let number = ui
-        .painter()
-        .layout_no_wrap("+0.000000".to_owned(), font, egui::Color32::WHITE);
-    3.0 * number.size().x + 2.0 * ui.spacing().item_spacing.x
-}
-
-/// A 3×3 matrix with its title, to six decimals; `id` names its grid (the same in every
-/// language).
+/// A 3×3 matrix with its title, to six decimals, in a frame of its own; `id` names its grid
+/// (the same in every language).
 fn matrix(ui: &mut egui::Ui, title: &str, id: &str, m: DMat3) {
-    ui.vertical(|ui| {
+    ui.group(|ui| {
         ui.label(RichText::new(title).strong());
         egui::Grid::new(id).show(ui, |ui| {
             for i in 0..3 {

@@ -35,7 +35,12 @@ pub const ENTRIES: &[(&str, &str)] = &[
     ("fitted", "подогнано"),
     ("as built", "изготовлено"),
     ("station", "положение"),
-    ("residual rms", "СКО невязки"),
+    ("residual", "невязка"),
+    ("residual (×1e{})", "невязка (×1e{})"),
+    (
+        "The residual rms of each station, in units of the fields (|G| = |M| = 1).",
+        "СКО невязки каждого положения, в единицах полей (|G| = |M| = 1).",
+    ),
     ("correlation {} ~ {}: {}", "корреляция {} ~ {}: {}"),
     (
         " — not separable with these stations",
