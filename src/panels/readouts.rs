@@ -93,9 +93,12 @@ fn tab(
     });
     ui.add_space(6.0);
     ui.strong(lang.tr("Angles recovered, and their error against the truth"));
+    // Columns 6 points apart (not the default 8): the table at the body size fits the
+    // analysis panel of a 1280-pixel projector in lecture mode.
     let table = egui::Grid::new("angles")
         .striped(true)
         .min_col_width(52.0)
+        .spacing(egui::vec2(6.0, ui.spacing().item_spacing.y))
         .show(ui, |ui| {
             ui.label("");
             for which in Reported::ALL {

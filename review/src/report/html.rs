@@ -151,12 +151,12 @@ fn comparison(h: &mut String, report: &Report) {
         for v in values {
             let is_best = report.candidates.len() > 1 && v == Some(best);
             let class = if is_best { " class=\"best\"" } else { "" };
-            let mark = if is_best { " ★" } else { "" };
+            let mark = if is_best { " *" } else { "" };
             let _ = write!(h, "<td{class}>{}{mark}</td>", num(v));
         }
         h.push_str("</tr>\n");
     }
-    h.push_str("</table>\n<p>★ the best (smallest) of each row.</p>\n");
+    h.push_str("</table>\n<p>* the best (smallest) of each row.</p>\n");
 }
 
 fn verdicts(h: &mut String, report: &Report) {
