@@ -146,9 +146,35 @@ fn the_budget_exports_are_fluxgate_budgets_output() {
 
 #[test]
 fn the_housing_export_is_fluxgate_housings_output() {
+    // With the p95 |α error| column the tab plots: the Budget tab's tolerance (MWD-grade, its
+    // default) and method, on a tilted believed layout with a deviation (the CLI reads both
+    // from the files the lab saves).
+    let params = Params {
+        believed: Some(fluxgate_review::layout_file::LayoutValues::angles([
+            30.0, 30.0, 0.3, 0.0, 0.1, 0.0, 0.0, 0.0,
+        ])),
+        ..Params::default()
+    };
+    let mut state = UiState::default();
+    state.params = params;
+    let spec = state.budget.spec(&params);
     let core = Core::new(31.5, 2.75).unwrap();
-    let export = export::housing_csv(&core).unwrap();
-    same(&export, &run(&export, &Params::default(), None));
+    let export = export::housing_csv(&core, &spec).unwrap();
+    let text = String::from_utf8(export.bytes.clone()).unwrap();
+    assert!(
+        text.starts_with("beta,inner_diameter,axial_extent,noise_gain,p95_abs_alpha\n"),
+        "{text}"
+    );
+    let p95 = |line: &str| line.rsplit(',').next().unwrap().parse::<f64>().unwrap();
+    let lines: Vec<&str> = text.lines().collect();
+    assert!(
+        p95(lines[81]) > p95(lines[1]),
+        "the tilt costs: {} then {}",
+        lines[1],
+        lines[81]
+    );
+    let tolerance = spec.tolerance.to_json() + "\n";
+    same(&export, &run(&export, &params, Some(&tolerance)));
 }
 
 #[test]

@@ -311,6 +311,8 @@ macro_rules! housing_section {
 
 USAGE
     fluxgate housing --length L --diameter d --beta R > housing.csv
+    fluxgate housing --length L --diameter d --beta R --layout FILE --tolerance FILE
+                     --method METHOD [--samples N --seed S --theta A:B --dip D]
 
     A core is a cylinder of length L and diameter d (mm), centred on the housing axis, its
     axis tilted by beta out of the cross-section plane.
@@ -323,8 +325,15 @@ OPTIONS
     --length L     core length, mm (> 0)
     --diameter d   core diameter, mm (> 0, at most L)
     --beta R       tilt, degrees: a value or start:stop:step, every |beta| < 90
+  With --tolerance, the column p95_abs_alpha: the p95 |azimuth error| of the budget
+  (as `fluxgate budget` runs it) at each tilt, the believed layout's beta1 = beta2 = beta:
+    --layout FILE      the believed layout (its other deviations are kept)
+    --tolerance FILE   1 sigma per term (JSON, as `fluxgate budget` reads it)
+    --method METHOD    exact, paper, nominal or orthogonal
+    --samples N        trials per tilt (default 4000)
+    --seed S, --theta A:B, --dip D   as for `fluxgate budget` (1, 5:175, 70)
 OUTPUT (stdout)
-    beta,inner_diameter,axial_extent,noise_gain
+    beta,inner_diameter,axial_extent,noise_gain[,p95_abs_alpha]  (empty where undefined)
 EXIT STATUS
     0 done; 1 writing failed; 2 usage error, nothing on stdout.
 EXAMPLE

@@ -228,7 +228,27 @@ fn run_stations(args: &stations::StationsArgs) -> Result<(), Fatal> {
 fn run_housing(args: &review_args::HousingArgs) -> Result<(), Fatal> {
     let core = fluxgate_review::Core::new(args.length, args.diameter)
         .map_err(|e| Fatal::Usage(e.to_string()))?;
-    review::run_housing(io::stdout().lock(), &core, &args.beta)
+    let spec = match &args.budget {
+        None => None,
+        Some(b) => {
+            let believed = layout_file::read(&b.layout).map_err(Fatal::Usage)?;
+            let text =
+                layout_file::read_text(&b.tolerance, "tolerance file").map_err(Fatal::Usage)?;
+            let tolerance = fluxgate_review::Tolerance::from_json(&text).map_err(|e| {
+                Fatal::Usage(format!("tolerance file {}: {e}", b.tolerance.display()))
+            })?;
+            Some(fluxgate_review::BudgetSpec {
+                believed,
+                tolerance,
+                method: b.method,
+                samples: b.samples,
+                seed: b.seed,
+                theta_deg: b.theta,
+                dip_deg: b.dip,
+            })
+        }
+    };
+    review::run_housing(io::stdout().lock(), &core, &args.beta, spec.as_ref())
 }
 
 fn print_stdout(text: &str) -> ExitCode {

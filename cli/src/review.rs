@@ -6,14 +6,14 @@
 use std::io::{self, BufWriter, Write};
 
 use fluxgate_review::{
-    BudgetSpec, Core, Grid, Instrument, Span, Trials, budget, contributions, sweep,
+    BudgetSpec, Core, Grid, Instrument, Span, Trials, budget, contributions, sweep, tilt_p95,
 };
 
 use crate::review_args::BudgetOutput;
 use crate::table::RowWriter;
 use crate::{Fatal, Summary};
 
-use fluxgate_review::table::{HOUSING_COLUMNS, SWEEP_COLUMNS};
+use fluxgate_review::table::{HOUSING_COLUMNS, HOUSING_ERROR_COLUMNS, SWEEP_COLUMNS};
 
 fn write_failed(e: &io::Error) -> Fatal {
     Fatal::io("writing the output", e)
@@ -104,12 +104,18 @@ pub fn run_budget<W: Write>(
     out.flush().map_err(|e| write_failed(&e))
 }
 
-/// Writes the housing table of `core` over the tilts `beta`.
+/// Writes the housing table of `core` over the tilts `beta`; with `budget`, each row also has
+/// the p95 |α error| of that budget at the row's tilt ([`fluxgate_review::tilt_p95`]).
 ///
 /// # Errors
 /// [`Fatal::Usage`] for a tilt the engine refuses (checked for the whole range before
 /// anything is written); [`Fatal::Io`] or [`Fatal::BrokenPipe`] when writing fails.
-pub fn run_housing<W: Write>(output: W, core: &Core, beta: &Span) -> Result<(), Fatal> {
+pub fn run_housing<W: Write>(
+    output: W,
+    core: &Core,
+    beta: &Span,
+    budget: Option<&BudgetSpec>,
+) -> Result<(), Fatal> {
     // The span is monotonic, so its ends bound every |β| in it.
     for end in [beta.start(), beta.value(beta.len() - 1)] {
         core.fit(end)
@@ -117,12 +123,19 @@ pub fn run_housing<W: Write>(output: W, core: &Core, beta: &Span) -> Result<(), 
     }
     let mut out = table(output);
     (|| {
-        out.text_row(&HOUSING_COLUMNS)?;
+        if budget.is_some() {
+            out.text_row(&HOUSING_ERROR_COLUMNS)?;
+        } else {
+            out.text_row(&HOUSING_COLUMNS)?;
+        }
         for b in beta.values() {
             let fit = core
                 .fit(b)
                 .map_err(|e| io::Error::other(format!("--beta: {e}")))?;
-            out.housing_row(&fit)?;
+            match budget {
+                Some(spec) => out.housing_error_row(&fit, tilt_p95(spec, b))?,
+                None => out.housing_row(&fit)?,
+            }
         }
         out.flush()
     })()

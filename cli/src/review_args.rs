@@ -60,7 +60,7 @@ pub struct BudgetArgs {
 }
 
 /// `fluxgate housing`.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq)]
 pub struct HousingArgs {
     /// Core length, mm.
     pub length: f64,
@@ -68,6 +68,28 @@ pub struct HousingArgs {
     pub diameter: f64,
     /// β values, degrees.
     pub beta: Span,
+    /// The budget whose p95 |α error| is the `p95_abs_alpha` column (`--tolerance` and the
+    /// options with it), if asked for.
+    pub budget: Option<HousingBudget>,
+}
+
+/// `fluxgate housing --tolerance …`: the budget run at each tilt.
+#[derive(Clone, Debug, PartialEq)]
+pub struct HousingBudget {
+    /// The believed layout (its β1, β2 replaced by each tilt).
+    pub layout: PathBuf,
+    /// The tolerance file.
+    pub tolerance: PathBuf,
+    /// The recovery method.
+    pub method: Method,
+    /// Trials per tilt.
+    pub samples: u64,
+    /// Seed.
+    pub seed: u64,
+    /// θ range, degrees.
+    pub theta: (f64, f64),
+    /// Dip, degrees.
+    pub dip: f64,
 }
 
 pub(crate) fn text(parser: &mut lexopt::Parser) -> Result<String, String> {
@@ -298,6 +320,8 @@ pub fn budget(parser: &mut lexopt::Parser) -> Result<Option<BudgetArgs>, String>
 /// A usage message.
 pub fn housing(parser: &mut lexopt::Parser) -> Result<Option<HousingArgs>, String> {
     let (mut length, mut diameter, mut beta) = (None, None, None);
+    let (mut layout, mut tolerance, mut m) = (None, None, None);
+    let (mut samples, mut seed, mut theta, mut dip) = (None, None, None, None);
     while let Some(arg) = parser.next().map_err(|e| e.to_string())? {
         match arg {
             Short('h') | Long("help") => return Ok(None),
@@ -311,13 +335,66 @@ pub fn housing(parser: &mut lexopt::Parser) -> Result<Option<HousingArgs>, Strin
                 )?;
             }
             Long("beta") => span(parser, "--beta", &mut beta)?,
+            Long("layout") => path(parser, "--layout", &mut layout)?,
+            Long("tolerance") => path(parser, "--tolerance", &mut tolerance)?,
+            Long("method") => method(parser, &mut m)?,
+            Long("samples") => number(
+                parser,
+                "--samples",
+                "a whole number of trials",
+                &mut samples,
+            )?,
+            Long("seed") => number(parser, "--seed", "a whole number 0 to 2^64 - 1", &mut seed)?,
+            Long("theta") => theta_range(parser, &mut theta)?,
+            Long("dip") => dip_degrees(parser, &mut dip)?,
             _ => return Err(arg.unexpected().to_string()),
         }
     }
+    let length = length.ok_or("missing required option --length L (core length, mm)")?;
+    let diameter = diameter.ok_or("missing required option --diameter d (core diameter, mm)")?;
+    let beta =
+        beta.ok_or("missing required option --beta R (degrees: a value or start:stop:step)")?;
+    let budget = match tolerance {
+        None => {
+            if layout.is_some()
+                || m.is_some()
+                || samples.is_some()
+                || seed.is_some()
+                || theta.is_some()
+                || dip.is_some()
+            {
+                return Err(
+                    "--layout, --method, --samples, --seed, --theta and --dip are the \
+                            p95 column's budget: give --tolerance FILE with them"
+                        .to_owned(),
+                );
+            }
+            None
+        }
+        Some(tolerance) => {
+            let samples = samples.unwrap_or(fluxgate_review::TILT_TRIALS);
+            if !(1..=fluxgate_review::MAX_POINTS).contains(&samples) {
+                return Err(format!(
+                    "--samples: must be 1 to {}, got {samples}",
+                    fluxgate_review::MAX_POINTS
+                ));
+            }
+            Some(HousingBudget {
+                layout: layout
+                    .ok_or("missing required option --layout FILE (the believed layout)")?,
+                tolerance,
+                method: m.ok_or(METHOD_MISSING)?,
+                samples,
+                seed: seed.unwrap_or(1),
+                theta: theta.unwrap_or((5.0, 175.0)),
+                dip: dip.unwrap_or(70.0),
+            })
+        }
+    };
     Ok(Some(HousingArgs {
-        length: length.ok_or("missing required option --length L (core length, mm)")?,
-        diameter: diameter.ok_or("missing required option --diameter d (core diameter, mm)")?,
-        beta: beta
-            .ok_or("missing required option --beta R (degrees: a value or start:stop:step)")?,
+        length,
+        diameter,
+        beta,
+        budget,
     }))
 }

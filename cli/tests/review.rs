@@ -560,6 +560,106 @@ fn housing_rows_follow_the_formula() {
     }
 }
 
+/// With `--tolerance`, each row has the p95 |α error| of the budget at its tilt: the engine's
+/// `tilt_p95`, bit for bit (the lab's Housing tab plots it and exports it in this column).
+#[test]
+fn housing_with_a_tolerance_adds_the_p95_of_the_budget_at_each_tilt() {
+    let preset = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../review/presets/mwd-grade.json"
+    );
+    let l = path("drawing-housing", DRAWING);
+    let output = run(
+        &[
+            "housing",
+            "--length",
+            "25",
+            "--diameter",
+            "3",
+            "--beta",
+            "0:70:35",
+            "--layout",
+            &l,
+            "--tolerance",
+            preset,
+            "--method",
+            "exact",
+            "--samples",
+            "600",
+            "--seed",
+            "7",
+            "--dip",
+            "60",
+        ],
+        "",
+    );
+    assert_eq!(code(&output), 0, "{}", stderr(&output));
+    let (header, rows) = table(&output);
+    assert_eq!(
+        header,
+        [
+            "beta",
+            "inner_diameter",
+            "axial_extent",
+            "noise_gain",
+            "p95_abs_alpha"
+        ]
+    );
+    let base = BudgetSpec {
+        believed: drawing(),
+        tolerance: Tolerance::mwd_grade(),
+        method: Method::Exact,
+        samples: 600,
+        seed: 7,
+        dip_deg: 60.0,
+        ..BudgetSpec::default()
+    };
+    assert_eq!(rows.len(), 3);
+    for row in &rows {
+        let beta = number(&row[0]);
+        let expected = fluxgate_review::tilt_p95(&base, beta).expect("defined");
+        assert_eq!(number(&row[4]).to_bits(), expected.to_bits(), "{row:?}");
+    }
+    assert!(number(&rows[2][4]) > number(&rows[0][4]), "{rows:?}");
+    // The budget's options want the tolerance they are the budget of.
+    assert_usage_error(
+        &run(
+            &[
+                "housing",
+                "--length",
+                "25",
+                "--diameter",
+                "3",
+                "--beta",
+                "30",
+                "--method",
+                "exact",
+            ],
+            "",
+        ),
+        "give --tolerance FILE",
+    );
+    assert_usage_error(
+        &run(
+            &[
+                "housing",
+                "--length",
+                "25",
+                "--diameter",
+                "3",
+                "--beta",
+                "30",
+                "--tolerance",
+                preset,
+                "--method",
+                "exact",
+            ],
+            "",
+        ),
+        "--layout",
+    );
+}
+
 #[test]
 fn housing_usage_errors_write_nothing() {
     let cases: &[(&[&str], &str)] = &[

@@ -21,10 +21,42 @@
 //! The noise price: eq. (7) recovers `m_x = (M_x + M_z sin β)/cos β`, so independent equal
 //! noise σ on `F_x` and `F_z` becomes `σ √(1 + sin²β) / cos β` in `m_x`.
 
-use fluxgate_model::Angle;
+use fluxgate_model::{Angle, Layout};
 use thiserror::Error;
 
+use crate::budget::{BudgetSpec, budget};
+use crate::instrument::Quantity;
 use crate::shown;
+
+/// Trials of each tilt's budget for the error curve (the lab's Housing tab, `fluxgate
+/// housing --tolerance`'s default): enough for a p95 to a few per cent.
+pub const TILT_TRIALS: u64 = 4000;
+
+/// The p95 |α error| (degrees) of `base`'s budget with its believed layout's β1 and β2 set to
+/// `beta_deg` (every other term as `base` has it): what tilting the cores costs in azimuth.
+/// `None` where the budget cannot be run at that tilt (the method cannot invert the layout)
+/// or no trial's azimuth is defined.
+///
+/// ```
+/// use fluxgate_review::{BudgetSpec, Tolerance, tilt_p95};
+/// let base = BudgetSpec { samples: 500, tolerance: Tolerance::mwd_grade(), ..BudgetSpec::default() };
+/// let (flat, steep) = (tilt_p95(&base, 0.0).unwrap(), tilt_p95(&base, 70.0).unwrap());
+/// assert!(steep > flat, "{flat} then {steep}");
+/// ```
+#[must_use]
+pub fn tilt_p95(base: &BudgetSpec, beta_deg: f64) -> Option<f64> {
+    let believed = Layout {
+        beta1: Angle::from_degrees(beta_deg),
+        beta2: Angle::from_degrees(beta_deg),
+        ..base.believed
+    };
+    let spec = BudgetSpec { believed, ..*base };
+    budget(&spec)
+        .ok()?
+        .get(Quantity::Azimuth)
+        .stats
+        .map(|s| s.p95_abs)
+}
 
 /// A core or tilt that cannot be fitted.
 #[derive(Clone, Copy, Debug, PartialEq, Error)]

@@ -51,7 +51,7 @@ pub use budget::{
     Trials, budget, contributions, sort_contributions,
 };
 pub use draws::Draws;
-pub use housing::{Core, HousingError, HousingFit};
+pub use housing::{Core, HousingError, HousingFit, TILT_TRIALS, tilt_p95};
 pub use instrument::{AngleErrors, Instrument, Outcome, Quantity, wrap_half_turn_degrees};
 pub use span::{MAX_POINTS, Span, SpanError};
 pub use stats::Stats;

@@ -51,6 +51,16 @@ pub const CONTRIBUTION_COLUMNS: [&str; 7] = [
 /// `fluxgate housing`'s columns.
 pub const HOUSING_COLUMNS: [&str; 4] = ["beta", "inner_diameter", "axial_extent", "noise_gain"];
 
+/// `fluxgate housing --tolerance …`'s columns: [`HOUSING_COLUMNS`] and the p95 |α error| of
+/// the budget at each tilt ([`crate::tilt_p95`]).
+pub const HOUSING_ERROR_COLUMNS: [&str; 5] = [
+    "beta",
+    "inner_diameter",
+    "axial_extent",
+    "noise_gain",
+    "p95_abs_alpha",
+];
+
 /// A CSV writer for rows of numbers and the odd text field, over a buffered `W` (it
 /// writes a few bytes at a time: give it a `BufWriter`, or a `Vec<u8>`).
 ///
@@ -258,6 +268,25 @@ impl<W: Write> RowWriter<W> {
         ] {
             self.number(x)?;
         }
+        self.end_row()
+    }
+
+    /// One row of [`HOUSING_ERROR_COLUMNS`]: `fit`'s, then the p95 |α error| at its tilt
+    /// (empty where it is undefined).
+    pub fn housing_error_row(
+        &mut self,
+        fit: &HousingFit,
+        p95_abs_alpha: Option<f64>,
+    ) -> io::Result<()> {
+        for x in [
+            fit.beta_deg,
+            fit.inner_diameter,
+            fit.axial_extent,
+            fit.noise_gain,
+        ] {
+            self.number(x)?;
+        }
+        self.maybe(p95_abs_alpha)?;
         self.end_row()
     }
 }

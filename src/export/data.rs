@@ -6,8 +6,10 @@
 use std::io;
 
 use fluxgate_model::Method;
-use fluxgate_review::table::{HOUSING_COLUMNS, RowWriter, SWEEP_COLUMNS};
-use fluxgate_review::{BudgetSpec, Core, Grid, Instrument, Span, Trials, sweep};
+use fluxgate_review::table::{HOUSING_ERROR_COLUMNS, RowWriter, SWEEP_COLUMNS};
+use fluxgate_review::{
+    BudgetSpec, Core, Grid, Instrument, Span, TILT_TRIALS, Trials, sweep, tilt_p95,
+};
 
 use crate::analysis::{SweepAxis, map_grid, sweep_grid};
 use crate::budget_job::BudgetJob;
@@ -212,29 +214,43 @@ pub fn tolerance_file(spec: &BudgetSpec) -> Export {
 /// The tilts of the housing table: the bore plot's, 0° to 80° by 1°.
 pub const HOUSING_BETA: &str = "0:80:1";
 
-/// The housing table of `core` over [`HOUSING_BETA`].
+/// The housing table of `core` over [`HOUSING_BETA`], with the p95 |α error| the Housing tab
+/// plots: `base`'s budget (the Budget tab's tolerance and method) at [`TILT_TRIALS`] trials
+/// with β1 = β2 = each tilt ([`tilt_p95`]; empty where undefined).
 ///
 /// # Errors
 /// The engine's reason for refusing a tilt.
-pub fn housing_csv(core: &Core) -> Result<Export, String> {
+pub fn housing_csv(core: &Core, base: &BudgetSpec) -> Result<Export, String> {
     let beta = Span::range(0.0, 80.0, 1.0).map_err(|e| e.to_string())?;
     let fits = beta
         .values()
         .map(|b| core.fit(b).map_err(|e| e.to_string()))
         .collect::<Result<Vec<_>, _>>()?;
+    let spec = BudgetSpec {
+        samples: TILT_TRIALS,
+        ..*base
+    };
+    let (lo, hi) = spec.theta_deg;
     Ok(Export {
         name: "fluxgate-housing.csv".to_owned(),
         bytes: csv(|out| {
-            out.text_row(&HOUSING_COLUMNS)?;
+            out.text_row(&HOUSING_ERROR_COLUMNS)?;
             for fit in &fits {
-                out.housing_row(fit)?;
+                out.housing_error_row(fit, tilt_p95(&spec, fit.beta_deg))?;
             }
             Ok(())
         }),
         command: format!(
-            "fluxgate housing --length {} --diameter {} --beta {HOUSING_BETA}",
+            "fluxgate housing --length {} --diameter {} --beta {HOUSING_BETA} --layout {} \
+             --tolerance tolerance.json --method {} --samples {} --seed {} --theta {lo}:{hi} \
+             --dip {}",
             core.length(),
-            core.diameter()
+            core.diameter(),
+            LayoutTarget::Believed.file_name(),
+            spec.method.name(),
+            spec.samples,
+            spec.seed,
+            spec.dip_deg
         ),
     })
 }

@@ -182,7 +182,7 @@ fn file_for(
             let h = state.housing;
             let core = Core::new(h.length, h.diameter)
                 .map_err(|e| Said::new(move |l| crate::messages::housing_error(l, &e)))?;
-            housing_csv(&core).map_err(Said::same)?
+            housing_csv(&core, &state.budget.spec(&params)).map_err(Said::same)?
         }
         Action::Layout(target) => {
             let file = Export {

@@ -6,8 +6,7 @@
 
 use eframe::egui::{self, Color32, RichText, Stroke};
 use egui_plot::{Line, Plot, PlotPoints, VLine};
-use fluxgate_model::{Angle, Layout};
-use fluxgate_review::{BudgetSpec, Core, Quantity, budget};
+use fluxgate_review::{BudgetSpec, Core, TILT_TRIALS, tilt_p95};
 
 use crate::figures::Figure;
 use crate::format::{WARN, on_theme};
@@ -19,12 +18,14 @@ use crate::state::UiState;
 
 pub use crate::state::housing::HousingSettings;
 
-/// Tilts on the curve, degrees.
-const BETAS: [f64; 16] = [
+/// Tilts on the curve, degrees: every fifth row of the CSV export (`csv:housing`), whose
+/// `p95_abs_alpha` column has the same numbers.
+const BETAS: [f64; 17] = [
     0.0, 5.0, 10.0, 15.0, 20.0, 25.0, 30.0, 35.0, 40.0, 45.0, 50.0, 55.0, 60.0, 65.0, 70.0, 75.0,
+    80.0,
 ];
 /// Trials of each tilt's budget: enough for a p95 to a few per cent.
-const TRIALS_PER_TILT: u64 = 4000;
+const TRIALS_PER_TILT: u64 = TILT_TRIALS;
 
 /// The p95 |α error| against β for one tolerance and method, filled in a few tilts a frame.
 #[derive(Clone, Debug, Default)]
@@ -49,15 +50,7 @@ impl TiltErrors {
         let start = crate::clock::now_ms();
         while self.points.len() < BETAS.len() && crate::clock::now_ms() - start < budget_ms {
             let beta = BETAS[self.points.len()];
-            let believed = Layout {
-                beta1: Angle::from_degrees(beta),
-                beta2: Angle::from_degrees(beta),
-                ..base.believed
-            };
-            let spec = BudgetSpec { believed, ..base };
-            let p95 = budget(&spec)
-                .ok()
-                .and_then(|s| s.get(Quantity::Azimuth).stats.map(|s| s.p95_abs));
+            let p95 = tilt_p95(&base, beta);
             self.points.push([beta, p95.unwrap_or(f64::NAN)]);
         }
     }
@@ -156,9 +149,9 @@ impl Housing {
             lang,
         );
         let drawn = egui::Rect::from_min_max(top, egui::pos2(top.x + width, ui.cursor().min.y));
-        ctx.figure_drawn(Figure::Housing, drawn);
+        ctx.figure_drawn(ui, Figure::Housing, drawn);
         let items = [(
-            lang.tr("CSV: bore, axial extent and noise gain against β (fluxgate housing)")
+            lang.tr("CSV: bore, axial extent, noise gain and p95 azimuth error against β (fluxgate housing)")
                 .to_owned(),
             Action::Housing,
         )];

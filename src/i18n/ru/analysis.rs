@@ -170,9 +170,9 @@ pub const ENTRIES: &[(&str, &str)] = &[
          отклонения — как считает прибор. Линия: текущий β1.",
     ),
     (
-        "CSV: bore, axial extent and noise gain against β (fluxgate housing)",
-        "CSV: внутренний диаметр, осевой размер и усиление шума в зависимости от β \
-         (fluxgate housing)",
+        "CSV: bore, axial extent, noise gain and p95 azimuth error against β (fluxgate housing)",
+        "CSV: внутренний диаметр, осевой размер, усиление шума и p95 погрешности азимута в \
+         зависимости от β (fluxgate housing)",
     ),
     ("core length L", "длина сердечника L"),
     ("diameter d", "диаметр d"),
