@@ -1,6 +1,8 @@
-//! The figures a user can save as PNG (the 3D view and each analysis's plot): where each was
-//! drawn in the last frame, and a screenshot of the next frame cut to that rectangle. The
-//! browser encodes the PNG itself (a 2D canvas); natively the `png` crate does.
+//! The figures a user can save as PNG (the 3D view and each analysis's plot), whichever tab
+//! is shown: where each was drawn this frame, whether all of it could be seen, and a
+//! screenshot cut to that rectangle once a frame has drawn it whole (on top of the window
+//! when its tab is not shown: [`Figures::on_top`]). The browser encodes the PNG itself (a 2D
+//! canvas); natively the `png` crate does.
 
 use std::sync::{Arc, Mutex};
 
@@ -63,7 +65,7 @@ impl Figure {
         }
     }
 
-    /// Why it cannot be taken while its panel is closed (English; translated where shown).
+    /// Why it could not be drawn to be taken (English; translated where shown).
     const fn not_on_screen(self) -> &'static str {
         match self {
             Self::View => tx("the view is not on screen: open its panel first"),
@@ -90,41 +92,173 @@ struct Pending {
     rect: egui::Rect,
     pixels_per_point: f32,
     image: Arc<Mutex<Option<Arc<egui::ColorImage>>>>,
+    on_top: bool,
+}
+
+/// A figure asked for and not yet shot: drawn where it is, or on top of the window
+/// ([`Figures::on_top`]) until it has been drawn whole at the same place twice.
+#[derive(Clone, Copy, Debug)]
+struct Wanted {
+    figure: Figure,
+    on_top: bool,
+    last: Option<egui::Rect>,
+    frames: u16,
+    computing: u16,
+}
+
+/// Frames a figure asked for may take to be drawn whole before it is refused.
+const FRAMES_TO_DRAW: u16 = 8;
+/// Frames a figure may take to be computed (a map refined, a curve filled in) before it is
+/// refused: a minute at 30 frames a second.
+const FRAMES_TO_COMPUTE: u16 = 1800;
+
+/// Where a figure was drawn this frame, and whether all of it could be seen.
+#[derive(Clone, Copy, Debug)]
+struct Drawn {
+    rect: egui::Rect,
+    whole: bool,
+}
+
+/// The last picture taken: which figure, where on screen (points), its size in pixels.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Taken {
+    /// The figure.
+    pub figure: Figure,
+    /// Where it was cut from (points, with the margin).
+    pub rect: egui::Rect,
+    /// The picture's size, pixels.
+    pub size: [usize; 2],
+    /// Whether it was drawn on top of the window for the picture (its tab was not shown, or
+    /// not all of it could be seen there).
+    pub on_top: bool,
 }
 
 /// Where the figures were drawn, and the screenshot asked for, if one is.
+///
+/// A figure is taken whichever tab is shown: if the last frame did not draw all of it where
+/// it can be seen, the shell draws its tab on top of the window ([`Figures::on_top`]) for the
+/// frames the screenshot takes (two or three), and the user's tab stays as it was.
 #[derive(Default)]
 pub struct Figures {
-    rects: [Option<egui::Rect>; Figure::ALL.len()],
+    rects: [Option<Drawn>; Figure::ALL.len()],
+    incomplete: [bool; Figure::ALL.len()],
+    wanted: Option<Wanted>,
     pending: Option<Pending>,
+    /// The last picture taken.
+    pub taken: Option<Taken>,
+    /// Natively: keep the pictures (in [`Figures::taken`]) instead of saving them to the
+    /// working directory (for tests).
+    pub keep_in_memory: bool,
 }
 
 impl Figures {
-    /// Forgets where the figures were drawn: at the start of a frame, so that only what the
-    /// last frame drew can be taken (a figure of a tab not shown is refused by name, not cut
-    /// out of whatever is on screen where it once was).
+    /// Forgets where the figures were drawn: at the start of a frame, so that only what this
+    /// frame draws can be taken (never a cut of whatever is now where a figure once was).
     pub fn begin_frame(&mut self) {
         self.rects = [None; Figure::ALL.len()];
+        self.incomplete = [false; Figure::ALL.len()];
     }
 
-    /// Notes where `figure` was drawn this frame (points); the picture takes a margin of
-    /// four points around it, so that nothing at its edge (an axis label) is cut.
-    pub fn record(&mut self, figure: Figure, rect: egui::Rect) {
-        self.rects[figure as usize] = Some(rect.expand(4.0));
+    /// Notes that `figure`, drawn this frame, is still being computed: its picture waits.
+    pub fn incomplete(&mut self, figure: Figure) {
+        self.incomplete[figure as usize] = true;
     }
 
-    /// Asks for a screenshot of the next frame, to cut `figure` out of.
+    /// Notes where `figure` was drawn this frame (points) and whether all of it could be seen
+    /// (`whole`); the picture takes a margin of four points around it, so that nothing at its
+    /// edge (an axis label) is cut.
+    pub fn record(&mut self, figure: Figure, rect: egui::Rect, whole: bool) {
+        self.rects[figure as usize] = Some(Drawn {
+            rect: rect.expand(4.0),
+            whole,
+        });
+    }
+
+    /// Asks for a picture of `figure`: taken once a frame has drawn all of it (on top of the
+    /// window if its tab is not shown), and saved when it arrives.
     ///
     /// # Errors
-    /// When `figure` has not been drawn (its panel is closed), or a screenshot is on its way
-    /// (in English and in `lang`).
-    pub fn request(&mut self, ctx: &egui::Context, figure: Figure) -> Result<(), Said> {
-        if self.pending.is_some() {
+    /// When a picture is already being taken (in English and in `lang`).
+    pub fn request(&mut self, figure: Figure) -> Result<(), Said> {
+        if self.is_pending() {
             return Err(Said::tr(tx("a picture is already being taken")));
         }
-        let rect = self.rects[figure as usize]
-            .filter(|r| r.width() >= 1.0 && r.height() >= 1.0)
-            .ok_or_else(|| Said::tr(figure.not_on_screen()))?;
+        self.wanted = Some(Wanted {
+            figure,
+            on_top: false,
+            last: None,
+            frames: 0,
+            computing: 0,
+        });
+        Ok(())
+    }
+
+    /// After the panels have drawn: whether the figure asked for must be drawn on top of the
+    /// window this frame (its tab is not shown, or not all of it can be seen there). Once it
+    /// is, it stays on top until its picture has arrived. The 3D view is never drawn on top.
+    pub fn on_top(&mut self) -> Option<Figure> {
+        if let Some(p) = &self.pending {
+            return p.on_top.then_some(p.figure);
+        }
+        let wanted = self.wanted.as_mut()?;
+        if !wanted.on_top && wanted.figure != Figure::View {
+            let drawn = self.rects[wanted.figure as usize];
+            wanted.on_top = !drawn.is_some_and(|d| d.whole);
+        }
+        wanted.on_top.then_some(wanted.figure)
+    }
+
+    /// At the end of a frame: asks for the screenshot once the figure wanted has been drawn
+    /// whole, computed to the end, at the same place in two frames running (a new tab settles
+    /// its layout in its first frame); refuses it by name when it has not been in a few frames
+    /// (or, while it is being computed, in a minute).
+    ///
+    /// # Errors
+    /// Why the figure could not be taken (in English and in `lang`).
+    pub fn end_frame(&mut self, ctx: &egui::Context) -> Result<(), Said> {
+        let Some(wanted) = self.wanted.as_mut() else {
+            return Ok(());
+        };
+        if self.incomplete[wanted.figure as usize] {
+            wanted.last = None;
+            wanted.computing += 1;
+            if wanted.computing < FRAMES_TO_COMPUTE {
+                ctx.request_repaint();
+                return Ok(());
+            }
+            self.wanted = None;
+            return Err(Said::tr(tx(
+                "the figure is still being computed: ask again when it is done",
+            )));
+        }
+        let drawn = self.rects[wanted.figure as usize]
+            .filter(|d| d.whole && d.rect.width() >= 1.0 && d.rect.height() >= 1.0);
+        let settled = drawn.filter(|d| wanted.last == Some(d.rect));
+        if let Some(d) = settled {
+            let (figure, on_top) = (wanted.figure, wanted.on_top);
+            self.wanted = None;
+            self.shoot(ctx, figure, d.rect.intersect(ctx.content_rect()), on_top);
+            return Ok(());
+        }
+        wanted.last = drawn.map(|d| d.rect);
+        wanted.frames += 1;
+        if wanted.frames < FRAMES_TO_DRAW {
+            ctx.request_repaint();
+            return Ok(());
+        }
+        let figure = wanted.figure;
+        let seen = self.rects[figure as usize].is_some();
+        self.wanted = None;
+        Err(if seen {
+            Said::tr(tx(
+                "the figure does not fit in the window: make the window taller",
+            ))
+        } else {
+            Said::tr(figure.not_on_screen())
+        })
+    }
+
+    fn shoot(&mut self, ctx: &egui::Context, figure: Figure, rect: egui::Rect, on_top: bool) {
         let image = Arc::new(Mutex::new(None));
         let slot = Arc::clone(&image);
         let repaint = ctx.clone();
@@ -139,14 +273,14 @@ impl Figures {
             rect,
             pixels_per_point: ctx.pixels_per_point(),
             image,
+            on_top,
         });
-        Ok(())
     }
 
-    /// Whether a screenshot is on its way.
+    /// Whether a picture has been asked for and not yet arrived.
     #[must_use]
     pub const fn is_pending(&self) -> bool {
-        self.pending.is_some()
+        self.pending.is_some() || self.wanted.is_some()
     }
 
     /// The figure asked for, cut out of its screenshot, once the screenshot has arrived.
@@ -155,6 +289,12 @@ impl Figures {
         let shot = pending.image.lock().ok()?.take()?;
         let pending = self.pending.take()?;
         let cut = shot.region(&pending.rect, Some(pending.pixels_per_point));
+        self.taken = Some(Taken {
+            figure: pending.figure,
+            rect: pending.rect,
+            size: cut.size,
+            on_top: pending.on_top,
+        });
         Some((pending.figure, cut))
     }
 }

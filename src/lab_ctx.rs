@@ -43,9 +43,17 @@ impl LabCtx<'_> {
         self.outbox.post(Request::Export(action));
     }
 
-    /// Notes where `figure` was drawn this frame (points), for its PNG.
-    pub fn figure_drawn(&self, figure: Figure, rect: egui::Rect) {
-        self.outbox.post(Request::FigureDrawn(figure, rect));
+    /// Notes where `figure` was drawn into `ui` this frame (points), and whether all of it
+    /// can be seen there (not scrolled or cut out of view), for its PNG.
+    pub fn figure_drawn(&self, ui: &egui::Ui, figure: Figure, rect: egui::Rect) {
+        let whole = ui.clip_rect().expand(0.5).contains_rect(rect);
+        self.outbox.post(Request::FigureDrawn(figure, rect, whole));
+    }
+
+    /// Notes that `figure`, drawn this frame, is still being computed (a map being refined, a
+    /// curve being filled in): its picture waits until it is done.
+    pub fn figure_incomplete(&self, figure: Figure) {
+        self.outbox.post(Request::FigureIncomplete(figure));
     }
 
     /// Asks the shell to put everything back as on a first visit.
@@ -59,8 +67,10 @@ impl LabCtx<'_> {
 pub enum Request {
     /// Export this (a file, or a figure's PNG).
     Export(Action),
-    /// The figure was drawn here this frame (points).
-    FigureDrawn(Figure, egui::Rect),
+    /// The figure was drawn here this frame (points); whether all of it can be seen.
+    FigureDrawn(Figure, egui::Rect, bool),
+    /// The figure drawn this frame is still being computed.
+    FigureIncomplete(Figure),
     /// Reset everything (File ▸ Reset everything).
     ResetEverything,
 }

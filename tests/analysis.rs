@@ -270,44 +270,6 @@ fn the_housing_tab_shows_the_trade_off_and_refuses_a_squat_core() {
 }
 
 #[test]
-fn a_figure_is_taken_only_from_the_tab_that_shows_it() {
-    use fluxgate_lab::export::Action;
-    use fluxgate_lab::figures::Figure;
-    let mut harness = new_harness();
-    harness.get_by_role_and_label(Role::Button, "Sweep").click();
-    harness.run();
-    harness.get_by_role_and_label(Role::Button, "Map").click();
-    harness.run_steps(3);
-    harness.get_by_role_and_label(Role::Button, "Sweep").click();
-    harness.run();
-    // The map was drawn once, where the sweep is now: its PNG is refused by name, not cut out
-    // of the sweep.
-    let ctx = harness.ctx.clone();
-    let why = harness
-        .state_mut()
-        .perform(&ctx, Action::Png(Figure::Map))
-        .expect_err("the map is not on screen");
-    assert_eq!(why, "the map is not on screen: open its panel first");
-    for figure in [Figure::Budget, Figure::Housing, Figure::Calibration] {
-        assert!(
-            harness
-                .state_mut()
-                .perform(&ctx, Action::Png(figure))
-                .is_err(),
-            "{figure:?}"
-        );
-    }
-    assert_eq!(
-        harness
-            .state_mut()
-            .perform(&ctx, Action::Png(Figure::Sweep)),
-        Ok(()),
-        "the sweep is on screen"
-    );
-    assert!(harness.state().figures.is_pending());
-}
-
-#[test]
 fn the_sweep_is_scaled_to_the_curves_shown_and_keeps_the_choice() {
     let mut harness = new_harness();
     harness.state_mut().apply_query(

@@ -155,9 +155,7 @@ fn the_housing_export_is_fluxgate_housings_output() {
         ])),
         ..Params::default()
     };
-    let mut state = UiState::default();
-    state.params = params;
-    let spec = state.budget.spec(&params);
+    let spec = UiState::default().budget.spec(&params);
     let core = Core::new(31.5, 2.75).unwrap();
     let export = export::housing_csv(&core, &spec).unwrap();
     let text = String::from_utf8(export.bytes.clone()).unwrap();

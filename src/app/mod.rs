@@ -19,6 +19,7 @@ use crate::render::SceneRenderer;
 
 pub use crate::state::UiState;
 
+mod capture;
 mod input;
 mod placement;
 
@@ -204,7 +205,10 @@ impl FluxgateLab {
     fn requests(&mut self, ctx: &egui::Context) {
         for request in self.outbox.take_requests() {
             match request {
-                Request::FigureDrawn(figure, rect) => self.figures.record(figure, rect),
+                Request::FigureDrawn(figure, rect, whole) => {
+                    self.figures.record(figure, rect, whole);
+                }
+                Request::FigureIncomplete(figure) => self.figures.incomplete(figure),
                 Request::Export(action) => {
                     let _ = self.perform(ctx, action);
                 }
@@ -363,6 +367,11 @@ impl eframe::App for FluxgateLab {
         self.figures.begin_frame();
         let [controls_ms, readouts_ms, view_ms] = self.panels(ui, arrangement);
         self.requests(&ctx);
+        if let Some(figure) = self.figures.on_top() {
+            let layout = self.layout;
+            let (mut shared, state, panels) = self.shared();
+            capture::draw_on_top(state, panels, &mut shared, &ctx, &layout, figure);
+        }
         self.panels.tour.follow(&mut self.state);
         {
             let view = self.layout.view;
@@ -375,6 +384,10 @@ impl eframe::App for FluxgateLab {
             panels::help::ui(&mut panels.help_open, lang, &ctx);
         }
         self.requests(&ctx);
+        if let Err(why) = self.figures.end_frame(&ctx) {
+            let notices = self.outbox.notices_mut();
+            notices.notify(Said::tr("export"), NoticeKind::Refused, vec![why]);
+        }
         panels::drop_hint(&ctx, self.lang());
         if self.figures.is_pending() {
             // The screenshot is read back through a mapped buffer, whose callback wgpu's GL

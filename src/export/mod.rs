@@ -193,7 +193,9 @@ fn file_for(
             return Ok(Some((file, "application/json")));
         }
         Action::Png(figure) => {
-            figures.request(ctx, figure)?;
+            png_refusal(sources, figure).map_or(Ok(()), Err)?;
+            figures.request(figure)?;
+            ctx.request_repaint(); // a frame to draw it in, even if the app was idle
             return Ok(None);
         }
         Action::Stations => stations_csv(sources.calibration)?,
@@ -205,6 +207,26 @@ fn file_for(
     Ok(Some((export, CSV)))
 }
 
+/// Why `figure` cannot be drawn at all, whichever tab is shown: the budget has not been run,
+/// the calibration has no fit.
+fn png_refusal(sources: &Sources<'_>, figure: Figure) -> Option<Said> {
+    match figure {
+        Figure::Budget if sources.budget.and_then(BudgetJob::summary).is_none() => {
+            Some(Said::tr(tx("run the budget first")))
+        }
+        Figure::Calibration
+            if !sources
+                .calibration
+                .is_some_and(|r| matches!(r.result, Some(Ok(_)))) =>
+        {
+            Some(Said::tr(tx(
+                "the calibration's results are not on screen: fit, on its tab, first",
+            )))
+        }
+        _ => None,
+    }
+}
+
 /// Saves the figure whose screenshot has arrived, if one has.
 pub fn deliver_figure(figures: &mut Figures, notices: &mut Notices) {
     let Some((figure, image)) = figures.take_finished() else {
@@ -214,9 +236,13 @@ pub fn deliver_figure(figures: &mut Figures, notices: &mut Notices) {
     #[cfg(target_arch = "wasm32")]
     let result = crate::web::files::download_png(&name, &image).map(|()| downloaded(&name));
     #[cfg(not(target_arch = "wasm32"))]
-    let result = crate::figures::encode_png(&image)
-        .map_err(Said::same)
-        .and_then(|bytes| save(&name, "image/png", &bytes));
+    let result = if figures.keep_in_memory {
+        Ok(Said::same(format!("{name}: kept in memory")))
+    } else {
+        crate::figures::encode_png(&image)
+            .map_err(Said::same)
+            .and_then(|bytes| save(&name, "image/png", &bytes))
+    };
     match result {
         Ok(place) => notices.notify_file(&name, NoticeKind::Done, place),
         Err(why) => notices.notify_file(&name, NoticeKind::Refused, why),
@@ -324,13 +350,13 @@ mod tests {
             why.in_lang(Lang::Ru)
         );
 
-        let ctx = egui::Context::default();
         let mut figures = crate::figures::Figures::default();
-        let why = figures.request(&ctx, Figure::Map).unwrap_err();
-        assert_eq!(
-            why.english(),
-            "the map is not on screen: open its panel first"
+        assert!(
+            figures.request(Figure::Map).is_ok(),
+            "taken whichever tab is shown"
         );
+        let why = figures.request(Figure::Sweep).unwrap_err();
+        assert_eq!(why.english(), "a picture is already being taken");
         assert_ne!(why.in_lang(Lang::Ru), why.english());
         for figure in Figure::ALL {
             assert_eq!(

@@ -51,7 +51,7 @@ impl Budget {
                 histogram(ui, job, summary.get(q), width, lang);
             }
         });
-        ctx.figure_drawn(Figure::Budget, histograms.response.rect);
+        ctx.figure_drawn(ui, Figure::Budget, histograms.response.rect);
         ui.strong(lang.fill("Summary of {} trials, degrees", &[&summary.trials]));
         egui::Grid::new("budget summary")
             .striped(true)

@@ -153,7 +153,7 @@ impl Calibration {
             Some(Ok(fit)) => {
                 let fit = &fit;
                 let drawn = super::calibration_results::ui(ui, lang, fit, built.as_ref());
-                ctx.figure_drawn(Figure::Calibration, drawn);
+                ctx.figure_drawn(ui, Figure::Calibration, drawn);
                 ui.horizontal(|ui| {
                     self.use_as_believed(state, ui, lang, fit);
                     let items = [
@@ -167,6 +167,19 @@ impl Calibration {
                 });
             }
             None => {}
+        }
+    }
+
+    /// The last fit's results alone (the figure), for its picture drawn on top of the window
+    /// while the tab is not shown ([`crate::figures::Figures::on_top`]); nothing without one.
+    pub fn results_figure(&self, ctx: &LabCtx<'_>, ui: &mut egui::Ui) {
+        let Some(run) = &self.run else {
+            return;
+        };
+        if let Some(Ok(fit)) = &run.result {
+            let built = run.of.2.is_none().then(|| run.of.1.layout());
+            let drawn = super::calibration_results::ui(ui, ctx.lang, fit, built.as_ref());
+            ctx.figure_drawn(ui, Figure::Calibration, drawn);
         }
     }
 

@@ -11,8 +11,10 @@ use fluxgate_review::calibrate::{Calibration, FitKey, Mode, NOT_SEPARABLE};
 use crate::calibration_run::{is_angle, symbol};
 use crate::i18n::Lang;
 
-/// The results; returns where the residuals and the correlations were drawn (the figure).
+/// The results; returns where they were drawn, all of them (the figure: the headline, the
+/// table of terms, the residuals, the correlations and the pairs named).
 pub fn ui(ui: &mut egui::Ui, lang: Lang, fit: &Calibration, built: Option<&Layout>) -> egui::Rect {
+    let top = ui.cursor().min;
     ui.label(lang.fill(
         "{} stations, {} iterations; residual rms {}",
         &[
@@ -38,7 +40,11 @@ pub fn ui(ui: &mut egui::Ui, lang: Lang, fit: &Calibration, built: Option<&Layou
         }
         ui.label(text);
     }
-    plot.union(map)
+    let drawn = ui.min_rect();
+    plot.union(map).union(egui::Rect::from_min_max(
+        top,
+        egui::pos2(drawn.right(), drawn.bottom()),
+    ))
 }
 
 /// A value in its unit: degrees for an angle, six decimals for a channel term; a dash for a

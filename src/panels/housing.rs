@@ -18,11 +18,11 @@ use crate::state::UiState;
 
 pub use crate::state::housing::HousingSettings;
 
-/// Tilts on the curve, degrees: every fifth row of the CSV export (`csv:housing`), whose
-/// `p95_abs_alpha` column has the same numbers.
-const BETAS: [f64; 17] = [
+/// Tilts on the curve, degrees: every fifth row of the CSV export (`csv:housing`, 0° to 80°
+/// by 1°), whose `p95_abs_alpha` column has the same numbers (the same engine function,
+/// [`tilt_p95`], on the same budget).
+const BETAS: [f64; 16] = [
     0.0, 5.0, 10.0, 15.0, 20.0, 25.0, 30.0, 35.0, 40.0, 45.0, 50.0, 55.0, 60.0, 65.0, 70.0, 75.0,
-    80.0,
 ];
 /// Trials of each tilt's budget: enough for a p95 to a few per cent.
 const TRIALS_PER_TILT: u64 = TILT_TRIALS;
@@ -150,6 +150,9 @@ impl Housing {
         );
         let drawn = egui::Rect::from_min_max(top, egui::pos2(top.x + width, ui.cursor().min.y));
         ctx.figure_drawn(ui, Figure::Housing, drawn);
+        if self.tilt_errors.points.len() < BETAS.len() {
+            ctx.figure_incomplete(Figure::Housing);
+        }
         let items = [(
             lang.tr("CSV: bore, axial extent, noise gain and p95 azimuth error against β (fluxgate housing)")
                 .to_owned(),

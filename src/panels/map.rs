@@ -168,7 +168,10 @@ impl Map {
             top,
             egui::pos2(response.response.rect.right(), ui.cursor().min.y),
         );
-        ctx.figure_drawn(Figure::Map, drawn);
+        ctx.figure_drawn(ui, Figure::Map, drawn);
+        if !self.map.is_complete() && self.map.unusable.is_none() {
+            ctx.figure_incomplete(Figure::Map);
+        }
         let hovered = response.inner.filter(|_| response.response.hovered());
         let text = hover_text(hovered, (cells, cols, cell), [w, h], lang);
         ui.label(RichText::new(text).monospace());

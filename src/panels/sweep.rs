@@ -114,7 +114,7 @@ impl Sweep {
             top,
             egui::pos2(plot.response.rect.right(), ui.cursor().min.y),
         );
-        ctx.figure_drawn(Figure::Sweep, drawn);
+        ctx.figure_drawn(ui, Figure::Sweep, drawn);
         for curve in curves {
             if let Some(why) = &curve.unusable {
                 let text = format!(

@@ -60,7 +60,7 @@ impl View {
         let picture = view_buttons(ui, camera, scene.tool_axis, lang);
         let size = ui.available_size().max(egui::vec2(1.0, 1.0));
         let (rect, response) = ui.allocate_exact_size(size, Sense::click_and_drag());
-        ctx.figure_drawn(Figure::View, rect);
+        ctx.figure_drawn(ui, Figure::View, rect);
         if picture {
             ctx.export(Action::Png(Figure::View));
         }

@@ -51,6 +51,14 @@ pub const ENTRIES: &[(&str, &str)] = &[
     ("PNG of the housing", "PNG корпуса"),
     ("a picture is already being taken", "снимок уже делается"),
     (
+        "the figure does not fit in the window: make the window taller",
+        "рисунок не помещается в окне: увеличьте высоту окна",
+    ),
+    (
+        "the figure is still being computed: ask again when it is done",
+        "рисунок ещё рассчитывается: повторите, когда расчёт закончится",
+    ),
+    (
         "the view is not on screen: open its panel first",
         "трёхмерного вида нет на экране: сначала откройте его панель",
     ),
