@@ -3,7 +3,7 @@
 // shows up in the state (a broken one changes nothing and says why); the layout files and
 // the CSV exports download, and each CSV is byte for byte what the `fluxgate` command its
 // notice names prints, run on the downloaded layout files; a figure downloads as a PNG with
-// pixels; a calibration's stations and fitted layout download, and `fluxgate calibrate` on the
+// pixels, whichever tab is shown; a calibration's stations and fitted layout download, and `fluxgate calibrate` on the
 // stations prints that layout; "reset everything" forgets it all.
 
 import { execFileSync } from 'node:child_process';
@@ -201,6 +201,10 @@ export async function runFiles({ chromium, executablePath, flags, backend, base,
       check(`${tag} the ${target} layout downloads as ${file.name}, every key exact`,
         LAYOUT_KEYS.every((k) => parsed[k] === expected[k]), file.text.replace(/\s+/g, ' '));
     }
+    // The budget's tolerance, which `fluxgate housing --tolerance` reads for the p95 column.
+    const tolerance = await download(page, 'tolerance');
+    if (tolerance.refused) check(`${tag} the tolerance downloads`, false, tolerance.refused);
+    else writeFileSync(join(dir, tolerance.name), tolerance.text);
     await page.evaluate(() => window.fluxgateLab.set({ analysis: 'map', map_method: 'nominal', budget_samples: 2000 }));
     await page.waitForFunction(() => window.fluxgateLab.state().map !== null, null, { timeout: 15000, polling: 20 });
     for (const what of ['csv:map', 'csv:sweep:paper', 'csv:housing']) {
@@ -216,6 +220,11 @@ export async function runFiles({ chromium, executablePath, flags, backend, base,
       } catch (e) {
         cli = e.stdout ?? String(e); // exit 1: some rows undefined, the CSV is still on stdout
       }
+      if (what === 'csv:housing') {
+        check(`${tag} the housing CSV has the p95 curve the tab plots`,
+          file.text.startsWith('beta,inner_diameter,axial_extent,noise_gain,p95_abs_alpha\n') && /,\d[^,\n]*\n/.test(file.text),
+          file.text.split('\n').slice(0, 3).join(' | '));
+      }
       const ours = file.text.split('\n');
       const theirs = cli.split('\n');
       const at = ours.findIndex((line, i) => line !== theirs[i]);
@@ -224,35 +233,56 @@ export async function runFiles({ chromium, executablePath, flags, backend, base,
         `${ours.length - 1} lines; ${command}${at < 0 ? '' : `; line ${at + 1}: lab ${JSON.stringify(ours[at])}, CLI ${JSON.stringify(theirs[at])}`}`);
     }
 
-    // A figure as PNG: the map, with pixels.
+    // A figure as PNG: the map, with pixels; then the sweep from its tab, and the map again
+    // from the Sweep tab: a picture of the map (its shape, not the sweep's), and the Sweep tab
+    // still shown after.
+    const picture = (href) => page.evaluate(async (href) => {
+      const img = new Image();
+      img.src = href;
+      await img.decode();
+      const c = document.createElement('canvas');
+      c.width = img.width;
+      c.height = img.height;
+      const g = c.getContext('2d');
+      g.drawImage(img, 0, 0);
+      const data = g.getImageData(0, 0, img.width, img.height).data;
+      const colours = new Set();
+      for (let i = 0; i < data.length; i += 4) colours.add((data[i] << 16) | (data[i + 1] << 8) | data[i + 2]);
+      return { width: img.width, height: img.height, colours: colours.size };
+    }, href);
     const png = await download(page, 'png:map');
+    let mapShot = null;
     if (png.refused) {
       check(`${tag} the map downloads as PNG`, false, png.refused);
     } else {
-      const picture = await page.evaluate(async (href) => {
-        const img = new Image();
-        img.src = href;
-        await img.decode();
-        const c = document.createElement('canvas');
-        c.width = img.width;
-        c.height = img.height;
-        const g = c.getContext('2d');
-        g.drawImage(img, 0, 0);
-        const data = g.getImageData(0, 0, img.width, img.height).data;
-        const colours = new Set();
-        for (let i = 0; i < data.length; i += 4) colours.add((data[i] << 16) | (data[i + 1] << 8) | data[i + 2]);
-        return { width: img.width, height: img.height, colours: colours.size };
-      }, png.href);
+      mapShot = await picture(png.href);
       writeFileSync(join(artifacts, `files-${backend}-${png.name}`), Buffer.from(png.href.split(',')[1], 'base64'));
       check(`${tag} the map downloads as ${png.name}, a picture of it`,
-        png.href.startsWith('data:image/png') && picture.width > 300 && picture.height > 150 && picture.colours > 100,
-        `${picture.width}×${picture.height} px, ${picture.colours} colours`);
+        png.href.startsWith('data:image/png') && mapShot.width > 300 && mapShot.height > 150 && mapShot.colours > 100,
+        `${mapShot.width}×${mapShot.height} px, ${mapShot.colours} colours`);
     }
-    // A figure not on screen (the Budget tab is not shown) is refused by name, not cut out of
-    // whatever is where it was last drawn.
+    await page.evaluate(() => window.fluxgateLab.set({ analysis: 'sweep' }));
+    await frames(page, 5);
+    const sweepPng = await download(page, 'png:sweep');
+    const mapFromSweep = await download(page, 'png:map');
+    if (sweepPng.refused || mapFromSweep.refused || !mapShot) {
+      check(`${tag} the map downloads as PNG from the Sweep tab`, false, `${sweepPng.refused} | ${mapFromSweep.refused}`);
+    } else {
+      const [sweepShot, onTop] = [await picture(sweepPng.href), await picture(mapFromSweep.href)];
+      writeFileSync(join(artifacts, `files-${backend}-from-sweep-${mapFromSweep.name}`), Buffer.from(mapFromSweep.href.split(',')[1], 'base64'));
+      await frames(page, 5);
+      const after = await page.evaluate(() => window.fluxgateLab.state());
+      const aspect = (p) => p.width / p.height;
+      check(`${tag} png:map from the Sweep tab is a picture of the map, and the Sweep tab stays`,
+        mapFromSweep.name === 'fluxgate-map.png' && Math.abs(aspect(onTop) / aspect(mapShot) - 1) < 0.1
+          && (onTop.width !== sweepShot.width || onTop.height !== sweepShot.height) && onTop.colours > 100
+          && after.map === null,
+        `map ${mapShot.width}×${mapShot.height} in its tab, ${onTop.width}×${onTop.height} from the Sweep tab; sweep ${sweepShot.width}×${sweepShot.height}; map tab shown after: ${after.map !== null}`);
+    }
+    // A figure that cannot be drawn (the budget has not been run) is refused by name.
     const hidden = await page.evaluate(() => window.fluxgateLab.export('png:budget'));
-    check(`${tag} the budget's PNG is refused while its tab is not shown`,
-      typeof hidden === 'string' && hidden.includes('the budget is not on screen'), String(hidden));
+    check(`${tag} the budget's PNG is refused until the budget has run`,
+      typeof hidden === 'string' && hidden.includes('run the budget first'), String(hidden));
     const refused = await page.evaluate(() => window.fluxgateLab.export('csv:everything'));
     check(`${tag} an unknown export is refused by name`, typeof refused === 'string' && refused.includes('`csv:everything`'), String(refused));
 
