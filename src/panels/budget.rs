@@ -51,7 +51,7 @@ impl Budget {
                 histogram(ui, job, summary.get(q), width, lang);
             }
         });
-        ctx.figure_drawn(Figure::Budget, histograms.response.rect);
+        ctx.figure_drawn(ui, Figure::Budget, histograms.response.rect);
         ui.strong(lang.fill("Summary of {} trials, degrees", &[&summary.trials]));
         // A table wider than the panel (a narrow window, a longer language) scrolls sideways
         // instead of being cut at the panel's edge.
