@@ -14,6 +14,47 @@ pub use crate::state::budget::BudgetSettings;
 /// Trials drawn between two looks at the clock.
 const BATCH: usize = 500;
 
+/// The rate of the last this many milliseconds gives the time left.
+const RATE_WINDOW_MS: f64 = 3000.0;
+
+/// The time left is said once the job has run this long (ms) and its rate has been measured
+/// over [`RATE_STABLE_MS`].
+const ESTIMATE_AFTER_MS: f64 = 1500.0;
+
+/// The least span of the rate's measurement (ms) for the time left to be said.
+const RATE_STABLE_MS: f64 = 1000.0;
+
+/// A gap longer than this between two advances (ms): the job was not being run (its tab
+/// hidden), and the rate is measured afresh.
+const PAUSE_MS: f64 = 1000.0;
+
+/// What a budget job is running.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Running {
+    /// The whole tolerance: `drawn` trials of `samples`.
+    Whole {
+        /// Trials drawn so far.
+        drawn: u64,
+        /// Trials in all.
+        samples: u64,
+    },
+    /// Each term alone: the `index`-th term (from 1) of `of`, `drawn` of its `samples` trials.
+    Alone {
+        /// The term running.
+        term: Term,
+        /// Its place among the terms, from 1.
+        index: usize,
+        /// How many terms run alone.
+        of: usize,
+        /// Its trials drawn so far.
+        drawn: u64,
+        /// Its trials in all.
+        samples: u64,
+    },
+    /// Every stage has run.
+    Done,
+}
+
 /// One run of the engine: the whole tolerance, then each term alone.
 struct Stage {
     /// `None` for the whole tolerance, else the term alone.
@@ -32,6 +73,10 @@ pub struct BudgetJob {
     /// The whole run's accumulator, kept for the histograms.
     whole: Option<Accumulator>,
     contributions: Vec<Contribution>,
+    /// When the job was first advanced (the clock's ms).
+    began_ms: Option<f64>,
+    /// (the clock's ms, trials drawn in all stages) after recent advances: the rate.
+    rate: std::collections::VecDeque<(f64, u64)>,
 }
 
 impl BudgetJob {
@@ -52,6 +97,8 @@ impl BudgetJob {
             summary: None,
             whole: None,
             contributions: Vec::new(),
+            began_ms: None,
+            rate: std::collections::VecDeque::new(),
         })
     }
 
@@ -64,6 +111,15 @@ impl BudgetJob {
     /// Runs trials until `budget_ms` of `clock` has passed (at least one batch).
     pub fn advance(&mut self, budget_ms: f64, clock: &dyn Fn() -> f64) {
         let start = clock();
+        if self.began_ms.is_none() {
+            self.began_ms = Some(start);
+        }
+        if self.rate.back().is_some_and(|(t, _)| start - t > PAUSE_MS) {
+            self.rate.clear();
+        }
+        if self.rate.is_empty() {
+            self.rate.push_back((start, self.trials_drawn()));
+        }
         while let Some(stage) = &mut self.stage {
             for _ in 0..BATCH {
                 match stage.trials.next_trial() {
@@ -78,6 +134,65 @@ impl BudgetJob {
                 break;
             }
         }
+        let end = clock();
+        self.rate.push_back((end, self.trials_drawn()));
+        while self.rate.len() > 2
+            && self
+                .rate
+                .get(1)
+                .is_some_and(|(t, _)| end - t >= RATE_WINDOW_MS)
+        {
+            self.rate.pop_front();
+        }
+    }
+
+    /// Trials drawn so far, in every stage.
+    fn trials_drawn(&self) -> u64 {
+        let done_stages = u64::from(self.summary.is_some()) + self.contributions.len() as u64;
+        done_stages * self.spec.samples + self.stage.as_ref().map_or(0, |s| s.trials.drawn())
+    }
+
+    /// Trials of every stage.
+    fn trials_in_all(&self) -> u64 {
+        (1 + self.spec.tolerance.terms().count() as u64) * self.spec.samples
+    }
+
+    /// What is running now.
+    #[must_use]
+    pub fn running(&self) -> Running {
+        let Some(stage) = &self.stage else {
+            return Running::Done;
+        };
+        let (drawn, samples) = (stage.trials.drawn(), self.spec.samples);
+        match stage.term {
+            None => Running::Whole { drawn, samples },
+            Some(term) => Running::Alone {
+                term,
+                index: self.contributions.len() + 1,
+                of: self.spec.tolerance.terms().count(),
+                drawn,
+                samples,
+            },
+        }
+    }
+
+    /// The time left (ms) at the rate of the last few seconds, once the job has run long
+    /// enough for the rate to be known (else, and when done, `None`; never NaN or infinite).
+    /// `now_ms` is the clock [`BudgetJob::advance`] is given.
+    #[must_use]
+    pub fn remaining_ms(&self, now_ms: f64) -> Option<f64> {
+        let began = self.began_ms?;
+        let (&(t0, n0), &(t1, n1)) = (self.rate.front()?, self.rate.back()?);
+        if self.is_done() || now_ms - began < ESTIMATE_AFTER_MS || t1 - t0 < RATE_STABLE_MS {
+            return None;
+        }
+        #[allow(clippy::cast_precision_loss)]
+        let (drawn, left) = (
+            n1.saturating_sub(n0) as f64,
+            self.trials_in_all().saturating_sub(n1) as f64,
+        );
+        let rest = left * (t1 - t0) / drawn - (now_ms - t1).max(0.0);
+        (drawn > 0.0 && rest.is_finite()).then_some(rest.max(0.0))
     }
 
     fn finish_stage(&mut self) {

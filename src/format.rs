@@ -95,9 +95,32 @@ pub fn error_text(deg: f64) -> String {
     }
 }
 
+/// A count with its thousands apart: `43 000`, `100 000`.
+#[must_use]
+pub fn grouped(n: u64) -> String {
+    let digits = n.to_string();
+    let mut out = String::with_capacity(digits.len() + digits.len() / 3);
+    for (i, c) in digits.chars().enumerate() {
+        if i > 0 && (digits.len() - i) % 3 == 0 {
+            out.push(' ');
+        }
+        out.push(c);
+    }
+    out
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn counts_are_grouped_by_thousands() {
+        assert_eq!(grouped(0), "0");
+        assert_eq!(grouped(999), "999");
+        assert_eq!(grouped(43_000), "43 000");
+        assert_eq!(grouped(100_000), "100 000");
+        assert_eq!(grouped(1_234_567), "1 234 567");
+    }
 
     #[test]
     fn directions_never_show_a_full_turn() {

@@ -8,9 +8,9 @@ use egui_plot::{Bar, BarChart, Plot, VLine};
 use fluxgate_model::Method;
 use fluxgate_review::{BudgetError, Quantity, QuantitySummary, Term, Tolerance};
 
-use crate::budget_job::{BudgetJob, BudgetSettings};
+use crate::budget_job::{BudgetJob, BudgetSettings, Running};
 use crate::figures::Figure;
-use crate::format::{WARN, on_theme};
+use crate::format::{WARN, grouped, on_theme};
 use crate::i18n::Lang;
 use crate::lab_ctx::LabCtx;
 use crate::messages::budget_error;
@@ -31,17 +31,17 @@ impl Budget {
     /// The budget's inputs, its run's progress, histograms and tables, and its Export menu.
     pub fn ui(&mut self, state: &mut UiState, ctx: &LabCtx<'_>, ui: &mut egui::Ui) {
         let lang = ctx.lang;
+        if let Some(job) = &mut self.job
+            && !job.is_done()
+        {
+            job.advance(ctx.work_budget_ms, &crate::clock::now_ms);
+            ui.ctx().request_repaint();
+        }
         self.inputs(state, lang, ui);
         let Some(job) = &mut self.job else {
             ui.label(RichText::new(lang.tr("Set the tolerance and press Run.")).weak());
             return;
         };
-        if !job.is_done() {
-            let clock: &dyn Fn() -> f64 = &crate::clock::now_ms;
-            job.advance(ctx.work_budget_ms, clock);
-            ui.add(egui::ProgressBar::new(job.progress()).show_percentage());
-            ui.ctx().request_repaint();
-        }
         let Some(summary) = job.summary().cloned() else {
             return;
         };
@@ -160,7 +160,8 @@ impl Budget {
         let spec = settings.spec(&state.params);
         let running = self.job.as_ref().is_some_and(|j| !j.is_done());
         let stale = self.job.as_ref().is_some_and(|j| *j.spec() != spec);
-        ui.horizontal(|ui| {
+        // The run's progress beside Run, where the user looks after pressing it.
+        ui.horizontal_wrapped(|ui| {
             if ui
                 .add_enabled(!running, egui::Button::new(lang.tr("Run")))
                 .clicked()
@@ -173,7 +174,14 @@ impl Budget {
                     Err(e) => self.problem = Some(e),
                 }
             }
-            if stale && !running {
+            if let Some(job) = self.job.as_ref().filter(|_| running) {
+                ui.add(
+                    egui::ProgressBar::new(job.progress())
+                        .desired_width(140.0)
+                        .show_percentage(),
+                );
+                ui.label(running_text(job, crate::clock::now_ms(), lang));
+            } else if stale {
                 ui.label(RichText::new(lang.tr("inputs changed since this run")).weak());
             }
         });
@@ -303,6 +311,37 @@ fn histogram(ui: &mut egui::Ui, job: &BudgetJob, line: &QuantitySummary, width: 
                 }
             });
     });
+}
+
+/// What the running budget is doing, in words: "trials: 43 000 of 100 000", "each term alone:
+/// 7 of 22 (b_z)", and the time left once the rate is known.
+fn running_text(job: &BudgetJob, now_ms: f64, lang: Lang) -> String {
+    let what = match job.running() {
+        Running::Whole { drawn, samples } => {
+            lang.fill("trials: {} of {}", &[&grouped(drawn), &grouped(samples)])
+        }
+        Running::Alone {
+            term, index, of, ..
+        } => lang.fill(
+            "each term alone: {} of {} ({})",
+            &[&index, &of, &term_label(term, lang)],
+        ),
+        Running::Done => return String::new(),
+    };
+    match job.remaining_ms(now_ms) {
+        Some(ms) => format!("{what} · {}", time_left(ms, lang)),
+        None => what,
+    }
+}
+
+/// A time left (ms, finite), in whole seconds up to 90 s, else in minutes.
+fn time_left(ms: f64, lang: Lang) -> String {
+    let s = (ms / 1e3).ceil().max(1.0);
+    if s < 90.0 {
+        lang.fill("about {} s left", &[&s])
+    } else {
+        lang.fill("about {} min left", &[&(s / 60.0).round()])
+    }
 }
 
 /// A figure in degrees, short.

@@ -3,7 +3,7 @@
 //! [`crate::analysis::sweep_curves`] (the review engine) whenever an input changes.
 
 use eframe::egui::{self, Color32, RichText};
-use egui_plot::{Legend, Line, Plot, PlotPoints, VLine};
+use egui_plot::{Line, Plot, PlotPoints, VLine};
 use fluxgate_model::Method;
 use fluxgate_review::Quantity;
 
@@ -37,6 +37,10 @@ pub struct Sweep {
     pub last: Option<(SweepKey, Vec<SweepCurve>)>,
     /// The plot's y range in the last frame (degrees): what the curves shown are scaled to.
     pub y_range: Option<[f64; 2]>,
+    /// Where the plot's data area (inside its axes) was drawn in the last frame (points).
+    pub plot_frame: Option<egui::Rect>,
+    /// Where the legend was drawn in the last frame (points): under the plot, outside it.
+    pub legend: Option<egui::Rect>,
 }
 
 impl Sweep {
@@ -69,10 +73,17 @@ impl Sweep {
                 )
             })
             .collect();
-        let height = (ui.available_height() - 60.0).clamp(160.0, 520.0);
         let top = ui.cursor().min;
+        // The legend is its own row under the plot, never over the curves (inside the plot it
+        // covered half of a small one); the plot leaves it the room it took last frame.
+        let names: Vec<Option<String>> = curves
+            .iter()
+            .zip(shows)
+            .map(|(curve, shown)| shown.then(|| legend_name(curve, lang)))
+            .collect();
+        let legend_height = self.legend.map_or(20.0, |r| r.height());
+        let height = (ui.available_height() - 60.0 - legend_height).clamp(160.0, 520.0);
         let plot = Plot::new("sweep plot")
-            .legend(Legend::default())
             .height(height)
             .x_axis_label(lang.tr(axis.label()))
             .y_axis_label(lang.fill("{} error (°)", &[&quantity.symbol()]))
@@ -84,18 +95,9 @@ impl Sweep {
             })
             .include_y(0.0)
             .show(ui, |plot| {
-                for ((curve, colour), _) in curves
-                    .iter()
-                    .zip(METHOD_COLOURS)
-                    .zip(shows)
-                    .filter(|(_, shown)| *shown)
-                {
-                    let method = lang.tr(curve.method.name());
-                    let name = match (curve.worst, curve.rms) {
-                        (Some(w), Some(r)) => {
-                            lang.fill("{}: worst {}, rms {}", &[&method, &short(w), &short(r)])
-                        }
-                        _ => lang.fill("{}: undefined", &[&method]),
+                for ((curve, colour), name) in curves.iter().zip(METHOD_COLOURS).zip(&names) {
+                    let Some(name) = name else {
+                        continue;
                     };
                     for run in &curve.runs {
                         plot.line(
@@ -109,6 +111,8 @@ impl Sweep {
             });
         let bounds = plot.transform.bounds();
         self.y_range = Some([bounds.min()[1], bounds.max()[1]]);
+        self.plot_frame = Some(*plot.transform.frame());
+        self.legend = Some(legend(ui, &names));
         // The whole plot with its axes and their labels, not only the frame inside them.
         let drawn = egui::Rect::from_min_max(
             top,
@@ -174,6 +178,36 @@ fn choices(settings: &mut AnalysisSettings, lang: Lang, ui: &mut egui::Ui) {
     if !settings.sweep_methods.contains(&true) {
         settings.sweep_methods = before; // the last curve stays
     }
+}
+
+/// A curve's name in the legend: its method, worst |error| and rms.
+fn legend_name(curve: &SweepCurve, lang: Lang) -> String {
+    let method = lang.tr(curve.method.name());
+    match (curve.worst, curve.rms) {
+        (Some(w), Some(r)) => lang.fill("{}: worst {}, rms {}", &[&method, &short(w), &short(r)]),
+        _ => lang.fill("{}: undefined", &[&method]),
+    }
+}
+
+/// The legend as a row of its own (wrapped where narrow): a stroke of each drawn curve's
+/// colour and its name. Returns where it was drawn.
+fn legend(ui: &mut egui::Ui, names: &[Option<String>]) -> egui::Rect {
+    ui.horizontal_wrapped(|ui| {
+        for (name, colour) in names.iter().zip(METHOD_COLOURS) {
+            let Some(name) = name else {
+                continue;
+            };
+            let (rect, _) = ui.allocate_exact_size(egui::vec2(18.0, 12.0), egui::Sense::hover());
+            ui.painter().line_segment(
+                [rect.left_center(), rect.right_center()],
+                egui::Stroke::new(2.5, colour),
+            );
+            ui.label(name);
+            ui.add_space(8.0);
+        }
+    })
+    .response
+    .rect
 }
 
 /// An error in degrees, short: three significant figures.
