@@ -124,6 +124,7 @@ pub fn now_ms() -> f64 {
 }
 
 #[cfg(test)]
+#[allow(clippy::float_cmp)] // the clamps' bounds, exactly
 mod tests {
     use super::*;
 

@@ -197,12 +197,30 @@ fn legend(ui: &mut egui::Ui, names: &[Option<String>]) -> egui::Rect {
             let Some(name) = name else {
                 continue;
             };
-            let (rect, _) = ui.allocate_exact_size(egui::vec2(18.0, 12.0), egui::Sense::hover());
+            // One rectangle per entry, so the row wraps between entries, never inside one.
+            let galley = ui.painter().layout_no_wrap(
+                name.clone(),
+                egui::TextStyle::Body.resolve(ui.style()),
+                ui.visuals().text_color(),
+            );
+            let size = egui::vec2(24.0 + galley.size().x, galley.size().y);
+            let (rect, response) = ui.allocate_exact_size(size, egui::Sense::hover());
+            let y = rect.center().y;
             ui.painter().line_segment(
-                [rect.left_center(), rect.right_center()],
+                [
+                    egui::pos2(rect.left(), y),
+                    egui::pos2(rect.left() + 18.0, y),
+                ],
                 egui::Stroke::new(2.5, colour),
             );
-            ui.label(name);
+            ui.painter().galley(
+                egui::pos2(rect.left() + 24.0, rect.top()),
+                galley,
+                Color32::PLACEHOLDER,
+            );
+            response.widget_info(|| {
+                egui::WidgetInfo::labeled(egui::WidgetType::Label, true, name.as_str())
+            });
             ui.add_space(8.0);
         }
     })
