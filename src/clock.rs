@@ -137,8 +137,10 @@ mod tests {
 
     #[test]
     fn not_interacting_gives_the_work_most_of_the_frame() {
-        // 60 Hz: the frame drew in ~17 ms besides the work: at least 45 ms of work.
-        assert_eq!(work_budget_ms(16.7, 0.0, false), IDLE_MIN_MS);
+        // A fast display: the frame drew in 12 ms besides the work: at least 45 ms of work.
+        assert_eq!(work_budget_ms(12.0, 0.0, false), IDLE_MIN_MS);
+        // 60 Hz (16.7 ms besides the work): three times that.
+        assert!((work_budget_ms(16.7 + 50.1, 50.1, false) - 50.1).abs() < 1e-9);
         // A software-rendered display: 200 ms to draw, 30 ms of work last frame.
         assert_eq!(work_budget_ms(230.0, 30.0, false), IDLE_MAX_MS);
         // Between: three times the rest.

@@ -218,9 +218,8 @@ fn legend(ui: &mut egui::Ui, names: &[Option<String>]) -> egui::Rect {
                 galley,
                 Color32::PLACEHOLDER,
             );
-            response.widget_info(|| {
-                egui::WidgetInfo::labeled(egui::WidgetType::Label, true, name.as_str())
-            });
+            response
+                .widget_info(|| egui::WidgetInfo::labeled(egui::Role::Label, true, name.as_str()));
             ui.add_space(8.0);
         }
     })
