@@ -191,6 +191,8 @@ fn the_cli_pages_worked_examples_print_what_they_show() {
             "housing",
             "field",
             "echo '{\"beta1\": 45",
+            "echo '{\"beta1\": 35",
+            "fluxgate qc",
         ]
         .iter()
         .any(|c| first.contains(c))
@@ -211,7 +213,7 @@ fn the_cli_pages_worked_examples_print_what_they_show() {
             checked.push(command);
         }
     }
-    assert_eq!(checked.len(), 7, "{checked:?}");
+    assert_eq!(checked.len(), 12, "{checked:?}");
 }
 
 #[test]

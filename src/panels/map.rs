@@ -141,6 +141,10 @@ impl Map {
         let response = Plot::new("error map")
             .view_aspect(2.0)
             .data_aspect(1.0)
+            .custom_x_axes(vec![super::axes::x_axis()])
+            .custom_y_axes(vec![super::axes::y_axis()])
+            .x_grid_spacer(super::axes::grid(6.0))
+            .y_grid_spacer(super::axes::grid(3.0))
             .x_axis_label(lang.tr("true α (°)"))
             .y_axis_label(lang.tr("true θ (°)"))
             .include_x(0.0)
@@ -207,17 +211,15 @@ fn summary_text(summary: Option<MapSummary>, cell: usize, lang: Lang) -> String 
     }
 }
 
-/// A horizontal colour bar under the map, with its ends in degrees.
+/// A horizontal colour bar under the map, with its ends in degrees (at the body size: they
+/// are numbers to read).
 fn colour_bar(ui: &mut egui::Ui, (lo, hi): (f64, f64), log: bool, lang: Lang) {
     ui.horizontal(|ui| {
-        ui.label(
-            RichText::new(if log {
-                format!("{lo:.1e}°")
-            } else {
-                "0°".to_owned()
-            })
-            .small(),
-        );
+        ui.label(RichText::new(if log {
+            format!("{lo:.1e}°")
+        } else {
+            "0°".to_owned()
+        }));
         let (rect, _) = ui.allocate_exact_size(egui::vec2(180.0, 12.0), egui::Sense::hover());
         let painter = ui.painter_at(rect);
         let steps = 60;
@@ -230,14 +232,11 @@ fn colour_bar(ui: &mut egui::Ui, (lo, hi): (f64, f64), log: bool, lang: Lang) {
             );
             painter.rect_filled(r, 0.0, colour_at(f64::from(a)));
         }
-        ui.label(
-            RichText::new(if log {
-                lang.fill("{}° |α error| (log)", &[&format!("{hi:.3}")])
-            } else {
-                lang.fill("{}° |α error|", &[&format!("{hi:.3}")])
-            })
-            .small(),
-        );
+        ui.label(RichText::new(if log {
+            lang.fill("{}° |α error| (log)", &[&format!("{hi:.3}")])
+        } else {
+            lang.fill("{}° |α error|", &[&format!("{hi:.3}")])
+        }));
     });
 }
 

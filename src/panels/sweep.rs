@@ -85,6 +85,10 @@ impl Sweep {
         let height = (ui.available_height() - 60.0 - legend_height).clamp(160.0, 520.0);
         let plot = Plot::new("sweep plot")
             .height(height)
+            .custom_x_axes(vec![super::axes::x_axis()])
+            .custom_y_axes(vec![super::axes::y_axis()])
+            .x_grid_spacer(super::axes::grid(6.0))
+            .y_grid_spacer(super::axes::grid(4.0))
             .x_axis_label(lang.tr(axis.label()))
             .y_axis_label(lang.fill("{} error (°)", &[&quantity.symbol()]))
             .include_x(0.0)
