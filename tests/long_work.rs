@@ -2,6 +2,7 @@
 //! while the user is not interacting and a small part while they are; the budget says what it
 //! is running and, once the rate is known, the time left; the sweep's legend stays off the
 //! plot at 800×600 and 1440×900.
+#![cfg(not(target_arch = "wasm32"))] // renders natively (tests/support)
 #![allow(clippy::float_cmp)] // every panel of a pass gets the same budget, exactly
 
 use std::cell::Cell;
