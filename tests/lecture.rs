@@ -6,6 +6,7 @@
 //! kittest's window is a size in points whatever the zoom; a browser's is a size in pixels,
 //! of which a zoom leaves fewer points. [`projector`] keeps the harness's size at the
 //! window's pixels over the zoom, as a browser does.
+#![cfg(not(target_arch = "wasm32"))] // renders natively (tests/support)
 #![allow(clippy::float_cmp)] // zooms are chosen in hundredths, exactly
 
 use eframe::egui;

@@ -4,6 +4,7 @@
 //! view's colours, as seen with the common colour-vision deficiencies); the plots have ticks
 //! on both axes and the housing plots' axes line up; no table header is cut off; the Rotations
 //! tab's two matrices are apart (issue 17, item 4).
+#![cfg(not(target_arch = "wasm32"))] // renders natively (tests/support)
 
 use eframe::egui::{self, Color32, TextStyle, accesskit::Role};
 use egui_kittest::Harness;

@@ -1,6 +1,7 @@
 //! Panels keep their width unless the user drags it (issue 17, item 3) under egui_kittest:
 //! ticking the Rotations switch, switching tabs and switching the language en → ru → en move
 //! no panel edge, no button and no slider.
+#![cfg(not(target_arch = "wasm32"))] // renders natively (tests/support)
 #![allow(clippy::float_cmp)] // rectangles must come back exactly
 
 use eframe::egui::{self, accesskit::Role};
