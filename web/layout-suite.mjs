@@ -12,7 +12,11 @@ export const SIZES = [
 ];
 
 // In egui points (CSS pixels over the zoom: lecture mode has fewer, larger points).
-const expectedArrangement = (points) => (points < 700 ? 'narrow' : points < 1200 ? 'medium' : 'wide');
+// Rounded: a zoom is an f32, so 1440 px at lecture zoom 1.2 is 1199.99995 points to f64.
+const expectedArrangement = (points) => {
+  const p = Math.round(points * 1e3) / 1e3;
+  return p < 700 ? 'narrow' : p < 1200 ? 'medium' : 'wide';
+};
 
 function inside(inner, outer, slack = 1) {
   return inner.x >= outer.x - slack && inner.y >= outer.y - slack
@@ -111,7 +115,12 @@ export async function runLayouts({ chromium, executablePath, flags, base, artifa
       await page.waitForFunction(() => window.fluxgateLab.layout().lecture === true, null, { timeout: 5000 });
       const lecture = await checkLayout(page, '[lecture on 1440×900]', size, helpers, join(artifacts, 'lecture-on.png'));
       const ratio = lecture.sliders.alpha.height / normal.sliders.alpha.height;
-      check('[lecture] text and controls are at least 1.4× larger', ratio >= 1.4 && lecture.zoom === 1.5, `slider height × ${ratio.toFixed(2)}, zoom ${lecture.zoom}`);
+      // Lecture mode zooms as far as still leaves 1200 × 640 points, up to 1.5
+      // (src/appearance.rs, issue 17 item 8): 1.2 at 1440×900, the wide arrangement kept.
+      const want = Math.min(1.5, size[0] / 1200, size[1] / 640);
+      check(`[lecture] text and controls are ${want.toFixed(2)}× larger, the wide arrangement kept`,
+        ratio >= want - 0.05 && Math.abs(lecture.zoom - want) < 1e-3 && lecture.arrangement === 'wide',
+        `slider height × ${ratio.toFixed(2)}, zoom ${lecture.zoom}, ${lecture.arrangement}`);
       const href = await page.evaluate(() => location.hash);
       check('[lecture] … and the address keeps it', href.includes('lecture=1'), href);
       await context.close();
