@@ -42,6 +42,9 @@ fn tab(
 ) -> (Option<crate::panels::equations::Equation>, egui::Rect) {
     let lang = ctx.lang;
     let readout = ctx.readout;
+    // The width shown: a table wider than the panel scrolls sideways and widens the ui behind
+    // it, so the paragraphs after it are kept to this width (else they wrap past the edge).
+    let visible = ui.available_width();
     ui.heading(lang.tr("Readouts"));
     ui.label(lang.tr("Unit fields |G| = |M| = 1; all numbers from the model crate."));
     ui.add_space(4.0);
@@ -123,11 +126,14 @@ fn tab(
         })
         .response
         .rect;
-    problems(ui, lang, readout);
-    crate::panels::singular::ui(lang, ui, readout);
-    true_azimuth(state, lang, ui, readout);
-    ui.add_space(6.0);
-    equations_section(state, ctx, ui, lit);
+    ui.scope(|ui| {
+        ui.set_max_width(visible);
+        problems(ui, lang, readout);
+        crate::panels::singular::ui(lang, ui, readout);
+        true_azimuth(state, lang, ui, readout);
+        ui.add_space(6.0);
+        equations_section(state, ctx, ui, lit);
+    });
     (lit, table)
 }
 
