@@ -244,26 +244,20 @@ impl Units {
             return Ok(None);
         }
         let profile = profiled::profile(args.profile.as_deref())?;
-        let in_units =
-            profile.gravity.unit.in_si().is_some() || profile.field.unit.in_si().is_some();
         let (reference, place_dip) = match &args.reference {
             Some(r) => {
                 let reference = profiled::reference(r)?;
                 let dip = matches!(r, ReferenceArgs::Place(_)).then_some(reference.dip);
                 (reference, dip)
             }
-            None if in_units => {
+            None if profile.in_units() => {
                 return Err(Fatal::Usage(
                     "readings in units are divided by the reference magnitudes before the fit: \
                      give --place LAT,LON,ALT_KM,DATE or --field-total NT [--gravity M_S2]"
                         .into(),
                 ));
             }
-            None => (
-                profiled::unit_reference(&profile, &fluxgate_model::Layout::ORTHOGONAL)
-                    .map_err(Fatal::Usage)?,
-                None,
-            ),
+            None => (Reference::UNIT, None),
         };
         Ok(Some(Self {
             profile,

@@ -197,13 +197,7 @@ fn run_simulate(
     let profile = profiled::profile(profile)?;
     let reference = match reference {
         Some(r) => profiled::reference(r)?,
-        None if profile.gravity.unit.in_si().is_none() && profile.field.unit.in_si().is_none() => {
-            fluxgate_review::profile::Reference {
-                gravity: 1.0,
-                field: 1.0,
-                dip: 0.0,
-            }
-        }
+        None if !profile.in_units() => fluxgate_review::profile::Reference::UNIT,
         None => {
             return Err(Fatal::Usage(
                 "readings in units need the magnitudes: --place LAT,LON,ALT_KM,DATE or \

@@ -144,8 +144,7 @@ pub fn unit_reference(
     profile: &ToolProfile,
     layout: &fluxgate_model::Layout,
 ) -> Result<Reference, String> {
-    let in_units = profile.gravity.unit.in_si().is_some() || profile.field.unit.in_si().is_some();
-    if in_units && layout.channels != fluxgate_model::Channels::IDENTITY {
+    if profile.in_units() && layout.channels != fluxgate_model::Channels::IDENTITY {
         return Err(
             "the layout's channel biases are fractions of |G| and |M|, and the profile's \
                     readings are in units: give the reference (--place LAT,LON,ALT_KM,DATE or \
@@ -153,11 +152,7 @@ pub fn unit_reference(
                 .into(),
         );
     }
-    Ok(Reference {
-        gravity: 1.0,
-        field: 1.0,
-        dip: 0.0,
-    })
+    Ok(Reference::UNIT)
 }
 
 /// The reference flags as given, before they are checked against each other.

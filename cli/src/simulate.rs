@@ -3,7 +3,6 @@
 use std::io::{Read, Write};
 
 use fluxgate_model::{Field, Layout, Orientation, Reading, Readings, forward};
-use fluxgate_review::Draws;
 use fluxgate_review::profile::{Reference, ToolProfile};
 
 use crate::profiled::ProfiledInput;
@@ -95,12 +94,8 @@ impl Noise {
     /// `readings` with this noise added, for the row on `line`.
     #[must_use]
     pub fn added(&self, readings: Readings, line: u64) -> [f64; 6] {
-        let mut draws = Draws::new(self.seed ^ line.wrapping_mul(0x9E37_79B9_7F4A_7C15));
         let mut r = readings.to_array();
-        for (k, x) in r.iter_mut().enumerate() {
-            let sigma = if k < 3 { self.gravity } else { self.field };
-            *x += sigma * draws.normal();
-        }
+        fluxgate_review::board::add_noise(&mut r, [self.gravity, self.field], self.seed, line);
         r
     }
 }

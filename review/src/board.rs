@@ -31,6 +31,17 @@ pub fn tumble(t: f64) -> Orientation {
     }
 }
 
+/// Adds reading noise to `values` (`g_x … F_z`, the model's units): normal, 1σ `sigma[0]` on
+/// the accelerometers and `sigma[1]` on the fluxgates, from a stream of its own seeded by
+/// `seed` and `row`, so that a row reads the same whatever rows come before it and whichever
+/// core makes it (`fluxgate simulate --noise-*` and the simulated board both draw here).
+pub fn add_noise(values: &mut [f64; 6], sigma: [f64; 2], seed: u64, row: u64) {
+    let mut draws = Draws::new(seed ^ row.wrapping_mul(0x9E37_79B9_7F4A_7C15));
+    for (k, v) in values.iter_mut().enumerate() {
+        *v += sigma[k / 3] * draws.normal();
+    }
+}
+
 /// A simulated board.
 #[derive(Clone, Debug)]
 pub struct Board {
@@ -72,10 +83,7 @@ impl Board {
         );
         let mut values = r.to_array();
         if self.noise > 0.0 {
-            let mut draws = Draws::new(self.seed ^ i.wrapping_mul(0x9E37_79B9_7F4A_7C15));
-            for v in &mut values {
-                *v += self.noise * draws.normal();
-            }
+            add_noise(&mut values, [self.noise; 2], self.seed, i);
         }
         values
     }

@@ -159,6 +159,16 @@ pub struct Reference {
     pub dip: f64,
 }
 
+impl Reference {
+    /// Magnitudes of 1: readings taken as they are (for angles alone, which do not depend on
+    /// the readings' scale).
+    pub const UNIT: Self = Self {
+        gravity: 1.0,
+        field: 1.0,
+        dip: 0.0,
+    };
+}
+
 /// How a file's columns become the model's six readings.
 #[derive(Clone, Debug, PartialEq)]
 pub struct ToolProfile {
@@ -350,6 +360,12 @@ impl ToolProfile {
             "{{\"gravity\": {}, \"field\": {}}}",
             value["gravity"], value["field"]
         )
+    }
+
+    /// Whether either sensor's readings are in a unit (not fractions of the reference).
+    #[must_use]
+    pub const fn in_units(&self) -> bool {
+        self.gravity.unit.in_si().is_some() || self.field.unit.in_si().is_some()
     }
 
     /// The six columns' names, in the model's reading order.

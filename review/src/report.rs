@@ -3,7 +3,7 @@
 //! ([`Report`], [`json`]) and as one self-contained HTML file ([`html`]).
 //!
 //! Every number comes from the engine's own analyses with the given seed: the budget and its
-//! contributions are exactly [`budget`] and [`contributions`] (what `fluxgate budget`
+//! contributions are exactly [`crate::budget()`] and [`contributions`] (what `fluxgate budget`
 //! prints), the housing is [`Core::fit`] over the candidate's cores, the noise gain and the
 //! condition number are those of its `K` ([`linalg`]).
 
@@ -16,7 +16,7 @@ use fluxgate_model::{Layout, Method};
 use thiserror::Error;
 
 use crate::budget::{
-    BudgetError, BudgetSpec, BudgetSummary, Contribution, Trials, budget, contributions,
+    Accumulator, BudgetError, BudgetSpec, BudgetSummary, Contribution, Trials, contributions,
 };
 use crate::housing::{Core, HousingError};
 use crate::instrument::Quantity;
@@ -319,10 +319,9 @@ fn candidate(spec: &ReportSpec, c: &Candidate) -> Result<CandidateReport, Report
         source,
     };
     let bspec = budget_spec(spec, c);
-    let summary = budget(&bspec).map_err(budget_error)?;
+    let (summary, by_theta) = budget_and_bands(&bspec).map_err(budget_error)?;
     let mut top = contributions(&bspec).map_err(budget_error)?;
     top.truncate(TOP_CONTRIBUTIONS);
-    let by_theta = by_theta(&bspec).map_err(budget_error)?;
     let l = &c.layout;
     let tilts = [
         (l.beta1 + l.dbeta1).degrees(),
@@ -370,8 +369,9 @@ pub fn verdicts(candidate: &CandidateReport, requirements: &Requirements) -> Vec
         .collect()
 }
 
-/// The budget's trials in [`THETA_BAND`]° bands of θ over the spec's range.
-fn by_theta(spec: &BudgetSpec) -> Result<Vec<ThetaBand>, BudgetError> {
+/// The budget (what [`budget`] gives) and its trials in [`THETA_BAND`]° bands of θ over the
+/// spec's range, from one pass over the trials.
+fn budget_and_bands(spec: &BudgetSpec) -> Result<(BudgetSummary, Vec<ThetaBand>), BudgetError> {
     let (lo, hi) = spec.theta_deg;
     #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)] // 0 to 36 bands
     let first = (lo / THETA_BAND).floor() as usize;
@@ -379,7 +379,9 @@ fn by_theta(spec: &BudgetSpec) -> Result<Vec<ThetaBand>, BudgetError> {
     let last = ((hi / THETA_BAND).ceil() as usize).max(first + 1);
     let mut alpha: Vec<Vec<f64>> = vec![Vec::new(); last - first];
     let mut theta: Vec<Vec<f64>> = vec![Vec::new(); last - first];
-    for trial in Trials::new(spec, false)? {
+    let mut accumulator = Accumulator::default();
+    for trial in Trials::new(spec, true)? {
+        accumulator.add(&trial);
         #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)]
         let band = ((trial.orientation.zenith.degrees() / THETA_BAND).floor() as usize)
             .clamp(first, last - 1)
@@ -391,7 +393,7 @@ fn by_theta(spec: &BudgetSpec) -> Result<Vec<ThetaBand>, BudgetError> {
             theta[band].push(e);
         }
     }
-    Ok(alpha
+    let bands = alpha
         .iter()
         .zip(&theta)
         .enumerate()
@@ -406,7 +408,8 @@ fn by_theta(spec: &BudgetSpec) -> Result<Vec<ThetaBand>, BudgetError> {
                 p95_abs_theta: Stats::of(t).map(|s| s.p95_abs),
             }
         })
-        .collect())
+        .collect();
+    Ok((accumulator.summary(), bands))
 }
 
 #[cfg(test)]
