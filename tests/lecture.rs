@@ -131,17 +131,20 @@ fn lecture_mode_enlarges_everything_and_hides_the_renderer_line() {
     assert_eq!(harness.ctx.zoom_factor(), 1.0);
 }
 
-/// In Russian, whose sentences are longer, lecture mode on a projector keeps every paragraph
-/// of the readouts within the panel: the error table, which in Russian is wider than the panel
-/// at 1280×720 and 1440×900 and scrolls sideways there (not yet mended), does not make the
-/// paragraphs after it wrap past the panel's edge. (Found by eye at 1440×900: «оранжевый <» cut
-/// at the edge.)
+/// In Russian, whose words are longer, lecture mode on a projector keeps the readouts within
+/// the panel: the error table whole (it was 14 pt wider than the panel at 1280×720 and
+/// 1440×900 and scrolled sideways, the α+φ column cut), and every paragraph after it wrapped
+/// at the panel's edge. (Both found by eye at 1440×900: «оранжевый <» cut at the edge.)
 #[test]
-fn in_russian_the_readouts_paragraphs_stay_within_their_panel() {
+fn in_russian_the_error_table_and_the_paragraphs_stay_within_their_panel() {
     for (width, height) in [(1280.0, 720.0), (1440.0, 900.0), (1920.0, 1080.0)] {
         let harness = projector("#lecture=1&lang=ru", width, height);
         let readouts = harness.state().layout.readouts.expect("shown");
         let table = harness.state().panels.readouts.error_table.expect("drawn");
+        assert!(
+            readouts.contains_rect(table),
+            "{width}×{height}: the error table {table:?} is cut or scrolled in {readouts:?}"
+        );
         let paragraphs: Vec<_> = support::painted::texts(&harness)
             .into_iter()
             .filter(|t| {

@@ -40,6 +40,20 @@ impl Lang {
         }
     }
 
+    /// The short form of `english` where room is scarce (a table's row names in lecture
+    /// mode): its entry in [`ru::SHORT`] in Russian, else [`Lang::tr`]. English has no short
+    /// forms: its words fit where they are used.
+    #[must_use]
+    pub fn tr_short(self, english: &'static str) -> &'static str {
+        match self {
+            Self::En => english,
+            Self::Ru => ru::SHORT
+                .iter()
+                .find(|(en, _)| *en == english)
+                .map_or_else(|| russian(english), |(_, short)| short),
+        }
+    }
+
     /// The template `english`, in this language, with its placeholders filled by `values`.
     #[must_use]
     pub fn fill(self, english: &'static str, values: &[&dyn Display]) -> String {
@@ -182,6 +196,22 @@ mod tests {
             assert_eq!(Lang::from_name(lang.name()), Some(lang));
         }
         assert_eq!(Lang::from_name("fr"), None);
+    }
+
+    #[test]
+    fn every_short_form_is_shorter_than_its_entry() {
+        for (en, short) in ru::SHORT {
+            let full = table()
+                .get(en)
+                .unwrap_or_else(|| panic!("{en:?} has no entry"));
+            assert!(
+                short.chars().count() < full.chars().count(),
+                "{en:?}: {short:?} is not shorter than {full:?}"
+            );
+            assert_eq!(Lang::Ru.tr_short(en), *short);
+            assert_eq!(Lang::En.tr_short(en), *en);
+        }
+        assert_eq!(Lang::Ru.tr_short("exact"), Lang::Ru.tr("exact"));
     }
 
     #[test]

@@ -96,8 +96,9 @@ fn tab(
     });
     ui.add_space(6.0);
     ui.strong(lang.tr("Angles recovered, and their error against the truth"));
-    // Columns 6 points apart (not the default 8): the table at the body size fits the
-    // analysis panel of a 1280-pixel projector in lecture mode.
+    // Columns 6 points apart (not the default 8), and the rows named in short forms (in
+    // Russian: ортог., ф. 10…; the full names in their hover text): the table at the body
+    // size fits the analysis panel of a 1280-pixel projector in lecture mode.
     let table = egui::Grid::new("angles")
         .striped(true)
         .min_col_width(52.0)
@@ -109,7 +110,8 @@ fn tab(
                     .on_hover_text(lang.tr(which.plain_name()));
             }
             ui.end_row();
-            ui.label(RichText::new(lang.tr("true")).weak());
+            ui.label(RichText::new(lang.tr_short("true")).weak())
+                .on_hover_text(lang.tr("true"));
             for which in Reported::ALL {
                 let t = readout.truth(which);
                 let text = if which.is_direction() {
@@ -199,8 +201,12 @@ fn solution_rows(
     s: &Solution,
     from: &mut impl FnMut(&egui::Response, Equation),
 ) {
-    ui.label(lang.tr(s.method.name()))
-        .on_hover_text(lang.tr(s.method.summary()));
+    ui.label(lang.tr_short(s.method.name()))
+        .on_hover_text(format!(
+            "{}: {}",
+            lang.tr(s.method.name()),
+            lang.tr(s.method.summary())
+        ));
     for which in Reported::ALL {
         let cell = match s.degrees(which) {
             Some(v) => {
@@ -228,7 +234,8 @@ fn solution_rows(
         from(&r, equation);
     }
     ui.end_row();
-    ui.label(RichText::new(lang.tr("  error")).weak());
+    ui.label(RichText::new(lang.tr_short("  error")).weak())
+        .on_hover_text(lang.tr("  error").trim_start());
     for which in Reported::ALL {
         match readout.error_degrees(s, which) {
             Some(e) => ui.label(

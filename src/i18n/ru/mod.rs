@@ -23,6 +23,18 @@ pub const SAME_IN_BOTH: &[&str] = &[
     "welleng sensor_to_survey: atan2(g_y, g_x)",
 ];
 
+/// Short forms, where room is scarce ([`crate::i18n::Lang::tr_short`]): the row names of the
+/// readouts' error table, which at the body size in lecture mode on a 1280-pixel projector
+/// must fit the analysis panel (their full names are in the rows' hover text). Each is
+/// shorter than its entry in the table.
+pub const SHORT: &[(&str, &str)] = &[
+    ("orthogonal", "ортог."),
+    ("nominal", "номин."),
+    ("paper", "ф. 10"),
+    ("true", "истин."),
+    ("  error", "  погр."),
+];
+
 /// Every entry of the table.
 pub fn entries() -> impl Iterator<Item = (&'static str, &'static str)> {
     [
