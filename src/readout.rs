@@ -7,6 +7,8 @@ use fluxgate_model::{
 };
 
 use crate::params::Params;
+use crate::state::UiState;
+use crate::state::measured::Measured;
 
 /// The five reported angles: the review engine's [`fluxgate_review::Quantity`] (one naming
 /// for the CLI, the engine and the lab), with how the lab shows them ([`Shown`]).
@@ -119,25 +121,51 @@ impl Solution {
 /// Everything shown for one set of parameters.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Readout {
-    /// The true orientation.
+    /// The orientation the 3D view shows: the sliders' (with measured readings, the angles
+    /// solved from them: [`show_measured`]).
     pub orientation: Orientation,
-    /// The true dip.
+    /// The dip shown.
     pub dip: Angle,
-    /// The six simulated readings.
+    /// The six readings: simulated for the orientation, or measured.
     pub readings: Readings,
     /// One per method, in [`Method::ALL`] order.
     pub solutions: Vec<Solution>,
+    /// What the readings were made at, where it is known: the orientation and dip shown for
+    /// simulated readings, a measurement's own truth (the simulated board's) or `None` (real
+    /// data: no errors can be told).
+    pub truth: Option<(Orientation, Angle)>,
 }
 
 impl Readout {
     /// Simulates the readings for `params` and recovers them with every method.
     #[must_use]
     pub fn compute(params: &Params) -> Self {
+        Self::of(params, None)
+    }
+
+    /// The readout of `params`, with `measured` readings in place of the simulated ones where
+    /// given (recovered with the believed layout, as the instrument would).
+    #[must_use]
+    pub fn of(params: &Params, measured: Option<&Measured>) -> Self {
         let orientation = params.orientation();
         let field = params.field();
         let built = params.layout();
         let believed = params.believed_layout();
-        let readings = forward::simulate(&orientation, &field, &built);
+        let (readings, truth) = match measured {
+            None => (
+                forward::simulate(&orientation, &field, &built),
+                Some((orientation, field.dip)),
+            ),
+            Some(m) => (
+                m.readings,
+                m.truth.map(|t| {
+                    (
+                        Orientation::from_degrees(t.alpha, t.theta, t.phi),
+                        Angle::from_degrees(t.dip),
+                    )
+                }),
+            ),
+        };
         let solutions = Method::ALL
             .into_iter()
             .map(|method| match Recovery::new(method, &believed) {
@@ -165,27 +193,29 @@ impl Readout {
             dip: field.dip,
             readings,
             solutions,
+            truth,
         }
     }
 
-    /// The true value of `which`.
+    /// The true value of `which`, where the truth is known.
     #[must_use]
-    pub fn truth(&self, which: Reported) -> Angle {
-        let o = &self.orientation;
-        match which {
+    pub fn truth(&self, which: Reported) -> Option<Angle> {
+        let (o, dip) = self.truth.as_ref()?;
+        Some(match which {
             Reported::Azimuth => o.azimuth,
             Reported::Zenith => o.zenith,
             Reported::Visir => o.visir,
-            Reported::Dip => self.dip,
+            Reported::Dip => *dip,
             Reported::ToolfaceMag => (o.azimuth + o.visir).wrapped_full_turn(),
-        }
+        })
     }
 
-    /// Recovered minus true, degrees (directions: the smallest signed turn), when defined.
+    /// Recovered minus true, degrees (directions: the smallest signed turn), when defined
+    /// and the truth is known.
     #[must_use]
     pub fn error_degrees(&self, solution: &Solution, which: Reported) -> Option<f64> {
         let recovered = angle_of(which, &solution.angles)?;
-        let truth = self.truth(which);
+        let truth = self.truth(which)?;
         Some(if which.is_direction() {
             recovered.difference(truth).degrees()
         } else {
@@ -198,6 +228,40 @@ impl Readout {
     pub fn solution(&self, method: Method) -> Option<&Solution> {
         self.solutions.iter().find(|s| s.method == method)
     }
+}
+
+/// Shows `measured` readings as the lab's current ones: the sliders take the angles the
+/// exact method recovers from them with the believed layout (each angle it cannot recover — α
+/// and α+φ's parts when vertical — keeps its value), and `state.measured` holds them. Returns
+/// the model's reason when some angle could not be recovered.
+pub fn show_measured(state: &mut UiState, measured: Measured) -> Option<String> {
+    let believed = state.params.believed_layout();
+    let result = Recovery::new(Method::Exact, &believed).map(|r| survey(&measured.readings, &r));
+    let problem = match result {
+        Err(e) => Some(e.to_string()),
+        Ok(result) => {
+            let angles = PartialAngles::of(&result);
+            let p = &mut state.params;
+            if let Some(a) = angles.azimuth {
+                p.alpha = a.full_turn_degrees();
+            }
+            if let Some(t) = angles.zenith {
+                p.theta = t.degrees();
+            }
+            match (angles.visir, angles.toolface_mag) {
+                (Some(f), _) => p.phi = f.full_turn_degrees(),
+                // Vertical: only α + φ is defined; α keeps its value, φ makes up the sum.
+                (None, Some(sum)) => p.phi = (sum.degrees() - p.alpha).rem_euclid(360.0),
+                (None, None) => {}
+            }
+            if let Some(d) = angles.dip {
+                p.dip = d.degrees();
+            }
+            result.err().map(|e| e.to_string())
+        }
+    };
+    state.measured = Some(measured);
+    problem
 }
 
 #[cfg(test)]
@@ -245,5 +309,82 @@ mod tests {
                 .as_deref()
                 .is_some_and(|p| p.contains("degenerate"))
         );
+    }
+
+    fn measured_from(params: &Params, truth: bool) -> Measured {
+        use crate::state::measured::{MeasuredSource, Truth};
+        Measured {
+            readings: forward::simulate(&params.orientation(), &params.field(), &params.layout()),
+            source: MeasuredSource::Live,
+            truth: truth.then_some(Truth {
+                alpha: params.alpha,
+                theta: params.theta,
+                phi: params.phi,
+                dip: params.dip,
+            }),
+        }
+    }
+
+    #[test]
+    fn measured_readings_with_their_truth_read_as_the_simulation_does() {
+        let params = Params::default();
+        let measured = measured_from(&params, true);
+        assert_eq!(
+            Readout::of(&params, Some(&measured)),
+            Readout::compute(&params)
+        );
+    }
+
+    #[test]
+    fn measured_readings_without_a_truth_have_no_errors_and_move_the_sliders() {
+        let truth = Params {
+            alpha: 123.4,
+            theta: 37.5,
+            phi: 291.0,
+            dip: 61.25,
+            ..Params::default()
+        };
+        let mut state = UiState::default();
+        // The believed layout is the built one: the exact method recovers the truth.
+        state.params.built = truth.built;
+        let measured = measured_from(&truth, false);
+        assert_eq!(show_measured(&mut state, measured), None);
+        let p = &state.params;
+        for (got, want) in [
+            (p.alpha, truth.alpha),
+            (p.theta, truth.theta),
+            (p.phi, truth.phi),
+            (p.dip, truth.dip),
+        ] {
+            assert!((got - want).abs() < 1e-9, "{got} against {want}");
+        }
+        let readout = Readout::of(&state.params, state.measured.as_ref());
+        assert_eq!(readout.readings, measured.readings);
+        assert!(readout.truth(Reported::Azimuth).is_none());
+        for s in &readout.solutions {
+            for which in Reported::ALL {
+                assert_eq!(readout.error_degrees(s, which), None, "{:?}", s.method);
+            }
+        }
+        let exact = readout.solution(Method::Exact).expect("computed");
+        assert!((exact.degrees(Reported::Azimuth).expect("defined") - 123.4).abs() < 1e-9);
+    }
+
+    #[test]
+    fn a_vertical_measurement_keeps_alpha_and_makes_up_the_sum_with_phi() {
+        let truth = Params {
+            alpha: 10.0,
+            theta: 0.0,
+            phi: 50.0,
+            ..Params::default()
+        };
+        let mut state = UiState::default();
+        state.params.alpha = 200.0;
+        let problem = show_measured(&mut state, measured_from(&truth, false));
+        assert!(problem.is_some_and(|p| p.contains("vertical")));
+        assert_eq!(state.params.alpha, 200.0);
+        assert!(state.params.theta.abs() < 1e-9);
+        let sum = (state.params.alpha + state.params.phi).rem_euclid(360.0);
+        assert!((sum - 60.0).abs() < 1e-9, "{sum}");
     }
 }

@@ -45,7 +45,7 @@ pub fn draw_on_top(
                 .inner_margin(8.0)
                 .show(ui, |ui| {
                     ui.set_width(width - 16.0);
-                    let lab = shared.ctx(&state.params, ui);
+                    let lab = shared.ctx(state, ui);
                     match figure {
                         Figure::View => {}
                         Figure::Sweep => panels.sweep.ui(state, &lab, ui),

@@ -13,7 +13,7 @@ use crate::i18n::Lang;
 use crate::lab_ctx::{Outbox, Request};
 pub use crate::notice::{Notice, NoticeKind, Notices, Said};
 use crate::panels::{self, Panels};
-use crate::params::{ParamError, Params};
+use crate::params::ParamError;
 use crate::readout::Readout;
 use crate::render::SceneRenderer;
 
@@ -45,7 +45,7 @@ pub struct FluxgateLab {
     /// not choose one.
     pub system_lang: Lang,
     readout: Readout,
-    readout_of: Params,
+    readout_of: placement::ReadoutOf,
     frame_times_ms: FrameTimes,
     /// Where the figures were drawn, and a PNG on its way.
     pub figures: Figures,
@@ -95,12 +95,12 @@ impl FluxgateLab {
             style.spacing.slider_width = 150.0;
         });
         state.appearance.apply(&cc.egui_ctx, 1.0);
-        let readout = Readout::compute(&state.params);
+        let readout = Readout::of(&state.params, state.measured.as_ref());
         let mut panels = Panels::default();
         panels.view.has_renderer = has_renderer;
         backend.clone_into(&mut panels.controls.backend);
         Self {
-            readout_of: state.params,
+            readout_of: (state.params, state.measured),
             readout,
             state,
             panels,
@@ -122,7 +122,11 @@ impl FluxgateLab {
 
     /// The readout of the current parameters (recomputed when they changed).
     pub fn readout(&mut self) -> &Readout {
-        placement::refresh(&mut self.readout, &mut self.readout_of, &self.state.params)
+        placement::refresh(
+            &mut self.readout,
+            &mut self.readout_of,
+            &(self.state.params, self.state.measured),
+        )
     }
 
     /// The notices being shown, oldest first.
@@ -377,7 +381,7 @@ impl eframe::App for FluxgateLab {
             let view = self.layout.view;
             let (mut shared, state, panels) = self.shared();
             let lang = shared.lang;
-            let lab = shared.ctx(&state.params, ui);
+            let lab = shared.ctx(state, ui);
             panels.tour.ui(state, &lab, &ctx);
             panels::notices::ui(&lab, &ctx, view);
             panels::typed::show(&ctx, lang);

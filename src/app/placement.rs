@@ -12,6 +12,7 @@ use crate::panels::{self, Panels};
 use crate::params::Params;
 use crate::readout::Readout;
 use crate::state::UiState;
+use crate::state::measured::Measured;
 
 /// Places every panel for `arrangement` — the toolbar, then the angles, the analysis and the
 /// view where the arrangement puts them — and returns where they went and the milliseconds
@@ -31,7 +32,7 @@ pub fn place(
     };
     rects.toolbar = egui::Panel::top("toolbar")
         .show(ui, |ui| {
-            let ctx = shared.ctx(&state.params, ui);
+            let ctx = shared.ctx(state, ui);
             panels::toolbar::ui(state, &ctx, ui, arrangement, &mut panels.help_open);
         })
         .response
@@ -60,7 +61,7 @@ fn view(
     shared: &mut Shared<'_>,
     ui: &mut egui::Ui,
 ) -> egui::Rect {
-    let ctx = shared.ctx(&state.params, ui);
+    let ctx = shared.ctx(state, ui);
     let stations = panels.calibration.run.as_ref().map(|r| &r.stations);
     panels.view.ui(state, &ctx, ui, stations)
 }
@@ -90,7 +91,7 @@ fn side_by_side(
         .size_range(220.0..=side_max)
         .show_collapsible(ui, &mut open, |ui| {
             let shown = scrolled("controls").show(ui, |ui| {
-                let ctx = shared.ctx(&state.params, ui);
+                let ctx = shared.ctx(state, ui);
                 panels.controls.ui(state, &ctx, ui);
             });
             rects.controls_content = Some(ContentWidth::of(&shown));
@@ -118,7 +119,7 @@ fn side_by_side(
             // The tab bar stays put; only the tab's content scrolls.
             Panels::analysis_tabs(state, shared.lang, ui);
             scrolled("readouts").show(ui, |ui| {
-                let ctx = shared.ctx(&state.params, ui);
+                let ctx = shared.ctx(state, ui);
                 panels.analysis_tab(state, &ctx, ui);
             });
         })
@@ -159,7 +160,7 @@ fn stacked(
                 Panels::analysis_tabs(state, shared.lang, ui);
             }
             let shown = scrolled("tab").show(ui, |ui| {
-                let ctx = shared.ctx(&state.params, ui);
+                let ctx = shared.ctx(state, ui);
                 match tab {
                     Tab::Angles => panels.controls.ui(state, &ctx, ui),
                     Tab::Readouts => panels.analysis_tab(state, &ctx, ui),
@@ -185,8 +186,8 @@ pub struct Shared<'a> {
     pub lang: Lang,
     /// The readout, refreshed for each panel.
     pub readout: &'a mut Readout,
-    /// The parameters `readout` is of.
-    pub readout_of: &'a mut Params,
+    /// What `readout` is of.
+    pub readout_of: &'a mut ReadoutOf,
     /// Where the panels post.
     pub outbox: &'a Outbox,
     /// Where file pickers put what they read.
@@ -194,10 +195,15 @@ pub struct Shared<'a> {
 }
 
 impl Shared<'_> {
-    /// The context for a panel about to draw into `ui`, with the readout of `params` as they
-    /// are now (a panel drawn earlier this frame may have moved them).
-    pub fn ctx(&mut self, params: &Params, ui: &egui::Ui) -> LabCtx<'_> {
-        refresh(self.readout, self.readout_of, params);
+    /// The context for a panel about to draw into `ui`, with the readout of the state's
+    /// parameters and measured readings as they are now (a panel drawn earlier this frame may
+    /// have moved them).
+    pub fn ctx(&mut self, state: &UiState, ui: &egui::Ui) -> LabCtx<'_> {
+        refresh(
+            self.readout,
+            self.readout_of,
+            &(state.params, state.measured),
+        );
         LabCtx {
             lang: self.lang,
             readout: self.readout,
@@ -208,15 +214,19 @@ impl Shared<'_> {
     }
 }
 
-/// `readout`, recomputed if it is not of `params` (`readout_of`).
+/// What a readout is of: the parameters, and the measured readings shown in place of the
+/// simulated ones.
+pub type ReadoutOf = (Params, Option<Measured>);
+
+/// `readout`, recomputed if it is not of `of` (`readout_of`).
 pub fn refresh<'a>(
     readout: &'a mut Readout,
-    readout_of: &mut Params,
-    params: &Params,
+    readout_of: &mut ReadoutOf,
+    of: &ReadoutOf,
 ) -> &'a Readout {
-    if *readout_of != *params {
-        *readout = Readout::compute(params);
-        *readout_of = *params;
+    if readout_of != of {
+        *readout = Readout::of(&of.0, of.1.as_ref());
+        *readout_of = *of;
     }
     readout
 }

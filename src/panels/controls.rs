@@ -27,6 +27,7 @@ impl Controls {
          (Milovzorov & Yasoveev, 2018). Move an angle; every number is recomputed.",
         ));
         self.slider_rects.clear();
+        measured_strip(state, lang, ui);
         for group in Group::ALL {
             ui.add_space(6.0);
             ui.horizontal_wrapped(|ui| {
@@ -116,6 +117,31 @@ fn wrapped_title(ui: &egui::Ui, title: &str) -> egui::WidgetText {
     wrapped(ui, title, width, egui::TextStyle::Button).into()
 }
 
+/// While measured readings are shown: where they came from, that the orientation sliders
+/// show the angles solved from them, and the way back to the simulation.
+fn measured_strip(state: &mut UiState, lang: crate::i18n::Lang, ui: &mut egui::Ui) {
+    use crate::state::measured::MeasuredSource;
+    let Some(measured) = state.measured else {
+        return;
+    };
+    let from = match measured.source {
+        MeasuredSource::Survey { station } => {
+            lang.fill("Readings from the survey, station {}", &[&(station + 1)])
+        }
+        MeasuredSource::Live => lang.tr("Readings from the live sensor").to_owned(),
+    };
+    egui::Frame::group(ui.style()).show(ui, |ui| {
+        ui.strong(from);
+        ui.label(lang.tr(
+            "α, θ, φ and ν show the angles the exact method solves from these readings \
+             with the believed layout; they follow the data, not the sliders.",
+        ));
+        if ui.button(lang.tr("Back to the simulation")).clicked() {
+            state.measured = None;
+        }
+    });
+}
+
 /// Less room than this (points) beside a slider, and its label goes on a line of its own below
 /// it rather than wrapping into a narrow column.
 const MIN_LABEL_BESIDE: f32 = 80.0;
@@ -128,8 +154,11 @@ impl Controls {
     fn slider(&mut self, state: &mut UiState, ctx: &LabCtx<'_>, ui: &mut egui::Ui, param: Param) {
         let lang = ctx.lang;
         let range = param.range();
-        // The dip follows the place when it is switched to.
-        let enabled = !(param == Param::Dip && state.place.dip_from_place);
+        // The dip follows the place when it is switched to; the orientation and the dip
+        // follow measured readings while they are shown.
+        let from_data = state.measured.is_some()
+            && matches!(param, Param::Alpha | Param::Theta | Param::Phi | Param::Dip);
+        let enabled = !(from_data || param == Param::Dip && state.place.dip_from_place);
         let value = state.params.get_mut(param);
         let text = format!("{} {}", param.symbol(), lang.tr(param.plain_name()));
         let label = |ui: &mut egui::Ui| {

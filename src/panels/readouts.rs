@@ -1,7 +1,5 @@
 //! The readouts panel: what the sensors read, what each method recovers, and the errors.
 
-use std::fmt::Write as _;
-
 use eframe::egui::{self, RichText};
 
 use crate::format::{BAD, WARN, direction, error_color, error_text, fixed, number, on_theme};
@@ -95,11 +93,44 @@ fn tab(
         }
     });
     ui.add_space(6.0);
-    ui.strong(lang.tr("Angles recovered, and their error against the truth"));
+    let table = angles_table(ui, lang, readout, &mut from);
+    ui.scope(|ui| {
+        ui.set_max_width(visible);
+        if state.measured.is_some() && readout.truth.is_none() {
+            ui.label(
+                RichText::new(lang.tr(
+                    "Measured readings: there is no truth to compare with, so no errors are shown; \
+                 the methods differ by what each assumes of the layout.",
+                ))
+                .weak(),
+            );
+        }
+        problems(ui, lang, readout);
+        crate::panels::singular::ui(lang, ui, readout);
+        true_azimuth(state, lang, ui, readout);
+        ui.add_space(6.0);
+        equations_section(state, ctx, ui, lit);
+    });
+    (lit, table)
+}
+
+/// The table of the angles each method recovers, with their errors where the truth is known;
+/// returns where it was drawn.
+fn angles_table(
+    ui: &mut egui::Ui,
+    lang: Lang,
+    readout: &Readout,
+    from: &mut impl FnMut(&egui::Response, Equation),
+) -> egui::Rect {
+    ui.strong(if readout.truth.is_some() {
+        lang.tr("Angles recovered, and their error against the truth")
+    } else {
+        lang.tr("Angles recovered from the measured readings")
+    });
     // Columns 6 points apart (not the default 8), and the rows named in short forms (in
     // Russian: ортог., ф. 10…; the full names in their hover text): the table at the body
     // size fits the analysis panel of a 1280-pixel projector in lecture mode.
-    let table = egui::Grid::new("angles")
+    egui::Grid::new("angles")
         .striped(true)
         .min_col_width(52.0)
         .spacing(egui::vec2(6.0, ui.spacing().item_spacing.y))
@@ -110,33 +141,25 @@ fn tab(
                     .on_hover_text(lang.tr(which.plain_name()));
             }
             ui.end_row();
-            ui.label(RichText::new(lang.tr_short("true")).weak())
-                .on_hover_text(lang.tr("true"));
-            for which in Reported::ALL {
-                let t = readout.truth(which);
-                let text = if which.is_direction() {
-                    direction(t.full_turn_degrees(), 3)
-                } else {
-                    fixed(t.degrees(), 3)
-                };
-                ui.monospace(format!("{text}°"));
+            if readout.truth.is_some() {
+                ui.label(RichText::new(lang.tr_short("true")).weak())
+                    .on_hover_text(lang.tr("true"));
+                for which in Reported::ALL {
+                    let text = match readout.truth(which) {
+                        Some(t) if which.is_direction() => direction(t.full_turn_degrees(), 3),
+                        Some(t) => fixed(t.degrees(), 3),
+                        None => String::new(),
+                    };
+                    ui.monospace(format!("{text}°"));
+                }
+                ui.end_row();
             }
-            ui.end_row();
             for s in &readout.solutions {
-                solution_rows(ui, lang, readout, s, &mut from);
+                solution_rows(ui, lang, readout, s, from);
             }
         })
         .response
-        .rect;
-    ui.scope(|ui| {
-        ui.set_max_width(visible);
-        problems(ui, lang, readout);
-        crate::panels::singular::ui(lang, ui, readout);
-        true_azimuth(state, lang, ui, readout);
-        ui.add_space(6.0);
-        equations_section(state, ctx, ui, lit);
-    });
-    (lit, table)
+        .rect
 }
 
 /// *The equations, with today's numbers*: open or folded as the state says (a tour step opens
@@ -179,18 +202,23 @@ fn true_azimuth(state: &UiState, lang: Lang, ui: &mut egui::Ui, readout: &Readou
     };
     let d = field.declination_deg;
     let of = |alpha: f64| direction((alpha + d).rem_euclid(360.0), 3);
-    let mut text = lang.fill(
-        "True azimuth α + D (D = {}° at the place): true {}°",
-        &[
-            &format!("{d:+.2}"),
-            &of(readout.orientation.azimuth.full_turn_degrees()),
-        ],
-    );
+    let mut parts = Vec::new();
+    if let Some(alpha) = readout.truth(Reported::Azimuth) {
+        parts.push(lang.fill("true {}°", &[&of(alpha.full_turn_degrees())]));
+    }
     for s in &readout.solutions {
         if let Some(alpha) = s.degrees(Reported::Azimuth) {
-            let _ = write!(text, ", {} {}°", lang.tr(s.method.name()), of(alpha));
+            parts.push(format!("{} {}°", lang.tr(s.method.name()), of(alpha)));
         }
     }
+    let text = format!(
+        "{}: {}",
+        lang.fill(
+            "True azimuth α + D (D = {}° at the place)",
+            &[&format!("{d:+.2}")]
+        ),
+        parts.join(", ")
+    );
     ui.label(text);
 }
 
@@ -234,6 +262,9 @@ fn solution_rows(
         from(&r, equation);
     }
     ui.end_row();
+    if readout.truth.is_none() {
+        return;
+    }
     ui.label(RichText::new(lang.tr_short("  error")).weak())
         .on_hover_text(lang.tr("  error").trim_start());
     for which in Reported::ALL {
@@ -261,8 +292,12 @@ fn problems(ui: &mut egui::Ui, lang: Lang, readout: &Readout) {
         }
     }
     ui.add_space(6.0);
-    ui.label(lang.tr(
-        "Error colours: green < 0.01°, yellow < 0.1°, orange < 1°, red ≥ 1°. \
+    ui.label(if readout.truth.is_some() {
+        lang.tr(
+            "Error colours: green < 0.01°, yellow < 0.1°, orange < 1°, red ≥ 1°. \
              α+φ is the magnetic toolface, defined even when the tool is vertical.",
-    ));
+        )
+    } else {
+        lang.tr("α+φ is the magnetic toolface, defined even when the tool is vertical.")
+    });
 }

@@ -9,6 +9,7 @@ pub mod appearance;
 pub mod budget;
 pub mod calibration;
 pub mod housing;
+pub mod measured;
 pub mod panels;
 pub mod place;
 pub mod setting;
@@ -45,6 +46,9 @@ pub struct UiState {
     pub place: place::PlaceSettings,
     /// The calibration tab's stand.
     pub calibration: calibration::CalibrationSettings,
+    /// Readings from data (a survey's station, a live sensor) shown in place of the simulated
+    /// ones; `None`: the simulation. Not in the address: a link opens the simulation.
+    pub measured: Option<measured::Measured>,
 }
 
 impl UiState {

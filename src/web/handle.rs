@@ -54,6 +54,24 @@ pub(super) fn state_object(app: &mut FluxgateLab) -> Object {
         });
     set(&out, "map", &map);
     set(&out, "calibration", &calibration_object(app));
+    // Readings from data shown in place of the simulated ones: where from; null: simulated.
+    let measured = app.state.measured.map_or(JsValue::NULL, |m| {
+        let o = Object::new();
+        let (source, station) = match m.source {
+            crate::state::measured::MeasuredSource::Survey { station } => ("survey", Some(station)),
+            crate::state::measured::MeasuredSource::Live => ("live", None),
+        };
+        set(&o, "source", &JsValue::from_str(source));
+        #[allow(clippy::cast_precision_loss)] // a station's index
+        set(
+            &o,
+            "station",
+            &station.map_or(JsValue::NULL, |s| JsValue::from_f64(s as f64)),
+        );
+        set(&o, "truth", &JsValue::from_bool(m.truth.is_some()));
+        o.into()
+    });
+    set(&out, "measured", &measured);
 
     let readout = app.readout().clone();
     let readings = Object::new();

@@ -1,6 +1,19 @@
 //! Russian: what an address or a `set()` call takes, named in its messages.
 
 pub const ENTRIES: &[(&str, &str)] = &[
+    // Measured readings in place of the simulated ones (the angles panel's strip).
+    (
+        "Readings from the survey, station {}",
+        "Показания из инклинограммы, точка {}",
+    ),
+    ("Readings from the live sensor", "Показания живого датчика"),
+    (
+        "α, θ, φ and ν show the angles the exact method solves from these readings with the \
+         believed layout; they follow the data, not the sliders.",
+        "α, θ, φ и ν показывают углы, которые точный метод находит по этим показаниям с \
+         принятой схемой; они следуют данным, а не ползункам.",
+    ),
+    ("Back to the simulation", "Вернуться к моделированию"),
     ("1 or 0", "1 или 0"),
     ("en or ru", "en или ru"),
     ("light or dark", "light или dark"),

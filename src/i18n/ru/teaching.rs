@@ -20,6 +20,14 @@ pub const ENTRIES: &[(&str, &str)] = &[
     ),
     ("true", "истинные"),
     (
+        "Angles recovered from the measured readings",
+        "Углы, восстановленные по измеренным показаниям",
+    ),
+    (
+        "α+φ is the magnetic toolface, defined even when the tool is vertical.",
+        "α+φ — магнитный угол отклонителя, определённый и при вертикальном приборе.",
+    ),
+    (
         "Error colours: green < 0.01°, yellow < 0.1°, orange < 1°, red ≥ 1°. \
          α+φ is the magnetic toolface, defined even when the tool is vertical.",
         "Цвета погрешностей: зелёный < 0.01°, жёлтый < 0.1°, оранжевый < 1°, красный ≥ 1°. \
@@ -30,11 +38,18 @@ pub const ENTRIES: &[(&str, &str)] = &[
         "Формулы с текущими числами",
     ),
     (
-        "True azimuth α + D (D = {}° at the place): true {}°",
-        "Истинный азимут α + D (D = {}° в этом месте): истинный {}°",
+        "True azimuth α + D (D = {}° at the place)",
+        "Истинный азимут α + D (D = {}° в этом месте)",
     ),
     ("{} {} by the {} method", "{} ({}), метод: {}"),
+    ("true {}°", "истинный {}°"),
     ("  error", "  погрешность"),
+    (
+        "Measured readings: there is no truth to compare with, so no errors are shown; the \
+         methods differ by what each assumes of the layout.",
+        "Измеренные показания: истинных углов нет, поэтому погрешности не показаны; методы \
+         различаются тем, что каждый предполагает о схеме.",
+    ),
     ("undefined", "не определён"),
     // What the readouts' columns are (crate::readout::Reported::plain_name).
     ("azimuth", "азимут"),
