@@ -54,6 +54,7 @@ pub mod frame_times;
 pub mod i18n;
 pub mod lab_ctx;
 pub mod lang;
+pub mod live;
 pub mod messages;
 pub mod notice;
 pub mod panels;

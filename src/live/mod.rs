@@ -1,0 +1,4 @@
+//! The live sensor (issue 20): sources of a stream's bytes ([`port`]) and the pipeline that
+//! turns them into the lab's current readings.
+
+pub mod port;
