@@ -24,6 +24,7 @@ use crate::state::appearance::Appearance;
 use crate::state::budget::BudgetSettings;
 use crate::state::calibration::CalibrationSettings;
 use crate::state::housing::HousingSettings;
+use crate::state::live::LiveSettings;
 use crate::state::place::PlaceSettings;
 use crate::state::setting::{self, Expected};
 use crate::state::{TOUR, UiState, WALK};
@@ -54,7 +55,7 @@ macro_rules! part {
 
 /// The parts, in the order the unknown-key message names their keys and the address writes
 /// them.
-pub const PARTS: [Part; 8] = [
+pub const PARTS: [Part; 9] = [
     part!(appearance, Appearance::SETTINGS),
     part!(analysis, AnalysisSettings::SETTINGS),
     part!(budget, BudgetSettings::SETTINGS),
@@ -63,6 +64,7 @@ pub const PARTS: [Part; 8] = [
     part!(tour_step, TOUR),
     part!(place, PlaceSettings::SETTINGS),
     part!(calibration, CalibrationSettings::SETTINGS),
+    part!(live, LiveSettings::SETTINGS),
 ];
 
 /// Every key of the address that is not an angle, as the message about an unknown key names
@@ -283,7 +285,7 @@ mod declared {
              sweep_quantity, sweep_methods, eq_method, printed, equations, tol_<term>, budget_method, budget_samples, \
              budget_seed, budget_theta, budget_dip, core_length, core_diameter, walk, tour, \
              lat, lon, alt_km, date, dip_from_place, calib_mode, calib_plan, calib_stations, \
-             calib_fit, calib_fit_dip, calib_noise, calib_seed"
+             calib_fit, calib_fit_dip, calib_noise, calib_seed, live, live_baud, live_rate, live_noise, live_motion, live_window"
         );
     }
 

@@ -150,6 +150,14 @@ pub enum Arrival {
     Tour(Tour),
     /// Stations for the calibration tab (the tab is shown and its mode set already).
     Stations(StationsFile),
+    /// A Live tab's recording (a CSV whose first column is `t_ms`), to replay (the Live tab
+    /// is shown already).
+    Recording {
+        /// The file's name.
+        name: String,
+        /// Its text.
+        text: String,
+    },
 }
 
 /// A file opened: its name (empty for a dropped file without one), and its news (with what it
@@ -177,6 +185,15 @@ pub fn open(state: &mut UiState, lang: Lang, file: IncomingFile) -> Opened {
     let outcome = text.and_then(|text| {
         let target = match destination {
             Destination::Layout(target) => target,
+            Destination::Stations if text.starts_with("t_ms,") => {
+                state.analysis.shown = crate::analysis::Analysis::Live;
+                let news = Said::tr("opened as a recording to replay on the Live tab");
+                let arrival = Arrival::Recording {
+                    name: name.clone(),
+                    text,
+                };
+                return Ok((news, Some(arrival)));
+            }
             Destination::Stations => {
                 let shown = if name.is_empty() {
                     lang.tr("dropped file")

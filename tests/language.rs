@@ -225,6 +225,12 @@ const NOT_ENGLISH: &[&str] = &[
     "cli",
     "md",
     "welleng",
+    // The live tab's QC names and line formats (issue 20).
+    "gtotal",
+    "btotal",
+    "motioncal",
+    "uni",
+    "csv",
 ];
 
 /// Labels egui gives its own widgets (for screen readers; never drawn): a panel's and a

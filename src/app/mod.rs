@@ -253,6 +253,9 @@ impl FluxgateLab {
                     match arrival {
                         Some(Arrival::Tour(tour)) => self.panels.tour.open(tour),
                         Some(Arrival::Stations(file)) => self.panels.calibration.take_file(file),
+                        Some(Arrival::Recording { name, text }) => {
+                            self.panels.live.open_replay(&mut self.state, &name, &text);
+                        }
                         None => {}
                     }
                     notices.notify_file(&opened.name, NoticeKind::Done, news);
@@ -362,6 +365,16 @@ impl eframe::App for FluxgateLab {
         let t0 = now_ms();
         let dt = ctx.input(|i| f64::from(i.stable_dt));
         self.panels.rotations.advance(&mut self.state, dt);
+        if let Some(why) = self.panels.live.advance(&mut self.state, dt) {
+            let lines = vec![
+                Said::same(why),
+                Said::tr("every state is kept: Reconnect on the Live tab"),
+            ];
+            self.notify(Said::tr("Live"), NoticeKind::Refused, lines);
+        }
+        if self.panels.live.is_on() {
+            ctx.request_repaint();
+        }
         panels::place::follow(&mut self.state);
         crate::files::collect_dropped(&ctx, &self.inbox);
         let incoming = self.inbox.take();

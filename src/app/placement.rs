@@ -54,7 +54,8 @@ fn scrolled(id: &'static str) -> egui::ScrollArea {
     egui::ScrollArea::both().id_salt(id).auto_shrink(false)
 }
 
-/// The 3D view, with the calibration's stations when it has some; returns where it was drawn.
+/// The 3D view, with the calibration's stations when it has some and its tab is shown, or
+/// the Live tab's captured stations on that tab; returns where it was drawn.
 fn view(
     state: &mut UiState,
     panels: &mut Panels,
@@ -62,8 +63,16 @@ fn view(
     ui: &mut egui::Ui,
 ) -> egui::Rect {
     let ctx = shared.ctx(state, ui);
-    let stations = panels.calibration.run.as_ref().map(|r| &r.stations);
-    panels.view.ui(state, &ctx, ui, stations)
+    let stations = match state.analysis.shown {
+        crate::analysis::Analysis::Calibration => panels
+            .calibration
+            .run
+            .as_ref()
+            .map(|r| r.stations.orientations()),
+        crate::analysis::Analysis::Live => Some(panels.live.station_orientations()),
+        _ => None,
+    };
+    panels.view.ui(state, &ctx, ui, stations.as_deref())
 }
 
 /// The wide and medium arrangements: the angles on the left, the analysis on the right (or

@@ -8,4 +8,5 @@ pub mod port;
 pub mod record;
 pub mod replay;
 pub mod serial;
+pub mod session;
 pub mod sim;

@@ -17,8 +17,7 @@ pub const QUEUE: usize = 4096;
 /// Lines held to detect the format from.
 pub const DETECT_LINES: usize = 6;
 
-/// The longest smoothing window, readings.
-pub const MAX_WINDOW: usize = 1000;
+pub use crate::state::live::MAX_WINDOW;
 
 /// Which format the lines are read in.
 #[derive(Clone, Debug, PartialEq)]

@@ -14,6 +14,7 @@ pub mod export_menu;
 pub mod file_menu;
 pub mod help;
 pub mod housing;
+pub mod live;
 pub mod map;
 pub mod notices;
 pub mod place;
@@ -52,6 +53,8 @@ pub struct Panels {
     pub housing: housing::Housing,
     /// The Calibration tab.
     pub calibration: calibration::Calibration,
+    /// The Live tab (the stream runs whichever tab is shown).
+    pub live: live::Live,
     /// The 3D view.
     pub view: view::View,
     /// The tour window.
@@ -75,6 +78,7 @@ impl Panels {
             budget,
             housing: _, // a cache of the state's curve
             calibration,
+            live: _, // the stream: a reset turns its source off through the state
             view: _, // the renderer
             tour,
             help_open: _,
@@ -108,6 +112,12 @@ impl Panels {
             Analysis::Budget => self.budget.ui(state, ctx, ui),
             Analysis::Housing => self.housing.ui(state, ctx, ui),
             Analysis::Calibration => self.calibration.ui(state, ctx, ui),
+            Analysis::Live => {
+                self.live.ui(state, ctx, ui);
+                if let Some(file) = self.live.to_calibration.take() {
+                    self.calibration.take_file(file);
+                }
+            }
         }
     }
 }

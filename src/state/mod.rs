@@ -9,6 +9,7 @@ pub mod appearance;
 pub mod budget;
 pub mod calibration;
 pub mod housing;
+pub mod live;
 pub mod measured;
 pub mod panels;
 pub mod place;
@@ -49,6 +50,8 @@ pub struct UiState {
     /// Readings from data (a survey's station, a live sensor) shown in place of the simulated
     /// ones; `None`: the simulation. Not in the address: a link opens the simulation.
     pub measured: Option<measured::Measured>,
+    /// The live sensor's settings (its stream is the Live tab's).
+    pub live: live::LiveSettings,
 }
 
 impl UiState {

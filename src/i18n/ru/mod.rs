@@ -6,6 +6,7 @@
 mod analysis;
 mod calibration;
 mod common;
+mod live;
 mod messages;
 mod panels;
 mod teaching;
@@ -21,6 +22,12 @@ pub const SAME_IN_BOTH: &[&str] = &[
     "= φ = {}°",
     "= 180° − φ",
     "welleng sensor_to_survey: atan2(g_y, g_x)",
+    "1×",
+    "gtotal {} mg",
+    "10×",
+    "motioncal",
+    "uni",
+    "csv",
 ];
 
 /// Short forms, where room is scarce ([`crate::i18n::Lang::tr_short`]): the row names of the
@@ -44,6 +51,7 @@ pub fn entries() -> impl Iterator<Item = (&'static str, &'static str)> {
         analysis::ENTRIES,
         teaching::ENTRIES,
         messages::ENTRIES,
+        live::ENTRIES,
     ]
     .into_iter()
     .flatten()

@@ -69,10 +69,6 @@ pub const ENTRIES: &[(&str, &str)] = &[
         "field, or a dip from -90 to 90 (°)",
         "field или наклонение от -90 до 90 (°)",
     ),
-    (
-        "readouts, rotations, sweep, map, budget, housing or calibration",
-        "readouts, rotations, sweep, map, budget, housing или calibration",
-    ),
     ("alpha, theta or phi", "alpha, theta или phi"),
     (
         "“{}” is not a number: nothing changed",

@@ -1,0 +1,200 @@
+//! The Live tab's figures: the counters and QC lamps, the stations, the strip chart.
+
+use eframe::egui::{self, RichText};
+use egui_plot::{Legend, Line, Plot, PlotPoints};
+use fluxgate_model::Readings;
+
+use super::{Live, lamp};
+use crate::calibration_run::StationsFile;
+use crate::format::{WARN, on_theme};
+use crate::i18n::{Lang, tx};
+use crate::lab_ctx::LabCtx;
+use crate::live::session::HISTORY_S;
+use crate::notice::{NoticeKind, Said};
+use crate::state::UiState;
+use crate::state::live::MAX_WINDOW;
+
+/// The format, the counters, the smoothing window, the QC lamps and Record.
+pub fn status(live: &mut Live, state: &mut UiState, ctx: &LabCtx<'_>, ui: &mut egui::Ui) {
+    let lang = ctx.lang;
+    let Some(s) = &mut live.session else { return };
+    let format = s
+        .format()
+        .map_or_else(|| lang.tr("detecting…").to_owned(), |f| f.name().to_owned());
+    let name = match s.name.as_deref() {
+        Some("simulated board") | None => lang.tr("simulated board").to_owned(),
+        Some(other) => other.to_owned(),
+    };
+    ui.label(lang.fill("{}: lines read as {}", &[&name, &format]));
+    let c = s.pipeline.counters();
+    ui.label(lang.fill(
+        "lines {} · parsed {} · malformed {} · dropped {} · {} Hz",
+        &[
+            &c.lines,
+            &c.parsed,
+            &c.malformed,
+            &c.dropped,
+            &format!("{:.0}", c.rate_hz),
+        ],
+    ));
+    ui.horizontal(|ui| {
+        ui.label(lang.tr("smoothing (readings)"));
+        ui.add(egui::DragValue::new(&mut state.live.window).range(1..=MAX_WINDOW));
+    });
+    ui.horizontal_wrapped(|ui| {
+        let Some(qc) = &s.qc else { return };
+        let l = qc.limits;
+        let within = |d: Option<f64>, limit: f64| d.map(|d| d.abs() <= limit);
+        let shown = |d: Option<f64>, digits: usize| {
+            d.map_or_else(|| "—".to_owned(), |d| format!("{d:+.digits$}"))
+        };
+        lamp(
+            ui,
+            within(qc.d_gtotal_mg, l.gtotal_mg),
+            &lang.fill("gtotal {} mg", &[&shown(qc.d_gtotal_mg, 2)]),
+        );
+        lamp(
+            ui,
+            within(qc.d_btotal_nt, l.btotal_nt),
+            &lang.fill("btotal {} nT", &[&shown(qc.d_btotal_nt, 0)]),
+        );
+        lamp(
+            ui,
+            within(qc.d_dip_deg, l.dip_deg),
+            &lang.fill("dip {}°", &[&shown(qc.d_dip_deg, 3)]),
+        );
+    })
+    .response
+    .on_hover_text(lang.tr(
+        "Measured − the place's reference (WMM2025, normal gravity); limits 2.5 mg, 300 nT, 0.45°",
+    ));
+    ui.horizontal_wrapped(|ui| match &s.recording {
+        None => {
+            if ui.button(lang.tr("Record")).clicked() && !s.start_recording() {
+                live.problem = Some(Said::tr(tx(
+                    "the format is not known yet: record once it is",
+                )));
+            }
+        }
+        Some(rec) => {
+            ui.label(lang.fill("recording: {} rows", &[&rec.rows()]));
+            if ui.button(lang.tr("Stop and save")).clicked() {
+                let csv = rec.csv();
+                let profile = rec.profile_json();
+                s.recording = None;
+                let saved = crate::export::save("live-recording.csv", "text/csv", csv.as_bytes())
+                    .and_then(|a| {
+                        crate::export::save(
+                            "live-recording.profile.json",
+                            "application/json",
+                            profile.as_bytes(),
+                        )
+                        .map(|b| (a, b))
+                    });
+                match saved {
+                    Ok((a, b)) => ctx.notify(Said::tr("Record"), NoticeKind::Done, vec![a, b]),
+                    Err(why) => ctx.notify(Said::tr("Record"), NoticeKind::Refused, vec![why]),
+                }
+            }
+        }
+    });
+}
+
+/// Capture, the stillness, the stations' coverage and *To the Calibration tab*.
+pub fn stations(live: &mut Live, state: &mut UiState, ctx: &LabCtx<'_>, ui: &mut egui::Ui) {
+    let lang = ctx.lang;
+    let Some(s) = &mut live.session else { return };
+    ui.horizontal_wrapped(|ui| {
+        if ui.button(lang.tr("Capture")).clicked() {
+            s.capture();
+        }
+        ui.checkbox(&mut s.auto_capture, lang.tr("when still"));
+        let still = s
+            .stillness()
+            .map_or_else(|| "—".to_owned(), |v| format!("{v:.1e}"));
+        ui.label(lang.fill(
+            "stillness {} (still below {})",
+            &[&still, &format!("{:.1e}", s.still_below)],
+        ))
+        .on_hover_text(lang.tr(
+            "The rms over the six channels of their standard deviation over the last second, \
+             a fraction of |G| and |M|",
+        ));
+    });
+    #[allow(clippy::cast_possible_truncation)]
+    let uncovered = (s.uncovered() * 100.0).round() as i64;
+    ui.label(lang.fill(
+        "{} stations; {} % of the sphere's directions are more than 30° from every station",
+        &[&s.stations.len(), &uncovered],
+    ));
+    ui.horizontal_wrapped(|ui| {
+        let enough = s.stations.len() >= 3;
+        if ui
+            .add_enabled(enough, egui::Button::new(lang.tr("To the Calibration tab")))
+            .clicked()
+        {
+            live.to_calibration = Some(StationsFile {
+                name: lang.tr("live stations").to_owned(),
+                stand: None,
+                readings: s
+                    .stations
+                    .iter()
+                    .map(|st| Readings::from_array(st.readings))
+                    .collect(),
+            });
+            state.calibration.field = true;
+            state.analysis.shown = crate::analysis::Analysis::Calibration;
+        }
+        if ui.button(lang.tr("Forget the stations")).clicked() {
+            s.stations.clear();
+        }
+    });
+    if s.stations.len() < 3 {
+        ui.label(
+            RichText::new(lang.tr("a field calibration needs stations in many directions")).weak(),
+        );
+    }
+    let _ = on_theme(WARN, ui);
+}
+
+/// α, θ, φ and ν, and |B|, over the last 30 s.
+pub fn strip_chart(live: &Live, lang: Lang, ui: &mut egui::Ui) {
+    let Some(s) = &live.session else { return };
+    let now = s.clock_ms / 1000.0;
+    let series = |k: usize| -> Vec<[f64; 2]> {
+        s.history
+            .iter()
+            .filter_map(|p| p.values[k].map(|v| [p.t_s - now, v]))
+            .collect()
+    };
+    let names = ["α", "θ", "φ", "", "ν"];
+    Plot::new("live angles")
+        .height(160.0)
+        .legend(Legend::default())
+        .include_x(-HISTORY_S)
+        .include_x(0.0)
+        .include_y(0.0)
+        .include_y(360.0)
+        .x_axis_label(lang.tr("time (s)"))
+        .y_axis_label(lang.tr("angle (°)"))
+        .allow_drag(false)
+        .allow_zoom(false)
+        .allow_scroll(false)
+        .show(ui, |plot| {
+            for k in [0, 1, 2, 4] {
+                plot.line(Line::new(names[k], PlotPoints::from(series(k))));
+            }
+        });
+    Plot::new("live btotal")
+        .height(100.0)
+        .include_x(-HISTORY_S)
+        .include_x(0.0)
+        .x_axis_label(lang.tr("time (s)"))
+        .y_axis_label(lang.tr("|B| (nT)"))
+        .allow_drag(false)
+        .allow_zoom(false)
+        .allow_scroll(false)
+        .show(ui, |plot| {
+            plot.line(Line::new("|B|", PlotPoints::from(series(3))));
+        });
+}
