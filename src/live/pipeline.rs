@@ -191,20 +191,17 @@ impl Pipeline {
     /// Detects the format from the lines held; if none reads them, the oldest is malformed.
     fn try_detect(&mut self, out: &mut Vec<Result<LiveReading, ()>>) {
         let lines: Vec<&[u8]> = self.held.iter().map(Vec::as_slice).collect();
-        match detect(&lines, &self.csv, &self.reference) {
-            Some(format) => {
-                self.parser = Some(LineParser::new(format, self.reference));
-                let held = std::mem::take(&mut self.held);
-                for line in held {
-                    // Counted already when held.
-                    self.counters.lines -= 1;
-                    self.parse(Split::Line(&line), out);
-                }
+        if let Some(format) = detect(&lines, &self.csv, &self.reference) {
+            self.parser = Some(LineParser::new(format, self.reference));
+            let held = std::mem::take(&mut self.held);
+            for line in held {
+                // Counted already when held.
+                self.counters.lines -= 1;
+                self.parse(Split::Line(&line), out);
             }
-            None => {
-                self.held.pop_front();
-                self.counters.malformed += 1;
-            }
+        } else {
+            self.held.pop_front();
+            self.counters.malformed += 1;
         }
     }
 

@@ -45,9 +45,20 @@ pub struct ReplayPort {
     pub speed: Speed,
     /// Whether it is paused.
     pub paused: bool,
-    opened: bool,
-    closing: bool,
-    closed: bool,
+    phase: Phase,
+}
+
+/// Where a replay's port is in its life.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Phase {
+    /// Not yet reported open.
+    Opening,
+    /// Playing.
+    Playing,
+    /// Asked to close: the next poll says so.
+    Closing,
+    /// Closed.
+    Closed,
 }
 
 impl ReplayPort {
@@ -87,9 +98,7 @@ impl ReplayPort {
             position_ms: 0.0,
             speed: Speed::One,
             paused: false,
-            opened: false,
-            closing: false,
-            closed: false,
+            phase: Phase::Opening,
         })
     }
 
@@ -153,19 +162,19 @@ impl ReplayPort {
 impl Port for ReplayPort {
     fn poll(&mut self, max_bytes: usize) -> Vec<PortEvent> {
         let mut events = Vec::new();
-        if self.closed {
+        if self.phase == Phase::Closed {
             return events;
         }
         let mut bytes = Vec::new();
-        if !self.opened {
-            self.opened = true;
+        if self.phase == Phase::Opening {
+            self.phase = Phase::Playing;
             events.push(PortEvent::Opened {
                 name: self.name.clone(),
             });
             bytes.extend(self.header.as_bytes());
             bytes.push(b'\n');
         }
-        while !self.closing
+        while self.phase == Phase::Playing
             && self.next < self.rows.len()
             && self.rows[self.next].0 <= self.position_ms
             && bytes.len() < max_bytes
@@ -181,15 +190,17 @@ impl Port for ReplayPort {
         if !bytes.is_empty() {
             events.push(PortEvent::Bytes(bytes));
         }
-        if self.closing {
-            self.closed = true;
+        if self.phase == Phase::Closing {
+            self.phase = Phase::Closed;
             events.push(PortEvent::Closed { reason: None });
         }
         events
     }
 
     fn close(&mut self) {
-        self.closing = true;
+        if self.phase != Phase::Closed {
+            self.phase = Phase::Closing;
+        }
     }
 }
 
@@ -200,6 +211,7 @@ mod tests {
     const REC: &str = "t_ms,gx,gy,gz,Fx,Fy,Fz\n0,0,0,1,1,0,0\n10,0,0,1,1,0,0\n20,0,0,1,1,0,0\n\
                        1000,0,0,1,1,0,0\n";
 
+    #[allow(clippy::naive_bytecount)] // a test's few bytes
     fn rows(events: &[PortEvent]) -> usize {
         events
             .iter()

@@ -5,7 +5,7 @@
 
 use std::collections::VecDeque;
 
-use fluxgate_model::{Layout, Method, Orientation, PartialAngles, Readings, Recovery};
+use fluxgate_model::{Angle, Layout, Method, Orientation, PartialAngles, Readings, Recovery};
 use fluxgate_review::line_protocol::LineFormat;
 use fluxgate_review::profile::{Reference, ToolProfile};
 use fluxgate_review::qc::{self, Limits, StationQc};
@@ -33,9 +33,9 @@ pub const COVERED_DEG: f64 = 30.0;
 /// Where a session's bytes come from.
 pub enum Source {
     /// The simulated board.
-    Sim(SimPort),
+    Sim(Box<SimPort>),
     /// A recording.
-    Replay(ReplayPort),
+    Replay(Box<ReplayPort>),
     /// The platform's serial port.
     Serial(Box<dyn Port>),
 }
@@ -43,8 +43,8 @@ pub enum Source {
 impl Source {
     fn port(&mut self) -> &mut dyn Port {
         match self {
-            Self::Sim(p) => p,
-            Self::Replay(p) => p,
+            Self::Sim(p) => p.as_mut(),
+            Self::Replay(p) => p.as_mut(),
             Self::Serial(p) => p.as_mut(),
         }
     }
@@ -217,11 +217,11 @@ impl Session {
         self.history.push_back(Sample {
             t_s,
             values: [
-                a.azimuth.map(|x| x.full_turn_degrees()),
-                a.zenith.map(|x| x.degrees()),
-                a.visir.map(|x| x.full_turn_degrees()),
+                a.azimuth.map(Angle::full_turn_degrees),
+                a.zenith.map(Angle::degrees),
+                a.visir.map(Angle::full_turn_degrees),
                 check.btotal,
-                a.dip.map(|x| x.degrees()),
+                a.dip.map(Angle::degrees),
             ],
         });
         while self

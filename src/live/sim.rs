@@ -13,6 +13,17 @@ use crate::state::measured::Truth;
 /// The most lines one poll writes; lines due beyond them (a long pause) are skipped.
 pub const MAX_LINES_PER_POLL: u64 = 10_000;
 
+/// Whether the board is plugged in.
+#[derive(Clone, Debug, PartialEq, Eq)]
+enum Plug {
+    /// Streaming (once opened).
+    In,
+    /// Pulled out (`Some`: unplugged, why) or asked to close (`None`): the next poll says so.
+    Pulled(Option<String>),
+    /// Closed, and said so.
+    Out,
+}
+
 /// The simulated board, streaming.
 #[derive(Clone, Debug)]
 pub struct SimPort {
@@ -23,7 +34,7 @@ pub struct SimPort {
     elapsed_ms: f64,
     next_line: u64,
     opened: bool,
-    closed: Option<Option<String>>,
+    plug: Plug,
     skipped_bytes: u64,
     last_line: Option<u64>,
 }
@@ -38,7 +49,7 @@ impl SimPort {
             elapsed_ms: 0.0,
             next_line: 0,
             opened: false,
-            closed: None,
+            plug: Plug::In,
             skipped_bytes: 0,
             last_line: None,
         }
@@ -54,7 +65,7 @@ impl SimPort {
     /// Unplugs the board: the next poll reports it closed with `reason` (for tests and the
     /// lesson on what an unplugged board does).
     pub fn unplug(&mut self, reason: &str) {
-        self.closed = Some(Some(reason.to_owned()));
+        self.plug = Plug::Pulled(Some(reason.to_owned()));
     }
 
     /// The orientation and dip of the last line written; `None` before the first.
@@ -80,8 +91,10 @@ impl SimPort {
 impl Port for SimPort {
     fn poll(&mut self, max_bytes: usize) -> Vec<PortEvent> {
         let mut events = Vec::new();
-        if let Some(reason) = self.closed.take() {
-            self.closed = Some(None);
+        if self.plug != Plug::In {
+            let Plug::Pulled(reason) = std::mem::replace(&mut self.plug, Plug::Out) else {
+                return events;
+            };
             if self.opened {
                 self.opened = false;
                 events.push(PortEvent::Closed { reason });
@@ -122,8 +135,8 @@ impl Port for SimPort {
     }
 
     fn close(&mut self) {
-        if self.closed.is_none() {
-            self.closed = Some(None);
+        if self.plug == Plug::In {
+            self.plug = Plug::Pulled(None);
         }
     }
 }

@@ -54,6 +54,7 @@ pub(super) fn state_object(app: &mut FluxgateLab) -> Object {
         });
     set(&out, "map", &map);
     set(&out, "calibration", &calibration_object(app));
+    set(&out, "live", &live_object(app));
     // Readings from data shown in place of the simulated ones: where from; null: simulated.
     let measured = app.state.measured.map_or(JsValue::NULL, |m| {
         let o = Object::new();
@@ -315,6 +316,39 @@ fn css_per_point(app: &FluxgateLab) -> f32 {
 }
 
 /// `state().calibration`: the calibration tab's fit, `null` before the first.
+/// `state().live`: the live stream's source, whether its port is open, the format, the baud
+/// rate, the counters, the stations captured and whether it records; null when no source is
+/// on.
+#[allow(clippy::cast_precision_loss)] // counts far below 2^52
+fn live_object(app: &FluxgateLab) -> JsValue {
+    let Some(s) = app.panels.live.session.as_ref() else {
+        return JsValue::NULL;
+    };
+    let o = Object::new();
+    let c = s.pipeline.counters();
+    set(&o, "source", &JsValue::from_str(s.source.name()));
+    set(&o, "connected", &JsValue::from_bool(s.connected));
+    set(
+        &o,
+        "format",
+        &s.format()
+            .map_or(JsValue::NULL, |f| JsValue::from_str(f.name())),
+    );
+    set(
+        &o,
+        "baud",
+        &JsValue::from_f64(f64::from(app.state.live.baud)),
+    );
+    set(&o, "lines", &JsValue::from_f64(c.lines as f64));
+    set(&o, "parsed", &JsValue::from_f64(c.parsed as f64));
+    set(&o, "malformed", &JsValue::from_f64(c.malformed as f64));
+    set(&o, "dropped", &JsValue::from_f64(c.dropped as f64));
+    set(&o, "rate_hz", &number_or_null(Some(c.rate_hz)));
+    set(&o, "stations", &JsValue::from_f64(s.stations.len() as f64));
+    set(&o, "recording", &JsValue::from_bool(s.recording.is_some()));
+    o.into()
+}
+
 fn calibration_object(app: &FluxgateLab) -> JsValue {
     let Some(run) = &app.panels.calibration.run else {
         return JsValue::NULL;

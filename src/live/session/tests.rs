@@ -23,7 +23,7 @@ fn session(motion: Motion, noise: f64) -> Session {
     };
     let reference = board.reference;
     Session::new(
-        Source::Sim(SimPort::new(board, LineFormat::MotionCal)),
+        Source::Sim(Box::new(SimPort::new(board, LineFormat::MotionCal))),
         FormatChoice::Detect,
         ToolProfile::normalised(),
         reference,

@@ -93,7 +93,7 @@ fn sim(live: &mut Live, state: &UiState) {
         seed: 1,
     };
     let port = SimPort::new(board, LineFormat::MotionCal);
-    live.session = Some(session(live, state, Source::Sim(port)));
+    live.session = Some(session(live, state, Source::Sim(Box::new(port))));
     live.sim_of = Some((s.rate_hz, s.noise, s.motion));
 }
 
@@ -118,7 +118,7 @@ pub fn replay(live: &mut Live, state: &mut UiState) {
         Ok(port) => {
             let profile = profile_of_header(port.header(), &ToolProfile::normalised());
             let mut s = Session::new(
-                Source::Replay(port),
+                Source::Replay(Box::new(port)),
                 FormatChoice::Fixed(LineFormat::Csv(Box::new(profile))),
                 ToolProfile::normalised(),
                 reference(state),
