@@ -15,7 +15,8 @@
 //!   [`appearance`], [`format`], [`fonts`], [`frame_times`], [`persist`].
 //! - **What is computed**, by the model and the review engine: [`readout`] (every number
 //!   shown), [`analysis`] (sweeps, the map), [`budget_job`], [`calibration_run`],
-//!   [`scene`] (*what* the 3D view shows, in R0), [`render`] (*how*: wgpu pipelines in
+//!   [`scene`] (*what* the 3D view shows, in R0), [`live`] (a live sensor's ports and the
+//!   pipeline from its bytes to readings), [`render`] (*how*: wgpu pipelines in
 //!   egui_wgpu's callback resources), [`tour`], [`presets`].
 //! - **Words and files.** [`messages`]: every error said in the user's language, where it
 //!   is shown; [`address`]: the whole state's address, chaining the state's parts;

@@ -55,24 +55,7 @@ pub(super) fn state_object(app: &mut FluxgateLab) -> Object {
     set(&out, "map", &map);
     set(&out, "calibration", &calibration_object(app));
     set(&out, "live", &live_object(app));
-    // Readings from data shown in place of the simulated ones: where from; null: simulated.
-    let measured = app.state.measured.map_or(JsValue::NULL, |m| {
-        let o = Object::new();
-        let (source, station) = match m.source {
-            crate::state::measured::MeasuredSource::Survey { station } => ("survey", Some(station)),
-            crate::state::measured::MeasuredSource::Live => ("live", None),
-        };
-        set(&o, "source", &JsValue::from_str(source));
-        #[allow(clippy::cast_precision_loss)] // a station's index
-        set(
-            &o,
-            "station",
-            &station.map_or(JsValue::NULL, |s| JsValue::from_f64(s as f64)),
-        );
-        set(&o, "truth", &JsValue::from_bool(m.truth.is_some()));
-        o.into()
-    });
-    set(&out, "measured", &measured);
+    set(&out, "measured", &measured_object(app));
 
     let readout = app.readout().clone();
     let readings = Object::new();
@@ -316,6 +299,27 @@ fn css_per_point(app: &FluxgateLab) -> f32 {
 }
 
 /// `state().calibration`: the calibration tab's fit, `null` before the first.
+/// `state().measured`: where the readings shown came from (a survey's station, the live
+/// sensor) and whether their truth is known; null: simulated.
+fn measured_object(app: &FluxgateLab) -> JsValue {
+    app.state.measured.map_or(JsValue::NULL, |m| {
+        let o = Object::new();
+        let (source, station) = match m.source {
+            crate::state::measured::MeasuredSource::Survey { station } => ("survey", Some(station)),
+            crate::state::measured::MeasuredSource::Live => ("live", None),
+        };
+        set(&o, "source", &JsValue::from_str(source));
+        #[allow(clippy::cast_precision_loss)] // a station's index
+        set(
+            &o,
+            "station",
+            &station.map_or(JsValue::NULL, |s| JsValue::from_f64(s as f64)),
+        );
+        set(&o, "truth", &JsValue::from_bool(m.truth.is_some()));
+        o.into()
+    })
+}
+
 /// `state().live`: the live stream's source, whether its port is open, the format, the baud
 /// rate, the counters, the stations captured and whether it records; null when no source is
 /// on.

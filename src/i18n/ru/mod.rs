@@ -23,7 +23,6 @@ pub const SAME_IN_BOTH: &[&str] = &[
     "= 180° − φ",
     "welleng sensor_to_survey: atan2(g_y, g_x)",
     "1×",
-    "gtotal {} mg",
     "10×",
     "motioncal",
     "uni",

@@ -51,7 +51,8 @@ pub fn status(live: &mut Live, state: &mut UiState, ctx: &LabCtx<'_>, ui: &mut e
         lamp(
             ui,
             within(qc.d_gtotal_mg, l.gtotal_mg),
-            &lang.fill("gtotal {} mg", &[&shown(qc.d_gtotal_mg, 2)]),
+            // The same in both languages.
+            &format!("gtotal {} mg", shown(qc.d_gtotal_mg, 2)),
         );
         lamp(
             ui,
