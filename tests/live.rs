@@ -329,6 +329,23 @@ fn a_recording_is_read_back_by_the_cli() {
             "{a:?}"
         );
     }
+    // `fluxgate qc` reads it too, against the lab's place (Surgut, 2026-01-01): every row
+    // passes (MotionCal's counts are 0.12 mg and 100 nT).
+    let qc = run(
+        &[
+            "qc",
+            "--layout",
+            layout.to_str().unwrap(),
+            "--profile",
+            profile_path.to_str().unwrap(),
+            "--place",
+            "61.25,73.4,0,2026-01-01",
+        ],
+        csv.as_bytes(),
+    );
+    let statuses: Vec<&str> = qc.lines().skip(1).collect();
+    assert_eq!(statuses.len(), rows);
+    assert!(statuses.iter().all(|l| l.contains(",pass")), "{qc}");
     // The same file replayed gives the same readings.
     support::drop_file(&mut harness, "rec.csv", &csv);
     harness.run_steps(8);
