@@ -194,8 +194,24 @@ fn a_simulated_board_drives_the_readouts_and_a_still_one_is_captured() {
             .iter()
             .any(|t| t.starts_with("simulated board: lines read as motioncal"))
     );
-    // Off: the simulation again.
-    harness.state_mut().state.live.source = fluxgate_lab::state::live::LiveSource::Off;
+    assert!(
+        texts.iter().any(|t| t == "Readings from the live sensor"),
+        "{texts:?}"
+    );
+    // *Back to the simulation* stops the stream.
+    harness.get_by_label("Back to the simulation").click();
+    harness.run_steps(2);
+    assert!(harness.state().state.measured.is_none());
+    assert!(harness.state().panels.live.session.is_none());
+    assert_eq!(
+        harness.state().state.live.source,
+        fluxgate_lab::state::live::LiveSource::Off
+    );
+    // `live=sim` again, then off through the state as `set({live: 'off'})` does.
+    harness.state_mut().apply_query("#live=sim");
+    harness.run_steps(4);
+    assert!(harness.state().state.measured.is_some());
+    harness.state_mut().apply_query("#live=off");
     harness.run_steps(2);
     assert!(harness.state().state.measured.is_none());
     assert!(harness.state().panels.live.session.is_none());
