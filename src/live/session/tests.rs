@@ -103,3 +103,24 @@ fn a_tumbling_board_is_not_still_and_stations_by_hand_cover_the_sphere() {
     let expected = 1.0 - 6.0 * (1.0 - 30f64.to_radians().cos()) / 2.0;
     assert!((u - expected).abs() < 0.01, "{u} {expected}");
 }
+
+#[test]
+fn a_minute_of_2000_lines_a_second_keeps_every_buffer_bounded() {
+    let mut s = session(Motion::Tumble, 1e-3);
+    if let Source::Sim(p) = &mut s.source {
+        p.board.rate_hz = 2000.0;
+    }
+    let layout = fluxgate_review::layout_file::parse(r#"{"beta1": 30, "beta2": 20}"#).unwrap();
+    // 60 s of frames at 60 Hz.
+    for _ in 0..3600 {
+        let shown = s.step(1000.0 / 60.0, &layout);
+        assert!(shown.is_some_and(|m| m.readings.to_array().iter().all(|v| v.is_finite())));
+        assert!(s.pipeline.queued() == 0);
+        assert!(s.last_second.len() <= 2100, "{}", s.last_second.len());
+        assert!(s.history.len() <= 1802, "{}", s.history.len());
+    }
+    let c = s.pipeline.counters();
+    assert!(c.parsed >= 119_990 && c.parsed <= 120_001, "{c:?}");
+    assert_eq!((c.malformed, c.dropped), (0, 0));
+    assert!((c.rate_hz - 2000.0).abs() <= 40.0, "{c:?}");
+}
