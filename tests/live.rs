@@ -377,3 +377,33 @@ fn a_recording_is_read_back_by_the_cli() {
     assert!(s.pipeline.counters().parsed > 0 && s.pipeline.counters().malformed == 0);
     assert!((app.state.params.alpha - 40.0).abs() < 0.1);
 }
+
+#[test]
+fn a_hard_iron_bias_misleads_the_live_angles_until_the_layout_believes_it() {
+    let truth = "alpha=40&theta=60&phi=25";
+    let mut harness = lab(&format!(
+        "#analysis=live&{truth}&bias_x=0.05&cal_bias_x=0&live=sim&live_noise=0"
+    ));
+    harness.run_steps(6);
+    let alpha = harness.state().state.params.alpha;
+    assert!(
+        (alpha - 40.0).abs() > 1.0,
+        "a 5 % bias the instrument does not believe: {alpha}"
+    );
+    let qc = harness
+        .state()
+        .panels
+        .live
+        .session
+        .as_ref()
+        .unwrap()
+        .qc
+        .clone()
+        .unwrap();
+    assert!(qc.d_btotal_nt.unwrap().abs() > 300.0, "{qc:?}");
+    // Believing the build (as *Use the fit as the believed layout* does) corrects the stream.
+    harness.state_mut().state.params.believed = None;
+    harness.run_steps(3);
+    let alpha = harness.state().state.params.alpha;
+    assert!((alpha - 40.0).abs() < 0.1, "{alpha}");
+}
