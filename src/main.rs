@@ -3,6 +3,17 @@
 #[cfg(not(target_arch = "wasm32"))]
 fn main() -> eframe::Result {
     env_logger::init();
+    let serial = match fluxgate_lab::live::device::from_args(std::env::args().skip(1)) {
+        Ok(serial) => serial,
+        Err(why) if why.is_empty() => {
+            println!("{}", fluxgate_lab::live::device::USAGE);
+            return Ok(());
+        }
+        Err(why) => {
+            eprintln!("fluxgate-lab: {why}\n{}", fluxgate_lab::live::device::USAGE);
+            std::process::exit(2);
+        }
+    };
     let options = eframe::NativeOptions {
         renderer: eframe::Renderer::Wgpu,
         viewport: eframe::egui::ViewportBuilder::default()
@@ -24,6 +35,11 @@ fn main() -> eframe::Result {
                 });
             if let Some(stored) = fluxgate_lab::persist::load() {
                 app.restore(&stored);
+            }
+            // The live source starts on the named device, as *Connect a sensor…* would.
+            if let Some((device, baud)) = serial {
+                fluxgate_lab::live::device::choose(device);
+                app.apply_query(&format!("live=serial&live_baud={baud}"));
             }
             Ok(Box::new(app))
         }),

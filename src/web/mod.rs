@@ -10,6 +10,8 @@ use crate::app::FluxgateLab;
 mod budget;
 pub(crate) mod files;
 mod handle;
+pub(crate) mod serial;
+mod serial_probe;
 
 use handle::{
     frame_times, layout_object, number_or_null, set, set_params, slider_rect, state_object,
@@ -38,6 +40,8 @@ pub struct AppBridge {
     first_frame_ms: Option<f64>,
     /// Canvas pixels per CSS pixel, as measured on the canvas itself.
     pub(crate) canvas_ratio: f64,
+    /// `fluxgateLab.serialProbe()`'s port.
+    serial_probe: serial_probe::SerialProbe,
 }
 
 impl AppBridge {
@@ -51,6 +55,7 @@ impl AppBridge {
             first_ui_ms: None,
             first_frame_ms: None,
             canvas_ratio: 1.0,
+            serial_probe: serial_probe::SerialProbe::default(),
         }
     }
 }
@@ -353,6 +358,9 @@ fn install(runner: &eframe::WebRunner) -> Result<(), JsValue> {
         app.reset_everything();
         app.web.ctx.request_repaint();
         JsValue::UNDEFINED
+    });
+    method(runner, &handle, "serialProbe", |app, command| {
+        serial_probe::call(&mut app.web.serial_probe, &command)
     });
     method(runner, &handle, "backend", |app, _| {
         JsValue::from_str(app.backend())

@@ -6,6 +6,7 @@
 mod analysis;
 mod calibration;
 mod common;
+mod live_serial;
 mod messages;
 mod panels;
 mod teaching;
@@ -44,6 +45,7 @@ pub fn entries() -> impl Iterator<Item = (&'static str, &'static str)> {
         analysis::ENTRIES,
         teaching::ENTRIES,
         messages::ENTRIES,
+        live_serial::ENTRIES,
     ]
     .into_iter()
     .flatten()
