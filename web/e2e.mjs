@@ -17,6 +17,7 @@ import { runLayouts } from './layout-suite.mjs';
 import { dragAtDisplayRate } from './drag.mjs';
 import { runAnalysis } from './analysis-suite.mjs';
 import { runFiles } from './files-suite.mjs';
+import { runLive } from './live-suite.mjs';
 
 const here = dirname(fileURLToPath(import.meta.url));
 const args = Object.fromEntries(
@@ -363,8 +364,8 @@ try {
   check('the wasm is in dist/', false, String(e));
 }
 // `--suite analysis,files` runs only those suites (while working on one); by default, all of
-// backends, layouts, analysis, files and nogpu.
-const suites = new Set((args.suite ?? 'backends,layouts,analysis,files,nogpu').split(','));
+// backends, layouts, analysis, files, live and nogpu.
+const suites = new Set((args.suite ?? 'backends,layouts,analysis,files,live,nogpu').split(','));
 if (suites.has('backends')) for (const name of chosen) budgets.backends.push(await runBackend(name));
 const webgl2 = !args.backend || args.backend === 'both' || args.backend === 'webgl2';
 if (suites.has('layouts') && webgl2) {
@@ -392,6 +393,19 @@ if (suites.has('analysis') && webgl2) {
 }
 for (const name of suites.has('files') ? chosen : []) {
   await runFiles({
+    chromium,
+    executablePath,
+    flags: [...COMMON_FLAGS, ...BACKENDS[name].flags],
+    backend: name,
+    base,
+    artifacts,
+    join,
+    fluxgate: args.fluxgate ?? join(here, '..', 'target', 'release', 'fluxgate'),
+    helpers: { check, checkTiming, waitForApp, frames, pixelStats },
+  });
+}
+for (const name of suites.has('live') ? chosen : []) {
+  await runLive({
     chromium,
     executablePath,
     flags: [...COMMON_FLAGS, ...BACKENDS[name].flags],

@@ -69,9 +69,14 @@ impl Shared {
         self.dropped += (chunk.len() - kept) as u64;
     }
 
+    /// Cancels the current read (its promise's rejection, when the stream has already
+    /// failed, is expected: caught, so the console shows no error).
     fn cancel_reader(&self) {
-        if let Some(reader) = &self.reader {
-            let _ = call(reader, "cancel", None);
+        if let Some(reader) = &self.reader
+            && let Ok(cancelling) = call(reader, "cancel", None)
+        {
+            let ignore = Closure::once_into_js(|_: JsValue| {});
+            let _ = call(&cancelling, "catch", Some(&ignore));
         }
     }
 }
