@@ -367,7 +367,7 @@ impl eframe::App for FluxgateLab {
         self.panels.rotations.advance(&mut self.state, dt);
         if let Some(why) = self.panels.live.advance(&mut self.state, dt) {
             let lines = vec![
-                Said::same(why),
+                Said::new(move |lang| crate::live::serial::in_lang(&why, lang)),
                 Said::tr("every state is kept: Reconnect on the Live tab"),
             ];
             self.notify(Said::tr("Live"), NoticeKind::Refused, lines);

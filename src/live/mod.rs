@@ -3,6 +3,8 @@
 //! turns them into the lab's current readings ([`pipeline`]), and a session's recording
 //! ([`record`]).
 
+#[cfg(not(target_arch = "wasm32"))]
+pub mod device;
 pub mod pipeline;
 pub mod port;
 pub mod record;

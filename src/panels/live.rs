@@ -165,10 +165,10 @@ impl Live {
             return;
         };
         if !session.connected && session.name.is_some() {
-            let why = session
-                .closed_because
-                .clone()
-                .unwrap_or_else(|| lang.tr("the stream ended").to_owned());
+            let why = session.closed_because.as_deref().map_or_else(
+                || lang.tr("the stream ended").to_owned(),
+                |why| crate::live::serial::in_lang(why, lang),
+            );
             ui.label(
                 RichText::new(lang.fill("Disconnected: {}", &[&why])).color(on_theme(WARN, ui)),
             );

@@ -7,6 +7,7 @@ mod analysis;
 mod calibration;
 mod common;
 mod live;
+mod live_serial;
 mod messages;
 mod panels;
 mod teaching;
@@ -51,6 +52,7 @@ pub fn entries() -> impl Iterator<Item = (&'static str, &'static str)> {
         teaching::ENTRIES,
         messages::ENTRIES,
         live::ENTRIES,
+        live_serial::ENTRIES,
     ]
     .into_iter()
     .flatten()

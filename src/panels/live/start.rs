@@ -102,7 +102,9 @@ fn serial(live: &mut Live, state: &mut UiState) {
     match open_serial(state.live.baud) {
         Ok(port) => live.session = Some(session(live, state, Source::Serial(port))),
         Err(why) => {
-            live.problem = Some(crate::notice::Said::same(why));
+            live.problem = Some(crate::notice::Said::new(move |lang| {
+                crate::live::serial::in_lang(&why, lang)
+            }));
             state.live.source = LiveSource::Off;
             live.last_source = LiveSource::Off;
         }
