@@ -6,7 +6,7 @@
 use std::io::{Read, Write};
 use std::path::PathBuf;
 
-use fluxgate_model::{Angle, Method, Readings, Recovery};
+use fluxgate_model::{Method, Readings, Recovery};
 use fluxgate_review::Tolerance;
 use fluxgate_review::profile::{Reference, ToolProfile};
 use fluxgate_review::qc::{Limits, StationQc, Status, check, limits_from};
@@ -18,22 +18,7 @@ use crate::table::RowWriter;
 use crate::{Fatal, Summary};
 
 /// The results' columns, after the passthrough columns.
-pub const OUTPUT: [&str; 14] = [
-    "alpha",
-    "theta",
-    "phi",
-    "dip",
-    "gtotal",
-    "btotal",
-    "d_gtotal",
-    "d_btotal",
-    "d_dip",
-    "lim_gtotal",
-    "lim_btotal",
-    "lim_dip",
-    "status",
-    "reason",
-];
+pub use fluxgate_review::table::QC_COLUMNS as OUTPUT;
 
 /// `fluxgate qc …`.
 #[derive(Clone, Debug, PartialEq)]
@@ -188,41 +173,13 @@ pub fn run<R: Read, W: Write>(
             let readings = Readings::from_array(profile.to_model(*raw, reference));
             judged(&readings, recovery, reference, limits)
         });
-        (|| {
-            for field in &passthrough {
-                out.text(field)?;
-            }
-            if let Some(qc) = &qc {
-                let a = qc.angles;
-                for angle in [
-                    a.azimuth.map(Angle::full_turn_degrees),
-                    a.zenith.map(Angle::degrees),
-                    a.visir.map(Angle::full_turn_degrees),
-                    a.dip.map(Angle::degrees),
-                    qc.gtotal,
-                    qc.btotal,
-                    qc.d_gtotal_mg,
-                    qc.d_btotal_nt,
-                    qc.d_dip_deg,
-                ] {
-                    out.maybe(angle)?;
-                }
-                let l = &qc.limits;
-                for limit in [l.gtotal_mg, l.btotal_nt, l.dip_deg] {
-                    out.maybe(limit.is_finite().then_some(limit))?;
-                }
-                out.text(qc.status.name())?;
-                out.text(&qc.status.reason())?;
-            } else {
-                let why = raw.as_ref().err().map_or("", String::as_str);
-                for _ in 0..12 {
-                    out.empty()?;
-                }
-                out.text("undefined")?;
-                out.text(why)?;
-            }
-            out.end_row()
-        })()
+        let fields: Vec<&str> = passthrough.iter().map(String::as_str).collect();
+        let result = match (&qc, &raw) {
+            (Some(qc), _) => Ok(qc),
+            (None, Err(why)) => Err(why.as_str()),
+            (None, Ok(_)) => Err(""),
+        };
+        out.qc_row(&fields, result)
         .map_err(|e| write_failed(&e))?;
         let undefined = qc.as_ref().is_none_or(|q| q.status.name() == "undefined");
         summary.count(undefined.then_some(line));

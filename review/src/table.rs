@@ -291,6 +291,76 @@ impl<W: Write> RowWriter<W> {
     }
 }
 
+/// The QC table's results columns (`fluxgate qc`), after the passthrough columns.
+pub const QC_COLUMNS: [&str; 14] = [
+    "alpha",
+    "theta",
+    "phi",
+    "dip",
+    "gtotal",
+    "btotal",
+    "d_gtotal",
+    "d_btotal",
+    "d_dip",
+    "lim_gtotal",
+    "lim_btotal",
+    "lim_dip",
+    "status",
+    "reason",
+];
+
+// Every method fails only when `W` does, with `W`'s error: said once, here.
+#[allow(clippy::missing_errors_doc)]
+impl<W: Write> RowWriter<W> {
+    /// One row of the QC table, as `fluxgate qc` prints it (and the lab exports it): the
+    /// passthrough fields, then the station's [`QC_COLUMNS`]; for a row whose readings could
+    /// not be read (`Err(why)`), empty results, `undefined` and why. A limit that is not finite
+    /// (none known) is an empty cell.
+    pub fn qc_row(
+        &mut self,
+        passthrough: &[&str],
+        qc: Result<&crate::qc::StationQc, &str>,
+    ) -> io::Result<()> {
+        use fluxgate_model::Angle;
+        for field in passthrough {
+            self.text(field)?;
+        }
+        match qc {
+            Ok(qc) => {
+                let a = qc.angles;
+                for value in [
+                    a.azimuth.map(Angle::full_turn_degrees),
+                    a.zenith.map(Angle::degrees),
+                    a.visir.map(Angle::full_turn_degrees),
+                    a.dip.map(Angle::degrees),
+                    qc.gtotal,
+                    qc.btotal,
+                    qc.d_gtotal_mg,
+                    qc.d_btotal_nt,
+                    qc.d_dip_deg,
+                ] {
+                    self.maybe(value)?;
+                }
+                let l = &qc.limits;
+                for limit in [l.gtotal_mg, l.btotal_nt, l.dip_deg] {
+                    self.maybe(limit.is_finite().then_some(limit))?;
+                }
+                self.text(qc.status.name())?;
+                self.text(&qc.status.reason())?;
+            }
+            Err(why) => {
+                for _ in 0..12 {
+                    self.empty()?;
+                }
+                self.text("undefined")?;
+                self.text(why)?;
+            }
+        }
+        self.end_row()
+    }
+}
+
+
 #[cfg(test)]
 mod tests {
     use super::*;
