@@ -8,7 +8,9 @@
 //! as believed when its name says `believed` (as the lab's own `layout-believed.json`), else
 //! the layout as built. So dropping the two files the lab saved restores both. A file with
 //! `steps` is a tour ([`crate::tour`]) and opens as one. A `.csv` file is a stations file
-//! for the calibration tab ([`crate::calibration_run::StationsFile`]).
+//! for the calibration tab ([`crate::calibration_run::StationsFile`]) when its header has
+//! any of its columns and the Survey tab is not shown, else a survey file for the Survey tab; a JSON
+//! object with `gravity` and `field` is the Survey tab's tool profile.
 
 use std::cell::RefCell;
 use std::rc::Rc;
@@ -69,6 +71,10 @@ pub enum Destination {
     Layout(LayoutTarget),
     /// The calibration tab's stations.
     Stations,
+    /// The Survey tab's survey file.
+    Survey,
+    /// The Survey tab's tool profile.
+    Profile,
 }
 
 impl Destination {
@@ -150,6 +156,10 @@ pub enum Arrival {
     Tour(Tour),
     /// Stations for the calibration tab (the tab is shown and its mode set already).
     Stations(StationsFile),
+    /// A survey file for the Survey tab (shown already): its name and text.
+    Survey(String, String),
+    /// A tool profile for the Survey tab: the file's name and the profile.
+    Profile(String, fluxgate_review::profile::ToolProfile),
 }
 
 /// A file opened: its name (empty for a dropped file without one), and its news (with what it
@@ -174,9 +184,17 @@ pub fn open(state: &mut UiState, lang: Lang, file: IncomingFile) -> Opened {
         String::from_utf8(bytes).map_err(|_| Said::tr("not a text file (not UTF-8)"))
     });
     let name = file.name;
+    let picked = file.target.is_some();
     let outcome = text.and_then(|text| {
+        let destination = if picked {
+            destination
+        } else {
+            by_contents(state, destination, &text)
+        };
         let target = match destination {
             Destination::Layout(target) => target,
+            Destination::Survey => return Ok(open_survey(state, &name, text)),
+            Destination::Profile => return open_profile(&name, &text),
             Destination::Stations => {
                 let shown = if name.is_empty() {
                     lang.tr("dropped file")
@@ -204,6 +222,53 @@ pub fn open(state: &mut UiState, lang: Lang, file: IncomingFile) -> Opened {
         Ok((news, None))
     });
     Opened { name, outcome }
+}
+
+/// What a dropped file is by its contents, where its name does not say: a `.csv` is a survey
+/// while the Survey tab is shown or when its header has none of the stations file's columns
+/// (`gx … Fz`, `alpha`, `theta`, `phi`, `dip`); a JSON object with `gravity` and `field` is a tool profile.
+fn by_contents(state: &UiState, by_name: Destination, text: &str) -> Destination {
+    match by_name {
+        Destination::Stations => {
+            let header = text.lines().find(|l| !l.trim().is_empty()).unwrap_or("");
+            let names: Vec<&str> = header.split(',').map(str::trim).collect();
+            let stations = fluxgate_review::profile::READINGS
+                .iter()
+                .chain(&["alpha", "theta", "phi", "dip"])
+                .any(|c| names.contains(c));
+            if state.analysis.shown == crate::analysis::Analysis::Survey || !stations {
+                Destination::Survey
+            } else {
+                Destination::Stations
+            }
+        }
+        Destination::Layout(_) if is_profile(text) => Destination::Profile,
+        other => other,
+    }
+}
+
+/// Whether `text` is a JSON object with the profile's `gravity` and `field` keys.
+fn is_profile(text: &str) -> bool {
+    serde_json::from_str::<serde_json::Value>(text).is_ok_and(|v| {
+        v.as_object()
+            .is_some_and(|o| o.contains_key("gravity") && o.contains_key("field"))
+    })
+}
+
+/// Hands `text` to the Survey tab as a survey file, and shows the tab (the rows are read a
+/// slice a frame there; a file that cannot be read says so on the tab).
+fn open_survey(state: &mut UiState, name: &str, text: String) -> (Said, Option<Arrival>) {
+    state.analysis.shown = crate::analysis::Analysis::Survey;
+    let news = Said::tr("opened as a survey file for the Survey tab");
+    (news, Some(Arrival::Survey(name.to_owned(), text)))
+}
+
+/// Reads `text` as a tool profile for the Survey tab.
+fn open_profile(name: &str, text: &str) -> Result<(Said, Option<Arrival>), Said> {
+    let profile = fluxgate_review::profile::ToolProfile::parse(text)
+        .map_err(|e| Said::new(move |l| crate::messages::profile_file_error(l, &e)))?;
+    let news = Said::tr("opened as the Survey tab's tool profile");
+    Ok((news, Some(Arrival::Profile(name.to_owned(), profile))))
 }
 
 /// Reads `text` as the calibration tab's stations, and shows the tab in their mode.

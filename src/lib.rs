@@ -14,7 +14,8 @@
 //!   [`camera`], [`arrangement`] (where each panel goes for the window's size),
 //!   [`appearance`], [`format`], [`fonts`], [`frame_times`], [`persist`].
 //! - **What is computed**, by the model and the review engine: [`readout`] (every number
-//!   shown), [`analysis`] (sweeps, the map), [`budget_job`], [`calibration_run`],
+//!   shown), [`analysis`] (sweeps, the map), [`budget_job`], [`calibration_run`], [`survey`] (a survey file read and
+//!   checked a slice a frame),
 //!   [`scene`] (*what* the 3D view shows, in R0), [`render`] (*how*: wgpu pipelines in
 //!   egui_wgpu's callback resources), [`tour`], [`presets`].
 //! - **Words and files.** [`messages`]: every error said in the user's language, where it
@@ -66,6 +67,7 @@ pub mod readout;
 pub mod render;
 pub mod scene;
 pub mod state;
+pub mod survey;
 pub mod tour;
 pub mod value;
 #[cfg(target_arch = "wasm32")]

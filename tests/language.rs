@@ -225,6 +225,9 @@ const NOT_ENGLISH: &[&str] = &[
     "cli",
     "md",
     "welleng",
+    // The World Geodetic System (WGS 84) and the built-in tool profile's name.
+    "WGS",
+    "normalised",
 ];
 
 /// Labels egui gives its own widgets (for screen readers; never drawn): a panel's and a

@@ -179,8 +179,7 @@ pub fn run<R: Read, W: Write>(
             (None, Err(why)) => Err(why.as_str()),
             (None, Ok(_)) => Err(""),
         };
-        out.qc_row(&fields, result)
-        .map_err(|e| write_failed(&e))?;
+        out.qc_row(&fields, result).map_err(|e| write_failed(&e))?;
         let undefined = qc.as_ref().is_none_or(|q| q.status.name() == "undefined");
         summary.count(undefined.then_some(line));
     }

@@ -360,7 +360,6 @@ impl<W: Write> RowWriter<W> {
     }
 }
 
-
 #[cfg(test)]
 mod tests {
     use super::*;

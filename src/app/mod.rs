@@ -231,6 +231,7 @@ impl FluxgateLab {
             state: &self.state,
             budget: self.panels.budget.job.as_ref(),
             calibration: self.panels.calibration.run.as_ref(),
+            survey: self.panels.survey.survey(),
         };
         export::perform(
             &sources,
@@ -253,6 +254,12 @@ impl FluxgateLab {
                     match arrival {
                         Some(Arrival::Tour(tour)) => self.panels.tour.open(tour),
                         Some(Arrival::Stations(file)) => self.panels.calibration.take_file(file),
+                        Some(Arrival::Survey(name, text)) => {
+                            self.panels.survey.take_file(name, text);
+                        }
+                        Some(Arrival::Profile(name, profile)) => {
+                            self.panels.survey.take_profile(name, profile);
+                        }
                         None => {}
                     }
                     notices.notify_file(&opened.name, NoticeKind::Done, news);

@@ -54,7 +54,7 @@ fn scrolled(id: &'static str) -> egui::ScrollArea {
     egui::ScrollArea::both().id_salt(id).auto_shrink(false)
 }
 
-/// The 3D view, with the calibration's stations when it has some; returns where it was drawn.
+/// The 3D view, with the calibration's or the survey's stations when its tab is shown; returns where it was drawn.
 fn view(
     state: &mut UiState,
     panels: &mut Panels,
@@ -62,8 +62,17 @@ fn view(
     ui: &mut egui::Ui,
 ) -> egui::Rect {
     let ctx = shared.ctx(state, ui);
-    let stations = panels.calibration.run.as_ref().map(|r| &r.stations);
-    panels.view.ui(state, &ctx, ui, stations)
+    let stations = match state.analysis.shown {
+        crate::analysis::Analysis::Calibration => panels
+            .calibration
+            .run
+            .as_ref()
+            .map(|r| r.stations.orientations())
+            .unwrap_or_default(),
+        crate::analysis::Analysis::Survey => panels.survey.orientations(),
+        _ => Vec::new(),
+    };
+    panels.view.ui(state, &ctx, ui, &stations)
 }
 
 /// The wide and medium arrangements: the angles on the left, the analysis on the right (or

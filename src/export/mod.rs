@@ -23,6 +23,7 @@ use crate::files::{self, LayoutTarget};
 use crate::i18n::tx;
 use crate::notice::{NoticeKind, Notices, Said};
 use crate::state::UiState;
+use crate::survey::SurveyRead;
 
 /// Something to export.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -49,6 +50,10 @@ pub enum Action {
     Stations,
     /// The calibration's fitted layout file (`layout:fitted`), as `fluxgate calibrate` writes it.
     Fitted,
+    /// The Survey tab's QC table (`csv:survey-qc`), as `fluxgate qc` prints it.
+    SurveyQc,
+    /// The Survey tab's tool profile file (`survey-profile`).
+    SurveyProfile,
 }
 
 impl Action {
@@ -88,12 +93,14 @@ impl Action {
             "layout:believed" => Self::Layout(LayoutTarget::Believed),
             "csv:stations" => Self::Stations,
             "layout:fitted" => Self::Fitted,
+            "csv:survey-qc" => Self::SurveyQc,
+            "survey-profile" => Self::SurveyProfile,
             _ => {
                 return Err(format!(
                     "`{name}` is not an export: csv:sweep:<method>, csv:map, \
                      csv:budget-summary, csv:budget-contributions, csv:budget-samples, \
                      tolerance, csv:housing, layout:built, layout:believed, csv:stations, \
-                     layout:fitted, png:<figure>"
+                     layout:fitted, csv:survey-qc, survey-profile, png:<figure>"
                 ));
             }
         })
@@ -110,6 +117,8 @@ pub struct Sources<'a> {
     pub budget: Option<&'a BudgetJob>,
     /// The calibration's last fit, if any.
     pub calibration: Option<&'a CalibrationRun>,
+    /// The Survey tab's survey, if one is open and read.
+    pub survey: Option<&'a SurveyRead>,
 }
 
 /// Does `action`; its outcome also goes to a notice (in the UI's language).
@@ -199,12 +208,38 @@ fn file_for(
             return Ok(None);
         }
         Action::Stations => stations_csv(sources.calibration)?,
+        Action::SurveyQc => survey_qc(sources.survey)?,
+        Action::SurveyProfile => {
+            let survey = sources
+                .survey
+                .ok_or_else(|| Said::tr(tx("open a survey file on the Survey tab first")))?;
+            let file = Export {
+                name: crate::survey::PROFILE_FILE.to_owned(),
+                bytes: (survey.setup.profile.to_json() + "\n").into_bytes(),
+                command: String::new(),
+            };
+            return Ok(Some((file, "application/json")));
+        }
         Action::Fitted => {
             let file = fitted_layout(sources.calibration)?;
             return Ok(Some((file, "application/json")));
         }
     };
     Ok(Some((export, CSV)))
+}
+
+/// The survey's QC table, when every row has been read.
+fn survey_qc(survey: Option<&SurveyRead>) -> Result<Export, Said> {
+    let survey =
+        survey.ok_or_else(|| Said::tr(tx("open a survey file on the Survey tab first")))?;
+    if !survey.done() {
+        return Err(Said::tr(tx("the survey is still being read")));
+    }
+    Ok(Export {
+        name: "survey-qc.csv".to_owned(),
+        bytes: survey.qc_table().into_bytes(),
+        command: survey.command(),
+    })
 }
 
 /// Why `figure` cannot be drawn at all, whichever tab is shown: the budget has not been run,
@@ -301,6 +336,8 @@ mod tests {
             "layout:believed",
             "csv:stations",
             "layout:fitted",
+            "csv:survey-qc",
+            "survey-profile",
             "png:view",
             "png:sweep",
             "png:map",

@@ -8,7 +8,9 @@
 mod calibration;
 mod errors;
 mod review;
+mod survey;
 
 pub use calibration::{calibration_error, stations_error, stations_file_error};
 pub use errors::{layout_error, layout_file_error, param_error, solve_error, tour_error};
 pub use review::{budget_error, housing_error};
+pub use survey::{profile_file_error, survey_error};

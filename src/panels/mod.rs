@@ -20,6 +20,7 @@ pub mod place;
 pub mod readouts;
 pub mod rotations;
 pub mod singular;
+pub mod survey;
 pub mod sweep;
 pub mod toolbar;
 pub mod tour;
@@ -52,6 +53,8 @@ pub struct Panels {
     pub housing: housing::Housing,
     /// The Calibration tab.
     pub calibration: calibration::Calibration,
+    /// The Survey tab.
+    pub survey: survey::Survey,
     /// The 3D view.
     pub view: view::View,
     /// The tour window.
@@ -75,6 +78,7 @@ impl Panels {
             budget,
             housing: _, // a cache of the state's curve
             calibration,
+            survey,
             view: _, // the renderer
             tour,
             help_open: _,
@@ -84,10 +88,11 @@ impl Panels {
         tour.before = None;
         *budget = budget::Budget::default();
         *calibration = calibration::Calibration::default();
+        *survey = survey::Survey::default();
     }
 
     /// The analysis panel's row of tabs (readouts, rotations, sweep, map, budget, housing,
-    /// calibration), above the scrolled content so that it does not move with it.
+    /// calibration, survey), above the scrolled content so that it does not move with it.
     pub fn analysis_tabs(state: &mut UiState, lang: crate::i18n::Lang, ui: &mut egui::Ui) {
         // Wrapped, not cut: seven tabs are wider than a narrow panel.
         ui.horizontal_wrapped(|ui| {
@@ -108,6 +113,7 @@ impl Panels {
             Analysis::Budget => self.budget.ui(state, ctx, ui),
             Analysis::Housing => self.housing.ui(state, ctx, ui),
             Analysis::Calibration => self.calibration.ui(state, ctx, ui),
+            Analysis::Survey => self.survey.ui(state, ctx, ui),
         }
     }
 }

@@ -3,7 +3,6 @@
 use eframe::egui::{self, Color32, RichText, Sense};
 use eframe::egui_wgpu;
 
-use crate::calibration_run::Stations;
 use crate::camera::OrbitCamera;
 use crate::figures::Figure;
 use crate::i18n::Lang;
@@ -38,14 +37,14 @@ pub struct DrawnLabel {
 
 impl View {
     /// The 3D view: the scene drawn by wgpu into the space `ui` has left, with the camera's
-    /// presets above it and the labels painted over it; the calibration's `stations` shown
-    /// where there are some to show. Returns the drawing area.
+    /// presets above it and the labels painted over it; the `stations` (the calibration's or the
+    /// survey's, as the tab shown has them) drawn on their sphere. Returns the drawing area.
     pub fn ui(
         &mut self,
         state: &mut UiState,
         ctx: &LabCtx<'_>,
         ui: &mut egui::Ui,
-        stations: Option<&Stations>,
+        stations: &[fluxgate_model::Orientation],
     ) -> egui::Rect {
         let lang = ctx.lang;
         let appearance = state.appearance;
@@ -66,11 +65,7 @@ impl View {
             if state.analysis.printed {
                 scene.add_printed_field(&params);
             }
-            if state.analysis.shown == crate::analysis::Analysis::Calibration
-                && let Some(stations) = stations
-            {
-                scene.add_stations(&stations.orientations());
-            }
+            scene.add_stations(stations);
             scene
         };
         let camera = &mut state.camera;

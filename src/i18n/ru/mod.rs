@@ -8,6 +8,7 @@ mod calibration;
 mod common;
 mod messages;
 mod panels;
+mod survey;
 mod teaching;
 
 /// Text that is the same in both languages (symbols, names, formats).
@@ -44,6 +45,7 @@ pub fn entries() -> impl Iterator<Item = (&'static str, &'static str)> {
         analysis::ENTRIES,
         teaching::ENTRIES,
         messages::ENTRIES,
+        survey::ENTRIES,
     ]
     .into_iter()
     .flatten()

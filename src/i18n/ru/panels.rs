@@ -70,8 +70,8 @@ pub const ENTRIES: &[(&str, &str)] = &[
         "field или наклонение от -90 до 90 (°)",
     ),
     (
-        "readouts, rotations, sweep, map, budget, housing or calibration",
-        "readouts, rotations, sweep, map, budget, housing или calibration",
+        "readouts, rotations, sweep, map, budget, housing, calibration or survey",
+        "readouts, rotations, sweep, map, budget, housing, calibration или survey",
     ),
     ("alpha, theta or phi", "alpha, theta или phi"),
     (

@@ -1,0 +1,82 @@
+//! Russian: the Survey tab (a survey's quality control).
+
+pub const ENTRIES: &[(&str, &str)] = &[
+    ("Survey", "Замеры"),
+    (
+        "A survey file (CSV with a header, in the tool's own columns and units) checked \
+         station by station against the Earth's field and gravity at the place, as \
+         `fluxgate qc` does: total gravity, total field and dip within the limits. Drop \
+         the file onto the window, and its profile (JSON) if it is not in the model's \
+         units.",
+        "Файл замеров (CSV с заголовком, в столбцах и единицах самого прибора) проверяется \
+         замер за замером по полю и тяжести Земли в этом месте, как это делает \
+         `fluxgate qc`: полная тяжесть, полное поле и наклонение в пределах допусков. \
+         Перетащите файл в окно, а с ним его профиль (JSON), если он не в единицах модели.",
+    ),
+    (
+        "No survey is open: drop a survey file (CSV).",
+        "Замеры не открыты: перетащите файл замеров (CSV).",
+    ),
+    (
+        "{}: {} stations — {} pass, {} fail, {} undefined",
+        "{}: замеров {} — годны {}, брак {}, не определены {}",
+    ),
+    ("reading and checking: {}%", "чтение и проверка: {}%"),
+    ("Profile:", "Профиль:"),
+    (
+        "normalised: gx … Fz in the model's units (fractions of the reference); si: the same \
+             columns in m/s² and nT; or drop a profile file (JSON) naming the columns, signs \
+             and units",
+        "normalised: gx … Fz в единицах модели (доли опорных модулей); si: те же столбцы в \
+         м/с² и нТл; или перетащите файл профиля (JSON) со столбцами, знаками и единицами",
+    ),
+    ("Reference:", "Опорное поле:"),
+    ("the place and date", "место и дата"),
+    (
+        "WMM2025 and WGS 84 normal gravity at the Place on Earth section's place and date",
+        "WMM2025 и нормальная тяжесть WGS 84 в месте и на дату раздела «Место на Земле»",
+    ),
+    ("numbers", "числа"),
+    ("field (nT)", "поле (нТл)"),
+    ("dip (°)", "наклонение (°)"),
+    ("gravity (m/s²)", "тяжесть (м/с²)"),
+    (
+        "the Earth there: {} nT, dip {}°, gravity {} m/s²",
+        "Земля там: {} нТл, наклонение {}°, тяжесть {} м/с²",
+    ),
+    (
+        "limits: {} mg, {} nT, {}° (the common defaults)",
+        "допуски: {} mg, {} нТл, {}° (общепринятые)",
+    ),
+    ("QC", "Контроль"),
+    (
+        "Show this station's readings in the lab",
+        "Показать показания этого замера в лаборатории",
+    ),
+    ("pass", "годен"),
+    ("fail", "брак"),
+    ("Plot", "График"),
+    ("station number", "номер замера"),
+    ("limits", "допуски"),
+    ("selected", "выбран"),
+    ("ΔB, total field (nT)", "ΔB, полное поле (нТл)"),
+    ("Δν, dip (°)", "Δν, наклонение (°)"),
+    ("Δg, total gravity (mg)", "Δg, полная тяжесть (mg)"),
+    ("survey", "замеры"),
+    (
+        "opened as a survey file for the Survey tab",
+        "открыт как файл замеров для вкладки «Замеры»",
+    ),
+    (
+        "opened as the Survey tab's tool profile",
+        "открыт как профиль прибора для вкладки «Замеры»",
+    ),
+    ("CSV: the QC table", "CSV: таблица контроля"),
+    ("what `{}` prints", "что печатает `{}`"),
+    ("The profile file (JSON)", "Файл профиля (JSON)"),
+    (
+        "open a survey file on the Survey tab first",
+        "сначала откройте файл замеров на вкладке «Замеры»",
+    ),
+    ("the survey is still being read", "замеры ещё читаются"),
+];

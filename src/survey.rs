@@ -1,0 +1,413 @@
+//! The Survey tab's work, kept out of its drawing: a survey file (CSV with a header) read
+//! through a tool profile ([`fluxgate_review::profile`]) and checked station by station
+//! against the reference ([`fluxgate_review::qc::check`], as `fluxgate qc` does), a slice of
+//! rows per frame so that a million-row file keeps the frames coming; and the QC table
+//! written by the same function the CLI prints it with
+//! ([`fluxgate_review::table::RowWriter::qc_row`]), so the two are equal byte for byte.
+//!
+//! Rows are read as the CLI reads them: blank lines skipped (but counted), fields trimmed,
+//! a bad row kept in its place with why (its line and column named). Each row keeps only its
+//! place in the text, its readings and its verdict; the full QC of a row is computed again
+//! when it is shown or exported.
+
+use fluxgate_model::{Layout, Method, Readings, Recovery};
+use fluxgate_review::profile::{Reference, ToolProfile};
+use fluxgate_review::qc::{Limits, StationQc, Status, check};
+use fluxgate_review::table::{QC_COLUMNS, RowWriter};
+
+/// The name the Survey tab exports a profile file under (and names in the QC table's
+/// command).
+pub const PROFILE_FILE: &str = "survey-profile.json";
+
+/// What a survey is checked with.
+#[derive(Clone, Debug, PartialEq)]
+pub struct SurveySetup {
+    /// How the file's columns become the model's readings.
+    pub profile: ToolProfile,
+    /// The Earth's field and gravity the stations are held against.
+    pub reference: Reference,
+    /// The limits of the three checks.
+    pub limits: Limits,
+    /// The layout the instrument believes (the exact method's recovery undoes it).
+    pub believed: Layout,
+    /// The flags of `fluxgate qc` that say the same profile and reference (`--profile
+    /// mwd.json --place 58.4,1.9,0,2026-06-01`): the QC table's command.
+    pub flags: String,
+}
+
+/// Why a survey file cannot be read at all (a bad row is not this: it keeps its place).
+#[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
+pub enum SurveyError {
+    /// Nothing but blank lines.
+    #[error("the file is empty: a survey file starts with a header line naming its columns")]
+    Empty,
+    /// The first line is numbers, not names.
+    #[error(
+        "line 1 is numbers, not a header: a survey file starts with a line naming its columns \
+         (such as station,depth_m,GX,GY,GZ,HX,HY,HZ)"
+    )]
+    NoHeader,
+    /// The profile's columns are not all in the header (the profile's message).
+    #[error("{0}")]
+    Profile(String),
+    /// The believed layout cannot be inverted.
+    #[error("the believed layout cannot be inverted: {0}")]
+    Layout(String),
+}
+
+/// A row's verdict, as counted.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Verdict {
+    /// Every check within its limit.
+    Pass,
+    /// A check beyond its limit.
+    Fail,
+    /// Not readable, or not invertible.
+    Undefined,
+}
+
+impl Verdict {
+    fn of(status: &Status) -> Self {
+        match status {
+            Status::Pass => Self::Pass,
+            Status::Fail(_) => Self::Fail,
+            Status::Undefined(_) => Self::Undefined,
+        }
+    }
+}
+
+/// One data row of the survey.
+#[derive(Clone, Debug, PartialEq)]
+pub struct SurveyRow {
+    /// Its line in the file (1 = the header).
+    pub line: u64,
+    /// Where its text is in the file (bytes).
+    span: (usize, usize),
+    /// The readings in the model's units (the profile applied, the reference divided out),
+    /// or why they cannot be read.
+    pub readings: Result<Readings, String>,
+    /// The verdict.
+    pub verdict: Verdict,
+    /// d_gtotal (mg), d_btotal (nT), d_dip (°), where defined.
+    pub deltas: [Option<f64>; 3],
+}
+
+/// The pass / fail / undefined counts.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct Counts {
+    /// Passed.
+    pub pass: usize,
+    /// Failed.
+    pub fail: usize,
+    /// Undefined (bad rows among them).
+    pub undefined: usize,
+}
+
+/// A survey file being read (or read): its text, what it is checked with, and the rows so far.
+#[derive(Clone, Debug)]
+pub struct SurveyRead {
+    /// The file's name.
+    pub name: String,
+    text: String,
+    /// What the rows are checked with.
+    pub setup: SurveySetup,
+    recovery: Recovery,
+    /// The header's names, trimmed.
+    names: Vec<String>,
+    /// Where the six readings are in a row, in the model's order.
+    at: [usize; 6],
+    /// The columns copied ahead of the results, in their order.
+    passthrough: Vec<usize>,
+    /// The byte where reading goes on, and its line.
+    cursor: (usize, u64),
+    /// The rows read so far.
+    pub rows: Vec<SurveyRow>,
+    /// Their verdicts counted.
+    pub counts: Counts,
+}
+
+/// Rows read between two looks at the clock.
+const ROWS_PER_LOOK: usize = 256;
+
+impl SurveyRead {
+    /// Reads `text`'s header and finds the profile's columns in it; the rows are read by
+    /// [`SurveyRead::advance`].
+    ///
+    /// # Errors
+    /// [`SurveyError`]: no header, the profile's column missing, a layout with no inverse.
+    pub fn open(name: &str, text: String, setup: SurveySetup) -> Result<Self, SurveyError> {
+        let recovery = Recovery::new(Method::Exact, &setup.believed)
+            .map_err(|e| SurveyError::Layout(e.to_string()))?;
+        let mut cursor = (0, 0);
+        let header = loop {
+            let Some((line, next)) = next_line(&text, cursor.0) else {
+                return Err(SurveyError::Empty);
+            };
+            cursor = (next, cursor.1 + 1);
+            if !line.trim().is_empty() {
+                break line;
+            }
+        };
+        let names: Vec<String> = split(header).iter().map(|f| f.trim().to_owned()).collect();
+        if names
+            .iter()
+            .any(|n| !n.is_empty() && n.parse::<f64>().is_ok())
+        {
+            return Err(SurveyError::NoHeader);
+        }
+        let refs: Vec<&str> = names.iter().map(String::as_str).collect();
+        let at = setup
+            .profile
+            .find(&refs)
+            .map_err(|e| SurveyError::Profile(e.to_string()))?;
+        let passthrough = (0..names.len()).filter(|i| !at.contains(i)).collect();
+        Ok(Self {
+            name: name.to_owned(),
+            text,
+            setup,
+            recovery,
+            names,
+            at,
+            passthrough,
+            cursor,
+            rows: Vec::new(),
+            counts: Counts::default(),
+        })
+    }
+
+    /// The file's text.
+    #[must_use]
+    pub fn text(&self) -> &str {
+        &self.text
+    }
+
+    /// Whether every row has been read.
+    #[must_use]
+    pub fn done(&self) -> bool {
+        self.cursor.0 >= self.text.len()
+    }
+
+    /// How far the reading is, 0–1 (of the file's bytes).
+    #[must_use]
+    pub fn progress(&self) -> f64 {
+        if self.text.is_empty() {
+            1.0
+        } else {
+            self.cursor.0 as f64 / self.text.len() as f64
+        }
+    }
+
+    /// Reads and checks rows until `budget_ms` of `clock` has passed (at least a few rows)
+    /// or the file ends.
+    pub fn advance(&mut self, budget_ms: f64, clock: &dyn Fn() -> f64) {
+        let start = clock();
+        while !self.done() {
+            for _ in 0..ROWS_PER_LOOK {
+                if !self.read_row() {
+                    return;
+                }
+            }
+            if clock() - start >= budget_ms {
+                return;
+            }
+        }
+    }
+
+    /// Reads the next non-blank row; `false` at the end.
+    fn read_row(&mut self) -> bool {
+        loop {
+            let Some((line, next)) = next_line(&self.text, self.cursor.0) else {
+                self.cursor.0 = self.text.len();
+                return false;
+            };
+            let start = self.cursor.0;
+            let number = self.cursor.1 + 1;
+            self.cursor = (next, number);
+            if line.trim().is_empty() {
+                continue;
+            }
+            let fields = split(line);
+            let readings = self.raw(&fields, number).map(|raw| {
+                Readings::from_array(self.setup.profile.to_model(raw, &self.setup.reference))
+            });
+            let (verdict, deltas) = match &readings {
+                Ok(r) => {
+                    let qc = check(r, &self.recovery, &self.setup.reference, &self.setup.limits);
+                    (
+                        Verdict::of(&qc.status),
+                        [qc.d_gtotal_mg, qc.d_btotal_nt, qc.d_dip_deg],
+                    )
+                }
+                Err(_) => (Verdict::Undefined, [None; 3]),
+            };
+            match verdict {
+                Verdict::Pass => self.counts.pass += 1,
+                Verdict::Fail => self.counts.fail += 1,
+                Verdict::Undefined => self.counts.undefined += 1,
+            }
+            self.rows.push(SurveyRow {
+                line: number,
+                span: (start, start + line.len()),
+                readings,
+                verdict,
+                deltas,
+            });
+            return true;
+        }
+    }
+
+    /// The six raw values of a row, or why not (as the CLI says it).
+    fn raw(&self, fields: &[std::borrow::Cow<'_, str>], line: u64) -> Result<[f64; 6], String> {
+        let columns = self.setup.profile.column_names();
+        let mut raw = [0.0; 6];
+        for (k, value) in raw.iter_mut().enumerate() {
+            let name = columns[k];
+            let Some(field) = fields.get(self.at[k]) else {
+                let len = fields.len();
+                return Err(format!(
+                    "line {line}, column {name}: missing (the row has {len} field{}, the \
+                     header more)",
+                    if len == 1 { "" } else { "s" }
+                ));
+            };
+            let field = field.trim();
+            *value = field.parse::<f64>().map_err(|_| {
+                if field.is_empty() {
+                    format!("line {line}, column {name}: empty, expected a number")
+                } else {
+                    format!(
+                        "line {line}, column {name}: {} is not a number",
+                        shown(field)
+                    )
+                }
+            })?;
+        }
+        Ok(raw)
+    }
+
+    /// The names of the columns copied ahead of the results.
+    #[must_use]
+    pub fn passthrough_names(&self) -> Vec<&str> {
+        self.passthrough
+            .iter()
+            .map(|&i| self.names[i].as_str())
+            .collect()
+    }
+
+    /// Row `i`'s passthrough fields, trimmed.
+    #[must_use]
+    pub fn passthrough(&self, i: usize) -> Vec<String> {
+        let Some(row) = self.rows.get(i) else {
+            return Vec::new();
+        };
+        let fields = split(&self.text[row.span.0..row.span.1]);
+        self.passthrough
+            .iter()
+            .map(|&k| fields.get(k).map_or("", |f| f.trim()).to_owned())
+            .collect()
+    }
+
+    /// Row `i`'s whole QC, or why its readings could not be read.
+    ///
+    /// # Errors
+    /// The row's problem (its line and column named).
+    pub fn station(&self, i: usize) -> Option<Result<StationQc, &str>> {
+        let row = self.rows.get(i)?;
+        Some(match &row.readings {
+            Ok(r) => Ok(check(
+                r,
+                &self.recovery,
+                &self.setup.reference,
+                &self.setup.limits,
+            )),
+            Err(why) => Err(why.as_str()),
+        })
+    }
+
+    /// The command whose output [`SurveyRead::qc_table`] is, run where the believed layout
+    /// was saved as `layout-believed.json` (and a profile file as the flags name it).
+    #[must_use]
+    pub fn command(&self) -> String {
+        let file = if self.name.is_empty() || self.name.contains(char::is_whitespace) {
+            "survey.csv"
+        } else {
+            &self.name
+        };
+        format!(
+            "fluxgate qc --layout layout-believed.json {} < {file}",
+            self.setup.flags
+        )
+    }
+
+    /// The QC table of the rows read, as `fluxgate qc` prints it.
+    #[must_use]
+    pub fn qc_table(&self) -> String {
+        let mut bytes = Vec::new();
+        let mut out = RowWriter::new(&mut bytes);
+        let mut heading = self.passthrough_names();
+        heading.extend(QC_COLUMNS);
+        // Writing to a Vec cannot fail.
+        let _ = out.text_row(&heading);
+        for i in 0..self.rows.len() {
+            let fields = self.passthrough(i);
+            let fields: Vec<&str> = fields.iter().map(String::as_str).collect();
+            if let Some(qc) = self.station(i) {
+                let _ = out.qc_row(&fields, qc.as_ref().map_err(|e| *e));
+            }
+        }
+        drop(out);
+        String::from_utf8_lossy(&bytes).into_owned()
+    }
+}
+
+/// The line starting at byte `from` (without its `\n` and a `\r` before it), and where the
+/// next one starts; `None` at the end.
+fn next_line(text: &str, from: usize) -> Option<(&str, usize)> {
+    if from >= text.len() {
+        return None;
+    }
+    let rest = &text[from..];
+    let (line, next) = match rest.find('\n') {
+        Some(n) => (&rest[..n], from + n + 1),
+        None => (rest, text.len()),
+    };
+    Some((line.strip_suffix('\r').unwrap_or(line), next))
+}
+
+/// A line's fields, comma-separated; a field in double quotes may hold commas (`""` is a
+/// quote inside), as the CSV the CLI reads.
+fn split(line: &str) -> Vec<std::borrow::Cow<'_, str>> {
+    if !line.contains('"') {
+        return line.split(',').map(std::borrow::Cow::Borrowed).collect();
+    }
+    let mut fields = Vec::new();
+    let mut field = String::new();
+    let mut quoted = false;
+    let mut chars = line.chars().peekable();
+    while let Some(c) = chars.next() {
+        match c {
+            '"' if quoted && chars.peek() == Some(&'"') => {
+                field.push('"');
+                chars.next();
+            }
+            '"' => quoted = !quoted,
+            ',' if !quoted => fields.push(std::borrow::Cow::Owned(std::mem::take(&mut field))),
+            c => field.push(c),
+        }
+    }
+    fields.push(std::borrow::Cow::Owned(field));
+    fields
+}
+
+/// A field quoted for a message, cut short if long (as the CLI shows it).
+fn shown(field: &str) -> String {
+    const MAX: usize = 40;
+    if field.chars().count() <= MAX {
+        format!("\"{field}\"")
+    } else {
+        format!("\"{}…\"", field.chars().take(MAX).collect::<String>())
+    }
+}
+
+#[cfg(test)]
+mod tests;

@@ -1,0 +1,92 @@
+use super::*;
+
+const SURVEY: &str = include_str!("../../docs/examples/survey.csv");
+const PROFILE: &str = include_str!("../../docs/examples/mwd-profile.json");
+
+fn setup(profile: ToolProfile) -> SurveySetup {
+    SurveySetup {
+        profile,
+        reference: Reference {
+            gravity: 9.81,
+            field: 50_929.0,
+            dip: 71.68,
+        },
+        limits: Limits::default(),
+        believed: Layout::ORTHOGONAL,
+        flags: String::new(),
+    }
+}
+
+fn read_all(text: &str, profile: ToolProfile) -> SurveyRead {
+    let mut read = SurveyRead::open("s.csv", text.to_owned(), setup(profile)).unwrap();
+    read.advance(f64::INFINITY, &|| 0.0);
+    read
+}
+
+#[test]
+fn every_row_read_with_its_line_and_passthrough() {
+    let read = read_all(SURVEY, ToolProfile::parse(PROFILE).unwrap());
+    assert!(read.done());
+    assert_eq!(read.rows.len(), 30);
+    assert_eq!(read.passthrough_names(), ["station", "depth_m"]);
+    assert_eq!(read.passthrough(0), ["1", "300"]);
+    assert_eq!(read.rows[0].line, 2);
+    let c = read.counts;
+    assert_eq!(c.pass + c.fail + c.undefined, 30);
+}
+
+#[test]
+fn a_slice_a_call_with_progress() {
+    let mut big = String::from("gx,gy,gz,Fx,Fy,Fz\n");
+    for _ in 0..1000 {
+        big.push_str("0,0,1,0.3,0,0.95\n");
+    }
+    let mut read = SurveyRead::open("big.csv", big, setup(ToolProfile::normalised())).unwrap();
+    // A budget already spent: one look's rows a call.
+    read.advance(0.0, &|| 0.0);
+    assert_eq!(read.rows.len(), ROWS_PER_LOOK);
+    assert!(
+        read.progress() > 0.2 && read.progress() < 0.3,
+        "{}",
+        read.progress()
+    );
+    while !read.done() {
+        read.advance(0.0, &|| 0.0);
+    }
+    assert_eq!(read.rows.len(), 1000);
+    assert!((read.progress() - 1.0).abs() < 1e-12);
+}
+
+#[test]
+fn bad_rows_keep_their_place_and_say_why() {
+    let text = "depth,gx,gy,gz,Fx,Fy,Fz\n\n1,0,0,1,0.3,0,0.95\n2,0,0,x,0.3,0,0.95\n3,0,0\n4,0,,1,0,0,1\r\n";
+    let read = read_all(text, ToolProfile::normalised());
+    assert_eq!(read.rows.len(), 4);
+    let why = |i: usize| read.rows[i].readings.clone().unwrap_err();
+    assert!(read.rows[0].readings.is_ok());
+    assert_eq!(read.rows[0].line, 3, "the blank line 2 is counted");
+    assert_eq!(why(1), "line 4, column gz: \"x\" is not a number");
+    assert_eq!(
+        why(2),
+        "line 5, column gz: missing (the row has 3 fields, the header more)"
+    );
+    assert_eq!(why(3), "line 6, column gy: empty, expected a number");
+    assert_eq!(read.counts.undefined, 3);
+    assert_eq!(read.passthrough(3), ["4"]);
+}
+
+#[test]
+fn files_that_cannot_be_read_say_so() {
+    let open =
+        |text: &str| SurveyRead::open("f.csv", text.to_owned(), setup(ToolProfile::normalised()));
+    assert_eq!(open("\n \n").unwrap_err(), SurveyError::Empty);
+    assert_eq!(open("1,2,3,4,5,6\n").unwrap_err(), SurveyError::NoHeader);
+    let missing = open("gx,gy,gz,Fx,Fy\n").unwrap_err().to_string();
+    assert!(missing.contains("`Fz`"), "{missing}");
+}
+
+#[test]
+fn quoted_fields_as_csv() {
+    assert_eq!(split(r#"a,"b,c",d"#), ["a", "b,c", "d"]);
+    assert_eq!(split(r#""say ""hi""",2"#), [r#"say "hi""#, "2"]);
+}

@@ -1,0 +1,266 @@
+//! The Survey tab under egui_kittest: the example survey dropped with its profile is checked
+//! as `fluxgate qc` checks it (the same counts, the same QC table byte for byte); selecting a
+//! station makes its readings the lab's; bad files are refused or read row by row with the
+//! row named, the lab keeping its state; a big file is read a slice a frame with progress.
+#![cfg(not(target_arch = "wasm32"))] // renders natively (tests/support)
+
+use std::io::Write as _;
+use std::path::{Path, PathBuf};
+use std::process::{Command, Stdio};
+
+use eframe::egui::{self, accesskit::Role};
+use egui_kittest::Harness;
+use egui_kittest::kittest::Queryable as _;
+use fluxgate_lab::FluxgateLab;
+use fluxgate_lab::analysis::Analysis;
+use fluxgate_lab::state::measured::MeasuredSource;
+
+mod support;
+
+/// The North Sea place the example survey was made at.
+const PLACE: &str = "#lat=58.4&lon=1.9&date=2026-06-01";
+
+fn example(name: &str) -> String {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("docs/examples")
+        .join(name);
+    std::fs::read_to_string(path).unwrap()
+}
+
+fn fluxgate() -> PathBuf {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let target =
+        std::env::var_os("CARGO_TARGET_DIR").map_or_else(|| root.join("target"), PathBuf::from);
+    let binary = target
+        .join("debug")
+        .join(format!("fluxgate{}", std::env::consts::EXE_SUFFIX));
+    if !binary.exists() {
+        let status = Command::new(env!("CARGO"))
+            .args(["build", "-p", "fluxgate-cli", "--bin", "fluxgate"])
+            .current_dir(root)
+            .status()
+            .expect("cargo runs");
+        assert!(status.success(), "building fluxgate failed");
+    }
+    binary
+}
+
+/// Runs the export's `command` (`fluxgate qc … < survey.csv`) in `dir`, the input fed from
+/// `dir`'s file; returns its stdout.
+fn run_command(command: &str, dir: &Path) -> Vec<u8> {
+    let (args, input) = command.split_once(" < ").expect("the command reads a file");
+    let words: Vec<&str> = args.split_whitespace().collect();
+    assert_eq!(words[..2], ["fluxgate", "qc"], "{command}");
+    let mut child = Command::new(fluxgate())
+        .args(&words[1..])
+        .current_dir(dir)
+        .stdin(Stdio::piped())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .expect("fluxgate runs");
+    let text = std::fs::read(dir.join(input.trim())).unwrap();
+    child.stdin.take().unwrap().write_all(&text).unwrap();
+    let out = child.wait_with_output().unwrap();
+    assert!(
+        out.status.success() || out.status.code() == Some(1),
+        "{command}: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    out.stdout
+}
+
+/// The lab at the survey's place with the example's build as the believed layout, the survey
+/// and its profile dropped, run until the survey is read.
+fn example_lab() -> Harness<'static, FluxgateLab> {
+    let mut harness = support::lab_at(PLACE, egui::vec2(1440.0, 900.0));
+    support::drop_file(&mut harness, "mwd-built.json", &example("mwd-built.json"));
+    support::drop_file(&mut harness, "survey.csv", &example("survey.csv"));
+    support::drop_file(
+        &mut harness,
+        "mwd-profile.json",
+        &example("mwd-profile.json"),
+    );
+    for _ in 0..20 {
+        if harness
+            .state()
+            .panels
+            .survey
+            .survey()
+            .is_some_and(|s| s.done())
+        {
+            break;
+        }
+        harness.step();
+    }
+    harness.run();
+    harness
+}
+
+#[test]
+fn the_example_survey_is_checked_as_fluxgate_qc_checks_it() {
+    let harness = example_lab();
+    let app = harness.state();
+    assert_eq!(app.state.analysis.shown, Analysis::Survey);
+    let read = app.panels.survey.survey().expect("the survey is read");
+    assert!(read.done());
+    assert_eq!(read.rows.len(), 30);
+    // What the CLI prints, run on the files the lab exports (the believed layout, the
+    // profile) and the survey file.
+    let dir = std::env::temp_dir().join(format!("fluxgate-survey-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    std::fs::write(
+        dir.join("layout-believed.json"),
+        fluxgate_lab::files::layout_text(
+            &app.state.params,
+            fluxgate_lab::files::LayoutTarget::Believed,
+        ),
+    )
+    .unwrap();
+    std::fs::write(
+        dir.join(fluxgate_lab::survey::PROFILE_FILE),
+        read.setup.profile.to_json() + "\n",
+    )
+    .unwrap();
+    std::fs::write(dir.join("survey.csv"), example("survey.csv")).unwrap();
+    let command = read.command();
+    assert!(
+        command.starts_with(
+            "fluxgate qc --layout layout-believed.json --profile survey-profile.json \
+             --place 58.4,1.9,0,2026-06-01"
+        ),
+        "{command}"
+    );
+    let cli = String::from_utf8(run_command(&command, &dir)).unwrap();
+    let _ = std::fs::remove_dir_all(&dir);
+    let lab = read.qc_table();
+    assert_eq!(lab, cli, "the lab's QC table is the CLI's, byte for byte");
+    let count = |status: &str| {
+        cli.lines()
+            .skip(1)
+            .filter(|l| l.split(',').nth(14) == Some(status))
+            .count()
+    };
+    let c = read.counts;
+    assert_eq!(
+        (c.pass, c.fail, c.undefined),
+        (count("pass"), count("fail"), count("undefined"))
+    );
+    // The README's claim: the calibrated tool fails exactly stations 18-20.
+    assert_eq!((c.pass, c.fail, c.undefined), (27, 3, 0));
+    let texts = support::painted::texts(&harness);
+    let said = "survey.csv: 30 stations — 27 pass, 3 fail, 0 undefined";
+    assert!(texts.iter().any(|t| t.text == said), "{said}");
+    assert!(!texts.iter().any(|t| t.text.contains("NaN")));
+}
+
+#[test]
+fn selecting_a_station_shows_its_readings_and_solved_angles() {
+    let mut harness = example_lab();
+    harness.get_by_role_and_label(Role::Button, "4").click();
+    harness.run();
+    let app = harness.state();
+    let measured = app.state.measured.expect("a station is shown");
+    assert_eq!(measured.source, MeasuredSource::Survey { station: 3 });
+    assert_eq!(app.panels.survey.selected, Some(3));
+    let read = app.panels.survey.survey().unwrap();
+    let qc = read.station(3).unwrap().unwrap();
+    let p = app.state.params;
+    let a = qc.angles;
+    assert!((p.alpha - a.azimuth.unwrap().full_turn_degrees()).abs() < 1e-9);
+    assert!((p.theta - a.zenith.unwrap().degrees()).abs() < 1e-9);
+    assert!((p.phi - a.visir.unwrap().full_turn_degrees()).abs() < 1e-9);
+    let texts: Vec<String> = support::painted::texts(&harness)
+        .into_iter()
+        .map(|t| t.text)
+        .collect();
+    assert!(
+        texts
+            .iter()
+            .any(|t| t == "Readings from the survey, station 4"),
+        "{texts:?}"
+    );
+}
+
+#[test]
+fn bad_survey_files_are_refused_or_read_row_by_row_the_lab_keeping_its_state() {
+    let mut harness = support::lab_at("#alpha=12&theta=34", egui::vec2(1440.0, 900.0));
+    let before = harness.state().state.params;
+    let said = |harness: &Harness<'_, FluxgateLab>, wanted: &str| {
+        support::painted::texts(harness)
+            .iter()
+            .any(|t| t.text.contains(wanted))
+    };
+    support::drop_file(&mut harness, "numbers.csv", "0,0,1,0.3,0,0.95\n");
+    assert!(said(&harness, "line 1 is numbers, not a header"));
+    support::drop_file(&mut harness, "short.csv", "gx,gy,gz,Fx,Fy\n0,0,1,0,0\n");
+    // Not a stations file (no Fz): a survey, whose profile's column is missing.
+    assert!(
+        said(
+            &harness,
+            "the profile's column `Fz` (Fz) is not in the header"
+        ),
+        "{:?}",
+        support::painted::texts(&harness)
+            .iter()
+            .map(|t| &t.text)
+            .collect::<Vec<_>>()
+    );
+    support::drop_file(
+        &mut harness,
+        "text.csv",
+        "depth,gx,gy,gz,Fx,Fy,Fz\n1,0,0,1,0.3,0,0.95\n2,0,0,one,0.3,0,0.95\n",
+    );
+    let read = harness.state().panels.survey.survey().expect("read");
+    assert_eq!(read.rows.len(), 2);
+    assert_eq!(
+        read.rows[1].readings.as_ref().unwrap_err(),
+        "line 3, column gz: \"one\" is not a number"
+    );
+    assert!(said(&harness, "line 3, column gz: \"one\" is not a number"));
+    assert_eq!(
+        harness.state().state.params,
+        before,
+        "the lab keeps its state"
+    );
+    // A bad profile file is refused with the key named.
+    support::drop_file(
+        &mut harness,
+        "bad-profile.json",
+        r#"{"gravity": {"columns": ["a","b","c"], "unit": "furlong"}, "field": {"columns": ["d","e","f"]}}"#,
+    );
+    let notices = harness.state().notices();
+    let refused = notices
+        .iter()
+        .any(|n| format!("{n:?}").contains("gravity.unit"));
+    assert!(refused, "{notices:?}");
+}
+
+#[test]
+fn a_big_survey_is_read_a_slice_a_frame_with_progress() {
+    let mut text = String::from("station,gx,gy,gz,Fx,Fy,Fz\n");
+    for i in 0..1_000_000 {
+        text.push_str(&format!("{i},0.1,0.2,0.97,0.3,0.1,0.95\n"));
+    }
+    // With the Survey tab shown, a `.csv` with the stations file's columns is a survey too.
+    let mut harness = support::lab_at("#analysis=survey", egui::vec2(1440.0, 900.0));
+    support::drop_file(&mut harness, "big.csv", &text);
+    let mut last = 0;
+    for _ in 0..3 {
+        let start = std::time::Instant::now();
+        harness.step();
+        let frame_ms = start.elapsed().as_secs_f64() * 1e3;
+        let rows = harness.state().panels.survey.survey().unwrap().rows.len();
+        assert!(rows > last, "each frame reads more rows");
+        assert!(rows < 1_000_000, "a slice, not the whole file, a frame");
+        assert!(frame_ms < 1500.0, "a frame took {frame_ms} ms");
+        last = rows;
+    }
+    let texts = support::painted::texts(&harness);
+    assert!(
+        texts
+            .iter()
+            .any(|t| t.text.starts_with("reading and checking: ")),
+        "progress is shown"
+    );
+}
