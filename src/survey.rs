@@ -307,10 +307,9 @@ impl SurveyRead {
             .collect()
     }
 
-    /// Row `i`'s whole QC, or why its readings could not be read.
-    ///
-    /// # Errors
-    /// The row's problem (its line and column named).
+    /// Row `i`'s whole QC, or why its readings could not be read (its line and column
+    /// named); `None` past the rows read.
+    #[must_use]
     pub fn station(&self, i: usize) -> Option<Result<StationQc, &str>> {
         let row = self.rows.get(i)?;
         Some(match &row.readings {
@@ -343,19 +342,20 @@ impl SurveyRead {
     #[must_use]
     pub fn qc_table(&self) -> String {
         let mut bytes = Vec::new();
-        let mut out = RowWriter::new(&mut bytes);
-        let mut heading = self.passthrough_names();
-        heading.extend(QC_COLUMNS);
-        // Writing to a Vec cannot fail.
-        let _ = out.text_row(&heading);
-        for i in 0..self.rows.len() {
-            let fields = self.passthrough(i);
-            let fields: Vec<&str> = fields.iter().map(String::as_str).collect();
-            if let Some(qc) = self.station(i) {
-                let _ = out.qc_row(&fields, qc.as_ref().map_err(|e| *e));
+        {
+            let mut out = RowWriter::new(&mut bytes);
+            let mut heading = self.passthrough_names();
+            heading.extend(QC_COLUMNS);
+            // Writing to a Vec cannot fail.
+            let _ = out.text_row(&heading);
+            for i in 0..self.rows.len() {
+                let fields = self.passthrough(i);
+                let fields: Vec<&str> = fields.iter().map(String::as_str).collect();
+                if let Some(qc) = self.station(i) {
+                    let _ = out.qc_row(&fields, qc.as_ref().map_err(|e| *e));
+                }
             }
         }
-        drop(out);
         String::from_utf8_lossy(&bytes).into_owned()
     }
 }

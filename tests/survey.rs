@@ -4,6 +4,7 @@
 //! row named, the lab keeping its state; a big file is read a slice a frame with progress.
 #![cfg(not(target_arch = "wasm32"))] // renders natively (tests/support)
 
+use std::fmt::Write as _;
 use std::io::Write as _;
 use std::path::{Path, PathBuf};
 use std::process::{Command, Stdio};
@@ -87,7 +88,7 @@ fn example_lab() -> Harness<'static, FluxgateLab> {
             .panels
             .survey
             .survey()
-            .is_some_and(|s| s.done())
+            .is_some_and(fluxgate_lab::survey::SurveyRead::done)
         {
             break;
         }
@@ -240,7 +241,7 @@ fn bad_survey_files_are_refused_or_read_row_by_row_the_lab_keeping_its_state() {
 fn a_big_survey_is_read_a_slice_a_frame_with_progress() {
     let mut text = String::from("station,gx,gy,gz,Fx,Fy,Fz\n");
     for i in 0..1_000_000 {
-        text.push_str(&format!("{i},0.1,0.2,0.97,0.3,0.1,0.95\n"));
+        writeln!(text, "{i},0.1,0.2,0.97,0.3,0.1,0.95").unwrap();
     }
     // With the Survey tab shown, a `.csv` with the stations file's columns is a survey too.
     let mut harness = support::lab_at("#analysis=survey", egui::vec2(1440.0, 900.0));
@@ -263,4 +264,31 @@ fn a_big_survey_is_read_a_slice_a_frame_with_progress() {
             .any(|t| t.text.starts_with("reading and checking: ")),
         "progress is shown"
     );
+}
+
+#[test]
+fn calibrate_from_these_stations_hands_them_to_the_calibration_tab() {
+    let mut harness = example_lab();
+    harness
+        .get_by_role_and_label(Role::Button, "Calibrate from these stations")
+        .click();
+    harness.run();
+    let app = harness.state();
+    assert_eq!(app.state.analysis.shown, Analysis::Calibration);
+    assert!(app.state.calibration.field, "the field mode");
+    let file = app.panels.calibration.file.as_ref().expect("handed over");
+    assert!(app.panels.calibration.use_file);
+    assert_eq!(file.stand, None);
+    let read = app.panels.survey.survey().unwrap();
+    let survey: Vec<_> = read
+        .rows
+        .iter()
+        .map(|r| r.readings.clone().unwrap())
+        .collect();
+    assert_eq!(file.readings, survey);
+    // Normalised by the reference: each station's |G| and |M| near 1.
+    for r in &file.readings {
+        let g = r.gravity.components().length();
+        assert!((g - 1.0).abs() < 5e-3, "|G| = {g}");
+    }
 }

@@ -4,7 +4,8 @@
 // the CSV exports download, and each CSV is byte for byte what the `fluxgate` command its
 // notice names prints, run on the downloaded layout files; a figure downloads as a PNG with
 // pixels, whichever tab is shown; a calibration's stations and fitted layout download, and `fluxgate calibrate` on the
-// stations prints that layout; "reset everything" forgets it all.
+// stations prints that layout; the example survey is checked in the page and its QC table is
+// what `fluxgate qc` prints; "reset everything" forgets it all.
 
 import { execFileSync } from 'node:child_process';
 import { mkdtempSync, readFileSync, writeFileSync } from 'node:fs';
@@ -315,6 +316,53 @@ export async function runFiles({ chromium, executablePath, flags, backend, base,
       check(`${tag} layout-fitted.json is byte for byte what \`fluxgate calibrate …\` prints on the saved stations`,
         cli === fittedFile.text && stationsFile.text.startsWith('gx,gy,gz,Fx,Fy,Fz\n') && stationsFile.text.split('\n').length === 42,
         `${command}; lab ${fittedFile.text.replace(/\s+/g, ' ').slice(0, 120)}…, CLI ${cli.replace(/\s+/g, ' ').slice(0, 120)}…`);
+    }
+
+    // Survey: the example survey dropped with its build and profile at its North Sea place;
+    // the QC table downloaded is byte for byte what the `fluxgate qc` command its notice
+    // names prints, run on the downloaded believed layout and profile files and the survey.
+    const examples = new URL('../docs/examples/', import.meta.url);
+    const example = (name) => readFileSync(new URL(name, examples), 'utf8');
+    await page.evaluate(() => window.fluxgateLab.set({ analysis: 'survey', lat: 58.4, lon: 1.9, alt_km: 0, date: '2026-06-01' }));
+    await dropFile(page, 'mwd-built.json', example('mwd-built.json'));
+    await frames(page, 5);
+    await dropFile(page, 'survey.csv', example('survey.csv'));
+    await frames(page, 5);
+    await dropFile(page, 'mwd-profile.json', example('mwd-profile.json'));
+    await page.waitForFunction(() => window.fluxgateLab.state().survey?.done === true
+      && window.fluxgateLab.state().survey?.rows === 30, null, { timeout: 20000, polling: 50 }).catch(() => {});
+    const survey = (await page.evaluate(() => window.fluxgateLab.state())).survey;
+    check(`${tag} the example survey is read and checked in the page: 27 pass, 3 fail`,
+      survey?.rows === 30 && survey?.pass === 27 && survey?.fail === 3 && survey?.undefined === 0,
+      JSON.stringify(survey));
+    const surveyErrors = await page.evaluate(() => window.fluxgateLab.set({ survey_station: 18 }));
+    await frames(page, 3);
+    const picked = await page.evaluate(() => window.fluxgateLab.state());
+    check(`${tag} set({survey_station: 18}) makes station 19's readings the lab's`,
+      surveyErrors.length === 0 && picked.survey?.selected === 18 && picked.measured?.source === 'survey' && picked.measured?.station === 18,
+      JSON.stringify({ surveyErrors, survey: picked.survey, measured: picked.measured }));
+    const qcFile = await download(page, 'csv:survey-qc');
+    const profileFile = await download(page, 'survey-profile');
+    const surveyBelieved = await download(page, 'layout:believed');
+    if (qcFile.refused || profileFile.refused || surveyBelieved.refused) {
+      check(`${tag} the survey's files download`, false, [qcFile, profileFile, surveyBelieved].map((f) => f.refused).join(' | '));
+    } else {
+      writeFileSync(join(dir, profileFile.name), profileFile.text);
+      writeFileSync(join(dir, surveyBelieved.name), surveyBelieved.text);
+      writeFileSync(join(dir, 'survey.csv'), example('survey.csv'));
+      const messages = await page.evaluate(() => window.fluxgateLab.state().messages);
+      const note = messages.find((m) => m.includes(qcFile.name)) ?? '';
+      const command = /what `([^`]+)` prints/.exec(note)?.[1] ?? '';
+      const [line, input] = command.split(' < ');
+      let cli = '';
+      try {
+        cli = execFileSync(resolve(fluxgate), line.split(' ').slice(1), { cwd: dir, encoding: 'utf8', input: readFileSync(join(dir, input ?? 'missing')), stdio: ['pipe', 'pipe', 'pipe'] });
+      } catch (e) {
+        cli = String(e.stdout ?? '') || String(e.stderr ?? e);
+      }
+      check(`${tag} survey-qc.csv is byte for byte what \`fluxgate qc …\` prints on the saved files`,
+        cli === qcFile.text && qcFile.text.startsWith('station,depth_m,alpha,') && qcFile.text.split('\n').length === 32,
+        `${command}; lab ${qcFile.text.slice(0, 120)}…, CLI ${cli.slice(0, 120)}…`);
     }
 
     // Reset everything: the defaults, and nothing saved for the next visit.

@@ -113,7 +113,12 @@ impl Panels {
             Analysis::Budget => self.budget.ui(state, ctx, ui),
             Analysis::Housing => self.housing.ui(state, ctx, ui),
             Analysis::Calibration => self.calibration.ui(state, ctx, ui),
-            Analysis::Survey => self.survey.ui(state, ctx, ui),
+            Analysis::Survey => {
+                // *Calibrate from these stations*: the Survey tab hands them over.
+                if let Some(stations) = self.survey.ui(state, ctx, ui) {
+                    self.calibration.take_file(stations);
+                }
+            }
         }
     }
 }

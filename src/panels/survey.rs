@@ -15,8 +15,10 @@ use fluxgate_review::gravity::normal_gravity;
 use fluxgate_review::profile::{Reference, STANDARD_GRAVITY, ToolProfile};
 use fluxgate_review::qc::Limits;
 
+use crate::calibration_run::StationsFile;
 use crate::format::{WARN, on_theme};
 use crate::i18n::Lang;
+use crate::i18n::tx;
 use crate::lab_ctx::LabCtx;
 use crate::state::UiState;
 use crate::state::measured::{Measured, MeasuredSource};
@@ -28,7 +30,7 @@ pub enum ProfileChoice {
     /// A built-in by name (`normalised`, `si`).
     BuiltIn(&'static str),
     /// A profile file opened (its name, and the profile).
-    File(String, ToolProfile),
+    File(String, Box<ToolProfile>),
 }
 
 impl ProfileChoice {
@@ -38,7 +40,7 @@ impl ProfileChoice {
         match self {
             Self::BuiltIn("si") => ToolProfile::si(),
             Self::BuiltIn(_) => ToolProfile::normalised(),
-            Self::File(_, p) => p.clone(),
+            Self::File(_, p) => (**p).clone(),
         }
     }
 
@@ -107,7 +109,7 @@ impl Survey {
 
     /// Takes a profile file that was opened: the survey is read again with it.
     pub fn take_profile(&mut self, name: String, profile: ToolProfile) {
-        self.profile = ProfileChoice::File(name, profile);
+        self.profile = ProfileChoice::File(name, Box::new(profile));
     }
 
     /// The survey read so far, if it could be opened.
@@ -214,8 +216,42 @@ impl Survey {
             .collect()
     }
 
-    /// The tab.
-    pub fn ui(&mut self, state: &mut UiState, ctx: &LabCtx<'_>, ui: &mut egui::Ui) {
+    /// The survey's readable stations as a field survey's stations file for the calibration
+    /// tab (in the model's units: the reference magnitudes divided out), and that tab shown in
+    /// the field mode.
+    ///
+    /// # Errors
+    /// No survey read whole, or no station in it with readings.
+    pub fn calibrate_from(&self, state: &mut UiState) -> Result<StationsFile, &'static str> {
+        let read = self
+            .survey()
+            .filter(|r| r.done())
+            .ok_or(tx("open a survey file on the Survey tab first"))?;
+        let readings: Vec<_> = read
+            .rows
+            .iter()
+            .filter_map(|r| r.readings.as_ref().ok().copied())
+            .collect();
+        if readings.is_empty() {
+            return Err(tx("the survey has no station with readings"));
+        }
+        state.calibration.field = true;
+        state.analysis.shown = crate::analysis::Analysis::Calibration;
+        Ok(StationsFile {
+            name: read.name.clone(),
+            stand: None,
+            readings,
+        })
+    }
+
+    /// The tab; returns the stations to hand to the calibration tab when *Calibrate from
+    /// these stations* was pressed.
+    pub fn ui(
+        &mut self,
+        state: &mut UiState,
+        ctx: &LabCtx<'_>,
+        ui: &mut egui::Ui,
+    ) -> Option<StationsFile> {
         let lang = ctx.lang;
         ui.label(lang.tr(
             "A survey file (CSV with a header, in the tool's own columns and units) checked \
@@ -228,21 +264,54 @@ impl Survey {
         self.advance(state, lang, ctx.work_budget_ms);
         let Some(read) = &self.read else {
             ui.label(RichText::new(lang.tr("No survey is open: drop a survey file (CSV).")).weak());
-            return;
+            return None;
         };
         let read = match read {
             Ok(read) => read,
             Err(why) => {
                 ui.label(RichText::new(why).color(on_theme(WARN, ui)));
-                return;
+                return None;
             }
         };
+        let mut handed = None;
         let c = read.counts;
         ui.label(lang.fill(
             "{}: {} stations — {} pass, {} fail, {} undefined",
             &[&read.name, &read.rows.len(), &c.pass, &c.fail, &c.undefined],
         ));
-        if !read.done() {
+        if read.done() {
+            ui.horizontal(|ui| {
+                if ui
+                    .button(lang.tr("Calibrate from these stations"))
+                    .on_hover_text(lang.tr(
+                        "The stations' readings (divided by the reference's magnitudes) go to \
+                         the Calibration tab as a field survey, to fit there",
+                    ))
+                    .clicked()
+                {
+                    handed = Some(());
+                }
+                ui.menu_button(lang.tr("Export"), |ui| {
+                    let command = read.command();
+                    if ui
+                        .button(lang.tr("CSV: the QC table"))
+                        .on_hover_text(lang.fill("what `{}` prints", &[&command]))
+                        .clicked()
+                    {
+                        ctx.export(crate::export::Action::SurveyQc);
+                        ui.close();
+                    }
+                    if ui
+                        .button(lang.tr("The profile file (JSON)"))
+                        .on_hover_text(PROFILE_FILE)
+                        .clicked()
+                    {
+                        ctx.export(crate::export::Action::SurveyProfile);
+                        ui.close();
+                    }
+                });
+            });
+        } else {
             ui.horizontal(|ui| {
                 ui.spinner();
                 ui.label(lang.fill(
@@ -251,26 +320,6 @@ impl Survey {
                 ));
             });
             ui.ctx().request_repaint();
-        } else {
-            ui.menu_button(lang.tr("Export"), |ui| {
-                let command = read.command();
-                if ui
-                    .button(lang.tr("CSV: the QC table"))
-                    .on_hover_text(lang.fill("what `{}` prints", &[&command]))
-                    .clicked()
-                {
-                    ctx.export(crate::export::Action::SurveyQc);
-                    ui.close();
-                }
-                if ui
-                    .button(lang.tr("The profile file (JSON)"))
-                    .on_hover_text(PROFILE_FILE)
-                    .clicked()
-                {
-                    ctx.export(crate::export::Action::SurveyProfile);
-                    ui.close();
-                }
-            });
         }
         let mut clicked = plot::ui(self, ui, lang);
         clicked = table::ui(self, ui, lang).or(clicked);
@@ -282,6 +331,18 @@ impl Survey {
                 crate::notice::NoticeKind::Refused,
                 vec![crate::notice::Said::same(why)],
             );
+        }
+        handed?;
+        match self.calibrate_from(state) {
+            Ok(stations) => Some(stations),
+            Err(why) => {
+                ctx.notify(
+                    crate::notice::Said::tr("survey"),
+                    crate::notice::NoticeKind::Refused,
+                    vec![crate::notice::Said::tr(why)],
+                );
+                None
+            }
         }
     }
 
@@ -320,11 +381,14 @@ impl Survey {
                 .clicked()
                 && from_place
             {
-                let now = self.setup(state, lang).map(|s| s.reference).unwrap_or(Reference {
-                    gravity: STANDARD_GRAVITY,
-                    field: 50_000.0,
-                    dip: 70.0,
-                });
+                let now = self.setup(state, lang).map_or(
+                    Reference {
+                        gravity: STANDARD_GRAVITY,
+                        field: 50_000.0,
+                        dip: 70.0,
+                    },
+                    |s| s.reference,
+                );
                 self.reference = ReferenceChoice::Given(now);
             }
         });

@@ -118,9 +118,8 @@ pub fn pick(inbox: &Inbox, target: Destination, ctx: &eframe::egui::Context) -> 
         .map_err(|_| Said::tr(tx("not an input")))?;
     input.set_type("file");
     input.set_accept(match target {
-        Destination::Layout(_) => ".json,application/json",
+        Destination::Layout(_) | Destination::Profile => ".json,application/json",
         Destination::Stations | Destination::Survey => ".csv,text/csv",
-        Destination::Profile => ".json,application/json",
     });
     let (inbox, ctx, picked) = (inbox.clone(), ctx.clone(), input.clone());
     let on_change = Closure::once_into_js(move || {

@@ -54,24 +54,8 @@ pub(super) fn state_object(app: &mut FluxgateLab) -> Object {
         });
     set(&out, "map", &map);
     set(&out, "calibration", &calibration_object(app));
-    // Readings from data shown in place of the simulated ones: where from; null: simulated.
-    let measured = app.state.measured.map_or(JsValue::NULL, |m| {
-        let o = Object::new();
-        let (source, station) = match m.source {
-            crate::state::measured::MeasuredSource::Survey { station } => ("survey", Some(station)),
-            crate::state::measured::MeasuredSource::Live => ("live", None),
-        };
-        set(&o, "source", &JsValue::from_str(source));
-        #[allow(clippy::cast_precision_loss)] // a station's index
-        set(
-            &o,
-            "station",
-            &station.map_or(JsValue::NULL, |s| JsValue::from_f64(s as f64)),
-        );
-        set(&o, "truth", &JsValue::from_bool(m.truth.is_some()));
-        o.into()
-    });
-    set(&out, "measured", &measured);
+    set(&out, "measured", &measured_object(app));
+    set(&out, "survey", &survey_object(app));
 
     let readout = app.readout().clone();
     let readings = Object::new();
@@ -136,6 +120,12 @@ pub(super) fn set_params(app: &mut FluxgateLab, values: &JsValue) -> Array {
         let pair = Array::from(&entry);
         let key = pair.get(0).as_string().unwrap_or_default();
         let value = pair.get(1);
+        if key == "survey_station" {
+            if let Err(e) = select_station(app, &value) {
+                errors.push(e);
+            }
+            continue;
+        }
         let Some(param) = Param::from_key(&key) else {
             // A setting (`analysis`, `tol_beta1`, `budget_theta`, …): as in the address.
             let text = value
@@ -312,6 +302,73 @@ fn css_per_point(app: &FluxgateLab) -> f32 {
     #[allow(clippy::cast_possible_truncation)] // a display scale
     let css = (f64::from(app.web.ctx.pixels_per_point()) / app.web.canvas_ratio) as f32;
     css
+}
+
+/// `state().measured`: where the readings shown come from (`{source, station, truth}`);
+/// `null` while simulated.
+fn measured_object(app: &FluxgateLab) -> JsValue {
+    // Readings from data shown in place of the simulated ones: where from; null: simulated.
+    app.state.measured.map_or(JsValue::NULL, |m| {
+        let o = Object::new();
+        let (source, station) = match m.source {
+            crate::state::measured::MeasuredSource::Survey { station } => ("survey", Some(station)),
+            crate::state::measured::MeasuredSource::Live => ("live", None),
+        };
+        set(&o, "source", &JsValue::from_str(source));
+        #[allow(clippy::cast_precision_loss)] // a station's index
+        set(
+            &o,
+            "station",
+            &station.map_or(JsValue::NULL, |s| JsValue::from_f64(s as f64)),
+        );
+        set(&o, "truth", &JsValue::from_bool(m.truth.is_some()));
+        o.into()
+    })
+}
+
+/// `state().survey`: the Survey tab's survey — `{file, rows, pass, fail, undefined,
+/// selected, done}` (`selected` the 0-based row, or null) — `null` with none open.
+#[allow(clippy::cast_precision_loss)] // counts of rows
+fn survey_object(app: &FluxgateLab) -> JsValue {
+    let survey = &app.panels.survey;
+    let Some(read) = survey.survey() else {
+        return JsValue::NULL;
+    };
+    let o = Object::new();
+    set(&o, "file", &JsValue::from_str(&read.name));
+    set(&o, "rows", &JsValue::from_f64(read.rows.len() as f64));
+    let c = read.counts;
+    set(&o, "pass", &JsValue::from_f64(c.pass as f64));
+    set(&o, "fail", &JsValue::from_f64(c.fail as f64));
+    set(&o, "undefined", &JsValue::from_f64(c.undefined as f64));
+    set(
+        &o,
+        "selected",
+        &survey
+            .selected
+            .map_or(JsValue::NULL, |s| JsValue::from_f64(s as f64)),
+    );
+    set(&o, "done", &JsValue::from_bool(read.done()));
+    o.into()
+}
+
+/// `set({survey_station: N})`: selects the survey's row N (0-based), as a click on it does.
+fn select_station(app: &mut FluxgateLab, value: &JsValue) -> Result<(), ParamError> {
+    let text = value
+        .as_f64()
+        .map(|x| x.to_string())
+        .or_else(|| value.as_string())
+        .unwrap_or_else(|| format!("{value:?}"));
+    let bad = || ParamError::BadSetting {
+        key: "survey_station".to_owned(),
+        value: text.clone(),
+        expected: crate::i18n::tx("a row of the open survey, from 0"),
+    };
+    let n = text.trim().parse::<usize>().map_err(|_| bad())?;
+    app.panels
+        .survey
+        .select(&mut app.state, n)
+        .map_err(|_| bad())
 }
 
 /// `state().calibration`: the calibration tab's fit, `null` before the first.

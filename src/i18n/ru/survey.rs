@@ -79,4 +79,22 @@ pub const ENTRIES: &[(&str, &str)] = &[
         "сначала откройте файл замеров на вкладке «Замеры»",
     ),
     ("the survey is still being read", "замеры ещё читаются"),
+    (
+        "a row of the open survey, from 0",
+        "строка открытых замеров, от 0",
+    ),
+    (
+        "Calibrate from these stations",
+        "Калибровать по этим замерам",
+    ),
+    (
+        "The stations' readings (divided by the reference's magnitudes) go to \
+                         the Calibration tab as a field survey, to fit there",
+        "Показания замеров (делённые на опорные модули) передаются на вкладку «Калибровка» \
+         как полевые замеры для подгонки",
+    ),
+    (
+        "the survey has no station with readings",
+        "в замерах нет ни одного замера с показаниями",
+    ),
 ];

@@ -9,7 +9,7 @@ use egui_plot::{Plot, PlotPoints, Points, Polygon};
 use super::Survey;
 use crate::format::{BAD, GOOD, on_theme};
 use crate::i18n::{Lang, tx};
-use crate::survey::Verdict;
+use crate::survey::{SurveyRead, Verdict};
 
 /// The quantities plotted: their labels (with units) and index into a row's deltas.
 const QUANTITIES: [(&str, usize); 3] = [
@@ -20,6 +20,32 @@ const QUANTITIES: [(&str, usize); 3] = [
 
 /// The most points drawn (every n-th station beyond it).
 const MAX_POINTS: usize = 20_000;
+
+/// The points of quantity `slot` (an index into a row's deltas) against the station's number
+/// or passthrough column `against`, with their rows: every n-th row beyond [`MAX_POINTS`],
+/// none where undefined.
+fn points(read: &SurveyRead, slot: usize, against: Option<usize>) -> Vec<(usize, [f64; 2])> {
+    let step = read.rows.len().div_ceil(MAX_POINTS).max(1);
+    let mut at = Vec::new();
+    for (i, row) in read.rows.iter().enumerate().step_by(step) {
+        let Some(y) = row.deltas[slot].filter(|y| y.is_finite()) else {
+            continue;
+        };
+        let x = match against {
+            None => (i + 1) as f64,
+            Some(k) => match read
+                .passthrough(i)
+                .get(k)
+                .and_then(|f| f.parse::<f64>().ok())
+            {
+                Some(x) if x.is_finite() => x,
+                _ => continue,
+            },
+        };
+        at.push((i, [x, y]));
+    }
+    at
+}
 
 /// The plot and its choices; returns the station clicked.
 pub fn ui(survey: &mut Survey, ui: &mut egui::Ui, lang: Lang) -> Option<usize> {
@@ -44,31 +70,14 @@ pub fn ui(survey: &mut Survey, ui: &mut egui::Ui, lang: Lang) -> Option<usize> {
     let (label, slot) = QUANTITIES[quantity.min(2)];
     let limits = read.setup.limits;
     let limit = [limits.gtotal_mg, limits.btotal_nt, limits.dip_deg][slot];
-    let step = read.rows.len().div_ceil(MAX_POINTS).max(1);
-    let mut pass = Vec::new();
-    let mut fail = Vec::new();
-    let mut at = Vec::new();
-    for (i, row) in read.rows.iter().enumerate().step_by(step) {
-        let Some(y) = row.deltas[slot].filter(|y| y.is_finite()) else {
-            continue;
-        };
-        let x = match against {
-            None => (i + 1) as f64,
-            Some(k) => match read
-                .passthrough(i)
-                .get(k)
-                .and_then(|f| f.parse::<f64>().ok())
-            {
-                Some(x) if x.is_finite() => x,
-                _ => continue,
-            },
-        };
-        at.push((i, [x, y]));
-        match row.verdict {
-            Verdict::Fail => fail.push([x, y]),
-            _ => pass.push([x, y]),
-        }
-    }
+    let at = points(read, slot, against);
+    let of = |fails: bool| -> Vec<[f64; 2]> {
+        at.iter()
+            .filter(|(i, _)| (read.rows[*i].verdict == Verdict::Fail) == fails)
+            .map(|(_, p)| *p)
+            .collect()
+    };
+    let (pass, fail) = (of(false), of(true));
     let (lo, hi) = at
         .iter()
         .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), (_, p)| {
