@@ -156,7 +156,7 @@ fn the_address_opens_a_panel_and_names_bad_values() {
     assert!(
         harness
             .query_by_label_contains(
-                "`analysis`: `plots` is not readouts, rotations, sweep, map, budget, housing or calibration"
+                "`analysis`: `plots` is not readouts, rotations, sweep, map, budget, housing, calibration or survey"
             )
             .is_some()
     );
