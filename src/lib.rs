@@ -15,8 +15,9 @@
 //!   [`appearance`], [`format`], [`fonts`], [`frame_times`], [`persist`].
 //! - **What is computed**, by the model and the review engine: [`readout`] (every number
 //!   shown), [`analysis`] (sweeps, the map), [`budget_job`], [`calibration_run`],
-//!   [`scene`] (*what* the 3D view shows, in R0), [`live`] (a live sensor's ports and the
-//!   pipeline from its bytes to readings), [`render`] (*how*: wgpu pipelines in
+//!   [`survey`] (a survey file read and checked a slice a frame), [`live`] (a live sensor's
+//!   ports and the pipeline from its bytes to readings), [`scene`] (*what* the 3D view
+//!   shows, in R0), [`render`] (*how*: wgpu pipelines in
 //!   egui_wgpu's callback resources), [`tour`], [`presets`].
 //! - **Words and files.** [`messages`]: every error said in the user's language, where it
 //!   is shown; [`address`]: the whole state's address, chaining the state's parts;
@@ -67,6 +68,7 @@ pub mod readout;
 pub mod render;
 pub mod scene;
 pub mod state;
+pub mod survey;
 pub mod tour;
 pub mod value;
 #[cfg(target_arch = "wasm32")]

@@ -231,6 +231,9 @@ const NOT_ENGLISH: &[&str] = &[
     "motioncal",
     "uni",
     "csv",
+    // The World Geodetic System (WGS 84) and the built-in tool profile's name.
+    "WGS",
+    "normalised",
 ];
 
 /// Labels egui gives its own widgets (for screen readers; never drawn): a panel's and a

@@ -231,6 +231,7 @@ impl FluxgateLab {
             state: &self.state,
             budget: self.panels.budget.job.as_ref(),
             calibration: self.panels.calibration.run.as_ref(),
+            survey: self.panels.survey.survey(),
         };
         export::perform(
             &sources,
@@ -255,6 +256,12 @@ impl FluxgateLab {
                         Some(Arrival::Stations(file)) => self.panels.calibration.take_file(file),
                         Some(Arrival::Recording { name, text }) => {
                             self.panels.live.open_replay(&mut self.state, &name, &text);
+                        }
+                        Some(Arrival::Survey(name, text)) => {
+                            self.panels.survey.take_file(name, text);
+                        }
+                        Some(Arrival::Profile(name, profile)) => {
+                            self.panels.survey.take_profile(name, profile);
                         }
                         None => {}
                     }

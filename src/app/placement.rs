@@ -54,8 +54,8 @@ fn scrolled(id: &'static str) -> egui::ScrollArea {
     egui::ScrollArea::both().id_salt(id).auto_shrink(false)
 }
 
-/// The 3D view, with the calibration's stations when it has some and its tab is shown, or
-/// the Live tab's captured stations on that tab; returns where it was drawn.
+/// The 3D view, with the calibration's, the survey's or the Live tab's captured stations when
+/// that tab is shown; returns where it was drawn.
 fn view(
     state: &mut UiState,
     panels: &mut Panels,
@@ -68,11 +68,13 @@ fn view(
             .calibration
             .run
             .as_ref()
-            .map(|r| r.stations.orientations()),
-        crate::analysis::Analysis::Live => Some(panels.live.station_orientations()),
-        _ => None,
+            .map(|r| r.stations.orientations())
+            .unwrap_or_default(),
+        crate::analysis::Analysis::Survey => panels.survey.orientations(),
+        crate::analysis::Analysis::Live => panels.live.station_orientations(),
+        _ => Vec::new(),
     };
-    panels.view.ui(state, &ctx, ui, stations.as_deref())
+    panels.view.ui(state, &ctx, ui, &stations)
 }
 
 /// The wide and medium arrangements: the angles on the left, the analysis on the right (or

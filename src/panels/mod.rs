@@ -21,6 +21,7 @@ pub mod place;
 pub mod readouts;
 pub mod rotations;
 pub mod singular;
+pub mod survey;
 pub mod sweep;
 pub mod toolbar;
 pub mod tour;
@@ -55,6 +56,8 @@ pub struct Panels {
     pub calibration: calibration::Calibration,
     /// The Live tab (the stream runs whichever tab is shown).
     pub live: live::Live,
+    /// The Survey tab.
+    pub survey: survey::Survey,
     /// The 3D view.
     pub view: view::View,
     /// The tour window.
@@ -79,6 +82,7 @@ impl Panels {
             housing: _, // a cache of the state's curve
             calibration,
             live: _, // the stream: a reset turns its source off through the state
+            survey,
             view: _, // the renderer
             tour,
             help_open: _,
@@ -88,10 +92,11 @@ impl Panels {
         tour.before = None;
         *budget = budget::Budget::default();
         *calibration = calibration::Calibration::default();
+        *survey = survey::Survey::default();
     }
 
     /// The analysis panel's row of tabs (readouts, rotations, sweep, map, budget, housing,
-    /// calibration), above the scrolled content so that it does not move with it.
+    /// calibration, survey), above the scrolled content so that it does not move with it.
     pub fn analysis_tabs(state: &mut UiState, lang: crate::i18n::Lang, ui: &mut egui::Ui) {
         // Wrapped, not cut: seven tabs are wider than a narrow panel.
         ui.horizontal_wrapped(|ui| {
@@ -116,6 +121,12 @@ impl Panels {
                 self.live.ui(state, ctx, ui);
                 if let Some(file) = self.live.to_calibration.take() {
                     self.calibration.take_file(file);
+                }
+            }
+            Analysis::Survey => {
+                // *Calibrate from these stations*: the Survey tab hands them over.
+                if let Some(stations) = self.survey.ui(state, ctx, ui) {
+                    self.calibration.take_file(stations);
                 }
             }
         }

@@ -37,14 +37,14 @@ pub struct DrawnLabel {
 
 impl View {
     /// The 3D view: the scene drawn by wgpu into the space `ui` has left, with the camera's
-    /// presets above it and the labels painted over it; `stations` (the calibration's, the live
-    /// ones) marked on the sphere where there are some to show. Returns the drawing area.
+    /// presets above it and the labels painted over it; the `stations` (the calibration's or the
+    /// survey's, as the tab shown has them) drawn on their sphere. Returns the drawing area.
     pub fn ui(
         &mut self,
         state: &mut UiState,
         ctx: &LabCtx<'_>,
         ui: &mut egui::Ui,
-        stations: Option<&[fluxgate_model::Orientation]>,
+        stations: &[fluxgate_model::Orientation],
     ) -> egui::Rect {
         let lang = ctx.lang;
         let appearance = state.appearance;
@@ -65,9 +65,7 @@ impl View {
             if state.analysis.printed {
                 scene.add_printed_field(&params);
             }
-            if let Some(stations) = stations {
-                scene.add_stations(stations);
-            }
+            scene.add_stations(stations);
             scene
         };
         let camera = &mut state.camera;

@@ -30,13 +30,15 @@ pub enum Analysis {
     Housing,
     /// A test stand's calibration.
     Calibration,
+    /// A survey file's quality control.
+    Survey,
     /// A live sensor.
     Live,
 }
 
 impl Analysis {
     /// Every tab, in order.
-    pub const ALL: [Self; 8] = [
+    pub const ALL: [Self; 9] = [
         Self::Readouts,
         Self::Rotations,
         Self::Sweep,
@@ -44,6 +46,7 @@ impl Analysis {
         Self::Budget,
         Self::Housing,
         Self::Calibration,
+        Self::Survey,
         Self::Live,
     ];
 
@@ -59,6 +62,7 @@ impl Analysis {
             Self::Housing => "housing",
             Self::Calibration => "calibration",
             Self::Live => "live",
+            Self::Survey => "survey",
         }
     }
 
@@ -74,6 +78,7 @@ impl Analysis {
             Self::Housing => tx("Housing"),
             Self::Calibration => tx("Calibration"),
             Self::Live => tx("Live"),
+            Self::Survey => tx("Survey"),
         }
     }
 }
@@ -213,7 +218,7 @@ impl AnalysisSettings {
                     v,
                     &Analysis::ALL,
                     Analysis::name,
-                    tx("readouts, rotations, sweep, map, budget, housing, calibration or live"),
+                    tx("readouts, rotations, sweep, map, budget, housing, calibration, survey or live"),
                 )
                 .map(|a| s.shown = a)
             },

@@ -10,6 +10,7 @@ mod live;
 mod live_serial;
 mod messages;
 mod panels;
+mod survey;
 mod teaching;
 
 /// Text that is the same in both languages (symbols, names, formats).
@@ -53,6 +54,7 @@ pub fn entries() -> impl Iterator<Item = (&'static str, &'static str)> {
         messages::ENTRIES,
         live::ENTRIES,
         live_serial::ENTRIES,
+        survey::ENTRIES,
     ]
     .into_iter()
     .flatten()
