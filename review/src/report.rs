@@ -3,24 +3,24 @@
 //! ([`Report`], [`json`]) and as one self-contained HTML file ([`html`]).
 //!
 //! Every number comes from the engine's own analyses with the given seed: the budget and its
-//! contributions are exactly [`crate::budget()`] and [`contributions`] (what `fluxgate budget`
+//! contributions are exactly [`crate::budget()`] and [`crate::contributions`] (what `fluxgate budget`
 //! prints), the housing is [`Core::fit`] over the candidate's cores, the noise gain and the
 //! condition number are those of its `K` ([`linalg`]).
 
 mod linalg;
+mod run;
 
 pub mod html;
 pub mod json;
 
+pub use run::CandidateRun;
+
 use fluxgate_model::{Layout, Method};
 use thiserror::Error;
 
-use crate::budget::{
-    Accumulator, BudgetError, BudgetSpec, BudgetSummary, Contribution, Trials, contributions,
-};
+use crate::budget::{BudgetError, BudgetSpec, BudgetSummary, Contribution};
 use crate::housing::{Core, HousingError};
 use crate::instrument::Quantity;
-use crate::stats::Stats;
 use crate::tolerance::Tolerance;
 
 pub use linalg::{condition_number, noise_gain};
@@ -310,44 +310,12 @@ pub fn report(spec: &ReportSpec) -> Result<Report, ReportError> {
 }
 
 fn candidate(spec: &ReportSpec, c: &Candidate) -> Result<CandidateReport, ReportError> {
-    let budget_error = |source| ReportError::Budget {
-        name: c.name.clone(),
-        source,
-    };
-    let housing_error = |source| ReportError::Housing {
-        name: c.name.clone(),
-        source,
-    };
-    let bspec = budget_spec(spec, c);
-    let (summary, by_theta) = budget_and_bands(&bspec).map_err(budget_error)?;
-    let mut top = contributions(&bspec).map_err(budget_error)?;
-    top.truncate(TOP_CONTRIBUTIONS);
-    let l = &c.layout;
-    let tilts = [
-        (l.beta1 + l.dbeta1).degrees(),
-        (l.beta2 + l.dbeta2).degrees(),
-    ];
-    let mut bore = spec.core.diameter();
-    let mut extent = spec.core.length();
-    for beta in tilts {
-        let fit = spec.core.fit(beta).map_err(housing_error)?;
-        bore = bore.max(fit.inner_diameter);
-        extent += fit.axial_extent;
-    }
-    let k = l.fluxgates_from_body().matrix();
-    let mut report = CandidateReport {
-        candidate: c.clone(),
-        budget: summary,
-        contributions: top,
-        by_theta,
-        bore_mm: bore,
-        axial_extent_mm: extent,
-        noise_gain: noise_gain(k),
-        condition: condition_number(k),
-        verdicts: Vec::new(),
-    };
-    report.verdicts = verdicts(&report, &spec.requirements);
-    Ok(report)
+    let mut run = CandidateRun::start(spec, c)?;
+    run.run_to_end();
+    // Run to its end, the run has its report.
+    Ok(run
+        .report(&spec.requirements)
+        .unwrap_or_else(|| run.known().clone()))
 }
 
 /// Each requirement of `requirements` judged for `candidate`, in [`REQUIREMENT_KEYS`]' order:
@@ -367,49 +335,6 @@ pub fn verdicts(candidate: &CandidateReport, requirements: &Requirements) -> Vec
             })
         })
         .collect()
-}
-
-/// The budget (what [`budget`] gives) and its trials in [`THETA_BAND`]° bands of θ over the
-/// spec's range, from one pass over the trials.
-fn budget_and_bands(spec: &BudgetSpec) -> Result<(BudgetSummary, Vec<ThetaBand>), BudgetError> {
-    let (lo, hi) = spec.theta_deg;
-    #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)] // 0 to 36 bands
-    let first = (lo / THETA_BAND).floor() as usize;
-    #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)]
-    let last = ((hi / THETA_BAND).ceil() as usize).max(first + 1);
-    let mut alpha: Vec<Vec<f64>> = vec![Vec::new(); last - first];
-    let mut theta: Vec<Vec<f64>> = vec![Vec::new(); last - first];
-    let mut accumulator = Accumulator::default();
-    for trial in Trials::new(spec, true)? {
-        accumulator.add(&trial);
-        #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)]
-        let band = ((trial.orientation.zenith.degrees() / THETA_BAND).floor() as usize)
-            .clamp(first, last - 1)
-            - first;
-        if let Some(e) = trial.errors.azimuth {
-            alpha[band].push(e);
-        }
-        if let Some(e) = trial.errors.zenith {
-            theta[band].push(e);
-        }
-    }
-    let bands = alpha
-        .iter()
-        .zip(&theta)
-        .enumerate()
-        .map(|(i, (a, t))| {
-            #[allow(clippy::cast_precision_loss)]
-            let edge = (first + i) as f64 * THETA_BAND;
-            ThetaBand {
-                theta_lo: edge.max(lo),
-                theta_hi: (edge + THETA_BAND).min(hi),
-                samples: t.len().max(a.len()),
-                p95_abs_alpha: Stats::of(a).map(|s| s.p95_abs),
-                p95_abs_theta: Stats::of(t).map(|s| s.p95_abs),
-            }
-        })
-        .collect();
-    Ok((accumulator.summary(), bands))
 }
 
 #[cfg(test)]

@@ -227,3 +227,28 @@ fn bad_specs_are_named() {
         "two candidates are named `orthogonal`: each needs a name of its own"
     );
 }
+
+#[test]
+fn a_report_made_a_slice_at_a_time_is_the_report_made_whole() {
+    let requirements = Requirements {
+        p95_abs_alpha: Some(0.5),
+        bore_mm: Some(30.0),
+        ..Requirements::default()
+    };
+    let s = spec(requirements);
+    let whole = report(&s).unwrap();
+    for (c, made) in s.candidates.iter().zip(&whole.candidates) {
+        let mut run = super::CandidateRun::start(&s, c).unwrap();
+        assert!(run.report(&requirements).is_none(), "not before its end");
+        assert_eq!(run.known().bore_mm, made.bore_mm, "known from the start");
+        let mut steps = 0;
+        while !run.is_done() {
+            assert!(run.trials_drawn() < run.trials_in_all());
+            assert!(run.step(37) > 0, "each step draws trials until the end");
+            steps += 1;
+        }
+        assert_eq!(run.trials_drawn(), run.trials_in_all());
+        assert!(steps > 10, "{steps}");
+        assert_eq!(run.report(&requirements).as_ref(), Some(made), "{}", c.name);
+    }
+}
