@@ -11,7 +11,9 @@
 //!   `budget_theta=lo:hi`, `budget_dip=field|ν`), the housing (`core_length`,
 //!   `core_diameter`, millimetres), the walk through the rotations (`walk=0..3`, absent or
 //!   `off`: not walking), the tour's step (`tour=N`), the place on Earth (`lat`, `lon`,
-//!   `alt_km`, `date=YYYY-MM-DD`, `dip_from_place=1`) and the calibration tab (`calib_…`).
+//!   `alt_km`, `date=YYYY-MM-DD`, `dip_from_place=1`), the calibration tab (`calib_…`) and
+//!   the design review's candidates (`req_<requirement>`, `cand1` … `cand8`, `pin=NAME`:
+//!   [`crate::state::candidates`]).
 //!
 //! Every good pair is applied and every bad one reported by its key, leaving that setting as
 //! it was; old links (angles only) open as they always did.
@@ -23,6 +25,7 @@ use crate::state::analysis::AnalysisSettings;
 use crate::state::appearance::Appearance;
 use crate::state::budget::BudgetSettings;
 use crate::state::calibration::CalibrationSettings;
+use crate::state::candidates;
 use crate::state::housing::HousingSettings;
 use crate::state::place::PlaceSettings;
 use crate::state::setting::{self, Expected};
@@ -54,7 +57,7 @@ macro_rules! part {
 
 /// The parts, in the order the unknown-key message names their keys and the address writes
 /// them.
-pub const PARTS: [Part; 8] = [
+pub const PARTS: [Part; 9] = [
     part!(appearance, Appearance::SETTINGS),
     part!(analysis, AnalysisSettings::SETTINGS),
     part!(budget, BudgetSettings::SETTINGS),
@@ -63,6 +66,17 @@ pub const PARTS: [Part; 8] = [
     part!(tour_step, TOUR),
     part!(place, PlaceSettings::SETTINGS),
     part!(calibration, CalibrationSettings::SETTINGS),
+    // Over the whole state: `pin` reads the drawing and the Budget tab's tolerance.
+    Part {
+        apply: |state, key, value| setting::apply(candidates::SETTINGS, state, key, value),
+        write: |state, defaults, out| setting::write(candidates::SETTINGS, state, defaults, out),
+        names: || {
+            candidates::SETTINGS
+                .iter()
+                .map(ToString::to_string)
+                .collect()
+        },
+    },
 ];
 
 /// Every key of the address that is not an angle, as the message about an unknown key names
@@ -234,7 +248,7 @@ mod tests {
     #[test]
     fn a_bad_setting_is_named_and_changes_nothing() {
         let mut state = UiState::default();
-        let before = state;
+        let before = state.clone();
         let errors = apply(
             &mut state,
             "tol_beta1=-1&tol_noise_g=0.5&tol_gamma=1&budget_samples=10&budget_seed=-3\
@@ -283,7 +297,7 @@ mod declared {
              sweep_quantity, sweep_methods, eq_method, printed, equations, tol_<term>, budget_method, budget_samples, \
              budget_seed, budget_theta, budget_dip, core_length, core_diameter, walk, tour, \
              lat, lon, alt_km, date, dip_from_place, calib_mode, calib_plan, calib_stations, \
-             calib_fit, calib_fit_dip, calib_noise, calib_seed"
+             calib_fit, calib_fit_dip, calib_noise, calib_seed, req_<requirement>, cand<n>, pin"
         );
     }
 

@@ -167,9 +167,13 @@ fn a_broken_or_foreign_file_changes_nothing_and_says_why() {
         ),
         ("dead.json", r#"{"scale_y": 0}"#, "scale_y"),
     ] {
-        let before = harness.state().state;
+        let before = harness.state().state.clone();
         drop_file(&mut harness, name, text);
-        assert_eq!(harness.state().state, before, "{name} changed the state");
+        assert_eq!(
+            harness.state().state.clone(),
+            before,
+            "{name} changed the state"
+        );
         let (kind, message) = notice(&harness);
         assert_eq!(kind, NoticeKind::Refused, "{name}");
         assert!(
@@ -179,13 +183,13 @@ fn a_broken_or_foreign_file_changes_nothing_and_says_why() {
     }
     harness.get_by_label_contains("Nothing was changed.");
     // Not text at all.
-    let before = harness.state().state;
+    let before = harness.state().state.clone();
     harness.input_mut().dropped_files.push(Arc::new(Dropped {
         path: "/tmp/picture.png".into(),
         bytes: vec![0x89, b'P', b'N', b'G', 0xff, 0xfe],
     }));
     harness.run_steps(3);
-    assert_eq!(harness.state().state, before);
+    assert_eq!(harness.state().state.clone(), before);
     assert!(notice(&harness).1.contains("not a text file"));
     // The notice goes when dismissed.
     let count = harness.state().notices().len();
@@ -245,7 +249,7 @@ fn the_whole_plain_state_survives_the_address_and_reset_forgets_it() {
     );
     harness.run_steps(2);
     assert!(harness.state().notices().is_empty());
-    let state = harness.state().state;
+    let state = harness.state().state.clone();
     let stored = fluxgate_lab::address::to_query(&state);
     let mut restored = new_harness();
     restored.state_mut().restore(&stored);
@@ -264,5 +268,5 @@ fn the_whole_plain_state_survives_the_address_and_reset_forgets_it() {
         .get_by_role_and_label(Role::Button, "Reset everything")
         .click();
     harness.run_steps(2);
-    assert_eq!(harness.state().state, UiState::default());
+    assert_eq!(harness.state().state.clone(), UiState::default());
 }

@@ -103,7 +103,7 @@ fn the_calibration_tour_opens_the_calibration_tab_with_a_build_to_find() {
         ("Calibration", 2)
     );
     harness.get_by_label(&tour.steps[0].title.en);
-    let state = harness.state().state;
+    let state = harness.state().state.clone();
     assert_eq!(state.analysis.shown, Analysis::Calibration);
     assert_eq!(
         state
@@ -116,7 +116,7 @@ fn the_calibration_tour_opens_the_calibration_tab_with_a_build_to_find() {
     assert!(believed.ideal_channels() && believed.get(LayoutKey::Dbeta1) == 0.0);
     harness.get_by_label("Next").click();
     harness.run_steps(3);
-    let state = harness.state().state;
+    let state = harness.state().state.clone();
     assert!(state.calibration.field && state.calibration.stations == 120);
 }
 
@@ -135,7 +135,7 @@ fn a_teachers_tour_file_replaces_the_tour_and_a_broken_one_changes_nothing() {
     harness.get_by_label("At the pole");
     assert_eq!(harness.state().state.params.dip, 90.0);
     let before = (
-        harness.state().state,
+        harness.state().state.clone(),
         harness.state().panels.tour.tour.clone(),
     );
     let broken = r#"{"steps": [{"title": "x", "address": "dip=100", "text": "y"}]}"#;
@@ -146,7 +146,7 @@ fn a_teachers_tour_file_replaces_the_tour_and_a_broken_one_changes_nothing() {
     harness.run_steps(4);
     assert_eq!(
         (
-            harness.state().state,
+            harness.state().state.clone(),
             harness.state().panels.tour.tour.clone()
         ),
         before
@@ -167,7 +167,7 @@ fn closing_the_tour_brings_back_the_users_layouts() {
         .state_mut()
         .apply_query("#beta1=20&beta2=25&cal_beta1=35&analysis=map&lang=en");
     harness.run_steps(2);
-    let before = harness.state().state;
+    let before = harness.state().state.clone();
     assert_eq!(before.params.built.get(LayoutKey::Beta1), 20.0);
     harness.get_by_role_and_label(Role::Button, "Tour").click();
     harness.run_steps(3);
@@ -183,7 +183,7 @@ fn closing_the_tour_brings_back_the_users_layouts() {
     harness.state_mut().state.appearance.lecture = true;
     harness.get_by_role_and_label(Role::Button, "Tour").click();
     harness.run_steps(3);
-    let after = harness.state().state;
+    let after = harness.state().state.clone();
     assert_eq!(after.params, before.params);
     assert_eq!(after.analysis, before.analysis);
     assert_eq!(after.tour_step, None);

@@ -55,7 +55,7 @@ impl TourWindow {
         if self.before.is_none() {
             self.before = Some(UiState {
                 tour_step: None,
-                ..*state
+                ..state.clone()
             });
         }
         let kept = (state.appearance, state.panels, state.camera);

@@ -8,6 +8,7 @@ pub mod analysis;
 pub mod appearance;
 pub mod budget;
 pub mod calibration;
+pub mod candidates;
 pub mod housing;
 pub mod panels;
 pub mod place;
@@ -21,7 +22,7 @@ use crate::value::number_in;
 use setting::Setting;
 
 /// The UI's plain state: what a link or a saved session would restore.
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
+#[derive(Clone, Debug, Default, PartialEq)]
 pub struct UiState {
     /// Every input angle.
     pub params: Params,
@@ -45,6 +46,8 @@ pub struct UiState {
     pub place: place::PlaceSettings,
     /// The calibration tab's stand.
     pub calibration: calibration::CalibrationSettings,
+    /// The design review's candidates and requirements (the Compare tab).
+    pub candidates: candidates::CandidateSettings,
 }
 
 impl UiState {
