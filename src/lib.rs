@@ -14,7 +14,8 @@
 //!   [`camera`], [`arrangement`] (where each panel goes for the window's size),
 //!   [`appearance`], [`format`], [`fonts`], [`frame_times`], [`persist`].
 //! - **What is computed**, by the model and the review engine: [`readout`] (every number
-//!   shown), [`analysis`] (sweeps, the map), [`budget_job`], [`calibration_run`],
+//!   shown), [`analysis`] (sweeps, the map), [`budget_job`], [`review_job`] (the design
+//!   review's candidates and report), [`calibration_run`],
 //!   [`scene`] (*what* the 3D view shows, in R0), [`render`] (*how*: wgpu pipelines in
 //!   egui_wgpu's callback resources), [`tour`], [`presets`].
 //! - **Words and files.** [`messages`]: every error said in the user's language, where it
@@ -63,6 +64,7 @@ pub mod persist;
 pub mod presets;
 pub mod readout;
 pub mod render;
+pub mod review_job;
 pub mod scene;
 pub mod state;
 pub mod tour;

@@ -223,10 +223,13 @@ impl FluxgateLab {
     /// # Errors
     /// Why it could not be done, in English (scripts get it).
     pub fn perform(&mut self, ctx: &egui::Context, action: Action) -> Result<(), String> {
+        // The candidates' runs as the state has them now (kept where they are unchanged).
+        self.panels.compare.job.sync(&self.state);
         let sources = export::Sources {
             state: &self.state,
             budget: self.panels.budget.job.as_ref(),
             calibration: self.panels.calibration.run.as_ref(),
+            review: Some(&self.panels.compare.job),
         };
         export::perform(
             &sources,

@@ -5,6 +5,7 @@
 //! holds.
 
 pub mod data;
+pub mod review;
 
 use eframe::egui;
 use fluxgate_model::Method;
@@ -22,6 +23,7 @@ use crate::figures::{Figure, Figures};
 use crate::files::{self, LayoutTarget};
 use crate::i18n::tx;
 use crate::notice::{NoticeKind, Notices, Said};
+use crate::review_job::{ReportState, ReviewJob};
 use crate::state::UiState;
 
 /// Something to export.
@@ -49,6 +51,9 @@ pub enum Action {
     Stations,
     /// The calibration's fitted layout file (`layout:fitted`), as `fluxgate calibrate` writes it.
     Fitted,
+    /// The design review's report, HTML and JSON, and the candidates' files (`review`), what
+    /// `fluxgate report` prints on them.
+    Review,
 }
 
 impl Action {
@@ -88,12 +93,13 @@ impl Action {
             "layout:believed" => Self::Layout(LayoutTarget::Believed),
             "csv:stations" => Self::Stations,
             "layout:fitted" => Self::Fitted,
+            "review" => Self::Review,
             _ => {
                 return Err(format!(
                     "`{name}` is not an export: csv:sweep:<method>, csv:map, \
                      csv:budget-summary, csv:budget-contributions, csv:budget-samples, \
                      tolerance, csv:housing, layout:built, layout:believed, csv:stations, \
-                     layout:fitted, png:<figure>"
+                     layout:fitted, review, png:<figure>"
                 ));
             }
         })
@@ -110,6 +116,8 @@ pub struct Sources<'a> {
     pub budget: Option<&'a BudgetJob>,
     /// The calibration's last fit, if any.
     pub calibration: Option<&'a CalibrationRun>,
+    /// The Compare tab's candidates' runs.
+    pub review: Option<&'a ReviewJob>,
 }
 
 /// Does `action`; its outcome also goes to a notice (in the UI's language).
@@ -124,6 +132,9 @@ pub fn perform(
     ctx: &egui::Context,
     action: Action,
 ) -> Result<(), String> {
+    if action == Action::Review {
+        return perform_review(sources, notices);
+    }
     let result = file_for(sources, figures, ctx, action).and_then(|file| {
         let Some((export, mime)) = file else {
             return Ok(()); // a picture: delivered when the screenshot arrives
@@ -203,8 +214,65 @@ fn file_for(
             let file = fitted_layout(sources.calibration)?;
             return Ok(Some((file, "application/json")));
         }
+        Action::Review => return Ok(None), // several files: perform_review
     };
     Ok(Some((export, CSV)))
+}
+
+/// Writes the review's files: the HTML and the JSON (each what the command its notice names
+/// prints on the others), the candidates' layout and tolerance files, the requirements.
+fn perform_review(sources: &Sources<'_>, notices: &mut Notices) -> Result<(), String> {
+    let refuse = |why: Said, notices: &mut Notices| {
+        let english = why.english();
+        notices.notify(Said::tr("export"), NoticeKind::Refused, vec![why]);
+        Err(english)
+    };
+    let report = match sources.review.map(|j| j.report(sources.state)) {
+        Some(ReportState::Ready(report)) => report,
+        Some(ReportState::Running { .. }) => {
+            return refuse(
+                Said::tr(tx("the candidates' budgets are still running")),
+                notices,
+            );
+        }
+        Some(ReportState::Refused(why)) => return refuse(Said::same(why), notices),
+        Some(ReportState::Empty) | None => {
+            return refuse(
+                Said::tr(tx("pin a candidate first (the Compare tab)")),
+                notices,
+            );
+        }
+    };
+    let files = review::review_files(sources.state, &report);
+    let mut places = Vec::new();
+    for file in &files {
+        let mime = if file.name.ends_with(".html") {
+            "text/html"
+        } else {
+            "application/json"
+        };
+        match save(&file.name, mime, &file.bytes) {
+            Ok(place) => places.push(place),
+            Err(why) => {
+                notices.notify_file(&file.name, NoticeKind::Refused, why.clone());
+                return Err(why.english());
+            }
+        }
+    }
+    let (html, json) = (files[0].command.clone(), files[1].command.clone());
+    let inputs = files.len() - 2;
+    let place = places.swap_remove(0);
+    notices.notify_file(
+        review::HTML,
+        NoticeKind::Done,
+        Said::new(move |l| {
+            l.fill(
+                "{} — what `{}` prints on the {} files saved beside it; the JSON is what `{}` prints",
+                &[&place.in_lang(l), &html, &inputs, &json],
+            )
+        }),
+    );
+    Ok(())
 }
 
 /// Why `figure` cannot be drawn at all, whichever tab is shown: the budget has not been run,
@@ -301,6 +369,7 @@ mod tests {
             "layout:believed",
             "csv:stations",
             "layout:fitted",
+            "review",
             "png:view",
             "png:sweep",
             "png:map",

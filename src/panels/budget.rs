@@ -37,7 +37,10 @@ impl Budget {
             job.advance(ctx.work_budget_ms, &crate::clock::now_ms);
             ui.ctx().request_repaint();
         }
-        self.inputs(state, lang, ui);
+        if self.inputs(state, lang, ui) {
+            // Refused or not, the notice says so; the Compare tab shows the candidates.
+            let _ = super::compare::pin(state, ctx, "");
+        }
         let Some(job) = &mut self.job else {
             ui.label(RichText::new(lang.tr("Set the tolerance and press Run.")).weak());
             return;
@@ -80,8 +83,10 @@ impl Budget {
         export_menu::ui(ctx, ui, Figure::Budget, &items);
     }
 
-    /// The tolerance, method, trials, θ range and dip, and Run.
-    fn inputs(&mut self, state: &mut UiState, lang: Lang, ui: &mut egui::Ui) {
+    /// The tolerance, method, trials, θ range and dip, Run, and *Pin as candidate* (whether
+    /// it was pressed).
+    fn inputs(&mut self, state: &mut UiState, lang: Lang, ui: &mut egui::Ui) -> bool {
+        let mut pin_request = false;
         let settings: &mut BudgetSettings = &mut state.budget;
         ui.horizontal_wrapped(|ui| {
             ui.label(lang.tr("1σ of each term:"));
@@ -148,6 +153,16 @@ impl Budget {
                     Err(e) => self.problem = Some(e),
                 }
             }
+            if ui
+                .button(lang.tr("Pin as candidate"))
+                .on_hover_text(lang.tr(
+                    "keeps the current drawing and this tolerance under the next free name, \
+                     for the Compare tab",
+                ))
+                .clicked()
+            {
+                pin_request = true;
+            }
             if let Some(job) = self.job.as_ref().filter(|_| running) {
                 ui.add(
                     egui::ProgressBar::new(job.progress())
@@ -162,6 +177,7 @@ impl Budget {
         if let Some(problem) = &self.problem {
             ui.label(RichText::new(budget_error(lang, problem)).color(on_theme(WARN, ui)));
         }
+        pin_request
     }
 }
 

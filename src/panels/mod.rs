@@ -8,6 +8,7 @@ pub mod axes;
 pub mod budget;
 pub mod calibration;
 pub mod calibration_results;
+pub mod compare;
 pub mod controls;
 pub mod equations;
 pub mod export_menu;
@@ -52,6 +53,8 @@ pub struct Panels {
     pub housing: housing::Housing,
     /// The Calibration tab.
     pub calibration: calibration::Calibration,
+    /// The Compare tab.
+    pub compare: compare::Compare,
     /// The 3D view.
     pub view: view::View,
     /// The tour window.
@@ -75,7 +78,8 @@ impl Panels {
             budget,
             housing: _, // a cache of the state's curve
             calibration,
-            view: _, // the renderer
+            compare: _, // a cache of the state's candidates' runs
+            view: _,    // the renderer
             tour,
             help_open: _,
         } = self;
@@ -87,9 +91,9 @@ impl Panels {
     }
 
     /// The analysis panel's row of tabs (readouts, rotations, sweep, map, budget, housing,
-    /// calibration), above the scrolled content so that it does not move with it.
+    /// calibration, compare), above the scrolled content so that it does not move with it.
     pub fn analysis_tabs(state: &mut UiState, lang: crate::i18n::Lang, ui: &mut egui::Ui) {
-        // Wrapped, not cut: seven tabs are wider than a narrow panel.
+        // Wrapped, not cut: eight tabs are wider than a narrow panel.
         ui.horizontal_wrapped(|ui| {
             for tab in Analysis::ALL {
                 ui.selectable_value(&mut state.analysis.shown, tab, lang.tr(tab.title()));
@@ -108,6 +112,7 @@ impl Panels {
             Analysis::Budget => self.budget.ui(state, ctx, ui),
             Analysis::Housing => self.housing.ui(state, ctx, ui),
             Analysis::Calibration => self.calibration.ui(state, ctx, ui),
+            Analysis::Compare => self.compare.ui(state, ctx, ui),
         }
     }
 }

@@ -30,11 +30,13 @@ pub enum Analysis {
     Housing,
     /// A test stand's calibration.
     Calibration,
+    /// The design review's candidates side by side.
+    Compare,
 }
 
 impl Analysis {
     /// Every tab, in order.
-    pub const ALL: [Self; 7] = [
+    pub const ALL: [Self; 8] = [
         Self::Readouts,
         Self::Rotations,
         Self::Sweep,
@@ -42,6 +44,7 @@ impl Analysis {
         Self::Budget,
         Self::Housing,
         Self::Calibration,
+        Self::Compare,
     ];
 
     /// The name in the address (`analysis=…`).
@@ -55,6 +58,7 @@ impl Analysis {
             Self::Budget => "budget",
             Self::Housing => "housing",
             Self::Calibration => "calibration",
+            Self::Compare => "compare",
         }
     }
 
@@ -69,6 +73,7 @@ impl Analysis {
             Self::Budget => tx("Budget"),
             Self::Housing => tx("Housing"),
             Self::Calibration => tx("Calibration"),
+            Self::Compare => tx("Compare"),
         }
     }
 }

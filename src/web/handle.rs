@@ -54,6 +54,7 @@ pub(super) fn state_object(app: &mut FluxgateLab) -> Object {
         });
     set(&out, "map", &map);
     set(&out, "calibration", &calibration_object(app));
+    set(&out, "candidates", &candidates_array(app));
 
     let readout = app.readout().clone();
     let readings = Object::new();
@@ -297,6 +298,53 @@ fn css_per_point(app: &FluxgateLab) -> f32 {
 }
 
 /// `state().calibration`: the calibration tab's fit, `null` before the first.
+/// `state().candidates`: each pinned candidate's `{name, layout, verdicts}` — its layout's
+/// values by key, and once every candidate's budget has run each requirement's
+/// `{limit, value, pass}` (null before).
+fn candidates_array(app: &mut FluxgateLab) -> Array {
+    use fluxgate_model::{ChannelKey, LayoutKey};
+    app.panels.compare.job.sync(&app.state);
+    let report = match app.panels.compare.job.report(&app.state) {
+        crate::review_job::ReportState::Ready(report) => Some(report),
+        _ => None,
+    };
+    let out = Array::new();
+    for (i, c) in app.state.candidates.pinned.iter().enumerate() {
+        let o = Object::new();
+        set(&o, "name", &JsValue::from_str(&c.name));
+        let layout = Object::new();
+        for key in LayoutKey::ALL {
+            set(&layout, key.name(), &JsValue::from_f64(c.layout.get(key)));
+        }
+        for key in ChannelKey::ALL {
+            set(
+                &layout,
+                key.name(),
+                &JsValue::from_f64(c.layout.channel(key)),
+            );
+        }
+        set(&o, "layout", &layout);
+        let verdicts =
+            report
+                .as_ref()
+                .and_then(|r| r.candidates.get(i))
+                .map_or(JsValue::NULL, |r| {
+                    let v = Object::new();
+                    for verdict in &r.verdicts {
+                        let one = Object::new();
+                        set(&one, "limit", &JsValue::from_f64(verdict.limit));
+                        set(&one, "value", &number_or_null(verdict.value));
+                        set(&one, "pass", &JsValue::from_bool(verdict.pass));
+                        set(&v, verdict.key, &one);
+                    }
+                    v.into()
+                });
+        set(&o, "verdicts", &verdicts);
+        out.push(&o);
+    }
+    out
+}
+
 fn calibration_object(app: &FluxgateLab) -> JsValue {
     let Some(run) = &app.panels.calibration.run else {
         return JsValue::NULL;
