@@ -1,0 +1,355 @@
+//! The Compare tab: candidates pinned, renamed, removed and re-opened through the UI, the
+//! comparison table and the verdicts at and just over a limit, the frame kept while the
+//! budgets run (progress shown), bad input refused with a message and the state intact; and
+//! Export → Review report's HTML and JSON, byte for byte what `fluxgate report` prints on the
+//! exported files (the built target/debug/fluxgate).
+#![cfg(not(target_arch = "wasm32"))]
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+use std::time::Instant;
+
+use eframe::egui::{self, accesskit::Role};
+use egui_kittest::Harness;
+use egui_kittest::kittest::{NodeT as _, Queryable as _};
+use fluxgate_lab::FluxgateLab;
+use fluxgate_lab::export::review;
+use fluxgate_lab::review_job::{ReportState, ReviewJob};
+use fluxgate_lab::state::UiState;
+
+mod support;
+
+use support::lab_at;
+
+/// Few trials and three terms, so a budget runs in a few frames.
+const QUICK: &str = "analysis=compare&budget_samples=400&tol_beta1=0.1&tol_noise_m=0.001\
+                     &tol_bias_x=0&tol_bias_y=0&tol_bias_z=0";
+
+/// The lab at the Compare tab with a tolerance of only β1, the noise of M and whatever else
+/// the MWD-grade preset has zeroed by `extra`.
+fn quick_lab(extra: &str) -> Harness<'static, FluxgateLab> {
+    let mut harness = lab_at(&format!("{QUICK}{extra}"), egui::vec2(1440.0, 900.0));
+    // Only two terms: quick stages.
+    let state = &mut harness.state_mut().state;
+    state.budget.sigma = [0.0; fluxgate_review::Term::COUNT];
+    state.budget.sigma[0] = 0.1;
+    state.budget.sigma[9] = 0.001;
+    harness.run_steps(2);
+    harness
+}
+
+fn pin(harness: &mut Harness<'_, FluxgateLab>) {
+    harness
+        .get_by_role_and_label(Role::Button, "Pin as candidate")
+        .click();
+    harness.run_steps(2);
+}
+
+/// Steps until the candidates' budgets have all run; the number of frames it took.
+fn run_budgets(harness: &mut Harness<'_, FluxgateLab>) -> usize {
+    for frame in 0..2000 {
+        harness.step();
+        if !harness.state().panels.compare.job.is_running() {
+            harness.run_steps(2);
+            return frame;
+        }
+    }
+    panic!("the budgets did not finish");
+}
+
+#[test]
+fn pin_two_rename_remove_reopen_and_the_table_is_shown() {
+    let mut harness = quick_lab("");
+    pin(&mut harness);
+    harness.state_mut().state.params.built.degrees[0] = 45.0;
+    harness.state_mut().state.params.built.degrees[1] = -45.0;
+    harness.run_steps(2);
+    pin(&mut harness);
+    let names: Vec<String> = harness
+        .state()
+        .state
+        .candidates
+        .pinned
+        .iter()
+        .map(|c| c.name.clone())
+        .collect();
+    assert_eq!(names, ["A", "B"]);
+    assert_eq!(
+        harness.state().state.candidates.pinned[1].layout.degrees[0],
+        45.0
+    );
+    run_budgets(&mut harness);
+    // The best of each of the eight rows is marked (ties each).
+    let all = std::cell::RefCell::new(Vec::new());
+    let _ = harness
+        .query_all_by(|n| {
+            all.borrow_mut().extend(n.label().or_else(|| n.value()));
+            false
+        })
+        .count();
+    let marked = all.borrow().iter().filter(|l| l.starts_with("• ")).count();
+    assert!(marked >= 8, "{marked} marked: {all:?}");
+    harness.get_by_label_contains("marks the best of each row");
+    harness.get_by_label("p95 |Δα| (°)");
+
+    // Renamed by typing over its name: the run is kept (nothing runs again).
+    let field =
+        harness.get_by(|n| n.role() == Role::TextInput && n.value().as_deref() == Some("B"));
+    field.click();
+    harness.run_steps(2);
+    harness.key_press(egui::Key::End);
+    harness.key_press(egui::Key::Backspace);
+    harness.run_steps(1);
+    harness
+        .input_mut()
+        .events
+        .push(egui::Event::Text("45 in 25".into()));
+    harness.run_steps(1);
+    harness.key_press(egui::Key::Enter);
+    harness.run_steps(2);
+    assert_eq!(harness.state().state.candidates.pinned[1].name, "45 in 25");
+    assert!(
+        !harness.state().panels.compare.job.is_running(),
+        "renaming runs nothing"
+    );
+    assert!(
+        harness.get_all_by_label("45 in 25").count() >= 1,
+        "the table's column renamed"
+    );
+
+    // Re-open A: the current drawing is A's again.
+    harness
+        .get_all_by_role_and_label(Role::Button, "Re-open")
+        .next()
+        .unwrap()
+        .click();
+    harness.run_steps(2);
+    assert_eq!(harness.state().state.params.built.degrees[0], 35.0);
+    // Remove A.
+    harness
+        .get_all_by_role_and_label(Role::Button, "Remove")
+        .next()
+        .unwrap()
+        .click();
+    harness.run_steps(2);
+    let names: Vec<String> = harness
+        .state()
+        .state
+        .candidates
+        .pinned
+        .iter()
+        .map(|c| c.name.clone())
+        .collect();
+    assert_eq!(names, ["45 in 25"]);
+}
+
+#[test]
+fn the_budget_tab_pins_too_and_the_frame_is_kept_while_the_budgets_run() {
+    let mut harness = lab_at(
+        "analysis=budget&budget_samples=30000",
+        egui::vec2(1440.0, 900.0),
+    );
+    pin(&mut harness);
+    harness.state_mut().state.params.built.degrees[0] = 20.0;
+    pin(&mut harness);
+    assert_eq!(harness.state().state.candidates.pinned.len(), 2);
+    harness.get_by_label_contains("pinned as B: see the Compare tab");
+    harness.state_mut().state.analysis.shown = fluxgate_lab::analysis::Analysis::Compare;
+    harness.step();
+    let mut frames = 0;
+    let mut slowest = 0.0_f64;
+    let mut progress_seen = false;
+    while harness.state().panels.compare.job.is_running() && frames < 4000 {
+        let started = Instant::now();
+        harness.step();
+        slowest = slowest.max(started.elapsed().as_secs_f64());
+        frames += 1;
+        if harness
+            .query_by_label_contains("the candidates' budgets: trials ")
+            .is_some()
+        {
+            progress_seen = true;
+        }
+    }
+    assert!(progress_seen, "the progress is shown while they run");
+    assert!(
+        frames > 5,
+        "a slice per frame, not all at once: {frames} frames"
+    );
+    // The work budget is 250 ms at most; the rest is drawing a debug build in software.
+    assert!(slowest < 2.5, "the slowest frame took {slowest} s");
+}
+
+#[test]
+fn verdicts_at_and_just_over_a_limit() {
+    let mut harness = quick_lab("");
+    pin(&mut harness);
+    run_budgets(&mut harness);
+    let bore = match harness
+        .state()
+        .panels
+        .compare
+        .job
+        .report(&harness.state().state)
+    {
+        ReportState::Ready(r) => r.candidates[0].bore_mm,
+        other => panic!("{other:?}"),
+    };
+    // At the limit: a pass; the limit just under the value: a fail.
+    harness.state_mut().state.candidates.requirements.bore_mm = Some(bore);
+    harness.run_steps(2);
+    harness.get_by_label_contains(&format!("pass: {:.3} ≤ {bore}", bore));
+    let under = bore * (1.0 - 1e-12);
+    harness.state_mut().state.candidates.requirements.bore_mm = Some(under);
+    harness.run_steps(2);
+    harness.get_by_label_contains(&format!("fail: {:.3} > {under}", bore));
+    assert!(
+        !harness.state().panels.compare.job.is_running(),
+        "a limit runs nothing"
+    );
+}
+
+#[test]
+fn a_duplicate_name_and_a_ninth_candidate_are_refused_and_the_state_kept() {
+    let mut harness = quick_lab("");
+    pin(&mut harness);
+    // The name field: type "A" again.
+    let field = harness.get_by_role_and_label(Role::TextInput, "name");
+    field.click();
+    harness.run_steps(2);
+    harness
+        .input_mut()
+        .events
+        .push(egui::Event::Text("A".into()));
+    harness.run_steps(1);
+    let before = harness.state().state.candidates.clone();
+    harness
+        .get_by_role_and_label(Role::Button, "Pin as candidate")
+        .click();
+    harness.run_steps(2);
+    assert_eq!(harness.state().state.candidates, before);
+    // Under the field and in a notice.
+    assert!(
+        harness
+            .get_all_by_label_contains("another candidate is named `A`: give this one its own")
+            .count()
+            >= 1
+    );
+
+    for _ in 1..8 {
+        let state = &mut harness.state_mut().state;
+        let (params, budget) = (state.params, state.budget);
+        let name = state.candidates.free_name();
+        state.candidates.pin(&name, &params, &budget).unwrap();
+    }
+    harness.run_steps(2);
+    let full = harness.state().state.candidates.clone();
+    assert_eq!(full.pinned.len(), 8);
+    pin(&mut harness);
+    assert_eq!(harness.state().state.candidates, full);
+    assert!(
+        harness
+            .get_all_by_label_contains("at most 8 candidates: remove one first")
+            .count()
+            >= 1
+    );
+}
+
+/// The `fluxgate` binary of this workspace (`cargo build -p fluxgate-cli` first).
+fn fluxgate() -> PathBuf {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let target =
+        std::env::var_os("CARGO_TARGET_DIR").map_or_else(|| root.join("target"), PathBuf::from);
+    let binary = target
+        .join("debug")
+        .join(format!("fluxgate{}", std::env::consts::EXE_SUFFIX));
+    if !binary.exists() {
+        let status = Command::new(env!("CARGO"))
+            .args(["build", "-p", "fluxgate-cli", "--bin", "fluxgate"])
+            .current_dir(root)
+            .status()
+            .expect("cargo runs");
+        assert!(status.success(), "building fluxgate failed");
+    }
+    binary
+}
+
+#[test]
+fn the_exported_report_is_what_fluxgate_report_prints_on_the_exported_files() {
+    let mut state = UiState::default();
+    assert!(
+        fluxgate_lab::address::apply(
+            &mut state,
+            "budget_samples=500&budget_seed=7&budget_theta=10:120&budget_dip=-62.5\
+             &core_length=25&core_diameter=2.5&req_p95_abs_alpha=0.3&req_bore_mm=30"
+        )
+        .is_empty()
+    );
+    let (params, budget) = (state.params, state.budget);
+    state
+        .candidates
+        .pin("35° in 30 mm, 'tilted'", &params, &budget)
+        .unwrap();
+    state.params.built = fluxgate_review::layout_file::LayoutValues::angles([
+        45.0, -45.0, 0.3, 0.0, 0.1, 0.0, 0.0, 0.2,
+    ]);
+    *state
+        .params
+        .built
+        .channel_mut(fluxgate_model::ChannelKey::BiasX) = 0.004;
+    state.budget.sigma[1] = 0.2;
+    let (params, budget) = (state.params, state.budget);
+    state
+        .candidates
+        .pin("Ортогональный", &params, &budget)
+        .unwrap();
+
+    let mut job = ReviewJob::default();
+    job.sync(&state);
+    while job.is_running() {
+        job.advance(5.0, &fluxgate_lab::clock::now_ms);
+    }
+    let ReportState::Ready(report) = job.report(&state) else {
+        panic!("the report is ready");
+    };
+    let files = review::review_files(&state, &report);
+    let dir = std::env::temp_dir().join(format!("fluxgate-review-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    for f in &files[2..] {
+        std::fs::write(dir.join(&f.name), &f.bytes).unwrap();
+    }
+    for (i, json) in [(0, false), (1, true)] {
+        let args = review::command_args(&report, json);
+        let out = Command::new(fluxgate())
+            .args(&args)
+            .current_dir(&dir)
+            .output()
+            .expect("fluxgate runs");
+        assert!(
+            out.status.success(),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        let cli = std::fs::read(dir.join(&files[i].name)).unwrap();
+        let ours = &files[i].bytes;
+        assert!(ours.len() > 1000);
+        if *ours != cli {
+            let (a, b) = (String::from_utf8_lossy(ours), String::from_utf8_lossy(&cli));
+            let line = a.lines().zip(b.lines()).position(|(x, y)| x != y);
+            panic!(
+                "{} differs from the CLI's at line {line:?}:\n{:?}\n{:?}",
+                files[i].name,
+                line.and_then(|l| a.lines().nth(l)),
+                line.and_then(|l| b.lines().nth(l))
+            );
+        }
+        assert_eq!(files[i].command, review::command(&report, json));
+        let text = String::from_utf8_lossy(ours);
+        assert!(
+            text.contains("Ортогональный") && text.contains("--output"),
+            "{}",
+            files[i].name
+        );
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+}
