@@ -144,7 +144,7 @@ impl ReviewJob {
     pub fn progress(&self) -> f32 {
         match self.counts() {
             (_, 0) => 1.0,
-            #[allow(clippy::cast_precision_loss)]
+            #[allow(clippy::cast_precision_loss, clippy::cast_possible_truncation)] // 0 to 1
             (drawn, of) => (drawn as f64 / of as f64) as f32,
         }
     }

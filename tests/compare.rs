@@ -4,6 +4,7 @@
 //! Export → Review report's HTML and JSON, byte for byte what `fluxgate report` prints on the
 //! exported files (the built target/debug/fluxgate).
 #![cfg(not(target_arch = "wasm32"))]
+#![allow(clippy::float_cmp)] // the angles are exact: the ones set
 
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -11,7 +12,7 @@ use std::time::Instant;
 
 use eframe::egui::{self, accesskit::Role};
 use egui_kittest::Harness;
-use egui_kittest::kittest::{NodeT as _, Queryable as _};
+use egui_kittest::kittest::Queryable as _;
 use fluxgate_lab::FluxgateLab;
 use fluxgate_lab::export::review;
 use fluxgate_lab::review_job::{ReportState, ReviewJob};
@@ -198,11 +199,11 @@ fn verdicts_at_and_just_over_a_limit() {
     // At the limit: a pass; the limit just under the value: a fail.
     harness.state_mut().state.candidates.requirements.bore_mm = Some(bore);
     harness.run_steps(2);
-    harness.get_by_label_contains(&format!("pass: {:.3} ≤ {bore}", bore));
+    harness.get_by_label_contains(&format!("pass: {bore:.3} ≤ {bore}"));
     let under = bore * (1.0 - 1e-12);
     harness.state_mut().state.candidates.requirements.bore_mm = Some(under);
     harness.run_steps(2);
-    harness.get_by_label_contains(&format!("fail: {:.3} > {under}", bore));
+    harness.get_by_label_contains(&format!("fail: {bore:.3} > {under}"));
     assert!(
         !harness.state().panels.compare.job.is_running(),
         "a limit runs nothing"

@@ -246,7 +246,7 @@ fn perform_review(sources: &Sources<'_>, notices: &mut Notices) -> Result<(), St
     let files = review::review_files(sources.state, &report);
     let mut places = Vec::new();
     for file in &files {
-        let mime = if file.name.ends_with(".html") {
+        let mime = if file.name == review::HTML {
             "text/html"
         } else {
             "application/json"

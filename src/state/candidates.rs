@@ -167,7 +167,8 @@ impl CandidateSettings {
     pub fn free_name(&self) -> String {
         ('A'..='Z')
             .map(String::from)
-            .chain((1..).map(|n| format!("candidate {n}")))
+            // Nine of these for eight candidates: one is free.
+            .chain((1..=MAX_CANDIDATES + 1).map(|n| format!("candidate {n}")))
             .find(|n| self.pinned.iter().all(|c| c.name != *n))
             .unwrap_or_default()
     }

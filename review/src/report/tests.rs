@@ -240,7 +240,11 @@ fn a_report_made_a_slice_at_a_time_is_the_report_made_whole() {
     for (c, made) in s.candidates.iter().zip(&whole.candidates) {
         let mut run = super::CandidateRun::start(&s, c).unwrap();
         assert!(run.report(&requirements).is_none(), "not before its end");
-        assert_eq!(run.known().bore_mm, made.bore_mm, "known from the start");
+        assert_eq!(
+            run.known().bore_mm.to_bits(),
+            made.bore_mm.to_bits(),
+            "known from the start"
+        );
         let mut steps = 0;
         while !run.is_done() {
             assert!(run.trials_drawn() < run.trials_in_all());
