@@ -79,8 +79,8 @@ pub enum ReportState {
         /// Trials of every stage of every candidate.
         of: u64,
     },
-    /// A candidate cannot be run (its name in the engine's message) or the core is not one.
-    Refused(String),
+    /// A candidate cannot be run (the engine's reason, naming it) or the core is not one.
+    Refused(ReportError),
     /// Every candidate has run.
     Ready(Box<Report>),
 }
@@ -163,7 +163,10 @@ impl ReviewJob {
     #[must_use]
     pub fn report(&self, state: &UiState) -> ReportState {
         if let Some(e) = self.core_problem {
-            return ReportState::Refused(e.to_string());
+            return ReportState::Refused(ReportError::Housing {
+                name: String::new(),
+                source: e,
+            });
         }
         if state.candidates.pinned.is_empty() || self.slots.is_empty() {
             return ReportState::Empty;
@@ -174,7 +177,7 @@ impl ReviewJob {
             .map(|s| s.run.as_ref())
             .find(Result::is_err)
         {
-            return ReportState::Refused(e.to_string());
+            return ReportState::Refused(e.clone());
         }
         if self.is_running() {
             let (drawn, of) = self.counts();

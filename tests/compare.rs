@@ -354,3 +354,26 @@ fn the_exported_report_is_what_fluxgate_report_prints_on_the_exported_files() {
     }
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+#[test]
+fn a_candidate_whose_cores_cannot_fit_is_named_and_nothing_runs() {
+    let mut harness = quick_lab("");
+    pin(&mut harness);
+    // β1 + Δβ1 = 91°: the core lies past the housing's axis.
+    harness.state_mut().state.params.built.degrees[..2].copy_from_slice(&[90.0, 90.0]);
+    harness.run_steps(2);
+    pin(&mut harness);
+    harness.run_steps(2);
+    assert!(!harness.state().panels.compare.job.is_running());
+    harness.get_by_label_contains(
+        "candidate `B`: the tilt must be a finite angle with |β| < 90 degrees",
+    );
+    let refused = harness.state_mut().perform(
+        &egui::Context::default(),
+        fluxgate_lab::export::Action::Review,
+    );
+    assert!(
+        refused.unwrap_err().starts_with("candidate `B`: "),
+        "the export is refused by name"
+    );
+}

@@ -235,7 +235,10 @@ fn perform_review(sources: &Sources<'_>, notices: &mut Notices) -> Result<(), St
                 notices,
             );
         }
-        Some(ReportState::Refused(why)) => return refuse(Said::same(why), notices),
+        Some(ReportState::Refused(why)) => {
+            let said = Said::new(move |l| crate::messages::report_error(l, &why));
+            return refuse(said, notices);
+        }
         Some(ReportState::Empty) | None => {
             return refuse(
                 Said::tr(tx("pin a candidate first (the Compare tab)")),

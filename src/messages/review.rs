@@ -1,6 +1,8 @@
-//! The review engine's errors in the UI's language: a tolerance budget's and a housing's.
+//! The review engine's errors in the UI's language: a tolerance budget's, a housing's and a
+//! report's.
 //! English is each error's own `Display` (the same words as `fluxgate`).
 
+use fluxgate_review::report::ReportError;
 use fluxgate_review::{BudgetError, HousingError, MAX_POINTS};
 
 use super::layout_error;
@@ -52,6 +54,21 @@ pub fn housing_error(lang: Lang, error: &HousingError) -> String {
              housing axis and senses no cross-axis field), got {}",
             &[&beta],
         ),
+    }
+}
+
+/// Why the candidates cannot be run, in `lang`: the candidate named, the engine's reason.
+#[must_use]
+pub fn report_error(lang: Lang, why: &ReportError) -> String {
+    let (name, reason) = match why {
+        ReportError::Budget { name, source } => (name, budget_error(lang, source)),
+        ReportError::Housing { name, source } => (name, housing_error(lang, source)),
+        other => return other.to_string(),
+    };
+    if name.is_empty() {
+        reason
+    } else {
+        lang.fill("candidate `{}`: {}", &[name, &reason])
     }
 }
 

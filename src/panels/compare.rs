@@ -104,7 +104,10 @@ impl Compare {
         let report = match self.job.report(state) {
             ReportState::Empty => return,
             ReportState::Refused(why) => {
-                ui.label(RichText::new(why).color(on_theme(WARN, ui)));
+                ui.label(
+                    RichText::new(crate::messages::report_error(lang, &why))
+                        .color(on_theme(WARN, ui)),
+                );
                 return;
             }
             ReportState::Running { drawn, of } => {
@@ -204,9 +207,9 @@ impl Compare {
                     }
                     let c = &state.candidates.pinned[i];
                     ui.label(
-                        RichText::new(lang.fill(
+                        RichText::new(format!(
                             "β1 {}°, β2 {}°",
-                            &[&c.layout.degrees[0], &c.layout.degrees[1]],
+                            c.layout.degrees[0], c.layout.degrees[1]
                         ))
                         .weak(),
                     );
@@ -416,7 +419,7 @@ fn verdict_table(report: &Report, lang: Lang, ui: &mut egui::Ui) {
             ui.end_row();
             for (row, verdict) in first.verdicts.iter().enumerate() {
                 let (label, unit) = requirement_label(verdict.key);
-                ui.label(lang.fill("{} ≤ {} {}", &[&lang.tr(label), &verdict.limit, &unit]));
+                ui.label(format!("{} ≤ {} {unit}", lang.tr(label), verdict.limit));
                 for c in &report.candidates {
                     let Some(v) = c.verdicts.get(row) else {
                         ui.label("—");

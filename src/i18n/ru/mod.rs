@@ -22,6 +22,11 @@ pub const SAME_IN_BOTH: &[&str] = &[
     "= φ = {}°",
     "= 180° − φ",
     "welleng sensor_to_survey: atan2(g_y, g_x)",
+    // The Compare tab's figures (the report's own labels).
+    "p95 |Δα|",
+    "p95 |Δθ|",
+    "p95 |Δα| (°)",
+    "p95 |Δθ| (°)",
 ];
 
 /// Short forms, where room is scarce ([`crate::i18n::Lang::tr_short`]): the row names of the
