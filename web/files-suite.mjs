@@ -239,7 +239,9 @@ export async function runFiles({ chromium, executablePath, flags, backend, base,
     // report` commands the notice names print on the candidates' files downloaded with them.
     await page.evaluate(() => window.fluxgateLab.set({ analysis: 'compare', budget_samples: 300, req_p95_abs_alpha: 0.5, req_bore_mm: 30 }));
     await page.evaluate(() => window.fluxgateLab.set({ pin: 'A' }));
-    await page.evaluate(() => window.fluxgateLab.set({ beta1: 45, beta2: -45 }));
+    // The drawing is the believed layout when one is set apart (a believed file was dropped
+    // above): set both, so B's drawing is 45°, −45° either way.
+    await page.evaluate(() => window.fluxgateLab.set({ beta1: 45, beta2: -45, cal_beta1: 45, cal_beta2: -45 }));
     await page.evaluate(() => window.fluxgateLab.set({ pin: 'B' }));
     const ready = await page.waitForFunction(() => {
       const c = window.fluxgateLab.state().candidates;

@@ -153,16 +153,6 @@ impl Budget {
                     Err(e) => self.problem = Some(e),
                 }
             }
-            if ui
-                .button(lang.tr("Pin as candidate"))
-                .on_hover_text(lang.tr(
-                    "keeps the current drawing and this tolerance under the next free name, \
-                     for the Compare tab",
-                ))
-                .clicked()
-            {
-                pin_request = true;
-            }
             if let Some(job) = self.job.as_ref().filter(|_| running) {
                 ui.add(
                     egui::ProgressBar::new(job.progress())
@@ -172,6 +162,17 @@ impl Budget {
                 ui.label(running_text(job, crate::clock::now_ms(), lang));
             } else if stale {
                 ui.label(RichText::new(lang.tr("inputs changed since this run")).weak());
+            }
+            // After the run's words, so they never wrap around it.
+            if ui
+                .button(lang.tr("Pin as candidate"))
+                .on_hover_text(lang.tr(
+                    "keeps the current drawing and this tolerance under the next free name, \
+                     for the Compare tab",
+                ))
+                .clicked()
+            {
+                pin_request = true;
             }
         });
         if let Some(problem) = &self.problem {
