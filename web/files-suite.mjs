@@ -234,57 +234,6 @@ export async function runFiles({ chromium, executablePath, flags, backend, base,
         `${ours.length - 1} lines; ${command}${at < 0 ? '' : `; line ${at + 1}: lab ${JSON.stringify(ours[at])}, CLI ${JSON.stringify(theirs[at])}`}`);
     }
 
-    // Export → Review report: two candidates pinned by script, their budgets run a slice per
-    // frame in the Compare tab; the HTML and the JSON are byte for byte what the `fluxgate
-    // report` commands the notice names print on the candidates' files downloaded with them.
-    await page.evaluate(() => window.fluxgateLab.set({ analysis: 'compare', budget_samples: 300, req_p95_abs_alpha: 0.5, req_bore_mm: 30 }));
-    await page.evaluate(() => window.fluxgateLab.set({ pin: 'A' }));
-    // The drawing is the believed layout when one is set apart (a believed file was dropped
-    // above): set both, so B's drawing is 45°, −45° either way.
-    await page.evaluate(() => window.fluxgateLab.set({ beta1: 45, beta2: -45, cal_beta1: 45, cal_beta2: -45 }));
-    await page.evaluate(() => window.fluxgateLab.set({ pin: 'B' }));
-    const ready = await page.waitForFunction(() => {
-      const c = window.fluxgateLab.state().candidates;
-      return c.length === 2 && c.every((x) => x.verdicts !== null);
-    }, null, { timeout: 120000, polling: 100 }).then(() => true, () => false);
-    const candidates = await page.evaluate(() => window.fluxgateLab.state().candidates);
-    check(`${tag} state().candidates lists {name, layout, verdicts} once the budgets have run`,
-      ready && candidates.map((c) => c.name).join() === 'A,B' && candidates[1].layout.beta1 === 45
-        && candidates.every((c) => c.verdicts.p95_abs_alpha?.limit === 0.5 && typeof c.verdicts.bore_mm?.pass === 'boolean'),
-      JSON.stringify(candidates));
-    const reviewDir = mkdtempSync(join(tmpdir(), 'fluxgate-review-'));
-    const first = await page.evaluate(() => window.__downloads.length);
-    const reviewRefused = await page.evaluate(() => window.fluxgateLab.export('review'));
-    // The HTML, the JSON, two files per candidate and the requirements.
-    const got = reviewRefused === null && await page.waitForFunction((n) => window.__downloads.length >= n + 7, first, { timeout: 10000, polling: 20 }).then(() => true, () => false);
-    if (!got) {
-      check(`${tag} Export → Review report downloads its seven files`, false, String(reviewRefused));
-    } else {
-      const files = await page.evaluate(async (n) => Promise.all(window.__downloads.slice(n).map(async (d) => ({ name: d.name, text: await window.__blobs[d.href].text() }))), first);
-      for (const f of files) if (!f.name.startsWith('review-report.')) writeFileSync(join(reviewDir, f.name), f.text);
-      const messages = await page.evaluate(() => window.fluxgateLab.state().messages);
-      const note = messages.find((m) => m.includes('review-report.html')) ?? '';
-      const commands = [...note.matchAll(/`(fluxgate report [^`]+)`/g)].map((m) => m[1]);
-      check(`${tag} the review's notice names the two fluxgate report commands`, commands.length === 2, note);
-      for (const command of commands) {
-        const output = /--output (\S+)/.exec(command)?.[1];
-        const ours = files.find((f) => f.name === output);
-        let cli = '';
-        try {
-          execFileSync(resolve(fluxgate), command.split(' ').slice(1), { cwd: reviewDir, encoding: 'utf8', maxBuffer: 64 << 20 });
-          cli = readFileSync(join(reviewDir, output), 'utf8');
-        } catch (e) {
-          cli = String(e.stderr ?? e);
-        }
-        const a = (ours?.text ?? '').split('\n');
-        const b = cli.split('\n');
-        const at = a.findIndex((line, i) => line !== b[i]);
-        check(`${tag} ${output} is byte for byte what \`fluxgate report …\` prints on the exported files`,
-          ours !== undefined && cli === ours.text && a.length > 20,
-          `${command}${at < 0 ? '' : `; line ${at + 1}: lab ${JSON.stringify(a[at])}, CLI ${JSON.stringify(b[at])}`}`);
-      }
-    }
-
     // A figure as PNG: the map, with pixels; then the sweep from its tab, and the map again
     // from the Sweep tab: a picture of the map (its shape, not the sweep's), and the Sweep tab
     // still shown after.
@@ -367,6 +316,57 @@ export async function runFiles({ chromium, executablePath, flags, backend, base,
       check(`${tag} layout-fitted.json is byte for byte what \`fluxgate calibrate …\` prints on the saved stations`,
         cli === fittedFile.text && stationsFile.text.startsWith('gx,gy,gz,Fx,Fy,Fz\n') && stationsFile.text.split('\n').length === 42,
         `${command}; lab ${fittedFile.text.replace(/\s+/g, ' ').slice(0, 120)}…, CLI ${cli.replace(/\s+/g, ' ').slice(0, 120)}…`);
+    }
+
+    // Export → Review report: two candidates pinned by script, their budgets run a slice per
+    // frame in the Compare tab; the HTML and the JSON are byte for byte what the `fluxgate
+    // report` commands the notice names print on the candidates' files downloaded with them.
+    await page.evaluate(() => window.fluxgateLab.set({ analysis: 'compare', budget_samples: 300, req_p95_abs_alpha: 0.5, req_bore_mm: 30 }));
+    await page.evaluate(() => window.fluxgateLab.set({ pin: 'A' }));
+    // The drawing is the believed layout when one is set apart (a believed file was dropped
+    // above): set both, so B's drawing is 45°, −45° either way.
+    await page.evaluate(() => window.fluxgateLab.set({ beta1: 45, beta2: -45, cal_beta1: 45, cal_beta2: -45 }));
+    await page.evaluate(() => window.fluxgateLab.set({ pin: 'B' }));
+    const ready = await page.waitForFunction(() => {
+      const c = window.fluxgateLab.state().candidates;
+      return c.length === 2 && c.every((x) => x.verdicts !== null);
+    }, null, { timeout: 120000, polling: 100 }).then(() => true, () => false);
+    const candidates = await page.evaluate(() => window.fluxgateLab.state().candidates);
+    check(`${tag} state().candidates lists {name, layout, verdicts} once the budgets have run`,
+      ready && candidates.map((c) => c.name).join() === 'A,B' && candidates[1].layout.beta1 === 45
+        && candidates.every((c) => c.verdicts.p95_abs_alpha?.limit === 0.5 && typeof c.verdicts.bore_mm?.pass === 'boolean'),
+      JSON.stringify(candidates));
+    const reviewDir = mkdtempSync(join(tmpdir(), 'fluxgate-review-'));
+    const first = await page.evaluate(() => window.__downloads.length);
+    const reviewRefused = await page.evaluate(() => window.fluxgateLab.export('review'));
+    // The HTML, the JSON, two files per candidate and the requirements.
+    const got = reviewRefused === null && await page.waitForFunction((n) => window.__downloads.length >= n + 7, first, { timeout: 10000, polling: 20 }).then(() => true, () => false);
+    if (!got) {
+      check(`${tag} Export → Review report downloads its seven files`, false, String(reviewRefused));
+    } else {
+      const files = await page.evaluate(async (n) => Promise.all(window.__downloads.slice(n).map(async (d) => ({ name: d.name, text: await window.__blobs[d.href].text() }))), first);
+      for (const f of files) if (!f.name.startsWith('review-report.')) writeFileSync(join(reviewDir, f.name), f.text);
+      const messages = await page.evaluate(() => window.fluxgateLab.state().messages);
+      const note = messages.find((m) => m.includes('review-report.html')) ?? '';
+      const commands = [...note.matchAll(/`(fluxgate report [^`]+)`/g)].map((m) => m[1]);
+      check(`${tag} the review's notice names the two fluxgate report commands`, commands.length === 2, note);
+      for (const command of commands) {
+        const output = /--output (\S+)/.exec(command)?.[1];
+        const ours = files.find((f) => f.name === output);
+        let cli = '';
+        try {
+          execFileSync(resolve(fluxgate), command.split(' ').slice(1), { cwd: reviewDir, encoding: 'utf8', maxBuffer: 64 << 20 });
+          cli = readFileSync(join(reviewDir, output), 'utf8');
+        } catch (e) {
+          cli = String(e.stderr ?? e);
+        }
+        const a = (ours?.text ?? '').split('\n');
+        const b = cli.split('\n');
+        const at = a.findIndex((line, i) => line !== b[i]);
+        check(`${tag} ${output} is byte for byte what \`fluxgate report …\` prints on the exported files`,
+          ours !== undefined && cli === ours.text && a.length > 20,
+          `${command}${at < 0 ? '' : `; line ${at + 1}: lab ${JSON.stringify(a[at])}, CLI ${JSON.stringify(b[at])}`}`);
+      }
     }
 
     // Reset everything: the defaults, and nothing saved for the next visit.
