@@ -14,10 +14,11 @@
 //!   [`camera`], [`arrangement`] (where each panel goes for the window's size),
 //!   [`appearance`], [`format`], [`fonts`], [`frame_times`], [`persist`].
 //! - **What is computed**, by the model and the review engine: [`readout`] (every number
-//!   shown), [`analysis`] (sweeps, the map), [`budget_job`], [`calibration_run`],
-//!   [`survey`] (a survey file read and checked a slice a frame), [`live`] (a live sensor's
-//!   ports and the pipeline from its bytes to readings), [`scene`] (*what* the 3D view
-//!   shows, in R0), [`render`] (*how*: wgpu pipelines in
+//!   shown), [`analysis`] (sweeps, the map), [`budget_job`], [`review_job`] (the design
+//!   review's candidates and report), [`calibration_run`], [`survey`] (a survey file read
+//!   and checked a slice a frame), [`live`] (a live sensor's ports and the pipeline from its
+//!   bytes to readings), [`scene`] (*what* the 3D view shows, in R0), [`render`] (*how*:
+//!   wgpu pipelines in
 //!   egui_wgpu's callback resources), [`tour`], [`presets`].
 //! - **Words and files.** [`messages`]: every error said in the user's language, where it
 //!   is shown; [`address`]: the whole state's address, chaining the state's parts;
@@ -66,6 +67,7 @@ pub mod persist;
 pub mod presets;
 pub mod readout;
 pub mod render;
+pub mod review_job;
 pub mod scene;
 pub mod state;
 pub mod survey;

@@ -8,6 +8,7 @@ pub mod axes;
 pub mod budget;
 pub mod calibration;
 pub mod calibration_results;
+pub mod compare;
 pub mod controls;
 pub mod equations;
 pub mod export_menu;
@@ -58,6 +59,8 @@ pub struct Panels {
     pub live: live::Live,
     /// The Survey tab.
     pub survey: survey::Survey,
+    /// The Compare tab.
+    pub compare: compare::Compare,
     /// The 3D view.
     pub view: view::View,
     /// The tour window.
@@ -83,7 +86,8 @@ impl Panels {
             calibration,
             live: _, // the stream: a reset turns its source off through the state
             survey,
-            view: _, // the renderer
+            compare: _, // a cache of the state's candidates' runs
+            view: _,    // the renderer
             tour,
             help_open: _,
         } = self;
@@ -96,9 +100,10 @@ impl Panels {
     }
 
     /// The analysis panel's row of tabs (readouts, rotations, sweep, map, budget, housing,
-    /// calibration, survey), above the scrolled content so that it does not move with it.
+    /// calibration, survey, live, compare), above the scrolled content so that it does not
+    /// move with it.
     pub fn analysis_tabs(state: &mut UiState, lang: crate::i18n::Lang, ui: &mut egui::Ui) {
-        // Wrapped, not cut: seven tabs are wider than a narrow panel.
+        // Wrapped, not cut: eight tabs are wider than a narrow panel.
         ui.horizontal_wrapped(|ui| {
             for tab in Analysis::ALL {
                 ui.selectable_value(&mut state.analysis.shown, tab, lang.tr(tab.title()));
@@ -129,6 +134,7 @@ impl Panels {
                     self.calibration.take_file(stations);
                 }
             }
+            Analysis::Compare => self.compare.ui(state, ctx, ui),
         }
     }
 }

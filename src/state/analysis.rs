@@ -34,11 +34,13 @@ pub enum Analysis {
     Survey,
     /// A live sensor.
     Live,
+    /// The design review's candidates side by side.
+    Compare,
 }
 
 impl Analysis {
     /// Every tab, in order.
-    pub const ALL: [Self; 9] = [
+    pub const ALL: [Self; 10] = [
         Self::Readouts,
         Self::Rotations,
         Self::Sweep,
@@ -48,6 +50,7 @@ impl Analysis {
         Self::Calibration,
         Self::Survey,
         Self::Live,
+        Self::Compare,
     ];
 
     /// The name in the address (`analysis=…`).
@@ -63,6 +66,7 @@ impl Analysis {
             Self::Calibration => "calibration",
             Self::Live => "live",
             Self::Survey => "survey",
+            Self::Compare => "compare",
         }
     }
 
@@ -79,6 +83,7 @@ impl Analysis {
             Self::Calibration => tx("Calibration"),
             Self::Live => tx("Live"),
             Self::Survey => tx("Survey"),
+            Self::Compare => tx("Compare"),
         }
     }
 }
@@ -218,7 +223,7 @@ impl AnalysisSettings {
                     v,
                     &Analysis::ALL,
                     Analysis::name,
-                    tx("readouts, rotations, sweep, map, budget, housing, calibration, survey or live"),
+                    tx("readouts, rotations, sweep, map, budget, housing, calibration, survey, live or compare"),
                 )
                 .map(|a| s.shown = a)
             },

@@ -8,6 +8,7 @@ pub mod analysis;
 pub mod appearance;
 pub mod budget;
 pub mod calibration;
+pub mod candidates;
 pub mod housing;
 pub mod live;
 pub mod measured;
@@ -23,7 +24,7 @@ use crate::value::number_in;
 use setting::Setting;
 
 /// The UI's plain state: what a link or a saved session would restore.
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
+#[derive(Clone, Debug, Default, PartialEq)]
 pub struct UiState {
     /// Every input angle.
     pub params: Params,
@@ -52,6 +53,8 @@ pub struct UiState {
     pub measured: Option<measured::Measured>,
     /// The live sensor's settings (its stream is the Live tab's).
     pub live: live::LiveSettings,
+    /// The design review's candidates and requirements (the Compare tab).
+    pub candidates: candidates::CandidateSettings,
 }
 
 impl UiState {

@@ -56,8 +56,8 @@ pub(super) fn state_object(app: &mut FluxgateLab) -> Object {
     set(&out, "calibration", &calibration_object(app));
     set(&out, "live", &live_object(app));
     set(&out, "measured", &measured_object(app));
-    set(&out, "measured", &measured_object(app));
     set(&out, "survey", &survey_object(app));
+    set(&out, "candidates", &candidates_array(app));
 
     let readout = app.readout().clone();
     let readings = Object::new();
@@ -373,28 +373,6 @@ fn select_station(app: &mut FluxgateLab, value: &JsValue) -> Result<(), ParamErr
         .map_err(|_| bad())
 }
 
-/// `state().calibration`: the calibration tab's fit, `null` before the first.
-/// `state().measured`: where the readings shown came from (a survey's station, the live
-/// sensor) and whether their truth is known; null: simulated.
-fn measured_object(app: &FluxgateLab) -> JsValue {
-    app.state.measured.map_or(JsValue::NULL, |m| {
-        let o = Object::new();
-        let (source, station) = match m.source {
-            crate::state::measured::MeasuredSource::Survey { station } => ("survey", Some(station)),
-            crate::state::measured::MeasuredSource::Live => ("live", None),
-        };
-        set(&o, "source", &JsValue::from_str(source));
-        #[allow(clippy::cast_precision_loss)] // a station's index
-        set(
-            &o,
-            "station",
-            &station.map_or(JsValue::NULL, |s| JsValue::from_f64(s as f64)),
-        );
-        set(&o, "truth", &JsValue::from_bool(m.truth.is_some()));
-        o.into()
-    })
-}
-
 /// `state().live`: the live stream's source, whether its port is open, the format, the baud
 /// rate, the counters, the stations captured and whether it records; null when no source is
 /// on.
@@ -428,6 +406,54 @@ fn live_object(app: &FluxgateLab) -> JsValue {
     o.into()
 }
 
+/// `state().candidates`: each pinned candidate's `{name, layout, verdicts}` — its layout's
+/// values by key, and once every candidate's budget has run each requirement's
+/// `{limit, value, pass}` (null before).
+fn candidates_array(app: &mut FluxgateLab) -> Array {
+    use fluxgate_model::{ChannelKey, LayoutKey};
+    app.panels.compare.job.sync(&app.state);
+    let report = match app.panels.compare.job.report(&app.state) {
+        crate::review_job::ReportState::Ready(report) => Some(report),
+        _ => None,
+    };
+    let out = Array::new();
+    for (i, c) in app.state.candidates.pinned.iter().enumerate() {
+        let o = Object::new();
+        set(&o, "name", &JsValue::from_str(&c.name));
+        let layout = Object::new();
+        for key in LayoutKey::ALL {
+            set(&layout, key.name(), &JsValue::from_f64(c.layout.get(key)));
+        }
+        for key in ChannelKey::ALL {
+            set(
+                &layout,
+                key.name(),
+                &JsValue::from_f64(c.layout.channel(key)),
+            );
+        }
+        set(&o, "layout", &layout);
+        let verdicts =
+            report
+                .as_ref()
+                .and_then(|r| r.candidates.get(i))
+                .map_or(JsValue::NULL, |r| {
+                    let v = Object::new();
+                    for verdict in &r.verdicts {
+                        let one = Object::new();
+                        set(&one, "limit", &JsValue::from_f64(verdict.limit));
+                        set(&one, "value", &number_or_null(verdict.value));
+                        set(&one, "pass", &JsValue::from_bool(verdict.pass));
+                        set(&v, verdict.key, &one);
+                    }
+                    v.into()
+                });
+        set(&o, "verdicts", &verdicts);
+        out.push(&o);
+    }
+    out
+}
+
+/// `state().calibration`: the calibration tab's fit, `null` before the first.
 fn calibration_object(app: &FluxgateLab) -> JsValue {
     let Some(run) = &app.panels.calibration.run else {
         return JsValue::NULL;

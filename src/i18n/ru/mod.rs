@@ -6,6 +6,7 @@
 mod analysis;
 mod calibration;
 mod common;
+mod compare;
 mod live;
 mod live_serial;
 mod messages;
@@ -29,6 +30,11 @@ pub const SAME_IN_BOTH: &[&str] = &[
     "motioncal",
     "uni",
     "csv",
+    // The Compare tab's figures (the report's own labels).
+    "p95 |Δα|",
+    "p95 |Δθ|",
+    "p95 |Δα| (°)",
+    "p95 |Δθ| (°)",
 ];
 
 /// Short forms, where room is scarce ([`crate::i18n::Lang::tr_short`]): the row names of the
@@ -55,6 +61,7 @@ pub fn entries() -> impl Iterator<Item = (&'static str, &'static str)> {
         live::ENTRIES,
         live_serial::ENTRIES,
         survey::ENTRIES,
+        compare::ENTRIES,
     ]
     .into_iter()
     .flatten()

@@ -70,8 +70,8 @@ pub const ENTRIES: &[(&str, &str)] = &[
         "field или наклонение от -90 до 90 (°)",
     ),
     (
-        "readouts, rotations, sweep, map, budget, housing, calibration, survey or live",
-        "readouts, rotations, sweep, map, budget, housing, calibration, survey или live",
+        "readouts, rotations, sweep, map, budget, housing, calibration, survey, live or compare",
+        "readouts, rotations, sweep, map, budget, housing, calibration, survey, live или compare",
     ),
     ("alpha, theta or phi", "alpha, theta или phi"),
     (
