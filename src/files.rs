@@ -243,7 +243,8 @@ pub fn open(state: &mut UiState, lang: Lang, file: IncomingFile) -> Opened {
 
 /// What a dropped file is by its contents, where its name does not say: a `.csv` is a survey
 /// while the Survey tab is shown or when its header has none of the stations file's columns
-/// (`gx … Fz`, `alpha`, `theta`, `phi`, `dip`); a JSON object with `gravity` and `field` is a tool profile.
+/// (`gx … Fz`, `alpha`, `theta`, `phi`, `dip`) and is not a Live tab's recording (its first
+/// column `t_ms`: replayed on the Live tab); a JSON object with `gravity` and `field` is a tool profile.
 fn by_contents(state: &UiState, by_name: Destination, text: &str) -> Destination {
     match by_name {
         Destination::Stations => {
@@ -253,7 +254,10 @@ fn by_contents(state: &UiState, by_name: Destination, text: &str) -> Destination
                 .iter()
                 .chain(&["alpha", "theta", "phi", "dip"])
                 .any(|c| names.contains(c));
-            if state.analysis.shown == crate::analysis::Analysis::Survey || !stations {
+            // A Live tab's recording (`t_ms, …`) replays, unless the Survey tab is shown.
+            let recording = text.starts_with("t_ms,");
+            if state.analysis.shown == crate::analysis::Analysis::Survey || !(stations || recording)
+            {
                 Destination::Survey
             } else {
                 Destination::Stations

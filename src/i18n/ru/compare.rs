@@ -103,8 +103,6 @@ pub const ENTRIES: &[(&str, &str)] = &[
         "Требования не заданы: отметьте их выше.",
     ),
     ("requirement", "требование"),
-    ("pass", "выполнено"),
-    ("fail", "не выполнено"),
     (
         "the candidates' budgets are still running",
         "бюджеты вариантов ещё считаются",

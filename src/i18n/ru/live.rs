@@ -115,8 +115,4 @@ pub const ENTRIES: &[(&str, &str)] = &[
         "a window of 1 to 1000 readings",
         "окно от 1 до 1000 показаний",
     ),
-    (
-        "readouts, rotations, sweep, map, budget, housing, calibration or live",
-        "readouts, rotations, sweep, map, budget, housing, calibration или live",
-    ),
 ];

@@ -54,7 +54,8 @@ pub const ENTRIES: &[(&str, &str)] = &[
         "Показать показания этого замера в лаборатории",
     ),
     ("pass", "годен"),
-    ("fail", "брак"),
+    // Also the Compare tab's verdicts on a requirement.
+    ("fail", "не годен"),
     ("Plot", "График"),
     ("station number", "номер замера"),
     ("limits", "допуски"),
