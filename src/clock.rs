@@ -15,6 +15,11 @@ pub const IDLE_MIN_MS: f64 = 45.0;
 /// the first click after a pause can wait for the frame in progress.
 pub const IDLE_MAX_MS: f64 = 250.0;
 
+/// The most a frame gives the map while a slider is held (ms): the app's own work per dragged
+/// frame is 2–3 ms in the page, and its budget 4 ms. Work that takes longer (the 4° map of a
+/// new φ, ~1.2 ms in wasm) is spread over frames, the last whole result shown meanwhile.
+pub const HELD_WORK_MS: f64 = 1.0;
+
 /// Milliseconds of background work (map refinement, budgets, fits, the housing's curve) a frame
 /// may take. While the user is interacting: 8 ms, or 15 % of the last frame's time when frames
 /// are slow (a software-rendered display), at most 40. While not ([`IDLE_AFTER_S`] without

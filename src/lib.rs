@@ -29,8 +29,7 @@
 //!   `window.fluxgateLab`.
 //!
 //! Files over ~500 lines are one cohesive thing each: `render.rs` (one wgpu pipeline and
-//! its resources), `param_table.rs` (the table of every slider), `analysis.rs` (the sweep's
-//! and the map's computation).
+//! its resources), `param_table.rs` (the table of every slider).
 //!
 //! ## Conventions
 //! World space of the 3D view is R0 (x0 north, y0 east, z0 down); angles are degrees in the

@@ -115,8 +115,10 @@ export async function runAnalysis({ chromium, executablePath, flags, base, artif
     const sorted = moved.map((f) => f.total).sort((a, b) => a - b);
     const median = sorted.length ? sorted[Math.floor((sorted.length - 1) / 2)] : NaN;
     figures.mapDrag = { fps, medianCpuMs: median, refineMs: refined - released, frames: moved.length };
-    // Drag φ with the map visible: the map depends on φ, so each moved frame recomputes the 4°
-    // map (α and θ only move its cross-hair). Reported, not a budget.
+    // Drag φ with the map visible: the map depends on φ (α and θ only move its cross-hair), so
+    // while the slider is held the 4° map of the new φ is computed at most 1 ms a frame, the
+    // last whole map shown meanwhile (src/analysis/map.rs). The app's CPU per moved frame is
+    // held to the same 4 ms median as without the map.
     const phiRail = layout.sliders.phi;
     const phiY = phiRail.y + phiRail.height / 2;
     await page.evaluate(() => window.fluxgateLab.clearFrameTimes());
@@ -128,7 +130,9 @@ export async function runAnalysis({ chromium, executablePath, flags, base, artif
     const phiSorted = phiMoved.map((f) => f.total).sort((a, b) => a - b);
     const phiMedian = phiSorted.length ? phiSorted[Math.floor((phiSorted.length - 1) / 2)] : NaN;
     figures.mapPhiDrag = { medianCpuMs: phiMedian, refineMs: phiRefined - phiReleased, frames: phiMoved.length };
-    console.log(`  info [analysis] dragging φ with the map visible (the 4° map recomputed each moved frame): app CPU per moved frame median ${phiMedian.toFixed(2)} ms over ${phiMoved.length} frames; the 1° map back ${(phiRefined - phiReleased).toFixed(0)} ms after letting go`);
+    checkTiming('[analysis] dragging φ with the map visible: app CPU per moved frame ≤ 4 ms median',
+      phiMedian <= 4 && phiMoved.length >= 40,
+      `median ${phiMedian.toFixed(2)} ms over ${phiMoved.length} frames; the 1° map back ${(phiRefined - phiReleased).toFixed(0)} ms after letting go`);
     // The same drag with the readouts tab instead of the map: what the display itself allows.
     await page.evaluate(() => { location.hash = 'analysis=readouts'; });
     await frames(page, 8);

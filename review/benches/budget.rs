@@ -1,6 +1,7 @@
 //! Criterion benchmarks of the review engine: a 100 000-trial tolerance budget (Monte Carlo
-//! with the linearised figure, as `fluxgate budget` runs it), a 1° (α, θ) error map, and a
-//! 24-station stand calibration of the twelve fluxgate terms, and a 200-station field one.
+//! with the linearised figure, as `fluxgate budget` runs it), a 1° (α, θ) error map and the lab's
+//! 4° one, a 24-station stand calibration of the twelve fluxgate terms, and a 200-station field
+//! one.
 //!
 //! `cargo bench -p fluxgate-review --bench budget`
 
@@ -42,15 +43,23 @@ fn map_1deg(c: &mut Criterion) {
         span("70"),
     )
     .expect("a small grid");
+    // The lab's coarse map (4° cells), drawn while a slider the map depends on is dragged.
+    let coarse =
+        Grid::new(span("2:358:4"), span("2:178:4"), span("0"), span("70")).expect("a small grid");
     let mut group = c.benchmark_group("sweep");
     group.sample_size(10);
-    group.bench_function("map 360 x 180 (1 deg cells)", |b| {
-        b.iter(|| {
-            sweep(&instrument, &grid)
-                .filter_map(|(_, o)| o.errors.azimuth)
-                .fold(0.0_f64, |w, e| w.max(e.abs()))
+    for (name, grid) in [
+        ("map 360 x 180 (1 deg cells)", &grid),
+        ("map 90 x 45 (4 deg cells)", &coarse),
+    ] {
+        group.bench_function(name, |b| {
+            b.iter(|| {
+                sweep(&instrument, grid)
+                    .filter_map(|(_, o)| o.errors.azimuth)
+                    .fold(0.0_f64, |w, e| w.max(e.abs()))
+            });
         });
-    });
+    }
     group.finish();
 }
 

@@ -1,19 +1,21 @@
 //! The map: |α error| of one method over (α, θ) at the current φ and ν, as a heat map with a
 //! colour bar, a cross-hair at the current orientation and the hovered cell's value.
-//! Undefined cells are hatched, not drawn as zero. Coarse while a slider is dragged, 1° cells
-//! within a few frames of letting go ([`crate::analysis::ErrorMap`]).
+//! Undefined cells are hatched, not drawn as zero. Coarse while a slider is dragged (a moment
+//! behind the slider, and saying so), 1° cells within a few frames of letting go
+//! ([`crate::analysis::ErrorMap`]).
 
 use eframe::egui::{self, Color32, ColorImage, RichText, TextureOptions};
 use egui_plot::{HLine, Plot, PlotImage, PlotPoint, VLine};
 use fluxgate_model::Method;
 
-use crate::analysis::{ErrorMap, MAP_SIZE, MapSummary};
+use crate::analysis::{ErrorMap, MAP_SIZE, MapSummary, Pace};
 use crate::figures::Figure;
 use crate::format::{WARN, on_theme};
 use crate::i18n::Lang;
 use crate::lab_ctx::LabCtx;
 use crate::messages::layout_error;
 use crate::panels::export_menu::{self, Action};
+use crate::params::Params;
 use crate::state::UiState;
 
 /// The colour scale, low to high (viridis' stops).
@@ -105,16 +107,8 @@ impl Map {
             ui.checkbox(&mut settings.map_log, lang.tr("log scale"));
         });
         let (method, log) = (settings.map_method(), settings.map_log);
-        // Refine only when no slider is held (dragging stays at the coarse map's cost), for
-        // REFINE_MS a frame or the frame's usual background budget, whichever is more: the whole
-        // 1° map (64 800 evaluations, ~19 ms in wasm) in one or two frames even where frames are
-        // slow (a software-rendered display, where a frame is ~200 ms and every extra frame costs
-        // that much), while a frame that refines still stays above 30 frames/s.
-        let held = ui.input(|i| i.pointer.any_down());
-        let budget_ms = ctx.work_budget_ms.max(REFINE_MS);
-        let clock: &dyn Fn() -> f64 = &crate::clock::now_ms;
-        self.map
-            .update(&state.params, method, (!held).then_some((budget_ms, clock)));
+        let pace = pace(ui, ctx);
+        self.map.update(&state.params, method, pace);
         if !self.map.is_complete() && self.map.unusable.is_none() {
             ui.ctx().request_repaint();
         }
@@ -179,7 +173,9 @@ impl Map {
         let hovered = response.inner.filter(|_| response.response.hovered());
         let text = hover_text(hovered, (cells, cols, cell), [w, h], lang);
         ui.label(RichText::new(text).monospace());
-        ui.label(summary_text(self.map.summary(), cell, lang));
+        let shown = self.map.shown_params();
+        let behind = shown.filter(|_| !self.map.is_for(&state.params));
+        ui.label(summary_text(self.map.summary(), behind, cell, lang));
         if let Some(why) = &self.map.unusable {
             let text = format!("{}: {}", lang.tr(method.name()), layout_error(lang, why));
             ui.label(RichText::new(text).color(on_theme(WARN, ui)));
@@ -195,7 +191,47 @@ impl Map {
     }
 }
 
-fn summary_text(summary: Option<MapSummary>, cell: usize, lang: Lang) -> String {
+/// How much of this frame the map may take. While a slider is held, coarse maps only,
+/// [`crate::clock::HELD_WORK_MS`] a frame: the map shown stays the last whole one (said to be of
+/// an earlier state) until the next is done, so a dragged frame costs at most that. Otherwise
+/// refine for `REFINE_MS` a frame or the frame's usual background budget, whichever is more:
+/// the whole 1° map (64 800 evaluations, ~19 ms in wasm) in one or two frames even where frames
+/// are slow (a software-rendered display, where a frame is ~200 ms and every extra frame costs
+/// that much), while a frame that refines still stays above 30 frames/s.
+fn pace(ui: &egui::Ui, ctx: &LabCtx<'_>) -> Pace<'static> {
+    let clock: &'static dyn Fn() -> f64 = &crate::clock::now_ms;
+    if ui.input(|i| i.pointer.any_down()) {
+        Pace::Held {
+            budget_ms: crate::clock::HELD_WORK_MS,
+            clock,
+        }
+    } else {
+        Pace::Free {
+            budget_ms: ctx.work_budget_ms.max(REFINE_MS),
+            clock,
+        }
+    }
+}
+
+/// The line under the map: the 1° map's figures; or that it is refining; or, while it catches
+/// up with a dragged slider, which state the map shown is of (`behind`).
+fn summary_text(
+    summary: Option<MapSummary>,
+    behind: Option<&Params>,
+    cell: usize,
+    lang: Lang,
+) -> String {
+    if let Some(shown) = behind {
+        return lang.fill(
+            "Catching up with the sliders: the map shown is of an earlier setting (φ {}°, ν {}°; \
+             {}° cells)",
+            &[
+                &format!("{:.1}", shown.phi),
+                &format!("{:.1}", shown.dip),
+                &cell,
+            ],
+        );
+    }
     match summary {
         Some(s) => lang.fill(
             "1° cells at the current φ and ν: worst |α error| {}, rms {}, {} undefined cells \

@@ -6,6 +6,7 @@
 mod analysis;
 mod calibration;
 mod common;
+mod headroom;
 mod messages;
 mod panels;
 mod teaching;
@@ -44,6 +45,7 @@ pub fn entries() -> impl Iterator<Item = (&'static str, &'static str)> {
         analysis::ENTRIES,
         teaching::ENTRIES,
         messages::ENTRIES,
+        headroom::ENTRIES,
     ]
     .into_iter()
     .flatten()
