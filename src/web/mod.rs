@@ -90,6 +90,7 @@ pub(crate) fn before_frame(app: &mut FluxgateLab) {
     bridge.frames += 1;
     match bridge.frames {
         1 => {
+            mark("fluxgate:first-ui");
             bridge.first_ui_ms = Some(now_ms());
             show_status(None);
             let hash = location_hash();
@@ -112,7 +113,10 @@ pub(crate) fn before_frame(app: &mut FluxgateLab) {
             app.web.ctx.request_repaint();
             return;
         }
-        2 => bridge.first_frame_ms = Some(now_ms()),
+        2 => {
+            mark("fluxgate:first-frame");
+            bridge.first_frame_ms = Some(now_ms());
+        }
         _ => {}
     }
     if let Some(hash) = bridge.pending_hash.take() {
@@ -159,6 +163,9 @@ fn measure_canvas(app: &mut FluxgateLab) {
 /// Called at the end of every frame: writes the parameters into the address when they
 /// changed (`replaceState`, so no `hashchange` and no history entry per slider step).
 pub(crate) fn after_frame(app: &mut FluxgateLab) {
+    if app.web.frames == 1 {
+        mark("fluxgate:first-ui-done");
+    }
     if app.web.synced == Some(synced_state(app)) {
         return;
     }
@@ -202,8 +209,16 @@ pub(super) fn write_hash(app: &mut FluxgateLab) {
     }
 }
 
+/// A performance mark `name` (the start-up's steps, for the browser's timeline and the e2e).
+fn mark(name: &str) {
+    if let Some(performance) = web_sys::window().and_then(|w| w.performance()) {
+        let _ = performance.mark(name);
+    }
+}
+
 /// Starts the app on the page's canvas; installs `window.fluxgateLab` once it runs.
 pub fn start() {
+    mark("fluxgate:start");
     // Warnings and errors to the console; the end-to-end tests fail on console errors.
     let _ = eframe::WebLogger::init(log::LevelFilter::Warn);
     let runner = eframe::WebRunner::new();
@@ -218,12 +233,16 @@ pub fn start() {
             ));
             return;
         };
+        let options = web_options().await;
+        mark("fluxgate:webgpu-answered");
         let result = runner
             .start(
                 canvas,
-                web_options().await,
+                options,
                 Box::new(|cc| {
+                    mark("fluxgate:graphics-ready");
                     let mut app = FluxgateLab::new(cc);
+                    mark("fluxgate:app-created");
                     app.remember = true;
                     if let Some(tag) = web_sys::window().and_then(|w| w.navigator().language()) {
                         app.system_lang = crate::i18n::Lang::from_locale(&tag);

@@ -1,0 +1,47 @@
+// Where the time goes between navigation and the first rendered frame: the page's performance
+// marks (web/loader.js, src/web/mod.rs) and the wasm's fetch, over several fresh page loads.
+//   node web/marks.mjs --base http://127.0.0.1:PORT [--runs 5] [--backend webgl2|webgpu]
+// Prints each mark's time since navigation (ms), the median over the runs.
+import { chromium } from 'playwright-core';
+
+const args = Object.fromEntries(
+  process.argv.slice(2).reduce((pairs, a, i, all) => {
+    if (a.startsWith('--')) pairs.push([a.slice(2), all[i + 1] && !all[i + 1].startsWith('--') ? all[i + 1] : 'true']);
+    return pairs;
+  }, []),
+);
+const base = (args.base ?? 'http://127.0.0.1:8080').replace(/\/$/, '');
+const runs = Number(args.runs ?? 5);
+const FLAGS = {
+  webgl2: ['--use-gl=angle', '--use-angle=swiftshader', '--enable-unsafe-swiftshader'],
+  webgpu: ['--enable-unsafe-webgpu', '--enable-features=Vulkan', '--use-angle=vulkan', '--use-vulkan=swiftshader'],
+};
+const flags = [
+  '--no-sandbox', '--disable-background-networking', '--disable-component-update', '--disable-sync',
+  '--no-first-run', '--disable-quic', ...FLAGS[args.backend ?? 'webgl2'],
+];
+
+const all = {};
+for (let run = 0; run < runs; run += 1) {
+  const browser = await chromium.launch({ executablePath: process.env.CHROMIUM ?? '/usr/bin/chromium', headless: true, args: flags });
+  const context = await browser.newContext({ viewport: { width: 1440, height: 900 }, colorScheme: 'dark' });
+  const page = await context.newPage();
+  await page.goto(`${base}/`, { waitUntil: 'load' });
+  await page.waitForFunction(() => window.fluxgateLab && window.fluxgateLab.firstFrameMs() !== null, null, { timeout: 30000, polling: 20 });
+  const times = await page.evaluate(() => {
+    const out = {};
+    for (const m of performance.getEntriesByType('mark')) out[m.name] = m.startTime;
+    for (const r of performance.getEntriesByType('resource')) {
+      if (r.name.endsWith('.wasm')) { out['wasm fetch start'] = r.fetchStart; out['wasm fetch end'] = r.responseEnd; }
+    }
+    const nav = performance.getEntriesByType('navigation')[0];
+    out['dom content loaded'] = nav.domContentLoadedEventEnd;
+    out.firstFrameMs = window.fluxgateLab.firstFrameMs();
+    return out;
+  });
+  for (const [k, v] of Object.entries(times)) (all[k] ??= []).push(v);
+  await browser.close();
+}
+const median = (xs) => { const s = [...xs].sort((a, b) => a - b); return s[Math.floor((s.length - 1) / 2)]; };
+const rows = Object.entries(all).map(([k, v]) => [k, median(v), Math.min(...v), Math.max(...v)]).sort((a, b) => a[1] - b[1]);
+for (const [k, m, lo, hi] of rows) console.log(`${m.toFixed(0).padStart(6)} ms  (${lo.toFixed(0)}–${hi.toFixed(0)})  ${k}`);
