@@ -7,6 +7,7 @@ mod analysis;
 mod calibration;
 mod common;
 mod compare;
+mod headroom;
 mod live;
 mod live_serial;
 mod messages;
@@ -62,6 +63,7 @@ pub fn entries() -> impl Iterator<Item = (&'static str, &'static str)> {
         live_serial::ENTRIES,
         survey::ENTRIES,
         compare::ENTRIES,
+        headroom::ENTRIES,
     ]
     .into_iter()
     .flatten()
