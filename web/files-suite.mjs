@@ -324,6 +324,10 @@ export async function runFiles({ chromium, executablePath, flags, backend, base,
     // names prints, run on the downloaded believed layout and profile files and the survey.
     const examples = new URL('../docs/examples/', import.meta.url);
     const example = (name) => readFileSync(new URL(name, examples), 'utf8');
+    // From a fresh state: the checks above left a believed layout set apart from the built
+    // one, and the survey's verdicts are the believed layout's (the instrument's).
+    await page.evaluate(() => window.fluxgateLab.reset());
+    await frames(page, 5);
     await page.evaluate(() => window.fluxgateLab.set({ analysis: 'survey', lat: 58.4, lon: 1.9, alt_km: 0, date: '2026-06-01' }));
     await dropFile(page, 'mwd-built.json', example('mwd-built.json'));
     await frames(page, 5);
@@ -343,6 +347,8 @@ export async function runFiles({ chromium, executablePath, flags, backend, base,
       surveyErrors.length === 0 && picked.survey?.selected === 18 && picked.measured?.source === 'survey' && picked.measured?.station === 18,
       JSON.stringify({ surveyErrors, survey: picked.survey, measured: picked.measured }));
     const qcFile = await download(page, 'csv:survey-qc');
+    // The QC table's notice, read before the next downloads' notices take its place.
+    const qcMessages = await page.evaluate(() => window.fluxgateLab.state().messages);
     const profileFile = await download(page, 'survey-profile');
     const surveyBelieved = await download(page, 'layout:believed');
     if (qcFile.refused || profileFile.refused || surveyBelieved.refused) {
@@ -351,8 +357,7 @@ export async function runFiles({ chromium, executablePath, flags, backend, base,
       writeFileSync(join(dir, profileFile.name), profileFile.text);
       writeFileSync(join(dir, surveyBelieved.name), surveyBelieved.text);
       writeFileSync(join(dir, 'survey.csv'), example('survey.csv'));
-      const messages = await page.evaluate(() => window.fluxgateLab.state().messages);
-      const note = messages.find((m) => m.includes(qcFile.name)) ?? '';
+      const note = qcMessages.find((m) => m.includes(qcFile.name)) ?? '';
       const command = /what `([^`]+)` prints/.exec(note)?.[1] ?? '';
       const [line, input] = command.split(' < ');
       let cli = '';
