@@ -6,7 +6,6 @@
 #![cfg(not(target_arch = "wasm32"))]
 #![allow(clippy::float_cmp)] // the angles are exact: the ones set
 
-use std::path::{Path, PathBuf};
 use std::process::Command;
 use std::time::Instant;
 
@@ -20,7 +19,7 @@ use fluxgate_lab::state::UiState;
 
 mod support;
 
-use support::lab_at;
+use support::{fluxgate, lab_at};
 
 /// Few trials and three terms, so a budget runs in a few frames.
 const QUICK: &str = "analysis=compare&budget_samples=400&tol_beta1=0.1&tol_noise_m=0.001\
@@ -254,25 +253,6 @@ fn a_duplicate_name_and_a_ninth_candidate_are_refused_and_the_state_kept() {
             .count()
             >= 1
     );
-}
-
-/// The `fluxgate` binary of this workspace (`cargo build -p fluxgate-cli` first).
-fn fluxgate() -> PathBuf {
-    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
-    let target =
-        std::env::var_os("CARGO_TARGET_DIR").map_or_else(|| root.join("target"), PathBuf::from);
-    let binary = target
-        .join("debug")
-        .join(format!("fluxgate{}", std::env::consts::EXE_SUFFIX));
-    if !binary.exists() {
-        let status = Command::new(env!("CARGO"))
-            .args(["build", "-p", "fluxgate-cli", "--bin", "fluxgate"])
-            .current_dir(root)
-            .status()
-            .expect("cargo runs");
-        assert!(status.success(), "building fluxgate failed");
-    }
-    binary
 }
 
 #[test]

@@ -2,7 +2,6 @@
 //! the command is run, with the layout and tolerance files the lab saves.
 #![cfg(not(target_arch = "wasm32"))]
 
-use std::path::{Path, PathBuf};
 use std::process::Command;
 
 use fluxgate_lab::analysis::SweepAxis;
@@ -13,25 +12,8 @@ use fluxgate_lab::{Params, UiState};
 use fluxgate_model::Method;
 use fluxgate_review::{Core, layout_file};
 
-/// The `fluxgate` binary of this workspace, built if a plain `cargo test -p fluxgate-lab` has
-/// not built it.
-fn fluxgate() -> PathBuf {
-    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
-    let target =
-        std::env::var_os("CARGO_TARGET_DIR").map_or_else(|| root.join("target"), PathBuf::from);
-    let binary = target
-        .join("debug")
-        .join(format!("fluxgate{}", std::env::consts::EXE_SUFFIX));
-    if !binary.exists() {
-        let status = Command::new(env!("CARGO"))
-            .args(["build", "-p", "fluxgate-cli", "--bin", "fluxgate"])
-            .current_dir(root)
-            .status()
-            .expect("cargo runs");
-        assert!(status.success(), "building fluxgate failed");
-    }
-    binary
-}
+mod support;
+use support::fluxgate;
 
 /// Writes the layout (and tolerance) files into a fresh directory and runs `export.command`
 /// there; returns its stdout.

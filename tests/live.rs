@@ -5,7 +5,7 @@
 //! --format` on the same lines.
 #![cfg(not(target_arch = "wasm32"))] // renders natively (tests/support)
 
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 use std::process::{Command, Stdio};
 
 use eframe::egui;
@@ -19,25 +19,7 @@ use fluxgate_review::line_protocol::LineFormat;
 use fluxgate_review::profile::{Reference, STANDARD_GRAVITY, ToolProfile};
 
 mod support;
-
-/// The `fluxgate` binary of this workspace (built if need be).
-fn fluxgate() -> PathBuf {
-    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
-    let target =
-        std::env::var_os("CARGO_TARGET_DIR").map_or_else(|| root.join("target"), PathBuf::from);
-    let binary = target
-        .join("debug")
-        .join(format!("fluxgate{}", std::env::consts::EXE_SUFFIX));
-    if !binary.exists() {
-        let status = Command::new(env!("CARGO"))
-            .args(["build", "-p", "fluxgate-cli", "--bin", "fluxgate"])
-            .current_dir(root)
-            .status()
-            .expect("cargo runs");
-        assert!(status.success(), "building fluxgate failed");
-    }
-    binary
-}
+use support::fluxgate;
 
 fn temp_dir(name: &str) -> PathBuf {
     let dir = std::env::temp_dir().join(format!("fluxgate-live-{name}-{}", std::process::id()));

@@ -6,7 +6,7 @@
 
 use std::fmt::Write as _;
 use std::io::Write as _;
-use std::path::{Path, PathBuf};
+use std::path::Path;
 use std::process::{Command, Stdio};
 
 use eframe::egui::{self, accesskit::Role};
@@ -17,6 +17,7 @@ use fluxgate_lab::analysis::Analysis;
 use fluxgate_lab::state::measured::MeasuredSource;
 
 mod support;
+use support::fluxgate;
 
 /// The North Sea place the example survey was made at.
 const PLACE: &str = "#lat=58.4&lon=1.9&date=2026-06-01";
@@ -26,24 +27,6 @@ fn example(name: &str) -> String {
         .join("docs/examples")
         .join(name);
     std::fs::read_to_string(path).unwrap()
-}
-
-fn fluxgate() -> PathBuf {
-    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
-    let target =
-        std::env::var_os("CARGO_TARGET_DIR").map_or_else(|| root.join("target"), PathBuf::from);
-    let binary = target
-        .join("debug")
-        .join(format!("fluxgate{}", std::env::consts::EXE_SUFFIX));
-    if !binary.exists() {
-        let status = Command::new(env!("CARGO"))
-            .args(["build", "-p", "fluxgate-cli", "--bin", "fluxgate"])
-            .current_dir(root)
-            .status()
-            .expect("cargo runs");
-        assert!(status.success(), "building fluxgate failed");
-    }
-    binary
 }
 
 /// Runs the export's `command` (`fluxgate qc … < survey.csv`) in `dir`, the input fed from

@@ -96,3 +96,23 @@ pub fn literal(text: &str) -> Option<(String, usize)> {
     }
     None
 }
+
+/// The `fluxgate` binary of this workspace, built first if it is not there (the tests that
+/// run it compare the lab's exports with what the CLI prints).
+pub fn fluxgate() -> PathBuf {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let target =
+        std::env::var_os("CARGO_TARGET_DIR").map_or_else(|| root.join("target"), PathBuf::from);
+    let binary = target
+        .join("debug")
+        .join(format!("fluxgate{}", std::env::consts::EXE_SUFFIX));
+    if !binary.exists() {
+        let status = std::process::Command::new(env!("CARGO"))
+            .args(["build", "-p", "fluxgate-cli", "--bin", "fluxgate"])
+            .current_dir(root)
+            .status()
+            .expect("cargo runs");
+        assert!(status.success(), "building fluxgate failed");
+    }
+    binary
+}
