@@ -67,12 +67,12 @@ usage: fluxgate-lab [--serial PATH|- [--baud N]]
 
 /// What the desktop lab's command line asks for: a serial device and its baud rate
 /// (`--serial PATH --baud N`, `--serial=PATH`; the baud rate defaults to
-/// [`super::serial::BAUD_DEFAULT`]), or nothing.
+/// [`super::port::BAUD_DEFAULT`]), or nothing.
 ///
 /// # Errors
 /// What is wrong with the arguments, in a sentence; an empty one for `--help`.
 pub fn from_args(args: impl IntoIterator<Item = String>) -> Result<Option<(Device, u32)>, String> {
-    use super::serial::{BAUD_DEFAULT, BAUD_MAX, BAUD_MIN};
+    use super::port::{BAUD_DEFAULT, BAUD_MAX, BAUD_MIN};
     let (mut device, mut baud) = (None, None);
     let mut args = args.into_iter();
     while let Some(arg) = args.next() {

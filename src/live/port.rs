@@ -4,6 +4,13 @@
 //! browser's Web Serial, a serial device or stdin on the desktop, the simulated board, a
 //! replay) is a `Port`, so all of them run the same pipeline.
 
+/// The slowest baud rate offered.
+pub const BAUD_MIN: u32 = 9600;
+/// The fastest baud rate offered.
+pub const BAUD_MAX: u32 = 2_000_000;
+/// The baud rate of PJRC MotionCal's sketches, and the one offered first.
+pub const BAUD_DEFAULT: u32 = 115_200;
+
 /// What a port reports when polled.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub enum PortEvent {

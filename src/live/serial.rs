@@ -9,12 +9,7 @@
 use super::port::Port;
 use crate::i18n::{Lang, tx};
 
-/// The slowest baud rate offered.
-pub const BAUD_MIN: u32 = 9600;
-/// The fastest baud rate offered.
-pub const BAUD_MAX: u32 = 2_000_000;
-/// The baud rate of PJRC MotionCal's sketches, and the one offered first.
-pub const BAUD_DEFAULT: u32 = 115_200;
+pub use super::port::{BAUD_DEFAULT, BAUD_MAX, BAUD_MIN};
 
 /// Opens the serial port at `baud`: in the browser, the port the user picks in the browser's
 /// port picker (call it from the click on *Connect a sensor…*: the picker needs the user's
