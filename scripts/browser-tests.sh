@@ -22,6 +22,10 @@ esac
 export CARGO_PROFILE_RELEASE_DEBUG_ASSERTIONS=true
 export CARGO_PROFILE_RELEASE_OVERFLOW_CHECKS=true
 export CHROMEDRIVER="${CHROMEDRIVER:-/usr/bin/chromedriver}"
+# The runner gives the whole suite WASM_BINDGEN_TEST_TIMEOUT seconds (its default, 20, is the
+# review suite's time on a loaded machine: it timed out there at load 6); the outer limit
+# below stays the one that ends a hung run.
+export WASM_BINDGEN_TEST_TIMEOUT="${WASM_BINDGEN_TEST_TIMEOUT:-240}"
 
 cargo test --release --target wasm32-unknown-unknown -p "$package" --no-run
 scripts/contained.sh "${BROWSER_TESTS_TIMEOUT:-300}" wasm-pack test --release --headless --chrome "$crate"
