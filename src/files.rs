@@ -10,7 +10,8 @@
 //! `steps` is a tour ([`crate::tour`]) and opens as one. A `.csv` file is a stations file
 //! for the calibration tab ([`crate::calibration_run::StationsFile`]) when its header has
 //! any of its columns and the Survey tab is not shown, else a survey file for the Survey tab; a JSON
-//! object with `gravity` and `field` is the Survey tab's tool profile.
+//! object with `gravity` and `field` is the Survey tab's tool profile, and one with a QC limit's
+//! key (`gtotal_mg`, `btotal_nT`, `dip_deg`) or a name saying `limits` its limits file.
 
 use std::cell::RefCell;
 use std::rc::Rc;
@@ -75,6 +76,8 @@ pub enum Destination {
     Survey,
     /// The Survey tab's tool profile.
     Profile,
+    /// The Survey tab's limits file (`fluxgate qc --limits`).
+    Limits,
 }
 
 impl Destination {
@@ -168,6 +171,8 @@ pub enum Arrival {
     Survey(String, String),
     /// A tool profile for the Survey tab: the file's name and the profile.
     Profile(String, fluxgate_review::profile::ToolProfile),
+    /// QC limits for the Survey tab: the file's name and the limits.
+    Limits(String, fluxgate_review::qc::Limits),
 }
 
 /// A file opened: its name (empty for a dropped file without one), and its news (with what it
@@ -197,7 +202,7 @@ pub fn open(state: &mut UiState, lang: Lang, file: IncomingFile) -> Opened {
         let destination = if picked {
             destination
         } else {
-            by_contents(state, destination, &text)
+            by_contents(state, destination, &name, &text)
         };
         let target = match destination {
             Destination::Layout(target) => target,
@@ -212,6 +217,7 @@ pub fn open(state: &mut UiState, lang: Lang, file: IncomingFile) -> Opened {
             }
             Destination::Survey => return Ok(open_survey(state, &name, text)),
             Destination::Profile => return open_profile(&name, &text),
+            Destination::Limits => return open_limits(&name, &text),
             Destination::Stations => {
                 let shown = if name.is_empty() {
                     lang.tr("dropped file")
@@ -245,7 +251,7 @@ pub fn open(state: &mut UiState, lang: Lang, file: IncomingFile) -> Opened {
 /// while the Survey tab is shown or when its header has none of the stations file's columns
 /// (`gx … Fz`, `alpha`, `theta`, `phi`, `dip`) and is not a Live tab's recording (its first
 /// column `t_ms`: replayed on the Live tab); a JSON object with `gravity` and `field` is a tool profile.
-fn by_contents(state: &UiState, by_name: Destination, text: &str) -> Destination {
+fn by_contents(state: &UiState, by_name: Destination, name: &str, text: &str) -> Destination {
     match by_name {
         Destination::Stations => {
             let header = text.lines().find(|l| !l.trim().is_empty()).unwrap_or("");
@@ -264,6 +270,7 @@ fn by_contents(state: &UiState, by_name: Destination, text: &str) -> Destination
             }
         }
         Destination::Layout(_) if is_profile(text) => Destination::Profile,
+        Destination::Layout(_) if is_limits(name, text) => Destination::Limits,
         other => other,
     }
 }
@@ -274,6 +281,29 @@ fn is_profile(text: &str) -> bool {
         v.as_object()
             .is_some_and(|o| o.contains_key("gravity") && o.contains_key("field"))
     })
+}
+
+/// Whether `text` is a JSON object with a QC limit's key, or a JSON object in a file whose
+/// name says `limits` (so that a limits file with a misspelt key is refused with the key
+/// named, not read as a layout).
+fn is_limits(name: &str, text: &str) -> bool {
+    serde_json::from_str::<serde_json::Value>(text).is_ok_and(|v| {
+        v.as_object().is_some_and(|o| {
+            name.to_ascii_lowercase().contains("limits")
+                || ["gtotal_mg", "btotal_nT", "dip_deg"]
+                    .iter()
+                    .any(|k| o.contains_key(*k))
+        })
+    })
+}
+
+/// Reads `text` as QC limits for the Survey tab (the review crate's parser, as `fluxgate qc
+/// --limits` reads them).
+fn open_limits(name: &str, text: &str) -> Result<(Said, Option<Arrival>), Said> {
+    let limits = fluxgate_review::qc::Limits::parse(text)
+        .map_err(|e| Said::new(move |l| crate::messages::limits_file_error(l, &e)))?;
+    let news = Said::tr("opened as the Survey tab's limits file");
+    Ok((news, Some(Arrival::Limits(name.to_owned(), limits))))
 }
 
 /// Hands `text` to the Survey tab as a survey file, and shows the tab (the rows are read a

@@ -12,7 +12,7 @@
 
 use fluxgate_model::{Layout, Method, Readings, Recovery};
 use fluxgate_review::profile::{Reference, ToolProfile};
-use fluxgate_review::qc::{Limits, StationQc, Status, check};
+use fluxgate_review::qc::{LimitSource, Limits, StationQc, Status};
 use fluxgate_review::table::{QC_COLUMNS, RowWriter};
 
 /// The name the Survey tab exports a profile file under (and names in the QC table's
@@ -26,13 +26,18 @@ pub struct SurveySetup {
     pub profile: ToolProfile,
     /// The Earth's field and gravity the stations are held against.
     pub reference: Reference,
-    /// The limits of the three checks.
-    pub limits: Limits,
+    /// The limits of the three checks: the same for every station, or each station's own
+    /// from the tool's tolerance budget.
+    pub limits: LimitSource,
     /// The layout the instrument believes (the exact method's recovery undoes it).
     pub believed: Layout,
-    /// The flags of `fluxgate qc` that say the same profile and reference (`--profile
-    /// mwd.json --place 58.4,1.9,0,2026-06-01`): the QC table's command.
+    /// The flags of `fluxgate qc` that say the same profile, reference and limits
+    /// (`--profile survey-profile.json --place 58.4,1.9,0,2026-06-01 --limits-from
+    /// tolerance.json`): the QC table's command.
     pub flags: String,
+    /// The files the flags name that the lab writes beside the QC table (the profile, the
+    /// limits or tolerance file): each name and text.
+    pub files: Vec<(String, String)>,
 }
 
 /// Why a survey file cannot be read at all (a bad row is not this: it keeps its place).
@@ -90,6 +95,9 @@ pub struct SurveyRow {
     pub verdict: Verdict,
     /// d_gtotal (mg), d_btotal (nT), d_dip (°), where defined.
     pub deltas: [Option<f64>; 3],
+    /// The limits the station was held to (mg, nT, °), where it has them (a station the
+    /// tolerance budget gives no limit has none).
+    pub limits: Option<Limits>,
 }
 
 /// The pass / fail / undefined counts.
@@ -230,15 +238,20 @@ impl SurveyRead {
             let readings = self.raw(&fields, number).map(|raw| {
                 Readings::from_array(self.setup.profile.to_model(raw, &self.setup.reference))
             });
-            let (verdict, deltas) = match &readings {
+            let (verdict, deltas, limits) = match &readings {
                 Ok(r) => {
-                    let qc = check(r, &self.recovery, &self.setup.reference, &self.setup.limits);
+                    let qc = self.judge(r);
+                    let l = qc.limits;
                     (
                         Verdict::of(&qc.status),
                         [qc.d_gtotal_mg, qc.d_btotal_nt, qc.d_dip_deg],
+                        [l.gtotal_mg, l.btotal_nt, l.dip_deg]
+                            .iter()
+                            .all(|v| v.is_finite())
+                            .then_some(l),
                     )
                 }
-                Err(_) => (Verdict::Undefined, [None; 3]),
+                Err(_) => (Verdict::Undefined, [None; 3], None),
             };
             match verdict {
                 Verdict::Pass => self.counts.pass += 1,
@@ -251,6 +264,7 @@ impl SurveyRead {
                 readings,
                 verdict,
                 deltas,
+                limits,
             });
             return true;
         }
@@ -313,18 +327,27 @@ impl SurveyRead {
     pub fn station(&self, i: usize) -> Option<Result<StationQc, &str>> {
         let row = self.rows.get(i)?;
         Some(match &row.readings {
-            Ok(r) => Ok(check(
-                r,
-                &self.recovery,
-                &self.setup.reference,
-                &self.setup.limits,
-            )),
+            Ok(r) => Ok(self.judge(r)),
             Err(why) => Err(why.as_str()),
         })
     }
 
+    /// One station's readings checked as `fluxgate qc` checks them.
+    fn judge(&self, readings: &Readings) -> StationQc {
+        self.setup
+            .limits
+            .judge(readings, &self.recovery, &self.setup.reference)
+    }
+
+    /// Whether the stations are held to limits of their own (from the tolerance budget).
+    #[must_use]
+    pub fn limits_vary(&self) -> bool {
+        matches!(self.setup.limits, LimitSource::Budget(_))
+    }
+
     /// The command whose output [`SurveyRead::qc_table`] is, run where the believed layout
-    /// was saved as `layout-believed.json` (and a profile file as the flags name it).
+    /// was saved as `layout-believed.json` and the setup's files beside it
+    /// ([`SurveySetup::files`]).
     #[must_use]
     pub fn command(&self) -> String {
         let file = if self.name.is_empty() || self.name.contains(char::is_whitespace) {
@@ -358,6 +381,20 @@ impl SurveyRead {
         }
         String::from_utf8_lossy(&bytes).into_owned()
     }
+}
+
+/// The names in the header of a survey file's text (its first non-blank line), trimmed;
+/// empty when it has none. What the Survey tab offers to pick a profile's columns from.
+#[must_use]
+pub fn header_names(text: &str) -> Vec<String> {
+    let mut from = 0;
+    while let Some((line, next)) = next_line(text, from) {
+        if !line.trim().is_empty() {
+            return split(line).iter().map(|f| f.trim().to_owned()).collect();
+        }
+        from = next;
+    }
+    Vec::new()
 }
 
 /// The line starting at byte `from` (without its `\n` and a `\r` before it), and where the

@@ -7,9 +7,7 @@ use std::io::{Read, Write};
 use std::path::PathBuf;
 
 use fluxgate_model::{Method, Readings, Recovery};
-use fluxgate_review::Tolerance;
 use fluxgate_review::profile::{Reference, ToolProfile};
-use fluxgate_review::qc::{Limits, StationQc, Status, check, limits_from};
 use lexopt::prelude::*;
 
 use crate::profiled::{ProfiledInput, ProfiledRow, ReferenceArgs, ReferenceFlags};
@@ -46,14 +44,7 @@ pub enum LimitsArgs {
     FromTolerance(PathBuf),
 }
 
-/// The limits a run holds each station to.
-#[derive(Clone, Debug)]
-pub enum LimitSource {
-    /// The same for every station.
-    Fixed(Limits),
-    /// 3σ of this tolerance around the believed layout, at each station's orientation.
-    Budget(Box<(Tolerance, fluxgate_model::Layout)>),
-}
+pub use fluxgate_review::qc::LimitSource;
 
 /// Parses the options. `Ok(None)` means `--help`.
 ///
@@ -100,49 +91,6 @@ pub fn parse(parser: &mut lexopt::Parser) -> Result<Option<QcArgs>, String> {
     }))
 }
 
-/// One station checked within the run's limits.
-fn judged(
-    readings: &Readings,
-    recovery: &Recovery,
-    reference: &Reference,
-    limits: &LimitSource,
-) -> StationQc {
-    match limits {
-        LimitSource::Fixed(limits) => check(readings, recovery, reference, limits),
-        LimitSource::Budget(budget) => {
-            let (tolerance, believed) = &**budget;
-            // Measured first (the limits are the defaults' until the station's are known).
-            let measured = check(readings, recovery, reference, &Limits::default());
-            let own = measured
-                .orientation()
-                .and_then(|o| limits_from(tolerance, believed, recovery, &o, reference));
-            match own {
-                Some(own) => measured.within(&own),
-                None if matches!(measured.status, Status::Undefined(_)) => StationQc {
-                    limits: NO_LIMITS,
-                    ..measured
-                },
-                None => StationQc {
-                    limits: NO_LIMITS,
-                    status: Status::Undefined(
-                        "the tolerance file gives this station no limit (no term in it moves \
-                         the total gravity, the total field or the dip here)"
-                            .into(),
-                    ),
-                    ..measured
-                },
-            }
-        }
-    }
-}
-
-/// Limits not known (written as empty cells).
-const NO_LIMITS: Limits = Limits {
-    gtotal_mg: f64::NAN,
-    btotal_nt: f64::NAN,
-    dip_deg: f64::NAN,
-};
-
 /// Runs the check over `input`'s rows, writing the table to `output`.
 ///
 /// # Errors
@@ -171,7 +119,7 @@ pub fn run<R: Read, W: Write>(
     {
         let qc = raw.as_ref().ok().map(|raw| {
             let readings = Readings::from_array(profile.to_model(*raw, reference));
-            judged(&readings, recovery, reference, limits)
+            limits.judge(&readings, recovery, reference)
         });
         let fields: Vec<&str> = passthrough.iter().map(String::as_str).collect();
         let result = match (&qc, &raw) {

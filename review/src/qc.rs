@@ -251,8 +251,10 @@ pub fn check(
 }
 
 mod budget_limits;
+mod source;
 
 pub use budget_limits::{limits_from, sigmas};
+pub use source::{LimitSource, NO_BUDGET_LIMIT, NO_LIMITS};
 
 /// The verdict on the deltas within `limits`; `why` says why when there is nothing to judge.
 fn judge(

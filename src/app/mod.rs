@@ -266,6 +266,9 @@ impl FluxgateLab {
                         Some(Arrival::Profile(name, profile)) => {
                             self.panels.survey.take_profile(name, profile);
                         }
+                        Some(Arrival::Limits(name, limits)) => {
+                            self.panels.survey.take_limits(name, limits);
+                        }
                         None => {}
                     }
                     notices.notify_file(&opened.name, NoticeKind::Done, news);

@@ -56,6 +56,10 @@ pub enum Action {
     SurveyQc,
     /// The Survey tab's tool profile file (`survey-profile`).
     SurveyProfile,
+    /// The Survey tab's limits file, or the tolerance file its limits come from
+    /// (`survey-limits`): what the QC table's command names with `--limits` or
+    /// `--limits-from`.
+    SurveyLimits,
     /// The design review's report, HTML and JSON, and the candidates' files (`review`), what
     /// `fluxgate report` prints on them.
     Review,
@@ -100,13 +104,15 @@ impl Action {
             "layout:fitted" => Self::Fitted,
             "csv:survey-qc" => Self::SurveyQc,
             "survey-profile" => Self::SurveyProfile,
+            "survey-limits" => Self::SurveyLimits,
             "review" => Self::Review,
             _ => {
                 return Err(format!(
                     "`{name}` is not an export: csv:sweep:<method>, csv:map, \
                      csv:budget-summary, csv:budget-contributions, csv:budget-samples, \
                      tolerance, csv:housing, layout:built, layout:believed, csv:stations, \
-                     layout:fitted, csv:survey-qc, survey-profile, review, png:<figure>"
+                     layout:fitted, csv:survey-qc, survey-profile, survey-limits, review, \
+                     png:<figure>"
                 ));
             }
         })
@@ -227,6 +233,27 @@ fn file_for(
             let file = Export {
                 name: crate::survey::PROFILE_FILE.to_owned(),
                 bytes: (survey.setup.profile.to_json() + "\n").into_bytes(),
+                command: String::new(),
+            };
+            return Ok(Some((file, "application/json")));
+        }
+        Action::SurveyLimits => {
+            let survey = sources
+                .survey
+                .ok_or_else(|| Said::tr(tx("open a survey file on the Survey tab first")))?;
+            let (name, text) = survey
+                .setup
+                .files
+                .iter()
+                .find(|(name, _)| name != crate::survey::PROFILE_FILE)
+                .ok_or_else(|| {
+                    Said::tr(tx(
+                        "the survey is held to the common default limits: no limits file to save",
+                    ))
+                })?;
+            let file = Export {
+                name: name.clone(),
+                bytes: text.clone().into_bytes(),
                 command: String::new(),
             };
             return Ok(Some((file, "application/json")));
@@ -409,6 +436,7 @@ mod tests {
             "layout:fitted",
             "csv:survey-qc",
             "survey-profile",
+            "survey-limits",
             "review",
             "png:view",
             "png:sweep",

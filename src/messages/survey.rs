@@ -3,6 +3,7 @@
 //! quoted as the engine quotes them.
 
 use fluxgate_review::profile::ProfileError;
+use fluxgate_review::qc::LimitsError;
 
 use crate::i18n::Lang;
 use crate::survey::SurveyError;
@@ -32,4 +33,13 @@ pub fn profile_file_error(lang: Lang, error: &ProfileError) -> String {
         return error.to_string();
     }
     format!("файл профиля не прочитан: {error}")
+}
+
+/// Why a limits file cannot be used, in `lang`.
+#[must_use]
+pub fn limits_file_error(lang: Lang, error: &LimitsError) -> String {
+    if lang == Lang::En {
+        return format!("limits file: {error}");
+    }
+    format!("файл допусков не прочитан: {error}")
 }

@@ -6,14 +6,15 @@
 //! Selecting a station (a row, or a point of the plot) makes its readings the lab's current
 //! readings ([`crate::readout::show_measured`]).
 
-mod plot;
+pub mod plot;
+mod setup;
 mod table;
 
 use eframe::egui::{self, RichText};
 use fluxgate_model::Orientation;
 use fluxgate_review::gravity::normal_gravity;
-use fluxgate_review::profile::{Reference, STANDARD_GRAVITY, ToolProfile};
-use fluxgate_review::qc::Limits;
+use fluxgate_review::profile::{Reference, ToolProfile};
+use fluxgate_review::qc::{LimitSource, Limits};
 
 use crate::calibration_run::StationsFile;
 use crate::format::{WARN, on_theme};
@@ -31,6 +32,8 @@ pub enum ProfileChoice {
     BuiltIn(&'static str),
     /// A profile file opened (its name, and the profile).
     File(String, Box<ToolProfile>),
+    /// The columns, signs, units and scales picked in the tab (saved as [`PROFILE_FILE`]).
+    Picked(Box<ToolProfile>),
 }
 
 impl ProfileChoice {
@@ -40,7 +43,7 @@ impl ProfileChoice {
         match self {
             Self::BuiltIn("si") => ToolProfile::si(),
             Self::BuiltIn(_) => ToolProfile::normalised(),
-            Self::File(_, p) => (**p).clone(),
+            Self::File(_, p) | Self::Picked(p) => (**p).clone(),
         }
     }
 
@@ -49,12 +52,31 @@ impl ProfileChoice {
     pub fn argument(&self) -> &str {
         match self {
             Self::BuiltIn(name) => name,
-            Self::File(..) => PROFILE_FILE,
+            Self::File(..) | Self::Picked(_) => PROFILE_FILE,
         }
     }
 }
 
 pub use crate::survey::PROFILE_FILE;
+
+/// The name the Survey tab saves a limits file under (and names in the QC table's command).
+pub const LIMITS_FILE: &str = "survey-limits.json";
+
+/// The name the Survey tab saves the Budget tab's tolerance under for `--limits-from` (the
+/// Budget tab's own export's name).
+pub const TOLERANCE_FILE: &str = "tolerance.json";
+
+/// Where the limits come from.
+#[derive(Clone, Debug, PartialEq)]
+pub enum LimitsChoice {
+    /// The common defaults (2.5 mg, 300 nT, 0.45°).
+    Defaults,
+    /// A limits file opened (its name, and the limits): `--limits`.
+    File(String, Limits),
+    /// Each station's own, 3σ of the Budget tab's tolerance at its orientation:
+    /// `--limits-from`.
+    Budget,
+}
 
 /// Where the reference comes from.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -74,13 +96,18 @@ pub struct Survey {
     pub profile: ProfileChoice,
     /// The reference.
     pub reference: ReferenceChoice,
+    /// The limits.
+    pub limits: LimitsChoice,
+    /// The last profile file opened, to choose again.
+    pub profile_file: Option<(String, Box<ToolProfile>)>,
+    /// The last limits file opened, to choose again.
+    pub limits_file: Option<(String, Limits)>,
     /// The reading (or read) survey, or why the file cannot be read.
     pub read: Option<Result<SurveyRead, String>>,
     /// The station selected (an index into the rows).
     pub selected: Option<usize>,
-    /// The plot's quantity (0 d_btotal, 1 d_dip, 2 d_gtotal) and its x axis (`None`: the
-    /// station's number; `Some(k)`: passthrough column k).
-    pub plot_of: (usize, Option<usize>),
+    /// The plots' x axis (`None`: the station's number; `Some(k)`: passthrough column k).
+    pub plot_against: Option<usize>,
     /// What the reading was started with (or why it could not be).
     read_with: Option<Result<SurveySetup, String>>,
 }
@@ -91,9 +118,12 @@ impl Default for Survey {
             source: None,
             profile: ProfileChoice::BuiltIn("normalised"),
             reference: ReferenceChoice::Place,
+            limits: LimitsChoice::Defaults,
+            profile_file: None,
+            limits_file: None,
             read: None,
             selected: None,
-            plot_of: (0, None),
+            plot_against: None,
             read_with: None,
         }
     }
@@ -109,7 +139,15 @@ impl Survey {
 
     /// Takes a profile file that was opened: the survey is read again with it.
     pub fn take_profile(&mut self, name: String, profile: ToolProfile) {
-        self.profile = ProfileChoice::File(name, Box::new(profile));
+        let profile = Box::new(profile);
+        self.profile = ProfileChoice::File(name.clone(), profile.clone());
+        self.profile_file = Some((name, profile));
+    }
+
+    /// Takes a limits file that was opened: the survey is checked again within them.
+    pub fn take_limits(&mut self, name: String, limits: Limits) {
+        self.limits = LimitsChoice::File(name.clone(), limits);
+        self.limits_file = Some((name, limits));
     }
 
     /// The survey read so far, if it could be opened.
@@ -118,12 +156,9 @@ impl Survey {
         self.read.as_ref().and_then(|r| r.as_ref().ok())
     }
 
-    /// What the survey is checked with now, or why there is no reference.
-    ///
-    /// # Errors
-    /// The place's problem (WMM2025 does not cover it), in `lang`.
-    pub fn setup(&self, state: &UiState, lang: Lang) -> Result<SurveySetup, String> {
-        let (reference, flags) = match self.reference {
+    /// The reference and the flags that say it (`--place …` or `--field-total …`).
+    fn reference_flags(&self, state: &UiState, lang: Lang) -> Result<(Reference, String), String> {
+        Ok(match self.reference {
             ReferenceChoice::Given(r) => (
                 r,
                 format!(
@@ -150,13 +185,62 @@ impl Survey {
                 };
                 (reference, flags)
             }
+        })
+    }
+
+    /// The reference in use now.
+    ///
+    /// # Errors
+    /// The place's problem (WMM2025 does not cover it), in `lang`.
+    pub fn reference_now(&self, state: &UiState, lang: Lang) -> Result<Reference, String> {
+        self.reference_flags(state, lang).map(|(r, _)| r)
+    }
+
+    /// What the survey is checked with now, or why it cannot be: the reference's problem, or
+    /// a profile picked in the tab that the review crate's parser refuses (the key named).
+    ///
+    /// # Errors
+    /// The place's problem (WMM2025 does not cover it), or the picked profile's, in `lang`.
+    pub fn setup(&self, state: &UiState, lang: Lang) -> Result<SurveySetup, String> {
+        let (reference, mut flags) = self.reference_flags(state, lang)?;
+        let mut files = Vec::new();
+        let profile = match &self.profile {
+            ProfileChoice::BuiltIn(_) => self.profile.profile(),
+            ProfileChoice::File(_, p) => (**p).clone(),
+            // The file the CLI will read, read back by its parser: what it refuses, the lab
+            // refuses (a column picked twice, a zero scale), the key named.
+            ProfileChoice::Picked(p) => ToolProfile::parse(&p.to_json()).map_err(|e| {
+                lang.fill(
+                    "the profile picked here cannot be used: {}",
+                    &[&crate::messages::profile_file_error(lang, &e)],
+                )
+            })?,
+        };
+        if !matches!(self.profile, ProfileChoice::BuiltIn(_)) {
+            files.push((PROFILE_FILE.to_owned(), profile.to_json() + "\n"));
+        }
+        let believed = state.params.believed_layout();
+        let limits = match &self.limits {
+            LimitsChoice::Defaults => LimitSource::default(),
+            LimitsChoice::File(_, l) => {
+                flags.push_str(&format!(" --limits {LIMITS_FILE}"));
+                files.push((LIMITS_FILE.to_owned(), l.to_json() + "\n"));
+                LimitSource::Fixed(*l)
+            }
+            LimitsChoice::Budget => {
+                let tolerance = state.budget.tolerance();
+                flags.push_str(&format!(" --limits-from {TOLERANCE_FILE}"));
+                files.push((TOLERANCE_FILE.to_owned(), tolerance.to_json() + "\n"));
+                LimitSource::Budget(Box::new((tolerance, believed)))
+            }
         };
         Ok(SurveySetup {
-            profile: self.profile.profile(),
+            profile,
             reference,
-            limits: Limits::default(),
-            believed: state.params.believed_layout(),
+            limits,
+            believed,
             flags: format!("--profile {} {flags}", self.profile.argument()),
+            files,
         })
     }
 
@@ -260,7 +344,7 @@ impl Survey {
              the file onto the window, and its profile (JSON) if it is not in the model's \
              units.",
         ));
-        self.choices(state, lang, ui);
+        setup::ui(self, state, ctx, ui);
         self.advance(state, lang, ctx.work_budget_ms);
         let Some(read) = &self.read else {
             ui.label(RichText::new(lang.tr("No survey is open: drop a survey file (CSV).")).weak());
@@ -309,6 +393,21 @@ impl Survey {
                         ctx.export(crate::export::Action::SurveyProfile);
                         ui.close();
                     }
+                    if let Some((name, _)) = read
+                        .setup
+                        .files
+                        .iter()
+                        .find(|(name, _)| name != PROFILE_FILE)
+                        && ui
+                            .button(lang.tr("The limits' file (JSON)"))
+                            .on_hover_text(
+                                lang.fill("{}: what the QC table's command names", &[name]),
+                            )
+                            .clicked()
+                    {
+                        ctx.export(crate::export::Action::SurveyLimits);
+                        ui.close();
+                    }
                 });
             });
         } else {
@@ -344,97 +443,5 @@ impl Survey {
                 None
             }
         }
-    }
-
-    /// The profile and the reference.
-    fn choices(&mut self, state: &UiState, lang: Lang, ui: &mut egui::Ui) {
-        ui.horizontal_wrapped(|ui| {
-            ui.label(lang.tr("Profile:"));
-            for name in ["normalised", "si"] {
-                let chosen = self.profile == ProfileChoice::BuiltIn(name);
-                if ui.selectable_label(chosen, name).clicked() {
-                    self.profile = ProfileChoice::BuiltIn(name);
-                }
-            }
-            if let ProfileChoice::File(name, _) = &self.profile {
-                let _ = ui.selectable_label(true, name.as_str());
-            }
-        })
-        .response
-        .on_hover_text(lang.tr(
-            "normalised: gx … Fz in the model's units (fractions of the reference); si: the same \
-             columns in m/s² and nT; or drop a profile file (JSON) naming the columns, signs \
-             and units",
-        ));
-        ui.horizontal_wrapped(|ui| {
-            ui.label(lang.tr("Reference:"));
-            let from_place = self.reference == ReferenceChoice::Place;
-            if ui
-                .selectable_label(from_place, lang.tr("the place and date"))
-                .on_hover_text(lang.tr("WMM2025 and WGS 84 normal gravity at the Place on Earth section's place and date"))
-                .clicked()
-            {
-                self.reference = ReferenceChoice::Place;
-            }
-            if ui
-                .selectable_label(!from_place, lang.tr("numbers"))
-                .clicked()
-                && from_place
-            {
-                let now = self.setup(state, lang).map_or(
-                    Reference {
-                        gravity: STANDARD_GRAVITY,
-                        field: 50_000.0,
-                        dip: 70.0,
-                    },
-                    |s| s.reference,
-                );
-                self.reference = ReferenceChoice::Given(now);
-            }
-        });
-        if let ReferenceChoice::Given(r) = &mut self.reference {
-            ui.horizontal_wrapped(|ui| {
-                ui.label(lang.tr("field (nT)"));
-                ui.add(
-                    egui::DragValue::new(&mut r.field)
-                        .range(1.0..=1e6)
-                        .speed(10.0),
-                );
-                ui.label(lang.tr("dip (°)"));
-                ui.add(
-                    egui::DragValue::new(&mut r.dip)
-                        .range(-90.0..=90.0)
-                        .speed(0.01),
-                );
-                ui.label(lang.tr("gravity (m/s²)"));
-                ui.add(
-                    egui::DragValue::new(&mut r.gravity)
-                        .range(1.0..=100.0)
-                        .speed(0.001),
-                );
-            });
-        } else if let Ok(setup) = self.setup(state, lang) {
-            let r = setup.reference;
-            ui.label(
-                RichText::new(lang.fill(
-                    "the Earth there: {} nT, dip {}°, gravity {} m/s²",
-                    &[
-                        &format!("{:.0}", r.field),
-                        &format!("{:.2}", r.dip),
-                        &format!("{:.5}", r.gravity),
-                    ],
-                ))
-                .small(),
-            );
-        }
-        let l = Limits::default();
-        ui.label(
-            RichText::new(lang.fill(
-                "limits: {} mg, {} nT, {}° (the common defaults)",
-                &[&l.gtotal_mg, &l.btotal_nt, &l.dip_deg],
-            ))
-            .small()
-            .weak(),
-        );
     }
 }

@@ -11,9 +11,10 @@ fn setup(profile: ToolProfile) -> SurveySetup {
             field: 50_929.0,
             dip: 71.68,
         },
-        limits: Limits::default(),
+        limits: LimitSource::default(),
         believed: Layout::ORTHOGONAL,
         flags: String::new(),
+        files: Vec::new(),
     }
 }
 
@@ -89,4 +90,35 @@ fn files_that_cannot_be_read_say_so() {
 fn quoted_fields_as_csv() {
     assert_eq!(split(r#"a,"b,c",d"#), ["a", "b,c", "d"]);
     assert_eq!(split(r#""say ""hi""",2"#), [r#"say "hi""#, "2"]);
+}
+
+#[test]
+fn the_header_names_are_those_of_the_first_non_blank_line() {
+    assert_eq!(
+        header_names("\n\r\n depth , \"G,X\",GY\n1,2,3\n"),
+        ["depth", "G,X", "GY"]
+    );
+    assert!(header_names("\n\n").is_empty());
+}
+
+#[test]
+fn budget_limits_are_each_stations_own() {
+    let mut setup = setup(ToolProfile::parse(PROFILE).unwrap());
+    let tolerance = fluxgate_review::Tolerance::mwd_grade();
+    setup.limits = LimitSource::Budget(Box::new((tolerance, Layout::ORTHOGONAL)));
+    let mut read = SurveyRead::open("s.csv", SURVEY.to_owned(), setup).unwrap();
+    read.advance(f64::INFINITY, &|| 0.0);
+    assert!(read.limits_vary());
+    let limits: Vec<Limits> = read.rows.iter().filter_map(|r| r.limits).collect();
+    assert_eq!(limits.len(), 30);
+    assert!(
+        limits
+            .iter()
+            .any(|l| (l.btotal_nt - limits[0].btotal_nt).abs() > 1e-6),
+        "the limits vary from station to station"
+    );
+    assert_ne!(limits[0], Limits::default());
+    // The row's limits are its QC's.
+    let qc = read.station(5).unwrap().unwrap();
+    assert_eq!(Some(qc.limits), read.rows[5].limits);
 }

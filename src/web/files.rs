@@ -118,7 +118,9 @@ pub fn pick(inbox: &Inbox, target: Destination, ctx: &eframe::egui::Context) -> 
         .map_err(|_| Said::tr(tx("not an input")))?;
     input.set_type("file");
     input.set_accept(match target {
-        Destination::Layout(_) | Destination::Profile => ".json,application/json",
+        Destination::Layout(_) | Destination::Profile | Destination::Limits => {
+            ".json,application/json"
+        }
         Destination::Stations | Destination::Survey => ".csv,text/csv",
     });
     let (inbox, ctx, picked) = (inbox.clone(), ctx.clone(), input.clone());

@@ -13,6 +13,7 @@ mod live_serial;
 mod messages;
 mod panels;
 mod survey;
+mod survey_setup;
 mod teaching;
 
 /// Text that is the same in both languages (symbols, names, formats).
@@ -62,6 +63,7 @@ pub fn entries() -> impl Iterator<Item = (&'static str, &'static str)> {
         live::ENTRIES,
         live_serial::ENTRIES,
         survey::ENTRIES,
+        survey_setup::ENTRIES,
         compare::ENTRIES,
         headroom::ENTRIES,
     ]

@@ -44,10 +44,6 @@ pub const ENTRIES: &[(&str, &str)] = &[
         "the Earth there: {} nT, dip {}°, gravity {} m/s²",
         "Земля там: {} нТл, наклонение {}°, тяжесть {} м/с²",
     ),
-    (
-        "limits: {} mg, {} nT, {}° (the common defaults)",
-        "допуски: {} mg, {} нТл, {}° (общепринятые)",
-    ),
     ("QC", "Контроль"),
     (
         "Show this station's readings in the lab",
@@ -56,7 +52,6 @@ pub const ENTRIES: &[(&str, &str)] = &[
     ("pass", "годен"),
     // Also the Compare tab's verdicts on a requirement.
     ("fail", "не годен"),
-    ("Plot", "График"),
     ("station number", "номер замера"),
     ("limits", "допуски"),
     ("selected", "выбран"),

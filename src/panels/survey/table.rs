@@ -1,6 +1,7 @@
 //! The Survey tab's QC table: one row a station (only the rows in view are laid out, so a
 //! million rows scroll as fast as thirty), the passthrough columns, α θ φ, the three deltas
-//! and the verdict with its mark; a row clicked is the station selected.
+//! (and each station's own limits, where they come from the tool's budget) and the verdict
+//! with its mark; a row clicked is the station selected.
 
 use eframe::egui::{self, RichText};
 use fluxgate_model::Angle;
@@ -14,7 +15,8 @@ use crate::i18n::{Lang, tx};
 pub fn ui(survey: &Survey, ui: &mut egui::Ui, lang: Lang) -> Option<usize> {
     let read = survey.survey()?;
     let names = read.passthrough_names();
-    let columns = names.len() + 8;
+    let own_limits = read.limits_vary();
+    let columns = names.len() + 8 + if own_limits { 3 } else { 0 };
     let row_height = ui.text_style_height(&egui::TextStyle::Body) + 4.0;
     let mut clicked = None;
     ui.separator();
@@ -35,6 +37,15 @@ pub fn ui(survey: &Survey, ui: &mut egui::Ui, lang: Lang) -> Option<usize> {
                     for head in ["α (°)", "θ (°)", "φ (°)", "Δg (mg)", "ΔB (nT)", "Δν (°)"]
                     {
                         ui.label(RichText::new(head).strong());
+                    }
+                    if own_limits {
+                        for head in [tx("lim Δg (mg)"), tx("lim ΔB (nT)"), tx("lim Δν (°)")] {
+                            ui.label(RichText::new(lang.tr(head)).strong())
+                                .on_hover_text(lang.tr(
+                                    "The station's own limit: 3σ of the Budget tab's tolerance \
+                                 at its orientation",
+                                ));
+                        }
                     }
                     ui.label(RichText::new(lang.tr("QC")).strong());
                     ui.end_row();
@@ -64,10 +75,16 @@ pub fn ui(survey: &Survey, ui: &mut egui::Ui, lang: Lang) -> Option<usize> {
                                 ui.label(shown(qc.d_gtotal_mg, 2));
                                 ui.label(shown(qc.d_btotal_nt, 0));
                                 ui.label(shown(qc.d_dip_deg, 3));
+                                if own_limits {
+                                    let l = qc.limits;
+                                    ui.label(shown(Some(l.gtotal_mg), 2));
+                                    ui.label(shown(Some(l.btotal_nt), 0));
+                                    ui.label(shown(Some(l.dip_deg), 3));
+                                }
                                 verdict(ui, lang, &qc.status);
                             }
                             Some(Err(why)) => {
-                                for _ in 0..6 {
+                                for _ in 0..if own_limits { 9 } else { 6 } {
                                     ui.label("—");
                                 }
                                 verdict(ui, lang, &Status::Undefined(why.to_owned()));
