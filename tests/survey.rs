@@ -17,69 +17,8 @@ use fluxgate_lab::analysis::Analysis;
 use fluxgate_lab::state::measured::MeasuredSource;
 
 mod support;
-use support::fluxgate;
 
-/// The North Sea place the example survey was made at.
-const PLACE: &str = "#lat=58.4&lon=1.9&date=2026-06-01";
-
-fn example(name: &str) -> String {
-    let path = Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("docs/examples")
-        .join(name);
-    std::fs::read_to_string(path).unwrap()
-}
-
-/// Runs the export's `command` (`fluxgate qc … < survey.csv`) in `dir`, the input fed from
-/// `dir`'s file; returns its stdout.
-fn run_command(command: &str, dir: &Path) -> Vec<u8> {
-    let (args, input) = command.split_once(" < ").expect("the command reads a file");
-    let words: Vec<&str> = args.split_whitespace().collect();
-    assert_eq!(words[..2], ["fluxgate", "qc"], "{command}");
-    let mut child = Command::new(fluxgate())
-        .args(&words[1..])
-        .current_dir(dir)
-        .stdin(Stdio::piped())
-        .stdout(Stdio::piped())
-        .stderr(Stdio::piped())
-        .spawn()
-        .expect("fluxgate runs");
-    let text = std::fs::read(dir.join(input.trim())).unwrap();
-    child.stdin.take().unwrap().write_all(&text).unwrap();
-    let out = child.wait_with_output().unwrap();
-    assert!(
-        out.status.success() || out.status.code() == Some(1),
-        "{command}: {}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    out.stdout
-}
-
-/// The lab at the survey's place with the example's build as the believed layout, the survey
-/// and its profile dropped, run until the survey is read.
-fn example_lab() -> Harness<'static, FluxgateLab> {
-    let mut harness = support::lab_at(PLACE, egui::vec2(1440.0, 900.0));
-    support::drop_file(&mut harness, "mwd-built.json", &example("mwd-built.json"));
-    support::drop_file(&mut harness, "survey.csv", &example("survey.csv"));
-    support::drop_file(
-        &mut harness,
-        "mwd-profile.json",
-        &example("mwd-profile.json"),
-    );
-    for _ in 0..20 {
-        if harness
-            .state()
-            .panels
-            .survey
-            .survey()
-            .is_some_and(fluxgate_lab::survey::SurveyRead::done)
-        {
-            break;
-        }
-        harness.step();
-    }
-    harness.run();
-    harness
-}
+use support::survey::{example, example_lab, run_command};
 
 #[test]
 fn the_example_survey_is_checked_as_fluxgate_qc_checks_it() {

@@ -4,6 +4,7 @@
 #![allow(dead_code)]
 
 pub mod painted;
+pub mod survey;
 
 use std::path::{Path, PathBuf};
 use std::sync::Arc;

@@ -55,9 +55,6 @@ pub const ENTRIES: &[(&str, &str)] = &[
     ("station number", "номер замера"),
     ("limits", "допуски"),
     ("selected", "выбран"),
-    ("ΔB, total field (nT)", "ΔB, полное поле (нТл)"),
-    ("Δν, dip (°)", "Δν, наклонение (°)"),
-    ("Δg, total gravity (mg)", "Δg, полная тяжесть (mg)"),
     ("survey", "замеры"),
     (
         "opened as a survey file for the Survey tab",

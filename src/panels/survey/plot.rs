@@ -12,19 +12,16 @@ use crate::format::{BAD, GOOD, on_theme};
 use crate::i18n::{Lang, tx};
 use crate::survey::{SurveyRead, Verdict};
 
-/// The quantities plotted, top to bottom: their labels (with units) and index into a row's
-/// deltas and limits.
-pub const QUANTITIES: [(&str, usize); 3] = [
-    (tx("ΔB, total field (nT)"), 1),
-    (tx("Δν, dip (°)"), 2),
-    (tx("Δg, total gravity (mg)"), 0),
-];
+/// The quantities plotted, top to bottom: their axis labels (with units; short, to fit along
+/// a plot's height) and index into a row's deltas and limits.
+pub const QUANTITIES: [(&str, usize); 3] =
+    [(tx("ΔB (nT)"), 1), (tx("Δν (°)"), 2), (tx("Δg (mg)"), 0)];
 
 /// The most points drawn (every n-th station beyond it).
 const MAX_POINTS: usize = 20_000;
 
 /// Each plot's height, points.
-const HEIGHT: f32 = 130.0;
+const HEIGHT: f32 = 150.0;
 
 /// A point of a plot: its row, where it is, and the station's limit there (if it has one).
 #[derive(Clone, Copy, Debug)]
@@ -166,7 +163,9 @@ fn one(
         .custom_x_axes(vec![crate::panels::axes::x_axis()])
         .custom_y_axes(vec![crate::panels::axes::y_axis()])
         .x_grid_spacer(crate::panels::axes::grid(6.0))
-        .y_grid_spacer(crate::panels::axes::grid(3.0))
+        // About five intervals: on 150 points at least two labelled ticks besides 0.
+        .y_grid_spacer(crate::panels::axes::grid(5.0))
+        .y_axis_formatter(|mark, _| tick_label(mark.value, mark.step_size))
         .y_axis_label(lang.tr(label))
         .include_y(widest * 1.2)
         .include_y(-widest * 1.2);
@@ -207,9 +206,46 @@ fn one(
         .map(|(i, _)| i)
 }
 
+/// A tick's label with as many decimals as its step needs (0.5 → one), never `-0`: egui_plot's
+/// default rounds the decimals of a step of 0.5 to none, labelling 0.5 as "0".
+#[must_use]
+pub fn tick_label(value: f64, step: f64) -> String {
+    let decimals = if step > 0.0 && step.is_finite() {
+        (-step.log10() - 1e-9).ceil().clamp(0.0, 9.0) as usize
+    } else {
+        0
+    };
+    let text = format!("{value:.decimals$}");
+    if text
+        .trim_start_matches('-')
+        .chars()
+        .all(|c| c == '0' || c == '.')
+    {
+        text.trim_start_matches('-').to_owned()
+    } else {
+        text
+    }
+}
+
 /// The id of the plot of quantity `slot` (an index into a row's deltas): its
 /// [`egui_plot::PlotMemory`] holds where it was drawn, for tests to click a station's point.
 #[must_use]
 pub fn plot_id(slot: usize) -> egui::Id {
     egui::Id::unique(("survey plot", slot))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::tick_label;
+
+    #[test]
+    fn tick_labels_have_the_decimals_their_step_needs() {
+        assert_eq!(tick_label(0.5, 0.5), "0.5");
+        assert_eq!(tick_label(-0.5, 0.5), "-0.5");
+        assert_eq!(tick_label(0.0, 2.5), "0");
+        assert_eq!(tick_label(-0.0, 0.1), "0.0");
+        assert_eq!(tick_label(500.0, 500.0), "500");
+        assert_eq!(tick_label(0.02, 0.01), "0.02");
+        assert_eq!(tick_label(1.0, f64::NAN), "1");
+    }
 }

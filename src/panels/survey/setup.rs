@@ -97,29 +97,32 @@ fn profile(survey: &mut Survey, lang: Lang, ui: &mut egui::Ui) {
     ));
 }
 
-/// The columns, signs, unit and scale of each sensor, picked from `header`.
+/// The columns, signs, unit and scale of each sensor, picked from `header`: a line of three
+/// columns with their signs, and a line of the unit and scale, for each sensor (narrow enough
+/// for the analysis panel).
 fn picker(profile: &mut ToolProfile, header: &[String], lang: Lang, ui: &mut egui::Ui) {
     let ToolProfile { gravity, field } = profile;
-    egui::Grid::new("survey profile picker")
-        .num_columns(5)
-        .show(ui, |ui| {
-            sensor(ui, lang, header, &READINGS[..3], gravity, &GravityUnit::ALL);
-            sensor(ui, lang, header, &READINGS[3..], field, &FieldUnit::ALL);
-        });
+    ui.group(|ui| {
+        let g = (&READINGS[..3], tx("gravity unit"));
+        sensor(ui, lang, header, g, gravity, &GravityUnit::ALL);
+        let f = (&READINGS[3..], tx("field unit"));
+        sensor(ui, lang, header, f, field, &FieldUnit::ALL);
+    });
 }
 
-/// One sensor's row of the picker.
+/// One sensor's lines of the picker.
 fn sensor<U: Copy + PartialEq>(
     ui: &mut egui::Ui,
     lang: Lang,
     header: &[String],
-    readings: &[&str],
+    (readings, unit_label): (&[&str], &'static str),
     columns: &mut Columns<U>,
     units: &[(&'static str, U)],
 ) {
-    for (k, reading) in readings.iter().enumerate() {
-        ui.horizontal(|ui| {
+    ui.horizontal_wrapped(|ui| {
+        for (k, reading) in readings.iter().enumerate() {
             egui::ComboBox::from_label(*reading)
+                .width(56.0)
                 .selected_text(columns.names[k].as_str())
                 .show_ui(ui, |ui| {
                     for name in header {
@@ -134,27 +137,28 @@ fn sensor<U: Copy + PartialEq>(
             {
                 columns.signs[k] = if flipped { -1.0 } else { 1.0 };
             }
-        });
-    }
-    let unit_name = units
-        .iter()
-        .find(|(_, u)| *u == columns.unit)
-        .map_or("", |(n, _)| n);
-    egui::ComboBox::from_id_salt(("survey unit", readings[0]))
-        .selected_text(unit_name)
-        .show_ui(ui, |ui| {
-            for (name, unit) in units {
-                ui.selectable_value(&mut columns.unit, *unit, *name);
-            }
-        })
-        .response
-        .on_hover_text(lang.tr("The unit of sign × scale × raw"));
-    ui.horizontal(|ui| {
+            ui.add_space(4.0);
+        }
+    });
+    ui.horizontal_wrapped(|ui| {
+        let unit_name = units
+            .iter()
+            .find(|(_, u)| *u == columns.unit)
+            .map_or("", |(n, _)| n);
+        egui::ComboBox::from_label(lang.tr(unit_label))
+            .width(56.0)
+            .selected_text(unit_name)
+            .show_ui(ui, |ui| {
+                for (name, unit) in units {
+                    ui.selectable_value(&mut columns.unit, *unit, *name);
+                }
+            })
+            .response
+            .on_hover_text(lang.tr("The unit of sign × scale × raw"));
         ui.label(lang.tr("scale"));
         ui.add(egui::DragValue::new(&mut columns.scale).speed(0.001))
             .on_hover_text(lang.tr("Multiplies each raw value (for counts)"));
     });
-    ui.end_row();
 }
 
 /// The reference: the place and date, or numbers.
