@@ -5,9 +5,6 @@
 #![cfg(not(target_arch = "wasm32"))] // renders natively (tests/support)
 
 use std::fmt::Write as _;
-use std::io::Write as _;
-use std::path::Path;
-use std::process::{Command, Stdio};
 
 use eframe::egui::{self, accesskit::Role};
 use egui_kittest::Harness;
@@ -18,7 +15,7 @@ use fluxgate_lab::state::measured::MeasuredSource;
 
 mod support;
 
-use support::survey::{example, example_lab, run_command};
+use support::survey::{example, example_lab, lab_and_cli_tables};
 
 #[test]
 fn the_example_survey_is_checked_as_fluxgate_qc_checks_it() {
@@ -30,22 +27,6 @@ fn the_example_survey_is_checked_as_fluxgate_qc_checks_it() {
     assert_eq!(read.rows.len(), 30);
     // What the CLI prints, run on the files the lab exports (the believed layout, the
     // profile) and the survey file.
-    let dir = std::env::temp_dir().join(format!("fluxgate-survey-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    std::fs::write(
-        dir.join("layout-believed.json"),
-        fluxgate_lab::files::layout_text(
-            &app.state.params,
-            fluxgate_lab::files::LayoutTarget::Believed,
-        ),
-    )
-    .unwrap();
-    std::fs::write(
-        dir.join(fluxgate_lab::survey::PROFILE_FILE),
-        read.setup.profile.to_json() + "\n",
-    )
-    .unwrap();
-    std::fs::write(dir.join("survey.csv"), example("survey.csv")).unwrap();
     let command = read.command();
     assert!(
         command.starts_with(
@@ -54,9 +35,7 @@ fn the_example_survey_is_checked_as_fluxgate_qc_checks_it() {
         ),
         "{command}"
     );
-    let cli = String::from_utf8(run_command(&command, &dir)).unwrap();
-    let _ = std::fs::remove_dir_all(&dir);
-    let lab = read.qc_table();
+    let (lab, cli) = lab_and_cli_tables(app, &example("survey.csv"));
     assert_eq!(lab, cli, "the lab's QC table is the CLI's, byte for byte");
     let count = |status: &str| {
         cli.lines()

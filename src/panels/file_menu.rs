@@ -1,5 +1,5 @@
-//! The toolbar's File menu: open and save the layouts as `fluxgate`'s layout files, and reset
-//! everything.
+//! The toolbar's File menu: open and save the layouts as `fluxgate`'s layout files, open a
+//! survey file for the Survey tab, and reset everything.
 
 use eframe::egui;
 
@@ -20,6 +20,15 @@ pub fn ui(ctx: &LabCtx<'_>, ui: &mut egui::Ui) {
                 .small()
                 .weak(),
         );
+        // The Survey tab's file (shown when it arrives); its profile and limits on the tab.
+        if crate::panels::survey::open_button(
+            ctx,
+            ui,
+            tx("Open a survey file…"),
+            crate::files::Destination::Survey,
+        ) {
+            ui.close();
+        }
         ui.separator();
         for target in [LayoutTarget::Built, LayoutTarget::Believed] {
             let name = target.file_name();

@@ -8,6 +8,8 @@
 
 pub mod plot;
 mod setup;
+
+pub use setup::open_button;
 mod table;
 
 use eframe::egui::{self, RichText};
@@ -223,13 +225,15 @@ impl Survey {
         let limits = match &self.limits {
             LimitsChoice::Defaults => LimitSource::default(),
             LimitsChoice::File(_, l) => {
-                flags.push_str(&format!(" --limits {LIMITS_FILE}"));
+                flags.push_str(" --limits ");
+                flags.push_str(LIMITS_FILE);
                 files.push((LIMITS_FILE.to_owned(), l.to_json() + "\n"));
                 LimitSource::Fixed(*l)
             }
             LimitsChoice::Budget => {
                 let tolerance = state.budget.tolerance();
-                flags.push_str(&format!(" --limits-from {TOLERANCE_FILE}"));
+                flags.push_str(" --limits-from ");
+                flags.push_str(TOLERANCE_FILE);
                 files.push((TOLERANCE_FILE.to_owned(), tolerance.to_json() + "\n"));
                 LimitSource::Budget(Box::new((tolerance, believed)))
             }
@@ -375,40 +379,7 @@ impl Survey {
                 {
                     handed = Some(());
                 }
-                ui.menu_button(lang.tr("Export"), |ui| {
-                    let command = read.command();
-                    if ui
-                        .button(lang.tr("CSV: the QC table"))
-                        .on_hover_text(lang.fill("what `{}` prints", &[&command]))
-                        .clicked()
-                    {
-                        ctx.export(crate::export::Action::SurveyQc);
-                        ui.close();
-                    }
-                    if ui
-                        .button(lang.tr("The profile file (JSON)"))
-                        .on_hover_text(PROFILE_FILE)
-                        .clicked()
-                    {
-                        ctx.export(crate::export::Action::SurveyProfile);
-                        ui.close();
-                    }
-                    if let Some((name, _)) = read
-                        .setup
-                        .files
-                        .iter()
-                        .find(|(name, _)| name != PROFILE_FILE)
-                        && ui
-                            .button(lang.tr("The limits' file (JSON)"))
-                            .on_hover_text(
-                                lang.fill("{}: what the QC table's command names", &[name]),
-                            )
-                            .clicked()
-                    {
-                        ctx.export(crate::export::Action::SurveyLimits);
-                        ui.close();
-                    }
-                });
+                ui.menu_button(lang.tr("Export"), |ui| export_menu(read, ctx, ui));
             });
         } else {
             ui.horizontal(|ui| {
@@ -443,5 +414,41 @@ impl Survey {
                 None
             }
         }
+    }
+}
+
+/// The Export menu: the QC table (the command it is what of, in the hover), the profile file,
+/// and the limits' file where the command names one.
+fn export_menu(read: &SurveyRead, ctx: &LabCtx<'_>, ui: &mut egui::Ui) {
+    let lang = ctx.lang;
+    let command = read.command();
+    if ui
+        .button(lang.tr("CSV: the QC table"))
+        .on_hover_text(lang.fill("what `{}` prints", &[&command]))
+        .clicked()
+    {
+        ctx.export(crate::export::Action::SurveyQc);
+        ui.close();
+    }
+    if ui
+        .button(lang.tr("The profile file (JSON)"))
+        .on_hover_text(PROFILE_FILE)
+        .clicked()
+    {
+        ctx.export(crate::export::Action::SurveyProfile);
+        ui.close();
+    }
+    if let Some((name, _)) = read
+        .setup
+        .files
+        .iter()
+        .find(|(name, _)| name != PROFILE_FILE)
+        && ui
+            .button(lang.tr("The limits' file (JSON)"))
+            .on_hover_text(lang.fill("{}: what the QC table's command names", &[name]))
+            .clicked()
+    {
+        ctx.export(crate::export::Action::SurveyLimits);
+        ui.close();
     }
 }

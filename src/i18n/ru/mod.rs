@@ -37,9 +37,6 @@ pub const SAME_IN_BOTH: &[&str] = &[
     "p95 |Δθ|",
     "p95 |Δα| (°)",
     "p95 |Δθ| (°)",
-    // The Survey tab's plots' axes.
-    "Δν (°)",
-    "Δg (mg)",
 ];
 
 /// Short forms, where room is scarce ([`crate::i18n::Lang::tr_short`]): the row names of the

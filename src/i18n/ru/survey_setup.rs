@@ -66,6 +66,9 @@ pub const ENTRIES: &[(&str, &str)] = &[
     ),
     ("Plot the deltas against", "Отклонения в зависимости от"),
     ("ΔB (nT)", "ΔB (нТл)"),
+    // The symbols and units read the same in Russian (as the table's other entries write mg).
+    ("Δν (°)", "Δν (°)"),
+    ("Δg (mg)", "Δg (mg)"),
     ("lim Δg (mg)", "доп. Δg (mg)"),
     ("lim ΔB (nT)", "доп. ΔB (нТл)"),
     ("lim Δν (°)", "доп. Δν (°)"),

@@ -78,7 +78,9 @@ fn band(at: &[At]) -> (Vec<f64>, Vec<f64>, Vec<f64>) {
         .collect();
     edge.sort_by(|a, b| a.0.total_cmp(&b.0));
     if let (Some(first), Some(last)) = (edge.first().copied(), edge.last().copied())
-        && edge.iter().all(|e| e.1 == first.1)
+        && edge
+            .iter()
+            .all(|e| (e.1 - first.1).abs() <= 1e-12 * first.1.abs())
     {
         edge = vec![first, (last.0, first.1)];
     }
@@ -211,7 +213,9 @@ fn one(
 #[must_use]
 pub fn tick_label(value: f64, step: f64) -> String {
     let decimals = if step > 0.0 && step.is_finite() {
-        (-step.log10() - 1e-9).ceil().clamp(0.0, 9.0) as usize
+        #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)] // clamped to 0..=9
+        let d = (-step.log10() - 1e-9).ceil().clamp(0.0, 9.0) as usize;
+        d
     } else {
         0
     };

@@ -21,9 +21,9 @@ use crate::state::UiState;
 pub fn ui(survey: &mut Survey, state: &UiState, ctx: &LabCtx<'_>, ui: &mut egui::Ui) {
     let lang = ctx.lang;
     ui.horizontal_wrapped(|ui| {
-        open_button(ctx, ui, tx("Open a survey file…"), Destination::Survey);
-        open_button(ctx, ui, tx("Open a profile file…"), Destination::Profile);
-        open_button(ctx, ui, tx("Open a limits file…"), Destination::Limits);
+        let _ = open_button(ctx, ui, tx("Open a survey file…"), Destination::Survey);
+        let _ = open_button(ctx, ui, tx("Open a profile file…"), Destination::Profile);
+        let _ = open_button(ctx, ui, tx("Open a limits file…"), Destination::Limits);
     });
     profile(survey, lang, ui);
     if let ProfileChoice::Picked(picked) = &mut survey.profile {
@@ -38,25 +38,34 @@ pub fn ui(survey: &mut Survey, state: &UiState, ctx: &LabCtx<'_>, ui: &mut egui:
     limits(survey, state, lang, ui);
 }
 
-/// An *Open…* button: the browser's file picker for `destination`; natively a disabled
-/// button saying to drop the file.
-fn open_button(ctx: &LabCtx<'_>, ui: &mut egui::Ui, label: &'static str, destination: Destination) {
+/// An *Open…* button (`label`, English): the browser's file picker for `destination`;
+/// natively a disabled button saying to drop the file. Whether it was clicked (a menu
+/// closes then).
+pub fn open_button(
+    ctx: &LabCtx<'_>,
+    ui: &mut egui::Ui,
+    label: &'static str,
+    destination: Destination,
+) -> bool {
     let lang = ctx.lang;
     #[cfg(target_arch = "wasm32")]
-    if ui.button(lang.tr(label)).clicked()
-        && let Err(why) = crate::web::files::pick(ctx.inbox, destination, ui.ctx())
     {
-        ctx.notify(
-            crate::notice::Said::tr("file picker"),
-            crate::notice::NoticeKind::Refused,
-            vec![why],
-        );
+        let clicked = ui.button(lang.tr(label)).clicked();
+        if clicked && let Err(why) = crate::web::files::pick(ctx.inbox, destination, ui.ctx()) {
+            ctx.notify(
+                crate::notice::Said::tr("file picker"),
+                crate::notice::NoticeKind::Refused,
+                vec![why],
+            );
+        }
+        clicked
     }
     #[cfg(not(target_arch = "wasm32"))]
     {
         let _ = destination;
         ui.add_enabled(false, egui::Button::new(lang.tr(label)))
             .on_disabled_hover_text(lang.tr("Drop the file onto the window"));
+        false
     }
 }
 
