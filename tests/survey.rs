@@ -59,6 +59,11 @@ fn the_example_survey_is_checked_as_fluxgate_qc_checks_it() {
 #[test]
 fn selecting_a_station_shows_its_readings_and_solved_angles() {
     let mut harness = example_lab();
+    // The table is under the three plots: scrolled into view as a person would.
+    harness
+        .get_by_role_and_label(Role::Button, "4")
+        .scroll_to_me();
+    harness.run();
     harness.get_by_role_and_label(Role::Button, "4").click();
     harness.run();
     let app = harness.state();

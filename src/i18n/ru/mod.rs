@@ -37,6 +37,9 @@ pub const SAME_IN_BOTH: &[&str] = &[
     "p95 |Δθ|",
     "p95 |Δα| (°)",
     "p95 |Δθ| (°)",
+    // The Survey tab's plots' short axis labels (src/i18n/ru/survey_setup.rs).
+    "Δν (°)",
+    "Δg (mg)",
 ];
 
 /// Short forms, where room is scarce ([`crate::i18n::Lang::tr_short`]): the row names of the
