@@ -198,3 +198,16 @@ fn calibrate_from_these_stations_hands_them_to_the_calibration_tab() {
         assert!((g - 1.0).abs() < 5e-3, "|G| = {g}");
     }
 }
+
+#[test]
+fn the_surveys_stations_are_marked_on_the_sphere_at_their_solved_orientations() {
+    let harness = example_lab();
+    let survey = &harness.state().panels.survey;
+    let marks = survey.orientations();
+    assert_eq!(marks.len(), 30, "one mark a station");
+    let read = survey.survey().unwrap();
+    for (i, mark) in marks.iter().enumerate() {
+        let qc = read.station(i).unwrap().unwrap();
+        assert_eq!(Some(*mark), qc.orientation(), "station {}", i + 1);
+    }
+}

@@ -503,4 +503,58 @@ mod tests {
             );
         }
     }
+
+    #[test]
+    fn the_surveys_limits_file_is_what_its_command_names_or_refused_with_the_defaults() {
+        use crate::survey::{SurveyRead, SurveySetup};
+        use fluxgate_review::profile::{Reference, ToolProfile};
+        use fluxgate_review::qc::{LimitSource, Limits};
+        let limits = Limits {
+            btotal_nt: 120.0,
+            ..Limits::default()
+        };
+        let setup = |limits: LimitSource, files: Vec<(String, String)>| SurveySetup {
+            profile: ToolProfile::normalised(),
+            reference: Reference::UNIT,
+            limits,
+            believed: fluxgate_model::Layout::ORTHOGONAL,
+            flags: String::new(),
+            files,
+        };
+        let text = "gx,gy,gz,Fx,Fy,Fz\n0,0,1,0.3,0,0.95\n".to_owned();
+        let file = ("survey-limits.json".to_owned(), limits.to_json() + "\n");
+        let read = SurveyRead::open(
+            "s.csv",
+            text.clone(),
+            setup(LimitSource::Fixed(limits), vec![file.clone()]),
+        )
+        .unwrap();
+        let state = UiState::default();
+        let sources = Sources {
+            state: &state,
+            budget: None,
+            calibration: None,
+            survey: Some(&read),
+            review: None,
+        };
+        let ctx = egui::Context::default();
+        let mut figures = Figures::default();
+        let (export, mime) = file_for(&sources, &mut figures, &ctx, Action::SurveyLimits)
+            .unwrap()
+            .unwrap();
+        assert_eq!((export.name, mime), (file.0, "application/json"));
+        assert_eq!(String::from_utf8(export.bytes).unwrap(), file.1);
+        let defaults =
+            SurveyRead::open("s.csv", text, setup(LimitSource::default(), vec![])).unwrap();
+        let sources = Sources {
+            survey: Some(&defaults),
+            ..sources
+        };
+        let why = file_for(&sources, &mut figures, &ctx, Action::SurveyLimits).unwrap_err();
+        assert!(
+            why.english().contains("common default limits"),
+            "{}",
+            why.english()
+        );
+    }
 }
