@@ -6,6 +6,7 @@
 
 pub mod data;
 pub mod review;
+mod survey;
 
 use eframe::egui;
 use fluxgate_model::Method;
@@ -225,38 +226,18 @@ fn file_for(
             return Ok(None);
         }
         Action::Stations => stations_csv(sources.calibration)?,
-        Action::SurveyQc => survey_qc(sources.survey)?,
+        Action::SurveyQc => survey::qc_table(sources.survey)?,
         Action::SurveyProfile => {
-            let survey = sources
-                .survey
-                .ok_or_else(|| Said::tr(tx("open a survey file on the Survey tab first")))?;
-            let file = Export {
-                name: crate::survey::PROFILE_FILE.to_owned(),
-                bytes: (survey.setup.profile.to_json() + "\n").into_bytes(),
-                command: String::new(),
-            };
-            return Ok(Some((file, "application/json")));
+            return Ok(Some((
+                survey::profile_file(sources.survey)?,
+                "application/json",
+            )));
         }
         Action::SurveyLimits => {
-            let survey = sources
-                .survey
-                .ok_or_else(|| Said::tr(tx("open a survey file on the Survey tab first")))?;
-            let (name, text) = survey
-                .setup
-                .files
-                .iter()
-                .find(|(name, _)| name != crate::survey::PROFILE_FILE)
-                .ok_or_else(|| {
-                    Said::tr(tx(
-                        "the survey is held to the common default limits: no limits file to save",
-                    ))
-                })?;
-            let file = Export {
-                name: name.clone(),
-                bytes: text.clone().into_bytes(),
-                command: String::new(),
-            };
-            return Ok(Some((file, "application/json")));
+            return Ok(Some((
+                survey::limits_file(sources.survey)?,
+                "application/json",
+            )));
         }
         Action::Fitted => {
             let file = fitted_layout(sources.calibration)?;
@@ -265,20 +246,6 @@ fn file_for(
         Action::Review => return Ok(None), // several files: perform_review
     };
     Ok(Some((export, CSV)))
-}
-
-/// The survey's QC table, when every row has been read.
-fn survey_qc(survey: Option<&SurveyRead>) -> Result<Export, Said> {
-    let survey =
-        survey.ok_or_else(|| Said::tr(tx("open a survey file on the Survey tab first")))?;
-    if !survey.done() {
-        return Err(Said::tr(tx("the survey is still being read")));
-    }
-    Ok(Export {
-        name: "survey-qc.csv".to_owned(),
-        bytes: survey.qc_table().into_bytes(),
-        command: survey.command(),
-    })
 }
 
 /// Writes the review's files: the HTML and the JSON (each what the command its notice names
@@ -502,59 +469,5 @@ mod tests {
                 "the English item is as before"
             );
         }
-    }
-
-    #[test]
-    fn the_surveys_limits_file_is_what_its_command_names_or_refused_with_the_defaults() {
-        use crate::survey::{SurveyRead, SurveySetup};
-        use fluxgate_review::profile::{Reference, ToolProfile};
-        use fluxgate_review::qc::{LimitSource, Limits};
-        let limits = Limits {
-            btotal_nt: 120.0,
-            ..Limits::default()
-        };
-        let setup = |limits: LimitSource, files: Vec<(String, String)>| SurveySetup {
-            profile: ToolProfile::normalised(),
-            reference: Reference::UNIT,
-            limits,
-            believed: fluxgate_model::Layout::ORTHOGONAL,
-            flags: String::new(),
-            files,
-        };
-        let text = "gx,gy,gz,Fx,Fy,Fz\n0,0,1,0.3,0,0.95\n".to_owned();
-        let file = ("survey-limits.json".to_owned(), limits.to_json() + "\n");
-        let read = SurveyRead::open(
-            "s.csv",
-            text.clone(),
-            setup(LimitSource::Fixed(limits), vec![file.clone()]),
-        )
-        .unwrap();
-        let state = UiState::default();
-        let sources = Sources {
-            state: &state,
-            budget: None,
-            calibration: None,
-            survey: Some(&read),
-            review: None,
-        };
-        let ctx = egui::Context::default();
-        let mut figures = Figures::default();
-        let (export, mime) = file_for(&sources, &mut figures, &ctx, Action::SurveyLimits)
-            .unwrap()
-            .unwrap();
-        assert_eq!((export.name, mime), (file.0, "application/json"));
-        assert_eq!(String::from_utf8(export.bytes).unwrap(), file.1);
-        let defaults =
-            SurveyRead::open("s.csv", text, setup(LimitSource::default(), vec![])).unwrap();
-        let sources = Sources {
-            survey: Some(&defaults),
-            ..sources
-        };
-        let why = file_for(&sources, &mut figures, &ctx, Action::SurveyLimits).unwrap_err();
-        assert!(
-            why.english().contains("common default limits"),
-            "{}",
-            why.english()
-        );
     }
 }
