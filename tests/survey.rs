@@ -5,9 +5,6 @@
 #![cfg(not(target_arch = "wasm32"))] // renders natively (tests/support)
 
 use std::fmt::Write as _;
-use std::io::Write as _;
-use std::path::Path;
-use std::process::{Command, Stdio};
 
 use eframe::egui::{self, accesskit::Role};
 use egui_kittest::Harness;
@@ -17,69 +14,8 @@ use fluxgate_lab::analysis::Analysis;
 use fluxgate_lab::state::measured::MeasuredSource;
 
 mod support;
-use support::fluxgate;
 
-/// The North Sea place the example survey was made at.
-const PLACE: &str = "#lat=58.4&lon=1.9&date=2026-06-01";
-
-fn example(name: &str) -> String {
-    let path = Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("docs/examples")
-        .join(name);
-    std::fs::read_to_string(path).unwrap()
-}
-
-/// Runs the export's `command` (`fluxgate qc … < survey.csv`) in `dir`, the input fed from
-/// `dir`'s file; returns its stdout.
-fn run_command(command: &str, dir: &Path) -> Vec<u8> {
-    let (args, input) = command.split_once(" < ").expect("the command reads a file");
-    let words: Vec<&str> = args.split_whitespace().collect();
-    assert_eq!(words[..2], ["fluxgate", "qc"], "{command}");
-    let mut child = Command::new(fluxgate())
-        .args(&words[1..])
-        .current_dir(dir)
-        .stdin(Stdio::piped())
-        .stdout(Stdio::piped())
-        .stderr(Stdio::piped())
-        .spawn()
-        .expect("fluxgate runs");
-    let text = std::fs::read(dir.join(input.trim())).unwrap();
-    child.stdin.take().unwrap().write_all(&text).unwrap();
-    let out = child.wait_with_output().unwrap();
-    assert!(
-        out.status.success() || out.status.code() == Some(1),
-        "{command}: {}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    out.stdout
-}
-
-/// The lab at the survey's place with the example's build as the believed layout, the survey
-/// and its profile dropped, run until the survey is read.
-fn example_lab() -> Harness<'static, FluxgateLab> {
-    let mut harness = support::lab_at(PLACE, egui::vec2(1440.0, 900.0));
-    support::drop_file(&mut harness, "mwd-built.json", &example("mwd-built.json"));
-    support::drop_file(&mut harness, "survey.csv", &example("survey.csv"));
-    support::drop_file(
-        &mut harness,
-        "mwd-profile.json",
-        &example("mwd-profile.json"),
-    );
-    for _ in 0..20 {
-        if harness
-            .state()
-            .panels
-            .survey
-            .survey()
-            .is_some_and(fluxgate_lab::survey::SurveyRead::done)
-        {
-            break;
-        }
-        harness.step();
-    }
-    harness.run();
-    harness
-}
+use support::survey::{example, example_lab, lab_and_cli_tables};
 
 #[test]
 fn the_example_survey_is_checked_as_fluxgate_qc_checks_it() {
@@ -91,22 +27,6 @@ fn the_example_survey_is_checked_as_fluxgate_qc_checks_it() {
     assert_eq!(read.rows.len(), 30);
     // What the CLI prints, run on the files the lab exports (the believed layout, the
     // profile) and the survey file.
-    let dir = std::env::temp_dir().join(format!("fluxgate-survey-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    std::fs::write(
-        dir.join("layout-believed.json"),
-        fluxgate_lab::files::layout_text(
-            &app.state.params,
-            fluxgate_lab::files::LayoutTarget::Believed,
-        ),
-    )
-    .unwrap();
-    std::fs::write(
-        dir.join(fluxgate_lab::survey::PROFILE_FILE),
-        read.setup.profile.to_json() + "\n",
-    )
-    .unwrap();
-    std::fs::write(dir.join("survey.csv"), example("survey.csv")).unwrap();
     let command = read.command();
     assert!(
         command.starts_with(
@@ -115,9 +35,7 @@ fn the_example_survey_is_checked_as_fluxgate_qc_checks_it() {
         ),
         "{command}"
     );
-    let cli = String::from_utf8(run_command(&command, &dir)).unwrap();
-    let _ = std::fs::remove_dir_all(&dir);
-    let lab = read.qc_table();
+    let (lab, cli) = lab_and_cli_tables(app, &example("survey.csv"));
     assert_eq!(lab, cli, "the lab's QC table is the CLI's, byte for byte");
     let count = |status: &str| {
         cli.lines()
@@ -141,6 +59,11 @@ fn the_example_survey_is_checked_as_fluxgate_qc_checks_it() {
 #[test]
 fn selecting_a_station_shows_its_readings_and_solved_angles() {
     let mut harness = example_lab();
+    // The table is under the three plots: scrolled into view as a person would.
+    harness
+        .get_by_role_and_label(Role::Button, "4")
+        .scroll_to_me();
+    harness.run();
     harness.get_by_role_and_label(Role::Button, "4").click();
     harness.run();
     let app = harness.state();
@@ -273,5 +196,18 @@ fn calibrate_from_these_stations_hands_them_to_the_calibration_tab() {
     for r in &file.readings {
         let g = r.gravity.components().length();
         assert!((g - 1.0).abs() < 5e-3, "|G| = {g}");
+    }
+}
+
+#[test]
+fn the_surveys_stations_are_marked_on_the_sphere_at_their_solved_orientations() {
+    let harness = example_lab();
+    let survey = &harness.state().panels.survey;
+    let marks = survey.orientations();
+    assert_eq!(marks.len(), 30, "one mark a station");
+    let read = survey.survey().unwrap();
+    for (i, mark) in marks.iter().enumerate() {
+        let qc = read.station(i).unwrap().unwrap();
+        assert_eq!(Some(*mark), qc.orientation(), "station {}", i + 1);
     }
 }

@@ -6,6 +6,7 @@
 
 pub mod data;
 pub mod review;
+mod survey;
 
 use eframe::egui;
 use fluxgate_model::Method;
@@ -56,6 +57,10 @@ pub enum Action {
     SurveyQc,
     /// The Survey tab's tool profile file (`survey-profile`).
     SurveyProfile,
+    /// The Survey tab's limits file, or the tolerance file its limits come from
+    /// (`survey-limits`): what the QC table's command names with `--limits` or
+    /// `--limits-from`.
+    SurveyLimits,
     /// The design review's report, HTML and JSON, and the candidates' files (`review`), what
     /// `fluxgate report` prints on them.
     Review,
@@ -100,13 +105,15 @@ impl Action {
             "layout:fitted" => Self::Fitted,
             "csv:survey-qc" => Self::SurveyQc,
             "survey-profile" => Self::SurveyProfile,
+            "survey-limits" => Self::SurveyLimits,
             "review" => Self::Review,
             _ => {
                 return Err(format!(
                     "`{name}` is not an export: csv:sweep:<method>, csv:map, \
                      csv:budget-summary, csv:budget-contributions, csv:budget-samples, \
                      tolerance, csv:housing, layout:built, layout:believed, csv:stations, \
-                     layout:fitted, csv:survey-qc, survey-profile, review, png:<figure>"
+                     layout:fitted, csv:survey-qc, survey-profile, survey-limits, review, \
+                     png:<figure>"
                 ));
             }
         })
@@ -219,17 +226,18 @@ fn file_for(
             return Ok(None);
         }
         Action::Stations => stations_csv(sources.calibration)?,
-        Action::SurveyQc => survey_qc(sources.survey)?,
+        Action::SurveyQc => survey::qc_table(sources.survey)?,
         Action::SurveyProfile => {
-            let survey = sources
-                .survey
-                .ok_or_else(|| Said::tr(tx("open a survey file on the Survey tab first")))?;
-            let file = Export {
-                name: crate::survey::PROFILE_FILE.to_owned(),
-                bytes: (survey.setup.profile.to_json() + "\n").into_bytes(),
-                command: String::new(),
-            };
-            return Ok(Some((file, "application/json")));
+            return Ok(Some((
+                survey::profile_file(sources.survey)?,
+                "application/json",
+            )));
+        }
+        Action::SurveyLimits => {
+            return Ok(Some((
+                survey::limits_file(sources.survey)?,
+                "application/json",
+            )));
         }
         Action::Fitted => {
             let file = fitted_layout(sources.calibration)?;
@@ -238,20 +246,6 @@ fn file_for(
         Action::Review => return Ok(None), // several files: perform_review
     };
     Ok(Some((export, CSV)))
-}
-
-/// The survey's QC table, when every row has been read.
-fn survey_qc(survey: Option<&SurveyRead>) -> Result<Export, Said> {
-    let survey =
-        survey.ok_or_else(|| Said::tr(tx("open a survey file on the Survey tab first")))?;
-    if !survey.done() {
-        return Err(Said::tr(tx("the survey is still being read")));
-    }
-    Ok(Export {
-        name: "survey-qc.csv".to_owned(),
-        bytes: survey.qc_table().into_bytes(),
-        command: survey.command(),
-    })
 }
 
 /// Writes the review's files: the HTML and the JSON (each what the command its notice names
@@ -409,6 +403,7 @@ mod tests {
             "layout:fitted",
             "csv:survey-qc",
             "survey-profile",
+            "survey-limits",
             "review",
             "png:view",
             "png:sweep",

@@ -13,6 +13,7 @@ mod live_serial;
 mod messages;
 mod panels;
 mod survey;
+mod survey_setup;
 mod teaching;
 
 /// Text that is the same in both languages (symbols, names, formats).
@@ -36,6 +37,9 @@ pub const SAME_IN_BOTH: &[&str] = &[
     "p95 |Δθ|",
     "p95 |Δα| (°)",
     "p95 |Δθ| (°)",
+    // The Survey tab's plots' short axis labels (src/i18n/ru/survey_setup.rs).
+    "Δν (°)",
+    "Δg (mg)",
 ];
 
 /// Short forms, where room is scarce ([`crate::i18n::Lang::tr_short`]): the row names of the
@@ -62,6 +66,7 @@ pub fn entries() -> impl Iterator<Item = (&'static str, &'static str)> {
         live::ENTRIES,
         live_serial::ENTRIES,
         survey::ENTRIES,
+        survey_setup::ENTRIES,
         compare::ENTRIES,
         headroom::ENTRIES,
     ]
