@@ -9,18 +9,18 @@
 // close() cancels the reader and closes the port; a cancelled picker, a browser without Web
 // Serial and a page outside a secure context each say so in a sentence.
 //
-// With FLUXGATE_E2E_LIVE_PIPELINE=1 (once the live pipeline and panel are in: issue 20), the
-// lab itself, driven as a script would (`set({live: 'serial', live_baud: 115200})`): the live
-// angles equal `fluxgate solve --format` on the same lines; an unplug gives a notice and keeps
-// the state; a flood of 2000 lines/s keeps frames coming (the longest is reported); a
-// recording downloads and the CLI reads it back byte for byte; a replay gives the same angles.
+// Then the lab itself, driven as a script would (`set({live: 'serial', live_baud: 115200})`):
+// the live angles equal `fluxgate solve --format` on the same lines; an unplug gives a notice
+// and keeps the state; a flood of 2000 lines/s keeps frames coming (the longest is reported);
+// `set({live_record: 1})` records and `export('csv:recording')` saves the CSV and its profile,
+// which the notice's `fluxgate solve --profile` reads back to the bytes `fluxgate solve
+// --format motioncal` gives on the same lines; a replay of it gives the same angles.
 
 import { execFileSync } from 'node:child_process';
 import { mkdtempSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { resolve } from 'node:path';
 
-const PIPELINE = process.env.FLUXGATE_E2E_LIVE_PIPELINE === '1';
 const LAYOUT = { beta1: 35, beta2: 35, dbeta1: 0.4, dbeta2: 0, delta_x: 0, delta_y: -0.2, lambda: 0, epsilon: 0 };
 const UNPLUGGED = 'The board was unplugged, or the device hung up.';
 
@@ -179,7 +179,7 @@ function recordDownloads() {
 export async function runLive({ chromium, executablePath, flags, backend, base, artifacts, join, fluxgate, helpers }) {
   const { check, waitForApp, frames } = helpers;
   const tag = `[live ${backend}]`;
-  console.log(`\n== a live sensor through a fake navigator.serial (${backend})${PIPELINE ? '' : '; the lab\'s pipeline checks are off (FLUXGATE_E2E_LIVE_PIPELINE=1 turns them on)'}`);
+  console.log(`\n== a live sensor through a fake navigator.serial (${backend})`);
   const dir = mkdtempSync(join(tmpdir(), 'fluxgate-live-'));
   const layoutFile = join(dir, 'layout.json');
   writeFileSync(layoutFile, JSON.stringify(LAYOUT));
@@ -256,7 +256,7 @@ export async function runLive({ chromium, executablePath, flags, backend, base, 
     check(`${tag} a cancelled port picker closes with a sentence`, drained.end?.reason === 'No port was chosen.', JSON.stringify(drained.end));
     await page.evaluate(() => { window.__fakeSerial.refuse = false; window.__fakeSerial.reset(); });
 
-    if (PIPELINE) await runPipeline({ page, tag, cli, emit, layoutFile, dir, frames, check, artifacts, join, backend });
+    await runPipeline({ page, tag, cli, emit, layoutFile, dir, frames, check, artifacts, join, backend });
     check(`${tag} no console errors`, errors.length === 0, errors.slice(0, 3).join(' | '));
     await context.close();
 
@@ -326,27 +326,60 @@ async function runPipeline({ page, tag, cli, emit, layoutFile, dir, frames, chec
     times.length >= seconds * 10 && longest < 250 && !(await page.evaluate(() => window.fluxgateLab.hasPanicked())),
     `${times.length} frames in ${seconds.toFixed(1)} s, the longest ${longest.toFixed(1)} ms; dropped ${state.live.dropped}, malformed ${state.live.malformed}`);
 
-  // Record, download, and the CLI reads it back: the notice's command prints it byte for byte.
-  await page.evaluate(() => window.fluxgateLab.set({ live_record: 1 }));
-  await page.evaluate((text) => window.__fakeSerial.stream(text, { seed: 10 }), lines);
-  await page.waitForFunction(() => (window.fluxgateLab.state().live?.parsed ?? 0) >= 600, null, { timeout: 20000, polling: 50 });
-  const refused = await page.evaluate(() => window.fluxgateLab.export('csv:recording'));
-  await page.waitForFunction(() => window.__downloads?.length > 0, null, { timeout: 10000, polling: 20 }).catch(() => {});
-  const recording = await page.evaluate(async () => {
-    const d = window.__downloads?.at(-1);
-    return d ? { name: d.name, text: await window.__blobs[d.href].text() } : null;
+  // Record, download, and the CLI reads it back: the notice's `fluxgate solve --profile`
+  // command on the saved CSV gives, after the columns it passes through, exactly the bytes of
+  // `fluxgate solve --format motioncal` on the lines the board sent, a row for each.
+  const nothing = await page.evaluate(() => window.fluxgateLab.export('csv:recording'));
+  check(`${tag} export('csv:recording') with nothing recorded refuses by name`,
+    typeof nothing === 'string' && nothing.startsWith('nothing is being recorded'), String(nothing));
+  const settled = await page.evaluate(async () => {
+    // The flood's last bytes read: the counters still for a few frames.
+    let last = -1;
+    for (let still = 0; still < 5;) {
+      await new Promise((f) => requestAnimationFrame(f));
+      const n = window.fluxgateLab.state().live?.lines ?? 0;
+      still = n === last ? still + 1 : 0;
+      last = n;
+    }
+    return window.fluxgateLab.state().live.parsed;
   });
-  if (refused !== null || !recording) {
-    check(`${tag} a recording downloads`, false, String(refused));
-    return;
-  }
-  writeFileSync(join(dir, recording.name), recording.text);
-  const messages = (await page.evaluate(() => window.fluxgateLab.state())).messages;
-  const command = /what `([^`]+)` prints/.exec(messages.find((m) => m.includes(recording.name)) ?? '')?.[1] ?? '';
+  const recordProblems = await page.evaluate(() => window.fluxgateLab.set({ live_record: 1 }));
+  await page.evaluate((text) => window.__fakeSerial.stream(text, { seed: 10 }), lines);
+  await page.waitForFunction((n) => (window.fluxgateLab.state().live?.parsed ?? 0) >= n + 600, settled, { timeout: 20000, polling: 50 });
+  const recordingOn = (await page.evaluate(() => window.fluxgateLab.state().live)).recording;
+  const downloadsBefore = await page.evaluate(() => window.__downloads.length);
+  const refused = await page.evaluate(() => window.fluxgateLab.export('csv:recording'));
+  await page.waitForFunction((n) => window.__downloads?.length >= n + 2, downloadsBefore, { timeout: 10000, polling: 20 }).catch(() => {});
+  const saved = await page.evaluate(async (n) => Promise.all(window.__downloads.slice(n).map(async (d) => ({ name: d.name, text: await window.__blobs[d.href].text() }))), downloadsBefore);
+  const recording = saved.find((d) => d.name === 'live-recording.csv');
+  const profile = saved.find((d) => d.name === 'live-recording.profile.json');
+  const after = await page.evaluate(() => window.fluxgateLab.state());
+  check(`${tag} set({live_record: 1}) records; export('csv:recording') saves the CSV and its profile and stops`,
+    recordProblems.length === 0 && recordingOn === true && refused === null && recording && profile && after.live.recording === false,
+    `problems ${recordProblems}; recording ${recordingOn} → ${after.live.recording}; export ${refused}; saved ${saved.map((d) => d.name)}`);
+  if (!recording || !profile) return;
+  for (const d of saved) writeFileSync(join(dir, d.name), d.text);
+  writeFileSync(join(dir, 'layout-believed.json'), JSON.stringify(LAYOUT));
+  const notice = after.messages.find((m) => m.includes(recording.name)) ?? '';
+  const command = /what `([^`]+)` reads/.exec(notice)?.[1] ?? '';
+  const [args, input] = command.split(' < ');
+  const words = (args ?? '').split(' ').slice(1);
   let printed = '';
-  try { printed = cli(command.split(' ').slice(1)); } catch (e) { printed = String(e.stderr ?? e); }
-  check(`${tag} the recording downloads and the CLI reads it back byte for byte`, printed === recording.text && recording.text.split('\n').length > 600,
-    `${command}; ${recording.text.split('\n').length} lines`);
+  let direct = '';
+  try {
+    printed = cli(words, recording.text);
+    const at = words.indexOf('--profile');
+    const lineArgs = [...words.slice(0, at), ...words.slice(at + 2), '--format', 'motioncal'];
+    direct = cli(lineArgs, lines);
+  } catch (e) { printed = String(e.stderr ?? e); }
+  const outRows = printed.trimEnd().split('\n');
+  const skip = outRows[0].split(',').indexOf('alpha');
+  const anglesOnly = outRows.map((row) => row.split(',').slice(skip).join(',')).join('\n') + '\n';
+  const rows = recording.text.trimEnd().split('\n').length - 1;
+  check(`${tag} the recording read by the notice's fluxgate solve --profile gives, row for row, the bytes of fluxgate solve --format motioncal on the board's lines`,
+    command.startsWith('fluxgate solve --profile live-recording.profile.json ') && input === 'live-recording.csv'
+      && skip > 0 && direct.length > 0 && anglesOnly === direct && rows === 600 && outRows.length === 601,
+    `${command}; ${rows} rows recorded, ${outRows.length - 1} solved; first rows ${outRows.slice(0, 2).join(' | ')} vs ${direct.split('\n').slice(0, 2).join(' | ')}`);
   await page.screenshot({ path: join(artifacts, `live-${backend}.png`) });
 
   // Replay: the recording dropped onto the canvas plays, and gives the same angles.

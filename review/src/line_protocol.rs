@@ -20,7 +20,7 @@
 //! CR, LF and CRLF each end a line. A line longer than [`MAX_LINE`] bytes is dropped whole and
 //! counted as malformed; the splitter never holds more than that, whatever the input.
 
-use crate::profile::{Reference, STANDARD_GRAVITY, ToolProfile};
+use crate::profile::{Columns, FieldUnit, GravityUnit, Reference, ToolProfile};
 
 /// The longest line kept, bytes; longer ones are malformed.
 pub const MAX_LINE: usize = 4096;
@@ -44,6 +44,57 @@ impl LineFormat {
             Self::MotionCal => "motioncal",
             Self::Uni => "uni",
             Self::Csv(_) => "csv",
+        }
+    }
+
+    /// The names a recording gives a `Raw:` or `Uni:` line's nine values, in the line's order
+    /// (`None` for CSV, whose lines are kept as they are).
+    #[must_use]
+    pub const fn nine_columns(&self) -> Option<[&'static str; 9]> {
+        match self {
+            Self::MotionCal => Some(["ax", "ay", "az", "wx", "wy", "wz", "mx", "my", "mz"]),
+            Self::Uni => Some([
+                "ax_mps2", "ay_mps2", "az_mps2", "wx_radps", "wy_radps", "wz_radps", "mx_uT",
+                "my_uT", "mz_uT",
+            ]),
+            Self::Csv(_) => None,
+        }
+    }
+
+    /// The tool profile that reads this format's values: for `Raw:` and `Uni:` lines, their
+    /// accelerometer and magnetometer under [`LineFormat::nine_columns`]' names, with the
+    /// signs that make the specific force the model's gravity (`g = −a`) and the units and
+    /// scales of the counts or floats; for CSV, its own profile. The parser converts the
+    /// `Raw:` and `Uni:` lines through it, so that a recording of them read by `fluxgate
+    /// solve --profile` gives the lines' readings to the last bit.
+    #[must_use]
+    pub fn profile(&self) -> ToolProfile {
+        let Some(names) = self.nine_columns() else {
+            return match self {
+                Self::Csv(p) => (**p).clone(),
+                Self::MotionCal | Self::Uni => ToolProfile::normalised(),
+            };
+        };
+        let columns = |k: [usize; 3]| k.map(|i| names[i].to_owned());
+        let counts = *self == Self::MotionCal;
+        ToolProfile {
+            // Specific force: the model's gravity is −a. Counts: 1/8192 g and 0.1 µT.
+            gravity: Columns {
+                names: columns([0, 1, 2]),
+                signs: [-1.0; 3],
+                unit: if counts {
+                    GravityUnit::G
+                } else {
+                    GravityUnit::MetresPerSecondSquared
+                },
+                scale: if counts { 1.0 / 8192.0 } else { 1.0 },
+            },
+            field: Columns {
+                names: columns([6, 7, 8]),
+                signs: [1.0; 3],
+                unit: FieldUnit::MicroTesla,
+                scale: if counts { 0.1 } else { 1.0 },
+            },
         }
     }
 }
@@ -127,6 +178,8 @@ impl LineSplitter {
 #[derive(Clone, Debug)]
 pub struct LineParser {
     format: LineFormat,
+    /// The profile `Raw:` and `Uni:` values are converted through ([`LineFormat::profile`]).
+    nine: ToolProfile,
     reference: Reference,
     /// For CSV: where each of the profile's six columns is, once a header named them.
     columns: Option<[usize; 6]>,
@@ -137,8 +190,9 @@ pub struct LineParser {
 impl LineParser {
     /// A parser of `format`'s lines, readings divided by `reference`'s magnitudes.
     #[must_use]
-    pub const fn new(format: LineFormat, reference: Reference) -> Self {
+    pub fn new(format: LineFormat, reference: Reference) -> Self {
         Self {
+            nine: format.profile(),
             format,
             reference,
             columns: None,
@@ -181,20 +235,13 @@ impl LineParser {
         }
         match &self.format {
             LineFormat::MotionCal => match text.strip_prefix("Raw:") {
-                Some(rest) => nine(rest, true).map_or_else(Line::Malformed, |[a, m]| {
-                    // Counts: 1/8192 g; 0.1 µT = 100 nT. g = −a.
-                    self.si(
-                        a.map(|c| -c / 8192.0 * STANDARD_GRAVITY),
-                        m.map(|c| c * 100.0),
-                    )
-                }),
+                // Counts: 1/8192 g; 0.1 µT = 100 nT. g = −a (the profile's signs).
+                Some(rest) => nine(rest, true).map_or_else(Line::Malformed, |r| self.nine(r)),
                 None if is_other_kind(text) => Line::Skipped,
                 None => Line::Malformed(format!("not a `Raw:` line: {}", shown(text))),
             },
             LineFormat::Uni => match text.strip_prefix("Uni:") {
-                Some(rest) => nine(rest, false).map_or_else(Line::Malformed, |[a, m]| {
-                    self.si(a.map(|x| -x), m.map(|x| x * 1e3))
-                }),
+                Some(rest) => nine(rest, false).map_or_else(Line::Malformed, |r| self.nine(r)),
                 None if is_other_kind(text) => Line::Skipped,
                 None => Line::Malformed(format!("not a `Uni:` line: {}", shown(text))),
             },
@@ -224,11 +271,13 @@ impl LineParser {
         }
     }
 
-    /// A reading in m/s² and nT, in the model's units.
-    fn si(&self, gravity: [f64; 3], field: [f64; 3]) -> Line {
-        let [gx, gy, gz] = gravity.map(|g| g / self.reference.gravity);
-        let [fx, fy, fz] = field.map(|f| f / self.reference.field);
-        Line::Reading([gx, gy, gz, fx, fy, fz])
+    /// A `Raw:` or `Uni:` line's accelerometer and magnetometer values, in the model's units,
+    /// as its recording's profile converts them.
+    fn nine(&self, [a, m]: [[f64; 3]; 2]) -> Line {
+        Line::Reading(
+            self.nine
+                .to_model([a[0], a[1], a[2], m[0], m[1], m[2]], &self.reference),
+        )
     }
 }
 

@@ -235,14 +235,22 @@ impl FluxgateLab {
             calibration: self.panels.calibration.run.as_ref(),
             survey: self.panels.survey.survey(),
             review: Some(&self.panels.compare.job),
+            live: self.panels.live.session.as_ref(),
         };
-        export::perform(
+        let done = export::perform(
             &sources,
             &mut self.figures,
             self.outbox.notices_mut(),
             ctx,
             action,
-        )
+        );
+        if done.is_ok()
+            && action == Action::Recording
+            && let Some(s) = &mut self.panels.live.session
+        {
+            s.recording = None; // saved: *Stop and save*
+        }
+        done
     }
 
     /// Opens the files that arrived: each applies to the state, or goes to its panel (a tour,

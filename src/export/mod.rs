@@ -5,6 +5,7 @@
 //! holds.
 
 pub mod data;
+pub mod recording;
 pub mod review;
 
 use eframe::egui;
@@ -22,6 +23,7 @@ use crate::calibration_run::CalibrationRun;
 use crate::figures::{Figure, Figures};
 use crate::files::{self, LayoutTarget};
 use crate::i18n::tx;
+use crate::live::session::Session;
 use crate::notice::{NoticeKind, Notices, Said};
 use crate::review_job::{ReportState, ReviewJob};
 use crate::state::UiState;
@@ -59,6 +61,9 @@ pub enum Action {
     /// The design review's report, HTML and JSON, and the candidates' files (`review`), what
     /// `fluxgate report` prints on them.
     Review,
+    /// The Live tab's recording and its profile (`csv:recording`), what *Stop and save*
+    /// saves; the recording stops.
+    Recording,
 }
 
 impl Action {
@@ -101,12 +106,14 @@ impl Action {
             "csv:survey-qc" => Self::SurveyQc,
             "survey-profile" => Self::SurveyProfile,
             "review" => Self::Review,
+            "csv:recording" => Self::Recording,
             _ => {
                 return Err(format!(
                     "`{name}` is not an export: csv:sweep:<method>, csv:map, \
                      csv:budget-summary, csv:budget-contributions, csv:budget-samples, \
                      tolerance, csv:housing, layout:built, layout:believed, csv:stations, \
-                     layout:fitted, csv:survey-qc, survey-profile, review, png:<figure>"
+                     layout:fitted, csv:survey-qc, survey-profile, review, csv:recording, \
+                     png:<figure>"
                 ));
             }
         })
@@ -127,6 +134,8 @@ pub struct Sources<'a> {
     pub survey: Option<&'a SurveyRead>,
     /// The Compare tab's candidates' runs.
     pub review: Option<&'a ReviewJob>,
+    /// The Live tab's session, if a source is on.
+    pub live: Option<&'a Session>,
 }
 
 /// Does `action`; its outcome also goes to a notice (in the UI's language).
@@ -143,6 +152,9 @@ pub fn perform(
 ) -> Result<(), String> {
     if action == Action::Review {
         return perform_review(sources, notices);
+    }
+    if action == Action::Recording {
+        return recording::perform(sources.live, notices);
     }
     let result = file_for(sources, figures, ctx, action).and_then(|file| {
         let Some((export, mime)) = file else {
@@ -235,7 +247,8 @@ fn file_for(
             let file = fitted_layout(sources.calibration)?;
             return Ok(Some((file, "application/json")));
         }
-        Action::Review => return Ok(None), // several files: perform_review
+        // Several files: perform_review, recording::perform.
+        Action::Review | Action::Recording => return Ok(None),
     };
     Ok(Some((export, CSV)))
 }
@@ -410,6 +423,7 @@ mod tests {
             "csv:survey-qc",
             "survey-profile",
             "review",
+            "csv:recording",
             "png:view",
             "png:sweep",
             "png:map",

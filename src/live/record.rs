@@ -6,7 +6,7 @@
 //! are kept whole, under their profile.
 
 use fluxgate_review::line_protocol::LineFormat;
-use fluxgate_review::profile::{Columns, FieldUnit, GravityUnit, ToolProfile};
+use fluxgate_review::profile::ToolProfile;
 
 /// The most rows a recording keeps (about 5.5 hours at 100 Hz, some 100 MB); later readings
 /// are not recorded and the Live tab says so.
@@ -23,48 +23,11 @@ pub struct Recording {
     pub over: u64,
 }
 
-/// The columns a `Raw:` or `Uni:` line's nine values are recorded under.
-fn nine_columns(format: &LineFormat) -> Option<[&'static str; 9]> {
-    match format {
-        LineFormat::MotionCal => Some(["ax", "ay", "az", "wx", "wy", "wz", "mx", "my", "mz"]),
-        LineFormat::Uni => Some([
-            "ax_mps2", "ay_mps2", "az_mps2", "wx_radps", "wy_radps", "wz_radps", "mx_uT", "my_uT",
-            "mz_uT",
-        ]),
-        LineFormat::Csv(_) => None,
-    }
-}
-
-/// The profile that reads a recording of `format`'s lines.
+/// The profile that reads a recording of `format`'s lines (the one the parser converts them
+/// through: [`LineFormat::profile`]).
 #[must_use]
 pub fn profile(format: &LineFormat) -> ToolProfile {
-    let columns = |names: [&str; 9], k: [usize; 3]| k.map(|i| names[i].to_owned());
-    match (format, nine_columns(format)) {
-        (LineFormat::Csv(p), _) => (**p).clone(),
-        (LineFormat::MotionCal | LineFormat::Uni, Some(names)) => {
-            let counts = *format == LineFormat::MotionCal;
-            ToolProfile {
-                // Specific force: the model's gravity is −a.
-                gravity: Columns {
-                    names: columns(names, [0, 1, 2]),
-                    signs: [-1.0; 3],
-                    unit: if counts {
-                        GravityUnit::G
-                    } else {
-                        GravityUnit::MetresPerSecondSquared
-                    },
-                    scale: if counts { 1.0 / 8192.0 } else { 1.0 },
-                },
-                field: Columns {
-                    names: columns(names, [6, 7, 8]),
-                    signs: [1.0; 3],
-                    unit: FieldUnit::MicroTesla,
-                    scale: if counts { 0.1 } else { 1.0 },
-                },
-            }
-        }
-        (_, None) => ToolProfile::normalised(),
-    }
+    format.profile()
 }
 
 /// The profile of a recording whose header is `header` (`t_ms,…`): a `Raw:` or `Uni:`
@@ -72,7 +35,7 @@ pub fn profile(format: &LineFormat) -> ToolProfile {
 #[must_use]
 pub fn profile_of_header(header: &str, csv: &ToolProfile) -> ToolProfile {
     for format in [LineFormat::MotionCal, LineFormat::Uni] {
-        let names = nine_columns(&format).map(|n| n.join(","));
+        let names = format.nine_columns().map(|n| n.join(","));
         if names.is_some_and(|n| header.trim().strip_prefix("t_ms,") == Some(n.as_str())) {
             return profile(&format);
         }
@@ -85,7 +48,7 @@ impl Recording {
     /// (else the profile's column names are written).
     #[must_use]
     pub fn new(format: &LineFormat, stream_header: Option<&str>) -> Self {
-        let columns = match (format, nine_columns(format)) {
+        let columns = match (format, format.nine_columns()) {
             (_, Some(names)) => names.join(","),
             (LineFormat::Csv(p), None) => {
                 stream_header.map_or_else(|| p.column_names().join(","), str::to_owned)

@@ -134,6 +134,43 @@ impl Live {
         start::replay(self, state);
     }
 
+    /// Starts a recording (`on`), or stops it without saving: the script's
+    /// `set({live_record: 1|0})`, the Record button's.
+    ///
+    /// # Errors
+    /// Why a recording cannot start: no source on, or its format not known yet.
+    pub fn set_recording(&mut self, on: bool) -> Result<(), &'static str> {
+        let Some(s) = &mut self.session else {
+            // Nothing to stop; nothing to record.
+            return if on {
+                Err(tx("a live source on (live=sim or live=serial) to record"))
+            } else {
+                Ok(())
+            };
+        };
+        if !on {
+            s.recording = None;
+            return Ok(());
+        }
+        if s.recording.is_none() && !s.start_recording() {
+            return Err(tx("the format is not known yet: record once it is"));
+        }
+        Ok(())
+    }
+
+    /// Opens the source again at the next frame if its port has closed (a script's
+    /// `set({live: 'serial'})` after an unplug does what *Reconnect* does); the stations kept.
+    pub fn reopen_if_closed(&mut self) {
+        if self
+            .session
+            .as_ref()
+            .is_some_and(|s| !s.connected && s.name.is_some())
+        {
+            self.last_source = LiveSource::Off;
+            self.sim_of = None;
+        }
+    }
+
     /// Whether a stream is on (a port open or closed but kept).
     #[must_use]
     pub const fn is_on(&self) -> bool {

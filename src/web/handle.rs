@@ -8,6 +8,7 @@ use js_sys::{Array, Object, Reflect};
 use crate::app::FluxgateLab;
 use crate::params::{Param, ParamError};
 use crate::readout::{Reported, Shown as _};
+use crate::state::live::LiveSource;
 
 pub(super) fn set(target: &Object, key: &str, value: &JsValue) {
     let _ = Reflect::set(target, &JsValue::from_str(key), value);
@@ -128,6 +129,12 @@ pub(super) fn set_params(app: &mut FluxgateLab, values: &JsValue) -> Array {
             }
             continue;
         }
+        if key == "live_record" {
+            if let Err(e) = live_record(app, &value) {
+                errors.push(e);
+            }
+            continue;
+        }
         let Some(param) = Param::from_key(&key) else {
             // A setting (`analysis`, `tol_beta1`, `budget_theta`, …): as in the address.
             let text = value
@@ -139,8 +146,13 @@ pub(super) fn set_params(app: &mut FluxgateLab, values: &JsValue) -> Array {
                         .map(|b| if b { "1" } else { "0" }.to_owned())
                 })
                 .unwrap_or_else(|| format!("{value:?}"));
-            if let Err(e) = crate::address::apply_pair(&mut app.state, &key, &text) {
-                errors.push(e);
+            match crate::address::apply_pair(&mut app.state, &key, &text) {
+                Err(e) => errors.push(e),
+                // `live` named again after an unplug: connect again, as *Reconnect* does.
+                Ok(()) if key == "live" && app.state.live.source != LiveSource::Off => {
+                    app.panels.live.reopen_if_closed();
+                }
+                Ok(()) => {}
             }
             continue;
         };
@@ -371,6 +383,32 @@ fn select_station(app: &mut FluxgateLab, value: &JsValue) -> Result<(), ParamErr
         .survey
         .select(&mut app.state, n)
         .map_err(|_| bad())
+}
+
+/// `set({live_record: 1|0})`: starts the Live tab's recording, or stops it without saving
+/// (`export('csv:recording')` saves and stops it), as its buttons do.
+fn live_record(app: &mut FluxgateLab, value: &JsValue) -> Result<(), ParamError> {
+    let text = value
+        .as_f64()
+        .map(|x| x.to_string())
+        .or_else(|| value.as_bool().map(|b| u8::from(b).to_string()))
+        .or_else(|| value.as_string())
+        .unwrap_or_else(|| format!("{value:?}"));
+    let bad = |expected: &'static str| ParamError::BadSetting {
+        key: "live_record".to_owned(),
+        value: text.clone(),
+        expected,
+    };
+    let on = match text.trim() {
+        "1" => true,
+        "0" => false,
+        _ => {
+            return Err(bad(crate::i18n::tx(
+                "1 to record, 0 to stop without saving",
+            )));
+        }
+    };
+    app.panels.live.set_recording(on).map_err(bad)
 }
 
 /// `state().live`: the live stream's source, whether its port is open, the format, the baud

@@ -9,6 +9,7 @@ mod common;
 mod compare;
 mod headroom;
 mod live;
+mod live_record;
 mod live_serial;
 mod messages;
 mod panels;
@@ -60,6 +61,7 @@ pub fn entries() -> impl Iterator<Item = (&'static str, &'static str)> {
         teaching::ENTRIES,
         messages::ENTRIES,
         live::ENTRIES,
+        live_record::ENTRIES,
         live_serial::ENTRIES,
         survey::ENTRIES,
         compare::ENTRIES,

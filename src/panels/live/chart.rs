@@ -10,7 +10,7 @@ use crate::format::{WARN, on_theme};
 use crate::i18n::{Lang, tx};
 use crate::lab_ctx::LabCtx;
 use crate::live::session::HISTORY_S;
-use crate::notice::{NoticeKind, Said};
+use crate::notice::Said;
 use crate::state::UiState;
 use crate::state::live::MAX_WINDOW;
 
@@ -80,22 +80,8 @@ pub fn status(live: &mut Live, state: &mut UiState, ctx: &LabCtx<'_>, ui: &mut e
         Some(rec) => {
             ui.label(lang.fill("recording: {} rows", &[&rec.rows()]));
             if ui.button(lang.tr("Stop and save")).clicked() {
-                let csv = rec.csv();
-                let profile = rec.profile_json();
-                s.recording = None;
-                let saved = crate::export::save("live-recording.csv", "text/csv", csv.as_bytes())
-                    .and_then(|a| {
-                        crate::export::save(
-                            "live-recording.profile.json",
-                            "application/json",
-                            profile.as_bytes(),
-                        )
-                        .map(|b| (a, b))
-                    });
-                match saved {
-                    Ok((a, b)) => ctx.notify(Said::tr("Record"), NoticeKind::Done, vec![a, b]),
-                    Err(why) => ctx.notify(Said::tr("Record"), NoticeKind::Refused, vec![why]),
-                }
+                // The shell saves it (the script's `export('csv:recording')` path) and stops it.
+                ctx.export(crate::export::Action::Recording);
             }
         }
     });
