@@ -75,6 +75,8 @@ pub enum Destination {
     Survey,
     /// The Survey tab's tool profile.
     Profile,
+    /// A Live tab's recording, to replay (its first column `t_ms`, as Record saves it).
+    Recording,
 }
 
 impl Destination {
@@ -201,7 +203,12 @@ pub fn open(state: &mut UiState, lang: Lang, file: IncomingFile) -> Opened {
         };
         let target = match destination {
             Destination::Layout(target) => target,
-            Destination::Stations if text.starts_with("t_ms,") => {
+            Destination::Recording if !is_recording(&text) => {
+                return Err(Said::tr(tx(
+                    "not a recording: its first column is not t_ms (as Record saves it)",
+                )));
+            }
+            Destination::Recording => {
                 state.analysis.shown = crate::analysis::Analysis::Live;
                 let news = Said::tr("opened as a recording to replay on the Live tab");
                 let arrival = Arrival::Recording {
@@ -241,10 +248,15 @@ pub fn open(state: &mut UiState, lang: Lang, file: IncomingFile) -> Opened {
     Opened { name, outcome }
 }
 
+/// Whether `text` is a Live tab's recording: its header's first column `t_ms`.
+fn is_recording(text: &str) -> bool {
+    text.trim_start_matches('\u{feff}').starts_with("t_ms,")
+}
+
 /// What a dropped file is by its contents, where its name does not say: a `.csv` is a survey
 /// while the Survey tab is shown or when its header has none of the stations file's columns
-/// (`gx … Fz`, `alpha`, `theta`, `phi`, `dip`) and is not a Live tab's recording (its first
-/// column `t_ms`: replayed on the Live tab); a JSON object with `gravity` and `field` is a tool profile.
+/// (`gx … Fz`, `alpha`, `theta`, `phi`, `dip`); a Live tab's recording (its first column
+/// `t_ms`) is replayed on the Live tab, unless the Survey tab is shown; a JSON object with `gravity` and `field` is a tool profile.
 fn by_contents(state: &UiState, by_name: Destination, text: &str) -> Destination {
     match by_name {
         Destination::Stations => {
@@ -255,12 +267,14 @@ fn by_contents(state: &UiState, by_name: Destination, text: &str) -> Destination
                 .chain(&["alpha", "theta", "phi", "dip"])
                 .any(|c| names.contains(c));
             // A Live tab's recording (`t_ms, …`) replays, unless the Survey tab is shown.
-            let recording = text.starts_with("t_ms,");
-            if state.analysis.shown == crate::analysis::Analysis::Survey || !(stations || recording)
-            {
+            if state.analysis.shown == crate::analysis::Analysis::Survey {
                 Destination::Survey
-            } else {
+            } else if is_recording(text) {
+                Destination::Recording
+            } else if stations {
                 Destination::Stations
+            } else {
+                Destination::Survey
             }
         }
         Destination::Layout(_) if is_profile(text) => Destination::Profile,

@@ -310,21 +310,38 @@ async function runPipeline({ page, tag, cli, emit, layoutFile, dir, frames, chec
     state.messages.some((m) => m.includes(UNPLUGGED)) && JSON.stringify([state.params, state.believed]) === before && state.live.lines >= 600,
     `${state.messages.join(' | ')}; live ${JSON.stringify(state.live)}`);
 
-  // A flood: 2000 lines/s for 5 s; frames keep coming, the longest reported.
-  await page.evaluate(() => { window.__fakeSerial.reset(); window.fluxgateLab.clearFrameTimes(); });
+  // A flood: 2000 lines/s for 5 s; frames keep coming — as often as with the stream idle (the
+  // frame rate of headless Chromium's software GPU on this machine is the baseline), the
+  // longest reported.
+  await page.evaluate(() => { window.__fakeSerial.reset(); });
   await page.evaluate(() => window.fluxgateLab.set({ live: 'serial', live_baud: 115200 }));
   await page.waitForFunction(() => window.fluxgateLab.state().live?.connected === true, null, { timeout: 10000, polling: 50 });
+  const countFrames = (ms) => page.evaluate((ms) => new Promise((done) => {
+    const start = performance.now();
+    let n = 0;
+    const tick = (t) => { n += 1; if (t - start < ms) requestAnimationFrame(tick); else done(n / ((t - start) / 1000)); };
+    requestAnimationFrame(tick);
+  }), ms);
+  const idleFps = await countFrames(3000);
+  await page.evaluate(() => window.fluxgateLab.clearFrameTimes());
   const flood = emit(10000, 'tumble', 8);
   const t0 = Date.now();
-  await page.evaluate((text) => window.__fakeSerial.stream(text, { seed: 9, maxChunk: 200, everyMs: 10, perTick: 7 }), flood); // ≈ 2000 lines/s
+  const [, floodFps] = await Promise.all([
+    page.evaluate((text) => window.__fakeSerial.stream(text, { seed: 9, maxChunk: 200, everyMs: 10, perTick: 7 }), flood), // ≈ 2000 lines/s
+    countFrames(4000),
+  ]);
   const seconds = (Date.now() - t0) / 1000;
+  // Every line accounted for once the lab has read what the port holds: parsed, or dropped
+  // and counted.
+  await page.waitForFunction(() => { const l = window.fluxgateLab.state().live; return l && l.parsed + l.dropped + l.malformed >= 10000; }, null, { timeout: 30000, polling: 100 }).catch(() => {});
   const times = await page.evaluate(() => window.fluxgateLab.frameTimes());
   const longest = Math.max(...times.map((t) => t.total));
   state = await page.evaluate(() => window.fluxgateLab.state());
-  console.log(`  ${tag} flood: ${(10000 / seconds).toFixed(0)} lines/s for ${seconds.toFixed(1)} s; ${times.length} frames, the longest ${longest.toFixed(1)} ms; live ${JSON.stringify(state.live)}`);
+  console.log(`  ${tag} flood: ${(10000 / seconds).toFixed(0)} lines/s for ${seconds.toFixed(1)} s; ${floodFps.toFixed(1)} frames/s (${idleFps.toFixed(1)} with the stream idle), ${times.length} frames, the longest ${longest.toFixed(1)} ms of the app's CPU; live ${JSON.stringify(state.live)}`);
   check(`${tag} a flood of 2000 lines/s keeps frames coming (the longest frame reported)`,
-    times.length >= seconds * 10 && longest < 250 && !(await page.evaluate(() => window.fluxgateLab.hasPanicked())),
-    `${times.length} frames in ${seconds.toFixed(1)} s, the longest ${longest.toFixed(1)} ms; dropped ${state.live.dropped}, malformed ${state.live.malformed}`);
+    times.length >= 3 && floodFps >= 0.5 * idleFps && longest < 250 && state.live.parsed + state.live.dropped === 10000 && state.live.malformed === 0
+      && !(await page.evaluate(() => window.fluxgateLab.hasPanicked())),
+    `${floodFps.toFixed(1)} frames/s in the flood, ${idleFps.toFixed(1)} idle; ${times.length} frames in ${seconds.toFixed(1)} s, the longest ${longest.toFixed(1)} ms; parsed ${state.live.parsed}, dropped ${state.live.dropped}, malformed ${state.live.malformed}`);
 
   // Record, download, and the CLI reads it back: the notice's `fluxgate solve --profile`
   // command on the saved CSV gives, after the columns it passes through, exactly the bytes of

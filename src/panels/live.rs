@@ -246,17 +246,20 @@ impl Live {
                 .on_hover_text(lang.tr(
                 "Drop a recording (.csv with a t_ms column, as Record saves it) onto the window",
             ));
+            open_recording(ctx, ui);
         });
         ui.horizontal_wrapped(|ui| {
-            ui.label(lang.tr("baud"));
+            let label = ui.label(lang.tr("baud"));
             egui::ComboBox::from_id_salt("live baud")
                 .selected_text(state.live.baud.to_string())
                 .show_ui(ui, |ui| {
                     for b in BAUDS {
                         ui.selectable_value(&mut state.live.baud, b, b.to_string());
                     }
-                });
-            ui.label(lang.tr("format"));
+                })
+                .response
+                .labelled_by(label.id);
+            let label = ui.label(lang.tr("format"));
             let before = self.format;
             egui::ComboBox::from_id_salt("live format")
                 .selected_text(lang.tr(self.format.label()))
@@ -264,7 +267,9 @@ impl Live {
                     for f in FormatPick::ALL {
                         ui.selectable_value(&mut self.format, f, lang.tr(f.label()));
                     }
-                });
+                })
+                .response
+                .labelled_by(label.id);
             if before != self.format
                 && let Some(s) = &mut self.session
             {
@@ -298,6 +303,33 @@ impl Live {
     }
 }
 
+/// *Open…*: the browser's file picker for a recording to replay (natively, disabled: drop it).
+fn open_recording(ctx: &LabCtx<'_>, ui: &mut egui::Ui) {
+    let lang = ctx.lang;
+    let label = lang.tr("Open…");
+    #[cfg(target_arch = "wasm32")]
+    if ui
+        .button(label)
+        .on_hover_text(lang.tr("A recording (.csv with a t_ms column, as Record saves it)"))
+        .clicked()
+        && let Err(why) =
+            crate::web::files::pick(ctx.inbox, crate::files::Destination::Recording, ui.ctx())
+    {
+        ctx.notify(
+            Said::tr("file picker"),
+            crate::notice::NoticeKind::Refused,
+            vec![why],
+        );
+    }
+    #[cfg(not(target_arch = "wasm32"))]
+    {
+        ui.add_enabled(false, egui::Button::new(label))
+            .on_disabled_hover_text(lang.tr(
+                "Drop a recording (.csv with a t_ms column, as Record saves it) onto the window",
+            ));
+    }
+}
+
 /// A replay's speed, pause and position.
 fn replay_row(r: &mut ReplayPort, lang: crate::i18n::Lang, ui: &mut egui::Ui) {
     ui.horizontal_wrapped(|ui| {
@@ -308,7 +340,11 @@ fn replay_row(r: &mut ReplayPort, lang: crate::i18n::Lang, ui: &mut egui::Ui) {
         let mut at = r.position_ms() / 1000.0;
         let end = r.duration_ms() / 1000.0;
         if ui
-            .add(egui::Slider::new(&mut at, 0.0..=end.max(1e-3)).suffix(" s"))
+            .add(
+                egui::Slider::new(&mut at, 0.0..=end.max(1e-3))
+                    .suffix(" s")
+                    .text(lang.tr("position")),
+            )
             .changed()
         {
             r.seek(at * 1000.0);

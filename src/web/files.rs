@@ -119,7 +119,7 @@ pub fn pick(inbox: &Inbox, target: Destination, ctx: &eframe::egui::Context) -> 
     input.set_type("file");
     input.set_accept(match target {
         Destination::Layout(_) | Destination::Profile => ".json,application/json",
-        Destination::Stations | Destination::Survey => ".csv,text/csv",
+        Destination::Stations | Destination::Survey | Destination::Recording => ".csv,text/csv",
     });
     let (inbox, ctx, picked) = (inbox.clone(), ctx.clone(), input.clone());
     let on_change = Closure::once_into_js(move || {

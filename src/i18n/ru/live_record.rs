@@ -24,4 +24,14 @@ pub const ENTRIES: &[(&str, &str)] = &[
         "1 to record, 0 to stop without saving",
         "1 — записывать, 0 — остановить без сохранения",
     ),
+    ("Open…", "Открыть…"),
+    ("position", "положение"),
+    (
+        "A recording (.csv with a t_ms column, as Record saves it)",
+        "Запись (.csv со столбцом t_ms, как её сохраняет «Записать»)",
+    ),
+    (
+        "not a recording: its first column is not t_ms (as Record saves it)",
+        "это не запись: её первый столбец не t_ms (как сохраняет «Записать»)",
+    ),
 ];

@@ -144,8 +144,11 @@ pub fn stations(live: &mut Live, state: &mut UiState, ctx: &LabCtx<'_>, ui: &mut
     let _ = on_theme(WARN, ui);
 }
 
-/// α, θ, φ and ν, and |B|, over the last 30 s.
+/// α, θ, φ and ν, and |B|, over the last 30 s: each plot with ticks and units on both axes,
+/// the y axes as wide as their labels need.
 pub fn strip_chart(live: &Live, lang: Lang, ui: &mut egui::Ui) {
+    /// Room for the y axis: its tick labels (`-59 700`) and its rotated label.
+    const Y_AXIS_WIDTH: f32 = 64.0;
     let Some(s) = &live.session else { return };
     let now = s.clock_ms / 1000.0;
     let series = |k: usize| -> Vec<[f64; 2]> {
@@ -156,7 +159,7 @@ pub fn strip_chart(live: &Live, lang: Lang, ui: &mut egui::Ui) {
     };
     let names = ["α", "θ", "φ", "", "ν"];
     Plot::new("live angles")
-        .height(160.0)
+        .height(180.0)
         .legend(Legend::default())
         .include_x(-HISTORY_S)
         .include_x(0.0)
@@ -164,6 +167,7 @@ pub fn strip_chart(live: &Live, lang: Lang, ui: &mut egui::Ui) {
         .include_y(360.0)
         .x_axis_label(lang.tr("time (s)"))
         .y_axis_label(lang.tr("angle (°)"))
+        .y_axis_min_width(Y_AXIS_WIDTH)
         .allow_drag(false)
         .allow_zoom(false)
         .allow_scroll(false)
@@ -172,16 +176,28 @@ pub fn strip_chart(live: &Live, lang: Lang, ui: &mut egui::Ui) {
                 plot.line(Line::new(names[k], PlotPoints::from(series(k))));
             }
         });
-    Plot::new("live btotal")
-        .height(100.0)
+    let btotal = series(3);
+    // At least ±100 nT about the data (a still board's |B| is nearly constant): several ticks.
+    let (low, high) = btotal
+        .iter()
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), p| {
+            (lo.min(p[1]), hi.max(p[1]))
+        });
+    let mut plot = Plot::new("live btotal")
+        .height(150.0)
         .include_x(-HISTORY_S)
         .include_x(0.0)
         .x_axis_label(lang.tr("time (s)"))
         .y_axis_label(lang.tr("|B| (nT)"))
+        .y_axis_min_width(Y_AXIS_WIDTH)
         .allow_drag(false)
         .allow_zoom(false)
-        .allow_scroll(false)
-        .show(ui, |plot| {
-            plot.line(Line::new("|B|", PlotPoints::from(series(3))));
-        });
+        .allow_scroll(false);
+    if low.is_finite() && high.is_finite() {
+        let pad = (0.2 * (high - low)).max(100.0);
+        plot = plot.include_y(low - pad).include_y(high + pad);
+    }
+    plot.show(ui, |plot| {
+        plot.line(Line::new("|B|", PlotPoints::from(btotal)));
+    });
 }
