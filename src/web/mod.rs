@@ -10,6 +10,7 @@ use crate::app::FluxgateLab;
 mod budget;
 pub(crate) mod files;
 mod handle;
+mod live_script;
 pub(crate) mod serial;
 mod serial_probe;
 
