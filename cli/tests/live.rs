@@ -254,3 +254,59 @@ fn bad_emit_and_format_options_are_named() {
         assert_usage_error(&run(&args, ""), needle);
     }
 }
+
+/// A recording as the lab's Live tab saves it (`t_ms`, then the line's nine values under
+/// `LineFormat::nine_columns`), read by `solve --profile` with its profile, gives after the
+/// copied columns exactly the bytes `solve --format` prints on the lines themselves: the
+/// parser converts `Raw:` and `Uni:` values through that same profile.
+#[test]
+fn a_recording_read_through_its_profile_gives_the_lines_bytes() {
+    use fluxgate_review::line_protocol::LineFormat;
+    let layout = layout_file("live-recording-layout", LAYOUT);
+    let l = layout.to_str().unwrap();
+    for format in [LineFormat::MotionCal, LineFormat::Uni] {
+        let name = format.name();
+        let lines = stdout(&run(
+            &[
+                "emit", "--layout", l, "--format", name, "--count", "300", "--rate", "0",
+                "--motion", "tumble", "--noise", "0.002", "--seed", "3",
+            ],
+            "",
+        ));
+        let prefix = if name == "motioncal" { "Raw:" } else { "Uni:" };
+        let mut csv = format!("t_ms,{}\n", format.nine_columns().unwrap().join(","));
+        for (i, line) in lines.lines().enumerate() {
+            csv.push_str(&(i * 10).to_string());
+            csv.push(',');
+            csv.push_str(line.strip_prefix(prefix).unwrap());
+            csv.push('\n');
+        }
+        let profile = layout_file(
+            &format!("live-recording-{name}.profile"),
+            &format.profile().to_json(),
+        );
+        let reference = [
+            "--field-total",
+            "59671.656",
+            "--gravity",
+            "9.82014634300418",
+        ];
+        let common = ["--layout", l, "--method", "exact"];
+        let mut args = vec!["solve", "--profile", profile.to_str().unwrap()];
+        args.extend(common.iter().chain(&reference));
+        let recorded = stdout(&run(&args, &csv));
+        let mut args = vec!["solve", "--format", name];
+        args.extend(common.iter().chain(&reference));
+        let direct = stdout(&run(&args, &lines));
+        let angles: Vec<String> = recorded
+            .lines()
+            .map(|row| row.splitn(5, ',').nth(4).unwrap().to_owned())
+            .collect();
+        assert_eq!(
+            recorded.lines().next().unwrap().split(',').nth(4),
+            Some("alpha")
+        );
+        assert_eq!(angles.len(), 301, "{name}");
+        assert_eq!(angles.join("\n") + "\n", direct, "{name}: byte for byte");
+    }
+}
