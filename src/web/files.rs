@@ -121,7 +121,7 @@ pub fn pick(inbox: &Inbox, target: Destination, ctx: &eframe::egui::Context) -> 
         Destination::Layout(_) | Destination::Profile | Destination::Limits => {
             ".json,application/json"
         }
-        Destination::Stations | Destination::Survey => ".csv,text/csv",
+        Destination::Stations | Destination::Survey | Destination::Recording => ".csv,text/csv",
     });
     let (inbox, ctx, picked) = (inbox.clone(), ctx.clone(), input.clone());
     let on_change = Closure::once_into_js(move || {

@@ -8,6 +8,7 @@ use js_sys::{Array, Object, Reflect};
 use crate::app::FluxgateLab;
 use crate::params::{Param, ParamError};
 use crate::readout::{Reported, Shown as _};
+use crate::state::live::LiveSource;
 
 pub(super) fn set(target: &Object, key: &str, value: &JsValue) {
     let _ = Reflect::set(target, &JsValue::from_str(key), value);
@@ -54,7 +55,7 @@ pub(super) fn state_object(app: &mut FluxgateLab) -> Object {
         });
     set(&out, "map", &map);
     set(&out, "calibration", &calibration_object(app));
-    set(&out, "live", &live_object(app));
+    set(&out, "live", &super::live_script::live_object(app));
     set(&out, "measured", &measured_object(app));
     set(&out, "survey", &survey_object(app));
     set(&out, "candidates", &candidates_array(app));
@@ -128,6 +129,12 @@ pub(super) fn set_params(app: &mut FluxgateLab, values: &JsValue) -> Array {
             }
             continue;
         }
+        if key == "live_record" {
+            if let Err(e) = super::live_script::live_record(app, &value) {
+                errors.push(e);
+            }
+            continue;
+        }
         let Some(param) = Param::from_key(&key) else {
             // A setting (`analysis`, `tol_beta1`, `budget_theta`, …): as in the address.
             let text = value
@@ -139,8 +146,13 @@ pub(super) fn set_params(app: &mut FluxgateLab, values: &JsValue) -> Array {
                         .map(|b| if b { "1" } else { "0" }.to_owned())
                 })
                 .unwrap_or_else(|| format!("{value:?}"));
-            if let Err(e) = crate::address::apply_pair(&mut app.state, &key, &text) {
-                errors.push(e);
+            match crate::address::apply_pair(&mut app.state, &key, &text) {
+                Err(e) => errors.push(e),
+                // `live` named again after an unplug: connect again, as *Reconnect* does.
+                Ok(()) if key == "live" && app.state.live.source != LiveSource::Off => {
+                    app.panels.live.reopen_if_closed();
+                }
+                Ok(()) => {}
             }
             continue;
         };
@@ -371,39 +383,6 @@ fn select_station(app: &mut FluxgateLab, value: &JsValue) -> Result<(), ParamErr
         .survey
         .select(&mut app.state, n)
         .map_err(|_| bad())
-}
-
-/// `state().live`: the live stream's source, whether its port is open, the format, the baud
-/// rate, the counters, the stations captured and whether it records; null when no source is
-/// on.
-#[allow(clippy::cast_precision_loss)] // counts far below 2^52
-fn live_object(app: &FluxgateLab) -> JsValue {
-    let Some(s) = app.panels.live.session.as_ref() else {
-        return JsValue::NULL;
-    };
-    let o = Object::new();
-    let c = s.pipeline.counters();
-    set(&o, "source", &JsValue::from_str(s.source.name()));
-    set(&o, "connected", &JsValue::from_bool(s.connected));
-    set(
-        &o,
-        "format",
-        &s.format()
-            .map_or(JsValue::NULL, |f| JsValue::from_str(f.name())),
-    );
-    set(
-        &o,
-        "baud",
-        &JsValue::from_f64(f64::from(app.state.live.baud)),
-    );
-    set(&o, "lines", &JsValue::from_f64(c.lines as f64));
-    set(&o, "parsed", &JsValue::from_f64(c.parsed as f64));
-    set(&o, "malformed", &JsValue::from_f64(c.malformed as f64));
-    set(&o, "dropped", &JsValue::from_f64(c.dropped as f64));
-    set(&o, "rate_hz", &number_or_null(Some(c.rate_hz)));
-    set(&o, "stations", &JsValue::from_f64(s.stations.len() as f64));
-    set(&o, "recording", &JsValue::from_bool(s.recording.is_some()));
-    o.into()
 }
 
 /// `state().candidates`: each pinned candidate's `{name, layout, verdicts}` — its layout's
