@@ -157,6 +157,26 @@ pub fn strip_chart(live: &Live, lang: Lang, ui: &mut egui::Ui) {
             .filter_map(|p| p.values[k].map(|v| [p.t_s - now, v]))
             .collect()
     };
+    // α and φ wrap at 360° and α is undefined near the vertical: a line is broken there, not
+    // drawn across the plot (or across the gap) from 359° to 1°.
+    let segments = |k: usize| -> Vec<Vec<[f64; 2]>> {
+        let mut out: Vec<Vec<[f64; 2]>> = vec![Vec::new()];
+        for p in &s.history {
+            let last = out.last_mut().expect("never empty");
+            match p.values[k] {
+                Some(v) => {
+                    if last.last().is_some_and(|q| (v - q[1]).abs() > 180.0) {
+                        out.push(Vec::new());
+                    }
+                    out.last_mut().expect("never empty").push([p.t_s - now, v]);
+                }
+                None if !last.is_empty() => out.push(Vec::new()),
+                None => {}
+            }
+        }
+        out.retain(|segment| !segment.is_empty());
+        out
+    };
     let names = ["α", "θ", "φ", "", "ν"];
     Plot::new("live angles")
         .height(180.0)
@@ -172,8 +192,14 @@ pub fn strip_chart(live: &Live, lang: Lang, ui: &mut egui::Ui) {
         .allow_zoom(false)
         .allow_scroll(false)
         .show(ui, |plot| {
-            for k in [0, 1, 2, 4] {
-                plot.line(Line::new(names[k], PlotPoints::from(series(k))));
+            for (i, k) in [0, 1, 2, 4].into_iter().enumerate() {
+                // One colour a quantity (egui_plot's own sequence), its segments one legend
+                // entry (items of one name share it).
+                let hue = i as f32 * (5.0_f32.sqrt() - 1.0) / 2.0;
+                let colour = egui::Color32::from(egui::ecolor::Hsva::new(hue, 0.85, 0.5, 1.0));
+                for segment in segments(k) {
+                    plot.line(Line::new(names[k], PlotPoints::from(segment)).color(colour));
+                }
             }
         });
     let btotal = series(3);
