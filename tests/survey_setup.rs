@@ -15,30 +15,13 @@ use fluxgate_lab::state::measured::MeasuredSource;
 use fluxgate_review::profile::ToolProfile;
 
 mod support;
-use support::survey::{PLACE, example, example_lab, lab_and_cli_tables};
+use support::survey::{PLACE, example, example_lab, lab_and_cli_tables, read_whole};
 
 /// Whether some text painted contains `wanted`.
 fn said(harness: &Harness<'_, FluxgateLab>, wanted: &str) -> bool {
     support::painted::texts(harness)
         .iter()
         .any(|t| t.text.contains(wanted))
-}
-
-/// Runs frames until the survey is read whole.
-fn read_whole(harness: &mut Harness<'_, FluxgateLab>) {
-    for _ in 0..20 {
-        if harness
-            .state()
-            .panels
-            .survey
-            .survey()
-            .is_some_and(fluxgate_lab::survey::SurveyRead::done)
-        {
-            break;
-        }
-        harness.step();
-    }
-    harness.run();
 }
 
 /// Picks `option` in the combo box labelled `label`.

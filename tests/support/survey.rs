@@ -57,6 +57,12 @@ pub fn example_lab() -> Harness<'static, FluxgateLab> {
         "mwd-profile.json",
         &example("mwd-profile.json"),
     );
+    read_whole(&mut harness);
+    harness
+}
+
+/// Runs frames until the survey is read whole (it is read a slice a frame).
+pub fn read_whole(harness: &mut Harness<'_, FluxgateLab>) {
     for _ in 0..20 {
         if harness
             .state()
@@ -70,7 +76,6 @@ pub fn example_lab() -> Harness<'static, FluxgateLab> {
         harness.step();
     }
     harness.run();
-    harness
 }
 
 /// The QC table the lab shows, and what `fluxgate qc` prints for the command the QC export
