@@ -54,7 +54,7 @@ pub enum SurveyError {
     NoHeader,
     /// The profile's columns are not all in the header (the profile's message).
     #[error("{0}")]
-    Profile(String),
+    Profile(fluxgate_review::profile::ProfileError),
     /// The believed layout cannot be inverted.
     #[error("the believed layout cannot be inverted: {0}")]
     Layout(String),
@@ -164,10 +164,7 @@ impl SurveyRead {
             return Err(SurveyError::NoHeader);
         }
         let refs: Vec<&str> = names.iter().map(String::as_str).collect();
-        let at = setup
-            .profile
-            .find(&refs)
-            .map_err(|e| SurveyError::Profile(e.to_string()))?;
+        let at = setup.profile.find(&refs).map_err(SurveyError::Profile)?;
         let passthrough = (0..names.len()).filter(|i| !at.contains(i)).collect();
         Ok(Self {
             name: name.to_owned(),

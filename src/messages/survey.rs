@@ -21,7 +21,7 @@ pub fn survey_error(lang: Lang, error: &SurveyError) -> String {
         SurveyError::NoHeader => "строка 1 — числа, а не заголовок: файл замеров начинается со \
              строки с именами столбцов (например station,depth_m,GX,GY,GZ,HX,HY,HZ)"
             .into(),
-        SurveyError::Profile(why) => format!("профиль не подходит к файлу: {why}"),
+        SurveyError::Profile(why) => format!("профиль не подходит к файлу: {}", profile_ru(why)),
         SurveyError::Layout(why) => format!("схему прибора нельзя обратить: {why}"),
     }
 }
@@ -32,7 +32,46 @@ pub fn profile_file_error(lang: Lang, error: &ProfileError) -> String {
     if lang == Lang::En {
         return error.to_string();
     }
-    format!("файл профиля не прочитан: {error}")
+    format!("файл профиля не прочитан: {}", profile_ru(error))
+}
+
+/// A profile's error in Russian: the keys, columns and values quoted as the engine quotes them.
+fn profile_ru(error: &ProfileError) -> String {
+    match error {
+        ProfileError::NotJson(why) => format!("это не JSON: {why}"),
+        ProfileError::NotAnObject { key, found } => {
+            format!("`{key}` должен быть объектом JSON, а найдено {found}")
+        }
+        ProfileError::UnknownKey(key) => format!(
+            "неизвестный ключ `{key}`; в профиле есть `gravity` и `field`, у каждого `columns`, \
+             `signs`, `unit` и `scale`"
+        ),
+        ProfileError::Missing(key) => format!("нет `{key}`"),
+        ProfileError::BadColumns { key, found } => {
+            format!("`{key}.columns` — это три разных имени столбцов, а найдено {found}")
+        }
+        ProfileError::BadSigns { key, found } => {
+            format!("`{key}.signs` — это три числа, каждое 1 или -1, а найдено {found}")
+        }
+        ProfileError::BadUnit { key, found, units } => {
+            format!("`{key}.unit` {found} — не единица для {key}; единицы: {units}")
+        }
+        ProfileError::BadScale { key, found } => {
+            format!("`{key}.scale` — конечное число, не 0, а найдено {found}")
+        }
+        ProfileError::SharedColumn(column) => {
+            format!("столбец `{column}` назван для двух показаний")
+        }
+        ProfileError::UnknownBuiltIn(name) => format!(
+            "неизвестный профиль `{name}`; встроенные профили — `normalised` и `si`, или укажите \
+             файл профиля"
+        ),
+        ProfileError::MissingColumn {
+            column,
+            reading,
+            header,
+        } => format!("столбца профиля `{column}` ({reading}) нет в заголовке ({header})"),
+    }
 }
 
 /// Why a limits file cannot be used, in `lang`.
@@ -42,4 +81,66 @@ pub fn limits_file_error(lang: Lang, error: &LimitsError) -> String {
         return format!("limits file: {error}");
     }
     format!("файл допусков не прочитан: {error}")
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_profile_error_in_russian_keeps_the_names_and_leaves_no_english() {
+        let errors = [
+            ProfileError::NotJson("EOF".into()),
+            ProfileError::NotAnObject {
+                key: "gravity".into(),
+                found: "3".into(),
+            },
+            ProfileError::UnknownKey("colums".into()),
+            ProfileError::Missing("field".into()),
+            ProfileError::BadColumns {
+                key: "gravity",
+                found: "[\"a\"]".into(),
+            },
+            ProfileError::BadSigns {
+                key: "field",
+                found: "[2, 1, 1]".into(),
+            },
+            ProfileError::BadUnit {
+                key: "gravity",
+                found: "\"furlong\"".into(),
+                units: "m/s2, g, mg".into(),
+            },
+            ProfileError::BadScale {
+                key: "field",
+                found: "0".into(),
+            },
+            ProfileError::SharedColumn("GX".into()),
+            ProfileError::UnknownBuiltIn("mwd".into()),
+            ProfileError::MissingColumn {
+                column: "HZZ".into(),
+                reading: "Fz",
+                header: "GX,GY,GZ,HX,HY,HZ".into(),
+            },
+        ];
+        for error in &errors {
+            let ru = profile_file_error(Lang::Ru, error);
+            let survey = survey_error(Lang::Ru, &SurveyError::Profile(error.clone()));
+            // The quoted names and values are the engine's; the words around them Russian.
+            let english = error.to_string();
+            let quoted: Vec<&str> = english.split('`').skip(1).step_by(2).collect();
+            for name in &quoted {
+                assert!(ru.contains(name) && survey.contains(name), "{ru} | {name}");
+            }
+            for word in [
+                "must be",
+                "is missing",
+                "is not",
+                "unknown",
+                "found",
+                "named for",
+            ] {
+                assert!(!ru.contains(word), "{ru}");
+            }
+        }
+    }
 }
