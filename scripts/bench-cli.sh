@@ -23,7 +23,11 @@ PYTHON=${PYTHON:-python3}
 cargo build --release --quiet -p fluxgate-cli
 BIN="${CARGO_TARGET_DIR:-$PWD/target}/release/fluxgate"
 
-WORK=$(mktemp -d)
+# The files live in memory (/dev/shm) where there is one, so that the figures are the
+# programs' and not the disk's: on this machine's virtual disk, writing the 60 MB of output
+# added about 0.25 s of waiting to each run. BENCH_DIR=DIR puts them elsewhere.
+BENCH_DIR=${BENCH_DIR:-$([ -d /dev/shm ] && [ -w /dev/shm ] && echo /dev/shm || echo "${TMPDIR:-/tmp}")}
+WORK=$(mktemp -d -p "$BENCH_DIR")
 trap 'rm -rf "$WORK"' EXIT
 # Tilted, with every small deviation: the paper's case, and the most work for `exact`.
 cat > "$WORK/layout.json" <<'JSON'
@@ -38,7 +42,7 @@ awk -v n="$ROWS" 'BEGIN {
     printf "%.17g,%.17g,%.17g,%.17g\n", 360 * rand(), 1 + 178 * rand(), 360 * rand(), -85 + 170 * rand()
 }' > "$WORK/angles.csv"
 
-echo "== $ROWS rows, $(nproc) cores, $(date -u +%Y-%m-%dT%H:%MZ), load: $(cut -d' ' -f1-3 /proc/loadavg)"
+echo "== $ROWS rows, files in $BENCH_DIR, $(nproc) cores, $(date -u +%Y-%m-%dT%H:%MZ), load: $(cut -d' ' -f1-3 /proc/loadavg)"
 
 # Times "$2" (a shell command) as "$1"; prints hyperfine's lines and leaves the median wall
 # time in seconds in $WORK/$1.median.

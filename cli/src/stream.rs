@@ -494,14 +494,30 @@ fn lines<const N: usize>(
     let mut read_from = 0_u64;
     let mut read_line = line - lead;
     let mut read_lead = lead;
-    let mut start = 0;
-    while start < bytes.len() {
-        let end = memchr::memchr(b'\n', &bytes[start..]).map_or(bytes.len(), |i| start + i);
-        let record = &bytes[start..end];
-        let next = (end + 1).min(bytes.len());
+    // The record being read: where it starts, where its next field starts, its commas.
+    let (mut start, mut field_start, mut commas) = (0, 0, 0_usize);
+    // One pass over the chunk finds every comma and every line's end (a search per line
+    // and per field was 8 % of `solve`); the chunk's end ends its last line.
+    let stops = memchr::memchr2_iter(b',', b'\n', bytes).chain(std::iter::once(bytes.len()));
+    for stop in stops {
+        if stop < bytes.len() && bytes[stop] == b',' {
+            commas += 1;
+            if fields.len() < width {
+                fields.push(&bytes[field_start..stop]);
+            }
+            field_start = stop + 1;
+            continue;
+        }
+        if start >= bytes.len() {
+            break; // the chunk ended with its last line's end
+        }
+        let record = &bytes[start..stop];
+        let next = (stop + 1).min(bytes.len());
         let this_line = line;
         line += 1;
-        start = next;
+        let record_commas = commas;
+        let last_field = &bytes[field_start..stop];
+        (start, field_start, commas) = (next, next, 0);
         if record.is_empty() {
             continue; // an empty line is part of the next record's read
         }
@@ -515,27 +531,15 @@ fn lines<const N: usize>(
         read_from = next as u64;
         read_line = line;
         read_lead = 0;
-        let blank = record.trim_ascii().is_empty() && !record.contains(&b',');
-        if blank {
-            continue;
-        }
-        fields.clear();
-        let mut field_start = 0;
-        for comma in memchr::memchr_iter(b',', record) {
-            if fields.len() == width {
-                break;
-            }
-            fields.push(&record[field_start..comma]);
-            field_start = comma + 1;
+        if record_commas == 0 && record.trim_ascii().is_empty() {
+            continue; // a blank line
         }
         if fields.len() < width {
-            fields.push(&record[field_start..]);
+            fields.push(last_field);
         }
-        let values = columns.parse_fields(
-            |i| fields.get(i).copied(),
-            || memchr::memchr_iter(b',', record).count() + 1,
-            this_line,
-        );
+        let values =
+            columns.parse_fields(|i| fields.get(i).copied(), || record_commas + 1, this_line);
+        fields.clear();
         row((this_line, values))?;
     }
     Ok(())

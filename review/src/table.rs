@@ -105,8 +105,12 @@ impl<W: Write> RowWriter<W> {
         // `-0.0 + 0.0` is `+0.0`; every other value is unchanged.
         let digits = self.digits.format(x + 0.0).as_bytes();
         // zmij writes a positive exponent with its sign (`1e+16`), ryu without (`1e16`);
-        // nothing else differs. The sign, when there is one, is among the last five bytes
-        // (`e+308` at most).
+        // nothing else differs. Below 10⁹ neither writes an exponent that is not negative,
+        // so only larger numbers are searched (the search was a third of this function's
+        // time). The sign, when there is one, is among the last five bytes (`e+308` at most).
+        if x.abs() < 1e9 {
+            return self.out.write_all(digits);
+        }
         let tail = digits.len().saturating_sub(5);
         match digits[tail..].iter().position(|&b| b == b'+') {
             None => self.out.write_all(digits),
