@@ -1,7 +1,12 @@
 // Where the time goes between navigation and the first rendered frame: the page's performance
 // marks (web/loader.js, src/web/mod.rs) and the wasm's fetch, over several fresh page loads.
-//   node web/marks.mjs --base http://127.0.0.1:PORT [--runs 5] [--backend webgl2|webgpu]
-// Prints each mark's time since navigation (ms), the median over the runs.
+//   node web/marks.mjs --base http://127.0.0.1:PORT [--runs 5] [--backend webgl2|webgpu] [--profile 40]
+// Prints each mark's time since navigation (ms), the median over the runs. With --profile N,
+// the first run is also sampled by the browser's profiler and the N functions with the most
+// time (inclusive: the function and what it called) are printed. The shipped wasm has no
+// function names; for a profile with names serve a copy of dist/ with the module bindgen'd
+// from target/wasm32-unknown-unknown/wasm-release/fluxgate-lab.wasm without
+// --remove-name-section (docs/budgets.md, "Where the first frame's time goes").
 import { chromium } from 'playwright-core';
 
 const args = Object.fromEntries(
@@ -21,13 +26,43 @@ const flags = [
   '--no-first-run', '--disable-quic', ...FLAGS[args.backend ?? 'webgl2'],
 ];
 
+// The profile's functions by inclusive time (each sample counted once per function on its stack).
+function printProfile(profile, top) {
+  const byId = new Map(profile.nodes.map((n) => [n.id, n]));
+  const parent = new Map();
+  for (const n of profile.nodes) for (const c of n.children ?? []) parent.set(c, n.id);
+  const inclusive = new Map();
+  for (let i = 0; i < profile.samples.length; i += 1) {
+    const ms = (profile.timeDeltas[i + 1] ?? 0) / 1000;
+    const seen = new Set();
+    for (let id = profile.samples[i]; id !== undefined; id = parent.get(id)) {
+      const name = byId.get(id).callFrame.functionName || '(anonymous)';
+      if (!seen.has(name)) inclusive.set(name, (inclusive.get(name) ?? 0) + ms);
+      seen.add(name);
+    }
+  }
+  console.log(`-- the first run's profile: ${top} functions by inclusive time`);
+  for (const [name, ms] of [...inclusive].sort((a, b) => b[1] - a[1]).slice(0, top)) {
+    console.log(`${ms.toFixed(0).padStart(6)} ms  ${name.slice(0, 140)}`);
+  }
+}
+
 const all = {};
 for (let run = 0; run < runs; run += 1) {
   const browser = await chromium.launch({ executablePath: process.env.CHROMIUM ?? '/usr/bin/chromium', headless: true, args: flags });
   const context = await browser.newContext({ viewport: { width: 1440, height: 900 }, colorScheme: 'dark' });
   const page = await context.newPage();
+  const profiling = run === 0 && Number(args.profile ?? 0) > 0;
+  let cdp;
+  if (profiling) {
+    cdp = await context.newCDPSession(page);
+    await cdp.send('Profiler.enable');
+    await cdp.send('Profiler.setSamplingInterval', { interval: 100 });
+    await cdp.send('Profiler.start');
+  }
   await page.goto(`${base}/`, { waitUntil: 'load' });
   await page.waitForFunction(() => window.fluxgateLab && window.fluxgateLab.firstFrameMs() !== null, null, { timeout: 30000, polling: 20 });
+  if (profiling) printProfile((await cdp.send('Profiler.stop')).profile, Number(args.profile));
   const times = await page.evaluate(() => {
     const out = {};
     for (const m of performance.getEntriesByType('mark')) out[m.name] = m.startTime;
