@@ -8,22 +8,11 @@
 // the range over the runs.
 import http from 'node:http';
 import { chromium } from 'playwright-core';
+import { chromiumFlags, median, parseArgs } from './probe-common.mjs';
 
-const args = Object.fromEntries(
-  process.argv.slice(2).reduce((pairs, a, i, all) => {
-    if (a.startsWith('--')) pairs.push([a.slice(2), all[i + 1] && !all[i + 1].startsWith('--') ? all[i + 1] : 'true']);
-    return pairs;
-  }, []),
-);
+const args = parseArgs(process.argv.slice(2));
 const runs = Number(args.runs ?? 5);
-const FLAGS = {
-  webgl2: ['--use-gl=angle', '--use-angle=swiftshader', '--enable-unsafe-swiftshader'],
-  webgpu: ['--enable-unsafe-webgpu', '--enable-features=Vulkan', '--use-angle=vulkan', '--use-vulkan=swiftshader'],
-};
-const flags = [
-  '--no-sandbox', '--disable-background-networking', '--disable-component-update', '--disable-sync',
-  '--no-first-run', '--disable-quic', ...FLAGS[args.backend ?? 'webgl2'],
-];
+const flags = chromiumFlags(args.backend ?? 'webgl2');
 
 // ?adapter=1 asks for a WebGPU adapter first (as the lab's index.html does); &wait=1 waits for
 // the answer before creating the WebGL2 context (as the lab must, to choose its backend).
@@ -65,7 +54,6 @@ const server = http.createServer((req, res) => {
 await new Promise((resolve) => server.listen(0, '127.0.0.1', resolve));
 const base = `http://127.0.0.1:${server.address().port}/`;
 
-const median = (xs) => { const s = [...xs].sort((a, b) => a - b); return s[Math.floor((s.length - 1) / 2)]; };
 const WAYS = [
   ['WebGL2 only (no WebGPU question)', '?adapter=0'],
   ['WebGPU asked, not waited for', '?adapter=1&wait=0'],

@@ -8,23 +8,12 @@
 // from target/wasm32-unknown-unknown/wasm-release/fluxgate-lab.wasm without
 // --remove-name-section (docs/budgets.md, "Where the first frame's time goes").
 import { chromium } from 'playwright-core';
+import { chromiumFlags, median, parseArgs } from './probe-common.mjs';
 
-const args = Object.fromEntries(
-  process.argv.slice(2).reduce((pairs, a, i, all) => {
-    if (a.startsWith('--')) pairs.push([a.slice(2), all[i + 1] && !all[i + 1].startsWith('--') ? all[i + 1] : 'true']);
-    return pairs;
-  }, []),
-);
+const args = parseArgs(process.argv.slice(2));
 const base = (args.base ?? 'http://127.0.0.1:8080').replace(/\/$/, '');
 const runs = Number(args.runs ?? 5);
-const FLAGS = {
-  webgl2: ['--use-gl=angle', '--use-angle=swiftshader', '--enable-unsafe-swiftshader'],
-  webgpu: ['--enable-unsafe-webgpu', '--enable-features=Vulkan', '--use-angle=vulkan', '--use-vulkan=swiftshader'],
-};
-const flags = [
-  '--no-sandbox', '--disable-background-networking', '--disable-component-update', '--disable-sync',
-  '--no-first-run', '--disable-quic', ...FLAGS[args.backend ?? 'webgl2'],
-];
+const flags = chromiumFlags(args.backend ?? 'webgl2');
 
 // The profile's functions by inclusive time (each sample counted once per function on its stack).
 function printProfile(profile, top) {
@@ -77,6 +66,5 @@ for (let run = 0; run < runs; run += 1) {
   for (const [k, v] of Object.entries(times)) (all[k] ??= []).push(v);
   await browser.close();
 }
-const median = (xs) => { const s = [...xs].sort((a, b) => a - b); return s[Math.floor((s.length - 1) / 2)]; };
 const rows = Object.entries(all).map(([k, v]) => [k, median(v), Math.min(...v), Math.max(...v)]).sort((a, b) => a[1] - b[1]);
 for (const [k, m, lo, hi] of rows) console.log(`${m.toFixed(0).padStart(6)} ms  (${lo.toFixed(0)}–${hi.toFixed(0)})  ${k}`);
