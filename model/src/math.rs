@@ -64,8 +64,6 @@ pub(crate) fn wrap(x: f64, period: f64) -> f64 {
 mod tests {
     use core::f64::consts::TAU;
 
-    use proptest::prelude::*;
-
     use super::wrap;
 
     /// `wrap` as it was before its shortcuts: `fmod` for every `x`.
@@ -118,14 +116,16 @@ mod tests {
         }
     }
 
-    proptest! {
+    // Native only: proptest does not run on wasm32 (the edges above run there too).
+    #[cfg(not(target_arch = "wasm32"))]
+    proptest::proptest! {
         /// Bit for bit the same as `fmod` wherever the shortcuts apply and beyond them.
         #[test]
-        fn wrap_matches_fmod(x in -1500.0..1500.0_f64, bits in any::<u64>()) {
+        fn wrap_matches_fmod(x in -1500.0..1500.0_f64, bits in proptest::prelude::any::<u64>()) {
             for period in [360.0, TAU] {
                 for x in [x, x / 100.0, f64::from_bits(bits)] {
                     let (got, want) = (wrap(x, period), wrap_by_fmod(x, period));
-                    prop_assert!(same(got, want), "wrap({x:e}, {period}) = {got:e}, fmod gives {want:e}");
+                    proptest::prop_assert!(same(got, want), "wrap({x:e}, {period}) = {got:e}, fmod gives {want:e}");
                 }
             }
         }
