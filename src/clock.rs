@@ -112,9 +112,13 @@ pub fn frame_work_budget_ms(ui: &egui::Ui) -> f64 {
 pub fn now_ms() -> f64 {
     #[cfg(target_arch = "wasm32")]
     {
-        web_sys::window()
-            .and_then(|w| w.performance())
-            .map_or(0.0, |p| p.now())
+        // Looked up once: `window()` and `performance()` are a call into JavaScript each, and
+        // the frame asks the time a dozen times.
+        thread_local! {
+            static PERFORMANCE: Option<web_sys::Performance> =
+                web_sys::window().and_then(|w| w.performance());
+        }
+        PERFORMANCE.with(|p| p.as_ref().map_or(0.0, web_sys::Performance::now))
     }
     #[cfg(not(target_arch = "wasm32"))]
     {

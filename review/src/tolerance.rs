@@ -225,10 +225,12 @@ impl Tolerance {
         self.sigma[FIRST_CHANNEL..].iter().any(|&s| s > 0.0)
     }
 
-    /// The MWD-grade preset ([`MWD_GRADE_JSON`]; a test proves that it parses).
+    /// The MWD-grade preset ([`MWD_GRADE_JSON`]; a test proves that it parses). Parsed once:
+    /// the lab builds its default state, which holds it, for every address it writes.
     #[must_use]
     pub fn mwd_grade() -> Self {
-        Self::from_json(MWD_GRADE_JSON).unwrap_or(Self::ZERO)
+        static PRESET: std::sync::OnceLock<Tolerance> = std::sync::OnceLock::new();
+        *PRESET.get_or_init(|| Self::from_json(MWD_GRADE_JSON).unwrap_or(Self::ZERO))
     }
 
     /// Parses a tolerance file: a JSON object of 1σ values, the eight layout keys in
