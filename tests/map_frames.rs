@@ -215,3 +215,46 @@ fn probe_coarse_map_alone() {
     }
     println!("coarse map of a new φ: median {:.3} ms", median(times));
 }
+
+/// Prints the median of the app's CPU per moved frame, and of its parts, dragging α with the
+/// Readouts tab shown, as the e2e's budget drag does in the page (`#alpha=30&theta=60`); the
+/// address can be changed with `MAP_FRAMES_ADDRESS`. Asserts only that frames moved.
+#[test]
+#[ignore = "a measurement: prints times; meaningful in the release profile"]
+fn probe_cpu_per_dragged_frame_with_the_readouts() {
+    let address =
+        std::env::var("MAP_FRAMES_ADDRESS").unwrap_or_else(|_| "#alpha=30&theta=60".to_owned());
+    let mut harness = support::lab_at(&address, egui::vec2(1440.0, 900.0));
+    harness.run();
+    let rounds: u32 = std::env::var("MAP_FRAMES_ROUNDS")
+        .ok()
+        .and_then(|r| r.parse().ok())
+        .unwrap_or(4);
+    for _ in 0..rounds {
+        harness.state_mut().clear_frame_times();
+        drag(&mut harness, (Param::Alpha, 0.9), 180, |_| {});
+        let moved: Vec<_> = harness
+            .state()
+            .frame_times()
+            .samples()
+            .iter()
+            .filter(|f| f.changed)
+            .copied()
+            .collect();
+        assert!(moved.len() > 30, "{} moved frames", moved.len());
+        let of =
+            |f: fn(&fluxgate_lab::app::FrameTime) -> f64| median(moved.iter().map(f).collect());
+        println!(
+            "α dragged: {} moved frames, app CPU median {:.3} ms (controls {:.3}, readouts {:.3}, \
+             view {:.3}, glue {:.3}), passes median {:.0}",
+            moved.len(),
+            of(|f| f.total_ms),
+            of(|f| f.controls_ms),
+            of(|f| f.readouts_ms),
+            of(|f| f.view_ms),
+            of(|f| f.glue_ms),
+            of(|f| f64::from(f.passes)),
+        );
+        harness.run();
+    }
+}

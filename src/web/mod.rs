@@ -172,18 +172,26 @@ pub(crate) fn after_frame(app: &mut FluxgateLab) {
     if app.web.frames == 1 {
         mark("fluxgate:first-ui-done");
     }
-    if app.web.synced == Some(synced_state(app)) {
-        return;
-    }
     // `replaceState` can cost several milliseconds while the browser is busy (and browsers
     // throttle it): not while a slider is being dragged (the address follows when it is let
     // go), and otherwise at most every HASH_INTERVAL_MS (once more after the last change).
+    // While dragging the address is not even built: the frames that move a slider are the
+    // ones the frame budget is about, and building it costs a tenth of a millisecond or more.
     let dragging = app
         .web
         .ctx
         .input(|i| i.pointer.any_down() || i.pointer.is_decidedly_dragging())
         || app.web.ctx.dragged_id().is_some();
-    if dragging || now_ms() - app.web.hash_written_ms < HASH_INTERVAL_MS {
+    if dragging {
+        app.web
+            .ctx
+            .request_repaint_after(std::time::Duration::from_millis(HASH_INTERVAL_MS_U64));
+        return;
+    }
+    if app.web.synced == Some(synced_state(app)) {
+        return;
+    }
+    if now_ms() - app.web.hash_written_ms < HASH_INTERVAL_MS {
         app.web
             .ctx
             .request_repaint_after(std::time::Duration::from_millis(HASH_INTERVAL_MS_U64));
