@@ -5,8 +5,11 @@
 //! written by the same function the CLI prints it with
 //! ([`fluxgate_review::table::RowWriter::qc_row`]), so the two are equal byte for byte.
 //!
-//! Rows are read as the CLI reads them: blank lines skipped (but counted), fields trimmed,
-//! a bad row kept in its place with why (its line and column named). Each row keeps only its
+//! Rows are read as the CLI reads them, by the csv crate's own state machine (`csv-core`):
+//! a byte-order mark skipped, `"…"` quoting with `""` for a quote, records ended by `\n`,
+//! blank lines skipped (but counted), the numbers' ASCII blanks trimmed, a row whose quoted
+//! field runs over a line break or whose value is not a number kept in its place with why (its
+//! line and column named), and reading stopped at a record over [`MAX_RECORD`] bytes. Each row keeps only its
 //! place in the text, its readings and its verdict; the full QC of a row is computed again
 //! when it is shown or exported.
 
@@ -58,6 +61,12 @@ pub enum SurveyError {
     /// The believed layout cannot be inverted.
     #[error("the believed layout cannot be inverted: {0}")]
     Layout(String),
+    /// The header is longer than [`MAX_RECORD`] bytes (as the CLI refuses it).
+    #[error(
+        "line 1: a record longer than {MAX_RECORD} bytes (a line without its end, or a quoted \
+         field that never closes)"
+    )]
+    TooLong,
 }
 
 /// A row's verdict, as counted.
@@ -128,6 +137,12 @@ pub struct SurveyRead {
     passthrough: Vec<usize>,
     /// The byte where reading goes on, and its line.
     cursor: (usize, u64),
+    /// The CSV state machine reading on from the cursor, and the last record's fields.
+    csv: csv_core::Reader,
+    fields: Fields,
+    /// The line of a record over [`MAX_RECORD`] bytes, where reading stopped (as the CLI
+    /// stops there: the rows before it are the whole table).
+    pub stopped_at: Option<u64>,
     /// The rows read so far.
     pub rows: Vec<SurveyRow>,
     /// Their verdicts counted.
@@ -146,17 +161,19 @@ impl SurveyRead {
     pub fn open(name: &str, text: String, setup: SurveySetup) -> Result<Self, SurveyError> {
         let recovery = Recovery::new(Method::Exact, &setup.believed)
             .map_err(|e| SurveyError::Layout(e.to_string()))?;
-        let mut cursor = (0, 0);
-        let header = loop {
-            let Some((line, next)) = next_line(&text, cursor.0) else {
-                return Err(SurveyError::Empty);
-            };
-            cursor = (next, cursor.1 + 1);
-            if !line.trim().is_empty() {
-                break line;
-            }
+        let mut csv = csv_reader();
+        let mut fields = Fields::default();
+        let Some(next) = read_record(&mut csv, &text, 0, &mut fields) else {
+            return Err(SurveyError::Empty);
         };
-        let names: Vec<String> = split(header).iter().map(|f| f.trim().to_owned()).collect();
+        if next > MAX_RECORD {
+            return Err(SurveyError::TooLong);
+        }
+        if fields.is_blank() && only_blank_after(&text, next) {
+            return Err(SurveyError::Empty);
+        }
+        let cursor = (next, 1 + newlines(&text[..next]));
+        let names: Vec<String> = fields.iter().map(|f| f.trim().to_owned()).collect();
         if names
             .iter()
             .any(|n| !n.is_empty() && n.parse::<f64>().is_ok())
@@ -175,6 +192,9 @@ impl SurveyRead {
             at,
             passthrough,
             cursor,
+            csv,
+            fields,
+            stopped_at: None,
             rows: Vec::new(),
             counts: Counts::default(),
         })
@@ -218,21 +238,31 @@ impl SurveyRead {
         }
     }
 
-    /// Reads the next non-blank row; `false` at the end.
+    /// Reads the next non-blank row; `false` at the end, or where a record is too long.
     fn read_row(&mut self) -> bool {
         loop {
-            let Some((line, next)) = next_line(&self.text, self.cursor.0) else {
+            let from = self.cursor.0;
+            let Some(next) = read_record(&mut self.csv, &self.text, from, &mut self.fields) else {
                 self.cursor.0 = self.text.len();
                 return false;
             };
-            let start = self.cursor.0;
-            let number = self.cursor.1 + 1;
-            self.cursor = (next, number);
-            if line.trim().is_empty() {
+            if next - from > MAX_RECORD {
+                self.stopped_at = Some(self.cursor.1);
+                self.cursor.0 = self.text.len();
+                return false;
+            }
+            // The empty lines the reader skipped before the record are not part of it.
+            let skipped = self.text.as_bytes()[from..next]
+                .iter()
+                .take_while(|&&b| b == b'\n')
+                .count();
+            let start = from + skipped;
+            let number = self.cursor.1 + skipped as u64;
+            self.cursor = (next, self.cursor.1 + newlines(&self.text[from..next]));
+            if self.fields.is_blank() {
                 continue;
             }
-            let fields = split(line);
-            let readings = self.raw(&fields, number).map(|raw| {
+            let readings = self.raw(number).map(|raw| {
                 Readings::from_array(self.setup.profile.to_model(raw, &self.setup.reference))
             });
             let (verdict, deltas, limits) = match &readings {
@@ -257,7 +287,7 @@ impl SurveyRead {
             }
             self.rows.push(SurveyRow {
                 line: number,
-                span: (start, start + line.len()),
+                span: (start, next),
                 readings,
                 verdict,
                 deltas,
@@ -267,8 +297,18 @@ impl SurveyRead {
         }
     }
 
-    /// The six raw values of a row, or why not (as the CLI says it).
-    fn raw(&self, fields: &[std::borrow::Cow<'_, str>], line: u64) -> Result<[f64; 6], String> {
+    /// The six raw values of the record just read, whose first line is `line`, or why not
+    /// (as the CLI says it).
+    fn raw(&self, line: u64) -> Result<[f64; 6], String> {
+        let fields = &self.fields;
+        let breaks = fields.breaks();
+        if breaks > 0 {
+            return Err(format!(
+                "line {line}: a quoted field runs over {breaks} line break{} (a `\"` without its \
+                 closing `\"`?); numbers need no quotes, and every row is one line",
+                if breaks == 1 { "" } else { "s" }
+            ));
+        }
         let columns = self.setup.profile.column_names();
         let mut raw = [0.0; 6];
         for (k, value) in raw.iter_mut().enumerate() {
@@ -281,7 +321,7 @@ impl SurveyRead {
                     if len == 1 { "" } else { "s" }
                 ));
             };
-            let field = field.trim();
+            let field = field.trim_ascii();
             *value = field.parse::<f64>().map_err(|_| {
                 if field.is_empty() {
                     format!("line {line}, column {name}: empty, expected a number")
@@ -311,10 +351,11 @@ impl SurveyRead {
         let Some(row) = self.rows.get(i) else {
             return Vec::new();
         };
-        let fields = split(&self.text[row.span.0..row.span.1]);
+        let mut fields = Fields::default();
+        let _ = read_record(&mut reader_within(), &self.text, row.span.0, &mut fields);
         self.passthrough
             .iter()
-            .map(|&k| fields.get(k).map_or("", |f| f.trim()).to_owned())
+            .map(|&k| fields.get(k).map_or("", str::trim).to_owned())
             .collect()
     }
 
@@ -380,57 +421,140 @@ impl SurveyRead {
     }
 }
 
-/// The names in the header of a survey file's text (its first non-blank line), trimmed;
-/// empty when it has none. What the Survey tab offers to pick a profile's columns from.
+/// The names in the header of a survey file's text (its first record), trimmed; empty when
+/// it has none. What the Survey tab offers to pick a profile's columns from.
 #[must_use]
 pub fn header_names(text: &str) -> Vec<String> {
-    let mut from = 0;
-    while let Some((line, next)) = next_line(text, from) {
-        if !line.trim().is_empty() {
-            return split(line).iter().map(|f| f.trim().to_owned()).collect();
-        }
-        from = next;
+    let mut fields = Fields::default();
+    if read_record(&mut csv_reader(), text, 0, &mut fields).is_none() || fields.is_blank() {
+        return Vec::new();
     }
-    Vec::new()
+    fields.iter().map(|f| f.trim().to_owned()).collect()
 }
 
-/// The line starting at byte `from` (without its `\n` and a `\r` before it), and where the
-/// next one starts; `None` at the end.
-fn next_line(text: &str, from: usize) -> Option<(&str, usize)> {
-    if from >= text.len() {
-        return None;
-    }
-    let rest = &text[from..];
-    let (line, next) = match rest.find('\n') {
-        Some(n) => (&rest[..n], from + n + 1),
-        None => (rest, text.len()),
-    };
-    Some((line.strip_suffix('\r').unwrap_or(line), next))
+/// The longest record `fluxgate qc` reads, in bytes, with the blank lines before it (its
+/// `MAX_RECORD`): the CLI stops at a longer one, and so does the lab.
+pub const MAX_RECORD: usize = 1 << 16;
+
+/// The CSV reader the CLI's is built on, set as the CLI sets it: `,` between fields, `"…"`
+/// quoting with `""` for a quote, records ended by `\n` only (a `\r` before it stays in the
+/// last field, where blanks are trimmed anyway), empty lines skipped, a byte-order mark at the
+/// start of the file skipped.
+fn csv_reader() -> csv_core::Reader {
+    csv_core::ReaderBuilder::new()
+        .terminator(csv_core::Terminator::Any(b'\n'))
+        .build()
 }
 
-/// A line's fields, comma-separated; a field in double quotes may hold commas (`""` is a
-/// quote inside), as the CSV the CLI reads.
-fn split(line: &str) -> Vec<std::borrow::Cow<'_, str>> {
-    if !line.contains('"') {
-        return line.split(',').map(std::borrow::Cow::Borrowed).collect();
+/// The same reader, for reading on from a record inside the text: a fresh reader skips a
+/// byte-order mark where it starts, as at the start of a file, and a row's first field may
+/// begin with one (the CLI keeps it there).
+fn reader_within() -> csv_core::Reader {
+    let mut reader = csv_reader();
+    // An empty line, which the reader skips, marks it as having read.
+    let _ = reader.read_record(b"\n", &mut [], &mut []);
+    reader
+}
+
+/// One record's fields, as the reader unquoted them.
+#[derive(Clone, Debug, Default)]
+struct Fields {
+    /// The fields' bytes, one after another (a buffer: only `..ends.last()` is the record).
+    bytes: Vec<u8>,
+    /// Where each field ends in `bytes`.
+    ends: Vec<usize>,
+}
+
+impl Fields {
+    fn len(&self) -> usize {
+        self.ends.len()
     }
-    let mut fields = Vec::new();
-    let mut field = String::new();
-    let mut quoted = false;
-    let mut chars = line.chars().peekable();
-    while let Some(c) = chars.next() {
-        match c {
-            '"' if quoted && chars.peek() == Some(&'"') => {
-                field.push('"');
-                chars.next();
+
+    /// Field `i`, `None` past the last. The reader splits at ASCII bytes only and takes out
+    /// quotes, so the fields of a `str` are `str`s.
+    fn get(&self, i: usize) -> Option<&str> {
+        let end = *self.ends.get(i)?;
+        let start = if i == 0 { 0 } else { self.ends[i - 1] };
+        Some(std::str::from_utf8(&self.bytes[start..end]).unwrap_or(""))
+    }
+
+    fn iter(&self) -> impl Iterator<Item = &str> {
+        (0..self.len()).filter_map(|i| self.get(i))
+    }
+
+    /// A blank line: nothing but blanks, or a lone `\r` (skipped, as the CLI skips it).
+    fn is_blank(&self) -> bool {
+        self.len() == 1 && self.get(0).is_some_and(|f| f.trim_ascii().is_empty())
+    }
+
+    /// The line breaks the record's quoted fields hold.
+    // A record is a hundred bytes or so: counting plainly is not worth a dependency.
+    #[allow(clippy::naive_bytecount)]
+    fn breaks(&self) -> usize {
+        let used = self.ends.last().copied().unwrap_or(0);
+        self.bytes[..used].iter().filter(|&&b| b == b'\n').count()
+    }
+}
+
+/// Reads the record of `text` starting at byte `from` (at a record's start) into `fields`;
+/// returns where the next one starts, or `None` when no record is left.
+fn read_record(
+    reader: &mut csv_core::Reader,
+    text: &str,
+    from: usize,
+    fields: &mut Fields,
+) -> Option<usize> {
+    use csv_core::ReadRecordResult;
+    let input = text.as_bytes();
+    if fields.bytes.is_empty() {
+        fields.bytes.resize(256, 0);
+    }
+    fields.ends.resize(fields.ends.capacity().max(16), 0);
+    let (mut at, mut used, mut ended) = (from, 0, 0);
+    loop {
+        // All the rest is given: the reader asks for more only at the end (empty input).
+        let (result, nin, nout, nend) = reader.read_record(
+            &input[at.min(input.len())..],
+            &mut fields.bytes[used..],
+            &mut fields.ends[ended..],
+        );
+        at += nin;
+        used += nout;
+        ended += nend;
+        match result {
+            ReadRecordResult::InputEmpty => {}
+            ReadRecordResult::OutputFull => fields.bytes.resize(2 * fields.bytes.len(), 0),
+            ReadRecordResult::OutputEndsFull => fields.ends.resize(2 * fields.ends.len(), 0),
+            ReadRecordResult::Record => {
+                fields.ends.truncate(ended);
+                return Some(at);
             }
-            '"' => quoted = !quoted,
-            ',' if !quoted => fields.push(std::borrow::Cow::Owned(std::mem::take(&mut field))),
-            c => field.push(c),
+            ReadRecordResult::End => {
+                fields.ends.clear();
+                return None;
+            }
         }
     }
-    fields.push(std::borrow::Cow::Owned(field));
-    fields
+}
+
+/// The `\n`s in `text` (a record and the blank lines before it).
+#[allow(clippy::naive_bytecount)]
+fn newlines(text: &str) -> u64 {
+    text.bytes().filter(|&b| b == b'\n').count() as u64
+}
+
+/// Whether every record of `text` from byte `from` on is blank.
+fn only_blank_after(text: &str, from: usize) -> bool {
+    let mut reader = csv_reader();
+    let mut fields = Fields::default();
+    let mut at = from;
+    while let Some(next) = read_record(&mut reader, text, at, &mut fields) {
+        if !fields.is_blank() {
+            return false;
+        }
+        at = next;
+    }
+    true
 }
 
 /// A field quoted for a message, cut short if long (as the CLI shows it).

@@ -23,6 +23,11 @@ pub fn survey_error(lang: Lang, error: &SurveyError) -> String {
             .into(),
         SurveyError::Profile(why) => format!("профиль не подходит к файлу: {}", profile_ru(why)),
         SurveyError::Layout(why) => format!("схему прибора нельзя обратить: {why}"),
+        SurveyError::TooLong => format!(
+            "строка 1: запись длиннее {} байт (строка без конца или кавычка, которая не \
+             закрывается)",
+            crate::survey::MAX_RECORD
+        ),
     }
 }
 

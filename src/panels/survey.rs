@@ -367,6 +367,16 @@ impl Survey {
             "{}: {} stations — {} pass, {} fail, {} undefined",
             &[&read.name, &read.rows.len(), &c.pass, &c.fail, &c.undefined],
         ));
+        if let Some(line) = read.stopped_at {
+            ui.label(
+                RichText::new(lang.fill(
+                    "Stopped reading at line {}: a record longer than {} bytes (a line without \
+                     its end, or a quoted field that never closes), where fluxgate qc stops too",
+                    &[&line, &crate::survey::MAX_RECORD],
+                ))
+                .color(on_theme(WARN, ui)),
+            );
+        }
         if read.done() {
             ui.horizontal(|ui| {
                 if ui

@@ -81,24 +81,89 @@ fn files_that_cannot_be_read_say_so() {
     let open =
         |text: &str| SurveyRead::open("f.csv", text.to_owned(), setup(ToolProfile::normalised()));
     assert_eq!(open("\n \n").unwrap_err(), SurveyError::Empty);
+    assert_eq!(open("").unwrap_err(), SurveyError::Empty);
+    assert_eq!(open("\u{feff}").unwrap_err(), SurveyError::Empty);
     assert_eq!(open("1,2,3,4,5,6\n").unwrap_err(), SurveyError::NoHeader);
     let missing = open("gx,gy,gz,Fx,Fy\n").unwrap_err().to_string();
     assert!(missing.contains("`Fz`"), "{missing}");
 }
 
-#[test]
-fn quoted_fields_as_csv() {
-    assert_eq!(split(r#"a,"b,c",d"#), ["a", "b,c", "d"]);
-    assert_eq!(split(r#""say ""hi""",2"#), [r#"say "hi""#, "2"]);
+/// The fields of `text`'s first record.
+fn first_record(text: &str) -> Vec<String> {
+    let mut fields = Fields::default();
+    read_record(&mut csv_reader(), text, 0, &mut fields).expect("a record");
+    fields.iter().map(str::to_owned).collect()
 }
 
 #[test]
-fn the_header_names_are_those_of_the_first_non_blank_line() {
+fn quoted_fields_as_csv() {
+    assert_eq!(first_record(r#"a,"b,c",d"#), ["a", "b,c", "d"]);
+    assert_eq!(first_record(r#""say ""hi""",2"#), [r#"say "hi""#, "2"]);
+    // A quote only opens a field at its start, as the csv crate reads it.
+    assert_eq!(first_record(r#"a, "b",c"#), ["a", r#" "b""#, "c"]);
+    assert_eq!(first_record("a,\"b\nc\",d\n"), ["a", "b\nc", "d"]);
+    // A field longer than the reader's first buffer, and more fields than its first ends.
+    let long = "x".repeat(1000);
+    let many = vec!["1"; 40].join(",");
     assert_eq!(
-        header_names("\n\r\n depth , \"G,X\",GY\n1,2,3\n"),
+        first_record(&format!("{long},y\n")),
+        [long.clone(), "y".into()]
+    );
+    assert_eq!(first_record(&many).len(), 40);
+}
+
+#[test]
+fn the_header_names_are_those_of_the_first_record() {
+    assert_eq!(
+        header_names("\n\n depth ,\"G,X\" , GY\n1,2,3\n"),
         ["depth", "G,X", "GY"]
     );
+    assert_eq!(header_names("\u{feff}a,b\n"), ["a", "b"]);
+    // One mark is skipped, as the CLI skips one.
+    assert_eq!(header_names("\u{feff}\u{feff}a,b\n"), ["\u{feff}a", "b"]);
     assert!(header_names("\n\n").is_empty());
+    // A line of blanks is a record: the CLI takes it as the header, and finds no names.
+    assert!(header_names("\r\nA\n").is_empty());
+}
+
+#[test]
+fn rows_are_numbered_by_their_first_line_and_a_quoted_break_is_a_bad_row() {
+    let text = "\u{feff}gx,gy,gz,Fx,Fy,Fz\r\n\n  \n0,0,1,0.3,0,0.95\r\n\"0\n\",0,1,0.3,0,0.95\n0,0,1,0.3,0,0.95";
+    let read = read_all(text, ToolProfile::normalised());
+    let lines: Vec<u64> = read.rows.iter().map(|r| r.line).collect();
+    assert_eq!(lines, [4, 5, 7]);
+    assert_eq!(read.passthrough_names(), Vec::<&str>::new());
+    assert!(read.rows[0].readings.is_ok() && read.rows[2].readings.is_ok());
+    assert_eq!(
+        read.rows[1].readings.as_ref().unwrap_err(),
+        "line 5: a quoted field runs over 1 line break (a `\"` without its closing `\"`?); \
+         numbers need no quotes, and every row is one line"
+    );
+    assert!(read.done() && read.stopped_at.is_none());
+}
+
+#[test]
+fn reading_stops_at_a_record_too_long_as_the_cli_does() {
+    let row = "0,0,1,0.3,0,0.95\n";
+    let text = format!(
+        "gx,gy,gz,Fx,Fy,Fz\n{row}{row}0,0,1,0.3,0,{}\n{row}",
+        "9".repeat(MAX_RECORD)
+    );
+    let read = read_all(&text, ToolProfile::normalised());
+    assert_eq!(read.rows.len(), 2);
+    assert_eq!(read.stopped_at, Some(4));
+    assert!(read.done());
+    assert!((read.progress() - 1.0).abs() < 1e-12);
+    let header = format!("gx,gy,gz,Fx,Fy,{}\n{row}", "F".repeat(MAX_RECORD));
+    let open = SurveyRead::open("f.csv", header, setup(ToolProfile::normalised()));
+    assert_eq!(open.unwrap_err(), SurveyError::TooLong);
+    // Just under the limit is read.
+    let near = format!(
+        "gx,gy,gz,Fx,Fy,Fz\n0,0,1,0.3,0,0.95{}\n",
+        " ".repeat(MAX_RECORD - 18)
+    );
+    let read = read_all(&near, ToolProfile::normalised());
+    assert_eq!((read.rows.len(), read.stopped_at), (1, None));
 }
 
 #[test]

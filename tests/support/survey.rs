@@ -22,8 +22,8 @@ pub fn example(name: &str) -> String {
 }
 
 /// Runs the export's `command` (`fluxgate qc … < survey.csv`) in `dir`, the input fed from
-/// `dir`'s file; returns its stdout.
-pub fn run_command(command: &str, dir: &Path) -> Vec<u8> {
+/// `dir`'s file; returns all it gave.
+pub fn command_output(command: &str, dir: &Path) -> std::process::Output {
     let (args, input) = command.split_once(" < ").expect("the command reads a file");
     let words: Vec<&str> = args.split_whitespace().collect();
     assert_eq!(words[..2], ["fluxgate", "qc"], "{command}");
@@ -36,14 +36,9 @@ pub fn run_command(command: &str, dir: &Path) -> Vec<u8> {
         .spawn()
         .expect("fluxgate runs");
     let text = std::fs::read(dir.join(input.trim())).unwrap();
-    child.stdin.take().unwrap().write_all(&text).unwrap();
-    let out = child.wait_with_output().unwrap();
-    assert!(
-        out.status.success() || out.status.code() == Some(1),
-        "{command}: {}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    out.stdout
+    // The CLI may stop reading early (a line too long): a closed pipe is its answer.
+    let _ = child.stdin.take().unwrap().write_all(&text);
+    child.wait_with_output().unwrap()
 }
 
 /// The lab at the survey's place with the example's build as the believed layout, the survey
@@ -84,6 +79,24 @@ pub fn read_whole(harness: &mut Harness<'_, FluxgateLab>) {
 pub fn lab_and_cli_tables(app: &FluxgateLab, survey_text: &str) -> (String, String) {
     let read = app.panels.survey.survey().expect("the survey is read");
     assert!(read.done());
+    let out = cli_output(app, read.setup.files.iter(), &read.command(), survey_text);
+    assert!(
+        out.status.success() || out.status.code() == Some(1),
+        "{}: {}",
+        read.command(),
+        String::from_utf8_lossy(&out.stderr)
+    );
+    (read.qc_table(), String::from_utf8(out.stdout).unwrap())
+}
+
+/// What `command` gives run where the lab's believed layout is saved as
+/// `layout-believed.json`, with `files` beside it and `survey_text` as `survey.csv`.
+pub fn cli_output<'a>(
+    app: &FluxgateLab,
+    files: impl Iterator<Item = &'a (String, String)>,
+    command: &str,
+    survey_text: &str,
+) -> std::process::Output {
     let dir = std::env::temp_dir().join(format!(
         "fluxgate-survey-{}-{:?}",
         std::process::id(),
@@ -98,11 +111,11 @@ pub fn lab_and_cli_tables(app: &FluxgateLab, survey_text: &str) -> (String, Stri
         ),
     )
     .unwrap();
-    for (name, text) in &read.setup.files {
+    for (name, text) in files {
         std::fs::write(dir.join(name), text).unwrap();
     }
     std::fs::write(dir.join("survey.csv"), survey_text).unwrap();
-    let cli = String::from_utf8(run_command(&read.command(), &dir)).unwrap();
+    let out = command_output(command, &dir);
     let _ = std::fs::remove_dir_all(&dir);
-    (read.qc_table(), cli)
+    out
 }

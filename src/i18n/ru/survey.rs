@@ -22,6 +22,12 @@ pub const ENTRIES: &[(&str, &str)] = &[
         "{}: замеров {} — годны {}, брак {}, не определены {}",
     ),
     ("reading and checking: {}%", "чтение и проверка: {}%"),
+    (
+        "Stopped reading at line {}: a record longer than {} bytes (a line without its end, or \
+         a quoted field that never closes), where fluxgate qc stops too",
+        "Чтение остановлено на строке {}: запись длиннее {} байт (строка без конца или \
+         кавычка, которая не закрывается) — здесь останавливается и fluxgate qc",
+    ),
     ("Profile:", "Профиль:"),
     (
         "normalised: gx … Fz in the model's units (fractions of the reference); si: the same \
