@@ -10,6 +10,7 @@ use eframe::egui;
 use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable as _;
 use fluxgate_lab::analysis::{ErrorMap, Pace};
+use fluxgate_lab::app::FrameTime;
 use fluxgate_lab::{FluxgateLab, Param, Params};
 use fluxgate_model::Method;
 
@@ -139,6 +140,33 @@ fn median(mut v: Vec<f64>) -> f64 {
         .unwrap_or(f64::NAN)
 }
 
+/// The frames of the last drag in which a parameter moved; prints the medians of the app's CPU
+/// on them and of its parts (`panel`: what the analysis panel shows).
+fn print_moved(harness: &Harness<'_, FluxgateLab>, what: &str, panel: &str) -> Vec<FrameTime> {
+    let moved: Vec<_> = harness
+        .state()
+        .frame_times()
+        .samples()
+        .iter()
+        .filter(|f| f.changed)
+        .copied()
+        .collect();
+    assert!(moved.len() > 30, "{} moved frames", moved.len());
+    let of = |f: fn(&FrameTime) -> f64| median(moved.iter().map(f).collect());
+    println!(
+        "{what} dragged: {} moved frames, app CPU median {:.3} ms (controls {:.3}, {panel} \
+         {:.3}, view {:.3}, glue {:.3}), passes median {:.0}",
+        moved.len(),
+        of(|f| f.total_ms),
+        of(|f| f.controls_ms),
+        of(|f| f.readouts_ms),
+        of(|f| f.view_ms),
+        of(|f| f.glue_ms),
+        of(|f| f64::from(f.passes)),
+    );
+    moved
+}
+
 /// Prints the median of the app's CPU per moved frame, and of its parts, dragging α and then φ
 /// with the map tab shown. Asserts only that frames moved.
 #[test]
@@ -152,32 +180,9 @@ fn probe_cpu_per_dragged_frame_with_the_map() {
     for param in [Param::Alpha, Param::Phi, Param::Alpha, Param::Phi] {
         harness.state_mut().clear_frame_times();
         drag(&mut harness, (param, 1.0), 120, |_| {});
-        let moved: Vec<_> = harness
-            .state()
-            .frame_times()
-            .samples()
-            .iter()
-            .filter(|f| f.changed)
-            .copied()
-            .collect();
-        assert!(moved.len() > 30, "{} moved frames", moved.len());
-        let of =
-            |f: fn(&fluxgate_lab::app::FrameTime) -> f64| median(moved.iter().map(f).collect());
-        println!(
-            "{param:?} dragged: {} moved frames, app CPU median {:.3} ms (controls {:.3}, \
-             analysis panel {:.3}, view {:.3}, glue {:.3}), passes median {:.0}",
-            moved.len(),
-            of(|f| f.total_ms),
-            of(|f| f.controls_ms),
-            of(|f| f.readouts_ms),
-            of(|f| f.view_ms),
-            of(|f| f.glue_ms),
-            of(|f| f64::from(f.passes)),
-        );
+        let moved = print_moved(&harness, &format!("{param:?}"), "analysis panel");
         #[allow(clippy::cast_precision_loss)]
-        let mean = |f: fn(&fluxgate_lab::app::FrameTime) -> f64| {
-            moved.iter().map(f).sum::<f64>() / moved.len() as f64
-        };
+        let mean = |f: fn(&FrameTime) -> f64| moved.iter().map(f).sum::<f64>() / moved.len() as f64;
         println!(
             "  means: total {:.3}, analysis panel {:.3}; frames of 2+ passes: {}",
             mean(|f| f.total_ms),
@@ -233,28 +238,7 @@ fn probe_cpu_per_dragged_frame_with_the_readouts() {
     for _ in 0..rounds {
         harness.state_mut().clear_frame_times();
         drag(&mut harness, (Param::Alpha, 0.9), 180, |_| {});
-        let moved: Vec<_> = harness
-            .state()
-            .frame_times()
-            .samples()
-            .iter()
-            .filter(|f| f.changed)
-            .copied()
-            .collect();
-        assert!(moved.len() > 30, "{} moved frames", moved.len());
-        let of =
-            |f: fn(&fluxgate_lab::app::FrameTime) -> f64| median(moved.iter().map(f).collect());
-        println!(
-            "α dragged: {} moved frames, app CPU median {:.3} ms (controls {:.3}, readouts {:.3}, \
-             view {:.3}, glue {:.3}), passes median {:.0}",
-            moved.len(),
-            of(|f| f.total_ms),
-            of(|f| f.controls_ms),
-            of(|f| f.readouts_ms),
-            of(|f| f.view_ms),
-            of(|f| f.glue_ms),
-            of(|f| f64::from(f.passes)),
-        );
+        print_moved(&harness, "α", "readouts");
         harness.run();
     }
 }
