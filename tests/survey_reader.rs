@@ -7,6 +7,7 @@
 
 use eframe::egui;
 use egui_kittest::Harness;
+use egui_kittest::kittest::Queryable as _;
 use fluxgate_lab::FluxgateLab;
 
 mod support;
@@ -155,6 +156,19 @@ fn the_lab_reads_every_kind_of_survey_file_as_the_cli_does() {
     for (name, text) in variants() {
         let harness = lab_with(&text);
         let lab = lab_says(&harness);
+        if let Some(line) = harness
+            .state()
+            .panels
+            .survey
+            .survey()
+            .and_then(|r| r.stopped_at)
+        {
+            let said = format!("Stopped reading at line {line}: a record longer than 65536 bytes");
+            assert!(
+                harness.query_by_label_contains(&said).is_some(),
+                "{name}: the tab says where reading stopped"
+            );
+        }
         let out = cli_output(harness.state(), files.iter(), &command, &text);
         let cli = String::from_utf8_lossy(&out.stdout).into_owned();
         let stderr = String::from_utf8_lossy(&out.stderr).into_owned();
