@@ -9,14 +9,19 @@
 //! a byte-order mark skipped, `"…"` quoting with `""` for a quote, records ended by `\n`,
 //! blank lines skipped (but counted), the numbers' ASCII blanks trimmed, a row whose quoted
 //! field runs over a line break or whose value is not a number kept in its place with why (its
-//! line and column named), and reading stopped at a record over [`MAX_RECORD`] bytes. Each row keeps only its
-//! place in the text, its readings and its verdict; the full QC of a row is computed again
-//! when it is shown or exported.
+//! line and column named), and reading stopped at a record over [`MAX_RECORD`] bytes. Each
+//! row keeps only its place in the text, its readings and its verdict; the full QC of a row is
+//! computed again when it is shown or exported.
 
 use fluxgate_model::{Layout, Method, Readings, Recovery};
 use fluxgate_review::profile::{Reference, ToolProfile};
 use fluxgate_review::qc::{LimitSource, Limits, StationQc, Status};
 use fluxgate_review::table::{QC_COLUMNS, RowWriter};
+
+mod records;
+
+pub use records::MAX_RECORD;
+use records::{Fields, csv_reader, newlines, only_blank_after, read_record, reader_within};
 
 /// The name the Survey tab exports a profile file under (and names in the QC table's
 /// command).
@@ -95,8 +100,9 @@ impl Verdict {
 pub struct SurveyRow {
     /// Its line in the file (1 = the header).
     pub line: u64,
-    /// Where its text is in the file (bytes).
-    span: (usize, usize),
+    /// The byte of the file where its record starts (its passthrough fields are read again
+    /// from there when shown).
+    start: usize,
     /// The readings in the model's units (the profile applied, the reference divided out),
     /// or why they cannot be read.
     pub readings: Result<Readings, String>,
@@ -287,7 +293,7 @@ impl SurveyRead {
             }
             self.rows.push(SurveyRow {
                 line: number,
-                span: (start, next),
+                start,
                 readings,
                 verdict,
                 deltas,
@@ -352,7 +358,7 @@ impl SurveyRead {
             return Vec::new();
         };
         let mut fields = Fields::default();
-        let _ = read_record(&mut reader_within(), &self.text, row.span.0, &mut fields);
+        let _ = read_record(&mut reader_within(), &self.text, row.start, &mut fields);
         self.passthrough
             .iter()
             .map(|&k| fields.get(k).map_or("", str::trim).to_owned())
@@ -430,131 +436,6 @@ pub fn header_names(text: &str) -> Vec<String> {
         return Vec::new();
     }
     fields.iter().map(|f| f.trim().to_owned()).collect()
-}
-
-/// The longest record `fluxgate qc` reads, in bytes, with the blank lines before it (its
-/// `MAX_RECORD`): the CLI stops at a longer one, and so does the lab.
-pub const MAX_RECORD: usize = 1 << 16;
-
-/// The CSV reader the CLI's is built on, set as the CLI sets it: `,` between fields, `"…"`
-/// quoting with `""` for a quote, records ended by `\n` only (a `\r` before it stays in the
-/// last field, where blanks are trimmed anyway), empty lines skipped, a byte-order mark at the
-/// start of the file skipped.
-fn csv_reader() -> csv_core::Reader {
-    csv_core::ReaderBuilder::new()
-        .terminator(csv_core::Terminator::Any(b'\n'))
-        .build()
-}
-
-/// The same reader, for reading on from a record inside the text: a fresh reader skips a
-/// byte-order mark where it starts, as at the start of a file, and a row's first field may
-/// begin with one (the CLI keeps it there).
-fn reader_within() -> csv_core::Reader {
-    let mut reader = csv_reader();
-    // An empty line, which the reader skips, marks it as having read.
-    let _ = reader.read_record(b"\n", &mut [], &mut []);
-    reader
-}
-
-/// One record's fields, as the reader unquoted them.
-#[derive(Clone, Debug, Default)]
-struct Fields {
-    /// The fields' bytes, one after another (a buffer: only `..ends.last()` is the record).
-    bytes: Vec<u8>,
-    /// Where each field ends in `bytes`.
-    ends: Vec<usize>,
-}
-
-impl Fields {
-    fn len(&self) -> usize {
-        self.ends.len()
-    }
-
-    /// Field `i`, `None` past the last. The reader splits at ASCII bytes only and takes out
-    /// quotes, so the fields of a `str` are `str`s.
-    fn get(&self, i: usize) -> Option<&str> {
-        let end = *self.ends.get(i)?;
-        let start = if i == 0 { 0 } else { self.ends[i - 1] };
-        Some(std::str::from_utf8(&self.bytes[start..end]).unwrap_or(""))
-    }
-
-    fn iter(&self) -> impl Iterator<Item = &str> {
-        (0..self.len()).filter_map(|i| self.get(i))
-    }
-
-    /// A blank line: nothing but blanks, or a lone `\r` (skipped, as the CLI skips it).
-    fn is_blank(&self) -> bool {
-        self.len() == 1 && self.get(0).is_some_and(|f| f.trim_ascii().is_empty())
-    }
-
-    /// The line breaks the record's quoted fields hold.
-    // A record is a hundred bytes or so: counting plainly is not worth a dependency.
-    #[allow(clippy::naive_bytecount)]
-    fn breaks(&self) -> usize {
-        let used = self.ends.last().copied().unwrap_or(0);
-        self.bytes[..used].iter().filter(|&&b| b == b'\n').count()
-    }
-}
-
-/// Reads the record of `text` starting at byte `from` (at a record's start) into `fields`;
-/// returns where the next one starts, or `None` when no record is left.
-fn read_record(
-    reader: &mut csv_core::Reader,
-    text: &str,
-    from: usize,
-    fields: &mut Fields,
-) -> Option<usize> {
-    use csv_core::ReadRecordResult;
-    let input = text.as_bytes();
-    if fields.bytes.is_empty() {
-        fields.bytes.resize(256, 0);
-    }
-    fields.ends.resize(fields.ends.capacity().max(16), 0);
-    let (mut at, mut used, mut ended) = (from, 0, 0);
-    loop {
-        // All the rest is given: the reader asks for more only at the end (empty input).
-        let (result, nin, nout, nend) = reader.read_record(
-            &input[at.min(input.len())..],
-            &mut fields.bytes[used..],
-            &mut fields.ends[ended..],
-        );
-        at += nin;
-        used += nout;
-        ended += nend;
-        match result {
-            ReadRecordResult::InputEmpty => {}
-            ReadRecordResult::OutputFull => fields.bytes.resize(2 * fields.bytes.len(), 0),
-            ReadRecordResult::OutputEndsFull => fields.ends.resize(2 * fields.ends.len(), 0),
-            ReadRecordResult::Record => {
-                fields.ends.truncate(ended);
-                return Some(at);
-            }
-            ReadRecordResult::End => {
-                fields.ends.clear();
-                return None;
-            }
-        }
-    }
-}
-
-/// The `\n`s in `text` (a record and the blank lines before it).
-#[allow(clippy::naive_bytecount)]
-fn newlines(text: &str) -> u64 {
-    text.bytes().filter(|&b| b == b'\n').count() as u64
-}
-
-/// Whether every record of `text` from byte `from` on is blank.
-fn only_blank_after(text: &str, from: usize) -> bool {
-    let mut reader = csv_reader();
-    let mut fields = Fields::default();
-    let mut at = from;
-    while let Some(next) = read_record(&mut reader, text, at, &mut fields) {
-        if !fields.is_blank() {
-            return false;
-        }
-        at = next;
-    }
-    true
 }
 
 /// A field quoted for a message, cut short if long (as the CLI shows it).
