@@ -176,22 +176,16 @@ pub(crate) fn after_frame(app: &mut FluxgateLab) {
     // throttle it): not while a slider is being dragged (the address follows when it is let
     // go), and otherwise at most every HASH_INTERVAL_MS (once more after the last change).
     // While dragging the address is not even built: the frames that move a slider are the
-    // ones the frame budget is about, and building it costs a tenth of a millisecond or more.
+    // ones the frame budget is about, and it would not be written on them anyway.
     let dragging = app
         .web
         .ctx
         .input(|i| i.pointer.any_down() || i.pointer.is_decidedly_dragging())
         || app.web.ctx.dragged_id().is_some();
-    if dragging {
-        app.web
-            .ctx
-            .request_repaint_after(std::time::Duration::from_millis(HASH_INTERVAL_MS_U64));
+    if !dragging && app.web.synced == Some(synced_state(app)) {
         return;
     }
-    if app.web.synced == Some(synced_state(app)) {
-        return;
-    }
-    if now_ms() - app.web.hash_written_ms < HASH_INTERVAL_MS {
+    if dragging || now_ms() - app.web.hash_written_ms < HASH_INTERVAL_MS {
         app.web
             .ctx
             .request_repaint_after(std::time::Duration::from_millis(HASH_INTERVAL_MS_U64));
