@@ -5,28 +5,13 @@
 //! CLI writes before it stops, where it stops).
 #![cfg(not(target_arch = "wasm32"))] // renders natively (tests/support)
 
-use eframe::egui;
 use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable as _;
 use fluxgate_lab::FluxgateLab;
 
 mod support;
 
-use support::survey::{PLACE, cli_output, example, read_whole};
-
-/// The lab at the example's place with its build believed and profile, and `survey` dropped.
-fn lab_with(survey: &str) -> Harness<'static, FluxgateLab> {
-    let mut harness = support::lab_at(PLACE, egui::vec2(1440.0, 900.0));
-    support::drop_file(&mut harness, "mwd-built.json", &example("mwd-built.json"));
-    support::drop_file(
-        &mut harness,
-        "mwd-profile.json",
-        &example("mwd-profile.json"),
-    );
-    support::drop_file(&mut harness, "survey.csv", survey);
-    read_whole(&mut harness);
-    harness
-}
+use support::survey::{cli_output, example, lab_with_survey};
 
 /// The example survey's header and its first `n` data lines.
 fn example_lines(n: usize) -> (String, Vec<String>) {
@@ -149,12 +134,12 @@ fn stops_alike(
 
 #[test]
 fn the_lab_reads_every_kind_of_survey_file_as_the_cli_does() {
-    let reference = lab_with(&example("survey.csv"));
+    let reference = lab_with_survey(&example("survey.csv"));
     let read = reference.state().panels.survey.survey().expect("read");
     let (command, files) = (read.command(), read.setup.files.clone());
     let mut differ = Vec::new();
     for (name, text) in variants() {
-        let harness = lab_with(&text);
+        let harness = lab_with_survey(&text);
         let lab = lab_says(&harness);
         if let Some(line) = harness
             .state()
@@ -187,7 +172,7 @@ fn the_lab_reads_every_kind_of_survey_file_as_the_cli_does() {
 /// kinds, put anywhere), read by the lab's reader and by the CLI: the same table, every time.
 #[test]
 fn random_edits_of_a_survey_are_read_alike() {
-    let reference = lab_with(&example("survey.csv"));
+    let reference = lab_with_survey(&example("survey.csv"));
     let app = reference.state();
     let read = app.panels.survey.survey().expect("read");
     let (command, files, setup) = (read.command(), read.setup.files.clone(), read.setup.clone());

@@ -44,9 +44,14 @@ pub fn command_output(command: &str, dir: &Path) -> std::process::Output {
 /// The lab at the survey's place with the example's build as the believed layout, the survey
 /// and its profile dropped, run until the survey is read.
 pub fn example_lab() -> Harness<'static, FluxgateLab> {
+    lab_with_survey(&example("survey.csv"))
+}
+
+/// The same with `survey` as the survey file.
+pub fn lab_with_survey(survey: &str) -> Harness<'static, FluxgateLab> {
     let mut harness = super::lab_at(PLACE, egui::vec2(1440.0, 900.0));
     super::drop_file(&mut harness, "mwd-built.json", &example("mwd-built.json"));
-    super::drop_file(&mut harness, "survey.csv", &example("survey.csv"));
+    super::drop_file(&mut harness, "survey.csv", survey);
     super::drop_file(
         &mut harness,
         "mwd-profile.json",
