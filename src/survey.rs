@@ -16,6 +16,7 @@
 use fluxgate_model::{Layout, Method, Readings, Recovery};
 use fluxgate_review::profile::{Reference, ToolProfile};
 use fluxgate_review::qc::{LimitSource, Limits, StationQc, Status};
+use fluxgate_review::row_error::RowError;
 use fluxgate_review::table::{QC_COLUMNS, RowWriter};
 
 mod records;
@@ -309,35 +310,18 @@ impl SurveyRead {
         let fields = &self.fields;
         let breaks = fields.breaks();
         if breaks > 0 {
-            return Err(format!(
-                "line {line}: a quoted field runs over {breaks} line break{} (a `\"` without its \
-                 closing `\"`?); numbers need no quotes, and every row is one line",
-                if breaks == 1 { "" } else { "s" }
-            ));
+            return Err(RowError::RunsOverLines { line, breaks }.to_string());
         }
         let columns = self.setup.profile.column_names();
         let mut raw = [0.0; 6];
         for (k, value) in raw.iter_mut().enumerate() {
-            let name = columns[k];
-            let Some(field) = fields.get(self.at[k]) else {
-                let len = fields.len();
-                return Err(format!(
-                    "line {line}, column {name}: missing (the row has {len} field{}, the \
-                     header more)",
-                    if len == 1 { "" } else { "s" }
-                ));
-            };
-            let field = field.trim_ascii();
-            *value = field.parse::<f64>().map_err(|_| {
-                if field.is_empty() {
-                    format!("line {line}, column {name}: empty, expected a number")
-                } else {
-                    format!(
-                        "line {line}, column {name}: {} is not a number",
-                        shown(field)
-                    )
-                }
-            })?;
+            let field = fields.get(self.at[k]);
+            *value = field
+                .and_then(|f| f.trim_ascii().parse::<f64>().ok())
+                .ok_or_else(|| {
+                    RowError::of_field(line, columns[k], field.map(str::as_bytes), || fields.len())
+                        .to_string()
+                })?;
         }
         Ok(raw)
     }
@@ -436,16 +420,6 @@ pub fn header_names(text: &str) -> Vec<String> {
         return Vec::new();
     }
     fields.iter().map(|f| f.trim().to_owned()).collect()
-}
-
-/// A field quoted for a message, cut short if long (as the CLI shows it).
-fn shown(field: &str) -> String {
-    const MAX: usize = 40;
-    if field.chars().count() <= MAX {
-        format!("\"{field}\"")
-    } else {
-        format!("\"{}…\"", field.chars().take(MAX).collect::<String>())
-    }
 }
 
 #[cfg(test)]

@@ -4,6 +4,7 @@
 use std::io::{self, Read};
 
 use csv::ByteRecord;
+use fluxgate_review::row_error::RowError;
 
 use crate::Fatal;
 
@@ -161,13 +162,11 @@ impl Place {
         if self.breaks == 0 {
             return Ok(());
         }
-        Err(format!(
-            "line {}: a quoted field runs over {} line break{} (a `\"` without its closing \
-             `\"`?); numbers need no quotes, and every row is one line",
-            self.line,
-            self.breaks,
-            if self.breaks == 1 { "" } else { "s" }
-        ))
+        Err(RowError::RunsOverLines {
+            line: self.line,
+            breaks: self.breaks,
+        }
+        .to_string())
     }
 }
 
@@ -352,23 +351,9 @@ pub fn cell(
     line: u64,
     len: impl FnOnce() -> usize,
 ) -> Result<f64, String> {
-    let Some(field) = field else {
-        let len = len();
-        return Err(format!(
-            "line {line}, column {name}: missing (the row has {len} field{}, the header more)",
-            if len == 1 { "" } else { "s" }
-        ));
-    };
-    number(field).ok_or_else(|| {
-        if field.trim_ascii().is_empty() {
-            format!("line {line}, column {name}: empty, expected a number")
-        } else {
-            format!(
-                "line {line}, column {name}: {} is not a number",
-                shown(field)
-            )
-        }
-    })
+    field
+        .and_then(number)
+        .ok_or_else(|| RowError::of_field(line, name, field, len).to_string())
 }
 
 /// The header as one comma-joined line, for messages.
@@ -385,17 +370,6 @@ fn header_line(header: &ByteRecord) -> String {
 #[must_use]
 pub fn number(field: &[u8]) -> Option<f64> {
     fast_float2::parse(field.trim_ascii()).ok()
-}
-
-/// A field's text quoted for a message, cut short if long.
-fn shown(field: &[u8]) -> String {
-    const MAX: usize = 40;
-    let text = String::from_utf8_lossy(field.trim_ascii());
-    if text.chars().count() <= MAX {
-        format!("\"{text}\"")
-    } else {
-        format!("\"{}…\"", text.chars().take(MAX).collect::<String>())
-    }
 }
 
 pub use fluxgate_review::table::RowWriter;

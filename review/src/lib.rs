@@ -45,6 +45,7 @@ pub mod place;
 pub mod profile;
 pub mod qc;
 pub mod report;
+pub mod row_error;
 pub mod shown;
 mod span;
 mod stats;

@@ -59,9 +59,9 @@ impl Fields {
     /// The line breaks the record's quoted fields hold.
     // A record is a hundred bytes or so: counting plainly is not worth a dependency.
     #[allow(clippy::naive_bytecount)]
-    pub(super) fn breaks(&self) -> usize {
+    pub(super) fn breaks(&self) -> u64 {
         let used = self.ends.last().copied().unwrap_or(0);
-        self.bytes[..used].iter().filter(|&&b| b == b'\n').count()
+        self.bytes[..used].iter().filter(|&&b| b == b'\n').count() as u64
     }
 }
 

@@ -1,0 +1,177 @@
+//! Why a data row of a CSV input gives no numbers, worded once for every reader of one: the
+//! `fluxgate` commands (`solve`, `qc`, `field`, `calibrate`, …) and the lab's Survey tab, whose
+//! table is documented as "as `fluxgate qc` prints it" and must say it in the same words.
+
+use std::fmt;
+
+use crate::shown;
+
+/// Why a row cannot be used: the line it starts on, and what is wrong with it.
+///
+/// ```
+/// use fluxgate_review::row_error::RowError;
+/// let why = RowError::of_field(7, "gz", Some(b" abc "), || 6);
+/// assert_eq!(why.to_string(), r#"line 7, column gz: "abc" is not a number"#);
+/// assert_eq!(
+///     RowError::of_field(3, "Fx", None, || 1).to_string(),
+///     "line 3, column Fx: missing (the row has 1 field, the header more)"
+/// );
+/// ```
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum RowError<'a> {
+    /// A quoted field of the row holds line breaks (a `"` left open swallows the lines after
+    /// it; numbers need no quotes).
+    RunsOverLines {
+        /// The line the row starts on.
+        line: u64,
+        /// How many line breaks its quoted fields hold (at least one).
+        breaks: u64,
+    },
+    /// The row ends before the column.
+    Missing {
+        /// The line the row starts on.
+        line: u64,
+        /// The column's name, as the header has it.
+        column: &'a str,
+        /// How many fields the row has.
+        fields: usize,
+    },
+    /// The column's field is blank.
+    Empty {
+        /// The line the row starts on.
+        line: u64,
+        /// The column's name.
+        column: &'a str,
+    },
+    /// The column's field holds something other than a number.
+    NotANumber {
+        /// The line the row starts on.
+        line: u64,
+        /// The column's name.
+        column: &'a str,
+        /// The field, without its ASCII blanks (bytes that are not UTF-8 shown as `�`).
+        field: &'a [u8],
+    },
+}
+
+impl<'a> RowError<'a> {
+    /// Why the field of `column` gave no number: [`Missing`](Self::Missing) when there is no
+    /// field (the row has `fields()` of them, asked only then), [`Empty`](Self::Empty) when it
+    /// is blank, else [`NotANumber`](Self::NotANumber).
+    #[must_use]
+    pub fn of_field(
+        line: u64,
+        column: &'a str,
+        field: Option<&'a [u8]>,
+        fields: impl FnOnce() -> usize,
+    ) -> Self {
+        match field.map(<[u8]>::trim_ascii) {
+            None => Self::Missing {
+                line,
+                column,
+                fields: fields(),
+            },
+            Some([]) => Self::Empty { line, column },
+            Some(field) => Self::NotANumber {
+                line,
+                column,
+                field,
+            },
+        }
+    }
+}
+
+/// `"s"` for any count but one.
+const fn plural(count: u64) -> &'static str {
+    if count == 1 { "" } else { "s" }
+}
+
+impl fmt::Display for RowError<'_> {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match *self {
+            Self::RunsOverLines { line, breaks } => write!(
+                f,
+                "line {line}: a quoted field runs over {breaks} line break{} (a `\"` without its \
+                 closing `\"`?); numbers need no quotes, and every row is one line",
+                plural(breaks)
+            ),
+            Self::Missing {
+                line,
+                column,
+                fields,
+            } => write!(
+                f,
+                "line {line}, column {column}: missing (the row has {fields} field{}, the header \
+                 more)",
+                plural(fields as u64)
+            ),
+            Self::Empty { line, column } => {
+                write!(f, "line {line}, column {column}: empty, expected a number")
+            }
+            Self::NotANumber {
+                line,
+                column,
+                field,
+            } => write!(
+                f,
+                "line {line}, column {column}: \"{}\" is not a number",
+                shown::text(&String::from_utf8_lossy(field))
+            ),
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::RowError;
+
+    #[test]
+    fn each_kind_in_words() {
+        let runs = |breaks| RowError::RunsOverLines { line: 5, breaks }.to_string();
+        assert_eq!(
+            runs(1),
+            "line 5: a quoted field runs over 1 line break (a `\"` without its closing `\"`?); \
+             numbers need no quotes, and every row is one line"
+        );
+        assert!(runs(2).contains("over 2 line breaks ("), "{}", runs(2));
+        let field = |f: Option<&'static [u8]>| RowError::of_field(4, "gy", f, || 3).to_string();
+        assert_eq!(
+            field(None),
+            "line 4, column gy: missing (the row has 3 fields, the header more)"
+        );
+        assert_eq!(
+            field(Some(b" \t\r")),
+            "line 4, column gy: empty, expected a number"
+        );
+        assert_eq!(
+            field(Some(b"")),
+            "line 4, column gy: empty, expected a number"
+        );
+        assert_eq!(
+            field(Some(b" 1,5 ")),
+            "line 4, column gy: \"1,5\" is not a number"
+        );
+    }
+
+    #[test]
+    fn the_field_is_cut_short_and_never_fails_on_bytes() {
+        let long = "9".repeat(100);
+        let why = RowError::of_field(1, "a", Some(long.as_bytes()), || 1).to_string();
+        assert_eq!(
+            why,
+            format!("line 1, column a: \"{}…\" is not a number", &long[..40])
+        );
+        // A non-breaking space is not an ASCII blank: it stays, and is shown.
+        let nbsp = "1.5\u{a0}";
+        let why = RowError::of_field(2, "a", Some(nbsp.as_bytes()), || 1).to_string();
+        assert_eq!(why, "line 2, column a: \"1.5\u{a0}\" is not a number");
+        let why = RowError::of_field(2, "a", Some(b"\xff1"), || 1).to_string();
+        assert_eq!(why, "line 2, column a: \"\u{fffd}1\" is not a number");
+    }
+
+    #[test]
+    fn the_count_is_asked_only_when_the_field_is_missing() {
+        let why = RowError::of_field(1, "a", Some(b"x"), || unreachable!("not asked"));
+        assert!(matches!(why, RowError::NotANumber { .. }));
+    }
+}
