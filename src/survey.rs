@@ -106,7 +106,7 @@ pub struct SurveyRow {
     start: usize,
     /// The readings in the model's units (the profile applied, the reference divided out),
     /// or why they cannot be read.
-    pub readings: Result<Readings, String>,
+    pub readings: Result<Readings, RowError>,
     /// The verdict.
     pub verdict: Verdict,
     /// d_gtotal (mg), d_btotal (nT), d_dip (°), where defined.
@@ -305,12 +305,12 @@ impl SurveyRead {
     }
 
     /// The six raw values of the record just read, whose first line is `line`, or why not
-    /// (as the CLI says it).
-    fn raw(&self, line: u64) -> Result<[f64; 6], String> {
+    /// (in English as the CLI says it).
+    fn raw(&self, line: u64) -> Result<[f64; 6], RowError> {
         let fields = &self.fields;
         let breaks = fields.breaks();
         if breaks > 0 {
-            return Err(RowError::RunsOverLines { line, breaks }.to_string());
+            return Err(RowError::RunsOverLines { line, breaks });
         }
         let columns = self.setup.profile.column_names();
         let mut raw = [0.0; 6];
@@ -320,7 +320,6 @@ impl SurveyRead {
                 .and_then(|f| f.trim_ascii().parse::<f64>().ok())
                 .ok_or_else(|| {
                     RowError::of_field(line, columns[k], field.map(str::as_bytes), || fields.len())
-                        .to_string()
                 })?;
         }
         Ok(raw)
@@ -352,11 +351,11 @@ impl SurveyRead {
     /// Row `i`'s whole QC, or why its readings could not be read (its line and column
     /// named); `None` past the rows read.
     #[must_use]
-    pub fn station(&self, i: usize) -> Option<Result<StationQc, &str>> {
+    pub fn station(&self, i: usize) -> Option<Result<StationQc, &RowError>> {
         let row = self.rows.get(i)?;
         Some(match &row.readings {
             Ok(r) => Ok(self.judge(r)),
-            Err(why) => Err(why.as_str()),
+            Err(why) => Err(why),
         })
     }
 
@@ -402,9 +401,11 @@ impl SurveyRead {
             for i in 0..self.rows.len() {
                 let fields = self.passthrough(i);
                 let fields: Vec<&str> = fields.iter().map(String::as_str).collect();
-                if let Some(qc) = self.station(i) {
-                    let _ = out.qc_row(&fields, qc.as_ref().map_err(|e| *e));
-                }
+                let _ = match self.station(i) {
+                    Some(Ok(qc)) => out.qc_row(&fields, Ok(&qc)),
+                    Some(Err(why)) => out.qc_row(&fields, Err(&why.to_string())),
+                    None => Ok(()),
+                };
             }
         }
         String::from_utf8_lossy(&bytes).into_owned()

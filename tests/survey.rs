@@ -121,10 +121,37 @@ fn bad_survey_files_are_refused_or_read_row_by_row_the_lab_keeping_its_state() {
     let read = harness.state().panels.survey.survey().expect("read");
     assert_eq!(read.rows.len(), 2);
     assert_eq!(
-        read.rows[1].readings.as_ref().unwrap_err(),
+        read.rows[1].readings.as_ref().unwrap_err().to_string(),
         "line 3, column gz: \"one\" is not a number"
     );
     assert!(said(&harness, "line 3, column gz: \"one\" is not a number"));
+    // In Russian the table says why in Russian, the line, column and field kept; selecting the
+    // row is refused in Russian too; the export (the CLI's table) stays in the CLI's words.
+    harness.state_mut().state.appearance.lang = Some(fluxgate_lab::i18n::Lang::Ru);
+    harness.run_steps(2);
+    assert!(said(&harness, "строка 3, столбец gz: «one» — не число"));
+    assert!(!said(&harness, "is not a number"));
+    let app = harness.state_mut();
+    let refused = app
+        .panels
+        .survey
+        .select(&mut app.state, 1)
+        .expect_err("the bad row has no readings to show");
+    assert_eq!(
+        refused.in_lang(fluxgate_lab::i18n::Lang::Ru),
+        "строка 3, столбец gz: «one» — не число"
+    );
+    assert_eq!(
+        refused.english(),
+        "line 3, column gz: \"one\" is not a number"
+    );
+    let read = harness.state().panels.survey.survey().expect("read");
+    assert!(
+        read.qc_table()
+            .contains("line 3, column gz: \"\"one\"\" is not a number")
+    );
+    harness.state_mut().state.appearance.lang = Some(fluxgate_lab::i18n::Lang::En);
+    harness.run_steps(2);
     assert_eq!(
         harness.state().state.params,
         before,

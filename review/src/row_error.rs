@@ -6,7 +6,9 @@ use std::fmt;
 
 use crate::shown;
 
-/// Why a row cannot be used: the line it starts on, and what is wrong with it.
+/// Why a row cannot be used: the line it starts on, and what is wrong with it. Kept (not
+/// only its words) so that a reader can say it in another language; [`Display`](fmt::Display)
+/// is the English every reader prints.
 ///
 /// ```
 /// use fluxgate_review::row_error::RowError;
@@ -18,7 +20,7 @@ use crate::shown;
 /// );
 /// ```
 #[derive(Clone, Debug, PartialEq, Eq)]
-pub enum RowError<'a> {
+pub enum RowError {
     /// A quoted field of the row holds line breaks (a `"` left open swallows the lines after
     /// it; numbers need no quotes).
     RunsOverLines {
@@ -32,7 +34,7 @@ pub enum RowError<'a> {
         /// The line the row starts on.
         line: u64,
         /// The column's name, as the header has it.
-        column: &'a str,
+        column: String,
         /// How many fields the row has.
         fields: usize,
     },
@@ -41,30 +43,32 @@ pub enum RowError<'a> {
         /// The line the row starts on.
         line: u64,
         /// The column's name.
-        column: &'a str,
+        column: String,
     },
     /// The column's field holds something other than a number.
     NotANumber {
         /// The line the row starts on.
         line: u64,
         /// The column's name.
-        column: &'a str,
-        /// The field, without its ASCII blanks (bytes that are not UTF-8 shown as `�`).
-        field: &'a [u8],
+        column: String,
+        /// The field without its ASCII blanks, as text (bytes that are not UTF-8 as `�`), cut
+        /// to its first [`shown::MAX_CHARS`] characters and `…`.
+        field: String,
     },
 }
 
-impl<'a> RowError<'a> {
+impl RowError {
     /// Why the field of `column` gave no number: [`Missing`](Self::Missing) when there is no
     /// field (the row has `fields()` of them, asked only then), [`Empty`](Self::Empty) when it
     /// is blank, else [`NotANumber`](Self::NotANumber).
     #[must_use]
     pub fn of_field(
         line: u64,
-        column: &'a str,
-        field: Option<&'a [u8]>,
+        column: &str,
+        field: Option<&[u8]>,
         fields: impl FnOnce() -> usize,
     ) -> Self {
+        let column = column.to_owned();
         match field.map(<[u8]>::trim_ascii) {
             None => Self::Missing {
                 line,
@@ -75,8 +79,19 @@ impl<'a> RowError<'a> {
             Some(field) => Self::NotANumber {
                 line,
                 column,
-                field,
+                field: shown::text(&String::from_utf8_lossy(field)),
             },
+        }
+    }
+
+    /// The line the row starts on.
+    #[must_use]
+    pub const fn line(&self) -> u64 {
+        match self {
+            Self::RunsOverLines { line, .. }
+            | Self::Missing { line, .. }
+            | Self::Empty { line, .. }
+            | Self::NotANumber { line, .. } => *line,
         }
     }
 }
@@ -86,14 +101,14 @@ const fn plural(count: u64) -> &'static str {
     if count == 1 { "" } else { "s" }
 }
 
-impl fmt::Display for RowError<'_> {
+impl fmt::Display for RowError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match *self {
+        match self {
             Self::RunsOverLines { line, breaks } => write!(
                 f,
                 "line {line}: a quoted field runs over {breaks} line break{} (a `\"` without its \
                  closing `\"`?); numbers need no quotes, and every row is one line",
-                plural(breaks)
+                plural(*breaks)
             ),
             Self::Missing {
                 line,
@@ -103,7 +118,7 @@ impl fmt::Display for RowError<'_> {
                 f,
                 "line {line}, column {column}: missing (the row has {fields} field{}, the header \
                  more)",
-                plural(fields as u64)
+                plural(*fields as u64)
             ),
             Self::Empty { line, column } => {
                 write!(f, "line {line}, column {column}: empty, expected a number")
@@ -115,7 +130,7 @@ impl fmt::Display for RowError<'_> {
             } => write!(
                 f,
                 "line {line}, column {column}: \"{}\" is not a number",
-                shown::text(&String::from_utf8_lossy(field))
+                shown::text(field)
             ),
         }
     }
@@ -134,7 +149,7 @@ mod tests {
              numbers need no quotes, and every row is one line"
         );
         assert!(runs(2).contains("over 2 line breaks ("), "{}", runs(2));
-        let field = |f: Option<&'static [u8]>| RowError::of_field(4, "gy", f, || 3).to_string();
+        let field = |f: Option<&[u8]>| RowError::of_field(4, "gy", f, || 3).to_string();
         assert_eq!(
             field(None),
             "line 4, column gy: missing (the row has 3 fields, the header more)"
@@ -166,7 +181,11 @@ mod tests {
         let why = RowError::of_field(2, "a", Some(nbsp.as_bytes()), || 1).to_string();
         assert_eq!(why, "line 2, column a: \"1.5\u{a0}\" is not a number");
         let why = RowError::of_field(2, "a", Some(b"\xff1"), || 1).to_string();
-        assert_eq!(why, "line 2, column a: \"\u{fffd}1\" is not a number");
+        let replaced = char::REPLACEMENT_CHARACTER;
+        assert_eq!(
+            why,
+            format!("line 2, column a: \"{replaced}1\" is not a number")
+        );
     }
 
     #[test]

@@ -4,6 +4,7 @@
 
 use fluxgate_review::profile::ProfileError;
 use fluxgate_review::qc::LimitsError;
+use fluxgate_review::row_error::RowError;
 
 use crate::i18n::Lang;
 use crate::survey::SurveyError;
@@ -88,9 +89,67 @@ pub fn limits_file_error(lang: Lang, error: &LimitsError) -> String {
     format!("файл допусков не прочитан: {error}")
 }
 
+/// Why a survey row's readings cannot be read, in `lang`: in English as `fluxgate qc` writes
+/// it (and the QC table exports it), in Russian with the same line, column and field.
+#[must_use]
+pub fn row_error(lang: Lang, error: &RowError) -> String {
+    if lang == Lang::En {
+        return error.to_string();
+    }
+    match error {
+        RowError::RunsOverLines { line, breaks } => format!(
+            "строка {line}: поле в кавычках содержит переводы строки ({breaks}) (`\"` без \
+             закрывающей `\"`?); числам кавычки не нужны, и каждая строка таблицы — одна строка \
+             файла"
+        ),
+        RowError::Missing {
+            line,
+            column,
+            fields,
+        } => format!(
+            "строка {line}, столбец {column}: нет поля (полей в строке: {fields}, в заголовке \
+             больше)"
+        ),
+        RowError::Empty { line, column } => {
+            format!("строка {line}, столбец {column}: пусто, а нужно число")
+        }
+        RowError::NotANumber {
+            line,
+            column,
+            field,
+        } => format!("строка {line}, столбец {column}: «{field}» — не число"),
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_bad_row_in_russian_keeps_its_line_column_and_field_and_leaves_no_english() {
+        let errors = [
+            RowError::RunsOverLines { line: 5, breaks: 2 },
+            RowError::of_field(6, "GZ", None, || 3),
+            RowError::of_field(7, "HX", Some(b"  "), || 8),
+            RowError::of_field(8, "HY", Some(b"1,5 nT"), || 8),
+        ];
+        for error in &errors {
+            let ru = row_error(Lang::Ru, error);
+            assert_eq!(row_error(Lang::En, error), error.to_string());
+            assert!(ru.starts_with(&format!("строка {}", error.line())), "{ru}");
+            for (kept, english) in [
+                ("GZ", "missing"),
+                ("HX", "empty"),
+                ("1,5 nT", "is not a number"),
+            ] {
+                assert_eq!(ru.contains(kept), error.to_string().contains(kept), "{ru}");
+                assert!(!ru.contains(english), "{ru}");
+            }
+            assert!(!ru.contains("line") && !ru.contains("column"), "{ru}");
+        }
+        assert!(row_error(Lang::Ru, &errors[0]).contains("(2)"));
+        assert!(row_error(Lang::Ru, &errors[1]).contains("полей в строке: 3"));
+    }
 
     #[test]
     fn a_profile_error_in_russian_keeps_the_names_and_leaves_no_english() {

@@ -23,6 +23,7 @@ use crate::format::{WARN, on_theme};
 use crate::i18n::Lang;
 use crate::i18n::tx;
 use crate::lab_ctx::LabCtx;
+use crate::notice::Said;
 use crate::state::UiState;
 use crate::state::measured::{Measured, MeasuredSource};
 use crate::survey::{SurveyRead, SurveySetup};
@@ -272,14 +273,20 @@ impl Survey {
     /// Selects station `i`: its readings become the lab's current readings.
     ///
     /// # Errors
-    /// No such station, or a row whose readings could not be read (why).
-    pub fn select(&mut self, state: &mut UiState, i: usize) -> Result<(), String> {
-        let read = self.survey().ok_or("no survey is open")?;
-        let row = read
-            .rows
-            .get(i)
-            .ok_or_else(|| format!("no station {i}: the survey has {} rows", read.rows.len()))?;
-        let readings = row.readings.clone()?;
+    /// No such station, or a row whose readings could not be read (why, its line and column
+    /// named).
+    pub fn select(&mut self, state: &mut UiState, i: usize) -> Result<(), Said> {
+        let read = self
+            .survey()
+            .ok_or_else(|| Said::tr(tx("no survey is open")))?;
+        let rows = read.rows.len();
+        let row = read.rows.get(i).ok_or_else(|| {
+            Said::new(move |lang| lang.fill("no station {}: the survey has {} rows", &[&i, &rows]))
+        })?;
+        let readings = row
+            .readings
+            .clone()
+            .map_err(|why| Said::new(move |lang| crate::messages::row_error(lang, &why)))?;
         self.selected = Some(i);
         let _ = crate::readout::show_measured(
             state,
@@ -409,7 +416,7 @@ impl Survey {
             ctx.notify(
                 crate::notice::Said::tr("survey"),
                 crate::notice::NoticeKind::Refused,
-                vec![crate::notice::Said::same(why)],
+                vec![why],
             );
         }
         handed?;

@@ -63,7 +63,7 @@ fn bad_rows_keep_their_place_and_say_why() {
     let text = "depth,gx,gy,gz,Fx,Fy,Fz\n\n1,0,0,1,0.3,0,0.95\n2,0,0,x,0.3,0,0.95\n3,0,0\n4,0,,1,0,0,1\r\n";
     let read = read_all(text, ToolProfile::normalised());
     assert_eq!(read.rows.len(), 4);
-    let why = |i: usize| read.rows[i].readings.clone().unwrap_err();
+    let why = |i: usize| read.rows[i].readings.clone().unwrap_err().to_string();
     assert!(read.rows[0].readings.is_ok());
     assert_eq!(read.rows[0].line, 3, "the blank line 2 is counted");
     assert_eq!(why(1), "line 4, column gz: \"x\" is not a number");
@@ -135,7 +135,7 @@ fn rows_are_numbered_by_their_first_line_and_a_quoted_break_is_a_bad_row() {
     assert_eq!(read.passthrough_names(), Vec::<&str>::new());
     assert!(read.rows[0].readings.is_ok() && read.rows[2].readings.is_ok());
     assert_eq!(
-        read.rows[1].readings.as_ref().unwrap_err(),
+        read.rows[1].readings.as_ref().unwrap_err().to_string(),
         "line 5: a quoted field runs over 1 line break (a `\"` without its closing `\"`?); \
          numbers need no quotes, and every row is one line"
     );

@@ -22,6 +22,11 @@ pub const ENTRIES: &[(&str, &str)] = &[
         "{}: замеров {} — годны {}, брак {}, не определены {}",
     ),
     ("reading and checking: {}%", "чтение и проверка: {}%"),
+    ("no survey is open", "замеры не открыты"),
+    (
+        "no station {}: the survey has {} rows",
+        "нет замера {}: строк в файле замеров {}",
+    ),
     (
         "Stopped reading at line {}: a record longer than {} bytes (a line without its end, or \
          a quoted field that never closes), where fluxgate qc stops too",

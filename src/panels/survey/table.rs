@@ -87,7 +87,8 @@ pub fn ui(survey: &Survey, ui: &mut egui::Ui, lang: Lang) -> Option<usize> {
                                 for _ in 0..if own_limits { 9 } else { 6 } {
                                     ui.label("—");
                                 }
-                                verdict(ui, lang, &Status::Undefined(why.to_owned()));
+                                let why = crate::messages::row_error(lang, why);
+                                verdict(ui, lang, &Status::Undefined(why));
                             }
                             None => {}
                         }
