@@ -234,3 +234,30 @@ fn clicking_a_point_on_a_plot_selects_its_station() {
     let measured = app.state.measured.expect("a station is shown");
     assert_eq!(measured.source, MeasuredSource::Survey { station: 5 });
 }
+
+#[test]
+fn one_station_with_deltas_is_plotted_in_one_narrow_range_on_all_three_plots() {
+    // Row 1 vertical (its azimuth undefined, its deltas not), row 2 unreadable: one point per
+    // plot, far from zero on ΔB. egui_plot alone would widen each plot's x range by its own y
+    // range (station 1 between −15 000 and 15 000 on ΔB, −20 and 20 on Δν).
+    let mut harness = support::lab_at("#analysis=survey", egui::vec2(1440.0, 900.0));
+    support::drop_file(
+        &mut harness,
+        "one.csv",
+        "depth,gx,gy,gz,Fx,Fy,Fz\n1,0,0,1,0.3,0,0.95\n2,0,0,one,0.3,0,0.95\n",
+    );
+    harness.run_steps(3);
+    let ctx = harness.ctx.clone();
+    for slot in 0..3 {
+        let memory =
+            egui_plot::PlotMemory::load(&ctx, fluxgate_lab::panels::survey::plot::plot_id(slot))
+                .expect("the plot was drawn");
+        let bounds = memory.bounds();
+        let [x0, _] = bounds.min();
+        let [x1, _] = bounds.max();
+        assert!(
+            x0 < 1.0 && 1.0 < x1 && x1 - x0 <= 3.0,
+            "plot {slot}: station 1 in x from {x0} to {x1}"
+        );
+    }
+}

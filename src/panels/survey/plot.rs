@@ -90,6 +90,25 @@ fn band(at: &[At]) -> (Vec<f64>, Vec<f64>, Vec<f64>) {
     (xs, lo, hi)
 }
 
+/// The x range a plot must show for the points `at`: theirs, or 1 either side of a lone x.
+/// egui_plot widens a range of no width by as much as the y range is tall: one station's ΔB of
+/// 30 000 nT put station 1 alone in an axis from −15 000 to 15 000, and each of the three plots
+/// in another range.
+fn x_room(at: &[At]) -> Option<[f64; 2]> {
+    let (lo, hi) = at
+        .iter()
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), a| {
+            (lo.min(a.xy[0]), hi.max(a.xy[0]))
+        });
+    if lo > hi {
+        None
+    } else if hi > lo {
+        Some([lo, hi])
+    } else {
+        Some([lo - 1.0, hi + 1.0])
+    }
+}
+
 /// The plots and their x axis's choice; returns the station clicked.
 pub fn ui(survey: &mut Survey, ui: &mut egui::Ui, lang: Lang) -> Option<usize> {
     let read = survey.survey()?;
@@ -174,6 +193,9 @@ fn one(
     if last {
         plot = plot.x_axis_label(x_label.to_owned());
     }
+    if let Some([lo, hi]) = x_room(&at) {
+        plot = plot.include_x(lo).include_x(hi);
+    }
     let response = plot.show(ui, |plot| {
         if xs.len() >= 2 {
             plot.add(
@@ -240,7 +262,24 @@ pub fn plot_id(slot: usize) -> egui::Id {
 
 #[cfg(test)]
 mod tests {
-    use super::tick_label;
+    use super::{At, tick_label, x_room};
+
+    #[test]
+    fn a_lone_station_gets_room_around_it_and_more_get_their_own_range() {
+        let at = |xs: &[f64]| -> Vec<At> {
+            xs.iter()
+                .map(|&x| At {
+                    row: 0,
+                    xy: [x, 30_000.0],
+                    limit: None,
+                })
+                .collect()
+        };
+        assert_eq!(x_room(&at(&[])), None);
+        assert_eq!(x_room(&at(&[1.0])), Some([0.0, 2.0]));
+        assert_eq!(x_room(&at(&[1500.0, 1500.0])), Some([1499.0, 1501.0]));
+        assert_eq!(x_room(&at(&[3.0, 1.0, 2.0])), Some([1.0, 3.0]));
+    }
 
     #[test]
     fn tick_labels_have_the_decimals_their_step_needs() {
