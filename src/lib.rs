@@ -12,7 +12,7 @@
 //!   and switches; [`clock`]: the time and the frame's work budget; [`notice`]: notices and
 //!   two-reader messages; [`lang`]: which language, [`i18n`]: the texts in it;
 //!   [`camera`], [`arrangement`] (where each panel goes for the window's size),
-//!   [`appearance`], [`format`], [`fonts`], [`frame_times`], [`persist`].
+//!   [`appearance`], [`format`](mod@format), [`fonts`], [`frame_times`], [`persist`].
 //! - **What is computed**, by the model and the review engine: [`readout`] (every number
 //!   shown), [`analysis`] (sweeps, the map), [`budget_job`], [`review_job`] (the design
 //!   review's candidates and report), [`calibration_run`], [`survey`] (a survey file read

@@ -5,7 +5,7 @@
 //! Every number comes from the engine's own analyses with the given seed: the budget and its
 //! contributions are exactly [`crate::budget()`] and [`crate::contributions`] (what `fluxgate budget`
 //! prints), the housing is [`Core::fit`] over the candidate's cores, the noise gain and the
-//! condition number are those of its `K` ([`linalg`]).
+//! condition number are those of its `K` (the module `linalg`).
 
 mod linalg;
 mod run;

@@ -32,7 +32,7 @@ const TRIALS_PER_TILT: u64 = TILT_TRIALS;
 #[derive(Clone, Debug, Default)]
 pub struct TiltErrors {
     key: Option<BudgetSpec>,
-    /// `[β, p95 |α error|]`, in [`BETAS`] order, as far as computed.
+    /// `[β, p95 |α error|]`, β from 0° to 75° by 5°, as far as computed.
     pub points: Vec<[f64; 2]>,
 }
 
