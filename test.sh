@@ -29,7 +29,8 @@ step "format" cargo fmt --all --check
 step "clippy (native)" cargo clippy --workspace --all-targets -- -D warnings
 step "clippy (wasm32)" scripts/clippy-wasm.sh
 step "native tests" cargo test --workspace
-step "model docs (no broken links)" env RUSTDOCFLAGS="-D warnings" cargo doc -p fluxgate-model --no-deps
+step "docs (no broken links)" env RUSTDOCFLAGS="-D warnings" \
+  cargo doc -p fluxgate-model -p fluxgate-review -p fluxgate-lab -p fluxgate-cli --no-deps
 step "no_std build (thumbv7em)" \
   cargo build -p fluxgate-model --no-default-features --target thumbv7em-none-eabihf
 # Optimised, with a time limit, and leaving no browser behind (see the script).
