@@ -11,7 +11,7 @@
 // (serve a copy of dist/ bindgen'd with them, docs/budgets.md).
 import { chromium } from 'playwright-core';
 import { dragAtDisplayRate } from './drag.mjs';
-import { chromiumFlags, median, parseArgs } from './probe-common.mjs';
+import { chromiumFlags, median, parseArgs, printProfile } from './probe-common.mjs';
 
 const args = parseArgs(process.argv.slice(2));
 const base = (args.base ?? 'http://127.0.0.1:8080').replace(/\/$/, '');
@@ -22,36 +22,6 @@ const address = args.address ?? 'alpha=30&theta=60';
 const top = Number(args.profile ?? 0);
 const flags = chromiumFlags(args.backend ?? 'webgl2');
 const PARTS = ['total', 'controls', 'readouts', 'view', 'glue'];
-
-// The profile's functions by self and by inclusive time (a function counted once per sample).
-function printProfile(profile) {
-  const byId = new Map(profile.nodes.map((n) => [n.id, n]));
-  const parent = new Map();
-  for (const n of profile.nodes) for (const c of n.children ?? []) parent.set(c, n.id);
-  const self = new Map();
-  const inclusive = new Map();
-  const name = (id) => byId.get(id).callFrame.functionName || '(anonymous)';
-  const within = (id) => {
-    for (; id !== undefined; id = parent.get(id)) if (name(id).includes(args.within)) return true;
-    return false;
-  };
-  for (let i = 0; i < profile.samples.length; i += 1) {
-    const ms = (profile.timeDeltas[i + 1] ?? 0) / 1000;
-    if (args.within && !within(profile.samples[i])) continue;
-    self.set(name(profile.samples[i]), (self.get(name(profile.samples[i])) ?? 0) + ms);
-    const seen = new Set();
-    for (let id = profile.samples[i]; id !== undefined; id = parent.get(id)) {
-      if (!seen.has(name(id))) inclusive.set(name(id), (inclusive.get(name(id)) ?? 0) + ms);
-      seen.add(name(id));
-    }
-  }
-  for (const [title, table] of [['self', self], ['inclusive', inclusive]]) {
-    console.log(`-- the first run's drag: ${top} functions by ${title} time`);
-    for (const [n, ms] of [...table].sort((a, b) => b[1] - a[1]).slice(0, top)) {
-      console.log(`${ms.toFixed(1).padStart(8)} ms  ${n.slice(0, 140)}`);
-    }
-  }
-}
 
 const perRun = [];
 for (let run = 0; run < runs; run += 1) {
@@ -75,7 +45,11 @@ for (let run = 0; run < runs; run += 1) {
     }
     await page.evaluate(() => window.fluxgateLab.clearFrameTimes());
     await dragAtDisplayRate(page, { x0, x1, y, steps });
-    if (cdp) printProfile((await cdp.send('Profiler.stop')).profile);
+    if (cdp) {
+      printProfile((await cdp.send('Profiler.stop')).profile, {
+        top, title: "the first run's drag", tables: ['self', 'inclusive'], within: args.within,
+      });
+    }
     const moved = (await page.evaluate(() => window.fluxgateLab.frameTimes())).filter((f) => f.changed);
     const m = Object.fromEntries(PARTS.map((k) => [k, median(moved.map((f) => f[k]))]));
     perRun.push(m);

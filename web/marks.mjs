@@ -8,33 +8,12 @@
 // from target/wasm32-unknown-unknown/wasm-release/fluxgate-lab.wasm without
 // --remove-name-section (docs/budgets.md, "Where the first frame's time goes").
 import { chromium } from 'playwright-core';
-import { chromiumFlags, median, parseArgs } from './probe-common.mjs';
+import { chromiumFlags, median, parseArgs, printProfile } from './probe-common.mjs';
 
 const args = parseArgs(process.argv.slice(2));
 const base = (args.base ?? 'http://127.0.0.1:8080').replace(/\/$/, '');
 const runs = Number(args.runs ?? 5);
 const flags = chromiumFlags(args.backend ?? 'webgl2');
-
-// The profile's functions by inclusive time (each sample counted once per function on its stack).
-function printProfile(profile, top) {
-  const byId = new Map(profile.nodes.map((n) => [n.id, n]));
-  const parent = new Map();
-  for (const n of profile.nodes) for (const c of n.children ?? []) parent.set(c, n.id);
-  const inclusive = new Map();
-  for (let i = 0; i < profile.samples.length; i += 1) {
-    const ms = (profile.timeDeltas[i + 1] ?? 0) / 1000;
-    const seen = new Set();
-    for (let id = profile.samples[i]; id !== undefined; id = parent.get(id)) {
-      const name = byId.get(id).callFrame.functionName || '(anonymous)';
-      if (!seen.has(name)) inclusive.set(name, (inclusive.get(name) ?? 0) + ms);
-      seen.add(name);
-    }
-  }
-  console.log(`-- the first run's profile: ${top} functions by inclusive time`);
-  for (const [name, ms] of [...inclusive].sort((a, b) => b[1] - a[1]).slice(0, top)) {
-    console.log(`${ms.toFixed(0).padStart(6)} ms  ${name.slice(0, 140)}`);
-  }
-}
 
 const all = {};
 for (let run = 0; run < runs; run += 1) {
@@ -51,7 +30,11 @@ for (let run = 0; run < runs; run += 1) {
   }
   await page.goto(`${base}/`, { waitUntil: 'load' });
   await page.waitForFunction(() => window.fluxgateLab && window.fluxgateLab.firstFrameMs() !== null, null, { timeout: 30000, polling: 20 });
-  if (profiling) printProfile((await cdp.send('Profiler.stop')).profile, Number(args.profile));
+  if (profiling) {
+    printProfile((await cdp.send('Profiler.stop')).profile, {
+      top: Number(args.profile), title: "the first run's profile", digits: 0,
+    });
+  }
   const times = await page.evaluate(() => {
     const out = {};
     for (const m of performance.getEntriesByType('mark')) out[m.name] = m.startTime;
