@@ -87,7 +87,9 @@ pub enum Verdict {
 }
 
 impl Verdict {
-    fn of(status: &Status) -> Self {
+    /// The verdict of a station's QC status.
+    #[must_use]
+    pub const fn of(status: &Status) -> Self {
         match status {
             Status::Pass => Self::Pass,
             Status::Fail(_) => Self::Fail,

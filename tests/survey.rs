@@ -116,10 +116,12 @@ fn bad_survey_files_are_refused_or_read_row_by_row_the_lab_keeping_its_state() {
     support::drop_file(
         &mut harness,
         "text.csv",
-        "depth,gx,gy,gz,Fx,Fy,Fz\n1,0,0,1,0.3,0,0.95\n2,0,0,one,0.3,0,0.95\n",
+        "depth,gx,gy,gz,Fx,Fy,Fz\n1,0,0,0,0.3,0,0.95\n2,0,0,one,0.3,0,0.95\n",
     );
     let read = harness.state().panels.survey.survey().expect("read");
     assert_eq!(read.rows.len(), 2);
+    // A row of numbers the model cannot solve (no gravity): undefined, the model's words.
+    assert!(said(&harness, "the accelerometer readings are all zero"));
     assert_eq!(
         read.rows[1].readings.as_ref().unwrap_err().to_string(),
         "line 3, column gz: \"one\" is not a number"
@@ -130,7 +132,8 @@ fn bad_survey_files_are_refused_or_read_row_by_row_the_lab_keeping_its_state() {
     harness.state_mut().state.appearance.lang = Some(fluxgate_lab::i18n::Lang::Ru);
     harness.run_steps(2);
     assert!(said(&harness, "строка 3, столбец gz: «one» — не число"));
-    assert!(!said(&harness, "is not a number"));
+    assert!(said(&harness, "все показания акселерометров равны нулю"));
+    assert!(!said(&harness, "is not a number") && !said(&harness, "accelerometer"));
     let app = harness.state_mut();
     let refused = app
         .panels

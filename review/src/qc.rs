@@ -6,7 +6,7 @@
 //! recovers in the body frame (the believed channels undone, `m = P F`), in the reference's
 //! units; the dip is the angle the method recovers. Each delta is measured − reference.
 
-use fluxgate_model::{Angle, PartialAngles, Readings, Recovery, survey};
+use fluxgate_model::{Angle, PartialAngles, Readings, Recovery, SolveError, survey};
 use serde_json::Value;
 use thiserror::Error;
 
@@ -142,8 +142,24 @@ pub enum Status {
     Pass,
     /// These checks beyond their limits, in the order gtotal, btotal, dip.
     Fail(Vec<Check>),
-    /// The readings give no magnitudes or no dip to check (the model's message).
-    Undefined(String),
+    /// The readings give no magnitudes or no dip to check, or no limits to hold them to.
+    Undefined(Undefined),
+}
+
+/// Why a station cannot be judged. Kept (not only its words) so that a reader can say it in
+/// another language; [`Display`](std::fmt::Display) is the English of `fluxgate qc`'s `reason`.
+#[derive(Clone, Copy, Debug, PartialEq, Error)]
+pub enum Undefined {
+    /// The readings determine no dip (or not all the angles): the model's error.
+    #[error("{0}")]
+    Solve(SolveError),
+    /// The readings determine the angles but no magnitude to check (a zero or non-finite
+    /// total).
+    #[error("the readings give no magnitude to check")]
+    NoMagnitude,
+    /// The tolerance file gives the station no limit ([`NO_BUDGET_LIMIT`]).
+    #[error("{NO_BUDGET_LIMIT}")]
+    NoBudgetLimit,
 }
 
 impl Status {
@@ -157,8 +173,8 @@ impl Status {
         }
     }
 
-    /// The failing checks, space-separated; the model's message when undefined; empty for a
-    /// pass.
+    /// The failing checks, space-separated; why when undefined (in English, as `fluxgate qc`
+    /// writes it); empty for a pass.
     #[must_use]
     pub fn reason(&self) -> String {
         match self {
@@ -168,7 +184,7 @@ impl Status {
                 .map(|c| c.name())
                 .collect::<Vec<_>>()
                 .join(" "),
-            Self::Undefined(why) => why.clone(),
+            Self::Undefined(why) => why.to_string(),
         }
     }
 }
@@ -232,10 +248,9 @@ pub fn check(
         [d_gtotal_mg, d_btotal_nt, d_dip_deg],
         limits,
         || {
-            result.err().map_or_else(
-                || "the readings give no magnitude to check".to_owned(),
-                |e| e.to_string(),
-            )
+            result
+                .err()
+                .map_or(Undefined::NoMagnitude, Undefined::Solve)
         },
     );
     StationQc {
@@ -261,7 +276,7 @@ fn judge(
     [gtotal, btotal]: [Option<f64>; 2],
     deltas: [Option<f64>; 3],
     limits: &Limits,
-    why: impl FnOnce() -> String,
+    why: impl FnOnce() -> Undefined,
 ) -> Status {
     let [Some(dg), Some(db), Some(dd)] = deltas else {
         return Status::Undefined(why());
@@ -293,7 +308,7 @@ impl StationQc {
                 [self.gtotal, self.btotal],
                 [self.d_gtotal_mg, self.d_btotal_nt, self.d_dip_deg],
                 limits,
-                String::new,
+                || Undefined::NoMagnitude,
             );
         }
         self.limits = *limits;

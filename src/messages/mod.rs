@@ -13,4 +13,6 @@ mod survey;
 pub use calibration::{calibration_error, stations_error, stations_file_error};
 pub use errors::{layout_error, layout_file_error, param_error, solve_error, tour_error};
 pub use review::{budget_error, housing_error, report_error};
-pub use survey::{limits_file_error, profile_file_error, row_error, survey_error};
+pub use survey::{
+    limits_file_error, profile_file_error, row_error, survey_error, undefined_station,
+};

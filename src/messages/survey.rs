@@ -3,7 +3,7 @@
 //! quoted as the engine quotes them.
 
 use fluxgate_review::profile::ProfileError;
-use fluxgate_review::qc::LimitsError;
+use fluxgate_review::qc::{LimitsError, Undefined};
 use fluxgate_review::row_error::RowError;
 
 use crate::i18n::Lang;
@@ -121,9 +121,40 @@ pub fn row_error(lang: Lang, error: &RowError) -> String {
     }
 }
 
+/// Why a station's QC is undefined, in `lang` (in English `fluxgate qc`'s `reason`).
+#[must_use]
+pub fn undefined_station(lang: Lang, why: &Undefined) -> String {
+    match why {
+        _ if lang == Lang::En => why.to_string(),
+        Undefined::Solve(e) => super::solve_error(lang, e),
+        Undefined::NoMagnitude => {
+            "по показаниям нечего проверить: нет модуля поля или тяжести".into()
+        }
+        Undefined::NoBudgetLimit => "файл допусков не даёт этому замеру допуска (ни один его \
+                                     член не меняет здесь полную тяжесть, полное поле или \
+                                     наклонение)"
+            .into(),
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn an_undefined_station_in_russian_leaves_no_english() {
+        use fluxgate_model::SolveError;
+        for why in [
+            Undefined::Solve(SolveError::ZeroGravity),
+            Undefined::NoMagnitude,
+            Undefined::NoBudgetLimit,
+        ] {
+            let ru = undefined_station(Lang::Ru, &why);
+            assert_eq!(undefined_station(Lang::En, &why), why.to_string());
+            assert!(!ru.is_empty() && ru != why.to_string(), "{ru}");
+            assert!(!ru.chars().any(|c| c.is_ascii_alphabetic()), "{ru}");
+        }
+    }
 
     #[test]
     fn a_bad_row_in_russian_keeps_its_line_column_and_field_and_leaves_no_english() {

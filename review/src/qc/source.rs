@@ -5,7 +5,7 @@
 
 use fluxgate_model::{Layout, Readings, Recovery};
 
-use super::{Limits, StationQc, Status, check, limits_from};
+use super::{Limits, StationQc, Status, Undefined, check, limits_from};
 use crate::profile::Reference;
 use crate::tolerance::Tolerance;
 
@@ -64,7 +64,7 @@ impl LimitSource {
                     },
                     None => StationQc {
                         limits: NO_LIMITS,
-                        status: Status::Undefined(NO_BUDGET_LIMIT.into()),
+                        status: Status::Undefined(Undefined::NoBudgetLimit),
                         ..measured
                     },
                 }

@@ -149,7 +149,10 @@ fn a_vertical_station_is_checked_and_unreadable_ones_are_undefined() {
         let Status::Undefined(why) = &qc.status else {
             panic!("{qc:?}")
         };
-        assert!(!why.is_empty() && qc.d_dip_deg.is_none(), "{qc:?}");
+        assert!(
+            !why.to_string().is_empty() && qc.d_dip_deg.is_none(),
+            "{qc:?}"
+        );
         assert!(!qc.status.reason().contains("NaN"));
     }
 }

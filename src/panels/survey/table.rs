@@ -10,6 +10,7 @@ use fluxgate_review::qc::Status;
 use super::Survey;
 use crate::format::{BAD, GOOD, WARN, on_theme};
 use crate::i18n::{Lang, tx};
+use crate::survey::Verdict;
 
 /// The table; returns the row clicked.
 pub fn ui(survey: &Survey, ui: &mut egui::Ui, lang: Lang) -> Option<usize> {
@@ -81,14 +82,20 @@ pub fn ui(survey: &Survey, ui: &mut egui::Ui, lang: Lang) -> Option<usize> {
                                     ui.label(shown(Some(l.btotal_nt), 0));
                                     ui.label(shown(Some(l.dip_deg), 3));
                                 }
-                                verdict(ui, lang, &qc.status);
+                                let reason = match &qc.status {
+                                    Status::Undefined(why) => {
+                                        crate::messages::undefined_station(lang, why)
+                                    }
+                                    status => status.reason(),
+                                };
+                                verdict(ui, lang, Verdict::of(&qc.status), &reason);
                             }
                             Some(Err(why)) => {
                                 for _ in 0..if own_limits { 9 } else { 6 } {
                                     ui.label("—");
                                 }
                                 let why = crate::messages::row_error(lang, why);
-                                verdict(ui, lang, &Status::Undefined(why));
+                                verdict(ui, lang, Verdict::Undefined, &why);
                             }
                             None => {}
                         }
@@ -106,14 +113,14 @@ fn shown(value: Option<f64>, decimals: usize) -> String {
         .map_or_else(|| "—".to_owned(), |v| crate::format::fixed(v, decimals))
 }
 
-/// The verdict, coloured readably on the theme, with the failing checks or why undefined.
-fn verdict(ui: &mut egui::Ui, lang: Lang, status: &Status) {
-    let (word, colour) = match status {
-        Status::Pass => (tx("pass"), GOOD),
-        Status::Fail(_) => (tx("fail"), BAD),
-        Status::Undefined(_) => (tx("undefined"), WARN),
+/// The verdict, coloured readably on the theme, with `reason`: the failing checks, or why it is
+/// undefined (in `lang`).
+fn verdict(ui: &mut egui::Ui, lang: Lang, verdict: Verdict, reason: &str) {
+    let (word, colour) = match verdict {
+        Verdict::Pass => (tx("pass"), GOOD),
+        Verdict::Fail => (tx("fail"), BAD),
+        Verdict::Undefined => (tx("undefined"), WARN),
     };
-    let reason = status.reason();
     let text = if reason.is_empty() {
         lang.tr(word).to_owned()
     } else {
