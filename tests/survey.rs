@@ -134,20 +134,29 @@ fn bad_survey_files_are_refused_or_read_row_by_row_the_lab_keeping_its_state() {
     assert!(said(&harness, "строка 3, столбец gz: «one» — не число"));
     assert!(said(&harness, "все показания акселерометров равны нулю"));
     assert!(!said(&harness, "is not a number") && !said(&harness, "accelerometer"));
-    let app = harness.state_mut();
-    let refused = app
-        .panels
-        .survey
-        .select(&mut app.state, 1)
-        .expect_err("the bad row has no readings to show");
-    assert_eq!(
-        refused.in_lang(fluxgate_lab::i18n::Lang::Ru),
-        "строка 3, столбец gz: «one» — не число"
-    );
-    assert_eq!(
-        refused.english(),
-        "line 3, column gz: \"one\" is not a number"
-    );
+    // The last row, at the bottom of the table (under where the horizontal scroll bar floats),
+    // takes the click.
+    harness
+        .get_by_role_and_label(Role::Button, "2")
+        .scroll_to_me();
+    harness.run();
+    harness.get_by_role_and_label(Role::Button, "2").click();
+    harness.run_steps(2);
+    {
+        let notices = harness.state().notices();
+        let refused = notices
+            .iter()
+            .find(|n| n.source.english() == "survey")
+            .unwrap_or_else(|| panic!("the click on the bad row is refused: {notices:?}"));
+        assert_eq!(
+            refused.lines_in(fluxgate_lab::i18n::Lang::Ru),
+            ["строка 3, столбец gz: «one» — не число"]
+        );
+        assert_eq!(
+            refused.lines_in(fluxgate_lab::i18n::Lang::En),
+            ["line 3, column gz: \"one\" is not a number"]
+        );
+    }
     let read = harness.state().panels.survey.survey().expect("read");
     assert!(
         read.qc_table()

@@ -102,6 +102,11 @@ pub fn ui(survey: &Survey, ui: &mut egui::Ui, lang: Lang) -> Option<usize> {
                         ui.end_row();
                     }
                 });
+            // Room under the last row for the horizontal scroll bar, which floats over the
+            // content: without it the bar covers the last row's lower half, and a click there
+            // moves the bar instead of selecting the station.
+            let bar = &ui.spacing().scroll;
+            ui.add_space(bar.bar_inner_margin + bar.bar_width + bar.bar_outer_margin);
         });
     clicked
 }
