@@ -129,8 +129,7 @@ impl fmt::Display for RowError {
                 field,
             } => write!(
                 f,
-                "line {line}, column {column}: \"{}\" is not a number",
-                shown::text(field)
+                "line {line}, column {column}: \"{field}\" is not a number"
             ),
         }
     }
