@@ -199,6 +199,125 @@ fn a_simulated_board_drives_the_readouts_and_a_still_one_is_captured() {
     assert!(harness.state().panels.live.session.is_none());
 }
 
+/// The stations captured: the session's, or the ones kept while no source is on.
+fn stations(harness: &egui_kittest::Harness<'_, fluxgate_lab::FluxgateLab>) -> usize {
+    harness.state().panels.live.stations().len()
+}
+
+fn painted_texts(harness: &egui_kittest::Harness<'_, fluxgate_lab::FluxgateLab>) -> Vec<String> {
+    support::painted::texts(harness)
+        .into_iter()
+        .map(|t| t.text)
+        .collect()
+}
+
+#[test]
+fn stations_outlive_the_stream_so_a_still_board_gives_one_per_orientation() {
+    // A simulated board held still gives a station at the sliders' orientation; back in the
+    // simulation the sliders move, and the board started again gives the next one.
+    let mut harness = lab("#analysis=live&alpha=40&theta=60&phi=25&live=sim&live_noise=0.0005");
+    harness.run_steps(8);
+    assert_eq!(stations(&harness), 1);
+    harness.get_by_label("Back to the simulation").click();
+    harness.run_steps(2);
+    assert!(harness.state().panels.live.session.is_none());
+    assert_eq!(
+        stations(&harness),
+        1,
+        "Back to the simulation keeps the station"
+    );
+    let texts = painted_texts(&harness);
+    assert!(
+        texts.iter().any(|t| t.starts_with("stations: 1; ")),
+        "the kept stations are shown with no source on: {texts:?}"
+    );
+    assert!(
+        texts
+            .iter()
+            .any(|t| t.starts_with("The stations captured are kept while no source is on")),
+        "{texts:?}"
+    );
+    for (n, address) in [
+        (2, "#alpha=130&theta=100&phi=200"),
+        (3, "#alpha=250&theta=30&phi=80"),
+    ] {
+        harness.state_mut().apply_query(address);
+        harness.run_steps(2);
+        harness.state_mut().apply_query("#live=sim");
+        harness.run_steps(8);
+        assert_eq!(stations(&harness), n, "a station at {address}");
+        // Off through the state, as `set({live: 'off'})` does: the stations stay.
+        harness.state_mut().apply_query("#live=off");
+        harness.run_steps(2);
+        assert!(harness.state().panels.live.session.is_none());
+        assert_eq!(stations(&harness), n);
+    }
+    // Three stations in three orientations: enough for the Calibration tab, with none on.
+    let kept: Vec<_> = harness
+        .state()
+        .panels
+        .live
+        .station_orientations()
+        .iter()
+        .map(|o| o.azimuth.full_turn_degrees())
+        .collect();
+    for (got, want) in kept.iter().zip([40.0, 130.0, 250.0]) {
+        assert!((got - want).abs() < 0.5, "{kept:?}");
+    }
+    // A replay opened with no source on continues them too.
+    let recording: String = std::iter::once("t_ms,ax,ay,az,wx,wy,wz,mx,my,mz\n".to_owned())
+        .chain((0..100).map(|i| format!("{},714,0,-8161,0,0,0,-174,277,483\n", i * 20)))
+        .collect();
+    let app = harness.state_mut();
+    app.panels
+        .live
+        .open_replay(&mut app.state, "still.csv", &recording);
+    harness.run_steps(2);
+    assert!(harness.state().panels.live.session.is_some());
+    assert!(stations(&harness) >= 3, "{}", stations(&harness));
+    harness.get_by_label("Off").click();
+    harness.run_steps(2);
+    assert!(harness.state().panels.live.session.is_none());
+    harness.get_by_label("To the Calibration tab").click();
+    harness.run_steps(2);
+    assert_eq!(harness.state().state.analysis.shown, Analysis::Calibration);
+    let handed = harness
+        .state()
+        .panels
+        .calibration
+        .file
+        .as_ref()
+        .map(|f| f.readings.len());
+    assert_eq!(handed, Some(stations(&harness)));
+    // *Forget the stations* forgets the kept ones; so does *Reset everything*.
+    harness.state_mut().apply_query("#analysis=live");
+    harness.run_steps(2);
+    harness.get_by_label("Forget the stations").click();
+    harness.run_steps(2);
+    assert_eq!(stations(&harness), 0);
+    assert!(
+        !painted_texts(&harness)
+            .iter()
+            .any(|t| t.starts_with("stations: ")),
+        "no stations, none shown: {:?}",
+        painted_texts(&harness)
+            .iter()
+            .filter(|t| t.starts_with("stations: "))
+            .collect::<Vec<_>>()
+    );
+    harness.state_mut().apply_query("#live=sim");
+    harness.run_steps(8);
+    assert_eq!(stations(&harness), 1);
+    harness.state_mut().reset_everything();
+    harness.run_steps(2);
+    assert!(harness.state().panels.live.session.is_none());
+    assert_eq!(
+        stations(&harness),
+        0,
+        "Reset everything forgets the stations"
+    );
+}
+
 #[test]
 fn stations_captured_by_hand_go_to_the_calibration_tab() {
     let mut harness = lab("#analysis=live&live=sim&live_motion=tumble&live_rate=100");

@@ -411,4 +411,9 @@ async function runPipeline({ page, tag, cli, emit, layoutFile, dir, frames, chec
   state = await page.evaluate(() => window.fluxgateLab.state());
   const replayed = [state.solutions.exact.alpha, state.solutions.exact.theta, state.solutions.exact.phi];
   check(`${tag} a replay gives the same angles`, close(replayed, expected), `replay ${replayed.join(', ')}; CLI ${expected.join(', ')}`);
+  // set({live: 'off'}) stops a replay, as the Off button does.
+  await page.evaluate(() => window.fluxgateLab.set({ live: 'off' }));
+  const stopped = await page.waitForFunction(() => window.fluxgateLab.state().live === null && window.fluxgateLab.state().measured === null, null, { timeout: 10000, polling: 50 })
+    .then(() => true, () => false);
+  check(`${tag} set({live: 'off'}) stops a replay`, stopped, JSON.stringify(await page.evaluate(() => window.fluxgateLab.state().live)));
 }

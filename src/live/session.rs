@@ -290,20 +290,10 @@ impl Session {
     }
 
     /// The fraction of the sphere's directions farther than [`COVERED_DEG`] from every
-    /// station's tool axis (1 with no stations).
+    /// station's tool axis (1 with no stations): [`uncovered_by`] of its stations.
     #[must_use]
     pub fn uncovered(&self) -> f64 {
-        let axes: Vec<[f64; 3]> = self
-            .stations
-            .iter()
-            .filter_map(|s| s.orientation)
-            .map(|o| {
-                let (st, ct) = o.zenith.radians().sin_cos();
-                let (sa, ca) = o.azimuth.radians().sin_cos();
-                [st * ca, st * sa, ct]
-            })
-            .collect();
-        uncovered(&axes)
+        uncovered_by(&self.stations)
     }
 
     /// Starts a recording of the stream in its format (none while it is being detected).
@@ -325,6 +315,23 @@ impl Session {
     pub fn close(&mut self) {
         self.source.port().close();
     }
+}
+
+/// The fraction of the sphere's directions farther than [`COVERED_DEG`] from every one of
+/// `stations`' tool axes (1 with none): the stations' coverage, shown while a stream is on and
+/// while the stations are kept with none on.
+#[must_use]
+pub fn uncovered_by(stations: &[Station]) -> f64 {
+    let axes: Vec<[f64; 3]> = stations
+        .iter()
+        .filter_map(|s| s.orientation)
+        .map(|o| {
+            let (st, ct) = o.zenith.radians().sin_cos();
+            let (sa, ca) = o.azimuth.radians().sin_cos();
+            [st * ca, st * sa, ct]
+        })
+        .collect();
+    uncovered(&axes)
 }
 
 /// The fraction of 2 000 evenly spread directions farther than [`COVERED_DEG`] from every one

@@ -20,7 +20,7 @@ use crate::i18n::tx;
 use crate::lab_ctx::LabCtx;
 use crate::live::pipeline::FormatChoice;
 use crate::live::replay::{ReplayPort, Speed};
-use crate::live::session::{Session, Source};
+use crate::live::session::{Session, Source, Station};
 use crate::notice::Said;
 use crate::state::UiState;
 use crate::state::live::{BAUDS, LiveSource, SimMotion};
@@ -83,6 +83,11 @@ pub struct Live {
     replay_of: Option<(String, String)>,
     /// Stations on their way to the Calibration tab.
     pub to_calibration: Option<StationsFile>,
+    /// The stations captured, while no source is on (after *Off* or *Back to the
+    /// simulation*): the next session continues them, so that a simulated board held still
+    /// at one orientation after another gives a station each time. *Forget the stations* and
+    /// *Reset everything* forget them.
+    pub kept_stations: Vec<Station>,
 }
 
 impl Live {
@@ -111,12 +116,41 @@ impl Live {
         closed
     }
 
-    /// Stops the stream; the simulation is shown again.
-    pub fn stop(&mut self, state: &mut UiState) {
-        if let Some(s) = &mut self.session {
+    /// Closes the session, if there is one, keeping its stations for the next.
+    fn shelve(&mut self) {
+        if let Some(mut s) = self.session.take() {
             s.close();
+            self.kept_stations = s.stations;
         }
-        self.session = None;
+    }
+
+    /// Makes `session` the one on: it continues the stations of the one before, or the
+    /// stations kept while none was on.
+    fn install(&mut self, mut session: Session) {
+        self.shelve();
+        session.stations = std::mem::take(&mut self.kept_stations);
+        self.session = Some(session);
+    }
+
+    /// Forgets the stations captured, the session's and the ones kept.
+    pub fn forget_stations(&mut self) {
+        self.kept_stations.clear();
+        if let Some(s) = &mut self.session {
+            s.stations.clear();
+        }
+    }
+
+    /// The stations captured: the session's, or the ones kept while none is on.
+    #[must_use]
+    pub fn stations(&self) -> &[Station] {
+        self.session
+            .as_ref()
+            .map_or(&self.kept_stations, |s| &s.stations)
+    }
+
+    /// Stops the stream, keeping the stations; the simulation is shown again.
+    pub fn stop(&mut self, state: &mut UiState) {
+        self.shelve();
         self.sim_of = None;
         self.replay_of = None;
         if self.showing {
@@ -180,9 +214,10 @@ impl Live {
     /// The captured stations' orientations, for the 3D view.
     #[must_use]
     pub fn station_orientations(&self) -> Vec<Orientation> {
-        self.session.as_ref().map_or_else(Vec::new, |s| {
-            s.stations.iter().filter_map(|st| st.orientation).collect()
-        })
+        self.stations()
+            .iter()
+            .filter_map(|st| st.orientation)
+            .collect()
     }
 
     /// The tab.
@@ -199,6 +234,7 @@ impl Live {
             ui.label(RichText::new(why.in_lang(lang)).color(on_theme(WARN, ui)));
         }
         let Some(session) = &mut self.session else {
+            chart::kept_stations(self, state, ctx, ui);
             return;
         };
         if !session.connected && session.name.is_some() {

@@ -70,8 +70,8 @@ pub struct Panels {
 }
 
 impl Panels {
-    /// Forgets the analyses' results, for *Reset everything*: the budget's run and the
-    /// calibration's fit and file. Every panel is named, so that a new one cannot be
+    /// Forgets the analyses' results, for *Reset everything*: the budget's run, the
+    /// calibration's fit and file, the survey and the live stations. Every panel is named, so that a new one cannot be
     /// forgotten here; the others keep only caches of the state (recomputed when it changes)
     /// or what is the user's rather than the state's.
     pub fn reset_results(&mut self) {
@@ -84,7 +84,7 @@ impl Panels {
             budget,
             housing: _, // a cache of the state's curve
             calibration,
-            live: _, // the stream: a reset turns its source off through the state
+            live, // its stations; a reset turns its source off through the state
             survey,
             compare: _, // a cache of the state's candidates' runs
             view: _,    // the renderer
@@ -97,6 +97,7 @@ impl Panels {
         *budget = budget::Budget::default();
         *calibration = calibration::Calibration::default();
         *survey = survey::Survey::default();
+        live.forget_stations();
     }
 
     /// The analysis panel's row of tabs (readouts, rotations, sweep, map, budget, housing,

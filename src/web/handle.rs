@@ -152,6 +152,9 @@ pub(super) fn set_params(app: &mut FluxgateLab, values: &JsValue) -> Array {
                 Ok(()) if key == "live" && app.state.live.source != LiveSource::Off => {
                     app.panels.live.reopen_if_closed();
                 }
+                // `live: 'off'` stops a replay too, as the Off button does (a replay is no
+                // source of the address's, so the state alone would not end it).
+                Ok(()) if key == "live" => app.panels.live.stop(&mut app.state),
                 Ok(()) => {}
             }
             continue;

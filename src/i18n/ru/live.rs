@@ -74,12 +74,16 @@ pub const ENTRIES: &[(&str, &str)] = &[
          секунду, в долях |G| и |M|",
     ),
     (
-        "{} stations; {} % of the sphere's directions are more than 30° from every station",
+        "stations: {}; {} % of the sphere's directions are more than 30° from every station",
         "положений: {}; {} % направлений сферы дальше 30° от каждого положения",
     ),
     ("To the Calibration tab", "На вкладку «Калибровка»"),
     ("live stations", "положения с датчика"),
     ("Forget the stations", "Забыть положения"),
+    (
+        "The stations captured are kept while no source is on: the next source continues them",
+        "Снятые положения хранятся, пока источник выключен: следующий источник продолжит их",
+    ),
     (
         "a field calibration needs stations in many directions",
         "полевой калибровке нужны положения во многих направлениях",

@@ -6,10 +6,9 @@ use fluxgate_model::Readings;
 
 use super::{Live, lamp};
 use crate::calibration_run::StationsFile;
-use crate::format::{WARN, on_theme};
 use crate::i18n::{Lang, tx};
 use crate::lab_ctx::LabCtx;
-use crate::live::session::HISTORY_S;
+use crate::live::session::{HISTORY_S, uncovered_by};
 use crate::notice::Said;
 use crate::state::UiState;
 use crate::state::live::MAX_WINDOW;
@@ -108,23 +107,47 @@ pub fn stations(live: &mut Live, state: &mut UiState, ctx: &LabCtx<'_>, ui: &mut
              a fraction of |G| and |M|",
         ));
     });
+    station_list(live, state, lang, ui);
+}
+
+/// The stations kept while no source is on, if there are any: what the next source continues.
+pub fn kept_stations(live: &mut Live, state: &mut UiState, ctx: &LabCtx<'_>, ui: &mut egui::Ui) {
+    if live.kept_stations.is_empty() {
+        return;
+    }
+    let lang = ctx.lang;
+    ui.label(
+        RichText::new(lang.tr(
+            "The stations captured are kept while no source is on: the next source continues them",
+        ))
+        .weak(),
+    );
+    station_list(live, state, lang, ui);
+}
+
+/// How many stations, their coverage, *To the Calibration tab* and *Forget the stations*.
+fn station_list(live: &mut Live, state: &mut UiState, lang: Lang, ui: &mut egui::Ui) {
+    let stations = live.stations();
+    let count = stations.len();
     #[allow(clippy::cast_possible_truncation)]
-    let uncovered = (s.uncovered() * 100.0).round() as i64;
+    let uncovered = (uncovered_by(stations) * 100.0).round() as i64;
     ui.label(lang.fill(
-        "{} stations; {} % of the sphere's directions are more than 30° from every station",
-        &[&s.stations.len(), &uncovered],
+        "stations: {}; {} % of the sphere's directions are more than 30° from every station",
+        &[&count, &uncovered],
     ));
     ui.horizontal_wrapped(|ui| {
-        let enough = s.stations.len() >= 3;
         if ui
-            .add_enabled(enough, egui::Button::new(lang.tr("To the Calibration tab")))
+            .add_enabled(
+                count >= 3,
+                egui::Button::new(lang.tr("To the Calibration tab")),
+            )
             .clicked()
         {
             live.to_calibration = Some(StationsFile {
                 name: lang.tr("live stations").to_owned(),
                 stand: None,
-                readings: s
-                    .stations
+                readings: live
+                    .stations()
                     .iter()
                     .map(|st| Readings::from_array(st.readings))
                     .collect(),
@@ -133,15 +156,14 @@ pub fn stations(live: &mut Live, state: &mut UiState, ctx: &LabCtx<'_>, ui: &mut
             state.analysis.shown = crate::analysis::Analysis::Calibration;
         }
         if ui.button(lang.tr("Forget the stations")).clicked() {
-            s.stations.clear();
+            live.forget_stations();
         }
     });
-    if s.stations.len() < 3 {
+    if count < 3 {
         ui.label(
             RichText::new(lang.tr("a field calibration needs stations in many directions")).weak(),
         );
     }
-    let _ = on_theme(WARN, ui);
 }
 
 /// α, θ, φ and ν, and |B|, over the last 30 s: each plot with ticks and units on both axes,

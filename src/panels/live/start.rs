@@ -48,10 +48,9 @@ pub fn follow_source(live: &mut Live, state: &mut UiState) {
     }
     live.last_source = wanted;
     live.problem = None;
-    let kept = live.session.take().map(|mut s| {
-        s.close();
-        s.stations
-    });
+    // The session before closes; its stations go on in the next (`Live::install`), or wait
+    // in `kept_stations` for one.
+    live.shelve();
     match wanted {
         LiveSource::Off => live.stop(state),
         LiveSource::Sim => {
@@ -62,9 +61,6 @@ pub fn follow_source(live: &mut Live, state: &mut UiState) {
             live.replay_of = None;
             serial(live, state);
         }
-    }
-    if let (Some(s), Some(stations)) = (&mut live.session, kept) {
-        s.stations = stations;
     }
 }
 
@@ -93,14 +89,14 @@ fn sim(live: &mut Live, state: &UiState) {
         seed: 1,
     };
     let port = SimPort::new(board, LineFormat::MotionCal);
-    live.session = Some(session(live, state, Source::Sim(Box::new(port))));
+    live.install(session(live, state, Source::Sim(Box::new(port))));
     live.sim_of = Some((s.rate_hz, s.noise, s.motion));
 }
 
 /// The platform's serial port, or why there is none (the source goes back to off).
 fn serial(live: &mut Live, state: &mut UiState) {
     match open_serial(state.live.baud) {
-        Ok(port) => live.session = Some(session(live, state, Source::Serial(port))),
+        Ok(port) => live.install(session(live, state, Source::Serial(port))),
         Err(why) => {
             live.problem = Some(crate::notice::Said::new(move |lang| {
                 crate::live::serial::in_lang(&why, lang)
@@ -119,17 +115,13 @@ pub fn replay(live: &mut Live, state: &mut UiState) {
     match ReplayPort::new(&name, &text) {
         Ok(port) => {
             let profile = profile_of_header(port.header(), &ToolProfile::normalised());
-            let mut s = Session::new(
+            live.install(Session::new(
                 Source::Replay(Box::new(port)),
                 FormatChoice::Fixed(LineFormat::Csv(Box::new(profile))),
                 ToolProfile::normalised(),
                 reference(state),
                 state.live.window,
-            );
-            if let Some(old) = live.session.take() {
-                s.stations = old.stations;
-            }
-            live.session = Some(s);
+            ));
             live.problem = None;
             live.replay_of = Some((name, text));
         }
