@@ -143,6 +143,98 @@ fn pin_two_rename_remove_reopen_and_the_table_is_shown() {
 }
 
 #[test]
+fn long_names_show_whole_the_legend_is_above_the_plots_and_units_speak_russian() {
+    let mut harness = quick_lab("&lang=ru&req_bore_mm=30&req_p95_abs_alpha=0.5");
+    let budget = harness.state().state.budget;
+    for (name, beta) in [("Ортогональный", 0.0), ("Наклон 35", 35.0)] {
+        let state = &mut harness.state_mut().state;
+        state.params.built.degrees[0] = beta;
+        state.params.built.degrees[1] = beta;
+        let params = state.params;
+        state.candidates.pin(name, &params, &budget).unwrap();
+        harness.run_steps(2);
+    }
+    run_budgets(&mut harness);
+    // Each name field is as wide as asked, not the grid's minimum column (it was 40 points,
+    // «Орт»), and its text fits in it.
+    for name in ["Ортогональный", "Наклон 35"] {
+        let field =
+            harness.get_by(|n| n.role() == Role::TextInput && n.value().as_deref() == Some(name));
+        let width = field.rect().width();
+        let text = support::painted::texts(&harness)
+            .into_iter()
+            .find(|t| t.text == name && field.rect().contains(t.rect.center()))
+            .unwrap_or_else(|| panic!("{name} painted in its field"));
+        assert!(
+            width >= 130.0 && text.rect.right() <= field.rect().right(),
+            "{name}: field {:?}, text {:?}",
+            field.rect(),
+            text.rect
+        );
+    }
+    // The legend: a row above the two plots, in the candidates' order, not a box over the
+    // curves. Each name is a label three times (the two tables' headers and the legend), and
+    // none is painted beside the plots' y axes' labels (inside the plots).
+    // The plot's y axis label: the painted «p95 |Δα| (°)» turned on its side.
+    let axis = support::painted::texts(&harness)
+        .into_iter()
+        .find(|t| t.text == "p95 |Δα| (°)" && t.rect.height() > t.rect.width())
+        .expect("the plot's y axis label")
+        .rect;
+    // Their frames (180 points less the x axis) are about 150 tall, the label centred on them.
+    let plots = (axis.center().y - 70.0)..=(axis.center().y + 70.0);
+    let legend: Vec<_> = ["Ортогональный", "Наклон 35"]
+        .iter()
+        .map(|name| {
+            let labels: Vec<_> = harness.get_all_by_label(name).map(|n| n.rect()).collect();
+            assert_eq!(labels.len(), 3, "{name}: {labels:?}");
+            labels
+                .into_iter()
+                .max_by(|a, b| a.top().total_cmp(&b.top()))
+                .unwrap()
+        })
+        .collect();
+    assert!(legend[0].left() < legend[1].left(), "{legend:?}");
+    assert!(
+        legend[0].bottom() < *plots.start() && *plots.start() - legend[0].bottom() < 30.0,
+        "just above the plots: {legend:?} {plots:?}"
+    );
+    let inside: Vec<_> = support::painted::texts(&harness)
+        .into_iter()
+        .filter(|t| {
+            ["Ортогональный", "Наклон 35"].contains(&t.text.as_str())
+                && plots.contains(&t.rect.center().y)
+        })
+        .collect();
+    assert!(
+        inside.is_empty(),
+        "names drawn inside the plots: {inside:?}"
+    );
+    // Millimetres in Russian, after a space; degrees close up.
+    let texts: Vec<String> = support::painted::texts(&harness)
+        .into_iter()
+        .map(|t| t.text)
+        .collect();
+    for want in [
+        "диаметр корпуса (мм)",
+        "диаметр корпуса ≤ 30 мм",
+        "p95 |Δα| ≤ 0.5°",
+    ] {
+        assert!(texts.iter().any(|t| t == want), "{want}: {texts:?}");
+    }
+    assert!(
+        texts.windows(2).any(|w| w[0] == "30.00" && w[1] == " мм"),
+        "the bore's limit in mm: {texts:?}"
+    );
+    // p95 |Δθ| is rounding here (no term of this tolerance moves θ): the plot's y axis has
+    // round ticks, not fifteen decimals.
+    assert!(
+        !texts.iter().any(|t| t.starts_with("0.0000000")),
+        "{texts:?}"
+    );
+}
+
+#[test]
 fn the_budget_tab_pins_too_and_the_frame_is_kept_while_the_budgets_run() {
     let mut harness = lab_at(
         "analysis=budget&budget_samples=30000",

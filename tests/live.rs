@@ -199,6 +199,33 @@ fn a_simulated_board_drives_the_readouts_and_a_still_one_is_captured() {
     assert!(harness.state().panels.live.session.is_none());
 }
 
+#[test]
+fn the_strip_chart_legend_is_above_it_not_over_the_newest_readings() {
+    let mut harness = lab("#analysis=live&live=sim&live_motion=tumble");
+    harness.run_steps(10);
+    // The angles' plot: its y axis label turned on its side, centred on a frame of about 150
+    // points (180 less the x axis).
+    let texts = support::painted::texts(&harness);
+    let axis = texts
+        .iter()
+        .find(|t| t.text == "angle (°)" && t.rect.height() > t.rect.width())
+        .expect("the strip chart's y axis label")
+        .rect;
+    let frame = (axis.center().y - 70.0)..=(axis.center().y + 70.0);
+    for name in ["α", "θ", "φ", "ν"] {
+        let inside: Vec<_> = texts
+            .iter()
+            .filter(|t| t.text == name && frame.contains(&t.rect.center().y))
+            .collect();
+        assert!(inside.is_empty(), "{name} over the plot: {inside:?}");
+        let entry = harness
+            .get_all_by_label(name)
+            .map(|n| n.rect())
+            .find(|r| r.bottom() < *frame.start() && *frame.start() - r.bottom() < 30.0);
+        assert!(entry.is_some(), "{name}'s entry just above the plot");
+    }
+}
+
 /// The stations captured: the session's, or the ones kept while no source is on.
 fn stations(harness: &egui_kittest::Harness<'_, fluxgate_lab::FluxgateLab>) -> usize {
     harness.state().panels.live.stations().len()

@@ -7,10 +7,10 @@
 //! JSON and the candidates' files.
 
 use eframe::egui::{self, RichText};
-use egui_plot::{Legend, Line, Plot, PlotPoints};
+use egui_plot::{Line, Plot, PlotPoints};
 use fluxgate_review::report::{CandidateReport, REQUIREMENT_KEYS, Report};
 
-use crate::format::{BAD, GOOD, WARN, grouped, on_theme};
+use crate::format::{BAD, GOOD, WARN, for_theme, grouped, on_theme};
 use crate::i18n::Lang;
 use crate::lab_ctx::LabCtx;
 use crate::notice::{NoticeKind, Said};
@@ -20,6 +20,25 @@ use crate::state::candidates::{self, CandidateError, MAX_CANDIDATES};
 
 /// The mark of a row's best value (a glyph the subset fonts have).
 pub const BEST: &str = "•";
+
+/// The candidates' colours in the plots, in their order (Okabe–Ito's eight, grey for its
+/// black: told apart with common colour-vision deficiencies; darkened on a light theme).
+const CANDIDATE_COLOURS: [egui::Color32; MAX_CANDIDATES] = [
+    egui::Color32::from_rgb(0xE6, 0x9F, 0x00),
+    egui::Color32::from_rgb(0x56, 0xB4, 0xE9),
+    egui::Color32::from_rgb(0x00, 0x9E, 0x73),
+    egui::Color32::from_rgb(0xCC, 0x79, 0xA7),
+    egui::Color32::from_rgb(0xF0, 0xE4, 0x42),
+    egui::Color32::from_rgb(0xD5, 0x5E, 0x00),
+    egui::Color32::from_rgb(0x00, 0x72, 0xB2),
+    egui::Color32::from_rgb(0x99, 0x99, 0x99),
+];
+
+/// The least top of the plots' y axes, degrees: errors under it are no design's concern.
+const MIN_PLOT_TOP_DEG: f64 = 1e-3;
+
+/// The width of a candidate's name field, points: about 20 characters.
+const NAME_WIDTH: f32 = 140.0;
 
 /// The comparison table's rows: label, requirement key or figure, unit.
 const ROWS: [(&str, &str, &str); 8] = [
@@ -41,6 +60,15 @@ fn row_value(c: &CandidateReport, key: &str) -> Option<f64> {
         _ => c.value(key),
     }
     .filter(|v| v.is_finite())
+}
+
+/// `unit` as it follows a number in `lang`: degrees close up, millimetres after a space
+/// (`30 mm`, `30 мм`), nothing for a ratio.
+fn after_number(lang: Lang, unit: &'static str) -> &'static str {
+    match unit {
+        "mm" => lang.tr(" mm"),
+        other => other,
+    }
 }
 
 /// A requirement's label and unit.
@@ -154,7 +182,7 @@ impl Compare {
                 .add(
                     egui::TextEdit::singleline(&mut self.new_name)
                         .hint_text(hint)
-                        .desired_width(140.0),
+                        .desired_width(NAME_WIDTH),
                 )
                 .labelled_by(label.id);
             let entered = field.lost_focus() && ui.input(|i| i.key_pressed(egui::Key::Enter));
@@ -193,7 +221,11 @@ impl Compare {
                 for i in 0..state.candidates.pinned.len() {
                     let current = state.candidates.pinned[i].name.clone();
                     let text = self.editing[i].get_or_insert_with(|| current.clone());
-                    let field = ui.add(egui::TextEdit::singleline(text).desired_width(140.0));
+                    // Sized, not only a desired width: a grid's cell is as wide as its column
+                    // was, and a text field takes no more than its cell, so the column would
+                    // stay at the grid's minimum and cut the names.
+                    let size = egui::vec2(NAME_WIDTH, ui.spacing().interact_size.y);
+                    let field = ui.add_sized(size, egui::TextEdit::singleline(text));
                     if field.lost_focus() {
                         let typed = self.editing[i].take().unwrap_or_default();
                         if typed != current {
@@ -324,7 +356,7 @@ fn requirements_editor(state: &mut UiState, lang: Lang, ui: &mut egui::Ui) {
                     limit,
                     1e-6..=1e6,
                     super::typed::Outside::Clamp,
-                    unit,
+                    after_number(lang, unit),
                     |d| d.speed(0.01).max_decimals(4),
                 );
             }
@@ -376,7 +408,7 @@ fn comparison_table(report: &Report, lang: Lang, ui: &mut egui::Ui) {
                 ui.label(if unit.is_empty() {
                     lang.tr(label).to_owned()
                 } else {
-                    format!("{} ({unit})", lang.tr(label))
+                    format!("{} ({})", lang.tr(label), after_number(lang, unit).trim())
                 });
                 for v in values {
                     if v.is_some() && v == best && report.candidates.len() > 1 {
@@ -419,7 +451,12 @@ fn verdict_table(report: &Report, lang: Lang, ui: &mut egui::Ui) {
             ui.end_row();
             for (row, verdict) in first.verdicts.iter().enumerate() {
                 let (label, unit) = requirement_label(verdict.key);
-                ui.label(format!("{} ≤ {} {unit}", lang.tr(label), verdict.limit));
+                ui.label(format!(
+                    "{} ≤ {}{}",
+                    lang.tr(label),
+                    verdict.limit,
+                    after_number(lang, unit)
+                ));
                 for c in &report.candidates {
                     let Some(v) = c.verdicts.get(row) else {
                         ui.label("—");
@@ -446,12 +483,22 @@ fn verdict_table(report: &Report, lang: Lang, ui: &mut egui::Ui) {
 /// p95 |Δα| and |Δθ| against θ, a line per candidate.
 fn theta_plots(report: &Report, lang: Lang, ui: &mut egui::Ui) {
     let width = (ui.available_width() / 2.0 - 10.0).clamp(160.0, 420.0);
+    let dark = ui.visuals().dark_mode;
+    let colour = |i: usize| for_theme(CANDIDATE_COLOURS[i % CANDIDATE_COLOURS.len()], dark);
+    // The legend above the two plots, in the table's order, not over their curves.
+    super::legend::row(
+        ui,
+        report
+            .candidates
+            .iter()
+            .enumerate()
+            .map(|(i, c)| (c.candidate.name.as_str(), colour(i))),
+    );
     ui.horizontal_wrapped(|ui| {
         for (title, alpha) in [("p95 |Δα| (°)", true), ("p95 |Δθ| (°)", false)] {
             Plot::new(("compare theta", alpha))
                 .width(width)
                 .height(180.0)
-                .legend(Legend::default())
                 .custom_x_axes(vec![super::axes::x_axis()])
                 .custom_y_axes(vec![super::axes::y_axis()])
                 .x_grid_spacer(super::axes::grid(5.0))
@@ -459,9 +506,13 @@ fn theta_plots(report: &Report, lang: Lang, ui: &mut egui::Ui) {
                 .x_axis_label(lang.tr("true θ (°)"))
                 .y_axis_label(lang.tr(title))
                 .include_y(0.0)
+                // At least a thousandth of a degree tall: a candidate whose errors are
+                // rounding (p95 |Δθ| of 1e-14° where no term moves θ) draws a line at zero,
+                // not an axis of 0.00000000000002.
+                .include_y(MIN_PLOT_TOP_DEG)
                 .allow_scroll(false)
                 .show(ui, |plot| {
-                    for c in &report.candidates {
+                    for (i, c) in report.candidates.iter().enumerate() {
                         let points: Vec<[f64; 2]> = c
                             .by_theta
                             .iter()
@@ -477,6 +528,7 @@ fn theta_plots(report: &Report, lang: Lang, ui: &mut egui::Ui) {
                             .collect();
                         plot.line(
                             Line::new(c.candidate.name.clone(), PlotPoints::from(points))
+                                .color(colour(i))
                                 .width(2.0),
                         );
                     }

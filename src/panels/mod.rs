@@ -15,6 +15,7 @@ pub mod export_menu;
 pub mod file_menu;
 pub mod help;
 pub mod housing;
+pub mod legend;
 pub mod live;
 pub mod map;
 pub mod notices;

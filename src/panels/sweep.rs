@@ -193,42 +193,15 @@ fn legend_name(curve: &SweepCurve, lang: Lang) -> String {
     }
 }
 
-/// The legend as a row of its own (wrapped where narrow): a stroke of each drawn curve's
-/// colour and its name. Returns where it was drawn.
+/// The legend as a row of its own: each drawn curve's colour and name.
 fn legend(ui: &mut egui::Ui, names: &[Option<String>]) -> egui::Rect {
-    ui.horizontal_wrapped(|ui| {
-        for (name, colour) in names.iter().zip(METHOD_COLOURS) {
-            let Some(name) = name else {
-                continue;
-            };
-            // One rectangle per entry, so the row wraps between entries, never inside one.
-            let galley = ui.painter().layout_no_wrap(
-                name.clone(),
-                egui::TextStyle::Body.resolve(ui.style()),
-                ui.visuals().text_color(),
-            );
-            let size = egui::vec2(24.0 + galley.size().x, galley.size().y);
-            let (rect, response) = ui.allocate_exact_size(size, egui::Sense::hover());
-            let y = rect.center().y;
-            ui.painter().line_segment(
-                [
-                    egui::pos2(rect.left(), y),
-                    egui::pos2(rect.left() + 18.0, y),
-                ],
-                egui::Stroke::new(2.5, colour),
-            );
-            ui.painter().galley(
-                egui::pos2(rect.left() + 24.0, rect.top()),
-                galley,
-                Color32::PLACEHOLDER,
-            );
-            response
-                .widget_info(|| egui::WidgetInfo::labeled(egui::Role::Label, true, name.as_str()));
-            ui.add_space(8.0);
-        }
-    })
-    .response
-    .rect
+    super::legend::row(
+        ui,
+        names
+            .iter()
+            .zip(METHOD_COLOURS)
+            .filter_map(|(name, colour)| Some((name.as_deref()?, colour))),
+    )
 }
 
 /// An error in degrees, short: three significant figures.

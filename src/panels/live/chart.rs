@@ -1,7 +1,7 @@
 //! The Live tab's figures: the counters and QC lamps, the stations, the strip chart.
 
 use eframe::egui::{self, RichText};
-use egui_plot::{Legend, Line, Plot, PlotPoints};
+use egui_plot::{Line, Plot, PlotPoints};
 use fluxgate_model::Readings;
 
 use super::{Live, lamp};
@@ -155,7 +155,10 @@ fn station_list(live: &mut Live, state: &mut UiState, lang: Lang, ui: &mut egui:
             state.calibration.field = true;
             state.analysis.shown = crate::analysis::Analysis::Calibration;
         }
-        if ui.button(lang.tr("Forget the stations")).clicked() {
+        if ui
+            .add_enabled(count > 0, egui::Button::new(lang.tr("Forget the stations")))
+            .clicked()
+        {
             live.forget_stations();
         }
     });
@@ -200,9 +203,23 @@ pub fn strip_chart(live: &Live, lang: Lang, ui: &mut egui::Ui) {
         out
     };
     let names = ["α", "θ", "φ", "", "ν"];
+    // One colour a quantity (egui_plot's own sequence of hues).
+    let colour = |i: usize| {
+        #[allow(clippy::cast_precision_loss)]
+        let hue = i as f32 * (5.0_f32.sqrt() - 1.0) / 2.0;
+        egui::Color32::from(egui::ecolor::Hsva::new(hue, 0.85, 0.5, 1.0))
+    };
+    let drawn = [0, 1, 2, 4];
+    // The legend above the plot, not over its right edge, where the newest readings are.
+    super::super::legend::row(
+        ui,
+        drawn
+            .iter()
+            .enumerate()
+            .map(|(i, &k)| (names[k], colour(i))),
+    );
     Plot::new("live angles")
         .height(180.0)
-        .legend(Legend::default())
         .include_x(-HISTORY_S)
         .include_x(0.0)
         .include_y(0.0)
@@ -214,13 +231,9 @@ pub fn strip_chart(live: &Live, lang: Lang, ui: &mut egui::Ui) {
         .allow_zoom(false)
         .allow_scroll(false)
         .show(ui, |plot| {
-            for (i, k) in [0, 1, 2, 4].into_iter().enumerate() {
-                // One colour a quantity (egui_plot's own sequence), its segments one legend
-                // entry (items of one name share it).
-                let hue = i as f32 * (5.0_f32.sqrt() - 1.0) / 2.0;
-                let colour = egui::Color32::from(egui::ecolor::Hsva::new(hue, 0.85, 0.5, 1.0));
+            for (i, &k) in drawn.iter().enumerate() {
                 for segment in segments(k) {
-                    plot.line(Line::new(names[k], PlotPoints::from(segment)).color(colour));
+                    plot.line(Line::new(names[k], PlotPoints::from(segment)).color(colour(i)));
                 }
             }
         });
