@@ -232,6 +232,8 @@ fn long_names_show_whole_the_legend_is_above_the_plots_and_units_speak_russian()
         !texts.iter().any(|t| t.starts_with("0.0000000")),
         "{texts:?}"
     );
+    // Every text of the tab with its report was asked for in Russian and found.
+    assert_eq!(fluxgate_lab::i18n::missing(), Vec::<&str>::new());
 }
 
 #[test]

@@ -230,6 +230,63 @@ fn the_housing_plots_have_ticks_aligned_x_axes_and_a_marked_current_beta() {
     }
 }
 
+#[test]
+fn the_housing_plots_y_axis_labels_fit_beside_their_plots_in_either_language() {
+    for lang in ["en", "ru"] {
+        let mut harness = lab_at(
+            &format!("analysis=housing&lang={lang}"),
+            egui::vec2(1440.0, 900.0),
+        );
+        harness.run_steps(40);
+        // Each plot's frame, top to bottom: the current β's marker runs across it.
+        let marker = for_theme(fluxgate_lab::panels::housing::MARKER, true);
+        let mut frames: Vec<(f32, f32)> = painted::segments(&harness)
+            .into_iter()
+            .filter(|s| s.color == marker && s.width >= 2.0)
+            .map(|s| {
+                let (a, b) = (s.points[0].y, s.points[1].y);
+                (a.min(b), a.max(b))
+            })
+            .collect();
+        frames.sort_by(|a, b| a.0.total_cmp(&b.0));
+        assert_eq!(frames.len(), 2, "{lang}: {frames:?}");
+        // Each y axis label, turned on its side, from the top.
+        let mut labels: Vec<Painted> = painted::texts(&harness)
+            .into_iter()
+            .filter(|t| t.rect.height() > 2.0 * t.rect.width() && t.text.chars().count() > 2)
+            .collect();
+        labels.sort_by(|a, b| a.rect.top().total_cmp(&b.rect.top()));
+        assert_eq!(labels.len(), 2, "{lang}: {labels:?}");
+        for (label, (top, bottom)) in labels.iter().zip(&frames) {
+            assert!(
+                label.rect.top() >= *top - 1.0 && label.rect.bottom() <= *bottom + 1.0,
+                "{lang}: {:?} runs from {} to {}, beside a plot from {top} to {bottom}",
+                label.text,
+                label.rect.top(),
+                label.rect.bottom()
+            );
+        }
+    }
+}
+
+#[test]
+fn errors_that_are_only_rounding_plot_as_a_line_at_zero() {
+    // The orthogonal sensor as drawn, solved exactly: every error is rounding (1e-14°).
+    let mut harness = lab_at(
+        "beta1=0&beta2=0&dbeta1=0&dbeta2=0&delta_x=0&delta_y=0&lambda=0&epsilon=0&analysis=sweep",
+        egui::vec2(1440.0, 900.0),
+    );
+    harness.run_steps(3);
+    let [lo, hi] = harness.state().panels.sweep.y_range.expect("drawn");
+    assert!(hi - lo >= 1e-3, "{lo}..{hi}");
+    let ticks: Vec<String> = painted::texts(&harness)
+        .into_iter()
+        .map(|t| t.text)
+        .filter(|t| t.starts_with("0.0000000"))
+        .collect();
+    assert!(ticks.is_empty(), "an axis of rounding: {ticks:?}");
+}
+
 /// Fits the calibration tab's stations at `address` and checks the residual plot's y axis:
 /// it says its power of ten, and its ticks show values.
 fn residual_axis_shows_values(address: &str) {

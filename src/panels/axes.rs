@@ -5,6 +5,12 @@
 
 use egui_plot::{AxisHints, GridInput, GridMark, uniform_grid_spacer};
 
+/// The least span of a plot of errors in degrees: a plot includes this above (or below) zero,
+/// so that errors which are only rounding (1e-14° from an exact method on an exact layout)
+/// draw a line at zero, not an axis ticked 0.00000000000001 apart. Errors this small are no
+/// design's concern; the figures beside the plots still say them.
+pub const MIN_ERROR_SPAN_DEG: f64 = 1e-3;
+
 /// The round step (1, 2 or 5 × 10^k) that cuts `span` into about `ticks` intervals, at least
 /// `min_step`.
 #[must_use]

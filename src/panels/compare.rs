@@ -34,9 +34,6 @@ const CANDIDATE_COLOURS: [egui::Color32; MAX_CANDIDATES] = [
     egui::Color32::from_rgb(0x99, 0x99, 0x99),
 ];
 
-/// The least top of the plots' y axes, degrees: errors under it are no design's concern.
-const MIN_PLOT_TOP_DEG: f64 = 1e-3;
-
 /// The width of a candidate's name field, points: about 20 characters.
 const NAME_WIDTH: f32 = 140.0;
 
@@ -506,10 +503,8 @@ fn theta_plots(report: &Report, lang: Lang, ui: &mut egui::Ui) {
                 .x_axis_label(lang.tr("true θ (°)"))
                 .y_axis_label(lang.tr(title))
                 .include_y(0.0)
-                // At least a thousandth of a degree tall: a candidate whose errors are
-                // rounding (p95 |Δθ| of 1e-14° where no term moves θ) draws a line at zero,
-                // not an axis of 0.00000000000002.
-                .include_y(MIN_PLOT_TOP_DEG)
+                // A p95 |Δθ| of rounding (1e-14° where no term moves θ) is a line at zero.
+                .include_y(super::axes::MIN_ERROR_SPAN_DEG)
                 .allow_scroll(false)
                 .show(ui, |plot| {
                     for (i, c) in report.candidates.iter().enumerate() {

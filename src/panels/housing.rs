@@ -111,7 +111,9 @@ impl Housing {
             .copied()
             .filter(|p| p[1].is_finite())
             .collect();
-        tilt_plot("housing error", width, lang.tr("p95 |α error| (°)"))
+        // Δα as the Budget and Compare tabs write it: the label fits beside the plot in
+        // Russian too («p95 |погрешность α| (°)» ran past it).
+        tilt_plot("housing error", width, lang.tr("p95 |Δα| (°)"))
             .x_axis_label(lang.tr("tilt β1 = β2 (°)"))
             .show(ui, |plot| {
                 plot.line(
@@ -156,13 +158,17 @@ pub const MARKER: Color32 = Color32::from_rgb(0xCC, 0x79, 0xA7);
 /// "100" fit).
 const Y_AXIS_WIDTH: f32 = 56.0;
 
+/// Each plot's height, points, its x axis included: a frame of 125, as tall as the longest y
+/// axis label, «внутр. диаметр (мм)» (`tests/readability.rs` holds them beside their plots).
+const PLOT_HEIGHT: f32 = 140.0;
+
 /// One of the two plots against the tilt: the x axis 0–80° with a labelled tick every 10°
 /// (egui_plot's default shows only "0" at this width), linked to the other plot's, and a y
 /// axis of the same width as the other plot's, from 0, with about four round ticks
 /// ([`axes`]).
 fn tilt_plot<'a>(id: &'a str, width: f32, y_label: &str) -> Plot<'a> {
     Plot::new(id)
-        .height(130.0)
+        .height(PLOT_HEIGHT)
         .width(width)
         .link_axis(egui::Id::unique("housing plots"), [true, false])
         .custom_x_axes(vec![axes::x_axis()])

@@ -98,6 +98,7 @@ impl Sweep {
                 360.0
             })
             .include_y(0.0)
+            .include_y(super::axes::MIN_ERROR_SPAN_DEG)
             .show(ui, |plot| {
                 for ((curve, colour), name) in curves.iter().zip(METHOD_COLOURS).zip(&names) {
                     let Some(name) = name else {

@@ -1,6 +1,12 @@
 //! Russian: the Compare tab, the candidates and the review report.
 
 pub const ENTRIES: &[(&str, &str)] = &[
+    // The report's own labels, the same in both (`SAME_IN_BOTH`): entries, so that asking
+    // for them in Russian finds them.
+    ("p95 |Δα|", "p95 |Δα|"),
+    ("p95 |Δθ|", "p95 |Δθ|"),
+    ("p95 |Δα| (°)", "p95 |Δα| (°)"),
+    ("p95 |Δθ| (°)", "p95 |Δθ| (°)"),
     ("Compare", "Сравнение"),
     ("Pin as candidate", "Закрепить как вариант"),
     (
