@@ -287,6 +287,37 @@ fn errors_that_are_only_rounding_plot_as_a_line_at_zero() {
     assert!(ticks.is_empty(), "an axis of rounding: {ticks:?}");
 }
 
+#[test]
+fn no_text_runs_past_the_side_of_what_shows_it_on_any_tab_in_either_language() {
+    // The Calibration tab's row of sources ran past the panel's right edge in Russian
+    // («Открыть файл положений…» cut at «по»). A panel scrolls up and down, never sideways,
+    // so a row too wide for it is cut; tables that scroll sideways clip to their own area.
+    for size in [egui::vec2(1440.0, 900.0), egui::vec2(1280.0, 800.0)] {
+        for lang in ["en", "ru"] {
+            for tab in fluxgate_lab::analysis::Analysis::ALL {
+                let mut harness = lab_at(
+                    &format!("analysis={}&lang={lang}&live=sim", tab.name()),
+                    size,
+                );
+                harness.run_steps(10);
+                let cut: Vec<_> = painted::texts(&harness)
+                    .into_iter()
+                    .filter(|t| {
+                        !t.text.trim().is_empty()
+                            && (t.rect.right() > t.clip.right() + 2.0
+                                || t.rect.left() < t.clip.left() - 2.0)
+                    })
+                    .map(|t| (t.text, t.rect, t.clip))
+                    .collect();
+                assert!(
+                    cut.is_empty(),
+                    "{size:?} {lang} {tab:?}: cut at a side: {cut:?}"
+                );
+            }
+        }
+    }
+}
+
 /// Fits the calibration tab's stations at `address` and checks the residual plot's y axis:
 /// it says its power of ten, and its ticks show values.
 fn residual_axis_shows_values(address: &str) {

@@ -214,7 +214,7 @@ impl Calibration {
     fn inputs(&mut self, state: &mut UiState, ctx: &LabCtx<'_>, ui: &mut egui::Ui) {
         let lang = ctx.lang;
         let settings = &mut state.calibration;
-        ui.horizontal(|ui| {
+        ui.horizontal_wrapped(|ui| {
             ui.radio_value(&mut settings.field, false, lang.tr("Test stand"))
                 .on_hover_text(
                     lang.tr("Known orientations: every term of the layout can be fitted"),
@@ -225,7 +225,7 @@ impl Calibration {
                  strength (1) and the dip tie the stations together",
                 ));
         });
-        ui.horizontal(|ui| {
+        ui.horizontal_wrapped(|ui| {
             ui.radio_value(&mut self.use_file, false, lang.tr("simulated"));
             let name = self.file.as_ref().map(|f| f.name.clone());
             ui.add_enabled_ui(name.is_some(), |ui| {
@@ -243,7 +243,7 @@ impl Calibration {
         let settings = &mut state.calibration;
         if !self.use_file {
             if settings.field {
-                ui.horizontal(|ui| {
+                ui.horizontal_wrapped(|ui| {
                     let label = ui.label(lang.tr("stations in the survey"));
                     super::typed::drag(ui, &mut settings.stations, SURVEY_STATIONS, 1.0, "")
                         .labelled_by(label.id);
@@ -257,7 +257,7 @@ impl Calibration {
                         }
                     });
             }
-            ui.horizontal(|ui| {
+            ui.horizontal_wrapped(|ui| {
                 let label = ui.label(lang.tr("reading noise, 1σ of the field"));
                 let noise = &mut settings.noise;
                 super::typed::drag_field(
