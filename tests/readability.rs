@@ -11,6 +11,7 @@ use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable as _;
 use fluxgate_lab::FluxgateLab;
 use fluxgate_lab::format::{BAD, FAIR, GOOD, WARN, for_theme};
+use fluxgate_lab::i18n::Lang;
 
 mod support;
 use support::lab_at;
@@ -300,20 +301,79 @@ fn no_text_runs_past_the_side_of_what_shows_it_on_any_tab_in_either_language() {
                     size,
                 );
                 harness.run_steps(10);
-                let cut: Vec<_> = painted::texts(&harness)
-                    .into_iter()
-                    .filter(|t| {
-                        !t.text.trim().is_empty()
-                            && (t.rect.right() > t.clip.right() + 2.0
-                                || t.rect.left() < t.clip.left() - 2.0)
-                    })
-                    .map(|t| (t.text, t.rect, t.clip))
-                    .collect();
+                let cut = cut_at_a_side(&harness);
                 assert!(
                     cut.is_empty(),
                     "{size:?} {lang} {tab:?}: cut at a side: {cut:?}"
                 );
             }
+        }
+    }
+}
+
+/// The texts painted past the side of what shows them (a clip rect): none where a row fits.
+fn cut_at_a_side(harness: &Harness<'_, FluxgateLab>) -> Vec<(String, egui::Rect, egui::Rect)> {
+    painted::texts(harness)
+        .into_iter()
+        .filter(|t| {
+            !t.text.trim().is_empty()
+                && (t.rect.right() > t.clip.right() + 2.0 || t.rect.left() < t.clip.left() - 2.0)
+        })
+        .map(|t| (t.text, t.rect, t.clip))
+        .collect()
+}
+
+#[test]
+fn the_budget_and_calibration_results_fit_a_1280_window_in_either_language() {
+    // In Russian the second histogram ran past the panel (the first one's headline pushed
+    // it), and the fit's table lost its as-built column and half its 1σ past the edge.
+    for lang in [Lang::En, Lang::Ru] {
+        let code = if lang == Lang::Ru { "ru" } else { "en" };
+        for (address, press) in [
+            (
+                format!("analysis=budget&budget_samples=2000&lang={code}"),
+                "Run",
+            ),
+            (format!("analysis=calibration&lang={code}"), "Fit"),
+        ] {
+            let mut harness = lab_at(&address, egui::vec2(1280.0, 800.0));
+            harness.run_steps(2);
+            harness.get_by_label(lang.tr(press)).click();
+            for _ in 0..400 {
+                harness.step();
+                let app = harness.state();
+                let budget_done = app
+                    .panels
+                    .budget
+                    .job
+                    .as_ref()
+                    .is_some_and(fluxgate_lab::budget_job::BudgetJob::is_done);
+                let fit_done = app
+                    .panels
+                    .calibration
+                    .run
+                    .as_ref()
+                    .is_some_and(|r| r.progress().is_none());
+                if budget_done || fit_done {
+                    break;
+                }
+            }
+            harness.run_steps(3);
+            let texts: Vec<String> = painted::texts(&harness)
+                .into_iter()
+                .map(|t| t.text)
+                .collect();
+            let shown = if press == "Run" {
+                lang.fill("Summary of {} trials, degrees", &[&2000])
+            } else {
+                lang.tr("as built").to_owned()
+            };
+            assert!(
+                texts.contains(&shown),
+                "{code} {press}: the results shown: {texts:?}"
+            );
+            let cut = cut_at_a_side(&harness);
+            assert!(cut.is_empty(), "{code} {press}: cut at a side: {cut:?}");
         }
     }
 }

@@ -49,7 +49,9 @@ impl Budget {
             return;
         };
         let width = (ui.available_width() / 2.0 - 10.0).clamp(140.0, 320.0);
-        let histograms = ui.horizontal(|ui| {
+        // Side by side where they fit, else one under the other; each as wide as its plot, so
+        // that its headline wraps rather than pushing the other plot past the panel's edge.
+        let histograms = ui.horizontal_wrapped(|ui| {
             for q in [Quantity::Azimuth, Quantity::Zenith] {
                 histogram(ui, job, summary.get(q), width, lang);
             }
@@ -314,6 +316,7 @@ fn histogram(ui: &mut egui::Ui, job: &BudgetJob, line: &QuantitySummary, width: 
         .collect();
     let name = lang.fill("{} error (°)", &[&line.quantity.symbol()]);
     ui.vertical(|ui| {
+        ui.set_width(width);
         ui.label(lang.fill(
             "{}: p95 {}, max {}",
             &[&name, &figure(stats.p95_abs), &figure(stats.max_abs)],

@@ -249,13 +249,17 @@ impl Calibration {
                         .labelled_by(label.id);
                 });
             } else {
-                egui::ComboBox::from_label(lang.tr("the stand's plan"))
-                    .selected_text(lang.tr(settings.plan.label()))
-                    .show_ui(ui, |ui| {
-                        for plan in StandPlan::ALL {
-                            ui.selectable_value(&mut settings.plan, plan, lang.tr(plan.label()));
+                let plan = &mut settings.plan;
+                labelled_combo(
+                    ui,
+                    lang.tr("the stand's plan"),
+                    lang.tr(plan.label()),
+                    |ui| {
+                        for p in StandPlan::ALL {
+                            ui.selectable_value(plan, p, lang.tr(p.label()));
                         }
-                    });
+                    },
+                );
             }
             ui.horizontal_wrapped(|ui| {
                 let label = ui.label(lang.tr("reading noise, 1σ of the field"));
@@ -274,13 +278,12 @@ impl Calibration {
                     .labelled_by(label.id);
             });
         }
-        egui::ComboBox::from_label(lang.tr("fit"))
-            .selected_text(lang.tr(settings.fit.label()))
-            .show_ui(ui, |ui| {
-                for set in FitSet::ALL {
-                    ui.selectable_value(&mut settings.fit, set, lang.tr(set.label()));
-                }
-            });
+        let fit = &mut settings.fit;
+        labelled_combo(ui, lang.tr("fit"), lang.tr(fit.label()), |ui| {
+            for set in FitSet::ALL {
+                ui.selectable_value(fit, set, lang.tr(set.label()));
+            }
+        });
         if settings.field {
             ui.checkbox(&mut settings.fit_dip, lang.tr("fit the dip too"))
                 .on_hover_text(
@@ -343,4 +346,22 @@ impl Calibration {
             Err(e) => self.problem = Some(Problem::NotBelievable(e)),
         }
     }
+}
+
+/// A combo box showing `selected`, with `label` before it in a row that wraps between the two:
+/// a label beside a combo box broke inside a word where the row was short («подго-нять»).
+fn labelled_combo(
+    ui: &mut egui::Ui,
+    label: &str,
+    selected: &str,
+    menu: impl FnOnce(&mut egui::Ui),
+) {
+    ui.horizontal_wrapped(|ui| {
+        let shown = ui.add(egui::Label::new(label).extend());
+        egui::ComboBox::from_id_salt(label)
+            .selected_text(selected)
+            .show_ui(ui, menu)
+            .response
+            .labelled_by(shown.id);
+    });
 }

@@ -60,7 +60,30 @@ fn value_text(angle: bool, v: f64) -> String {
     }
 }
 
+/// The terms' table: wider than the panel (a narrow window, the as-built column, Russian), it
+/// scrolls sideways instead of losing its last columns past the panel's edge.
 fn table(ui: &mut egui::Ui, lang: Lang, fit: &Calibration, built: Option<&Layout>) {
+    // Whether the table was wider than the panel at the last frame: then the scroll bar shows,
+    // floating over the content, and the last row needs room under it.
+    let wider_id = egui::Id::unique("calibration fit wider");
+    let wider = ui.data(|d| d.get_temp::<bool>(wider_id)).unwrap_or(false);
+    let out = egui::ScrollArea::horizontal()
+        .id_salt("calibration fit scroll")
+        .show(ui, |ui| {
+            grid(ui, lang, fit, built);
+            if wider {
+                let bar = &ui.spacing().scroll;
+                ui.add_space(bar.bar_inner_margin + bar.bar_width + bar.bar_outer_margin);
+            }
+        });
+    let now_wider = out.content_size.x > out.inner_rect.width() + 0.5;
+    if now_wider != wider {
+        ui.data_mut(|d| d.insert_temp(wider_id, now_wider));
+        ui.ctx().request_repaint();
+    }
+}
+
+fn grid(ui: &mut egui::Ui, lang: Lang, fit: &Calibration, built: Option<&Layout>) {
     egui::Grid::new("calibration fit")
         .striped(true)
         .show(ui, |ui| {

@@ -31,7 +31,7 @@ pub const ENTRIES: &[(&str, &str)] = &[
         "{} положений, {} итераций; СКО невязки {}",
     ),
     ("believed", "по мнению прибора"),
-    ("believed when fitted", "по мнению прибора до подгонки"),
+    ("believed when fitted", "до подгонки"),
     ("fitted", "подогнано"),
     ("as built", "изготовлено"),
     ("station", "положение"),
