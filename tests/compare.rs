@@ -232,6 +232,25 @@ fn long_names_show_whole_the_legend_is_above_the_plots_and_units_speak_russian()
         !texts.iter().any(|t| t.starts_with("0.0000000")),
         "{texts:?}"
     );
+    // The p95 |Δα| plot's y ticks read upwards (painted just before its rotated label):
+    // egui_plot's default labelled 0.5 as "0" on this 1-2-5 grid (0, 0.1 … 0.4, 0, 0.6).
+    let painted = support::painted::texts(&harness);
+    let label = painted
+        .iter()
+        .position(|t| t.text == "p95 |Δα| (°)" && t.rect.height() > t.rect.width())
+        .expect("the plot's y axis label");
+    let ticks: Vec<f64> = painted[..label]
+        .iter()
+        .rev()
+        .map_while(|t| t.text.parse::<f64>().ok())
+        .collect::<Vec<_>>()
+        .into_iter()
+        .rev()
+        .collect();
+    assert!(
+        ticks.len() >= 3 && ticks.windows(2).all(|w| w[0] < w[1]),
+        "the y ticks: {ticks:?}"
+    );
     // Every text of the tab with its report was asked for in Russian and found.
     assert_eq!(fluxgate_lab::i18n::missing(), Vec::<&str>::new());
 }

@@ -186,7 +186,6 @@ fn one(
         .x_grid_spacer(crate::panels::axes::grid(6.0))
         // About five intervals: on 150 points at least two labelled ticks besides 0.
         .y_grid_spacer(crate::panels::axes::grid(5.0))
-        .y_axis_formatter(|mark, _| tick_label(mark.value, mark.step_size))
         .y_axis_label(lang.tr(label))
         .include_y(widest * 1.2)
         .include_y(-widest * 1.2);
@@ -230,29 +229,6 @@ fn one(
         .map(|(i, _)| i)
 }
 
-/// A tick's label with as many decimals as its step needs (0.5 → one), never `-0`: egui_plot's
-/// default rounds the decimals of a step of 0.5 to none, labelling 0.5 as "0".
-#[must_use]
-pub fn tick_label(value: f64, step: f64) -> String {
-    let decimals = if step > 0.0 && step.is_finite() {
-        #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)] // clamped to 0..=9
-        let d = (-step.log10() - 1e-9).ceil().clamp(0.0, 9.0) as usize;
-        d
-    } else {
-        0
-    };
-    let text = format!("{value:.decimals$}");
-    if text
-        .trim_start_matches('-')
-        .chars()
-        .all(|c| c == '0' || c == '.')
-    {
-        text.trim_start_matches('-').to_owned()
-    } else {
-        text
-    }
-}
-
 /// The id of the plot of quantity `slot` (an index into a row's deltas): its
 /// [`egui_plot::PlotMemory`] holds where it was drawn, for tests to click a station's point.
 #[must_use]
@@ -262,7 +238,7 @@ pub fn plot_id(slot: usize) -> egui::Id {
 
 #[cfg(test)]
 mod tests {
-    use super::{At, tick_label, x_room};
+    use super::{At, x_room};
 
     #[test]
     fn a_lone_station_gets_room_around_it_and_more_get_their_own_range() {
@@ -279,16 +255,5 @@ mod tests {
         assert_eq!(x_room(&at(&[1.0])), Some([0.0, 2.0]));
         assert_eq!(x_room(&at(&[1500.0, 1500.0])), Some([1499.0, 1501.0]));
         assert_eq!(x_room(&at(&[3.0, 1.0, 2.0])), Some([1.0, 3.0]));
-    }
-
-    #[test]
-    fn tick_labels_have_the_decimals_their_step_needs() {
-        assert_eq!(tick_label(0.5, 0.5), "0.5");
-        assert_eq!(tick_label(-0.5, 0.5), "-0.5");
-        assert_eq!(tick_label(0.0, 2.5), "0");
-        assert_eq!(tick_label(-0.0, 0.1), "0.0");
-        assert_eq!(tick_label(500.0, 500.0), "500");
-        assert_eq!(tick_label(0.02, 0.01), "0.02");
-        assert_eq!(tick_label(1.0, f64::NAN), "1");
     }
 }
