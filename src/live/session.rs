@@ -289,13 +289,6 @@ impl Session {
         true
     }
 
-    /// The fraction of the sphere's directions farther than [`COVERED_DEG`] from every
-    /// station's tool axis (1 with no stations): [`uncovered_by`] of its stations.
-    #[must_use]
-    pub fn uncovered(&self) -> f64 {
-        uncovered_by(&self.stations)
-    }
-
     /// Starts a recording of the stream in its format (none while it is being detected).
     pub fn start_recording(&mut self) -> bool {
         let Some(format) = self.pipeline.format().cloned() else {

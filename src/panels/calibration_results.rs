@@ -72,8 +72,7 @@ fn table(ui: &mut egui::Ui, lang: Lang, fit: &Calibration, built: Option<&Layout
         .show(ui, |ui| {
             grid(ui, lang, fit, built);
             if wider {
-                let bar = &ui.spacing().scroll;
-                ui.add_space(bar.bar_inner_margin + bar.bar_width + bar.bar_outer_margin);
+                ui.add_space(super::scroll_bar_room(ui));
             }
         });
     let now_wider = out.content_size.x > out.inner_rect.width() + 0.5;

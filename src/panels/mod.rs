@@ -141,6 +141,15 @@ impl Panels {
     }
 }
 
+/// The height of a scroll area's horizontal bar, which floats over the content: the room a
+/// table that scrolls sideways leaves under its last row, so that the bar covers no part of it
+/// (a click there would move the bar instead of reaching the row).
+#[must_use]
+pub fn scroll_bar_room(ui: &egui::Ui) -> f32 {
+    let bar = &ui.spacing().scroll;
+    bar.bar_inner_margin + bar.bar_width + bar.bar_outer_margin
+}
+
 /// While files are dragged over the window: what dropping them does.
 pub fn drop_hint(ctx: &egui::Context, lang: crate::i18n::Lang) {
     if ctx.input(|i| i.raw.hovered_files.is_empty()) {

@@ -1,6 +1,6 @@
 //! A session on the simulated board: what it shows, captures, covers, and an unplug.
 
-use super::{Session, Source, uncovered};
+use super::{Session, Source, uncovered, uncovered_by};
 use crate::live::pipeline::FormatChoice;
 use crate::live::sim::SimPort;
 use fluxgate_model::{Method, Orientation, Recovery, survey};
@@ -75,14 +75,14 @@ fn a_tumbling_board_is_not_still_and_stations_by_hand_cover_the_sphere() {
     let mut s = session(Motion::Tumble, 0.0);
     s.auto_capture = false;
     let layout = fluxgate_review::layout_file::parse(r#"{"beta1": 30, "beta2": 20}"#).unwrap();
-    assert!((s.uncovered() - 1.0).abs() < 1e-12);
+    assert!((uncovered_by(&s.stations) - 1.0).abs() < 1e-12);
     let mut before = 1.0;
     for k in 0..40 {
         s.step(500.0, &layout);
         assert!(!s.is_still(), "{:?}", s.stillness());
         if k % 4 == 3 {
             assert!(s.capture());
-            let u = s.uncovered();
+            let u = uncovered_by(&s.stations);
             assert!(u <= before, "{u} {before}");
             before = u;
         }

@@ -105,8 +105,7 @@ pub fn ui(survey: &Survey, ui: &mut egui::Ui, lang: Lang) -> Option<usize> {
             // Room under the last row for the horizontal scroll bar, which floats over the
             // content: without it the bar covers the last row's lower half, and a click there
             // moves the bar instead of selecting the station.
-            let bar = &ui.spacing().scroll;
-            ui.add_space(bar.bar_inner_margin + bar.bar_width + bar.bar_outer_margin);
+            ui.add_space(crate::panels::scroll_bar_room(ui));
         });
     clicked
 }
