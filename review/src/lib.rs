@@ -51,6 +51,7 @@ mod span;
 mod stats;
 mod sweep;
 pub mod table;
+pub mod ticks;
 mod tolerance;
 
 pub use budget::{

@@ -7,6 +7,7 @@
 //! prints), the housing is [`Core::fit`] over the candidate's cores, the noise gain and the
 //! condition number are those of its `K` (the module `linalg`).
 
+mod drawing;
 mod linalg;
 mod run;
 

@@ -7,6 +7,7 @@ use super::json::Provenance;
 use super::{CandidateReport, REQUIREMENT_KEYS, Report, THETA_BAND};
 use crate::instrument::Quantity;
 use crate::shown;
+use crate::ticks::{tick_label, ticks_from_zero};
 
 const STYLE: &str = "
 body{font-family:system-ui,sans-serif;color:#111;margin:2em;max-width:60em}
@@ -198,49 +199,69 @@ fn verdicts(h: &mut String, report: &Report) {
 }
 
 /// Stroke colours for up to eight candidates (distinct in lightness too).
-const COLOURS: [&str; 8] = [
+pub(super) const COLOURS: [&str; 8] = [
     "#1b5e9f", "#c0392b", "#2e7d32", "#7b1fa2", "#ef6c00", "#00838f", "#5d4037", "#455a64",
 ];
 
+/// About how wide a character of the charts' 11 px text is, for room beside the plot.
+const CHAR_PX: f64 = 6.6;
+
+/// p95 |Δα| against θ, one line per candidate: the y axis from 0 to a round tick at or above
+/// the largest value ([`ticks_from_zero`]), its title above it, where no tick label can run
+/// into it; the candidates' names to the right, as wide as the longest.
 fn theta_chart(h: &mut String, report: &Report) {
-    let (w, ht, left, bottom) = (560.0, 260.0, 50.0, 30.0);
-    let legend = 130.0; // the candidates' names, right of the plot
+    let (plot_w, ht, top_pad, bottom) = (510.0, 270.0, 22.0, 30.0);
     let (lo, hi) = report.spec.theta_deg;
-    let top = report
+    let largest = report
         .candidates
         .iter()
         .flat_map(|c| c.by_theta.iter().filter_map(|b| b.p95_abs_alpha))
-        .fold(0.0f64, f64::max)
-        .max(1e-9);
-    let x = |t: f64| left + (t - lo) / (hi - lo).max(1e-9) * (w - left - 10.0);
-    let full = w + legend;
-    let y = |v: f64| ht - bottom - v / top * (ht - bottom - 10.0);
+        .fold(0.0f64, f64::max);
+    let (step, ticks) = ticks_from_zero(largest, 5.0);
+    let top = ticks.last().copied().unwrap_or(1.0);
+    let labels: Vec<String> = ticks.iter().map(|&v| tick_label(v, step)).collect();
+    let widest = labels.iter().map(|l| l.chars().count()).max().unwrap_or(1);
+    #[allow(clippy::cast_precision_loss)] // a few characters
+    let left = 10.0 + CHAR_PX * widest as f64;
+    let longest = report
+        .candidates
+        .iter()
+        .map(|c| c.candidate.name.chars().count())
+        .max()
+        .unwrap_or(0);
+    #[allow(clippy::cast_precision_loss)] // a name's characters
+    let legend = 16.0 + CHAR_PX * longest as f64;
+    let right = left + plot_w;
+    let full = (right + legend).ceil();
+    let x = |t: f64| left + (t - lo) / (hi - lo).max(1e-9) * plot_w;
+    let y = |v: f64| ht - bottom - v / top * (ht - bottom - top_pad);
     let _ = writeln!(
         h,
         "<svg width=\"{full}\" height=\"{ht}\" viewBox=\"0 0 {full} {ht}\" role=\"img\" \
          aria-label=\"p95 of the azimuth error against the zenith angle\">"
     );
-    let _ = writeln!(
-        h,
-        "<rect x=\"{left}\" y=\"10\" width=\"{}\" height=\"{}\" fill=\"none\" stroke=\"#999\"/>",
-        w - left - 10.0,
-        ht - bottom - 10.0
-    );
-    for k in 0..=4 {
-        let v = top * f64::from(k) / 4.0;
+    for (&v, label) in ticks.iter().zip(&labels) {
         let _ = writeln!(
             h,
-            "<text x=\"{}\" y=\"{}\" text-anchor=\"end\">{}</text>",
+            "<line x1=\"{left}\" x2=\"{right}\" y1=\"{y:.1}\" y2=\"{y:.1}\" stroke=\"#e4e4e4\"/>\
+             <text x=\"{}\" y=\"{:.1}\" text-anchor=\"end\">{label}</text>",
             left - 4.0,
             y(v) + 4.0,
-            num(Some(v))
+            y = y(v),
         );
     }
+    // The frame after the grid lines, so that the lines at 0 and the top do not cover it.
+    let _ = writeln!(
+        h,
+        "<rect x=\"{left}\" y=\"{top_pad}\" width=\"{plot_w}\" height=\"{}\" fill=\"none\" \
+         stroke=\"#999\"/>",
+        ht - bottom - top_pad
+    );
     let mut t = (lo / 30.0).ceil() * 30.0;
     while t <= hi + 1e-9 {
         let _ = writeln!(
             h,
-            "<text x=\"{}\" y=\"{}\" text-anchor=\"middle\">{t}°</text>",
+            "<text x=\"{:.1}\" y=\"{}\" text-anchor=\"middle\">{t}°</text>",
             x(t),
             ht - bottom + 14.0
         );
@@ -248,12 +269,11 @@ fn theta_chart(h: &mut String, report: &Report) {
     }
     let _ = writeln!(
         h,
-        "<text x=\"{}\" y=\"{}\" text-anchor=\"middle\">θ (bands of {THETA_BAND}°)</text>\
-         <text x=\"12\" y=\"{}\" transform=\"rotate(-90 12 {})\" text-anchor=\"middle\">p95 |Δα|, °</text>",
-        f64::midpoint(w, left),
+        "<text x=\"{:.1}\" y=\"{}\" text-anchor=\"middle\">θ (bands of {THETA_BAND}°)</text>\
+         <text x=\"{left}\" y=\"{}\">p95 |Δα|, °</text>",
+        left + plot_w / 2.0,
         ht - 2.0,
-        ht / 2.0,
-        ht / 2.0
+        top_pad - 7.0
     );
     for (i, c) in report.candidates.iter().enumerate() {
         let points: Vec<String> = c
@@ -274,8 +294,8 @@ fn theta_chart(h: &mut String, report: &Report) {
             "<polyline fill=\"none\" stroke=\"{colour}\" stroke-width=\"2\" points=\"{}\"/>\
              <text x=\"{}\" y=\"{}\" fill=\"{colour}\">{}</text>",
             points.join(" "),
-            w + 6.0,
-            24.0 + 14.0 * i as f64,
+            right + 8.0,
+            top_pad + 14.0 * (i + 1) as f64,
             esc(&c.candidate.name)
         );
     }
@@ -329,106 +349,15 @@ fn candidate(h: &mut String, c: &CandidateReport, report: &Report) {
     let _ = writeln!(
         h,
         "<h3>Housing</h3>\n<p>Bore {} mm, the cores stacked over {} mm; noise gain {}, \
-         condition of K {}.</p>",
+         condition of K {}. Side view: the housing axis z<sub>b</sub> to the right, each tilted \
+         core in its own plane (F<sub>x</sub> with x<sub>b</sub> up, F<sub>y</sub> with \
+         y<sub>b</sub> up); end view: along z<sub>b</sub>, x<sub>b</sub> to the right, \
+         y<sub>b</sub> up. One scale for every candidate.</p>",
         num(Some(c.bore_mm)),
         num(Some(c.axial_extent_mm)),
         num(Some(c.noise_gain)),
         num(Some(c.condition))
     );
-    cores(h, c, report);
+    super::drawing::cores(h, c, report);
     h.push_str("</section>\n");
-}
-
-/// The cores in the housing, to scale: the side view (the three cores one after another along
-/// the housing axis, the tilted ones at their β) and the end view (the bore, the cores
-/// projected on the cross-section).
-fn cores(h: &mut String, c: &CandidateReport, report: &Report) {
-    let (l, d) = (report.spec.core.length(), report.spec.core.diameter());
-    let layout = &c.candidate.layout;
-    let tilts = [
-        (layout.beta1 + layout.dbeta1).degrees(),
-        (layout.beta2 + layout.dbeta2).degrees(),
-    ];
-    let bore = c.bore_mm;
-    let scale = 200.0 / bore.max(c.axial_extent_mm).max(1e-9);
-    let (side_w, side_h) = (c.axial_extent_mm * scale + 20.0, bore * scale + 20.0);
-    let _ = writeln!(
-        h,
-        "<svg width=\"{side_w:.0}\" height=\"{side_h:.0}\" viewBox=\"0 0 {side_w:.1} {side_h:.1}\" \
-         role=\"img\" aria-label=\"side view of the cores in the housing\">"
-    );
-    let _ = writeln!(
-        h,
-        "<rect x=\"10\" y=\"10\" width=\"{:.1}\" height=\"{:.1}\" fill=\"#f8f8f8\" stroke=\"#555\"/>",
-        c.axial_extent_mm * scale,
-        bore * scale
-    );
-    let mut at = 10.0;
-    let cy = 10.0 + bore * scale / 2.0;
-    // The tilted cores: tilt β from the cross-section, so the core's axis makes 90° − β with
-    // the housing axis (drawn left to right).
-    for (k, beta) in tilts.iter().enumerate() {
-        let fit = report.spec.core.fit(*beta);
-        let extent = fit.map_or(l, |f| f.axial_extent) * scale;
-        let cx = at + extent / 2.0;
-        let _ = writeln!(
-            h,
-            "<rect x=\"{:.1}\" y=\"{:.1}\" width=\"{:.1}\" height=\"{:.1}\" fill=\"{}\" \
-             transform=\"rotate({:.2} {cx:.1} {cy:.1})\"/><text x=\"{cx:.1}\" y=\"{:.1}\" \
-             text-anchor=\"middle\">F{}</text>",
-            cx - d * scale / 2.0,
-            cy - l * scale / 2.0,
-            d * scale,
-            l * scale,
-            COLOURS[k],
-            -beta,
-            side_h - 1.0,
-            ["x", "y"][k]
-        );
-        at += extent;
-    }
-    let cx = at + l * scale / 2.0;
-    let _ = writeln!(
-        h,
-        "<rect x=\"{:.1}\" y=\"{:.1}\" width=\"{:.1}\" height=\"{:.1}\" fill=\"{}\"/>\
-         <text x=\"{cx:.1}\" y=\"{:.1}\" text-anchor=\"middle\">Fz</text></svg>",
-        at,
-        cy - d * scale / 2.0,
-        l * scale,
-        d * scale,
-        COLOURS[2],
-        side_h - 1.0
-    );
-    // End view: the bore and each core's shadow on the cross-section.
-    let size = bore * scale + 20.0;
-    let mid = size / 2.0;
-    let _ = writeln!(
-        h,
-        "<svg width=\"{size:.0}\" height=\"{size:.0}\" viewBox=\"0 0 {size:.1} {size:.1}\" role=\"img\" \
-         aria-label=\"end view of the cores in the bore\"><circle cx=\"{mid:.1}\" cy=\"{mid:.1}\" \
-         r=\"{:.1}\" fill=\"#f8f8f8\" stroke=\"#555\"/>",
-        bore * scale / 2.0
-    );
-    for (k, beta) in tilts.iter().enumerate() {
-        let shadow = l * beta.to_radians().cos() * scale;
-        let (w, hgt) = if k == 0 {
-            (shadow, d * scale)
-        } else {
-            (d * scale, shadow)
-        };
-        let _ = writeln!(
-            h,
-            "<rect x=\"{:.1}\" y=\"{:.1}\" width=\"{w:.1}\" height=\"{hgt:.1}\" fill=\"{}\" \
-             fill-opacity=\"0.6\"/>",
-            mid - w / 2.0,
-            mid - hgt / 2.0,
-            COLOURS[k]
-        );
-    }
-    let _ = writeln!(
-        h,
-        "<circle cx=\"{mid:.1}\" cy=\"{mid:.1}\" r=\"{:.1}\" fill=\"{}\" fill-opacity=\"0.6\"/></svg>",
-        d * scale / 2.0,
-        COLOURS[2]
-    );
 }

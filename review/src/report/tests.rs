@@ -135,8 +135,8 @@ fn the_same_inputs_give_the_same_bytes_and_the_html_stands_alone() {
     assert_eq!(html.matches("<section class=\"candidate\">").count(), 3);
     assert_eq!(
         html.matches("<svg").count(),
-        1 + 2 * 3,
-        "a chart and two views per candidate"
+        1 + 3,
+        "a chart and a drawing of the cores per candidate"
     );
     assert!(html.contains("PASS") && html.contains("FAIL"));
     assert!(!html.contains("NaN") && !html.contains("inf"));
@@ -254,5 +254,112 @@ fn a_report_made_a_slice_at_a_time_is_the_report_made_whole() {
         assert_eq!(run.trials_drawn(), run.trials_in_all());
         assert!(steps > 10, "{steps}");
         assert_eq!(run.report(&requirements).as_ref(), Some(made), "{}", c.name);
+    }
+}
+
+/// The `<svg …>…</svg>` elements of `html` whose `aria-label` starts with `label`.
+fn svgs<'a>(html: &'a str, label: &str) -> Vec<&'a str> {
+    html.match_indices("<svg")
+        .map(|(at, _)| &html[at..at + html[at..].find("</svg>").unwrap()])
+        .filter(|svg| svg.contains(&format!("aria-label=\"{label}")))
+        .collect()
+}
+
+/// The number in `element`'s attribute `name`.
+fn attribute(element: &str, name: &str) -> f64 {
+    let key = format!(" {name}=\"");
+    let from = element.find(&key).unwrap() + key.len();
+    element[from..from + element[from..].find('"').unwrap()]
+        .parse()
+        .unwrap()
+}
+
+#[test]
+fn the_chart_is_ticked_at_round_values_with_its_title_clear_of_them() {
+    let r = report(&spec(Requirements::default())).unwrap();
+    let html = to_html(&r, &provenance());
+    let chart = svgs(&html, "p95 of the azimuth")[0];
+    let labels: Vec<&str> = chart
+        .split("text-anchor=\"end\">")
+        .skip(1)
+        .map(|t| &t[..t.find('<').unwrap()])
+        .collect();
+    let values: Vec<f64> = labels.iter().map(|l| l.parse().unwrap()).collect();
+    let step = values[1] - values[0];
+    let mantissa = step / 10f64.powf(step.log10().floor());
+    assert!(
+        [1.0, 2.0, 5.0, 10.0]
+            .iter()
+            .any(|m| (mantissa - m).abs() < 1e-9),
+        "a round step, not {step}: {labels:?}"
+    );
+    for (k, v) in values.iter().enumerate() {
+        #[allow(clippy::cast_precision_loss)] // a handful of ticks
+        let expected = k as f64 * step;
+        assert!((v - expected).abs() < 1e-9 * step, "{labels:?}");
+    }
+    let decimals = |l: &str| l.find('.').map_or(0, |dot| l.len() - dot - 1);
+    assert!(
+        labels.iter().all(|l| decimals(l) == decimals(labels[1])),
+        "{labels:?}"
+    );
+    let largest = r
+        .candidates
+        .iter()
+        .flat_map(|c| c.by_theta.iter().filter_map(|b| b.p95_abs_alpha))
+        .fold(0.0, f64::max);
+    let last = values[values.len() - 1];
+    assert!(
+        last >= largest && last - step < largest,
+        "{largest}: {labels:?}"
+    );
+    // The axis' title is level, above the frame, where no tick label reaches.
+    assert!(!chart.contains("rotate("), "{chart}");
+    let frame = &chart[chart.find("<rect").unwrap()..];
+    let title = &chart[..chart.find(">p95 |Δα|, °<").unwrap()];
+    let title = &title[title.rfind("<text").unwrap()..];
+    assert!(attribute(title, "y") < attribute(frame, "y"), "{title}");
+}
+
+#[test]
+fn the_cores_are_drawn_to_one_scale_each_leaning_as_its_axis_does() {
+    let r = report(&spec(Requirements::default())).unwrap();
+    let html = to_html(&r, &provenance());
+    let drawings = svgs(&html, "the cores in the housing");
+    assert_eq!(drawings.len(), r.candidates.len());
+    let mut px_per_mm = Vec::new();
+    for (drawing, c) in drawings.iter().zip(&r.candidates) {
+        let name = &c.candidate.name;
+        // The housing's outline is the first rectangle: the stack's length by the bore.
+        let housing = &drawing[drawing.find("<rect").unwrap()..];
+        let scale = attribute(housing, "height") / c.bore_mm;
+        assert!(
+            (attribute(housing, "width") / scale - c.axial_extent_mm).abs() < 0.05,
+            "{name}"
+        );
+        px_per_mm.push(scale);
+        // F_x's axis (cos β1, 0, −sin β1) leans back along z_b as it rises, F_y's
+        // (0, cos β2, sin β2) forward: turned by −β1 and +β2 (SVG turns clockwise).
+        let turns: Vec<f64> = drawing
+            .split("rotate(")
+            .skip(1)
+            .map(|t| t[..t.find(' ').unwrap()].parse().unwrap())
+            .collect();
+        let l = &c.candidate.layout;
+        let expected = [
+            -(l.beta1 + l.dbeta1).degrees(),
+            (l.beta2 + l.dbeta2).degrees(),
+        ];
+        assert_eq!(turns.len(), 2, "{name}");
+        for (turn, want) in turns.iter().zip(expected) {
+            assert!(
+                (turn - want).abs() < 0.006,
+                "{name}: {turns:?} against {expected:?}"
+            );
+        }
+        assert!(drawing.contains(" mm</text>"), "{name}: a scale bar");
+    }
+    for s in &px_per_mm {
+        assert!((s / px_per_mm[0] - 1.0).abs() < 2e-3, "{px_per_mm:?}");
     }
 }
