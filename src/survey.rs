@@ -114,7 +114,8 @@ pub struct SurveyRow {
     /// d_gtotal (mg), d_btotal (nT), d_dip (°), where defined.
     pub deltas: [Option<f64>; 3],
     /// The limits the station was held to (mg, nT, °), where it has them (a station the
-    /// tolerance budget gives no limit has none).
+    /// tolerance budget gives no limit has none; a check no term of the tolerance moves has a
+    /// `NaN` limit, not judged).
     pub limits: Option<Limits>,
 }
 
@@ -281,9 +282,11 @@ impl SurveyRead {
                     (
                         Verdict::of(&qc.status),
                         [qc.d_gtotal_mg, qc.d_btotal_nt, qc.d_dip_deg],
+                        // Kept where any check has a limit: one a tolerance does not move
+                        // is NaN, shown as "—" and drawn as no band.
                         [l.gtotal_mg, l.btotal_nt, l.dip_deg]
                             .iter()
-                            .all(|v| v.is_finite())
+                            .any(|v| v.is_finite())
                             .then_some(l),
                     )
                 }

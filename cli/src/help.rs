@@ -7,9 +7,12 @@ pub const USAGE_HINT: &str = "usage: fluxgate simulate --layout FILE < angles.cs
        fluxgate sweep --layout FILE [--built FILE] --method M --alpha R --theta R --phi R --dip R
        fluxgate budget --layout FILE --tolerance FILE --method M [--samples N] [--seed S] ...
        fluxgate housing --length L --diameter d --beta R
+       fluxgate field < places.csv > field.csv
        fluxgate calibrate --layout NOMINAL [--fit KEYS] [--report FILE] < stations.csv > fitted.json
        fluxgate stations --count N [--plan optimal|classic12|classic24] [--tolerance FILE]
        fluxgate qc --layout FILE (--place LAT,LON,ALT_KM,DATE | --field-total NT --dip DEG) < survey.csv
+       fluxgate emit --layout FILE --format motioncal|uni|csv --count N [--rate HZ]
+       fluxgate report --candidate NAME=LAYOUT_FILE ... --tolerance FILE --core L,D
        fluxgate --help   (formats, conventions, exit codes, examples)
        fluxgate COMMAND --help";
 
@@ -668,8 +671,10 @@ and reason (the failing checks, space-separated; why, when undefined).
 EXIT STATUS: 0 when every station could be checked (passed or failed); 1 when some are
 undefined (a bad row or readings without a magnitude or dip: the row keeps its place); 2 a
 usage error (a bad option, profile, limits, tolerance or layout file, a header without the
-profile's columns, a place WMM2025 does not cover). With --limits-from, a station whose
-tolerance moves none of the three checks has no limits: undefined, said why.
+profile's columns, a place WMM2025 does not cover). With --limits-from, a check the
+tolerance does not move (the total gravity, for a file of fluxgate terms only) has an empty
+limit and is not judged; a station whose tolerance moves none of the three checks has no
+limits: undefined, said why.
 "#;
 
 /// `fluxgate emit --help`.
@@ -694,7 +699,7 @@ OPTIONS
                       +1 g upward, so ax,ay,az = -g (the model's gravity points down)
     --count N         lines to write (up to 1e8)
     --rate HZ         lines per second, paced in real time and flushed line by line
-                      (default 100; 0: as fast as they can be written)
+                      (0.001 to 1e6, default 100; 0: as fast as they can be written)
     --noise S         1 sigma per channel, a fraction of |G| and |M| (0 to 0.1; default 0),
                       seeded by --seed (default 1) and the line number
     --motion M        still:ALPHA,THETA,PHI (degrees), or tumble (default): alpha turns at

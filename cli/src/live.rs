@@ -129,6 +129,10 @@ pub struct EmitArgs {
     pub reference: Option<ReferenceArgs>,
 }
 
+/// The slowest `--rate` but 0: a line every 1000 s (10⁸ lines then take 3000 years, still a
+/// time the clock can hold).
+const MIN_RATE_HZ: f64 = 1e-3;
+
 /// Parses `fluxgate emit`'s options. `Ok(None)` means `--help`.
 ///
 /// # Errors
@@ -143,7 +147,18 @@ pub fn parse_emit(parser: &mut lexopt::Parser) -> Result<Option<EmitArgs>, Strin
             Long("layout") => path(parser, "--layout", &mut layout)?,
             Long("format") => set_once(&mut format, "--format", text(parser)?)?,
             Long("profile") => set_once(&mut profile, "--profile", text(parser)?)?,
-            Long("rate") => set_once(&mut rate, "--rate", number(parser, "--rate", 0.0, 1e6)?)?,
+            Long("rate") => {
+                let hz = number(parser, "--rate", 0.0, 1e6)?;
+                if hz > 0.0 && hz < MIN_RATE_HZ {
+                    return Err(format!(
+                        "--rate: {} lines per second is slower than one in {} s: give 0 (as \
+                         fast as they can be written) or a rate from {MIN_RATE_HZ} to 1e6",
+                        fluxgate_review::shown::number(hz),
+                        1.0 / MIN_RATE_HZ
+                    ));
+                }
+                set_once(&mut rate, "--rate", hz)?;
+            }
             Long("count") => {
                 let value = text(parser)?;
                 let n = value
@@ -271,8 +286,10 @@ pub fn emit<W: Write>(args: &EmitArgs, output: W) -> Result<(), Fatal> {
     for i in 0..args.count {
         if args.rate > 0.0 {
             #[allow(clippy::cast_precision_loss)]
-            let due = start + Duration::from_secs_f64(i as f64 / args.rate);
-            if let Some(wait) = due.checked_duration_since(Instant::now()) {
+            let due = Duration::try_from_secs_f64(i as f64 / args.rate)
+                .ok()
+                .and_then(|after| start.checked_add(after));
+            if let Some(wait) = due.and_then(|due| due.checked_duration_since(Instant::now())) {
                 out.flush().map_err(|e| write_failed(&e))?;
                 std::thread::sleep(wait);
             }

@@ -83,11 +83,20 @@ impl Summary {
     }
 }
 
+/// `eprintln!` that cannot panic: a stderr that cannot be written (closed, a full disk) loses
+/// the line, and the exit status still says what happened.
+macro_rules! say {
+    ($($arg:tt)*) => {{
+        use std::io::Write as _;
+        let _ = writeln!(std::io::stderr(), $($arg)*);
+    }};
+}
+
 fn main() -> ExitCode {
     let command = match args::parse(std::env::args_os().skip(1)) {
         Ok(command) => command,
         Err(message) => {
-            eprintln!("fluxgate: {message}\n\n{}", help::USAGE_HINT);
+            say!("fluxgate: {message}\n\n{}", help::USAGE_HINT);
             return ExitCode::from(2);
         }
     };
@@ -159,18 +168,19 @@ fn main() -> ExitCode {
                     "line",
                 ),
             };
-            eprintln!(
+            say!(
                 "fluxgate {name}: {} of {} {what}; the first is on {place} {first}",
-                summary.failed, summary.rows
+                summary.failed,
+                summary.rows
             );
             ExitCode::from(1)
         }
         Err(Fatal::Usage(message)) => {
-            eprintln!("fluxgate {name}: {message}");
+            say!("fluxgate {name}: {message}");
             ExitCode::from(2)
         }
         Err(Fatal::Io(message)) => {
-            eprintln!("fluxgate {name}: {message}");
+            say!("fluxgate {name}: {message}");
             ExitCode::from(1)
         }
         Err(Fatal::BrokenPipe) => ExitCode::from(1),

@@ -788,6 +788,49 @@ fn a_reader_that_stops_early_ends_the_stream_quietly() {
     assert!(output.stderr.is_empty(), "{}", stderr(&output));
 }
 
+/// A stderr that cannot be written (`2>/dev/full`, or a pipe whose reader has gone: `2>&1 |
+/// head -c 300`) loses the message, not the exit status: `eprintln!` panicked (status 101).
+#[cfg(target_os = "linux")]
+#[test]
+fn a_stderr_that_cannot_be_written_keeps_the_exit_status() {
+    let layout = tilted_file();
+    for (args, stdin, status) in [
+        (vec!["bogus"], "", 2),
+        (
+            vec![
+                "solve",
+                "--layout",
+                "/nonexistent.json",
+                "--method",
+                "exact",
+            ],
+            "",
+            2,
+        ),
+        // Rows that fail: the summary line on stderr, status 1.
+        (
+            vec!["solve", "--layout", &layout, "--method", "exact"],
+            "gx,gy,gz,Fx,Fy,Fz\n1,x,0,0,0,0\n",
+            1,
+        ),
+    ] {
+        let full = std::fs::OpenOptions::new()
+            .write(true)
+            .open("/dev/full")
+            .unwrap();
+        let mut child = Command::new(BIN)
+            .args(&args)
+            .stdin(Stdio::piped())
+            .stdout(Stdio::null())
+            .stderr(full)
+            .spawn()
+            .unwrap();
+        let _ = child.stdin.take().unwrap().write_all(stdin.as_bytes());
+        let done = child.wait().unwrap();
+        assert_eq!(done.code(), Some(status), "{args:?}");
+    }
+}
+
 #[test]
 fn a_hundred_thousand_rows_stream_through_simulate_and_solve() {
     const N: usize = 100_000;

@@ -230,6 +230,13 @@ fn bad_emit_and_format_options_are_named() {
             ],
             "--rate",
         ),
+        // A rate above 0 so slow that a line's time overflowed the clock: it panicked.
+        (
+            vec![
+                "emit", "--layout", l, "--format", "csv", "--count", "2", "--rate", "1e-20",
+            ],
+            "--rate: 1e-20 lines per second is slower than one in 1000 s",
+        ),
         (
             vec![
                 "emit",

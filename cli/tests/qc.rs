@@ -410,4 +410,25 @@ fn limits_from_a_tolerance_file_are_each_stations_own() {
     assert!(rows.iter().all(|r| r[col("status")] == "undefined"
         && r[col("reason")].contains("gives this station no limit")
         && r[col("lim_dip")].is_empty()));
+    // A tolerance of fluxgate build terms moves the field and the dip, not the gravity: those
+    // two limited and judged (the 0.5° dip error fails both stations against 3σ of
+    // hundredth-degree deviations), the gravity's limit empty; exit 0 (every station checked).
+    let fluxgates = layout_file(
+        "qc-fluxgate-tolerance",
+        r#"{"dbeta1": 0.02, "dbeta2": 0.02, "delta_x": 0.01, "delta_y": 0.01}"#,
+    );
+    let mut some = args.to_vec();
+    some[8] = fluxgates.to_str().unwrap();
+    let out = run(&some, &input);
+    assert_eq!(code(&out), 0, "{}", stderr(&out));
+    let (_, rows) = table(&out);
+    for r in &rows {
+        assert!(r[col("lim_gtotal")].is_empty(), "{r:?}");
+        assert!(number(&r[col("lim_btotal")]) > 0.0 && number(&r[col("lim_dip")]) > 0.0);
+        assert_eq!(
+            (&*r[col("status")], &*r[col("reason")]),
+            ("fail", "dip"),
+            "{r:?}"
+        );
+    }
 }

@@ -284,10 +284,12 @@ fn judge(
     if !(gtotal.is_some_and(|g| g > 0.0) && btotal.is_some_and(|b| b > 0.0)) {
         return Status::Undefined(why());
     }
+    // A check without a limit (NaN: no term of a tolerance moves it) is not judged.
+    let over = |delta: f64, limit: f64| limit.is_finite() && delta.abs() > limit;
     let failing: Vec<Check> = [
-        (Check::Gtotal, dg.abs() > limits.gtotal_mg),
-        (Check::Btotal, db.abs() > limits.btotal_nt),
-        (Check::Dip, dd.abs() > limits.dip_deg),
+        (Check::Gtotal, over(dg, limits.gtotal_mg)),
+        (Check::Btotal, over(db, limits.btotal_nt)),
+        (Check::Dip, over(dd, limits.dip_deg)),
     ]
     .into_iter()
     .filter_map(|(c, over)| over.then_some(c))

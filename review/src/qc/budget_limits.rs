@@ -88,9 +88,10 @@ pub fn sigmas(
     sigmas.iter().all(|s| s.is_finite()).then_some(sigmas)
 }
 
-/// The station's limits: 3σ of each check in the QC's units (mg, nT, degrees). `None` where
-/// the σ are not finite or a check has no σ at all (a tolerance without the terms that move
-/// it), since a zero limit would fail every reading.
+/// The station's limits: 3σ of each check in the QC's units (mg, nT, degrees). A check no
+/// term of the tolerance moves (a σ of zero: no accelerometer term moves the total gravity)
+/// has no limit, `NaN`, and is not judged, since a zero limit would fail every reading; the
+/// others are. `None` where no check has a limit, or a σ is not finite.
 #[must_use]
 pub fn limits_from(
     tolerance: &Tolerance,
@@ -100,13 +101,20 @@ pub fn limits_from(
     reference: &Reference,
 ) -> Option<Limits> {
     let [g, b, d] = sigmas(tolerance, believed, recovery, orientation, reference.dip)?;
+    let limit = |three_sigma: f64| {
+        if three_sigma.is_finite() && three_sigma > 0.0 {
+            three_sigma
+        } else {
+            f64::NAN
+        }
+    };
     let limits = Limits {
-        gtotal_mg: 3.0 * g * reference.gravity / STANDARD_GRAVITY * 1e3,
-        btotal_nt: 3.0 * b * reference.field,
-        dip_deg: 3.0 * d.to_degrees(),
+        gtotal_mg: limit(3.0 * g * reference.gravity / STANDARD_GRAVITY * 1e3),
+        btotal_nt: limit(3.0 * b * reference.field),
+        dip_deg: limit(3.0 * d.to_degrees()),
     };
     [limits.gtotal_mg, limits.btotal_nt, limits.dip_deg]
         .iter()
-        .all(|l| l.is_finite() && *l > 0.0)
+        .any(|l| l.is_finite())
         .then_some(limits)
 }

@@ -267,3 +267,43 @@ fn limits_from_a_tolerance_match_monte_carlo_per_station() {
     let o = Orientation::from_degrees(30.0, 60.0, 45.0);
     assert!(limits_from(&Tolerance::ZERO, &believed, &recovery, &o, &EARTH).is_none());
 }
+
+/// `--limits-from` with a tolerance of fluxgate build terms only (`fluxgate qc`'s users' usual
+/// file): they move the total field and the dip, not the total gravity. Those two are judged
+/// against their 3σ; the gravity has no limit and is not judged, so a station is not made
+/// undefined for it. (Every station was undefined before: a check without σ took the others'
+/// limits away.)
+#[test]
+fn a_tolerance_that_moves_only_some_checks_limits_those() {
+    use crate::qc::{LimitSource, limits_from};
+    use crate::tolerance::Tolerance;
+
+    let believed = layout_file::parse(r#"{"beta1": 35, "beta2": 35}"#).unwrap();
+    let recovery = Recovery::new(Method::Exact, &believed).unwrap();
+    let tolerance =
+        Tolerance::from_json(r#"{"dbeta1": 0.2, "dbeta2": 0.2, "delta_x": 0.1, "delta_y": 0.1}"#)
+            .unwrap();
+    let o = Orientation::from_degrees(30.0, 60.0, 45.0);
+    let l = limits_from(&tolerance, &believed, &recovery, &o, &EARTH).unwrap();
+    assert!(l.gtotal_mg.is_nan(), "{l:?}");
+    assert!(l.btotal_nt > 0.0 && l.dip_deg > 0.0, "{l:?}");
+
+    let source = LimitSource::Budget(Box::new((tolerance, believed)));
+    let unit = Reference {
+        gravity: 1.0,
+        field: 1.0,
+        ..EARTH
+    };
+    let judge = |dip: f64, gravity_scale: f64| {
+        let r = station(&believed, &o, dip, 1.0, gravity_scale);
+        source.judge(&r, &recovery, &unit)
+    };
+    // On the reference: a pass, with the gravity's limit empty.
+    let on = judge(EARTH.dip, 1.0);
+    assert_eq!(on.status, Status::Pass);
+    assert!(on.limits.gtotal_mg.is_nan() && on.limits.dip_deg > 0.0);
+    // The dip off by more than its limit fails the dip alone; gravity 1 % off is not judged.
+    let off = judge(EARTH.dip + 2.0 * on.limits.dip_deg, 1.01);
+    assert_eq!(off.status, Status::Fail(vec![Check::Dip]), "{off:?}");
+    assert!(off.d_gtotal_mg.is_some_and(|d| d.abs() > 1.0), "{off:?}");
+}

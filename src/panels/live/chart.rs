@@ -43,7 +43,9 @@ pub fn status(live: &mut Live, state: &mut UiState, ctx: &LabCtx<'_>, ui: &mut e
     ui.horizontal_wrapped(|ui| {
         let Some(qc) = &s.qc else { return };
         let l = qc.limits;
-        let within = |d: Option<f64>, limit: f64| d.map(|d| d.abs() <= limit);
+        // No lamp's colour for a check without a limit.
+        let within =
+            |d: Option<f64>, limit: f64| d.filter(|_| limit.is_finite()).map(|d| d.abs() <= limit);
         let shown = |d: Option<f64>, digits: usize| {
             d.map_or_else(|| "—".to_owned(), |d| format!("{d:+.digits$}"))
         };
