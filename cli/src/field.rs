@@ -48,9 +48,8 @@ pub fn run<R: Read, W: Write>(input: R, output: W) -> Result<Summary, Fatal> {
     let mut record = ByteRecord::new();
     while let Some(place) = table::next_record(&mut reader, &mut record)? {
         let line = place.line;
-        let values = numbers
-            .parse(&record, line)
-            .and_then(|v| place.check().map(|()| v));
+        // Running over lines first, as `solve` and `simulate` check it.
+        let values = place.check().and_then(|()| numbers.parse(&record, line));
         let date_text = all
             .raw(&record, 3)
             .map(|f| String::from_utf8_lossy(f.trim_ascii()).into_owned());

@@ -202,7 +202,7 @@ pub fn parse_emit(parser: &mut lexopt::Parser) -> Result<Option<EmitArgs>, Strin
         noise: noise.unwrap_or(0.0),
         motion: motion.unwrap_or(Motion::Tumble),
         seed: seed.unwrap_or(1),
-        reference: flags.finish(false)?,
+        reference: flags.finish_with_dip()?,
     }))
 }
 

@@ -192,8 +192,27 @@ impl ReferenceFlags {
         Ok(())
     }
 
+    /// [`ReferenceFlags::finish`] for a command whose field's dip matters though the
+    /// reference is optional (`emit`: the board's field): `--field-total` without `--dip` is
+    /// named, not read as a dip of 0.
+    ///
+    /// # Errors
+    /// As [`ReferenceFlags::finish`], and `--field-total` without `--dip`.
+    pub fn finish_with_dip(self) -> Result<Option<ReferenceArgs>, String> {
+        if self.total.is_some() && self.dip.is_none() {
+            return Err(
+                "--field-total goes with --dip DEG: the field's dip is part of it \
+                        (without either, 50000 nT and 70 deg)"
+                    .into(),
+            );
+        }
+        self.finish(false)
+    }
+
     /// The reference: `--place`, or `--field-total` with `--dip` (and `--gravity`, 9.80665
-    /// unless given). Without any flag, `None` (`required` makes that an error).
+    /// unless given). Without any flag, `None` (`required` makes that an error). Where it is
+    /// not required the dip is taken as 0 without `--dip`: `solve` and `simulate` use the
+    /// magnitudes only.
     ///
     /// # Errors
     /// A usage message for flags that do not go together, or a missing one.

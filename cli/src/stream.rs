@@ -387,9 +387,11 @@ fn read_records<R: Read, const N: usize>(
         while rows.len() < BATCH_ROWS {
             match table::next_record(&mut reader, &mut record) {
                 Ok(Some(place)) => {
-                    let values = columns
-                        .parse(&record, place.line)
-                        .and_then(|v| place.check().map(|()| v));
+                    // Running over lines first: the field a `"` left open is all the
+                    // lines after it, not a number to name.
+                    let values = place
+                        .check()
+                        .and_then(|()| columns.parse(&record, place.line));
                     rows.push((place.line, values));
                 }
                 Ok(None) => break,

@@ -529,12 +529,20 @@ fn line_numbers_count_every_line_of_the_file() {
     assert_eq!(code(&output), 1);
     let (_, rows) = table(&output);
     let errors: Vec<&str> = rows.iter().map(|r| r[5].as_str()).collect();
+    // A row that runs over lines is named for that first (as `qc` names it), whatever else
+    // is wrong with it.
+    let runs = |line: u32| {
+        format!(
+            "line {line}: a quoted field runs over 1 line break (a `\"` without its closing \
+             `\"`?); numbers need no quotes, and every row is one line"
+        )
+    };
     assert_eq!(
         errors,
         [
             "line 2, column gx: \"a\" is not a number",
-            "line 4, column gx: \"b\" is not a number",
-            "line 8, column gx: \"c\" is not a number",
+            &runs(4),
+            &runs(8),
             "line 10, column gx: \"d\" is not a number",
         ]
     );

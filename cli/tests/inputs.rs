@@ -179,6 +179,32 @@ fn a_quoted_line_break_is_a_bad_row_in_every_streaming_command() {
             "{args:?}: {said}"
         );
     }
+    // The quote left open in a column that is read: the same message, not "… is not a
+    // number" with the swallowed lines in it (nor raw line breaks in solve's error cell).
+    let cases: [(&[&str], &str); 3] = [
+        (
+            &["simulate", "--layout", &layout],
+            "alpha,theta,phi,dip\n1,2,3,4\n\"1,2,3,4\n5,6,7,8\n",
+        ),
+        (
+            &["solve", "--layout", &layout, "--method", "exact"],
+            "gx,gy,gz,Fx,Fy,Fz\n0.5,0,0.8,1,0,0\n\"0.5,0,0.8,1,0,0\n0.5,0,0.8,1,0,0\n",
+        ),
+        (
+            &["field"],
+            "lat,lon,alt_km,date\n10,20,0,2026-01-01\n\"10,20,0,2026-01-01\n1,2,0,2026-01-01\n",
+        ),
+    ];
+    for (args, input) in cases {
+        let output = run(args, input);
+        assert_eq!(code(&output), 1, "{args:?}: {}", stderr(&output));
+        let said = format!("{}{}", stdout(&output), stderr(&output));
+        assert!(
+            said.contains("line 3: a quoted field runs over") && !said.contains("not a number"),
+            "{args:?}: {said}"
+        );
+        assert_eq!(stdout(&output).lines().count(), 3, "{args:?}: {said}");
+    }
     // A quote that closes on its own line is fine.
     let output = run(
         &["simulate", "--layout", &layout],

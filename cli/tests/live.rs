@@ -230,6 +230,21 @@ fn bad_emit_and_format_options_are_named() {
             ],
             "--rate",
         ),
+        // The board's field without its dip: it was read as a dip of 0.
+        (
+            vec![
+                "emit",
+                "--layout",
+                l,
+                "--format",
+                "uni",
+                "--count",
+                "1",
+                "--field-total",
+                "50000",
+            ],
+            "--field-total goes with --dip DEG",
+        ),
         // A rate above 0 so slow that a line's time overflowed the clock: it panicked.
         (
             vec![

@@ -102,6 +102,9 @@ pub fn has_orientations(text: &str) -> bool {
 pub(crate) fn records(
     text: &str,
 ) -> impl Iterator<Item = Result<(usize, Vec<String>), StationsFileError>> + '_ {
+    // A UTF-8 byte-order mark (spreadsheets on Windows save CSV with one) is skipped, as the
+    // csv crate skips it: left, it made the first column's name unknown.
+    let text = text.strip_prefix('\u{feff}').unwrap_or(text);
     let mut chars = text.chars().peekable();
     let mut line = 1;
     let mut width = None;
@@ -385,6 +388,11 @@ mod tests {
         assert!(has_orientations(text));
         let field = read_field(text.as_bytes()).unwrap();
         assert_eq!(field[1].to_array(), stand[1].readings.to_array());
+        // After a byte-order mark, the same (`the input has no 'alpha' column` before).
+        let marked = format!("\u{feff}{text}");
+        assert!(has_orientations(&marked));
+        assert_eq!(read_stand(marked.as_bytes()).unwrap(), stand);
+        assert_eq!(read_field(marked.as_bytes()).unwrap(), field);
     }
 
     #[test]
