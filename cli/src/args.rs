@@ -199,10 +199,7 @@ fn simulate_or_solve(sub: Sub, parser: &mut lexopt::Parser) -> Result<Command, S
                 let flag = flag.to_owned();
                 flags.take(&flag, parser)?;
             }
-            Long("layout") => {
-                let value = parser.value().map_err(|e| e.to_string())?;
-                set_once(&mut layout, "--layout", PathBuf::from(value))?;
-            }
+            Long("layout") => review_args::path(parser, "--layout", &mut layout)?,
             Long(flag @ ("noise-g" | "noise-m" | "seed")) if sub == Sub::Simulate => {
                 let flag = flag.to_owned();
                 noise.take(&flag, parser)?;

@@ -286,10 +286,12 @@ USAGE
 OPTIONS
     --layout FILE     the believed layout (required)
     --tolerance FILE  JSON, 1σ per term (required): the eight layout keys in degrees,
-                      noise_g and noise_m as fractions of |G| and |M| per channel; a missing
-                      key is 0; an unknown key, a key given twice, a non-number, a negative or
+                      noise_g and noise_m as fractions of |G| and |M| per channel, and the
+                      twelve channel terms of the layout file (bias_x ... gbias_z as fractions
+                      of |M| or |G|, scale_x ... gscale_z as pure numbers); a missing key is
+                      0; an unknown key, a key given twice, a non-number, a negative or
                       non-finite value, a file over 1 MB is a usage error.
-                      e.g. {"dbeta1": 0.2, "delta_x": 0.1, "noise_m": 1e-3}
+                      e.g. {"dbeta1": 0.2, "delta_x": 0.1, "noise_m": 1e-3, "bias_x": 2e-3}
     --method METHOD   exact, paper, nominal or orthogonal (required)
     --samples N       trials, 1 to 10 000 000 (default 100000)
     --seed S          seed of the random stream, 0 to 2^64-1 (default 1)
@@ -301,7 +303,8 @@ OPTIONS
                       how many did not); std is the population deviation (rms² = mean² +
                       std²); pNN_abs are percentiles of |error|, linearly interpolated;
                       linear_rms is the first-order prediction: at each sampled orientation
-                      e0² + Σ (∂e/∂t · σ_t)² over the 14 terms (8 layout keys, 6 channels),
+                      e0² + Σ (∂e/∂t · σ_t)² over the 26 terms (8 layout keys, 6 noise
+                      channels, 12 channel biases and scales),
                       e0 the error with no deviation and no noise (0 unless the method is
                       approximate for the layout), averaged over the orientations, rooted.
     --output samples  one row per trial, columns as `fluxgate sweep`, for histograms
@@ -446,6 +449,8 @@ USAGE
     fluxgate qc --layout FILE [--profile P] (--place LAT,LON,ALT_KM,DATE | --field-total NT
                 --dip DEG [--gravity M_S2]) [--limits FILE | --limits-from TOLERANCE]
                 < survey.csv > qc.csv
+    fluxgate emit --layout FILE --format motioncal|uni|csv --count N [--rate HZ] [--motion M]
+    fluxgate report --candidate NAME=LAYOUT_FILE ... --tolerance FILE --core L,D [--output FILE]
     fluxgate help [COMMAND]  |  fluxgate [COMMAND] --help  |  fluxgate --version
 
 COMMANDS

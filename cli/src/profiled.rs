@@ -277,6 +277,14 @@ impl<R: Read> ProfiledInput<R, 6> {
             .iter()
             .map(|f| String::from_utf8_lossy(f).trim().to_owned())
             .collect();
+        if header.is_empty() {
+            // As the other readers say it (the profile's own message read "is not in the
+            // header ()").
+            return Err(Fatal::Usage(format!(
+                "the input is empty (no header line): expected the columns {}",
+                profile.column_names().join(",")
+            )));
+        }
         let refs: Vec<&str> = names.iter().map(String::as_str).collect();
         let at = profile
             .find(&refs)

@@ -162,6 +162,14 @@ pub(crate) fn path(
     slot: &mut Option<PathBuf>,
 ) -> Result<(), String> {
     let value = parser.value().map_err(|e| e.to_string())?;
+    // `--layout --method exact`: the FILE left out, the next option taken for it (and then
+    // `exact` named as unexpected). A file whose name starts with `--` can be given as ./--….
+    if let Some(option) = value.to_str().filter(|v| v.starts_with("--")) {
+        return Err(format!(
+            "{flag}: missing its FILE (the next argument, `{}`, is an option)",
+            crate::angles::short(option)
+        ));
+    }
     set_once(slot, flag, PathBuf::from(value))
 }
 

@@ -169,6 +169,11 @@ fn bad_command_lines_are_usage_errors() {
         (&["solve", "--layout", l], "--method"),
         (&["solve", "--method", "exact"], "--layout"),
         (&["solve", "--layout", l, "--method"], "--method"),
+        // The FILE left out: named, not `unexpected argument "exact"`.
+        (
+            &["solve", "--layout", "--method", "exact"],
+            "--layout: missing its FILE (the next argument, `--method`, is an option)",
+        ),
         (
             &["solve", "--layout", l, "--method", "best"],
             "unknown method",

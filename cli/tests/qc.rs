@@ -276,6 +276,12 @@ fn bad_options_profiles_limits_and_rows_are_named() {
             "gx,gy,gz,Fx,Fz\n0,0,1,0.3,0.9\n",
             "the profile's column `Fy` (Fy) is not in the header (gx,gy,gz,Fx,Fz)",
         ),
+        // Nothing on stdin: said so (it read "… is not in the header ()").
+        (
+            with(&reference),
+            "",
+            "the input is empty (no header line): expected the columns gx,gy,gz,Fx,Fy,Fz",
+        ),
         (
             with(&[&reference[..], &["--method", "best"]].concat()),
             good,

@@ -286,3 +286,33 @@ fn bad_input_is_named_and_nothing_written() {
         assert!(!out_file.exists(), "nothing written for {needle}");
     }
 }
+
+/// A core no fluxgate has is named: at 1e308 mm the housing's sums were infinite and the
+/// report wrote `<svg width="inf"` and exited 0.
+#[test]
+fn a_core_no_fluxgate_has_is_named() {
+    let f = files("huge-core");
+    let out_file =
+        std::path::PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("report-huge-core.html");
+    let _ = std::fs::remove_file(&out_file);
+    let o = out_file.display().to_string();
+    let candidate = format!("a={}", f.ortho);
+    let huge = [
+        "report",
+        "--tolerance",
+        &f.tolerance,
+        "--core",
+        "1e308,1",
+        "--samples",
+        "100",
+        "--output",
+        &o,
+        "--candidate",
+        &candidate,
+    ];
+    assert_usage_error(
+        &run(&huge, ""),
+        "--core: the core length must be a positive number of millimetres up to 1000",
+    );
+    assert!(!out_file.exists());
+}

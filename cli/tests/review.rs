@@ -435,17 +435,29 @@ fn budget_says_how_many_trials_lost_an_angle() {
         ["alpha".to_owned(), "0".to_owned(), String::new()]
     );
     assert_eq!(rows[1][1], "200");
-    // With build deviations the field is no longer along the believed vertical: the
-    // instrument reports an azimuth, wildly wrong; ν is defined but has no first-order
-    // figure at its extreme, and the cell is empty rather than NaN.
+    // With build deviations the field is no longer along the believed vertical and the
+    // instrument reports an azimuth; but at the pole there is no true azimuth to hold it to,
+    // so α has no error (it had one of up to 180°, against a truth that is not an angle).
+    // ν is defined but has no first-order figure at its extreme, and the cell is empty
+    // rather than NaN.
     let t = path("fixture-pole-2", FIXTURE);
     let output = run(
         &budget_args(&l, &t, &["--samples", "200", "--dip", "90"]),
         "",
     );
     assert!(!stdout(&output).contains("NaN"), "{}", stdout(&output));
+    assert!(
+        stderr(&output).contains("alpha in 200"),
+        "{}",
+        stderr(&output)
+    );
     let (_, rows) = table(&output);
-    assert!(number(&rows[0][8]) > 90.0, "{:?}", rows[0]);
+    assert_eq!(
+        rows[0][..2],
+        ["alpha".to_owned(), "0".to_owned()],
+        "{:?}",
+        rows[0]
+    );
     assert_eq!(rows[3][0], "dip");
     assert!(
         rows[3][9].is_empty() && !rows[3][4].is_empty(),
@@ -674,6 +686,11 @@ fn housing_usage_errors_write_nothing() {
         (
             &["--length", "30", "--diameter", "0", "--beta", "30"],
             "core diameter must be a positive",
+        ),
+        // No core is a metre long; 1e308 mm made the report's housing sums infinite.
+        (
+            &["--length", "1e308", "--diameter", "1", "--beta", "30"],
+            "millimetres up to 1000, got 1e308",
         ),
         (
             &["--length", "3", "--diameter", "30", "--beta", "30"],

@@ -20,7 +20,7 @@ use glam::DVec3;
 use thiserror::Error;
 
 use crate::draws::Draws;
-use crate::instrument::{AngleErrors, Quantity};
+use crate::instrument::{AngleErrors, Quantity, truth_undefined};
 use crate::linear::{AngleGradients, axes_derivative};
 use crate::span::MAX_POINTS;
 use crate::stats::Stats;
@@ -252,7 +252,7 @@ impl Trials {
         Some(Trial {
             orientation,
             errors: AngleErrors::of(&orientation, &self.field, &result),
-            error: result.err(),
+            error: truth_undefined(&orientation, &self.field).or_else(|| result.err()),
             linear_square,
         })
     }

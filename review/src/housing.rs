@@ -58,18 +58,22 @@ pub fn tilt_p95(base: &BudgetSpec, beta_deg: f64) -> Option<f64> {
         .map(|s| s.p95_abs)
 }
 
+/// The largest core length or diameter, mm: a metre, ten times a long fluxgate core. Sizes
+/// beyond any core's (1e308 mm) made a housing's sums overflow to infinity.
+pub const MAX_CORE_MM: f64 = 1000.0;
+
 /// A core or tilt that cannot be fitted.
 #[derive(Clone, Copy, Debug, PartialEq, Error)]
 pub enum HousingError {
-    /// `L ≤ 0` or not finite.
+    /// `L ≤ 0`, above [`MAX_CORE_MM`] or not finite.
     #[error(
-        "the core length must be a positive number of millimetres, got {}",
+        "the core length must be a positive number of millimetres up to {MAX_CORE_MM}, got {}",
         shown::number(*.0)
     )]
     Length(f64),
-    /// `d ≤ 0` or not finite.
+    /// `d ≤ 0`, above [`MAX_CORE_MM`] or not finite.
     #[error(
-        "the core diameter must be a positive number of millimetres, got {}",
+        "the core diameter must be a positive number of millimetres up to {MAX_CORE_MM}, got {}",
         shown::number(*.0)
     )]
     Diameter(f64),
@@ -119,12 +123,13 @@ impl Core {
     /// A core of `length` and `diameter` millimetres.
     ///
     /// # Errors
-    /// [`HousingError`] for a non-positive or non-finite size, or `d > L`.
+    /// [`HousingError`] for a size that is not a positive number up to [`MAX_CORE_MM`], or
+    /// `d > L`.
     pub fn new(length: f64, diameter: f64) -> Result<Self, HousingError> {
-        if !(length.is_finite() && length > 0.0) {
+        if !(length > 0.0 && length <= MAX_CORE_MM) {
             return Err(HousingError::Length(length));
         }
-        if !(diameter.is_finite() && diameter > 0.0) {
+        if !(diameter > 0.0 && diameter <= MAX_CORE_MM) {
             return Err(HousingError::Diameter(diameter));
         }
         if diameter > length {

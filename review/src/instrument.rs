@@ -2,8 +2,8 @@
 //! layout the instrument's algorithm believes in (the drawing, or a calibration).
 
 use fluxgate_model::{
-    Angles, Body, Field, Fluxgates, Layout, LayoutError, Method, Orientation, PartialAngles,
-    Readings, Recovery, SolveError, Transform, forward, survey,
+    Angles, Body, Field, Fluxgates, Layout, LayoutError, MIN_HORIZONTAL_FIELD, Method, Orientation,
+    PartialAngles, Readings, Recovery, SolveError, Transform, VERTICAL_SIN_ZENITH, forward, survey,
 };
 
 /// `x` degrees wrapped into `(−180, 180]`, never `−0`.
@@ -86,8 +86,69 @@ impl Quantity {
     }
 }
 
+/// Why the true `orientation` in `field` itself lacks some angles, in the model's words and
+/// by its thresholds, as if exact readings of it were solved: the tool vertical (sin θ below
+/// [`VERTICAL_SIN_ZENITH`]: α and φ apart undefined, pointing up α + φ too), no horizontal
+/// field (|cos ν| below [`MIN_HORIZONTAL_FIELD`], at a magnetic pole: α and α + φ undefined),
+/// or both (no angle about the vertical).
+/// `None` where every angle is one.
+///
+/// ```
+/// use fluxgate_model::{Field, Orientation, SolveError};
+/// use fluxgate_review::truth_undefined;
+/// let o = Orientation::from_degrees(30.0, 60.0, 45.0);
+/// assert!(truth_undefined(&o, &Field::from_dip_degrees(70.0)).is_none());
+/// let pole = truth_undefined(&o, &Field::from_dip_degrees(90.0));
+/// assert!(matches!(pole, Some(SolveError::NoHorizontalField { .. })));
+/// let down = Orientation::from_degrees(30.0, 0.0, 45.0);
+/// assert!(matches!(
+///     truth_undefined(&down, &Field::from_dip_degrees(70.0)),
+///     Some(SolveError::Vertical { .. })
+/// ));
+/// ```
+#[must_use]
+pub fn truth_undefined(orientation: &Orientation, field: &Field) -> Option<SolveError> {
+    let Orientation {
+        azimuth,
+        zenith,
+        visir,
+    } = *orientation;
+    let dip = field.dip;
+    let no_horizontal = dip.cos().abs() < MIN_HORIZONTAL_FIELD;
+    if zenith.sin().abs() < VERTICAL_SIN_ZENITH {
+        // Vertical at a pole: no angle about the vertical at all (as the model says it).
+        return Some(if no_horizontal {
+            SolveError::NoHorizontalField {
+                zenith,
+                visir: None,
+                dip,
+            }
+        } else if zenith.cos() > 0.0 {
+            SolveError::Vertical {
+                zenith,
+                dip,
+                toolface_mag: (azimuth + visir).wrapped_full_turn(),
+            }
+        } else {
+            SolveError::VerticalUp {
+                zenith,
+                dip,
+                visir_minus_azimuth: (visir - azimuth).wrapped_full_turn(),
+            }
+        });
+    }
+    no_horizontal.then_some(SolveError::NoHorizontalField {
+        zenith,
+        visir: Some(visir),
+        dip,
+    })
+}
+
 impl AngleErrors {
-    /// The errors of `result` against the true `orientation` in `field`.
+    /// The errors of `result` against the true `orientation` in `field`. An angle the true
+    /// orientation does not have ([`truth_undefined`]) has no error, whatever was recovered:
+    /// a build error or noise can make the readings give an azimuth at a magnetic pole, and
+    /// compared with a truth that is not an angle it was an error of up to 180°.
     #[must_use]
     pub fn of(
         orientation: &Orientation,
@@ -103,12 +164,15 @@ impl AngleErrors {
             orientation.zenith.degrees(),
             orientation.visir.degrees(),
         );
+        let truth = truth_undefined(orientation, field).map(|e| e.known_angles());
+        let has = |known: fn(&PartialAngles) -> bool| truth.as_ref().is_none_or(known);
         Self {
-            azimuth: error(recovered.azimuth, a),
+            azimuth: error(recovered.azimuth, a).filter(|_| has(|t| t.azimuth.is_some())),
             zenith: error(recovered.zenith, t),
-            visir: error(recovered.visir, f),
+            visir: error(recovered.visir, f).filter(|_| has(|t| t.visir.is_some())),
             dip: error(recovered.dip, field.dip.degrees()),
-            toolface_mag: error(recovered.toolface_mag, a + f),
+            toolface_mag: error(recovered.toolface_mag, a + f)
+                .filter(|_| has(|t| t.toolface_mag.is_some())),
         }
     }
 
@@ -237,7 +301,69 @@ impl Instrument {
         let result = self.survey(orientation, field);
         Outcome {
             errors: AngleErrors::of(orientation, field, &result),
-            error: result.err(),
+            // Why an angle has no error: the truth's own lack first (the readings of a sensor
+            // built off the drawing can seem vertical but not at the pole), else the readings'.
+            error: truth_undefined(orientation, field).or_else(|| result.err()),
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use fluxgate_model::{Angle, Field, Layout, Method, Orientation, SolveError};
+
+    use super::{Instrument, Quantity};
+
+    /// A sensor built off its drawing reports an azimuth at a magnetic pole and at the
+    /// vertical (its readings are not quite either); the truth has none there, so those angles
+    /// have no error, and the outcome says why in the model's words. Off those places every
+    /// angle has its error, and the same build's errors are small.
+    #[test]
+    fn angles_the_truth_lacks_have_no_error() {
+        let drawing = Layout::tilted(Angle::from_degrees(45.0), Angle::from_degrees(45.0));
+        let mut built = drawing;
+        built.dbeta1 = Angle::from_degrees(0.2);
+        built.delta_x = Angle::from_degrees(0.1);
+        let instrument = Instrument::new(Method::Exact, &built, &drawing).unwrap();
+        let errors = |alpha, theta, dip| {
+            instrument.outcome(
+                &Orientation::from_degrees(alpha, theta, 10.0),
+                &Field::from_dip_degrees(dip),
+            )
+        };
+        let defined = |o: &super::Outcome| Quantity::ALL.map(|q| o.errors.get(q).is_some());
+        let tilted = errors(30.0, 45.0, 70.0);
+        assert_eq!(defined(&tilted), [true; 5]);
+        assert!(tilted.errors.azimuth.unwrap().abs() < 1.0);
+        // At the pole: θ, φ and ν only.
+        let pole = errors(30.0, 45.0, 90.0);
+        assert_eq!(defined(&pole), [false, true, true, true, false], "{pole:?}");
+        assert!(matches!(
+            pole.error,
+            Some(SolveError::NoHorizontalField { .. })
+        ));
+        // Vertical, pointing down: θ, ν and α + φ; up: θ and ν; vertical at the pole: the same.
+        let down = errors(30.0, 0.0, 70.0);
+        assert_eq!(defined(&down), [false, true, false, true, true], "{down:?}");
+        assert!(matches!(down.error, Some(SolveError::Vertical { .. })));
+        let up = errors(30.0, 180.0, 70.0);
+        assert_eq!(defined(&up), [false, true, false, true, false], "{up:?}");
+        assert!(matches!(up.error, Some(SolveError::VerticalUp { .. })));
+        let both = errors(30.0, 0.0, 90.0);
+        assert_eq!(
+            defined(&both),
+            [false, true, false, true, false],
+            "{both:?}"
+        );
+        assert!(matches!(
+            both.error,
+            Some(SolveError::NoHorizontalField { visir: None, .. })
+        ));
+        // The pole's α error was up to 180° before: the recovered one is the build's noise.
+        let raw = instrument.survey(
+            &Orientation::from_degrees(30.0, 45.0, 10.0),
+            &Field::from_dip_degrees(90.0),
+        );
+        assert!(raw.is_ok(), "the readings do give an azimuth: {raw:?}");
     }
 }

@@ -60,7 +60,9 @@ pub use budget::{
 };
 pub use draws::Draws;
 pub use housing::{Core, HousingError, HousingFit, TILT_TRIALS, tilt_p95};
-pub use instrument::{AngleErrors, Instrument, Outcome, Quantity, wrap_half_turn_degrees};
+pub use instrument::{
+    AngleErrors, Instrument, Outcome, Quantity, truth_undefined, wrap_half_turn_degrees,
+};
 pub use span::{MAX_POINTS, Span, SpanError};
 pub use stats::Stats;
 pub use sweep::{Grid, GridPoint, GridTooLarge, sweep};

@@ -37,11 +37,11 @@ pub fn budget_error(lang: Lang, error: &BudgetError) -> String {
 pub fn housing_error(lang: Lang, error: &HousingError) -> String {
     match *error {
         HousingError::Length(length) => lang.fill(
-            "the core length must be a positive number of millimetres, got {}",
+            "the core length must be a positive number of millimetres up to 1000, got {}",
             &[&length],
         ),
         HousingError::Diameter(diameter) => lang.fill(
-            "the core diameter must be a positive number of millimetres, got {}",
+            "the core diameter must be a positive number of millimetres up to 1000, got {}",
             &[&diameter],
         ),
         HousingError::Squat { length, diameter } => lang.fill(

@@ -195,12 +195,12 @@ pub const ENTRIES: &[(&str, &str)] = &[
          нужно {} мм)",
     ),
     (
-        "the core length must be a positive number of millimetres, got {}",
-        "длина сердечника должна быть положительным числом миллиметров, задано {}",
+        "the core length must be a positive number of millimetres up to 1000, got {}",
+        "длина сердечника должна быть положительным числом миллиметров, не больше 1000, задано {}",
     ),
     (
-        "the core diameter must be a positive number of millimetres, got {}",
-        "диаметр сердечника должен быть положительным числом миллиметров, задано {}",
+        "the core diameter must be a positive number of millimetres up to 1000, got {}",
+        "диаметр сердечника должен быть положительным числом миллиметров, не больше 1000, задано {}",
     ),
     (
         "the core diameter ({} mm) is larger than its length ({} mm): a fluxgate \
