@@ -210,18 +210,30 @@ fn long_names_show_whole_the_legend_is_above_the_plots_and_units_speak_russian()
         inside.is_empty(),
         "names drawn inside the plots: {inside:?}"
     );
+    russian_units_verdicts_and_ticks(&harness);
+    // Every text of the tab with its report was asked for in Russian and found.
+    assert_eq!(fluxgate_lab::i18n::missing(), Vec::<&str>::new());
+}
+
+/// The Russian Compare tab's units, two-line verdicts and plot ticks (of
+/// [`long_names_show_whole_the_legend_is_above_the_plots_and_units_speak_russian`]).
+fn russian_units_verdicts_and_ticks(harness: &Harness<'_, FluxgateLab>) {
     // Millimetres in Russian, after a space; degrees close up.
-    let texts: Vec<String> = support::painted::texts(&harness)
+    let texts: Vec<String> = support::painted::texts(harness)
         .into_iter()
         .map(|t| t.text)
         .collect();
-    for want in [
-        "диаметр корпуса (мм)",
-        "диаметр корпуса ≤ 30 мм",
-        "p95 |Δα| ≤ 0.5°",
-    ] {
+    for want in ["диаметр корпуса (мм)", "≤ 30 мм", "≤ 0.5°"] {
         assert!(texts.iter().any(|t| t == want), "{want}: {texts:?}");
     }
+    // The verdicts on two lines each, so the table fits the panel (one line per cell put the
+    // third candidate of a 1280-wide window past its edge).
+    assert!(
+        texts
+            .windows(2)
+            .any(|w| w[0] == "годен" && w[1].ends_with("≤ 0.5")),
+        "{texts:?}"
+    );
     assert!(
         texts.windows(2).any(|w| w[0] == "30.00" && w[1] == " мм"),
         "the bore's limit in mm: {texts:?}"
@@ -232,9 +244,15 @@ fn long_names_show_whole_the_legend_is_above_the_plots_and_units_speak_russian()
         !texts.iter().any(|t| t.starts_with("0.0000000")),
         "{texts:?}"
     );
+    // … with one count of decimals up the axis, 0 included (it read 0.000, 0.0005, 0.0010:
+    // egui_plot gives the mark at 0 the coarsest step).
+    for tick in ["0.0000", "0.0005", "0.0010"] {
+        assert!(texts.iter().any(|t| t == tick), "{tick}: {texts:?}");
+    }
+    assert!(!texts.iter().any(|t| t == "0.000"), "{texts:?}");
     // The p95 |Δα| plot's y ticks read upwards (painted just before its rotated label):
     // egui_plot's default labelled 0.5 as "0" on this 1-2-5 grid (0, 0.1 … 0.4, 0, 0.6).
-    let painted = support::painted::texts(&harness);
+    let painted = support::painted::texts(harness);
     let label = painted
         .iter()
         .position(|t| t.text == "p95 |Δα| (°)" && t.rect.height() > t.rect.width())
@@ -251,8 +269,6 @@ fn long_names_show_whole_the_legend_is_above_the_plots_and_units_speak_russian()
         ticks.len() >= 3 && ticks.windows(2).all(|w| w[0] < w[1]),
         "the y ticks: {ticks:?}"
     );
-    // Every text of the tab with its report was asked for in Russian and found.
-    assert_eq!(fluxgate_lab::i18n::missing(), Vec::<&str>::new());
 }
 
 #[test]
@@ -302,14 +318,33 @@ fn verdicts_at_and_just_over_a_limit() {
         ReportState::Ready(r) => r.candidates[0].bore_mm,
         other => panic!("{other:?}"),
     };
-    // At the limit: a pass; the limit just under the value: a fail.
+    // At the limit: a pass; the limit just under the value: a fail. Each cell is the verdict
+    // above the value against the limit.
+    let verdict_above = |harness: &Harness<'_, FluxgateLab>, value: &str| {
+        let at = harness.get_by_label(value).rect();
+        ["pass", "fail"]
+            .into_iter()
+            .find(|word| {
+                harness.query_all_by_label(word).any(|n| {
+                    let r = n.rect();
+                    (r.left() - at.left()).abs() < 1.0 && (at.top() - r.bottom()).abs() < 8.0
+                })
+            })
+            .unwrap_or_else(|| panic!("no verdict above {value} at {at:?}"))
+    };
     harness.state_mut().state.candidates.requirements.bore_mm = Some(bore);
     harness.run_steps(2);
-    harness.get_by_label_contains(&format!("pass: {bore:.3} ≤ {bore}"));
+    assert_eq!(
+        verdict_above(&harness, &format!("{bore:.3} ≤ {bore}")),
+        "pass"
+    );
     let under = bore * (1.0 - 1e-12);
     harness.state_mut().state.candidates.requirements.bore_mm = Some(under);
     harness.run_steps(2);
-    harness.get_by_label_contains(&format!("fail: {bore:.3} > {under}"));
+    assert_eq!(
+        verdict_above(&harness, &format!("{bore:.3} > {under}")),
+        "fail"
+    );
     assert!(
         !harness.state().panels.compare.job.is_running(),
         "a limit runs nothing"
@@ -463,4 +498,48 @@ fn a_candidate_whose_cores_cannot_fit_is_named_and_nothing_runs() {
         refused.unwrap_err().starts_with("candidate `B`: "),
         "the export is refused by name"
     );
+}
+
+/// Three candidates in Russian in a 1280 × 800 window: every verdict is inside the panel.
+/// On one line a cell («не годен: 0.5621 > 0.5») was 128 points wide, and the third
+/// candidate's column lay past the panel's edge, to be scrolled to.
+#[test]
+fn three_verdicts_fit_a_1280_window_in_russian() {
+    let mut harness = lab_at(
+        &format!("{QUICK}&lang=ru&req_bore_mm=30&req_p95_abs_alpha=0.5"),
+        egui::vec2(1280.0, 800.0),
+    );
+    let state = &mut harness.state_mut().state;
+    state.budget.sigma = [0.0; fluxgate_review::Term::COUNT];
+    state.budget.sigma[0] = 0.1;
+    state.budget.sigma[9] = 0.001;
+    harness.run_steps(2);
+    let budget = harness.state().state.budget;
+    for (name, beta) in [
+        ("Ортогональный", 0.0),
+        ("Наклон 35", 35.0),
+        ("Наклон 45", 45.0),
+    ] {
+        let state = &mut harness.state_mut().state;
+        state.params.built.degrees[0] = beta;
+        state.params.built.degrees[1] = beta;
+        let params = state.params;
+        state.candidates.pin(name, &params, &budget).unwrap();
+        harness.run_steps(2);
+    }
+    run_budgets(&mut harness);
+    let verdicts: Vec<_> = support::painted::texts(&harness)
+        .into_iter()
+        .filter(|t| t.text.contains("годен") || t.text.contains(" ≤ ") || t.text.contains(" > "))
+        .collect();
+    assert!(verdicts.len() >= 12, "{verdicts:?}");
+    for t in &verdicts {
+        assert!(
+            t.rect.right() <= t.clip.right() && t.rect.left() >= t.clip.left(),
+            "{:?} at {:?} beyond the panel {:?}",
+            t.text,
+            t.rect,
+            t.clip
+        );
+    }
 }

@@ -56,6 +56,28 @@ pub fn tick_label(value: f64, step: f64) -> String {
     }
 }
 
+/// A tick's label on an axis spanning `span`, with the decimals of the axis' labelled step
+/// (about five intervals of the span) where the tick's own `step` is coarser: a plotting
+/// library gives a mark on a coarse line (0, on every line) the coarse step, which labelled
+/// 0 as "0.000" beside "0.0005" and "0.0010".
+///
+/// ```
+/// use fluxgate_review::ticks::tick_label_on_axis;
+/// assert_eq!(tick_label_on_axis(0.0, 0.0025, 0.0012), "0.0000");
+/// assert_eq!(tick_label_on_axis(0.001, 0.0005, 0.0012), "0.0010");
+/// assert_eq!(tick_label_on_axis(100.0, 50.0, 180.0), "100");
+/// ```
+#[must_use]
+pub fn tick_label_on_axis(value: f64, step: f64, span: f64) -> String {
+    let labelled = round_step(span, 5.0, 0.0);
+    let step = if step.is_finite() && step > 0.0 {
+        step.min(labelled)
+    } else {
+        labelled
+    };
+    tick_label(value, step)
+}
+
 /// The ticks of an axis from 0 up to at least `top`, about `about` intervals of a round step:
 /// the step and the ticks `0, step, 2·step, …`, the last one at or above `top` (so the axis
 /// ends on a labelled tick). A `top` that is not a finite positive number gives `0, 1`.

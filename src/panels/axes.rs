@@ -11,7 +11,7 @@ use egui_plot::{AxisHints, GridInput, GridMark, uniform_grid_spacer};
 /// design's concern; the figures beside the plots still say them.
 pub const MIN_ERROR_SPAN_DEG: f64 = 1e-3;
 
-pub use fluxgate_review::ticks::{round_step, tick_label};
+pub use fluxgate_review::ticks::{round_step, tick_label_on_axis};
 
 /// A grid of about `ticks` labelled intervals at round values (and fainter lines at a fifth
 /// of the step).
@@ -24,19 +24,24 @@ pub fn grid(ticks: f64) -> impl Fn(GridInput) -> Vec<GridMark> {
 }
 
 /// An x axis whose tick labels are drawn in full once they are 24 points apart, else not,
-/// each with the decimals its step needs ([`tick_label`]).
+/// each with the decimals the axis' step needs ([`tick_label_on_axis`]: one count of
+/// decimals along the axis, 0 included).
 #[must_use]
 pub fn x_axis<'a>() -> AxisHints<'a> {
     AxisHints::new_x()
         .label_spacing(24.0..=24.5)
-        .formatter(|mark, _| tick_label(mark.value, mark.step_size))
+        .formatter(|mark, range| {
+            tick_label_on_axis(mark.value, mark.step_size, range.end() - range.start())
+        })
 }
 
 /// A y axis whose tick labels are drawn in full once they are 16 points apart (a line of
-/// text), else not.
+/// text), else not, with one count of decimals as [`x_axis`].
 #[must_use]
 pub fn y_axis<'a>() -> AxisHints<'a> {
     AxisHints::new_y()
         .label_spacing(16.0..=16.5)
-        .formatter(|mark, _| tick_label(mark.value, mark.step_size))
+        .formatter(|mark, range| {
+            tick_label_on_axis(mark.value, mark.step_size, range.end() - range.start())
+        })
 }

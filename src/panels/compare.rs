@@ -446,14 +446,15 @@ fn verdict_table(report: &Report, lang: Lang, ui: &mut egui::Ui) {
                 ui.strong(&c.candidate.name);
             }
             ui.end_row();
+            // Each cell on two lines (the requirement, then its limit; the verdict, then the
+            // value against the limit), so that three candidates fit a 1280-wide window in
+            // Russian: on one line («не годен: 0.5621 > 0.5») the third went past the panel.
             for (row, verdict) in first.verdicts.iter().enumerate() {
                 let (label, unit) = requirement_label(verdict.key);
-                ui.label(format!(
-                    "{} ≤ {}{}",
-                    lang.tr(label),
-                    verdict.limit,
-                    after_number(lang, unit)
-                ));
+                ui.vertical(|ui| {
+                    ui.label(lang.tr(label));
+                    ui.label(format!("≤ {}{}", verdict.limit, after_number(lang, unit)));
+                });
                 for c in &report.candidates {
                     let Some(v) = c.verdicts.get(row) else {
                         ui.label("—");
@@ -466,11 +467,12 @@ fn verdict_table(report: &Report, lang: Lang, ui: &mut egui::Ui) {
                     };
                     let value = shown(v.value);
                     let sign = if v.value.is_none() { "?" } else { sign };
-                    ui.label(
-                        RichText::new(format!("{word}: {value} {sign} {}", v.limit))
-                            .color(colour)
-                            .strong(),
-                    );
+                    ui.vertical(|ui| {
+                        ui.label(RichText::new(word).color(colour).strong());
+                        ui.label(
+                            RichText::new(format!("{value} {sign} {}", v.limit)).color(colour),
+                        );
+                    });
                 }
                 ui.end_row();
             }
