@@ -116,9 +116,11 @@ impl fmt::Display for ParamError {
             Self::NotANumber { param, value } => {
                 write!(f, "`{param}`: `{value}` is not a number of degrees")
             }
+            // 1e308 as 1e308, not its 309 digits.
             Self::OutOfRange { param, value } => write!(
                 f,
-                "`{param}` = {value}{unit} is outside its range {}{unit}",
+                "`{param}` = {}{unit} is outside its range {}{unit}",
+                fluxgate_review::shown::number(*value),
                 param.range(),
                 unit = param.unit()
             ),

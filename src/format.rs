@@ -101,6 +101,8 @@ pub fn direction(deg: f64, decimals: usize) -> String {
 #[must_use]
 pub fn number(v: f64) -> String {
     if v.is_finite() {
+        // A value that rounds to zero is +0.000000, never "-0.000000" (g_x at θ = 180°).
+        let v = if (v * 1e6).round() == 0.0 { 0.0 } else { v };
         format!("{v:>+.6}")
     } else {
         "—".to_owned()
@@ -138,6 +140,15 @@ pub fn grouped(n: u64) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn readings_that_round_to_zero_have_no_minus() {
+        assert_eq!(number(-1.2e-16), "+0.000000");
+        assert_eq!(number(-0.0), "+0.000000");
+        assert_eq!(number(-4e-7), "+0.000000");
+        assert_eq!(number(-6e-7), "-0.000001");
+        assert_eq!(number(0.5), "+0.500000");
+    }
 
     #[test]
     fn counts_are_grouped_by_thousands() {

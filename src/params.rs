@@ -321,6 +321,15 @@ mod tests {
         );
         let e = p.apply_query("cal_bias_z=big");
         assert_eq!(e[0].to_string(), "`cal_bias_z`: `big` is not a number");
+        // A huge value as 1e308, not its 309 digits, in both languages.
+        let e = p
+            .set(Param::Channel(ChannelKey::ScaleX), 1e308)
+            .unwrap_err();
+        assert_eq!(
+            e.to_string(),
+            "`scale_x` = 1e308 is outside its range [0.5, 2]"
+        );
+        assert!(crate::messages::param_error(crate::i18n::Lang::Ru, &e).contains("= 1e308 вне"));
         // Resetting the channel groups: ideal again, the angles untouched.
         p.reset_group(Group::Channels);
         p.reset_group(Group::BelievedChannels);

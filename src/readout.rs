@@ -2,8 +2,8 @@
 //! what the side panel displays and what `window.fluxgateLab.state()` returns.
 
 use fluxgate_model::{
-    Angle, Body, LayoutError, Method, Orientation, PartialAngles, Readings, Recovery, Vector,
-    forward, survey,
+    Angle, Body, Field, LayoutError, Method, Orientation, PartialAngles, Readings, Recovery,
+    SolveError, Vector, forward, survey,
 };
 
 use crate::params::Params;
@@ -197,10 +197,16 @@ impl Readout {
         }
     }
 
-    /// The true value of `which`, where the truth is known.
+    /// The true value of `which`, where the truth is known and has it: at a magnetic pole
+    /// (and for α and φ apart, with the tool vertical) the true orientation has no such angle
+    /// ([`fluxgate_review::truth_undefined`]), whatever a method recovers from readings a
+    /// wrong layout tilts off the vertical.
     #[must_use]
     pub fn truth(&self, which: Reported) -> Option<Angle> {
         let (o, dip) = self.truth.as_ref()?;
+        if let Some(lacks) = self.truth_undefined() {
+            angle_of(which, &lacks.known_angles())?;
+        }
         Some(match which {
             Reported::Azimuth => o.azimuth,
             Reported::Zenith => o.zenith,
@@ -208,6 +214,14 @@ impl Readout {
             Reported::Dip => *dip,
             Reported::ToolfaceMag => (o.azimuth + o.visir).wrapped_full_turn(),
         })
+    }
+
+    /// Why the truth lacks some angles ([`fluxgate_review::truth_undefined`]), where it is
+    /// known and does.
+    #[must_use]
+    pub fn truth_undefined(&self) -> Option<SolveError> {
+        let (o, dip) = self.truth.as_ref()?;
+        fluxgate_review::truth_undefined(o, &Field { dip: *dip })
     }
 
     /// Recovered minus true, degrees (directions: the smallest signed turn), when defined
@@ -308,6 +322,43 @@ mod tests {
                 .problem
                 .as_deref()
                 .is_some_and(|p| p.contains("degenerate"))
+        );
+    }
+
+    /// At a magnetic pole the methods that believe a wrong layout still recover an azimuth
+    /// (the default's built layout is off its drawing), but the truth has none: no error for
+    /// α or α + φ, as the Sweep and Map tabs say it (they showed "+152.148°" in red here).
+    #[test]
+    fn at_a_pole_no_method_has_an_azimuth_error() {
+        let pole = Readout::compute(&Params {
+            dip: 90.0,
+            ..Params::default()
+        });
+        assert!(matches!(
+            pole.truth_undefined(),
+            Some(SolveError::NoHorizontalField { .. })
+        ));
+        let nominal = pole.solution(Method::Nominal).expect("computed");
+        assert!(
+            nominal.degrees(Reported::Azimuth).is_some(),
+            "it recovers one"
+        );
+        for s in &pole.solutions {
+            assert_eq!(
+                pole.error_degrees(s, Reported::Azimuth),
+                None,
+                "{:?}",
+                s.method
+            );
+            assert_eq!(pole.error_degrees(s, Reported::ToolfaceMag), None);
+            assert!(pole.error_degrees(s, Reported::Zenith).is_some());
+        }
+        let tilted = Readout::compute(&Params::default());
+        assert!(tilted.truth_undefined().is_none());
+        assert!(
+            tilted
+                .error_degrees(tilted.solution(Method::Nominal).unwrap(), Reported::Azimuth)
+                .is_some()
         );
     }
 

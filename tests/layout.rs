@@ -473,6 +473,12 @@ fn a_typed_value_is_wrapped_clamped_or_refused_and_said_at_the_field() {
             .query_by_label_contains("-20° is outside the range: set to 0°")
             .is_some()
     );
+    // One note at a time: α's, just above, gave way to θ's (they lay over each other).
+    assert!(
+        harness
+            .query_by_label_contains("is the same direction as 40°")
+            .is_none()
+    );
     let before = harness.state().state.params.phi;
     type_into(&mut harness, Param::Phi, "abc");
     assert_eq!(

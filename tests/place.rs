@@ -36,10 +36,21 @@ fn wmm(lat: f64, lon: f64, date: (i32, u8, u8)) -> fluxgate_review::place::Place
 fn the_section_shows_the_models_field_and_the_true_azimuth() {
     let harness = new_harness("#alpha=30");
     let f = wmm(61.25, 73.4, (2026, 1, 1));
-    harness.get_by_label(&format!(
-        "D {:+.2}°  ν {:.2}°  F {:.0} nT  H {:.0} nT  Z {:.0} nT",
-        f.declination_deg, f.dip_deg, f.total_nt, f.horizontal_nt, f.vertical_nt
-    ));
+    // Each quantity a label of its own, kept whole, in one row.
+    let labels = [
+        format!("D {:+.2}°", f.declination_deg),
+        format!("ν {:.2}°", f.dip_deg),
+        format!("F {:.0} nT", f.total_nt),
+        format!("H {:.0} nT", f.horizontal_nt),
+        format!("Z {:.0} nT", f.vertical_nt),
+    ];
+    let rects: Vec<_> = labels
+        .iter()
+        .map(|l| harness.get_by_label(l).rect())
+        .collect();
+    for (l, r) in labels.iter().zip(&rects) {
+        assert!(r.height() < 20.0, "{l} on one line: {r:?}");
+    }
     harness.get_by_label_contains(&format!(
         "True azimuth α + D (D = {:+.2}° at the place): true {:.3}°",
         f.declination_deg,

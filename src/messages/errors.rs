@@ -150,7 +150,8 @@ pub fn param_error(lang: Lang, error: &ParamError) -> String {
             format!("`{param}`: `{value}` — не число градусов")
         }
         ParamError::OutOfRange { param, value } => format!(
-            "`{param}` = {value}{unit} вне допустимого диапазона {}{unit}",
+            "`{param}` = {}{unit} вне допустимого диапазона {}{unit}",
+            fluxgate_review::shown::number(*value),
             param.range(),
             unit = param.unit()
         ),

@@ -252,7 +252,7 @@ fn summary_text(
 fn colour_bar(ui: &mut egui::Ui, (lo, hi): (f64, f64), log: bool, lang: Lang) {
     ui.horizontal(|ui| {
         ui.label(RichText::new(if log {
-            format!("{lo:.1e}°")
+            format!("{}°", bar_end(lo))
         } else {
             "0°".to_owned()
         }));
@@ -269,11 +269,21 @@ fn colour_bar(ui: &mut egui::Ui, (lo, hi): (f64, f64), log: bool, lang: Lang) {
             painter.rect_filled(r, 0.0, colour_at(f64::from(a)));
         }
         ui.label(RichText::new(if log {
-            lang.fill("{}° |α error| (log)", &[&format!("{hi:.3}")])
+            lang.fill("{}° |α error| (log)", &[&bar_end(hi)])
         } else {
-            lang.fill("{}° |α error|", &[&format!("{hi:.3}")])
+            lang.fill("{}° |α error|", &[&bar_end(hi)])
         }));
     });
+}
+
+/// An end of the colour bar: three decimals, or the exponent form below a thousandth, so that
+/// both ends of an exact method's map read as numbers (it read "1.0e-16° … 0.000°").
+fn bar_end(x: f64) -> String {
+    if x >= 1e-3 {
+        format!("{x:.3}")
+    } else {
+        format!("{x:.1e}")
+    }
 }
 
 /// What the cell under the pointer holds (or how to find out).
@@ -296,5 +306,27 @@ fn hover_text(
             }
         }
         _ => lang.tr("Hover the map for a cell's value.").to_owned(),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::{bar_end, scale};
+
+    /// The colour bar's ends, for an exact method's map of rounding (|α error| ~1e-13°): both
+    /// read as numbers, the top above the bottom (the top read "0.000°").
+    #[test]
+    fn the_colour_bar_ends_read_as_numbers_at_any_size() {
+        let cells = [Some(1.1e-13), Some(-3e-14), None];
+        let (lo, hi) = scale(&cells, true);
+        assert_eq!(
+            (bar_end(lo), bar_end(hi)),
+            ("1.0e-16".into(), "1.0e-12".into())
+        );
+        let (lo, hi) = scale(&[Some(0.5), Some(2.25)], true);
+        assert_eq!(
+            (bar_end(lo), bar_end(hi)),
+            ("2.3e-4".into(), "2.250".into())
+        );
     }
 }

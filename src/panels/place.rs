@@ -129,16 +129,24 @@ pub fn ui(state: &mut UiState, lang: Lang, ui: &mut egui::Ui) {
             });
             match settings.field() {
                 Ok(f) => {
-                    ui.monospace(lang.fill(
-                        "D {}°  ν {}°  F {} nT  H {} nT  Z {} nT",
-                        &[
-                            &format!("{:+.2}", f.declination_deg),
-                            &format!("{:.2}", f.dip_deg),
-                            &format!("{:.0}", f.total_nt),
-                            &format!("{:.0}", f.horizontal_nt),
-                            &format!("{:.0}", f.vertical_nt),
-                        ],
-                    ));
+                    // Each quantity whole, wrapped between quantities (one label broke between
+                    // "H" and "12140 nT" at 1440 wide).
+                    ui.horizontal_wrapped(|ui| {
+                        for (template, value) in [
+                            ("D {}°", format!("{:+.2}", f.declination_deg)),
+                            ("ν {}°", format!("{:.2}", f.dip_deg)),
+                            ("F {} nT", format!("{:.0}", f.total_nt)),
+                            ("H {} nT", format!("{:.0}", f.horizontal_nt)),
+                            ("Z {} nT", format!("{:.0}", f.vertical_nt)),
+                        ] {
+                            ui.add(
+                                egui::Label::new(
+                                    RichText::new(lang.fill(template, &[&value])).monospace(),
+                                )
+                                .extend(),
+                            );
+                        }
+                    });
                     match f.zone {
                         Zone::Ok => {}
                         Zone::Caution => {

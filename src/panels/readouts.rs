@@ -280,9 +280,19 @@ fn solution_rows(
     ui.end_row();
 }
 
-/// Why a method's angles are (partly) undefined, and what the colours mean.
+/// Why a method's angles are (partly) undefined, why some have no error (the truth lacks
+/// them), and what the colours mean.
 fn problems(ui: &mut egui::Ui, lang: Lang, readout: &Readout) {
     ui.add_space(6.0);
+    if let Some(lacks) = readout.truth_undefined() {
+        ui.label(
+            RichText::new(lang.fill(
+                "the truth: {} (so those angles have no error, whatever a method recovers)",
+                &[&crate::messages::solve_error(lang, &lacks)],
+            ))
+            .color(on_theme(WARN, ui)),
+        );
+    }
     for s in &readout.solutions {
         if let Some(problem) = s.problem_in(lang) {
             ui.label(

@@ -92,6 +92,16 @@ fn explain(lang: Lang, place: Place, readout: &Readout, c: Option<Conditioning>)
             &[&crate::messages::layout_error(lang, &e)],
         ),
         Place::NearVertical => match c {
+            // A first-order figure past a half turn says only that α and φ are lost.
+            Some(c) if c.azimuth_per_gravity >= 180.0 || c.visir_per_gravity >= 180.0 => lang
+                .fill(
+                    "Near vertical (θ = {}°) α and φ dissolve: an error of 1 % of |g| in the \
+                     accelerometers can turn α and φ any way at all (a first-order figure of \
+                     over 180°), while α + φ (the magnetic toolface, {}°) moves by at most {}°. \
+                     Drillers therefore steer by the magnetic toolface below a few degrees of \
+                     inclination and by the gravity toolface above.",
+                    &[&theta, &toolface, &format!("{:.3}", c.toolface_per_error)],
+                ),
             Some(c) => lang.fill(
                 "Near vertical (θ = {}°) α and φ dissolve: an error of 1 % of |g| in the \
                  accelerometers moves α by up to {}° and φ by up to {}°, growing like \
@@ -121,6 +131,13 @@ fn explain(lang: Lang, place: Place, readout: &Readout, c: Option<Conditioning>)
             let dip = readout.dip;
             let horizontal = format!("{:.4}", dip.cos().abs());
             match c {
+                Some(c) if c.azimuth_per_field >= 180.0 => lang.fill(
+                    "Near a magnetic pole (ν = {}°) the horizontal field is only cos ν = {} of \
+                     the total, about an error of 1 % of |m| or less: such an error can turn α \
+                     any way at all (a first-order figure of over 180°). At the pole itself \
+                     there is no azimuth at all.",
+                    &[&format!("{:.2}", dip.degrees()), &horizontal],
+                ),
                 Some(c) => lang.fill(
                     "Near a magnetic pole (ν = {}°) the horizontal field is only cos ν = {} of \
                      the total: an error of 1 % of |m| moves α by up to {}°, growing like \
@@ -189,4 +206,40 @@ fn toolfaces(ui: &mut egui::Ui, lang: Lang, readout: &Readout, t: Option<Toolfac
         .small()
         .weak(),
     );
+}
+
+#[cfg(test)]
+mod tests {
+    use fluxgate_model::Method;
+    use fluxgate_review::conventions::Conditioning;
+
+    use super::{Place, explain};
+    use crate::i18n::Lang;
+    use crate::params::Params;
+    use crate::readout::Readout;
+
+    /// The box's first-order figure where it means something, and no "up to 508.33°" where
+    /// it does not (by the north magnetic pole, ν from the place): an angle's error is at most
+    /// a half turn.
+    #[test]
+    fn near_a_pole_a_figure_past_a_half_turn_says_the_azimuth_is_lost() {
+        for (dip, lost) in [(88.0, false), (89.99, true)] {
+            let readout = Readout::compute(&Params {
+                dip,
+                ..Params::default()
+            });
+            let m = readout
+                .solution(Method::Exact)
+                .and_then(|s| s.field_in_body.ok())
+                .unwrap();
+            let c = Conditioning::at(readout.readings.gravity, m).unwrap();
+            assert_eq!(c.azimuth_per_field >= 180.0, lost, "{dip}: {c:?}");
+            assert_eq!(Place::of(&readout), Some(Place::NearPole));
+            for lang in [Lang::En, Lang::Ru] {
+                let text = explain(lang, Place::NearPole, &readout, Some(c));
+                let figure = format!("{:.2}", c.azimuth_per_field);
+                assert_eq!(text.contains(&figure), !lost, "{dip} {lang:?}: {text}");
+            }
+        }
+    }
 }

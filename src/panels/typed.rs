@@ -39,7 +39,10 @@ impl Typed {
     #[must_use]
     pub fn said(&self, lang: Lang, unit: &str) -> String {
         match self {
-            Self::NotANumber(text) => lang.fill("“{}” is not a number: nothing changed", &[text]),
+            Self::NotANumber(text) => lang.fill(
+                "“{}” is not a number: nothing changed",
+                &[&fluxgate_review::shown::text(text)],
+            ),
             Self::Clamped { typed, to } => lang.fill(
                 "{}{} is outside the range: set to {}{}",
                 &[&shown(*typed), &unit, &shown(*to), &unit],
@@ -52,8 +55,12 @@ impl Typed {
     }
 }
 
-/// A number as typed, without needless digits.
+/// A number as typed, without needless digits; in exponent form beyond everyday magnitudes
+/// (1e308, not its 309 digits).
 fn shown(x: f64) -> String {
+    if x.abs() >= 1e9 {
+        return fluxgate_review::shown::number(x);
+    }
     let text = format!("{x:.6}");
     text.trim_end_matches('0').trim_end_matches('.').to_owned()
 }
@@ -178,7 +185,9 @@ pub fn note(ui: &egui::Ui, response: &egui::Response, outcome: Option<Typed>, un
     ui.data_mut(|d| {
         let notes = d.get_temp_mut_or_default::<Vec<Note>>(notes_id());
         if let Some(typed) = outcome {
-            notes.retain(|n| n.field != response.id);
+            // One note at a time: two at once (α's, then θ's just under it) lay over each
+            // other.
+            notes.clear();
             notes.push(Note {
                 field: response.id,
                 at,
@@ -285,6 +294,15 @@ mod tests {
         }
         .said(Lang::En, "°");
         assert_eq!(said, "-20° is outside the range: set to 0°");
+        // A huge number as 1e308 (the note printed its 309 digits), a long text cut.
+        let (_, huge) = read("1e308", 0.0, 360.0, true, "°");
+        let said = huge.unwrap().said(Lang::En, "°");
+        assert!(
+            said.starts_with("1e308° is the same direction as ") && said.len() < 60,
+            "{said}"
+        );
+        let (_, long) = read(&"x".repeat(5000), 0.0, 1.0, false, "");
+        assert!(long.unwrap().said(Lang::En, "").chars().count() < 80);
         assert_ne!(
             Typed::NotANumber("x".into()).said(Lang::Ru, ""),
             Typed::NotANumber("x".into()).said(Lang::En, "")

@@ -113,6 +113,28 @@ pub const ENTRIES: &[(&str, &str)] = &[
          отклонитель по магнитному углу, а выше — по гравитационному.",
     ),
     (
+        "Near vertical (θ = {}°) α and φ dissolve: an error of 1 % of |g| in the \
+         accelerometers can turn α and φ any way at all (a first-order figure of \
+         over 180°), while α + φ (the magnetic toolface, {}°) moves by at most {}°. \
+         Drillers therefore steer by the magnetic toolface below a few degrees of \
+         inclination and by the gravity toolface above.",
+        "Вблизи вертикали (θ = {}°) α и φ теряют смысл: погрешность акселерометров в 1 % \
+         от |g| может повернуть α и φ как угодно (линейная оценка больше 180°), тогда как \
+         α + φ (магнитный угол отклонителя, {}°) сдвигается не более чем на {}°. Поэтому \
+         при зенитном угле меньше нескольких градусов бурильщики ориентируют отклонитель \
+         по магнитному углу, а выше — по гравитационному.",
+    ),
+    (
+        "Near a magnetic pole (ν = {}°) the horizontal field is only cos ν = {} of \
+         the total, about an error of 1 % of |m| or less: such an error can turn α \
+         any way at all (a first-order figure of over 180°). At the pole itself \
+         there is no azimuth at all.",
+        "Вблизи магнитного полюса (ν = {}°) горизонтальная составляющая — лишь cos ν = {} \
+         от модуля поля, порядка погрешности в 1 % от |m| или меньше: такая погрешность \
+         может повернуть α как угодно (линейная оценка больше 180°). На самом полюсе \
+         азимута нет вовсе.",
+    ),
+    (
         "Vertical (θ = {}°): α and φ are not defined, only their sum α + φ = {}°, \
          the magnetic toolface.",
         "Вертикаль (θ = {}°): α и φ не определены, определена только их сумма \

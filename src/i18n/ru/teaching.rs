@@ -28,6 +28,10 @@ pub const ENTRIES: &[(&str, &str)] = &[
         "α+φ — магнитный угол отклонителя, определённый и при вертикальном приборе.",
     ),
     (
+        "the truth: {} (so those angles have no error, whatever a method recovers)",
+        "истина: {} (поэтому у этих углов нет погрешности, что бы ни восстановил метод)",
+    ),
+    (
         "Error colours: green < 0.01°, yellow < 0.1°, orange < 1°, red ≥ 1°. \
          α+φ is the magnetic toolface, defined even when the tool is vertical.",
         "Цвета погрешностей: зелёный < 0.01°, жёлтый < 0.1°, оранжевый < 1°, красный ≥ 1°. \
@@ -255,10 +259,11 @@ pub const ENTRIES: &[(&str, &str)] = &[
         "By the north magnetic pole (blackout)",
         "У северного магнитного полюса (зона недостоверности)",
     ),
-    (
-        "D {}°  ν {}°  F {} nT  H {} nT  Z {} nT",
-        "D {}°  ν {}°  F {} нТл  H {} нТл  Z {} нТл",
-    ),
+    ("D {}°", "D {}°"),
+    ("ν {}°", "ν {}°"),
+    ("F {} nT", "F {} нТл"),
+    ("H {} nT", "H {} нТл"),
+    ("Z {} nT", "Z {} нТл"),
     (
         "Caution zone: H under 6000 nT; the compass is to be used with caution.",
         "Зона осторожности: H меньше 6000 нТл; компасом следует пользоваться с осторожностью.",
