@@ -242,10 +242,12 @@ fn the_housing_tab_shows_the_trade_off_and_refuses_a_squat_core() {
     harness.state_mut().apply_query("#analysis=housing");
     harness.run_steps(40);
     let points = harness.state().panels.housing.tilt_errors.points.clone();
-    assert_eq!(points.len(), 16, "every tilt's budget ran");
+    assert_eq!(points.len(), 17, "every tilt's budget ran");
+    // To 80°, as far as the bore's curve and the x axis go (it stopped at 75°).
+    assert_eq!(points[16][0], 80.0);
     assert!(
-        points[15][1] > 2.0 * points[0][1],
-        "75° costs more than 0°: {points:?}"
+        points[16][1] > 2.0 * points[0][1],
+        "80° costs more than 0°: {points:?}"
     );
     let core = fluxgate_review::Core::new(25.0, 3.0).unwrap();
     let bore = core.fit(35.0).unwrap().inner_diameter;
@@ -331,7 +333,9 @@ fn the_budgets_typed_values_are_clamped_or_refused_and_said() {
     let mut harness = new_harness();
     harness.state_mut().apply_query("#analysis=budget");
     harness.run();
-    let mut type_into = |label: &str, text: &str| {
+    let type_into = |harness: &mut egui_kittest::Harness<'_, fluxgate_lab::FluxgateLab>,
+                     label: &str,
+                     text: &str| {
         harness
             .get_by_role_and_label(Role::SpinButton, label)
             .click();
@@ -344,11 +348,17 @@ fn the_budgets_typed_values_are_clamped_or_refused_and_said() {
         harness.key_press(egui::Key::Enter);
         harness.run_steps(2);
     };
-    type_into("θ from", "-20");
-    type_into("seed", "abc");
+    type_into(&mut harness, "θ from", "-20");
+    harness.get_by_label_contains("-20° is outside the range: set to 0°");
+    type_into(&mut harness, "seed", "abc");
     let budget = &harness.state().state.budget;
     assert_eq!(budget.theta[0], 0.0, "θ = −20 was 0 silently; now said");
     assert_eq!(budget.seed, 1, "text changes nothing");
-    harness.get_by_label_contains("-20° is outside the range: set to 0°");
+    // One note at a time: the seed's took the place of θ's.
     harness.get_by_label_contains("“abc” is not a number: nothing changed");
+    assert!(
+        harness
+            .query_by_label_contains("-20° is outside the range")
+            .is_none()
+    );
 }

@@ -74,7 +74,7 @@ fn a_figure_is_taken_whichever_tab_is_shown_and_the_tab_stays() {
     assert!(housing.on_top && housing.size[1] > 200, "{housing:?}");
     assert_eq!(
         harness.state().panels.housing.tilt_errors.points.len(),
-        16,
+        17,
         "the whole curve is in the picture"
     );
     // The budget, never run, is refused by name.

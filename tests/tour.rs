@@ -424,14 +424,14 @@ fn steps_9_and_10_show_what_their_words_say() {
     let bore = |beta: f64| core.fit(beta).expect("fits").inner_diameter;
     assert!(bore(60.0) < bore(30.0) && bore(30.0) < bore(0.0));
     for _ in 0..40 {
-        if harness.state().panels.housing.tilt_errors.points.len() == 16 {
+        if harness.state().panels.housing.tilt_errors.points.len() == 17 {
             break;
         }
         harness.run_steps(1);
     }
     let p95 = harness.state().panels.housing.tilt_errors.points.clone();
-    assert_eq!(p95.len(), 16, "the error curve, every tilt");
-    assert!(p95[15][1] > p95[0][1], "what the tilt costs: {p95:?}");
+    assert_eq!(p95.len(), 17, "the error curve, every tilt");
+    assert!(p95[16][1] > p95[0][1], "what the tilt costs: {p95:?}");
     // 10: "The Budget tab … (MWD-grade by default) … Press Run".
     let (harness, words) = at_step(10);
     assert!(words.contains("MWD-grade by default"));

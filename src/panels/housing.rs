@@ -21,9 +21,11 @@ pub use crate::state::housing::HousingSettings;
 
 /// Tilts on the curve, degrees: every fifth row of the CSV export (`csv:housing`, 0° to 80°
 /// by 1°), whose `p95_abs_alpha` column has the same numbers (the same engine function,
-/// [`tilt_p95`], on the same budget).
-const BETAS: [f64; 16] = [
+/// [`tilt_p95`], on the same budget); to 80° as the bore's curve and the axis go (it stopped
+/// at 75°, short of both).
+const BETAS: [f64; 17] = [
     0.0, 5.0, 10.0, 15.0, 20.0, 25.0, 30.0, 35.0, 40.0, 45.0, 50.0, 55.0, 60.0, 65.0, 70.0, 75.0,
+    80.0,
 ];
 /// Trials of each tilt's budget: enough for a p95 to a few per cent.
 const TRIALS_PER_TILT: u64 = TILT_TRIALS;
@@ -32,7 +34,7 @@ const TRIALS_PER_TILT: u64 = TILT_TRIALS;
 #[derive(Clone, Debug, Default)]
 pub struct TiltErrors {
     key: Option<BudgetSpec>,
-    /// `[β, p95 |α error|]`, β from 0° to 75° by 5°, as far as computed.
+    /// `[β, p95 |α error|]`, β from 0° to 80° by 5°, as far as computed.
     pub points: Vec<[f64; 2]>,
 }
 
