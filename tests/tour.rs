@@ -86,6 +86,21 @@ fn the_tour_steps_through_its_states() {
         harness.state().notices()[0].lines_in(fluxgate_lab::i18n::Lang::En)[0]
             .contains("a step of the tour from 1")
     );
+    // Past the last step: the last, and said (it opened the tenth without a word).
+    harness.state_mut().apply_query("#tour=99");
+    harness.run_steps(3);
+    assert_eq!(harness.state().state.tour_step, Some(9));
+    let said: Vec<String> = harness
+        .state()
+        .notices()
+        .iter()
+        .flat_map(|n| n.lines_in(fluxgate_lab::i18n::Lang::En))
+        .collect();
+    assert!(
+        said.iter()
+            .any(|l| l == "step 99 asked, and the tour has 10: its last step shown"),
+        "{said:?}"
+    );
 }
 
 #[test]

@@ -410,7 +410,18 @@ impl eframe::App for FluxgateLab {
             let (mut shared, state, panels) = self.shared();
             capture::draw_on_top(state, panels, &mut shared, &ctx, &layout, figure);
         }
-        self.panels.tour.follow(&mut self.state);
+        if let Some((asked, count)) = self.panels.tour.follow(&mut self.state) {
+            self.notify(
+                Said::tr("tour"),
+                NoticeKind::Partial,
+                vec![Said::new(move |lang| {
+                    lang.fill(
+                        "step {} asked, and the tour has {}: its last step shown",
+                        &[&asked, &count],
+                    )
+                })],
+            );
+        }
         {
             let view = self.layout.view;
             let (mut shared, state, panels) = self.shared();

@@ -327,7 +327,7 @@ fn recovery(
             ],
         ),
         Method::Exact => (
-            lang.tr("exact  m = K^-1 F"),
+            lang.tr("exact  m = K⁻¹ F"),
             vec![lang.tr("K of the layout as believed, inverted").to_owned()],
         ),
     };

@@ -72,7 +72,8 @@ fn notice(ui: &mut egui::Ui, notice: &Notice, lang: Lang) -> bool {
             ),
             NoticeKind::Done => (
                 Color32::from_rgb(25, 70, 45),
-                lang.fill("The {}:", &[&notice.source.in_lang(lang)]),
+                // «{}:» in Russian begins with the source's own word («файл …»): a capital.
+                capitalised(&lang.fill("The {}:", &[&notice.source.in_lang(lang)])),
                 None,
             ),
         };
@@ -107,4 +108,29 @@ fn notice(ui: &mut egui::Ui, notice: &Notice, lang: Lang) -> bool {
             });
     }
     dismissed
+}
+
+/// `text` with its first letter a capital.
+fn capitalised(text: &str) -> String {
+    let mut chars = text.chars();
+    chars.next().map_or_else(String::new, |first| {
+        first.to_uppercase().chain(chars).collect()
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::capitalised;
+    use crate::i18n::Lang;
+
+    #[test]
+    fn a_done_notice_begins_with_a_capital_in_either_language() {
+        let source = crate::notice::file_source(Lang::Ru, "fluxgate-sweep.png");
+        assert_eq!(
+            capitalised(&Lang::Ru.fill("The {}:", &[&source])),
+            "Файл `fluxgate-sweep.png`:"
+        );
+        assert_eq!(capitalised("The file `a`:"), "The file `a`:");
+        assert_eq!(capitalised(""), "");
+    }
 }

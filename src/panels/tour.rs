@@ -43,13 +43,16 @@ impl TourWindow {
     }
 
     /// Sets the lab to step `index` of its tour (0-based, clamped), keeping the appearance, the
-    /// panels and the camera.
-    pub fn go_to(&mut self, state: &mut UiState, index: usize) {
-        let last = self.tour.steps.len().saturating_sub(1);
+    /// panels and the camera. Past the last step: the last, and the step asked and the count
+    /// returned (1-based, for a notice: `tour=99` of ten steps opened the tenth unsaid).
+    pub fn go_to(&mut self, state: &mut UiState, index: usize) -> Option<(usize, usize)> {
+        let count = self.tour.steps.len();
+        let last = count.saturating_sub(1);
+        let past = (index > last && count > 0).then_some((index + 1, count));
         let index = index.min(last);
         let Some(step) = self.tour.steps.get(index) else {
             state.tour_step = None;
-            return;
+            return None;
         };
         let address = step.address.clone();
         if self.before.is_none() {
@@ -65,15 +68,20 @@ impl TourWindow {
         let _ = crate::address::apply(state, &address);
         state.tour_step = Some(index);
         self.shown = Some(index);
+        past
     }
 
-    /// Brings the lab to the step the state names, when that changed (a link, a button).
-    pub fn follow(&mut self, state: &mut UiState) {
-        if state.tour_step != self.shown {
-            match state.tour_step {
-                Some(index) => self.go_to(state, index),
-                None => self.close(state),
-            }
+    /// Brings the lab to the step the state names, when that changed (a link, a button); as
+    /// [`TourWindow::go_to`], the step asked and the count when it was past the last.
+    pub fn follow(&mut self, state: &mut UiState) -> Option<(usize, usize)> {
+        if state.tour_step == self.shown {
+            return None;
+        }
+        if let Some(index) = state.tour_step {
+            self.go_to(state, index)
+        } else {
+            self.close(state);
+            None
         }
     }
 

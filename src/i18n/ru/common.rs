@@ -24,6 +24,11 @@ pub const ENTRIES: &[(&str, &str)] = &[
     ("The {}:", "{}:"),
     ("Dismiss", "Закрыть"),
     ("address", "адрес"),
+    ("tour", "экскурсия"),
+    (
+        "step {} asked, and the tour has {}: its last step shown",
+        "запрошен шаг {}, а в экскурсии шагов {}: показан последний",
+    ),
     ("saved state", "сохранённое состояние"),
     ("set() call", "вызов set()"),
     (

@@ -153,7 +153,7 @@ pub const ENTRIES: &[(&str, &str)] = &[
         "eq. 10  the paper's refined recovery",
         "ф. 10  уточнённое восстановление из статьи",
     ),
-    ("exact  m = K^-1 F", "точный  m = K^-1 F"),
+    ("exact  m = K⁻¹ F", "точный  m = K⁻¹ F"),
     (
         "Names: M is the geomagnetic field and m its components in the body frame; F_x, F_y, F_z \
          are the fluxgates' readings (the paper writes them M_x, M_y, M_z; the lab, like \
