@@ -141,3 +141,29 @@ fn the_calibration_picture_holds_the_whole_results_table() {
         taken.rect
     );
 }
+
+/// The Sweep tab's picture is the whole figure: the plot, its legend and the note under it
+/// (it ended just past the legend, with the note's first line cut through in the PNG).
+#[test]
+fn the_sweeps_picture_holds_its_note_whole() {
+    let mut harness = lab_at("analysis=sweep", egui::vec2(1440.0, 900.0));
+    harness.run_steps(3);
+    let taken = take(&mut harness, Figure::Sweep);
+    assert!(!taken.on_top);
+    let note = harness
+        .get_by_label_contains("Error = recovered − true. Gaps:")
+        .rect();
+    assert!(
+        taken.rect.contains_rect(note),
+        "the note {note:?} in the picture {:?}",
+        taken.rect
+    );
+    // Nothing of the next row (the Export button) is in it but the edge of the picture's
+    // 4-point margin.
+    let export = harness.get_by_role_and_label(Role::Button, "Export").rect();
+    assert!(
+        taken.rect.bottom() <= export.top() + 1.5,
+        "{:?} against the Export button {export:?}",
+        taken.rect
+    );
+}

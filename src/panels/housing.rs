@@ -137,7 +137,10 @@ impl Housing {
             params.built.get(fluxgate_model::LayoutKey::Beta2),
             lang,
         );
-        let drawn = egui::Rect::from_min_max(top, egui::pos2(top.x + width, ui.cursor().min.y));
+        // To the bottom of the cross-section, not the cursor below it (which is past the item
+        // spacing, where the next row's first pixels would be in the picture).
+        let drawn =
+            egui::Rect::from_min_max(top, egui::pos2(top.x + width, ui.min_rect().bottom()));
         ctx.figure_drawn(ui, Figure::Housing, drawn);
         if self.tilt_errors.points.len() < BETAS.len() {
             ctx.figure_incomplete(Figure::Housing);

@@ -162,9 +162,10 @@ impl Map {
                 plot.pointer_coordinate()
             });
         colour_bar(ui, range, log, lang);
+        // To the colour bar's bottom, not the cursor past the item spacing below it.
         let drawn = egui::Rect::from_min_max(
             top,
-            egui::pos2(response.response.rect.right(), ui.cursor().min.y),
+            egui::pos2(response.response.rect.right(), ui.min_rect().bottom()),
         );
         ctx.figure_drawn(ui, Figure::Map, drawn);
         if !self.map.is_complete() && self.map.unusable.is_none() {

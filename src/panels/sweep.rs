@@ -118,12 +118,6 @@ impl Sweep {
         self.y_range = Some([bounds.min()[1], bounds.max()[1]]);
         self.plot_frame = Some(*plot.transform.frame());
         self.legend = Some(legend(ui, &names));
-        // The whole plot with its axes and their labels, not only the frame inside them.
-        let drawn = egui::Rect::from_min_max(
-            top,
-            egui::pos2(plot.response.rect.right(), ui.cursor().min.y),
-        );
-        ctx.figure_drawn(ui, Figure::Sweep, drawn);
         for curve in curves {
             if let Some(why) = &curve.unusable {
                 let text = format!(
@@ -134,7 +128,7 @@ impl Sweep {
                 ui.label(RichText::new(text).color(on_theme(WARN, ui)));
             }
         }
-        ui.label(
+        let note = ui.label(
             RichText::new(lang.tr(
                 "Error = recovered − true. Gaps: the angle is undefined there (vertical, pole). \
              Readings from the layout as built; each method recovers with the believed one.",
@@ -142,6 +136,16 @@ impl Sweep {
             .small()
             .weak(),
         );
+        // The whole figure: the plot with its axes and their labels, the legend, and the note
+        // under it (the picture ended just past the legend, cutting the note's first line).
+        let drawn = egui::Rect::from_min_max(
+            top,
+            egui::pos2(
+                plot.response.rect.right().max(note.rect.right()),
+                note.rect.bottom(),
+            ),
+        );
+        ctx.figure_drawn(ui, Figure::Sweep, drawn);
         export_menu::ui(ctx, ui, Figure::Sweep, &items);
     }
 }
