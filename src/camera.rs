@@ -8,6 +8,11 @@ const MAX_PITCH: f32 = 89.5_f32.to_radians();
 const MIN_DISTANCE: f32 = 2.0;
 const MAX_DISTANCE: f32 = 30.0;
 const FOV_Y: f32 = 35.0_f32.to_radians();
+/// The narrowest view (width over height) the scene is framed for at [`FOV_Y`]: the 3D view
+/// of a 1440 × 900 window. A narrower one (1280 × 800: 0.66; lecture mode: 0.63) widens its
+/// vertical field of view to keep this one's horizontal field, so that the reference axes
+/// and their labels stay inside (x0 north ran past the left edge, its label dropped).
+const MIN_FRAMED_ASPECT: f32 = 0.73;
 
 /// Where the camera looks from: a direction (yaw about the vertical, pitch above the
 /// horizontal) and a distance from the origin.
@@ -33,6 +38,16 @@ impl Default for OrbitCamera {
     }
 }
 
+/// The vertical field of view for a view of `aspect`: [`FOV_Y`], widened below
+/// [`MIN_FRAMED_ASPECT`] so that the horizontal field is never narrower than there.
+fn fov_y(aspect: f32) -> f32 {
+    if aspect >= MIN_FRAMED_ASPECT {
+        FOV_Y
+    } else {
+        2.0 * ((FOV_Y / 2.0).tan() * MIN_FRAMED_ASPECT / aspect).atan()
+    }
+}
+
 impl OrbitCamera {
     /// The eye's position in world space.
     #[must_use]
@@ -46,9 +61,10 @@ impl OrbitCamera {
     #[must_use]
     pub fn clip_from_world(&self, aspect: f32) -> Mat4 {
         let view = glam::camera::rh::view::look_at_mat4(self.eye(), Vec3::ZERO, Vec3::NEG_Z);
+        let aspect = aspect.max(1e-3);
         // wgpu's clip space is DirectX's: z in [0, 1], y up.
         let projection =
-            glam::camera::rh::proj::directx::perspective(FOV_Y, aspect.max(1e-3), 0.1, 100.0);
+            glam::camera::rh::proj::directx::perspective(fov_y(aspect), aspect, 0.1, 100.0);
         projection * view
     }
 
@@ -95,5 +111,35 @@ impl OrbitCamera {
     /// Looks straight down from above.
     pub fn view_above(&mut self) {
         self.pitch = MAX_PITCH;
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::{FOV_Y, MIN_FRAMED_ASPECT, OrbitCamera, fov_y};
+    use glam::Vec3;
+
+    /// A point's x in normalised device coordinates, seen by the default camera.
+    fn ndc_x(aspect: f32, at: Vec3) -> f32 {
+        let clip = OrbitCamera::default().clip_from_world(aspect) * at.extend(1.0);
+        clip.x / clip.w
+    }
+
+    /// Narrower views keep the horizontal field of the widest framed one: a point at the
+    /// edge there is inside in every narrower view (the x0 axis' end left a 1280-wide view),
+    /// and wider views are as they were.
+    #[test]
+    fn a_narrow_view_keeps_the_framed_horizontal_field() {
+        assert_eq!(fov_y(MIN_FRAMED_ASPECT), FOV_Y);
+        assert_eq!(fov_y(1.5), FOV_Y);
+        let north_end = Vec3::new(4.0, 0.0, 0.0);
+        let framed = ndc_x(MIN_FRAMED_ASPECT, north_end);
+        for aspect in [0.66, 0.63, 0.5, 0.3] {
+            let x = ndc_x(aspect, north_end);
+            assert!((x - framed).abs() < 1e-5, "{aspect}: {x} against {framed}");
+            // The horizontal half-angle is the framed view's.
+            let half = (fov_y(aspect) / 2.0).tan() * aspect;
+            assert!((half - (FOV_Y / 2.0).tan() * MIN_FRAMED_ASPECT).abs() < 1e-6);
+        }
     }
 }

@@ -168,3 +168,27 @@ fn in_russian_the_error_table_and_the_paragraphs_stay_within_their_panel() {
         }
     }
 }
+
+/// The reference axes stay labelled in a narrow 3D view: at 1280 × 800 and in lecture mode
+/// (views of aspect 0.66 and 0.63) x0 north ran past the view's left edge and its label was
+/// dropped; the camera keeps the horizontal field of the 1440 × 900 view.
+#[test]
+fn north_stays_labelled_in_a_narrow_view() {
+    for (query, size) in [
+        ("", egui::vec2(1280.0, 800.0)),
+        ("lecture=1", egui::vec2(1440.0, 900.0)),
+        ("", egui::vec2(1440.0, 900.0)),
+    ] {
+        let mut harness = support::lab_at(query, size);
+        harness.run_steps(4);
+        let view = harness.state().layout.view;
+        let north: Vec<_> = support::painted::texts(&harness)
+            .into_iter()
+            .filter(|t| t.text == "x0 north")
+            .collect();
+        assert!(
+            north.iter().any(|t| view.contains_rect(t.rect)),
+            "{query} {size:?}: x0 north in the view {view:?}: {north:?}"
+        );
+    }
+}

@@ -26,6 +26,8 @@ pub const SAME_IN_BOTH: &[&str] = &[
     "PNG",
     "JSON",
     "= φ = {}°",
+    "D {}°",
+    "ν {}°",
     "= 180° − φ",
     "welleng sensor_to_survey: atan2(g_y, g_x)",
     "1×",
