@@ -129,6 +129,7 @@ mod tests {
     /// edge there is inside in every narrower view (the x0 axis' end left a 1280-wide view),
     /// and wider views are as they were.
     #[test]
+    #[allow(clippy::float_cmp)] // FOV_Y returned as it is
     fn a_narrow_view_keeps_the_framed_horizontal_field() {
         assert_eq!(fov_y(MIN_FRAMED_ASPECT), FOV_Y);
         assert_eq!(fov_y(1.5), FOV_Y);
