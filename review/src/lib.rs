@@ -59,7 +59,7 @@ pub use budget::{
     Trials, budget, contributions, sort_contributions,
 };
 pub use draws::Draws;
-pub use housing::{Core, HousingError, HousingFit, TILT_TRIALS, tilt_p95};
+pub use housing::{Core, HousingError, HousingFit, MAX_CORE_MM, TILT_TRIALS, tilt_p95};
 pub use instrument::{
     AngleErrors, Instrument, Outcome, Quantity, truth_undefined, wrap_half_turn_degrees,
 };
