@@ -27,7 +27,12 @@ const QUICK: &str = "analysis=compare&budget_samples=400&tol_beta1=0.1&tol_noise
 /// The lab at the Compare tab with a tolerance of only β1, the noise of M and whatever else
 /// the MWD-grade preset has zeroed by `extra`.
 fn quick_lab(extra: &str) -> Harness<'static, FluxgateLab> {
-    let mut harness = lab_at(&format!("{QUICK}{extra}"), egui::vec2(1440.0, 900.0));
+    quick_lab_of(extra, egui::vec2(1440.0, 900.0))
+}
+
+/// [`quick_lab`] in a window of `size`.
+fn quick_lab_of(extra: &str, size: egui::Vec2) -> Harness<'static, FluxgateLab> {
+    let mut harness = lab_at(&format!("{QUICK}{extra}"), size);
     // Only two terms: quick stages.
     let state = &mut harness.state_mut().state;
     state.budget.sigma = [0.0; fluxgate_review::Term::COUNT];
@@ -35,6 +40,19 @@ fn quick_lab(extra: &str) -> Harness<'static, FluxgateLab> {
     state.budget.sigma[9] = 0.001;
     harness.run_steps(2);
     harness
+}
+
+/// Pins a candidate per `(name, β)`: the built layout's β1 = β2 = β, the Budget tab's budget.
+fn pin_tilted(harness: &mut Harness<'_, FluxgateLab>, candidates: &[(&str, f64)]) {
+    let budget = harness.state().state.budget;
+    for &(name, beta) in candidates {
+        let state = &mut harness.state_mut().state;
+        state.params.built.degrees[0] = beta;
+        state.params.built.degrees[1] = beta;
+        let params = state.params;
+        state.candidates.pin(name, &params, &budget).unwrap();
+        harness.run_steps(2);
+    }
 }
 
 fn pin(harness: &mut Harness<'_, FluxgateLab>) {
@@ -145,15 +163,7 @@ fn pin_two_rename_remove_reopen_and_the_table_is_shown() {
 #[test]
 fn long_names_show_whole_the_legend_is_above_the_plots_and_units_speak_russian() {
     let mut harness = quick_lab("&lang=ru&req_bore_mm=30&req_p95_abs_alpha=0.5");
-    let budget = harness.state().state.budget;
-    for (name, beta) in [("Ортогональный", 0.0), ("Наклон 35", 35.0)] {
-        let state = &mut harness.state_mut().state;
-        state.params.built.degrees[0] = beta;
-        state.params.built.degrees[1] = beta;
-        let params = state.params;
-        state.candidates.pin(name, &params, &budget).unwrap();
-        harness.run_steps(2);
-    }
+    pin_tilted(&mut harness, &[("Ортогональный", 0.0), ("Наклон 35", 35.0)]);
     run_budgets(&mut harness);
     // Each name field is as wide as asked, not the grid's minimum column (it was 40 points,
     // «Орт»), and its text fits in it.
@@ -505,28 +515,18 @@ fn a_candidate_whose_cores_cannot_fit_is_named_and_nothing_runs() {
 /// candidate's column lay past the panel's edge, to be scrolled to.
 #[test]
 fn three_verdicts_fit_a_1280_window_in_russian() {
-    let mut harness = lab_at(
-        &format!("{QUICK}&lang=ru&req_bore_mm=30&req_p95_abs_alpha=0.5"),
+    let mut harness = quick_lab_of(
+        "&lang=ru&req_bore_mm=30&req_p95_abs_alpha=0.5",
         egui::vec2(1280.0, 800.0),
     );
-    let state = &mut harness.state_mut().state;
-    state.budget.sigma = [0.0; fluxgate_review::Term::COUNT];
-    state.budget.sigma[0] = 0.1;
-    state.budget.sigma[9] = 0.001;
-    harness.run_steps(2);
-    let budget = harness.state().state.budget;
-    for (name, beta) in [
-        ("Ортогональный", 0.0),
-        ("Наклон 35", 35.0),
-        ("Наклон 45", 45.0),
-    ] {
-        let state = &mut harness.state_mut().state;
-        state.params.built.degrees[0] = beta;
-        state.params.built.degrees[1] = beta;
-        let params = state.params;
-        state.candidates.pin(name, &params, &budget).unwrap();
-        harness.run_steps(2);
-    }
+    pin_tilted(
+        &mut harness,
+        &[
+            ("Ортогональный", 0.0),
+            ("Наклон 35", 35.0),
+            ("Наклон 45", 45.0),
+        ],
+    );
     run_budgets(&mut harness);
     let verdicts: Vec<_> = support::painted::texts(&harness)
         .into_iter()

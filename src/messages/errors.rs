@@ -225,7 +225,8 @@ fn json_kind_ru(found: &str) -> String {
         .unwrap_or_else(|| found.to_owned())
 }
 
-fn capitalise(text: &str) -> String {
+/// `text` with its first letter a capital.
+pub(crate) fn capitalise(text: &str) -> String {
     let mut chars = text.chars();
     chars.next().map_or_else(String::new, |first| {
         first.to_uppercase().chain(chars).collect()

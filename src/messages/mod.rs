@@ -11,6 +11,7 @@ mod review;
 mod survey;
 
 pub use calibration::{calibration_error, stations_error, stations_file_error};
+pub(crate) use errors::capitalise;
 pub use errors::{layout_error, layout_file_error, param_error, solve_error, tour_error};
 pub use review::{budget_error, housing_error, report_error};
 pub use survey::{

@@ -73,7 +73,7 @@ fn notice(ui: &mut egui::Ui, notice: &Notice, lang: Lang) -> bool {
             NoticeKind::Done => (
                 Color32::from_rgb(25, 70, 45),
                 // «{}:» in Russian begins with the source's own word («файл …»): a capital.
-                capitalised(&lang.fill("The {}:", &[&notice.source.in_lang(lang)])),
+                crate::messages::capitalise(&lang.fill("The {}:", &[&notice.source.in_lang(lang)])),
                 None,
             ),
         };
@@ -110,18 +110,10 @@ fn notice(ui: &mut egui::Ui, notice: &Notice, lang: Lang) -> bool {
     dismissed
 }
 
-/// `text` with its first letter a capital.
-fn capitalised(text: &str) -> String {
-    let mut chars = text.chars();
-    chars.next().map_or_else(String::new, |first| {
-        first.to_uppercase().chain(chars).collect()
-    })
-}
-
 #[cfg(test)]
 mod tests {
-    use super::capitalised;
     use crate::i18n::Lang;
+    use crate::messages::capitalise as capitalised;
 
     #[test]
     fn a_done_notice_begins_with_a_capital_in_either_language() {
