@@ -134,6 +134,9 @@ pub struct Readout {
     /// simulated readings, a measurement's own truth (the simulated board's) or `None` (real
     /// data: no errors can be told).
     pub truth: Option<(Orientation, Angle)>,
+    /// Why the truth lacks some angles ([`fluxgate_review::truth_undefined`]), where it is
+    /// known and does; asked once, when the readout is made.
+    truth_lacks: Option<SolveError>,
 }
 
 impl Readout {
@@ -188,12 +191,16 @@ impl Readout {
                 },
             })
             .collect();
+        let truth_lacks = truth
+            .as_ref()
+            .and_then(|(o, dip)| fluxgate_review::truth_undefined(o, &Field { dip: *dip }));
         Self {
             orientation,
             dip: field.dip,
             readings,
             solutions,
             truth,
+            truth_lacks,
         }
     }
 
@@ -219,9 +226,8 @@ impl Readout {
     /// Why the truth lacks some angles ([`fluxgate_review::truth_undefined`]), where it is
     /// known and does.
     #[must_use]
-    pub fn truth_undefined(&self) -> Option<SolveError> {
-        let (o, dip) = self.truth.as_ref()?;
-        fluxgate_review::truth_undefined(o, &Field { dip: *dip })
+    pub const fn truth_undefined(&self) -> Option<SolveError> {
+        self.truth_lacks
     }
 
     /// Recovered minus true, degrees (directions: the smallest signed turn), when defined

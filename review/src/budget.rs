@@ -20,7 +20,7 @@ use glam::DVec3;
 use thiserror::Error;
 
 use crate::draws::Draws;
-use crate::instrument::{AngleErrors, Quantity, truth_undefined};
+use crate::instrument::{AngleErrors, Outcome, Quantity};
 use crate::linear::{AngleGradients, axes_derivative};
 use crate::span::MAX_POINTS;
 use crate::stats::Stats;
@@ -249,10 +249,11 @@ impl Trials {
         } else {
             [None; 5]
         };
+        let Outcome { errors, error } = Outcome::of(&orientation, &self.field, result);
         Some(Trial {
             orientation,
-            errors: AngleErrors::of(&orientation, &self.field, &result),
-            error: truth_undefined(&orientation, &self.field).or_else(|| result.err()),
+            errors,
+            error,
             linear_square,
         })
     }

@@ -155,6 +155,22 @@ impl AngleErrors {
         field: &Field,
         result: &Result<Angles, SolveError>,
     ) -> Self {
+        Self::lacking(
+            orientation,
+            field,
+            result,
+            truth_undefined(orientation, field).as_ref(),
+        )
+    }
+
+    /// [`AngleErrors::of`] with the truth's lack already known (`lacks`, from
+    /// [`truth_undefined`]), for a caller that also reports it.
+    fn lacking(
+        orientation: &Orientation,
+        field: &Field,
+        result: &Result<Angles, SolveError>,
+        lacks: Option<&SolveError>,
+    ) -> Self {
         let recovered = PartialAngles::of(result);
         let error = |got: Option<fluxgate_model::Angle>, truth: f64| {
             got.map(|a| wrap_half_turn_degrees(a.degrees() - truth))
@@ -164,7 +180,7 @@ impl AngleErrors {
             orientation.zenith.degrees(),
             orientation.visir.degrees(),
         );
-        let truth = truth_undefined(orientation, field).map(|e| e.known_angles());
+        let truth = lacks.map(SolveError::known_angles);
         let has = |known: fn(&PartialAngles) -> bool| truth.as_ref().is_none_or(known);
         Self {
             azimuth: error(recovered.azimuth, a).filter(|_| has(|t| t.azimuth.is_some())),
@@ -208,6 +224,24 @@ pub struct Outcome {
     pub errors: AngleErrors,
     /// Why the readings do not determine every angle, if they do not.
     pub error: Option<SolveError>,
+}
+
+impl Outcome {
+    /// The errors of `result` against the true `orientation` in `field`, and why some are
+    /// missing: the truth's own lack first (the readings of a sensor built off the drawing
+    /// can seem vertical but not at the pole), else the readings'. The truth is asked once.
+    #[must_use]
+    pub fn of(
+        orientation: &Orientation,
+        field: &Field,
+        result: Result<Angles, SolveError>,
+    ) -> Self {
+        let lacks = truth_undefined(orientation, field);
+        Self {
+            errors: AngleErrors::lacking(orientation, field, &result, lacks.as_ref()),
+            error: lacks.or_else(|| result.err()),
+        }
+    }
 }
 
 /// A sensor as built, read by an algorithm that believes in another layout.
@@ -298,13 +332,7 @@ impl Instrument {
     /// The errors of what the instrument reports in `orientation` and `field`.
     #[must_use]
     pub fn outcome(&self, orientation: &Orientation, field: &Field) -> Outcome {
-        let result = self.survey(orientation, field);
-        Outcome {
-            errors: AngleErrors::of(orientation, field, &result),
-            // Why an angle has no error: the truth's own lack first (the readings of a sensor
-            // built off the drawing can seem vertical but not at the pole), else the readings'.
-            error: truth_undefined(orientation, field).or_else(|| result.err()),
-        }
+        Outcome::of(orientation, field, self.survey(orientation, field))
     }
 }
 
