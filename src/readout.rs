@@ -349,6 +349,7 @@ mod tests {
             nominal.degrees(Reported::Azimuth).is_some(),
             "it recovers one"
         );
+        assert_eq!(pole.truth(Reported::Azimuth), None);
         for s in &pole.solutions {
             assert_eq!(
                 pole.error_degrees(s, Reported::Azimuth),

@@ -145,12 +145,15 @@ fn angles_table(
                 ui.label(RichText::new(lang.tr_short("true")).weak())
                     .on_hover_text(lang.tr("true"));
                 for which in Reported::ALL {
+                    // An angle the truth lacks (α at a pole) is "—", not a bare "°".
                     let text = match readout.truth(which) {
-                        Some(t) if which.is_direction() => direction(t.full_turn_degrees(), 3),
-                        Some(t) => fixed(t.degrees(), 3),
-                        None => String::new(),
+                        Some(t) if which.is_direction() => {
+                            format!("{}°", direction(t.full_turn_degrees(), 3))
+                        }
+                        Some(t) => format!("{}°", fixed(t.degrees(), 3)),
+                        None => "—".to_owned(),
                     };
-                    ui.monospace(format!("{text}°"));
+                    ui.monospace(text);
                 }
                 ui.end_row();
             }
