@@ -8,7 +8,7 @@ use fluxgate_model::{
 
 use crate::params::Params;
 use crate::state::UiState;
-use crate::state::measured::Measured;
+use crate::state::measured::{Measured, SimulatedAngles};
 
 /// The five reported angles: the review engine's [`fluxgate_review::Quantity`] (one naming
 /// for the CLI, the engine and the lab), with how the lab shows them ([`Shown`]).
@@ -252,9 +252,19 @@ impl Readout {
 
 /// Shows `measured` readings as the lab's current ones: the sliders take the angles the
 /// exact method recovers from them with the believed layout (each angle it cannot recover — α
-/// and α+φ's parts when vertical — keeps its value), and `state.measured` holds them. Returns
-/// the model's reason when some angle could not be recovered.
+/// and α+φ's parts when vertical — keeps its value), and `state.measured` holds them; the
+/// first such readings keep the simulation's angles for [`back_to_simulation`]. Returns the
+/// model's reason when some angle could not be recovered.
 pub fn show_measured(state: &mut UiState, measured: Measured) -> Option<String> {
+    if state.measured.is_none() {
+        let p = &state.params;
+        state.simulated = Some(SimulatedAngles {
+            alpha: p.alpha,
+            theta: p.theta,
+            phi: p.phi,
+            dip: p.dip,
+        });
+    }
     let believed = state.params.believed_layout();
     let result = Recovery::new(Method::Exact, &believed).map(|r| survey(&measured.readings, &r));
     let problem = match result {
@@ -282,6 +292,16 @@ pub fn show_measured(state: &mut UiState, measured: Measured) -> Option<String> 
     };
     state.measured = Some(measured);
     problem
+}
+
+/// *Back to the simulation*: the measured readings are put away and the sliders get back the
+/// orientation and dip they held before them.
+pub fn back_to_simulation(state: &mut UiState) {
+    state.measured = None;
+    if let Some(s) = state.simulated.take() {
+        let p = &mut state.params;
+        (p.alpha, p.theta, p.phi, p.dip) = (s.alpha, s.theta, s.phi, s.dip);
+    }
 }
 
 #[cfg(test)]
@@ -426,6 +446,38 @@ mod tests {
         }
         let exact = readout.solution(Method::Exact).expect("computed");
         assert!((exact.degrees(Reported::Azimuth).expect("defined") - 123.4).abs() < 1e-9);
+    }
+
+    #[test]
+    fn back_to_the_simulation_gives_the_sliders_back_their_angles() {
+        let mut state = UiState::default();
+        let simulated = (state.params.alpha, state.params.theta, state.params.phi);
+        state.params.dip = 12.5;
+        let data = Params {
+            alpha: 123.4,
+            theta: 37.5,
+            phi: 291.0,
+            dip: 61.25,
+            ..Params::default()
+        };
+        // Two readings in a row (a stream): the angles kept are the simulation's, not the
+        // first reading's.
+        for alpha in [123.4, 150.0] {
+            let data = Params { alpha, ..data };
+            assert_eq!(show_measured(&mut state, measured_from(&data, false)), None);
+        }
+        assert!((state.params.alpha - 150.0).abs() < 1e-9);
+        back_to_simulation(&mut state);
+        assert_eq!(state.measured, None);
+        let p = &state.params;
+        assert_eq!((p.alpha, p.theta, p.phi), simulated);
+        assert_eq!(p.dip, 12.5);
+        assert_eq!(state.simulated, None, "used once");
+        back_to_simulation(&mut state);
+        assert_eq!(
+            state.params.alpha, simulated.0,
+            "a second time changes nothing"
+        );
     }
 
     #[test]

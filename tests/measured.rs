@@ -1,7 +1,8 @@
 //! Measured readings in place of the simulated ones (the foundation of the Survey tab and the
 //! live sensor, issues 19 and 20) under egui_kittest: the angles panel says where the readings
 //! came from and greys the orientation sliders, the readouts show what each method recovers
-//! and no errors (real data has no truth), and *Back to the simulation* restores the sliders.
+//! and no errors (real data has no truth), and *Back to the simulation* gives the sliders back
+//! the simulation's angles.
 #![cfg(not(target_arch = "wasm32"))] // renders natively (tests/support)
 
 use eframe::egui::{self, accesskit::Role};
@@ -80,4 +81,11 @@ fn a_stations_readings_become_the_current_ones_until_the_user_goes_back() {
     );
     let texts = shown(&harness);
     assert!(texts.iter().any(|t| t.trim() == "error"), "{texts:?}");
+    // The sliders are the simulation's again, as they were before the station.
+    let p = &harness.state().state.params;
+    let default = Params::default();
+    assert_eq!(
+        (p.alpha, p.theta, p.phi, p.dip),
+        (default.alpha, default.theta, default.phi, default.dip)
+    );
 }

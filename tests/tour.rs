@@ -101,6 +101,20 @@ fn the_tour_steps_through_its_states() {
             .any(|l| l == "step 99 asked, and the tour has 10: its last step shown"),
         "{said:?}"
     );
+    // A step then shown as asked (Back, here) makes that old news: the notice goes.
+    harness.get_by_label("Back").click();
+    harness.run_steps(3);
+    assert_eq!(harness.state().state.tour_step, Some(8));
+    let said: Vec<String> = harness
+        .state()
+        .notices()
+        .iter()
+        .flat_map(|n| n.lines_in(fluxgate_lab::i18n::Lang::En))
+        .collect();
+    assert!(
+        !said.iter().any(|l| l.contains("its last step shown")),
+        "{said:?}"
+    );
 }
 
 #[test]

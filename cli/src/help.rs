@@ -134,8 +134,8 @@ OPTIONS
                     (`normalised`, `si` or a profile file; see `fluxgate qc --help`), the
                     input's other columns (depth, station) copied ahead
     --place LAT,LON,ALT_KM,DATE | --field-total NT [--gravity M_S2]
-                    the magnitudes of readings in units (required for them; each row's dip
-                    is its own)
+                    the magnitudes of readings in units (required for them, refused
+                    without them; each row's dip is its own)
     --noise-g S, --noise-m S
                     reading noise, 1 sigma per accelerometer / fluxgate channel as a
                     fraction of |G| / |M| (0 to 0.1), drawn per row from --seed (default 1)
@@ -290,7 +290,8 @@ OPTIONS
                       twelve channel terms of the layout file (bias_x ... gbias_z as fractions
                       of |M| or |G|, scale_x ... gscale_z as pure numbers); a missing key is
                       0; an unknown key, a key given twice, a non-number, a negative or
-                      non-finite value, a file over 1 MB is a usage error.
+                      non-finite value, one above the largest 1σ taken (10 degrees for a
+                      layout key, 0.1 for the rest), a file over 1 MB is a usage error.
                       e.g. {"dbeta1": 0.2, "delta_x": 0.1, "noise_m": 1e-3, "bias_x": 2e-3}
     --method METHOD   exact, paper, nominal or orthogonal (required)
     --samples N       trials, 1 to 10 000 000 (default 100000)
@@ -608,7 +609,8 @@ OPTIONS
                       30 degrees, toolface every 45, heading every 90), each the one that most
                       increases det(J^T W J); classic12: the tool down, level and up at four
                       toolfaces; classic24: theta 30, 90, 150 at eight toolfaces
-    --count N         stations in the optimal plan (1 to 1000)
+    --count N         stations in the optimal plan (1 to 1000; the twelve default terms need
+                      at least 4, and a plan too small to tell two terms apart says which)
     --layout NOMINAL  the nominal layout (default: orthogonal, {})
     --tolerance FILE  its noise_g and noise_m are the reading noise (1 sigma per reading, both
                       above zero): the predicted 1 sigma per term goes to stderr

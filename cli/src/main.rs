@@ -206,6 +206,17 @@ fn run_simulate(
     }
     let profile = profiled::profile(profile)?;
     let reference = match reference {
+        // Readings in fractions of |G| and |M| have no use for magnitudes: a reference given
+        // for them would be ignored without a word.
+        Some(_) if !profile.in_units() => {
+            return Err(Fatal::Usage(
+                "--place and --field-total give the magnitudes of readings in units, and \
+                 without --profile (or with `normalised`) the readings are fractions of |G| \
+                 and |M|: give --profile si or a profile file in units, or leave the \
+                 reference out"
+                    .into(),
+            ));
+        }
         Some(r) => profiled::reference(r)?,
         None if !profile.in_units() => fluxgate_review::profile::Reference::UNIT,
         None => {

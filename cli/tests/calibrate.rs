@@ -175,6 +175,28 @@ fn bad_input_is_named() {
     let far: String = good.replace(",60,", ",95,");
     let out = run(&["calibrate", "--layout", &nominal], &far);
     assert_usage_error(&out, "station 1: the dip 95 is outside -90 to 90 degrees");
+    // θ = 200 is what `simulate` refuses in a row: a station there is a mistake too.
+    let theta = good
+        .lines()
+        .next()
+        .and_then(|h| h.split(',').position(|c| c == "theta"))
+        .expect("a theta column");
+    let upside: String = good
+        .lines()
+        .enumerate()
+        .map(|(i, line)| {
+            let mut cells: Vec<&str> = line.split(',').collect();
+            if i == 2 {
+                cells[theta] = "200";
+            }
+            cells.join(",") + "\n"
+        })
+        .collect();
+    let out = run(&["calibrate", "--layout", &nominal], &upside);
+    assert_usage_error(
+        &out,
+        "station 2: the zenith angle 200 is outside 0 to 180 degrees",
+    );
 }
 
 #[test]

@@ -269,6 +269,18 @@ fn simulate_writes_a_profile_that_solve_and_qc_read_back() {
         &run(&["simulate", "--layout", l, "--profile", "si"], angles),
         "readings in units need the magnitudes",
     );
+    // Magnitudes for readings that are fractions of them: named, not ignored.
+    for profile in [&[][..], &["--profile", "normalised"][..]] {
+        let args = [
+            &["simulate", "--layout", l, "--field-total", "50000"][..],
+            profile,
+        ]
+        .concat();
+        assert_usage_error(
+            &run(&args, angles),
+            "without --profile (or with `normalised`) the readings are fractions of |G| and |M|",
+        );
+    }
 }
 
 /// `simulate --noise-m/--noise-g --seed`: seeded, by row, the same with and without a profile;

@@ -496,6 +496,11 @@ fn budget_usage_errors_write_nothing() {
             "`noise_m` must be a finite 1σ ≥ 0",
         ),
         (r#"{"lambda": "small"}"#, "`lambda` must be a number"),
+        (
+            r#"{"dbeta1": 1e300}"#,
+            "`dbeta1` is 1e300, above the largest 1σ taken, 10 (degrees)",
+        ),
+        (r#"{"noise_m": 1e308}"#, "above the largest 1σ taken, 0.1"),
         ("[0.1]", "expected a JSON object"),
         ("{", "not valid JSON"),
     ] {
@@ -513,6 +518,11 @@ fn budget_usage_errors_write_nothing() {
     );
     let degenerate = path("degenerate-budget", r#"{"beta2": 90}"#);
     assert_usage_error(&run(&budget_args(&degenerate, &t, &[]), ""), "degenerate");
+    let huge = path("huge-angle-budget", r#"{"beta1": 1e308}"#);
+    assert_usage_error(
+        &run(&budget_args(&huge, &t, &[]), ""),
+        "`beta1` = 1e308 is beyond ±1e6 degrees",
+    );
 }
 
 #[test]

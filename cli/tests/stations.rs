@@ -102,6 +102,19 @@ fn bad_plans_are_named() {
         &run(&["stations", "--count", "0"], ""),
         "not a whole number 1 to 1000",
     );
+    assert_usage_error(
+        &run(&["stations", "--count", "1"], ""),
+        "1 station gives 6 readings, fewer than the 12 terms to fit",
+    );
+    assert_usage_error(
+        &run(&["stations", "--count", "3"], ""),
+        "the stations cannot tell `dbeta2` from `delta_y`",
+    );
+    assert_eq!(
+        code(&run(&["stations", "--count", "4"], "")),
+        0,
+        "the least plan"
+    );
 }
 
 /// With a profile and a reference (issue 19), each bias's predicted 1σ is also given in the

@@ -107,9 +107,11 @@ impl Board {
                     a[0], a[1], a[2], m[0], m[1], m[2]
                 )
             }
+            // Each float's shortest decimal that reads back to it, so that the motion comes
+            // back to 1e-9° (a sketch prints 3 to 5 decimals); `+ 0.0` makes −0 a 0.
             LineFormat::Uni => {
-                let a = g.map(|x| -x);
-                let m = f.map(|x| x / 1e3);
+                let a = g.map(|x| -x + 0.0);
+                let m = f.map(|x| x / 1e3 + 0.0);
                 format!(
                     "Uni:{},{},{},0,0,0,{},{},{}",
                     a[0], a[1], a[2], m[0], m[1], m[2]
@@ -199,6 +201,18 @@ mod tests {
                 }
             }
         }
+    }
+
+    #[test]
+    fn a_uni_line_has_no_negative_zero() {
+        // Level and heading north: gy is −0.0 before the sign is normalised.
+        let b = board(Motion::Still(Orientation::from_degrees(0.0, 0.0, 0.0)), 0.0);
+        let line = b.line(&LineFormat::Uni, 0);
+        assert!(line.starts_with("Uni:"), "{line}");
+        assert!(
+            line[4..].split(',').all(|v| v != "-0"),
+            "no value is written as -0: {line}"
+        );
     }
 
     #[test]

@@ -257,8 +257,9 @@ pub const NOT_SEPARABLE: f64 = 0.9;
 pub enum CalibrationError {
     /// Fewer readings than terms to fit.
     #[error(
-        "{stations} stations give {} readings, fewer than the {parameters} terms to fit \
+        "{stations} {} {} readings, fewer than the {parameters} terms to fit \
          (each station gives six)",
+        if *stations == 1 { "station gives" } else { "stations give" },
         6 * stations
     )]
     TooFewStations {
@@ -387,6 +388,16 @@ fn check_inputs(
         let o = &s.orientation;
         if !(o.azimuth.is_finite() && o.zenith.is_finite() && o.visir.is_finite()) {
             return Err(bad("an angle is not a finite number"));
+        }
+        // θ = 200 is not θ = 160 without turning α and φ too: a stand's station outside
+        // [0, 180] is a mistake in the file, as `fluxgate simulate` says of such a row. The
+        // margin takes the round trip through radians (180° may come back as 180.00000000000003).
+        let zenith = o.zenith.degrees();
+        if !(-1e-9..=180.0 + 1e-9).contains(&zenith) {
+            return Err(bad(&format!(
+                "the zenith angle {} is outside 0 to 180 degrees",
+                crate::shown::number(zenith)
+            )));
         }
         if !(s.dip.is_finite() && s.dip.degrees().abs() <= 90.0) {
             return Err(bad(&format!(

@@ -12,6 +12,11 @@ use thiserror::Error;
 use crate::json::{self, describe};
 use crate::shown;
 
+/// The largest |angle| a layout file takes, degrees. An angle wraps, so any finite value is
+/// one, but a 64-bit float of 1e20° has no digits of a turn left; a million degrees still
+/// keeps ~1e-10° (the CLI's rows take α and φ to the same bound).
+pub const MAX_ANGLE_DEG: f64 = 1e6;
+
 /// Why a text is not a layout file the model can use.
 #[derive(Clone, Debug, PartialEq, Error)]
 pub enum LayoutFileError {
@@ -31,6 +36,18 @@ pub enum LayoutFileError {
         key: String,
         /// What it holds, described.
         found: String,
+    },
+    /// An angle beyond ±[`MAX_ANGLE_DEG`].
+    #[error(
+        "`{key}` = {} is beyond ±1e6 degrees: an angle wraps, but a number that large has no \
+         digits of a turn left",
+        shown::number(*value)
+    )]
+    AngleTooLarge {
+        /// The angle.
+        key: LayoutKey,
+        /// Its value, degrees.
+        value: f64,
     },
     /// Angles the model rejects.
     #[error(transparent)]
@@ -161,21 +178,33 @@ pub fn parse_values(text: &str) -> Result<LayoutValues, LayoutFileError> {
     };
     let mut values = LayoutValues::angles([0.0; LayoutKey::ALL.len()]);
     for (key, value) in &entries {
-        let (slot, channel) = if let Ok(layout_key) = key.parse::<LayoutKey>() {
-            (values.get_mut(layout_key), None)
-        } else if let Ok(channel) = key.parse::<ChannelKey>() {
-            (values.channel_mut(channel), Some(channel))
-        } else {
-            return Err(LayoutFileError::UnknownKey(shown::text(key)));
-        };
-        *slot = value.as_f64().ok_or_else(|| LayoutFileError::NotANumber {
+        let number = value.as_f64().ok_or_else(|| LayoutFileError::NotANumber {
             key: key.clone(),
             found: describe(value),
-        })?;
-        // A bias or scale no sensor has (1e300, 1.7e308) would give readings of inf, or
-        // azimuths off by any amount.
-        if let Some(key) = channel.filter(|k| !k.in_sensor_range(*slot)) {
-            return Err(LayoutError::BadChannel { key, value: *slot }.into());
+        });
+        if let Ok(layout_key) = key.parse::<LayoutKey>() {
+            let degrees = number?;
+            if degrees.is_finite() && degrees.abs() > MAX_ANGLE_DEG {
+                return Err(LayoutFileError::AngleTooLarge {
+                    key: layout_key,
+                    value: degrees,
+                });
+            }
+            *values.get_mut(layout_key) = degrees;
+        } else if let Ok(channel) = key.parse::<ChannelKey>() {
+            let term = number?;
+            // A bias or scale no sensor has (1e300, 1.7e308) would give readings of inf, or
+            // azimuths off by any amount.
+            if !channel.in_sensor_range(term) {
+                return Err(LayoutError::BadChannel {
+                    key: channel,
+                    value: term,
+                }
+                .into());
+            }
+            *values.channel_mut(channel) = term;
+        } else {
+            return Err(LayoutFileError::UnknownKey(shown::text(key)));
         }
     }
     values.layout().check()?;
@@ -378,5 +407,32 @@ mod tests {
             .unwrap_err()
             .to_string();
         assert!(err.contains(&format!("`{}…`", "é".repeat(40))), "{err}");
+    }
+
+    #[test]
+    fn an_angle_beyond_a_million_degrees_is_named() {
+        let err = parse(r#"{"beta2": 45, "lambda": 1e308}"#).unwrap_err();
+        assert_eq!(
+            err,
+            LayoutFileError::AngleTooLarge {
+                key: LayoutKey::Lambda,
+                value: 1e308
+            }
+        );
+        let text = err.to_string();
+        assert!(
+            text.starts_with("`lambda` = 1e308 is beyond ±1e6 degrees"),
+            "{text}"
+        );
+        assert!(matches!(
+            parse(r#"{"dbeta1": -1000000.5}"#),
+            Err(LayoutFileError::AngleTooLarge {
+                key: LayoutKey::Dbeta1,
+                ..
+            })
+        ));
+        // A million degrees is still an angle: 1e6 = 2777 turns + 280°.
+        let layout = parse(r#"{"beta1": 1e6, "beta2": -1e6}"#).unwrap();
+        assert!((layout.beta1.degrees() - 1e6).abs() < 1e-9);
     }
 }

@@ -66,4 +66,6 @@ pub use instrument::{
 pub use span::{MAX_POINTS, Span, SpanError};
 pub use stats::Stats;
 pub use sweep::{Grid, GridPoint, GridTooLarge, sweep};
-pub use tolerance::{MWD_GRADE_JSON, Term, Tolerance, ToleranceError};
+pub use tolerance::{
+    MAX_SIGMA_DEG, MAX_SIGMA_FRACTION, MWD_GRADE_JSON, Term, Tolerance, ToleranceError,
+};

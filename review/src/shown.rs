@@ -25,17 +25,32 @@ pub fn number(x: f64) -> String {
     }
 }
 
-/// A text for a message: whole when short, else its first [`MAX_CHARS`] characters and `…`.
+/// A text for a message: whole when short, else its first [`MAX_CHARS`] characters and `…`;
+/// a control character is written as its escape (`\0`, `\n`, `\u{1b}`), so that a NUL or
+/// a terminal's escape sequence in an input is named, not sent to the terminal.
 ///
 /// ```
 /// use fluxgate_review::shown;
 /// assert_eq!(shown::text("beta1"), "beta1");
 /// assert_eq!(shown::text(&"x".repeat(10_000)).chars().count(), 41);
+/// assert_eq!(shown::text("a\0b\u{1b}[31m"), r"a\0b\u{1b}[31m");
 /// ```
 #[must_use]
 pub fn text(s: &str) -> String {
-    match s.char_indices().nth(MAX_CHARS) {
-        None => s.to_owned(),
-        Some((cut, _)) => format!("{}…", &s[..cut]),
+    let (kept, cut) = match s.char_indices().nth(MAX_CHARS) {
+        None => (s, false),
+        Some((at, _)) => (&s[..at], true),
+    };
+    let mut out = String::with_capacity(kept.len() + 3);
+    for c in kept.chars() {
+        if c.is_control() {
+            out.extend(c.escape_debug());
+        } else {
+            out.push(c);
+        }
     }
+    if cut {
+        out.push('…');
+    }
+    out
 }

@@ -57,6 +57,28 @@ impl Term {
         }
     }
 
+    /// The largest 1σ a tolerance takes for this term: [`MAX_SIGMA_DEG`] for a layout angle,
+    /// [`MAX_SIGMA_FRACTION`] for a noise, a bias or a scale. Beyond them a trial's
+    /// deviations are not small any more: a σ of 1e300° draws angles with no fraction of a
+    /// turn left, a noise of 1e308 readings of ±inf.
+    ///
+    /// ```
+    /// use fluxgate_model::LayoutKey;
+    /// use fluxgate_review::{Term, Tolerance};
+    /// assert_eq!(Term::Layout(LayoutKey::Dbeta1).max_sigma(), 10.0);
+    /// assert_eq!(Term::NoiseM.max_sigma(), 0.1);
+    /// let mut tolerance = Tolerance::ZERO;
+    /// assert!(tolerance.set(Term::NoiseM, 0.1).is_ok());
+    /// assert!(tolerance.set(Term::NoiseM, 0.11).is_err());
+    /// ```
+    #[must_use]
+    pub const fn max_sigma(self) -> f64 {
+        match self {
+            Self::Layout(_) => MAX_SIGMA_DEG,
+            Self::NoiseG | Self::NoiseM | Self::Channel(_) => MAX_SIGMA_FRACTION,
+        }
+    }
+
     const fn index(self) -> usize {
         match self {
             Self::Layout(key) => layout_index(key),
@@ -66,6 +88,12 @@ impl Term {
         }
     }
 }
+
+/// The largest 1σ of a layout angle, degrees ([`Term::max_sigma`]).
+pub const MAX_SIGMA_DEG: f64 = 10.0;
+/// The largest 1σ of a noise, a bias (fractions of the field) or a scale error
+/// ([`Term::max_sigma`]).
+pub const MAX_SIGMA_FRACTION: f64 = 0.1;
 
 /// How many layout terms there are; they come first.
 const LAYOUT_TERMS: usize = LayoutKey::ALL.len();
@@ -137,6 +165,21 @@ pub enum ToleranceError {
         /// The value.
         value: String,
     },
+    /// A 1σ above the term's [`Term::max_sigma`].
+    #[error(
+        "the value of `{key}` is {value}, above the largest 1σ taken, {max} ({unit}): \
+         a budget is of small deviations"
+    )]
+    TooLarge {
+        /// The term's key.
+        key: String,
+        /// The value.
+        value: String,
+        /// The largest taken.
+        max: String,
+        /// The term's unit ([`Term::unit`]).
+        unit: &'static str,
+    },
 }
 
 fn key_list() -> String {
@@ -186,12 +229,21 @@ impl Tolerance {
     /// Sets the 1σ of `term`.
     ///
     /// # Errors
-    /// [`ToleranceError::Negative`] for a negative or non-finite value (nothing changes).
+    /// [`ToleranceError::Negative`] for a negative or non-finite value,
+    /// [`ToleranceError::TooLarge`] for one above [`Term::max_sigma`] (nothing changes).
     pub fn set(&mut self, term: Term, sigma: f64) -> Result<(), ToleranceError> {
         if !(sigma.is_finite() && sigma >= 0.0) {
             return Err(ToleranceError::Negative {
                 key: term.name().to_owned(),
                 value: shown::number(sigma),
+            });
+        }
+        if sigma > term.max_sigma() {
+            return Err(ToleranceError::TooLarge {
+                key: term.name().to_owned(),
+                value: shown::number(sigma),
+                max: shown::number(term.max_sigma()),
+                unit: term.unit(),
             });
         }
         self.sigma[term.index()] = sigma + 0.0;
@@ -278,6 +330,31 @@ impl Tolerance {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    #[allow(clippy::float_cmp)] // the value set, exactly
+    fn a_sigma_above_the_terms_largest_is_named() {
+        let err = Tolerance::from_json(r#"{"dbeta1": 1e300}"#).unwrap_err();
+        assert_eq!(
+            err.to_string(),
+            "the value of `dbeta1` is 1e300, above the largest 1σ taken, 10 (degrees): a budget \
+             is of small deviations"
+        );
+        let err = Tolerance::from_json(r#"{"noise_m": 0.2}"#).unwrap_err();
+        assert!(matches!(err, ToleranceError::TooLarge { ref key, .. } if key == "noise_m"));
+        for term in Term::ALL {
+            let mut t = Tolerance::ZERO;
+            assert!(t.set(term, term.max_sigma()).is_ok(), "{term}");
+            assert!(t.set(term, term.max_sigma() * 1.000_001).is_err(), "{term}");
+            assert_eq!(
+                t.sigma(term),
+                term.max_sigma(),
+                "{term}: unchanged by the refusal"
+            );
+        }
+        let preset = Tolerance::mwd_grade();
+        assert!(Term::ALL.into_iter().any(|t| preset.sigma(t) > 0.0));
+    }
 
     #[test]
     fn the_terms_are_the_models_keys_in_file_order() {

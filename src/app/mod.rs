@@ -12,7 +12,7 @@ pub use crate::frame_times::{FrameTime, FrameTimes};
 use crate::i18n::Lang;
 use crate::lab_ctx::{Outbox, Request};
 pub use crate::notice::{Notice, NoticeKind, Notices, Said};
-use crate::panels::{self, Panels};
+use crate::panels::{self, Panels, tour::TourNews};
 use crate::params::ParamError;
 use crate::readout::Readout;
 use crate::render::SceneRenderer;
@@ -340,6 +340,22 @@ impl FluxgateLab {
     pub fn notify(&mut self, source: Said, kind: NoticeKind, lines: Vec<Said>) {
         self.outbox.notices_mut().notify(source, kind, lines);
     }
+
+    /// The tour's notice after it moved: a step past the last named, any such notice taken
+    /// away once a step is shown as asked or the tour is closed.
+    fn tour_notice(&mut self) {
+        let lines = match self.panels.tour.take_news() {
+            None => return,
+            Some(TourNews::AsAsked) => Vec::new(),
+            Some(TourNews::PastTheLast { asked, count }) => vec![Said::new(move |lang| {
+                lang.fill(
+                    "step {} asked, and the tour has {}: its last step shown",
+                    &[&asked, &count],
+                )
+            })],
+        };
+        self.notify(Said::tr("tour"), NoticeKind::Partial, lines);
+    }
 }
 
 /// A graphics backend as a user would name it.
@@ -410,24 +426,18 @@ impl eframe::App for FluxgateLab {
             let (mut shared, state, panels) = self.shared();
             capture::draw_on_top(state, panels, &mut shared, &ctx, &layout, figure);
         }
-        if let Some((asked, count)) = self.panels.tour.follow(&mut self.state) {
-            self.notify(
-                Said::tr("tour"),
-                NoticeKind::Partial,
-                vec![Said::new(move |lang| {
-                    lang.fill(
-                        "step {} asked, and the tour has {}: its last step shown",
-                        &[&asked, &count],
-                    )
-                })],
-            );
+        self.panels.tour.follow(&mut self.state);
+        {
+            let (mut shared, state, panels) = self.shared();
+            let lab = shared.ctx(state, ui);
+            panels.tour.ui(state, &lab, &ctx);
         }
+        self.tour_notice();
         {
             let view = self.layout.view;
             let (mut shared, state, panels) = self.shared();
             let lang = shared.lang;
             let lab = shared.ctx(state, ui);
-            panels.tour.ui(state, &lab, &ctx);
             panels::notices::ui(&lab, &ctx, view);
             panels::typed::show(&ctx, lang);
             panels::help::ui(&mut panels.help_open, lang, &ctx);

@@ -40,7 +40,7 @@ pub fn calibration_error(lang: Lang, error: &CalibrationError) -> String {
             stations,
             parameters,
         } => format!(
-            "{stations} станций дают {} отсчётов — меньше, чем {parameters} подбираемых членов \
+            "станций: {stations}, отсчётов: {} — меньше, чем подбираемых членов: {parameters} \
              (каждая станция даёт шесть)",
             6 * stations
         ),
@@ -111,6 +111,12 @@ fn bad_station_ru(why: &str) -> String {
         .and_then(|r| r.strip_suffix(" is outside -90 to 90 degrees"))
     {
         return format!("наклонение {dip} вне диапазона от -90 до 90 градусов");
+    }
+    if let Some(zenith) = why
+        .strip_prefix("the zenith angle ")
+        .and_then(|r| r.strip_suffix(" is outside 0 to 180 degrees"))
+    {
+        return format!("зенитный угол {zenith} вне диапазона от 0 до 180 градусов");
     }
     why.to_owned()
 }
@@ -183,6 +189,14 @@ mod tests {
         assert_eq!(
             calibration_error(Lang::Ru, &e),
             "станция 4: отсчёт Fy — не конечное число"
+        );
+        let e = CalibrationError::BadStation {
+            station: 2,
+            why: "the zenith angle 200 is outside 0 to 180 degrees".into(),
+        };
+        assert_eq!(
+            calibration_error(Lang::Ru, &e),
+            "станция 2: зенитный угол 200 вне диапазона от 0 до 180 градусов"
         );
         let e = StationsFileError::NotANumber {
             line: 7,

@@ -179,6 +179,11 @@ pub fn layout_file_error(lang: Lang, error: &LayoutFileError) -> String {
                 json_kind_ru(found)
             )
         }
+        LayoutFileError::AngleTooLarge { key, value } => format!(
+            "`{key}` = {} — больше ±1e6 градусов: угол периодичен, но в таком большом числе \
+             не осталось цифр доли оборота",
+            fluxgate_review::shown::number(*value)
+        ),
         LayoutFileError::Layout(e) => layout_error(lang, e),
     }
 }
@@ -271,6 +276,7 @@ mod tests {
             (r#"{"gamma": 1}"#, "gamma"),
             (r#"{"beta2": "ten"}"#, "beta2"),
             (r#"{"beta1": 90}"#, "F_x"),
+            (r#"{"epsilon": -2e6}"#, "`epsilon` = -2000000"),
         ] {
             let e = fluxgate_review::layout_file::parse(text).unwrap_err();
             let (en, ru) = (

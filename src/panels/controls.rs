@@ -137,7 +137,7 @@ fn measured_strip(state: &mut UiState, lang: crate::i18n::Lang, ui: &mut egui::U
              with the believed layout; they follow the data, not the sliders.",
         ));
         if ui.button(lang.tr("Back to the simulation")).clicked() {
-            state.measured = None;
+            crate::readout::back_to_simulation(state);
         }
     });
 }

@@ -154,7 +154,7 @@ impl Live {
         self.sim_of = None;
         self.replay_of = None;
         if self.showing {
-            state.measured = None;
+            crate::readout::back_to_simulation(state);
         }
         self.showing = false;
         state.live.source = LiveSource::Off;

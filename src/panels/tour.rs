@@ -22,6 +22,24 @@ pub struct TourWindow {
     /// toolbar's Tour, `tour=off`) brings it back, with the appearance, panels and camera
     /// as they are then.
     pub before: Option<UiState>,
+    /// What the last move of the tour means for its notice, until the shell takes it
+    /// ([`TourWindow::take_news`]).
+    news: Option<TourNews>,
+}
+
+/// What a move of the tour says: a step past the last was asked (a notice names it), or a
+/// step was shown or the tour closed (any such notice is old news).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum TourNews {
+    /// A step was shown as asked, or the tour closed.
+    AsAsked,
+    /// Step `asked` (1-based) was asked of a tour of `count`: its last step is shown.
+    PastTheLast {
+        /// The step asked, 1-based.
+        asked: usize,
+        /// The tour's steps.
+        count: usize,
+    },
 }
 
 impl Default for TourWindow {
@@ -30,6 +48,7 @@ impl Default for TourWindow {
             tour: Tour::default_tour(),
             shown: None,
             before: None,
+            news: None,
         }
     }
 }
@@ -43,16 +62,23 @@ impl TourWindow {
     }
 
     /// Sets the lab to step `index` of its tour (0-based, clamped), keeping the appearance, the
-    /// panels and the camera. Past the last step: the last, and the step asked and the count
-    /// returned (1-based, for a notice: `tour=99` of ten steps opened the tenth unsaid).
-    pub fn go_to(&mut self, state: &mut UiState, index: usize) -> Option<(usize, usize)> {
+    /// panels and the camera. Past the last step: the last, with [`TourNews::PastTheLast`]
+    /// for the shell's notice (`tour=99` of ten steps opened the tenth unsaid).
+    pub fn go_to(&mut self, state: &mut UiState, index: usize) {
         let count = self.tour.steps.len();
         let last = count.saturating_sub(1);
-        let past = (index > last && count > 0).then_some((index + 1, count));
+        self.news = Some(if index > last && count > 0 {
+            TourNews::PastTheLast {
+                asked: index + 1,
+                count,
+            }
+        } else {
+            TourNews::AsAsked
+        });
         let index = index.min(last);
         let Some(step) = self.tour.steps.get(index) else {
             state.tour_step = None;
-            return None;
+            return;
         };
         let address = step.address.clone();
         if self.before.is_none() {
@@ -68,27 +94,32 @@ impl TourWindow {
         let _ = crate::address::apply(state, &address);
         state.tour_step = Some(index);
         self.shown = Some(index);
-        past
     }
 
-    /// Brings the lab to the step the state names, when that changed (a link, a button); as
-    /// [`TourWindow::go_to`], the step asked and the count when it was past the last.
-    pub fn follow(&mut self, state: &mut UiState) -> Option<(usize, usize)> {
+    /// Brings the lab to the step the state names, when that changed (a link, a button), as
+    /// [`TourWindow::go_to`]; or closes the tour when the state names none.
+    pub fn follow(&mut self, state: &mut UiState) {
         if state.tour_step == self.shown {
-            return None;
+            return;
         }
         if let Some(index) = state.tour_step {
-            self.go_to(state, index)
+            self.go_to(state, index);
         } else {
             self.close(state);
-            None
         }
+    }
+
+    /// What the tour's last move (a step shown, past the last or not, or the tour closed)
+    /// means for its notice, once: `None` when it has not moved since.
+    pub const fn take_news(&mut self) -> Option<TourNews> {
+        self.news.take()
     }
 
     /// Closes the tour and brings back the lab as it was before it, keeping the appearance,
     /// the panels and the camera as they are now.
     pub fn close(&mut self, state: &mut UiState) {
         self.shown = None;
+        self.news = Some(TourNews::AsAsked);
         state.tour_step = None;
         if let Some(before) = self.before.take() {
             let kept = (state.appearance, state.panels, state.camera);

@@ -15,14 +15,11 @@ use super::setting::{Setting, apart, name_apart, number_apart};
 /// The trials a budget may run, as the budget panel allows.
 pub const SAMPLES: std::ops::RangeInclusive<u32> = 100..=1_000_000;
 
-/// The largest 1σ the budget panel takes for `term`: 10° for a layout angle, 0.1 of the
-/// field for a noise or a bias, 0.1 for a scale.
+/// The largest 1σ the budget panel takes for `term`: the engine's ([`Term::max_sigma`]),
+/// 10° for a layout angle, 0.1 of the field for a noise or a bias, 0.1 for a scale.
 #[must_use]
 pub const fn max_sigma(term: Term) -> f64 {
-    match term {
-        Term::Layout(_) => 10.0,
-        Term::NoiseG | Term::NoiseM | Term::Channel(_) => 0.1,
-    }
+    term.max_sigma()
 }
 
 /// The budget panel's inputs.

@@ -42,3 +42,17 @@ pub struct Measured {
     /// the readouts then show no errors, only what each method recovers.
     pub truth: Option<Truth>,
 }
+
+/// The orientation and dip of the simulation, degrees, kept while measured readings move the
+/// sliders.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SimulatedAngles {
+    /// α, degrees.
+    pub alpha: f64,
+    /// θ, degrees.
+    pub theta: f64,
+    /// φ, degrees.
+    pub phi: f64,
+    /// ν, degrees.
+    pub dip: f64,
+}

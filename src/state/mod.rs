@@ -51,6 +51,9 @@ pub struct UiState {
     /// Readings from data (a survey's station, a live sensor) shown in place of the simulated
     /// ones; `None`: the simulation. Not in the address: a link opens the simulation.
     pub measured: Option<measured::Measured>,
+    /// The orientation and dip the sliders held when measured readings began to be shown:
+    /// *Back to the simulation* gives them back ([`crate::readout::back_to_simulation`]).
+    pub simulated: Option<measured::SimulatedAngles>,
     /// The live sensor's settings (its stream is the Live tab's).
     pub live: live::LiveSettings,
     /// The design review's candidates and requirements (the Compare tab).

@@ -34,6 +34,20 @@ fn esc(s: &str) -> String {
 }
 
 /// A number for a person: four significant digits, `—` when undefined.
+/// The smallest angle error the report writes as a number, degrees: below it an error is the
+/// rounding of double-precision angles (the spacing of doubles near 180° is 2.8e-14°), not
+/// one a term causes.
+const ROUNDING_DEG: f64 = 1e-12;
+
+/// An angle error in degrees, as [`num`] writes it, but a magnitude below [`ROUNDING_DEG`]
+/// as `< 1e-12` (a term that cannot move θ shows its rounding, 4.8e-15°, otherwise).
+fn error_deg(x: Option<f64>) -> String {
+    match x {
+        Some(v) if v != 0.0 && v.abs() < ROUNDING_DEG => "&lt; 1e-12".into(),
+        _ => num(x),
+    }
+}
+
 fn num(x: Option<f64>) -> String {
     match x {
         Some(v) if v.is_finite() => {
@@ -320,15 +334,19 @@ fn candidate(h: &mut String, c: &CandidateReport, report: &Report) {
             "<tr><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>",
             q.name(),
             line.samples,
-            num(s.map(|s| s.mean)),
-            num(s.map(|s| s.std)),
-            num(s.map(|s| s.rms)),
-            num(s.map(|s| s.p95_abs)),
-            num(s.map(|s| s.max_abs)),
-            num(line.linear_rms)
+            error_deg(s.map(|s| s.mean)),
+            error_deg(s.map(|s| s.std)),
+            error_deg(s.map(|s| s.rms)),
+            error_deg(s.map(|s| s.p95_abs)),
+            error_deg(s.map(|s| s.max_abs)),
+            error_deg(line.linear_rms)
         );
     }
-    h.push_str("</table>\n<p>Degrees; errors are recovered − true.</p>\n");
+    h.push_str(
+        "</table>\n<p>Degrees; errors are recovered − true. &lt; 1e-12: a magnitude below \
+         10<sup>−12</sup>°, the rounding of double-precision angles, not an error the build \
+         causes.</p>\n",
+    );
     h.push_str(
         "<h3>The largest contributions (each term alone)</h3>\n<table><tr><th>term</th>\
          <th>rms Δα</th><th>p95 |Δα|</th><th>rms Δθ</th><th>p95 |Δθ|</th></tr>\n",
@@ -339,13 +357,13 @@ fn candidate(h: &mut String, c: &CandidateReport, report: &Report) {
             h,
             "<tr><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>",
             t.term.name(),
-            num(a.map(|s| s.rms)),
-            num(a.map(|s| s.p95_abs)),
-            num(z.map(|s| s.rms)),
-            num(z.map(|s| s.p95_abs))
+            error_deg(a.map(|s| s.rms)),
+            error_deg(a.map(|s| s.p95_abs)),
+            error_deg(z.map(|s| s.rms)),
+            error_deg(z.map(|s| s.p95_abs))
         );
     }
-    h.push_str("</table>\n");
+    h.push_str("</table>\n<p>Degrees, as above: a term that cannot move θ shows &lt; 1e-12.</p>\n");
     let _ = writeln!(
         h,
         "<h3>Housing</h3>\n<p>Bore {} mm, the cores stacked over {} mm; noise gain {}, \

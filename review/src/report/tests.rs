@@ -140,6 +140,11 @@ fn the_same_inputs_give_the_same_bytes_and_the_html_stands_alone() {
     );
     assert!(html.contains("PASS") && html.contains("FAIL"));
     assert!(!html.contains("NaN") && !html.contains("inf"));
+    // A term that cannot move θ leaves it its rounding (4.8e-15°): written as such.
+    for rounding in ["e-13", "e-14", "e-15", "e-16", "e-17"] {
+        assert!(!html.contains(rounding), "{rounding} in the HTML");
+    }
+    assert!(html.contains("<td>&lt; 1e-12</td>"), "a rounding is named");
 }
 
 /// A small validator of the schema's subset (`type`, `required`, `properties`, `items`,

@@ -6,9 +6,9 @@ use fluxgate_review::{MWD_GRADE_JSON, Term, Tolerance, ToleranceError};
 review_test! {
     fn every_key_reads_and_missing_keys_are_zero() {
         for term in Term::ALL {
-            let t = Tolerance::from_json(&format!("{{\"{}\": 0.25}}", term.name())).unwrap();
+            let t = Tolerance::from_json(&format!("{{\"{}\": 0.0625}}", term.name())).unwrap();
             for other in Term::ALL {
-                let expected = if other == term { 0.25 } else { 0.0 };
+                let expected = if other == term { 0.0625 } else { 0.0 };
                 assert_eq!(t.sigma(other), expected, "{term} / {other}");
             }
             assert_eq!(t.terms().collect::<Vec<_>>(), [term]);
