@@ -378,6 +378,27 @@ fn the_budget_and_calibration_results_fit_a_1280_window_in_either_language() {
     }
 }
 
+#[test]
+fn the_map_and_its_colour_bar_are_whole_under_the_view_of_a_1024_by_700_window() {
+    // The analysis panel under the view has ~240 points: the map, twice as wide as high at the
+    // panel's width, was cut at its middle by the window's bottom.
+    let mut harness = lab_at("analysis=map", egui::vec2(1024.0, 700.0));
+    harness.run_steps(30);
+    let texts = painted::texts(&harness);
+    let find = |want: &str| {
+        texts
+            .iter()
+            .find(|t| t.text.ends_with(want))
+            .unwrap_or_else(|| panic!("{want} is painted"))
+            .rect
+    };
+    let (bar, axis) = (find("° |α error|"), find("true α (°)"));
+    assert!(
+        bar.bottom() <= 700.0 && axis.bottom() <= bar.top(),
+        "the map's x axis {axis:?} and the colour bar {bar:?} within the window"
+    );
+}
+
 /// Fits the calibration tab's stations at `address` and checks the residual plot's y axis:
 /// it says its power of ten, and its ticks show values.
 fn residual_axis_shows_values(address: &str) {

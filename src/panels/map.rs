@@ -132,8 +132,15 @@ impl Map {
         });
         let (alpha, theta) = (state.params.alpha, state.params.theta);
         let top = ui.cursor().min;
+        // Twice as wide as high, as tall as the room left above the colour bar allows (the
+        // analysis panel under the view of a 1024×700 window: the whole map, not its top
+        // half), but not smaller than MIN_MAP_HEIGHT; the lines under it scroll.
+        let natural = ui.available_width() / 2.0;
+        let height =
+            (ui.available_height() - COLOUR_BAR_ROOM).clamp(MIN_MAP_HEIGHT.min(natural), natural);
         let response = Plot::new("error map")
-            .view_aspect(2.0)
+            .width(2.0 * height)
+            .height(height)
             .data_aspect(1.0)
             .custom_x_axes(vec![super::axes::x_axis()])
             .custom_y_axes(vec![super::axes::y_axis()])
@@ -191,6 +198,13 @@ impl Map {
         export_menu::ui(ctx, ui, Figure::Map, &items);
     }
 }
+
+/// The room the colour bar under the map takes, points (its row and the spacing around it).
+const COLOUR_BAR_ROOM: f32 = 32.0;
+
+/// The least height the map is drawn at, points, where the panel has less room: below it the
+/// 1° cells of θ are under a point each.
+const MIN_MAP_HEIGHT: f32 = 140.0;
 
 /// How much of this frame the map may take. While a slider is held, coarse maps only,
 /// [`crate::clock::HELD_WORK_MS`] a frame: the map shown stays the last whole one (said to be of
