@@ -14,6 +14,7 @@
 //! computed again when it is shown or exported.
 
 use fluxgate_model::{Layout, Method, Readings, Recovery};
+use fluxgate_review::delimiter::Delimiter;
 use fluxgate_review::profile::{Reference, ToolProfile};
 use fluxgate_review::qc::{LimitSource, Limits, StationQc, Status};
 use fluxgate_review::row_error::RowError;
@@ -147,6 +148,9 @@ pub struct SurveyRead {
     passthrough: Vec<usize>,
     /// The byte where reading goes on, and its line.
     cursor: (usize, u64),
+    /// What parts the fields: the header's separator ([`Delimiter::of_text`]); after `;` or
+    /// a tab a number may have a decimal comma.
+    pub delimiter: Delimiter,
     /// The CSV state machine reading on from the cursor, and the last record's fields.
     csv: csv_core::Reader,
     fields: Fields,
@@ -171,7 +175,8 @@ impl SurveyRead {
     pub fn open(name: &str, text: String, setup: SurveySetup) -> Result<Self, SurveyError> {
         let recovery = Recovery::new(Method::Exact, &setup.believed)
             .map_err(|e| SurveyError::Layout(e.to_string()))?;
-        let mut csv = csv_reader();
+        let delimiter = Delimiter::of_text(&text.as_bytes()[..text.len().min(MAX_RECORD + 1)]);
+        let mut csv = csv_reader(delimiter);
         let mut fields = Fields::default();
         let Some(next) = read_record(&mut csv, &text, 0, &mut fields) else {
             return Err(SurveyError::Empty);
@@ -179,7 +184,7 @@ impl SurveyRead {
         if next > MAX_RECORD {
             return Err(SurveyError::TooLong);
         }
-        if fields.is_blank() && only_blank_after(&text, next) {
+        if fields.is_blank() && only_blank_after(&text, next, delimiter) {
             return Err(SurveyError::Empty);
         }
         let cursor = (next, 1 + newlines(&text[..next]));
@@ -202,6 +207,7 @@ impl SurveyRead {
             at,
             passthrough,
             cursor,
+            delimiter,
             csv,
             fields,
             stopped_at: None,
@@ -322,7 +328,7 @@ impl SurveyRead {
         for (k, value) in raw.iter_mut().enumerate() {
             let field = fields.get(self.at[k]);
             *value = field
-                .and_then(|f| f.trim_ascii().parse::<f64>().ok())
+                .and_then(|f| self.delimiter.number(f.as_bytes()))
                 .ok_or_else(|| {
                     RowError::of_field(line, columns[k], field.map(str::as_bytes), || fields.len())
                 })?;
@@ -346,7 +352,12 @@ impl SurveyRead {
             return Vec::new();
         };
         let mut fields = Fields::default();
-        let _ = read_record(&mut reader_within(), &self.text, row.start, &mut fields);
+        let _ = read_record(
+            &mut reader_within(self.delimiter),
+            &self.text,
+            row.start,
+            &mut fields,
+        );
         self.passthrough
             .iter()
             .map(|&k| fields.get(k).map_or("", str::trim).to_owned())
@@ -422,7 +433,9 @@ impl SurveyRead {
 #[must_use]
 pub fn header_names(text: &str) -> Vec<String> {
     let mut fields = Fields::default();
-    if read_record(&mut csv_reader(), text, 0, &mut fields).is_none() || fields.is_blank() {
+    let delimiter = Delimiter::of_text(&text.as_bytes()[..text.len().min(MAX_RECORD + 1)]);
+    if read_record(&mut csv_reader(delimiter), text, 0, &mut fields).is_none() || fields.is_blank()
+    {
         return Vec::new();
     }
     fields.iter().map(|f| f.trim().to_owned()).collect()

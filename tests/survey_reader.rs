@@ -1,6 +1,7 @@
 //! The Survey tab reads a survey file as `fluxgate qc` does, on the files a user brings: a
 //! spreadsheet's byte-order mark, Windows line ends, quoted fields, blank lines, short and
-//! long rows, a quote left open, a line too long, numbers padded with blanks of any kind. For
+//! long rows, a quote left open, a line too long, numbers padded with blanks of any kind, `;`
+//! or tabs between fields with decimal commas (a spreadsheet in such a locale). For
 //! each, the lab's QC table is the CLI's output on the same file, byte for byte (the rows the
 //! CLI writes before it stops, where it stops).
 #![cfg(not(target_arch = "wasm32"))] // renders natively (tests/support)
@@ -94,7 +95,29 @@ fn variants() -> Vec<(&'static str, String)> {
             plain.replacen(&header, &padded.join(","), 1)
         }),
         ("blank lines before the header", format!("\n  \n{plain}")),
+        // A spreadsheet in a locale with a decimal comma writes `;` between fields.
+        ("semicolons and decimal commas", decimal_comma(&plain, ";")),
+        ("semicolons and decimal points", plain.replace(',', ";")),
+        ("tabs and decimal commas", decimal_comma(&plain, "\t")),
+        ("tabs and decimal points", plain.replace(',', "\t")),
+        (
+            "semicolons, a decimal comma in a column copied ahead",
+            decimal_comma(&plain, ";").replacen(";300;", ";300,5;", 1),
+        ),
+        (
+            "semicolons, a reading with a thousands separator",
+            decimal_comma(&plain, ";").replacen(";1001,", ";1.001,", 1),
+        ),
+        (
+            "semicolons, a station name with a comma, quoted",
+            decimal_comma(&plain, ";").replacen("\n2;", "\n\"B,2\";", 1),
+        ),
     ]
+}
+
+/// `plain` (the example survey's CSV) with `separator` between fields and a decimal comma.
+fn decimal_comma(plain: &str, separator: &str) -> String {
+    plain.replace(',', separator).replace('.', ",")
 }
 
 /// What the lab made of a survey file: its QC table, or why it refused the file.
@@ -141,6 +164,21 @@ fn the_lab_reads_every_kind_of_survey_file_as_the_cli_does() {
     for (name, text) in variants() {
         let harness = lab_with_survey(&text);
         let lab = lab_says(&harness);
+        if name.starts_with("semicolons") || name.starts_with("tabs") {
+            // Read, not refused alike: every station checked, the readings' own numbers.
+            let table = lab.as_ref().expect(name);
+            assert_eq!(table.lines().count(), 1 + 6, "{name}: {table}");
+            let plain = lab_says(&reference).unwrap();
+            let verdicts = |t: &str| -> Vec<String> {
+                t.lines()
+                    .take(7)
+                    .map(|l| l.rsplit(',').nth(1).unwrap().to_owned())
+                    .collect()
+            };
+            if !name.contains("thousands") {
+                assert_eq!(verdicts(table), verdicts(&plain), "{name}");
+            }
+        }
         if let Some(line) = harness
             .state()
             .panels
@@ -178,9 +216,11 @@ fn random_edits_of_a_survey_are_read_alike() {
     let (command, files, setup) = (read.command(), read.setup.files.clone(), read.setup.clone());
     let (header, rows) = example_lines(8);
     let plain = format!("{header}\n{}\n", rows.join("\n"));
+    // Every other case edits the same survey as a spreadsheet with a decimal comma writes it.
+    let bases = [plain.clone(), decimal_comma(&plain, ";")];
     let pieces = [
         ",", "\"", "\"\"", "\n", "\r\n", "\r", " ", "\t", "\u{a0}", "x", "1e", "-", "\u{feff}",
-        ",,",
+        ",,", ";", ".",
     ];
     let mut seed = 0x5eed_u64;
     let mut next = |n: usize| {
@@ -192,7 +232,7 @@ fn random_edits_of_a_survey_are_read_alike() {
     };
     let mut differ = Vec::new();
     for case in 0..200 {
-        let mut text = plain.clone();
+        let mut text = bases[case % 2].clone();
         for _ in 0..=next(4) {
             let mut at = next(text.len());
             while !text.is_char_boundary(at) {

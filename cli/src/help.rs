@@ -668,7 +668,12 @@ OPTIONS
                         the layout (the file `fluxgate budget --tolerance` reads; the same
                         closed-form derivatives as the budget's linearised figure)
 
-OUTPUT, one row per input row: the columns the profile does not use (depth, time, station),
+INPUT: a header, then a row per station, parted by the separator the header has most of: `,`,
+`;` (a spreadsheet's in a locale with a decimal comma) or a tab; after `;` or a tab a number
+may have a decimal comma (-8,269), and one with both `,` and `.` is not a number. The same
+holds for solve, simulate and calibrate with --profile.
+
+OUTPUT (CSV), one row per input row: the columns the profile does not use (depth, time, station),
 in their input order, then alpha,theta,phi,dip (degrees, empty where undefined), gtotal
 (m/s2: the accelerometer vector's magnitude, the believed channels undone), btotal (nT: the
 field the method recovers in the body frame), d_gtotal (mg), d_btotal (nT), d_dip (degrees),

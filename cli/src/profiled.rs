@@ -6,6 +6,7 @@
 use std::io::Read;
 
 use csv::ByteRecord;
+use fluxgate_review::delimiter::Delimiter;
 use fluxgate_review::gravity::normal_gravity;
 use fluxgate_review::place::{Place, field_at, parse_date};
 use fluxgate_review::profile::{ProfileError, Reference, STANDARD_GRAVITY, ToolProfile};
@@ -254,10 +255,45 @@ pub struct ProfiledRow<const N: usize = 6> {
     pub raw: Result<[f64; N], String>,
 }
 
+/// The input with its first bytes read ahead (to find its separator) and given back first.
+type Peeked<R> = std::io::Chain<std::io::Cursor<Vec<u8>>, R>;
+
+/// Reads `input` up to the end of its header line (its first line that is not blank), or at
+/// most [`table::MAX_RECORD`] bytes, to find its separator ([`Delimiter::of_text`]); gives
+/// the input back whole.
+fn peek<R: Read>(mut input: R) -> Result<(Delimiter, Peeked<R>), Fatal> {
+    let mut start = Vec::new();
+    let mut chunk = [0u8; 8192];
+    while !header_ended(&start) && start.len() as u64 <= table::MAX_RECORD {
+        let n = match input.read(&mut chunk) {
+            Ok(0) => break,
+            Ok(n) => n,
+            Err(e) if e.kind() == std::io::ErrorKind::Interrupted => continue,
+            Err(e) => return Err(Fatal::Io(format!("reading the input: {e}"))),
+        };
+        start.extend_from_slice(&chunk[..n]);
+    }
+    let delimiter = Delimiter::of_text(&start);
+    Ok((delimiter, std::io::Cursor::new(start).chain(input)))
+}
+
+/// Whether `start` holds a line that is not blank (after a byte-order mark), ended.
+fn header_ended(start: &[u8]) -> bool {
+    let start = start.strip_prefix(b"\xEF\xBB\xBF").unwrap_or(start);
+    let Some(end) = start.iter().rposition(|&b| b == b'\n') else {
+        return false;
+    };
+    start[..end]
+        .split(|&b| b == b'\n')
+        .any(|line| !line.trim_ascii().is_empty())
+}
+
 /// A survey file read row by row through a profile (the csv crate, one record at a time:
-/// memory flat in the row count).
+/// memory flat in the row count), its fields parted by the separator its header line has
+/// (`,`, `;` or a tab: [`Delimiter`]; after `;` or a tab a number may have a decimal comma).
 pub struct ProfiledInput<R: Read, const N: usize = 6> {
-    reader: csv::Reader<Tally<R>>,
+    reader: csv::Reader<Tally<Peeked<R>>>,
+    delimiter: Delimiter,
     at: [usize; N],
     passthrough: Vec<usize>,
     names: Vec<String>,
@@ -271,7 +307,8 @@ impl<R: Read> ProfiledInput<R, 6> {
     /// # Errors
     /// [`Fatal::Usage`] naming a column the header lacks; [`Fatal::Io`] when reading fails.
     pub fn open(input: R, profile: &ToolProfile) -> Result<Self, Fatal> {
-        let mut reader = table::reader(input);
+        let (delimiter, input) = peek(input)?;
+        let mut reader = table::reader_delimited(input, delimiter);
         let header = table::header(&mut reader)?;
         let names: Vec<String> = header
             .iter()
@@ -290,7 +327,7 @@ impl<R: Read> ProfiledInput<R, 6> {
             .find(&refs)
             .map_err(|e| Fatal::Usage(e.to_string()))?;
         Ok(Self::with(
-            reader,
+            (reader, delimiter),
             names,
             at,
             profile.column_names().map(str::to_owned),
@@ -300,7 +337,7 @@ impl<R: Read> ProfiledInput<R, 6> {
 
 impl<R: Read, const N: usize> ProfiledInput<R, N> {
     fn with(
-        reader: csv::Reader<Tally<R>>,
+        (reader, delimiter): (csv::Reader<Tally<Peeked<R>>>, Delimiter),
         names: Vec<String>,
         at: [usize; N],
         columns: [String; N],
@@ -308,6 +345,7 @@ impl<R: Read, const N: usize> ProfiledInput<R, N> {
         let passthrough = (0..names.len()).filter(|i| !at.contains(i)).collect();
         Self {
             reader,
+            delimiter,
             at,
             passthrough,
             columns,
@@ -321,7 +359,8 @@ impl<R: Read, const N: usize> ProfiledInput<R, N> {
     /// # Errors
     /// [`Fatal::Usage`] naming the columns the header lacks; [`Fatal::Io`] when reading fails.
     pub fn named(input: R, required: [&'static str; N]) -> Result<Self, Fatal> {
-        let mut reader = table::reader(input);
+        let (delimiter, input) = peek(input)?;
+        let mut reader = table::reader_delimited(input, delimiter);
         let header = table::header(&mut reader)?;
         let found = table::Columns::find(&header, required).map_err(Fatal::Usage)?;
         let names = header
@@ -329,7 +368,12 @@ impl<R: Read, const N: usize> ProfiledInput<R, N> {
             .map(|f| String::from_utf8_lossy(f).trim().to_owned())
             .collect();
         let at = found.indices();
-        Ok(Self::with(reader, names, at, required.map(str::to_owned)))
+        Ok(Self::with(
+            (reader, delimiter),
+            names,
+            at,
+            required.map(str::to_owned),
+        ))
     }
 
     /// The names of the columns copied ahead, in their order.
@@ -354,9 +398,13 @@ impl<R: Read, const N: usize> ProfiledInput<R, N> {
         let raw = place.check().and_then(|()| {
             let mut raw = [0.0; N];
             for (k, value) in raw.iter_mut().enumerate() {
-                *value = table::cell(record.get(self.at[k]), &self.columns[k], line, || {
-                    record.len()
-                })?;
+                *value = table::cell_in(
+                    record.get(self.at[k]),
+                    self.delimiter,
+                    &self.columns[k],
+                    line,
+                    || record.len(),
+                )?;
             }
             Ok(raw)
         });
@@ -374,5 +422,50 @@ impl<R: Read, const N: usize> ProfiledInput<R, N> {
             passthrough,
             raw,
         }))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use std::io::Read as _;
+
+    use super::{Delimiter, header_ended, peek};
+
+    /// An input that gives a byte at a time.
+    struct Trickle<'a>(&'a [u8]);
+
+    impl std::io::Read for Trickle<'_> {
+        fn read(&mut self, buf: &mut [u8]) -> std::io::Result<usize> {
+            let Some((&first, rest)) = self.0.split_first() else {
+                return Ok(0);
+            };
+            buf[0] = first;
+            self.0 = rest;
+            Ok(1)
+        }
+    }
+
+    #[test]
+    fn the_header_is_read_ahead_to_its_end_and_the_input_given_back_whole() {
+        assert!(!header_ended(b""));
+        assert!(!header_ended(b"GX;GY"), "not ended");
+        assert!(
+            !header_ended(b"\xEF\xBB\xBF\n \r\n"),
+            "a mark and blank lines"
+        );
+        assert!(header_ended(b"\n\nGX;GY\r\n1"));
+        // A reader that gives a byte at a time: read ahead to the header's end, not further
+        // than it needs, and nothing lost.
+        let text = b"\xEF\xBB\xBF\n station\tGX\tGY\n1\t0,5\t2\n";
+        let (delimiter, mut input) = peek(Trickle(text)).unwrap();
+        assert_eq!(delimiter, Delimiter::Tab);
+        assert_eq!(
+            input.get_ref().0.get_ref().len(),
+            19,
+            "to the header's end: no further"
+        );
+        let mut all = Vec::new();
+        input.read_to_end(&mut all).unwrap();
+        assert_eq!(all, text);
     }
 }

@@ -4,6 +4,7 @@
 use std::io::{self, Read};
 
 use csv::ByteRecord;
+use fluxgate_review::delimiter::Delimiter;
 use fluxgate_review::row_error::RowError;
 
 use crate::Fatal;
@@ -26,6 +27,13 @@ pub fn reader<R: Read>(input: R) -> csv::Reader<Tally<R>> {
     reader_from_line(input, 0, true)
 }
 
+/// [`reader`] with `delimiter` between fields (a survey file's, [`Delimiter::of_text`]).
+pub fn reader_delimited<R: Read>(input: R, delimiter: Delimiter) -> csv::Reader<Tally<R>> {
+    builder(true)
+        .delimiter(delimiter.byte())
+        .from_reader(Tally::new(input, 0))
+}
+
 /// The same reader over the rest of an input whose first `lines_before` lines were read
 /// elsewhere (its lines are numbered from `lines_before + 1`), with or without a header.
 pub fn reader_from_line<R: Read>(
@@ -33,20 +41,18 @@ pub fn reader_from_line<R: Read>(
     lines_before: u64,
     has_header: bool,
 ) -> csv::Reader<Tally<R>> {
-    csv::ReaderBuilder::new()
+    builder(has_header).from_reader(Tally::new(input, lines_before))
+}
+
+/// The settings every reader here shares.
+fn builder(has_header: bool) -> csv::ReaderBuilder {
+    let mut builder = csv::ReaderBuilder::new();
+    builder
         .has_headers(has_header)
         .flexible(true)
         .terminator(csv::Terminator::Any(b'\n'))
-        .buffer_capacity(READ_BUFFER)
-        .from_reader(Tally {
-            inner: input,
-            bytes: 0,
-            last: None,
-            before_last: None,
-            this_record: 0,
-            record_line: 1,
-            lines_before,
-        })
+        .buffer_capacity(READ_BUFFER);
+    builder
 }
 
 /// The input as the csv reader sees it, counting what it has read: enough to tell whether a
@@ -66,6 +72,19 @@ pub struct Tally<R> {
 }
 
 impl<R> Tally<R> {
+    /// `input`, nothing read yet, its first line numbered `lines_before + 1`.
+    const fn new(input: R, lines_before: u64) -> Self {
+        Self {
+            inner: input,
+            bytes: 0,
+            last: None,
+            before_last: None,
+            this_record: 0,
+            record_line: 1,
+            lines_before,
+        }
+    }
+
     /// Marks the start of a record's read, at `line`.
     fn begin(&mut self, line: u64) {
         self.this_record = 0;
@@ -353,6 +372,26 @@ pub fn cell(
 ) -> Result<f64, String> {
     field
         .and_then(number)
+        .ok_or_else(|| RowError::of_field(line, name, field, len).to_string())
+}
+
+/// [`cell`] for a field of a file with `delimiter` between fields: where that is `;` or a
+/// tab, a decimal comma reads too ([`Delimiter::number`]).
+///
+/// # Errors
+/// As [`cell`].
+pub fn cell_in(
+    field: Option<&[u8]>,
+    delimiter: Delimiter,
+    name: &str,
+    line: u64,
+    len: impl FnOnce() -> usize,
+) -> Result<f64, String> {
+    if !delimiter.decimal_comma() {
+        return cell(field, name, line, len);
+    }
+    field
+        .and_then(|f| delimiter.number(f))
         .ok_or_else(|| RowError::of_field(line, name, field, len).to_string())
 }
 

@@ -46,6 +46,11 @@ fn the_script_rebuilds_the_committed_survey() {
 /// The stations that do not pass, and why.
 fn failing(layout: &str, extra: &[&str]) -> Vec<(String, String)> {
     let survey = std::fs::read_to_string(example("survey.csv")).unwrap();
+    failing_in(&survey, layout, extra)
+}
+
+/// The same of the survey `survey`.
+fn failing_in(survey: &str, layout: &str, extra: &[&str]) -> Vec<(String, String)> {
     let profile = example("mwd-profile.json");
     let layout = example(layout);
     let mut args = vec![
@@ -58,7 +63,7 @@ fn failing(layout: &str, extra: &[&str]) -> Vec<(String, String)> {
         "58.4,1.9,0,2026-06-01",
     ];
     args.extend_from_slice(extra);
-    let out = run(&args, &survey);
+    let out = run(&args, survey);
     assert_eq!(code(&out), 0, "{}", stderr(&out));
     let text = stdout(&out);
     let mut reader = csv::Reader::from_reader(text.as_bytes());
@@ -106,4 +111,21 @@ fn qc_says_what_the_readme_says() {
         owned(&collar),
         "the drawing held to its own budget"
     );
+}
+
+/// The same survey as a spreadsheet in a locale with a decimal comma saves it (`;` between
+/// fields, `-8,269`), and as tab-separated text: the same stations fail, for the same reasons.
+#[test]
+fn a_semicolon_or_tab_survey_with_decimal_commas_is_read_alike() {
+    let survey = std::fs::read_to_string(example("survey.csv")).unwrap();
+    let collar = [("18", "btotal"), ("19", "btotal dip"), ("20", "btotal dip")];
+    let semicolons = survey
+        .replace(',', ";")
+        .replace('.', ",")
+        .replace('\n', "\r\n");
+    assert!(semicolons.contains(";-8,269071309227519;"));
+    let tabs = survey.replace(',', "\t").replace('.', ",");
+    for text in [semicolons, tabs] {
+        assert_eq!(failing_in(&text, "mwd-built.json", &[]), owned(&collar));
+    }
 }

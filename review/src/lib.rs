@@ -33,6 +33,7 @@ pub mod board;
 mod budget;
 pub mod calibrate;
 pub mod conventions;
+pub mod delimiter;
 mod draws;
 pub mod gravity;
 mod housing;

@@ -374,6 +374,17 @@ impl Survey {
             "{}: {} stations — {} pass, {} fail, {} undefined",
             &[&read.name, &read.rows.len(), &c.pass, &c.fail, &c.undefined],
         ));
+        if read.delimiter.decimal_comma() {
+            let by = match read.delimiter {
+                fluxgate_review::delimiter::Delimiter::Tab => lang.tr("a tab").to_owned(),
+                other => format!("`{}`", other.name()),
+            };
+            ui.label(lang.fill(
+                "Fields parted by {}: a number's decimal point may be a comma (-8,25), as \
+                 fluxgate qc reads it",
+                &[&by],
+            ));
+        }
         if let Some(line) = read.stopped_at {
             ui.label(
                 RichText::new(lang.fill(

@@ -1,16 +1,19 @@
 //! A survey file's records as `fluxgate qc` reads them: the csv crate's own state machine
 //! (`csv-core`, which the csv crate's `Reader` is built on), set as the CLI sets its reader.
 
+use fluxgate_review::delimiter::Delimiter;
+
 /// The longest record `fluxgate qc` reads, in bytes, with the blank lines before it (its
 /// `MAX_RECORD`): the CLI stops at a longer one, and so does the lab.
 pub const MAX_RECORD: usize = 1 << 16;
 
-/// The CSV reader the CLI's is built on, set as the CLI sets it: `,` between fields, `"…"`
-/// quoting with `""` for a quote, records ended by `\n` only (a `\r` before it stays in the
-/// last field, where blanks are trimmed anyway), empty lines skipped, a byte-order mark at the
-/// start of the file skipped.
-pub(super) fn csv_reader() -> csv_core::Reader {
+/// The CSV reader the CLI's is built on, set as the CLI sets it: `delimiter` between fields
+/// (the header's, [`Delimiter::of_text`]), `"…"` quoting with `""` for a quote, records ended
+/// by `\n` only (a `\r` before it stays in the last field, where blanks are trimmed anyway),
+/// empty lines skipped, a byte-order mark at the start of the file skipped.
+pub(super) fn csv_reader(delimiter: Delimiter) -> csv_core::Reader {
     csv_core::ReaderBuilder::new()
+        .delimiter(delimiter.byte())
         .terminator(csv_core::Terminator::Any(b'\n'))
         .build()
 }
@@ -18,8 +21,8 @@ pub(super) fn csv_reader() -> csv_core::Reader {
 /// The same reader, for reading on from a record inside the text: a fresh reader skips a
 /// byte-order mark where it starts, as at the start of a file, and a row's first field may
 /// begin with one (the CLI keeps it there).
-pub(super) fn reader_within() -> csv_core::Reader {
-    let mut reader = csv_reader();
+pub(super) fn reader_within(delimiter: Delimiter) -> csv_core::Reader {
+    let mut reader = csv_reader(delimiter);
     // An empty line, which the reader skips, marks it as having read.
     let _ = reader.read_record(b"\n", &mut [], &mut []);
     reader
@@ -112,9 +115,10 @@ pub(super) fn newlines(text: &str) -> u64 {
     text.bytes().filter(|&b| b == b'\n').count() as u64
 }
 
-/// Whether every record of `text` from byte `from` on is blank.
-pub(super) fn only_blank_after(text: &str, from: usize) -> bool {
-    let mut reader = csv_reader();
+/// Whether every record of `text` from byte `from` on is blank (its fields parted by
+/// `delimiter`).
+pub(super) fn only_blank_after(text: &str, from: usize, delimiter: Delimiter) -> bool {
+    let mut reader = csv_reader(delimiter);
     let mut fields = Fields::default();
     let mut at = from;
     while let Some(next) = read_record(&mut reader, text, at, &mut fields) {

@@ -91,7 +91,7 @@ fn files_that_cannot_be_read_say_so() {
 /// The fields of `text`'s first record.
 fn first_record(text: &str) -> Vec<String> {
     let mut fields = Fields::default();
-    read_record(&mut csv_reader(), text, 0, &mut fields).expect("a record");
+    read_record(&mut csv_reader(Delimiter::Comma), text, 0, &mut fields).expect("a record");
     fields.iter().map(str::to_owned).collect()
 }
 

@@ -22,6 +22,13 @@ pub const ENTRIES: &[(&str, &str)] = &[
         "{}: замеров {} — годны {}, брак {}, не определены {}",
     ),
     ("reading and checking: {}%", "чтение и проверка: {}%"),
+    (
+        "Fields parted by {}: a number's decimal point may be a comma (-8,25), as fluxgate qc \
+         reads it",
+        "Поля разделены знаком {}: десятичный разделитель числа может быть запятой (-8,25), \
+         как читает fluxgate qc",
+    ),
+    ("a tab", "табуляции"),
     ("no survey is open", "замеры не открыты"),
     (
         "no station {}: the survey has {} rows",
