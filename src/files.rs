@@ -83,11 +83,13 @@ pub enum Destination {
 }
 
 impl Destination {
-    /// What a dropped file of this name becomes: stations for a `.csv`, else a layout
-    /// ([`LayoutTarget::for_dropped`]).
+    /// What a dropped file of this name becomes: stations for a table (`.csv`, or `.tsv` and
+    /// `.txt`, as a survey with tabs or `;` between fields may be named; what it holds decides
+    /// then), else a layout ([`LayoutTarget::for_dropped`]).
     #[must_use]
     pub fn for_dropped(name: &str) -> Self {
-        if name.to_ascii_lowercase().ends_with(".csv") {
+        let lower = name.to_ascii_lowercase();
+        if [".csv", ".tsv", ".txt"].iter().any(|e| lower.ends_with(e)) {
             Self::Stations
         } else {
             Self::Layout(LayoutTarget::for_dropped(name))

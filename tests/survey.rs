@@ -249,3 +249,41 @@ fn the_surveys_stations_are_marked_on_the_sphere_at_their_solved_orientations() 
         assert_eq!(Some(*mark), qc.orientation(), "station {}", i + 1);
     }
 }
+
+/// A survey as a spreadsheet in a decimal-comma locale saves it (`;` between fields, `-8,269`)
+/// dropped as a `.txt`, and as tab-separated text dropped as a `.tsv`: each is the survey,
+/// read with the same verdicts as the CSV, and the tab says it read decimal commas.
+#[test]
+fn a_semicolon_txt_or_a_tab_tsv_survey_is_read_as_the_survey() {
+    let csv = example("survey.csv");
+    let counts = |harness: &Harness<'_, FluxgateLab>| {
+        let c = harness.state().panels.survey.survey().expect("read").counts;
+        (c.pass, c.fail, c.undefined)
+    };
+    let plain = counts(&example_lab());
+    for (name, text, by) in [
+        ("survey.txt", csv.replace(',', ";").replace('.', ","), "`;`"),
+        (
+            "survey.tsv",
+            csv.replace(',', "\t").replace('.', ","),
+            "a tab",
+        ),
+    ] {
+        let mut harness = support::lab_at(support::survey::PLACE, egui::vec2(1440.0, 900.0));
+        support::drop_file(&mut harness, "mwd-built.json", &example("mwd-built.json"));
+        support::drop_file(&mut harness, name, &text);
+        support::drop_file(
+            &mut harness,
+            "mwd-profile.json",
+            &example("mwd-profile.json"),
+        );
+        support::survey::read_whole(&mut harness);
+        harness.run();
+        assert_eq!(counts(&harness), plain, "{name}");
+        let said = format!("Fields parted by {by}: a number's decimal point may be a comma");
+        assert!(
+            harness.query_by_label_contains(&said).is_some(),
+            "{name}: {said}"
+        );
+    }
+}

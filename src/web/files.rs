@@ -121,7 +121,9 @@ pub fn pick(inbox: &Inbox, target: Destination, ctx: &eframe::egui::Context) -> 
         Destination::Layout(_) | Destination::Profile | Destination::Limits => {
             ".json,application/json"
         }
-        Destination::Stations | Destination::Survey | Destination::Recording => ".csv,text/csv",
+        // A survey with tabs or `;` between fields is often a .tsv or a .txt.
+        Destination::Survey => ".csv,.tsv,.txt,text/csv,text/tab-separated-values,text/plain",
+        Destination::Stations | Destination::Recording => ".csv,text/csv",
     });
     let (inbox, ctx, picked) = (inbox.clone(), ctx.clone(), input.clone());
     let on_change = Closure::once_into_js(move || {
