@@ -66,16 +66,8 @@ pub fn error_color(deg: f64) -> Color32 {
 #[must_use]
 pub fn fixed(v: f64, decimals: usize) -> String {
     if v.is_finite() {
-        // Avoid "-0.000".
-        let s = format!("{v:.decimals$}");
-        if s.trim_start_matches('-')
-            .chars()
-            .all(|c| c == '0' || c == '.')
-        {
-            s.trim_start_matches('-').to_owned()
-        } else {
-            s
-        }
+        // Never "-0.000".
+        fluxgate_review::shown::fixed(v, decimals)
     } else {
         "—".to_owned()
     }

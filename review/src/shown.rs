@@ -54,3 +54,23 @@ pub fn text(s: &str) -> String {
     }
     out
 }
+
+/// `x` with `decimals` decimals, never `-0` (`-0.0001` to three decimals is `0.000`): the
+/// fixed form the lab's numbers and the plots' ticks share.
+///
+/// ```
+/// use fluxgate_review::shown;
+/// assert_eq!(shown::fixed(-0.0001, 3), "0.000");
+/// assert_eq!(shown::fixed(-0.5, 1), "-0.5");
+/// assert_eq!(shown::fixed(2.0, 0), "2");
+/// ```
+#[must_use]
+pub fn fixed(x: f64, decimals: usize) -> String {
+    let text = format!("{x:.decimals$}");
+    let unsigned = text.trim_start_matches('-');
+    if unsigned.len() < text.len() && unsigned.bytes().all(|c| c == b'0' || c == b'.') {
+        unsigned.to_owned()
+    } else {
+        text
+    }
+}

@@ -44,16 +44,7 @@ pub fn tick_label(value: f64, step: f64) -> String {
     } else {
         0
     };
-    let text = format!("{value:.decimals$}");
-    if text
-        .trim_start_matches('-')
-        .chars()
-        .all(|c| c == '0' || c == '.')
-    {
-        text.trim_start_matches('-').to_owned()
-    } else {
-        text
-    }
+    crate::shown::fixed(value, decimals)
 }
 
 /// A tick's label on an axis spanning `span`, with the decimals of the axis' labelled step
