@@ -6,8 +6,9 @@
 //! than folded. α and φ wrap, so any finite value would do, but a 64-bit float of 1e20° has
 //! no digits of a turn left: beyond ±[`MAX_TURN_DEG`] they are refused too.
 
-/// The largest |α| or |φ| taken, degrees (a million degrees still keeps ~1e-10° of a turn).
-pub const MAX_TURN_DEG: f64 = 1e6;
+/// The largest |α| or |φ| taken, degrees (a million degrees still keeps ~1e-10° of a turn):
+/// the bound a layout file's angles have too.
+pub const MAX_TURN_DEG: f64 = fluxgate_review::layout_file::MAX_ANGLE_DEG;
 
 /// One of the four angles.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

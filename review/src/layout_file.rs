@@ -39,8 +39,8 @@ pub enum LayoutFileError {
     },
     /// An angle beyond ±[`MAX_ANGLE_DEG`].
     #[error(
-        "`{key}` = {} is beyond ±1e6 degrees: an angle wraps, but a number that large has no \
-         digits of a turn left",
+        "`{key}` = {} is beyond ±{MAX_ANGLE_DEG:e} degrees: an angle wraps, but a number that \
+         large has no digits of a turn left",
         shown::number(*value)
     )]
     AngleTooLarge {
