@@ -326,12 +326,14 @@ impl SurveyRead {
         let columns = self.setup.profile.column_names();
         let mut raw = [0.0; 6];
         for (k, value) in raw.iter_mut().enumerate() {
-            let field = fields.get(self.at[k]);
-            *value = field
-                .and_then(|f| self.delimiter.number(f.as_bytes()))
-                .ok_or_else(|| {
-                    RowError::of_field(line, columns[k], field.map(str::as_bytes), || fields.len())
-                })?;
+            let field = fields.get(self.at[k]).map(str::as_bytes);
+            *value = RowError::number(
+                line,
+                columns[k],
+                field,
+                || fields.len(),
+                |f| self.delimiter.number(f),
+            )?;
         }
         Ok(raw)
     }

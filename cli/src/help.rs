@@ -201,10 +201,11 @@ OUTPUT (stdout)
 ROWS THAT CANNOT BE SOLVED
     keep their place: the angles the row does not determine are left empty and `error` says
     why (CSV-quoted when it holds a comma or a quote):
-    - a value missing, empty or not a number: every angle empty; `error` names the line and
-      the column, e.g. `line 7, column gz: "abc" is not a number`
+    - a value missing, empty, not a number or not a finite one (NaN, inf): every angle
+      empty; `error` names the line and the column, e.g. `line 7, column gz: "abc" is not a
+      number`
     - a quoted field running over a line break: every angle empty, `error` names the line
-    - a reading NaN or infinite, no gravity (all g zero), a zero field: every angle empty
+    - no gravity (all g zero), a zero field: every angle empty
     - the tool vertical, pointing down (sin θ < 1e-6): alpha and phi are not separately
       defined and are empty; theta, dip and toolface_mag (α + φ) are given
     - the tool pointing straight up: only theta and dip are given

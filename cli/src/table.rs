@@ -362,17 +362,15 @@ impl<const N: usize> Columns<N> {
 /// `len()` fields).
 ///
 /// # Errors
-/// A message naming the line and the column when the field is missing, empty or not a
-/// number.
+/// A message naming the line and the column when the field is missing, empty, not a number
+/// or not a finite one (`NaN`, `inf`: no reading or angle is).
 pub fn cell(
     field: Option<&[u8]>,
     name: &str,
     line: u64,
     len: impl FnOnce() -> usize,
 ) -> Result<f64, String> {
-    field
-        .and_then(number)
-        .ok_or_else(|| RowError::of_field(line, name, field, len).to_string())
+    RowError::number(line, name, field, len, number).map_err(|e| e.to_string())
 }
 
 /// [`cell`] for a field of a file with `delimiter` between fields: where that is `;` or a
@@ -390,9 +388,7 @@ pub fn cell_in(
     if !delimiter.decimal_comma() {
         return cell(field, name, line, len);
     }
-    field
-        .and_then(|f| delimiter.number(f))
-        .ok_or_else(|| RowError::of_field(line, name, field, len).to_string())
+    RowError::number(line, name, field, len, |f| delimiter.number(f)).map_err(|e| e.to_string())
 }
 
 /// The header as one comma-joined line, for messages.
@@ -402,7 +398,7 @@ fn header_line(header: &ByteRecord) -> String {
 }
 
 /// A number from a CSV field: optional blanks around a decimal or scientific literal; `NaN`
-/// and `inf` parse too (the model then reports them). Anything else is `None`.
+/// and `inf` parse too ([`cell`] names them as not finite). Anything else is `None`.
 ///
 /// Parsed from the bytes directly (no UTF-8 check first: a non-ASCII byte is simply not part
 /// of a number), correctly rounded like `str::parse`.

@@ -471,9 +471,9 @@ fn nan_and_degenerate_rows_keep_their_place() {
     assert_eq!(rows[0], rows[4]);
     assert_eq!(rows[0][5], "");
     for (row, needle) in rows[1..4].iter().zip([
-        "gx is not a finite",
+        "line 3, column gx: \"NaN\" is not a finite number",
         "accelerometer readings are all zero",
-        "Fx is not a finite",
+        "line 5, column Fx: \"inf\" is not a finite number",
     ]) {
         assert!(row[..5].iter().all(String::is_empty), "{row:?}");
         assert!(row[5].contains(needle), "{row:?} lacks {needle}");

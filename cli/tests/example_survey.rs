@@ -129,3 +129,34 @@ fn a_semicolon_or_tab_survey_with_decimal_commas_is_read_alike() {
         assert_eq!(failing_in(&text, "mwd-built.json", &[]), owned(&collar));
     }
 }
+
+/// A reading that is not finite is named by its line and the file's own column (`HX`), not by
+/// the model's channel it becomes (`reading Fx is not a finite number`, without a line).
+#[test]
+fn a_nan_reading_is_named_by_line_and_the_files_column() {
+    let survey = std::fs::read_to_string(example("survey.csv")).unwrap();
+    let mut lines: Vec<String> = survey.lines().map(str::to_owned).collect();
+    let hx = lines[0].split(',').position(|c| c == "HX").unwrap();
+    let mut cells: Vec<String> = lines[3].split(',').map(str::to_owned).collect();
+    cells[hx] = "NaN".into();
+    lines[3] = cells.join(",");
+    let text = lines.join("\n") + "\n";
+    let failing = {
+        let profile = example("mwd-profile.json");
+        let layout = example("mwd-built.json");
+        let args = [
+            "qc",
+            "--layout",
+            &layout,
+            "--profile",
+            &profile,
+            "--place",
+            "58.4,1.9,0,2026-06-01",
+        ];
+        stdout(&run(&args, &text))
+    };
+    assert!(
+        failing.contains(r#"undefined,"line 4, column HX: ""NaN"" is not a finite number""#),
+        "{failing}"
+    );
+}

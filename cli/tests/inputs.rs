@@ -137,9 +137,23 @@ fn a_bad_field_row_writes_no_number_back() {
         assert!(row[4..10].iter().all(String::is_empty), "{row:?}");
         assert!(row[10].len() < 200, "the message is short: {row:?}");
     }
-    assert!(rows[0][10].contains("latitude NaN°"), "{:?}", rows[0]);
-    assert!(rows[1][10].contains("longitude inf°"), "{:?}", rows[1]);
-    assert!(rows[2][10].contains("latitude 1e60000") || rows[2][10].contains("latitude inf"));
+    // Not finite: named by line and column as the file has it (60 000 nines overflow to inf).
+    assert_eq!(
+        rows[0][10], "line 2, column lat: \"NaN\" is not a finite number",
+        "{:?}",
+        rows[0]
+    );
+    assert!(rows[1][10].contains("line 3, column lon: \"inf\" is not a finite number"));
+    assert!(
+        rows[2][10].starts_with("line 4, column lat: \"999"),
+        "{:?}",
+        rows[2]
+    );
+    assert!(
+        rows[2][10].ends_with("…\" is not a finite number"),
+        "{:?}",
+        rows[2]
+    );
     assert!(rows[3][10].contains("altitude 1e300 km"), "{:?}", rows[3]);
     assert_eq!(rows[4][3], "2031-01-01", "a date is kept");
     assert!(rows[5][10].is_empty(), "{:?}", rows[5]);

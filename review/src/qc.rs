@@ -194,6 +194,9 @@ impl Status {
 pub struct StationQc {
     /// The angles the readings determine.
     pub angles: PartialAngles,
+    /// φ − α where the tool points straight up (θ = 180°: α, φ and α + φ are undefined, their
+    /// difference is not); `None` elsewhere.
+    pub up_visir_minus_azimuth: Option<Angle>,
     /// Measured total gravity, m/s²; `None` when not finite.
     pub gtotal: Option<f64>,
     /// Measured total field, nT; `None` when not finite.
@@ -253,8 +256,16 @@ pub fn check(
                 .map_or(Undefined::NoMagnitude, Undefined::Solve)
         },
     );
+    let up_visir_minus_azimuth = match result {
+        Err(SolveError::VerticalUp {
+            visir_minus_azimuth,
+            ..
+        }) => Some(visir_minus_azimuth),
+        _ => None,
+    };
     StationQc {
         angles,
+        up_visir_minus_azimuth,
         gtotal,
         btotal,
         d_gtotal_mg,
@@ -318,16 +329,22 @@ impl StationQc {
     }
 
     /// The orientation the station was read at, as far as the readings tell it: α taken as 0
-    /// and φ as the magnetic toolface α + φ when vertical (where only their sum is known);
-    /// `None` without θ.
+    /// and φ as the magnetic toolface α + φ when vertical (where only their sum is known), and
+    /// as φ − α when pointing up (where only their difference is: Rz(α) Ry(π) Rz(φ) is
+    /// Rz(α − φ) Ry(π)); `None` without θ.
     #[must_use]
     pub fn orientation(&self) -> Option<fluxgate_model::Orientation> {
         let a = self.angles;
         let zenith = a.zenith?;
+        let zero = Angle::from_radians(0.0);
         let (azimuth, visir) = match (a.azimuth, a.visir) {
             (Some(az), Some(v)) => (az, v),
-            (None, Some(v)) => (Angle::from_radians(0.0), v),
-            _ => (Angle::from_radians(0.0), a.toolface_mag?),
+            (None, Some(v)) => (zero, v),
+            _ => match (a.toolface_mag, self.up_visir_minus_azimuth) {
+                (Some(sum), _) => (zero, sum),
+                (None, Some(difference)) => (zero, difference),
+                (None, None) => return None,
+            },
         };
         Some(fluxgate_model::Orientation {
             azimuth,

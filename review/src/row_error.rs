@@ -55,9 +55,52 @@ pub enum RowError {
         /// to its first [`shown::MAX_CHARS`] characters and `…`.
         field: String,
     },
+    /// The column's field is a number, but not a finite one (`NaN`, `inf`, `1e400`): no
+    /// reading is.
+    NotFinite {
+        /// The line the row starts on.
+        line: u64,
+        /// The column's name.
+        column: String,
+        /// The field without its ASCII blanks, as [`RowError::NotANumber`] keeps it.
+        field: String,
+    },
 }
 
 impl RowError {
+    /// The number `parse` reads from the field of `column`, or why there is none: as
+    /// [`RowError::of_field`], and [`NotFinite`](Self::NotFinite) for a `NaN` or an infinity.
+    ///
+    /// ```
+    /// use fluxgate_review::row_error::RowError;
+    /// let parse = |f: &[u8]| std::str::from_utf8(f).ok()?.trim().parse().ok();
+    /// assert_eq!(RowError::number(2, "Bx", Some(b" 1.5"), || 6, parse), Ok(1.5));
+    /// let why = RowError::number(2, "Bx", Some(b"NaN"), || 6, parse).unwrap_err();
+    /// assert_eq!(why.to_string(), r#"line 2, column Bx: "NaN" is not a finite number"#);
+    /// ```
+    ///
+    /// # Errors
+    /// The [`RowError`], naming the line and the column.
+    pub fn number(
+        line: u64,
+        column: &str,
+        field: Option<&[u8]>,
+        fields: impl FnOnce() -> usize,
+        parse: impl FnOnce(&[u8]) -> Option<f64>,
+    ) -> Result<f64, Self> {
+        match field.and_then(parse) {
+            Some(x) if x.is_finite() => Ok(x),
+            Some(_) => Err(Self::NotFinite {
+                line,
+                column: column.to_owned(),
+                field: shown::text(&String::from_utf8_lossy(
+                    field.unwrap_or_default().trim_ascii(),
+                )),
+            }),
+            None => Err(Self::of_field(line, column, field, fields)),
+        }
+    }
+
     /// Why the field of `column` gave no number: [`Missing`](Self::Missing) when there is no
     /// field (the row has `fields()` of them, asked only then), [`Empty`](Self::Empty) when it
     /// is blank, else [`NotANumber`](Self::NotANumber).
@@ -91,7 +134,8 @@ impl RowError {
             Self::RunsOverLines { line, .. }
             | Self::Missing { line, .. }
             | Self::Empty { line, .. }
-            | Self::NotANumber { line, .. } => *line,
+            | Self::NotANumber { line, .. }
+            | Self::NotFinite { line, .. } => *line,
         }
     }
 }
@@ -130,6 +174,14 @@ impl fmt::Display for RowError {
             } => write!(
                 f,
                 "line {line}, column {column}: \"{field}\" is not a number"
+            ),
+            Self::NotFinite {
+                line,
+                column,
+                field,
+            } => write!(
+                f,
+                "line {line}, column {column}: \"{field}\" is not a finite number"
             ),
         }
     }

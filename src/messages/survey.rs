@@ -118,6 +118,11 @@ pub fn row_error(lang: Lang, error: &RowError) -> String {
             column,
             field,
         } => format!("строка {line}, столбец {column}: «{field}» — не число"),
+        RowError::NotFinite {
+            line,
+            column,
+            field,
+        } => format!("строка {line}, столбец {column}: «{field}» — не конечное число"),
     }
 }
 

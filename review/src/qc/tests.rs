@@ -307,3 +307,49 @@ fn a_tolerance_that_moves_only_some_checks_limits_those() {
     assert_eq!(off.status, Status::Fail(vec![Check::Dip]), "{off:?}");
     assert!(off.d_gtotal_mg.is_some_and(|d| d.abs() > 1.0), "{off:?}");
 }
+
+/// Pointing straight up (θ = 180°) α, φ and α + φ are undefined, but φ − α is not, and the
+/// station's own limits need only the orientation's rotation: they are the limits at the
+/// orientation it was read at (they were "the tolerance gives this station no limit", false
+/// for a tolerance that moves all three checks).
+#[test]
+fn a_station_pointing_up_has_its_own_limits_from_the_budget() {
+    use crate::qc::{LimitSource, limits_from};
+    use crate::tolerance::Tolerance;
+
+    let believed = layout_file::parse(r#"{"beta1": 35, "beta2": 35}"#).unwrap();
+    let recovery = Recovery::new(Method::Exact, &believed).unwrap();
+    let tolerance = Tolerance::mwd_grade();
+    let source = LimitSource::Budget(Box::new((tolerance, believed)));
+    let unit = Reference {
+        gravity: 1.0,
+        field: 1.0,
+        ..EARTH
+    };
+    for (alpha, phi) in [(30.0, 50.0), (0.0, 0.0), (300.0, 10.0)] {
+        let truth = Orientation::from_degrees(alpha, 180.0, phi);
+        let readings = station(&believed, &truth, EARTH.dip, 1.0, 1.0);
+        let qc = source.judge(&readings, &recovery, &unit);
+        assert_eq!(qc.status, Status::Pass, "({alpha}, {phi}): {qc:?}");
+        // The orientation told: the same rotation as the truth's.
+        let told = qc.orientation().expect("θ and φ − α are known");
+        let (r_told, r_true) = (
+            told.body_from_reference().matrix(),
+            truth.body_from_reference().matrix(),
+        );
+        for (a, b) in r_told.to_cols_array().iter().zip(r_true.to_cols_array()) {
+            assert!((a - b).abs() < 1e-12, "({alpha}, {phi}): {told:?}");
+        }
+        let own = limits_from(&tolerance, &believed, &recovery, &truth, &unit).unwrap();
+        for (got, want) in [
+            (qc.limits.gtotal_mg, own.gtotal_mg),
+            (qc.limits.btotal_nt, own.btotal_nt),
+            (qc.limits.dip_deg, own.dip_deg),
+        ] {
+            assert!(
+                (got - want).abs() <= 1e-9 * want,
+                "({alpha}, {phi}): {got} {want}"
+            );
+        }
+    }
+}
