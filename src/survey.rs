@@ -178,14 +178,23 @@ impl SurveyRead {
         let delimiter = Delimiter::of_text(&text.as_bytes()[..text.len().min(MAX_RECORD + 1)]);
         let mut csv = csv_reader(delimiter);
         let mut fields = Fields::default();
-        let Some(next) = read_record(&mut csv, &text, 0, &mut fields) else {
-            return Err(SurveyError::Empty);
-        };
-        if next > MAX_RECORD {
-            return Err(SurveyError::TooLong);
-        }
-        if fields.is_blank() && only_blank_after(&text, next, delimiter) {
-            return Err(SurveyError::Empty);
+        // Blank lines before the header (`\r\n`, blanks) are skipped, as blank rows are.
+        let mut next = 0;
+        loop {
+            let from = next;
+            let Some(end) = read_record(&mut csv, &text, from, &mut fields) else {
+                return Err(SurveyError::Empty);
+            };
+            if end - from > MAX_RECORD {
+                return Err(SurveyError::TooLong);
+            }
+            next = end;
+            if !fields.is_blank() {
+                break;
+            }
+            if only_blank_after(&text, next, delimiter) {
+                return Err(SurveyError::Empty);
+            }
         }
         let cursor = (next, 1 + newlines(&text[..next]));
         let names: Vec<String> = fields.iter().map(|f| f.trim().to_owned()).collect();
@@ -430,17 +439,21 @@ impl SurveyRead {
     }
 }
 
-/// The names in the header of a survey file's text (its first record), trimmed; empty when
-/// it has none. What the Survey tab offers to pick a profile's columns from.
+/// The names in the header of a survey file's text (its first record that is not blank),
+/// trimmed; empty when it has none. What the Survey tab offers to pick a profile's columns from.
 #[must_use]
 pub fn header_names(text: &str) -> Vec<String> {
     let mut fields = Fields::default();
     let delimiter = Delimiter::of_text(&text.as_bytes()[..text.len().min(MAX_RECORD + 1)]);
-    if read_record(&mut csv_reader(delimiter), text, 0, &mut fields).is_none() || fields.is_blank()
-    {
-        return Vec::new();
+    let mut csv = csv_reader(delimiter);
+    let mut at = 0;
+    while let Some(next) = read_record(&mut csv, text, at, &mut fields) {
+        if !fields.is_blank() {
+            return fields.iter().map(|f| f.trim().to_owned()).collect();
+        }
+        at = next;
     }
-    fields.iter().map(|f| f.trim().to_owned()).collect()
+    Vec::new()
 }
 
 #[cfg(test)]

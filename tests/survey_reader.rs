@@ -95,6 +95,14 @@ fn variants() -> Vec<(&'static str, String)> {
             plain.replacen(&header, &padded.join(","), 1)
         }),
         ("blank lines before the header", format!("\n  \n{plain}")),
+        (
+            "a CRLF blank line before the header",
+            format!("\r\n{plain}"),
+        ),
+        (
+            "a byte-order mark and blank lines before the header",
+            format!("\u{feff} \r\n\t\n{plain}"),
+        ),
         // A spreadsheet in a locale with a decimal comma writes `;` between fields.
         ("semicolons and decimal commas", decimal_comma(&plain, ";")),
         ("semicolons and decimal points", plain.replace(',', ";")),
@@ -164,7 +172,10 @@ fn the_lab_reads_every_kind_of_survey_file_as_the_cli_does() {
     for (name, text) in variants() {
         let harness = lab_with_survey(&text);
         let lab = lab_says(&harness);
-        if name.starts_with("semicolons") || name.starts_with("tabs") {
+        if name.starts_with("semicolons")
+            || name.starts_with("tabs")
+            || name.ends_with("before the header")
+        {
             // Read, not refused alike: every station checked, the readings' own numbers.
             let table = lab.as_ref().expect(name);
             assert_eq!(table.lines().count(), 1 + 6, "{name}: {table}");

@@ -258,6 +258,42 @@ pub struct ProfiledRow<const N: usize = 6> {
 /// The input with its first bytes read ahead (to find its separator) and given back first.
 type Peeked<R> = std::io::Chain<std::io::Cursor<Vec<u8>>, R>;
 
+/// The input from its header on: its separator, the lines before the header (blank ones,
+/// and a byte-order mark, taken out: `\r\n` or blanks before the header read as a header of
+/// one empty column), and the rest.
+struct Start<R> {
+    delimiter: Delimiter,
+    lines_before: u64,
+    input: Peeked<R>,
+}
+
+/// Reads `input` up to the end of its header line (its first line that is not blank), or at
+/// most [`table::MAX_RECORD`] bytes, to find its separator ([`Delimiter::of_text`]) and the
+/// blank lines before the header; gives back the rest from the header on.
+fn start<R: Read>(input: R) -> Result<Start<R>, Fatal> {
+    let (delimiter, mut input) = peek(input)?;
+    let peeked = input.get_mut().0.get_mut();
+    let text = peeked.strip_prefix(b"\xEF\xBB\xBF").unwrap_or(peeked);
+    let mut blank = 0;
+    let mut lines_before = 0;
+    for line in text.split_inclusive(|&b| b == b'\n') {
+        if !(line.ends_with(b"\n") && line.trim_ascii().is_empty()) {
+            break;
+        }
+        blank += line.len();
+        lines_before += 1;
+    }
+    if lines_before > 0 {
+        let mark = peeked.len() - text.len();
+        peeked.drain(..mark + blank);
+    }
+    Ok(Start {
+        delimiter,
+        lines_before,
+        input,
+    })
+}
+
 /// Reads `input` up to the end of its header line (its first line that is not blank), or at
 /// most [`table::MAX_RECORD`] bytes, to find its separator ([`Delimiter::of_text`]); gives
 /// the input back whole.
@@ -307,8 +343,12 @@ impl<R: Read> ProfiledInput<R, 6> {
     /// # Errors
     /// [`Fatal::Usage`] naming a column the header lacks; [`Fatal::Io`] when reading fails.
     pub fn open(input: R, profile: &ToolProfile) -> Result<Self, Fatal> {
-        let (delimiter, input) = peek(input)?;
-        let mut reader = table::reader_delimited(input, delimiter);
+        let Start {
+            delimiter,
+            lines_before,
+            input,
+        } = start(input)?;
+        let mut reader = table::reader_delimited(input, delimiter, lines_before);
         let header = table::header(&mut reader)?;
         let names: Vec<String> = header
             .iter()
@@ -323,9 +363,16 @@ impl<R: Read> ProfiledInput<R, 6> {
             )));
         }
         let refs: Vec<&str> = names.iter().map(String::as_str).collect();
-        let at = profile
-            .find(&refs)
-            .map_err(|e| Fatal::Usage(e.to_string()))?;
+        let at = profile.find(&refs).map_err(|e| {
+            // Which separator parted the header: `GX, mg` in a header of as many `;` as `,`
+            // is two names, not one.
+            Fatal::Usage(format!(
+                "{e}; the header's {} fields were parted by `{}`, the separator it has most of \
+                 (`,`, `;` or tab; a tie is `,`)",
+                names.len(),
+                delimiter.name()
+            ))
+        })?;
         Ok(Self::with(
             (reader, delimiter),
             names,
@@ -359,8 +406,12 @@ impl<R: Read, const N: usize> ProfiledInput<R, N> {
     /// # Errors
     /// [`Fatal::Usage`] naming the columns the header lacks; [`Fatal::Io`] when reading fails.
     pub fn named(input: R, required: [&'static str; N]) -> Result<Self, Fatal> {
-        let (delimiter, input) = peek(input)?;
-        let mut reader = table::reader_delimited(input, delimiter);
+        let Start {
+            delimiter,
+            lines_before,
+            input,
+        } = start(input)?;
+        let mut reader = table::reader_delimited(input, delimiter, lines_before);
         let header = table::header(&mut reader)?;
         let found = table::Columns::find(&header, required).map_err(Fatal::Usage)?;
         let names = header

@@ -27,11 +27,16 @@ pub fn reader<R: Read>(input: R) -> csv::Reader<Tally<R>> {
     reader_from_line(input, 0, true)
 }
 
-/// [`reader`] with `delimiter` between fields (a survey file's, [`Delimiter::of_text`]).
-pub fn reader_delimited<R: Read>(input: R, delimiter: Delimiter) -> csv::Reader<Tally<R>> {
+/// [`reader`] with `delimiter` between fields (a survey file's, [`Delimiter::of_text`]), over
+/// an input whose first `lines_before` lines were taken out.
+pub fn reader_delimited<R: Read>(
+    input: R,
+    delimiter: Delimiter,
+    lines_before: u64,
+) -> csv::Reader<Tally<R>> {
     builder(true)
         .delimiter(delimiter.byte())
-        .from_reader(Tally::new(input, 0))
+        .from_reader(Tally::new(input, lines_before))
 }
 
 /// The same reader over the rest of an input whose first `lines_before` lines were read

@@ -274,7 +274,13 @@ fn bad_options_profiles_limits_and_rows_are_named() {
         (
             with(&reference),
             "gx,gy,gz,Fx,Fz\n0,0,1,0.3,0.9\n",
-            "the profile's column `Fy` (Fy) is not in the header (gx,gy,gz,Fx,Fz)",
+            "the profile's column `Fy` (Fy) is not in the header (gx,gy,gz,Fx,Fz); the \
+             header's 5 fields were parted by `,`",
+        ),
+        (
+            with(&reference),
+            "gx;gy;gz;Fx;Fz\n0;0;1;0,3;0,9\n",
+            "the header's 5 fields were parted by `;`, the separator it has most of",
         ),
         // Nothing on stdin: said so (it read "… is not in the header ()").
         (
