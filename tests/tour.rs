@@ -90,12 +90,7 @@ fn the_tour_steps_through_its_states() {
     harness.state_mut().apply_query("#tour=99");
     harness.run_steps(3);
     assert_eq!(harness.state().state.tour_step, Some(9));
-    let said: Vec<String> = harness
-        .state()
-        .notices()
-        .iter()
-        .flat_map(|n| n.lines_in(fluxgate_lab::i18n::Lang::En))
-        .collect();
+    let said = notices_said(&harness);
     assert!(
         said.iter()
             .any(|l| l == "step 99 asked, and the tour has 10: its last step shown"),
@@ -105,16 +100,21 @@ fn the_tour_steps_through_its_states() {
     harness.get_by_label("Back").click();
     harness.run_steps(3);
     assert_eq!(harness.state().state.tour_step, Some(8));
-    let said: Vec<String> = harness
-        .state()
-        .notices()
-        .iter()
-        .flat_map(|n| n.lines_in(fluxgate_lab::i18n::Lang::En))
-        .collect();
+    let said = notices_said(&harness);
     assert!(
         !said.iter().any(|l| l.contains("its last step shown")),
         "{said:?}"
     );
+}
+
+/// Every line of the notices shown, in English.
+fn notices_said(harness: &Harness<'_, FluxgateLab>) -> Vec<String> {
+    harness
+        .state()
+        .notices()
+        .iter()
+        .flat_map(|n| n.lines_in(fluxgate_lab::i18n::Lang::En))
+        .collect()
 }
 
 #[test]

@@ -294,6 +294,29 @@ fn start<R: Read>(input: R) -> Result<Start<R>, Fatal> {
     })
 }
 
+/// The reader of `input` from its header on, parted by its separator, and the header.
+type Headed<R> = (csv::Reader<Tally<Peeked<R>>>, Delimiter, ByteRecord);
+
+/// Reads `input`'s header ([`start`]): the reader, its separator, the header record.
+fn read_header<R: Read>(input: R) -> Result<Headed<R>, Fatal> {
+    let Start {
+        delimiter,
+        lines_before,
+        input,
+    } = start(input)?;
+    let mut reader = table::reader_delimited(input, delimiter, lines_before);
+    let header = table::header(&mut reader)?;
+    Ok((reader, delimiter, header))
+}
+
+/// A header's names, trimmed (bytes that are not UTF-8 as `�`).
+fn trimmed(header: &ByteRecord) -> Vec<String> {
+    header
+        .iter()
+        .map(|f| String::from_utf8_lossy(f).trim().to_owned())
+        .collect()
+}
+
 /// Reads `input` up to the end of its header line (its first line that is not blank), or at
 /// most [`table::MAX_RECORD`] bytes, to find its separator ([`Delimiter::of_text`]); gives
 /// the input back whole.
@@ -343,17 +366,8 @@ impl<R: Read> ProfiledInput<R, 6> {
     /// # Errors
     /// [`Fatal::Usage`] naming a column the header lacks; [`Fatal::Io`] when reading fails.
     pub fn open(input: R, profile: &ToolProfile) -> Result<Self, Fatal> {
-        let Start {
-            delimiter,
-            lines_before,
-            input,
-        } = start(input)?;
-        let mut reader = table::reader_delimited(input, delimiter, lines_before);
-        let header = table::header(&mut reader)?;
-        let names: Vec<String> = header
-            .iter()
-            .map(|f| String::from_utf8_lossy(f).trim().to_owned())
-            .collect();
+        let (reader, delimiter, header) = read_header(input)?;
+        let names = trimmed(&header);
         if header.is_empty() {
             // As the other readers say it (the profile's own message read "is not in the
             // header ()").
@@ -406,18 +420,9 @@ impl<R: Read, const N: usize> ProfiledInput<R, N> {
     /// # Errors
     /// [`Fatal::Usage`] naming the columns the header lacks; [`Fatal::Io`] when reading fails.
     pub fn named(input: R, required: [&'static str; N]) -> Result<Self, Fatal> {
-        let Start {
-            delimiter,
-            lines_before,
-            input,
-        } = start(input)?;
-        let mut reader = table::reader_delimited(input, delimiter, lines_before);
-        let header = table::header(&mut reader)?;
+        let (reader, delimiter, header) = read_header(input)?;
         let found = table::Columns::find(&header, required).map_err(Fatal::Usage)?;
-        let names = header
-            .iter()
-            .map(|f| String::from_utf8_lossy(f).trim().to_owned())
-            .collect();
+        let names = trimmed(&header);
         let at = found.indices();
         Ok(Self::with(
             (reader, delimiter),

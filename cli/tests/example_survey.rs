@@ -49,8 +49,8 @@ fn failing(layout: &str, extra: &[&str]) -> Vec<(String, String)> {
     failing_in(&survey, layout, extra)
 }
 
-/// The same of the survey `survey`.
-fn failing_in(survey: &str, layout: &str, extra: &[&str]) -> Vec<(String, String)> {
+/// `fluxgate qc` of `survey` with the example profile and place, and `layout`.
+fn qc(survey: &str, layout: &str, extra: &[&str]) -> std::process::Output {
     let profile = example("mwd-profile.json");
     let layout = example(layout);
     let mut args = vec![
@@ -63,7 +63,12 @@ fn failing_in(survey: &str, layout: &str, extra: &[&str]) -> Vec<(String, String
         "58.4,1.9,0,2026-06-01",
     ];
     args.extend_from_slice(extra);
-    let out = run(&args, survey);
+    run(&args, survey)
+}
+
+/// The same of the survey `survey`.
+fn failing_in(survey: &str, layout: &str, extra: &[&str]) -> Vec<(String, String)> {
+    let out = qc(survey, layout, extra);
     assert_eq!(code(&out), 0, "{}", stderr(&out));
     let text = stdout(&out);
     let mut reader = csv::Reader::from_reader(text.as_bytes());
@@ -141,20 +146,7 @@ fn a_nan_reading_is_named_by_line_and_the_files_column() {
     cells[hx] = "NaN".into();
     lines[3] = cells.join(",");
     let text = lines.join("\n") + "\n";
-    let failing = {
-        let profile = example("mwd-profile.json");
-        let layout = example("mwd-built.json");
-        let args = [
-            "qc",
-            "--layout",
-            &layout,
-            "--profile",
-            &profile,
-            "--place",
-            "58.4,1.9,0,2026-06-01",
-        ];
-        stdout(&run(&args, &text))
-    };
+    let failing = stdout(&qc(&text, "mwd-built.json", &[]));
     assert!(
         failing.contains(r#"undefined,"line 4, column HX: ""NaN"" is not a finite number""#),
         "{failing}"
