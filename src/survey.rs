@@ -14,7 +14,7 @@
 //! computed again when it is shown or exported.
 
 use fluxgate_model::{Layout, Method, Readings, Recovery};
-use fluxgate_review::delimiter::Delimiter;
+use fluxgate_review::delimiter::{Delimiter, Numbers};
 use fluxgate_review::profile::{Reference, ToolProfile};
 use fluxgate_review::qc::{LimitSource, Limits, StationQc, Status};
 use fluxgate_review::row_error::RowError;
@@ -151,6 +151,8 @@ pub struct SurveyRead {
     /// What parts the fields: the header's separator ([`Delimiter::of_text`]); after `;` or
     /// a tab a number may have a decimal comma.
     pub delimiter: Delimiter,
+    /// The numbers read so far: the decimal mark they have had (a file keeps to one).
+    numbers: Numbers,
     /// The CSV state machine reading on from the cursor, and the last record's fields.
     csv: csv_core::Reader,
     fields: Fields,
@@ -217,6 +219,7 @@ impl SurveyRead {
             passthrough,
             cursor,
             delimiter,
+            numbers: Numbers::new(delimiter),
             csv,
             fields,
             stopped_at: None,
@@ -326,7 +329,7 @@ impl SurveyRead {
 
     /// The six raw values of the record just read, whose first line is `line`, or why not
     /// (in English as the CLI says it).
-    fn raw(&self, line: u64) -> Result<[f64; 6], RowError> {
+    fn raw(&mut self, line: u64) -> Result<[f64; 6], RowError> {
         let fields = &self.fields;
         let breaks = fields.breaks();
         if breaks > 0 {
@@ -336,13 +339,8 @@ impl SurveyRead {
         let mut raw = [0.0; 6];
         for (k, value) in raw.iter_mut().enumerate() {
             let field = fields.get(self.at[k]).map(str::as_bytes);
-            *value = RowError::number(
-                line,
-                columns[k],
-                field,
-                || fields.len(),
-                |f| self.delimiter.number(f),
-            )?;
+            *value =
+                RowError::number_of(line, columns[k], field, || fields.len(), &mut self.numbers)?;
         }
         Ok(raw)
     }

@@ -117,6 +117,10 @@ fn variants() -> Vec<(&'static str, String)> {
             decimal_comma(&plain, ";").replacen(";1001,", ";1.001,", 1),
         ),
         (
+            "semicolons, a decimal point among decimal commas",
+            decimal_comma(&plain, ";").replacen(";1001,5765102422046;", ";1.002;", 1),
+        ),
+        (
             "semicolons, a station name with a comma, quoted",
             decimal_comma(&plain, ";").replacen("\n2;", "\n\"B,2\";", 1),
         ),
@@ -186,7 +190,7 @@ fn the_lab_reads_every_kind_of_survey_file_as_the_cli_does() {
                     .map(|l| l.rsplit(',').nth(1).unwrap().to_owned())
                     .collect()
             };
-            if !name.contains("thousands") {
+            if !name.contains("thousands") && !name.contains("a decimal point among") {
                 assert_eq!(verdicts(table), verdicts(&plain), "{name}");
             }
         }

@@ -671,8 +671,9 @@ OPTIONS
 
 INPUT: a header, then a row per station, parted by the separator the header has most of: `,`,
 `;` (a spreadsheet's in a locale with a decimal comma) or a tab; after `;` or a tab a number
-may have a decimal comma (-8,269), and one with both `,` and `.` is not a number. The same
-holds for solve, simulate and calibrate with --profile.
+may have a decimal comma (-8,269), and one with both `,` and `.` is not a number; a file keeps
+to one decimal mark (after -8,269 the field 48.597 is a bad row). The same holds for solve,
+simulate and calibrate with --profile.
 
 OUTPUT (CSV), one row per input row: the columns the profile does not use (depth, time, station),
 in their input order, then alpha,theta,phi,dip (degrees, empty where undefined), gtotal

@@ -6,7 +6,7 @@
 use std::io::Read;
 
 use csv::ByteRecord;
-use fluxgate_review::delimiter::Delimiter;
+use fluxgate_review::delimiter::{Delimiter, Numbers};
 use fluxgate_review::gravity::normal_gravity;
 use fluxgate_review::place::{Place, field_at, parse_date};
 use fluxgate_review::profile::{ProfileError, Reference, STANDARD_GRAVITY, ToolProfile};
@@ -352,7 +352,7 @@ fn header_ended(start: &[u8]) -> bool {
 /// (`,`, `;` or a tab: [`Delimiter`]; after `;` or a tab a number may have a decimal comma).
 pub struct ProfiledInput<R: Read, const N: usize = 6> {
     reader: csv::Reader<Tally<Peeked<R>>>,
-    delimiter: Delimiter,
+    numbers: Numbers,
     at: [usize; N],
     passthrough: Vec<usize>,
     names: Vec<String>,
@@ -406,7 +406,7 @@ impl<R: Read, const N: usize> ProfiledInput<R, N> {
         let passthrough = (0..names.len()).filter(|i| !at.contains(i)).collect();
         Self {
             reader,
-            delimiter,
+            numbers: Numbers::new(delimiter),
             at,
             passthrough,
             columns,
@@ -456,7 +456,7 @@ impl<R: Read, const N: usize> ProfiledInput<R, N> {
             for (k, value) in raw.iter_mut().enumerate() {
                 *value = table::cell_in(
                     record.get(self.at[k]),
-                    self.delimiter,
+                    &mut self.numbers,
                     &self.columns[k],
                     line,
                     || record.len(),

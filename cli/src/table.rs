@@ -4,7 +4,7 @@
 use std::io::{self, Read};
 
 use csv::ByteRecord;
-use fluxgate_review::delimiter::Delimiter;
+use fluxgate_review::delimiter::{Delimiter, Numbers};
 use fluxgate_review::row_error::RowError;
 
 use crate::Fatal;
@@ -378,22 +378,23 @@ pub fn cell(
     RowError::number(line, name, field, len, number).map_err(|e| e.to_string())
 }
 
-/// [`cell`] for a field of a file with `delimiter` between fields: where that is `;` or a
-/// tab, a decimal comma reads too ([`Delimiter::number`]).
+/// [`cell`] for the next field of a file read through `numbers` (its separator, and the
+/// decimal mark its numbers have had): where the separator is `;` or a tab, a decimal comma
+/// reads too, and a file keeps to one mark ([`Numbers`]).
 ///
 /// # Errors
-/// As [`cell`].
+/// As [`cell`], and a number with the other decimal mark.
 pub fn cell_in(
     field: Option<&[u8]>,
-    delimiter: Delimiter,
+    numbers: &mut Numbers,
     name: &str,
     line: u64,
     len: impl FnOnce() -> usize,
 ) -> Result<f64, String> {
-    if !delimiter.decimal_comma() {
+    if !numbers.delimiter().decimal_comma() {
         return cell(field, name, line, len);
     }
-    RowError::number(line, name, field, len, |f| delimiter.number(f)).map_err(|e| e.to_string())
+    RowError::number_of(line, name, field, len, numbers).map_err(|e| e.to_string())
 }
 
 /// The header as one comma-joined line, for messages.

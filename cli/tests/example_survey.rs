@@ -152,3 +152,25 @@ fn a_nan_reading_is_named_by_line_and_the_files_column() {
         "{failing}"
     );
 }
+
+/// A file of decimal commas keeps to them: `1.002` among them (a German spreadsheet's 1002)
+/// is refused by line and column, not read as one and two thousandths.
+#[test]
+fn a_decimal_point_among_decimal_commas_is_named() {
+    let survey = std::fs::read_to_string(example("survey.csv")).unwrap();
+    let semicolons = survey.replace(',', ";").replace('.', ",");
+    let gz = "1001,5765102422046";
+    assert!(semicolons.contains(gz), "the first station's GZ");
+    let text = semicolons.replacen(gz, "1.002", 1);
+    let out = qc(&text, "mwd-built.json", &[]);
+    assert_eq!(code(&out), 1, "{}", stderr(&out));
+    let table = stdout(&out);
+    assert!(
+        table.contains(
+            "line 2, column GZ: \"\"1.002\"\" has a decimal point, and the file's numbers before \
+             it a decimal comma (a thousands separator?)"
+        ),
+        "{table}"
+    );
+    assert_eq!(table.matches(",undefined,").count(), 1, "{table}");
+}

@@ -6,7 +6,8 @@
 //! The rule, stated once: the header's separator is the one of `,`, `;` and tab it has most
 //! of outside quotes (a tie, or none: `,`). Where it is `;` or a tab, a number may have a
 //! decimal comma (`-8,269`, `1,5e-3`): a `,` cannot part fields there. A field with both a
-//! `,` and a `.` is not a number then (`1,000.5`: a thousands separator is not guessed at).
+//! `,` and a `.` is not a number then (`1,000.5`: a thousands separator is not guessed at),
+//! and a file keeps to one decimal mark ([`Numbers`]).
 //!
 //! ```
 //! use fluxgate_review::delimiter::Delimiter;
@@ -124,6 +125,101 @@ impl Delimiter {
     }
 }
 
+/// A number's decimal mark.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum DecimalMark {
+    /// `,` (after `;` or a tab only).
+    Comma,
+    /// `.`.
+    Point,
+}
+
+impl DecimalMark {
+    /// How a message names it.
+    #[must_use]
+    pub const fn name(self) -> &'static str {
+        match self {
+            Self::Comma => "a decimal comma",
+            Self::Point => "a decimal point",
+        }
+    }
+}
+
+/// Why a field gave no number.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Misread {
+    /// It is not a number ([`Delimiter::number`]).
+    NotANumber,
+    /// Its decimal mark is not the one the file's numbers before it have (the file's is
+    /// given): after `-8,269` the field `48.597` is a thousands separator as likely as a
+    /// point.
+    OtherMark(DecimalMark),
+}
+
+/// The numbers of one file, read in order: its separator, and the decimal mark its numbers
+/// have had. A file whose fields are parted by `;` or a tab may write `-8,269` or `-8.269`,
+/// but not both: once one number has a mark, a number with the other is refused
+/// ([`Misread::OtherMark`]) rather than read as what it may not be (a German spreadsheet
+/// writes 48597 as `48.597` beside `-8,269`).
+///
+/// ```
+/// use fluxgate_review::delimiter::{DecimalMark, Delimiter, Misread, Numbers};
+/// let mut numbers = Numbers::new(Delimiter::Semicolon);
+/// assert_eq!(numbers.read(b"-8,25"), Ok(-8.25));
+/// assert_eq!(numbers.read(b"1e3"), Ok(1000.0), "no mark: either");
+/// assert_eq!(numbers.read(b"48.597"), Err(Misread::OtherMark(DecimalMark::Comma)));
+/// assert_eq!(Numbers::new(Delimiter::Comma).read(b"1,5"), Err(Misread::NotANumber));
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Numbers {
+    delimiter: Delimiter,
+    mark: Option<DecimalMark>,
+}
+
+impl Numbers {
+    /// A file's numbers, none read yet.
+    #[must_use]
+    pub const fn new(delimiter: Delimiter) -> Self {
+        Self {
+            delimiter,
+            mark: None,
+        }
+    }
+
+    /// The file's separator.
+    #[must_use]
+    pub const fn delimiter(&self) -> Delimiter {
+        self.delimiter
+    }
+
+    /// The number in `field`, the next of the file's ([`Delimiter::number`]), its mark held to
+    /// the file's.
+    ///
+    /// # Errors
+    /// [`Misread`]: not a number, or a number with the other mark.
+    pub fn read(&mut self, field: &[u8]) -> Result<f64, Misread> {
+        let x = self.delimiter.number(field).ok_or(Misread::NotANumber)?;
+        if !self.delimiter.decimal_comma() {
+            return Ok(x);
+        }
+        let mark = if field.contains(&b',') {
+            Some(DecimalMark::Comma)
+        } else if field.contains(&b'.') {
+            Some(DecimalMark::Point)
+        } else {
+            None
+        };
+        match (self.mark, mark) {
+            (Some(file), Some(this)) if file != this => Err(Misread::OtherMark(file)),
+            (None, Some(this)) => {
+                self.mark = Some(this);
+                Ok(x)
+            }
+            _ => Ok(x),
+        }
+    }
+}
+
 /// `str::parse` of ASCII bytes (a byte that is not is not part of a number).
 fn parse(field: &[u8]) -> Option<f64> {
     core::str::from_utf8(field).ok()?.parse().ok()
@@ -202,6 +298,31 @@ mod tests {
         let mut long = vec![b'1'; 100];
         long[50] = b',';
         assert_eq!(s.number(&long), None);
+    }
+
+    #[test]
+    fn a_file_keeps_to_one_decimal_mark() {
+        let mut points = Numbers::new(Delimiter::Tab);
+        assert_eq!(points.read(b"12"), Ok(12.0));
+        assert_eq!(points.read(b"-8.25"), Ok(-8.25));
+        assert_eq!(
+            points.read(b"1,5"),
+            Err(Misread::OtherMark(DecimalMark::Point))
+        );
+        assert_eq!(points.read(b"x"), Err(Misread::NotANumber));
+        assert_eq!(points.read(b"0.5"), Ok(0.5), "a refusal changes nothing");
+        let mut commas = Numbers::new(Delimiter::Semicolon);
+        assert_eq!(commas.read(b"NaN").map(f64::is_nan), Ok(true));
+        assert_eq!(commas.read(b"1,5"), Ok(1.5));
+        assert_eq!(
+            commas.read(b"1.002"),
+            Err(Misread::OtherMark(DecimalMark::Comma))
+        );
+        let mut csv = Numbers::new(Delimiter::Comma);
+        for _ in 0..3 {
+            assert_eq!(csv.read(b"1.5"), Ok(1.5));
+        }
+        assert_eq!(csv.delimiter(), Delimiter::Comma);
     }
 
     #[test]

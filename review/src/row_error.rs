@@ -4,6 +4,7 @@
 
 use std::fmt;
 
+use crate::delimiter::{DecimalMark, Misread, Numbers};
 use crate::shown;
 
 /// Why a row cannot be used: the line it starts on, and what is wrong with it. Kept (not
@@ -55,6 +56,18 @@ pub enum RowError {
         /// to its first [`shown::MAX_CHARS`] characters and `…`.
         field: String,
     },
+    /// The column's field has the other decimal mark than the file's numbers before it
+    /// ([`crate::delimiter::Numbers`]).
+    OtherDecimalMark {
+        /// The line the row starts on.
+        line: u64,
+        /// The column's name.
+        column: String,
+        /// The field, as [`RowError::NotANumber`] keeps it.
+        field: String,
+        /// The mark the file's numbers have.
+        file: DecimalMark,
+    },
     /// The column's field is a number, but not a finite one (`NaN`, `inf`, `1e400`): no
     /// reading is.
     NotFinite {
@@ -68,6 +81,39 @@ pub enum RowError {
 }
 
 impl RowError {
+    /// The next number of a file read through `numbers` (its separator, its decimal mark),
+    /// from the field of `column`, or why there is none: as [`RowError::number`], and
+    /// [`OtherDecimalMark`](Self::OtherDecimalMark).
+    ///
+    /// # Errors
+    /// The [`RowError`], naming the line and the column.
+    pub fn number_of(
+        line: u64,
+        column: &str,
+        field: Option<&[u8]>,
+        fields: impl FnOnce() -> usize,
+        numbers: &mut Numbers,
+    ) -> Result<f64, Self> {
+        let mut other = None;
+        let read = Self::number(line, column, field, fields, |f| match numbers.read(f) {
+            Ok(x) => Some(x),
+            Err(Misread::OtherMark(file)) => {
+                other = Some(file);
+                None
+            }
+            Err(Misread::NotANumber) => None,
+        });
+        match (read, other) {
+            (Err(_), Some(file)) => Err(Self::OtherDecimalMark {
+                line,
+                column: column.to_owned(),
+                field: shown_field(field.unwrap_or_default()),
+                file,
+            }),
+            (read, _) => read,
+        }
+    }
+
     /// The number `parse` reads from the field of `column`, or why there is none: as
     /// [`RowError::of_field`], and [`NotFinite`](Self::NotFinite) for a `NaN` or an infinity.
     ///
@@ -93,9 +139,7 @@ impl RowError {
             Some(_) => Err(Self::NotFinite {
                 line,
                 column: column.to_owned(),
-                field: shown::text(&String::from_utf8_lossy(
-                    field.unwrap_or_default().trim_ascii(),
-                )),
+                field: shown_field(field.unwrap_or_default()),
             }),
             None => Err(Self::of_field(line, column, field, fields)),
         }
@@ -135,9 +179,15 @@ impl RowError {
             | Self::Missing { line, .. }
             | Self::Empty { line, .. }
             | Self::NotANumber { line, .. }
+            | Self::OtherDecimalMark { line, .. }
             | Self::NotFinite { line, .. } => *line,
         }
     }
+}
+
+/// A field for a message: without its ASCII blanks, as text, cut short.
+fn shown_field(field: &[u8]) -> String {
+    shown::text(&String::from_utf8_lossy(field.trim_ascii()))
 }
 
 /// `"s"` for any count but one.
@@ -183,6 +233,24 @@ impl fmt::Display for RowError {
                 f,
                 "line {line}, column {column}: \"{field}\" is not a finite number"
             ),
+            Self::OtherDecimalMark {
+                line,
+                column,
+                field,
+                file,
+            } => {
+                let this = match file {
+                    DecimalMark::Comma => DecimalMark::Point,
+                    DecimalMark::Point => DecimalMark::Comma,
+                };
+                write!(
+                    f,
+                    "line {line}, column {column}: \"{field}\" has {}, and the file's numbers \
+                     before it {} (a thousands separator?)",
+                    this.name(),
+                    file.name()
+                )
+            }
         }
     }
 }
@@ -217,6 +285,23 @@ mod tests {
             field(Some(b" 1,5 ")),
             "line 4, column gy: \"1,5\" is not a number"
         );
+    }
+
+    #[test]
+    fn a_number_of_the_other_decimal_mark_is_named_with_the_files() {
+        use crate::delimiter::{Delimiter, Numbers};
+        let mut numbers = Numbers::new(Delimiter::Semicolon);
+        let mut read = |f: &[u8]| RowError::number_of(9, "HZ", Some(f), || 8, &mut numbers);
+        assert_eq!(read(b"-8,25"), Ok(-8.25));
+        let why = read(b" 48.597 ").unwrap_err();
+        assert_eq!(
+            why.to_string(),
+            "line 9, column HZ: \"48.597\" has a decimal point, and the file's numbers before it \
+             a decimal comma (a thousands separator?)"
+        );
+        assert_eq!(why.line(), 9);
+        assert!(matches!(read(b"inf"), Err(RowError::NotFinite { .. })));
+        assert!(matches!(read(b"x"), Err(RowError::NotANumber { .. })));
     }
 
     #[test]

@@ -2,6 +2,7 @@
 //! used. In English the engine's own words; in Russian said here, the names and values
 //! quoted as the engine quotes them.
 
+use fluxgate_review::delimiter::DecimalMark;
 use fluxgate_review::profile::ProfileError;
 use fluxgate_review::qc::{LimitsError, Undefined};
 use fluxgate_review::row_error::RowError;
@@ -123,6 +124,21 @@ pub fn row_error(lang: Lang, error: &RowError) -> String {
             column,
             field,
         } => format!("строка {line}, столбец {column}: «{field}» — не конечное число"),
+        RowError::OtherDecimalMark {
+            line,
+            column,
+            field,
+            file,
+        } => {
+            let (this, before) = match file {
+                DecimalMark::Comma => ("точка", "запятая"),
+                DecimalMark::Point => ("запятая", "точка"),
+            };
+            format!(
+                "строка {line}, столбец {column}: в «{field}» десятичный разделитель — {this}, \
+                 а в числах файла до него — {before} (разделитель тысяч?)"
+            )
+        }
     }
 }
 
