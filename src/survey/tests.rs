@@ -113,7 +113,7 @@ fn quoted_fields_as_csv() {
 }
 
 #[test]
-fn the_header_names_are_those_of_the_first_record() {
+fn the_header_names_are_those_of_the_first_record_not_blank() {
     assert_eq!(
         header_names("\n\n depth ,\"G,X\" , GY\n1,2,3\n"),
         ["depth", "G,X", "GY"]
@@ -122,8 +122,9 @@ fn the_header_names_are_those_of_the_first_record() {
     // One mark is skipped, as the CLI skips one.
     assert_eq!(header_names("\u{feff}\u{feff}a,b\n"), ["\u{feff}a", "b"]);
     assert!(header_names("\n\n").is_empty());
-    // A line of blanks is a record: the CLI takes it as the header, and finds no names.
-    assert!(header_names("\r\nA\n").is_empty());
+    // A line of blanks before the header is skipped, as the CLI skips it.
+    assert_eq!(header_names("\r\n \t\nA\n"), ["A"]);
+    assert!(header_names(" \r\n\t\n").is_empty());
 }
 
 #[test]
