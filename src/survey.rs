@@ -6,8 +6,10 @@
 //! ([`fluxgate_review::table::RowWriter::qc_row`]), so the two are equal byte for byte.
 //!
 //! Rows are read as the CLI reads them, by the csv crate's own state machine (`csv-core`):
-//! a byte-order mark skipped, `"…"` quoting with `""` for a quote, records ended by `\n`,
-//! blank lines skipped (but counted), the numbers' ASCII blanks trimmed, a row whose quoted
+//! a byte-order mark skipped, fields parted by the separator the header has most of (`,`, `;`
+//! or a tab, with a decimal comma after the last two: [`fluxgate_review::delimiter`]), `"…"`
+//! quoting with `""` for a quote, records ended by `\n`, blank lines skipped (but counted,
+//! before the header too), the numbers' ASCII blanks trimmed, a row whose quoted
 //! field runs over a line break or whose value is not a number kept in its place with why (its
 //! line and column named), and reading stopped at a record over [`MAX_RECORD`] bytes. Each
 //! row keeps only its place in the text, its readings and its verdict; the full QC of a row is

@@ -258,9 +258,9 @@ pub struct ProfiledRow<const N: usize = 6> {
 /// The input with its first bytes read ahead (to find its separator) and given back first.
 type Peeked<R> = std::io::Chain<std::io::Cursor<Vec<u8>>, R>;
 
-/// The input from its header on: its separator, the lines before the header (blank ones,
-/// and a byte-order mark, taken out: `\r\n` or blanks before the header read as a header of
-/// one empty column), and the rest.
+/// The input from its header on: its separator, how many blank lines came before the header
+/// (taken out, with a byte-order mark before them: the csv crate would read a line of blanks
+/// or a lone `\r` as a header of one empty column), and the rest.
 struct Start<R> {
     delimiter: Delimiter,
     lines_before: u64,
