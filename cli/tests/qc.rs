@@ -282,6 +282,11 @@ fn bad_options_profiles_limits_and_rows_are_named() {
             "gx;gy;gz;Fx;Fz\n0;0;1;0,3;0,9\n",
             "the header's 5 fields were parted by `;`, the separator it has most of",
         ),
+        (
+            with(&reference),
+            "gx,gy,gz,Fx,Fy,Fz,gx\n0,0,1,0.3,0.1,0.9,0\n",
+            "the profile's column `gx` (gx) is in the header 2 times (fields 1, 7)",
+        ),
         // Nothing on stdin: said so (it read "… is not in the header ()").
         (
             with(&reference),

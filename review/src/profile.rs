@@ -242,6 +242,22 @@ pub enum ProfileError {
         "unknown profile `{0}`; the built-in profiles are `normalised` and `si`, or give a profile file"
     )]
     UnknownBuiltIn(String),
+    /// A column of the profile that the header names more than once: which of them holds the
+    /// reading is not for a reader to guess (a raw and a corrected `GX`).
+    #[error(
+        "the profile's column `{column}` ({reading}) is in the header {count} times (fields \
+         {fields}): which holds the reading? Rename all but one"
+    )]
+    RepeatedColumn {
+        /// The column's name.
+        column: String,
+        /// The reading it holds (`gx` … `Fz`).
+        reading: &'static str,
+        /// How many times the header has it.
+        count: usize,
+        /// Where, 1-based, comma-separated.
+        fields: String,
+    },
     /// A column the header lacks.
     #[error("the profile's column `{column}` ({reading}) is not in the header ({header})")]
     MissingColumn {
@@ -379,19 +395,35 @@ impl ToolProfile {
     /// Where each reading's column is in `header`, in the model's reading order.
     ///
     /// # Errors
-    /// [`ProfileError::MissingColumn`] for the first column the header lacks.
+    /// [`ProfileError::MissingColumn`] for the first column the header lacks,
+    /// [`ProfileError::RepeatedColumn`] for one it names more than once.
     pub fn find(&self, header: &[&str]) -> Result<[usize; 6], ProfileError> {
         let names = self.column_names();
         let mut at = [0; 6];
         for (k, name) in names.iter().enumerate() {
-            at[k] = header
+            let mut found = header
                 .iter()
-                .position(|h| h.trim() == *name)
-                .ok_or_else(|| ProfileError::MissingColumn {
+                .enumerate()
+                .filter(|(_, h)| h.trim() == *name)
+                .map(|(i, _)| i);
+            at[k] = found.next().ok_or_else(|| ProfileError::MissingColumn {
+                column: shown::text(name),
+                reading: READINGS[k],
+                header: shown::text(&header.join(",")),
+            })?;
+            let more: Vec<usize> = found.collect();
+            if !more.is_empty() {
+                let fields: Vec<String> = std::iter::once(at[k])
+                    .chain(more)
+                    .map(|i| (i + 1).to_string())
+                    .collect();
+                return Err(ProfileError::RepeatedColumn {
                     column: shown::text(name),
                     reading: READINGS[k],
-                    header: shown::text(&header.join(",")),
-                })?;
+                    count: fields.len(),
+                    fields: fields.join(", "),
+                });
+            }
         }
         Ok(at)
     }

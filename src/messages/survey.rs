@@ -78,6 +78,15 @@ fn profile_ru(error: &ProfileError) -> String {
             reading,
             header,
         } => format!("столбца профиля `{column}` ({reading}) нет в заголовке ({header})"),
+        ProfileError::RepeatedColumn {
+            column,
+            reading,
+            count,
+            fields,
+        } => format!(
+            "столбец профиля `{column}` ({reading}) встречается в заголовке несколько раз \
+             ({count}: поля {fields}): в каком из них показание? Переименуйте все, кроме одного"
+        ),
     }
 }
 
@@ -236,6 +245,12 @@ mod tests {
                 column: "HZZ".into(),
                 reading: "Fz",
                 header: "GX,GY,GZ,HX,HY,HZ".into(),
+            },
+            ProfileError::RepeatedColumn {
+                column: "GX".into(),
+                reading: "gx",
+                count: 2,
+                fields: "3, 9".into(),
             },
         ];
         for error in &errors {

@@ -125,6 +125,20 @@ fn columns_are_found_in_any_order_and_a_missing_one_is_named() {
         e.to_string(),
         "the profile's column `HY` (Fy) is not in the header (GX,GY,GZ,HX,HZ)"
     );
+    // A raw and a corrected GX: which holds the reading is not guessed.
+    let e = p
+        .find(&["GX", "GY", "GZ", "HX", "HY", "HZ", " GX ", "depth"])
+        .unwrap_err();
+    assert_eq!(
+        e.to_string(),
+        "the profile's column `GX` (gx) is in the header 2 times (fields 1, 7): which holds the \
+         reading? Rename all but one"
+    );
+    // A column the profile does not use may repeat: it is copied as it is.
+    assert!(
+        p.find(&["GX", "GY", "GZ", "HX", "HY", "HZ", "x", "x"])
+            .is_ok()
+    );
 }
 
 #[test]
