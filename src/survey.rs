@@ -179,7 +179,7 @@ impl SurveyRead {
     pub fn open(name: &str, text: String, setup: SurveySetup) -> Result<Self, SurveyError> {
         let recovery = Recovery::new(Method::Exact, &setup.believed)
             .map_err(|e| SurveyError::Layout(e.to_string()))?;
-        let delimiter = Delimiter::of_text(&text.as_bytes()[..text.len().min(MAX_RECORD + 1)]);
+        let delimiter = delimiter_of(&text);
         let mut csv = csv_reader(delimiter);
         let mut fields = Fields::default();
         // Blank lines before the header (`\r\n`, blanks) are skipped, as blank rows are.
@@ -439,12 +439,18 @@ impl SurveyRead {
     }
 }
 
+/// The separator of a survey file's text ([`Delimiter::of_text`]), from at most its first
+/// [`MAX_RECORD`] bytes: a longer header is refused anyway.
+fn delimiter_of(text: &str) -> Delimiter {
+    Delimiter::of_text(&text.as_bytes()[..text.len().min(MAX_RECORD + 1)])
+}
+
 /// The names in the header of a survey file's text (its first record that is not blank),
 /// trimmed; empty when it has none. What the Survey tab offers to pick a profile's columns from.
 #[must_use]
 pub fn header_names(text: &str) -> Vec<String> {
     let mut fields = Fields::default();
-    let delimiter = Delimiter::of_text(&text.as_bytes()[..text.len().min(MAX_RECORD + 1)]);
+    let delimiter = delimiter_of(text);
     let mut csv = csv_reader(delimiter);
     let mut at = 0;
     while let Some(next) = read_record(&mut csv, text, at, &mut fields) {
